@@ -1,0 +1,73 @@
+# vaultgraph: a node-graph engine for self-supporting masonry surfaces.
+# Layers (see docs/architecture.md): engine <- nodes/geometry <- nodes <- cli.
+cmake_minimum_required(VERSION 3.25)
+project(vaultgraph VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+option(VAULTGRAPH_BUILD_TESTS "Build the test suite" ON)
+option(VAULTGRAPH_BUILD_BENCH "Build the benchmarks" ON)
+set(VAULTGRAPH_PYTHON "/usr/bin/python3" CACHE FILEPATH
+    "Debian's python3 (its packages, e.g. python3-jsonschema, are used by tests)")
+
+# Project code: warnings are errors. Third-party headers are included as SYSTEM.
+function(vaultgraph_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
+endfunction()
+
+# Dependencies. Find the CONFIG packages *before* CGAL: CGAL's find modules shadow them.
+find_package(nlohmann_json 3.10 CONFIG REQUIRED)
+find_package(Eigen3 3.3 CONFIG REQUIRED)
+find_package(OpenMesh CONFIG REQUIRED)  # targets OpenMeshCore / OpenMeshTools, no version file
+find_package(TBB CONFIG REQUIRED)
+find_package(muparser CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(CGAL CONFIG REQUIRED)
+
+find_path(XXHASH_INCLUDE_DIR xxhash.h REQUIRED)
+find_library(XXHASH_LIBRARY NAMES xxhash REQUIRED)
+add_library(vaultgraph_xxhash INTERFACE)
+target_include_directories(vaultgraph_xxhash SYSTEM INTERFACE ${XXHASH_INCLUDE_DIR})
+target_link_libraries(vaultgraph_xxhash INTERFACE ${XXHASH_LIBRARY})
+
+include(GNUInstallDirs)
+
+add_subdirectory(engine)          # vaultgraph_engine (OBJECT): the dataflow runtime
+add_subdirectory(nodes/geometry)  # vaultgraph_geometry (OBJECT): the plain geometry library
+add_subdirectory(nodes)           # vaultgraph_nodes (OBJECT): node types over the geometry
+
+# The product library a host links: engine + geometry + nodes in one shared object.
+# Its dependencies on CGAL/OpenMesh/Eigen stay private; the public headers need nlohmann_json.
+add_library(vaultgraph SHARED)
+add_library(vaultgraph::vaultgraph ALIAS vaultgraph)
+target_link_libraries(vaultgraph
+  PUBLIC vaultgraph_engine
+  PRIVATE vaultgraph_geometry vaultgraph_nodes)
+set_target_properties(vaultgraph PROPERTIES
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+  BUILD_RPATH "${CMAKE_BINARY_DIR}"
+  LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")
+
+add_subdirectory(cli)
+
+if(VAULTGRAPH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(VAULTGRAPH_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+include(cmake/install.cmake)

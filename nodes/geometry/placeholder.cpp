@@ -1,0 +1,2 @@
+// Placeholder translation unit until the geometry library lands (issue 3).
+namespace vaultgraph::geometry {}

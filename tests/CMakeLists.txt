@@ -1,0 +1,8 @@
+# Test suite (Catch2 v2). `ctest` runs every test case as its own test.
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+add_subdirectory(engine)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/geometry/CMakeLists.txt)
+  add_subdirectory(geometry)
+endif()
