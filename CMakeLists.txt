@@ -25,6 +25,11 @@ set(VAULTGRAPH_PYTHON "/usr/bin/python3" CACHE FILEPATH
 # Project code: warnings are errors. Third-party headers are included as SYSTEM.
 function(vaultgraph_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
+  # GCC 12 reports false "maybe-uninitialized" positives for std::string members of
+  # brace-initialised aggregates (GCC bugs 105562, 107919); switch that one off.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+  endif()
 endfunction()
 
 # Dependencies. Find the CONFIG packages *before* CGAL: CGAL's find modules shadow them.
@@ -53,8 +58,12 @@ add_subdirectory(nodes)           # vaultgraph_nodes (OBJECT): node types over t
 add_library(vaultgraph SHARED)
 add_library(vaultgraph::vaultgraph ALIAS vaultgraph)
 target_link_libraries(vaultgraph
-  PUBLIC vaultgraph_engine
-  PRIVATE vaultgraph_geometry vaultgraph_nodes)
+  PUBLIC nlohmann_json::nlohmann_json
+  PRIVATE vaultgraph_engine vaultgraph_geometry vaultgraph_nodes)
+target_include_directories(vaultgraph PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/engine/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/nodes/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 set_target_properties(vaultgraph PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
   BUILD_RPATH "${CMAKE_BINARY_DIR}"

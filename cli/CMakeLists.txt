@@ -1,0 +1,15 @@
+# cli/: the vaultgraph executable.
+add_executable(vaultgraph_cli
+  main.cpp
+  nodes_command.cpp
+  output_files.cpp
+  run_command.cpp
+  session_command.cpp
+  set_assignment.cpp
+  validate_command.cpp
+)
+set_target_properties(vaultgraph_cli PROPERTIES OUTPUT_NAME vaultgraph
+  RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}"
+  INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+target_link_libraries(vaultgraph_cli PRIVATE vaultgraph CLI11::CLI11)
+vaultgraph_warnings(vaultgraph_cli)

@@ -1,0 +1,65 @@
+// The vaultgraph command line: run, validate, nodes, session. Argument parsing with CLI11;
+// the work is in one file per subcommand (commands.hpp).
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "commands.hpp"
+#include "vaultgraph/vaultgraph.hpp"
+
+using namespace vaultgraph::cli;
+
+int main(int argc, char** argv) {
+  CLI::App app{"vaultgraph: node graphs for self-supporting masonry surfaces", "vaultgraph"};
+  app.set_version_flag("--version", vaultgraph::version());
+  app.require_subcommand(1);
+
+  RunOptions run;
+  CLI::App* runCmd = app.add_subcommand("run", "Evaluate every output of a graph");
+  runCmd->add_option("graph", run.graph, "graph file (JSON)")->required();
+  runCmd->add_option("--set", run.sets, "override a param: node.param=JSON (repeatable)");
+  runCmd->add_option("--out", run.outDir,
+                     "write each output to DIR/NAME.json (+ other formats); default: print JSON");
+  runCmd->add_flag("--stats", run.stats, "print per-node statistics as JSON on stderr");
+  runCmd->add_flag("--keep-going", run.keepGoing,
+                   "write the outputs that succeeded even when another failed");
+  runCmd->add_option("--cache-budget", run.cacheBudget, "cache size, e.g. 512M (default 1G)");
+
+  std::vector<std::string> validateGraphs;
+  CLI::App* validateCmd = app.add_subcommand("validate", "Check graph files without running them");
+  validateCmd->add_option("graphs", validateGraphs, "graph files")->required();
+
+  NodesOptions nodes;
+  CLI::App* nodesCmd = app.add_subcommand("nodes", "Print the node reference");
+  nodesCmd->add_option("type", nodes.type, "one node type");
+  nodesCmd->add_flag("--json", nodes.json, "as JSON");
+  nodesCmd->add_flag("--markdown", nodes.markdown, "as Markdown (docs/nodes.md)");
+
+  std::string sessionGraph;
+  CLI::App* sessionCmd =
+      app.add_subcommand("session", "Drive one live graph with JSON lines on stdin/stdout");
+  sessionCmd->add_option("graph", sessionGraph, "graph file (JSON)")->required();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kUsage;
+  }
+
+  try {
+    if (runCmd->parsed()) return runCommand(run);
+    if (validateCmd->parsed()) return validateCommand(validateGraphs);
+    if (nodesCmd->parsed()) return nodesCommand(nodes);
+    if (sessionCmd->parsed()) return sessionCommand(sessionGraph);
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return kInvalid;
+  }
+  return kUsage;
+}

@@ -1,0 +1,20 @@
+# engine/: the dataflow runtime. Knows nothing of geometry; depends on nlohmann-json and
+# xxhash only.
+add_library(vaultgraph_engine OBJECT
+  src/cache.cpp
+  src/diagnostic.cpp
+  src/graph.cpp
+  src/graph_spec.cpp
+  src/hash.cpp
+  src/json_source.cpp
+  src/node_reference.cpp
+  src/node_type.cpp
+  src/registry.cpp
+  src/value.cpp
+)
+target_include_directories(vaultgraph_engine PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(vaultgraph_engine PUBLIC nlohmann_json::nlohmann_json
+                                        PRIVATE vaultgraph_xxhash)
+vaultgraph_warnings(vaultgraph_engine)

@@ -1,0 +1,65 @@
+// The value cache: node key -> that node's output values, with a byte budget (LRU).
+//
+// Keys are 64-bit hashes (see node_type.hpp for what goes into them); the cache never holds
+// descriptors or graph references, so one cache can serve several graphs (reload, sweeps).
+// Keys do not survive a change of a node type's version. Values are shared, not copied:
+// evicting an entry only drops the cache's reference. Thread-safe.
+#pragma once
+
+#include <cstddef>
+#include <list>
+#include <mutex>
+#include <optional>
+#include <unordered_map>
+#include <vector>
+
+#include "vaultgraph/engine/hash.hpp"
+#include "vaultgraph/engine/value.hpp"
+
+namespace vaultgraph {
+
+using NodeKey = Hash64;
+
+struct CacheEntry {
+  std::vector<ValuePtr> outputs;     ///< one per output port, in declaration order
+  std::vector<Hash64> outputHashes;  ///< content identity of each output
+  std::size_t bytes = 0;
+};
+
+struct CacheStats {
+  std::size_t entries = 0;
+  std::size_t bytes = 0;
+  std::size_t budgetBytes = 0;
+  std::size_t evictions = 0;
+};
+
+class Cache {
+ public:
+  /// Default budget: 1 GiB.
+  explicit Cache(std::size_t budgetBytes = std::size_t(1) << 30);
+
+  /// The entry for `key` (marking it most recently used), or nullopt.
+  std::optional<CacheEntry> find(NodeKey key);
+  bool contains(NodeKey key) const;
+  /// Inserts (or replaces) an entry, then evicts least recently used entries until the
+  /// total is within budget. An entry larger than the whole budget is not kept.
+  void insert(NodeKey key, CacheEntry entry);
+  void clear();
+  void setBudget(std::size_t budgetBytes);
+  CacheStats stats() const;
+
+ private:
+  void evictLocked();
+  struct Slot {
+    CacheEntry entry;
+    std::list<NodeKey>::iterator lru;
+  };
+  mutable std::mutex mutex_;
+  std::unordered_map<NodeKey, Slot> slots_;
+  std::list<NodeKey> lru_;  ///< front = most recently used
+  std::size_t bytes_ = 0;
+  std::size_t budget_;
+  std::size_t evictions_ = 0;
+};
+
+}  // namespace vaultgraph

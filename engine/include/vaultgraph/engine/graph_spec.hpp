@@ -1,0 +1,62 @@
+// A graph file, parsed and validated: what the file says, in a form the evaluator can run.
+//
+// Loading checks everything it can before any node runs and reports every error at once
+// (see docs/graph-format.md): JSON syntax, duplicate keys, the format version, unknown node
+// types / params / inputs / outputs (with "did you mean"), param types, ranges, enums and
+// finiteness, links to missing nodes or ports, type mismatches across links, missing
+// required inputs, cycles, and graph outputs that name missing ports.
+#pragma once
+
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "vaultgraph/engine/diagnostic.hpp"
+#include "vaultgraph/engine/json_source.hpp"
+#include "vaultgraph/engine/registry.hpp"
+
+namespace vaultgraph {
+
+/// The graph format version this build reads and writes.
+inline constexpr int kGraphFormatVersion = 1;
+
+/// "node.port": an output port of a node.
+struct PortRef {
+  std::string node;
+  std::string port;
+  std::string str() const { return node + "." + port; }
+  bool operator==(const PortRef& o) const { return node == o.node && port == o.port; }
+};
+
+struct NodeSpec {
+  std::string id;
+  const NodeType* type = nullptr;
+  nlohmann::json params;                  ///< complete: defaults filled in, numbers canonical
+  std::map<std::string, PortRef> inputs;  ///< input name -> upstream output
+  std::string pointer;                    ///< "/nodes/ID"
+};
+
+struct GraphSpec {
+  std::string file;                        ///< the name used in diagnostics
+  std::vector<NodeSpec> nodes;             ///< in a deterministic topological order
+  std::map<std::string, PortRef> outputs;  ///< graph output name -> port
+  LocatedJson source;                      ///< the parsed file, for locating later errors
+  nlohmann::json sweep;                    ///< the optional "sweep" block (null if absent)
+
+  const NodeSpec* findNode(std::string_view id) const;
+};
+
+/// Parses and validates a graph. Throws GraphError carrying every diagnostic found.
+GraphSpec parseGraph(std::string_view text, const std::string& fileName, const Registry& registry);
+
+/// Reads `path` and parses it; an unreadable file is a GraphError too.
+GraphSpec loadGraphFile(const std::string& path, const Registry& registry);
+
+/// Checks one param value against its spec and returns it in canonical form (Number as
+/// double, Integer as int64). Returns "" in `error` on success.
+nlohmann::json canonicalParam(const ParamSpec& spec, const nlohmann::json& value,
+                              std::string& error);
+
+}  // namespace vaultgraph

@@ -1,0 +1,145 @@
+// Node types are descriptors: a name, a version, docs, typed ports, typed params and a
+// compute function. The engine validates graphs against them, renders the node reference
+// from them, and calls `compute` through one checked entry point (Graph's evaluator), so a
+// compute function never re-checks its inputs' presence or types.
+//
+// Hash contract: a node's cache key is xxhash(type name, version, canonical params, content
+// hashes of its inputs). `compute` may read nothing else: no clock, no unseeded randomness,
+// no environment. A node that reads a file must take the file's bytes into account (e.g.
+// through an input or by hashing them into a param) — or accept that edits to the file are
+// only seen after its params change. Bump `version` whenever the compute changes its results:
+// keys do not survive a change of version.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "vaultgraph/engine/value.hpp"
+
+namespace vaultgraph {
+
+struct PortSpec {
+  std::string name;
+  std::string type;  ///< a value type name, or "Any" (inputs only)
+  bool required = true;
+  std::string doc;
+};
+
+enum class ParamKind {
+  Number,      ///< a finite double, optionally within [min, max]
+  Integer,     ///< an integer, optionally within [min, max]
+  Bool,        ///< true / false
+  String,      ///< any string
+  Enum,        ///< one of `choices`
+  NumberList,  ///< an array of finite numbers
+  Json,        ///< any JSON; `check` validates its structure
+};
+
+std::string_view paramKindName(ParamKind kind);
+
+struct ParamSpec {
+  std::string name;
+  ParamKind kind = ParamKind::Number;
+  /// Default value; null means "no default": the param is absent unless given (or, when
+  /// `required`, must be given).
+  nlohmann::json defaultValue;
+  std::optional<double> min;  ///< inclusive bounds for Number / Integer
+  std::optional<double> max;
+  std::vector<std::string> choices;  ///< for Enum
+  std::string doc;
+  bool required = false;
+  /// Extra validation: returns "" when fine, else a message. Called after the kind check.
+  std::function<std::string(const nlohmann::json&)> check;
+};
+
+class ComputeContext;
+
+struct NodeType {
+  std::string name;
+  int version = 1;
+  std::string summary;  ///< one line
+  std::string doc;      ///< long description (Markdown)
+  std::vector<PortSpec> inputs;
+  std::vector<PortSpec> outputs;
+  std::vector<ParamSpec> params;
+  /// Reads inputs and params from the context and sets every output (or throws).
+  std::function<void(ComputeContext&)> compute;
+
+  const PortSpec* findInput(std::string_view n) const;
+  const PortSpec* findOutput(std::string_view n) const;
+  const ParamSpec* findParam(std::string_view n) const;
+};
+
+/// Progress reports from long computes: fraction in [0,1] and a short message.
+using ProgressHandler =
+    std::function<void(const std::string& node, double fraction, const std::string& message)>;
+
+/// Thrown by ComputeContext::throwIfCancelled when the host cancelled the evaluation.
+struct Cancelled : std::runtime_error {
+  Cancelled() : std::runtime_error("evaluation cancelled") {}
+};
+
+/// What a compute function sees: its inputs (already type-checked), its params (complete,
+/// defaults filled in), progress reporting and cancellation. Lifetime: one compute call.
+class ComputeContext {
+ public:
+  ComputeContext(const NodeType& type, const std::string& nodeId, const nlohmann::json& params,
+                 std::vector<ValuePtr> inputs, const ProgressHandler* progress,
+                 const std::atomic<bool>* cancel);
+
+  const std::string& nodeId() const { return nodeId_; }
+  const NodeType& type() const { return type_; }
+
+  bool hasInput(std::string_view name) const;
+  /// The input value, nullptr when an optional input is not connected.
+  ValuePtr inputValue(std::string_view name) const;
+  /// The input as its concrete type; throws when it is absent or of another type.
+  template <class T>
+  const T& input(std::string_view name) const {
+    ValuePtr v = inputValue(name);
+    const T* t = dynamic_cast<const T*>(v.get());
+    if (!t) throwBadInput(name, v.get(), T::kTypeName);
+    return *t;
+  }
+  /// Shared handle to the input as its concrete type (to keep it inside an output).
+  template <class T>
+  std::shared_ptr<const T> inputShared(std::string_view name) const {
+    (void)input<T>(name);
+    return std::static_pointer_cast<const T>(inputValue(name));
+  }
+
+  bool hasParam(std::string_view name) const;
+  const nlohmann::json& param(std::string_view name) const;  ///< throws when absent
+  double number(std::string_view name) const;
+  std::int64_t integer(std::string_view name) const;
+  bool flag(std::string_view name) const;
+  std::string string(std::string_view name) const;
+  const nlohmann::json& params() const { return params_; }
+
+  void setOutput(std::string_view name, ValuePtr value);
+  const std::vector<ValuePtr>& outputs() const { return outputs_; }
+
+  void progress(double fraction, const std::string& message = {}) const;
+  bool cancelled() const;
+  void throwIfCancelled() const;
+
+ private:
+  [[noreturn]] void throwBadInput(std::string_view name, const Value* v,
+                                  std::string_view expected) const;
+  const NodeType& type_;
+  const std::string& nodeId_;
+  const nlohmann::json& params_;
+  std::vector<ValuePtr> inputs_;
+  std::vector<ValuePtr> outputs_;
+  const ProgressHandler* progress_;
+  const std::atomic<bool>* cancel_;
+};
+
+}  // namespace vaultgraph

@@ -1,0 +1,116 @@
+// Values: what flows along the links of a graph.
+//
+// A value is immutable and shared (`ValuePtr = shared_ptr<const Value>`): a cached output
+// handed to three consumers is one object, never copied. Every value type has a name (used
+// in port declarations and messages), reports its approximate size (for the cache's byte
+// budget), hashes its content (for early cut-off: a recomputed output that hashes equal to
+// the previous one leaves its consumers cached) and converts itself to JSON (for `run --out`,
+// the session protocol and embedding hosts). nodes/ adds domain types by subclassing Value;
+// engine/ never needs to know them.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "vaultgraph/engine/hash.hpp"
+
+namespace vaultgraph {
+
+/// A file rendering of a value beyond its JSON form, e.g. {"obj", "v 0 0 0\n..."}.
+struct ValueExport {
+  std::string extension;  ///< without the dot
+  std::string bytes;
+};
+
+class Value {
+ public:
+  virtual ~Value() = default;
+  /// The type's name as used in port declarations ("Number", "Triangulation").
+  virtual std::string_view typeName() const = 0;
+  /// Approximate memory held by this value, in bytes (for the cache budget).
+  virtual std::size_t approxBytes() const = 0;
+  /// Hash of the content: equal content must hash equal. Return nullopt when hashing is not
+  /// worth it; the engine then treats every recomputation as a change (no early cut-off).
+  virtual std::optional<Hash64> contentHash() const = 0;
+  /// The value as JSON; must be deterministic (same value, same bytes).
+  virtual nlohmann::json toJson() const = 0;
+  /// Further file formats this value knows (OBJ, PLY, SVG ...). Default: none.
+  virtual std::vector<ValueExport> exports() const { return {}; }
+};
+
+using ValuePtr = std::shared_ptr<const Value>;
+
+/// Port type that accepts any value type (inputs only).
+inline constexpr std::string_view kAnyType = "Any";
+
+// ---- Built-in scalar and record types ---------------------------------------------------
+
+/// A double. Type name "Number".
+struct NumberValue final : Value {
+  explicit NumberValue(double v) : value(v) {}
+  double value;
+  static constexpr std::string_view kTypeName = "Number";
+  std::string_view typeName() const override { return kTypeName; }
+  std::size_t approxBytes() const override { return sizeof(*this); }
+  std::optional<Hash64> contentHash() const override;
+  nlohmann::json toJson() const override { return value; }
+};
+
+/// A 64-bit integer. Type name "Integer".
+struct IntegerValue final : Value {
+  explicit IntegerValue(std::int64_t v) : value(v) {}
+  std::int64_t value;
+  static constexpr std::string_view kTypeName = "Integer";
+  std::string_view typeName() const override { return kTypeName; }
+  std::size_t approxBytes() const override { return sizeof(*this); }
+  std::optional<Hash64> contentHash() const override;
+  nlohmann::json toJson() const override { return value; }
+};
+
+/// A string. Type name "String".
+struct StringValue final : Value {
+  explicit StringValue(std::string v) : value(std::move(v)) {}
+  std::string value;
+  static constexpr std::string_view kTypeName = "String";
+  std::string_view typeName() const override { return kTypeName; }
+  std::size_t approxBytes() const override { return sizeof(*this) + value.capacity(); }
+  std::optional<Hash64> contentHash() const override;
+  nlohmann::json toJson() const override { return value; }
+};
+
+/// A list of doubles. Type name "NumberList".
+struct NumberListValue final : Value {
+  explicit NumberListValue(std::vector<double> v) : values(std::move(v)) {}
+  std::vector<double> values;
+  static constexpr std::string_view kTypeName = "NumberList";
+  std::string_view typeName() const override { return kTypeName; }
+  std::size_t approxBytes() const override {
+    return sizeof(*this) + values.capacity() * sizeof(double);
+  }
+  std::optional<Hash64> contentHash() const override;
+  nlohmann::json toJson() const override { return values; }
+};
+
+/// A JSON record (reports, logs, metrics). Type name "Record".
+struct RecordValue final : Value {
+  explicit RecordValue(nlohmann::json v) : value(std::move(v)) {}
+  nlohmann::json value;
+  static constexpr std::string_view kTypeName = "Record";
+  std::string_view typeName() const override { return kTypeName; }
+  std::size_t approxBytes() const override;
+  std::optional<Hash64> contentHash() const override;
+  nlohmann::json toJson() const override { return value; }
+};
+
+template <class T, class... Args>
+ValuePtr makeValue(Args&&... args) {
+  return std::make_shared<const T>(std::forward<Args>(args)...);
+}
+
+}  // namespace vaultgraph

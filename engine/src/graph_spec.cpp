@@ -1,0 +1,548 @@
+// Loading and validating a graph file. Every check that can be made before a node runs is
+// made here, and every error found is reported (not only the first). See graph_spec.hpp.
+#include "vaultgraph/engine/graph_spec.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <queue>
+#include <set>
+#include <sstream>
+
+namespace vaultgraph {
+
+namespace {
+
+using nlohmann::json;
+
+std::string describe(const json& v) {
+  switch (v.type()) {
+    case json::value_t::null:
+      return "null";
+    case json::value_t::boolean:
+      return std::string("a bool (") + (v.get<bool>() ? "true" : "false") + ")";
+    case json::value_t::string: {
+      std::string s = v.get<std::string>();
+      if (s.size() > 40) s = s.substr(0, 37) + "...";
+      return "a string (\"" + s + "\")";
+    }
+    case json::value_t::array:
+      return "an array";
+    case json::value_t::object:
+      return "an object";
+    case json::value_t::number_float:
+      return "a number (" + v.dump() + ")";
+    default:
+      return "an integer (" + v.dump() + ")";
+  }
+}
+
+std::string formatNumber(double d) {
+  std::ostringstream out;
+  out << d;
+  return out.str();
+}
+
+std::string rangeText(const ParamSpec& spec) {
+  std::string lo = spec.min ? formatNumber(*spec.min) : "-inf";
+  std::string hi = spec.max ? formatNumber(*spec.max) : "inf";
+  return "[" + lo + ", " + hi + "]";
+}
+
+bool inRange(const ParamSpec& spec, double d) {
+  return (!spec.min || d >= *spec.min) && (!spec.max || d <= *spec.max);
+}
+
+/// First non-finite number inside `v`, as a relative pointer, or nullopt.
+std::optional<std::string> findNonFinite(const json& v, const std::string& at) {
+  if (v.is_number_float() && !std::isfinite(v.get<double>())) return at;
+  if (v.is_array()) {
+    for (std::size_t i = 0; i < v.size(); ++i)
+      if (auto p = findNonFinite(v[i], at + "/" + std::to_string(i))) return p;
+  } else if (v.is_object()) {
+    for (auto it = v.begin(); it != v.end(); ++it)
+      if (auto p = findNonFinite(it.value(), appendPointer(at, it.key()))) return p;
+  }
+  return std::nullopt;
+}
+
+bool isIdentifier(std::string_view s) {
+  if (s.empty()) return false;
+  auto alpha = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; };
+  if (!alpha(s[0])) return false;
+  for (char c : s)
+    if (!alpha(c) && !(c >= '0' && c <= '9') && c != '-') return false;
+  return true;
+}
+
+std::optional<PortRef> parsePortRef(const std::string& s) {
+  auto dot = s.find('.');
+  if (dot == std::string::npos || s.find('.', dot + 1) != std::string::npos) return std::nullopt;
+  PortRef r{s.substr(0, dot), s.substr(dot + 1)};
+  if (r.node.empty() || r.port.empty()) return std::nullopt;
+  return r;
+}
+
+template <class Specs>
+std::vector<std::string> namesOf(const Specs& specs) {
+  std::vector<std::string> out;
+  for (const auto& s : specs)
+    out.push_back(s.name);
+  return out;
+}
+
+class Validator {
+ public:
+  Validator(const std::string& file, const Registry& registry, LocatedJson source)
+      : registry_(registry) {
+    spec_.file = file;
+    spec_.source = std::move(source);
+    diags_ = spec_.source.diagnostics;
+  }
+
+  GraphSpec run() {
+    if (!spec_.source.syntaxOk) throw GraphError(diags_);
+    const json& root = spec_.source.value;
+    if (!root.is_object()) {
+      error("", "", "a graph file must be a JSON object, found " + describe(root));
+      throw GraphError(diags_);
+    }
+    checkTopLevel(root);
+    if (root.contains("nodes")) checkNodes(root["nodes"]);
+    checkLinks();
+    if (root.contains("outputs")) checkOutputs(root["outputs"]);
+    if (root.contains("sweep")) spec_.sweep = root["sweep"];
+    checkCycles();
+    if (!diags_.empty()) {
+      for (Diagnostic& d : diags_)  // e.g. duplicate keys found by the parser
+        if (d.node.empty() && d.pointer.rfind("/nodes/", 0) == 0) {
+          std::string rest = d.pointer.substr(7);
+          std::string id = rest.substr(0, rest.find('/'));
+          if (knownIds_.count(id)) d.node = id;  // (ids with '~' or '/' are invalid anyway)
+        }
+      std::stable_sort(diags_.begin(), diags_.end(), [](const Diagnostic& a, const Diagnostic& b) {
+        return std::tie(a.at.line, a.at.col) < std::tie(b.at.line, b.at.col);
+      });
+      throw GraphError(diags_);
+    }
+    orderTopologically();
+    return std::move(spec_);
+  }
+
+ private:
+  void error(const std::string& pointer, const std::string& node, const std::string& message) {
+    diags_.push_back({spec_.source.locate(pointer), pointer, node, message});
+  }
+
+  void checkTopLevel(const json& root) {
+    static const std::vector<std::string> kKeys = {"vaultgraph", "description", "nodes",
+                                                   "outputs",    "sweep",       "metadata"};
+    for (auto it = root.begin(); it != root.end(); ++it)
+      if (std::find(kKeys.begin(), kKeys.end(), it.key()) == kKeys.end())
+        error(appendPointer("", it.key()), "",
+              "unknown top-level key '" + it.key() + "'" + didYouMean(it.key(), kKeys));
+    if (!root.contains("vaultgraph")) {
+      error("", "",
+            "missing format version: add \"vaultgraph\": " + std::to_string(kGraphFormatVersion));
+    } else {
+      const json& v = root["vaultgraph"];
+      if (!v.is_number_integer())
+        error("/vaultgraph", "", "format version must be an integer, found " + describe(v));
+      else if (v.get<std::int64_t>() != kGraphFormatVersion)
+        error("/vaultgraph", "",
+              "unsupported format version " + v.dump() + " (this build reads version " +
+                  std::to_string(kGraphFormatVersion) + ")");
+    }
+    if (root.contains("description") && !root["description"].is_string())
+      error("/description", "", "description must be a string");
+    if (!root.contains("nodes")) error("", "", "missing \"nodes\" object");
+    if (!root.contains("outputs")) error("", "", "missing \"outputs\" object");
+  }
+
+  void checkNodes(const json& nodes) {
+    if (!nodes.is_object()) {
+      error("/nodes", "", "\"nodes\" must be an object keyed by node id, found " + describe(nodes));
+      return;
+    }
+    for (auto it = nodes.begin(); it != nodes.end(); ++it)
+      checkNode(it.key(), it.value());
+  }
+
+  void checkNode(const std::string& id, const json& n) {
+    const std::string ptr = appendPointer("/nodes", id);
+    knownIds_.insert(id);
+    if (!isIdentifier(id))
+      error(ptr, id,
+            "invalid node id '" + id +
+                "': use letters, digits, '_' and '-', starting with a letter or '_'");
+    if (!n.is_object()) {
+      error(ptr, id, "a node must be an object with a \"type\", found " + describe(n));
+      return;
+    }
+    static const std::vector<std::string> kKeys = {"type", "params", "inputs", "description"};
+    for (auto it = n.begin(); it != n.end(); ++it)
+      if (std::find(kKeys.begin(), kKeys.end(), it.key()) == kKeys.end())
+        error(appendPointer(ptr, it.key()), id,
+              "unknown key '" + it.key() + "' in node" + didYouMean(it.key(), kKeys));
+    if (!n.contains("type")) {
+      error(ptr, id, "node has no \"type\"");
+      return;
+    }
+    if (!n["type"].is_string()) {
+      error(ptr + "/type", id, "\"type\" must be a string, found " + describe(n["type"]));
+      return;
+    }
+    const std::string typeName = n["type"].get<std::string>();
+    const NodeType* type = registry_.find(typeName);
+    if (!type) {
+      std::vector<std::string> names;
+      for (const NodeType* t : registry_.types())
+        names.push_back(t->name);
+      error(ptr + "/type", id,
+            "unknown node type '" + typeName + "'" + didYouMean(typeName, names));
+      return;
+    }
+    NodeSpec node;
+    node.id = id;
+    node.type = type;
+    node.pointer = ptr;
+    node.params = checkParams(node, n.contains("params") ? n["params"] : json::object());
+    if (n.contains("inputs")) checkInputs(node, n["inputs"]);
+    spec_.nodes.push_back(std::move(node));
+  }
+
+  json checkParams(const NodeSpec& node, const json& given) {
+    const std::string ptr = node.pointer + "/params";
+    json params = json::object();
+    if (!given.is_object()) {
+      error(ptr, node.id, "\"params\" must be an object, found " + describe(given));
+      return params;
+    }
+    for (auto it = given.begin(); it != given.end(); ++it) {
+      const ParamSpec* spec = node.type->findParam(it.key());
+      if (!spec) {
+        error(appendPointer(ptr, it.key()), node.id,
+              "unknown param '" + it.key() + "' of " + node.type->name +
+                  didYouMean(it.key(), namesOf(node.type->params)));
+        continue;
+      }
+      std::string why;
+      json value = canonicalParam(*spec, it.value(), why);
+      if (!why.empty())
+        error(appendPointer(ptr, it.key()), node.id, "param '" + it.key() + "' " + why);
+      else
+        params[it.key()] = std::move(value);
+    }
+    for (const ParamSpec& spec : node.type->params) {
+      if (params.contains(spec.name) || given.contains(spec.name)) continue;
+      if (spec.required)
+        error(given.empty() ? node.pointer : ptr, node.id,
+              "missing required param '" + spec.name + "' (" +
+                  std::string(paramKindName(spec.kind)) + ")");
+      else if (!spec.defaultValue.is_null()) {
+        std::string why;
+        params[spec.name] = canonicalParam(spec, spec.defaultValue, why);
+      }
+    }
+    return params;
+  }
+
+  void checkInputs(NodeSpec& node, const json& inputs) {
+    const std::string ptr = node.pointer + "/inputs";
+    if (!inputs.is_object()) {
+      error(ptr, node.id, "\"inputs\" must be an object, found " + describe(inputs));
+      return;
+    }
+    for (auto it = inputs.begin(); it != inputs.end(); ++it) {
+      const std::string at = appendPointer(ptr, it.key());
+      if (!node.type->findInput(it.key())) {
+        error(at, node.id,
+              "unknown input '" + it.key() + "' of " + node.type->name +
+                  didYouMean(it.key(), namesOf(node.type->inputs)));
+        continue;
+      }
+      std::optional<PortRef> ref;
+      if (it.value().is_string()) ref = parsePortRef(it.value().get<std::string>());
+      if (!ref) {
+        error(
+            at, node.id,
+            "input '" + it.key() + "' must be a link \"node.port\", found " + describe(it.value()));
+        continue;
+      }
+      node.inputs[it.key()] = *ref;
+    }
+  }
+
+  const NodeSpec* node(const std::string& id) const {
+    for (const NodeSpec& n : spec_.nodes)
+      if (n.id == id) return &n;
+    return nullptr;
+  }
+
+  /// Checks that `ref` names an existing output; returns its type or nullptr.
+  const PortSpec* checkRef(const PortRef& ref, const std::string& at, const std::string& nodeId,
+                           const std::string& what) {
+    if (!knownIds_.count(ref.node)) {
+      error(at, nodeId,
+            what + " links to missing node '" + ref.node + "'" +
+                didYouMean(ref.node, {knownIds_.begin(), knownIds_.end()}));
+      return nullptr;
+    }
+    const NodeSpec* up = node(ref.node);
+    if (!up) return nullptr;  // that node has errors of its own
+    const PortSpec* port = up->type->findOutput(ref.port);
+    if (!port)
+      error(at, nodeId,
+            what + " links to '" + ref.str() + "', but " + up->type->name + " '" + ref.node +
+                "' has no output '" + ref.port + "'" +
+                didYouMean(ref.port, namesOf(up->type->outputs)));
+    return port;
+  }
+
+  void checkLinks() {
+    for (const NodeSpec& n : spec_.nodes) {
+      for (const auto& [name, ref] : n.inputs) {
+        const std::string at = appendPointer(n.pointer + "/inputs", name);
+        const PortSpec* out = checkRef(ref, at, n.id, "input '" + name + "'");
+        const PortSpec* in = n.type->findInput(name);
+        if (out && in->type != kAnyType && in->type != out->type)
+          error(at, n.id,
+                "type mismatch: input '" + name + "' expects a " + in->type + ", but '" +
+                    ref.str() + "' is a " + out->type);
+      }
+      for (const PortSpec& in : n.type->inputs)
+        if (in.required && !n.inputs.count(in.name))
+          error(n.pointer, n.id, "missing required input '" + in.name + "' (a " + in.type + ")");
+    }
+  }
+
+  void checkOutputs(const json& outputs) {
+    if (!outputs.is_object()) {
+      error("/outputs", "", "\"outputs\" must be an object, found " + describe(outputs));
+      return;
+    }
+    for (auto it = outputs.begin(); it != outputs.end(); ++it) {
+      const std::string at = appendPointer("/outputs", it.key());
+      if (!isIdentifier(it.key())) {
+        error(at, "", "invalid output name '" + it.key() + "': use letters, digits, '_' and '-'");
+        continue;
+      }
+      std::optional<PortRef> ref;
+      if (it.value().is_string()) ref = parsePortRef(it.value().get<std::string>());
+      if (!ref) {
+        error(at, "",
+              "output '" + it.key() + "' must name a port \"node.port\", found " +
+                  describe(it.value()));
+        continue;
+      }
+      if (checkRef(*ref, at, ref->node, "output '" + it.key() + "'"))
+        spec_.outputs[it.key()] = *ref;
+    }
+  }
+
+  void checkCycles() {
+    // Depth-first search over input links; a back edge closes a cycle. Iterative, so very
+    // long chains cannot overflow the stack.
+    std::map<std::string, int> state;  // 0 new, 1 on stack, 2 done
+    std::set<std::set<std::string>> reported;
+    for (const NodeSpec& root : spec_.nodes) {
+      if (state[root.id]) continue;
+      struct Frame {
+        const NodeSpec* n;
+        std::map<std::string, PortRef>::const_iterator next;
+      };
+      std::vector<Frame> stack{{&root, root.inputs.begin()}};
+      state[root.id] = 1;
+      while (!stack.empty()) {
+        Frame& f = stack.back();
+        if (f.next == f.n->inputs.end()) {
+          state[f.n->id] = 2;
+          stack.pop_back();
+          continue;
+        }
+        const PortRef& ref = (f.next++)->second;
+        const NodeSpec* up = node(ref.node);
+        if (!up) continue;
+        if (state[up->id] == 1) {
+          std::vector<std::string> cycle;
+          auto start =
+              std::find_if(stack.begin(), stack.end(), [&](const Frame& g) { return g.n == up; });
+          for (auto s = start; s != stack.end(); ++s)
+            cycle.push_back(s->n->id);
+          std::set<std::string> members(cycle.begin(), cycle.end());
+          if (!reported.insert(members).second) continue;
+          // Report in data-flow order: each node feeds the next.
+          std::reverse(cycle.begin(), cycle.end());
+          std::string path;
+          for (const std::string& id : cycle)
+            path += id + " -> ";
+          path += cycle.front();
+          const std::string first = *std::min_element(cycle.begin(), cycle.end());
+          error(node(first)->pointer, first, "cycle: " + path);
+        } else if (state[up->id] == 0) {
+          state[up->id] = 1;
+          stack.push_back({up, up->inputs.begin()});
+        }
+      }
+    }
+  }
+
+  void orderTopologically() {
+    // Kahn's algorithm; among ready nodes the smallest id goes first (deterministic).
+    std::map<std::string, int> indegree;
+    std::map<std::string, std::vector<std::string>> consumers;
+    for (const NodeSpec& n : spec_.nodes) {
+      std::set<std::string> ups;
+      for (const auto& [name, ref] : n.inputs)
+        ups.insert(ref.node);
+      indegree[n.id] = int(ups.size());
+      for (const std::string& u : ups)
+        consumers[u].push_back(n.id);
+    }
+    std::priority_queue<std::string, std::vector<std::string>, std::greater<>> ready;
+    for (const auto& [id, d] : indegree)
+      if (d == 0) ready.push(id);
+    std::vector<NodeSpec> ordered;
+    while (!ready.empty()) {
+      std::string id = ready.top();
+      ready.pop();
+      ordered.push_back(*node(id));
+      for (const std::string& c : consumers[id])
+        if (--indegree[c] == 0) ready.push(c);
+    }
+    spec_.nodes = std::move(ordered);
+  }
+
+  const Registry& registry_;
+  GraphSpec spec_;
+  std::vector<Diagnostic> diags_;
+  std::set<std::string> knownIds_;
+};
+
+}  // namespace
+
+json canonicalParam(const ParamSpec& spec, const json& v, std::string& error) {
+  error.clear();
+  json out;
+  switch (spec.kind) {
+    case ParamKind::Number: {
+      if (!v.is_number()) {
+        error = "expects a number, found " + describe(v);
+        return {};
+      }
+      double d = v.get<double>();
+      if (!std::isfinite(d)) {
+        error = "must be finite, found " + formatNumber(d);
+        return {};
+      }
+      if (!inRange(spec, d)) {
+        error = "= " + formatNumber(d) + " is out of range " + rangeText(spec);
+        return {};
+      }
+      out = d;
+      break;
+    }
+    case ParamKind::Integer: {
+      bool integral =
+          v.is_number_integer() ||
+          (v.is_number_float() && std::isfinite(v.get<double>()) &&
+           std::floor(v.get<double>()) == v.get<double>() && std::fabs(v.get<double>()) < 9e15);
+      if (!integral) {
+        error = "expects an integer, found " + describe(v);
+        return {};
+      }
+      std::int64_t i = v.is_number_integer() ? v.get<std::int64_t>()
+                                             : static_cast<std::int64_t>(v.get<double>());
+      if (!inRange(spec, double(i))) {
+        error = "= " + std::to_string(i) + " is out of range " + rangeText(spec);
+        return {};
+      }
+      out = i;
+      break;
+    }
+    case ParamKind::Bool:
+      if (!v.is_boolean()) {
+        error = "expects true or false, found " + describe(v);
+        return {};
+      }
+      out = v;
+      break;
+    case ParamKind::String:
+      if (!v.is_string()) {
+        error = "expects a string, found " + describe(v);
+        return {};
+      }
+      out = v;
+      break;
+    case ParamKind::Enum: {
+      std::string choices;
+      for (const std::string& c : spec.choices)
+        choices += (choices.empty() ? "'" : ", '") + c + "'";
+      if (!v.is_string()) {
+        error = "expects one of " + choices + ", found " + describe(v);
+        return {};
+      }
+      const std::string s = v.get<std::string>();
+      if (std::find(spec.choices.begin(), spec.choices.end(), s) == spec.choices.end()) {
+        error = "= '" + s + "' is not one of " + choices + didYouMean(s, spec.choices);
+        return {};
+      }
+      out = v;
+      break;
+    }
+    case ParamKind::NumberList: {
+      if (!v.is_array()) {
+        error = "expects an array of numbers, found " + describe(v);
+        return {};
+      }
+      out = json::array();
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        if (!v[i].is_number() || !std::isfinite(v[i].get<double>())) {
+          error =
+              "element " + std::to_string(i) + " must be a finite number, found " + describe(v[i]);
+          return {};
+        }
+        if (!inRange(spec, v[i].get<double>())) {
+          error = "element " + std::to_string(i) + " = " + v[i].dump() + " is out of range " +
+                  rangeText(spec);
+          return {};
+        }
+        out.push_back(v[i].get<double>());
+      }
+      break;
+    }
+    case ParamKind::Json:
+      if (auto at = findNonFinite(v, "")) {
+        error = "contains a non-finite number" + (at->empty() ? "" : " at " + *at);
+        return {};
+      }
+      out = v;
+      break;
+  }
+  if (spec.check) {
+    error = spec.check(out);
+    if (!error.empty()) return {};
+  }
+  return out;
+}
+
+const NodeSpec* GraphSpec::findNode(std::string_view id) const {
+  for (const NodeSpec& n : nodes)
+    if (n.id == id) return &n;
+  return nullptr;
+}
+
+GraphSpec parseGraph(std::string_view text, const std::string& fileName, const Registry& registry) {
+  return Validator(fileName, registry, parseLocatedJson(text, fileName)).run();
+}
+
+GraphSpec loadGraphFile(const std::string& path, const Registry& registry) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw GraphError({{SourceLoc{path, 0, 0}, "", "", "cannot read the graph file"}});
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parseGraph(text.str(), path, registry);
+}
+
+}  // namespace vaultgraph

@@ -1,0 +1,12 @@
+# nodes/: the built-in node types, one per file, each a thin adapter over nodes/geometry.
+add_library(vaultgraph_nodes OBJECT
+  builtin_nodes.cpp
+  math.cpp
+  number.cpp
+)
+target_include_directories(vaultgraph_nodes PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(vaultgraph_nodes PUBLIC vaultgraph_engine PRIVATE vaultgraph_geometry)
+target_compile_definitions(vaultgraph_nodes PRIVATE VAULTGRAPH_VERSION="${PROJECT_VERSION}")
+vaultgraph_warnings(vaultgraph_nodes)

@@ -1,0 +1,27 @@
+// The list of built-in node types. Registration is explicit: no plugins, no static
+// initialisers that a linker could drop.
+#include "builtin_nodes.hpp"
+
+#include "vaultgraph/vaultgraph.hpp"
+
+namespace vaultgraph {
+
+std::string version() {
+  return VAULTGRAPH_VERSION;
+}
+
+void registerBuiltinNodes(Registry& registry) {
+  registry.add(nodes::numberNode());
+  registry.add(nodes::mathNode());
+}
+
+const Registry& builtinRegistry() {
+  static const Registry registry = [] {
+    Registry r;
+    registerBuiltinNodes(r);
+    return r;
+  }();
+  return registry;
+}
+
+}  // namespace vaultgraph
