@@ -246,6 +246,7 @@ class Parser {
         advance();
         continue;
       }
+      const int escLine = line_, escCol = col_;
       advance();
       if (atEnd()) fail("unterminated string");
       char e = text_[pos_];
@@ -291,7 +292,7 @@ class Parser {
           break;
         }
         default:
-          fail(std::string("invalid escape '\\") + e + "' in string");
+          throw SyntaxError{escLine, escCol, std::string("invalid escape '\\") + e + "' in string"};
       }
     }
   }

@@ -1,0 +1,12 @@
+# Engine tests: the runtime with test-only node types (no geometry, no built-in nodes).
+add_executable(engine_tests
+  evaluation_test.cpp
+  main.cpp
+  test_nodes.cpp
+  validation_test.cpp
+)
+target_link_libraries(engine_tests PRIVATE vaultgraph_engine Catch2::Catch2)
+target_compile_definitions(engine_tests PRIVATE
+  VAULTGRAPH_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data")
+vaultgraph_warnings(engine_tests)
+catch_discover_tests(engine_tests TEST_PREFIX "engine: ")

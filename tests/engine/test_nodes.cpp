@@ -1,0 +1,209 @@
+// Test-only node types (see test_nodes.hpp).
+#include "test_nodes.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace vaultgraph::test {
+
+std::atomic<int> spinSteps{0};
+std::atomic<Graph*> spinCancelTarget{nullptr};
+
+namespace {
+
+struct OpaqueNumber final : Value {
+  explicit OpaqueNumber(double v) : value(v) {}
+  double value;
+  static constexpr std::string_view kTypeName = "Number";
+  std::string_view typeName() const override { return kTypeName; }
+  std::size_t approxBytes() const override { return sizeof(*this); }
+  std::optional<Hash64> contentHash() const override { return std::nullopt; }
+  nlohmann::json toJson() const override { return value; }
+};
+
+double numberInput(const ComputeContext& ctx, std::string_view name) {
+  ValuePtr v = ctx.inputValue(name);
+  if (auto n = dynamic_cast<const NumberValue*>(v.get())) return n->value;
+  if (auto o = dynamic_cast<const OpaqueNumber*>(v.get())) return o->value;
+  throw std::runtime_error("not a number");
+}
+
+ParamSpec numberParam(std::string name, double def) {
+  ParamSpec p;
+  p.name = std::move(name);
+  p.kind = ParamKind::Number;
+  p.defaultValue = def;
+  p.doc = "a number";
+  return p;
+}
+
+NodeType source() {
+  NodeType t;
+  t.name = "Source";
+  t.summary = "A number from a param.";
+  t.outputs = {{"value", "Number", true, "the number"}};
+  ParamSpec value = numberParam("value", 0.0);
+  value.min = -1e6;
+  value.max = 1e6;
+  ParamSpec mode;
+  mode.name = "mode";
+  mode.kind = ParamKind::Enum;
+  mode.defaultValue = "plain";
+  mode.choices = {"plain", "fancy"};
+  ParamSpec count;
+  count.name = "count";
+  count.kind = ParamKind::Integer;
+  count.defaultValue = 1;
+  count.min = 0;
+  count.max = 100;
+  ParamSpec spec;
+  spec.name = "spec";
+  spec.kind = ParamKind::Json;
+  spec.check = [](const nlohmann::json& j) -> std::string {
+    return j.is_object() ? "" : "must be an object";
+  };
+  t.params = {value, mode, count, spec};
+  t.compute = [](ComputeContext& ctx) {
+    ctx.setOutput("value", makeValue<NumberValue>(ctx.number("value")));
+  };
+  return t;
+}
+
+NodeType add() {
+  NodeType t;
+  t.name = "Add";
+  t.summary = "a + b + offset.";
+  t.inputs = {{"a", "Number", true, "left"}, {"b", "Number", false, "right"}};
+  t.outputs = {{"sum", "Number", true, "the sum"}};
+  t.params = {numberParam("offset", 0.0)};
+  t.compute = [](ComputeContext& ctx) {
+    double b = ctx.hasInput("b") ? numberInput(ctx, "b") : 0.0;
+    ctx.setOutput("sum", makeValue<NumberValue>(numberInput(ctx, "a") + b + ctx.number("offset")));
+  };
+  return t;
+}
+
+NodeType floorNode() {
+  NodeType t;
+  t.name = "Floor";
+  t.summary = "floor(x).";
+  t.inputs = {{"x", "Number", true, "x"}};
+  t.outputs = {{"value", "Number", true, "floor(x)"}};
+  t.compute = [](ComputeContext& ctx) {
+    ctx.setOutput("value", makeValue<NumberValue>(std::floor(numberInput(ctx, "x"))));
+  };
+  return t;
+}
+
+NodeType split() {
+  NodeType t;
+  t.name = "Split";
+  t.summary = "Integer and fractional parts.";
+  t.inputs = {{"x", "Number", true, "x"}};
+  t.outputs = {{"int_part", "Number", true, "integer part"},
+               {"frac_part", "Number", true, "fractional part"}};
+  t.compute = [](ComputeContext& ctx) {
+    double x = numberInput(ctx, "x");
+    double ip = 0;
+    double fp = std::modf(x, &ip);
+    ctx.setOutput("int_part", makeValue<NumberValue>(ip));
+    ctx.setOutput("frac_part", makeValue<NumberValue>(fp));
+  };
+  return t;
+}
+
+NodeType fail() {
+  NodeType t;
+  t.name = "Fail";
+  t.summary = "Passes x through, or throws.";
+  t.inputs = {{"x", "Number", true, "x"}};
+  t.outputs = {{"value", "Number", true, "x"}};
+  ParamSpec f;
+  f.name = "fail";
+  f.kind = ParamKind::Bool;
+  f.defaultValue = true;
+  t.params = {f};
+  t.compute = [](ComputeContext& ctx) {
+    if (ctx.flag("fail")) throw std::runtime_error("deliberate failure");
+    ctx.setOutput("value", makeValue<NumberValue>(numberInput(ctx, "x")));
+  };
+  return t;
+}
+
+NodeType blob() {
+  NodeType t;
+  t.name = "Blob";
+  t.summary = "A value of a given size.";
+  t.outputs = {{"blob", "Blob", true, "the blob"}};
+  ParamSpec bytes;
+  bytes.name = "bytes";
+  bytes.kind = ParamKind::Integer;
+  bytes.defaultValue = 100;
+  bytes.min = 0;
+  ParamSpec tag;
+  tag.name = "tag";
+  tag.kind = ParamKind::Integer;
+  tag.defaultValue = 0;
+  t.params = {bytes, tag};
+  t.compute = [](ComputeContext& ctx) {
+    ctx.setOutput("blob",
+                  makeValue<BlobValue>(std::size_t(ctx.integer("bytes")), ctx.integer("tag")));
+  };
+  return t;
+}
+
+NodeType spin() {
+  NodeType t;
+  t.name = "Spin";
+  t.summary = "A long compute that honours cancellation.";
+  t.inputs = {{"x", "Number", true, "x"}};
+  t.outputs = {{"value", "Number", true, "x"}};
+  ParamSpec steps;
+  steps.name = "steps";
+  steps.kind = ParamKind::Integer;
+  steps.defaultValue = 10;
+  steps.min = 1;
+  ParamSpec cancelAt;
+  cancelAt.name = "cancel_at";
+  cancelAt.kind = ParamKind::Integer;
+  cancelAt.defaultValue = -1;
+  t.params = {steps, cancelAt};
+  t.compute = [](ComputeContext& ctx) {
+    const std::int64_t n = ctx.integer("steps");
+    for (std::int64_t i = 0; i < n; ++i) {
+      if (i == ctx.integer("cancel_at") && spinCancelTarget.load())
+        spinCancelTarget.load()->cancel();
+      ctx.throwIfCancelled();
+      ++spinSteps;
+      ctx.progress(double(i + 1) / double(n), "step");
+    }
+    ctx.setOutput("value", makeValue<NumberValue>(numberInput(ctx, "x")));
+  };
+  return t;
+}
+
+NodeType opaque() {
+  NodeType t;
+  t.name = "Opaque";
+  t.summary = "x, as a value without a content hash.";
+  t.inputs = {{"x", "Number", true, "x"}};
+  t.outputs = {{"value", "Number", true, "x"}};
+  t.compute = [](ComputeContext& ctx) {
+    ctx.setOutput("value", makeValue<OpaqueNumber>(std::floor(numberInput(ctx, "x"))));
+  };
+  return t;
+}
+
+}  // namespace
+
+const Registry& testRegistry() {
+  static const Registry registry = [] {
+    Registry r;
+    for (NodeType t : {source(), add(), floorNode(), split(), fail(), blob(), spin(), opaque()})
+      r.add(std::move(t));
+    return r;
+  }();
+  return registry;
+}
+
+}  // namespace vaultgraph::test
