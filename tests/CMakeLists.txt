@@ -3,6 +3,7 @@ find_package(Catch2 2 REQUIRED)
 include(Catch)
 
 add_subdirectory(engine)
+add_subdirectory(cli)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/geometry/CMakeLists.txt)
   add_subdirectory(geometry)
 endif()

@@ -1,0 +1,137 @@
+// The vaultgraph binary end to end: exit codes, atomic and deterministic output files,
+// --set, --stats, validate, nodes, and the generated docs/nodes.md being current.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "process.hpp"
+
+using namespace vaultgraph::test;
+namespace fs = std::filesystem;
+
+namespace {
+const std::string kRoot = VAULTGRAPH_SOURCE_DIR;
+const std::string kExample = kRoot + "/graphs/arithmetic.json";
+const std::string kTwo = kRoot + "/tests/data/cli/two_outputs.json";
+}  // namespace
+
+TEST_CASE("cli run: prints every output as one JSON object", "[cli]") {
+  ProcessResult r = runCli({"run", kExample});
+  REQUIRE(r.exitCode == 0);
+  CHECK(nlohmann::json::parse(r.out) == nlohmann::json{{"rise_to_span", 0.25}});
+  CHECK(r.err.empty());
+}
+
+TEST_CASE("cli run --out: writes NAME.json, the same bytes every run", "[cli]") {
+  const std::string a = makeTempDir(), b = makeTempDir();
+  REQUIRE(runCli({"run", kTwo, "--out", a}).exitCode == 0);
+  REQUIRE(runCli({"run", kTwo, "--out", b + "/nested"}).exitCode == 0);
+  CHECK(nlohmann::json::parse(readFile(a + "/ratio.json")) == 0.25);
+  CHECK(nlohmann::json::parse(readFile(a + "/area.json")) == 9.0);
+  for (const char* f : {"ratio.json", "area.json"})
+    CHECK(readFile(a + "/" + f) == readFile(b + "/nested/" + f));
+  std::size_t files = 0;
+  for (const auto& e : fs::directory_iterator(a)) {
+    (void)e;
+    ++files;
+  }
+  CHECK(files == 2);  // no temporaries left behind
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
+TEST_CASE("cli run: --set overrides a param; bad --set is exit 1 naming the node", "[cli]") {
+  ProcessResult r = runCli({"run", kExample, "--set", "span.value=6", "--set", "ratio.op=mul"});
+  REQUIRE(r.exitCode == 0);
+  CHECK(nlohmann::json::parse(r.out)["rise_to_span"] == 18.0);
+  r = runCli({"run", kExample, "--set", "span.value=abc"});
+  CHECK(r.exitCode == 1);
+  CHECK_THAT(r.err,
+             Catch::Contains("--set span.value=abc: error: param 'value' expects a number") &&
+                 Catch::Contains("[node 'span'"));
+  r = runCli({"run", kExample, "--set", "spam.value=1"});
+  CHECK(r.exitCode == 1);
+  CHECK_THAT(r.err, Catch::Contains("did you mean 'span'"));
+}
+
+TEST_CASE("cli run: a failing node is exit 3 and leaves no output file", "[cli]") {
+  const std::string dir = makeTempDir();
+  const std::string out = dir + "/out";
+  ProcessResult r = runCli({"run", kTwo, "--out", out, "--set", "span.value=0"});
+  CHECK(r.exitCode == 3);
+  CHECK_THAT(r.err,
+             Catch::Contains("two_outputs.json:6:14: error: Math failed: division by zero") &&
+                 Catch::Contains("[node 'ratio' at /nodes/ratio]"));
+  CHECK_FALSE(fs::exists(out + "/ratio.json"));
+  CHECK_FALSE(fs::exists(out + "/area.json"));
+  r = runCli({"run", kTwo, "--out", out, "--set", "span.value=0", "--keep-going"});
+  CHECK(r.exitCode == 3);
+  CHECK_FALSE(fs::exists(out + "/ratio.json"));
+  CHECK(nlohmann::json::parse(readFile(out + "/area.json")) == 9.0);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("cli run: an invalid graph is exit 1 with every diagnostic, and writes nothing",
+          "[cli]") {
+  const std::string dir = makeTempDir();
+  ProcessResult r = runCli({"run", kRoot + "/tests/data/cli/invalid.json", "--out", dir + "/out"});
+  CHECK(r.exitCode == 1);
+  CHECK_THAT(r.err, Catch::Contains("invalid.json:4:22: error: unknown node type 'Numbr' (did you "
+                                    "mean 'Number'?) [node 'span' at /nodes/span/type]"));
+  CHECK_THAT(r.err, Catch::Contains("invalid.json:6:48: error: param 'op' = 'dvi'"));
+  CHECK_FALSE(fs::exists(dir + "/out"));
+  r = runCli({"run", dir + "/does-not-exist.json"});
+  CHECK(r.exitCode == 1);
+  CHECK_THAT(r.err, Catch::Contains("cannot read the graph file"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("cli: usage errors are exit 2", "[cli]") {
+  CHECK(runCli({}).exitCode == 2);
+  CHECK(runCli({"run"}).exitCode == 2);
+  CHECK(runCli({"frobnicate"}).exitCode == 2);
+  CHECK(runCli({"run", kExample, "--no-such-flag"}).exitCode == 2);
+  CHECK(runCli({"--help"}).exitCode == 0);
+}
+
+TEST_CASE("cli run --stats: per-node statistics as JSON on stderr", "[cli]") {
+  ProcessResult r = runCli({"run", kExample, "--stats"});
+  REQUIRE(r.exitCode == 0);
+  nlohmann::json stats = nlohmann::json::parse(r.err);
+  for (const char* id : {"span", "rise", "ratio"}) {
+    CHECK(stats["nodes"][id]["evaluations"] == 1);
+    CHECK(stats["nodes"][id]["cache_hits"] == 0);
+    CHECK(stats["nodes"][id]["seconds"].is_number());
+  }
+}
+
+TEST_CASE("cli validate: exit 0 when valid, 1 with diagnostics when not", "[cli]") {
+  ProcessResult r = runCli({"validate", kExample, kTwo});
+  CHECK(r.exitCode == 0);
+  CHECK_THAT(r.out, Catch::Contains("arithmetic.json: ok"));
+  r = runCli({"validate", kExample, kRoot + "/tests/data/cli/invalid.json"});
+  CHECK(r.exitCode == 1);
+  CHECK_THAT(r.err, Catch::Contains("unknown node type 'Numbr'"));
+}
+
+TEST_CASE("cli nodes: the reference from the descriptors", "[cli]") {
+  ProcessResult r = runCli({"nodes", "--json"});
+  REQUIRE(r.exitCode == 0);
+  nlohmann::json all = nlohmann::json::parse(r.out);
+  std::vector<std::string> names;
+  for (const auto& t : all)
+    names.push_back(t["name"]);
+  CHECK(std::find(names.begin(), names.end(), "Math") != names.end());
+  r = runCli({"nodes", "Math", "--json"});
+  CHECK(nlohmann::json::parse(r.out)["params"][0]["choices"].size() == 10);
+  r = runCli({"nodes", "Mth"});
+  CHECK(r.exitCode == 1);
+  CHECK_THAT(r.err, Catch::Contains("did you mean 'Math'"));
+}
+
+TEST_CASE("docs/nodes.md is the current output of `vaultgraph nodes --markdown`", "[cli][docs]") {
+  ProcessResult r = runCli({"nodes", "--markdown"});
+  REQUIRE(r.exitCode == 0);
+  INFO("regenerate with: make docs");
+  CHECK(r.out == readFile(kRoot + "/docs/nodes.md"));
+}

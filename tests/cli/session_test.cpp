@@ -1,0 +1,91 @@
+// The JSON-lines session protocol end to end through the real binary: each request gets one
+// reply with its id and "ok"; a bad request gets an error reply and the session goes on.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "process.hpp"
+
+using namespace vaultgraph::test;
+using nlohmann::json;
+
+namespace {
+json ask(SessionProcess& s, const json& request) {
+  return json::parse(s.request(request.dump()));
+}
+}  // namespace
+
+TEST_CASE("session: get, set, stats, errors and reload over stdin/stdout", "[cli][session]") {
+  const std::string dir = makeTempDir();
+  const std::string graph = dir + "/g.json";
+  const std::string original =
+      readFile(std::string(VAULTGRAPH_SOURCE_DIR) + "/tests/data/cli/two_outputs.json");
+  writeFile(graph, original);
+  SessionProcess s(graph);
+
+  json r = ask(s, {{"id", 1}, {"op", "get"}, {"output", "ratio"}});
+  CHECK(r == json{{"id", 1}, {"ok", true}, {"type", "Number"}, {"value", 0.25}});
+
+  r = ask(s, {{"id", 2}, {"op", "set"}, {"param", "span.value"}, {"value", 6}});
+  CHECK(r == json{{"id", 2}, {"ok", true}});
+  r = ask(s, {{"id", 3}, {"op", "get"}, {"output", "ratio"}});
+  CHECK(r["value"] == 0.5);
+  r = ask(s, {{"id", "four"}, {"op", "get"}, {"output", "span.value"}});  // node.port works too
+  CHECK(r["id"] == "four");
+  CHECK(r["value"] == 6.0);
+
+  r = ask(s, {{"id", 5}, {"op", "stats"}});
+  CHECK(r["ok"] == true);
+  CHECK(r["value"]["nodes"]["ratio"]["evaluations"] == 2);
+  CHECK(r["value"]["nodes"]["rise"]["evaluations"] == 1);
+  CHECK(r["value"]["nodes"]["area"]["evaluations"] == 0);
+
+  // Bad requests: each gets an error reply; the session goes on.
+  CHECK(json::parse(s.request("{not json"))["ok"] == false);
+  r = ask(s, {{"id", 6}, {"op", "gte"}});
+  CHECK(r["ok"] == false);
+  CHECK_THAT(r["error"][0]["message"].get<std::string>(), Catch::Contains("did you mean 'get'"));
+  r = ask(s, {{"id", 7}, {"op", "get"}, {"output", "ratoi"}});
+  CHECK(r["ok"] == false);
+  CHECK_THAT(r["error"][0]["message"].get<std::string>(), Catch::Contains("did you mean 'ratio'"));
+  r = ask(s, {{"id", 8}, {"op", "set"}, {"param", "span.value"}, {"value", "x"}});
+  CHECK(r["ok"] == false);
+  CHECK(r["error"][0]["node"] == "span");
+  r = ask(s, {{"id", 9}, {"op", "set"}, {"param", "span.value"}, {"value", 0}});
+  CHECK(r["ok"] == true);
+  r = ask(s, {{"id", 10}, {"op", "get"}, {"output", "ratio"}});
+  CHECK(r["ok"] == false);
+  CHECK(r["error"][0]["node"] == "ratio");
+  CHECK(r["error"][0]["line"] == 6);
+  CHECK_THAT(r["error"][0]["message"].get<std::string>(), Catch::Contains("division by zero"));
+
+  // Reload re-reads the file and keeps the caches of unchanged nodes.
+  std::string edited = original;
+  edited.replace(edited.find("\"value\": 3.0"), 12, "\"value\": 4.0");
+  writeFile(graph, edited);
+  r = ask(s, {{"id", 11}, {"op", "reload"}});
+  CHECK(r["ok"] == true);
+  r = ask(s, {{"id", 12}, {"op", "get"}, {"output", "ratio"}});
+  CHECK(r["value"] == Approx(4.0 / 12.0));
+  r = ask(s, {{"id", 13}, {"op", "stats"}});
+  CHECK(r["value"]["nodes"]["span"]["evaluations"] == 3);  // 12, 6, 0: the reload's 12 is a hit
+  CHECK(r["value"]["nodes"]["span"]["cache_hits"].get<int>() >= 1);
+  writeFile(graph, "{ broken");
+  r = ask(s, {{"id", 14}, {"op", "reload"}});
+  CHECK(r["ok"] == false);
+  CHECK(r["error"][0]["line"] == 1);
+  r = ask(s, {{"id", 15}, {"op", "get"}, {"output", "ratio"}});  // still the last good graph
+  CHECK(r["value"] == Approx(4.0 / 12.0));
+
+  r = ask(s, {{"id", 16}, {"op", "quit"}});
+  CHECK(r == json{{"id", 16}, {"ok", true}});
+  CHECK(s.finish() == 0);
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("session: an invalid graph ends the session with exit 1", "[cli][session]") {
+  ProcessResult r =
+      runCli({"session", std::string(VAULTGRAPH_SOURCE_DIR) + "/tests/data/cli/invalid.json"});
+  CHECK(r.exitCode == 1);
+  CHECK_THAT(r.err, Catch::Contains("unknown node type 'Numbr'"));
+}
