@@ -7,3 +7,23 @@ add_subdirectory(cli)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/geometry/CMakeLists.txt)
   add_subdirectory(geometry)
 endif()
+
+# Every example graph (and every valid test graph) matches the shipped JSON Schema; graphs
+# that break the shape are rejected by it.
+file(GLOB example_graphs ${CMAKE_SOURCE_DIR}/graphs/*.json)
+add_test(NAME "schema: example graphs match docs/graph.schema.json"
+  COMMAND ${VAULTGRAPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/schema_check.py
+          ${CMAKE_SOURCE_DIR}/docs/graph.schema.json
+          --valid ${example_graphs} ${CMAKE_CURRENT_SOURCE_DIR}/data/cli/two_outputs.json
+          --invalid ${CMAKE_CURRENT_SOURCE_DIR}/data/bad/version_missing.json
+                    ${CMAKE_CURRENT_SOURCE_DIR}/data/bad/version_unsupported.json
+                    ${CMAKE_CURRENT_SOURCE_DIR}/data/schema/bad_port_ref.json
+                    ${CMAKE_CURRENT_SOURCE_DIR}/data/schema/bad_top_level.json)
+
+# The installed package works for a host: install into a temporary prefix, build
+# examples/host against it with find_package(vaultgraph), run it.
+add_test(NAME "install: examples/host builds against the installed package and runs"
+  COMMAND ${CMAKE_COMMAND}
+          -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+          -DWORK_DIR=${CMAKE_BINARY_DIR}/install-test
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/install_host_test.cmake)

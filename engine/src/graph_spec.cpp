@@ -9,6 +9,7 @@
 #include <queue>
 #include <set>
 #include <sstream>
+#include <unordered_map>
 
 namespace vaultgraph {
 
@@ -110,6 +111,7 @@ class Validator {
     }
     checkTopLevel(root);
     if (root.contains("nodes")) checkNodes(root["nodes"]);
+    for (std::size_t i = 0; i < spec_.nodes.size(); ++i) byId_[spec_.nodes[i].id] = i;
     checkLinks();
     if (root.contains("outputs")) checkOutputs(root["outputs"]);
     if (root.contains("sweep")) spec_.sweep = root["sweep"];
@@ -274,10 +276,10 @@ class Validator {
     }
   }
 
+  /// The node spec of a node whose entry is valid so far, or nullptr.
   const NodeSpec* node(const std::string& id) const {
-    for (const NodeSpec& n : spec_.nodes)
-      if (n.id == id) return &n;
-    return nullptr;
+    auto it = byId_.find(id);
+    return it == byId_.end() ? nullptr : &spec_.nodes[it->second];
   }
 
   /// Checks that `ref` names an existing output; returns its type or nullptr.
@@ -418,6 +420,7 @@ class Validator {
   GraphSpec spec_;
   std::vector<Diagnostic> diags_;
   std::set<std::string> knownIds_;
+  std::unordered_map<std::string, std::size_t> byId_;  ///< into spec_.nodes (before ordering)
 };
 
 }  // namespace

@@ -1,0 +1,2 @@
+# Benchmarks. Numbers go to docs/performance.md; tests only smoke-run them (no timing asserts).
+add_subdirectory(engine)

@@ -1,0 +1,6 @@
+add_executable(engine_bench engine_bench.cpp)
+target_link_libraries(engine_bench PRIVATE vaultgraph_engine)
+vaultgraph_warnings(engine_bench)
+if(VAULTGRAPH_BUILD_TESTS)
+  add_test(NAME "bench: engine_bench runs (smoke, 200 nodes)" COMMAND engine_bench 200 1)
+endif()

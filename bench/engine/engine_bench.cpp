@@ -1,0 +1,133 @@
+// Engine overhead on a chain of trivial nodes (issue 2 targets: < 2 us per cached node,
+// < 20 us engine overhead per evaluated node).
+//
+//   engine_bench [N=10000] [REPEATS=15]
+//
+// Scenarios, each the median of REPEATS runs:
+//   parse      parse + validate the N-node graph text
+//   cold       first evaluation of the tail: every node runs (compute is trivial, so this is
+//              the engine's overhead per evaluated node)
+//   cached     a second graph on the same cache evaluates the tail: every node's key is
+//              computed and found (the cost per cached node)
+//   clean      evaluating the tail again with nothing changed
+//   tail       one param change at the tail node, then evaluate
+//   head       one param change at the head node, then evaluate: all N nodes run again
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "vaultgraph/engine.hpp"
+
+using namespace vaultgraph;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+NodeType incNode() {
+  NodeType t;
+  t.name = "Inc";
+  t.summary = "x + offset (x = 0 when unconnected).";
+  t.inputs = {{"x", "Number", false, "x"}};
+  t.outputs = {{"value", "Number", true, "x + offset"}};
+  ParamSpec offset;
+  offset.name = "offset";
+  offset.kind = ParamKind::Number;
+  offset.defaultValue = 1.0;
+  t.params = {offset};
+  t.compute = [](ComputeContext& ctx) {
+    double x = ctx.hasInput("x") ? ctx.input<NumberValue>("x").value : 0.0;
+    ctx.setOutput("value", makeValue<NumberValue>(x + ctx.number("offset")));
+  };
+  return t;
+}
+
+// Node i adds i + 1, so that no two nodes share a key (the cache is content-addressed: two
+// nodes with equal type, params and inputs would share one entry).
+std::string chainGraph(int n) {
+  std::string text = "{\"vaultgraph\": 1, \"nodes\": {\"n0\": {\"type\": \"Inc\"}";
+  for (int i = 1; i < n; ++i)
+    text += ",\n\"n" + std::to_string(i) + "\": {\"type\": \"Inc\", \"params\": {\"offset\": " +
+            std::to_string(i + 1) + "}, \"inputs\": {\"x\": \"n" + std::to_string(i - 1) +
+            ".value\"}}";
+  text += "}, \"outputs\": {\"tail\": \"n" + std::to_string(n - 1) + ".value\"}}";
+  return text;
+}
+
+double seconds(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int n = argc > 1 ? std::atoi(argv[1]) : 10000;
+  const int repeats = argc > 2 ? std::atoi(argv[2]) : 15;
+  if (n < 2 || repeats < 1) {
+    std::fprintf(stderr, "usage: engine_bench [N>=2] [REPEATS>=1]\n");
+    return 2;
+  }
+  Registry registry;
+  registry.add(incNode());
+  const std::string text = chainGraph(n);
+  const std::string tail = "n" + std::to_string(n - 1);
+  std::vector<double> parse, cold, cached, clean, tailChange, headChange;
+  double check = 0;
+  for (int r = 0; r < repeats; ++r) {
+    auto t0 = Clock::now();
+    GraphSpec spec = parseGraph(text, "<chain>", registry);
+    parse.push_back(seconds(t0));
+
+    auto cache = std::make_shared<Cache>();
+    Graph g(spec, registry, {cache});
+    t0 = Clock::now();
+    check = dynamic_cast<const NumberValue&>(*g.evaluate("tail")).value;
+    cold.push_back(seconds(t0));
+
+    Graph g2(spec, registry, {cache});
+    t0 = Clock::now();
+    g2.evaluate("tail");
+    cached.push_back(seconds(t0));
+
+    t0 = Clock::now();
+    g2.evaluate("tail");
+    clean.push_back(seconds(t0));
+
+    g2.setParam(tail + ".offset", -1.0 - r);
+    t0 = Clock::now();
+    g2.evaluate("tail");
+    tailChange.push_back(seconds(t0));
+
+    g2.setParam("n0.offset", -1.0 - r);
+    t0 = Clock::now();
+    g2.evaluate("tail");
+    headChange.push_back(seconds(t0));
+    if (g2.stats().nodes.at("n1").evaluations != 1) {
+      std::fprintf(stderr, "unexpected evaluation count\n");
+      return 1;
+    }
+  }
+  if (check != double(n) * (n + 1) / 2) {
+    std::fprintf(stderr, "wrong result %g\n", check);
+    return 1;
+  }
+  auto row = [&](const char* name, const std::vector<double>& s, const char* per) {
+    double m = median(s);
+    std::printf("%-8s %10.3f ms total   %8.3f us %s\n", name, m * 1e3, m * 1e6 / n, per);
+  };
+  std::printf("engine_bench: chain of %d trivial nodes, median of %d runs\n", n, repeats);
+  row("parse", parse, "per node (parse + validate)");
+  row("cold", cold, "per evaluated node");
+  row("cached", cached, "per cached node");
+  row("clean", clean, "per node (nothing changed)");
+  row("tail", tailChange, "per node (param change at the tail)");
+  row("head", headChange, "per evaluated node (param change at the head)");
+  return 0;
+}
