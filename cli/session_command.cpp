@@ -87,9 +87,7 @@ class Session {
       }
     } catch (const RequestError& e) {
       fail(reply, e.diagnostics);
-    } catch (const GraphError& e) {
-      fail(reply, e.diagnostics());
-    } catch (const EvaluationError& e) {
+    } catch (const DiagnosticError& e) {
       fail(reply, e.diagnostics());
     } catch (const std::exception& e) {
       fail(reply, {Diagnostic{{}, "", "", e.what()}});

@@ -49,9 +49,9 @@ NodeType incNode() {
 std::string chainGraph(int n) {
   std::string text = "{\"vaultgraph\": 1, \"nodes\": {\"n0\": {\"type\": \"Inc\"}";
   for (int i = 1; i < n; ++i)
-    text += ",\n\"n" + std::to_string(i) + "\": {\"type\": \"Inc\", \"params\": {\"offset\": " +
-            std::to_string(i + 1) + "}, \"inputs\": {\"x\": \"n" + std::to_string(i - 1) +
-            ".value\"}}";
+    text += ",\n\"n" + std::to_string(i) +
+            "\": {\"type\": \"Inc\", \"params\": {\"offset\": " + std::to_string(i + 1) +
+            "}, \"inputs\": {\"x\": \"n" + std::to_string(i - 1) + ".value\"}}";
   text += "}, \"outputs\": {\"tail\": \"n" + std::to_string(n - 1) + ".value\"}}";
   return text;
 }

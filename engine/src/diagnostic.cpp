@@ -52,10 +52,7 @@ std::string formatDiagnostics(const std::vector<Diagnostic>& diagnostics) {
   return text;
 }
 
-GraphError::GraphError(std::vector<Diagnostic> diagnostics)
-    : std::runtime_error(formatDiagnostics(diagnostics)), diagnostics_(std::move(diagnostics)) {}
-
-EvaluationError::EvaluationError(std::vector<Diagnostic> diagnostics)
+DiagnosticError::DiagnosticError(std::vector<Diagnostic> diagnostics)
     : std::runtime_error(formatDiagnostics(diagnostics)), diagnostics_(std::move(diagnostics)) {}
 
 }  // namespace vaultgraph

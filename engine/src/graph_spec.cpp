@@ -111,7 +111,8 @@ class Validator {
     }
     checkTopLevel(root);
     if (root.contains("nodes")) checkNodes(root["nodes"]);
-    for (std::size_t i = 0; i < spec_.nodes.size(); ++i) byId_[spec_.nodes[i].id] = i;
+    for (std::size_t i = 0; i < spec_.nodes.size(); ++i)
+      byId_[spec_.nodes[i].id] = i;
     checkLinks();
     if (root.contains("outputs")) checkOutputs(root["outputs"]);
     if (root.contains("sweep")) spec_.sweep = root["sweep"];

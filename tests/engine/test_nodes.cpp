@@ -28,13 +28,17 @@ double numberInput(const ComputeContext& ctx, std::string_view name) {
   throw std::runtime_error("not a number");
 }
 
-ParamSpec numberParam(std::string name, double def) {
+ParamSpec param(std::string name, ParamKind kind, nlohmann::json def) {
   ParamSpec p;
   p.name = std::move(name);
-  p.kind = ParamKind::Number;
-  p.defaultValue = def;
-  p.doc = "a number";
+  p.kind = kind;
+  p.defaultValue = std::move(def);
+  p.doc = "a test param";
   return p;
+}
+
+ParamSpec numberParam(std::string name, double def) {
+  return param(std::move(name), ParamKind::Number, def);
 }
 
 NodeType source() {
@@ -45,15 +49,9 @@ NodeType source() {
   ParamSpec value = numberParam("value", 0.0);
   value.min = -1e6;
   value.max = 1e6;
-  ParamSpec mode;
-  mode.name = "mode";
-  mode.kind = ParamKind::Enum;
-  mode.defaultValue = "plain";
+  ParamSpec mode = param("mode", ParamKind::Enum, "plain");
   mode.choices = {"plain", "fancy"};
-  ParamSpec count;
-  count.name = "count";
-  count.kind = ParamKind::Integer;
-  count.defaultValue = 1;
+  ParamSpec count = param("count", ParamKind::Integer, 1);
   count.min = 0;
   count.max = 100;
   ParamSpec spec;
@@ -118,10 +116,7 @@ NodeType fail() {
   t.summary = "Passes x through, or throws.";
   t.inputs = {{"x", "Number", true, "x"}};
   t.outputs = {{"value", "Number", true, "x"}};
-  ParamSpec f;
-  f.name = "fail";
-  f.kind = ParamKind::Bool;
-  f.defaultValue = true;
+  ParamSpec f = param("fail", ParamKind::Bool, true);
   t.params = {f};
   t.compute = [](ComputeContext& ctx) {
     if (ctx.flag("fail")) throw std::runtime_error("deliberate failure");
@@ -135,15 +130,9 @@ NodeType blob() {
   t.name = "Blob";
   t.summary = "A value of a given size.";
   t.outputs = {{"blob", "Blob", true, "the blob"}};
-  ParamSpec bytes;
-  bytes.name = "bytes";
-  bytes.kind = ParamKind::Integer;
-  bytes.defaultValue = 100;
+  ParamSpec bytes = param("bytes", ParamKind::Integer, 100);
   bytes.min = 0;
-  ParamSpec tag;
-  tag.name = "tag";
-  tag.kind = ParamKind::Integer;
-  tag.defaultValue = 0;
+  ParamSpec tag = param("tag", ParamKind::Integer, 0);
   t.params = {bytes, tag};
   t.compute = [](ComputeContext& ctx) {
     ctx.setOutput("blob",
@@ -158,15 +147,9 @@ NodeType spin() {
   t.summary = "A long compute that honours cancellation.";
   t.inputs = {{"x", "Number", true, "x"}};
   t.outputs = {{"value", "Number", true, "x"}};
-  ParamSpec steps;
-  steps.name = "steps";
-  steps.kind = ParamKind::Integer;
-  steps.defaultValue = 10;
+  ParamSpec steps = param("steps", ParamKind::Integer, 10);
   steps.min = 1;
-  ParamSpec cancelAt;
-  cancelAt.name = "cancel_at";
-  cancelAt.kind = ParamKind::Integer;
-  cancelAt.defaultValue = -1;
+  ParamSpec cancelAt = param("cancel_at", ParamKind::Integer, -1);
   t.params = {steps, cancelAt};
   t.compute = [](ComputeContext& ctx) {
     const std::int64_t n = ctx.integer("steps");

@@ -34,26 +34,28 @@ Diagnostic makeDiagnostic(std::string message, std::string node = {}, std::strin
 /// Formats one diagnostic per line.
 std::string formatDiagnostics(const std::vector<Diagnostic>& diagnostics);
 
-/// Thrown for an invalid graph or an invalid request (bad param, unknown output ...).
-/// Carries every diagnostic found, not only the first.
-class GraphError : public std::runtime_error {
+/// Base of the engine's exceptions: carries every diagnostic found, not only the first;
+/// what() is their formatted text, one per line.
+class DiagnosticError : public std::runtime_error {
  public:
-  explicit GraphError(std::vector<Diagnostic> diagnostics);
+  explicit DiagnosticError(std::vector<Diagnostic> diagnostics);
   const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
 
  private:
   std::vector<Diagnostic> diagnostics_;
 };
 
+/// Thrown for an invalid graph or an invalid request (bad param, unknown output ...).
+class GraphError : public DiagnosticError {
+ public:
+  using DiagnosticError::DiagnosticError;
+};
+
 /// Thrown when a node's compute failed (or an input it needs failed) while evaluating an
 /// output. The diagnostics name the node and the output that was asked for.
-class EvaluationError : public std::runtime_error {
+class EvaluationError : public DiagnosticError {
  public:
-  explicit EvaluationError(std::vector<Diagnostic> diagnostics);
-  const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
-
- private:
-  std::vector<Diagnostic> diagnostics_;
+  using DiagnosticError::DiagnosticError;
 };
 
 }  // namespace vaultgraph
