@@ -1,7 +1,17 @@
 # nodes/geometry: the plain geometry library (no engine types). One concept per file.
+# CGAL is included only by predicates.cpp and cgal_triangulation.cpp (compile time).
 add_library(vaultgraph_geometry OBJECT
-  placeholder.cpp
+  types.cpp
+  polygon.cpp
+  point_set.cpp
+  expression.cpp
+  weights.cpp
+  mesh_topology.cpp
+  predicates.cpp
+  cgal_triangulation.cpp
+  regular_flip.cpp
+  triangulation.cpp
 )
 target_include_directories(vaultgraph_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(vaultgraph_geometry PUBLIC Eigen3::Eigen OpenMeshCore CGAL::CGAL muparser::muparser)
+target_link_libraries(vaultgraph_geometry PUBLIC Eigen3::Eigen OpenMeshCore OpenMeshTools CGAL::CGAL muparser::muparser)
 vaultgraph_warnings(vaultgraph_geometry)

@@ -1,0 +1,9 @@
+# Unit tests of the plain geometry library (nodes/geometry). Catch2 v2.
+add_executable(geometry_tests
+  main.cpp
+  test_point_set.cpp
+  test_triangulation.cpp
+)
+target_link_libraries(geometry_tests PRIVATE vaultgraph_geometry Catch2::Catch2)
+vaultgraph_warnings(geometry_tests)
+catch_discover_tests(geometry_tests)
