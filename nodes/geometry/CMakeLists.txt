@@ -11,6 +11,9 @@ add_library(vaultgraph_geometry OBJECT
   cgal_triangulation.cpp
   regular_flip.cpp
   triangulation.cpp
+  power_diagram.cpp
+  hodge_star.cpp
+  height_solve.cpp
 )
 target_include_directories(vaultgraph_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(vaultgraph_geometry PUBLIC Eigen3::Eigen OpenMeshCore OpenMeshTools CGAL::CGAL muparser::muparser)

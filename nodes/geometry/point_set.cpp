@@ -111,7 +111,14 @@ static void orient_loops(const std::vector<Point2>& p, std::vector<std::vector<i
 static PointSet finish(PointSet ps) {
   ps.supported = ps.boundary_flags();
   ps.support_z.assign(ps.points.size(), 0.0);
+  // convex: one convex loop that is the convex hull of all points (nothing outside it)
   ps.convex = ps.loops.size() == 1 && is_convex_polygon(loop_points(ps, ps.loops[0]));
+  if (ps.convex) {
+    std::vector<int> hull = convex_hull_loop(ps.points), loop = ps.loops[0];
+    std::sort(hull.begin(), hull.end());
+    std::sort(loop.begin(), loop.end());
+    ps.convex = hull == loop;
+  }
   validate_point_set(ps);
   return ps;
 }

@@ -3,6 +3,7 @@ add_executable(geometry_tests
   main.cpp
   test_point_set.cpp
   test_triangulation.cpp
+  test_invariants.cpp
 )
 target_link_libraries(geometry_tests PRIVATE vaultgraph_geometry Catch2::Catch2)
 vaultgraph_warnings(geometry_tests)

@@ -1,17 +1,161 @@
-// Regular triangulation: CGAL oracle vs the flip algorithm, hidden vertices, concave domains.
+// Regular triangulation: CGAL oracle vs the flip algorithm (DESIGN.md §6 invariant 5), hidden
+// vertices, concave and holed domains, bad inputs.
 #include <catch2/catch.hpp>
 
-#include "geometry/point_set.hpp"
-#include "geometry/triangulation.hpp"
-#include "geometry/weights.hpp"
+#include "fixtures.hpp"
 
 using namespace vaultgraph::geometry;
+using namespace fixtures;
+using Catch::Matchers::Contains;
 
-TEST_CASE("triangulation: placeholder", "[geometry]") {
+static std::vector<Edge> hull_edges(const PointSet& ps) {
+  std::vector<Edge> e;
+  const auto& L = ps.loops[0];
+  for (std::size_t k = 0; k < L.size(); ++k)
+    e.push_back({std::min(L[k], L[(k + 1) % L.size()]), std::max(L[k], L[(k + 1) % L.size()])});
+  return e;
+}
+
+TEST_CASE("triangulation: flips from constrained Delaunay equal CGAL regular (same faces, "
+          "same hidden) on convex domains",
+          "[geometry][invariant5]") {
+  int total_hidden = 0, total_flips = 0;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    const int n = 14;
+    const PointSet ps = jittered_square(n, seed);
+    const double h = 1.0 / (n - 1);
+    const auto w = random_scaled_weights(ps, h, 0.6, 100 + seed);
+    const RegularFaces oracle = cgal_regular_faces(ps.points, w);
+    const FlipResult flips =
+        regular_flips(ps.points, w, constrained_delaunay_faces(ps), hull_edges(ps));
+    REQUIRE(flips.nonregular.empty());
+    REQUIRE(flips.hidden == oracle.hidden);
+    REQUIRE(flips.faces == oracle.faces);
+    total_hidden += static_cast<int>(oracle.hidden.size());
+    total_flips += flips.flips;
+  }
+  // the comparison must have exercised both Step 1 and Step 2 of the algorithm
+  REQUIRE(total_flips > 0);
+  REQUIRE(total_hidden > 0);
+}
+
+TEST_CASE("triangulation: flips from an arbitrary lattice mesh equal CGAL regular",
+          "[geometry][invariant5]") {
+  const int n = 10;
   LayoutParams lp;
-  lp.layout = Layout::jittered_grid;
-  lp.nx = lp.ny = 10;
+  lp.nx = lp.ny = n;
   const PointSet ps = make_point_set(Domain::rectangle(0, 0, 1, 1), lp);
-  const auto t = regular_triangulation(ps, constant_weights(ps.size(), 0.0));
-  REQUIRE(t.hidden.empty());
+  // lattice index -> point index
+  auto at = [&](int i, int j) {
+    for (int k = 0; k < ps.size(); ++k)
+      if (std::abs(ps.points[k].x() - i / double(n - 1)) < 1e-12 &&
+          std::abs(ps.points[k].y() - j / double(n - 1)) < 1e-12)
+        return k;
+    return -1;
+  };
+  std::vector<Face> faces;
+  for (int j = 0; j + 1 < n; ++j)
+    for (int i = 0; i + 1 < n; ++i) {
+      faces.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
+      faces.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+    }
+  const auto w = random_scaled_weights(ps, 1.0 / (n - 1), 0.8, 7);
+  const Triangulation t = regular_triangulation(ps, w, faces);
+  const RegularFaces oracle = cgal_regular_faces(ps.points, w);
+  REQUIRE(t.method == TriangulationMethod::given_mesh_flips);
+  REQUIRE(t.flips > 0);
+  REQUIRE(t.hidden == oracle.hidden);
+  REQUIRE(t.faces == oracle.faces);
+}
+
+TEST_CASE("triangulation: hidden vertices are reported and in no face", "[geometry]") {
+  const PointSet ps = jittered_square(8, 3);
+  auto w = constant_weights(ps.size(), 0.0);
+  const auto boundary = ps.boundary_flags();
+  int victim = -1;
+  for (int i = 0; i < ps.size() && victim < 0; ++i)
+    if (!boundary[i]) victim = i;
+  w[victim] = -1.0;  // lifted far above the others: hidden
+  const Triangulation t = regular_triangulation(ps, w);
+  REQUIRE(t.hidden == std::vector<int>{victim});
+  for (const auto& f : t.faces)
+    for (int v : f) REQUIRE(v != victim);
+}
+
+TEST_CASE("triangulation: *1 >= 0 on every interior edge after flips on an L-shaped domain",
+          "[geometry]") {
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    LayoutParams lp;
+    lp.layout = Layout::jittered_grid;
+    lp.nx = lp.ny = 17;
+    lp.seed = seed;
+    const PointSet ps = make_point_set(l_shape(), lp);
+    REQUIRE_FALSE(ps.convex);
+    const auto w = random_scaled_weights(ps, 2.0 / 16, 0.5, seed);
+    const Triangulation t = regular_triangulation(ps, w);
+    REQUIRE(t.method == TriangulationMethod::constrained_delaunay_flips);
+    REQUIRE(t.nonregular.empty());
+    const PowerDiagram d = power_dual(t);
+    const auto r = hodge_star(d);
+    const auto in = interior_edges(d);
+    for (int e = 0; e < d.topology.num_edges(); ++e)
+      if (in[e]) REQUIRE(r[e] >= -1e-12);
+  }
+}
+
+TEST_CASE("triangulation: *1 >= 0 on every interior edge after flips on a domain with a hole",
+          "[geometry]") {
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    LayoutParams lp;
+    lp.layout = Layout::jittered_grid;
+    lp.nx = lp.ny = 19;
+    lp.seed = seed;
+    const PointSet ps = make_point_set(square_with_hole(), lp);
+    const auto w = random_scaled_weights(ps, 3.0 / 18, 0.5, seed + 10);
+    const Triangulation t = regular_triangulation(ps, w);
+    REQUIRE(t.loops.size() == 2);
+    REQUIRE(t.nonregular.empty());
+    const PowerDiagram d = power_dual(t);
+    const auto r = hodge_star(d);
+    const auto in = interior_edges(d);
+    int checked = 0;
+    for (int e = 0; e < d.topology.num_edges(); ++e)
+      if (in[e]) {
+        REQUIRE(r[e] >= -1e-12);
+        ++checked;
+      }
+    REQUIRE(checked > 100);
+  }
+}
+
+TEST_CASE("triangulation: output is canonical and deterministic", "[geometry]") {
+  const PointSet ps = make_point_set(l_shape(), LayoutParams{});
+  const auto w = random_weights(ps.size(), 0.0, 0.001, 5);
+  const Triangulation a = regular_triangulation(ps, w), b = regular_triangulation(ps, w);
+  REQUIRE(a.faces == b.faces);
+  REQUIRE(a.flips == b.flips);
+  for (const auto& f : a.faces) {
+    REQUIRE(f[0] < f[1]);
+    REQUIRE(f[0] < f[2]);
+  }
+}
+
+TEST_CASE("triangulation: bad inputs are GeometryErrors naming the index", "[geometry]") {
+  const PointSet ps = jittered_square(6, 1);
+  auto w = constant_weights(ps.size(), 0.0);
+  w[4] = std::nan("");
+  REQUIRE_THROWS_WITH(regular_triangulation(ps, w), Contains("weight of point 4"));
+  w[4] = HUGE_VAL;
+  REQUIRE_THROWS_AS(regular_triangulation(ps, w), GeometryError);
+  // every interior vertex hidden
+  auto low = constant_weights(ps.size(), 0.0);
+  const auto boundary = ps.boundary_flags();
+  for (int i = 0; i < ps.size(); ++i)
+    if (!boundary[i]) low[i] = -10.0;
+  REQUIRE_THROWS_WITH(regular_triangulation(ps, low), Contains("every interior vertex is hidden"));
+  // explicit points outside their loop
+  const std::vector<Point2> p{{0, 0}, {1, 0}, {1, 1}, {0, 1}, {2, 2}};
+  PointSet bad = make_point_set(p, {{0, 1, 2, 3}});
+  REQUIRE_THROWS_WITH(regular_triangulation(bad, constant_weights(5, 0.0)),
+                      Contains("point 4") && Contains("outside the domain"));
 }

@@ -1,0 +1,290 @@
+// Vertical equilibrium solve (see height_solve.hpp).
+#include "geometry/height_solve.hpp"
+
+#include <cmath>
+#include <Eigen/Geometry>
+#include <deque>
+
+namespace vaultgraph::geometry {
+
+struct HeightSolver::Impl {
+  int nv = 0;
+  EdgeData<Edge> edges;
+  VertexData<bool> fixed;
+  std::vector<int> slot;  // vertex -> unknown index or -1
+  int n = 0;
+  Eigen::SparseMatrix<double> A;
+  // value positions inside A (CSC, lower triangle used by LDLT but we fill both halves)
+  std::vector<int> pos_ij, pos_ji, pos_ii, pos_jj;  // per edge, -1 when absent
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
+  EdgeData<double> r;
+};
+
+HeightSolver::HeightSolver(const MeshTopology& topo, const VertexData<bool>& fixed)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.nv = topo.num_vertices;
+  m.edges = topo.edges;
+  m.fixed = fixed;
+  m.slot.assign(m.nv, -1);
+  for (int i = 0; i < m.nv; ++i)
+    if (!fixed[i]) m.slot[i] = m.n++;
+  std::vector<Eigen::Triplet<double>> trip;
+  trip.reserve(4 * m.edges.size() + m.n);
+  for (int i = 0; i < m.n; ++i) trip.emplace_back(i, i, 1.0);
+  for (const auto& [i, j] : m.edges) {
+    const int a = m.slot[i], b = m.slot[j];
+    if (a >= 0 && b >= 0) trip.emplace_back(a, b, 1.0), trip.emplace_back(b, a, 1.0);
+  }
+  m.A.resize(m.n, m.n);
+  m.A.setFromTriplets(trip.begin(), trip.end());
+  m.A.makeCompressed();
+  auto find = [&](int row, int col) -> int {
+    if (row < 0 || col < 0) return -1;
+    const int* inner = m.A.innerIndexPtr();
+    const int lo = m.A.outerIndexPtr()[col], hi = m.A.outerIndexPtr()[col + 1];
+    const int* it = std::lower_bound(inner + lo, inner + hi, row);
+    return static_cast<int>(it - inner);
+  };
+  for (const auto& [i, j] : m.edges) {
+    const int a = m.slot[i], b = m.slot[j];
+    m.pos_ij.push_back(a >= 0 && b >= 0 ? find(a, b) : -1);
+    m.pos_ji.push_back(a >= 0 && b >= 0 ? find(b, a) : -1);
+    m.pos_ii.push_back(find(a, a));
+    m.pos_jj.push_back(find(b, b));
+  }
+  if (m.n > 0) m.ldlt.analyzePattern(m.A);
+}
+
+HeightSolver::~HeightSolver() = default;
+HeightSolver::HeightSolver(HeightSolver&&) noexcept = default;
+HeightSolver& HeightSolver::operator=(HeightSolver&&) noexcept = default;
+
+bool HeightSolver::same_pattern(const MeshTopology& topo, const VertexData<bool>& fixed) const {
+  return topo.edges == impl_->edges && fixed == impl_->fixed;
+}
+
+void HeightSolver::factorize(const EdgeData<double>& r) {
+  Impl& m = *impl_;
+  if (r.size() != m.edges.size())
+    throw GeometryError(std::to_string(r.size()) + " force densities given for " +
+                        std::to_string(m.edges.size()) + " edges");
+  double rmax = 0;
+  for (std::size_t e = 0; e < r.size(); ++e) {
+    if (!std::isfinite(r[e]))
+      throw GeometryError("force density of edge " + std::to_string(e) + " (" +
+                          std::to_string(m.edges[e][0]) + ", " + std::to_string(m.edges[e][1]) +
+                          ") is not finite");
+    rmax = std::max(rmax, std::abs(r[e]));
+  }
+  // every free vertex needs a path of r != 0 edges to a fixed vertex
+  {
+    const double eps = 1e-14 * rmax;
+    std::vector<std::vector<int>> adj(m.nv);
+    for (std::size_t e = 0; e < r.size(); ++e)
+      if (std::abs(r[e]) > eps) {
+        adj[m.edges[e][0]].push_back(m.edges[e][1]);
+        adj[m.edges[e][1]].push_back(m.edges[e][0]);
+      }
+    std::vector<char> seen(m.nv, 0);
+    std::deque<int> q;
+    for (int i = 0; i < m.nv; ++i)
+      if (m.fixed[i]) seen[i] = 1, q.push_back(i);
+    while (!q.empty()) {
+      const int u = q.front();
+      q.pop_front();
+      for (int v : adj[u])
+        if (!seen[v]) seen[v] = 1, q.push_back(v);
+    }
+    for (int i = 0; i < m.nv; ++i)
+      if (!seen[i])
+        throw GeometryError("free vertex " + std::to_string(i) +
+                            " has no path to a support (through edges with non-zero force "
+                            "density); its height is undetermined");
+  }
+  double* val = m.A.valuePtr();
+  std::fill(val, val + m.A.nonZeros(), 0.0);
+  for (std::size_t e = 0; e < r.size(); ++e) {
+    // row i: + r (z_i - z_j)
+    if (m.pos_ii[e] >= 0) val[m.pos_ii[e]] += r[e];
+    if (m.pos_jj[e] >= 0) val[m.pos_jj[e]] += r[e];
+    if (m.pos_ij[e] >= 0) val[m.pos_ij[e]] -= r[e], val[m.pos_ji[e]] -= r[e];
+  }
+  m.r = r;
+  if (m.n == 0) return;
+  m.ldlt.factorize(m.A);
+  if (m.ldlt.info() != Eigen::Success)
+    throw GeometryError("height system could not be factorized (singular matrix)");
+  const auto D = m.ldlt.vectorD();
+  for (int k = 0; k < m.n; ++k)
+    if (!(D(k) > 0))
+      throw GeometryError("height system is not positive definite (tension edges make the "
+                          "vertical equilibrium indefinite); min pivot " +
+                          std::to_string(D.minCoeff()));
+}
+
+VertexData<double> HeightSolver::solve(const VertexData<double>& F,
+                                       const VertexData<double>& z_fixed) const {
+  const Impl& m = *impl_;
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(m.n);
+  for (int i = 0; i < m.nv; ++i) {
+    if (m.slot[i] < 0) continue;
+    if (!std::isfinite(F[i]))
+      throw GeometryError("load of vertex " + std::to_string(i) + " is not finite");
+    b(m.slot[i]) = F[i];
+  }
+  // move fixed neighbours to the right-hand side: r_ij z_j
+  for (std::size_t e = 0; e < m.edges.size(); ++e) {
+    const auto [i, j] = m.edges[e];
+    if (m.slot[i] >= 0 && m.slot[j] < 0) b(m.slot[i]) += m.r[e] * z_fixed[j];
+    if (m.slot[j] >= 0 && m.slot[i] < 0) b(m.slot[j]) += m.r[e] * z_fixed[i];
+  }
+  VertexData<double> z = z_fixed;
+  if (m.n > 0) {
+    const Eigen::VectorXd x = m.ldlt.solve(b);
+    for (int i = 0; i < m.nv; ++i)
+      if (m.slot[i] >= 0) {
+        z[i] = x(m.slot[i]);
+        if (!std::isfinite(z[i]))
+          throw GeometryError("height of vertex " + std::to_string(i) + " is not finite");
+      }
+  }
+  return z;
+}
+
+static VertexData<bool> fixed_flags(const PowerDiagram& d) {
+  const auto& t = d.triangulation;
+  VertexData<bool> fixed(t.points.size());
+  for (std::size_t i = 0; i < fixed.size(); ++i) fixed[i] = t.supported[i] || d.topology.isolated[i];
+  return fixed;
+}
+
+VertexData<double> loads_per_cell_area(const PowerDiagram& d, double c) {
+  const auto fixed = fixed_flags(d);
+  VertexData<double> F(fixed.size(), 0.0);
+  for (std::size_t i = 0; i < F.size(); ++i)
+    if (!fixed[i]) F[i] = c * d.cell_areas[i];
+  return F;
+}
+
+VertexData<double> loads_pressure(const PowerDiagram& d, const VertexData<double>& f) {
+  const auto& p = d.triangulation.points;
+  VertexData<double> F(p.size(), 0.0);
+  for (const Face& fc : d.topology.faces) {
+    const double a = 0.5 * std::abs((p[fc[1]] - p[fc[0]]).x() * (p[fc[2]] - p[fc[0]]).y() -
+                                    (p[fc[1]] - p[fc[0]]).y() * (p[fc[2]] - p[fc[0]]).x());
+    for (int v : fc) F[v] += a / 3.0;
+  }
+  for (std::size_t i = 0; i < F.size(); ++i) F[i] *= f[i];
+  return F;
+}
+
+VertexData<double> tributary_areas_3d(const PowerDiagram& d, const VertexData<double>& z) {
+  const auto& p = d.triangulation.points;
+  VertexData<double> A(p.size(), 0.0);
+  for (const Face& fc : d.topology.faces) {
+    const Point3 a(p[fc[0]].x(), p[fc[0]].y(), z[fc[0]]);
+    const Point3 b(p[fc[1]].x(), p[fc[1]].y(), z[fc[1]]);
+    const Point3 c(p[fc[2]].x(), p[fc[2]].y(), z[fc[2]]);
+    const double area = 0.5 * (b - a).cross(c - a).norm();
+    for (int v : fc) A[v] += area / 3.0;
+  }
+  return A;
+}
+
+static ThrustNetwork assemble(const PowerDiagram& d, const EdgeData<double>& r,
+                              const VertexData<double>& F, const VertexData<double>& z) {
+  const auto& t = d.triangulation;
+  const auto& topo = d.topology;
+  const auto fixed = fixed_flags(d);
+  ThrustNetwork net;
+  const std::size_t nv = t.points.size();
+  net.vertices.resize(nv);
+  for (std::size_t i = 0; i < nv; ++i) net.vertices[i] = Point3(t.points[i].x(), t.points[i].y(), z[i]);
+  net.faces = t.faces;
+  net.edges = topo.edges;
+  net.force_densities = r;
+  net.loads = F;
+  net.supported = t.supported;
+  net.hidden = topo.isolated;
+  net.power_cell_areas = d.cell_areas;
+  net.axial_forces.resize(r.size());
+  VertexData<double> sum(nv, 0.0);  // sum_j r_ij (z_i - z_j)
+  for (std::size_t e = 0; e < r.size(); ++e) {
+    const auto [i, j] = topo.edges[e];
+    net.axial_forces[e] = r[e] * (net.vertices[j] - net.vertices[i]).norm();
+    sum[i] += r[e] * (z[i] - z[j]);
+    sum[j] += r[e] * (z[j] - z[i]);
+  }
+  net.reactions.assign(nv, 0.0);
+  double sq = 0;
+  int nfree = 0;
+  for (std::size_t i = 0; i < nv; ++i) {
+    if (topo.isolated[i]) {
+      net.loads[i] = 0;
+      continue;
+    }
+    if (fixed[i]) {
+      net.reactions[i] = F[i] - sum[i];
+    } else {
+      const double res = std::abs(sum[i] - F[i]);
+      net.residual_max = std::max(net.residual_max, res);
+      sq += res * res;
+      ++nfree;
+    }
+  }
+  net.residual_rms = nfree ? std::sqrt(sq / nfree) : 0.0;
+  return net;
+}
+
+static VertexData<double> fixed_heights(const PowerDiagram& d) {
+  const auto& t = d.triangulation;
+  VertexData<double> z(t.points.size(), 0.0);
+  for (std::size_t i = 0; i < z.size(); ++i)
+    if (t.supported[i] && !d.topology.isolated[i]) z[i] = t.support_z[i];
+  return z;
+}
+
+ThrustNetwork solve_heights(const PowerDiagram& d, const EdgeData<double>& r,
+                            const VertexData<double>& F) {
+  if (F.size() != d.triangulation.points.size())
+    throw GeometryError(std::to_string(F.size()) + " loads given for " +
+                        std::to_string(d.triangulation.points.size()) + " vertices");
+  HeightSolver solver(d.topology, fixed_flags(d));
+  solver.factorize(r);
+  const auto z = solver.solve(F, fixed_heights(d));
+  return assemble(d, r, F, z);
+}
+
+ThrustNetwork solve_self_weight(const PowerDiagram& d, const EdgeData<double>& r,
+                                const SelfWeightOptions& o) {
+  HeightSolver solver(d.topology, fixed_flags(d));
+  solver.factorize(r);
+  const auto z0 = fixed_heights(d);
+  const double tr = o.thickness * o.density;
+  VertexData<double> z = z0;  // start: planar tributary areas (z = support heights only)
+  for (std::size_t i = 0; i < z.size(); ++i) z[i] = 0.0;
+  VertexData<double> F = tributary_areas_3d(d, z);
+  for (auto& f : F) f *= tr;
+  for (int it = 1; it <= o.max_iterations; ++it) {
+    z = solver.solve(F, z0);
+    VertexData<double> Fn = tributary_areas_3d(d, z);
+    double change = 0, scale = 0;
+    for (std::size_t i = 0; i < Fn.size(); ++i) {
+      Fn[i] *= tr;
+      change = std::max(change, std::abs(Fn[i] - F[i]));
+      scale = std::max(scale, std::abs(Fn[i]));
+    }
+    F = std::move(Fn);
+    if (change <= o.tolerance * scale) {
+      z = solver.solve(F, z0);
+      ThrustNetwork net = assemble(d, r, F, z);
+      net.iterations = it;
+      return net;
+    }
+  }
+  throw GeometryError("self-weight iteration did not converge in " +
+                      std::to_string(o.max_iterations) + " iterations");
+}
+
+}  // namespace vaultgraph::geometry

@@ -1,0 +1,87 @@
+// Vertical equilibrium: heights of the thrust network (paper Eq. 2, DESIGN.md §5 signs).
+//
+//   free vertex i:  sum_j r_ij (z_i - z_j) = F_i      (F_i >= 0 downward load)
+//   supported i:    z_i = support_z_i                  reaction R_i = F_i - sum_j r_ij (z_i - z_j)
+//
+// With r >= 0 this is a weighted graph Laplacian restricted to free vertices: symmetric
+// positive definite when every free vertex has a path of r != 0 edges to a support.
+// Loads (issue 3): per vertex; per power-cell area F_i = c A_i; pressure F_i = f(p_i) *
+// (one-ring area / 3); self-weight F_i = t rho (3D one-ring area / 3), iterated to a fixed
+// point with the factorization kept.
+#pragma once
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+#include <memory>
+
+#include "geometry/power_diagram.hpp"
+
+namespace vaultgraph::geometry {
+
+/// The solved surface. Vertex indices are the triangulation's; hidden vertices are not part
+/// of the network (no faces / edges, z = 0, load 0).
+struct ThrustNetwork {
+  VertexData<Point3> vertices;          ///< (x, y, z)
+  std::vector<Face> faces;              ///< CCW in xy
+  EdgeData<Edge> edges;                 ///< i < j, sorted (MeshTopology order)
+  EdgeData<double> force_densities;     ///< r_e (>= 0 compression)
+  EdgeData<double> axial_forces;        ///< r_e * |3D edge| (force units)
+  VertexData<double> loads;             ///< F_i, downward
+  VertexData<bool> supported;
+  VertexData<bool> hidden;
+  VertexData<double> reactions;         ///< upward support reaction R_i; 0 on free vertices
+  VertexData<double> power_cell_areas;  ///< A_i from the dual
+  double residual_max = 0;              ///< max |sum_j r_ij (z_i - z_j) - F_i| over free i
+  double residual_rms = 0;
+  int iterations = 1;                   ///< self-weight fixed-point iterations (1 otherwise)
+};
+
+/// Keeps the symbolic analysis (AMD ordering + elimination tree of SimplicialLDLT) while the
+/// connectivity and the free/fixed split are unchanged; factorize() then costs one numeric
+/// factorization, solve() two triangular solves.
+class HeightSolver {
+ public:
+  /// @param topo   connectivity (edges); @param fixed  #V flags, true = z prescribed
+  ///               (supported or hidden). Cost: one symbolic analysis.
+  HeightSolver(const MeshTopology& topo, const VertexData<bool>& fixed);
+  ~HeightSolver();
+  HeightSolver(HeightSolver&&) noexcept;
+  HeightSolver& operator=(HeightSolver&&) noexcept;
+
+  /// True when this solver's pattern fits (same edges and fixed set): reuse it.
+  bool same_pattern(const MeshTopology& topo, const VertexData<bool>& fixed) const;
+
+  /// Numeric factorization for force densities r (#E). Throws GeometryError naming a free
+  /// vertex with no path (through r != 0 edges) to a fixed vertex, or when the matrix is not
+  /// positive definite (tension edges), or on non-finite r.
+  void factorize(const EdgeData<double>& r);
+  /// z (#V): free vertices solved for loads F (#V), fixed ones copied from z_fixed (#V).
+  VertexData<double> solve(const VertexData<double>& F, const VertexData<double>& z_fixed) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Loads F_i = c A_i from the power-cell areas (free vertices; 0 on fixed ones).
+VertexData<double> loads_per_cell_area(const PowerDiagram& d, double c);
+/// Loads F_i = f_i * (sum of the planar areas of the faces around i) / 3, f per vertex.
+VertexData<double> loads_pressure(const PowerDiagram& d, const VertexData<double>& f);
+/// Tributary 3D area (sum of the 3D areas of the faces around i) / 3 for heights z.
+VertexData<double> tributary_areas_3d(const PowerDiagram& d, const VertexData<double>& z);
+
+/// One solve of Eq. 2 for loads F (#V, downward); supports at support_z.
+ThrustNetwork solve_heights(const PowerDiagram& d, const EdgeData<double>& r,
+                            const VertexData<double>& F);
+
+struct SelfWeightOptions {
+  double thickness = 0.1, density = 1.0;
+  int max_iterations = 100;
+  double tolerance = 1e-10;  ///< stop when max |F_new - F_old| <= tolerance * max |F|
+};
+/// Self-weight F_i = t rho A3_i(z), fixed point z = solve(F(z)) starting from planar areas.
+/// Throws GeometryError when it has not converged after max_iterations.
+ThrustNetwork solve_self_weight(const PowerDiagram& d, const EdgeData<double>& r,
+                                const SelfWeightOptions& options);
+
+}  // namespace vaultgraph::geometry
