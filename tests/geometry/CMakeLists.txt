@@ -4,6 +4,7 @@ add_executable(geometry_tests
   test_point_set.cpp
   test_triangulation.cpp
   test_invariants.cpp
+  test_mesh_io.cpp
 )
 target_link_libraries(geometry_tests PRIVATE vaultgraph_geometry Catch2::Catch2)
 vaultgraph_warnings(geometry_tests)

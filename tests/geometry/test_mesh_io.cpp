@@ -1,0 +1,76 @@
+// Writers and readers: OBJ / PLY / SVG strings and OpenMesh reading of a given initial mesh.
+#include <catch2/catch.hpp>
+
+#include "fixtures.hpp"
+#include "geometry/height_solve.hpp"
+#include "geometry/mesh_io.hpp"
+
+using namespace vaultgraph::geometry;
+using namespace fixtures;
+using Catch::Matchers::Contains;
+
+namespace {
+struct Solved {
+  PointSet ps;
+  Triangulation t;
+  PowerDiagram d;
+  EdgeData<double> r;
+  ThrustNetwork net;
+};
+Solved solved(int n) {
+  Solved s;
+  s.ps = jittered_square(n, 1);
+  s.t = regular_triangulation(s.ps, constant_weights(s.ps.size(), 0.0));
+  s.d = power_dual(s.t);
+  s.r = hodge_star(s.d);
+  s.net = solve_heights(s.d, s.r, loads_per_cell_area(s.d, 1.0));
+  return s;
+}
+}  // namespace
+
+TEST_CASE("mesh io: OBJ round-trips through OpenMesh with the same faces and heights",
+          "[geometry][io]") {
+  const Solved s = solved(7);
+  const std::string obj = write_obj(s.net);
+  const MeshData back = read_mesh_text(obj, ".obj");
+  REQUIRE(back.vertices.size() == s.net.vertices.size());
+  REQUIRE(canonical_faces(back.faces) == s.net.faces);
+  for (std::size_t i = 0; i < back.vertices.size(); ++i)
+    REQUIRE((back.vertices[i] - s.net.vertices[i]).norm() < 1e-6);  // OpenMesh reads OBJ as float
+}
+
+TEST_CASE("mesh io: PLY has vertex, face and edge elements with force densities",
+          "[geometry][io]") {
+  const Solved s = solved(5);
+  const std::string ply = write_ply(s.net, s.t.weights);
+  REQUIRE_THAT(ply, Contains("element vertex " + std::to_string(s.net.vertices.size())));
+  REQUIRE_THAT(ply, Contains("element edge " + std::to_string(s.net.edges.size())));
+  REQUIRE_THAT(ply, Contains("property double force_density"));
+  // OpenMesh reads the vertex and face part back
+  const MeshData back = read_mesh_text(ply, ".ply");
+  REQUIRE(back.faces.size() == s.net.faces.size());
+}
+
+TEST_CASE("mesh io: SVG draws primal, power diagram and histogram", "[geometry][io]") {
+  const Solved s = solved(6);
+  const std::string svg = write_svg(s.d, s.r);
+  REQUIRE_THAT(svg, Contains("<svg") && Contains("id=\"primal\"") &&
+                        Contains("id=\"power-diagram\"") && Contains("id=\"histogram\""));
+}
+
+TEST_CASE("mesh io: a given OFF mesh becomes a point set and flips to a regular triangulation",
+          "[geometry][io]") {
+  // unit square split into 4 triangles around a centre vertex, listed clockwise
+  const std::string off =
+      "OFF\n5 4 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0.5 0.5 0\n"
+      "3 0 4 1\n3 1 4 2\n3 2 4 3\n3 3 4 0\n";
+  const MeshData m = read_mesh_text(off, ".off");
+  const PointSet ps = point_set_from_mesh(m);
+  REQUIRE(ps.loops.size() == 1);
+  REQUIRE(ps.loops[0].size() == 4);
+  REQUIRE(ps.supported == VertexData<bool>{true, true, true, true, false});
+  const Triangulation t = regular_triangulation(ps, constant_weights(5, 0.0), m.faces);
+  REQUIRE(t.faces.size() == 4);
+  REQUIRE(t.hidden.empty());
+  REQUIRE_THROWS_AS(read_mesh("/nonexistent/mesh.off"), GeometryError);
+}
