@@ -18,7 +18,8 @@ using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 
 std::vector<Face> canonical_faces(std::vector<Face> faces) {
   for (auto& f : faces) {
-    while (f[0] > f[1] || f[0] > f[2]) std::rotate(f.begin(), f.begin() + 1, f.end());
+    while (f[0] > f[1] || f[0] > f[2])
+      std::rotate(f.begin(), f.begin() + 1, f.end());
   }
   std::sort(faces.begin(), faces.end());
   return faces;
@@ -74,9 +75,8 @@ std::vector<Face> constrained_delaunay_faces(const PointSet& ps) {
       try {
         cdt.insert_constraint(vh[a], vh[b]);
       } catch (const std::exception&) {
-        throw GeometryError("boundary loop " + std::to_string(l) + " edge (" +
-                            std::to_string(a) + ", " + std::to_string(b) +
-                            ") crosses another boundary edge");
+        throw GeometryError("boundary loop " + std::to_string(l) + " edge (" + std::to_string(a) +
+                            ", " + std::to_string(b) + ") crosses another boundary edge");
       }
     }
   }
@@ -115,7 +115,8 @@ std::vector<Face> constrained_delaunay_faces(const PointSet& ps) {
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
     if (f->info().nesting % 2 != 1) continue;
     Face F{f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()};
-    for (int v : F) used[v] = 1;
+    for (int v : F)
+      used[v] = 1;
     faces.push_back(F);
   }
   for (std::size_t i = 0; i < ps.points.size(); ++i)

@@ -1,9 +1,8 @@
 // Vertical equilibrium solve (see height_solve.hpp).
 #include "geometry/height_solve.hpp"
 
-#include <cmath>
 #include <Eigen/Geometry>
-#include <deque>
+#include <cmath>
 
 namespace vaultgraph::geometry {
 
@@ -31,7 +30,8 @@ HeightSolver::HeightSolver(const MeshTopology& topo, const VertexData<bool>& fix
     if (!fixed[i]) m.slot[i] = m.n++;
   std::vector<Eigen::Triplet<double>> trip;
   trip.reserve(4 * m.edges.size() + m.n);
-  for (int i = 0; i < m.n; ++i) trip.emplace_back(i, i, 1.0);
+  for (int i = 0; i < m.n; ++i)
+    trip.emplace_back(i, i, 1.0);
   for (const auto& [i, j] : m.edges) {
     const int a = m.slot[i], b = m.slot[j];
     if (a >= 0 && b >= 0) trip.emplace_back(a, b, 1.0), trip.emplace_back(b, a, 1.0);
@@ -77,27 +77,28 @@ void HeightSolver::factorize(const EdgeData<double>& r) {
                           ") is not finite");
     rmax = std::max(rmax, std::abs(r[e]));
   }
-  // every free vertex needs a path of r != 0 edges to a fixed vertex
+  // every free vertex needs a path of r != 0 edges to a fixed vertex: union-find over those
+  // edges, then every component holding a free vertex must hold a fixed one
   {
     const double eps = 1e-14 * rmax;
-    std::vector<std::vector<int>> adj(m.nv);
+    std::vector<int> parent(m.nv);
+    for (int i = 0; i < m.nv; ++i)
+      parent[i] = i;
+    auto root = [&](int i) {
+      while (parent[i] != i)
+        i = parent[i] = parent[parent[i]];
+      return i;
+    };
     for (std::size_t e = 0; e < r.size(); ++e)
       if (std::abs(r[e]) > eps) {
-        adj[m.edges[e][0]].push_back(m.edges[e][1]);
-        adj[m.edges[e][1]].push_back(m.edges[e][0]);
+        const int a = root(m.edges[e][0]), b = root(m.edges[e][1]);
+        if (a != b) parent[std::max(a, b)] = std::min(a, b);
       }
-    std::vector<char> seen(m.nv, 0);
-    std::deque<int> q;
+    std::vector<char> anchored(m.nv, 0);
     for (int i = 0; i < m.nv; ++i)
-      if (m.fixed[i]) seen[i] = 1, q.push_back(i);
-    while (!q.empty()) {
-      const int u = q.front();
-      q.pop_front();
-      for (int v : adj[u])
-        if (!seen[v]) seen[v] = 1, q.push_back(v);
-    }
+      if (m.fixed[i]) anchored[root(i)] = 1;
     for (int i = 0; i < m.nv; ++i)
-      if (!seen[i])
+      if (!m.fixed[i] && !anchored[root(i)])
         throw GeometryError("free vertex " + std::to_string(i) +
                             " has no path to a support (through edges with non-zero force "
                             "density); its height is undetermined");
@@ -118,9 +119,10 @@ void HeightSolver::factorize(const EdgeData<double>& r) {
   const auto D = m.ldlt.vectorD();
   for (int k = 0; k < m.n; ++k)
     if (!(D(k) > 0))
-      throw GeometryError("height system is not positive definite (tension edges make the "
-                          "vertical equilibrium indefinite); min pivot " +
-                          std::to_string(D.minCoeff()));
+      throw GeometryError(
+          "height system is not positive definite (tension edges make the "
+          "vertical equilibrium indefinite); min pivot " +
+          std::to_string(D.minCoeff()));
 }
 
 VertexData<double> HeightSolver::solve(const VertexData<double>& F,
@@ -155,7 +157,8 @@ VertexData<double> HeightSolver::solve(const VertexData<double>& F,
 static VertexData<bool> fixed_flags(const PowerDiagram& d) {
   const auto& t = d.triangulation;
   VertexData<bool> fixed(t.points.size());
-  for (std::size_t i = 0; i < fixed.size(); ++i) fixed[i] = t.supported[i] || d.topology.isolated[i];
+  for (std::size_t i = 0; i < fixed.size(); ++i)
+    fixed[i] = t.supported[i] || d.topology.isolated[i];
   return fixed;
 }
 
@@ -173,9 +176,11 @@ VertexData<double> loads_pressure(const PowerDiagram& d, const VertexData<double
   for (const Face& fc : d.topology.faces) {
     const double a = 0.5 * std::abs((p[fc[1]] - p[fc[0]]).x() * (p[fc[2]] - p[fc[0]]).y() -
                                     (p[fc[1]] - p[fc[0]]).y() * (p[fc[2]] - p[fc[0]]).x());
-    for (int v : fc) F[v] += a / 3.0;
+    for (int v : fc)
+      F[v] += a / 3.0;
   }
-  for (std::size_t i = 0; i < F.size(); ++i) F[i] *= f[i];
+  for (std::size_t i = 0; i < F.size(); ++i)
+    F[i] *= f[i];
   return F;
 }
 
@@ -187,7 +192,8 @@ VertexData<double> tributary_areas_3d(const PowerDiagram& d, const VertexData<do
     const Point3 b(p[fc[1]].x(), p[fc[1]].y(), z[fc[1]]);
     const Point3 c(p[fc[2]].x(), p[fc[2]].y(), z[fc[2]]);
     const double area = 0.5 * (b - a).cross(c - a).norm();
-    for (int v : fc) A[v] += area / 3.0;
+    for (int v : fc)
+      A[v] += area / 3.0;
   }
   return A;
 }
@@ -200,7 +206,8 @@ static ThrustNetwork assemble(const PowerDiagram& d, const EdgeData<double>& r,
   ThrustNetwork net;
   const std::size_t nv = t.points.size();
   net.vertices.resize(nv);
-  for (std::size_t i = 0; i < nv; ++i) net.vertices[i] = Point3(t.points[i].x(), t.points[i].y(), z[i]);
+  for (std::size_t i = 0; i < nv; ++i)
+    net.vertices[i] = Point3(t.points[i].x(), t.points[i].y(), z[i]);
   net.faces = t.faces;
   net.edges = topo.edges;
   net.force_densities = r;
@@ -263,9 +270,11 @@ ThrustNetwork solve_self_weight(const PowerDiagram& d, const EdgeData<double>& r
   const auto z0 = fixed_heights(d);
   const double tr = o.thickness * o.density;
   VertexData<double> z = z0;  // start: planar tributary areas (z = support heights only)
-  for (std::size_t i = 0; i < z.size(); ++i) z[i] = 0.0;
+  for (std::size_t i = 0; i < z.size(); ++i)
+    z[i] = 0.0;
   VertexData<double> F = tributary_areas_3d(d, z);
-  for (auto& f : F) f *= tr;
+  for (auto& f : F)
+    f *= tr;
   for (int it = 1; it <= o.max_iterations; ++it) {
     z = solver.solve(F, z0);
     VertexData<double> Fn = tributary_areas_3d(d, z);

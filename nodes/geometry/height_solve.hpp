@@ -21,19 +21,19 @@ namespace vaultgraph::geometry {
 /// The solved surface. Vertex indices are the triangulation's; hidden vertices are not part
 /// of the network (no faces / edges, z = 0, load 0).
 struct ThrustNetwork {
-  VertexData<Point3> vertices;          ///< (x, y, z)
-  std::vector<Face> faces;              ///< CCW in xy
-  EdgeData<Edge> edges;                 ///< i < j, sorted (MeshTopology order)
-  EdgeData<double> force_densities;     ///< r_e (>= 0 compression)
-  EdgeData<double> axial_forces;        ///< r_e * |3D edge| (force units)
-  VertexData<double> loads;             ///< F_i, downward
+  VertexData<Point3> vertices;       ///< (x, y, z)
+  std::vector<Face> faces;           ///< CCW in xy
+  EdgeData<Edge> edges;              ///< i < j, sorted (MeshTopology order)
+  EdgeData<double> force_densities;  ///< r_e (>= 0 compression)
+  EdgeData<double> axial_forces;     ///< r_e * |3D edge| (force units)
+  VertexData<double> loads;          ///< F_i, downward
   VertexData<bool> supported;
   VertexData<bool> hidden;
   VertexData<double> reactions;         ///< upward support reaction R_i; 0 on free vertices
   VertexData<double> power_cell_areas;  ///< A_i from the dual
   double residual_max = 0;              ///< max |sum_j r_ij (z_i - z_j) - F_i| over free i
   double residual_rms = 0;
-  int iterations = 1;                   ///< self-weight fixed-point iterations (1 otherwise)
+  int iterations = 1;  ///< self-weight fixed-point iterations (1 otherwise)
 };
 
 /// Keeps the symbolic analysis (AMD ordering + elimination tree of SimplicialLDLT) while the

@@ -6,7 +6,9 @@
 
 namespace vaultgraph::geometry {
 
-static Point2 perp(const Point2& e) { return Point2(-e.y(), e.x()); }
+static Point2 perp(const Point2& e) {
+  return Point2(-e.y(), e.x());
+}
 
 EdgeData<double> hodge_star(const PowerDiagram& d) {
   const auto& p = d.triangulation.points;
@@ -77,7 +79,8 @@ ForceDensitySummary summarize(const EdgeData<double>& r, int bins,
   s.min = v.front();
   s.max = v.back();
   double sum = 0;
-  for (double x : v) sum += x, s.negative += x < 0 ? 1 : 0;
+  for (double x : v)
+    sum += x, s.negative += x < 0 ? 1 : 0;
   s.mean = sum / v.size();
   const std::size_t n = v.size();
   s.median = n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);

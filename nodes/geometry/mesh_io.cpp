@@ -9,9 +9,9 @@
 
 #include "geometry/mesh_io.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <Eigen/Geometry>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -28,15 +28,19 @@ std::string write_obj(const VertexData<Point3>& v, const std::vector<Face>& face
   OMesh m;
   std::vector<OMesh::VertexHandle> vh;
   vh.reserve(v.size());
-  for (const auto& p : v) vh.push_back(m.add_vertex(OMesh::Point(p.x(), p.y(), p.z())));
-  for (const auto& f : faces) m.add_face(vh[f[0]], vh[f[1]], vh[f[2]]);
+  for (const auto& p : v)
+    vh.push_back(m.add_vertex(OMesh::Point(p.x(), p.y(), p.z())));
+  for (const auto& f : faces)
+    m.add_face(vh[f[0]], vh[f[1]], vh[f[2]]);
   std::ostringstream os;
   if (!OpenMesh::IO::write_mesh(m, os, ".obj", OpenMesh::IO::Options::Default, 17))
     throw GeometryError("OpenMesh could not write OBJ");
   return os.str();
 }
 
-std::string write_obj(const ThrustNetwork& net) { return write_obj(net.vertices, net.faces); }
+std::string write_obj(const ThrustNetwork& net) {
+  return write_obj(net.vertices, net.faces);
+}
 
 std::string write_ply(const ThrustNetwork& net, const VertexData<double>& weights) {
   std::ostringstream os;
@@ -55,10 +59,10 @@ std::string write_ply(const ThrustNetwork& net, const VertexData<double>& weight
   for (std::size_t i = 0; i < net.vertices.size(); ++i) {
     const auto& p = net.vertices[i];
     os << p.x() << ' ' << p.y() << ' ' << p.z() << ' ' << (weights.empty() ? 0.0 : weights[i])
-       << ' ' << net.loads[i] << ' ' << int(net.supported[i]) << ' ' << int(net.hidden[i])
-       << '\n';
+       << ' ' << net.loads[i] << ' ' << int(net.supported[i]) << ' ' << int(net.hidden[i]) << '\n';
   }
-  for (const auto& f : net.faces) os << "3 " << f[0] << ' ' << f[1] << ' ' << f[2] << '\n';
+  for (const auto& f : net.faces)
+    os << "3 " << f[0] << ' ' << f[1] << ' ' << f[2] << '\n';
   for (std::size_t e = 0; e < net.edges.size(); ++e)
     os << net.edges[e][0] << ' ' << net.edges[e][1] << ' ' << net.force_densities[e] << ' '
        << net.axial_forces[e] << '\n';
@@ -68,7 +72,8 @@ std::string write_ply(const ThrustNetwork& net, const VertexData<double>& weight
 std::string write_svg(const PowerDiagram& d, const EdgeData<double>& r, const SvgOptions& o) {
   const auto& p = d.triangulation.points;
   Eigen::AlignedBox2d box;
-  for (const auto& q : p) box.extend(q);
+  for (const auto& q : p)
+    box.extend(q);
   const double span = std::max(box.sizes().maxCoeff(), 1e-300);
   const double margin = 0.05 * span;
   const double W = o.width_px;
@@ -83,16 +88,16 @@ std::string write_svg(const PowerDiagram& d, const EdgeData<double>& r, const Sv
      << "\" viewBox=\"0 0 " << W << ' ' << H + hist_h << "\">\n"
      << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   double rmax = 0;
-  for (double x : r) rmax = std::max(rmax, std::abs(x));
+  for (double x : r)
+    rmax = std::max(rmax, std::abs(x));
   // primal edges, width ~ |r_e|
   os << "<g id=\"primal\" stroke-linecap=\"round\">\n";
   for (int e = 0; e < d.topology.num_edges(); ++e) {
     const auto [i, j] = d.topology.edges[e];
     const double wpx = rmax > 0 ? std::max(0.3, o.max_edge_width_px * std::abs(r[e]) / rmax) : 0.5;
-    os << "<line x1=\"" << X(p[i]) << "\" y1=\"" << Y(p[i]) << "\" x2=\"" << X(p[j])
-       << "\" y2=\"" << Y(p[j]) << "\" stroke=\"" << (r[e] < 0 ? "#e08000" : "#2050c0")
-       << "\" stroke-width=\"" << wpx << "\"" << (r[e] < 0 ? " stroke-dasharray=\"4 2\"" : "")
-       << "/>\n";
+    os << "<line x1=\"" << X(p[i]) << "\" y1=\"" << Y(p[i]) << "\" x2=\"" << X(p[j]) << "\" y2=\""
+       << Y(p[j]) << "\" stroke=\"" << (r[e] < 0 ? "#e08000" : "#2050c0") << "\" stroke-width=\""
+       << wpx << "\"" << (r[e] < 0 ? " stroke-dasharray=\"4 2\"" : "") << "/>\n";
   }
   os << "</g>\n";
   if (o.power_diagram) {
@@ -110,13 +115,15 @@ std::string write_svg(const PowerDiagram& d, const EdgeData<double>& r, const Sv
       os << "<circle cx=\"" << X(p[i]) << "\" cy=\"" << Y(p[i])
          << "\" r=\"3\" fill=\"none\" stroke=\"#10a010\"/>\n";
     else if (d.triangulation.supported[i])
-      os << "<circle cx=\"" << X(p[i]) << "\" cy=\"" << Y(p[i]) << "\" r=\"1.5\" fill=\"black\"/>\n";
+      os << "<circle cx=\"" << X(p[i]) << "\" cy=\"" << Y(p[i])
+         << "\" r=\"1.5\" fill=\"black\"/>\n";
   }
   os << "</g>\n";
   if (o.histogram) {
     const ForceDensitySummary sm = summarize(r, 30);
     int hmax = 1;
-    for (int c : sm.histogram) hmax = std::max(hmax, c);
+    for (int c : sm.histogram)
+      hmax = std::max(hmax, c);
     const double x0 = 0.1 * W, bw = 0.8 * W / sm.histogram.size(), base = H + 0.85 * hist_h;
     os << "<g id=\"histogram\" font-family=\"sans-serif\" font-size=\"11\">\n";
     for (std::size_t k = 0; k < sm.histogram.size(); ++k) {
@@ -128,8 +135,8 @@ std::string write_svg(const PowerDiagram& d, const EdgeData<double>& r, const Sv
        << "<text x=\"" << x0 + 0.8 * W << "\" y=\"" << base + 14 << "\" text-anchor=\"end\">"
        << sm.max << "</text>\n"
        << "<text x=\"" << 0.5 * W << "\" y=\"" << H + 0.12 * hist_h
-       << "\" text-anchor=\"middle\">force density r_e: " << sm.count << " edges, "
-       << sm.negative << " negative, median " << sm.median << "</text>\n</g>\n";
+       << "\" text-anchor=\"middle\">force density r_e: " << sm.count << " edges, " << sm.negative
+       << " negative, median " << sm.median << "</text>\n</g>\n";
   }
   os << "</svg>\n";
   return os.str();
@@ -159,14 +166,16 @@ static MeshData from_openmesh(OMesh& m, const std::string& what) {
     ccw += cross(a, b, c) > 0 ? 1 : -1;
   }
   if (ccw < 0)
-    for (auto& F : out.faces) std::swap(F[1], F[2]);
+    for (auto& F : out.faces)
+      std::swap(F[1], F[2]);
   return out;
 }
 
 MeshData read_mesh(const std::string& path) {
   OMesh m;
   OpenMesh::IO::Options opt;
-  if (!OpenMesh::IO::read_mesh(m, path, opt)) throw GeometryError("cannot read mesh '" + path + "'");
+  if (!OpenMesh::IO::read_mesh(m, path, opt))
+    throw GeometryError("cannot read mesh '" + path + "'");
   return from_openmesh(m, "'" + path + "'");
 }
 
@@ -181,22 +190,26 @@ MeshData read_mesh_text(const std::string& text, const std::string& ext) {
 
 PointSet point_set_from_mesh(const MeshData& mesh) {
   std::vector<Point2> p;
-  for (const auto& v : mesh.vertices) p.push_back(v.head<2>());
+  for (const auto& v : mesh.vertices)
+    p.push_back(v.head<2>());
   const MeshTopology topo = build_topology(static_cast<int>(p.size()), mesh.faces);
   for (int i = 0; i < topo.num_vertices; ++i)
-    if (topo.isolated[i]) throw GeometryError("mesh vertex " + std::to_string(i) + " is in no face");
+    if (topo.isolated[i])
+      throw GeometryError("mesh vertex " + std::to_string(i) + " is in no face");
   auto loops = boundary_loops(topo);
   if (loops.empty()) throw GeometryError("mesh has no boundary (closed surface)");
   std::stable_sort(loops.begin(), loops.end(), [&](const auto& a, const auto& b) {
     auto area = [&](const std::vector<int>& L) {
       std::vector<Point2> q;
-      for (int v : L) q.push_back(p[v]);
+      for (int v : L)
+        q.push_back(p[v]);
       return std::abs(signed_area(q));
     };
     return area(a) > area(b);
   });
   PointSet ps = make_point_set(p, loops);
-  for (std::size_t i = 0; i < p.size(); ++i) ps.support_z[i] = mesh.vertices[i].z();
+  for (std::size_t i = 0; i < p.size(); ++i)
+    ps.support_z[i] = mesh.vertices[i].z();
   return ps;
 }
 

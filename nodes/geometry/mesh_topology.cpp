@@ -35,7 +35,8 @@ MeshTopology build_topology(int nv, const std::vector<Face>& faces) {
   });
   for (std::size_t k = 0; k < h.size();) {
     std::size_t m = k + 1;
-    while (m < h.size() && h[m].lo == h[k].lo && h[m].hi == h[k].hi) ++m;
+    while (m < h.size() && h[m].lo == h[k].lo && h[m].hi == h[k].hi)
+      ++m;
     const std::string name = "(" + std::to_string(h[k].lo) + ", " + std::to_string(h[k].hi) + ")";
     if (m - k > 2) throw GeometryError("edge " + name + " has more than two faces");
     std::array<int, 2> ef{-1, -1};
@@ -55,52 +56,58 @@ MeshTopology build_topology(int nv, const std::vector<Face>& faces) {
   t.vertex_edges.assign(nv, {});
   t.on_boundary.assign(nv, false);
   t.isolated.assign(nv, true);
-  std::vector<std::vector<int>> incident(nv);
-  for (int f = 0; f < static_cast<int>(faces.size()); ++f)
-    for (int k = 0; k < 3; ++k) incident[faces[f][k]].push_back(f);
+  // Incident corners in CSR form: for vertex i, entries (a, f, b) of faces rotated to (i, a, b).
+  std::vector<int> start_of(nv + 1, 0);
+  for (const Face& F : faces)
+    for (int v : F)
+      ++start_of[v + 1];
+  for (int i = 0; i < nv; ++i)
+    start_of[i + 1] += start_of[i];
+  struct Corner {
+    int a, f, b;
+  };
+  std::vector<Corner> corner(3 * faces.size());
+  {
+    std::vector<int> fill(start_of.begin(), start_of.end() - 1);
+    for (int f = 0; f < static_cast<int>(faces.size()); ++f)
+      for (int k = 0; k < 3; ++k)
+        corner[fill[faces[f][k]]++] = {faces[f][(k + 1) % 3], f, faces[f][(k + 2) % 3]};
+  }
   for (int e = 0; e < t.num_edges(); ++e)
     if (t.is_boundary_edge(e)) t.on_boundary[t.edges[e][0]] = t.on_boundary[t.edges[e][1]] = true;
 
-  auto rotate_to = [&](int f, int i) {  // face f as (i, a, b)
-    Face F = faces[f];
-    while (F[0] != i) std::rotate(F.begin(), F.begin() + 1, F.end());
-    return F;
-  };
-  // left face of directed u->v, looked up among faces of u
-  auto left_of = [&](int u, int v) {
-    for (int f : incident[u]) {
-      const Face F = rotate_to(f, u);
-      if (F[1] == v) return f;
-    }
-    return -1;
+  // corner of u whose face is left of u->v, or nullptr
+  auto left_of = [&](int u, int v) -> const Corner* {
+    for (int k = start_of[u]; k < start_of[u + 1]; ++k)
+      if (corner[k].a == v) return &corner[k];
+    return nullptr;
   };
   for (int i = 0; i < nv; ++i) {
-    if (incident[i].empty()) continue;
+    const int deg = start_of[i + 1] - start_of[i];
+    if (deg == 0) continue;
     t.isolated[i] = false;
-    // start: a face whose incoming edge (b -> i side) has no twin, else any face
-    int start = incident[i].front();
-    for (int f : incident[i]) {
-      const Face F = rotate_to(f, i);
-      if (left_of(F[1], i) < 0) {  // edge i-a has no face on its right: boundary
-        start = f;
+    // start: a corner whose edge i-a has no face on its right (boundary), else the first
+    const Corner* first = &corner[start_of[i]];
+    for (int k = start_of[i]; k < start_of[i + 1]; ++k)
+      if (!left_of(corner[k].a, i)) {
+        first = &corner[k];
         break;
       }
-    }
     std::vector<int>& ring = t.vertex_faces[i];
     std::vector<int>& nb = t.vertex_neighbors[i];
-    int f = start;
-    nb.push_back(rotate_to(f, i)[1]);
-    while (f >= 0) {
-      ring.push_back(f);
-      const Face F = rotate_to(f, i);
-      const int next = left_of(i, F[2]);
-      if (next == start) break;
-      nb.push_back(F[2]);
-      if (ring.size() > incident[i].size())
+    ring.reserve(deg);
+    nb.reserve(deg + 1);
+    nb.push_back(first->a);
+    for (const Corner* c = first; c;) {
+      ring.push_back(c->f);
+      const Corner* next = left_of(i, c->b);
+      if (next == first) break;
+      nb.push_back(c->b);
+      if (static_cast<int>(ring.size()) > deg)
         throw GeometryError("vertex " + std::to_string(i) + " is non-manifold");
-      f = next;
+      c = next;
     }
-    if (ring.size() != incident[i].size())
+    if (static_cast<int>(ring.size()) != deg)
       throw GeometryError("vertex " + std::to_string(i) +
                           " is non-manifold: its faces form more than one fan");
     for (int j : nb) {
@@ -113,20 +120,12 @@ MeshTopology build_topology(int nv, const std::vector<Face>& faces) {
   return t;
 }
 
-std::vector<std::vector<int>> boundary_loops(const MeshTopology& t) {
-  // next[u] = v for boundary edge u->v with the mesh on its left
-  std::vector<int> next(t.num_vertices, -1);
-  for (int e = 0; e < t.num_edges(); ++e) {
-    if (!t.is_boundary_edge(e)) continue;
-    const auto [i, j] = t.edges[e];
-    if (t.edge_faces[e][0] >= 0)
-      next[i] = j;
-    else
-      next[j] = i;
-  }
+// Loops from next[u] = v for every boundary edge u->v with the mesh on its left.
+static std::vector<std::vector<int>> loops_from_next(const std::vector<int>& next) {
+  const int nv = static_cast<int>(next.size());
   std::vector<std::vector<int>> loops;
-  std::vector<char> done(t.num_vertices, 0);
-  for (int s = 0; s < t.num_vertices; ++s) {
+  std::vector<char> done(nv, 0);
+  for (int s = 0; s < nv; ++s) {
     if (next[s] < 0 || done[s]) continue;
     std::vector<int> loop;
     for (int v = s; !done[v]; v = next[v]) {
@@ -137,6 +136,36 @@ std::vector<std::vector<int>> boundary_loops(const MeshTopology& t) {
     loops.push_back(std::move(loop));
   }
   return loops;
+}
+
+std::vector<std::vector<int>> boundary_loops(const MeshTopology& t) {
+  std::vector<int> next(t.num_vertices, -1);
+  for (int e = 0; e < t.num_edges(); ++e) {
+    if (!t.is_boundary_edge(e)) continue;
+    const auto [i, j] = t.edges[e];
+    if (t.edge_faces[e][0] >= 0)
+      next[i] = j;
+    else
+      next[j] = i;
+  }
+  return loops_from_next(next);
+}
+
+std::vector<std::vector<int>> boundary_loops(int nv, const std::vector<Face>& faces) {
+  std::vector<std::uint64_t> half;  // directed u->v as (u << 32 | v)
+  half.reserve(3 * faces.size());
+  for (const Face& F : faces)
+    for (int k = 0; k < 3; ++k)
+      half.push_back(static_cast<std::uint64_t>(F[k]) << 32 |
+                     static_cast<std::uint32_t>(F[(k + 1) % 3]));
+  std::sort(half.begin(), half.end());
+  std::vector<int> next(nv, -1);
+  for (std::uint64_t h : half) {
+    const int u = static_cast<int>(h >> 32), v = static_cast<int>(h & 0xffffffffu);
+    const std::uint64_t twin = static_cast<std::uint64_t>(v) << 32 | static_cast<std::uint32_t>(u);
+    if (!std::binary_search(half.begin(), half.end(), twin)) next[u] = v;
+  }
+  return loops_from_next(next);
 }
 
 }  // namespace vaultgraph::geometry

@@ -38,5 +38,7 @@ MeshTopology build_topology(int num_vertices, const std::vector<Face>& faces);
 
 /// Boundary loops of a mesh as vertex index cycles, each with the mesh on its left.
 std::vector<std::vector<int>> boundary_loops(const MeshTopology& topo);
+/// Same from faces alone, without building the full topology (one sort of 3 #F keys).
+std::vector<std::vector<int>> boundary_loops(int num_vertices, const std::vector<Face>& faces);
 
 }  // namespace vaultgraph::geometry

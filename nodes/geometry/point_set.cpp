@@ -19,7 +19,8 @@ Domain Domain::rectangle(double xmin, double ymin, double xmax, double ymax) {
 VertexData<bool> PointSet::boundary_flags() const {
   VertexData<bool> b(points.size(), false);
   for (const auto& loop : loops)
-    for (int v : loop) b[v] = true;
+    for (int v : loop)
+      b[v] = true;
   return b;
 }
 
@@ -65,7 +66,8 @@ void validate_points(const std::vector<Point2>& p) {
 static std::vector<Point2> loop_points(const PointSet& ps, const std::vector<int>& loop) {
   std::vector<Point2> q;
   q.reserve(loop.size());
-  for (int v : loop) q.push_back(ps.points[v]);
+  for (int v : loop)
+    q.push_back(ps.points[v]);
   return q;
 }
 
@@ -73,8 +75,8 @@ void validate_point_set(const PointSet& ps) {
   validate_points(ps.points);
   const int n = ps.size();
   if (ps.supported.size() != ps.points.size())
-    throw GeometryError("supported flags: " + std::to_string(ps.supported.size()) +
-                        " given for " + std::to_string(n) + " points");
+    throw GeometryError("supported flags: " + std::to_string(ps.supported.size()) + " given for " +
+                        std::to_string(n) + " points");
   if (ps.support_z.size() != ps.points.size())
     throw GeometryError("support_z: " + std::to_string(ps.support_z.size()) + " given for " +
                         std::to_string(n) + " points");
@@ -102,7 +104,8 @@ void validate_point_set(const PointSet& ps) {
 static void orient_loops(const std::vector<Point2>& p, std::vector<std::vector<int>>& loops) {
   for (std::size_t l = 0; l < loops.size(); ++l) {
     std::vector<Point2> q;
-    for (int v : loops[l]) q.push_back(p[v]);
+    for (int v : loops[l])
+      q.push_back(p[v]);
     const double a = signed_area(q);
     if ((l == 0 && a < 0) || (l > 0 && a > 0)) std::reverse(loops[l].begin(), loops[l].end());
   }
@@ -149,7 +152,8 @@ PointSet make_point_set(const std::vector<Point2>& points, std::vector<std::vect
 // crossings between any two loops and no self-crossing of a loop.
 static void validate_domain(const Domain& d) {
   std::vector<const std::vector<Point2>*> loops{&d.outer};
-  for (const auto& h : d.holes) loops.push_back(&h);
+  for (const auto& h : d.holes)
+    loops.push_back(&h);
   auto name = [](std::size_t l) {
     return l == 0 ? std::string("outer loop") : "hole " + std::to_string(l - 1);
   };
@@ -160,8 +164,7 @@ static void validate_domain(const Domain& d) {
       if (!std::isfinite(L[i].x()) || !std::isfinite(L[i].y()))
         throw GeometryError(name(l) + " corner " + std::to_string(i) +
                             " has a non-finite coordinate");
-    if (std::abs(signed_area(L)) <= 0)
-      throw GeometryError(name(l) + " has zero area");
+    if (std::abs(signed_area(L)) <= 0) throw GeometryError(name(l) + " has zero area");
   }
   for (std::size_t l = 0; l < loops.size(); ++l) {
     for (std::size_t m = l; m < loops.size(); ++m) {
@@ -204,7 +207,8 @@ PointSet make_point_set(const Domain& domain_in, const LayoutParams& prm) {
     ymin = std::min(ymin, q.y()), ymax = std::max(ymax, q.y());
   }
   double area = signed_area(domain.outer);
-  for (const auto& h : domain.holes) area += signed_area(h);  // holes are CW: negative
+  for (const auto& h : domain.holes)
+    area += signed_area(h);  // holes are CW: negative
 
   const bool grid = prm.layout != Layout::random;
   if (grid && (prm.nx < 2 || prm.ny < 2))
@@ -220,7 +224,8 @@ PointSet make_point_set(const Domain& domain_in, const LayoutParams& prm) {
 
   PointSet ps;
   std::vector<const std::vector<Point2>*> loops{&domain.outer};
-  for (const auto& h : domain.holes) loops.push_back(&h);
+  for (const auto& h : domain.holes)
+    loops.push_back(&h);
   for (const auto* L : loops) {
     std::vector<int> loop;
     for (std::size_t i = 0; i < L->size(); ++i) {

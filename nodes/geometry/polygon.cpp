@@ -69,20 +69,24 @@ std::vector<int> convex_hull_loop(const std::vector<Point2>& p) {
   std::vector<int> h(2 * n);
   int k = 0;
   for (int i = 0; i < n; ++i) {
-    while (k >= 2 && cross(p[h[k - 2]], p[h[k - 1]], p[idx[i]]) <= 0) --k;
+    while (k >= 2 && cross(p[h[k - 2]], p[h[k - 1]], p[idx[i]]) <= 0)
+      --k;
     h[k++] = idx[i];
   }
   for (int i = n - 2, t = k + 1; i >= 0; --i) {
-    while (k >= t && cross(p[h[k - 2]], p[h[k - 1]], p[idx[i]]) <= 0) --k;
+    while (k >= t && cross(p[h[k - 2]], p[h[k - 1]], p[idx[i]]) <= 0)
+      --k;
     h[k++] = idx[i];
   }
   h.resize(k - 1);
   // Add the points lying on each hull edge, ordered along the edge.
   double scale = 0.0;
-  for (const auto& q : p) scale = std::max({scale, std::abs(q.x()), std::abs(q.y())});
+  for (const auto& q : p)
+    scale = std::max({scale, std::abs(q.x()), std::abs(q.y())});
   const double eps = 1e-12 * std::max(scale, 1.0);
   std::vector<char> is_corner(n, 0);
-  for (int c : h) is_corner[c] = 1;
+  for (int c : h)
+    is_corner[c] = 1;
   std::vector<int> loop;
   for (std::size_t e = 0; e < h.size(); ++e) {
     const Point2& a = p[h[e]];
@@ -98,7 +102,8 @@ std::vector<int> convex_hull_loop(const std::vector<Point2>& p) {
     }
     std::sort(on.begin(), on.end());
     loop.push_back(h[e]);
-    for (auto& [t, i] : on) loop.push_back(i);
+    for (auto& [t, i] : on)
+      loop.push_back(i);
   }
   return loop;
 }

@@ -21,7 +21,9 @@ Point2 weighted_circumcenter(const Point2& p0, double w0, const Point2& p1, doub
   return p0 + Point2((ra * b.y() - rb * a.y()) / det, (a.x() * rb - b.x() * ra) / det);
 }
 
-static double polygon_area(const std::vector<Point2>& q) { return signed_area(q); }
+static double polygon_area(const std::vector<Point2>& q) {
+  return signed_area(q);
+}
 
 PowerDiagram power_dual(const Triangulation& t, const PowerDualOptions& opt) {
   PowerDiagram d;
@@ -36,7 +38,8 @@ PowerDiagram power_dual(const Triangulation& t, const PowerDualOptions& opt) {
   for (std::size_t f = 0; f < t.faces.size(); ++f) {
     const Face& F = t.faces[f];
     try {
-      d.circumcenters[f] = weighted_circumcenter(p[F[0]], w[F[0]], p[F[1]], w[F[1]], p[F[2]], w[F[2]]);
+      d.circumcenters[f] =
+          weighted_circumcenter(p[F[0]], w[F[0]], p[F[1]], w[F[1]], p[F[2]], w[F[2]]);
     } catch (const GeometryError&) {
       throw GeometryError("face " + std::to_string(f) + " (" + std::to_string(F[0]) + ", " +
                           std::to_string(F[1]) + ", " + std::to_string(F[2]) +
@@ -48,7 +51,8 @@ PowerDiagram power_dual(const Triangulation& t, const PowerDualOptions& opt) {
   double diameter = 0.0;
   {
     Eigen::AlignedBox2d box;
-    for (const auto& q : p) box.extend(q);
+    for (const auto& q : p)
+      box.extend(q);
     diameter = box.diagonal().norm();
   }
   d.vertex_segment.assign(nv, -1);
@@ -67,7 +71,8 @@ PowerDiagram power_dual(const Triangulation& t, const PowerDualOptions& opt) {
                             "vertices cannot be in horizontal equilibrium and must be supported");
     }
     int supported_count = 0;
-    for (int v : L) supported_count += t.supported[v] ? 1 : 0;
+    for (int v : L)
+      supported_count += t.supported[v] ? 1 : 0;
     std::vector<std::vector<int>> chains;  // each: vertices whose consecutive pairs are edges
     bool cyclic = false;
     if (supported_count == m) continue;
@@ -80,13 +85,15 @@ PowerDiagram power_dual(const Triangulation& t, const PowerDualOptions& opt) {
       chains.push_back(c);
     } else {
       int s0 = 0;
-      while (!t.supported[L[s0]]) ++s0;
+      while (!t.supported[L[s0]])
+        ++s0;
       for (int k = 0; k < m; ++k) {
         const int i = (s0 + k) % m;
         if (!t.supported[L[i]] || t.supported[L[(i + 1) % m]]) continue;
         std::vector<int> c{L[i]};  // supported start
         int j = (i + 1) % m;
-        while (!t.supported[L[j]]) c.push_back(L[j]), j = (j + 1) % m;
+        while (!t.supported[L[j]])
+          c.push_back(L[j]), j = (j + 1) % m;
         c.push_back(L[j]);  // supported end
         chains.push_back(c);
       }
@@ -99,7 +106,8 @@ PowerDiagram power_dual(const Triangulation& t, const PowerDualOptions& opt) {
       const int seg = static_cast<int>(d.segments.size());
       // the segment's edges (u, v): consecutive vertices, closing the cycle if cyclic
       std::vector<std::pair<int, int>> edges;
-      for (std::size_t k = 0; k + 1 < c.size(); ++k) edges.push_back({c[k], c[k + 1]});
+      for (std::size_t k = 0; k + 1 < c.size(); ++k)
+        edges.push_back({c[k], c[k + 1]});
       if (cyclic) edges.push_back({c.back(), c.front()});
       // bisector of (u, v): 2 c.(p_v - p_u) = |p_v|^2 - w_v - |p_u|^2 + w_u; least squares
       Eigen::MatrixXd A(edges.size(), 2);
@@ -118,18 +126,17 @@ PowerDiagram power_dual(const Triangulation& t, const PowerDualOptions& opt) {
       int worst = c.size() > 2 ? c[1] : c[0];
       for (std::size_t k = 0; k < edges.size(); ++k) {
         const double off = std::abs(A.row(k).dot(ck) - rhs(k)) / A.row(k).norm();
-        if (off > s.residual) s.residual = off, worst = t.supported[edges[k].first]
-                                                              ? edges[k].second
-                                                              : edges[k].first;
+        if (off > s.residual)
+          s.residual = off, worst = t.supported[edges[k].first] ? edges[k].second : edges[k].first;
       }
       if (s.residual > opt.segment_tolerance * diameter)
-        throw GeometryError(
-            "unsupported boundary segment " + std::to_string(seg) + " (loop " +
-            std::to_string(l) + ", vertices " + std::to_string(c.front()) + " .. " +
-            std::to_string(c.back()) + "): the weighted bisectors of its edges do not meet at "
-            "one point (vertex " + std::to_string(worst) + " is off by " +
-            std::to_string(s.residual) +
-            "); set the segment's weights from a segment tuple (a, b, h)");
+        throw GeometryError("unsupported boundary segment " + std::to_string(seg) + " (loop " +
+                            std::to_string(l) + ", vertices " + std::to_string(c.front()) + " .. " +
+                            std::to_string(c.back()) +
+                            "): the weighted bisectors of its edges do not meet at "
+                            "one point (vertex " +
+                            std::to_string(worst) + " is off by " + std::to_string(s.residual) +
+                            "); set the segment's weights from a segment tuple (a, b, h)");
       for (int v : c)
         if (!t.supported[v]) d.vertex_segment[v] = seg;
       for (const auto& [u, v] : edges) {
@@ -166,7 +173,8 @@ PowerDiagram power_dual(const Triangulation& t, const PowerDualOptions& opt) {
   for (int i = 0; i < nv; ++i) {
     if (topo.isolated[i]) continue;
     auto& cell = d.cells[i];
-    for (int f : topo.vertex_faces[i]) cell.push_back(d.circumcenters[f]);
+    for (int f : topo.vertex_faces[i])
+      cell.push_back(d.circumcenters[f]);
     if (d.vertex_segment[i] >= 0) {
       const auto& s = d.segments[d.vertex_segment[i]];
       cell.push_back(Point2(s.a, s.b));

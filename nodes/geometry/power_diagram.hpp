@@ -19,12 +19,12 @@ namespace vaultgraph::geometry {
 
 /// One unsupported boundary segment (or a whole hole / outer loop with <= 1 supported vertex).
 struct SegmentTuple {
-  int loop = 0;               ///< index into Triangulation::loops
-  std::vector<int> vertices;  ///< in loop order: supported end, unsupported..., supported end;
-                              ///< for a closed segment (cyclic) every vertex of the loop once
-  bool cyclic = false;        ///< the segment is the whole loop (<= 1 supported vertex)
-  double a = 0, b = 0, h = 0; ///< c_k = (a, b); plane offset h
-  double residual = 0;        ///< max distance of c_k from the segment edges' bisector lines
+  int loop = 0;                ///< index into Triangulation::loops
+  std::vector<int> vertices;   ///< in loop order: supported end, unsupported..., supported end;
+                               ///< for a closed segment (cyclic) every vertex of the loop once
+  bool cyclic = false;         ///< the segment is the whole loop (<= 1 supported vertex)
+  double a = 0, b = 0, h = 0;  ///< c_k = (a, b); plane offset h
+  double residual = 0;         ///< max distance of c_k from the segment edges' bisector lines
 };
 
 struct PowerDualOptions {
@@ -34,21 +34,21 @@ struct PowerDualOptions {
 };
 
 struct PowerDiagram {
-  Triangulation triangulation;      ///< what the dual was computed from (shared copy)
-  MeshTopology topology;            ///< connectivity of triangulation.faces
-  FaceData<Point2> circumcenters;   ///< c_f per face
+  Triangulation triangulation;     ///< what the dual was computed from (shared copy)
+  MeshTopology topology;           ///< connectivity of triangulation.faces
+  FaceData<Point2> circumcenters;  ///< c_f per face
   /// dual_edges[e] = {dual point on the left of edge i->j, dual point on its right}
   /// (i < j). Interior edges: {c_left, c_right}. Boundary edges of a segment: the inner
   /// face's c_f and c_k. Other boundary edges (supported side): {c_f, c_f}, length 0.
   EdgeData<std::array<Point2, 2>> dual_edges;
-  EdgeData<int> edge_segment;       ///< segment index for boundary edges of a segment, else -1
-  VertexData<int> vertex_segment;   ///< segment of an unsupported boundary vertex, else -1
+  EdgeData<int> edge_segment;      ///< segment index for boundary edges of a segment, else -1
+  VertexData<int> vertex_segment;  ///< segment of an unsupported boundary vertex, else -1
   /// Cell polygon of each vertex in ring order. Interior vertex: closed cell. Unsupported
   /// boundary vertex: ring circumcenters then c_k. Supported boundary vertex: its ring
   /// circumcenters only (an open cell closed by a chord; its area is reported but not used).
   /// Hidden vertex: empty.
   VertexData<std::vector<Point2>> cells;
-  VertexData<double> cell_areas;    ///< signed shoelace area A_i of cells[i]
+  VertexData<double> cell_areas;  ///< signed shoelace area A_i of cells[i]
   std::vector<SegmentTuple> segments;
 };
 

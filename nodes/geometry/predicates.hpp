@@ -14,7 +14,7 @@ int orientation(const Point2& a, const Point2& b, const Point2& c);
 /// power circle of (a, wa), (b, wb), (c, wc), i.e. the lifted point d~ lies below the plane
 /// through a~, b~, c~ (Phi = (|p|^2 - w) / 2); 0 on it; -1 outside. An edge ab between
 /// faces (a, b, c) and (b, a, d) is locally regular (*1_ab >= 0, Eq. 4) iff this is <= 0.
-int power_side(const Point2& a, double wa, const Point2& b, double wb, const Point2& c,
-               double wc, const Point2& d, double wd);
+int power_side(const Point2& a, double wa, const Point2& b, double wb, const Point2& c, double wc,
+               const Point2& d, double wd);
 
 }  // namespace vaultgraph::geometry

@@ -15,7 +15,9 @@ std::uint64_t key(int u, int v) {  // directed
   return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(u)) << 32) |
          static_cast<std::uint32_t>(v);
 }
-std::uint64_t ukey(int u, int v) { return u < v ? key(u, v) : key(v, u); }
+std::uint64_t ukey(int u, int v) {
+  return u < v ? key(u, v) : key(v, u);
+}
 
 class FlipMesh {
  public:
@@ -36,9 +38,11 @@ class FlipMesh {
                               std::to_string(v) + ") appears in two faces");
       }
     }
-    for (const auto& e : fixed) fixed_.insert(ukey(e[0], e[1]));
+    for (const auto& e : fixed)
+      fixed_.insert(ukey(e[0], e[1]));
     // the star of every vertex, for hidden-vertex removal and boundary tests
-    for (int f = 0; f < static_cast<int>(faces_.size()); ++f) queue_all_edges(f);
+    for (int f = 0; f < static_cast<int>(faces_.size()); ++f)
+      queue_all_edges(f);
   }
 
   /// Runs Steps 1-3. Returns the number of flips.
@@ -72,7 +76,8 @@ class FlipMesh {
     for (std::size_t f = 0; f < faces_.size(); ++f) {
       if (!alive_[f]) continue;
       r.faces.push_back(faces_[f]);
-      for (int v : faces_[f]) used[v] = 1;
+      for (int v : faces_[f])
+        used[v] = 1;
     }
     r.faces = canonical_faces(std::move(r.faces));
     for (std::size_t i = 0; i < p_.size(); ++i)
@@ -97,7 +102,8 @@ class FlipMesh {
     if (queued_.insert(k).second) queue_.push_back(k);
   }
   void queue_all_edges(int f) {
-    for (int k = 0; k < 3; ++k) queue_edge(faces_[f][k], faces_[f][(k + 1) % 3]);
+    for (int k = 0; k < 3; ++k)
+      queue_edge(faces_[f][k], faces_[f][(k + 1) % 3]);
   }
   // Non-regular: the edge is interior, not fixed, and d is strictly inside the power circle
   // of (a, b, c) (*1_ab < 0, Eq. 4). Sets f1 = (a, b, c), f2 = (b, a, d).
@@ -141,7 +147,8 @@ class FlipMesh {
     int f = start;
     do {
       Face F = faces_[f];
-      while (F[0] != v) std::rotate(F.begin(), F.begin() + 1, F.end());
+      while (F[0] != v)
+        std::rotate(F.begin(), F.begin() + 1, F.end());
       poly.push_back(F[1]);
       f = face_of(v, F[2]);
       if (f < 0) return {};  // boundary vertex
@@ -175,9 +182,11 @@ class FlipMesh {
       if (alive_[f] && (faces_[f][0] == v || faces_[f][1] == v || faces_[f][2] == v)) start = f;
     const std::vector<int> poly = link_from(v, start);
     std::vector<int> star;
-    for (std::size_t k = 0; k < poly.size(); ++k) star.push_back(face_of(v, poly[k]));
+    for (std::size_t k = 0; k < poly.size(); ++k)
+      star.push_back(face_of(v, poly[k]));
     for (int f : star) {
-      for (int k = 0; k < 3; ++k) half_.erase(key(faces_[f][k], faces_[f][(k + 1) % 3]));
+      for (int k = 0; k < 3; ++k)
+        half_.erase(key(faces_[f][k], faces_[f][(k + 1) % 3]));
       alive_[f] = 0;
     }
     // ear clipping of the (star-shaped, simple) link polygon; reuse the freed face slots

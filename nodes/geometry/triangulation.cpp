@@ -34,18 +34,20 @@ std::vector<Edge> loop_edges(const PointSet& ps) {
 void finish(Triangulation& t, const PointSet& ps) {
   if (t.faces.empty()) throw GeometryError("triangulation has no faces (every vertex hidden)");
   std::vector<char> hidden(t.points.size(), 0);
-  for (int v : t.hidden) hidden[v] = 1;
+  for (int v : t.hidden)
+    hidden[v] = 1;
   // loops: the boundary of the final mesh, outer loop (largest CCW area) first
-  const MeshTopology topo = build_topology(static_cast<int>(t.points.size()), t.faces);
-  auto loops = boundary_loops(topo);
+  auto loops = boundary_loops(static_cast<int>(t.points.size()), t.faces);
   std::vector<double> area;
   for (const auto& L : loops) {
     std::vector<Point2> q;
-    for (int v : L) q.push_back(t.points[v]);
+    for (int v : L)
+      q.push_back(t.points[v]);
     area.push_back(signed_area(q));
   }
   std::vector<int> order(loops.size());
-  for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
+  for (std::size_t k = 0; k < order.size(); ++k)
+    order[k] = static_cast<int>(k);
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return area[a] > area[b]; });
   for (int k : order) {
     auto L = loops[k];

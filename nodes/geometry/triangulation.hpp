@@ -21,16 +21,16 @@ namespace vaultgraph::geometry {
 enum class TriangulationMethod { cgal_regular, constrained_delaunay_flips, given_mesh_flips };
 
 struct Triangulation {
-  VertexData<Point2> points;       ///< all sites, hidden ones included (indices are stable)
-  VertexData<double> weights;      ///< w_i, power distance |x - p_i|^2 - w_i
-  std::vector<Face> faces;         ///< CCW; each rotated to start at its smallest index;
-                                   ///< sorted: the output is canonical and deterministic
-  std::vector<int> hidden;         ///< sorted indices of vertices in no face
+  VertexData<Point2> points;            ///< all sites, hidden ones included (indices are stable)
+  VertexData<double> weights;           ///< w_i, power distance |x - p_i|^2 - w_i
+  std::vector<Face> faces;              ///< CCW; each rotated to start at its smallest index;
+                                        ///< sorted: the output is canonical and deterministic
+  std::vector<int> hidden;              ///< sorted indices of vertices in no face
   std::vector<std::vector<int>> loops;  ///< boundary loops (outer CCW, holes CW), hidden
                                         ///< vertices dropped
   VertexData<bool> supported;
   VertexData<double> support_z;
-  int flips = 0;                   ///< edge flips performed (0 for the CGAL path)
+  int flips = 0;  ///< edge flips performed (0 for the CGAL path)
   /// Edges still not locally regular at the end (their concave corner is a boundary vertex
   /// that may not be hidden); empty for a regular triangulation.
   std::vector<Edge> nonregular;

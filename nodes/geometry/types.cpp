@@ -11,7 +11,9 @@ struct Uniform01::Impl {
 };
 
 Uniform01::Uniform01(std::uint64_t seed) : impl_(new Impl{std::mt19937_64(seed)}) {}
-Uniform01::~Uniform01() { delete impl_; }
+Uniform01::~Uniform01() {
+  delete impl_;
+}
 
 double Uniform01::operator()() {
   // top 53 bits -> [0, 1) exactly representable, no rounding up to 1.

@@ -24,7 +24,8 @@ VertexData<double> constant_weights(std::size_t n, double value) {
 VertexData<double> random_weights(std::size_t n, double lo, double hi, std::uint64_t seed) {
   Uniform01 rng(seed);
   VertexData<double> w(n);
-  for (auto& x : w) x = rng(lo, hi);
+  for (auto& x : w)
+    x = rng(lo, hi);
   return w;
 }
 
@@ -34,18 +35,20 @@ VertexData<double> expression_weights(const VertexData<Point2>& p, const Express
 
 VertexData<double> stress_potential_weights(const VertexData<Point2>& p, const Expression& phi) {
   VertexData<double> w = evaluate(phi, p);
-  for (std::size_t i = 0; i < p.size(); ++i) w[i] = p[i].squaredNorm() - 2.0 * w[i];  // Eq. 10
+  for (std::size_t i = 0; i < p.size(); ++i)
+    w[i] = p[i].squaredNorm() - 2.0 * w[i];  // Eq. 10
   return w;
 }
 
 VertexData<double> lifted_heights(const VertexData<Point2>& p, const VertexData<double>& w) {
   VertexData<double> phi(p.size());
-  for (std::size_t i = 0; i < p.size(); ++i) phi[i] = 0.5 * (p[i].squaredNorm() - w[i]);  // Eq. 9
+  for (std::size_t i = 0; i < p.size(); ++i)
+    phi[i] = 0.5 * (p[i].squaredNorm() - w[i]);  // Eq. 9
   return phi;
 }
 
-VertexData<double> gaussian_bump(const VertexData<Point2>& p, VertexData<double> w,
-                                 const Point2& c, double dw, double sigma) {
+VertexData<double> gaussian_bump(const VertexData<Point2>& p, VertexData<double> w, const Point2& c,
+                                 double dw, double sigma) {
   if (!(sigma > 0)) throw GeometryError("gaussian bump: sigma must be > 0");
   for (std::size_t i = 0; i < p.size(); ++i)
     w[i] += dw * std::exp(-(p[i] - c).squaredNorm() / sigma);
@@ -69,8 +72,7 @@ VertexData<double> feature_offset(const VertexData<Point2>& p, VertexData<double
 }
 
 VertexData<double> segment_weights(const VertexData<Point2>& p, VertexData<double> w,
-                                   const std::vector<int>& vertices, double a, double b,
-                                   double h) {
+                                   const std::vector<int>& vertices, double a, double b, double h) {
   for (int v : vertices) {
     if (v < 0 || v >= static_cast<int>(p.size()))
       throw GeometryError("segment vertex " + std::to_string(v) + " out of range");

@@ -38,7 +38,6 @@ VertexData<double> feature_offset(const VertexData<Point2>& p, VertexData<double
 /// the plane z = a x + b y + h:  w_i = |p_i|^2 - 2 (a x_i + b y_i + h). The power cells of
 /// the segment then close at the common dual vertex (a, b).
 VertexData<double> segment_weights(const VertexData<Point2>& p, VertexData<double> w,
-                                   const std::vector<int>& vertices, double a, double b,
-                                   double h);
+                                   const std::vector<int>& vertices, double a, double b, double h);
 
 }  // namespace vaultgraph::geometry

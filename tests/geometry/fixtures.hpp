@@ -42,7 +42,8 @@ inline std::vector<int> interior_vertices(const PowerDiagram& d) {
 
 inline std::vector<bool> interior_edges(const PowerDiagram& d) {
   std::vector<bool> in(d.topology.num_edges());
-  for (int e = 0; e < d.topology.num_edges(); ++e) in[e] = !d.topology.is_boundary_edge(e);
+  for (int e = 0; e < d.topology.num_edges(); ++e)
+    in[e] = !d.topology.is_boundary_edge(e);
   return in;
 }
 

@@ -42,7 +42,8 @@ TEST_CASE("invariant 1: Eq. 4 and Eq. 5 agree to 1e-9 on every interior edge, ra
     const auto p = run(ps, random_scaled_weights(ps, 1.0 / 14, 0.7, seed));
     const auto r5 = hodge_star_cotan(p.d);
     double scale = 0;
-    for (double x : p.r) scale = std::max(scale, std::abs(x));
+    for (double x : p.r)
+      scale = std::max(scale, std::abs(x));
     for (int e = 0; e < p.d.topology.num_edges(); ++e) {
       if (p.d.topology.is_boundary_edge(e)) continue;
       REQUIRE(std::abs(p.r[e] - r5[e]) <= 1e-9 * std::max(std::abs(p.r[e]), scale * 1e-3));
@@ -66,9 +67,10 @@ TEST_CASE("invariant 2: horizontal equilibrium sum_j r_ij (p_j - p_i) = 0 at int
   }
 }
 
-TEST_CASE("invariant 3: sum_j r_ij (Phi_j - Phi_i) = 2 A_i, and loads c A_i reproduce "
-          "z = -(c/2) Phi + affine",
-          "[geometry][invariant3]") {
+TEST_CASE(
+    "invariant 3: sum_j r_ij (Phi_j - Phi_i) = 2 A_i, and loads c A_i reproduce "
+    "z = -(c/2) Phi + affine",
+    "[geometry][invariant3]") {
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
     const PointSet ps0 = jittered_square(13, seed);
     const auto w = random_scaled_weights(ps0, 1.0 / 12, 0.7, seed + 50);
@@ -76,7 +78,8 @@ TEST_CASE("invariant 3: sum_j r_ij (Phi_j - Phi_i) = 2 A_i, and loads c A_i repr
     PointSet ps = ps0;
     const double c = 2.5;
     auto affine = [](const Point2& q) { return 0.3 * q.x() - 1.1 * q.y() + 0.7; };
-    for (int i = 0; i < ps.size(); ++i) ps.support_z[i] = -(c / 2) * phi[i] + affine(ps.points[i]);
+    for (int i = 0; i < ps.size(); ++i)
+      ps.support_z[i] = -(c / 2) * phi[i] + affine(ps.points[i]);
     const auto p = run(ps, w);
     for (int i : interior_vertices(p.d)) {
       const double lhs = star_sum(p.d, p.r, i, phi);
@@ -103,13 +106,15 @@ TEST_CASE("invariant 4: w_i + 2 a.p_i + k translates the power diagram by -a, r 
     const Point2 a(0.37, -0.21);
     const double k = 3.3;
     VertexData<double> w2 = w;
-    for (int i = 0; i < ps.size(); ++i) w2[i] += 2 * a.dot(ps.points[i]) + k;
+    for (int i = 0; i < ps.size(); ++i)
+      w2[i] += 2 * a.dot(ps.points[i]) + k;
     const auto p1 = run(ps, w), p2 = run(ps, w2);
     REQUIRE(p1.t.faces == p2.t.faces);
     REQUIRE(p1.t.hidden == p2.t.hidden);
     for (std::size_t f = 0; f < p1.d.circumcenters.size(); ++f)
       REQUIRE((p2.d.circumcenters[f] - (p1.d.circumcenters[f] - a)).norm() < 1e-9);
-    for (std::size_t e = 0; e < p1.r.size(); ++e) REQUIRE(p2.r[e] == Approx(p1.r[e]).margin(1e-9));
+    for (std::size_t e = 0; e < p1.r.size(); ++e)
+      REQUIRE(p2.r[e] == Approx(p1.r[e]).margin(1e-9));
   }
 }
 
@@ -128,7 +133,8 @@ TEST_CASE("invariant 6 (Fig. 8): max |z - s| falls as O(h^2) under refinement",
     const auto p = run(ps, constant_weights(ps.size(), 0.0));
     const ThrustNetwork net = solve_heights(p.d, p.r, loads_per_cell_area(p.d, 3.0));
     double e = 0;
-    for (int i = 0; i < ps.size(); ++i) e = std::max(e, std::abs(net.vertices[i].z() - s(ps.points[i])));
+    for (int i = 0; i < ps.size(); ++i)
+      e = std::max(e, std::abs(net.vertices[i].z() - s(ps.points[i])));
     err.push_back(e);
     hs.push_back(2.0 / (n - 1));
   }
@@ -143,9 +149,10 @@ TEST_CASE("invariant 6 (Fig. 8): max |z - s| falls as O(h^2) under refinement",
   REQUIRE(err.back() < 1e-3);
 }
 
-TEST_CASE("segments: cells along an unsupported concave segment close at their common dual "
-          "vertex and are in horizontal equilibrium",
-          "[geometry][segments]") {
+TEST_CASE(
+    "segments: cells along an unsupported concave segment close at their common dual "
+    "vertex and are in horizontal equilibrium",
+    "[geometry][segments]") {
   // Square with the top edge replaced by an arc of the circle centred at c = (0.5, 2)
   // (concave from the domain). With w_i = |p_i - c|^2 - R^2 on the arc (segment tuple
   // (a, b) = c) the bisectors of the arc edges meet at c.
@@ -196,22 +203,26 @@ TEST_CASE("segments: cells along an unsupported concave segment close at their c
   // lifted points on the plane z = a x + b y + h
   const auto phi = lifted_heights(p.t.points, w);
   for (int v : st.vertices)
-    REQUIRE(phi[v] == Approx(st.a * p.t.points[v].x() + st.b * p.t.points[v].y() + st.h).margin(1e-12));
+    REQUIRE(phi[v] ==
+            Approx(st.a * p.t.points[v].x() + st.b * p.t.points[v].y() + st.h).margin(1e-12));
   for (int v : arc_vertices) {
     // cell closes at c_k: last corner is c_k, and the boundary dual edges end there
     REQUIRE((p.d.cells[v].back() - ck).norm() < 1e-12);
     // horizontal equilibrium through interior and boundary edges
     const Point2 s = star_sum(p.d, p.r, v, p.t.points);
     double mag = 0;
-    for (int e : p.d.topology.vertex_edges[v]) mag += std::abs(p.r[e]);
+    for (int e : p.d.topology.vertex_edges[v])
+      mag += std::abs(p.r[e]);
     REQUIRE(s.norm() <= 1e-10 * mag);
     // Eq. 7 also holds on the closed boundary cell
     REQUIRE(star_sum(p.d, p.r, v, phi) == Approx(2 * p.d.cell_areas[v]).epsilon(1e-8));
-    for (int e : p.d.topology.vertex_edges[v]) REQUIRE(p.r[e] >= -1e-12);
+    for (int e : p.d.topology.vertex_edges[v])
+      REQUIRE(p.r[e] >= -1e-12);
   }
   // the hanging edge is solved for with loads and stands above the supports
   const ThrustNetwork net = solve_heights(p.d, p.r, loads_per_cell_area(p.d, 1.0));
-  for (int v : arc_vertices) REQUIRE(net.vertices[v].z() > 0);
+  for (int v : arc_vertices)
+    REQUIRE(net.vertices[v].z() > 0);
   REQUIRE(net.residual_max < 1e-12);
 }
 
@@ -221,8 +232,8 @@ TEST_CASE("boundary conditions: an unsupported convex boundary vertex is an erro
   const int v = ps.loops[0][2];
   ps.supported[v] = false;
   const Triangulation t = regular_triangulation(ps, constant_weights(ps.size(), 0.0));
-  REQUIRE_THROWS_WITH(power_dual(t), Contains("boundary vertex " + std::to_string(v)) &&
-                                         Contains("convex"));
+  REQUIRE_THROWS_WITH(power_dual(t),
+                      Contains("boundary vertex " + std::to_string(v)) && Contains("convex"));
 }
 
 TEST_CASE("height solve: reactions balance the loads and residual is round-off", "[geometry]") {
@@ -230,11 +241,13 @@ TEST_CASE("height solve: reactions balance the loads and residual is round-off",
   const auto p = run(ps, random_scaled_weights(ps, 1.0 / 11, 0.5, 3));
   const ThrustNetwork net = solve_heights(p.d, p.r, loads_per_cell_area(p.d, 1.0));
   double load = 0, react = 0;
-  for (int i = 0; i < ps.size(); ++i) load += net.loads[i], react += net.reactions[i];
+  for (int i = 0; i < ps.size(); ++i)
+    load += net.loads[i], react += net.reactions[i];
   REQUIRE(react == Approx(load).epsilon(1e-10));
   REQUIRE(net.residual_max < 1e-12);
   // positive loads: the vault stands above its supports (z = 0)
-  for (int i : interior_vertices(p.d)) REQUIRE(net.vertices[i].z() > 0);
+  for (int i : interior_vertices(p.d))
+    REQUIRE(net.vertices[i].z() > 0);
 }
 
 TEST_CASE("height solve: a free vertex with no path to a support is an error naming it",
@@ -243,32 +256,34 @@ TEST_CASE("height solve: a free vertex with no path to a support is an error nam
   const auto p = run(ps, constant_weights(ps.size(), 0.0));
   const int v = interior_vertices(p.d).front();
   EdgeData<double> r = p.r;
-  for (int e : p.d.topology.vertex_edges[v]) r[e] = 0.0;
+  for (int e : p.d.topology.vertex_edges[v])
+    r[e] = 0.0;
   REQUIRE_THROWS_WITH(solve_heights(p.d, r, loads_per_cell_area(p.d, 1.0)),
                       Contains("free vertex " + std::to_string(v)) && Contains("no path"));
   r = p.r;
   r[0] = std::nan("");
-  REQUIRE_THROWS_WITH(solve_heights(p.d, r, loads_per_cell_area(p.d, 1.0)),
-                      Contains("edge 0"));
+  REQUIRE_THROWS_WITH(solve_heights(p.d, r, loads_per_cell_area(p.d, 1.0)), Contains("edge 0"));
 }
 
-TEST_CASE("height solve: the solver reuses its analysis and matches a fresh solve",
-          "[geometry]") {
+TEST_CASE("height solve: the solver reuses its analysis and matches a fresh solve", "[geometry]") {
   const PointSet ps = jittered_square(10, 5);
   const auto p = run(ps, constant_weights(ps.size(), 0.0));
   VertexData<bool> fixed(ps.size());
-  for (int i = 0; i < ps.size(); ++i) fixed[i] = ps.supported[i];
+  for (int i = 0; i < ps.size(); ++i)
+    fixed[i] = ps.supported[i];
   HeightSolver solver(p.d.topology, fixed);
   REQUIRE(solver.same_pattern(p.d.topology, fixed));
   const auto F = loads_per_cell_area(p.d, 1.0);
   const VertexData<double> z0(ps.size(), 0.0);
   for (double scale : {1.0, 2.0}) {
     EdgeData<double> r = p.r;
-    for (auto& x : r) x *= scale;
+    for (auto& x : r)
+      x *= scale;
     solver.factorize(r);
     const auto z = solver.solve(F, z0);
     const auto net = solve_heights(p.d, r, F);
-    for (int i = 0; i < ps.size(); ++i) REQUIRE(z[i] == Approx(net.vertices[i].z()).margin(1e-14));
+    for (int i = 0; i < ps.size(); ++i)
+      REQUIRE(z[i] == Approx(net.vertices[i].z()).margin(1e-14));
   }
 }
 
@@ -284,7 +299,8 @@ TEST_CASE("self-weight: the fixed-point iteration converges to loads t rho A3(z)
   REQUIRE(net.iterations > 1);
   REQUIRE(net.iterations < o.max_iterations);
   VertexData<double> z(ps.size());
-  for (int i = 0; i < ps.size(); ++i) z[i] = net.vertices[i].z();
+  for (int i = 0; i < ps.size(); ++i)
+    z[i] = net.vertices[i].z();
   const auto A3 = tributary_areas_3d(p.d, z);
   for (int i : interior_vertices(p.d))
     REQUIRE(net.loads[i] == Approx(o.thickness * o.density * A3[i]).epsilon(1e-9));

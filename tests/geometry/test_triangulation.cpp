@@ -16,9 +16,10 @@ static std::vector<Edge> hull_edges(const PointSet& ps) {
   return e;
 }
 
-TEST_CASE("triangulation: flips from constrained Delaunay equal CGAL regular (same faces, "
-          "same hidden) on convex domains",
-          "[geometry][invariant5]") {
+TEST_CASE(
+    "triangulation: flips from constrained Delaunay equal CGAL regular (same faces, "
+    "same hidden) on convex domains",
+    "[geometry][invariant5]") {
   int total_hidden = 0, total_flips = 0;
   for (std::uint64_t seed = 1; seed <= 8; ++seed) {
     const int n = 14;
@@ -79,7 +80,8 @@ TEST_CASE("triangulation: hidden vertices are reported and in no face", "[geomet
   const Triangulation t = regular_triangulation(ps, w);
   REQUIRE(t.hidden == std::vector<int>{victim});
   for (const auto& f : t.faces)
-    for (int v : f) REQUIRE(v != victim);
+    for (int v : f)
+      REQUIRE(v != victim);
 }
 
 TEST_CASE("triangulation: *1 >= 0 on every interior edge after flips on an L-shaped domain",

@@ -1,0 +1,5 @@
+# Pipeline benchmark: PointSet -> Weights -> RegularTriangulate -> PowerDual -> ForceDensity ->
+# HeightSolve on jittered grids, with bare CGAL and bare Eigen baselines in the same binary.
+add_executable(bench_pipeline main.cpp)
+target_link_libraries(bench_pipeline PRIVATE vaultgraph_geometry)
+vaultgraph_warnings(bench_pipeline)

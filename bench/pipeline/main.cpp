@@ -1,0 +1,104 @@
+// Pipeline benchmark (issue 3): n jittered-grid points on [0,1]^2, weights from
+// Phi = x^2 + 5y^2 + xy (Eq. 10; nothing hidden), boundary supported at z = 0, loads A_i.
+// Prints per-stage wall time and the bare baselines: CGAL Regular_triangulation_2 insertion
+// of the same weighted points, and one Eigen SimplicialLDLT (analyze + factorize + solve) of
+// the same height system.
+// Usage: bench_pipeline [n ...]   (default 1000 10000 100000)
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Regular_triangulation_2.h>
+
+#include <Eigen/Sparse>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+#include "geometry/expression.hpp"
+#include "geometry/height_solve.hpp"
+#include "geometry/hodge_star.hpp"
+#include "geometry/point_set.hpp"
+#include "geometry/power_diagram.hpp"
+#include "geometry/triangulation.hpp"
+#include "geometry/weights.hpp"
+
+using namespace vaultgraph::geometry;
+using Clock = std::chrono::steady_clock;
+
+static double since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+int main(int argc, char** argv) {
+  std::vector<long> sizes;
+  for (int a = 1; a < argc; ++a)
+    sizes.push_back(std::atol(argv[a]));
+  if (sizes.empty()) sizes = {1000, 10000, 100000};
+  std::printf("%9s %8s %8s %8s %8s %8s %8s %8s | %9s %9s\n", "n", "points", "weights", "triang",
+              "dual", "hodge", "solve", "total", "bareCGAL", "bareLDLT");
+  for (long n : sizes) {
+    const int side = static_cast<int>(std::lround(std::sqrt(static_cast<double>(n))));
+    auto t0 = Clock::now(), t = t0;
+    LayoutParams lp;
+    lp.layout = Layout::jittered_grid;
+    lp.nx = lp.ny = side;
+    lp.seed = 1;
+    const PointSet ps = make_point_set(Domain::rectangle(0, 0, 1, 1), lp);
+    const double t_points = since(t);
+    t = Clock::now();
+    const auto w = stress_potential_weights(ps.points, Expression("x^2 + 5*y^2 + x*y"));
+    const double t_weights = since(t);
+    t = Clock::now();
+    const Triangulation tri = regular_triangulation(ps, w);
+    const double t_tri = since(t);
+    t = Clock::now();
+    const PowerDiagram d = power_dual(tri);
+    const double t_dual = since(t);
+    t = Clock::now();
+    const auto r = hodge_star(d);
+    const double t_hodge = since(t);
+    t = Clock::now();
+    const ThrustNetwork net = solve_heights(d, r, loads_per_cell_area(d, 1.0));
+    const double t_solve = since(t);
+    const double total = since(t0);
+
+    // bare CGAL: insertion of the same weighted points
+    using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+    using RT = CGAL::Regular_triangulation_2<K>;
+    std::vector<RT::Weighted_point> wp;
+    wp.reserve(ps.points.size());
+    for (int i = 0; i < ps.size(); ++i)
+      wp.emplace_back(RT::Bare_point(ps.points[i].x(), ps.points[i].y()), w[i]);
+    t = Clock::now();
+    RT rt;
+    rt.insert(wp.begin(), wp.end());
+    const double t_cgal = since(t);
+
+    // bare LDLT of the same system (matrix assembly excluded)
+    std::vector<int> slot(ps.size(), -1);
+    int m = 0;
+    for (int i = 0; i < ps.size(); ++i)
+      if (!ps.supported[i]) slot[i] = m++;
+    std::vector<Eigen::Triplet<double>> trip;
+    Eigen::VectorXd b = Eigen::VectorXd::Ones(m);
+    for (int e = 0; e < d.topology.num_edges(); ++e) {
+      const int a = slot[d.topology.edges[e][0]], c = slot[d.topology.edges[e][1]];
+      if (a >= 0) trip.emplace_back(a, a, r[e]);
+      if (c >= 0) trip.emplace_back(c, c, r[e]);
+      if (a >= 0 && c >= 0) trip.emplace_back(a, c, -r[e]), trip.emplace_back(c, a, -r[e]);
+    }
+    Eigen::SparseMatrix<double> A(m, m);
+    A.setFromTriplets(trip.begin(), trip.end());
+    t = Clock::now();
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(A);
+    const Eigen::VectorXd x = ldlt.solve(b);
+    const double t_ldlt = since(t);
+
+    std::printf(
+        "%9d %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f | %9.3f %9.3f   hidden %zu "
+        "res %.1e x0 %.3g\n",
+        ps.size(), t_points, t_weights, t_tri, t_dual, t_hodge, t_solve, total, t_cgal, t_ldlt,
+        tri.hidden.size(), net.residual_max, x.size() ? x(0) : 0.0);
+  }
+  return 0;
+}
