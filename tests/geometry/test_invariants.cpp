@@ -306,3 +306,76 @@ TEST_CASE("self-weight: the fixed-point iteration converges to loads t rho A3(z)
     REQUIRE(net.loads[i] == Approx(o.thickness * o.density * A3[i]).epsilon(1e-9));
   REQUIRE(net.residual_max < 1e-12);
 }
+
+TEST_CASE(
+    "segments: an unsupported circular hole has a single cyclic segment tuple and its "
+    "vertices are in horizontal equilibrium",
+    "[geometry][segments]") {
+  const Point2 c(1.5, 1.5);
+  const double R = 0.5;
+  Domain dom = Domain::rectangle(0, 0, 3, 3);
+  std::vector<Point2> hole;
+  for (int k = 0; k < 16; ++k)
+    hole.push_back(c + R * Point2(std::cos(2 * M_PI * k / 16), std::sin(2 * M_PI * k / 16)));
+  dom.holes.push_back(hole);
+  LayoutParams lp;
+  lp.layout = Layout::jittered_grid;
+  lp.nx = lp.ny = 19;
+  lp.seed = 2;
+  lp.boundary_spacing = 0.2;  // > hole chord (0.195): only the 16 corners on the hole
+  PointSet ps = make_point_set(dom, lp);
+  REQUIRE(ps.loops[1].size() == 16);
+  for (int v : ps.loops[1])
+    ps.supported[v] = false;
+  // random interior weights; the hole's weights from the tuple (a, b) = centre
+  auto w = random_weights(ps.size(), 0.0, 1e-4, 3);
+  w = segment_weights(ps.points, w, ps.loops[1], c.x(), c.y(), 0.5 * (R * R - c.squaredNorm()));
+  const auto q = run(ps, w);
+  REQUIRE(q.d.segments.size() == 1);
+  REQUIRE(q.d.segments[0].cyclic);
+  REQUIRE(q.d.segments[0].a == Approx(c.x()));
+  REQUIRE(q.d.segments[0].b == Approx(c.y()));
+  for (int v : ps.loops[1]) {
+    const Point2 s = star_sum(q.d, q.r, v, q.t.points);
+    double mag = 0;
+    for (int e : q.d.topology.vertex_edges[v])
+      mag += std::abs(q.r[e]);
+    REQUIRE(s.norm() <= 1e-10 * mag);
+  }
+  const ThrustNetwork net = solve_heights(q.d, q.r, loads_per_cell_area(q.d, 1.0));
+  REQUIRE(net.residual_max < 1e-12);
+}
+
+TEST_CASE("segments: weights that do not close a segment are an error naming a vertex",
+          "[geometry][segments]") {
+  const Point2 c(1.5, 1.5);
+  Domain dom = Domain::rectangle(0, 0, 3, 3);
+  std::vector<Point2> hole;
+  for (int k = 0; k < 12; ++k)
+    hole.push_back(c + 0.5 * Point2(std::cos(2 * M_PI * k / 12), std::sin(2 * M_PI * k / 12)));
+  dom.holes.push_back(hole);
+  LayoutParams lp;
+  lp.nx = lp.ny = 13;
+  lp.boundary_spacing = 0.3;
+  PointSet ps = make_point_set(dom, lp);
+  for (int v : ps.loops[1])
+    ps.supported[v] = false;
+  auto w = constant_weights(ps.size(), 0.0);
+  w[ps.loops[1][3]] = 0.01;
+  const Triangulation t = regular_triangulation(ps, w);
+  REQUIRE_THROWS_WITH(power_dual(t), Contains("do not meet") && Contains("vertex"));
+}
+
+TEST_CASE("height solve: hidden vertices are excluded from the network", "[geometry]") {
+  const PointSet ps = jittered_square(8, 3);
+  auto w = constant_weights(ps.size(), 0.0);
+  const int victim = interior_vertices(run(ps, w).d).front();
+  w[victim] = -1.0;
+  const auto p = run(ps, w);
+  REQUIRE(p.t.hidden == std::vector<int>{victim});
+  const ThrustNetwork net = solve_heights(p.d, p.r, loads_per_cell_area(p.d, 1.0));
+  REQUIRE(net.hidden[victim]);
+  REQUIRE(net.loads[victim] == 0.0);
+  for (const auto& e : net.edges)
+    REQUIRE((e[0] != victim && e[1] != victim));
+}
