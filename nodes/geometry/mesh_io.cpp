@@ -5,6 +5,7 @@
 // clang-format off
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#include <OpenMesh/Core/System/omstream.hh>
 // clang-format on
 
 #include "geometry/mesh_io.hpp"
@@ -24,7 +25,12 @@ namespace vaultgraph::geometry {
 
 using OMesh = OpenMesh::TriMesh_ArrayKernelT<OpenMesh::DefaultTraitsDouble>;
 
+// OpenMesh's readers and writers chat on omlog() ("[OBJWriter] : write file"); the library
+// returns strings and must stay silent. Errors still go to omerr().
+static void quiet_openmesh() { omlog().disable(); }
+
 std::string write_obj(const VertexData<Point3>& v, const std::vector<Face>& faces) {
+  quiet_openmesh();
   OMesh m;
   std::vector<OMesh::VertexHandle> vh;
   vh.reserve(v.size());
@@ -172,6 +178,7 @@ static MeshData from_openmesh(OMesh& m, const std::string& what) {
 }
 
 MeshData read_mesh(const std::string& path) {
+  quiet_openmesh();
   OMesh m;
   OpenMesh::IO::Options opt;
   if (!OpenMesh::IO::read_mesh(m, path, opt))
@@ -180,6 +187,7 @@ MeshData read_mesh(const std::string& path) {
 }
 
 MeshData read_mesh_text(const std::string& text, const std::string& ext) {
+  quiet_openmesh();
   OMesh m;
   OpenMesh::IO::Options opt;
   std::istringstream is(text);
