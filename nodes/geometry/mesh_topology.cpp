@@ -37,13 +37,15 @@ MeshTopology build_topology(int nv, const std::vector<Face>& faces) {
     std::size_t m = k + 1;
     while (m < h.size() && h[m].lo == h[k].lo && h[m].hi == h[k].hi)
       ++m;
-    const std::string name = "(" + std::to_string(h[k].lo) + ", " + std::to_string(h[k].hi) + ")";
-    if (m - k > 2) throw GeometryError("edge " + name + " has more than two faces");
+    auto name = [&] {
+      return "(" + std::to_string(h[k].lo) + ", " + std::to_string(h[k].hi) + ")";
+    };
+    if (m - k > 2) throw GeometryError("edge " + name() + " has more than two faces");
     std::array<int, 2> ef{-1, -1};
     for (std::size_t q = k; q < m; ++q) {
       int& slot = ef[h[q].forward ? 0 : 1];
       if (slot >= 0)
-        throw GeometryError("edge " + name + ": its two faces have the same orientation");
+        throw GeometryError("edge " + name() + ": its two faces have the same orientation");
       slot = h[q].f;
     }
     t.edges.push_back({h[k].lo, h[k].hi});
@@ -152,19 +154,29 @@ std::vector<std::vector<int>> boundary_loops(const MeshTopology& t) {
 }
 
 std::vector<std::vector<int>> boundary_loops(int nv, const std::vector<Face>& faces) {
-  std::vector<std::uint64_t> half;  // directed u->v as (u << 32 | v)
-  half.reserve(3 * faces.size());
+  // outgoing directed edges u->v per vertex (CSR); u->v is a boundary edge iff v has no v->u
+  std::vector<int> start(nv + 1, 0);
   for (const Face& F : faces)
-    for (int k = 0; k < 3; ++k)
-      half.push_back(static_cast<std::uint64_t>(F[k]) << 32 |
-                     static_cast<std::uint32_t>(F[(k + 1) % 3]));
-  std::sort(half.begin(), half.end());
-  std::vector<int> next(nv, -1);
-  for (std::uint64_t h : half) {
-    const int u = static_cast<int>(h >> 32), v = static_cast<int>(h & 0xffffffffu);
-    const std::uint64_t twin = static_cast<std::uint64_t>(v) << 32 | static_cast<std::uint32_t>(u);
-    if (!std::binary_search(half.begin(), half.end(), twin)) next[u] = v;
+    for (int v : F)
+      ++start[v + 1];
+  for (int i = 0; i < nv; ++i)
+    start[i + 1] += start[i];
+  std::vector<int> out(3 * faces.size());
+  {
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (const Face& F : faces)
+      for (int k = 0; k < 3; ++k)
+        out[fill[F[k]]++] = F[(k + 1) % 3];
   }
+  std::vector<int> next(nv, -1);
+  for (int u = 0; u < nv; ++u)
+    for (int k = start[u]; k < start[u + 1]; ++k) {
+      const int v = out[k];
+      bool twin = false;
+      for (int q = start[v]; q < start[v + 1] && !twin; ++q)
+        twin = out[q] == u;
+      if (!twin) next[u] = v;
+    }
   return loops_from_next(next);
 }
 
