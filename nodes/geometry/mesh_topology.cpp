@@ -1,0 +1,183 @@
+// Mesh connectivity (see mesh_topology.hpp).
+#include "geometry/mesh_topology.hpp"
+
+#include <algorithm>
+
+namespace vaultgraph::geometry {
+
+int MeshTopology::find_edge(int i, int j) const {
+  for (std::size_t k = 0; k < vertex_neighbors[i].size(); ++k)
+    if (vertex_neighbors[i][k] == j) return vertex_edges[i][k];
+  return -1;
+}
+
+MeshTopology build_topology(int nv, const std::vector<Face>& faces) {
+  MeshTopology t;
+  t.num_vertices = nv;
+  t.faces = faces;
+  // Directed half-edges (u, v, face), sorted by undirected key: twins become neighbours.
+  struct Half {
+    int lo, hi, f;
+    bool forward;  // u < v
+  };
+  std::vector<Half> h;
+  h.reserve(3 * faces.size());
+  for (int f = 0; f < static_cast<int>(faces.size()); ++f) {
+    for (int k = 0; k < 3; ++k) {
+      const int u = faces[f][k], v = faces[f][(k + 1) % 3];
+      if (u < 0 || u >= nv || v < 0 || v >= nv || u == v)
+        throw GeometryError("face " + std::to_string(f) + " has an invalid vertex index");
+      h.push_back({std::min(u, v), std::max(u, v), f, u < v});
+    }
+  }
+  std::sort(h.begin(), h.end(), [](const Half& a, const Half& b) {
+    return a.lo < b.lo || (a.lo == b.lo && (a.hi < b.hi || (a.hi == b.hi && a.f < b.f)));
+  });
+  for (std::size_t k = 0; k < h.size();) {
+    std::size_t m = k + 1;
+    while (m < h.size() && h[m].lo == h[k].lo && h[m].hi == h[k].hi)
+      ++m;
+    auto name = [&] {
+      return "(" + std::to_string(h[k].lo) + ", " + std::to_string(h[k].hi) + ")";
+    };
+    if (m - k > 2) throw GeometryError("edge " + name() + " has more than two faces");
+    std::array<int, 2> ef{-1, -1};
+    for (std::size_t q = k; q < m; ++q) {
+      int& slot = ef[h[q].forward ? 0 : 1];
+      if (slot >= 0)
+        throw GeometryError("edge " + name() + ": its two faces have the same orientation");
+      slot = h[q].f;
+    }
+    t.edges.push_back({h[k].lo, h[k].hi});
+    t.edge_faces.push_back(ef);
+    k = m;
+  }
+  // Rings: around i, face (i, a, b) is followed CCW by the face left of i->b.
+  t.vertex_faces.assign(nv, {});
+  t.vertex_neighbors.assign(nv, {});
+  t.vertex_edges.assign(nv, {});
+  t.on_boundary.assign(nv, false);
+  t.isolated.assign(nv, true);
+  // Incident corners in CSR form: for vertex i, entries (a, f, b) of faces rotated to (i, a, b).
+  std::vector<int> start_of(nv + 1, 0);
+  for (const Face& F : faces)
+    for (int v : F)
+      ++start_of[v + 1];
+  for (int i = 0; i < nv; ++i)
+    start_of[i + 1] += start_of[i];
+  struct Corner {
+    int a, f, b;
+  };
+  std::vector<Corner> corner(3 * faces.size());
+  {
+    std::vector<int> fill(start_of.begin(), start_of.end() - 1);
+    for (int f = 0; f < static_cast<int>(faces.size()); ++f)
+      for (int k = 0; k < 3; ++k)
+        corner[fill[faces[f][k]]++] = {faces[f][(k + 1) % 3], f, faces[f][(k + 2) % 3]};
+  }
+  for (int e = 0; e < t.num_edges(); ++e)
+    if (t.is_boundary_edge(e)) t.on_boundary[t.edges[e][0]] = t.on_boundary[t.edges[e][1]] = true;
+
+  // corner of u whose face is left of u->v, or nullptr
+  auto left_of = [&](int u, int v) -> const Corner* {
+    for (int k = start_of[u]; k < start_of[u + 1]; ++k)
+      if (corner[k].a == v) return &corner[k];
+    return nullptr;
+  };
+  for (int i = 0; i < nv; ++i) {
+    const int deg = start_of[i + 1] - start_of[i];
+    if (deg == 0) continue;
+    t.isolated[i] = false;
+    // start: a corner whose edge i-a has no face on its right (boundary), else the first
+    const Corner* first = &corner[start_of[i]];
+    for (int k = start_of[i]; k < start_of[i + 1]; ++k)
+      if (!left_of(corner[k].a, i)) {
+        first = &corner[k];
+        break;
+      }
+    std::vector<int>& ring = t.vertex_faces[i];
+    std::vector<int>& nb = t.vertex_neighbors[i];
+    ring.reserve(deg);
+    nb.reserve(deg + 1);
+    nb.push_back(first->a);
+    for (const Corner* c = first; c;) {
+      ring.push_back(c->f);
+      const Corner* next = left_of(i, c->b);
+      if (next == first) break;
+      nb.push_back(c->b);
+      if (static_cast<int>(ring.size()) > deg)
+        throw GeometryError("vertex " + std::to_string(i) + " is non-manifold");
+      c = next;
+    }
+    if (static_cast<int>(ring.size()) != deg)
+      throw GeometryError("vertex " + std::to_string(i) +
+                          " is non-manifold: its faces form more than one fan");
+    for (int j : nb) {
+      // binary search in sorted edge list
+      const Edge key{std::min(i, j), std::max(i, j)};
+      const auto it = std::lower_bound(t.edges.begin(), t.edges.end(), key);
+      t.vertex_edges[i].push_back(static_cast<int>(it - t.edges.begin()));
+    }
+  }
+  return t;
+}
+
+// Loops from next[u] = v for every boundary edge u->v with the mesh on its left.
+static std::vector<std::vector<int>> loops_from_next(const std::vector<int>& next) {
+  const int nv = static_cast<int>(next.size());
+  std::vector<std::vector<int>> loops;
+  std::vector<char> done(nv, 0);
+  for (int s = 0; s < nv; ++s) {
+    if (next[s] < 0 || done[s]) continue;
+    std::vector<int> loop;
+    for (int v = s; !done[v]; v = next[v]) {
+      done[v] = 1;
+      loop.push_back(v);
+      if (next[v] < 0) break;
+    }
+    loops.push_back(std::move(loop));
+  }
+  return loops;
+}
+
+std::vector<std::vector<int>> boundary_loops(const MeshTopology& t) {
+  std::vector<int> next(t.num_vertices, -1);
+  for (int e = 0; e < t.num_edges(); ++e) {
+    if (!t.is_boundary_edge(e)) continue;
+    const auto [i, j] = t.edges[e];
+    if (t.edge_faces[e][0] >= 0)
+      next[i] = j;
+    else
+      next[j] = i;
+  }
+  return loops_from_next(next);
+}
+
+std::vector<std::vector<int>> boundary_loops(int nv, const std::vector<Face>& faces) {
+  // outgoing directed edges u->v per vertex (CSR); u->v is a boundary edge iff v has no v->u
+  std::vector<int> start(nv + 1, 0);
+  for (const Face& F : faces)
+    for (int v : F)
+      ++start[v + 1];
+  for (int i = 0; i < nv; ++i)
+    start[i + 1] += start[i];
+  std::vector<int> out(3 * faces.size());
+  {
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (const Face& F : faces)
+      for (int k = 0; k < 3; ++k)
+        out[fill[F[k]]++] = F[(k + 1) % 3];
+  }
+  std::vector<int> next(nv, -1);
+  for (int u = 0; u < nv; ++u)
+    for (int k = start[u]; k < start[u + 1]; ++k) {
+      const int v = out[k];
+      bool twin = false;
+      for (int q = start[v]; q < start[v + 1] && !twin; ++q)
+        twin = out[q] == u;
+      if (!twin) next[u] = v;
+    }
+  return loops_from_next(next);
+}
+
+}  // namespace vaultgraph::geometry
