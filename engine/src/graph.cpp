@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <unordered_map>
@@ -93,7 +94,7 @@ struct Graph::Impl {
       RuntimeNode& rn = nodes[i];
       rn.spec = &ns;
       rn.typeHash = hashText(ns.type->name + '\0' + std::to_string(ns.type->version));
-      rn.paramsHash = hashText(ns.params.dump());
+      rn.paramsHash = paramsHash(ns);
       for (const PortSpec& in : ns.type->inputs) {
         auto it = ns.inputs.find(in.name);
         if (it == ns.inputs.end()) {
@@ -112,6 +113,22 @@ struct Graph::Impl {
     stats = std::move(kept);
     for (RuntimeNode& rn : nodes)
       rn.stats = &stats.at(rn.spec->id);
+  }
+
+  /// Hash of the canonical params and of the bytes of every file a Path param names.
+  Hash64 paramsHash(const NodeSpec& ns) const {
+    Hasher h;
+    h.add(ns.params.dump());
+    for (const ParamSpec& ps : ns.type->params) {
+      if (ps.kind != ParamKind::Path) continue;
+      auto it = ns.params.find(ps.name);
+      if (it == ns.params.end()) continue;
+      std::ifstream in(resolveGraphPath(spec.baseDir, it->get<std::string>()), std::ios::binary);
+      std::ostringstream bytes;
+      bytes << in.rdbuf();
+      h.add(ps.name).add(bytes.str());
+    }
+    return h.digest();
   }
 
   void markDirty(int start) {
@@ -220,7 +237,8 @@ struct Graph::Impl {
 
     NodeStats& st = *n.stats;
     ++st.evaluations;
-    ComputeContext ctx(*ns.type, ns.id, ns.params, std::move(inputs), &progress, &cancelFlag);
+    ComputeContext ctx(*ns.type, ns.id, ns.params, std::move(inputs), &progress, &cancelFlag,
+                       spec.baseDir);
     auto t0 = std::chrono::steady_clock::now();
     std::string error;
     try {
@@ -391,6 +409,14 @@ void Graph::setParam(std::string_view address, const nlohmann::json& value) {
   } else {
     std::string why;
     canonical = canonicalParam(*ps, value, why);
+    if (why.empty() && ps->kind == ParamKind::Path) {
+      std::error_code ec;
+      const std::string resolved =
+          resolveGraphPath(impl_->spec.baseDir, canonical.get<std::string>());
+      if (!std::filesystem::is_regular_file(resolved, ec))
+        why = "names a file that does not exist: '" + canonical.get<std::string>() +
+              "' (looked for " + resolved + ")";
+    }
     if (!why.empty())
       throw GraphError({makeDiagnostic("param '" + ps->name + "' " + why, ns.id, pointer)});
   }
@@ -402,7 +428,7 @@ void Graph::setParam(std::string_view address, const nlohmann::json& value) {
     ns.params.erase(ps->name);
   else
     ns.params[ps->name] = canonical;
-  impl_->nodes[i].paramsHash = hashText(ns.params.dump());
+  impl_->nodes[i].paramsHash = impl_->paramsHash(ns);
   impl_->markDirty(i);
 }
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <queue>
@@ -98,6 +99,10 @@ class Validator {
   Validator(const std::string& file, const Registry& registry, LocatedJson source)
       : registry_(registry) {
     spec_.file = file;
+    std::error_code ec;
+    std::filesystem::path dir = std::filesystem::path(file).parent_path();
+    if (file.empty() || file.front() == '<' || dir.empty()) dir = std::filesystem::current_path(ec);
+    spec_.baseDir = dir.string();
     spec_.source = std::move(source);
     diags_ = spec_.source.diagnostics;
   }
@@ -232,6 +237,7 @@ class Validator {
       }
       std::string why;
       json value = canonicalParam(*spec, it.value(), why);
+      if (why.empty() && spec->kind == ParamKind::Path) why = checkPath(value);
       if (!why.empty())
         error(appendPointer(ptr, it.key()), node.id, "param '" + it.key() + "' " + why);
       else
@@ -249,6 +255,15 @@ class Validator {
       }
     }
     return params;
+  }
+
+  std::string checkPath(const json& value) const {
+    const std::string resolved = resolveGraphPath(spec_.baseDir, value.get<std::string>());
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(resolved, ec))
+      return "names a file that does not exist: '" + value.get<std::string>() + "' (looked for " +
+             resolved + ")";
+    return "";
   }
 
   void checkInputs(NodeSpec& node, const json& inputs) {
@@ -473,6 +488,7 @@ json canonicalParam(const ParamSpec& spec, const json& v, std::string& error) {
       out = v;
       break;
     case ParamKind::String:
+    case ParamKind::Path:
       if (!v.is_string()) {
         error = "expects a string, found " + describe(v);
         return {};
@@ -529,6 +545,12 @@ json canonicalParam(const ParamSpec& spec, const json& v, std::string& error) {
     if (!error.empty()) return {};
   }
   return out;
+}
+
+std::string resolveGraphPath(const std::string& baseDir, const std::string& path) {
+  std::filesystem::path p(path);
+  if (p.is_absolute() || baseDir.empty()) return p.lexically_normal().string();
+  return (std::filesystem::path(baseDir) / p).lexically_normal().string();
 }
 
 const NodeSpec* GraphSpec::findNode(std::string_view id) const {

@@ -3,6 +3,8 @@
 
 #include <stdexcept>
 
+#include "vaultgraph/engine/graph_spec.hpp"
+
 namespace vaultgraph {
 
 std::string_view paramKindName(ParamKind kind) {
@@ -21,6 +23,8 @@ std::string_view paramKindName(ParamKind kind) {
       return "number list";
     case ParamKind::Json:
       return "json";
+    case ParamKind::Path:
+      return "path";
   }
   return "?";
 }
@@ -46,14 +50,16 @@ const ParamSpec* NodeType::findParam(std::string_view n) const {
 
 ComputeContext::ComputeContext(const NodeType& type, const std::string& nodeId,
                                const nlohmann::json& params, std::vector<ValuePtr> inputs,
-                               const ProgressHandler* progress, const std::atomic<bool>* cancel)
+                               const ProgressHandler* progress, const std::atomic<bool>* cancel,
+                               const std::string& baseDir)
     : type_(type),
       nodeId_(nodeId),
       params_(params),
       inputs_(std::move(inputs)),
       outputs_(type.outputs.size()),
       progress_(progress),
-      cancel_(cancel) {}
+      cancel_(cancel),
+      baseDir_(baseDir) {}
 
 namespace {
 std::size_t indexOf(const std::vector<PortSpec>& ports, std::string_view name, const NodeType& type,
@@ -103,6 +109,10 @@ bool ComputeContext::flag(std::string_view name) const {
 }
 std::string ComputeContext::string(std::string_view name) const {
   return param(name).get<std::string>();
+}
+
+std::string ComputeContext::path(std::string_view name) const {
+  return resolveGraphPath(baseDir_, string(name));
 }
 
 void ComputeContext::setOutput(std::string_view name, ValuePtr value) {

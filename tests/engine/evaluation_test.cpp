@@ -2,6 +2,8 @@
 // downstream-cone invalidation, early cut-off, cache hits on old keys, the LRU budget,
 // failures that stay local, cancellation, reload, determinism.
 #include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
 
 #include "test_nodes.hpp"
 
@@ -285,4 +287,40 @@ TEST_CASE("evaluator: a 10,000-node chain evaluates without deep recursion", "[e
   CHECK(number(g.evaluate("tail")) == Approx(n - 1));
   g.setParam("n0.value", 1);
   CHECK(number(g.evaluate("tail")) == Approx(n));
+}
+
+TEST_CASE("evaluator: a Path param is relative to the graph file and its bytes are in the key",
+          "[engine]") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "vaultgraph-path-test";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "data");
+  std::ofstream(dir / "data" / "in.txt") << "first";
+  std::ofstream(dir / "g.json") << R"({"vaultgraph": 1, "nodes": {
+      "r": {"type": "ReadFile", "params": {"file": "data/in.txt"}}}, "outputs": {"t": "r.text"}})";
+  Graph g = Graph::fromFile((dir / "g.json").string(), testRegistry());
+  CHECK(g.evaluate("t")->toJson() == "first");
+  std::ofstream(dir / "data" / "in.txt") << "second";
+  g.reload();  // the file's bytes are hashed when loading: a changed file is a new key
+  CHECK(g.evaluate("t")->toJson() == "second");
+  CHECK(evals(g, "r") == 2);
+  std::ofstream(dir / "data" / "in.txt") << "first";
+  g.reload();
+  CHECK(g.evaluate("t")->toJson() == "first");
+  CHECK(evals(g, "r") == 2);  // the old content's key is still cached
+  CHECK_THROWS_WITH(g.setParam("r.file", "data/missing.txt"),
+                    Catch::Contains("names a file that does not exist: 'data/missing.txt'"));
+  std::ofstream(dir / "bad.json") << R"({"vaultgraph": 1, "nodes": {
+      "r": {"type": "ReadFile", "params": {"file": "nope.txt"}}}, "outputs": {"t": "r.text"}})";
+  try {
+    Graph::fromFile((dir / "bad.json").string(), testRegistry());
+    FAIL("a missing file was accepted");
+  } catch (const GraphError& e) {
+    REQUIRE(e.diagnostics().size() == 1);
+    CHECK(e.diagnostics()[0].node == "r");
+    CHECK(e.diagnostics()[0].at.line == 2);
+    CHECK_THAT(e.diagnostics()[0].message,
+               Catch::Contains("param 'file' names a file that does not exist"));
+  }
+  fs::remove_all(dir);
 }

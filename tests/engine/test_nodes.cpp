@@ -2,6 +2,8 @@
 #include "test_nodes.hpp"
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 namespace vaultgraph::test {
@@ -177,12 +179,30 @@ NodeType opaque() {
   return t;
 }
 
+NodeType readFile() {
+  NodeType t;
+  t.name = "ReadFile";
+  t.summary = "The bytes of a file.";
+  t.outputs = {{"text", "String", true, "file content"}};
+  ParamSpec file = param("file", ParamKind::Path, nullptr);
+  file.required = true;
+  t.params = {file};
+  t.compute = [](ComputeContext& ctx) {
+    std::ifstream in(ctx.path("file"), std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    ctx.setOutput("text", makeValue<StringValue>(s.str()));
+  };
+  return t;
+}
+
 }  // namespace
 
 const Registry& testRegistry() {
   static const Registry registry = [] {
     Registry r;
-    for (NodeType t : {source(), add(), floorNode(), split(), fail(), blob(), spin(), opaque()})
+    for (NodeType t :
+         {source(), add(), floorNode(), split(), fail(), blob(), spin(), opaque(), readFile()})
       r.add(std::move(t));
     return r;
   }();

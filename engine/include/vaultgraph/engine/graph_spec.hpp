@@ -40,6 +40,7 @@ struct NodeSpec {
 
 struct GraphSpec {
   std::string file;                        ///< the name used in diagnostics
+  std::string baseDir;                     ///< Path params are relative to it (file's folder)
   std::vector<NodeSpec> nodes;             ///< in a deterministic topological order
   std::map<std::string, PortRef> outputs;  ///< graph output name -> port
   LocatedJson source;                      ///< the parsed file, for locating later errors
@@ -53,6 +54,9 @@ GraphSpec parseGraph(std::string_view text, const std::string& fileName, const R
 
 /// Reads `path` and parses it; an unreadable file is a GraphError too.
 GraphSpec loadGraphFile(const std::string& path, const Registry& registry);
+
+/// `path` resolved against `baseDir` (absolute paths are kept).
+std::string resolveGraphPath(const std::string& baseDir, const std::string& path);
 
 /// Checks one param value against its spec and returns it in canonical form (Number as
 /// double, Integer as int64). Returns "" in `error` on success.

@@ -3,11 +3,11 @@
 // from them, and calls `compute` through one checked entry point (Graph's evaluator), so a
 // compute function never re-checks its inputs' presence or types.
 //
-// Hash contract: a node's cache key is xxhash(type name, version, canonical params, content
-// hashes of its inputs). `compute` may read nothing else: no clock, no unseeded randomness,
-// no environment. A node that reads a file must take the file's bytes into account (e.g.
-// through an input or by hashing them into a param) — or accept that edits to the file are
-// only seen after its params change. Bump `version` whenever the compute changes its results:
+// Hash contract: a node's cache key is xxhash(type name, version, canonical params, the bytes
+// of the files its Path params name, content hashes of its inputs). `compute` may read
+// nothing else: no clock, no unseeded randomness, no environment, and files only through
+// Path params (ComputeContext::path), whose bytes the engine hashes when the graph is loaded,
+// reloaded or the param is set. Bump `version` whenever the compute changes its results:
 // keys do not survive a change of version.
 #pragma once
 
@@ -40,6 +40,8 @@ enum class ParamKind {
   Enum,        ///< one of `choices`
   NumberList,  ///< an array of finite numbers
   Json,        ///< any JSON; `check` validates its structure
+  Path,        ///< a file path, relative to the graph file's folder; the file must exist and
+               ///< its bytes are part of the node's key (edits are seen on reload / set)
 };
 
 std::string_view paramKindName(ParamKind kind);
@@ -92,7 +94,7 @@ class ComputeContext {
  public:
   ComputeContext(const NodeType& type, const std::string& nodeId, const nlohmann::json& params,
                  std::vector<ValuePtr> inputs, const ProgressHandler* progress,
-                 const std::atomic<bool>* cancel);
+                 const std::atomic<bool>* cancel, const std::string& baseDir);
 
   const std::string& nodeId() const { return nodeId_; }
   const NodeType& type() const { return type_; }
@@ -121,6 +123,8 @@ class ComputeContext {
   std::int64_t integer(std::string_view name) const;
   bool flag(std::string_view name) const;
   std::string string(std::string_view name) const;
+  /// A Path param resolved against the graph file's folder.
+  std::string path(std::string_view name) const;
   const nlohmann::json& params() const { return params_; }
 
   void setOutput(std::string_view name, ValuePtr value);
@@ -140,6 +144,7 @@ class ComputeContext {
   std::vector<ValuePtr> outputs_;
   const ProgressHandler* progress_;
   const std::atomic<bool>* cancel_;
+  const std::string& baseDir_;
 };
 
 }  // namespace vaultgraph
