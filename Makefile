@@ -3,7 +3,7 @@
 #   make test   install dependencies, build, run the whole test suite
 BUILD ?= build
 JOBS ?= $(shell nproc)
-EXAMPLE ?= graphs/arithmetic.json
+EXAMPLE ?= graphs/dome.json
 
 .PHONY: all deps configure build run test docs bench format clean
 

@@ -1,12 +1,20 @@
 # nodes/: the built-in node types, one per file, each a thin adapter over nodes/geometry.
 add_library(vaultgraph_nodes OBJECT
   builtin_nodes.cpp
-  math.cpp
-  number.cpp
+  force_density_node.cpp
+  height_solve_node.cpp
+  math_node.cpp
+  node_params.cpp
+  number_node.cpp
+  point_set_node.cpp
+  power_dual_node.cpp
+  regular_triangulate_node.cpp
+  values.cpp
+  weights_node.cpp
 )
 target_include_directories(vaultgraph_nodes PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(vaultgraph_nodes PUBLIC vaultgraph_engine PRIVATE vaultgraph_geometry)
+target_link_libraries(vaultgraph_nodes PUBLIC vaultgraph_engine vaultgraph_geometry)
 target_compile_definitions(vaultgraph_nodes PRIVATE VAULTGRAPH_VERSION="${PROJECT_VERSION}")
 vaultgraph_warnings(vaultgraph_nodes)

@@ -13,6 +13,12 @@ std::string version() {
 void registerBuiltinNodes(Registry& registry) {
   registry.add(nodes::numberNode());
   registry.add(nodes::mathNode());
+  registry.add(nodes::pointSetNode());
+  registry.add(nodes::weightsNode());
+  registry.add(nodes::regularTriangulateNode());
+  registry.add(nodes::powerDualNode());
+  registry.add(nodes::forceDensityNode());
+  registry.add(nodes::heightSolveNode());
 }
 
 const Registry& builtinRegistry() {

@@ -6,7 +6,24 @@
 
 namespace vaultgraph::nodes {
 
-NodeType numberNode();  // number.cpp
-NodeType mathNode();    // math.cpp
+/// A param descriptor in one line; set min / max / choices / check on the result.
+inline ParamSpec makeParam(std::string name, ParamKind kind, nlohmann::json defaultValue,
+                           std::string doc) {
+  ParamSpec p;
+  p.name = std::move(name);
+  p.kind = kind;
+  p.defaultValue = std::move(defaultValue);
+  p.doc = std::move(doc);
+  return p;
+}
+
+NodeType numberNode();              // number_node.cpp
+NodeType mathNode();                // math_node.cpp
+NodeType pointSetNode();            // point_set_node.cpp
+NodeType weightsNode();             // weights_node.cpp
+NodeType regularTriangulateNode();  // regular_triangulate_node.cpp
+NodeType powerDualNode();           // power_dual_node.cpp
+NodeType forceDensityNode();        // force_density_node.cpp
+NodeType heightSolveNode();         // height_solve_node.cpp
 
 }  // namespace vaultgraph::nodes

@@ -1,0 +1,48 @@
+// ForceDensity: r_e = *1_e, the discrete Hodge star of every edge (paper Eq. 4, or the cotan
+// form Eq. 5), and their summary. Positive = compression; tension is reported, not clamped.
+#include "builtin_nodes.hpp"
+#include "geometry/hodge_star.hpp"
+#include "values.hpp"
+
+namespace vaultgraph::nodes {
+
+namespace g = geometry;
+
+NodeType forceDensityNode() {
+  NodeType t;
+  t.name = "ForceDensity";
+  t.version = 1;
+  t.summary = "Force densities r_e = ⋆1_e from the power dual (Eq. 4 or Eq. 5) and their summary.";
+  t.doc =
+      "`formula` `eq4`: r_e = sgn((c_ijk − c_ijl)·e⊥) |c_ijk − c_ijl| / |e| from the dual edge; "
+      "`eq5`: the cotan form from positions and weights (they agree to round-off). r_e ≥ 0 is "
+      "compression; negative (tension) edges are counted in the summary. The summary (min, "
+      "max, mean, median, negative count, histogram of `bins` bins) is over interior edges "
+      "and is also published as the `summary` record (for sweeps and metrics).";
+  t.inputs = {{"dual", "PowerDiagram", true, "the power diagram"}};
+  t.outputs = {{"densities", "ForceDensities", true, "r_e per edge (shares the diagram)"},
+               {"summary", "Record", true, "min, max, mean, median, negative, count, histogram"}};
+  ParamSpec formula =
+      makeParam("formula", ParamKind::Enum, "eq4", "Eq. 4 (dual edges) or Eq. 5 (cotan)");
+  formula.choices = {"eq4", "eq5"};
+  ParamSpec bins = makeParam("bins", ParamKind::Integer, 20, "histogram bins");
+  bins.min = 1;
+  bins.max = 1000;
+  t.params = {formula, bins};
+  t.compute = [](ComputeContext& ctx) {
+    auto dual = ctx.inputShared<PowerDiagramValue>("dual");
+    auto value = std::make_shared<ForceDensitiesValue>();
+    value->dual = dual;
+    value->densities = ctx.string("formula") == "eq4" ? g::hodge_star(dual->diagram)
+                                                      : g::hodge_star_cotan(dual->diagram);
+    std::vector<bool> interior(dual->diagram.topology.edges.size());
+    for (std::size_t e = 0; e < interior.size(); ++e)
+      interior[e] = !dual->diagram.topology.is_boundary_edge(int(e));
+    value->summary = g::summarize(value->densities, int(ctx.integer("bins")), interior);
+    ctx.setOutput("summary", makeValue<RecordValue>(summaryJson(value->summary)));
+    ctx.setOutput("densities", value);
+  };
+  return t;
+}
+
+}  // namespace vaultgraph::nodes

@@ -1,0 +1,115 @@
+// HeightSolve: the heights of the thrust network from vertical equilibrium (paper Eq. 2 with
+// DESIGN.md §5 signs): every free vertex satisfies sum_j r_ij (z_i - z_j) = F_i, supports
+// stay at their z. One sparse SPD solve (a fixed point of such solves for self-weight).
+#include <stdexcept>
+
+#include "builtin_nodes.hpp"
+#include "geometry/height_solve.hpp"
+#include "node_params.hpp"
+#include "values.hpp"
+
+namespace vaultgraph::nodes {
+
+namespace g = geometry;
+using nlohmann::json;
+
+namespace {
+
+const char* kLoadsHelp =
+    "must be a number (every free vertex), a list (one per vertex), {\"per_power_cell_area\": c}, "
+    "{\"pressure\": f or \"f(x,y)\", \"area\": \"primal\"} or {\"self_weight\": {\"thickness\": t, "
+    "\"density\": rho}}";
+
+std::string checkLoads(const json& v) {
+  if (v.is_number()) return v.get<double>() >= 0 ? "" : "must be >= 0 (loads point down)";
+  if (v.is_array()) return checkNumberListOrExpression(v);
+  if (!v.is_object() || v.size() < 1) return kLoadsHelp;
+  if (v.contains("per_power_cell_area"))
+    return v.size() == 1 && v["per_power_cell_area"].is_number() ? "" : kLoadsHelp;
+  if (v.contains("pressure")) {
+    for (auto it = v.begin(); it != v.end(); ++it)
+      if (it.key() != "pressure" && it.key() != "area") return "unknown key '" + it.key() + "'";
+    if (v.contains("area") && v["area"] != "primal") return "area must be \"primal\"";
+    const json& f = v["pressure"];
+    return f.is_number() || f.is_string() ? "" : "pressure must be a number or an expression";
+  }
+  if (v.contains("self_weight")) {
+    const json& s = v["self_weight"];
+    if (v.size() != 1 || !s.is_object()) return kLoadsHelp;
+    for (const char* k : {"thickness", "density"})
+      if (!s.contains(k) || !s[k].is_number() || s[k].get<double>() <= 0)
+        return std::string("self_weight needs a positive number ") + k;
+    return s.size() == 2 ? "" : "self_weight takes only thickness and density";
+  }
+  return kLoadsHelp;
+}
+
+void compute(ComputeContext& ctx) {
+  auto densities = ctx.inputShared<ForceDensitiesValue>("densities");
+  const g::PowerDiagram& d = densities->dual->diagram;
+  const g::Triangulation& t = d.triangulation;
+  const std::size_t n = t.points.size();
+  const json& loads = ctx.param("loads");
+  auto value = std::make_shared<NetworkValue>();
+  value->densities = densities;
+  if (loads.is_object() && loads.contains("self_weight")) {
+    g::SelfWeightOptions o;
+    o.thickness = loads["self_weight"]["thickness"];
+    o.density = loads["self_weight"]["density"];
+    o.max_iterations = int(ctx.integer("max_iterations"));
+    o.tolerance = ctx.number("tolerance");
+    value->network = g::solve_self_weight(d, densities->densities, o);
+  } else {
+    g::VertexData<double> F;
+    if (loads.is_number()) {
+      F.assign(n, 0.0);
+      for (std::size_t i = 0; i < n; ++i)
+        if (!t.supported[i]) F[i] = loads.get<double>();
+    } else if (loads.is_array()) {
+      F = perVertexField(loads, t.points, "loads");
+    } else if (loads.contains("per_power_cell_area")) {
+      F = g::loads_per_cell_area(d, loads["per_power_cell_area"].get<double>());
+    } else {
+      F = g::loads_pressure(d, perVertexField(loads["pressure"], t.points, "loads pressure"));
+    }
+    value->network = g::solve_heights(d, densities->densities, F);
+  }
+  ctx.setOutput("network", value);
+}
+
+}  // namespace
+
+NodeType heightSolveNode() {
+  NodeType t;
+  t.name = "HeightSolve";
+  t.version = 1;
+  t.summary = "Heights from vertical equilibrium: sum_j r_ij (z_i − z_j) = F_i at free vertices.";
+  t.doc =
+      "Solves the sparse SPD system of vertical equilibrium (paper Eq. 2; loads F_i ≥ 0 point "
+      "down, so positive loads give a vault standing above its supports). Supports stay at "
+      "their `support_z`. `loads`: a number (every free vertex), a list (one per vertex), "
+      "`{\"per_power_cell_area\": c}` (F_i = c·A_i), `{\"pressure\": f, \"area\": \"primal\"}` "
+      "(F_i = f(p_i)·one-ring area/3, f a number or expression in x, y) or `{\"self_weight\": "
+      "{\"thickness\": t, \"density\": ρ}}` (t·ρ·tributary 3D area, iterated to a fixed point "
+      "with the symbolic factorization kept; `max_iterations`, `tolerance`).\n\n"
+      "The network lists 3D vertices, faces, edges with r_e, axial forces r_e·|3D edge|, "
+      "loads, support reactions and the residual (max, rms). A free vertex with no path to a "
+      "support, tension that makes the system indefinite, or non-finite data is an error.";
+  t.inputs = {
+      {"densities", "ForceDensities", true, "force densities (carry diagram and triangulation)"}};
+  t.outputs = {{"network", "ThrustNetwork", true, "the 3D thrust network"}};
+  ParamSpec loads = makeParam("loads", ParamKind::Json, json{{"per_power_cell_area", 1.0}},
+                              "the vertical loads (see above)");
+  loads.check = checkLoads;
+  ParamSpec iterations = makeParam("max_iterations", ParamKind::Integer, 100,
+                                   "self-weight: fixed-point iterations at most");
+  iterations.min = 1;
+  ParamSpec tolerance = makeParam("tolerance", ParamKind::Number, 1e-10,
+                                  "self-weight: stop when max |ΔF| <= tolerance · max |F|");
+  tolerance.min = 0;
+  t.params = {loads, iterations, tolerance};
+  t.compute = compute;
+  return t;
+}
+
+}  // namespace vaultgraph::nodes

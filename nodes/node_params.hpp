@@ -1,0 +1,34 @@
+// Shared unpacking of the thrust-network nodes' JSON params into geometry inputs (points,
+// domains, per-vertex fields), and the structural checks that validation runs on them before
+// any node computes. No geometry is computed here.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "geometry/point_set.hpp"
+#include "geometry/types.hpp"
+
+namespace vaultgraph::nodes {
+
+// ---- checks (return "" when fine, else a message; used as ParamSpec::check) ----
+std::string checkPointList(const nlohmann::json& v);  ///< [[x, y], ...]
+std::string checkDomain(const nlohmann::json& v);     ///< {"rectangle": [...]} | {"outer", "holes"}
+std::string checkNumberListOrExpression(
+    const nlohmann::json& v);  ///< number | [numbers] | "f(x,y)"
+
+// ---- unpacking (throw std::runtime_error naming the param) ----
+std::vector<geometry::Point2> pointsFromJson(const nlohmann::json& v, const std::string& what);
+geometry::Domain domainFromJson(const nlohmann::json& v);
+/// A domain file: JSON {"outer": [[x,y]...], "holes": [...]} or CSV (the outer loop).
+geometry::Domain readDomainFile(const std::string& path);
+/// Points from a CSV file with x, y columns (a header row naming x and y is optional).
+std::vector<geometry::Point2> readPointsCsv(const std::string& path);
+/// A per-vertex field from a number (constant), a list (one per vertex) or an expression in
+/// x and y (muparser syntax). Errors name `what` and, for expressions, the position.
+geometry::VertexData<double> perVertexField(const nlohmann::json& v,
+                                            const geometry::VertexData<geometry::Point2>& points,
+                                            const std::string& what);
+
+}  // namespace vaultgraph::nodes

@@ -1,0 +1,320 @@
+// JSON forms, content hashes, sizes and file exports of the domain value types.
+#include "values.hpp"
+
+#include "geometry/mesh_io.hpp"
+
+namespace vaultgraph::nodes {
+
+namespace g = geometry;
+using nlohmann::json;
+
+namespace {
+
+template <class T>
+std::size_t bytesOf(const std::vector<T>& v) {
+  return v.capacity() * sizeof(T);
+}
+
+json pointsJson(const g::VertexData<g::Point2>& p) {
+  json a = json::array();
+  for (const g::Point2& q : p)
+    a.push_back({q.x(), q.y()});
+  return a;
+}
+
+json facesJson(const std::vector<g::Face>& faces) {
+  json a = json::array();
+  for (const g::Face& f : faces)
+    a.push_back({f[0], f[1], f[2]});
+  return a;
+}
+
+json boolsJson(const std::vector<bool>& b) {
+  json a = json::array();
+  for (bool x : b)
+    a.push_back(bool(x));
+  return a;
+}
+
+void hashPoints(Hasher& h, const g::VertexData<g::Point2>& p) {
+  h.add(std::uint64_t(p.size()));
+  for (const g::Point2& q : p)
+    h.add(q.x()).add(q.y());
+}
+void hashBools(Hasher& h, const std::vector<bool>& b) {
+  h.add(std::uint64_t(b.size()));
+  for (bool x : b)
+    h.add(static_cast<std::uint8_t>(x));
+}
+void hashLoops(Hasher& h, const std::vector<std::vector<int>>& loops) {
+  h.add(std::uint64_t(loops.size()));
+  for (const auto& l : loops)
+    h.add(l);
+}
+
+void hashTriangulation(Hasher& h, const g::Triangulation& t) {
+  hashPoints(h, t.points);
+  h.add(t.weights).add(t.faces).add(t.hidden).add(t.support_z).add(t.flips);
+  hashBools(h, t.supported);
+  hashLoops(h, t.loops);
+}
+
+json triangulationJson(const g::Triangulation& t) {
+  static const char* kMethods[] = {"cgal_regular", "constrained_delaunay_flips",
+                                   "given_mesh_flips"};
+  json j;
+  j["vertices"] = pointsJson(t.points);
+  j["weights"] = t.weights;
+  j["faces"] = facesJson(t.faces);
+  j["hidden"] = t.hidden;
+  j["supported"] = boolsJson(t.supported);
+  j["support_z"] = t.support_z;
+  j["loops"] = t.loops;
+  j["flips"] = t.flips;
+  j["method"] = kMethods[int(t.method)];
+  json nonregular = json::array();
+  for (const g::Edge& e : t.nonregular)
+    nonregular.push_back({e[0], e[1]});
+  j["nonregular_edges"] = nonregular;
+  return j;
+}
+
+json segmentsJson(const std::vector<g::SegmentTuple>& segments) {
+  json a = json::array();
+  for (const g::SegmentTuple& s : segments)
+    a.push_back({{"loop", s.loop},
+                 {"vertices", s.vertices},
+                 {"cyclic", s.cyclic},
+                 {"a", s.a},
+                 {"b", s.b},
+                 {"h", s.h},
+                 {"residual", s.residual}});
+  return a;
+}
+
+json diagramJson(const g::PowerDiagram& d) {
+  json j = triangulationJson(d.triangulation);
+  j["circumcenters"] = pointsJson(d.circumcenters);
+  json edges = json::array(), dual = json::array();
+  for (std::size_t e = 0; e < d.topology.edges.size(); ++e) {
+    edges.push_back({d.topology.edges[e][0], d.topology.edges[e][1]});
+    const auto& de = d.dual_edges[e];
+    dual.push_back({{de[0].x(), de[0].y()}, {de[1].x(), de[1].y()}});
+  }
+  j["edges"] = edges;
+  j["dual_edges"] = dual;
+  json cells = json::array();
+  for (const auto& c : d.cells)
+    cells.push_back(pointsJson(c));
+  j["power_cells"] = cells;
+  j["power_cell_areas"] = d.cell_areas;
+  j["segments"] = segmentsJson(d.segments);
+  return j;
+}
+
+/// The triangulation as a flat network (z = 0, no loads) with the given force densities, so
+/// the network writers serve triangulations too.
+g::ThrustNetwork flatNetwork(const g::PowerDiagram& d, const g::EdgeData<double>& r) {
+  const g::Triangulation& t = d.triangulation;
+  g::ThrustNetwork n;
+  for (const g::Point2& p : t.points)
+    n.vertices.emplace_back(p.x(), p.y(), 0.0);
+  n.faces = t.faces;
+  n.edges = d.topology.edges;
+  n.force_densities = r;
+  n.axial_forces.assign(r.size(), 0.0);
+  n.loads.assign(t.points.size(), 0.0);
+  n.supported = t.supported;
+  n.hidden.assign(t.points.size(), false);
+  for (int h : t.hidden)
+    n.hidden[h] = true;
+  n.reactions.assign(t.points.size(), 0.0);
+  n.power_cell_areas = d.cell_areas;
+  return n;
+}
+
+}  // namespace
+
+json summaryJson(const g::ForceDensitySummary& s) {
+  return {{"min", s.min},
+          {"max", s.max},
+          {"mean", s.mean},
+          {"median", s.median},
+          {"negative", s.negative},
+          {"count", s.count},
+          {"histogram", s.histogram},
+          {"bin_width", s.bin_width}};
+}
+
+// ---- PointSet ----------------------------------------------------------------------------
+
+std::size_t PointSetValue::approxBytes() const {
+  return sizeof(*this) + bytesOf(points.points) + bytesOf(points.support_z) +
+         points.supported.size() / 8 + bytesOf(initialFaces);
+}
+std::optional<Hash64> PointSetValue::contentHash() const {
+  Hasher h;
+  h.add(kTypeName);
+  hashPoints(h, points.points);
+  hashLoops(h, points.loops);
+  hashBools(h, points.supported);
+  h.add(points.support_z).add(points.convex).add(initialFaces);
+  return h.digest();
+}
+json PointSetValue::toJson() const {
+  json j;
+  j["vertices"] = pointsJson(points.points);
+  j["loops"] = points.loops;
+  j["supported"] = boolsJson(points.supported);
+  j["support_z"] = points.support_z;
+  j["convex"] = points.convex;
+  if (!initialFaces.empty()) j["initial_faces"] = facesJson(initialFaces);
+  return j;
+}
+
+// ---- Weights -----------------------------------------------------------------------------
+
+std::size_t WeightsValue::approxBytes() const {
+  return sizeof(*this) + bytesOf(weights);
+}
+std::optional<Hash64> WeightsValue::contentHash() const {
+  Hasher h;
+  h.add(kTypeName).add(*points->contentHash()).add(weights);
+  return h.digest();
+}
+json WeightsValue::toJson() const {
+  return {{"weights", weights}};
+}
+
+// ---- Triangulation -----------------------------------------------------------------------
+
+std::size_t TriangulationValue::approxBytes() const {
+  const g::Triangulation& t = triangulation;
+  return sizeof(*this) + bytesOf(t.points) + bytesOf(t.weights) + bytesOf(t.faces) +
+         bytesOf(t.hidden) + bytesOf(t.support_z);
+}
+std::optional<Hash64> TriangulationValue::contentHash() const {
+  Hasher h;
+  h.add(kTypeName);
+  hashTriangulation(h, triangulation);
+  return h.digest();
+}
+json TriangulationValue::toJson() const {
+  return triangulationJson(triangulation);
+}
+std::vector<ValueExport> TriangulationValue::exports() const {
+  std::vector<ValueExport> out;
+  g::VertexData<g::Point3> flat;
+  for (const g::Point2& p : triangulation.points)
+    flat.emplace_back(p.x(), p.y(), 0.0);
+  out.push_back({"obj", g::write_obj(flat, triangulation.faces)});
+  try {  // the dual needs valid boundary conditions; without them there is no PLY/SVG
+    g::PowerDiagram d = g::power_dual(triangulation);
+    g::EdgeData<double> r = g::hodge_star(d);
+    out.push_back({"ply", g::write_ply(flatNetwork(d, r), triangulation.weights)});
+    out.push_back({"svg", g::write_svg(d, r)});
+  } catch (const g::GeometryError&) {
+  }
+  return out;
+}
+
+// ---- PowerDiagram ------------------------------------------------------------------------
+
+std::size_t PowerDiagramValue::approxBytes() const {
+  const g::PowerDiagram& d = diagram;
+  std::size_t cells = 0;
+  for (const auto& c : d.cells)
+    cells += bytesOf(c);
+  return sizeof(*this) + 2 * (bytesOf(d.triangulation.points) + bytesOf(d.triangulation.faces)) +
+         bytesOf(d.circumcenters) + bytesOf(d.dual_edges) + cells + bytesOf(d.cell_areas) +
+         bytesOf(d.topology.edges) * 4;
+}
+std::optional<Hash64> PowerDiagramValue::contentHash() const {
+  // The dual is a function of its triangulation: hashing that identifies it.
+  Hasher h;
+  h.add(kTypeName);
+  hashTriangulation(h, diagram.triangulation);
+  return h.digest();
+}
+json PowerDiagramValue::toJson() const {
+  return diagramJson(diagram);
+}
+std::vector<ValueExport> PowerDiagramValue::exports() const {
+  g::EdgeData<double> r = g::hodge_star(diagram);
+  return {{"svg", g::write_svg(diagram, r)}};
+}
+
+// ---- ForceDensities ----------------------------------------------------------------------
+
+std::size_t ForceDensitiesValue::approxBytes() const {
+  return sizeof(*this) + bytesOf(densities) + bytesOf(summary.histogram);
+}
+std::optional<Hash64> ForceDensitiesValue::contentHash() const {
+  Hasher h;
+  h.add(kTypeName).add(*dual->contentHash()).add(densities);
+  return h.digest();
+}
+json ForceDensitiesValue::toJson() const {
+  json edges = json::array();
+  for (const g::Edge& e : dual->diagram.topology.edges)
+    edges.push_back({e[0], e[1]});
+  return {{"edges", edges}, {"force_densities", densities}, {"summary", summaryJson(summary)}};
+}
+std::vector<ValueExport> ForceDensitiesValue::exports() const {
+  return {{"svg", g::write_svg(dual->diagram, densities)}};
+}
+
+// ---- ThrustNetwork -----------------------------------------------------------------------
+
+std::size_t NetworkValue::approxBytes() const {
+  const g::ThrustNetwork& n = network;
+  return sizeof(*this) + bytesOf(n.vertices) + bytesOf(n.faces) + bytesOf(n.edges) +
+         bytesOf(n.force_densities) + bytesOf(n.axial_forces) + bytesOf(n.loads) +
+         bytesOf(n.reactions) + bytesOf(n.power_cell_areas);
+}
+std::optional<Hash64> NetworkValue::contentHash() const {
+  const g::ThrustNetwork& n = network;
+  Hasher h;
+  h.add(kTypeName).add(*densities->contentHash());
+  h.add(std::uint64_t(n.vertices.size()));
+  for (const g::Point3& v : n.vertices)
+    h.add(v.x()).add(v.y()).add(v.z());
+  h.add(n.loads).add(n.reactions).add(n.iterations);
+  return h.digest();
+}
+json NetworkValue::toJson() const {
+  const g::ThrustNetwork& n = network;
+  json vertices = json::array();
+  for (const g::Point3& v : n.vertices)
+    vertices.push_back({v.x(), v.y(), v.z()});
+  json edges = json::array();
+  for (const g::Edge& e : n.edges)
+    edges.push_back({e[0], e[1]});
+  std::vector<int> hidden;
+  for (std::size_t i = 0; i < n.hidden.size(); ++i)
+    if (n.hidden[i]) hidden.push_back(int(i));
+  json j;
+  j["vertices"] = vertices;
+  j["weights"] = densities->dual->diagram.triangulation.weights;
+  j["faces"] = facesJson(n.faces);
+  j["hidden"] = hidden;
+  j["supported"] = boolsJson(n.supported);
+  j["edges"] = edges;
+  j["force_densities"] = n.force_densities;
+  j["axial_forces"] = n.axial_forces;
+  j["loads"] = n.loads;
+  j["power_cell_areas"] = n.power_cell_areas;
+  j["reactions"] = n.reactions;
+  j["residual"] = {{"max", n.residual_max}, {"rms", n.residual_rms}};
+  j["iterations"] = n.iterations;
+  j["force_density_summary"] = summaryJson(densities->summary);
+  return j;
+}
+std::vector<ValueExport> NetworkValue::exports() const {
+  const g::PowerDiagram& d = densities->dual->diagram;
+  return {{"obj", g::write_obj(network)},
+          {"ply", g::write_ply(network, d.triangulation.weights)},
+          {"svg", g::write_svg(d, network.force_densities)}};
+}
+
+}  // namespace vaultgraph::nodes

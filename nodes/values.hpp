@@ -1,0 +1,95 @@
+// The domain value types that flow between the thrust-network nodes. Each wraps a plain
+// geometry result and shares (does not copy) what it was computed from, so that a node needs
+// only its one input:
+//
+//   PointSet ─▶ Weights ─▶ Triangulation ─▶ PowerDiagram ─▶ ForceDensities ─▶ ThrustNetwork
+//
+// (Weights shares its PointSet; a PowerDiagram holds its Triangulation; ForceDensities share
+// their PowerDiagram; a ThrustNetwork shares its ForceDensities.) JSON forms and file exports
+// are documented in docs/formats.md.
+#pragma once
+
+#include <memory>
+
+#include "geometry/height_solve.hpp"
+#include "geometry/hodge_star.hpp"
+#include "geometry/point_set.hpp"
+#include "geometry/power_diagram.hpp"
+#include "geometry/triangulation.hpp"
+#include "vaultgraph/engine/value.hpp"
+
+namespace vaultgraph::nodes {
+
+/// Sites, boundary loops, supports; optionally the faces of a given initial mesh.
+struct PointSetValue final : Value {
+  geometry::PointSet points;
+  std::vector<geometry::Face> initialFaces;  ///< non-empty when read from a mesh file
+  static constexpr std::string_view kTypeName = "PointSet";
+  std::string_view typeName() const override { return kTypeName; }
+  std::size_t approxBytes() const override;
+  std::optional<Hash64> contentHash() const override;
+  nlohmann::json toJson() const override;
+};
+
+/// One weight per point (power distance |x - p_i|^2 - w_i).
+struct WeightsValue final : Value {
+  std::shared_ptr<const PointSetValue> points;
+  geometry::VertexData<double> weights;
+  static constexpr std::string_view kTypeName = "Weights";
+  std::string_view typeName() const override { return kTypeName; }
+  std::size_t approxBytes() const override;
+  std::optional<Hash64> contentHash() const override;
+  nlohmann::json toJson() const override;
+};
+
+/// A (locally) regular triangulation. Exports OBJ (z = 0), PLY and SVG.
+struct TriangulationValue final : Value {
+  geometry::Triangulation triangulation;
+  static constexpr std::string_view kTypeName = "Triangulation";
+  std::string_view typeName() const override { return kTypeName; }
+  std::size_t approxBytes() const override;
+  std::optional<Hash64> contentHash() const override;
+  nlohmann::json toJson() const override;
+  std::vector<ValueExport> exports() const override;
+};
+
+/// The power dual of a triangulation (holds the triangulation). Exports SVG.
+struct PowerDiagramValue final : Value {
+  geometry::PowerDiagram diagram;
+  static constexpr std::string_view kTypeName = "PowerDiagram";
+  std::string_view typeName() const override { return kTypeName; }
+  std::size_t approxBytes() const override;
+  std::optional<Hash64> contentHash() const override;
+  nlohmann::json toJson() const override;
+  std::vector<ValueExport> exports() const override;
+};
+
+/// Force densities r_e = *1_e per edge of the diagram's triangulation, and their summary.
+struct ForceDensitiesValue final : Value {
+  std::shared_ptr<const PowerDiagramValue> dual;
+  geometry::EdgeData<double> densities;
+  geometry::ForceDensitySummary summary;  ///< over interior edges
+  static constexpr std::string_view kTypeName = "ForceDensities";
+  std::string_view typeName() const override { return kTypeName; }
+  std::size_t approxBytes() const override;
+  std::optional<Hash64> contentHash() const override;
+  nlohmann::json toJson() const override;
+  std::vector<ValueExport> exports() const override;
+};
+
+/// The solved thrust network. Exports OBJ, PLY and SVG.
+struct NetworkValue final : Value {
+  std::shared_ptr<const ForceDensitiesValue> densities;
+  geometry::ThrustNetwork network;
+  static constexpr std::string_view kTypeName = "ThrustNetwork";
+  std::string_view typeName() const override { return kTypeName; }
+  std::size_t approxBytes() const override;
+  std::optional<Hash64> contentHash() const override;
+  nlohmann::json toJson() const override;
+  std::vector<ValueExport> exports() const override;
+};
+
+/// The summary as JSON: {min, max, mean, median, negative, count, histogram, bin_width}.
+nlohmann::json summaryJson(const geometry::ForceDensitySummary& s);
+
+}  // namespace vaultgraph::nodes
