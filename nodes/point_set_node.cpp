@@ -23,13 +23,21 @@ std::string checkSupported(const json& v) {
   }
   if (!v.is_object() || !v.contains("unsupported") || !v["unsupported"].is_array() || v.size() != 1)
     return "must be a list of bools (one per point) or {\"unsupported\": [{\"loop\": K}, "
-           "{\"loop\": K, \"from\": I, \"to\": J}, ...]}";
+           "{\"loop\": K, \"from\": I, \"to\": J}, {\"loop\": K, \"where\": \"f(x,y)\"}, ...]}";
   for (const json& r : v["unsupported"]) {
     if (!r.is_object() || !r.contains("loop") || !r["loop"].is_number_integer())
       return "each unsupported rule needs an integer \"loop\"";
     if (r.contains("from") != r.contains("to")) return "a range needs both \"from\" and \"to\"";
     for (const char* k : {"from", "to"})
       if (r.contains(k) && !r[k].is_number_integer()) return std::string(k) + " must be an integer";
+    if (r.contains("where")) {
+      if (!r["where"].is_string()) return "where must be an expression in x, y";
+      try {
+        g::Expression(r["where"].get<std::string>());
+      } catch (const std::exception& e) {
+        return e.what();
+      }
+    }
   }
   return "";
 }
@@ -61,6 +69,18 @@ void applySupported(g::PointSet& ps, const json& v) {
                                std::to_string(ps.loops.size()) + " loops: 0 is the outer one)");
     const std::vector<int>& loop = ps.loops[k];
     const int n = int(loop.size());
+    if (rule.contains("where")) {  // positions where f(x, y) > 0 (within from..to if given)
+      g::Expression f(rule["where"].get<std::string>());
+      std::vector<bool> inRange(n, !rule.contains("from"));
+      if (rule.contains("from"))
+        for (int p = rule["from"].get<int>() % n;; p = (p + 1) % n) {
+          inRange[p] = true;
+          if (p == rule["to"].get<int>() % n) break;
+        }
+      for (int p = 0; p < n; ++p)
+        if (inRange[p] && f(ps.points[loop[p]]) > 0) ps.supported[loop[p]] = false;
+      continue;
+    }
     if (!rule.contains("from")) {
       for (int i : loop)
         ps.supported[i] = false;
@@ -135,8 +155,9 @@ NodeType pointSetNode() {
       "(RegularTriangulate then starts from those faces; boundary heights from the mesh's z).\n\n"
       "Supports: by default every boundary vertex is supported. `supported` is either a bool "
       "per point or `{\"unsupported\": [{\"loop\": K}, {\"loop\": K, \"from\": I, \"to\": J}]}` "
-      "naming whole loops (0 = outer, then holes) or inclusive ranges of loop positions left "
-      "unsupported. Unsupported boundary vertices must be concave (paper Sec. 3.4): an "
+      "naming whole loops (0 = outer, then holes), inclusive ranges of loop positions, or the "
+      "loop vertices where an expression `\"where\": \"f(x,y)\"` is positive, left unsupported. "
+      "Unsupported boundary vertices must be concave (paper Sec. 3.4): an "
       "unsupported convex vertex is an error in PowerDual. `support_z` is a number, a list "
       "(one per point) or an expression in x and y.";
   t.outputs = {{"points", "PointSet", true, "sites, loops, supports"}};

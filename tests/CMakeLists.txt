@@ -4,6 +4,7 @@ include(Catch)
 
 add_subdirectory(engine)
 add_subdirectory(cli)
+add_subdirectory(nodes)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/geometry/CMakeLists.txt)
   add_subdirectory(geometry)
 endif()
