@@ -28,3 +28,4 @@ add_test(NAME "install: examples/host builds against the installed package and r
           -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
           -DWORK_DIR=${CMAKE_BINARY_DIR}/install-test
           -P ${CMAKE_CURRENT_SOURCE_DIR}/install_host_test.cmake)
+add_subdirectory(processing)

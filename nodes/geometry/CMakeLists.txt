@@ -16,6 +16,15 @@ add_library(vaultgraph_geometry OBJECT
   height_solve.cpp
   mesh_io.cpp
   segment_closure.cpp
+  hodge_star_linear.cpp
+  point_location.cpp
+  stress_potential.cpp
+  cimc_smooth.cpp
+  odt_remesh.cpp
+  qp_solver.cpp
+  qp_edit.cpp
+  fit_weights.cpp
+  weights_from_reciprocal.cpp
 )
 target_include_directories(vaultgraph_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(vaultgraph_geometry PUBLIC Eigen3::Eigen OpenMeshCore OpenMeshTools CGAL::CGAL muparser::muparser)

@@ -1,0 +1,4 @@
+# Processing benchmark: the paper's figures and Table 1 rows (docs/reproduction.md).
+add_executable(bench_processing main.cpp)
+target_link_libraries(bench_processing PRIVATE vaultgraph_geometry)
+vaultgraph_warnings(bench_processing)

@@ -1,0 +1,244 @@
+// Generalized ODT remeshing, paper Sec. 4.3 (see odt_remesh.hpp).
+#include "geometry/odt_remesh.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "geometry/hodge_star_linear.hpp"
+#include "geometry/point_location.hpp"
+#include "geometry/polygon.hpp"
+#include "geometry/power_diagram.hpp"
+
+namespace vaultgraph::geometry {
+
+namespace {
+
+double face_area(const VertexData<Point2>& p, const Face& f) {
+  const Point2 a = p[f[0]], b = p[f[1]], c = p[f[2]];
+  return 0.5 * ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
+}
+
+VertexData<double> one_ring_third(const VertexData<Point2>& p, const std::vector<Face>& faces) {
+  VertexData<double> A(p.size(), 0.0);
+  for (const Face& f : faces) {
+    const double a = std::abs(face_area(p, f)) / 3;
+    for (int v : f)
+      A[v] += a;
+  }
+  return A;
+}
+
+std::set<Edge> edge_set(const std::vector<Face>& faces) {
+  std::set<Edge> s;
+  for (const Face& f : faces)
+    for (int k = 0; k < 3; ++k) {
+      int a = f[k], b = f[(k + 1) % 3];
+      if (a > b) std::swap(a, b);
+      s.insert({a, b});
+    }
+  return s;
+}
+
+bool inside_domain(const PointSet& ps, const Point2& q) {
+  std::vector<Point2> poly;
+  for (std::size_t l = 0; l < ps.loops.size(); ++l) {
+    poly.clear();
+    for (int v : ps.loops[l])
+      poly.push_back(ps.points[v]);
+    const bool in = point_in_polygon(q, poly);
+    if (l == 0 && !in) return false;
+    if (l > 0 && in) return false;
+  }
+  return true;
+}
+
+VertexData<double> w0_of(const VertexData<Point2>& p, const StressPotential& phi0) {
+  VertexData<double> w(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i)
+    w[i] = phi0.weight(p[i]);
+  return w;
+}
+
+}  // namespace
+
+namespace {
+// Hessian of Phi_0 around p_i: least-squares fit of c + g.q + q^T Q q / 2 at p_i and its
+// neighbours (q = p_k - p_i). Eigenvalues clamped to >= 1e-2 of the largest; identity when
+// the fit is not possible or not convex.
+Eigen::Matrix2d local_hessian(const VertexData<Point2>& p, const StressPotential& phi0, int i,
+                              const std::vector<int>& ring) {
+  const int m = int(ring.size()) + 1;
+  if (m < 6) return Eigen::Matrix2d::Identity();
+  Eigen::MatrixXd M(m, 6);
+  Eigen::VectorXd b(m);
+  double scale = 0;
+  for (int k = 0; k < m; ++k) {
+    const Point2 q = k == 0 ? Point2(0, 0) : Point2(p[ring[k - 1]] - p[i]);
+    scale = std::max(scale, q.norm());
+  }
+  for (int k = 0; k < m; ++k) {
+    const Point2 x = k == 0 ? p[i] : p[ring[k - 1]];
+    const Point2 q = (x - p[i]) / scale;
+    M.row(k) << 1, q.x(), q.y(), 0.5 * q.x() * q.x(), q.x() * q.y(), 0.5 * q.y() * q.y();
+    b[k] = phi0(x);
+  }
+  const Eigen::VectorXd c = M.colPivHouseholderQr().solve(b);
+  Eigen::Matrix2d Q;
+  Q << c[3], c[4], c[4], c[5];
+  Q /= scale * scale;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(Q);
+  Eigen::Vector2d ev = es.eigenvalues();
+  if (!(ev[1] > 0) || !Q.allFinite()) return Eigen::Matrix2d::Identity();
+  ev[0] = std::max(ev[0], 1e-2 * ev[1]);
+  return es.eigenvectors() * ev.asDiagonal() * es.eigenvectors().transpose();
+}
+}  // namespace
+
+VertexData<Point2> odt_proposal(const Triangulation& t, const StressPotential& phi0,
+                                const VertexData<bool>& movable, bool precondition) {
+  const auto& p = t.points;
+  VertexData<Point2> sum(p.size(), Point2::Zero());
+  VertexData<double> area(p.size(), 0.0);
+  for (const Face& f : t.faces) {
+    const double a = std::abs(face_area(p, f));
+    const Point2 c = weighted_circumcenter(p[f[0]], t.weights[f[0]], p[f[1]], t.weights[f[1]],
+                                           p[f[2]], t.weights[f[2]]);
+    for (int v : f) {
+      sum[v] += a * c;
+      area[v] += a;
+    }
+  }
+  VertexData<std::vector<int>> ring;
+  if (precondition) {
+    ring.resize(p.size());
+    for (const Face& f : t.faces)
+      for (int k = 0; k < 3; ++k)
+        ring[f[k]].push_back(f[(k + 1) % 3]);
+  }
+  VertexData<Point2> out = p;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (movable[i] && area[i] > 0) {
+      // Eq. 14, grad w_0 / 2 = p - grad Phi_0
+      const Point2 d = sum[i] / area[i] - phi0.grad(p[i]);
+      out[i] = p[i] +
+               (precondition ? Point2(local_hessian(p, phi0, int(i), ring[i]).ldlt().solve(d)) : d);
+    }
+  return out;
+}
+
+double odt_energy(const Triangulation& t, const StressPotential& phi0) {
+  VertexData<double> ph(t.points.size(), 0.0);
+  std::vector<bool> done(t.points.size(), false);
+  double E = 0;
+  for (const Face& f : t.faces) {
+    double s = 0;
+    for (int v : f) {
+      if (!done[v]) {
+        ph[v] = phi0(t.points[v]);
+        done[v] = true;
+      }
+      s += ph[v];
+    }
+    E += std::abs(face_area(t.points, f)) * s / 3;
+  }
+  return E;
+}
+
+OdtResult odt_remesh(const Triangulation& t0, const StressPotential& phi0,
+                     const VertexData<double>& F0, const OdtOptions& o) {
+  const int n = int(t0.points.size());
+  if (int(F0.size()) != n)
+    throw GeometryError("odt_remesh: " + std::to_string(F0.size()) + " loads for " +
+                        std::to_string(n) + " vertices");
+  PointSet ps = point_set_of(t0);
+  const VertexData<bool> boundary = ps.boundary_flags();
+  VertexData<bool> movable(n);
+  for (int i = 0; i < n; ++i)
+    movable[i] = !boundary[i];
+  Point2 lo = t0.points[0], hi = t0.points[0];
+  for (const Point2& q : t0.points) {
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  }
+  OdtResult res;
+  res.L = (hi - lo).norm();
+
+  // Step (e) set-up: pressure F_i^0 / A(p_i^0) on the initial mesh, piecewise linear.
+  const VertexData<double> A0 = one_ring_third(t0.points, t0.faces);
+  VertexData<double> pressure(n, 0.0);
+  for (int i = 0; i < n; ++i)
+    if (A0[i] > 0) pressure[i] = F0[i] / A0[i];
+  const FaceLocator initial(t0.points, t0.faces);
+
+  // (b), (c): weights from Phi_0 at the current points, regular triangulation
+  Triangulation cur = regular_triangulation(ps, w0_of(ps.points, phi0));
+  double E = odt_energy(cur, phi0);
+  res.log.push_back({0, E, 0, 0, 0});
+  double alpha = 1.0;
+  for (int it = 1; it <= o.max_iterations; ++it) {
+    const VertexData<Point2> target =
+        odt_proposal(cur, phi0, movable, o.precondition && o.step == OdtStep::line_search);  // (a)
+    // (d) on the proposed move
+    double move = 0;
+    for (int i = 0; i < n; ++i)
+      if (movable[i])
+        move = std::max(move, (target[i] - cur.points[i]).norm() +
+                                  std::abs(phi0.weight(target[i]) - cur.weights[i]));
+    if (move < o.tolerance * res.L) {
+      res.converged = true;
+      break;
+    }
+    double a = o.step == OdtStep::plain ? 1.0 : o.step == OdtStep::damped ? o.damping : alpha;
+    bool accepted = false;
+    for (; a >= 1.0 / 1024; a /= 2) {
+      PointSet next = ps;
+      bool ok = true;
+      for (int i = 0; i < n && ok; ++i)
+        if (movable[i]) {
+          next.points[i] = cur.points[i] + a * (target[i] - cur.points[i]);
+          ok = inside_domain(ps, next.points[i]);
+        }
+      if (!ok) {
+        if (o.step != OdtStep::line_search)
+          throw GeometryError("odt_remesh: iteration " + std::to_string(it) +
+                              " moves a vertex out of the domain (use step line_search)");
+        continue;
+      }
+      Triangulation t1;
+      try {
+        t1 = regular_triangulation(next, w0_of(next.points, phi0));
+      } catch (const GeometryError&) {
+        if (o.step != OdtStep::line_search) throw;
+        continue;
+      }
+      const double E1 = odt_energy(t1, phi0);
+      if (o.step == OdtStep::line_search && !(E1 < E)) continue;
+      OdtIteration L{it, E1, move, a, 0};
+      const auto before = edge_set(cur.faces), after = edge_set(t1.faces);
+      for (const Edge& e : after)
+        L.flips += before.count(e) == 0;
+      res.log.push_back(L);
+      cur = std::move(t1);
+      ps = next;
+      E = E1;
+      accepted = true;
+      break;
+    }
+    if (!accepted) {
+      res.converged = true;  // no step lowers E: a local minimum to round-off
+      break;
+    }
+    if (o.step == OdtStep::line_search) alpha = std::min(1.0, 2 * a);
+  }
+  // (e) loads follow the initial pressure field
+  const VertexData<double> A = one_ring_third(cur.points, cur.faces);
+  res.loads.assign(n, 0.0);
+  for (int i = 0; i < n; ++i)
+    if (!cur.supported[i]) res.loads[i] = A[i] * initial.interpolate(pressure, cur.points[i]);
+  res.triangulation = std::move(cur);
+  return res;
+}
+
+}  // namespace vaultgraph::geometry

@@ -1,0 +1,318 @@
+// Primal-dual active-set QP solver with an ADMM fallback (see qp_solver.hpp).
+#include "geometry/qp_solver.hpp"
+
+#include <Eigen/SparseCholesky>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+
+#include "geometry/types.hpp"
+
+namespace vaultgraph::geometry {
+
+using SpMat = Eigen::SparseMatrix<double>;
+using Vec = Eigen::VectorXd;
+using LDLT = Eigen::SimplicialLDLT<SpMat, Eigen::Lower, Eigen::AMDOrdering<int>>;
+
+struct QpSolver::Impl {
+  QpOptions opt;
+  int n = 0, m = 0;
+  SpMat P, A, At;
+  SpMat K;                   // lower triangle of the KKT matrix
+  std::vector<int> a_index;  // K value index of each A nonzero (A's col-major order)
+  std::vector<int> a_row;    // row of each A nonzero
+  std::vector<double> a_val;
+  std::vector<int> diag_index;  // K value index of (n+i, n+i)
+  std::vector<int> pdiag_index;
+  Vec pdiag;
+  double delta = 1e-10;
+  LDLT ldlt;
+  bool analyzed = false;
+
+  static int find(const SpMat& M, int r, int c) {
+    const int* inner = M.innerIndexPtr();
+    const int b = M.outerIndexPtr()[c], e = M.outerIndexPtr()[c + 1];
+    const int* it = std::lower_bound(inner + b, inner + e, r);
+    if (it == inner + e || *it != r) throw GeometryError("QpSolver: KKT pattern entry missing");
+    return int(it - inner);
+  }
+
+  void build() {
+    std::vector<Eigen::Triplet<double>> t;
+    for (int j = 0; j < n; ++j) {
+      t.emplace_back(j, j, 0.0);
+      for (SpMat::InnerIterator it(P, j); it; ++it)
+        if (it.row() >= j) t.emplace_back(int(it.row()), j, it.value());
+    }
+    for (int j = 0; j < n; ++j)
+      for (SpMat::InnerIterator it(A, j); it; ++it)
+        t.emplace_back(n + int(it.row()), j, 0.0);
+    for (int i = 0; i < m; ++i)
+      t.emplace_back(n + i, n + i, 0.0);
+    K.resize(n + m, n + m);
+    K.setFromTriplets(t.begin(), t.end());
+    K.makeCompressed();
+    double scale = 0;
+    pdiag.resize(n);
+    pdiag_index.resize(n);
+    for (int j = 0; j < n; ++j) {
+      pdiag_index[j] = find(K, j, j);
+      pdiag[j] = K.valuePtr()[pdiag_index[j]];
+      scale = std::max(scale, std::abs(pdiag[j]));
+    }
+    delta = 1e-10 * std::max(1.0, scale);
+    for (int j = 0; j < n; ++j)
+      for (SpMat::InnerIterator it(A, j); it; ++it) {
+        a_index.push_back(find(K, n + int(it.row()), j));
+        a_row.push_back(int(it.row()));
+        a_val.push_back(it.value());
+      }
+    diag_index.resize(m);
+    for (int i = 0; i < m; ++i)
+      diag_index[i] = find(K, n + i, n + i);
+  }
+
+  // KKT values for active set `act` (0 = inactive), regularized.
+  void set_active(const std::vector<signed char>& act) {
+    double* v = K.valuePtr();
+    for (int j = 0; j < n; ++j)
+      v[pdiag_index[j]] = pdiag[j] + delta;
+    for (std::size_t k = 0; k < a_index.size(); ++k)
+      v[a_index[k]] = act[a_row[k]] ? a_val[k] : 0.0;
+    for (int i = 0; i < m; ++i)
+      v[diag_index[i]] = act[i] ? -delta : -1.0;
+    if (!analyzed) {
+      ldlt.analyzePattern(K);
+      analyzed = true;
+    }
+    ldlt.factorize(K);
+    if (ldlt.info() != Eigen::Success) throw GeometryError("QpSolver: KKT factorization failed");
+  }
+
+  // Unregularized KKT product for active set act.
+  Vec kkt_mul(const std::vector<signed char>& act, const Vec& s) const {
+    const Vec x = s.head(n), y = s.tail(m);
+    Vec ya = y, out(n + m);
+    for (int i = 0; i < m; ++i)
+      if (!act[i]) ya[i] = 0;
+    out.head(n) = P * x + At * ya;
+    const Vec Ax = A * x;
+    for (int i = 0; i < m; ++i)
+      out[n + i] = act[i] ? Ax[i] : -y[i];
+    return out;
+  }
+
+  // Equality-constrained solve for active set act.
+  void eq_solve(const std::vector<signed char>& act, const Vec& q, const Vec& l, const Vec& u,
+                Vec& x, Vec& y) {
+    set_active(act);
+    Vec rhs(n + m);
+    rhs.head(n) = -q;
+    for (int i = 0; i < m; ++i)
+      rhs[n + i] = act[i] == -1 ? l[i] : act[i] == 0 ? 0.0 : u[i];
+    Vec s = ldlt.solve(rhs);
+    for (int k = 0; k < 3; ++k)
+      s += ldlt.solve(rhs - kkt_mul(act, s));
+    x = s.head(n);
+    y = s.tail(m);
+    for (int i = 0; i < m; ++i)
+      if (!act[i]) y[i] = 0;
+  }
+
+  void finish(QpSolution& s, const Vec& q, const Vec& l, const Vec& u) const {
+    const Vec Ax = A * s.x;
+    s.max_violation = 0;
+    for (int i = 0; i < m; ++i)
+      s.max_violation = std::max({s.max_violation, l[i] - Ax[i], Ax[i] - u[i]});
+    s.kkt_residual = (P * s.x + q + At * s.y).lpNorm<Eigen::Infinity>();
+  }
+
+  double row_scale(const Vec& l, const Vec& u) const {
+    double sc = 1;
+    for (int i = 0; i < m; ++i) {
+      if (std::isfinite(l[i])) sc = std::max(sc, std::abs(l[i]));
+      if (std::isfinite(u[i])) sc = std::max(sc, std::abs(u[i]));
+    }
+    return sc;
+  }
+
+  // Primal-dual active set iteration from `act`. Returns true when it converged.
+  bool active_set(std::vector<signed char>& act, const Vec& q, const Vec& l, const Vec& u,
+                  QpSolution& s) {
+    const double tol = opt.tolerance * row_scale(l, u);
+    std::set<std::vector<signed char>> seen;
+    for (int it = 0; it < opt.max_active_set_iterations; ++it) {
+      ++s.active_set_iterations;
+      ++s.factorizations;
+      eq_solve(act, q, l, u, s.x, s.y);
+      const Vec Ax = A * s.x;
+      double ytol = 0;
+      for (int i = 0; i < m; ++i)
+        ytol = std::max(ytol, std::abs(s.y[i]));
+      ytol = 1e-12 * std::max(1.0, ytol);
+      std::vector<signed char> next = act;
+      for (int i = 0; i < m; ++i) {
+        if (act[i] == 2) continue;
+        if (act[i] == -1 && s.y[i] > ytol) next[i] = 0;
+        if (act[i] == 1 && s.y[i] < -ytol) next[i] = 0;
+        if (act[i] == 0) {
+          if (Ax[i] < l[i] - tol)
+            next[i] = -1;
+          else if (Ax[i] > u[i] + tol)
+            next[i] = 1;
+        }
+      }
+      if (next == act) return true;
+      if (!seen.insert(act).second) return false;  // cycle
+      act = std::move(next);
+    }
+    return false;
+  }
+
+  // OSQP-style ADMM; returns the status and leaves its iterate in s.
+  QpStatus admm(const Vec& q, const Vec& l, const Vec& u, QpSolution& s) {
+    const double sigma = 1e-6, alpha = 1.6;
+    double pscale = 1;
+    for (int j = 0; j < n; ++j)
+      pscale = std::max(pscale, std::abs(pdiag[j]));
+    const double rho0 = 0.1 * pscale;
+    Vec rho(m);
+    for (int i = 0; i < m; ++i)
+      rho[i] = (l[i] == u[i]) ? 1e3 * rho0 : rho0;
+    SpMat K2 = K;
+    double* v = K2.valuePtr();
+    for (int j = 0; j < n; ++j)
+      v[pdiag_index[j]] = pdiag[j] + sigma;
+    for (std::size_t k = 0; k < a_index.size(); ++k)
+      v[a_index[k]] = a_val[k];
+    for (int i = 0; i < m; ++i)
+      v[diag_index[i]] = -1.0 / rho[i];
+    LDLT f;
+    f.compute(K2);
+    ++s.factorizations;
+    if (f.info() != Eigen::Success) throw GeometryError("QpSolver: ADMM factorization failed");
+    Vec x = Vec::Zero(n), z = Vec::Zero(m), y = Vec::Zero(m), rhs(n + m);
+    for (int i = 0; i < m; ++i)
+      z[i] = std::clamp(0.0, l[i], u[i]);
+    for (int k = 1; k <= opt.max_admm_iterations; ++k) {
+      ++s.admm_iterations;
+      rhs.head(n) = sigma * x - q;
+      rhs.tail(m) = z - y.cwiseQuotient(rho);
+      const Vec sol = f.solve(rhs);
+      const Vec xt = sol.head(n);
+      const Vec zt = z + (sol.tail(m) - y).cwiseQuotient(rho);
+      const Vec xn = alpha * xt + (1 - alpha) * x;
+      const Vec zr = alpha * zt + (1 - alpha) * z;
+      Vec zn = zr + y.cwiseQuotient(rho);
+      for (int i = 0; i < m; ++i)
+        zn[i] = std::clamp(zn[i], l[i], u[i]);
+      const Vec yn = y + rho.cwiseProduct(zr - zn);
+      const Vec dy = yn - y;
+      x = xn;
+      z = zn;
+      y = yn;
+      if (k % 25) continue;
+      const Vec Ax = A * x;
+      const double rp = (Ax - z).lpNorm<Eigen::Infinity>();
+      const Vec grad = P * x + q + At * y;
+      const double rd = grad.lpNorm<Eigen::Infinity>();
+      const double ep =
+          opt.admm_eps * (1 + std::max(Ax.lpNorm<Eigen::Infinity>(), z.lpNorm<Eigen::Infinity>()));
+      const double ed = opt.admm_eps * (1 + std::max({(P * x).lpNorm<Eigen::Infinity>(),
+                                                      (At * y).lpNorm<Eigen::Infinity>(),
+                                                      q.lpNorm<Eigen::Infinity>()}));
+      s.x = x;
+      s.y = y;
+      if (rp <= ep && rd <= ed) return QpStatus::solved;
+      // primal infeasibility certificate
+      const double ndy = dy.lpNorm<Eigen::Infinity>();
+      if (ndy > 0 && (At * dy).lpNorm<Eigen::Infinity>() <= 1e-7 * ndy) {
+        double supp = 0;
+        for (int i = 0; i < m; ++i) {
+          if (dy[i] > 0) supp += std::isfinite(u[i]) ? u[i] * dy[i] : 1e300;
+          if (dy[i] < 0) supp += std::isfinite(l[i]) ? l[i] * dy[i] : 1e300;
+        }
+        if (supp < -1e-7 * ndy) return QpStatus::infeasible;
+      }
+    }
+    return QpStatus::not_converged;
+  }
+};
+
+QpSolver::QpSolver(const SpMat& P, const SpMat& A, const QpOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  if (P.rows() != P.cols() || A.cols() != P.rows())
+    throw GeometryError("QpSolver: P is " + std::to_string(P.rows()) + "x" +
+                        std::to_string(P.cols()) + ", A is " + std::to_string(A.rows()) + "x" +
+                        std::to_string(A.cols()));
+  impl_->opt = options;
+  impl_->n = int(P.rows());
+  impl_->m = int(A.rows());
+  impl_->P = P;
+  impl_->A = A;
+  impl_->At = A.transpose();
+  impl_->build();
+}
+QpSolver::~QpSolver() = default;
+QpSolver::QpSolver(QpSolver&&) noexcept = default;
+QpSolver& QpSolver::operator=(QpSolver&&) noexcept = default;
+int QpSolver::rows() const {
+  return impl_->m;
+}
+int QpSolver::cols() const {
+  return impl_->n;
+}
+
+QpSolution QpSolver::solve(const Vec& q, const Vec& l, const Vec& u,
+                           const std::vector<signed char>* warm) {
+  Impl& I = *impl_;
+  if (q.size() != I.n || l.size() != I.m || u.size() != I.m)
+    throw GeometryError("QpSolver::solve: sizes q " + std::to_string(q.size()) + ", l " +
+                        std::to_string(l.size()) + ", u " + std::to_string(u.size()) +
+                        " for n = " + std::to_string(I.n) + ", m = " + std::to_string(I.m));
+  for (int i = 0; i < I.m; ++i)
+    if (l[i] > u[i]) throw GeometryError("QpSolver: row " + std::to_string(i) + " has l > u");
+  QpSolution s;
+  std::vector<signed char> act(I.m, 0);
+  if (warm && int(warm->size()) == I.m) {
+    act = *warm;
+  } else {
+    // unconstrained minimum (equalities active), then its violated rows
+    for (int i = 0; i < I.m; ++i)
+      act[i] = l[i] == u[i] ? 2 : 0;
+    Vec x, y;
+    I.eq_solve(act, q, l, u, x, y);
+    ++s.factorizations;
+    const Vec Ax = I.A * x;
+    for (int i = 0; i < I.m; ++i)
+      if (act[i] != 2) act[i] = Ax[i] < l[i] ? -1 : Ax[i] > u[i] ? 1 : 0;
+  }
+  for (int i = 0; i < I.m; ++i)
+    if (l[i] == u[i]) act[i] = 2;
+  s.method = "active-set";
+  bool ok = I.active_set(act, q, l, u, s);
+  if (ok) {
+    I.finish(s, q, l, u);
+    ok = s.max_violation <= 1e-7 * I.row_scale(l, u);
+  }
+  if (!ok) {
+    s.method = "admm+active-set";
+    const QpStatus st = I.admm(q, l, u, s);
+    if (st == QpStatus::infeasible) {
+      s.status = QpStatus::infeasible;
+      I.finish(s, q, l, u);
+      return s;
+    }
+    for (int i = 0; i < I.m; ++i)
+      if (act[i] != 2) act[i] = s.y[i] < 0 ? -1 : s.y[i] > 0 ? 1 : 0;
+    ok = I.active_set(act, q, l, u, s);
+    I.finish(s, q, l, u);
+    ok = ok && s.max_violation <= 1e-7 * I.row_scale(l, u);
+  }
+  s.active = act;
+  s.status = ok ? QpStatus::solved : QpStatus::not_converged;
+  return s;
+}
+
+}  // namespace vaultgraph::geometry

@@ -1,0 +1,39 @@
+// Target stress potentials Phi_0(x, y) for remeshing (paper Sec. 4.3, step 1):
+//  - analytic: an expression Phi_0(x, y), gradient by central differences;
+//  - estimated: the discrete potential Phi_i = (|p_i|^2 - w_i)/2 of a triangulation (Eq. 9),
+//    lifted to 3D points (x_i, y_i, Phi_i), subdivided `levels` times by modified butterfly
+//    subdivision (Zorin et al. 1996; OpenMesh's ModifiedButterflyT; 4-point rule on the
+//    boundary), and evaluated anywhere by point location in the subdivided mesh's xy
+//    projection with linear interpolation (a point outside it snaps to the nearest face).
+// Weights follow from Eq. 10: w_0(x, y) = x^2 + y^2 - 2 Phi_0(x, y).
+#pragma once
+
+#include <functional>
+#include <memory>
+
+#include "geometry/expression.hpp"
+#include "geometry/triangulation.hpp"
+
+namespace vaultgraph::geometry {
+
+struct StressPotential {
+  std::function<double(const Point2&)> phi;
+  /// grad Phi_0; when empty, central differences with step `fd_step`.
+  std::function<Point2(const Point2&)> gradient;
+  double fd_step = 1e-6;
+  std::string description;
+
+  double operator()(const Point2& q) const { return phi(q); }
+  Point2 grad(const Point2& q) const;
+  /// Eq. 10.
+  double weight(const Point2& q) const { return q.squaredNorm() - 2 * phi(q); }
+};
+
+/// Phi_0 from an expression in x, y (copied; evaluation is not thread-safe).
+StressPotential analytic_stress_potential(const Expression& phi, double fd_step = 1e-6);
+
+/// Phi_0 estimated from t's weights by `levels` modified-butterfly subdivisions (paper: 2).
+/// fd_step = half the mean edge length of the subdivided mesh.
+StressPotential butterfly_stress_potential(const Triangulation& t, int levels = 2);
+
+}  // namespace vaultgraph::geometry

@@ -1,0 +1,11 @@
+# Tests of the geometry-processing library (paper Sec. 3.4, 4.2, 4.3, 5). Catch2 v2.
+add_executable(processing_tests
+  main.cpp
+  test_cimc.cpp
+  test_odt.cpp
+  test_qp.cpp
+  test_fit_weights.cpp
+)
+target_link_libraries(processing_tests PRIVATE vaultgraph_geometry Catch2::Catch2)
+vaultgraph_warnings(processing_tests)
+catch_discover_tests(processing_tests TEST_PREFIX "processing: ")
