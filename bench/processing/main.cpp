@@ -165,6 +165,54 @@ static void fig6() {
   std::printf("  paper: -24%% (analytic, 90 it, 0.3 s), -25%% (estimated, 100 it, 0.1 s)\n");
 }
 
+static int ed_rows(const PowerDiagram& d) {
+  int c = 0;
+  for (int e = 0; e < d.topology.num_edges(); ++e)
+    c += !d.topology.is_boundary_edge(e);
+  return c;
+}
+
+static void qp() {
+  std::printf("== Sec. 5 inset / Table 1: QPEdit (Eq. 15), Gaussian weight edit\n");
+  for (int n : {27, 28}) {
+    const PointSet ps = grid(n, 0, 1, 5, 0.3);
+    const double h = 1.0 / (n - 1);
+    Uniform01 rng(6);
+    const auto b = ps.boundary_flags();
+    VertexData<double> w(ps.size(), 0.0);
+    for (int i = 0; i < ps.size(); ++i)
+      if (!b[i]) w[i] = rng(-0.05, 0.05) * h * h;
+    const Triangulation t = regular_triangulation(ps, w);
+    const PowerDiagram d = power_dual(t);
+    for (double dw : {2.0, 4.0, 8.0}) {
+      const VertexData<double> w_hat =
+          gaussian_bump(ps.points, w, Point2(0.5, 0.5), dw * h * h, 0.02);
+      QpEditOptions o;
+      o.epsilon = 1e-3;
+      auto t0 = Clock::now();
+      QpEditor ed(d, o);
+      const double setup = ms_since(t0);
+      t0 = Clock::now();
+      const QpEditResult r = ed.solve(w_hat);
+      const double cold = ms_since(t0);
+      VertexData<double> w2 = w_hat;
+      w2[ps.size() / 2 + 3] += 0.1 * h * h;
+      t0 = Clock::now();
+      const QpEditResult r2 = ed.solve(w2);
+      const double warm = ms_since(t0);
+      const double ytop = r.qp.y.lpNorm<Eigen::Infinity>();
+      std::printf(
+          "  %d vertices, %d rows, bump %.0f h^2: %zu active (%.1f%%), setup %.2f ms, cold solve "
+          "%.2f ms (%d active-set it, %d factorizations, %s), warm re-solve %.2f ms (%d it); "
+          "kkt %.2g (|y| %.2g), viol %.2g  [paper: 0.2 s with OOQP]\n",
+          ps.size(), ed_rows(d), dw, r.active_edges.size(),
+          100.0 * r.active_edges.size() / ed_rows(d), setup, cold, r.qp.active_set_iterations,
+          r.qp.factorizations, r.qp.method.c_str(), warm, r2.qp.active_set_iterations,
+          r.qp.kkt_residual, ytop, r.qp.max_violation);
+    }
+  }
+}
+
 int main(int argc, char** argv) {
   std::vector<std::string> what;
   for (int i = 1; i < argc; ++i)
@@ -177,5 +225,6 @@ int main(int argc, char** argv) {
   };
   if (want("fig5")) fig5();
   if (want("fig6")) fig6();
+  if (want("qp")) qp();
   return 0;
 }

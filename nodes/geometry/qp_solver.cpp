@@ -4,6 +4,8 @@
 #include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <set>
 
@@ -18,7 +20,7 @@ using LDLT = Eigen::SimplicialLDLT<SpMat, Eigen::Lower, Eigen::AMDOrdering<int>>
 struct QpSolver::Impl {
   QpOptions opt;
   int n = 0, m = 0;
-  SpMat P, A, At;
+  SpMat P, A, At, A_orig, At_orig;
   SpMat K;                   // lower triangle of the KKT matrix
   std::vector<int> a_index;  // K value index of each A nonzero (A's col-major order)
   std::vector<int> a_row;    // row of each A nonzero
@@ -26,7 +28,8 @@ struct QpSolver::Impl {
   std::vector<int> diag_index;  // K value index of (n+i, n+i)
   std::vector<int> pdiag_index;
   Vec pdiag;
-  double delta = 1e-10;
+  double delta = 1e-7;
+  Vec row_scale_;  // A_i scaled to unit inf-norm: A' = S A, l' = S l, u' = S u, y = S y'
   LDLT ldlt;
   bool analyzed = false;
 
@@ -61,7 +64,7 @@ struct QpSolver::Impl {
       pdiag[j] = K.valuePtr()[pdiag_index[j]];
       scale = std::max(scale, std::abs(pdiag[j]));
     }
-    delta = 1e-10 * std::max(1.0, scale);
+    delta = 1e-7 * std::max(1.0, scale);
     for (int j = 0; j < n; ++j)
       for (SpMat::InnerIterator it(A, j); it; ++it) {
         a_index.push_back(find(K, n + int(it.row()), j));
@@ -163,12 +166,24 @@ struct QpSolver::Impl {
             next[i] = 1;
         }
       }
+      if (std::getenv("VG_QP_DEBUG")) {
+        int add = 0, drop = 0, na = 0;
+        for (int i = 0; i < m; ++i) {
+          add += next[i] != 0 && act[i] == 0;
+          drop += next[i] == 0 && act[i] != 0;
+          na += next[i] != 0;
+        }
+        std::fprintf(stderr, "pdas it %d: active %d, +%d -%d\n", it, na, add, drop);
+      }
       if (next == act) return true;
       if (!seen.insert(act).second) return false;  // cycle
       act = std::move(next);
     }
     return false;
   }
+
+  QpSolution solve_scaled(const Vec& q, const Vec& l, const Vec& u,
+                          const std::vector<signed char>* warm);
 
   // OSQP-style ADMM; returns the status and leaves its iterate in s.
   QpStatus admm(const Vec& q, const Vec& l, const Vec& u, QpSolution& s) {
@@ -250,8 +265,17 @@ QpSolver::QpSolver(const SpMat& P, const SpMat& A, const QpOptions& options)
   impl_->n = int(P.rows());
   impl_->m = int(A.rows());
   impl_->P = P;
-  impl_->A = A;
-  impl_->At = A.transpose();
+  // row equilibration: every row of A to unit inf-norm
+  impl_->row_scale_ = Vec::Zero(A.rows());
+  for (int j = 0; j < A.outerSize(); ++j)
+    for (SpMat::InnerIterator it(A, j); it; ++it)
+      impl_->row_scale_[it.row()] = std::max(impl_->row_scale_[it.row()], std::abs(it.value()));
+  for (int i = 0; i < A.rows(); ++i)
+    impl_->row_scale_[i] = impl_->row_scale_[i] > 0 ? 1.0 / impl_->row_scale_[i] : 1.0;
+  impl_->A = impl_->row_scale_.asDiagonal() * A;
+  impl_->A_orig = A;
+  impl_->At_orig = A.transpose();
+  impl_->At = impl_->A.transpose();
   impl_->build();
 }
 QpSolver::~QpSolver() = default;
@@ -264,9 +288,27 @@ int QpSolver::cols() const {
   return impl_->n;
 }
 
-QpSolution QpSolver::solve(const Vec& q, const Vec& l, const Vec& u,
+QpSolution QpSolver::solve(const Vec& q, const Vec& l0, const Vec& u0,
                            const std::vector<signed char>* warm) {
   Impl& I = *impl_;
+  if (l0.size() != I.m || u0.size() != I.m)
+    throw GeometryError("QpSolver::solve: sizes l " + std::to_string(l0.size()) + ", u " +
+                        std::to_string(u0.size()) + " for m = " + std::to_string(I.m));
+  const Vec l = I.row_scale_.cwiseProduct(l0), u = I.row_scale_.cwiseProduct(u0);
+  QpSolution s = I.solve_scaled(q, l, u, warm);
+  // back to the caller's rows: y = S y', violations of the unscaled rows
+  s.y = I.row_scale_.cwiseProduct(s.y);
+  const Vec Ax = I.A_orig * s.x;
+  s.max_violation = 0;
+  for (int i = 0; i < I.m; ++i)
+    s.max_violation = std::max({s.max_violation, l0[i] - Ax[i], Ax[i] - u0[i]});
+  s.kkt_residual = (I.P * s.x + q + I.At_orig * s.y).lpNorm<Eigen::Infinity>();
+  return s;
+}
+
+QpSolution QpSolver::Impl::solve_scaled(const Vec& q, const Vec& l, const Vec& u,
+                                        const std::vector<signed char>* warm) {
+  Impl& I = *this;
   if (q.size() != I.n || l.size() != I.m || u.size() != I.m)
     throw GeometryError("QpSolver::solve: sizes q " + std::to_string(q.size()) + ", l " +
                         std::to_string(l.size()) + ", u " + std::to_string(u.size()) +
