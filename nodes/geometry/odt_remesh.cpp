@@ -169,7 +169,21 @@ OdtResult odt_remesh(const Triangulation& t0, const StressPotential& phi0,
   const VertexData<double> A0 = one_ring_third(t0.points, t0.faces);
   VertexData<double> pressure(n, 0.0);
   for (int i = 0; i < n; ++i)
-    if (A0[i] > 0) pressure[i] = F0[i] / A0[i];
+    if (A0[i] > 0 && !t0.supported[i]) pressure[i] = F0[i] / A0[i];
+  // supported vertices carry no load of their own: their pressure is the mean of their free
+  // neighbours' (else the field would fall to 0 towards every support)
+  {
+    VertexData<double> sum(n, 0.0);
+    VertexData<int> cnt(n, 0);
+    for (const Face& f : t0.faces)
+      for (int k = 0; k < 3; ++k) {
+        const int a = f[k], b = f[(k + 1) % 3];
+        if (t0.supported[a] && !t0.supported[b]) sum[a] += pressure[b], ++cnt[a];
+        if (t0.supported[b] && !t0.supported[a]) sum[b] += pressure[a], ++cnt[b];
+      }
+    for (int i = 0; i < n; ++i)
+      if (t0.supported[i] && cnt[i]) pressure[i] = sum[i] / cnt[i];
+  }
   const FaceLocator initial(t0.points, t0.faces);
 
   // (b), (c): weights from Phi_0 at the current points, regular triangulation

@@ -14,7 +14,8 @@
 // w_i = w_0(p_i), recompute the regular triangulation, repeat until the largest proposed
 // move |p_i' - p_i| + |w_i' - w_i| < tolerance * L (L = bounding-box diagonal). Step (e):
 // loads F_i = A(p_i) F(p_i) with F the piecewise-linear pressure F_i^0 / A(p_i^0) of the
-// initial mesh (A = one-ring area / 3).
+// initial mesh (A = one-ring area / 3); a supported vertex (no load of its own) takes the
+// mean pressure of its free neighbours, so the field does not fall to 0 at the supports.
 // With Phi_0 = (x^2 + y^2)/2, w_0 = 0: classic ODT (Alliez et al. 2005), circumcenters.
 //
 // Robust step (our choice). The plain Eq. 14 step diverges for anisotropic Phi_0 such as

@@ -1,0 +1,106 @@
+// Weights from a self-supporting mesh and from a reciprocal diagram (paper Sec. 3.4, Prop. 1).
+#include <Eigen/Dense>
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "geometry/fit_weights.hpp"
+#include "geometry/height_solve.hpp"
+#include "geometry/mesh_topology.hpp"
+#include "geometry/weights_from_reciprocal.hpp"
+#include "setups.hpp"
+
+using namespace vaultgraph::geometry;
+
+namespace {
+
+FitMesh mesh_of(const ThrustNetwork& net) {
+  FitMesh m;
+  m.vertices = net.vertices;
+  m.faces = net.faces;
+  m.supported = net.supported;
+  m.loads = net.loads;
+  return m;
+}
+
+ThrustNetwork forward(const PointSet& ps, const VertexData<double>& w) {
+  const Triangulation t = regular_triangulation(ps, w);
+  const PowerDiagram d = power_dual(t);
+  return solve_heights(d, hodge_star(d), loads_per_cell_area(d, 1.0));
+}
+
+}  // namespace
+
+TEST_CASE("fit_weights: a mesh made by HeightSolve from known weights is fitted to zero residual",
+          "[fit]") {
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    const PointSet ps = setups::grid(10, 1.0, seed);
+    const ThrustNetwork net = forward(ps, setups::rough_weights(ps, 1.0 / 9, 0.2, seed + 7));
+    const FitMesh m = mesh_of(net);
+    const FitWeightsResult r = fit_weights(m);
+    INFO("seed " << seed << ": residual " << r.residual_before_max << " -> "
+                 << r.residual_after_max);
+    CHECK(r.residual_before_max > 1e-3);
+    CHECK(r.residual_after_max < 1e-9 * r.residual_before_max + 1e-12);
+    CHECK(r.min_star >= -1e-12);
+    CHECK(r.triangulation.faces == canonical_faces(net.faces));
+    // independent check: the force densities of the fitted weights reproduce the heights
+    const PowerDiagram d = power_dual(r.triangulation);
+    const ThrustNetwork again = solve_heights(d, hodge_star(d), m.loads);
+    for (std::size_t i = 0; i < m.vertices.size(); ++i)
+      if (!net.hidden[i]) CHECK(again.vertices[i].z() == Approx(m.vertices[i].z()).margin(1e-8));
+  }
+}
+
+TEST_CASE("fit_weights: bad inputs give clear errors", "[fit]") {
+  const PointSet ps = setups::grid(6, 1.0, 1);
+  FitMesh m = mesh_of(forward(ps, VertexData<double>(ps.size(), 0.0)));
+  FitMesh none = m;
+  none.supported.assign(m.vertices.size(), false);
+  CHECK_THROWS_WITH(fit_weights(none), Catch::Contains("unsupported"));
+  FitMesh sizes = m;
+  sizes.loads.resize(3);
+  CHECK_THROWS_WITH(fit_weights(sizes), Catch::Contains("3 loads"));
+  FitMesh nonmanifold = m;
+  nonmanifold.faces.push_back(nonmanifold.faces[0]);
+  CHECK_THROWS_AS(fit_weights(nonmanifold), GeometryError);
+}
+
+TEST_CASE("weights_from_reciprocal: recovers w up to w + 2a.p + k, kernel dimension 2",
+          "[reciprocal]") {
+  for (std::uint64_t seed : {1u, 2u, 3u, 4u}) {
+    const PointSet ps = setups::grid(9 + int(seed), 1.0, seed);
+    const Triangulation t =
+        regular_triangulation(ps, setups::rough_weights(ps, 1.0 / 9, 0.2, seed + 3));
+    const PowerDiagram d = power_dual(t);
+    const EdgeData<double> r = hodge_star(d);
+    const ReciprocalResult res = weights_from_reciprocal(t, r);
+    INFO("seed " << seed << ": " << res.equations << " equations, " << res.unknowns
+                 << " unknowns, rank " << res.rank);
+    CHECK(res.untagged_vertices == 0);
+    CHECK(res.kernel_dimension == 2);
+    CHECK(res.residual_max < 1e-8);
+    // w_rec - w = 2 a.p + k: fit the affine function, the rest is round-off
+    std::vector<int> used;
+    for (int i = 0; i < ps.size(); ++i)
+      if (!d.topology.isolated[i]) used.push_back(i);
+    Eigen::MatrixXd M(used.size(), 3);
+    Eigen::VectorXd b(used.size());
+    for (std::size_t k = 0; k < used.size(); ++k) {
+      const int i = used[k];
+      M.row(Eigen::Index(k)) << t.points[i].x(), t.points[i].y(), 1.0;
+      b[Eigen::Index(k)] = res.weights[i] - t.weights[i];
+    }
+    const Eigen::VectorXd c = M.colPivHouseholderQr().solve(b);
+    CHECK((M * c - b).lpNorm<Eigen::Infinity>() < 1e-9);
+  }
+}
+
+TEST_CASE("weights_from_reciprocal: the equation count is N_f - N_i - 1", "[reciprocal]") {
+  const PointSet ps = setups::grid(8, 1.0, 6);
+  const Triangulation t = regular_triangulation(ps, VertexData<double>(ps.size(), 0.0));
+  const ReciprocalResult res = weights_from_reciprocal(t, hodge_star(power_dual(t)));
+  CHECK(res.equations == int(t.faces.size()) - res.interior_vertices - 1);
+  CHECK(res.equations == res.interior_edges - 2 * res.interior_vertices);
+  CHECK_THROWS_WITH(weights_from_reciprocal(t, EdgeData<double>(4, 0.0)),
+                    Catch::Contains("4 force densities"));
+}

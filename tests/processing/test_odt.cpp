@@ -1,0 +1,145 @@
+// ODT remeshing (paper Sec. 4.3, Eqs. 9-14, Remark 2).
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "geometry/height_solve.hpp"
+#include "geometry/odt_remesh.hpp"
+#include "setups.hpp"
+
+using namespace vaultgraph::geometry;
+
+namespace {
+
+// Classic ODT (Alliez et al. 2005), written independently: Delaunay triangulation (CGAL, all
+// weights 0), then every interior vertex moves to the area-weighted mean of the circumcenters
+// of its one-ring triangles.
+VertexData<Point2> classic_odt_step(const VertexData<Point2>& p, const VertexData<bool>& movable) {
+  const RegularFaces rf = cgal_regular_faces(p, VertexData<double>(p.size(), 0.0));
+  VertexData<Point2> sum(p.size(), Point2::Zero());
+  VertexData<double> area(p.size(), 0.0);
+  for (const Face& f : rf.faces) {
+    const Point2 a = p[f[0]], b = p[f[1]], c = p[f[2]];
+    const double d = 2 * ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
+    const Point2 ba = b - a, ca = c - a;
+    const Point2 cc = a + Point2(ca.y() * ba.squaredNorm() - ba.y() * ca.squaredNorm(),
+                                 ba.x() * ca.squaredNorm() - ca.x() * ba.squaredNorm()) /
+                              d;
+    const double ar = std::abs(d) / 4;
+    for (int v : f) {
+      sum[v] += ar * cc;
+      area[v] += ar;
+    }
+  }
+  VertexData<Point2> out = p;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (movable[i]) out[i] = sum[i] / area[i];
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("odt: Phi0 = (x^2+y^2)/2 is exactly classic ODT (Remark 2)", "[odt]") {
+  const PointSet ps = setups::grid(9, 1.0, 4, 0.3);
+  const StressPotential phi = analytic_stress_potential(Expression("(x^2 + y^2)/2"));
+  const Triangulation t = regular_triangulation(ps, VertexData<double>(ps.size(), 0.0));
+  VertexData<bool> movable = ps.boundary_flags();
+  for (std::size_t i = 0; i < movable.size(); ++i)
+    movable[i] = !movable[i];
+  VertexData<Point2> p = ps.points;
+  for (int steps = 1; steps <= 5; ++steps) {
+    p = classic_odt_step(p, movable);
+    OdtOptions o;
+    o.step = OdtStep::plain;
+    o.max_iterations = steps;
+    o.tolerance = 0;
+    const OdtResult r = odt_remesh(t, phi, VertexData<double>(ps.size(), 0.0), o);
+    REQUIRE(int(r.log.size()) == steps + 1);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      CHECK(r.triangulation.points[i].x() == Approx(p[i].x()).margin(1e-8));
+      CHECK(r.triangulation.points[i].y() == Approx(p[i].y()).margin(1e-8));
+      CHECK(std::abs(r.triangulation.weights[i]) < 1e-12);  // w_0 = 0
+    }
+  }
+}
+
+TEST_CASE("odt: an exactly regular grid is a fixed point of Eq. 14", "[odt]") {
+  LayoutParams lp;
+  lp.nx = lp.ny = 17;
+  const PointSet ps = make_point_set(Domain::rectangle(-1, -1, 1, 1), lp);
+  const Expression e("x^2 + 5*y^2 + x*y");
+  const Triangulation t = regular_triangulation(ps, stress_potential_weights(ps.points, e));
+  const OdtResult r =
+      odt_remesh(t, analytic_stress_potential(e), VertexData<double>(ps.size(), 0.0));
+  CHECK(r.converged);
+  CHECK(r.log.size() == 1);
+  CHECK(r.triangulation.points == ps.points);
+}
+
+TEST_CASE("odt: Fig. 6 set-up, E decreases monotonically and mean force density drops >= 20%",
+          "[odt]") {
+  const PointSet ps = [] {
+    LayoutParams lp;
+    lp.layout = Layout::jittered_grid;
+    lp.nx = lp.ny = 17;
+    lp.jitter = 0.25;
+    lp.seed = 11;
+    return make_point_set(Domain::rectangle(-1, -1, 1, 1), lp);
+  }();
+  const Expression e("x^2 + 5*y^2 + x*y");
+  const Triangulation t = regular_triangulation(ps, stress_potential_weights(ps.points, e));
+  const PowerDiagram d0 = power_dual(t);
+  const double r0 = setups::mean_interior(hodge_star(d0), d0);
+  for (bool analytic : {true, false}) {
+    const StressPotential phi =
+        analytic ? analytic_stress_potential(e) : butterfly_stress_potential(t, 2);
+    const OdtResult r = odt_remesh(t, phi, loads_per_cell_area(d0, 1.0));
+    INFO((analytic ? "analytic" : "butterfly") << ": " << r.log.size() - 1 << " iterations");
+    CHECK(r.converged);
+    for (std::size_t k = 1; k < r.log.size(); ++k)
+      CHECK(r.log[k].energy < r.log[k - 1].energy);
+    const PowerDiagram d1 = power_dual(r.triangulation);
+    CHECK(r.triangulation.hidden.empty());  // Sec. 4.3 (c): no hidden points
+    const double r1 = setups::mean_interior(hodge_star(d1), d1);
+    CHECK(r1 < 0.8 * r0);
+    // the remeshed surface still solves (compression only)
+    const EdgeData<double> star = hodge_star(d1);
+    for (int k = 0; k < d1.topology.num_edges(); ++k)
+      if (!d1.topology.is_boundary_edge(k)) CHECK(star[k] >= -1e-9);
+  }
+}
+
+TEST_CASE("odt: step (e) keeps a constant pressure field", "[odt]") {
+  const PointSet ps = setups::grid(9, 1.0, 2, 0.3);
+  const StressPotential phi = analytic_stress_potential(Expression("x^2 + 2*y^2"));
+  const Triangulation t =
+      regular_triangulation(ps, stress_potential_weights(ps.points, Expression("x^2 + 2*y^2")));
+  // F0 = 2 x (one-ring area / 3): pressure 2 everywhere
+  VertexData<double> F0(ps.size(), 0.0), A(ps.size(), 0.0);
+  for (const Face& f : t.faces) {
+    const Point2 a = t.points[f[0]], b = t.points[f[1]], c = t.points[f[2]];
+    const double ar = 0.5 * std::abs((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
+    for (int v : f)
+      A[v] += ar / 3;
+  }
+  for (int i = 0; i < ps.size(); ++i)
+    F0[i] = ps.supported[i] ? 0.0 : 2 * A[i];
+  const OdtResult r = odt_remesh(t, phi, F0);
+  VertexData<double> A1(ps.size(), 0.0);
+  for (const Face& f : r.triangulation.faces) {
+    const auto& p = r.triangulation.points;
+    const Point2 a = p[f[0]], b = p[f[1]], c = p[f[2]];
+    const double ar = 0.5 * std::abs((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
+    for (int v : f)
+      A1[v] += ar / 3;
+  }
+  for (int i = 0; i < ps.size(); ++i)
+    if (!ps.supported[i]) CHECK(r.loads[i] == Approx(2 * A1[i]).epsilon(1e-9));
+}
+
+TEST_CASE("odt: bad inputs give clear errors", "[odt]") {
+  const PointSet ps = setups::grid(5, 1.0, 2);
+  const Triangulation t = regular_triangulation(ps, VertexData<double>(ps.size(), 0.0));
+  CHECK_THROWS_WITH(
+      odt_remesh(t, analytic_stress_potential(Expression("x^2")), VertexData<double>(2, 0.0)),
+      Catch::Contains("2 loads for 25 vertices"));
+}
