@@ -11,6 +11,12 @@ add_library(vaultgraph_nodes OBJECT
   regular_triangulate_node.cpp
   values.cpp
   weights_node.cpp
+  processing_params.cpp
+  cimc_smooth_node.cpp
+  odt_remesh_node.cpp
+  qp_edit_node.cpp
+  fit_weights_node.cpp
+  weights_from_reciprocal_node.cpp
 )
 target_include_directories(vaultgraph_nodes PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

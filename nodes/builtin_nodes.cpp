@@ -19,6 +19,11 @@ void registerBuiltinNodes(Registry& registry) {
   registry.add(nodes::powerDualNode());
   registry.add(nodes::forceDensityNode());
   registry.add(nodes::heightSolveNode());
+  registry.add(nodes::cimcSmoothNode());
+  registry.add(nodes::odtRemeshNode());
+  registry.add(nodes::qpEditNode());
+  registry.add(nodes::fitWeightsNode());
+  registry.add(nodes::weightsFromReciprocalNode());
 }
 
 const Registry& builtinRegistry() {

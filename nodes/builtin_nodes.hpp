@@ -25,5 +25,10 @@ NodeType regularTriangulateNode();  // regular_triangulate_node.cpp
 NodeType powerDualNode();           // power_dual_node.cpp
 NodeType forceDensityNode();        // force_density_node.cpp
 NodeType heightSolveNode();         // height_solve_node.cpp
+NodeType cimcSmoothNode();             // cimc_smooth_node.cpp
+NodeType odtRemeshNode();              // odt_remesh_node.cpp
+NodeType qpEditNode();                 // qp_edit_node.cpp
+NodeType fitWeightsNode();             // fit_weights_node.cpp
+NodeType weightsFromReciprocalNode();  // weights_from_reciprocal_node.cpp
 
 }  // namespace vaultgraph::nodes

@@ -1,0 +1,122 @@
+// ODTRemesh: self-supporting remeshing as a generalized optimal Delaunay triangulation
+// (paper Sec. 4.3, Eqs. 9-14, Remark 2): interior vertices move towards the Eq. 14 point,
+// weights follow the target stress potential Phi_0.
+#include <stdexcept>
+
+#include "builtin_nodes.hpp"
+#include "geometry/expression.hpp"
+#include "geometry/odt_remesh.hpp"
+#include "geometry/stress_potential.hpp"
+#include "processing_params.hpp"
+#include "values.hpp"
+
+namespace vaultgraph::nodes {
+
+namespace g = geometry;
+using nlohmann::json;
+
+namespace {
+
+void compute(ComputeContext& ctx) {
+  const auto& in = ctx.input<TriangulationValue>("triangulation");
+  const g::PowerDiagram d = g::power_dual(in.triangulation);
+  const g::VertexData<double> F0 = fixedLoads(ctx.param("loads"), d, "loads");
+  const g::StressPotential phi =
+      ctx.hasParam("phi")
+          ? g::analytic_stress_potential(g::Expression(ctx.string("phi")))
+          : g::butterfly_stress_potential(in.triangulation, int(ctx.integer("levels")));
+  g::OdtOptions o;
+  o.max_iterations = int(ctx.integer("max_iterations"));
+  o.tolerance = ctx.number("tolerance");
+  const std::string step = ctx.string("step");
+  o.step = step == "plain"    ? g::OdtStep::plain
+           : step == "damped" ? g::OdtStep::damped
+                              : g::OdtStep::line_search;
+  o.damping = ctx.number("damping");
+  o.precondition = ctx.flag("precondition");
+  g::OdtResult r = g::odt_remesh(in.triangulation, phi, F0, o);
+  json its = json::array();
+  for (const g::OdtIteration& L : r.log)
+    its.push_back({{"iteration", L.iteration},
+                   {"energy", L.energy},
+                   {"max_move", L.max_move},
+                   {"alpha", L.alpha},
+                   {"flips", L.flips}});
+  auto out = std::make_shared<TriangulationValue>();
+  out->triangulation = std::move(r.triangulation);
+  ctx.setOutput("triangulation", out);
+  ctx.setOutput("log", std::make_shared<RecordValue>(json{{"phi", phi.description},
+                                                          {"converged", r.converged},
+                                                          {"iterations", int(r.log.size()) - 1},
+                                                          {"L", r.L},
+                                                          {"loads", r.loads},
+                                                          {"log", its}}));
+}
+
+std::string checkExpression(const json& v) {
+  try {
+    g::Expression(v.get<std::string>());
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+NodeType odtRemeshNode() {
+  NodeType t;
+  t.name = "ODTRemesh";
+  t.version = 1;
+  t.summary = "Remeshing towards a smooth stress potential Φ0: generalized ODT (Sec. 4.3).";
+  t.doc =
+      "Moves every interior vertex to p' = Σ|T| c_T / Σ|T| + ∇w0(p)/2 (paper Eq. 14, c_T the "
+      "weighted circumcenters), sets w_i = w0(p_i) = |p_i|² − 2Φ0(p_i) (Eq. 10) and "
+      "re-triangulates, until the largest proposed move |p' − p| + |w' − w| is below "
+      "`tolerance` · L (L the bounding-box diagonal). Φ0 is the expression `phi`, or, when "
+      "`phi` is omitted, the input's discrete potential Φ_i = (|p_i|² − w_i)/2 (Eq. 9) "
+      "subdivided `levels` times by modified butterfly subdivision and evaluated by point "
+      "location. With Φ0 = (x² + y²)/2 this is classic ODT.\n\n"
+      "`step`: `line_search` (default) takes the largest α in {1, ½, …} that lowers the "
+      "discretization error E of Eq. 12, with the move preconditioned by the local Hessian of "
+      "Φ0 (`precondition`; the Newton step of E for fixed connectivity); `plain` is Eq. 14 "
+      "as printed (diverges for anisotropic Φ0), `damped` a fixed α = `damping`. Step (e): "
+      "the log's `loads` are A(p_i)·F(p_i), F the piecewise-linear pressure of the input "
+      "loads (`loads`, HeightSolve's fixed forms); pass them to HeightSolve as a list.";
+  t.inputs = {{"triangulation", "Triangulation", true, "a regular triangulation"}};
+  t.outputs = {{"triangulation", "Triangulation", true, "the remeshed regular triangulation"},
+               {"log", "Record", true, "per-iteration log and the remapped loads"}};
+  ParamSpec phi =
+      makeParam("phi", ParamKind::String, nullptr, "target Φ0(x, y) (default: estimated)");
+  phi.check = checkExpression;
+  ParamSpec levels =
+      makeParam("levels", ParamKind::Integer, 2, "butterfly subdivisions of the estimate");
+  levels.min = 0;
+  levels.max = 4;
+  ParamSpec step = makeParam("step", ParamKind::Enum, "line_search", "how far to move");
+  step.choices = {"line_search", "plain", "damped"};
+  ParamSpec damping = makeParam("damping", ParamKind::Number, 0.1, "α for step `damped`");
+  damping.min = 1e-6;
+  damping.max = 1;
+  ParamSpec its = makeParam("max_iterations", ParamKind::Integer, 300, "maximal iterations");
+  its.min = 0;
+  ParamSpec tol = makeParam("tolerance", ParamKind::Number, 1e-4,
+                            "stop when the largest proposed move < tolerance · L");
+  tol.min = 0;
+  ParamSpec loads = makeParam("loads", ParamKind::Json, json{{"per_power_cell_area", 1.0}},
+                              "loads on the input mesh (step e)");
+  loads.check = checkFixedLoads;
+  t.params = {phi,
+              levels,
+              step,
+              damping,
+              makeParam("precondition", ParamKind::Bool, true,
+                        "precondition moves by the local Hessian of Φ0 (line_search)"),
+              its,
+              tol,
+              loads};
+  t.compute = compute;
+  return t;
+}
+
+}  // namespace vaultgraph::nodes

@@ -1,0 +1,23 @@
+// Shared params of the processing nodes (CIMCSmooth, ODTRemesh, FitWeights): fixed vertical
+// loads in the forms HeightSolve accepts (number, list, per_power_cell_area, pressure), and
+// JSON forms of the processing logs. Unpacking only: no geometry is computed here.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "geometry/power_diagram.hpp"
+#include "geometry/qp_solver.hpp"
+
+namespace vaultgraph::nodes {
+
+/// "" or a message: number >= 0 | [per vertex] | "f(x,y)" | {"per_power_cell_area": c} |
+/// {"pressure": f or "f(x,y)", "area": "primal"}.
+std::string checkFixedLoads(const nlohmann::json& v);
+/// The loads F (#V) of the diagram's triangulation for such a param: evaluated once on the
+/// input and then held fixed by the processing node. Throws std::runtime_error naming `what`.
+geometry::VertexData<double> fixedLoads(const nlohmann::json& v, const geometry::PowerDiagram& d,
+                                        const std::string& what);
+/// Solver statistics of a QP solve.
+nlohmann::json qpStatsJson(const geometry::QpSolution& s);
+
+}  // namespace vaultgraph::nodes
