@@ -9,3 +9,10 @@ add_executable(processing_tests
 target_link_libraries(processing_tests PRIVATE vaultgraph_geometry Catch2::Catch2)
 vaultgraph_warnings(processing_tests)
 catch_discover_tests(processing_tests TEST_PREFIX "processing: ")
+
+# The processing nodes through graphs, against the public library.
+add_executable(processing_graphs_tests main.cpp graphs_test.cpp)
+target_link_libraries(processing_graphs_tests PRIVATE vaultgraph Catch2::Catch2)
+target_compile_definitions(processing_graphs_tests PRIVATE VAULTGRAPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+vaultgraph_warnings(processing_graphs_tests)
+catch_discover_tests(processing_graphs_tests TEST_PREFIX "processing: ")

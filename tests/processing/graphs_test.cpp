@@ -1,0 +1,107 @@
+// The processing nodes end to end through graphs: the paper's figure graphs run and meet the
+// numbers docs/reproduction.md reports, outputs are checked from their JSON, and bad inputs
+// are errors naming the node.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <vaultgraph/vaultgraph.hpp>
+
+using namespace vaultgraph;
+using nlohmann::json;
+
+namespace {
+
+const std::string kGraphs = std::string(VAULTGRAPH_SOURCE_DIR) + "/graphs/";
+
+json eval(Graph& g, const std::string& out) {
+  return g.evaluate(out)->toJson();
+}
+
+// max |sum_j r_ij (z_i - z_j) - F_i| over free vertices, from the network JSON alone
+double vertical_residual(const json& net) {
+  const auto& V = net["vertices"];
+  std::vector<double> s(V.size(), 0.0);
+  for (std::size_t e = 0; e < net["edges"].size(); ++e) {
+    const int i = net["edges"][e][0], j = net["edges"][e][1];
+    const double r = net["force_densities"][e];
+    const double dz = V[i][2].get<double>() - V[j][2].get<double>();
+    s[i] += r * dz;
+    s[j] -= r * dz;
+  }
+  double m = 0;
+  for (std::size_t i = 0; i < V.size(); ++i)
+    if (net["supported"][i] == false)
+      m = std::max(m, std::abs(s[i] - net["loads"][i].get<double>()));
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("graphs: Fig. 5 CIMC cuts the spread of 2F_i/A_i >= 10x and stays in equilibrium",
+          "[graphs]") {
+  Graph g = load(kGraphs + "fig5_cimc.json");
+  const json log = eval(g, "log");
+  const auto& its = log["log"];
+  CHECK(its.size() == 36);
+  CHECK(its.front()["spread"].get<double>() >= 10 * its.back()["spread"].get<double>());
+  const json vault = eval(g, "vault");
+  CHECK(vertical_residual(vault) < 1e-9);
+  CHECK(eval(g, "forces")["negative"] == 0);
+}
+
+TEST_CASE("graphs: Fig. 6 ODT lowers the mean force density by >= 20% (analytic, estimated)",
+          "[graphs]") {
+  for (const char* name : {"fig6_odt.json", "fig6c_odt_estimated.json"}) {
+    Graph g = load(kGraphs + name);
+    const double before = eval(g, "forces_before")["mean"];
+    const double after = eval(g, "forces")["mean"];
+    INFO(name << ": mean force density " << before << " -> " << after);
+    CHECK(after < 0.8 * before);
+    CHECK(eval(g, "log")["converged"] == true);
+    CHECK(vertical_residual(eval(g, "vault")) < 1e-9);
+  }
+}
+
+TEST_CASE("graphs: Sec. 5 QPEdit keeps the connectivity with *1 >= epsilon", "[graphs]") {
+  Graph g = load(kGraphs + "sec5_qp_edit.json");
+  const json report = eval(g, "report");
+  CHECK(report["feasible_as_asked"] == false);
+  CHECK(report["active_count"].get<int>() > 0);
+  CHECK(eval(g, "forces")["min"].get<double>() >= 0.001 - 1e-9);
+  // asking for the current weights with epsilon 0 is feasible as asked (with 0.001 it is not:
+  // some Delaunay edges of the jittered grid have *1 below 0.001)
+  g.setParam("edit.bumps", json::array());
+  g.setParam("qp.epsilon", 0.0);
+  CHECK(eval(g, "report")["feasible_as_asked"] == true);
+}
+
+TEST_CASE("graphs: FitWeights on a forward-made mesh has zero residual; reciprocal kernel is 2",
+          "[graphs]") {
+  Graph g = load(kGraphs + "fit_weights.json");
+  const json fit = eval(g, "fit_report");
+  CHECK(fit["residual_before"]["max"].get<double>() > 1e-4);
+  CHECK(fit["residual_after"]["max"].get<double>() < 1e-10);
+  const json rec = eval(g, "reciprocal_report");
+  CHECK(rec["kernel_dimension"] == 2);
+  CHECK(rec["residual_max"].get<double>() < 1e-9);
+}
+
+TEST_CASE("graphs: bad inputs of the processing nodes are errors naming the node", "[graphs]") {
+  SECTION("FitWeights with neither mesh nor file") {
+    json text = json::parse(R"({"vaultgraph": 1, "nodes": {
+      "fit": {"type": "FitWeights"}}, "outputs": {"r": "fit.report"}})");
+    Graph bad = loadString(text.dump(), "bad.json");
+    CHECK_THROWS_WITH(bad.evaluate("r"), Catch::Contains("fit") && Catch::Contains("exactly one"));
+  }
+  SECTION("QPEdit with weights of another point set") {
+    json text = json::parse(R"({"vaultgraph": 1, "nodes": {
+      "pts": {"type": "PointSet", "params": {"nx": 5, "ny": 5}},
+      "pts2": {"type": "PointSet", "params": {"nx": 6, "ny": 6}},
+      "w": {"type": "Weights", "inputs": {"points": "pts.points"}},
+      "w2": {"type": "Weights", "inputs": {"points": "pts2.points"}},
+      "rt": {"type": "RegularTriangulate", "inputs": {"points": "pts.points", "weights": "w.weights"}},
+      "qp": {"type": "QPEdit", "inputs": {"triangulation": "rt.triangulation", "weights": "w2.weights"}}},
+      "outputs": {"r": "qp.report"}})");
+    Graph bad = loadString(text.dump(), "bad.json");
+    CHECK_THROWS_WITH(bad.evaluate("r"), Catch::Contains("36 values for 25 vertices"));
+  }
+}
