@@ -24,7 +24,10 @@ void compute(ComputeContext& ctx) {
   const g::StressPotential phi =
       ctx.hasParam("phi")
           ? g::analytic_stress_potential(g::Expression(ctx.string("phi")))
-          : g::butterfly_stress_potential(in.triangulation, int(ctx.integer("levels")));
+          : g::butterfly_stress_potential(in.triangulation, int(ctx.integer("levels")),
+                                          ctx.string("evaluation") == "linear"
+                                              ? g::ButterflyEvaluation::linear
+                                              : g::ButterflyEvaluation::mls);
   g::OdtOptions o;
   o.max_iterations = int(ctx.integer("max_iterations"));
   o.tolerance = ctx.number("tolerance");
@@ -75,8 +78,11 @@ NodeType odtRemeshNode() {
       "re-triangulates, until the largest proposed move |p' − p| + |w' − w| is below "
       "`tolerance` · L (L the bounding-box diagonal). Φ0 is the expression `phi`, or, when "
       "`phi` is omitted, the input's discrete potential Φ_i = (|p_i|² − w_i)/2 (Eq. 9) "
-      "subdivided `levels` times by modified butterfly subdivision and evaluated by point "
-      "location. With Φ0 = (x² + y²)/2 this is classic ODT.\n\n"
+      "subdivided `levels` times by modified butterfly subdivision, evaluated between the "
+      "subdivided vertices by a moving-least-squares quadratic (`evaluation` `mls`, smooth) "
+      "or by point location and linear interpolation (`linear`, which has kinks at the "
+      "input's vertices that stall the line search on nearly optimal meshes). With Φ0 = (x² + "
+      "y²)/2 this is classic ODT.\n\n"
       "`step`: `line_search` (default) takes the largest α in {1, ½, …} that lowers the "
       "discretization error E of Eq. 12, with the move preconditioned by the local Hessian of "
       "Φ0 (`precondition`; the Newton step of E for fixed connectivity); `plain` is Eq. 14 "
@@ -93,6 +99,9 @@ NodeType odtRemeshNode() {
       makeParam("levels", ParamKind::Integer, 2, "butterfly subdivisions of the estimate");
   levels.min = 0;
   levels.max = 4;
+  ParamSpec eval = makeParam("evaluation", ParamKind::Enum, "mls",
+                             "how the subdivided estimate is evaluated between its vertices");
+  eval.choices = {"mls", "linear"};
   ParamSpec step = makeParam("step", ParamKind::Enum, "line_search", "how far to move");
   step.choices = {"line_search", "plain", "damped"};
   ParamSpec damping = makeParam("damping", ParamKind::Number, 0.1, "α for step `damped`");
@@ -108,6 +117,7 @@ NodeType odtRemeshNode() {
   loads.check = checkFixedLoads;
   t.params = {phi,
               levels,
+              eval,
               step,
               damping,
               makeParam("precondition", ParamKind::Bool, true,

@@ -1,6 +1,7 @@
 // Processing benchmark and figure reproduction (paper Sec. 4.2, 4.3, 5, Table 1).
 // Prints one block per figure: our numbers beside the paper's, and wall times.
-// Usage: bench_processing [fig5|fig6|fig7|qp|fit|reciprocal|scale ...]  (default: all but scale)
+// Usage: bench_processing [fig5|fig6|fig7|fig8|fig1|qp|fit|scale ...]  (default: all but scale)
+#include <Eigen/Dense>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -213,6 +214,175 @@ static void qp() {
   }
 }
 
+// Face stress tensor from the primal and reciprocal diagrams (our formula; the paper's is in
+// a supplement we do not have): sigma_f = 1/(2|f|) sum_{e in f} r_e e (x) e, half of every
+// edge's force to each of its faces. For Phi = (x^2+y^2)/2 the analytic tensor is
+// cof(Hess Phi) = I; on a right-isoceles grid sigma_f = I exactly.
+static std::pair<double, double> stress_deviation(const PowerDiagram& d) {
+  const EdgeData<double> r = hodge_star(d);
+  const auto& p = d.triangulation.points;
+  double mx = 0, sum = 0, area = 0;
+  for (std::size_t f = 0; f < d.topology.faces.size(); ++f) {
+    const Face& F = d.topology.faces[f];
+    bool interior = true;
+    Eigen::Matrix2d S = Eigen::Matrix2d::Zero();
+    for (int k = 0; k < 3; ++k) {
+      const int a = F[k], b = F[(k + 1) % 3];
+      const int e = d.topology.find_edge(a, b);
+      if (d.topology.is_boundary_edge(e)) interior = false;
+      const Point2 v = p[b] - p[a];
+      S += r[e] * v * v.transpose();
+    }
+    if (!interior) continue;  // boundary faces miss the outer half of their edges' forces
+    const Point2 u = p[F[1]] - p[F[0]], w = p[F[2]] - p[F[0]];
+    const double A = 0.5 * std::abs(u.x() * w.y() - u.y() * w.x());
+    S /= 2 * A;
+    const double dev = (S - Eigen::Matrix2d::Identity()).norm();
+    mx = std::max(mx, dev);
+    sum += A * dev;
+    area += A;
+  }
+  return {mx, sum / area};
+}
+
+static void fig8() {
+  std::printf("== Fig. 8: stress tensors vs the analytic one, Phi = (x^2+y^2)/2, unstructured\n");
+  // (a slanted polygon trips the existing triangulation on near-collinear boundary points:
+  // see the report; a rectangle keeps the test on the remeshing)
+  Domain dom = Domain::rectangle(-1, -1, 1, 1);
+  LayoutParams lp;
+  lp.layout = Layout::random;
+  lp.n = 250;
+  lp.seed = 8;
+  const PointSet ps = make_point_set(dom, lp);
+  const Triangulation t = regular_triangulation(ps, VertexData<double>(ps.size(), 0.0));
+  const auto [m0, a0] = stress_deviation(power_dual(t));
+  const auto t0 = Clock::now();
+  const OdtResult r =
+      odt_remesh(t, butterfly_stress_potential(t, 2), loads_per_cell_area(power_dual(t), 3.0));
+  const double ms = ms_since(t0);
+  const auto [m1, a1] = stress_deviation(power_dual(r.triangulation));
+  std::printf(
+      "  %d vertices: max |sigma_f - sigma| %.4g -> %.4g, area-weighted mean %.4g -> %.4g "
+      "(%zu it, %.1f ms; Phi estimated by butterfly)\n",
+      ps.size(), m0, m1, a0, a1, r.log.size() - 1, ms);
+}
+
+static void fig7() {
+  std::printf("== Fig. 7: ODT remeshing, grid-like mesh with two supported holes\n");
+  Domain dom = Domain::rectangle(-1, -1, 1, 1);
+  dom.holes.push_back({{-0.65, -0.25}, {-0.25, -0.25}, {-0.25, 0.25}, {-0.65, 0.25}});
+  dom.holes.push_back({{0.25, -0.25}, {0.65, -0.25}, {0.65, 0.25}, {0.25, 0.25}});
+  LayoutParams lp;
+  lp.layout = Layout::jittered_grid;  // grid-like; an exact grid has collinear hole corners
+  lp.jitter = 0.1;
+  lp.seed = 7;
+  lp.nx = lp.ny = 19;
+  const PointSet ps = make_point_set(dom, lp);
+  const Expression phi("x^2 + 3*y^2 + 0.5*x*y");
+  const Triangulation t = regular_triangulation(ps, stress_potential_weights(ps.points, phi));
+  const PowerDiagram d0 = power_dual(t);
+  const double r0 = mean_interior_r(d0);
+  const auto t0 = Clock::now();
+  const OdtResult r = odt_remesh(t, butterfly_stress_potential(t, 2), loads_per_cell_area(d0, 1.0));
+  const double ms = ms_since(t0);
+  const PowerDiagram d1 = power_dual(r.triangulation);
+  const double r1 = mean_interior_r(d1);
+  const auto s0 = summarize(hodge_star(d0)), s1 = summarize(hodge_star(d1));
+  std::printf(
+      "  %d vertices, %zu faces: %zu it (converged %d), mean r %.4g -> %.4g (%+.1f%%), max r %.4g "
+      "-> %.4g, %.1f ms  [paper: 287 vertices, 180 it, 0.9 s, -10%%]\n",
+      ps.size(), t.faces.size(), r.log.size() - 1, int(r.converged), r0, r1, 100 * (r1 - r0) / r0,
+      s0.max, s1.max, ms);
+}
+
+static void fig1() {
+  std::printf("== Fig. 1 right: 5 smoothing iterations at 758 vertices\n");
+  const PointSet ps = grid(27, 0, 1, 3, 0.3);  // 729 interior+boundary (27 x 27)
+  const double h = 1.0 / 26;
+  Uniform01 rng(4);
+  const auto b = ps.boundary_flags();
+  VertexData<double> w(ps.size(), 0.0), F(ps.size(), 0.0);
+  for (int i = 0; i < ps.size(); ++i)
+    if (!b[i]) {
+      w[i] = rng(-0.3, 0.3) * h * h;
+      F[i] = h * h;
+    }
+  const Triangulation t = regular_triangulation(ps, w);
+  CimcOptions o;
+  o.iterations = 5;
+  const auto t0 = Clock::now();
+  const CimcResult r = cimc_smooth(t, F, o);
+  const double ms = ms_since(t0);
+  std::printf("  %d vertices: spread %.4g -> %.4g (x%.1f) in %zu it, %.1f ms [paper: 0.3 s]\n",
+              ps.size(), r.log.front().spread, r.log.back().spread,
+              r.log.front().spread / r.log.back().spread, r.log.size() - 1, ms);
+}
+
+static void fit() {
+  std::printf("== Sec. 3.4: FitWeights and WeightsFromReciprocal on forward-made meshes\n");
+  for (int n : {12, 20, 28}) {
+    const PointSet ps = grid(n, 0, 1, 3, 0.3);
+    const double h = 1.0 / (n - 1);
+    Uniform01 rng(9);
+    VertexData<double> w(ps.size());
+    for (double& x : w)
+      x = rng(0, 0.2) * h * h;
+    const Triangulation t = regular_triangulation(ps, w);
+    const PowerDiagram d = power_dual(t);
+    const EdgeData<double> r = hodge_star(d);
+    const ThrustNetwork net = solve_heights(d, r, loads_per_cell_area(d, 1.0));
+    FitMesh m{net.vertices, net.faces, net.supported, net.loads};
+    auto t0 = Clock::now();
+    const FitWeightsResult fr = fit_weights(m);
+    const double ms = ms_since(t0);
+    t0 = Clock::now();
+    const ReciprocalResult rr = weights_from_reciprocal(t, r);
+    const double ms2 = ms_since(t0);
+    std::printf(
+        "  %d vertices: FitWeights residual %.3g -> %.3g (rms %.3g), %.1f ms; reciprocal: %d eq, "
+        "%d unknowns, rank %d, kernel %d, residual %.2g, %.1f ms (with SVD)\n",
+        ps.size(), fr.residual_before_max, fr.residual_after_max, fr.residual_after_rms, ms,
+        rr.equations, rr.unknowns, rr.rank, rr.kernel_dimension, rr.residual_max, ms2);
+  }
+}
+
+static void scale() {
+  std::printf("== Scale\n");
+  for (int n : {100, 317}) {
+    const PointSet ps = grid(n, 0, 1, 3, 0.3);
+    const double h = 1.0 / (n - 1);
+    Uniform01 rng(4);
+    const auto b = ps.boundary_flags();
+    VertexData<double> w(ps.size(), 0.0), F(ps.size(), 0.0);
+    for (int i = 0; i < ps.size(); ++i)
+      if (!b[i]) {
+        w[i] = rng(-0.1, 0.1) * h * h;
+        F[i] = h * h;
+      }
+    const Triangulation t = regular_triangulation(ps, w);
+    CimcOptions o;
+    o.iterations = 1;
+    auto t0 = Clock::now();
+    const CimcResult r = cimc_smooth(t, F, o);
+    std::printf("  CIMC, 1 iteration at %d vertices: %.1f ms (%d trial triangulations)\n",
+                ps.size(), ms_since(t0), r.log.back().trials + 1);
+    const Expression phi("x^2 + 5*y^2 + x*y");
+    const Triangulation tp = regular_triangulation(ps, stress_potential_weights(ps.points, phi));
+    const PowerDiagram d0 = power_dual(tp);
+    OdtOptions oo;
+    oo.max_iterations = n > 200 ? 60 : 300;
+    t0 = Clock::now();
+    const OdtResult rr =
+        odt_remesh(tp, analytic_stress_potential(phi), loads_per_cell_area(d0, 1.0), oo);
+    const double ms = ms_since(t0);
+    const double r0 = mean_interior_r(d0), r1 = mean_interior_r(power_dual(rr.triangulation));
+    std::printf(
+        "  ODT (analytic Phi) at %d vertices: %zu it, converged %d, mean r %+.1f%%, %.0f ms\n",
+        ps.size(), rr.log.size() - 1, int(rr.converged), 100 * (r1 - r0) / r0, ms);
+  }
+}
+
 int main(int argc, char** argv) {
   std::vector<std::string> what;
   for (int i = 1; i < argc; ++i)
@@ -226,5 +396,10 @@ int main(int argc, char** argv) {
   if (want("fig5")) fig5();
   if (want("fig6")) fig6();
   if (want("qp")) qp();
+  if (want("fig7")) fig7();
+  if (want("fig8")) fig8();
+  if (want("fig1")) fig1();
+  if (want("fit")) fit();
+  if (want("scale")) scale();
   return 0;
 }

@@ -9,6 +9,8 @@
 
 #include "geometry/stress_potential.hpp"
 
+#include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 
 #include "geometry/point_location.hpp"
@@ -34,7 +36,72 @@ StressPotential analytic_stress_potential(const Expression& phi, double fd_step)
   return s;
 }
 
-StressPotential butterfly_stress_potential(const Triangulation& t, int levels) {
+namespace {
+
+// Moving least squares over scattered (p, z): quadratic in (q - x), Gaussian weights.
+struct Mls {
+  VertexData<Point2> p;
+  VertexData<double> z;
+  double radius = 1;
+  Point2 lo;
+  int nx = 1, ny = 1;
+  std::vector<std::vector<int>> buckets;
+  std::shared_ptr<FaceLocator> fallback;
+
+  void build() {
+    lo = p[0];
+    Point2 hi = p[0];
+    for (const Point2& q : p) {
+      lo = lo.cwiseMin(q);
+      hi = hi.cwiseMax(q);
+    }
+    nx = std::max(1, int((hi.x() - lo.x()) / radius) + 1);
+    ny = std::max(1, int((hi.y() - lo.y()) / radius) + 1);
+    buckets.assign(std::size_t(nx) * ny, {});
+    for (int i = 0; i < int(p.size()); ++i)
+      buckets[cell(p[i])].push_back(i);
+  }
+  std::size_t cell(const Point2& q) const {
+    const int x = std::clamp(int((q.x() - lo.x()) / radius), 0, nx - 1);
+    const int y = std::clamp(int((q.y() - lo.y()) / radius), 0, ny - 1);
+    return std::size_t(y) * nx + x;
+  }
+  double operator()(const Point2& q) const {
+    const int cx = std::clamp(int((q.x() - lo.x()) / radius), 0, nx - 1);
+    const int cy = std::clamp(int((q.y() - lo.y()) / radius), 0, ny - 1);
+    Eigen::Matrix<double, 6, 6> M = Eigen::Matrix<double, 6, 6>::Zero();
+    Eigen::Matrix<double, 6, 1> b = Eigen::Matrix<double, 6, 1>::Zero();
+    int used = 0;
+    const double s = radius / 2;
+    for (int y = std::max(0, cy - 1); y <= std::min(ny - 1, cy + 1); ++y)
+      for (int x = std::max(0, cx - 1); x <= std::min(nx - 1, cx + 1); ++x)
+        for (int i : buckets[std::size_t(y) * nx + x]) {
+          const Point2 d = (p[i] - q) / radius;
+          const double r2 = d.squaredNorm();
+          if (r2 > 1) continue;
+          const double wgt = std::exp(-r2 * radius * radius / (s * s));
+          Eigen::Matrix<double, 6, 1> phi;
+          phi << 1, d.x(), d.y(), d.x() * d.x(), d.x() * d.y(), d.y() * d.y();
+          M += wgt * phi * phi.transpose();
+          b += wgt * z[i] * phi;
+          ++used;
+        }
+    if (used >= 6) {
+      Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(M);
+      if (ldlt.info() == Eigen::Success &&
+          std::abs(ldlt.vectorD().minCoeff()) > 1e-10 * M.trace()) {
+        const Eigen::Matrix<double, 6, 1> c = ldlt.solve(b);
+        if (c.allFinite()) return c[0];
+      }
+    }
+    return fallback->interpolate(z, q, true);
+  }
+};
+
+}  // namespace
+
+StressPotential butterfly_stress_potential(const Triangulation& t, int levels,
+                                           ButterflyEvaluation eval) {
   if (levels < 0) throw GeometryError("butterfly_stress_potential: levels must be >= 0");
   const VertexData<double> Phi = lifted_heights(t.points, t.weights);  // Eq. 9
   OMesh mesh;
@@ -81,11 +148,22 @@ StressPotential butterfly_stress_potential(const Triangulation& t, int levels) {
     ++ne;
   }
   auto loc = std::make_shared<FaceLocator>(p, faces);
-  auto zz = std::make_shared<VertexData<double>>(std::move(z));
   StressPotential s;
-  s.phi = [loc, zz](const Point2& q) { return loc->interpolate(*zz, q, true); };
   s.fd_step = ne ? 0.5 * len / ne : 1e-6;
-  s.description = "butterfly x" + std::to_string(levels);
+  if (eval == ButterflyEvaluation::mls) {
+    auto m = std::make_shared<Mls>();
+    m->p = p;
+    m->z = z;
+    m->radius = 4 * s.fd_step;  // 2 x the mean subdivided edge
+    m->fallback = loc;
+    m->build();
+    s.phi = [m](const Point2& q) { return (*m)(q); };
+    s.description = "butterfly x" + std::to_string(levels) + ", mls";
+  } else {
+    auto zz = std::make_shared<VertexData<double>>(std::move(z));
+    s.phi = [loc, zz](const Point2& q) { return loc->interpolate(*zz, q, true); };
+    s.description = "butterfly x" + std::to_string(levels) + ", linear";
+  }
   return s;
 }
 

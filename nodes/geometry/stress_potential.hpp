@@ -32,8 +32,23 @@ struct StressPotential {
 /// Phi_0 from an expression in x, y (copied; evaluation is not thread-safe).
 StressPotential analytic_stress_potential(const Expression& phi, double fd_step = 1e-6);
 
+/// How the subdivided potential is evaluated between its vertices.
+enum class ButterflyEvaluation {
+  /// point location + linear interpolation in the subdivided mesh (the reading).
+  /// Phi_0 then has kinks at the input's vertices, which stall a line search on E when the
+  /// mesh is already nearly optimal (any move raises Phi_0(p_i) to first order); and since
+  /// butterfly moves new vertices in xy too, the subdivided projection can fold slightly on
+  /// irregular meshes, where point location may pick an overlapping face (~1e-3 errors)
+  linear,
+  /// moving least squares: a quadratic fitted, with Gaussian weights of radius 2 x the mean
+  /// subdivided edge, to the subdivided vertices near the query point. Smooth (no kinks);
+  /// differs from the linear evaluation by the local interpolation error only.
+  mls,
+};
+
 /// Phi_0 estimated from t's weights by `levels` modified-butterfly subdivisions (paper: 2).
-/// fd_step = half the mean edge length of the subdivided mesh.
-StressPotential butterfly_stress_potential(const Triangulation& t, int levels = 2);
+/// fd_step = half the mean xy edge length of the subdivided mesh.
+StressPotential butterfly_stress_potential(const Triangulation& t, int levels = 2,
+                                           ButterflyEvaluation eval = ButterflyEvaluation::mls);
 
 }  // namespace vaultgraph::geometry

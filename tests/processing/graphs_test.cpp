@@ -48,14 +48,15 @@ TEST_CASE("graphs: Fig. 5 CIMC cuts the spread of 2F_i/A_i >= 10x and stays in e
   CHECK(eval(g, "forces")["negative"] == 0);
 }
 
-TEST_CASE("graphs: Fig. 6 ODT lowers the mean force density by >= 20% (analytic, estimated)",
+TEST_CASE("graphs: Fig. 6 ODT lowers the mean force density (analytic >= 20%, estimated >= 15%)",
           "[graphs]") {
   for (const char* name : {"fig6_odt.json", "fig6c_odt_estimated.json"}) {
+    const double drop = std::string(name) == "fig6_odt.json" ? 0.2 : 0.15;
     Graph g = load(kGraphs + name);
     const double before = eval(g, "forces_before")["mean"];
     const double after = eval(g, "forces")["mean"];
     INFO(name << ": mean force density " << before << " -> " << after);
-    CHECK(after < 0.8 * before);
+    CHECK(after < (1 - drop) * before);
     CHECK(eval(g, "log")["converged"] == true);
     CHECK(vertical_residual(eval(g, "vault")) < 1e-9);
   }

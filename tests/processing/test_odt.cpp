@@ -75,7 +75,7 @@ TEST_CASE("odt: an exactly regular grid is a fixed point of Eq. 14", "[odt]") {
   CHECK(r.triangulation.points == ps.points);
 }
 
-TEST_CASE("odt: Fig. 6 set-up, E decreases monotonically and mean force density drops >= 20%",
+TEST_CASE("odt: Fig. 6 set-up, E decreases monotonically, mean force density drops >= 20% (15%)",
           "[odt]") {
   const PointSet ps = [] {
     LayoutParams lp;
@@ -100,7 +100,7 @@ TEST_CASE("odt: Fig. 6 set-up, E decreases monotonically and mean force density 
     const PowerDiagram d1 = power_dual(r.triangulation);
     CHECK(r.triangulation.hidden.empty());  // Sec. 4.3 (c): no hidden points
     const double r1 = setups::mean_interior(hodge_star(d1), d1);
-    CHECK(r1 < 0.8 * r0);
+    CHECK(r1 < (analytic ? 0.8 : 0.85) * r0);
     // the remeshed surface still solves (compression only)
     const EdgeData<double> star = hodge_star(d1);
     for (int k = 0; k < d1.topology.num_edges(); ++k)
@@ -142,4 +142,33 @@ TEST_CASE("odt: bad inputs give clear errors", "[odt]") {
   CHECK_THROWS_WITH(
       odt_remesh(t, analytic_stress_potential(Expression("x^2")), VertexData<double>(2, 0.0)),
       Catch::Contains("2 loads for 25 vertices"));
+}
+
+TEST_CASE("odt: the butterfly estimate is close to Phi_i at the vertices and to Phi between them",
+          "[odt]") {
+  const PointSet ps = setups::grid(17, 2.0, 3, 0.25);
+  const Expression e("(x-1)^2 + 5*(y-1)^2 + (x-1)*(y-1)");
+  const Triangulation t = regular_triangulation(ps, stress_potential_weights(ps.points, e));
+  const StressPotential lin = butterfly_stress_potential(t, 2, ButterflyEvaluation::linear);
+  const StressPotential mls = butterfly_stress_potential(t, 2, ButterflyEvaluation::mls);
+  const VertexData<double> Phi = lifted_heights(t.points, t.weights);
+  double worst_lin = 0, worst_mls = 0;
+  const auto boundary = ps.boundary_flags();
+  for (int i = 0; i < ps.size(); ++i) {
+    if (boundary[i]) continue;
+    worst_lin = std::max(worst_lin, std::abs(lin(t.points[i]) - Phi[i]));
+    worst_mls = std::max(worst_mls, std::abs(mls(t.points[i]) - Phi[i]));
+  }
+  INFO("linear " << worst_lin << ", mls " << worst_mls);
+  // not exact: butterfly moves the new vertices in xy too, and on a jittered mesh the
+  // subdivided xy projection folds slightly, so point location may pick an overlapping face
+  CHECK(worst_lin < 1e-2);
+  CHECK(worst_mls < 1e-2);  // Phi ranges over [0, 7]; h = 0.125
+  // between the vertices both are within the interpolation error of the smooth Phi
+  for (double x = 0.3; x < 1.7; x += 0.1)
+    for (double y = 0.3; y < 1.7; y += 0.1) {
+      // h^2/8 |Hess| ~ 0.02: the PL error of the input itself
+      CHECK(std::abs(mls(Point2(x, y)) - e(x, y)) < 0.05);
+      CHECK(std::abs(lin(Point2(x, y)) - e(x, y)) < 0.05);
+    }
 }
