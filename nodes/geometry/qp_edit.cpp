@@ -19,7 +19,7 @@ struct QpEditor::Impl {
   HodgeStarLinear hs;
   SpMat A;
   Vec l, u;
-  std::vector<double> h_hat;
+  std::vector<double> h_hat, seg_a, seg_b;
   std::vector<int> hidden_rows;  // hidden vertex per row after the edge rows
   int first_hidden_row = 0;
   std::unique_ptr<QpSolver> solver;
@@ -87,6 +87,8 @@ QpEditor::QpEditor(const PowerDiagram& d, const QpEditOptions& o)
       }
     }
     I.h_hat.push_back(s.h);
+    I.seg_a.push_back(a);
+    I.seg_b.push_back(b);
     for (int v : s.vertices) {
       // every vertex, supported ends included, lies on the plane (adjacent segments sharing
       // a supported end thereby share h_k, Sec. 3.4)
@@ -167,6 +169,14 @@ QpEditResult QpEditor::solve(const VertexData<double>& w_hat) {
     r.triangulation.weights[i] = s.x[i];
   for (int k = 0; k < I.K; ++k)
     r.h.push_back(s.x[I.n + k]);
+  // the segment planes hold exactly (the ADMM fallback meets them only to its tolerance):
+  // w_i = |p_i|^2 - 2 (a_k x_i + b_k y_i + h_k)
+  for (int k = 0; k < I.K; ++k)
+    for (int v : I.d->segments[k].vertices) {
+      const Point2& p = t.points[v];
+      r.triangulation.weights[v] =
+          p.squaredNorm() - 2 * (I.seg_a[k] * p.x() + I.seg_b[k] * p.y() + r.h[k]);
+    }
   double scale = 1;
   for (int i = 0; i < I.n; ++i) {
     r.max_change = std::max(r.max_change, std::abs(s.x[i] - w_hat[i]));

@@ -115,8 +115,14 @@ struct QpSolver::Impl {
     for (int i = 0; i < m; ++i)
       rhs[n + i] = act[i] == -1 ? l[i] : act[i] == 0 ? 0.0 : u[i];
     Vec s = ldlt.solve(rhs);
-    for (int k = 0; k < 3; ++k)
-      s += ldlt.solve(rhs - kkt_mul(act, s));
+    // iterative refinement against the unregularized KKT matrix
+    const double rn = std::max(1.0, rhs.lpNorm<Eigen::Infinity>());
+    for (int k = 0; k < 25; ++k) {
+      const Vec res = rhs - kkt_mul(act, s);
+      if (!(res.lpNorm<Eigen::Infinity>() > 1e-14 * rn)) break;
+      s += ldlt.solve(res);
+    }
+    if (!s.allFinite()) throw GeometryError("QpSolver: KKT solve is not finite");
     x = s.head(n);
     y = s.tail(m);
     for (int i = 0; i < m; ++i)
@@ -239,6 +245,8 @@ struct QpSolver::Impl {
                                                       q.lpNorm<Eigen::Infinity>()}));
       s.x = x;
       s.y = y;
+      if (std::getenv("VG_QP_DEBUG") && k % 500 == 0)
+        std::fprintf(stderr, "admm %d: rp %g (%g) rd %g (%g)\n", k, rp, ep, rd, ed);
       if (rp <= ep && rd <= ed) return QpStatus::solved;
       // primal infeasibility certificate
       const double ndy = dy.lpNorm<Eigen::Infinity>();
@@ -333,7 +341,12 @@ QpSolution QpSolver::Impl::solve_scaled(const Vec& q, const Vec& l, const Vec& u
   for (int i = 0; i < I.m; ++i)
     if (l[i] == u[i]) act[i] = 2;
   s.method = "active-set";
-  bool ok = I.active_set(act, q, l, u, s);
+  bool ok = false;
+  try {
+    ok = I.active_set(act, q, l, u, s);
+  } catch (const GeometryError&) {
+    ok = false;  // a singular active set (dependent active rows): go to ADMM
+  }
   if (ok) {
     I.finish(s, q, l, u);
     ok = s.max_violation <= 1e-7 * I.row_scale(l, u);
@@ -346,13 +359,27 @@ QpSolution QpSolver::Impl::solve_scaled(const Vec& q, const Vec& l, const Vec& u
       I.finish(s, q, l, u);
       return s;
     }
+    const Vec admm_x = s.x, admm_y = s.y;
     for (int i = 0; i < I.m; ++i)
       if (act[i] != 2) act[i] = s.y[i] < 0 ? -1 : s.y[i] > 0 ? 1 : 0;
-    ok = I.active_set(act, q, l, u, s);
+    try {
+      ok = I.active_set(act, q, l, u, s);
+    } catch (const GeometryError&) {
+      ok = false;  // a singular active set: keep the ADMM iterate's status below
+    }
     I.finish(s, q, l, u);
     ok = ok && s.max_violation <= 1e-7 * I.row_scale(l, u);
+    if (!ok && st == QpStatus::solved) {
+      // the polish failed (degenerate active set): keep ADMM's solution, accurate to admm_eps
+      s.x = admm_x;
+      s.y = admm_y;
+      s.method = "admm";
+      I.finish(s, q, l, u);
+      ok = s.x.allFinite();
+    }
   }
   s.active = act;
+  ok = ok && s.x.allFinite() && s.y.allFinite() && std::isfinite(s.max_violation);
   s.status = ok ? QpStatus::solved : QpStatus::not_converged;
   return s;
 }

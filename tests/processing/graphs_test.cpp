@@ -3,6 +3,7 @@
 // are errors naming the node.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <set>
 #include <vaultgraph/vaultgraph.hpp>
 
 using namespace vaultgraph;
@@ -105,4 +106,32 @@ TEST_CASE("graphs: bad inputs of the processing nodes are errors naming the node
     Graph bad = loadString(text.dump(), "bad.json");
     CHECK_THROWS_WITH(bad.evaluate("r"), Catch::Contains("36 values for 25 vertices"));
   }
+}
+
+TEST_CASE("graphs: Fig. 10 moves the segment's dual vertex and lowers its boundary forces",
+          "[graphs]") {
+  Graph g = load(kGraphs + "fig10_segment_edit.json");
+  const json seg = eval(g, "diagram")["segments"][0];
+  CHECK(seg["a"].get<double>() == Approx(0.0).margin(1e-9));
+  CHECK(seg["b"].get<double>() == Approx(2.2).epsilon(1e-12));
+  const json vault = eval(g, "vault");
+  CHECK(vertical_residual(vault) < 1e-9);
+  // mean force density on the segment's boundary edges, before (graph without the edit)
+  auto boundary_mean = [](const json& net, const json& vertices) {
+    std::set<int> s(vertices.begin(), vertices.end());
+    double sum = 0;
+    int n = 0;
+    for (std::size_t e = 0; e < net["edges"].size(); ++e)
+      if (s.count(net["edges"][e][0]) && s.count(net["edges"][e][1])) {
+        sum += net["force_densities"][e].get<double>();
+        ++n;
+      }
+    return sum / n;
+  };
+  Graph before = load(kGraphs + "unsupported_segment.json");
+  const double r0 = boundary_mean(eval(before, "vault"), seg["vertices"]);
+  const double r1 = boundary_mean(vault, seg["vertices"]);
+  INFO("segment boundary force density " << r0 << " -> " << r1);
+  CHECK(r1 < 0.9 * r0);
+  CHECK(eval(g, "report")["feasible_as_asked"] == false);
 }
