@@ -87,10 +87,13 @@ int repair_hidden(const Triangulation& t, VertexData<double>& w, const VertexDat
 }  // namespace
 
 double cimc_newton_denominator(const PowerDiagram& d, int i) {
+  return cimc_newton_denominator(d, hodge_star(d), i);
+}
+
+double cimc_newton_denominator(const PowerDiagram& d, const EdgeData<double>& r, int i) {
   const auto& p = d.triangulation.points;
   const auto& w = d.triangulation.weights;
   const auto& topo = d.topology;
-  const EdgeData<double> r = hodge_star(d);
   double s = 0;
   for (std::size_t k = 0; k < topo.vertex_edges[i].size(); ++k) {
     const int e = topo.vertex_edges[i][k];
@@ -183,9 +186,10 @@ CimcResult cimc_smooth(const Triangulation& t0, const VertexData<double>& F, con
     // Newton direction (Eq. 8) at every free visible vertex
     const auto& w = cur.t.weights;
     VertexData<double> dw(n, 0.0);
+    const EdgeData<double> r = hodge_star(cur.d);
     for (int i = 0; i < n; ++i) {
       if (!free[i] || cur.d.topology.isolated[i]) continue;
-      const double den = cimc_newton_denominator(cur.d, i);
+      const double den = cimc_newton_denominator(cur.d, r, i);
       if (den > 0) dw[i] = (8 * F[i] / H - 4 * cur.d.cell_areas[i]) / den;
     }
     const std::set<Edge> old_edges = o.keep_topology ? edge_set(cur.t) : std::set<Edge>{};

@@ -69,6 +69,8 @@ CimcResult cimc_smooth(const Triangulation& t, const VertexData<double>& F,
 
 /// Eq. 8's denominator d(4 A_i)/dw_i at interior vertex i, from the cotan form (Eq. 5).
 double cimc_newton_denominator(const PowerDiagram& d, int i);
+/// Same with the diagram's force densities r = hodge_star(d) already computed (O(degree)).
+double cimc_newton_denominator(const PowerDiagram& d, const EdgeData<double>& r, int i);
 
 /// H_i = 2F_i / A_i (NaN where A_i <= 0 or the vertex is not interior).
 VertexData<double> cimc_curvatures(const PowerDiagram& d, const VertexData<double>& F);

@@ -4,8 +4,6 @@
 #include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <set>
 
@@ -172,15 +170,6 @@ struct QpSolver::Impl {
             next[i] = 1;
         }
       }
-      if (std::getenv("VG_QP_DEBUG")) {
-        int add = 0, drop = 0, na = 0;
-        for (int i = 0; i < m; ++i) {
-          add += next[i] != 0 && act[i] == 0;
-          drop += next[i] == 0 && act[i] != 0;
-          na += next[i] != 0;
-        }
-        std::fprintf(stderr, "pdas it %d: active %d, +%d -%d\n", it, na, add, drop);
-      }
       if (next == act) return true;
       if (!seen.insert(act).second) return false;  // cycle
       act = std::move(next);
@@ -245,8 +234,6 @@ struct QpSolver::Impl {
                                                       q.lpNorm<Eigen::Infinity>()}));
       s.x = x;
       s.y = y;
-      if (std::getenv("VG_QP_DEBUG") && k % 500 == 0)
-        std::fprintf(stderr, "admm %d: rp %g (%g) rd %g (%g)\n", k, rp, ep, rd, ed);
       if (rp <= ep && rd <= ed) return QpStatus::solved;
       // primal infeasibility certificate
       const double ndy = dy.lpNorm<Eigen::Infinity>();
