@@ -3,6 +3,8 @@
 // are errors naming the node.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <set>
 #include <vaultgraph/vaultgraph.hpp>
 
@@ -134,4 +136,48 @@ TEST_CASE("graphs: Fig. 10 moves the segment's dual vertex and lowers its bounda
   INFO("segment boundary force density " << r0 << " -> " << r1);
   CHECK(r1 < 0.9 * r0);
   CHECK(eval(g, "report")["feasible_as_asked"] == false);
+}
+
+TEST_CASE("graphs: Fig. 11 holds the feature weights fixed and keeps the connectivity",
+          "[graphs]") {
+  Graph g = load(kGraphs + "fig11_sharp_features.json");
+  const json report = eval(g, "report");
+  CHECK(report["feasible_as_asked"] == false);
+  const json vault = eval(g, "vault");
+  const json desired = eval(g, "desired");
+  const json fixed = g.param("qp.fixed");
+  REQUIRE(fixed.size() > 10);
+  for (int v : fixed)
+    CHECK(vault["weights"][v].get<double>() ==
+          Approx(desired["weights"][v].get<double>()).margin(1e-12));
+  CHECK(vault["faces"] == eval(g, "initial")["faces"]);
+}
+
+TEST_CASE("graphs: FitWeights reads this project's network JSON from a file", "[graphs]") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "vaultgraph_fit_file_test";
+  fs::create_directories(dir);
+  Graph forward = load(kGraphs + "fit_weights.json");
+  forward.setParam("fit.epsilon", 0.0);
+  json graph = json::parse(R"({"vaultgraph": 1, "nodes": {
+    "fit": {"type": "FitWeights", "params": {"file": "mesh.json"}}},
+    "outputs": {"r": "fit.report"}})");
+  {
+    // the forward mesh: the network the fit_weights graph feeds to FitWeights
+    Graph src = loadString(R"({"vaultgraph": 1, "nodes": {
+      "pts": {"type": "PointSet", "params": {"layout": "jittered_grid", "domain": {"rectangle": [0, 0, 1, 1]}, "nx": 9, "ny": 9, "seed": 3}},
+      "w": {"type": "Weights", "params": {"mode": "random", "range": [0.0, 0.002], "seed": 4}, "inputs": {"points": "pts.points"}},
+      "rt": {"type": "RegularTriangulate", "inputs": {"points": "pts.points", "weights": "w.weights"}},
+      "dual": {"type": "PowerDual", "inputs": {"triangulation": "rt.triangulation"}},
+      "fd": {"type": "ForceDensity", "inputs": {"dual": "dual.diagram"}},
+      "hs": {"type": "HeightSolve", "inputs": {"densities": "fd.densities"}}},
+      "outputs": {"net": "hs.network"}})");
+    std::ofstream(dir / "mesh.json") << src.evaluate("net")->toJson().dump();
+    std::ofstream(dir / "graph.json") << graph.dump();
+  }
+  Graph g = load((dir / "graph.json").string());
+  const json r = eval(g, "r");
+  CHECK(r["residual_before"]["max"].get<double>() > 1e-4);
+  CHECK(r["residual_after"]["max"].get<double>() < 1e-10);
+  fs::remove_all(dir);
 }
