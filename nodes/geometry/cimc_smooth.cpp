@@ -58,7 +58,8 @@ double merit_of(const PowerDiagram& d, const VertexData<double>& F, double H,
 }
 
 // Resets the weights of hidden free vertices onto the lifted triangle containing them.
-int repair_hidden(const Triangulation& t, VertexData<double>& w, const VertexData<bool>& free) {
+int repair_hidden(const Triangulation& t, VertexData<double>& w, const VertexData<bool>& free,
+                  double margin) {
   int repaired = 0;
   const auto& p = t.points;
   for (int v : t.hidden) {
@@ -75,7 +76,7 @@ int repair_hidden(const Triangulation& t, VertexData<double>& w, const VertexDat
       const double h2 =
           std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
       const double plane = l0 * phi(f[0]) + l1 * phi(f[1]) + l2 * phi(f[2]);
-      const double target = plane - 1e-3 * h2;  // just below the lifted triangle: visible
+      const double target = plane - margin * h2;  // just below the lifted triangle: visible
       w[v] = p[v].squaredNorm() - 2 * target;
       ++repaired;
       break;
@@ -170,11 +171,25 @@ CimcResult cimc_smooth(const Triangulation& t0, const VertexData<double>& F, con
 
   CimcResult res;
   res.H = H;
+  // the input's hidden vertices are repaired before the first iteration
+  int input_hidden = 0, input_repaired = 0;
+  for (int v : t0.hidden)
+    input_hidden += free[v];
+  for (int pass = 0; pass < 3 && o.repair_hidden; ++pass) {
+    bool any = false;
+    for (int v : cur.t.hidden)
+      any = any || free[v];
+    if (!any) break;
+    VertexData<double> w = cur.t.weights;
+    input_repaired += repair_hidden(cur.t, w, free, 1e-3 * std::pow(10.0, pass));
+    cur.t = regular_triangulation(ps, w);
+    cur.d = power_dual(cur.t);
+  }
   cur.merit = merit_of(cur.d, F, H, free);
   {
     CimcIteration L = log_line(cur, 0);
-    for (int v : t0.hidden)
-      L.hidden += free[v];
+    L.hidden = input_hidden;
+    L.repaired = input_repaired;
     res.log.push_back(L);
   }
   double lambda = o.lambda;
@@ -210,7 +225,8 @@ CimcResult cimc_smooth(const Triangulation& t0, const VertexData<double>& F, con
         for (int v : t1.hidden)
           any = any || free[v];
         if (!any) break;
-        repaired += repair_hidden(t1, w1, free);
+        // margin 1e-3 h^2, then 1e-2, 1e-1 for vertices that stayed hidden
+        repaired += repair_hidden(t1, w1, free, 1e-3 * std::pow(10.0, pass));
         t1 = regular_triangulation(ps, w1);
         ++trials;
       }

@@ -20,7 +20,8 @@
 // step retried (down to min_lambda). After an accepted step lambda doubles again (<= 1).
 // Hidden vertices (Sec. 4.2) are repaired after each step: the weight of a hidden vertex is
 // reset so that its lifted point lies on the lifted triangle containing it, lowered by
-// 1e-3 h^2 (h = that triangle's longest edge) so that it reappears with a small cell.
+// 1e-3 h^2 (h = that triangle's longest edge) so that it reappears with a small cell
+// (1e-2, 1e-1 h^2 if it stays hidden); the input's hidden vertices are repaired first.
 // keep_topology: lambda is halved until the triangulation has exactly the old edges.
 #pragma once
 
@@ -41,7 +42,7 @@ struct CimcOptions {
   bool repair_hidden = true;
 };
 
-/// One line of the log; iteration 0 is the input.
+/// One line of the log; iteration 0 is the input (after repairing its hidden vertices).
 struct CimcIteration {
   int iteration = 0;
   double spread = 0;         ///< standard deviation of H_i = 2F_i/A_i over interior vertices

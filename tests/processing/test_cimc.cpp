@@ -88,3 +88,30 @@ TEST_CASE("cimc: bad inputs give clear errors", "[cimc]") {
   o.H = -1.0;
   CHECK_THROWS_WITH(cimc_smooth(f.t, f.F, o), Catch::Contains("H must be > 0"));
 }
+
+TEST_CASE("cimc: hidden vertices are repaired and reappear", "[cimc]") {
+  // Fig. 5 set-up with four interior vertices pushed far below their neighbours' power:
+  // hidden in the input (their lifted points lie above the lifted surface)
+  auto f = setups::fig5(0.05, 4);
+  VertexData<double> w = f.t.weights;
+  const auto boundary = f.ps.boundary_flags();
+  for (int v : {60, 84, 110, 130}) {
+    REQUIRE_FALSE(boundary[v]);
+    w[v] -= 0.2;
+  }
+  const Triangulation t = regular_triangulation(f.ps, w);
+  REQUIRE(t.hidden.size() >= 4);
+  CimcOptions o;
+  o.H = 1.0;
+  o.iterations = 20;
+  const CimcResult r = cimc_smooth(t, f.F, o);
+  CHECK(r.log.size() > 1);
+  CHECK(r.log[0].hidden >= 4);
+  CHECK(r.log[0].repaired >= 4);
+  CHECK(r.triangulation.hidden.empty());
+  CHECK(r.log.back().spread < r.log[0].spread);
+  // without repair the hidden vertices stay hidden (their weights are never updated)
+  o.repair_hidden = false;
+  const CimcResult r2 = cimc_smooth(t, f.F, o);
+  CHECK(r2.triangulation.hidden.size() >= 4);
+}
