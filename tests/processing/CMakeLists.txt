@@ -16,3 +16,17 @@ target_link_libraries(processing_graphs_tests PRIVATE vaultgraph Catch2::Catch2)
 target_compile_definitions(processing_graphs_tests PRIVATE VAULTGRAPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 vaultgraph_warnings(processing_graphs_tests)
 catch_discover_tests(processing_graphs_tests TEST_PREFIX "processing: ")
+
+# QPEdit against Ipopt (Debian coinor-libipopt-dev), when present.
+find_path(IPOPT_INCLUDE_DIR coin/IpStdCInterface.h)
+find_library(IPOPT_LIBRARY ipopt)
+if(IPOPT_INCLUDE_DIR AND IPOPT_LIBRARY)
+  add_executable(processing_ipopt_tests main.cpp test_qp_ipopt.cpp)
+  target_include_directories(processing_ipopt_tests PRIVATE ${IPOPT_INCLUDE_DIR})
+  target_link_libraries(processing_ipopt_tests PRIVATE vaultgraph_geometry Catch2::Catch2
+                        ${IPOPT_LIBRARY})
+  vaultgraph_warnings(processing_ipopt_tests)
+  catch_discover_tests(processing_ipopt_tests TEST_PREFIX "processing: ")
+else()
+  message(STATUS "Ipopt not found: the QPEdit-vs-Ipopt test is not built")
+endif()
