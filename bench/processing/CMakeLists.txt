@@ -2,3 +2,7 @@
 add_executable(bench_processing main.cpp)
 target_link_libraries(bench_processing PRIVATE vaultgraph_geometry)
 vaultgraph_warnings(bench_processing)
+if(VAULTGRAPH_BUILD_TESTS)
+  add_test(NAME "bench: bench_processing runs (smoke, fig5 fig8 fit)"
+           COMMAND bench_processing fig5 fig8 fit)
+endif()
