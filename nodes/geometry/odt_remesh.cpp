@@ -41,13 +41,28 @@ std::set<Edge> edge_set(const std::vector<Face>& faces) {
   return s;
 }
 
-bool inside_domain(const PointSet& ps, const Point2& q) {
-  std::vector<Point2> poly;
-  for (std::size_t l = 0; l < ps.loops.size(); ++l) {
-    poly.clear();
-    for (int v : ps.loops[l])
-      poly.push_back(ps.points[v]);
-    const bool in = point_in_polygon(q, poly);
+// The domain's loops with collinear (straight-edge) vertices dropped: the same region, and
+// O(#corners) per point-in-polygon test instead of O(#boundary vertices).
+std::vector<std::vector<Point2>> domain_corners(const PointSet& ps) {
+  std::vector<std::vector<Point2>> loops;
+  for (const auto& loop : ps.loops) {
+    std::vector<Point2> c;
+    const int m = int(loop.size());
+    for (int k = 0; k < m; ++k) {
+      const Point2 a = ps.points[loop[(k + m - 1) % m]], b = ps.points[loop[k]],
+                   d = ps.points[loop[(k + 1) % m]];
+      const Point2 u = b - a, v = d - b;
+      if (std::abs(u.x() * v.y() - u.y() * v.x()) > 1e-12 * u.norm() * v.norm() || u.dot(v) < 0)
+        c.push_back(b);
+    }
+    loops.push_back(std::move(c));
+  }
+  return loops;
+}
+
+bool inside_domain(const std::vector<std::vector<Point2>>& loops, const Point2& q) {
+  for (std::size_t l = 0; l < loops.size(); ++l) {
+    const bool in = point_in_polygon(q, loops[l]);
     if (l == 0 && !in) return false;
     if (l > 0 && in) return false;
   }
@@ -153,6 +168,7 @@ OdtResult odt_remesh(const Triangulation& t0, const StressPotential& phi0,
     throw GeometryError("odt_remesh: " + std::to_string(F0.size()) + " loads for " +
                         std::to_string(n) + " vertices");
   PointSet ps = point_set_of(t0);
+  const std::vector<std::vector<Point2>> corners = domain_corners(ps);
   const VertexData<bool> boundary = ps.boundary_flags();
   VertexData<bool> movable(n);
   for (int i = 0; i < n; ++i)
@@ -212,7 +228,7 @@ OdtResult odt_remesh(const Triangulation& t0, const StressPotential& phi0,
       for (int i = 0; i < n && ok; ++i)
         if (movable[i]) {
           next.points[i] = cur.points[i] + a * (target[i] - cur.points[i]);
-          ok = inside_domain(ps, next.points[i]);
+          ok = inside_domain(corners, next.points[i]);
         }
       if (!ok) {
         if (o.step != OdtStep::line_search)
