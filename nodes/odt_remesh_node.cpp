@@ -56,7 +56,7 @@ void compute(ComputeContext& ctx) {
                                                           {"log", its}}));
 }
 
-std::string checkExpression(const json& v) {
+std::string checkPhiExpression(const json& v) {
   try {
     g::Expression(v.get<std::string>());
   } catch (const std::exception& e) {
@@ -94,7 +94,7 @@ NodeType odtRemeshNode() {
                {"log", "Record", true, "per-iteration log and the remapped loads"}};
   ParamSpec phi =
       makeParam("phi", ParamKind::String, nullptr, "target Φ0(x, y) (default: estimated)");
-  phi.check = checkExpression;
+  phi.check = checkPhiExpression;
   ParamSpec levels =
       makeParam("levels", ParamKind::Integer, 2, "butterfly subdivisions of the estimate");
   levels.min = 0;
