@@ -2,6 +2,8 @@
 // builtin_nodes.cpp registers them all.
 #pragma once
 
+#include <functional>
+
 #include "vaultgraph/engine/node_type.hpp"
 
 namespace vaultgraph::nodes {
@@ -15,6 +17,14 @@ inline ParamSpec makeParam(std::string name, ParamKind kind, nlohmann::json defa
   p.defaultValue = std::move(defaultValue);
   p.doc = std::move(doc);
   return p;
+}
+
+/// A metric read from output `port`, whose value type is V.
+template <class V>
+MetricSpec makeMetric(std::string name, std::string port, std::string doc,
+                      std::function<double(const V&)> f) {
+  return MetricSpec{std::move(name), std::move(port), std::move(doc),
+                    [f = std::move(f)](const Value& v) { return f(dynamic_cast<const V&>(v)); }};
 }
 
 NodeType numberNode();              // number_node.cpp

@@ -29,6 +29,19 @@ NodeType forceDensityNode() {
   bins.min = 1;
   bins.max = 1000;
   t.params = {formula, bins};
+  using FD = ForceDensitiesValue;
+  auto m = [](std::string name, std::string doc, std::function<double(const FD&)> f) {
+    return makeMetric<FD>(std::move(name), "densities", std::move(doc), std::move(f));
+  };
+  t.metrics = {
+      m("min", "smallest r_e over interior edges", [](const FD& v) { return v.summary.min; }),
+      m("max", "largest r_e over interior edges", [](const FD& v) { return v.summary.max; }),
+      m("mean", "mean r_e over interior edges", [](const FD& v) { return v.summary.mean; }),
+      m("median", "median r_e over interior edges", [](const FD& v) { return v.summary.median; }),
+      m("negative", "number of tension (r_e < 0) interior edges",
+        [](const FD& v) { return double(v.summary.negative); }),
+      m("count", "number of interior edges", [](const FD& v) { return double(v.summary.count); }),
+  };
   t.compute = [](ComputeContext& ctx) {
     auto dual = ctx.inputShared<PowerDiagramValue>("dual");
     auto value = std::make_shared<ForceDensitiesValue>();

@@ -5,6 +5,7 @@
 
 #include "builtin_nodes.hpp"
 #include "geometry/height_solve.hpp"
+#include "geometry/network_metrics.hpp"
 #include "node_params.hpp"
 #include "values.hpp"
 
@@ -108,6 +109,39 @@ NodeType heightSolveNode() {
                                   "self-weight: stop when max |ΔF| <= tolerance · max |F|");
   tolerance.min = 0;
   t.params = {loads, iterations, tolerance};
+  using N = NetworkValue;
+  auto m = [](std::string name, std::string doc,
+              std::function<double(const g::NetworkMetrics&)> f) {
+    return makeMetric<N>(
+        std::move(name), "network", std::move(doc),
+        [f = std::move(f)](const N& v) { return f(g::network_metrics(v.network)); });
+  };
+  t.metrics = {
+      m("max_height", "largest z", [](const g::NetworkMetrics& x) { return x.max_height; }),
+      m("min_height", "smallest z", [](const g::NetworkMetrics& x) { return x.min_height; }),
+      m("mean_height", "mean z over non-hidden vertices",
+        [](const g::NetworkMetrics& x) { return x.mean_height; }),
+      m("rise", "max z minus the lowest support",
+        [](const g::NetworkMetrics& x) { return x.rise; }),
+      m("span", "larger side of the xy bounding box",
+        [](const g::NetworkMetrics& x) { return x.span; }),
+      m("total_load", "sum of the loads F_i",
+        [](const g::NetworkMetrics& x) { return x.total_load; }),
+      m("total_reaction", "sum of the support reactions",
+        [](const g::NetworkMetrics& x) { return x.total_reaction; }),
+      m("horizontal_thrust", "sum over supports of |sum_j r_sj (p_j - p_s)|",
+        [](const g::NetworkMetrics& x) { return x.horizontal_thrust; }),
+      m("max_axial_force", "largest |r_e| * |3D edge|",
+        [](const g::NetworkMetrics& x) { return x.max_axial_force; }),
+      m("hidden", "number of hidden vertices",
+        [](const g::NetworkMetrics& x) { return double(x.hidden); }),
+      makeMetric<N>("residual_max", "network", "max vertical equilibrium residual",
+                    [](const N& v) { return v.network.residual_max; }),
+      makeMetric<N>("residual_rms", "network", "rms vertical equilibrium residual",
+                    [](const N& v) { return v.network.residual_rms; }),
+      makeMetric<N>("iterations", "network", "self-weight fixed-point iterations",
+                    [](const N& v) { return double(v.network.iterations); }),
+  };
   t.compute = compute;
   return t;
 }

@@ -59,6 +59,8 @@ NodeType mathNode() {
        false,
        {}},
   };
+  t.metrics = {makeMetric<NumberValue>("value", "value", "the result",
+                                       [](const NumberValue& v) { return v.value; })};
   t.compute = [](ComputeContext& ctx) {
     double a = ctx.input<NumberValue>("a").value;
     double b = ctx.hasInput("b") ? ctx.input<NumberValue>("b").value : ctx.number("b");

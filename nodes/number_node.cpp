@@ -11,6 +11,8 @@ NodeType numberNode() {
   t.doc = "Outputs its `value` param. Sweep or `--set` it to drive everything downstream.";
   t.outputs = {{"value", "Number", true, "the number"}};
   t.params = {{"value", ParamKind::Number, 0.0, {}, {}, {}, "the number", false, {}}};
+  t.metrics = {makeMetric<NumberValue>("value", "value", "the number",
+                                       [](const NumberValue& v) { return v.value; })};
   t.compute = [](ComputeContext& ctx) {
     ctx.setOutput("value", makeValue<NumberValue>(ctx.number("value")));
   };

@@ -29,6 +29,9 @@ NodeType powerDualNode() {
                             "to the diameter");
   tol.min = 0;
   t.params = {tol};
+  t.metrics = {makeMetric<PowerDiagramValue>(
+      "segments", "diagram", "number of unsupported segments (segment tuples)",
+      [](const PowerDiagramValue& v) { return double(v.diagram.segments.size()); })};
   t.compute = [](ComputeContext& ctx) {
     const auto& tri = ctx.input<TriangulationValue>("triangulation");
     g::PowerDualOptions options;

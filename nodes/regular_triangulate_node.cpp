@@ -66,6 +66,17 @@ NodeType regularTriangulateNode() {
   ParamSpec method = makeParam("method", ParamKind::Enum, "auto", "which construction");
   method.choices = {"auto", "cgal", "delaunay_flips", "mesh_flips"};
   t.params = {method};
+  using T = TriangulationValue;
+  t.metrics = {
+      makeMetric<T>("hidden", "triangulation", "number of hidden vertices",
+                    [](const T& v) { return double(v.triangulation.hidden.size()); }),
+      makeMetric<T>("flips", "triangulation", "edge flips performed",
+                    [](const T& v) { return double(v.triangulation.flips); }),
+      makeMetric<T>("faces", "triangulation", "number of triangles",
+                    [](const T& v) { return double(v.triangulation.faces.size()); }),
+      makeMetric<T>("vertices", "triangulation", "number of sites (hidden included)",
+                    [](const T& v) { return double(v.triangulation.points.size()); }),
+  };
   t.compute = compute;
   return t;
 }

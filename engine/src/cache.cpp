@@ -18,7 +18,30 @@ bool Cache::contains(NodeKey key) const {
   return slots_.count(key) != 0;
 }
 
+bool Cache::claim(NodeKey key) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  if (claimed_.find(key) == claimed_.end()) {
+    claimed_.emplace(key, 0);
+    return true;
+  }
+  released_.wait(lock, [&] { return claimed_.find(key) == claimed_.end(); });
+  return false;
+}
+
+void Cache::abandon(NodeKey key) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    claimed_.erase(key);
+  }
+  released_.notify_all();
+}
+
 void Cache::insert(NodeKey key, CacheEntry entry) {
+  struct Release {
+    Cache& c;
+    NodeKey k;
+    ~Release() { c.abandon(k); }
+  } release{*this, key};  // after the entry is in place, waiters may look it up
   std::lock_guard<std::mutex> lock(mutex_);
   auto it = slots_.find(key);
   if (it != slots_.end()) {

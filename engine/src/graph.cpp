@@ -235,6 +235,15 @@ struct Graph::Impl {
     for (std::size_t k = 0; k < n.inputNode.size(); ++k)
       if (n.inputNode[k] >= 0) inputs[k] = materialize(n.inputNode[k])[n.inputPort[k]];
 
+    // Graphs sharing the cache on other threads: compute each key once.
+    while (!cache->claim(n.key)) {
+      if (auto entry = cache->find(n.key)) {
+        n.outHashes = entry->outputHashes;
+        pinned[i] = std::move(entry->outputs);
+        ++n.stats->cacheHits;
+        return;
+      }
+    }
     NodeStats& st = *n.stats;
     ++st.evaluations;
     ComputeContext ctx(*ns.type, ns.id, ns.params, std::move(inputs), &progress, &cancelFlag,
@@ -261,6 +270,7 @@ struct Graph::Impl {
       n.failed = true;
       n.failure = {nodeDiagnostic(i, ns.type->name + " failed: " + error)};
       n.outHashes.clear();
+      cache->abandon(n.key);
       return;
     }
     CacheEntry entry;

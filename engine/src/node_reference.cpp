@@ -63,6 +63,9 @@ nlohmann::json nodeTypeJson(const NodeType& t) {
   j["params"] = nlohmann::json::array();
   for (const ParamSpec& p : t.params)
     j["params"].push_back(paramJson(p));
+  j["metrics"] = nlohmann::json::array();
+  for (const MetricSpec& m : t.metrics)
+    j["metrics"].push_back({{"name", m.name}, {"port", m.port}, {"doc", m.doc}});
   return j;
 }
 
@@ -93,6 +96,13 @@ std::string nodeTypeMarkdown(const NodeType& t) {
               : p.defaultValue.is_null() ? "—"
                                          : "`" + cell(p.defaultValue.dump()) + "`")
           << " | " << paramConstraint(p) << " | " << cell(p.doc) << " |\n";
+    out << "\n";
+  }
+  if (!t.metrics.empty()) {
+    out << "**Metrics** (for sweeps: `--metric NAME=node.PORT:METRIC`)\n\n"
+           "| metric | of output | description |\n|---|---|---|\n";
+    for (const MetricSpec& m : t.metrics)
+      out << "| `" << m.name << "` | `" << m.port << "` | " << cell(m.doc) << " |\n";
     out << "\n";
   }
   return out.str();

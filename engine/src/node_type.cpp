@@ -44,6 +44,11 @@ const PortSpec* NodeType::findInput(std::string_view n) const {
 const PortSpec* NodeType::findOutput(std::string_view n) const {
   return findByName(outputs, n);
 }
+const MetricSpec* NodeType::findMetric(std::string_view port, std::string_view n) const {
+  for (const MetricSpec& m : metrics)
+    if (m.port == port && m.name == n) return &m;
+  return nullptr;
+}
 const ParamSpec* NodeType::findParam(std::string_view n) const {
   return findByName(params, n);
 }

@@ -30,6 +30,9 @@ void checkDescriptor(const NodeType& t) {
   }
   for (const PortSpec& p : t.outputs)
     if (p.type == kAnyType) fail("output '" + p.name + "' cannot be of type Any");
+  for (const MetricSpec& m : t.metrics)
+    if (!t.findOutput(m.port) || !m.extract)
+      fail("metric '" + m.name + "' names no output or has no extractor");
   seen.clear();
   for (const ParamSpec& p : t.params) {
     if (!seen.insert(p.name).second) fail("duplicate param '" + p.name + "'");

@@ -16,6 +16,7 @@ add_library(vaultgraph_geometry OBJECT
   height_solve.cpp
   mesh_io.cpp
   segment_closure.cpp
+  network_metrics.cpp
 )
 target_include_directories(vaultgraph_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(vaultgraph_geometry PUBLIC Eigen3::Eigen OpenMeshCore OpenMeshTools CGAL::CGAL muparser::muparser)

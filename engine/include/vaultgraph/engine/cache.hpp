@@ -6,6 +6,7 @@
 // evicting an entry only drops the cache's reference. Thread-safe.
 #pragma once
 
+#include <condition_variable>
 #include <cstddef>
 #include <list>
 #include <mutex>
@@ -44,6 +45,15 @@ class Cache {
   /// Inserts (or replaces) an entry, then evicts least recently used entries until the
   /// total is within budget. An entry larger than the whole budget is not kept.
   void insert(NodeKey key, CacheEntry entry);
+  /// Claims the right to compute `key`, so that graphs sharing this cache on several threads
+  /// compute each key once. Returns true: the caller computes and must then insert() or
+  /// abandon(). Returns false: another thread held the claim and has finished; look the key
+  /// up again (it may be absent if that compute failed or was too large to keep).
+  /// Blocks while another thread holds the claim. Callers must not claim a second key while
+  /// holding one (the evaluator claims only when a node's inputs are ready).
+  bool claim(NodeKey key);
+  /// Releases a claim without a result (the compute failed).
+  void abandon(NodeKey key);
   void clear();
   void setBudget(std::size_t budgetBytes);
   CacheStats stats() const;
@@ -55,6 +65,8 @@ class Cache {
     std::list<NodeKey>::iterator lru;
   };
   mutable std::mutex mutex_;
+  std::condition_variable released_;
+  std::unordered_map<NodeKey, int> claimed_;  ///< keys being computed -> waiting threads
   std::unordered_map<NodeKey, Slot> slots_;
   std::list<NodeKey> lru_;  ///< front = most recently used
   std::size_t bytes_ = 0;

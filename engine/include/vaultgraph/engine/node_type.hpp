@@ -63,6 +63,15 @@ struct ParamSpec {
 
 class ComputeContext;
 
+/// A scalar that a node type publishes about one of its outputs, for sweeps and hosts
+/// (`--metric NAME=node.port:METRIC`). Listed in the node reference.
+struct MetricSpec {
+  std::string name;
+  std::string port;  ///< the output it is read from
+  std::string doc;
+  std::function<double(const Value&)> extract;
+};
+
 struct NodeType {
   std::string name;
   int version = 1;
@@ -73,6 +82,9 @@ struct NodeType {
   std::vector<ParamSpec> params;
   /// Reads inputs and params from the context and sets every output (or throws).
   std::function<void(ComputeContext&)> compute;
+  std::vector<MetricSpec> metrics;
+
+  const MetricSpec* findMetric(std::string_view port, std::string_view name) const;
 
   const PortSpec* findInput(std::string_view n) const;
   const PortSpec* findOutput(std::string_view n) const;
