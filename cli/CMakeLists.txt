@@ -6,6 +6,7 @@ add_executable(vaultgraph_cli
   run_command.cpp
   session_command.cpp
   set_assignment.cpp
+  sweep_command.cpp
   validate_command.cpp
 )
 set_target_properties(vaultgraph_cli PROPERTIES OUTPUT_NAME vaultgraph

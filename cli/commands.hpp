@@ -2,6 +2,7 @@
 //   0 ok, 1 invalid graph or input, 2 usage, 3 a node failed.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -29,5 +30,25 @@ struct NodesOptions {
 int nodesCommand(const NodesOptions& options);
 
 int sessionCommand(const std::string& graph);
+
+struct SweepOptionsCli {
+  std::string graph;
+  std::vector<std::string> vary;     ///< "node.param=SPEC"
+  std::vector<std::string> metrics;  ///< "NAME=node.port[:field]"
+  std::vector<std::string> sets;     ///< "node.param=JSON" applied to every row
+  bool zip = false;
+  std::size_t samples = 0;
+  std::string method;
+  std::uint64_t seed = 1;
+  bool seedGiven = false;
+  std::string out;
+  int jobs = 1;
+  std::string shard;  ///< "K/N"
+  bool resume = false;
+  bool stats = false;
+  std::string cacheBudget;  ///< e.g. "512M"
+};
+int sweepCommand(const SweepOptionsCli& options);
+int mergeCommand(const std::vector<std::string>& inputs, const std::string& out);
 
 }  // namespace vaultgraph::cli

@@ -39,6 +39,34 @@ int main(int argc, char** argv) {
       app.add_subcommand("session", "Drive one live graph with JSON lines on stdin/stdout");
   sessionCmd->add_option("graph", sessionGraph, "graph file (JSON)")->required();
 
+  SweepOptionsCli sweep;
+  CLI::App* sweepCmd = app.add_subcommand("sweep", "Evaluate a graph over many param values");
+  sweepCmd->add_option("graph", sweep.graph, "graph file (JSON)")->required();
+  sweepCmd->add_option("--vary", sweep.vary, "node.param=SPEC: a:b:n, log:a:b:n or a JSON list");
+  sweepCmd->add_option("--metric", sweep.metrics, "NAME=node.port[:field] (repeatable)");
+  sweepCmd->add_option("--set", sweep.sets, "node.param=JSON for every row");
+  sweepCmd->add_flag("--zip", sweep.zip, "pair the lists instead of the cartesian product");
+  sweepCmd->add_option("--samples", sweep.samples, "sample N points of the ranges instead");
+  sweepCmd->add_option("--method", sweep.method, "sampling: random or lhs");
+  sweepCmd->add_option("--seed", sweep.seed, "sampling seed")->each([&](const std::string&) {
+    sweep.seedGiven = true;
+  });
+  sweepCmd->add_option("--out", sweep.out, "results.csv or results.jsonl")->required();
+  sweepCmd->add_option("--jobs", sweep.jobs, "worker threads (default 1)")
+      ->check(CLI::Range(1, 1024));
+  sweepCmd->add_option("--shard", sweep.shard,
+                       "run shard K of N (K/N, 1-based; default: SLURM array)");
+  sweepCmd->add_flag("--resume", sweep.resume, "skip the rows already in --out");
+  sweepCmd->add_flag("--stats", sweep.stats, "print per-node statistics on stderr");
+  sweepCmd->add_option("--cache-budget", sweep.cacheBudget, "cache size, e.g. 512M (default 1G)");
+
+  std::vector<std::string> mergeInputs;
+  std::string mergeOut;
+  CLI::App* mergeCmd =
+      app.add_subcommand("merge", "Join sweep shard files into one, sorted by row");
+  mergeCmd->add_option("inputs", mergeInputs, "shard result files")->required();
+  mergeCmd->add_option("--out", mergeOut, "merged file (.csv or .jsonl)")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -57,6 +85,8 @@ int main(int argc, char** argv) {
     if (validateCmd->parsed()) return validateCommand(validateGraphs);
     if (nodesCmd->parsed()) return nodesCommand(nodes);
     if (sessionCmd->parsed()) return sessionCommand(sessionGraph);
+    if (sweepCmd->parsed()) return sweepCommand(sweep);
+    if (mergeCmd->parsed()) return mergeCommand(mergeInputs, mergeOut);
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << '\n';
     return kInvalid;

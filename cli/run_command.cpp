@@ -2,27 +2,13 @@
 // evaluates every graph output and writes them (or prints them as one JSON object).
 #include <iostream>
 
+#include "byte_size.hpp"
 #include "commands.hpp"
 #include "diagnostics_output.hpp"
 #include "output_files.hpp"
 #include "set_assignment.hpp"
 
 namespace vaultgraph::cli {
-
-namespace {
-std::size_t parseBytes(const std::string& text) {
-  std::size_t pos = 0;
-  double v = std::stod(text, &pos);
-  std::string unit = text.substr(pos);
-  double scale = unit.empty() || unit == "B"   ? 1
-                 : unit == "K" || unit == "KB" ? 1024.0
-                 : unit == "M" || unit == "MB" ? 1024.0 * 1024
-                 : unit == "G" || unit == "GB" ? 1024.0 * 1024 * 1024
-                                               : -1;
-  if (scale < 0 || v < 0) throw std::invalid_argument(text);
-  return std::size_t(v * scale);
-}
-}  // namespace
 
 int runCommand(const RunOptions& options) {
   GraphOptions graphOptions;

@@ -1,5 +1,5 @@
-# engine/: the dataflow runtime. Knows nothing of geometry; depends on nlohmann-json and
-# xxhash only.
+# engine/: the dataflow runtime. Knows nothing of geometry; depends on nlohmann-json,
+# xxhash and (for parallel sweeps) oneTBB.
 add_library(vaultgraph_engine OBJECT
   src/cache.cpp
   src/diagnostic.cpp
@@ -10,11 +10,13 @@ add_library(vaultgraph_engine OBJECT
   src/node_reference.cpp
   src/node_type.cpp
   src/registry.cpp
+  src/sweep.cpp
+  src/sweep_table.cpp
   src/value.cpp
 )
 target_include_directories(vaultgraph_engine PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(vaultgraph_engine PUBLIC nlohmann_json::nlohmann_json
-                                        PRIVATE vaultgraph_xxhash)
+                                        PRIVATE vaultgraph_xxhash TBB::tbb)
 vaultgraph_warnings(vaultgraph_engine)

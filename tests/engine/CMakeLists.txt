@@ -3,6 +3,7 @@ add_executable(engine_tests
   evaluation_test.cpp
   main.cpp
   test_nodes.cpp
+  sweep_test.cpp
   validation_test.cpp
 )
 target_link_libraries(engine_tests PRIVATE vaultgraph_engine Catch2::Catch2)

@@ -11,4 +11,6 @@
 #include "vaultgraph/engine/node_reference.hpp"
 #include "vaultgraph/engine/node_type.hpp"
 #include "vaultgraph/engine/registry.hpp"
+#include "vaultgraph/engine/sweep.hpp"
+#include "vaultgraph/engine/sweep_table.hpp"
 #include "vaultgraph/engine/value.hpp"
