@@ -28,3 +28,8 @@ add_test(NAME "install: examples/host builds against the installed package and r
           -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
           -DWORK_DIR=${CMAKE_BINARY_DIR}/install-test
           -P ${CMAKE_CURRENT_SOURCE_DIR}/install_host_test.cmake)
+
+# Sweeps as shards under GNU parallel (Debian package `parallel`), merged, equal to one run.
+add_test(NAME "sweep: GNU parallel shards merged equal one process"
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_parallel_test.sh $<TARGET_FILE:vaultgraph_cli>
+          ${CMAKE_SOURCE_DIR}/graphs/dome.json ${CMAKE_BINARY_DIR}/sweep-parallel-test)
