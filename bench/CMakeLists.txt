@@ -1,2 +1,3 @@
 # Benchmarks. Numbers go to docs/performance.md; tests only smoke-run them (no timing asserts).
 add_subdirectory(engine)
+add_subdirectory(sweep)

@@ -203,12 +203,15 @@ SweepAxis parseAxis(const std::string& param, const std::string& spec, bool samp
     if (i == count - 1 && count > 1) v = hi;  // exact end point
     a.values.push_back(v);
   }
-  bool integral = true;  // 1:5:5 gives integers (for integer params and tidy tables)
-  for (const json& v : a.values)
-    integral &= std::floor(v.get<double>()) == v.get<double>() && std::fabs(v.get<double>()) < 1e15;
+  bool integral = true;             // 1:5:5 gives integers (for integer params and tidy tables)
+  for (const json& v : a.values) {  // within round-off of an integer (1:200:200 gives 14 + 2e-15)
+    const double x = v.get<double>();
+    integral &=
+        std::fabs(x) < 1e15 && std::fabs(x - std::round(x)) <= 1e-9 * std::max(1.0, std::fabs(x));
+  }
   if (integral)
     for (json& v : a.values)
-      v = static_cast<std::int64_t>(v.get<double>());
+      v = static_cast<std::int64_t>(std::llround(v.get<double>()));
   return a;
 }
 

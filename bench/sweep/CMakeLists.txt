@@ -1,0 +1,7 @@
+add_executable(sweep_bench sweep_bench.cpp)
+target_link_libraries(sweep_bench PRIVATE vaultgraph)
+target_compile_definitions(sweep_bench PRIVATE VAULTGRAPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+vaultgraph_warnings(sweep_bench)
+if(VAULTGRAPH_BUILD_TESTS)
+  add_test(NAME "bench: sweep_bench runs (smoke, 6 rows)" COMMAND sweep_bench 6 8)
+endif()
