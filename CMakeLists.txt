@@ -55,7 +55,7 @@ add_subdirectory(nodes)           # vaultgraph_nodes (OBJECT): node types over t
 
 # The product library a host links: engine + geometry + nodes in one shared object.
 # Its dependencies on CGAL/OpenMesh/Eigen stay private; the public headers need nlohmann_json.
-add_library(vaultgraph SHARED)
+add_library(vaultgraph SHARED bindings/c/vaultgraph_c.cpp)
 add_library(vaultgraph::vaultgraph ALIAS vaultgraph)
 target_link_libraries(vaultgraph
   PUBLIC nlohmann_json::nlohmann_json
@@ -63,12 +63,14 @@ target_link_libraries(vaultgraph
 target_include_directories(vaultgraph PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/engine/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/nodes/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/bindings/c>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 set_target_properties(vaultgraph PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
   BUILD_RPATH "${CMAKE_BINARY_DIR}"
   LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")
 
+vaultgraph_warnings(vaultgraph)
 add_subdirectory(cli)
 
 if(VAULTGRAPH_BUILD_TESTS)

@@ -3,6 +3,7 @@
 include(CMakePackageConfigHelpers)
 
 install(DIRECTORY engine/include/ nodes/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES bindings/c/vaultgraph.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS vaultgraph EXPORT vaultgraphTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

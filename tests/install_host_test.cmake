@@ -24,4 +24,20 @@ foreach(expected "rise_to_span = 0.25" "after span.value = 6: rise_to_span = 0.5
     message(FATAL_ERROR "host output lacks '${expected}'")
   endif()
 endforeach()
+
+# The C host: the C API from C, against the same installed package.
+run_step("configure C host" ${CMAKE_COMMAND} -S "${SOURCE_DIR}/examples/c-host" -B "${WORK_DIR}/c-build"
+         -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DCMAKE_BUILD_TYPE=Release)
+run_step("build C host" ${CMAKE_COMMAND} --build "${WORK_DIR}/c-build")
+run_step("run C host" "${WORK_DIR}/c-build/vaultgraph_c_host" "${SOURCE_DIR}/graphs/dome.json"
+         hs.network rise hs.loads "{\"per_power_cell_area\": 2}")
+message(STATUS "C host printed:\n${step_output}")
+foreach(expected "vaultgraph 0.1.0, 3 outputs" "hs.network:rise = 0.293713"
+                 "after hs.loads = {\"per_power_cell_area\": 2}: hs.network:rise = 0.587425"
+                 "bad param: status 1, error: unknown node 'nope'" "\"evaluations\":1")
+  string(FIND "${step_output}" "${expected}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "C host output lacks '${expected}'")
+  endif()
+endforeach()
 file(REMOVE_RECURSE "${WORK_DIR}")
