@@ -72,6 +72,10 @@ set_target_properties(vaultgraph PROPERTIES
 
 vaultgraph_warnings(vaultgraph)
 add_subdirectory(cli)
+option(VAULTGRAPH_BUILD_PYTHON "Build the Python module" ON)
+if(VAULTGRAPH_BUILD_PYTHON)
+  add_subdirectory(bindings/python)
+endif()
 
 if(VAULTGRAPH_BUILD_TESTS)
   enable_testing()

@@ -33,3 +33,16 @@ add_test(NAME "install: examples/host builds against the installed package and r
 add_test(NAME "sweep: GNU parallel shards merged equal one process"
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_parallel_test.sh $<TARGET_FILE:vaultgraph_cli>
           ${CMAKE_SOURCE_DIR}/graphs/dome.json ${CMAKE_BINARY_DIR}/sweep-parallel-test)
+
+# The Python module under Debian's python3 (stdlib unittest), and the stdlib session client.
+if(VAULTGRAPH_BUILD_PYTHON)
+  add_test(NAME "python: the vaultgraph module"
+    COMMAND ${VAULTGRAPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_vaultgraph.py -v)
+  set_tests_properties("python: the vaultgraph module" PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;VAULTGRAPH_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+endif()
+add_test(NAME "session: the example Python client drives the real binary"
+  COMMAND ${VAULTGRAPH_PYTHON} ${CMAKE_SOURCE_DIR}/examples/session-client/client.py
+          $<TARGET_FILE:vaultgraph_cli> ${CMAKE_SOURCE_DIR}/graphs/dome.json)
+set_tests_properties("session: the example Python client drives the real binary" PROPERTIES
+  PASS_REGULAR_EXPRESSION "after doubling the load: max z 0\\.587425.*did you mean 'loads'.*'hs': 2, 'pts': 1")

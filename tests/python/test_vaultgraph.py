@@ -1,0 +1,89 @@
+"""The Python module end to end: load, set, get (numpy arrays), stats, metrics, exports,
+errors with diagnostics, and sweeps with one shared cache."""
+import json
+import os
+import unittest
+
+import numpy as np
+import vaultgraph as vg
+
+ROOT = os.environ["VAULTGRAPH_SOURCE_DIR"]
+DOME = os.path.join(ROOT, "graphs", "dome.json")
+
+
+class ModuleTest(unittest.TestCase):
+    def test_network_arrays_satisfy_equilibrium(self):
+        g = vg.load(DOME)
+        net = g.get("vault")
+        V, E, r, F = net["vertices"], net["edges"], net["force_densities"], net["loads"]
+        self.assertIsInstance(V, np.ndarray)
+        self.assertEqual(V.shape[1], 3)
+        self.assertEqual(E.dtype, np.int64)
+        self.assertEqual(net["supported"].dtype, np.bool_)
+        self.assertEqual(len(E), len(r))
+        # vertical equilibrium recomputed with numpy: sum_j r_ij (z_i - z_j) = F_i (free i)
+        lhs = np.zeros(len(V))
+        np.add.at(lhs, E[:, 0], r * (V[E[:, 0], 2] - V[E[:, 1], 2]))
+        np.add.at(lhs, E[:, 1], r * (V[E[:, 1], 2] - V[E[:, 0], 2]))
+        free = ~net["supported"]
+        self.assertLess(np.abs(lhs[free] - F[free]).max(), 1e-10)
+
+    def test_set_recomputes_only_downstream(self):
+        g = vg.load(DOME)
+        rise1 = g.metric("vault", "rise")
+        g.set("hs.loads", {"per_power_cell_area": 2.0})
+        self.assertAlmostEqual(g.metric("vault", "rise"), 2 * rise1, places=12)
+        stats = g.stats()["nodes"]
+        self.assertEqual(stats["pts"]["evaluations"], 1)
+        self.assertEqual(stats["hs"]["evaluations"], 2)
+        self.assertEqual(g.param("hs.loads"), {"per_power_cell_area": 2.0})
+        g.set("hs.loads", None)  # back to the default
+        self.assertEqual(g.param("hs.loads"), {"per_power_cell_area": 1.0})
+        self.assertEqual(sorted(g.outputs), ["forces", "triangulation", "vault"])
+
+    def test_numpy_values_can_be_set(self):
+        g = vg.loads(json.dumps({"vaultgraph": 1, "nodes": {
+            "a": {"type": "Number", "params": {"value": 1}},
+            "b": {"type": "Math", "params": {"op": "mul", "b": 3}, "inputs": {"a": "a.value"}}},
+            "outputs": {"b": "b.value"}}))
+        g.set("a.value", np.float64(2.5))
+        self.assertEqual(g.get("b"), 7.5)
+        self.assertEqual(g.get("a.value"), 2.5)
+
+    def test_exports(self):
+        g = vg.load(DOME)
+        svg = g.export("vault", "svg")
+        self.assertTrue(svg.startswith(b"<svg") or b"<svg" in svg[:200])
+        self.assertIn(b"element edge", g.export("vault", "ply"))
+        with self.assertRaises(vg.GraphError):
+            g.export("vault", "stl")
+
+    def test_errors_carry_diagnostics(self):
+        with self.assertRaises(vg.GraphError) as c:
+            vg.loads('{"vaultgraph": 1, "nodes": {"a": {"type": "Numbr"}}, "outputs": {}}', "mine.json")
+        d = c.exception.diagnostics[0]
+        self.assertEqual(d["node"], "a")
+        self.assertEqual(d["file"], "mine.json")
+        self.assertIn("did you mean 'Number'", d["message"])
+        g = vg.load(DOME)
+        with self.assertRaises(vg.GraphError):
+            g.set("hs.lods", 1)
+        g.set("pts.layout", "explicit")  # without points: PointSet fails when evaluated
+        with self.assertRaises(vg.EvaluationError) as c:
+            g.get("vault")
+        self.assertEqual(c.exception.diagnostics[0]["node"], "pts")
+        self.assertIsInstance(c.exception, vg.Error)
+
+    def test_sweep_shares_one_cache(self):
+        rows = vg.sweep(DOME, vary={"hs.loads": [0.5, 1, 2], "pts.seed": "1:2:2"},
+                        metrics={"rise": "hs.network:rise"}, jobs=2)
+        self.assertEqual([r["index"] for r in rows], list(range(6)))
+        self.assertTrue(all(r["status"] == "ok" for r in rows))
+        by = {(r["params"]["hs.loads"], r["params"]["pts.seed"]): r["metrics"]["rise"] for r in rows}
+        self.assertAlmostEqual(by[(2, 1)], 4 * by[(0.5, 1)], places=10)  # heights scale with loads
+        with self.assertRaises(vg.GraphError):
+            vg.sweep(DOME, vary={"hs.loads": "1:2"}, metrics={"rise": "hs.network:rise"})
+
+
+if __name__ == "__main__":
+    unittest.main()
