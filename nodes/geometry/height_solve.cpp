@@ -269,9 +269,8 @@ ThrustNetwork solve_self_weight(const PowerDiagram& d, const EdgeData<double>& r
   solver.factorize(r);
   const auto z0 = fixed_heights(d);
   const double tr = o.thickness * o.density;
-  VertexData<double> z = z0;  // start: planar tributary areas (z = support heights only)
-  for (std::size_t i = 0; i < z.size(); ++i)
-    z[i] = 0.0;
+  // start: free vertices at z = 0, supports at their heights (planar areas when all are 0)
+  VertexData<double> z = z0;
   VertexData<double> F = tributary_areas_3d(d, z);
   for (auto& f : F)
     f *= tr;

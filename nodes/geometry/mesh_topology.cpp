@@ -53,9 +53,9 @@ MeshTopology build_topology(int nv, const std::vector<Face>& faces) {
     k = m;
   }
   // Rings: around i, face (i, a, b) is followed CCW by the face left of i->b.
-  t.vertex_faces.assign(nv, {});
-  t.vertex_neighbors.assign(nv, {});
-  t.vertex_edges.assign(nv, {});
+  t.vertex_faces.reserve(nv, 3 * faces.size());
+  t.vertex_neighbors.reserve(nv, 3 * faces.size() + nv);
+  t.vertex_edges.reserve(nv, 3 * faces.size() + nv);
   t.on_boundary.assign(nv, false);
   t.isolated.assign(nv, true);
   // Incident corners in CSR form: for vertex i, entries (a, f, b) of faces rotated to (i, a, b).
@@ -84,7 +84,11 @@ MeshTopology build_topology(int nv, const std::vector<Face>& faces) {
       if (corner[k].a == v) return &corner[k];
     return nullptr;
   };
+  std::vector<int> ring, nb;
   for (int i = 0; i < nv; ++i) {
+    t.vertex_faces.start_list();
+    t.vertex_neighbors.start_list();
+    t.vertex_edges.start_list();
     const int deg = start_of[i + 1] - start_of[i];
     if (deg == 0) continue;
     t.isolated[i] = false;
@@ -95,10 +99,8 @@ MeshTopology build_topology(int nv, const std::vector<Face>& faces) {
         first = &corner[k];
         break;
       }
-    std::vector<int>& ring = t.vertex_faces[i];
-    std::vector<int>& nb = t.vertex_neighbors[i];
-    ring.reserve(deg);
-    nb.reserve(deg + 1);
+    ring.clear();
+    nb.clear();
     nb.push_back(first->a);
     for (const Corner* c = first; c;) {
       ring.push_back(c->f);
@@ -112,11 +114,14 @@ MeshTopology build_topology(int nv, const std::vector<Face>& faces) {
     if (static_cast<int>(ring.size()) != deg)
       throw GeometryError("vertex " + std::to_string(i) +
                           " is non-manifold: its faces form more than one fan");
+    for (int f : ring)
+      t.vertex_faces.push(f);
     for (int j : nb) {
-      // binary search in sorted edge list
+      t.vertex_neighbors.push(j);
+      // binary search in the sorted edge list
       const Edge key{std::min(i, j), std::max(i, j)};
       const auto it = std::lower_bound(t.edges.begin(), t.edges.end(), key);
-      t.vertex_edges[i].push_back(static_cast<int>(it - t.edges.begin()));
+      t.vertex_edges.push(static_cast<int>(it - t.edges.begin()));
     }
   }
   return t;

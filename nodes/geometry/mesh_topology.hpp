@@ -7,6 +7,41 @@
 
 namespace vaultgraph::geometry {
 
+/// Variable-length index lists stored in one array (CSR): lists[i] is a read-only view with
+/// size(), operator[], begin()/end(), front()/back(). One allocation for all vertices instead
+/// of one per vertex (at 1e6 vertices the per-vertex vectors cost more than the geometry).
+class IndexLists {
+ public:
+  struct View {
+    const int* b;
+    const int* e;
+    const int* begin() const { return b; }
+    const int* end() const { return e; }
+    std::size_t size() const { return static_cast<std::size_t>(e - b); }
+    bool empty() const { return b == e; }
+    int operator[](std::size_t k) const { return b[k]; }
+    int front() const { return *b; }
+    int back() const { return *(e - 1); }
+  };
+  View operator[](int i) const { return {data_.data() + start_[i], data_.data() + start_[i + 1]}; }
+  int size() const { return static_cast<int>(start_.size()) - 1; }
+  /// Building, list by list in index order: start_list() opens list size(), push appends.
+  void reserve(std::size_t lists, std::size_t entries) {
+    start_.reserve(lists + 1);
+    data_.reserve(entries);
+  }
+  void start_list() { start_.push_back(static_cast<int>(data_.size())); }
+  void push(int v) {
+    data_.push_back(v);
+    start_.back() = static_cast<int>(data_.size());
+  }
+
+ private:
+  // start_[i] .. start_[i+1]; invariant: start_.back() == data_.size()
+  std::vector<int> start_{0};
+  std::vector<int> data_;
+};
+
 struct MeshTopology {
   int num_vertices = 0;
   std::vector<Face> faces;  ///< CCW in xy
@@ -17,11 +52,11 @@ struct MeshTopology {
   EdgeData<std::array<int, 2>> edge_faces;
   /// Faces around vertex i in CCW order. For a boundary vertex the ring starts at the face
   /// left of its outgoing boundary edge and ends at the face right of its incoming one.
-  VertexData<std::vector<int>> vertex_faces;
+  IndexLists vertex_faces;
   /// Neighbours of vertex i in CCW order (for a boundary vertex: #faces + 1 of them).
-  VertexData<std::vector<int>> vertex_neighbors;
+  IndexLists vertex_neighbors;
   /// Edges around vertex i, in the order of vertex_neighbors.
-  VertexData<std::vector<int>> vertex_edges;
+  IndexLists vertex_edges;
   VertexData<bool> on_boundary;  ///< incident to a boundary edge
   VertexData<bool> isolated;     ///< in no face (e.g. hidden)
 
