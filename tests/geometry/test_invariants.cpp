@@ -11,6 +11,14 @@ using namespace fixtures;
 using Catch::Matchers::Contains;
 
 namespace {
+// Concave / holed jittered domains that go through constrained Delaunay + flips.
+PointSet flip_domain(std::uint64_t seed) {
+  LayoutParams lp;
+  lp.layout = Layout::jittered_grid;
+  lp.nx = lp.ny = 15;
+  lp.seed = seed;
+  return make_point_set(seed % 2 ? l_shape() : square_with_hole(), lp);
+}
 struct Pipeline {
   PointSet ps;
   Triangulation t;
@@ -37,8 +45,8 @@ Q star_sum(const PowerDiagram& d, const EdgeData<double>& r, int i, const std::v
 
 TEST_CASE("invariant 1: Eq. 4 and Eq. 5 agree to 1e-9 on every interior edge, random weights",
           "[geometry][invariant1]") {
-  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-    const PointSet ps = jittered_square(15, seed);
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    const PointSet ps = seed <= 5 ? jittered_square(15, seed) : flip_domain(seed);
     const auto p = run(ps, random_scaled_weights(ps, 1.0 / 14, 0.7, seed));
     const auto r5 = hodge_star_cotan(p.d);
     double scale = 0;
@@ -53,8 +61,9 @@ TEST_CASE("invariant 1: Eq. 4 and Eq. 5 agree to 1e-9 on every interior edge, ra
 
 TEST_CASE("invariant 2: horizontal equilibrium sum_j r_ij (p_j - p_i) = 0 at interior vertices",
           "[geometry][invariant2]") {
-  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-    const PointSet ps = jittered_square(15, seed);
+  // seeds 1-5: convex square (CGAL path); 6-8: L-shape and holed square (flip path)
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    const PointSet ps = seed <= 5 ? jittered_square(15, seed) : flip_domain(seed);
     const auto p = run(ps, random_scaled_weights(ps, 1.0 / 14, 0.7, seed));
     for (int i : interior_vertices(p.d)) {
       const Point2 s = star_sum(p.d, p.r, i, p.t.points);
@@ -71,8 +80,8 @@ TEST_CASE(
     "invariant 3: sum_j r_ij (Phi_j - Phi_i) = 2 A_i, and loads c A_i reproduce "
     "z = -(c/2) Phi + affine",
     "[geometry][invariant3]") {
-  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-    const PointSet ps0 = jittered_square(13, seed);
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    const PointSet ps0 = seed <= 5 ? jittered_square(13, seed) : flip_domain(seed);
     const auto w = random_scaled_weights(ps0, 1.0 / 12, 0.7, seed + 50);
     const auto phi = lifted_heights(ps0.points, w);
     PointSet ps = ps0;
