@@ -6,6 +6,7 @@ add_library(vaultgraph_geometry OBJECT
   point_set.cpp
   expression.cpp
   weights.cpp
+  boundary_segments.cpp
   mesh_topology.cpp
   predicates.cpp
   cgal_triangulation.cpp

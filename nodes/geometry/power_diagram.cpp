@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "geometry/boundary_segments.hpp"
 #include "geometry/polygon.hpp"
 #include "geometry/predicates.hpp"
 
@@ -70,33 +71,11 @@ PowerDiagram power_dual(const Triangulation& t, const PowerDualOptions& opt) {
                             " is convex (outside angle >= pi) but unsupported; convex boundary "
                             "vertices cannot be in horizontal equilibrium and must be supported");
     }
-    int supported_count = 0;
-    for (int v : L)
-      supported_count += t.supported[v] ? 1 : 0;
     std::vector<std::vector<int>> chains;  // each: vertices whose consecutive pairs are edges
     bool cyclic = false;
-    if (supported_count == m) continue;
-    if (supported_count <= 1) {
-      cyclic = true;
-      std::vector<int> c = L;
-      // start at the supported vertex (if any) so the chain reads naturally
-      for (int k = 0; k < m; ++k)
-        if (t.supported[L[k]]) std::rotate(c.begin(), c.begin() + k, c.end());
-      chains.push_back(c);
-    } else {
-      int s0 = 0;
-      while (!t.supported[L[s0]])
-        ++s0;
-      for (int k = 0; k < m; ++k) {
-        const int i = (s0 + k) % m;
-        if (!t.supported[L[i]] || t.supported[L[(i + 1) % m]]) continue;
-        std::vector<int> c{L[i]};  // supported start
-        int j = (i + 1) % m;
-        while (!t.supported[L[j]])
-          c.push_back(L[j]), j = (j + 1) % m;
-        c.push_back(L[j]);  // supported end
-        chains.push_back(c);
-      }
+    for (const auto& bs : loop_segments(static_cast<int>(l), L, t.supported)) {
+      chains.push_back(bs.vertices);
+      cyclic = bs.cyclic;
     }
     for (auto& c : chains) {
       SegmentTuple s;

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "fixtures.hpp"
+#include "geometry/boundary_segments.hpp"
 #include "geometry/expression.hpp"
 #include "geometry/height_solve.hpp"
 
@@ -387,4 +388,47 @@ TEST_CASE("height solve: hidden vertices are excluded from the network", "[geome
   REQUIRE(net.loads[victim] == 0.0);
   for (const auto& e : net.edges)
     REQUIRE((e[0] != victim && e[1] != victim));
+}
+
+TEST_CASE(
+    "segments: close_segments makes arbitrary weights satisfy the closing condition, "
+    "keeping the supported ends",
+    "[geometry][segments]") {
+  // square with a concave polyline top (not a circle: c_k must be fitted)
+  Domain dom;
+  dom.outer = {{0, 0}, {1, 0}, {1, 1}};
+  for (int k = 1; k < 8; ++k) {
+    const double x = 1.0 - k / 8.0;
+    dom.outer.push_back({x, 1.0 - 0.3 * std::sin(M_PI * x) - 0.05 * x * x});
+  }
+  dom.outer.push_back({0, 1});
+  LayoutParams lp;
+  lp.layout = Layout::jittered_grid;
+  lp.nx = lp.ny = 11;
+  lp.boundary_spacing = 0.2;
+  lp.seed = 5;
+  PointSet ps = make_point_set(dom, lp);
+  std::vector<int> top;
+  for (int i = 0; i < ps.size(); ++i)
+    if (ps.points[i].y() > 0.6 && ps.points[i].x() > 1e-9 && ps.points[i].x() < 1 - 1e-9 &&
+        ps.boundary_flags()[i]) {
+      ps.supported[i] = false;
+      top.push_back(i);
+    }
+  REQUIRE(top.size() == 7);
+  const auto w0 = random_weights(ps.size(), 0.0, 0.003, 11);
+  const Triangulation t0 = regular_triangulation(ps, w0);
+  REQUIRE_THROWS_WITH(power_dual(t0), Contains("do not meet"));
+  const auto w = close_segments(ps, w0);
+  for (int i = 0; i < ps.size(); ++i)
+    if (ps.supported[i]) REQUIRE(w[i] == w0[i]);  // only unsupported weights move
+  const auto p = run(ps, w);
+  REQUIRE(p.d.segments.size() == 1);
+  for (int v : top) {
+    const Point2 s = star_sum(p.d, p.r, v, p.t.points);
+    double mag = 0;
+    for (int e : p.d.topology.vertex_edges[v])
+      mag += std::abs(p.r[e]);
+    REQUIRE(s.norm() <= 1e-10 * mag);
+  }
 }
