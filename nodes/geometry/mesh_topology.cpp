@@ -15,50 +15,15 @@ MeshTopology build_topology(int nv, const std::vector<Face>& faces) {
   MeshTopology t;
   t.num_vertices = nv;
   t.faces = faces;
-  // Directed half-edges (u, v, face), sorted by undirected key: twins become neighbours.
-  struct Half {
-    int lo, hi, f;
-    bool forward;  // u < v
-  };
-  std::vector<Half> h;
-  h.reserve(3 * faces.size());
-  for (int f = 0; f < static_cast<int>(faces.size()); ++f) {
+  const int nf = static_cast<int>(faces.size());
+  for (int f = 0; f < nf; ++f)
     for (int k = 0; k < 3; ++k) {
       const int u = faces[f][k], v = faces[f][(k + 1) % 3];
       if (u < 0 || u >= nv || v < 0 || v >= nv || u == v)
         throw GeometryError("face " + std::to_string(f) + " has an invalid vertex index");
-      h.push_back({std::min(u, v), std::max(u, v), f, u < v});
     }
-  }
-  std::sort(h.begin(), h.end(), [](const Half& a, const Half& b) {
-    return a.lo < b.lo || (a.lo == b.lo && (a.hi < b.hi || (a.hi == b.hi && a.f < b.f)));
-  });
-  for (std::size_t k = 0; k < h.size();) {
-    std::size_t m = k + 1;
-    while (m < h.size() && h[m].lo == h[k].lo && h[m].hi == h[k].hi)
-      ++m;
-    auto name = [&] {
-      return "(" + std::to_string(h[k].lo) + ", " + std::to_string(h[k].hi) + ")";
-    };
-    if (m - k > 2) throw GeometryError("edge " + name() + " has more than two faces");
-    std::array<int, 2> ef{-1, -1};
-    for (std::size_t q = k; q < m; ++q) {
-      int& slot = ef[h[q].forward ? 0 : 1];
-      if (slot >= 0)
-        throw GeometryError("edge " + name() + ": its two faces have the same orientation");
-      slot = h[q].f;
-    }
-    t.edges.push_back({h[k].lo, h[k].hi});
-    t.edge_faces.push_back(ef);
-    k = m;
-  }
-  // Rings: around i, face (i, a, b) is followed CCW by the face left of i->b.
-  t.vertex_faces.reserve(nv, 3 * faces.size());
-  t.vertex_neighbors.reserve(nv, 3 * faces.size() + nv);
-  t.vertex_edges.reserve(nv, 3 * faces.size() + nv);
-  t.on_boundary.assign(nv, false);
-  t.isolated.assign(nv, true);
-  // Incident corners in CSR form: for vertex i, entries (a, f, b) of faces rotated to (i, a, b).
+  // Incident corners in CSR form: for vertex i, entries (a, f, b) of faces rotated to
+  // (i, a, b); the face of corner (a, f, b) at i is the face left of i->a. No global sort.
   std::vector<int> start_of(nv + 1, 0);
   for (const Face& F : faces)
     for (int v : F)
@@ -71,10 +36,60 @@ MeshTopology build_topology(int nv, const std::vector<Face>& faces) {
   std::vector<Corner> corner(3 * faces.size());
   {
     std::vector<int> fill(start_of.begin(), start_of.end() - 1);
-    for (int f = 0; f < static_cast<int>(faces.size()); ++f)
+    for (int f = 0; f < nf; ++f)
       for (int k = 0; k < 3; ++k)
         corner[fill[faces[f][k]]++] = {faces[f][(k + 1) % 3], f, faces[f][(k + 2) % 3]};
   }
+  // face left of u->v (unique, else an error is raised below), or -1
+  auto left_face = [&](int u, int v, int* count) {
+    int f = -1, c = 0;
+    for (int k = start_of[u]; k < start_of[u + 1]; ++k)
+      if (corner[k].a == v) f = corner[k].f, ++c;
+    if (count) *count = c;
+    return f;
+  };
+  // Edges: for u ascending, its neighbours v > u ascending (lexicographic order).
+  std::vector<int> edge_start(nv + 1, 0);  // edges with lower vertex u: [edge_start[u], ..[u+1])
+  t.edges.reserve(3 * faces.size() / 2 + nv);
+  t.edge_faces.reserve(t.edges.capacity());
+  std::vector<int> nbrs;
+  for (int u = 0; u < nv; ++u) {
+    edge_start[u] = static_cast<int>(t.edges.size());
+    nbrs.clear();
+    for (int k = start_of[u]; k < start_of[u + 1]; ++k) {
+      if (corner[k].a > u) nbrs.push_back(corner[k].a);
+      if (corner[k].b > u) nbrs.push_back(corner[k].b);
+    }
+    std::sort(nbrs.begin(), nbrs.end());
+    nbrs.erase(std::unique(nbrs.begin(), nbrs.end()), nbrs.end());
+    for (int v : nbrs) {
+      int nl = 0, nr = 0;
+      const int fl = left_face(u, v, &nl), fr = left_face(v, u, &nr);
+      if (nl > 1 || nr > 1) {
+        const std::string name = "(" + std::to_string(u) + ", " + std::to_string(v) + ")";
+        throw GeometryError(nl + nr > 2 ? "edge " + name + " has more than two faces"
+                                        : "edge " + name +
+                                              ": its two faces have the same "
+                                              "orientation");
+      }
+      t.edges.push_back({u, v});
+      t.edge_faces.push_back({fl, fr});
+    }
+  }
+  edge_start[nv] = static_cast<int>(t.edges.size());
+  auto edge_index = [&](int i, int j) {
+    const int u = std::min(i, j), v = std::max(i, j);
+    for (int e = edge_start[u]; e < edge_start[u + 1]; ++e)
+      if (t.edges[e][1] == v) return e;
+    return -1;
+  };
+
+  // Rings: around i, face (i, a, b) is followed CCW by the face left of i->b.
+  t.vertex_faces.reserve(nv, 3 * faces.size());
+  t.vertex_neighbors.reserve(nv, 3 * faces.size() + nv);
+  t.vertex_edges.reserve(nv, 3 * faces.size() + nv);
+  t.on_boundary.assign(nv, false);
+  t.isolated.assign(nv, true);
   for (int e = 0; e < t.num_edges(); ++e)
     if (t.is_boundary_edge(e)) t.on_boundary[t.edges[e][0]] = t.on_boundary[t.edges[e][1]] = true;
 
@@ -118,10 +133,7 @@ MeshTopology build_topology(int nv, const std::vector<Face>& faces) {
       t.vertex_faces.push(f);
     for (int j : nb) {
       t.vertex_neighbors.push(j);
-      // binary search in the sorted edge list
-      const Edge key{std::min(i, j), std::max(i, j)};
-      const auto it = std::lower_bound(t.edges.begin(), t.edges.end(), key);
-      t.vertex_edges.push(static_cast<int>(it - t.edges.begin()));
+      t.vertex_edges.push(edge_index(i, j));
     }
   }
   return t;

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "fixtures.hpp"
+#include "geometry/mesh_topology.hpp"
 
 using namespace vaultgraph::geometry;
 using namespace fixtures;
@@ -160,4 +161,14 @@ TEST_CASE("triangulation: bad inputs are GeometryErrors naming the index", "[geo
   PointSet bad = make_point_set(p, {{0, 1, 2, 3}});
   REQUIRE_THROWS_WITH(regular_triangulation(bad, constant_weights(5, 0.0)),
                       Contains("point 4") && Contains("outside the domain"));
+}
+
+TEST_CASE("topology: non-manifold and inconsistently oriented edges are errors naming them",
+          "[geometry]") {
+  REQUIRE_THROWS_WITH(build_topology(5, {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}}),
+                      Contains("edge (0, 1) has more than two faces"));
+  REQUIRE_THROWS_WITH(build_topology(4, {{0, 1, 2}, {0, 1, 3}}),
+                      Contains("edge (0, 1)") && Contains("same orientation"));
+  // bow-tie: vertex 0 has two separate fans
+  REQUIRE_THROWS_WITH(build_topology(5, {{0, 1, 2}, {0, 3, 4}}), Contains("vertex 0"));
 }
