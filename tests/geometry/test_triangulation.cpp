@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "fixtures.hpp"
+#include "geometry/mesh_io.hpp"
 #include "geometry/mesh_topology.hpp"
 
 using namespace vaultgraph::geometry;
@@ -171,4 +172,39 @@ TEST_CASE("topology: non-manifold and inconsistently oriented edges are errors n
                       Contains("edge (0, 1)") && Contains("same orientation"));
   // bow-tie: vertex 0 has two separate fans
   REQUIRE_THROWS_WITH(build_topology(5, {{0, 1, 2}, {0, 3, 4}}), Contains("vertex 0"));
+}
+
+TEST_CASE(
+    "triangulation: flips on a mesh overlapping itself in xy (Fig. 9) give *1 >= 0 on "
+    "every interior edge",
+    "[geometry]") {
+  // a ramp winding 1.5 times around the origin: (theta, rho) in [0, 3 pi] x [1, 2]
+  const int nt = 40, nr = 5;  // nt not divisible by 3: no two vertices coincide in xy
+  std::vector<Point2> p;
+  for (int k = 0; k <= nt; ++k)
+    for (int j = 0; j <= nr; ++j) {
+      const double th = 3 * M_PI * k / nt, rho = 1.0 + double(j) / nr;
+      p.push_back(rho * Point2(std::cos(th), std::sin(th)));
+    }
+  auto id = [&](int k, int j) { return k * (nr + 1) + j; };
+  std::vector<Face> faces;
+  for (int k = 0; k < nt; ++k)
+    for (int j = 0; j < nr; ++j) {  // CCW in xy: increasing rho, then increasing theta
+      faces.push_back({id(k, j), id(k, j + 1), id(k + 1, j + 1)});
+      faces.push_back({id(k, j), id(k + 1, j + 1), id(k + 1, j)});
+    }
+  MeshData m;
+  for (const auto& q : p)
+    m.vertices.emplace_back(q.x(), q.y(), 0.0);
+  m.faces = faces;
+  const PointSet ps = point_set_from_mesh(m);
+  const auto w = random_weights(ps.size(), 0.0, 0.01, 3);
+  const Triangulation t = regular_triangulation(ps, w, faces);
+  REQUIRE(t.flips > 0);
+  REQUIRE(t.hidden.empty());
+  REQUIRE(t.nonregular.empty());
+  const PowerDiagram d = power_dual(t);
+  const auto r = hodge_star(d);
+  for (int e = 0; e < d.topology.num_edges(); ++e)
+    if (!d.topology.is_boundary_edge(e)) REQUIRE(r[e] >= -1e-12);
 }
