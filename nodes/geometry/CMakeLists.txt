@@ -15,6 +15,7 @@ add_library(vaultgraph_geometry OBJECT
   power_diagram.cpp
   hodge_star.cpp
   height_solve.cpp
+  multigrid.cpp
   mesh_io.cpp
 )
 target_include_directories(vaultgraph_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

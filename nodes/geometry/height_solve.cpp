@@ -1,6 +1,8 @@
 // Vertical equilibrium solve (see height_solve.hpp).
 #include "geometry/height_solve.hpp"
 
+#include "geometry/multigrid.hpp"
+
 #include <Eigen/Geometry>
 #include <cmath>
 
@@ -16,12 +18,22 @@ struct HeightSolver::Impl {
   // value positions inside A (CSC, lower triangle used by LDLT but we fill both halves)
   std::vector<int> pos_ij, pos_ji, pos_ii, pos_jj;  // per edge, -1 when absent
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
+  SolveMethod method = SolveMethod::direct;
+  AmgSolver amg;
+  mutable Eigen::VectorXd last_x;  // warm start of the multigrid path
+  mutable int last_iterations = 0;
   EdgeData<double> r;
 };
 
-HeightSolver::HeightSolver(const MeshTopology& topo, const VertexData<bool>& fixed)
+HeightSolver::HeightSolver(const MeshTopology& topo, const VertexData<bool>& fixed,
+                           const HeightSolverOptions& options)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
+  {
+    AmgSolver::Options ao;
+    ao.tolerance = options.tolerance;
+    m.amg = AmgSolver(ao);
+  }
   m.nv = topo.num_vertices;
   m.edges = topo.edges;
   m.fixed = fixed;
@@ -53,12 +65,22 @@ HeightSolver::HeightSolver(const MeshTopology& topo, const VertexData<bool>& fix
     m.pos_ii.push_back(find(a, a));
     m.pos_jj.push_back(find(b, b));
   }
-  if (m.n > 0) m.ldlt.analyzePattern(m.A);
+  m.method = options.method;
+  if (m.method == SolveMethod::automatic)
+    m.method = m.n > options.multigrid_threshold ? SolveMethod::multigrid : SolveMethod::direct;
+  if (m.n > 0 && m.method == SolveMethod::direct) m.ldlt.analyzePattern(m.A);
 }
 
 HeightSolver::~HeightSolver() = default;
 HeightSolver::HeightSolver(HeightSolver&&) noexcept = default;
 HeightSolver& HeightSolver::operator=(HeightSolver&&) noexcept = default;
+
+SolveMethod HeightSolver::method() const {
+  return impl_->method;
+}
+int HeightSolver::last_iterations() const {
+  return impl_->last_iterations;
+}
 
 bool HeightSolver::same_pattern(const MeshTopology& topo, const VertexData<bool>& fixed) const {
   return topo.edges == impl_->edges && fixed == impl_->fixed;
@@ -113,6 +135,15 @@ void HeightSolver::factorize(const EdgeData<double>& r) {
   }
   m.r = r;
   if (m.n == 0) return;
+  if (m.method == SolveMethod::multigrid) {
+    for (int k = 0; k < m.n; ++k)
+      if (!(m.A.coeff(k, k) > 0))
+        throw GeometryError(
+            "height system is not positive definite (a free vertex has "
+            "non-positive total force density)");
+    m.amg.compute(m.A);
+    return;
+  }
   m.ldlt.factorize(m.A);
   if (m.ldlt.info() != Eigen::Success)
     throw GeometryError("height system could not be factorized (singular matrix)");
@@ -143,7 +174,14 @@ VertexData<double> HeightSolver::solve(const VertexData<double>& F,
   }
   VertexData<double> z = z_fixed;
   if (m.n > 0) {
-    const Eigen::VectorXd x = m.ldlt.solve(b);
+    Eigen::VectorXd x;
+    if (m.method == SolveMethod::multigrid) {
+      x = m.amg.solve(b, m.last_x.size() == m.n ? &m.last_x : nullptr);
+      m.last_x = x;
+      m.last_iterations = m.amg.iterations();
+    } else {
+      x = m.ldlt.solve(b);
+    }
     for (int i = 0; i < m.nv; ++i)
       if (m.slot[i] >= 0) {
         z[i] = x(m.slot[i]);
@@ -253,11 +291,11 @@ static VertexData<double> fixed_heights(const PowerDiagram& d) {
 }
 
 ThrustNetwork solve_heights(const PowerDiagram& d, const EdgeData<double>& r,
-                            const VertexData<double>& F) {
+                            const VertexData<double>& F, const HeightSolverOptions& options) {
   if (F.size() != d.triangulation.points.size())
     throw GeometryError(std::to_string(F.size()) + " loads given for " +
                         std::to_string(d.triangulation.points.size()) + " vertices");
-  HeightSolver solver(d.topology, fixed_flags(d));
+  HeightSolver solver(d.topology, fixed_flags(d), options);
   solver.factorize(r);
   const auto z = solver.solve(F, fixed_heights(d));
   return assemble(d, r, F, z);
@@ -265,7 +303,7 @@ ThrustNetwork solve_heights(const PowerDiagram& d, const EdgeData<double>& r,
 
 ThrustNetwork solve_self_weight(const PowerDiagram& d, const EdgeData<double>& r,
                                 const SelfWeightOptions& o) {
-  HeightSolver solver(d.topology, fixed_flags(d));
+  HeightSolver solver(d.topology, fixed_flags(d), o.solver);
   solver.factorize(r);
   const auto z0 = fixed_heights(d);
   const double tr = o.thickness * o.density;

@@ -36,14 +36,35 @@ struct ThrustNetwork {
   int iterations = 1;  ///< self-weight fixed-point iterations (1 otherwise)
 };
 
-/// Keeps the symbolic analysis (AMD ordering + elimination tree of SimplicialLDLT) while the
-/// connectivity and the free/fixed split are unchanged; factorize() then costs one numeric
-/// factorization, solve() two triangular solves.
+/// How the SPD height system is solved.
+///  direct:    SimplicialLDLT; the symbolic analysis (AMD + elimination tree) is kept while the
+///             pattern is unchanged, factorize() is one numeric factorization, solve() two
+///             triangular solves. Exact; pivots checked (tension -> error). Fill grows as
+///             n^1.5: 0.3 s at 1e5 free vertices, 16-18 s at 1e6 here.
+///  multigrid: smoothed-aggregation AMG preconditioned CG (multigrid.hpp) to a relative
+///             residual of `tolerance`; factorize() = AMG setup, solve() warm-starts from
+///             the previous solution. 0.25 s at 1e5, ~4 s at 1e6 here.
+///  automatic: multigrid above `multigrid_threshold` free vertices, direct below.
+enum class SolveMethod { automatic, direct, multigrid };
+struct HeightSolverOptions {
+  SolveMethod method = SolveMethod::automatic;
+  int multigrid_threshold = 150000;
+  /// multigrid stop: |b - A x| <= tolerance |b|. The O(h^2) discretisation error of the heights
+  /// (Fig. 8) is >= 1e-7 relative at 1e6 points, so 1e-10 leaves a wide margin.
+  double tolerance = 1e-10;
+};
+
+/// Solver object for repeated solves on one connectivity (see SolveMethod for what is kept).
 class HeightSolver {
  public:
   /// @param topo   connectivity (edges); @param fixed  #V flags, true = z prescribed
-  ///               (supported or hidden). Cost: one symbolic analysis.
-  HeightSolver(const MeshTopology& topo, const VertexData<bool>& fixed);
+  ///               (supported or hidden). Cost: the direct path's symbolic analysis.
+  HeightSolver(const MeshTopology& topo, const VertexData<bool>& fixed,
+               const HeightSolverOptions& options = {});
+  /// The method actually used (automatic resolved).
+  SolveMethod method() const;
+  /// CG iterations of the last multigrid solve (0 for direct).
+  int last_iterations() const;
   ~HeightSolver();
   HeightSolver(HeightSolver&&) noexcept;
   HeightSolver& operator=(HeightSolver&&) noexcept;
@@ -72,12 +93,13 @@ VertexData<double> tributary_areas_3d(const PowerDiagram& d, const VertexData<do
 
 /// One solve of Eq. 2 for loads F (#V, downward); supports at support_z.
 ThrustNetwork solve_heights(const PowerDiagram& d, const EdgeData<double>& r,
-                            const VertexData<double>& F);
+                            const VertexData<double>& F, const HeightSolverOptions& options = {});
 
 struct SelfWeightOptions {
   double thickness = 0.1, density = 1.0;
   int max_iterations = 100;
   double tolerance = 1e-10;  ///< stop when max |F_new - F_old| <= tolerance * max |F|
+  HeightSolverOptions solver;
 };
 /// Self-weight F_i = t rho A3_i(z), fixed point z = solve(F(z)) starting from planar areas.
 /// Throws GeometryError when it has not converged after max_iterations.

@@ -432,3 +432,32 @@ TEST_CASE(
     REQUIRE(s.norm() <= 1e-10 * mag);
   }
 }
+
+TEST_CASE("height solve: multigrid CG agrees with the direct LDLT solve", "[geometry][multigrid]") {
+  const PointSet ps = jittered_square(90, 7);  // ~8000 vertices, several AMG levels
+  const auto w = stress_potential_weights(ps.points, Expression("x^2 + 5*y^2 + x*y"));
+  const auto p = run(ps, w);
+  const auto F = loads_per_cell_area(p.d, 1.0);
+  HeightSolverOptions direct, amg;
+  direct.method = SolveMethod::direct;
+  amg.method = SolveMethod::multigrid;
+  amg.tolerance = 1e-12;
+  const ThrustNetwork a = solve_heights(p.d, p.r, F, direct);
+  const ThrustNetwork b = solve_heights(p.d, p.r, F, amg);
+  double zmax = 0, diff = 0;
+  for (int i = 0; i < ps.size(); ++i) {
+    zmax = std::max(zmax, std::abs(a.vertices[i].z()));
+    diff = std::max(diff, std::abs(a.vertices[i].z() - b.vertices[i].z()));
+  }
+  REQUIRE(diff <= 1e-9 * zmax);
+  VertexData<bool> fixed(ps.supported.begin(), ps.supported.end());
+  HeightSolver solver(p.d.topology, fixed, amg);
+  REQUIRE(solver.method() == SolveMethod::multigrid);
+  solver.factorize(p.r);
+  solver.solve(F, VertexData<double>(ps.size(), 0.0));
+  const int cold = solver.last_iterations();
+  REQUIRE(cold > 0);
+  REQUIRE(cold < 40);  // mesh-independent convergence of the V-cycle
+  solver.solve(F, VertexData<double>(ps.size(), 0.0));  // warm start from the solution
+  REQUIRE(solver.last_iterations() < cold);
+}

@@ -1,0 +1,48 @@
+// Smoothed-aggregation algebraic multigrid, used as the preconditioner of a conjugate-gradient
+// solve of the height system (Eq. 2) when a direct factorization is too slow (large n).
+// For symmetric positive definite M-matrices (weighted graph Laplacians with supports
+// eliminated, r >= 0):
+//   aggregation: greedy over strong connections |a_ij| >= theta max_k |a_ik|;
+//   prolongation: P = (I - omega D^-1 A) P0, P0 the aggregate indicator, omega = 4 / (3 rho),
+//                 rho ~ spectral radius of D^-1 A (power iteration);
+//   coarse operator: A_c = P^T A P (Galerkin), recursively down to `coarse_size`, where a
+//                 SimplicialLDLT factorization solves exactly;
+//   cycle: V(1,1) with symmetric Gauss-Seidel (forward before, backward after): symmetric,
+//          hence a valid CG preconditioner.
+#pragma once
+
+#include <Eigen/Sparse>
+#include <memory>
+
+namespace vaultgraph::geometry {
+
+class AmgSolver {
+ public:
+  struct Options {
+    double tolerance = 1e-10;  ///< stop at |b - A x| <= tolerance |b|
+    int max_iterations = 200;
+    int coarse_size = 2000;  ///< direct solve below this many unknowns
+    double strength = 0.08;  ///< theta of the strength-of-connection test
+  };
+  AmgSolver();
+  explicit AmgSolver(const Options& options);
+  ~AmgSolver();
+  AmgSolver(AmgSolver&&) noexcept;
+  AmgSolver& operator=(AmgSolver&&) noexcept;
+
+  /// Setup (aggregation, prolongators, Galerkin products, coarse factorization). A must be
+  /// symmetric with both triangles stored. Cost: a few sparse products, O(nnz).
+  void compute(const Eigen::SparseMatrix<double>& A);
+  /// Preconditioned CG from x0 (zero when null). Throws GeometryError when not converged.
+  Eigen::VectorXd solve(const Eigen::VectorXd& b, const Eigen::VectorXd* x0 = nullptr) const;
+
+  int levels() const;
+  int iterations() const;            ///< of the last solve
+  double relative_residual() const;  ///< of the last solve
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace vaultgraph::geometry
