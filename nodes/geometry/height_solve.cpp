@@ -40,31 +40,50 @@ HeightSolver::HeightSolver(const MeshTopology& topo, const VertexData<bool>& fix
   m.slot.assign(m.nv, -1);
   for (int i = 0; i < m.nv; ++i)
     if (!fixed[i]) m.slot[i] = m.n++;
-  std::vector<Eigen::Triplet<double>> trip;
-  trip.reserve(4 * m.edges.size() + m.n);
-  for (int i = 0; i < m.n; ++i)
-    trip.emplace_back(i, i, 1.0);
-  for (const auto& [i, j] : m.edges) {
-    const int a = m.slot[i], b = m.slot[j];
-    if (a >= 0 && b >= 0) trip.emplace_back(a, b, 1.0), trip.emplace_back(b, a, 1.0);
+  // CSC pattern built column by column from the vertex rings (no triplet sort): column
+  // slot[v] holds the diagonal and the free neighbours of v, rows ascending. Per edge we keep
+  // the value positions of (i,j), (j,i), (i,i), (j,j) so factorize() is a plain scatter.
+  const std::size_t ne = m.edges.size();
+  m.pos_ij.assign(ne, -1);
+  m.pos_ji.assign(ne, -1);
+  m.pos_ii.assign(ne, -1);
+  m.pos_jj.assign(ne, -1);
+  std::vector<int> outer(m.n + 1, 0), inner;
+  inner.reserve(m.n + 2 * ne);
+  std::vector<int> diag_pos(m.nv, -1);
+  std::vector<std::pair<int, int>> col;  // (row, edge or -1 for the diagonal)
+  for (int v = 0; v < m.nv; ++v) {
+    if (m.slot[v] < 0) continue;
+    col.clear();
+    col.push_back({m.slot[v], -1});
+    const auto nb = topo.vertex_neighbors[v];
+    const auto ed = topo.vertex_edges[v];
+    for (std::size_t k = 0; k < nb.size(); ++k)
+      if (m.slot[nb[k]] >= 0) col.push_back({m.slot[nb[k]], ed[k]});
+    std::sort(col.begin(), col.end());
+    col.erase(std::unique(col.begin(), col.end()), col.end());
+    for (const auto& [row, e] : col) {
+      const int pos = static_cast<int>(inner.size());
+      inner.push_back(row);
+      if (e < 0) {
+        diag_pos[v] = pos;
+      } else if (m.edges[e][0] == v) {
+        m.pos_ji[e] = pos;  // entry (slot j, slot i) lives in column i
+      } else {
+        m.pos_ij[e] = pos;  // entry (slot i, slot j) lives in column j
+      }
+    }
+    outer[m.slot[v] + 1] = static_cast<int>(inner.size());
+  }
+  for (std::size_t e = 0; e < ne; ++e) {
+    m.pos_ii[e] = diag_pos[m.edges[e][0]];
+    m.pos_jj[e] = diag_pos[m.edges[e][1]];
   }
   m.A.resize(m.n, m.n);
-  m.A.setFromTriplets(trip.begin(), trip.end());
-  m.A.makeCompressed();
-  auto find = [&](int row, int col) -> int {
-    if (row < 0 || col < 0) return -1;
-    const int* inner = m.A.innerIndexPtr();
-    const int lo = m.A.outerIndexPtr()[col], hi = m.A.outerIndexPtr()[col + 1];
-    const int* it = std::lower_bound(inner + lo, inner + hi, row);
-    return static_cast<int>(it - inner);
-  };
-  for (const auto& [i, j] : m.edges) {
-    const int a = m.slot[i], b = m.slot[j];
-    m.pos_ij.push_back(a >= 0 && b >= 0 ? find(a, b) : -1);
-    m.pos_ji.push_back(a >= 0 && b >= 0 ? find(b, a) : -1);
-    m.pos_ii.push_back(find(a, a));
-    m.pos_jj.push_back(find(b, b));
-  }
+  m.A.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
+  std::copy(outer.begin(), outer.end(), m.A.outerIndexPtr());
+  std::copy(inner.begin(), inner.end(), m.A.innerIndexPtr());
+  std::fill(m.A.valuePtr(), m.A.valuePtr() + inner.size(), 1.0);
   m.method = options.method;
   if (m.method == SolveMethod::automatic)
     m.method = m.n > options.multigrid_threshold ? SolveMethod::multigrid : SolveMethod::direct;

@@ -19,6 +19,8 @@ struct Level {
   SpMat P;  // prolongation to this level from the next coarser one (n x n_coarse)
   SpMat R;  // P^T
   Vec inv_diag;
+  // work vectors of the V-cycle, allocated once (no allocation per cycle)
+  mutable Vec r, b, x;
 };
 
 // Greedy aggregation over strong connections; returns aggregate index per node.
@@ -92,18 +94,21 @@ struct AmgSolver::Impl {
   mutable int iterations = 0;
   mutable double residual = 0;
 
+  // x = V-cycle(b) on level l, starting from x = 0 (x is overwritten)
   void vcycle(std::size_t l, const Vec& b, Vec& x) const {
     if (l + 1 == levels.size()) {
       x = coarse.solve(b);
       return;
     }
     const Level& L = levels[l];
+    const Level& C = levels[l + 1];
+    x.setZero();
     gauss_seidel(L.A, L.inv_diag, b, x, true);
-    const Vec r = b - L.A * x;
-    const Vec bc = levels[l + 1].R * r;
-    Vec xc = Vec::Zero(bc.size());
-    vcycle(l + 1, bc, xc);
-    x += levels[l + 1].P * xc;
+    L.r.noalias() = L.A * x;
+    L.r = b - L.r;
+    C.b.noalias() = C.R * L.r;
+    vcycle(l + 1, C.b, C.x);
+    x.noalias() += C.P * C.x;
     gauss_seidel(L.A, L.inv_diag, b, x, false);
   }
 };
@@ -119,7 +124,8 @@ AmgSolver& AmgSolver::operator=(AmgSolver&&) noexcept = default;
 void AmgSolver::compute(const SpMat& A0) {
   Impl& m = *impl_;
   m.levels.clear();
-  m.levels.push_back(Level{A0, {}, {}, {}});
+  m.levels.emplace_back();
+  m.levels.back().A = A0;
   for (;;) {
     Level& L = m.levels.back();
     L.A.makeCompressed();
@@ -160,6 +166,11 @@ void AmgSolver::compute(const SpMat& A0) {
     next.P = std::move(P);
     m.levels.push_back(std::move(next));
   }
+  for (auto& L : m.levels) {
+    L.r.resize(L.A.rows());
+    L.b.resize(L.A.rows());
+    L.x.resize(L.A.rows());
+  }
   m.coarse.compute(m.levels.back().A);
   if (m.coarse.info() != Eigen::Success)
     throw GeometryError("multigrid: coarsest system could not be factorized");
@@ -176,19 +187,18 @@ Vec AmgSolver::solve(const Vec& b, const Vec* x0) const {
     m.residual = 0;
     return Vec::Zero(b.size());
   }
-  Vec z = Vec::Zero(b.size());
+  Vec z(b.size()), Ap(b.size());
   m.vcycle(0, r, z);
   Vec p = z;
   double rz = r.dot(z);
   for (int k = 1; k <= m.opt.max_iterations; ++k) {
-    const Vec Ap = A * p;
+    Ap.noalias() = A * p;
     const double alpha = rz / p.dot(Ap);
     x += alpha * p;
     r -= alpha * Ap;
     m.iterations = k;
     m.residual = r.norm() / bnorm;
     if (m.residual <= m.opt.tolerance) return x;
-    z.setZero();
     m.vcycle(0, r, z);
     const double rz_new = r.dot(z);
     p = z + (rz_new / rz) * p;
