@@ -461,3 +461,28 @@ TEST_CASE("height solve: multigrid CG agrees with the direct LDLT solve", "[geom
   solver.solve(F, VertexData<double>(ps.size(), 0.0));  // warm start from the solution
   REQUIRE(solver.last_iterations() < cold);
 }
+
+TEST_CASE("loads: pressure loads with f = 1 sum to the domain area; cell areas tile it",
+          "[geometry]") {
+  const PointSet ps = make_point_set(l_shape(), LayoutParams{});
+  const auto p = run(ps, constant_weights(ps.size(), 0.0));
+  const auto F = loads_pressure(p.d, VertexData<double>(ps.size(), 1.0));
+  double sum = 0;
+  for (double f : F)
+    sum += f;
+  REQUIRE(sum == Approx(3.0).epsilon(1e-12));  // L-shape area
+}
+
+TEST_CASE("force density summary: min, max, mean, median, negatives and histogram", "[geometry]") {
+  const ForceDensitySummary s = summarize({-1.0, 0.0, 1.0, 2.0, 8.0}, 3);
+  REQUIRE(s.min == -1.0);
+  REQUIRE(s.max == 8.0);
+  REQUIRE(s.mean == Approx(2.0));
+  REQUIRE(s.median == 1.0);
+  REQUIRE(s.negative == 1);
+  REQUIRE(s.count == 5);
+  REQUIRE(s.histogram == std::vector<int>{3, 1, 1});
+  const ForceDensitySummary t = summarize({5.0, 1.0, 3.0, 9.0}, 2, {true, true, false, true});
+  REQUIRE(t.count == 3);
+  REQUIRE(t.median == 5.0);
+}
