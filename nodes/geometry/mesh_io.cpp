@@ -77,6 +77,38 @@ std::string write_ply(const ThrustNetwork& net, const VertexData<double>& weight
   return os.str();
 }
 
+static VertexData<Point3> planar(const VertexData<Point2>& p) {
+  VertexData<Point3> v;
+  v.reserve(p.size());
+  for (const auto& q : p)
+    v.emplace_back(q.x(), q.y(), 0.0);
+  return v;
+}
+
+std::string write_obj(const Triangulation& t) {
+  return write_obj(planar(t.points), t.faces);
+}
+
+std::string write_ply(const Triangulation& t) {
+  std::vector<char> hidden(t.points.size(), 0);
+  for (int v : t.hidden)
+    hidden[v] = 1;
+  std::ostringstream os;
+  os << std::setprecision(17);
+  os << "ply\nformat ascii 1.0\ncomment vaultgraph regular triangulation\n"
+     << "element vertex " << t.points.size() << "\n"
+     << "property double x\nproperty double y\nproperty double z\n"
+     << "property double weight\nproperty uchar supported\nproperty uchar hidden\n"
+     << "element face " << t.faces.size() << "\n"
+     << "property list uchar int vertex_indices\nend_header\n";
+  for (std::size_t i = 0; i < t.points.size(); ++i)
+    os << t.points[i].x() << ' ' << t.points[i].y() << " 0 " << t.weights[i] << ' '
+       << int(t.supported[i]) << ' ' << int(hidden[i]) << '\n';
+  for (const auto& f : t.faces)
+    os << "3 " << f[0] << ' ' << f[1] << ' ' << f[2] << '\n';
+  return os.str();
+}
+
 std::string write_svg(const PowerDiagram& d, const EdgeData<double>& r, const SvgOptions& o) {
   const auto& p = d.triangulation.points;
   Eigen::AlignedBox2d box;

@@ -22,6 +22,11 @@ std::string write_obj(const ThrustNetwork& net);
 /// (vertex1 vertex2 force_density axial_force). `weights` may be empty (written as 0).
 std::string write_ply(const ThrustNetwork& net, const VertexData<double>& weights);
 
+/// A triangulation (no heights yet) as OBJ / ASCII PLY, z = 0: PLY vertex (x y z weight
+/// supported hidden), face (vertex_indices).
+std::string write_obj(const Triangulation& t);
+std::string write_ply(const Triangulation& t);
+
 struct SvgOptions {
   double width_px = 800;         ///< drawing width; height follows the aspect ratio
   bool power_diagram = true;     ///< draw the dual edges (red)

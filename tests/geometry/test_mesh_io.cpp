@@ -51,6 +51,15 @@ TEST_CASE("mesh io: PLY has vertex, face and edge elements with force densities"
   REQUIRE(back.faces.size() == s.net.faces.size());
 }
 
+TEST_CASE("mesh io: a triangulation writes as OBJ and PLY that OpenMesh reads back",
+          "[geometry][io]") {
+  const Solved s = solved(6);
+  REQUIRE(canonical_faces(read_mesh_text(write_obj(s.t), ".obj").faces) == s.t.faces);
+  const std::string ply = write_ply(s.t);
+  REQUIRE_THAT(ply, Contains("property double weight"));
+  REQUIRE(read_mesh_text(ply, ".ply").faces.size() == s.t.faces.size());
+}
+
 TEST_CASE("mesh io: SVG draws primal, power diagram and histogram", "[geometry][io]") {
   const Solved s = solved(6);
   const std::string svg = write_svg(s.d, s.r);
