@@ -63,9 +63,27 @@ class FlipMesh {
         }
       }
       // Step 2: a non-regular edge with a concave quadrilateral: hide its concave corner.
-      const int v = find_hidden_candidate();
+      // Candidates are the edges Step 1 found non-regular but not flippable: an edge is
+      // re-queued whenever one of its faces changes, so every edge that is non-regular now
+      // was last examined in that state and recorded in stuck_.
+      int v = -1, start = -1;
+      while (v < 0 && !stuck_.empty()) {
+        const std::uint64_t e = stuck_.front();
+        stuck_.pop_front();
+        v = hidden_candidate(static_cast<int>(e >> 32), static_cast<int>(e & 0xffffffffu), start);
+      }
       if (v < 0) break;
-      remove_vertex(v);
+      remove_vertex(v, start);
+    }
+    // Edges left non-regular (concave corner on the boundary): one final scan.
+    nonregular_.clear();
+    for (int f = 0; f < static_cast<int>(faces_.size()); ++f) {
+      if (!alive_[f]) continue;
+      for (int k = 0; k < 3; ++k) {
+        const int a = faces_[f][k], b = faces_[f][(k + 1) % 3];
+        int f1, f2, c, d;
+        if (a < b && nonregular(a, b, f1, f2, c, d)) nonregular_.push_back({a, b});
+      }
     }
   }
 
@@ -126,8 +144,10 @@ class FlipMesh {
     int f1, f2, c, d;
     if (!nonregular(a, b, f1, f2, c, d)) return false;
     // quad a, d, b, c (CCW) must be strictly convex: new faces (a, d, c), (d, b, c) CCW
-    if (orientation(p_[a], p_[d], p_[c]) <= 0 || orientation(p_[d], p_[b], p_[c]) <= 0)
+    if (orientation(p_[a], p_[d], p_[c]) <= 0 || orientation(p_[d], p_[b], p_[c]) <= 0) {
+      stuck_.push_back(ukey(a, b));
       return false;
+    }
     half_.erase(key(a, b));
     half_.erase(key(b, a));
     set_face(f1, a, d, c);
@@ -156,30 +176,23 @@ class FlipMesh {
     } while (f != start);
     return poly;
   }
-  int find_hidden_candidate() {
-    nonregular_.clear();
-    for (int f = 0; f < static_cast<int>(faces_.size()); ++f) {
-      if (!alive_[f]) continue;
-      for (int k = 0; k < 3; ++k) {
-        const int a = faces_[f][k], b = faces_[f][(k + 1) % 3];
-        if (a > b) continue;  // visit each interior edge once
-        int f1, f2, c, d;
-        if (!nonregular(a, b, f1, f2, c, d)) continue;
-        // concave corner: a if (a, d, c) is not CCW, b if (d, b, c) is not
-        for (int v : {orientation(p_[a], p_[d], p_[c]) <= 0 ? a : -1,
-                      orientation(p_[d], p_[b], p_[c]) <= 0 ? b : -1}) {
-          if (v >= 0 && !link_from(v, f1).empty()) return v;
-        }
-        nonregular_.push_back({std::min(a, b), std::max(a, b)});
-      }
+  // Step 2 test of edge (a, b): if it is (still) non-regular with a concave quadrilateral,
+  // return its concave corner when that is an interior vertex (start = one of its faces).
+  int hidden_candidate(int a, int b, int& start) const {
+    int f1, f2, c, d;
+    if (!nonregular(a, b, f1, f2, c, d)) return -1;
+    // f1 = (a, b, c) CCW and f2 = (b, a, d): the corner a is concave if (a, d, c) is not CCW
+    if (orientation(p_[a], p_[d], p_[c]) <= 0 && !link_from(a, f1).empty()) {
+      start = f1;
+      return a;
+    }
+    if (orientation(p_[d], p_[b], p_[c]) <= 0 && !link_from(b, f1).empty()) {
+      start = f1;
+      return b;
     }
     return -1;
   }
-  void remove_vertex(int v) {
-    // collect star faces
-    int start = -1;
-    for (int f = 0; f < static_cast<int>(faces_.size()) && start < 0; ++f)
-      if (alive_[f] && (faces_[f][0] == v || faces_[f][1] == v || faces_[f][2] == v)) start = f;
+  void remove_vertex(int v, int start) {
     const std::vector<int> poly = link_from(v, start);
     std::vector<int> star;
     for (std::size_t k = 0; k < poly.size(); ++k)
@@ -238,6 +251,7 @@ class FlipMesh {
   std::unordered_map<std::uint64_t, int> half_;
   std::unordered_set<std::uint64_t> fixed_;
   std::deque<std::uint64_t> queue_;
+  std::deque<std::uint64_t> stuck_;  // non-regular, non-flippable edges seen in Step 1
   std::unordered_set<std::uint64_t> queued_;
   std::vector<Edge> nonregular_;
   int flips_ = 0;

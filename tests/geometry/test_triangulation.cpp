@@ -42,6 +42,19 @@ TEST_CASE(
   REQUIRE(total_hidden > 0);
 }
 
+TEST_CASE("triangulation: flips equal CGAL regular with many hidden vertices",
+          "[geometry][invariant5]") {
+  const int n = 40;
+  const PointSet ps = jittered_square(n, 21);
+  const auto w = random_scaled_weights(ps, 1.0 / (n - 1), 3.0, 22);
+  const RegularFaces oracle = cgal_regular_faces(ps.points, w);
+  const FlipResult flips =
+      regular_flips(ps.points, w, constrained_delaunay_faces(ps), hull_edges(ps));
+  REQUIRE(oracle.hidden.size() > 100);
+  REQUIRE(flips.hidden == oracle.hidden);
+  REQUIRE(flips.faces == oracle.faces);
+}
+
 TEST_CASE("triangulation: flips from an arbitrary lattice mesh equal CGAL regular",
           "[geometry][invariant5]") {
   const int n = 10;
