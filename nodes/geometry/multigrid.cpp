@@ -62,7 +62,7 @@ std::vector<int> aggregate(const SpMat& A, double theta, int& count) {
 double spectral_radius(const SpMat& A, const Vec& inv_diag) {
   Vec x = Vec::LinSpaced(A.rows(), 1.0, 2.0);
   double rho = 1.0;
-  for (int k = 0; k < 15; ++k) {
+  for (int k = 0; k < 8; ++k) {  // 8 steps: rho to a few %, enough for omega
     Vec y = inv_diag.cwiseProduct(A * x);
     rho = y.norm() / x.norm();
     x = y / y.norm();

@@ -152,6 +152,7 @@ PowerDiagram power_dual(const Triangulation& t, const PowerDualOptions& opt) {
   for (int i = 0; i < nv; ++i) {
     if (topo.isolated[i]) continue;
     auto& cell = d.cells[i];
+    cell.reserve(topo.vertex_faces[i].size() + 1);
     for (int f : topo.vertex_faces[i])
       cell.push_back(d.circumcenters[f]);
     if (d.vertex_segment[i] >= 0) {
