@@ -135,30 +135,54 @@ void AmgSolver::compute(const SpMat& A0) {
     int nc = 0;
     const std::vector<int> agg = aggregate(L.A, m.opt.strength, nc);
     if (nc >= n * 0.9) break;  // coarsening stalled
-    SpMat P0(n, nc);
-    {
-      std::vector<Eigen::Triplet<double>> t;
-      t.reserve(n);
-      for (int i = 0; i < n; ++i)
-        t.emplace_back(i, agg[i], 1.0);
-      P0.setFromTriplets(t.begin(), t.end());
-    }
     const double omega = 4.0 / (3.0 * spectral_radius(L.A, L.inv_diag));
     // P = (I - omega D^-1 A) P0:  P(i, agg[j]) = [agg[i] == agg[j]] - omega a_ij / a_ii,
     // assembled directly from the entries of A (column j of A is row j: symmetric)
+    // Column J of P gathers the columns of A over the members of aggregate J (counting
+    // sort by aggregate, dense accumulator with a marker): O(nnz), no triplet sort.
     SpMat P(n, nc);
     {
-      std::vector<Eigen::Triplet<double>> t;
-      t.reserve(static_cast<std::size_t>(L.A.nonZeros()) + n);
+      std::vector<int> first(nc + 1, 0), members(n);
       for (int i = 0; i < n; ++i)
-        t.emplace_back(i, agg[i], 1.0);
-      for (int j = 0; j < n; ++j)
-        for (SpMat::InnerIterator it(L.A, j); it; ++it)
-          t.emplace_back(static_cast<int>(it.row()), agg[j],
-                         -omega * it.value() * L.inv_diag(it.row()));
-      P.setFromTriplets(t.begin(), t.end());
+        ++first[agg[i] + 1];
+      for (int J = 0; J < nc; ++J)
+        first[J + 1] += first[J];
+      {
+        std::vector<int> fill(first.begin(), first.end() - 1);
+        for (int i = 0; i < n; ++i)
+          members[fill[agg[i]]++] = i;
+      }
+      std::vector<int> outer(nc + 1, 0), inner, mark(n, -1), rows;
+      std::vector<double> values, acc(n, 0.0);
+      inner.reserve(static_cast<std::size_t>(L.A.nonZeros()) + n);
+      values.reserve(inner.capacity());
+      for (int J = 0; J < nc; ++J) {
+        rows.clear();
+        auto add = [&](int i, double v) {
+          if (mark[i] != J) mark[i] = J, acc[i] = 0.0, rows.push_back(i);
+          acc[i] += v;
+        };
+        for (int k = first[J]; k < first[J + 1]; ++k) {
+          const int j = members[k];
+          add(j, 1.0);
+          for (SpMat::InnerIterator it(L.A, j); it; ++it) {
+            const int i = static_cast<int>(it.row());
+            add(i, -omega * it.value() * L.inv_diag(i));
+          }
+        }
+        std::sort(rows.begin(), rows.end());
+        for (int i : rows) {
+          if (acc[i] == 0.0) continue;
+          inner.push_back(i);
+          values.push_back(acc[i]);
+        }
+        outer[J + 1] = static_cast<int>(inner.size());
+      }
+      P.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
+      std::copy(outer.begin(), outer.end(), P.outerIndexPtr());
+      std::copy(inner.begin(), inner.end(), P.innerIndexPtr());
+      std::copy(values.begin(), values.end(), P.valuePtr());
     }
-    (void)P0;
     Level next;
     next.R = P.transpose();
     const SpMat AP = L.A * P;
