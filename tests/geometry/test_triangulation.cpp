@@ -221,3 +221,11 @@ TEST_CASE(
   for (int e = 0; e < d.topology.num_edges(); ++e)
     if (!d.topology.is_boundary_edge(e)) REQUIRE(r[e] >= -1e-12);
 }
+
+TEST_CASE("triangulation: explicit loops that cross are an error naming the edge", "[geometry]") {
+  const std::vector<Point2> p{{0, 0}, {4, 0}, {4, 4}, {0, 4}, {3, 1}, {5, 1}, {5, 2}, {3, 2}};
+  const PointSet ps = make_point_set(p, {{0, 1, 2, 3}, {4, 5, 6, 7}});
+  REQUIRE_FALSE(ps.convex);
+  REQUIRE_THROWS_WITH(regular_triangulation(ps, constant_weights(p.size(), 0.0)),
+                      Contains("boundary loop") && Contains("crosses"));
+}
