@@ -238,6 +238,15 @@ TEST_CASE(
     for (int e : p.d.topology.vertex_edges[v])
       REQUIRE(p.r[e] >= -1e-12);
   }
+  // Eq. 5 with the outer half-dual edge to c_k agrees with Eq. 4 on the segment's edges
+  const auto r5 = hodge_star_cotan(p.d);
+  int seg_edges = 0;
+  for (int e = 0; e < p.d.topology.num_edges(); ++e)
+    if (p.d.edge_segment[e] >= 0) {
+      REQUIRE(r5[e] == Approx(p.r[e]).epsilon(1e-9).margin(1e-12));
+      ++seg_edges;
+    }
+  REQUIRE(seg_edges == arc);
   // the hanging edge is solved for with loads and stands above the supports
   const ThrustNetwork net = solve_heights(p.d, p.r, loads_per_cell_area(p.d, 1.0));
   for (int v : arc_vertices)
