@@ -7,21 +7,22 @@
 
 namespace vaultgraph::geometry {
 
-/// Variable-length index lists stored in one array (CSR): lists[i] is a read-only view with
-/// size(), operator[], begin()/end(), front()/back(). One allocation for all vertices instead
-/// of one per vertex (at 1e6 vertices the per-vertex vectors cost more than the geometry).
-class IndexLists {
+/// Variable-length lists stored in one array (CSR): lists[i] is a read-only view with
+/// size(), operator[], begin()/end(), front()/back(). One allocation for all elements instead
+/// of one per element (at 1e6 vertices the per-vertex vectors cost more than the geometry).
+template <class T>
+class PackedLists {
  public:
   struct View {
-    const int* b;
-    const int* e;
-    const int* begin() const { return b; }
-    const int* end() const { return e; }
+    const T* b;
+    const T* e;
+    const T* begin() const { return b; }
+    const T* end() const { return e; }
     std::size_t size() const { return static_cast<std::size_t>(e - b); }
     bool empty() const { return b == e; }
-    int operator[](std::size_t k) const { return b[k]; }
-    int front() const { return *b; }
-    int back() const { return *(e - 1); }
+    const T& operator[](std::size_t k) const { return b[k]; }
+    const T& front() const { return *b; }
+    const T& back() const { return *(e - 1); }
   };
   View operator[](int i) const { return {data_.data() + start_[i], data_.data() + start_[i + 1]}; }
   int size() const { return static_cast<int>(start_.size()) - 1; }
@@ -31,16 +32,17 @@ class IndexLists {
     data_.reserve(entries);
   }
   void start_list() { start_.push_back(static_cast<int>(data_.size())); }
-  void push(int v) {
+  void push(const T& v) {
     data_.push_back(v);
     start_.back() = static_cast<int>(data_.size());
   }
 
  private:
-  // start_[i] .. start_[i+1]; invariant: start_.back() == data_.size()
+  // list i is data_[start_[i] .. start_[i+1]); invariant: start_.back() == data_.size()
   std::vector<int> start_{0};
-  std::vector<int> data_;
+  std::vector<T> data_;
 };
+using IndexLists = PackedLists<int>;
 
 struct MeshTopology {
   int num_vertices = 0;

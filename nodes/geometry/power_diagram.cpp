@@ -22,10 +22,6 @@ Point2 weighted_circumcenter(const Point2& p0, double w0, const Point2& p1, doub
   return p0 + Point2((ra * b.y() - rb * a.y()) / det, (a.x() * rb - b.x() * ra) / det);
 }
 
-static double polygon_area(const std::vector<Point2>& q) {
-  return signed_area(q);
-}
-
 PowerDiagram power_dual(const Triangulation& t, const PowerDualOptions& opt) {
   PowerDiagram d;
   d.triangulation = t;
@@ -147,19 +143,26 @@ PowerDiagram power_dual(const Triangulation& t, const PowerDualOptions& opt) {
   }
 
   // --- cells in ring order ---
-  d.cells.assign(nv, {});
+  d.cells.reserve(nv, 3 * t.faces.size() + nv);
   d.cell_areas.assign(nv, 0.0);
   for (int i = 0; i < nv; ++i) {
+    d.cells.start_list();
     if (topo.isolated[i]) continue;
-    auto& cell = d.cells[i];
-    cell.reserve(topo.vertex_faces[i].size() + 1);
     for (int f : topo.vertex_faces[i])
-      cell.push_back(d.circumcenters[f]);
+      d.cells.push(d.circumcenters[f]);
     if (d.vertex_segment[i] >= 0) {
       const auto& s = d.segments[d.vertex_segment[i]];
-      cell.push_back(Point2(s.a, s.b));
+      d.cells.push(Point2(s.a, s.b));
     }
-    d.cell_areas[i] = polygon_area(cell);
+    // signed shoelace area A_i = 1/2 sum_k (x_k y_{k+1} - x_{k+1} y_k), ring order
+    const auto cell = d.cells[i];
+    double a2 = 0.0;
+    for (std::size_t k = 0; k < cell.size(); ++k) {
+      const Point2& u = cell[k];
+      const Point2& v = cell[(k + 1) % cell.size()];
+      a2 += u.x() * v.y() - v.x() * u.y();
+    }
+    d.cell_areas[i] = 0.5 * a2;
   }
   return d;
 }

@@ -47,7 +47,7 @@ struct PowerDiagram {
   /// boundary vertex: ring circumcenters then c_k. Supported boundary vertex: its ring
   /// circumcenters only (an open cell closed by a chord; its area is reported but not used).
   /// Hidden vertex: empty.
-  VertexData<std::vector<Point2>> cells;
+  PackedLists<Point2> cells;
   VertexData<double> cell_areas;  ///< signed shoelace area A_i of cells[i]
   std::vector<SegmentTuple> segments;
 };
