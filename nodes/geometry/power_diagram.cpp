@@ -105,13 +105,13 @@ PowerDiagram power_dual(const Triangulation& t, const PowerDualOptions& opt) {
           s.residual = off, worst = t.supported[edges[k].first] ? edges[k].second : edges[k].first;
       }
       if (s.residual > opt.segment_tolerance * diameter)
-        throw GeometryError("unsupported boundary segment " + std::to_string(seg) + " (loop " +
-                            std::to_string(l) + ", vertices " + std::to_string(c.front()) + " .. " +
-                            std::to_string(c.back()) +
-                            "): the weighted bisectors of its edges do not meet at "
-                            "one point (vertex " +
-                            std::to_string(worst) + " is off by " + std::to_string(s.residual) +
-                            "); set the segment's weights from a segment tuple (a, b, h)");
+        throw GeometryError(
+            "unsupported boundary segment " + std::to_string(seg) + " (loop " + std::to_string(l) +
+            ", vertices " + std::to_string(c.front()) + " .. " + std::to_string(c.back()) +
+            "): the weighted bisectors of its edges do not meet at "
+            "one point (vertex " +
+            std::to_string(worst) + " is off by " + std::to_string(s.residual) +
+            "); apply close_segments() to the weights, or set them from a segment tuple (a, b, h)");
       for (int v : c)
         if (!t.supported[v]) d.vertex_segment[v] = seg;
       for (const auto& [u, v] : edges) {
