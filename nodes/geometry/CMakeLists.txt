@@ -6,6 +6,7 @@ add_library(vaultgraph_geometry OBJECT
   point_set.cpp
   expression.cpp
   weights.cpp
+  boundary_segments.cpp
   mesh_topology.cpp
   predicates.cpp
   cgal_triangulation.cpp
@@ -14,6 +15,7 @@ add_library(vaultgraph_geometry OBJECT
   power_diagram.cpp
   hodge_star.cpp
   height_solve.cpp
+  multigrid.cpp
   mesh_io.cpp
   segment_closure.cpp
   network_metrics.cpp

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "geometry/boundary_segments.hpp"
 #include "geometry/polygon.hpp"
 #include "geometry/predicates.hpp"
 
@@ -19,10 +20,6 @@ Point2 weighted_circumcenter(const Point2& p0, double w0, const Point2& p1, doub
   if (det == 0.0) throw GeometryError("weighted circumcenter of a degenerate triangle");
   const double ra = a.squaredNorm() - w1 + w0, rb = b.squaredNorm() - w2 + w0;
   return p0 + Point2((ra * b.y() - rb * a.y()) / det, (a.x() * rb - b.x() * ra) / det);
-}
-
-static double polygon_area(const std::vector<Point2>& q) {
-  return signed_area(q);
 }
 
 PowerDiagram power_dual(const Triangulation& t, const PowerDualOptions& opt) {
@@ -70,33 +67,11 @@ PowerDiagram power_dual(const Triangulation& t, const PowerDualOptions& opt) {
                             " is convex (outside angle >= pi) but unsupported; convex boundary "
                             "vertices cannot be in horizontal equilibrium and must be supported");
     }
-    int supported_count = 0;
-    for (int v : L)
-      supported_count += t.supported[v] ? 1 : 0;
     std::vector<std::vector<int>> chains;  // each: vertices whose consecutive pairs are edges
     bool cyclic = false;
-    if (supported_count == m) continue;
-    if (supported_count <= 1) {
-      cyclic = true;
-      std::vector<int> c = L;
-      // start at the supported vertex (if any) so the chain reads naturally
-      for (int k = 0; k < m; ++k)
-        if (t.supported[L[k]]) std::rotate(c.begin(), c.begin() + k, c.end());
-      chains.push_back(c);
-    } else {
-      int s0 = 0;
-      while (!t.supported[L[s0]])
-        ++s0;
-      for (int k = 0; k < m; ++k) {
-        const int i = (s0 + k) % m;
-        if (!t.supported[L[i]] || t.supported[L[(i + 1) % m]]) continue;
-        std::vector<int> c{L[i]};  // supported start
-        int j = (i + 1) % m;
-        while (!t.supported[L[j]])
-          c.push_back(L[j]), j = (j + 1) % m;
-        c.push_back(L[j]);  // supported end
-        chains.push_back(c);
-      }
+    for (const auto& bs : loop_segments(static_cast<int>(l), L, t.supported)) {
+      chains.push_back(bs.vertices);
+      cyclic = bs.cyclic;
     }
     for (auto& c : chains) {
       SegmentTuple s;
@@ -130,13 +105,13 @@ PowerDiagram power_dual(const Triangulation& t, const PowerDualOptions& opt) {
           s.residual = off, worst = t.supported[edges[k].first] ? edges[k].second : edges[k].first;
       }
       if (s.residual > opt.segment_tolerance * diameter)
-        throw GeometryError("unsupported boundary segment " + std::to_string(seg) + " (loop " +
-                            std::to_string(l) + ", vertices " + std::to_string(c.front()) + " .. " +
-                            std::to_string(c.back()) +
-                            "): the weighted bisectors of its edges do not meet at "
-                            "one point (vertex " +
-                            std::to_string(worst) + " is off by " + std::to_string(s.residual) +
-                            "); set the segment's weights from a segment tuple (a, b, h)");
+        throw GeometryError(
+            "unsupported boundary segment " + std::to_string(seg) + " (loop " + std::to_string(l) +
+            ", vertices " + std::to_string(c.front()) + " .. " + std::to_string(c.back()) +
+            "): the weighted bisectors of its edges do not meet at "
+            "one point (vertex " +
+            std::to_string(worst) + " is off by " + std::to_string(s.residual) +
+            "); apply close_segments() to the weights, or set them from a segment tuple (a, b, h)");
       for (int v : c)
         if (!t.supported[v]) d.vertex_segment[v] = seg;
       for (const auto& [u, v] : edges) {
@@ -168,18 +143,26 @@ PowerDiagram power_dual(const Triangulation& t, const PowerDualOptions& opt) {
   }
 
   // --- cells in ring order ---
-  d.cells.assign(nv, {});
+  d.cells.reserve(nv, 3 * t.faces.size() + nv);
   d.cell_areas.assign(nv, 0.0);
   for (int i = 0; i < nv; ++i) {
+    d.cells.start_list();
     if (topo.isolated[i]) continue;
-    auto& cell = d.cells[i];
     for (int f : topo.vertex_faces[i])
-      cell.push_back(d.circumcenters[f]);
+      d.cells.push(d.circumcenters[f]);
     if (d.vertex_segment[i] >= 0) {
       const auto& s = d.segments[d.vertex_segment[i]];
-      cell.push_back(Point2(s.a, s.b));
+      d.cells.push(Point2(s.a, s.b));
     }
-    d.cell_areas[i] = polygon_area(cell);
+    // signed shoelace area A_i = 1/2 sum_k (x_k y_{k+1} - x_{k+1} y_k), ring order
+    const auto cell = d.cells[i];
+    double a2 = 0.0;
+    for (std::size_t k = 0; k < cell.size(); ++k) {
+      const Point2& u = cell[k];
+      const Point2& v = cell[(k + 1) % cell.size()];
+      a2 += u.x() * v.y() - v.x() * u.y();
+    }
+    d.cell_areas[i] = 0.5 * a2;
   }
   return d;
 }

@@ -3,6 +3,8 @@
 #include <catch2/catch.hpp>
 
 #include "fixtures.hpp"
+#include "geometry/mesh_io.hpp"
+#include "geometry/mesh_topology.hpp"
 
 using namespace vaultgraph::geometry;
 using namespace fixtures;
@@ -38,6 +40,19 @@ TEST_CASE(
   // the comparison must have exercised both Step 1 and Step 2 of the algorithm
   REQUIRE(total_flips > 0);
   REQUIRE(total_hidden > 0);
+}
+
+TEST_CASE("triangulation: flips equal CGAL regular with many hidden vertices",
+          "[geometry][invariant5]") {
+  const int n = 40;
+  const PointSet ps = jittered_square(n, 21);
+  const auto w = random_scaled_weights(ps, 1.0 / (n - 1), 3.0, 22);
+  const RegularFaces oracle = cgal_regular_faces(ps.points, w);
+  const FlipResult flips =
+      regular_flips(ps.points, w, constrained_delaunay_faces(ps), hull_edges(ps));
+  REQUIRE(oracle.hidden.size() > 100);
+  REQUIRE(flips.hidden == oracle.hidden);
+  REQUIRE(flips.faces == oracle.faces);
 }
 
 TEST_CASE("triangulation: flips from an arbitrary lattice mesh equal CGAL regular",
@@ -160,4 +175,57 @@ TEST_CASE("triangulation: bad inputs are GeometryErrors naming the index", "[geo
   PointSet bad = make_point_set(p, {{0, 1, 2, 3}});
   REQUIRE_THROWS_WITH(regular_triangulation(bad, constant_weights(5, 0.0)),
                       Contains("point 4") && Contains("outside the domain"));
+}
+
+TEST_CASE("topology: non-manifold and inconsistently oriented edges are errors naming them",
+          "[geometry]") {
+  REQUIRE_THROWS_WITH(build_topology(5, {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}}),
+                      Contains("edge (0, 1) has more than two faces"));
+  REQUIRE_THROWS_WITH(build_topology(4, {{0, 1, 2}, {0, 1, 3}}),
+                      Contains("edge (0, 1)") && Contains("same orientation"));
+  // bow-tie: vertex 0 has two separate fans
+  REQUIRE_THROWS_WITH(build_topology(5, {{0, 1, 2}, {0, 3, 4}}), Contains("vertex 0"));
+}
+
+TEST_CASE(
+    "triangulation: flips on a mesh overlapping itself in xy (Fig. 9) give *1 >= 0 on "
+    "every interior edge",
+    "[geometry]") {
+  // a ramp winding 1.5 times around the origin: (theta, rho) in [0, 3 pi] x [1, 2]
+  const int nt = 40, nr = 5;  // nt not divisible by 3: no two vertices coincide in xy
+  std::vector<Point2> p;
+  for (int k = 0; k <= nt; ++k)
+    for (int j = 0; j <= nr; ++j) {
+      const double th = 3 * M_PI * k / nt, rho = 1.0 + double(j) / nr;
+      p.push_back(rho * Point2(std::cos(th), std::sin(th)));
+    }
+  auto id = [&](int k, int j) { return k * (nr + 1) + j; };
+  std::vector<Face> faces;
+  for (int k = 0; k < nt; ++k)
+    for (int j = 0; j < nr; ++j) {  // CCW in xy: increasing rho, then increasing theta
+      faces.push_back({id(k, j), id(k, j + 1), id(k + 1, j + 1)});
+      faces.push_back({id(k, j), id(k + 1, j + 1), id(k + 1, j)});
+    }
+  MeshData m;
+  for (const auto& q : p)
+    m.vertices.emplace_back(q.x(), q.y(), 0.0);
+  m.faces = faces;
+  const PointSet ps = point_set_from_mesh(m);
+  const auto w = random_weights(ps.size(), 0.0, 0.01, 3);
+  const Triangulation t = regular_triangulation(ps, w, faces);
+  REQUIRE(t.flips > 0);
+  REQUIRE(t.hidden.empty());
+  REQUIRE(t.nonregular.empty());
+  const PowerDiagram d = power_dual(t);
+  const auto r = hodge_star(d);
+  for (int e = 0; e < d.topology.num_edges(); ++e)
+    if (!d.topology.is_boundary_edge(e)) REQUIRE(r[e] >= -1e-12);
+}
+
+TEST_CASE("triangulation: explicit loops that cross are an error naming the edge", "[geometry]") {
+  const std::vector<Point2> p{{0, 0}, {4, 0}, {4, 4}, {0, 4}, {3, 1}, {5, 1}, {5, 2}, {3, 2}};
+  const PointSet ps = make_point_set(p, {{0, 1, 2, 3}, {4, 5, 6, 7}});
+  REQUIRE_FALSE(ps.convex);
+  REQUIRE_THROWS_WITH(regular_triangulation(ps, constant_weights(p.size(), 0.0)),
+                      Contains("boundary loop") && Contains("crosses"));
 }
