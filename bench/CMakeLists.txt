@@ -1,3 +1,4 @@
 # Benchmarks. Numbers go to docs/performance.md; tests only smoke-run them (no timing asserts).
 add_subdirectory(engine)
+add_subdirectory(pipeline)
 add_subdirectory(sweep)

@@ -104,8 +104,10 @@ json diagramJson(const g::PowerDiagram& d) {
   j["edges"] = edges;
   j["dual_edges"] = dual;
   json cells = json::array();
-  for (const auto& c : d.cells)
-    cells.push_back(pointsJson(c));
+  for (int i = 0; i < d.cells.size(); ++i) {
+    const auto cell = d.cells[i];
+    cells.push_back(pointsJson(g::VertexData<g::Point2>(cell.begin(), cell.end())));
+  }
   j["power_cells"] = cells;
   j["power_cell_areas"] = d.cell_areas;
   j["segments"] = segmentsJson(d.segments);
@@ -223,8 +225,7 @@ std::vector<ValueExport> TriangulationValue::exports() const {
 std::size_t PowerDiagramValue::approxBytes() const {
   const g::PowerDiagram& d = diagram;
   std::size_t cells = 0;
-  for (const auto& c : d.cells)
-    cells += bytesOf(c);
+  for (int i = 0; i < d.cells.size(); ++i) cells += d.cells[i].size() * sizeof(g::Point2);
   return sizeof(*this) + 2 * (bytesOf(d.triangulation.points) + bytesOf(d.triangulation.faces)) +
          bytesOf(d.circumcenters) + bytesOf(d.dual_edges) + cells + bytesOf(d.cell_areas) +
          bytesOf(d.topology.edges) * 4;

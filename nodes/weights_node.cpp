@@ -5,7 +5,7 @@
 
 #include "builtin_nodes.hpp"
 #include "geometry/expression.hpp"
-#include "geometry/segment_closure.hpp"
+#include "geometry/boundary_segments.hpp"
 #include "geometry/weights.hpp"
 #include "node_params.hpp"
 #include "values.hpp"
@@ -105,7 +105,7 @@ void compute(ComputeContext& ctx) {
     for (const json& f : ctx.param("features"))
       w = g::feature_offset(ps.points, std::move(w), {pointsFromJson(f["polyline"], "polyline")},
                             f["distance"], f["offset"]);
-  if (ctx.flag("close_segments")) w = g::close_segment_weights(ps, std::move(w));
+  if (ctx.flag("close_segments")) w = g::close_segments(ps, std::move(w));
   g::validate_weights(w, n);
   auto value = std::make_shared<WeightsValue>();
   value->points = points;
@@ -130,7 +130,8 @@ NodeType weightsNode() {
       "Edits (paper Sec. 5), applied in order: `bumps` add Δw·exp(−|p − p*|²/σ) around a "
       "vertex or a point; `features` add `offset` to the weights of points within `distance` "
       "of a polyline (sharp features, Fig. 11). Finally `close_segments` moves the weights of "
-      "every unsupported boundary segment onto the least-squares plane of their lifted points, "
+      "the unsupported vertices of every boundary segment onto the plane through the lifted "
+      "supported ends, with the dual vertex fitted by least squares to the current weights, "
       "so that the segment's power cells close at one dual vertex (Sec. 3.4).";
   t.inputs = {{"points", "PointSet", true, "the sites"}};
   t.outputs = {{"weights", "Weights", true, "one weight per point (shares the points)"}};
@@ -171,7 +172,7 @@ NodeType weightsNode() {
               bumps,
               features,
               makeParam("close_segments", ParamKind::Bool, true,
-                        "fit each unsupported segment's lifted points to a plane (Sec. 3.4)")};
+                        "move unsupported segment weights so their cells close (Sec. 3.4)")};
   t.compute = compute;
   return t;
 }

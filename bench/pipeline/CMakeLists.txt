@@ -3,3 +3,6 @@
 add_executable(bench_pipeline main.cpp)
 target_link_libraries(bench_pipeline PRIVATE vaultgraph_geometry)
 vaultgraph_warnings(bench_pipeline)
+if(VAULTGRAPH_BUILD_TESTS)
+  add_test(NAME "bench: bench_pipeline runs (smoke, 1000 points)" COMMAND bench_pipeline 1000)
+endif()

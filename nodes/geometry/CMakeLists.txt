@@ -17,7 +17,6 @@ add_library(vaultgraph_geometry OBJECT
   height_solve.cpp
   multigrid.cpp
   mesh_io.cpp
-  segment_closure.cpp
   network_metrics.cpp
 )
 target_include_directories(vaultgraph_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
