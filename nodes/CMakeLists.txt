@@ -1,6 +1,8 @@
 # nodes/: the built-in node types, one per file, each a thin adapter over nodes/geometry.
 add_library(vaultgraph_nodes OBJECT
   builtin_nodes.cpp
+  compas_json.cpp
+  import_network_node.cpp
   force_density_node.cpp
   height_solve_node.cpp
   math_node.cpp

@@ -19,6 +19,7 @@ void registerBuiltinNodes(Registry& registry) {
   registry.add(nodes::powerDualNode());
   registry.add(nodes::forceDensityNode());
   registry.add(nodes::heightSolveNode());
+  registry.add(nodes::importNetworkNode());
 }
 
 const Registry& builtinRegistry() {

@@ -35,5 +35,6 @@ NodeType regularTriangulateNode();  // regular_triangulate_node.cpp
 NodeType powerDualNode();           // power_dual_node.cpp
 NodeType forceDensityNode();        // force_density_node.cpp
 NodeType heightSolveNode();         // height_solve_node.cpp
+NodeType importNetworkNode();       // import_network_node.cpp
 
 }  // namespace vaultgraph::nodes

@@ -6,6 +6,7 @@
 #include "builtin_nodes.hpp"
 #include "geometry/height_solve.hpp"
 #include "geometry/network_metrics.hpp"
+#include "geometry/polygon_network.hpp"
 #include "node_params.hpp"
 #include "values.hpp"
 
@@ -36,30 +37,97 @@ std::string checkLoads(const json& v) {
   }
   if (v.contains("self_weight")) {
     const json& s = v["self_weight"];
-    if (v.size() != 1 || !s.is_object()) return kLoadsHelp;
-    for (const char* k : {"thickness", "density"})
-      if (!s.contains(k) || !s[k].is_number() || s[k].get<double>() <= 0)
-        return std::string("self_weight needs a positive number ") + k;
-    return s.size() == 2 ? "" : "self_weight takes only thickness and density";
+    if (!s.is_object()) return kLoadsHelp;
+    for (auto it = v.begin(); it != v.end(); ++it)
+      if (it.key() != "self_weight" && it.key() != "tributary")
+        return "unknown key '" + it.key() + "'";
+    if (v.contains("tributary") && v["tributary"] != "one_ring" && v["tributary"] != "compas")
+      return "tributary must be \"one_ring\" (3D one-ring area / 3) or \"compas\" (RhinoVAULT)";
+    for (auto it = s.begin(); it != s.end(); ++it)
+      if (it.key() != "thickness" && it.key() != "density")
+        return "self_weight takes only thickness and density, found '" + it.key() + "'";
+    if (!s.contains("density") || !s["density"].is_number() || s["density"].get<double>() <= 0)
+      return "self_weight needs a positive number density";
+    if (s.contains("thickness") &&
+        (!s["thickness"].is_number() || s["thickness"].get<double>() <= 0))
+      return "self_weight needs a positive number thickness";
+    return "";
   }
   return kLoadsHelp;
 }
 
+/// Loads on an imported polygonal network: a number, a list, or compas self-weight.
+g::ThrustNetwork solveImported(const ComputeContext& ctx, const ForceDensitiesValue& fd) {
+  const g::PolygonNetwork& net = *fd.network;
+  const json& loads = ctx.param("loads");
+  const std::size_t n = net.vertices.size();
+  if (loads.is_object() && loads.contains("self_weight")) {
+    if (loads.value("tributary", "compas") != "compas")
+      throw std::runtime_error(
+          "an imported network takes self-weight with \"tributary\": \"compas\"");
+    g::PolygonSelfWeight o;
+    o.density = loads["self_weight"]["density"];
+    o.use_network_thickness = !loads["self_weight"].contains("thickness");
+    if (!o.use_network_thickness) o.thickness = loads["self_weight"]["thickness"];
+    o.max_iterations = int(ctx.integer("max_iterations"));
+    o.tolerance = ctx.number("tolerance");
+    return g::solve_polygon_self_weight(net, fd.densities, o);
+  }
+  g::VertexData<double> F(n, 0.0);
+  if (loads.is_number()) {
+    for (std::size_t i = 0; i < n; ++i)
+      if (!net.supported[i]) F[i] = loads.get<double>();
+  } else if (loads.is_array()) {
+    F = loads.get<std::vector<double>>();
+    if (F.size() != n)
+      throw std::runtime_error("loads has " + std::to_string(F.size()) + " values for " +
+                               std::to_string(n) + " vertices");
+  } else {
+    throw std::runtime_error(
+        "loads per power-cell area or pressure need a power diagram; an imported "
+        "network takes a number, a list or {\"self_weight\": ..., \"tributary\": \"compas\"}");
+  }
+  return g::solve_polygon_network(net, fd.densities, F);
+}
+
 void compute(ComputeContext& ctx) {
   auto densities = ctx.inputShared<ForceDensitiesValue>("densities");
+  auto value = std::make_shared<NetworkValue>();
+  value->densities = densities;
+  if (!densities->dual) {
+    value->network = solveImported(ctx, *densities);
+    ctx.setOutput("network", value);
+    return;
+  }
   const g::PowerDiagram& d = densities->dual->diagram;
   const g::Triangulation& t = d.triangulation;
   const std::size_t n = t.points.size();
   const json& loads = ctx.param("loads");
-  auto value = std::make_shared<NetworkValue>();
-  value->densities = densities;
   if (loads.is_object() && loads.contains("self_weight")) {
-    g::SelfWeightOptions o;
-    o.thickness = loads["self_weight"]["thickness"];
-    o.density = loads["self_weight"]["density"];
-    o.max_iterations = int(ctx.integer("max_iterations"));
-    o.tolerance = ctx.number("tolerance");
-    value->network = g::solve_self_weight(d, densities->densities, o);
+    const json& sw = loads["self_weight"];
+    if (!sw.contains("thickness"))
+      throw std::runtime_error("self_weight on a triangulation needs a thickness");
+    if (loads.value("tributary", "one_ring") == "compas") {
+      g::PolygonSelfWeight o;
+      o.density = sw["density"];
+      o.use_network_thickness = false;
+      o.thickness = sw["thickness"];
+      o.max_iterations = int(ctx.integer("max_iterations"));
+      o.tolerance = ctx.number("tolerance");
+      g::PolygonNetwork poly = g::polygon_network_from(d, densities->densities, o.thickness);
+      value->network = g::solve_polygon_self_weight(poly, densities->densities, o);
+      value->network.faces = t.faces;
+      value->network.power_cell_areas = d.cell_areas;
+      for (int h : t.hidden)
+        value->network.hidden[h] = true;
+    } else {
+      g::SelfWeightOptions o;
+      o.thickness = sw["thickness"];
+      o.density = sw["density"];
+      o.max_iterations = int(ctx.integer("max_iterations"));
+      o.tolerance = ctx.number("tolerance");
+      value->network = g::solve_self_weight(d, densities->densities, o);
+    }
   } else {
     g::VertexData<double> F;
     if (loads.is_number()) {
@@ -92,7 +160,12 @@ NodeType heightSolveNode() {
       "`{\"per_power_cell_area\": c}` (F_i = c·A_i), `{\"pressure\": f, \"area\": \"primal\"}` "
       "(F_i = f(p_i)·one-ring area/3, f a number or expression in x, y) or `{\"self_weight\": "
       "{\"thickness\": t, \"density\": ρ}}` (t·ρ·tributary 3D area, iterated to a fixed point "
-      "with the symbolic factorization kept; `max_iterations`, `tolerance`).\n\n"
+      "with the symbolic factorization kept; `max_iterations`, `tolerance`). With "
+      "`\"tributary\": \"compas\"` the tributary areas are RhinoVAULT's (for each vertex u, a "
+      "quarter of |(p_v − p_u) × (c_f − p_u)| per edge (u, v) and loaded face f beside it).\n\n"
+      "Force densities from ImportNetwork (any polygonal network) take a number, a list, or "
+      "`{\"self_weight\": {\"density\": ρ}, \"tributary\": \"compas\"}` with the network's own "
+      "thickness t (or a `thickness` for all); supports stay at their stored z.\n\n"
       "The network lists 3D vertices, faces, edges with r_e, axial forces r_e·|3D edge|, "
       "loads, support reactions and the residual (max, rms). A free vertex with no path to a "
       "support, tension that makes the system indefinite, or non-finite data is an error.";

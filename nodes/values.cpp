@@ -225,7 +225,8 @@ std::vector<ValueExport> TriangulationValue::exports() const {
 std::size_t PowerDiagramValue::approxBytes() const {
   const g::PowerDiagram& d = diagram;
   std::size_t cells = 0;
-  for (int i = 0; i < d.cells.size(); ++i) cells += d.cells[i].size() * sizeof(g::Point2);
+  for (int i = 0; i < d.cells.size(); ++i)
+    cells += d.cells[i].size() * sizeof(g::Point2);
   return sizeof(*this) + 2 * (bytesOf(d.triangulation.points) + bytesOf(d.triangulation.faces)) +
          bytesOf(d.circumcenters) + bytesOf(d.dual_edges) + cells + bytesOf(d.cell_areas) +
          bytesOf(d.topology.edges) * 4;
@@ -247,21 +248,40 @@ std::vector<ValueExport> PowerDiagramValue::exports() const {
 
 // ---- ForceDensities ----------------------------------------------------------------------
 
+const g::EdgeData<g::Edge>& ForceDensitiesValue::edges() const {
+  return dual ? dual->diagram.topology.edges : network->edges;
+}
+
 std::size_t ForceDensitiesValue::approxBytes() const {
   return sizeof(*this) + bytesOf(densities) + bytesOf(summary.histogram);
 }
 std::optional<Hash64> ForceDensitiesValue::contentHash() const {
   Hasher h;
-  h.add(kTypeName).add(*dual->contentHash()).add(densities);
+  h.add(kTypeName);
+  if (dual) h.add(*dual->contentHash());
+  if (network) {
+    h.add(std::uint64_t(network->vertices.size()));
+    for (const g::Point3& v : network->vertices)
+      h.add(v.x()).add(v.y()).add(v.z());
+    h.add(network->edges).add(network->thickness);
+    hashBools(h, network->supported);
+    hashBools(h, network->face_loaded);
+    for (const auto& f : network->faces)
+      h.add(f);
+    for (const g::Point3& p : network->point_loads)
+      h.add(p.x()).add(p.y()).add(p.z());
+  }
+  h.add(densities);
   return h.digest();
 }
 json ForceDensitiesValue::toJson() const {
-  json edges = json::array();
-  for (const g::Edge& e : dual->diagram.topology.edges)
-    edges.push_back({e[0], e[1]});
-  return {{"edges", edges}, {"force_densities", densities}, {"summary", summaryJson(summary)}};
+  json edgeList = json::array();
+  for (const g::Edge& e : edges())
+    edgeList.push_back({e[0], e[1]});
+  return {{"edges", edgeList}, {"force_densities", densities}, {"summary", summaryJson(summary)}};
 }
 std::vector<ValueExport> ForceDensitiesValue::exports() const {
+  if (!dual) return {};
   return {{"svg", g::write_svg(dual->diagram, densities)}};
 }
 
@@ -296,7 +316,8 @@ json NetworkValue::toJson() const {
     if (n.hidden[i]) hidden.push_back(int(i));
   json j;
   j["vertices"] = vertices;
-  j["weights"] = densities->dual->diagram.triangulation.weights;
+  if (densities->dual) j["weights"] = densities->dual->diagram.triangulation.weights;
+  if (densities->network) j["polygons"] = densities->network->faces;
   j["faces"] = facesJson(n.faces);
   j["hidden"] = hidden;
   j["supported"] = boolsJson(n.supported);
@@ -312,10 +333,16 @@ json NetworkValue::toJson() const {
   return j;
 }
 std::vector<ValueExport> NetworkValue::exports() const {
-  const g::PowerDiagram& d = densities->dual->diagram;
-  return {{"obj", g::write_obj(network)},
-          {"ply", g::write_ply(network, d.triangulation.weights)},
-          {"svg", g::write_svg(d, network.force_densities)}};
+  std::vector<ValueExport> out = {{"obj", g::write_obj(network)}};
+  if (densities->dual) {
+    const g::PowerDiagram& d = densities->dual->diagram;
+    out.push_back({"ply", g::write_ply(network, d.triangulation.weights)});
+    out.push_back({"svg", g::write_svg(d, network.force_densities)});
+  } else {
+    out.push_back({"ply", g::write_ply(network, {})});
+  }
+  out.push_back({"compas.json", compasMeshJson(*this).dump(1) + "\n"});
+  return out;
 }
 
 }  // namespace vaultgraph::nodes

@@ -14,6 +14,7 @@
 #include "geometry/height_solve.hpp"
 #include "geometry/hodge_star.hpp"
 #include "geometry/point_set.hpp"
+#include "geometry/polygon_network.hpp"
 #include "geometry/power_diagram.hpp"
 #include "geometry/triangulation.hpp"
 #include "vaultgraph/engine/value.hpp"
@@ -64,9 +65,12 @@ struct PowerDiagramValue final : Value {
   std::vector<ValueExport> exports() const override;
 };
 
-/// Force densities r_e = *1_e per edge of the diagram's triangulation, and their summary.
+/// Force densities per edge, and their summary: r_e = *1_e of a power diagram's edges, or
+/// the q of an imported polygonal network (then `dual` is null and `network` is set).
 struct ForceDensitiesValue final : Value {
   std::shared_ptr<const PowerDiagramValue> dual;
+  std::shared_ptr<const geometry::PolygonNetwork> network;
+  const geometry::EdgeData<geometry::Edge>& edges() const;
   geometry::EdgeData<double> densities;
   geometry::ForceDensitySummary summary;  ///< over interior edges
   static constexpr std::string_view kTypeName = "ForceDensities";
@@ -77,7 +81,8 @@ struct ForceDensitiesValue final : Value {
   std::vector<ValueExport> exports() const override;
 };
 
-/// The solved thrust network. Exports OBJ, PLY and SVG.
+/// The solved thrust network. Exports OBJ, PLY, SVG (for power-diagram networks) and
+/// COMPAS mesh JSON (`NAME.compas.json`).
 struct NetworkValue final : Value {
   std::shared_ptr<const ForceDensitiesValue> densities;
   geometry::ThrustNetwork network;
@@ -88,6 +93,9 @@ struct NetworkValue final : Value {
   nlohmann::json toJson() const override;
   std::vector<ValueExport> exports() const override;
 };
+
+/// A network as COMPAS mesh JSON (opens in COMPAS / RhinoVAULT; see compas_json.cpp).
+nlohmann::json compasMeshJson(const NetworkValue& network);
 
 /// The summary as JSON: {min, max, mean, median, negative, count, histogram, bin_width}.
 nlohmann::json summaryJson(const geometry::ForceDensitySummary& s);

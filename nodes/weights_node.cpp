@@ -4,8 +4,8 @@
 #include <stdexcept>
 
 #include "builtin_nodes.hpp"
-#include "geometry/expression.hpp"
 #include "geometry/boundary_segments.hpp"
+#include "geometry/expression.hpp"
 #include "geometry/weights.hpp"
 #include "node_params.hpp"
 #include "values.hpp"

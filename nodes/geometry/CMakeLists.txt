@@ -18,6 +18,7 @@ add_library(vaultgraph_geometry OBJECT
   multigrid.cpp
   mesh_io.cpp
   network_metrics.cpp
+  polygon_network.cpp
 )
 target_include_directories(vaultgraph_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(vaultgraph_geometry PUBLIC Eigen3::Eigen OpenMeshCore OpenMeshTools CGAL::CGAL muparser::muparser)

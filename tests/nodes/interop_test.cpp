@@ -1,0 +1,138 @@
+// Interop with RhinoVAULT / COMPAS: importing the two sessions of ../shared/data (MIT),
+// re-solving their thrust diagrams with their own force densities and RhinoVAULT's tributary
+// self-weight reproduces the stored heights; COMPAS mesh JSON round trips; meshes import.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <fstream>
+#include <vaultgraph/vaultgraph.hpp>
+
+using namespace vaultgraph;
+using nlohmann::json;
+
+namespace {
+const std::string kRoot = VAULTGRAPH_SOURCE_DIR;
+
+std::string importGraph(const std::string& file, const std::string& loads) {
+  return R"({"vaultgraph": 1, "nodes": {
+    "rv": {"type": "ImportNetwork", "params": {"file": ")" +
+         file + R"("}},
+    "hs": {"type": "HeightSolve", "params": {"loads": )" +
+         loads + R"(}, "inputs": {"densities": "rv.densities"}}},
+    "outputs": {"stored": "rv.network", "solved": "hs.network"}})";
+}
+
+double maxDz(const json& a, const json& b) {
+  double d = 0;
+  for (std::size_t i = 0; i < a["vertices"].size(); ++i)
+    d = std::max(d,
+                 std::fabs(a["vertices"][i][2].get<double>() - b["vertices"][i][2].get<double>()));
+  return d;
+}
+}  // namespace
+
+TEST_CASE("RhinoVAULT sessions: re-solving the thrust diagram with its own q reproduces its z",
+          "[nodes][interop]") {
+  struct Session {
+    const char* file;
+    std::size_t vertices, edges, supports;
+  };
+  // counts read from the files independently (python: _is_edge edges, is_support vertices)
+  for (const Session& s : {Session{"examples_barrel_6.json", 121, 200, 22},
+                           Session{"examples_holes_5.json", 132, 220, 22}}) {
+    INFO(s.file);
+    Graph g = loadString(importGraph(kRoot + "/tests/data/rhinovault/" + s.file,
+                                     R"({"self_weight": {"density": 1}, "tributary": "compas"})"));
+    json stored = g.evaluate("stored")->toJson(), solved = g.evaluate("solved")->toJson();
+    CHECK(stored["vertices"].size() == s.vertices);
+    CHECK(stored["edges"].size() == s.edges);
+    int supports = 0;
+    double zmax = 0;
+    for (std::size_t i = 0; i < stored["vertices"].size(); ++i) {
+      supports += stored["supported"][i].get<bool>();
+      zmax = std::max(zmax, stored["vertices"][i][2].get<double>());
+    }
+    CHECK(supports == int(s.supports));
+    const double dz = maxDz(stored, solved);
+    INFO("max |z - stored z| = " << dz << " of zmax " << zmax);
+    CHECK(dz < 1e-4 * zmax);  // RhinoVAULT stops its own iteration at a tolerance of this order
+    CHECK(solved["residual"]["max"].get<double>() < 1e-8);
+    CHECK(solved["iterations"].get<int>() > 2);
+    // the stored state is in equilibrium to RhinoVAULT's tolerance, not to round-off
+    CHECK(stored["residual"]["max"].get<double>() < 1e-3);
+    // with no self-weight (zero loads) the vault would be flat at its supports' height: the
+    // result really depends on the loads
+    g.setParam("hs.loads", 0.0);
+    CHECK(maxDz(stored, g.evaluate("solved")->toJson()) > 0.1 * zmax);
+  }
+}
+
+TEST_CASE("COMPAS mesh JSON: a solved network exported and imported again gives the same network",
+          "[nodes][interop]") {
+  Graph dome = load(kRoot + "/graphs/dome.json");
+  ValuePtr net = dome.evaluate("vault");
+  std::string compas;
+  for (const ValueExport& e : net->exports())
+    if (e.extension == "compas.json") compas = e.bytes;
+  REQUIRE(!compas.empty());
+  json doc = json::parse(compas);
+  CHECK(doc["dtype"] == "compas.datastructures/Mesh");
+  const std::string path = std::string(VAULTGRAPH_BUILD_DIR) + "/dome.compas.json";
+  std::ofstream(path) << compas;
+  json original = net->toJson();
+  json loads = original["loads"];
+  Graph g = loadString(importGraph(path, loads.dump()));
+  json again = g.evaluate("solved")->toJson();
+  CHECK(again["vertices"].size() == original["vertices"].size());
+  CHECK(again["edges"] == original["edges"]);
+  CHECK(maxDz(original, again) < 1e-10);
+}
+
+TEST_CASE("ImportNetwork: an OBJ mesh imports with one q and solves into equilibrium",
+          "[nodes][interop]") {
+  Graph dome = load(kRoot + "/graphs/dome.json");
+  std::string obj;
+  for (const ValueExport& e : dome.evaluate("vault")->exports())
+    if (e.extension == "obj") obj = e.bytes;
+  const std::string path = std::string(VAULTGRAPH_BUILD_DIR) + "/dome-mesh.obj";
+  std::ofstream(path) << obj;
+  Graph g = loadString(importGraph(path, "0.01"));
+  json net = g.evaluate("solved")->toJson();
+  CHECK(net["residual"]["max"].get<double>() < 1e-10);
+  double zmax = 0;
+  for (const auto& v : net["vertices"])
+    zmax = std::max(zmax, v[2].get<double>());
+  CHECK(zmax > 0);
+}
+
+TEST_CASE("ImportNetwork: malformed files are errors naming the node", "[nodes][interop]") {
+  const std::string path = std::string(VAULTGRAPH_BUILD_DIR) + "/not-a-session.json";
+  std::ofstream(path) << R"({"scene": {"data": {"items": [{"dtype": "x/Pattern", "data": {}}]}}})";
+  Graph g = loadString(importGraph(path, "1"));
+  try {
+    g.evaluate("solved");
+    FAIL("accepted");
+  } catch (const EvaluationError& e) {
+    CHECK(e.diagnostics()[0].node == "rv");
+    CHECK_THAT(e.diagnostics()[0].message, Catch::Contains("no ThrustDiagram or FormDiagram"));
+  }
+  Graph h = loadString(importGraph(kRoot + "/tests/data/rhinovault/examples_barrel_6.json",
+                                   R"({"per_power_cell_area": 1})"));
+  CHECK_THROWS_WITH(h.evaluate("solved"), Catch::Contains("need a power diagram"));
+}
+
+TEST_CASE("HeightSolve: compas tributary self-weight on a triangulation is a fixed point",
+          "[nodes][interop]") {
+  Graph g = load(kRoot + "/graphs/dome.json");
+  g.setParam(
+      "hs.loads",
+      json::parse(R"({"self_weight": {"thickness": 0.2, "density": 1}, "tributary": "compas"})"));
+  json net = g.evaluate("vault")->toJson();
+  CHECK(net["iterations"].get<int>() > 1);
+  CHECK(net["residual"]["max"].get<double>() < 1e-9);
+  g.setParam("hs.loads", json::parse(R"({"self_weight": {"thickness": 0.2, "density": 1}})"));
+  json oneRing = g.evaluate("vault")->toJson();
+  // both are self-weight of the same surface: close, but not the same tributary rule
+  const double d = maxDz(net, oneRing);
+  CHECK(d > 0);
+  CHECK(d < 0.1);
+}
