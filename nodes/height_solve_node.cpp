@@ -57,31 +57,44 @@ std::string checkLoads(const json& v) {
 }
 
 /// Loads on an imported polygonal network: a number, a list, or compas self-weight.
+/// The compas self-weight options from `loads` (thickness from the network when omitted).
+g::PolygonSelfWeight compasSelfWeight(const ComputeContext& ctx, const json& loads) {
+  const json& sw = loads["self_weight"];
+  g::PolygonSelfWeight o;
+  o.density = sw["density"];
+  o.use_network_thickness = !sw.contains("thickness");
+  if (!o.use_network_thickness) o.thickness = sw["thickness"];
+  o.max_iterations = int(ctx.integer("max_iterations"));
+  o.tolerance = ctx.number("tolerance");
+  return o;
+}
+
+/// F_i = c at free vertices, 0 at supports.
+g::VertexData<double> uniformLoads(const g::VertexData<bool>& supported, double c) {
+  g::VertexData<double> F(supported.size(), 0.0);
+  for (std::size_t i = 0; i < F.size(); ++i)
+    if (!supported[i]) F[i] = c;
+  return F;
+}
+
+/// Loads on an imported polygonal network: a number, a list, or compas self-weight.
 g::ThrustNetwork solveImported(const ComputeContext& ctx, const ForceDensitiesValue& fd) {
   const g::PolygonNetwork& net = *fd.network;
   const json& loads = ctx.param("loads");
-  const std::size_t n = net.vertices.size();
   if (loads.is_object() && loads.contains("self_weight")) {
     if (loads.value("tributary", "compas") != "compas")
       throw std::runtime_error(
           "an imported network takes self-weight with \"tributary\": \"compas\"");
-    g::PolygonSelfWeight o;
-    o.density = loads["self_weight"]["density"];
-    o.use_network_thickness = !loads["self_weight"].contains("thickness");
-    if (!o.use_network_thickness) o.thickness = loads["self_weight"]["thickness"];
-    o.max_iterations = int(ctx.integer("max_iterations"));
-    o.tolerance = ctx.number("tolerance");
-    return g::solve_polygon_self_weight(net, fd.densities, o);
+    return g::solve_polygon_self_weight(net, fd.densities, compasSelfWeight(ctx, loads));
   }
-  g::VertexData<double> F(n, 0.0);
+  g::VertexData<double> F;
   if (loads.is_number()) {
-    for (std::size_t i = 0; i < n; ++i)
-      if (!net.supported[i]) F[i] = loads.get<double>();
+    F = uniformLoads(net.supported, loads.get<double>());
   } else if (loads.is_array()) {
     F = loads.get<std::vector<double>>();
-    if (F.size() != n)
+    if (F.size() != net.vertices.size())
       throw std::runtime_error("loads has " + std::to_string(F.size()) + " values for " +
-                               std::to_string(n) + " vertices");
+                               std::to_string(net.vertices.size()) + " vertices");
   } else {
     throw std::runtime_error(
         "loads per power-cell area or pressure need a power diagram; an imported "
@@ -90,57 +103,51 @@ g::ThrustNetwork solveImported(const ComputeContext& ctx, const ForceDensitiesVa
   return g::solve_polygon_network(net, fd.densities, F);
 }
 
+/// Self-weight on a triangulated network: one-ring 3D areas, or RhinoVAULT's (compas).
+g::ThrustNetwork solveSelfWeight(const ComputeContext& ctx, const ForceDensitiesValue& fd) {
+  const g::PowerDiagram& d = fd.dual->diagram;
+  const json& loads = ctx.param("loads");
+  if (!loads["self_weight"].contains("thickness"))
+    throw std::runtime_error("self_weight on a triangulation needs a thickness");
+  const g::PolygonSelfWeight o = compasSelfWeight(ctx, loads);
+  if (loads.value("tributary", "one_ring") == "compas") {
+    g::ThrustNetwork net = g::solve_polygon_self_weight(
+        g::polygon_network_from(d, fd.densities, o.thickness), fd.densities, o);
+    net.faces = d.triangulation.faces;
+    net.power_cell_areas = d.cell_areas;
+    for (int h : d.triangulation.hidden)
+      net.hidden[h] = true;
+    return net;
+  }
+  g::SelfWeightOptions s;
+  s.thickness = o.thickness;
+  s.density = o.density;
+  s.max_iterations = o.max_iterations;
+  s.tolerance = o.tolerance;
+  return g::solve_self_weight(d, fd.densities, s);
+}
+
 void compute(ComputeContext& ctx) {
   auto densities = ctx.inputShared<ForceDensitiesValue>("densities");
   auto value = std::make_shared<NetworkValue>();
   value->densities = densities;
+  const json& loads = ctx.param("loads");
   if (!densities->dual) {
     value->network = solveImported(ctx, *densities);
-    ctx.setOutput("network", value);
-    return;
-  }
-  const g::PowerDiagram& d = densities->dual->diagram;
-  const g::Triangulation& t = d.triangulation;
-  const std::size_t n = t.points.size();
-  const json& loads = ctx.param("loads");
-  if (loads.is_object() && loads.contains("self_weight")) {
-    const json& sw = loads["self_weight"];
-    if (!sw.contains("thickness"))
-      throw std::runtime_error("self_weight on a triangulation needs a thickness");
-    if (loads.value("tributary", "one_ring") == "compas") {
-      g::PolygonSelfWeight o;
-      o.density = sw["density"];
-      o.use_network_thickness = false;
-      o.thickness = sw["thickness"];
-      o.max_iterations = int(ctx.integer("max_iterations"));
-      o.tolerance = ctx.number("tolerance");
-      g::PolygonNetwork poly = g::polygon_network_from(d, densities->densities, o.thickness);
-      value->network = g::solve_polygon_self_weight(poly, densities->densities, o);
-      value->network.faces = t.faces;
-      value->network.power_cell_areas = d.cell_areas;
-      for (int h : t.hidden)
-        value->network.hidden[h] = true;
-    } else {
-      g::SelfWeightOptions o;
-      o.thickness = sw["thickness"];
-      o.density = sw["density"];
-      o.max_iterations = int(ctx.integer("max_iterations"));
-      o.tolerance = ctx.number("tolerance");
-      value->network = g::solve_self_weight(d, densities->densities, o);
-    }
+  } else if (loads.is_object() && loads.contains("self_weight")) {
+    value->network = solveSelfWeight(ctx, *densities);
   } else {
+    const g::PowerDiagram& d = densities->dual->diagram;
+    const g::Triangulation& t = d.triangulation;
     g::VertexData<double> F;
-    if (loads.is_number()) {
-      F.assign(n, 0.0);
-      for (std::size_t i = 0; i < n; ++i)
-        if (!t.supported[i]) F[i] = loads.get<double>();
-    } else if (loads.is_array()) {
+    if (loads.is_number())
+      F = uniformLoads(t.supported, loads.get<double>());
+    else if (loads.is_array())
       F = perVertexField(loads, t.points, "loads");
-    } else if (loads.contains("per_power_cell_area")) {
+    else if (loads.contains("per_power_cell_area"))
       F = g::loads_per_cell_area(d, loads["per_power_cell_area"].get<double>());
-    } else {
+    else
       F = g::loads_pressure(d, perVertexField(loads["pressure"], t.points, "loads pressure"));
-    }
     value->network = g::solve_heights(d, densities->densities, F);
   }
   ctx.setOutput("network", value);

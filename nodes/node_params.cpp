@@ -63,13 +63,24 @@ std::string checkDomain(const json& v) {
 }
 
 std::string checkNumberListOrExpression(const json& v) {
-  if (v.is_number() || v.is_string()) return "";
+  if (v.is_number()) return "";
+  if (v.is_string()) return checkExpression(v);
   if (v.is_array()) {
     for (std::size_t i = 0; i < v.size(); ++i)
       if (!v[i].is_number()) return "element " + std::to_string(i) + " is not a number";
     return "";
   }
   return "must be a number, a list of numbers (one per point) or an expression in x, y";
+}
+
+std::string checkExpression(const json& v) {
+  if (!v.is_string()) return "must be an expression in x, y";
+  try {
+    g::Expression(v.get<std::string>());
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
 }
 
 std::vector<g::Point2> pointsFromJson(const json& v, const std::string& what) {

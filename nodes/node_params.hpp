@@ -15,8 +15,10 @@ namespace vaultgraph::nodes {
 // ---- checks (return "" when fine, else a message; used as ParamSpec::check) ----
 std::string checkPointList(const nlohmann::json& v);  ///< [[x, y], ...]
 std::string checkDomain(const nlohmann::json& v);     ///< {"rectangle": [...]} | {"outer", "holes"}
-std::string checkNumberListOrExpression(
-    const nlohmann::json& v);  ///< number | [numbers] | "f(x,y)"
+/// number | [numbers] | "f(x,y)" (an expression must compile)
+std::string checkNumberListOrExpression(const nlohmann::json& v);
+/// a string that compiles as an expression in x, y
+std::string checkExpression(const nlohmann::json& v);
 
 // ---- unpacking (throw std::runtime_error naming the param) ----
 std::vector<geometry::Point2> pointsFromJson(const nlohmann::json& v, const std::string& what);

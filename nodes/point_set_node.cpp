@@ -30,25 +30,9 @@ std::string checkSupported(const json& v) {
     if (r.contains("from") != r.contains("to")) return "a range needs both \"from\" and \"to\"";
     for (const char* k : {"from", "to"})
       if (r.contains(k) && !r[k].is_number_integer()) return std::string(k) + " must be an integer";
-    if (r.contains("where")) {
-      if (!r["where"].is_string()) return "where must be an expression in x, y";
-      try {
-        g::Expression(r["where"].get<std::string>());
-      } catch (const std::exception& e) {
-        return e.what();
-      }
-    }
+    if (r.contains("where"))
+      if (std::string e = checkExpression(r["where"]); !e.empty()) return "where " + e;
   }
-  return "";
-}
-
-std::string checkSupportZ(const json& v) {
-  if (std::string e = checkNumberListOrExpression(v); !e.empty()) return e;
-  if (v.is_string()) try {
-      g::Expression(v.get<std::string>());
-    } catch (const std::exception& e) {
-      return e.what();
-    }
   return "";
 }
 
@@ -199,7 +183,7 @@ NodeType pointSetNode() {
   ParamSpec supportZ = makeParam("support_z", ParamKind::Json, nullptr,
                                  "support heights: number, list or expression in x, y (default 0; "
                                  "for meshes the mesh's z)");
-  supportZ.check = checkSupportZ;
+  supportZ.check = checkNumberListOrExpression;
   t.params = {layout, domain,  domainFile, nx,   ny,        n,       seed,
               jitter, spacing, points,     file, supported, supportZ};
   t.compute = compute;

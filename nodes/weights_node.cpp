@@ -17,15 +17,6 @@ using nlohmann::json;
 
 namespace {
 
-std::string checkExpression(const json& v) {
-  try {
-    g::Expression(v.get<std::string>());
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "";
-}
-
 std::string checkBumps(const json& v) {
   if (!v.is_array())
     return "must be a list of {\"vertex\": I | \"point\": [x, y], \"dw\": D, \"sigma\": S}";
