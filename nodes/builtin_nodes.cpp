@@ -24,6 +24,7 @@ void registerBuiltinNodes(Registry& registry) {
   registry.add(nodes::qpEditNode());
   registry.add(nodes::fitWeightsNode());
   registry.add(nodes::weightsFromReciprocalNode());
+  registry.add(nodes::importNetworkNode());
 }
 
 const Registry& builtinRegistry() {

@@ -6,6 +6,7 @@ add_library(vaultgraph_geometry OBJECT
   point_set.cpp
   expression.cpp
   weights.cpp
+  boundary_segments.cpp
   mesh_topology.cpp
   predicates.cpp
   cgal_triangulation.cpp
@@ -14,8 +15,8 @@ add_library(vaultgraph_geometry OBJECT
   power_diagram.cpp
   hodge_star.cpp
   height_solve.cpp
+  multigrid.cpp
   mesh_io.cpp
-  segment_closure.cpp
   hodge_star_linear.cpp
   point_location.cpp
   stress_potential.cpp
@@ -25,6 +26,8 @@ add_library(vaultgraph_geometry OBJECT
   qp_edit.cpp
   fit_weights.cpp
   weights_from_reciprocal.cpp
+  network_metrics.cpp
+  polygon_network.cpp
 )
 target_include_directories(vaultgraph_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(vaultgraph_geometry PUBLIC Eigen3::Eigen OpenMeshCore OpenMeshTools CGAL::CGAL muparser::muparser)

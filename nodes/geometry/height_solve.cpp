@@ -1,6 +1,8 @@
 // Vertical equilibrium solve (see height_solve.hpp).
 #include "geometry/height_solve.hpp"
 
+#include "geometry/multigrid.hpp"
+
 #include <Eigen/Geometry>
 #include <cmath>
 
@@ -16,49 +18,88 @@ struct HeightSolver::Impl {
   // value positions inside A (CSC, lower triangle used by LDLT but we fill both halves)
   std::vector<int> pos_ij, pos_ji, pos_ii, pos_jj;  // per edge, -1 when absent
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
+  SolveMethod method = SolveMethod::direct;
+  AmgSolver amg;
+  mutable Eigen::VectorXd last_x;  // warm start of the multigrid path
+  mutable int last_iterations = 0;
   EdgeData<double> r;
 };
 
-HeightSolver::HeightSolver(const MeshTopology& topo, const VertexData<bool>& fixed)
+HeightSolver::HeightSolver(const MeshTopology& topo, const VertexData<bool>& fixed,
+                           const HeightSolverOptions& options)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
+  {
+    AmgSolver::Options ao;
+    ao.tolerance = options.tolerance;
+    m.amg = AmgSolver(ao);
+  }
   m.nv = topo.num_vertices;
   m.edges = topo.edges;
   m.fixed = fixed;
   m.slot.assign(m.nv, -1);
   for (int i = 0; i < m.nv; ++i)
     if (!fixed[i]) m.slot[i] = m.n++;
-  std::vector<Eigen::Triplet<double>> trip;
-  trip.reserve(4 * m.edges.size() + m.n);
-  for (int i = 0; i < m.n; ++i)
-    trip.emplace_back(i, i, 1.0);
-  for (const auto& [i, j] : m.edges) {
-    const int a = m.slot[i], b = m.slot[j];
-    if (a >= 0 && b >= 0) trip.emplace_back(a, b, 1.0), trip.emplace_back(b, a, 1.0);
+  // CSC pattern built column by column from the vertex rings (no triplet sort): column
+  // slot[v] holds the diagonal and the free neighbours of v, rows ascending. Per edge we keep
+  // the value positions of (i,j), (j,i), (i,i), (j,j) so factorize() is a plain scatter.
+  const std::size_t ne = m.edges.size();
+  m.pos_ij.assign(ne, -1);
+  m.pos_ji.assign(ne, -1);
+  m.pos_ii.assign(ne, -1);
+  m.pos_jj.assign(ne, -1);
+  std::vector<int> outer(m.n + 1, 0), inner;
+  inner.reserve(m.n + 2 * ne);
+  std::vector<int> diag_pos(m.nv, -1);
+  std::vector<std::pair<int, int>> col;  // (row, edge or -1 for the diagonal)
+  for (int v = 0; v < m.nv; ++v) {
+    if (m.slot[v] < 0) continue;
+    col.clear();
+    col.push_back({m.slot[v], -1});
+    const auto nb = topo.vertex_neighbors[v];
+    const auto ed = topo.vertex_edges[v];
+    for (std::size_t k = 0; k < nb.size(); ++k)
+      if (m.slot[nb[k]] >= 0) col.push_back({m.slot[nb[k]], ed[k]});
+    std::sort(col.begin(), col.end());
+    col.erase(std::unique(col.begin(), col.end()), col.end());
+    for (const auto& [row, e] : col) {
+      const int pos = static_cast<int>(inner.size());
+      inner.push_back(row);
+      if (e < 0) {
+        diag_pos[v] = pos;
+      } else if (m.edges[e][0] == v) {
+        m.pos_ji[e] = pos;  // entry (slot j, slot i) lives in column i
+      } else {
+        m.pos_ij[e] = pos;  // entry (slot i, slot j) lives in column j
+      }
+    }
+    outer[m.slot[v] + 1] = static_cast<int>(inner.size());
+  }
+  for (std::size_t e = 0; e < ne; ++e) {
+    m.pos_ii[e] = diag_pos[m.edges[e][0]];
+    m.pos_jj[e] = diag_pos[m.edges[e][1]];
   }
   m.A.resize(m.n, m.n);
-  m.A.setFromTriplets(trip.begin(), trip.end());
-  m.A.makeCompressed();
-  auto find = [&](int row, int col) -> int {
-    if (row < 0 || col < 0) return -1;
-    const int* inner = m.A.innerIndexPtr();
-    const int lo = m.A.outerIndexPtr()[col], hi = m.A.outerIndexPtr()[col + 1];
-    const int* it = std::lower_bound(inner + lo, inner + hi, row);
-    return static_cast<int>(it - inner);
-  };
-  for (const auto& [i, j] : m.edges) {
-    const int a = m.slot[i], b = m.slot[j];
-    m.pos_ij.push_back(a >= 0 && b >= 0 ? find(a, b) : -1);
-    m.pos_ji.push_back(a >= 0 && b >= 0 ? find(b, a) : -1);
-    m.pos_ii.push_back(find(a, a));
-    m.pos_jj.push_back(find(b, b));
-  }
-  if (m.n > 0) m.ldlt.analyzePattern(m.A);
+  m.A.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
+  std::copy(outer.begin(), outer.end(), m.A.outerIndexPtr());
+  std::copy(inner.begin(), inner.end(), m.A.innerIndexPtr());
+  std::fill(m.A.valuePtr(), m.A.valuePtr() + inner.size(), 1.0);
+  m.method = options.method;
+  if (m.method == SolveMethod::automatic)
+    m.method = m.n > options.multigrid_threshold ? SolveMethod::multigrid : SolveMethod::direct;
+  if (m.n > 0 && m.method == SolveMethod::direct) m.ldlt.analyzePattern(m.A);
 }
 
 HeightSolver::~HeightSolver() = default;
 HeightSolver::HeightSolver(HeightSolver&&) noexcept = default;
 HeightSolver& HeightSolver::operator=(HeightSolver&&) noexcept = default;
+
+SolveMethod HeightSolver::method() const {
+  return impl_->method;
+}
+int HeightSolver::last_iterations() const {
+  return impl_->last_iterations;
+}
 
 bool HeightSolver::same_pattern(const MeshTopology& topo, const VertexData<bool>& fixed) const {
   return topo.edges == impl_->edges && fixed == impl_->fixed;
@@ -113,6 +154,15 @@ void HeightSolver::factorize(const EdgeData<double>& r) {
   }
   m.r = r;
   if (m.n == 0) return;
+  if (m.method == SolveMethod::multigrid) {
+    for (int k = 0; k < m.n; ++k)
+      if (!(m.A.coeff(k, k) > 0))
+        throw GeometryError(
+            "height system is not positive definite (a free vertex has "
+            "non-positive total force density)");
+    m.amg.compute(m.A);
+    return;
+  }
   m.ldlt.factorize(m.A);
   if (m.ldlt.info() != Eigen::Success)
     throw GeometryError("height system could not be factorized (singular matrix)");
@@ -143,7 +193,14 @@ VertexData<double> HeightSolver::solve(const VertexData<double>& F,
   }
   VertexData<double> z = z_fixed;
   if (m.n > 0) {
-    const Eigen::VectorXd x = m.ldlt.solve(b);
+    Eigen::VectorXd x;
+    if (m.method == SolveMethod::multigrid) {
+      x = m.amg.solve(b, m.last_x.size() == m.n ? &m.last_x : nullptr);
+      m.last_x = x;
+      m.last_iterations = m.amg.iterations();
+    } else {
+      x = m.ldlt.solve(b);
+    }
     for (int i = 0; i < m.nv; ++i)
       if (m.slot[i] >= 0) {
         z[i] = x(m.slot[i]);
@@ -253,11 +310,11 @@ static VertexData<double> fixed_heights(const PowerDiagram& d) {
 }
 
 ThrustNetwork solve_heights(const PowerDiagram& d, const EdgeData<double>& r,
-                            const VertexData<double>& F) {
+                            const VertexData<double>& F, const HeightSolverOptions& options) {
   if (F.size() != d.triangulation.points.size())
     throw GeometryError(std::to_string(F.size()) + " loads given for " +
                         std::to_string(d.triangulation.points.size()) + " vertices");
-  HeightSolver solver(d.topology, fixed_flags(d));
+  HeightSolver solver(d.topology, fixed_flags(d), options);
   solver.factorize(r);
   const auto z = solver.solve(F, fixed_heights(d));
   return assemble(d, r, F, z);
@@ -265,13 +322,12 @@ ThrustNetwork solve_heights(const PowerDiagram& d, const EdgeData<double>& r,
 
 ThrustNetwork solve_self_weight(const PowerDiagram& d, const EdgeData<double>& r,
                                 const SelfWeightOptions& o) {
-  HeightSolver solver(d.topology, fixed_flags(d));
+  HeightSolver solver(d.topology, fixed_flags(d), o.solver);
   solver.factorize(r);
   const auto z0 = fixed_heights(d);
   const double tr = o.thickness * o.density;
-  VertexData<double> z = z0;  // start: planar tributary areas (z = support heights only)
-  for (std::size_t i = 0; i < z.size(); ++i)
-    z[i] = 0.0;
+  // start: free vertices at z = 0, supports at their heights (planar areas when all are 0)
+  VertexData<double> z = z0;
   VertexData<double> F = tributary_areas_3d(d, z);
   for (auto& f : F)
     f *= tr;

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "fixtures.hpp"
+#include "geometry/boundary_segments.hpp"
 #include "geometry/expression.hpp"
 #include "geometry/height_solve.hpp"
 
@@ -11,6 +12,14 @@ using namespace fixtures;
 using Catch::Matchers::Contains;
 
 namespace {
+// Concave / holed jittered domains that go through constrained Delaunay + flips.
+PointSet flip_domain(std::uint64_t seed) {
+  LayoutParams lp;
+  lp.layout = Layout::jittered_grid;
+  lp.nx = lp.ny = 15;
+  lp.seed = seed;
+  return make_point_set(seed % 2 ? l_shape() : square_with_hole(), lp);
+}
 struct Pipeline {
   PointSet ps;
   Triangulation t;
@@ -37,8 +46,8 @@ Q star_sum(const PowerDiagram& d, const EdgeData<double>& r, int i, const std::v
 
 TEST_CASE("invariant 1: Eq. 4 and Eq. 5 agree to 1e-9 on every interior edge, random weights",
           "[geometry][invariant1]") {
-  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-    const PointSet ps = jittered_square(15, seed);
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    const PointSet ps = seed <= 5 ? jittered_square(15, seed) : flip_domain(seed);
     const auto p = run(ps, random_scaled_weights(ps, 1.0 / 14, 0.7, seed));
     const auto r5 = hodge_star_cotan(p.d);
     double scale = 0;
@@ -53,8 +62,9 @@ TEST_CASE("invariant 1: Eq. 4 and Eq. 5 agree to 1e-9 on every interior edge, ra
 
 TEST_CASE("invariant 2: horizontal equilibrium sum_j r_ij (p_j - p_i) = 0 at interior vertices",
           "[geometry][invariant2]") {
-  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-    const PointSet ps = jittered_square(15, seed);
+  // seeds 1-5: convex square (CGAL path); 6-8: L-shape and holed square (flip path)
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    const PointSet ps = seed <= 5 ? jittered_square(15, seed) : flip_domain(seed);
     const auto p = run(ps, random_scaled_weights(ps, 1.0 / 14, 0.7, seed));
     for (int i : interior_vertices(p.d)) {
       const Point2 s = star_sum(p.d, p.r, i, p.t.points);
@@ -71,8 +81,8 @@ TEST_CASE(
     "invariant 3: sum_j r_ij (Phi_j - Phi_i) = 2 A_i, and loads c A_i reproduce "
     "z = -(c/2) Phi + affine",
     "[geometry][invariant3]") {
-  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-    const PointSet ps0 = jittered_square(13, seed);
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    const PointSet ps0 = seed <= 5 ? jittered_square(13, seed) : flip_domain(seed);
     const auto w = random_scaled_weights(ps0, 1.0 / 12, 0.7, seed + 50);
     const auto phi = lifted_heights(ps0.points, w);
     PointSet ps = ps0;
@@ -122,7 +132,7 @@ TEST_CASE("invariant 6 (Fig. 8): max |z - s| falls as O(h^2) under refinement",
           "[geometry][invariant6]") {
   // Phi = (x^2 + y^2) / 2 (w = 0), s = (-2x^2 - 4y^2 - xy + 1) / 4, F_i = 3 A_i, supports z = s.
   const Expression s("(-2*x^2 - 4*y^2 - x*y + 1)/4");
-  std::vector<double> err, hs;
+  std::vector<double> err, rms, hs;
   for (int n : {9, 17, 33, 65}) {
     LayoutParams lp;
     lp.layout = Layout::jittered_grid;
@@ -132,10 +142,14 @@ TEST_CASE("invariant 6 (Fig. 8): max |z - s| falls as O(h^2) under refinement",
     ps.support_z = evaluate(s, ps.points);
     const auto p = run(ps, constant_weights(ps.size(), 0.0));
     const ThrustNetwork net = solve_heights(p.d, p.r, loads_per_cell_area(p.d, 3.0));
-    double e = 0;
-    for (int i = 0; i < ps.size(); ++i)
-      e = std::max(e, std::abs(net.vertices[i].z() - s(ps.points[i])));
+    double e = 0, sq = 0;
+    for (int i = 0; i < ps.size(); ++i) {
+      const double d = std::abs(net.vertices[i].z() - s(ps.points[i]));
+      e = std::max(e, d);
+      sq += d * d;
+    }
     err.push_back(e);
+    rms.push_back(std::sqrt(sq / ps.size()));
     hs.push_back(2.0 / (n - 1));
   }
   for (std::size_t k = 1; k < err.size(); ++k) {
@@ -144,7 +158,12 @@ TEST_CASE("invariant 6 (Fig. 8): max |z - s| falls as O(h^2) under refinement",
     // the coarsest step (h = 0.25 -> 0.125) is pre-asymptotic on a jittered grid (~1.5)
     if (k >= 2) CHECK(order > 1.75);
     REQUIRE(order > 1.3);
-    WARN("Fig. 8: h " << hs[k] << " max error " << err[k] << " order " << order);
+    // the rms error is O(h^2) from the first refinement on (the max norm sees outliers of
+    // the random jitter: order 1.43 at h = 1/64, measured)
+    const double rms_order = std::log(rms[k - 1] / rms[k]) / std::log(hs[k - 1] / hs[k]);
+    CHECK(rms_order > 1.7);
+    WARN("Fig. 8: h " << hs[k] << " max error " << err[k] << " order " << order << "; rms "
+                      << rms[k] << " order " << rms_order);
   }
   REQUIRE(err.back() < 1e-3);
 }
@@ -219,6 +238,15 @@ TEST_CASE(
     for (int e : p.d.topology.vertex_edges[v])
       REQUIRE(p.r[e] >= -1e-12);
   }
+  // Eq. 5 with the outer half-dual edge to c_k agrees with Eq. 4 on the segment's edges
+  const auto r5 = hodge_star_cotan(p.d);
+  int seg_edges = 0;
+  for (int e = 0; e < p.d.topology.num_edges(); ++e)
+    if (p.d.edge_segment[e] >= 0) {
+      REQUIRE(r5[e] == Approx(p.r[e]).epsilon(1e-9).margin(1e-12));
+      ++seg_edges;
+    }
+  REQUIRE(seg_edges == arc);
   // the hanging edge is solved for with loads and stands above the supports
   const ThrustNetwork net = solve_heights(p.d, p.r, loads_per_cell_area(p.d, 1.0));
   for (int v : arc_vertices)
@@ -378,4 +406,101 @@ TEST_CASE("height solve: hidden vertices are excluded from the network", "[geome
   REQUIRE(net.loads[victim] == 0.0);
   for (const auto& e : net.edges)
     REQUIRE((e[0] != victim && e[1] != victim));
+}
+
+TEST_CASE(
+    "segments: close_segments makes arbitrary weights satisfy the closing condition, "
+    "keeping the supported ends",
+    "[geometry][segments]") {
+  // square with a concave polyline top (not a circle: c_k must be fitted)
+  Domain dom;
+  dom.outer = {{0, 0}, {1, 0}, {1, 1}};
+  for (int k = 1; k < 8; ++k) {
+    const double x = 1.0 - k / 8.0;
+    dom.outer.push_back({x, 1.0 - 0.3 * std::sin(M_PI * x) - 0.05 * x * x});
+  }
+  dom.outer.push_back({0, 1});
+  LayoutParams lp;
+  lp.layout = Layout::jittered_grid;
+  lp.nx = lp.ny = 11;
+  lp.boundary_spacing = 0.2;
+  lp.seed = 5;
+  PointSet ps = make_point_set(dom, lp);
+  std::vector<int> top;
+  for (int i = 0; i < ps.size(); ++i)
+    if (ps.points[i].y() > 0.6 && ps.points[i].x() > 1e-9 && ps.points[i].x() < 1 - 1e-9 &&
+        ps.boundary_flags()[i]) {
+      ps.supported[i] = false;
+      top.push_back(i);
+    }
+  REQUIRE(top.size() == 7);
+  const auto w0 = random_weights(ps.size(), 0.0, 0.003, 11);
+  const Triangulation t0 = regular_triangulation(ps, w0);
+  REQUIRE_THROWS_WITH(power_dual(t0), Contains("do not meet"));
+  const auto w = close_segments(ps, w0);
+  for (int i = 0; i < ps.size(); ++i)
+    if (ps.supported[i]) REQUIRE(w[i] == w0[i]);  // only unsupported weights move
+  const auto p = run(ps, w);
+  REQUIRE(p.d.segments.size() == 1);
+  for (int v : top) {
+    const Point2 s = star_sum(p.d, p.r, v, p.t.points);
+    double mag = 0;
+    for (int e : p.d.topology.vertex_edges[v])
+      mag += std::abs(p.r[e]);
+    REQUIRE(s.norm() <= 1e-10 * mag);
+  }
+}
+
+TEST_CASE("height solve: multigrid CG agrees with the direct LDLT solve", "[geometry][multigrid]") {
+  const PointSet ps = jittered_square(90, 7);  // ~8000 vertices, several AMG levels
+  const auto w = stress_potential_weights(ps.points, Expression("x^2 + 5*y^2 + x*y"));
+  const auto p = run(ps, w);
+  const auto F = loads_per_cell_area(p.d, 1.0);
+  HeightSolverOptions direct, amg;
+  direct.method = SolveMethod::direct;
+  amg.method = SolveMethod::multigrid;
+  amg.tolerance = 1e-12;
+  const ThrustNetwork a = solve_heights(p.d, p.r, F, direct);
+  const ThrustNetwork b = solve_heights(p.d, p.r, F, amg);
+  double zmax = 0, diff = 0;
+  for (int i = 0; i < ps.size(); ++i) {
+    zmax = std::max(zmax, std::abs(a.vertices[i].z()));
+    diff = std::max(diff, std::abs(a.vertices[i].z() - b.vertices[i].z()));
+  }
+  REQUIRE(diff <= 1e-9 * zmax);
+  VertexData<bool> fixed(ps.supported.begin(), ps.supported.end());
+  HeightSolver solver(p.d.topology, fixed, amg);
+  REQUIRE(solver.method() == SolveMethod::multigrid);
+  solver.factorize(p.r);
+  solver.solve(F, VertexData<double>(ps.size(), 0.0));
+  const int cold = solver.last_iterations();
+  REQUIRE(cold > 0);
+  REQUIRE(cold < 40);  // mesh-independent convergence of the V-cycle
+  solver.solve(F, VertexData<double>(ps.size(), 0.0));  // warm start from the solution
+  REQUIRE(solver.last_iterations() < cold);
+}
+
+TEST_CASE("loads: pressure loads with f = 1 sum to the domain area; cell areas tile it",
+          "[geometry]") {
+  const PointSet ps = make_point_set(l_shape(), LayoutParams{});
+  const auto p = run(ps, constant_weights(ps.size(), 0.0));
+  const auto F = loads_pressure(p.d, VertexData<double>(ps.size(), 1.0));
+  double sum = 0;
+  for (double f : F)
+    sum += f;
+  REQUIRE(sum == Approx(3.0).epsilon(1e-12));  // L-shape area
+}
+
+TEST_CASE("force density summary: min, max, mean, median, negatives and histogram", "[geometry]") {
+  const ForceDensitySummary s = summarize({-1.0, 0.0, 1.0, 2.0, 8.0}, 3);
+  REQUIRE(s.min == -1.0);
+  REQUIRE(s.max == 8.0);
+  REQUIRE(s.mean == Approx(2.0));
+  REQUIRE(s.median == 1.0);
+  REQUIRE(s.negative == 1);
+  REQUIRE(s.count == 5);
+  REQUIRE(s.histogram == std::vector<int>{3, 1, 1});
+  const ForceDensitySummary t = summarize({5.0, 1.0, 3.0, 9.0}, 2, {true, true, false, true});
+  REQUIRE(t.count == 3);
+  REQUIRE(t.median == 5.0);
 }
