@@ -2,6 +2,8 @@
 // builtin_nodes.cpp registers them all.
 #pragma once
 
+#include <functional>
+
 #include "vaultgraph/engine/node_type.hpp"
 
 namespace vaultgraph::nodes {
@@ -17,6 +19,14 @@ inline ParamSpec makeParam(std::string name, ParamKind kind, nlohmann::json defa
   return p;
 }
 
+/// A metric read from output `port`, whose value type is V.
+template <class V>
+MetricSpec makeMetric(std::string name, std::string port, std::string doc,
+                      std::function<double(const V&)> f) {
+  return MetricSpec{std::move(name), std::move(port), std::move(doc),
+                    [f = std::move(f)](const Value& v) { return f(dynamic_cast<const V&>(v)); }};
+}
+
 NodeType numberNode();              // number_node.cpp
 NodeType mathNode();                // math_node.cpp
 NodeType pointSetNode();            // point_set_node.cpp
@@ -30,5 +40,6 @@ NodeType odtRemeshNode();              // odt_remesh_node.cpp
 NodeType qpEditNode();                 // qp_edit_node.cpp
 NodeType fitWeightsNode();             // fit_weights_node.cpp
 NodeType weightsFromReciprocalNode();  // weights_from_reciprocal_node.cpp
+NodeType importNetworkNode();       // import_network_node.cpp
 
 }  // namespace vaultgraph::nodes

@@ -5,6 +5,8 @@
 
 #include "builtin_nodes.hpp"
 #include "geometry/height_solve.hpp"
+#include "geometry/network_metrics.hpp"
+#include "geometry/polygon_network.hpp"
 #include "node_params.hpp"
 #include "values.hpp"
 
@@ -35,43 +37,117 @@ std::string checkLoads(const json& v) {
   }
   if (v.contains("self_weight")) {
     const json& s = v["self_weight"];
-    if (v.size() != 1 || !s.is_object()) return kLoadsHelp;
-    for (const char* k : {"thickness", "density"})
-      if (!s.contains(k) || !s[k].is_number() || s[k].get<double>() <= 0)
-        return std::string("self_weight needs a positive number ") + k;
-    return s.size() == 2 ? "" : "self_weight takes only thickness and density";
+    if (!s.is_object()) return kLoadsHelp;
+    for (auto it = v.begin(); it != v.end(); ++it)
+      if (it.key() != "self_weight" && it.key() != "tributary")
+        return "unknown key '" + it.key() + "'";
+    if (v.contains("tributary") && v["tributary"] != "one_ring" && v["tributary"] != "compas")
+      return "tributary must be \"one_ring\" (3D one-ring area / 3) or \"compas\" (RhinoVAULT)";
+    for (auto it = s.begin(); it != s.end(); ++it)
+      if (it.key() != "thickness" && it.key() != "density")
+        return "self_weight takes only thickness and density, found '" + it.key() + "'";
+    if (!s.contains("density") || !s["density"].is_number() || s["density"].get<double>() <= 0)
+      return "self_weight needs a positive number density";
+    if (s.contains("thickness") &&
+        (!s["thickness"].is_number() || s["thickness"].get<double>() <= 0))
+      return "self_weight needs a positive number thickness";
+    return "";
   }
   return kLoadsHelp;
 }
 
+/// Loads on an imported polygonal network: a number, a list, or compas self-weight.
+/// The compas self-weight options from `loads` (thickness from the network when omitted).
+g::PolygonSelfWeight compasSelfWeight(const ComputeContext& ctx, const json& loads) {
+  const json& sw = loads["self_weight"];
+  g::PolygonSelfWeight o;
+  o.density = sw["density"];
+  o.use_network_thickness = !sw.contains("thickness");
+  if (!o.use_network_thickness) o.thickness = sw["thickness"];
+  o.max_iterations = int(ctx.integer("max_iterations"));
+  o.tolerance = ctx.number("tolerance");
+  return o;
+}
+
+/// F_i = c at free vertices, 0 at supports.
+g::VertexData<double> uniformLoads(const g::VertexData<bool>& supported, double c) {
+  g::VertexData<double> F(supported.size(), 0.0);
+  for (std::size_t i = 0; i < F.size(); ++i)
+    if (!supported[i]) F[i] = c;
+  return F;
+}
+
+/// Loads on an imported polygonal network: a number, a list, or compas self-weight.
+g::ThrustNetwork solveImported(const ComputeContext& ctx, const ForceDensitiesValue& fd) {
+  const g::PolygonNetwork& net = *fd.network;
+  const json& loads = ctx.param("loads");
+  if (loads.is_object() && loads.contains("self_weight")) {
+    if (loads.value("tributary", "compas") != "compas")
+      throw std::runtime_error(
+          "an imported network takes self-weight with \"tributary\": \"compas\"");
+    return g::solve_polygon_self_weight(net, fd.densities, compasSelfWeight(ctx, loads));
+  }
+  g::VertexData<double> F;
+  if (loads.is_number()) {
+    F = uniformLoads(net.supported, loads.get<double>());
+  } else if (loads.is_array()) {
+    F = loads.get<std::vector<double>>();
+    if (F.size() != net.vertices.size())
+      throw std::runtime_error("loads has " + std::to_string(F.size()) + " values for " +
+                               std::to_string(net.vertices.size()) + " vertices");
+  } else {
+    throw std::runtime_error(
+        "loads per power-cell area or pressure need a power diagram; an imported "
+        "network takes a number, a list or {\"self_weight\": ..., \"tributary\": \"compas\"}");
+  }
+  return g::solve_polygon_network(net, fd.densities, F);
+}
+
+/// Self-weight on a triangulated network: one-ring 3D areas, or RhinoVAULT's (compas).
+g::ThrustNetwork solveSelfWeight(const ComputeContext& ctx, const ForceDensitiesValue& fd) {
+  const g::PowerDiagram& d = fd.dual->diagram;
+  const json& loads = ctx.param("loads");
+  if (!loads["self_weight"].contains("thickness"))
+    throw std::runtime_error("self_weight on a triangulation needs a thickness");
+  const g::PolygonSelfWeight o = compasSelfWeight(ctx, loads);
+  if (loads.value("tributary", "one_ring") == "compas") {
+    g::ThrustNetwork net = g::solve_polygon_self_weight(
+        g::polygon_network_from(d, fd.densities, o.thickness), fd.densities, o);
+    net.faces = d.triangulation.faces;
+    net.power_cell_areas = d.cell_areas;
+    for (int h : d.triangulation.hidden)
+      net.hidden[h] = true;
+    return net;
+  }
+  g::SelfWeightOptions s;
+  s.thickness = o.thickness;
+  s.density = o.density;
+  s.max_iterations = o.max_iterations;
+  s.tolerance = o.tolerance;
+  return g::solve_self_weight(d, fd.densities, s);
+}
+
 void compute(ComputeContext& ctx) {
   auto densities = ctx.inputShared<ForceDensitiesValue>("densities");
-  const g::PowerDiagram& d = densities->dual->diagram;
-  const g::Triangulation& t = d.triangulation;
-  const std::size_t n = t.points.size();
-  const json& loads = ctx.param("loads");
   auto value = std::make_shared<NetworkValue>();
   value->densities = densities;
-  if (loads.is_object() && loads.contains("self_weight")) {
-    g::SelfWeightOptions o;
-    o.thickness = loads["self_weight"]["thickness"];
-    o.density = loads["self_weight"]["density"];
-    o.max_iterations = int(ctx.integer("max_iterations"));
-    o.tolerance = ctx.number("tolerance");
-    value->network = g::solve_self_weight(d, densities->densities, o);
+  const json& loads = ctx.param("loads");
+  if (!densities->dual) {
+    value->network = solveImported(ctx, *densities);
+  } else if (loads.is_object() && loads.contains("self_weight")) {
+    value->network = solveSelfWeight(ctx, *densities);
   } else {
+    const g::PowerDiagram& d = densities->dual->diagram;
+    const g::Triangulation& t = d.triangulation;
     g::VertexData<double> F;
-    if (loads.is_number()) {
-      F.assign(n, 0.0);
-      for (std::size_t i = 0; i < n; ++i)
-        if (!t.supported[i]) F[i] = loads.get<double>();
-    } else if (loads.is_array()) {
+    if (loads.is_number())
+      F = uniformLoads(t.supported, loads.get<double>());
+    else if (loads.is_array())
       F = perVertexField(loads, t.points, "loads");
-    } else if (loads.contains("per_power_cell_area")) {
+    else if (loads.contains("per_power_cell_area"))
       F = g::loads_per_cell_area(d, loads["per_power_cell_area"].get<double>());
-    } else {
+    else
       F = g::loads_pressure(d, perVertexField(loads["pressure"], t.points, "loads pressure"));
-    }
     value->network = g::solve_heights(d, densities->densities, F);
   }
   ctx.setOutput("network", value);
@@ -91,7 +167,12 @@ NodeType heightSolveNode() {
       "`{\"per_power_cell_area\": c}` (F_i = c·A_i), `{\"pressure\": f, \"area\": \"primal\"}` "
       "(F_i = f(p_i)·one-ring area/3, f a number or expression in x, y) or `{\"self_weight\": "
       "{\"thickness\": t, \"density\": ρ}}` (t·ρ·tributary 3D area, iterated to a fixed point "
-      "with the symbolic factorization kept; `max_iterations`, `tolerance`).\n\n"
+      "with the symbolic factorization kept; `max_iterations`, `tolerance`). With "
+      "`\"tributary\": \"compas\"` the tributary areas are RhinoVAULT's (for each vertex u, a "
+      "quarter of |(p_v − p_u) × (c_f − p_u)| per edge (u, v) and loaded face f beside it).\n\n"
+      "Force densities from ImportNetwork (any polygonal network) take a number, a list, or "
+      "`{\"self_weight\": {\"density\": ρ}, \"tributary\": \"compas\"}` with the network's own "
+      "thickness t (or a `thickness` for all); supports stay at their stored z.\n\n"
       "The network lists 3D vertices, faces, edges with r_e, axial forces r_e·|3D edge|, "
       "loads, support reactions and the residual (max, rms). A free vertex with no path to a "
       "support, tension that makes the system indefinite, or non-finite data is an error.";
@@ -108,6 +189,39 @@ NodeType heightSolveNode() {
                                   "self-weight: stop when max |ΔF| <= tolerance · max |F|");
   tolerance.min = 0;
   t.params = {loads, iterations, tolerance};
+  using N = NetworkValue;
+  auto m = [](std::string name, std::string doc,
+              std::function<double(const g::NetworkMetrics&)> f) {
+    return makeMetric<N>(
+        std::move(name), "network", std::move(doc),
+        [f = std::move(f)](const N& v) { return f(g::network_metrics(v.network)); });
+  };
+  t.metrics = {
+      m("max_height", "largest z", [](const g::NetworkMetrics& x) { return x.max_height; }),
+      m("min_height", "smallest z", [](const g::NetworkMetrics& x) { return x.min_height; }),
+      m("mean_height", "mean z over non-hidden vertices",
+        [](const g::NetworkMetrics& x) { return x.mean_height; }),
+      m("rise", "max z minus the lowest support",
+        [](const g::NetworkMetrics& x) { return x.rise; }),
+      m("span", "larger side of the xy bounding box",
+        [](const g::NetworkMetrics& x) { return x.span; }),
+      m("total_load", "sum of the loads F_i",
+        [](const g::NetworkMetrics& x) { return x.total_load; }),
+      m("total_reaction", "sum of the support reactions",
+        [](const g::NetworkMetrics& x) { return x.total_reaction; }),
+      m("horizontal_thrust", "sum over supports of |sum_j r_sj (p_j - p_s)|",
+        [](const g::NetworkMetrics& x) { return x.horizontal_thrust; }),
+      m("max_axial_force", "largest |r_e| * |3D edge|",
+        [](const g::NetworkMetrics& x) { return x.max_axial_force; }),
+      m("hidden", "number of hidden vertices",
+        [](const g::NetworkMetrics& x) { return double(x.hidden); }),
+      makeMetric<N>("residual_max", "network", "max vertical equilibrium residual",
+                    [](const N& v) { return v.network.residual_max; }),
+      makeMetric<N>("residual_rms", "network", "rms vertical equilibrium residual",
+                    [](const N& v) { return v.network.residual_rms; }),
+      makeMetric<N>("iterations", "network", "self-weight fixed-point iterations",
+                    [](const N& v) { return double(v.network.iterations); }),
+  };
   t.compute = compute;
   return t;
 }
