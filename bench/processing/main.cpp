@@ -274,7 +274,7 @@ static void fig7() {
   dom.holes.push_back({{-0.65, -0.25}, {-0.25, -0.25}, {-0.25, 0.25}, {-0.65, 0.25}});
   dom.holes.push_back({{0.25, -0.25}, {0.65, -0.25}, {0.65, 0.25}, {0.25, 0.25}});
   LayoutParams lp;
-  lp.layout = Layout::jittered_grid;  // grid-like; an exact grid has collinear hole corners
+  lp.layout = Layout::jittered_grid;  // grid-like (an exact 19 x 19 grid also works)
   lp.jitter = 0.1;
   lp.seed = 7;
   lp.nx = lp.ny = 19;
