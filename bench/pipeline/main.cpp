@@ -7,11 +7,13 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Regular_triangulation_2.h>
 
+#include <sys/resource.h>
 #include <Eigen/Sparse>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 #include <vector>
 
 #include "geometry/expression.hpp"
@@ -31,8 +33,13 @@ static double since(Clock::time_point t0) {
 
 int main(int argc, char** argv) {
   std::vector<long> sizes;
-  for (int a = 1; a < argc; ++a)
-    sizes.push_back(std::atol(argv[a]));
+  bool ldlt_baseline = true;
+  for (int a = 1; a < argc; ++a) {
+    if (std::string(argv[a]) == "--no-ldlt")
+      ldlt_baseline = false;  // development runs: skip the 20 s LDLT baseline at 1e6
+    else
+      sizes.push_back(std::atol(argv[a]));
+  }
   if (sizes.empty()) sizes = {1000, 10000, 100000};
   std::printf("%9s %8s %8s %8s %8s %8s %8s %8s | %9s %9s\n", "n", "points", "weights", "triang",
               "dual", "hodge", "solve", "total", "bareCGAL", "bareLDLT");
@@ -51,16 +58,20 @@ int main(int argc, char** argv) {
     // bare CGAL first (run before the pipeline so that it, not we, pays the first-touch page
     // faults of a fresh process; otherwise the baseline looks faster than it is)
     // bare CGAL: insertion of the same weighted points
-    using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-    using RT = CGAL::Regular_triangulation_2<K>;
-    std::vector<RT::Weighted_point> wp;
-    wp.reserve(ps.points.size());
-    for (int i = 0; i < ps.size(); ++i)
-      wp.emplace_back(RT::Bare_point(ps.points[i].x(), ps.points[i].y()), w[i]);
-    t = Clock::now();
-    RT rt;
-    rt.insert(wp.begin(), wp.end());
-    const double t_cgal = since(t);
+    // (scoped: the baseline's triangulation is freed before the pipeline runs)
+    double t_cgal = 0;
+    {
+      using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+      using RT = CGAL::Regular_triangulation_2<K>;
+      std::vector<RT::Weighted_point> wp;
+      wp.reserve(ps.points.size());
+      for (int i = 0; i < ps.size(); ++i)
+        wp.emplace_back(RT::Bare_point(ps.points[i].x(), ps.points[i].y()), w[i]);
+      t = Clock::now();
+      RT rt;
+      rt.insert(wp.begin(), wp.end());
+      t_cgal = since(t);
+    }
 
     t = Clock::now();
     const Triangulation tri = regular_triangulation(ps, w);
@@ -76,31 +87,38 @@ int main(int argc, char** argv) {
     const double t_solve = since(t);
     const double total = t_points + t_weights + t_tri + t_dual + t_hodge + t_solve;
 
-    // bare LDLT of the same system (matrix assembly excluded)
-    std::vector<int> slot(ps.size(), -1);
-    int m = 0;
-    for (int i = 0; i < ps.size(); ++i)
-      if (!ps.supported[i]) slot[i] = m++;
-    std::vector<Eigen::Triplet<double>> trip;
-    Eigen::VectorXd b = Eigen::VectorXd::Ones(m);
-    for (int e = 0; e < d.topology.num_edges(); ++e) {
-      const int a = slot[d.topology.edges[e][0]], c = slot[d.topology.edges[e][1]];
-      if (a >= 0) trip.emplace_back(a, a, r[e]);
-      if (c >= 0) trip.emplace_back(c, c, r[e]);
-      if (a >= 0 && c >= 0) trip.emplace_back(a, c, -r[e]), trip.emplace_back(c, a, -r[e]);
+    // bare LDLT of the same system (matrix assembly excluded; scoped, freed afterwards)
+    struct rusage ru;
+    getrusage(RUSAGE_SELF, &ru);
+    const double rss_pipeline = ru.ru_maxrss / 1048576.0;  // GB, peak so far
+    double t_ldlt = 0, x0 = 0;
+    if (ldlt_baseline) {
+      std::vector<int> slot(ps.size(), -1);
+      int m = 0;
+      for (int i = 0; i < ps.size(); ++i)
+        if (!ps.supported[i]) slot[i] = m++;
+      std::vector<Eigen::Triplet<double>> trip;
+      Eigen::VectorXd b = Eigen::VectorXd::Ones(m);
+      for (int e = 0; e < d.topology.num_edges(); ++e) {
+        const int a = slot[d.topology.edges[e][0]], c = slot[d.topology.edges[e][1]];
+        if (a >= 0) trip.emplace_back(a, a, r[e]);
+        if (c >= 0) trip.emplace_back(c, c, r[e]);
+        if (a >= 0 && c >= 0) trip.emplace_back(a, c, -r[e]), trip.emplace_back(c, a, -r[e]);
+      }
+      Eigen::SparseMatrix<double> A(m, m);
+      A.setFromTriplets(trip.begin(), trip.end());
+      t = Clock::now();
+      Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(A);
+      const Eigen::VectorXd x = ldlt.solve(b);
+      t_ldlt = since(t);
+      x0 = x.size() ? x(0) : 0.0;
     }
-    Eigen::SparseMatrix<double> A(m, m);
-    A.setFromTriplets(trip.begin(), trip.end());
-    t = Clock::now();
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(A);
-    const Eigen::VectorXd x = ldlt.solve(b);
-    const double t_ldlt = since(t);
-
+    getrusage(RUSAGE_SELF, &ru);
     std::printf(
         "%9d %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f | %9.3f %9.3f   hidden %zu "
-        "res %.1e x0 %.3g\n",
+        "res %.1e x0 %.3g  peak RSS %.2f GB (%.2f with LDLT)\n",
         ps.size(), t_points, t_weights, t_tri, t_dual, t_hodge, t_solve, total, t_cgal, t_ldlt,
-        tri.hidden.size(), net.residual_max, x.size() ? x(0) : 0.0);
+        tri.hidden.size(), net.residual_max, x0, rss_pipeline, ru.ru_maxrss / 1048576.0);
   }
   return 0;
 }

@@ -16,7 +16,8 @@ struct HeightSolver::Impl {
   int n = 0;
   Eigen::SparseMatrix<double> A;
   // value positions inside A (CSC, lower triangle used by LDLT but we fill both halves)
-  std::vector<int> pos_ij, pos_ji, pos_ii, pos_jj;  // per edge, -1 when absent
+  std::vector<int> pos_ij, pos_ji;  // per edge, -1 when absent
+  std::vector<int> diag_pos;        // per vertex, -1 when fixed
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
   SolveMethod method = SolveMethod::direct;
   AmgSolver amg;
@@ -32,6 +33,7 @@ HeightSolver::HeightSolver(const MeshTopology& topo, const VertexData<bool>& fix
   {
     AmgSolver::Options ao;
     ao.tolerance = options.tolerance;
+    ao.height_tolerance = options.height_tolerance;
     m.amg = AmgSolver(ao);
   }
   m.nv = topo.num_vertices;
@@ -46,11 +48,10 @@ HeightSolver::HeightSolver(const MeshTopology& topo, const VertexData<bool>& fix
   const std::size_t ne = m.edges.size();
   m.pos_ij.assign(ne, -1);
   m.pos_ji.assign(ne, -1);
-  m.pos_ii.assign(ne, -1);
-  m.pos_jj.assign(ne, -1);
   std::vector<int> outer(m.n + 1, 0), inner;
   inner.reserve(m.n + 2 * ne);
-  std::vector<int> diag_pos(m.nv, -1);
+  std::vector<int>& diag_pos = m.diag_pos;
+  diag_pos.assign(m.nv, -1);
   std::vector<std::pair<int, int>> col;  // (row, edge or -1 for the diagonal)
   for (int v = 0; v < m.nv; ++v) {
     if (m.slot[v] < 0) continue;
@@ -74,10 +75,6 @@ HeightSolver::HeightSolver(const MeshTopology& topo, const VertexData<bool>& fix
       }
     }
     outer[m.slot[v] + 1] = static_cast<int>(inner.size());
-  }
-  for (std::size_t e = 0; e < ne; ++e) {
-    m.pos_ii[e] = diag_pos[m.edges[e][0]];
-    m.pos_jj[e] = diag_pos[m.edges[e][1]];
   }
   m.A.resize(m.n, m.n);
   m.A.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
@@ -144,23 +141,27 @@ void HeightSolver::factorize(const EdgeData<double>& r) {
                             " has no path to a support (through edges with non-zero force "
                             "density); its height is undetermined");
   }
+  if (m.A.nonZeros() == 0 && m.n > 0) {  // multigrid path: the matrix lives in the AMG
+    Eigen::SparseMatrix<double> A = m.amg.release_matrix();
+    m.A.swap(A);
+  }
   double* val = m.A.valuePtr();
   std::fill(val, val + m.A.nonZeros(), 0.0);
   for (std::size_t e = 0; e < r.size(); ++e) {
     // row i: + r (z_i - z_j)
-    if (m.pos_ii[e] >= 0) val[m.pos_ii[e]] += r[e];
-    if (m.pos_jj[e] >= 0) val[m.pos_jj[e]] += r[e];
+    const int pi = m.diag_pos[m.edges[e][0]], pj = m.diag_pos[m.edges[e][1]];
+    if (pi >= 0) val[pi] += r[e];
+    if (pj >= 0) val[pj] += r[e];
     if (m.pos_ij[e] >= 0) val[m.pos_ij[e]] -= r[e], val[m.pos_ji[e]] -= r[e];
   }
   m.r = r;
   if (m.n == 0) return;
   if (m.method == SolveMethod::multigrid) {
-    for (int k = 0; k < m.n; ++k)
-      if (!(m.A.coeff(k, k) > 0))
-        throw GeometryError(
-            "height system is not positive definite (a free vertex has "
-            "non-positive total force density)");
-    m.amg.compute(m.A);
+    for (int v = 0; v < m.nv; ++v)
+      if (m.diag_pos[v] >= 0 && !(val[m.diag_pos[v]] > 0))
+        throw GeometryError("height system is not positive definite (free vertex " +
+                            std::to_string(v) + " has non-positive total force density)");
+    m.amg.compute(std::move(m.A));  // swapped in, m.A left empty (no second copy)
     return;
   }
   m.ldlt.factorize(m.A);

@@ -49,9 +49,16 @@ enum class SolveMethod { automatic, direct, multigrid };
 struct HeightSolverOptions {
   SolveMethod method = SolveMethod::automatic;
   int multigrid_threshold = 150000;
-  /// multigrid stop: |b - A x| <= tolerance |b|. The O(h^2) discretisation error of the heights
-  /// (Fig. 8) is >= 1e-7 relative at 1e6 points, so 1e-10 leaves a wide margin.
+  /// multigrid stop: |b - A x| <= tolerance |b| ...
   double tolerance = 1e-10;
+  /// ... or, whichever comes first, estimated max |z - z_exact| <= height_tolerance max |z|
+  /// (0: residual test only). Why 1e-9: the heights of the network approximate the surface
+  /// with an O(h^2) discretisation error, max |z - s| ~ 0.06 h^2 on [-1,1]^2 in the Fig. 8
+  /// test, i.e. ~0.2 h^2 relative; at 1e6 points on the unit square (h = 1e-3) that is
+  /// ~2e-7, so an algebraic error of 1e-9 is <= 0.5 % of it (and less at fewer points).
+  /// Measured at 1e6: 1e-9 is reached after ~17 iterations (relative residual ~1e-6); the
+  /// residual test alone needs 25 for 1e-10. Tests check the estimate against LDLT.
+  double height_tolerance = 1e-9;
 };
 
 /// Solver object for repeated solves on one connectivity (see SolveMethod for what is kept).

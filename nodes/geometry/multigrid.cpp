@@ -2,6 +2,7 @@
 #include "geometry/multigrid.hpp"
 
 #include <Eigen/SparseCholesky>
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -11,13 +12,15 @@ namespace vaultgraph::geometry {
 
 using SpMat = Eigen::SparseMatrix<double>;
 using Vec = Eigen::VectorXd;
+constexpr int kMaxLevels = 25;
 
 namespace {
 
+// Eigen 3.4's SparseMatrix has no move constructor: std::move copies. Levels live in a
+// reserved vector (never reallocated) and matrices are handed over with swap().
 struct Level {
   SpMat A;  // this level's operator (symmetric, column-major: column j == row j)
-  SpMat P;  // prolongation to this level from the next coarser one (n x n_coarse)
-  SpMat R;  // P^T
+  SpMat R;  // restriction from the next finer level, P^T (n x n_finer); prolongation = R^T
   Vec inv_diag;
   // work vectors of the V-cycle, allocated once (no allocation per cycle)
   mutable Vec r, b, x;
@@ -85,6 +88,117 @@ void gauss_seidel(const SpMat& A, const Vec& inv_diag, const Vec& b, Vec& x, boo
   }
 }
 
+// R = P^T (nc x n, column-major: column i of R is row i of P) of the smoothed prolongator
+// P = (I - omega D^-1 A) P0, P0 the aggregate indicator:
+//   P(i, J) = [agg_i == J] - omega / a_ii * sum_{j: agg_j == J} a_ij,
+// built row by row of P from column i of A (== row i, symmetric): O(nnz(A)), no global sort.
+SpMat restriction(const SpMat& A, const Vec& inv_diag, const std::vector<int>& agg, int nc,
+                  double omega) {
+  const int n = static_cast<int>(A.rows());
+  const int* outer = A.outerIndexPtr();
+  const int* inner = A.innerIndexPtr();
+  const double* val = A.valuePtr();
+  std::vector<int> r_outer(n + 1, 0), r_inner;
+  std::vector<double> r_val;
+  r_inner.reserve(static_cast<std::size_t>(A.nonZeros()));
+  r_val.reserve(static_cast<std::size_t>(A.nonZeros()));
+  for (int i = 0; i < n; ++i) {
+    const std::size_t row_start = r_inner.size();
+    const double s = -omega * inv_diag(i);
+    auto add = [&](int J, double v) {
+      for (std::size_t q = row_start; q < r_inner.size(); ++q)
+        if (r_inner[q] == J) {
+          r_val[q] += v;
+          return;
+        }
+      // insertion keeps the row sorted by J (rows hold a handful of aggregates)
+      std::size_t q = r_inner.size();
+      r_inner.push_back(J);
+      r_val.push_back(v);
+      for (; q > row_start && r_inner[q - 1] > J; --q) {
+        std::swap(r_inner[q - 1], r_inner[q]);
+        std::swap(r_val[q - 1], r_val[q]);
+      }
+    };
+    add(agg[i], 1.0);
+    for (int p = outer[i]; p < outer[i + 1]; ++p)
+      add(agg[inner[p]], s * val[p]);
+    // drop exact zeros (e.g. an isolated node's 1 - omega a_ii / a_ii when omega == 1)
+    std::size_t w = row_start;
+    for (std::size_t q = row_start; q < r_inner.size(); ++q)
+      if (r_val[q] != 0.0) r_inner[w] = r_inner[q], r_val[w] = r_val[q], ++w;
+    r_inner.resize(w);
+    r_val.resize(w);
+    r_outer[i + 1] = static_cast<int>(w);
+  }
+  SpMat R(nc, n);
+  R.resizeNonZeros(static_cast<Eigen::Index>(r_inner.size()));
+  std::copy(r_outer.begin(), r_outer.end(), R.outerIndexPtr());
+  std::copy(r_inner.begin(), r_inner.end(), R.innerIndexPtr());
+  std::copy(r_val.begin(), r_val.end(), R.valuePtr());
+  return R;
+}
+
+// Galerkin operator A_c = R A P, column J = R (A P(:, J)), fused: a dense accumulator with a
+// marker over the fine rows for A P(:, J), then one over the coarse rows for R (.). O(nnz(P)
+// * nnz per column of A + nnz(A P) * nnz per row of P); no intermediate matrix, no sort of A P.
+SpMat galerkin(const SpMat& A, const SpMat& P, const SpMat& R) {
+  const int n = static_cast<int>(A.rows()), nc = static_cast<int>(P.cols());
+  const int *a_outer = A.outerIndexPtr(), *a_inner = A.innerIndexPtr();
+  const double* a_val = A.valuePtr();
+  const int *p_outer = P.outerIndexPtr(), *p_inner = P.innerIndexPtr();
+  const double* p_val = P.valuePtr();
+  const int *r_outer = R.outerIndexPtr(), *r_inner = R.innerIndexPtr();
+  const double* r_val = R.valuePtr();
+  std::vector<int> mark_f(n, -1), mark_c(nc, -1), rows_f, rows_c;
+  std::vector<double> acc_f(n), acc_c(nc);
+  std::vector<int> c_outer(nc + 1, 0), c_inner;
+  std::vector<double> c_val;
+  c_inner.reserve(static_cast<std::size_t>(nc) * 16);
+  c_val.reserve(c_inner.capacity());
+  for (int J = 0; J < nc; ++J) {
+    rows_f.clear();
+    for (int q = p_outer[J]; q < p_outer[J + 1]; ++q) {
+      const int k = p_inner[q];
+      const double pk = p_val[q];
+      for (int t = a_outer[k]; t < a_outer[k + 1]; ++t) {
+        const int i = a_inner[t];
+        if (mark_f[i] != J) {
+          mark_f[i] = J;
+          acc_f[i] = 0.0;
+          rows_f.push_back(i);
+        }
+        acc_f[i] += a_val[t] * pk;
+      }
+    }
+    rows_c.clear();
+    for (int i : rows_f) {
+      const double v = acc_f[i];
+      for (int t = r_outer[i]; t < r_outer[i + 1]; ++t) {
+        const int I = r_inner[t];
+        if (mark_c[I] != J) {
+          mark_c[I] = J;
+          acc_c[I] = 0.0;
+          rows_c.push_back(I);
+        }
+        acc_c[I] += r_val[t] * v;
+      }
+    }
+    std::sort(rows_c.begin(), rows_c.end());
+    for (int I : rows_c) {
+      c_inner.push_back(I);
+      c_val.push_back(acc_c[I]);
+    }
+    c_outer[J + 1] = static_cast<int>(c_inner.size());
+  }
+  SpMat Ac(nc, nc);
+  Ac.resizeNonZeros(static_cast<Eigen::Index>(c_inner.size()));
+  std::copy(c_outer.begin(), c_outer.end(), Ac.outerIndexPtr());
+  std::copy(c_inner.begin(), c_inner.end(), Ac.innerIndexPtr());
+  std::copy(c_val.begin(), c_val.end(), Ac.valuePtr());
+  return Ac;
+}
+
 }  // namespace
 
 struct AmgSolver::Impl {
@@ -93,6 +207,9 @@ struct AmgSolver::Impl {
   Eigen::SimplicialLDLT<SpMat> coarse;
   mutable int iterations = 0;
   mutable double residual = 0;
+  mutable double height_error = 0;
+
+  void setup();
 
   // x = V-cycle(b) on level l, starting from x = 0 (x is overwritten)
   void vcycle(std::size_t l, const Vec& b, Vec& x) const {
@@ -108,7 +225,7 @@ struct AmgSolver::Impl {
     L.r = b - L.r;
     C.b.noalias() = C.R * L.r;
     vcycle(l + 1, C.b, C.x);
-    x.noalias() += C.P * C.x;
+    x.noalias() += C.R.transpose() * C.x;  // P = R^T: a gather over the columns of R
     gauss_seidel(L.A, L.inv_diag, b, x, false);
   }
 };
@@ -121,91 +238,66 @@ AmgSolver::~AmgSolver() = default;
 AmgSolver::AmgSolver(AmgSolver&&) noexcept = default;
 AmgSolver& AmgSolver::operator=(AmgSolver&&) noexcept = default;
 
-void AmgSolver::compute(const SpMat& A0) {
+void AmgSolver::compute(const SpMat& A) {
+  SpMat copy = A;
+  compute(std::move(copy));
+}
+
+void AmgSolver::compute(SpMat&& A) {
   Impl& m = *impl_;
   m.levels.clear();
+  m.levels.reserve(kMaxLevels + 1);
   m.levels.emplace_back();
-  m.levels.back().A = A0;
+  m.levels.back().A.swap(A);
+  m.setup();
+}
+
+Eigen::SparseMatrix<double> AmgSolver::release_matrix() {
+  SpMat out;
+  if (!impl_->levels.empty()) out.swap(impl_->levels.front().A);
+  impl_->levels.clear();
+  return out;
+}
+
+void AmgSolver::Impl::setup() {
   for (;;) {
-    Level& L = m.levels.back();
+    Level& L = levels.back();
     L.A.makeCompressed();
     L.inv_diag = L.A.diagonal().cwiseInverse();
     const int n = static_cast<int>(L.A.rows());
-    if (n <= m.opt.coarse_size || m.levels.size() >= 25) break;
+    if (n <= opt.coarse_size || static_cast<int>(levels.size()) >= kMaxLevels) break;
     int nc = 0;
-    const std::vector<int> agg = aggregate(L.A, m.opt.strength, nc);
+    const std::vector<int> agg = aggregate(L.A, opt.strength, nc);
     if (nc >= n * 0.9) break;  // coarsening stalled
     const double omega = 4.0 / (3.0 * spectral_radius(L.A, L.inv_diag));
-    // P = (I - omega D^-1 A) P0:  P(i, agg[j]) = [agg[i] == agg[j]] - omega a_ij / a_ii,
-    // assembled directly from the entries of A (column j of A is row j: symmetric)
-    // Column J of P gathers the columns of A over the members of aggregate J (counting
-    // sort by aggregate, dense accumulator with a marker): O(nnz), no triplet sort.
-    SpMat P(n, nc);
+    levels.emplace_back();  // reserved: L stays valid
+    Level& C = levels.back();
     {
-      std::vector<int> first(nc + 1, 0), members(n);
-      for (int i = 0; i < n; ++i)
-        ++first[agg[i] + 1];
-      for (int J = 0; J < nc; ++J)
-        first[J + 1] += first[J];
-      {
-        std::vector<int> fill(first.begin(), first.end() - 1);
-        for (int i = 0; i < n; ++i)
-          members[fill[agg[i]]++] = i;
-      }
-      std::vector<int> outer(nc + 1, 0), inner, mark(n, -1), rows;
-      std::vector<double> values, acc(n, 0.0);
-      inner.reserve(static_cast<std::size_t>(L.A.nonZeros()) + n);
-      values.reserve(inner.capacity());
-      for (int J = 0; J < nc; ++J) {
-        rows.clear();
-        auto add = [&](int i, double v) {
-          if (mark[i] != J) mark[i] = J, acc[i] = 0.0, rows.push_back(i);
-          acc[i] += v;
-        };
-        for (int k = first[J]; k < first[J + 1]; ++k) {
-          const int j = members[k];
-          add(j, 1.0);
-          for (SpMat::InnerIterator it(L.A, j); it; ++it) {
-            const int i = static_cast<int>(it.row());
-            add(i, -omega * it.value() * L.inv_diag(i));
-          }
-        }
-        std::sort(rows.begin(), rows.end());
-        for (int i : rows) {
-          if (acc[i] == 0.0) continue;
-          inner.push_back(i);
-          values.push_back(acc[i]);
-        }
-        outer[J + 1] = static_cast<int>(inner.size());
-      }
-      P.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
-      std::copy(outer.begin(), outer.end(), P.outerIndexPtr());
-      std::copy(inner.begin(), inner.end(), P.innerIndexPtr());
-      std::copy(values.begin(), values.end(), P.valuePtr());
+      SpMat R = restriction(L.A, L.inv_diag, agg, nc, omega);
+      const SpMat P = R.transpose();  // only for the Galerkin product, freed right after
+      SpMat Ac = galerkin(L.A, P, R);
+      C.A.swap(Ac);
+      C.R.swap(R);
     }
-    Level next;
-    next.R = P.transpose();
-    const SpMat AP = L.A * P;
-    next.A = next.R * AP;
-    next.P = std::move(P);
-    m.levels.push_back(std::move(next));
   }
-  for (auto& L : m.levels) {
+  for (auto& L : levels) {
     L.r.resize(L.A.rows());
     L.b.resize(L.A.rows());
     L.x.resize(L.A.rows());
   }
-  m.coarse.compute(m.levels.back().A);
-  if (m.coarse.info() != Eigen::Success)
+  coarse.compute(levels.back().A);
+  if (coarse.info() != Eigen::Success)
     throw GeometryError("multigrid: coarsest system could not be factorized");
 }
 
 Vec AmgSolver::solve(const Vec& b, const Vec* x0) const {
   const Impl& m = *impl_;
+  if (m.levels.empty()) throw GeometryError("multigrid: solve() before compute()");
   const SpMat& A = m.levels.front().A;
   Vec x = x0 ? *x0 : Vec::Zero(b.size());
   Vec r = b - A * x;
   const double bnorm = b.norm();
+  m.height_error = 0;
   if (bnorm == 0) {
     m.iterations = 0;
     m.residual = 0;
@@ -215,6 +307,11 @@ Vec AmgSolver::solve(const Vec& b, const Vec* x0) const {
   m.vcycle(0, r, z);
   Vec p = z;
   double rz = r.dot(z);
+  // height-error estimate: e_k = x* - x_k = sum_{j>k} alpha_j p_j; the steps shrink
+  // geometrically with the contraction q of the preconditioned iteration, so
+  // |e_k|_inf <= |alpha_k p_k|_inf q / (1 - q), q estimated as the larger of the last two
+  // ratios of successive step sizes (kept in [0.1, 0.95]; 0.95 disables the test).
+  double step_prev = 0, ratio_prev = 0.95;
   for (int k = 1; k <= m.opt.max_iterations; ++k) {
     Ap.noalias() = A * p;
     const double alpha = rz / p.dot(Ap);
@@ -222,7 +319,16 @@ Vec AmgSolver::solve(const Vec& b, const Vec* x0) const {
     r -= alpha * Ap;
     m.iterations = k;
     m.residual = r.norm() / bnorm;
+    const double step = std::abs(alpha) * p.lpNorm<Eigen::Infinity>();
+    const double ratio = step_prev > 0 ? step / step_prev : 0.95;
+    const double q = std::clamp(std::max(ratio, ratio_prev), 0.1, 0.95);
+    m.height_error = step * q / (1 - q);
+    step_prev = step;
+    ratio_prev = ratio;
     if (m.residual <= m.opt.tolerance) return x;
+    if (m.opt.height_tolerance > 0 && k >= 3 && q < 0.95 &&
+        m.height_error <= m.opt.height_tolerance * x.lpNorm<Eigen::Infinity>())
+      return x;
     m.vcycle(0, r, z);
     const double rz_new = r.dot(z);
     p = z + (rz_new / rz) * p;
@@ -240,6 +346,9 @@ int AmgSolver::iterations() const {
 }
 double AmgSolver::relative_residual() const {
   return impl_->residual;
+}
+double AmgSolver::height_error_estimate() const {
+  return impl_->height_error;
 }
 
 }  // namespace vaultgraph::geometry

@@ -5,10 +5,14 @@
 //   aggregation: greedy over strong connections |a_ij| >= theta max_k |a_ik|;
 //   prolongation: P = (I - omega D^-1 A) P0, P0 the aggregate indicator, omega = 4 / (3 rho),
 //                 rho ~ spectral radius of D^-1 A (power iteration);
-//   coarse operator: A_c = P^T A P (Galerkin), recursively down to `coarse_size`, where a
-//                 SimplicialLDLT factorization solves exactly;
+//   coarse operator: A_c = P^T A P (Galerkin, one fused pass per coarse column), recursively
+//                 down to `coarse_size`, where a SimplicialLDLT factorization solves exactly;
+//                 only R = P^T is kept (the prolongation applies R^T);
 //   cycle: V(1,1) with symmetric Gauss-Seidel (forward before, backward after): symmetric,
-//          hence a valid CG preconditioner.
+//          hence a valid CG preconditioner;
+//   stop: relative residual <= `tolerance`, or estimated max-norm error of x <=
+//          `height_tolerance` max |x| (from the size of the last CG step and the observed
+//          contraction; see height_solve.hpp for why 1e-9 suffices for heights).
 #pragma once
 
 #include <Eigen/Sparse>
@@ -20,6 +24,8 @@ class AmgSolver {
  public:
   struct Options {
     double tolerance = 1e-10;  ///< stop at |b - A x| <= tolerance |b|
+    /// also stop when the estimated |x* - x|_inf <= height_tolerance |x|_inf (0: off)
+    double height_tolerance = 0;
     int max_iterations = 200;
     int coarse_size = 2000;  ///< direct solve below this many unknowns
     double strength = 0.08;  ///< theta of the strength-of-connection test
@@ -33,12 +39,18 @@ class AmgSolver {
   /// Setup (aggregation, prolongators, Galerkin products, coarse factorization). A must be
   /// symmetric with both triangles stored. Cost: a few sparse products, O(nnz).
   void compute(const Eigen::SparseMatrix<double>& A);
+  /// Same, taking A's storage (swapped in, no copy; A is left empty).
+  void compute(Eigen::SparseMatrix<double>&& A);
+  /// Gives back the finest-level matrix (as passed to compute) and clears the solver; lets a
+  /// caller refill the values of a fixed pattern without keeping a second copy.
+  Eigen::SparseMatrix<double> release_matrix();
   /// Preconditioned CG from x0 (zero when null). Throws GeometryError when not converged.
   Eigen::VectorXd solve(const Eigen::VectorXd& b, const Eigen::VectorXd* x0 = nullptr) const;
 
   int levels() const;
-  int iterations() const;            ///< of the last solve
-  double relative_residual() const;  ///< of the last solve
+  int iterations() const;                ///< of the last solve
+  double relative_residual() const;      ///< of the last solve
+  double height_error_estimate() const;  ///< estimated |x* - x|_inf of the last solve
 
  private:
   struct Impl;

@@ -1,6 +1,7 @@
 // The six invariants of DESIGN.md §6 (invariant 5 lives in test_triangulation.cpp), each on
 // seeded random inputs, plus the unsupported-segment and self-weight properties of issue 3.
 #include <catch2/catch.hpp>
+#include <cmath>
 
 #include "fixtures.hpp"
 #include "geometry/boundary_segments.hpp"
@@ -460,6 +461,7 @@ TEST_CASE("height solve: multigrid CG agrees with the direct LDLT solve", "[geom
   direct.method = SolveMethod::direct;
   amg.method = SolveMethod::multigrid;
   amg.tolerance = 1e-12;
+  amg.height_tolerance = 0;  // residual test only: the tight solve
   const ThrustNetwork a = solve_heights(p.d, p.r, F, direct);
   const ThrustNetwork b = solve_heights(p.d, p.r, F, amg);
   double zmax = 0, diff = 0;
@@ -478,6 +480,81 @@ TEST_CASE("height solve: multigrid CG agrees with the direct LDLT solve", "[geom
   REQUIRE(cold < 40);  // mesh-independent convergence of the V-cycle
   solver.solve(F, VertexData<double>(ps.size(), 0.0));  // warm start from the solution
   REQUIRE(solver.last_iterations() < cold);
+}
+
+TEST_CASE(
+    "height solve: the multigrid height-error stop gives heights within height_tolerance of "
+    "LDLT",
+    "[geometry][multigrid]") {
+  // Two meshes and loads, three tolerances: the stopping rule (estimated max-norm error of
+  // the CG iterate) must bound the true error against the direct solve, and stop earlier
+  // than the residual test would.
+  for (int side : {60, 110}) {
+    const PointSet ps = jittered_square(side, 3);
+    const auto w = stress_potential_weights(ps.points, Expression("x^2 + 5*y^2 + x*y"));
+    const auto p = run(ps, w);
+    for (int load = 0; load < 2; ++load) {
+      VertexData<double> F = loads_per_cell_area(p.d, 1.0);
+      if (load == 1)  // a rough load: a point load and a sign-changing field
+        for (int i = 0; i < ps.size(); ++i)
+          if (!ps.supported[i])
+            F[i] *= 1.0 + std::sin(17 * ps.points[i].x()) + (i == ps.size() / 2 ? 1e3 : 0.0);
+      HeightSolverOptions direct;
+      direct.method = SolveMethod::direct;
+      const ThrustNetwork a = solve_heights(p.d, p.r, F, direct);
+      double zmax = 0;
+      for (const auto& v : a.vertices)
+        zmax = std::max(zmax, std::abs(v.z()));
+      int previous = 0;
+      for (double tol : {1e-6, 1e-9, 1e-11}) {
+        HeightSolverOptions amg;
+        amg.method = SolveMethod::multigrid;
+        amg.tolerance = 1e-14;  // never the reason to stop
+        amg.height_tolerance = tol;
+        VertexData<bool> fixed(ps.supported.begin(), ps.supported.end());
+        HeightSolver solver(p.d.topology, fixed, amg);
+        solver.factorize(p.r);
+        const auto z = solver.solve(F, VertexData<double>(ps.size(), 0.0));
+        double err = 0;
+        for (int i = 0; i < ps.size(); ++i)
+          err = std::max(err, std::abs(z[i] - a.vertices[i].z()));
+        INFO("side " << side << " load " << load << " tol " << tol << " error " << err / zmax
+                     << " iterations " << solver.last_iterations());
+        REQUIRE(err <= tol * zmax);
+        REQUIRE(solver.last_iterations() >= previous);
+        previous = solver.last_iterations();
+      }
+    }
+  }
+}
+
+TEST_CASE("height solve: multigrid refactorization on a kept pattern matches a fresh solver",
+          "[geometry][multigrid]") {
+  const PointSet ps = jittered_square(50, 11);
+  const auto p = run(ps, stress_potential_weights(ps.points, Expression("x^2 + 5*y^2 + x*y")));
+  const auto F = loads_per_cell_area(p.d, 1.0);
+  HeightSolverOptions amg;
+  amg.method = SolveMethod::multigrid;
+  VertexData<bool> fixed(ps.supported.begin(), ps.supported.end());
+  HeightSolver kept(p.d.topology, fixed, amg);
+  kept.factorize(p.r);
+  kept.solve(F, VertexData<double>(ps.size(), 0.0));
+  EdgeData<double> r2 = p.r;
+  for (std::size_t e = 0; e < r2.size(); ++e)
+    r2[e] *= 1.0 + 0.5 * std::cos(static_cast<double>(e));
+  kept.factorize(r2);  // the matrix comes back from the AMG, values refilled
+  const auto z_kept = kept.solve(F, VertexData<double>(ps.size(), 0.0));
+  HeightSolverOptions direct;
+  direct.method = SolveMethod::direct;
+  HeightSolver fresh(p.d.topology, fixed, direct);
+  fresh.factorize(r2);
+  const auto z_ref = fresh.solve(F, VertexData<double>(ps.size(), 0.0));
+  double zmax = 0, err = 0;
+  for (int i = 0; i < ps.size(); ++i) {
+    zmax = std::max(zmax, std::abs(z_ref[i]));
+    err = std::max(err, std::abs(z_kept[i] - z_ref[i]));
+  }
+  REQUIRE(err <= amg.height_tolerance * zmax);
 }
 
 TEST_CASE("loads: pressure loads with f = 1 sum to the domain area; cell areas tile it",
