@@ -7,6 +7,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Regular_triangulation_2.h>
 
+#include <malloc.h>
 #include <sys/resource.h>
 #include <Eigen/Sparse>
 #include <chrono>
@@ -32,6 +33,13 @@ static double since(Clock::time_point t0) {
 }
 
 int main(int argc, char** argv) {
+  // Process-level malloc settings (what the CLI can do at start-up too): never return freed
+  // memory to the OS and never serve big blocks by mmap, so memory freed by one stage is
+  // reused by the next without new page faults. Same effect as the environment variables
+  // MALLOC_MMAP_MAX_=0 MALLOC_TRIM_THRESHOLD_=4000000000 MALLOC_TOP_PAD_=536870912.
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, 2000000000);
+  mallopt(M_TOP_PAD, 512 << 20);
   std::vector<long> sizes;
   bool ldlt_baseline = true;
   for (int a = 1; a < argc; ++a) {
@@ -55,12 +63,13 @@ int main(int argc, char** argv) {
     t = Clock::now();
     const auto w = stress_potential_weights(ps.points, Expression("x^2 + 5*y^2 + x*y"));
     const double t_weights = since(t);
-    // bare CGAL first (run before the pipeline so that it, not we, pays the first-touch page
-    // faults of a fresh process; otherwise the baseline looks faster than it is)
-    // bare CGAL: insertion of the same weighted points
-    // (scoped: the baseline's triangulation is freed before the pipeline runs)
-    double t_cgal = 0;
-    {
+    // bare CGAL: insertion of the same weighted points, run twice before the pipeline. The
+    // first (cold) run pays the first-touch page faults of fresh memory (on the dev VM ~15 us
+    // per 4 KiB page, i.e. ~4 s/GB); with the malloc settings of main() its freed memory stays
+    // in the process, so the second (timed) run, like the pipeline after it, works in warm
+    // pages. Reported: the warm run; the cold one is printed for reference.
+    double t_cgal = 0, t_cgal_cold = 0;
+    for (int pass = 0; pass < 2; ++pass) {
       using K = CGAL::Exact_predicates_inexact_constructions_kernel;
       using RT = CGAL::Regular_triangulation_2<K>;
       std::vector<RT::Weighted_point> wp;
@@ -70,7 +79,7 @@ int main(int argc, char** argv) {
       t = Clock::now();
       RT rt;
       rt.insert(wp.begin(), wp.end());
-      t_cgal = since(t);
+      (pass == 0 ? t_cgal_cold : t_cgal) = since(t);
     }
 
     t = Clock::now();
@@ -116,9 +125,10 @@ int main(int argc, char** argv) {
     getrusage(RUSAGE_SELF, &ru);
     std::printf(
         "%9d %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f | %9.3f %9.3f   hidden %zu "
-        "res %.1e x0 %.3g  peak RSS %.2f GB (%.2f with LDLT)\n",
+        "res %.1e x0 %.3g  cold CGAL %.3f  peak RSS %.2f GB (%.2f with LDLT)\n",
         ps.size(), t_points, t_weights, t_tri, t_dual, t_hodge, t_solve, total, t_cgal, t_ldlt,
-        tri.hidden.size(), net.residual_max, x0, rss_pipeline, ru.ru_maxrss / 1048576.0);
+        tri.hidden.size(), net.residual_max, x0, t_cgal_cold, rss_pipeline,
+        ru.ru_maxrss / 1048576.0);
   }
   return 0;
 }

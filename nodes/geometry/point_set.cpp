@@ -36,14 +36,20 @@ void validate_points(const std::vector<Point2>& p) {
                           format_point(p[i]));
     scale = std::max({scale, std::abs(p[i].x()), std::abs(p[i].y())});
   }
-  std::vector<int> idx(n);
-  std::iota(idx.begin(), idx.end(), 0);
-  std::sort(idx.begin(), idx.end(), [&](int a, int b) {
-    return p[a].x() < p[b].x() || (p[a].x() == p[b].x() && p[a].y() < p[b].y());
+  // duplicates: sort (x, y, index) records directly (no indirection through p)
+  struct Key {
+    double x, y;
+    int i;
+  };
+  std::vector<Key> keys(n);
+  for (int i = 0; i < n; ++i)
+    keys[i] = {p[i].x(), p[i].y(), i};
+  std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
+    return a.x < b.x || (a.x == b.x && (a.y < b.y || (a.y == b.y && a.i < b.i)));
   });
   for (int k = 1; k < n; ++k) {
-    if (p[idx[k]] == p[idx[k - 1]]) {
-      const int a = std::min(idx[k], idx[k - 1]), b = std::max(idx[k], idx[k - 1]);
+    if (keys[k].x == keys[k - 1].x && keys[k].y == keys[k - 1].y) {
+      const int a = std::min(keys[k].i, keys[k - 1].i), b = std::max(keys[k].i, keys[k - 1].i);
       throw GeometryError("points " + std::to_string(a) + " and " + std::to_string(b) +
                           " are duplicates at " + format_point(p[a]));
     }

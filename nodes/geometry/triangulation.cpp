@@ -31,13 +31,14 @@ std::vector<Edge> loop_edges(const PointSet& ps) {
   return e;
 }
 
-void finish(Triangulation& t, const PointSet& ps) {
+// loops: the boundary of the final mesh (computed from the faces unless given), outer loop
+// (largest CCW area) first
+void finish(Triangulation& t, const PointSet& ps, std::vector<std::vector<int>> loops = {}) {
   if (t.faces.empty()) throw GeometryError("triangulation has no faces (every vertex hidden)");
   std::vector<char> hidden(t.points.size(), 0);
   for (int v : t.hidden)
     hidden[v] = 1;
-  // loops: the boundary of the final mesh, outer loop (largest CCW area) first
-  auto loops = boundary_loops(static_cast<int>(t.points.size()), t.faces);
+  if (loops.empty()) loops = boundary_loops(static_cast<int>(t.points.size()), t.faces);
   std::vector<double> area;
   for (const auto& L : loops) {
     std::vector<Point2> q;
@@ -75,6 +76,8 @@ Triangulation regular_triangulation(const PointSet& ps, const VertexData<double>
     t.faces = std::move(rf.faces);
     t.hidden = std::move(rf.hidden);
     t.method = TriangulationMethod::cgal_regular;
+    finish(t, ps, {std::move(rf.hull)});  // the hull from CGAL: no boundary scan of the faces
+    return t;
   } else {
     FlipResult r = regular_flips(ps.points, w, constrained_delaunay_faces(ps), loop_edges(ps));
     t.faces = std::move(r.faces);

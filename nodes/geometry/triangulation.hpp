@@ -51,6 +51,7 @@ Triangulation regular_triangulation(const PointSet& ps, const VertexData<double>
 struct RegularFaces {
   std::vector<Face> faces;
   std::vector<int> hidden;
+  std::vector<int> hull;  ///< boundary loop of `faces` (convex hull, CCW, from its smallest index)
 };
 RegularFaces cgal_regular_faces(const VertexData<Point2>& p, const VertexData<double>& w);
 

@@ -229,3 +229,19 @@ TEST_CASE("triangulation: explicit loops that cross are an error naming the edge
   REQUIRE_THROWS_WITH(regular_triangulation(ps, constant_weights(p.size(), 0.0)),
                       Contains("boundary loop") && Contains("crosses"));
 }
+
+TEST_CASE("regular triangulation: the CGAL hull loop equals the boundary loop of the faces",
+          "[geometry]") {
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    const PointSet ps = jittered_square(23, seed);
+    const auto w = random_weights(ps.size(), 0.0, 1e-4, seed);
+    const Triangulation t = regular_triangulation(ps, w);
+    REQUIRE(t.method == TriangulationMethod::cgal_regular);
+    auto loops = boundary_loops(static_cast<int>(t.points.size()), t.faces);
+    REQUIRE(loops.size() == 1);
+    auto& L = loops.front();
+    std::rotate(L.begin(), std::min_element(L.begin(), L.end()), L.end());
+    REQUIRE(t.loops.size() == 1);
+    REQUIRE(t.loops.front() == L);
+  }
+}
