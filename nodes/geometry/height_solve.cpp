@@ -48,8 +48,19 @@ HeightSolver::HeightSolver(const MeshTopology& topo, const VertexData<bool>& fix
   const std::size_t ne = m.edges.size();
   m.pos_ij.assign(ne, -1);
   m.pos_ji.assign(ne, -1);
-  std::vector<int> outer(m.n + 1, 0), inner;
-  inner.reserve(m.n + 2 * ne);
+  // written straight into A's arrays (no temporary pattern copy): size them for the upper
+  // bound n + (free-free ring entries), trim to the count actually written
+  std::size_t bound = static_cast<std::size_t>(m.n);
+  for (int v = 0; v < m.nv; ++v)
+    if (m.slot[v] >= 0)
+      for (int u : topo.vertex_neighbors[v])
+        bound += m.slot[u] >= 0;
+  m.A.resize(m.n, m.n);
+  m.A.resizeNonZeros(static_cast<Eigen::Index>(bound));
+  int* outer = m.A.outerIndexPtr();
+  int* inner = m.A.innerIndexPtr();
+  outer[0] = 0;
+  int count = 0;
   std::vector<int>& diag_pos = m.diag_pos;
   diag_pos.assign(m.nv, -1);
   std::vector<std::pair<int, int>> col;  // (row, edge or -1 for the diagonal)
@@ -64,8 +75,8 @@ HeightSolver::HeightSolver(const MeshTopology& topo, const VertexData<bool>& fix
     std::sort(col.begin(), col.end());
     col.erase(std::unique(col.begin(), col.end()), col.end());
     for (const auto& [row, e] : col) {
-      const int pos = static_cast<int>(inner.size());
-      inner.push_back(row);
+      const int pos = count++;
+      inner[pos] = row;
       if (e < 0) {
         diag_pos[v] = pos;
       } else if (m.edges[e][0] == v) {
@@ -74,13 +85,10 @@ HeightSolver::HeightSolver(const MeshTopology& topo, const VertexData<bool>& fix
         m.pos_ij[e] = pos;  // entry (slot i, slot j) lives in column j
       }
     }
-    outer[m.slot[v] + 1] = static_cast<int>(inner.size());
+    outer[m.slot[v] + 1] = count;
   }
-  m.A.resize(m.n, m.n);
-  m.A.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
-  std::copy(outer.begin(), outer.end(), m.A.outerIndexPtr());
-  std::copy(inner.begin(), inner.end(), m.A.innerIndexPtr());
-  std::fill(m.A.valuePtr(), m.A.valuePtr() + inner.size(), 1.0);
+  m.A.resizeNonZeros(count);  // shrinks the size only, no reallocation
+  std::fill(m.A.valuePtr(), m.A.valuePtr() + count, 1.0);
   m.method = options.method;
   if (m.method == SolveMethod::automatic)
     m.method = m.n > options.multigrid_threshold ? SolveMethod::multigrid : SolveMethod::direct;
@@ -315,9 +323,12 @@ ThrustNetwork solve_heights(const PowerDiagram& d, const EdgeData<double>& r,
   if (F.size() != d.triangulation.points.size())
     throw GeometryError(std::to_string(F.size()) + " loads given for " +
                         std::to_string(d.triangulation.points.size()) + " vertices");
-  HeightSolver solver(d.topology, fixed_flags(d), options);
-  solver.factorize(r);
-  const auto z = solver.solve(F, fixed_heights(d));
+  VertexData<double> z;
+  {
+    HeightSolver solver(d.topology, fixed_flags(d), options);
+    solver.factorize(r);
+    z = solver.solve(F, fixed_heights(d));
+  }  // solver freed before the network is assembled: its memory is reused (fewer page faults)
   return assemble(d, r, F, z);
 }
 
