@@ -22,6 +22,7 @@ struct Level {
   SpMat A;  // this level's operator (symmetric, column-major: column j == row j)
   SpMat R;  // restriction from the next finer level, P^T (n x n_finer); prolongation = R^T
   Vec inv_diag;
+  std::vector<int> diag;  // per column: position of the first entry with row >= column
   // work vectors of the V-cycle, allocated once (no allocation per cycle)
   mutable Vec r, b, x;
 };
@@ -199,6 +200,30 @@ SpMat galerkin(const SpMat& A, const SpMat& P, const SpMat& R) {
   return Ac;
 }
 
+// Pre-smoothing from x = 0 and its residual, one pass over A instead of two. Forward
+// Gauss-Seidel from zero reads only the lower triangle (x_j = 0 for j > i when row i is
+// updated); afterwards row i satisfies b_i - sum_{j<=i} a_ij x_j = 0 (what the sweep solved),
+// so r = b - A x is r_i = -sum_{j>i} a_ij x_j: the upper triangle.
+void presmooth_residual(const SpMat& A, const Vec& inv_diag, const std::vector<int>& diag,
+                        const Vec& b, Vec& x, Vec& r) {
+  const int n = static_cast<int>(A.rows());
+  const int* outer = A.outerIndexPtr();
+  const int* inner = A.innerIndexPtr();
+  const double* val = A.valuePtr();
+  for (int i = 0; i < n; ++i) {
+    double s = b(i);
+    for (int p = outer[i]; p < diag[i]; ++p)
+      s -= val[p] * x(inner[p]);
+    x(i) = s * inv_diag(i);
+  }
+  for (int i = 0; i < n; ++i) {
+    double s = 0;
+    for (int p = diag[i]; p < outer[i + 1]; ++p)
+      if (inner[p] != i) s -= val[p] * x(inner[p]);
+    r(i) = s;
+  }
+}
+
 }  // namespace
 
 struct AmgSolver::Impl {
@@ -219,10 +244,7 @@ struct AmgSolver::Impl {
     }
     const Level& L = levels[l];
     const Level& C = levels[l + 1];
-    x.setZero();
-    gauss_seidel(L.A, L.inv_diag, b, x, true);
-    L.r.noalias() = L.A * x;
-    L.r = b - L.r;
+    presmooth_residual(L.A, L.inv_diag, L.diag, b, x, L.r);  // x = GS(0), r = b - A x
     C.b.noalias() = C.R * L.r;
     vcycle(l + 1, C.b, C.x);
     x.noalias() += C.R.transpose() * C.x;  // P = R^T: a gather over the columns of R
@@ -281,6 +303,13 @@ void AmgSolver::Impl::setup() {
     }
   }
   for (auto& L : levels) {
+    const int n = static_cast<int>(L.A.rows());
+    L.diag.resize(n);
+    for (int j = 0; j < n; ++j) {  // rows are sorted within each column
+      const int* first = L.A.innerIndexPtr() + L.A.outerIndexPtr()[j];
+      const int* last = L.A.innerIndexPtr() + L.A.outerIndexPtr()[j + 1];
+      L.diag[j] = static_cast<int>(std::lower_bound(first, last, j) - L.A.innerIndexPtr());
+    }
     L.r.resize(L.A.rows());
     L.b.resize(L.A.rows());
     L.x.resize(L.A.rows());
