@@ -64,12 +64,14 @@ std::vector<int> aggregate(const SpMat& A, double theta, int& count) {
 
 // rho(D^-1 A) by a few power iterations (deterministic start vector).
 double spectral_radius(const SpMat& A, const Vec& inv_diag) {
-  Vec x = Vec::LinSpaced(A.rows(), 1.0, 2.0);
+  Vec x = Vec::LinSpaced(A.rows(), 1.0, 2.0), y(A.rows());
   double rho = 1.0;
   for (int k = 0; k < 8; ++k) {  // 8 steps: rho to a few %, enough for omega
-    Vec y = inv_diag.cwiseProduct(A * x);
+    y.noalias() = A * x;
+    y.array() *= inv_diag.array();
     rho = y.norm() / x.norm();
-    x = y / y.norm();
+    x.swap(y);
+    x /= x.norm();
   }
   return rho;
 }
@@ -99,44 +101,45 @@ SpMat restriction(const SpMat& A, const Vec& inv_diag, const std::vector<int>& a
   const int* outer = A.outerIndexPtr();
   const int* inner = A.innerIndexPtr();
   const double* val = A.valuePtr();
-  std::vector<int> r_outer(n + 1, 0), r_inner;
-  std::vector<double> r_val;
-  r_inner.reserve(static_cast<std::size_t>(A.nonZeros()));
-  r_val.reserve(static_cast<std::size_t>(A.nonZeros()));
+  // written straight into R's storage, sized for the bound nnz(A) + n (a row of P has at most
+  // one entry per entry of column i of A, plus its own aggregate) and trimmed at the end;
+  // pages past the final count are never touched
+  SpMat R(nc, n);
+  R.resizeNonZeros(A.nonZeros() + n);
+  int* r_outer = R.outerIndexPtr();
+  int* r_inner = R.innerIndexPtr();
+  double* r_val = R.valuePtr();
+  int count = 0;
+  r_outer[0] = 0;
   for (int i = 0; i < n; ++i) {
-    const std::size_t row_start = r_inner.size();
+    const int row_start = count;
     const double s = -omega * inv_diag(i);
     auto add = [&](int J, double v) {
-      for (std::size_t q = row_start; q < r_inner.size(); ++q)
+      for (int q = row_start; q < count; ++q)
         if (r_inner[q] == J) {
           r_val[q] += v;
           return;
         }
       // insertion keeps the row sorted by J (rows hold a handful of aggregates)
-      std::size_t q = r_inner.size();
-      r_inner.push_back(J);
-      r_val.push_back(v);
+      int q = count++;
       for (; q > row_start && r_inner[q - 1] > J; --q) {
-        std::swap(r_inner[q - 1], r_inner[q]);
-        std::swap(r_val[q - 1], r_val[q]);
+        r_inner[q] = r_inner[q - 1];
+        r_val[q] = r_val[q - 1];
       }
+      r_inner[q] = J;
+      r_val[q] = v;
     };
     add(agg[i], 1.0);
     for (int p = outer[i]; p < outer[i + 1]; ++p)
       add(agg[inner[p]], s * val[p]);
     // drop exact zeros (e.g. an isolated node's 1 - omega a_ii / a_ii when omega == 1)
-    std::size_t w = row_start;
-    for (std::size_t q = row_start; q < r_inner.size(); ++q)
+    int w = row_start;
+    for (int q = row_start; q < count; ++q)
       if (r_val[q] != 0.0) r_inner[w] = r_inner[q], r_val[w] = r_val[q], ++w;
-    r_inner.resize(w);
-    r_val.resize(w);
-    r_outer[i + 1] = static_cast<int>(w);
+    count = w;
+    r_outer[i + 1] = count;
   }
-  SpMat R(nc, n);
-  R.resizeNonZeros(static_cast<Eigen::Index>(r_inner.size()));
-  std::copy(r_outer.begin(), r_outer.end(), R.outerIndexPtr());
-  std::copy(r_inner.begin(), r_inner.end(), R.innerIndexPtr());
-  std::copy(r_val.begin(), r_val.end(), R.valuePtr());
+  R.resizeNonZeros(count);  // shrinks the size only, no reallocation
   return R;
 }
 
