@@ -337,6 +337,29 @@ TEST_CASE("self-weight: the fixed-point iteration converges to loads t rho A3(z)
 }
 
 TEST_CASE(
+    "self-weight: on the multigrid path (inexact heights, warm starts) the iteration converges "
+    "to the direct path's fixed point",
+    "[geometry][selfweight][multigrid]") {
+  const PointSet ps = jittered_square(60, 6);
+  const auto p = run(ps, stress_potential_weights(ps.points, Expression("x^2 + 5*y^2 + x*y")));
+  SelfWeightOptions o;  // default tolerance 1e-10 on the loads
+  o.thickness = 0.05;
+  o.density = 2.0;
+  o.solver.method = SolveMethod::direct;
+  const ThrustNetwork a = solve_self_weight(p.d, p.r, o);
+  o.solver.method = SolveMethod::multigrid;  // default height_tolerance
+  const ThrustNetwork b = solve_self_weight(p.d, p.r, o);
+  REQUIRE(b.iterations < o.max_iterations);
+  double zmax = 0, diff = 0;
+  for (int i = 0; i < ps.size(); ++i) {
+    zmax = std::max(zmax, std::abs(a.vertices[i].z()));
+    diff = std::max(diff, std::abs(a.vertices[i].z() - b.vertices[i].z()));
+  }
+  INFO("iterations direct " << a.iterations << " multigrid " << b.iterations);
+  REQUIRE(diff <= 1e-8 * zmax);
+}
+
+TEST_CASE(
     "segments: an unsupported circular hole has a single cyclic segment tuple and its "
     "vertices are in horizontal equilibrium",
     "[geometry][segments]") {
