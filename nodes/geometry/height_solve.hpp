@@ -40,15 +40,17 @@ struct ThrustNetwork {
 ///  direct:    SimplicialLDLT; the symbolic analysis (AMD + elimination tree) is kept while the
 ///             pattern is unchanged, factorize() is one numeric factorization, solve() two
 ///             triangular solves. Exact; pivots checked (tension -> error). Fill grows as
-///             n^1.5: 0.3 s at 1e5 free vertices, 16-18 s at 1e6 here.
+///             n^1.5: 0.36 s at 1e5 free vertices, 16-23 s at 1e6 here.
 ///  multigrid: smoothed-aggregation AMG preconditioned CG (multigrid.hpp) to a relative
 ///             residual of `tolerance`; factorize() = AMG setup, solve() warm-starts from
-///             the previous solution. 0.25 s at 1e5, ~4 s at 1e6 here.
+///             the previous solution. 0.22 s at 1e5, ~3 s at 1e6 here.
 ///  automatic: multigrid above `multigrid_threshold` free vertices, direct below.
 enum class SolveMethod { automatic, direct, multigrid };
 struct HeightSolverOptions {
   SolveMethod method = SolveMethod::automatic;
-  int multigrid_threshold = 150000;
+  /// measured crossover (solve_heights, jittered grid, this VM): direct 0.092 s vs multigrid
+  /// 0.087 s at 40k free vertices; 0.36 vs 0.22 s at 1e5; 0.014 vs 0.021 s at 1e4
+  int multigrid_threshold = 40000;
   /// multigrid stop: |b - A x| <= tolerance |b| ...
   double tolerance = 1e-10;
   /// ... or, whichever comes first, estimated max |z - z_exact| <= height_tolerance max |z|
