@@ -24,7 +24,7 @@ VertexData<bool> PointSet::boundary_flags() const {
   return b;
 }
 
-void validate_points(const std::vector<Point2>& p) {
+void validate_points(const std::vector<Point2>& p, bool check_duplicates) {
   const int n = static_cast<int>(p.size());
   if (n < 3)
     throw GeometryError("point set has " + std::to_string(n) +
@@ -37,21 +37,23 @@ void validate_points(const std::vector<Point2>& p) {
     scale = std::max({scale, std::abs(p[i].x()), std::abs(p[i].y())});
   }
   // duplicates: sort (x, y, index) records directly (no indirection through p)
-  struct Key {
-    double x, y;
-    int i;
-  };
-  std::vector<Key> keys(n);
-  for (int i = 0; i < n; ++i)
-    keys[i] = {p[i].x(), p[i].y(), i};
-  std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
-    return a.x < b.x || (a.x == b.x && (a.y < b.y || (a.y == b.y && a.i < b.i)));
-  });
-  for (int k = 1; k < n; ++k) {
-    if (keys[k].x == keys[k - 1].x && keys[k].y == keys[k - 1].y) {
-      const int a = std::min(keys[k].i, keys[k - 1].i), b = std::max(keys[k].i, keys[k - 1].i);
-      throw GeometryError("points " + std::to_string(a) + " and " + std::to_string(b) +
-                          " are duplicates at " + format_point(p[a]));
+  if (check_duplicates) {
+    struct Key {
+      double x, y;
+      int i;
+    };
+    std::vector<Key> keys(n);
+    for (int i = 0; i < n; ++i)
+      keys[i] = {p[i].x(), p[i].y(), i};
+    std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
+      return a.x < b.x || (a.x == b.x && (a.y < b.y || (a.y == b.y && a.i < b.i)));
+    });
+    for (int k = 1; k < n; ++k) {
+      if (keys[k].x == keys[k - 1].x && keys[k].y == keys[k - 1].y) {
+        const int a = std::min(keys[k].i, keys[k - 1].i), b = std::max(keys[k].i, keys[k - 1].i);
+        throw GeometryError("points " + std::to_string(a) + " and " + std::to_string(b) +
+                            " are duplicates at " + format_point(p[a]));
+      }
     }
   }
   // all collinear? line through p0 and the point farthest from it
@@ -77,8 +79,47 @@ static std::vector<Point2> loop_points(const PointSet& ps, const std::vector<int
   return q;
 }
 
-void validate_point_set(const PointSet& ps) {
-  validate_points(ps.points);
+void check_duplicates_among(const std::vector<Point2>& p, const std::vector<int>& candidates) {
+  if (candidates.empty()) return;
+  std::vector<std::pair<std::pair<double, double>, int>> c;
+  for (int v : candidates)
+    c.push_back({{p[v].x(), p[v].y()}, v});
+  std::sort(c.begin(), c.end());
+  // the group validate_points would report: smallest (x, y), its two smallest indices
+  bool found = false;
+  std::pair<double, double> key;
+  int a = -1, b = -1;
+  for (int i = 0; i < static_cast<int>(p.size()); ++i) {
+    const std::pair<double, double> k{p[i].x(), p[i].y()};
+    auto it = std::lower_bound(c.begin(), c.end(), std::make_pair(k, -1));
+    bool dup = false;
+    for (; it != c.end() && it->first == k; ++it)
+      dup = dup || it->second != i;
+    if (!dup) continue;
+    if (!found || k < key) {
+      found = true, key = k, a = i, b = -1;
+    } else if (k == key) {
+      if (i < a)
+        b = a, a = i;
+      else if (b < 0 || i < b)
+        b = i;
+    }
+  }
+  if (found && b < 0) {  // a's partner: the other index at the same position
+    for (int i = 0; i < static_cast<int>(p.size()); ++i)
+      if (i != a && p[i] == p[a]) {
+        b = i;
+        break;
+      }
+    if (b < a) std::swap(a, b);
+  }
+  if (found)
+    throw GeometryError("points " + std::to_string(a) + " and " + std::to_string(b) +
+                        " are duplicates at " + format_point(p[a]));
+}
+
+void validate_point_set(const PointSet& ps, bool check_duplicates) {
+  validate_points(ps.points, check_duplicates);
   const int n = ps.size();
   if (ps.supported.size() != ps.points.size())
     throw GeometryError("supported flags: " + std::to_string(ps.supported.size()) + " given for " +

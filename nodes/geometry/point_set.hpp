@@ -65,8 +65,13 @@ PointSet make_point_set(const std::vector<Point2>& points, std::vector<std::vect
 
 /// Checks coordinates (finite), count (>= 3), duplicates, collinearity, loop indices and the
 /// sizes of supported / support_z. Throws GeometryError naming the first offending index.
-void validate_point_set(const PointSet& ps);
+/// `check_duplicates = false` skips the O(n log n) duplicate search, for callers that detect
+/// duplicates otherwise (the CGAL path of regular_triangulation: among its hidden points).
+void validate_point_set(const PointSet& ps, bool check_duplicates = true);
 /// The point checks alone (finite, >= 3, no duplicates, not all collinear).
-void validate_points(const std::vector<Point2>& points);
+void validate_points(const std::vector<Point2>& points, bool check_duplicates = true);
+/// Throws the duplicate-points error of validate_points if some point of `candidates` has
+/// the position of another point (O(n log |candidates|); nothing to do when empty).
+void check_duplicates_among(const std::vector<Point2>& points, const std::vector<int>& candidates);
 
 }  // namespace vaultgraph::geometry

@@ -10,8 +10,8 @@
 namespace vaultgraph::geometry {
 namespace {
 
-Triangulation start(const PointSet& ps, const VertexData<double>& w) {
-  validate_point_set(ps);
+Triangulation start(const PointSet& ps, const VertexData<double>& w, bool check_duplicates = true) {
+  validate_point_set(ps, check_duplicates);
   validate_weights(w, ps.points.size());
   Triangulation t;
   t.points = ps.points;
@@ -70,9 +70,12 @@ void finish(Triangulation& t, const PointSet& ps, std::vector<std::vector<int>> 
 }  // namespace
 
 Triangulation regular_triangulation(const PointSet& ps, const VertexData<double>& w) {
-  Triangulation t = start(ps, w);
+  // convex: CGAL keeps one vertex of two points at the same position and hides the other, so
+  // duplicates are searched among the hidden points only (none, usually), after CGAL
+  Triangulation t = start(ps, w, /*check_duplicates=*/!ps.convex);
   if (ps.convex) {
     RegularFaces rf = cgal_regular_faces(ps.points, w);
+    check_duplicates_among(ps.points, rf.hidden);
     t.faces = std::move(rf.faces);
     t.hidden = std::move(rf.hidden);
     t.method = TriangulationMethod::cgal_regular;

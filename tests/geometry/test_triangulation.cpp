@@ -245,3 +245,22 @@ TEST_CASE("regular triangulation: the CGAL hull loop equals the boundary loop of
     REQUIRE(t.loops.front() == L);
   }
 }
+
+TEST_CASE("regular triangulation: duplicate points on the CGAL path are an error naming both",
+          "[geometry]") {
+  PointSet ps = jittered_square(6, 2);
+  REQUIRE(ps.convex);
+  std::vector<int> interior;
+  for (int i = 0; i < ps.size(); ++i)
+    if (!ps.supported[i]) interior.push_back(i);
+  REQUIRE(interior.size() >= 3);
+  const int a = interior[0], b = interior[2];
+  const std::string message =
+      "points " + std::to_string(a) + " and " + std::to_string(b) + " are duplicates";
+  ps.points[b] = ps.points[a];
+  for (double dw : {0.0, 1e-3, -1e-3}) {  // whichever of the two CGAL hides
+    auto w = constant_weights(ps.size(), 0.0);
+    w[b] = dw;
+    REQUIRE_THROWS_WITH(regular_triangulation(ps, w), Contains(message));
+  }
+}
