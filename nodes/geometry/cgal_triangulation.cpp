@@ -22,12 +22,18 @@ std::vector<Face> canonical_faces(std::vector<Face> faces) {
   // rotate each face to start at its smallest index, then order by (f0, f1, f2): a counting
   // sort by f0 (O(F), faces per bucket ~ 2) and a small sort inside each bucket
   int nv = 0;
+  bool negative = false;
   for (auto& f : faces) {
     while (f[0] > f[1] || f[0] > f[2])
       std::rotate(f.begin(), f.begin() + 1, f.end());
     nv = std::max(nv, f[0] + 1);
+    negative = negative || f[0] < 0;
   }
-  if (faces.empty() || nv <= 0) return faces;
+  if (negative) {  // not vertex indices: plain sort, same order
+    std::sort(faces.begin(), faces.end());
+    return faces;
+  }
+  if (faces.empty()) return faces;
   std::vector<int> start(static_cast<std::size_t>(nv) + 1, 0);
   for (const auto& f : faces)
     ++start[f[0] + 1];

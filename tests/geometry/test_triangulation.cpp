@@ -264,3 +264,21 @@ TEST_CASE("regular triangulation: duplicate points on the CGAL path are an error
     REQUIRE_THROWS_WITH(regular_triangulation(ps, w), Contains(message));
   }
 }
+
+TEST_CASE("canonical faces: rotated to the smallest index and sorted, as a plain sort gives",
+          "[geometry]") {
+  Uniform01 rng(5);
+  std::vector<Face> faces;
+  for (int k = 0; k < 500; ++k)
+    faces.push_back(
+        {static_cast<int>(rng(0, 60)), static_cast<int>(rng(0, 60)), static_cast<int>(rng(0, 60))});
+  faces.push_back({-1, 3, 2});  // not vertex indices: still ordered
+  std::vector<Face> expected = faces;
+  for (auto& f : expected)
+    std::rotate(f.begin(), std::min_element(f.begin(), f.end()), f.end());
+  std::sort(expected.begin(), expected.end());
+  REQUIRE(canonical_faces(faces) == expected);
+  faces.pop_back();
+  expected.erase(expected.begin());  // the face starting at -1
+  REQUIRE(canonical_faces(faces) == expected);
+}
