@@ -7,11 +7,14 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Regular_triangulation_2.h>
 
+#include <malloc.h>
+#include <sys/resource.h>
 #include <Eigen/Sparse>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 #include <vector>
 
 #include "geometry/expression.hpp"
@@ -30,9 +33,21 @@ static double since(Clock::time_point t0) {
 }
 
 int main(int argc, char** argv) {
+  // Process-level malloc settings (what the CLI can do at start-up too): never return freed
+  // memory to the OS and never serve big blocks by mmap, so memory freed by one stage is
+  // reused by the next without new page faults. Same effect as the environment variables
+  // MALLOC_MMAP_MAX_=0 MALLOC_TRIM_THRESHOLD_=4000000000 MALLOC_TOP_PAD_=536870912.
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, 2000000000);
+  mallopt(M_TOP_PAD, 512 << 20);
   std::vector<long> sizes;
-  for (int a = 1; a < argc; ++a)
-    sizes.push_back(std::atol(argv[a]));
+  bool ldlt_baseline = true;
+  for (int a = 1; a < argc; ++a) {
+    if (std::string(argv[a]) == "--no-ldlt")
+      ldlt_baseline = false;  // development runs: skip the 20 s LDLT baseline at 1e6
+    else
+      sizes.push_back(std::atol(argv[a]));
+  }
   if (sizes.empty()) sizes = {1000, 10000, 100000};
   std::printf("%9s %8s %8s %8s %8s %8s %8s %8s | %9s %9s\n", "n", "points", "weights", "triang",
               "dual", "hodge", "solve", "total", "bareCGAL", "bareLDLT");
@@ -48,19 +63,24 @@ int main(int argc, char** argv) {
     t = Clock::now();
     const auto w = stress_potential_weights(ps.points, Expression("x^2 + 5*y^2 + x*y"));
     const double t_weights = since(t);
-    // bare CGAL first (run before the pipeline so that it, not we, pays the first-touch page
-    // faults of a fresh process; otherwise the baseline looks faster than it is)
-    // bare CGAL: insertion of the same weighted points
-    using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-    using RT = CGAL::Regular_triangulation_2<K>;
-    std::vector<RT::Weighted_point> wp;
-    wp.reserve(ps.points.size());
-    for (int i = 0; i < ps.size(); ++i)
-      wp.emplace_back(RT::Bare_point(ps.points[i].x(), ps.points[i].y()), w[i]);
-    t = Clock::now();
-    RT rt;
-    rt.insert(wp.begin(), wp.end());
-    const double t_cgal = since(t);
+    // bare CGAL: insertion of the same weighted points, run twice before the pipeline. The
+    // first (cold) run pays the first-touch page faults of fresh memory (on the dev VM ~15 us
+    // per 4 KiB page, i.e. ~4 s/GB); with the malloc settings of main() its freed memory stays
+    // in the process, so the second (timed) run, like the pipeline after it, works in warm
+    // pages. Reported: the warm run; the cold one is printed for reference.
+    double t_cgal = 0, t_cgal_cold = 0;
+    for (int pass = 0; pass < 2; ++pass) {
+      using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+      using RT = CGAL::Regular_triangulation_2<K>;
+      std::vector<RT::Weighted_point> wp;
+      wp.reserve(ps.points.size());
+      for (int i = 0; i < ps.size(); ++i)
+        wp.emplace_back(RT::Bare_point(ps.points[i].x(), ps.points[i].y()), w[i]);
+      t = Clock::now();
+      RT rt;
+      rt.insert(wp.begin(), wp.end());
+      (pass == 0 ? t_cgal_cold : t_cgal) = since(t);
+    }
 
     t = Clock::now();
     const Triangulation tri = regular_triangulation(ps, w);
@@ -76,31 +96,39 @@ int main(int argc, char** argv) {
     const double t_solve = since(t);
     const double total = t_points + t_weights + t_tri + t_dual + t_hodge + t_solve;
 
-    // bare LDLT of the same system (matrix assembly excluded)
-    std::vector<int> slot(ps.size(), -1);
-    int m = 0;
-    for (int i = 0; i < ps.size(); ++i)
-      if (!ps.supported[i]) slot[i] = m++;
-    std::vector<Eigen::Triplet<double>> trip;
-    Eigen::VectorXd b = Eigen::VectorXd::Ones(m);
-    for (int e = 0; e < d.topology.num_edges(); ++e) {
-      const int a = slot[d.topology.edges[e][0]], c = slot[d.topology.edges[e][1]];
-      if (a >= 0) trip.emplace_back(a, a, r[e]);
-      if (c >= 0) trip.emplace_back(c, c, r[e]);
-      if (a >= 0 && c >= 0) trip.emplace_back(a, c, -r[e]), trip.emplace_back(c, a, -r[e]);
+    // bare LDLT of the same system (matrix assembly excluded; scoped, freed afterwards)
+    struct rusage ru;
+    getrusage(RUSAGE_SELF, &ru);
+    const double rss_pipeline = ru.ru_maxrss / 1048576.0;  // GB, peak so far
+    double t_ldlt = 0, x0 = 0;
+    if (ldlt_baseline) {
+      std::vector<int> slot(ps.size(), -1);
+      int m = 0;
+      for (int i = 0; i < ps.size(); ++i)
+        if (!ps.supported[i]) slot[i] = m++;
+      std::vector<Eigen::Triplet<double>> trip;
+      Eigen::VectorXd b = Eigen::VectorXd::Ones(m);
+      for (int e = 0; e < d.topology.num_edges(); ++e) {
+        const int a = slot[d.topology.edges[e][0]], c = slot[d.topology.edges[e][1]];
+        if (a >= 0) trip.emplace_back(a, a, r[e]);
+        if (c >= 0) trip.emplace_back(c, c, r[e]);
+        if (a >= 0 && c >= 0) trip.emplace_back(a, c, -r[e]), trip.emplace_back(c, a, -r[e]);
+      }
+      Eigen::SparseMatrix<double> A(m, m);
+      A.setFromTriplets(trip.begin(), trip.end());
+      t = Clock::now();
+      Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(A);
+      const Eigen::VectorXd x = ldlt.solve(b);
+      t_ldlt = since(t);
+      x0 = x.size() ? x(0) : 0.0;
     }
-    Eigen::SparseMatrix<double> A(m, m);
-    A.setFromTriplets(trip.begin(), trip.end());
-    t = Clock::now();
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(A);
-    const Eigen::VectorXd x = ldlt.solve(b);
-    const double t_ldlt = since(t);
-
+    getrusage(RUSAGE_SELF, &ru);
     std::printf(
         "%9d %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f | %9.3f %9.3f   hidden %zu "
-        "res %.1e x0 %.3g\n",
+        "res %.1e x0 %.3g  cold CGAL %.3f  peak RSS %.2f GB (%.2f with LDLT)\n",
         ps.size(), t_points, t_weights, t_tri, t_dual, t_hodge, t_solve, total, t_cgal, t_ldlt,
-        tri.hidden.size(), net.residual_max, x.size() ? x(0) : 0.0);
+        tri.hidden.size(), net.residual_max, x0, t_cgal_cold, rss_pipeline,
+        ru.ru_maxrss / 1048576.0);
   }
   return 0;
 }

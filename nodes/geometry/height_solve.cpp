@@ -16,7 +16,8 @@ struct HeightSolver::Impl {
   int n = 0;
   Eigen::SparseMatrix<double> A;
   // value positions inside A (CSC, lower triangle used by LDLT but we fill both halves)
-  std::vector<int> pos_ij, pos_ji, pos_ii, pos_jj;  // per edge, -1 when absent
+  std::vector<int> pos_ij, pos_ji;  // per edge, -1 when absent
+  std::vector<int> diag_pos;        // per vertex, -1 when fixed
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
   SolveMethod method = SolveMethod::direct;
   AmgSolver amg;
@@ -32,6 +33,7 @@ HeightSolver::HeightSolver(const MeshTopology& topo, const VertexData<bool>& fix
   {
     AmgSolver::Options ao;
     ao.tolerance = options.tolerance;
+    ao.height_tolerance = options.height_tolerance;
     m.amg = AmgSolver(ao);
   }
   m.nv = topo.num_vertices;
@@ -46,11 +48,21 @@ HeightSolver::HeightSolver(const MeshTopology& topo, const VertexData<bool>& fix
   const std::size_t ne = m.edges.size();
   m.pos_ij.assign(ne, -1);
   m.pos_ji.assign(ne, -1);
-  m.pos_ii.assign(ne, -1);
-  m.pos_jj.assign(ne, -1);
-  std::vector<int> outer(m.n + 1, 0), inner;
-  inner.reserve(m.n + 2 * ne);
-  std::vector<int> diag_pos(m.nv, -1);
+  // written straight into A's arrays (no temporary pattern copy): size them for the upper
+  // bound n + (free-free ring entries), trim to the count actually written
+  std::size_t bound = static_cast<std::size_t>(m.n);
+  for (int v = 0; v < m.nv; ++v)
+    if (m.slot[v] >= 0)
+      for (int u : topo.vertex_neighbors[v])
+        bound += m.slot[u] >= 0;
+  m.A.resize(m.n, m.n);
+  m.A.resizeNonZeros(static_cast<Eigen::Index>(bound));
+  int* outer = m.A.outerIndexPtr();
+  int* inner = m.A.innerIndexPtr();
+  outer[0] = 0;
+  int count = 0;
+  std::vector<int>& diag_pos = m.diag_pos;
+  diag_pos.assign(m.nv, -1);
   std::vector<std::pair<int, int>> col;  // (row, edge or -1 for the diagonal)
   for (int v = 0; v < m.nv; ++v) {
     if (m.slot[v] < 0) continue;
@@ -63,8 +75,8 @@ HeightSolver::HeightSolver(const MeshTopology& topo, const VertexData<bool>& fix
     std::sort(col.begin(), col.end());
     col.erase(std::unique(col.begin(), col.end()), col.end());
     for (const auto& [row, e] : col) {
-      const int pos = static_cast<int>(inner.size());
-      inner.push_back(row);
+      const int pos = count++;
+      inner[pos] = row;
       if (e < 0) {
         diag_pos[v] = pos;
       } else if (m.edges[e][0] == v) {
@@ -73,17 +85,10 @@ HeightSolver::HeightSolver(const MeshTopology& topo, const VertexData<bool>& fix
         m.pos_ij[e] = pos;  // entry (slot i, slot j) lives in column j
       }
     }
-    outer[m.slot[v] + 1] = static_cast<int>(inner.size());
+    outer[m.slot[v] + 1] = count;
   }
-  for (std::size_t e = 0; e < ne; ++e) {
-    m.pos_ii[e] = diag_pos[m.edges[e][0]];
-    m.pos_jj[e] = diag_pos[m.edges[e][1]];
-  }
-  m.A.resize(m.n, m.n);
-  m.A.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
-  std::copy(outer.begin(), outer.end(), m.A.outerIndexPtr());
-  std::copy(inner.begin(), inner.end(), m.A.innerIndexPtr());
-  std::fill(m.A.valuePtr(), m.A.valuePtr() + inner.size(), 1.0);
+  m.A.resizeNonZeros(count);  // shrinks the size only, no reallocation
+  std::fill(m.A.valuePtr(), m.A.valuePtr() + count, 1.0);
   m.method = options.method;
   if (m.method == SolveMethod::automatic)
     m.method = m.n > options.multigrid_threshold ? SolveMethod::multigrid : SolveMethod::direct;
@@ -144,23 +149,27 @@ void HeightSolver::factorize(const EdgeData<double>& r) {
                             " has no path to a support (through edges with non-zero force "
                             "density); its height is undetermined");
   }
+  if (m.A.nonZeros() == 0 && m.n > 0) {  // multigrid path: the matrix lives in the AMG
+    Eigen::SparseMatrix<double> A = m.amg.release_matrix();
+    m.A.swap(A);
+  }
   double* val = m.A.valuePtr();
   std::fill(val, val + m.A.nonZeros(), 0.0);
   for (std::size_t e = 0; e < r.size(); ++e) {
     // row i: + r (z_i - z_j)
-    if (m.pos_ii[e] >= 0) val[m.pos_ii[e]] += r[e];
-    if (m.pos_jj[e] >= 0) val[m.pos_jj[e]] += r[e];
+    const int pi = m.diag_pos[m.edges[e][0]], pj = m.diag_pos[m.edges[e][1]];
+    if (pi >= 0) val[pi] += r[e];
+    if (pj >= 0) val[pj] += r[e];
     if (m.pos_ij[e] >= 0) val[m.pos_ij[e]] -= r[e], val[m.pos_ji[e]] -= r[e];
   }
   m.r = r;
   if (m.n == 0) return;
   if (m.method == SolveMethod::multigrid) {
-    for (int k = 0; k < m.n; ++k)
-      if (!(m.A.coeff(k, k) > 0))
-        throw GeometryError(
-            "height system is not positive definite (a free vertex has "
-            "non-positive total force density)");
-    m.amg.compute(m.A);
+    for (int v = 0; v < m.nv; ++v)
+      if (m.diag_pos[v] >= 0 && !(val[m.diag_pos[v]] > 0))
+        throw GeometryError("height system is not positive definite (free vertex " +
+                            std::to_string(v) + " has non-positive total force density)");
+    m.amg.compute(std::move(m.A));  // swapped in, m.A left empty (no second copy)
     return;
   }
   m.ldlt.factorize(m.A);
@@ -314,9 +323,12 @@ ThrustNetwork solve_heights(const PowerDiagram& d, const EdgeData<double>& r,
   if (F.size() != d.triangulation.points.size())
     throw GeometryError(std::to_string(F.size()) + " loads given for " +
                         std::to_string(d.triangulation.points.size()) + " vertices");
-  HeightSolver solver(d.topology, fixed_flags(d), options);
-  solver.factorize(r);
-  const auto z = solver.solve(F, fixed_heights(d));
+  VertexData<double> z;
+  {
+    HeightSolver solver(d.topology, fixed_flags(d), options);
+    solver.factorize(r);
+    z = solver.solve(F, fixed_heights(d));
+  }  // solver freed before the network is assembled: its memory is reused (fewer page faults)
   return assemble(d, r, F, z);
 }
 

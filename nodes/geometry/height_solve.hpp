@@ -40,18 +40,27 @@ struct ThrustNetwork {
 ///  direct:    SimplicialLDLT; the symbolic analysis (AMD + elimination tree) is kept while the
 ///             pattern is unchanged, factorize() is one numeric factorization, solve() two
 ///             triangular solves. Exact; pivots checked (tension -> error). Fill grows as
-///             n^1.5: 0.3 s at 1e5 free vertices, 16-18 s at 1e6 here.
+///             n^1.5: 0.36 s at 1e5 free vertices, 16-23 s at 1e6 here.
 ///  multigrid: smoothed-aggregation AMG preconditioned CG (multigrid.hpp) to a relative
 ///             residual of `tolerance`; factorize() = AMG setup, solve() warm-starts from
-///             the previous solution. 0.25 s at 1e5, ~4 s at 1e6 here.
+///             the previous solution. 0.22 s at 1e5, ~3 s at 1e6 here.
 ///  automatic: multigrid above `multigrid_threshold` free vertices, direct below.
 enum class SolveMethod { automatic, direct, multigrid };
 struct HeightSolverOptions {
   SolveMethod method = SolveMethod::automatic;
-  int multigrid_threshold = 150000;
-  /// multigrid stop: |b - A x| <= tolerance |b|. The O(h^2) discretisation error of the heights
-  /// (Fig. 8) is >= 1e-7 relative at 1e6 points, so 1e-10 leaves a wide margin.
+  /// measured crossover (solve_heights, jittered grid, this VM): direct 0.092 s vs multigrid
+  /// 0.087 s at 40k free vertices; 0.36 vs 0.22 s at 1e5; 0.014 vs 0.021 s at 1e4
+  int multigrid_threshold = 40000;
+  /// multigrid stop: |b - A x| <= tolerance |b| ...
   double tolerance = 1e-10;
+  /// ... or, whichever comes first, estimated max |z - z_exact| <= height_tolerance max |z|
+  /// (0: residual test only). Why 1e-9: the heights of the network approximate the surface
+  /// with an O(h^2) discretisation error, max |z - s| ~ 0.06 h^2 on [-1,1]^2 in the Fig. 8
+  /// test, i.e. ~0.2 h^2 relative; at 1e6 points on the unit square (h = 1e-3) that is
+  /// ~2e-7, so an algebraic error of 1e-9 is <= 0.5 % of it (and less at fewer points).
+  /// Measured at 1e6: 1e-9 is reached after ~17 iterations (relative residual ~1e-6); the
+  /// residual test alone needs 25 for 1e-10. Tests check the estimate against LDLT.
+  double height_tolerance = 1e-9;
 };
 
 /// Solver object for repeated solves on one connectivity (see SolveMethod for what is kept).

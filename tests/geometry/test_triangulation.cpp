@@ -229,3 +229,56 @@ TEST_CASE("triangulation: explicit loops that cross are an error naming the edge
   REQUIRE_THROWS_WITH(regular_triangulation(ps, constant_weights(p.size(), 0.0)),
                       Contains("boundary loop") && Contains("crosses"));
 }
+
+TEST_CASE("regular triangulation: the CGAL hull loop equals the boundary loop of the faces",
+          "[geometry]") {
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    const PointSet ps = jittered_square(23, seed);
+    const auto w = random_weights(ps.size(), 0.0, 1e-4, seed);
+    const Triangulation t = regular_triangulation(ps, w);
+    REQUIRE(t.method == TriangulationMethod::cgal_regular);
+    auto loops = boundary_loops(static_cast<int>(t.points.size()), t.faces);
+    REQUIRE(loops.size() == 1);
+    auto& L = loops.front();
+    std::rotate(L.begin(), std::min_element(L.begin(), L.end()), L.end());
+    REQUIRE(t.loops.size() == 1);
+    REQUIRE(t.loops.front() == L);
+  }
+}
+
+TEST_CASE("regular triangulation: duplicate points on the CGAL path are an error naming both",
+          "[geometry]") {
+  PointSet ps = jittered_square(6, 2);
+  REQUIRE(ps.convex);
+  std::vector<int> interior;
+  for (int i = 0; i < ps.size(); ++i)
+    if (!ps.supported[i]) interior.push_back(i);
+  REQUIRE(interior.size() >= 3);
+  const int a = interior[0], b = interior[2];
+  const std::string message =
+      "points " + std::to_string(a) + " and " + std::to_string(b) + " are duplicates";
+  ps.points[b] = ps.points[a];
+  for (double dw : {0.0, 1e-3, -1e-3}) {  // whichever of the two CGAL hides
+    auto w = constant_weights(ps.size(), 0.0);
+    w[b] = dw;
+    REQUIRE_THROWS_WITH(regular_triangulation(ps, w), Contains(message));
+  }
+}
+
+TEST_CASE("canonical faces: rotated to the smallest index and sorted, as a plain sort gives",
+          "[geometry]") {
+  Uniform01 rng(5);
+  std::vector<Face> faces;
+  for (int k = 0; k < 500; ++k)
+    faces.push_back(
+        {static_cast<int>(rng(0, 60)), static_cast<int>(rng(0, 60)), static_cast<int>(rng(0, 60))});
+  faces.push_back({-1, 3, 2});  // not vertex indices: still ordered
+  std::vector<Face> expected = faces;
+  for (auto& f : expected)
+    std::rotate(f.begin(), std::min_element(f.begin(), f.end()), f.end());
+  std::sort(expected.begin(), expected.end());
+  REQUIRE(canonical_faces(faces) == expected);
+  faces.pop_back();
+  expected.erase(expected.begin());  // the face starting at -1
+  REQUIRE(canonical_faces(faces) == expected);
+}
