@@ -8,6 +8,7 @@
 #include "geometry/network_metrics.hpp"
 #include "geometry/polygon_network.hpp"
 #include "node_params.hpp"
+#include "processing_params.hpp"
 #include "values.hpp"
 
 namespace vaultgraph::nodes {
@@ -17,46 +18,32 @@ using nlohmann::json;
 
 namespace {
 
-const char* kLoadsHelp =
-    "must be a number (every free vertex), a list (one per vertex), {\"per_power_cell_area\": c}, "
-    "{\"pressure\": f or \"f(x,y)\", \"area\": \"primal\"} or {\"self_weight\": {\"thickness\": t, "
-    "\"density\": rho}}";
-
+/// The fixed load forms (checkFixedLoads) or self-weight.
 std::string checkLoads(const json& v) {
-  if (v.is_number()) return v.get<double>() >= 0 ? "" : "must be >= 0 (loads point down)";
-  if (v.is_array()) return checkNumberListOrExpression(v);
-  if (!v.is_object() || v.size() < 1) return kLoadsHelp;
-  if (v.contains("per_power_cell_area"))
-    return v.size() == 1 && v["per_power_cell_area"].is_number() ? "" : kLoadsHelp;
-  if (v.contains("pressure")) {
-    for (auto it = v.begin(); it != v.end(); ++it)
-      if (it.key() != "pressure" && it.key() != "area") return "unknown key '" + it.key() + "'";
-    if (v.contains("area") && v["area"] != "primal") return "area must be \"primal\"";
-    const json& f = v["pressure"];
-    return f.is_number() || f.is_string() ? "" : "pressure must be a number or an expression";
+  if (!v.is_object() || !v.contains("self_weight")) {
+    const std::string e = checkFixedLoads(v);
+    if (e.empty() || !v.is_object()) return e;
+    return e +
+           ", or {\"self_weight\": {\"thickness\": t, \"density\": rho}, \"tributary\": "
+           "\"one_ring\" | \"compas\"}";
   }
-  if (v.contains("self_weight")) {
-    const json& s = v["self_weight"];
-    if (!s.is_object()) return kLoadsHelp;
-    for (auto it = v.begin(); it != v.end(); ++it)
-      if (it.key() != "self_weight" && it.key() != "tributary")
-        return "unknown key '" + it.key() + "'";
-    if (v.contains("tributary") && v["tributary"] != "one_ring" && v["tributary"] != "compas")
-      return "tributary must be \"one_ring\" (3D one-ring area / 3) or \"compas\" (RhinoVAULT)";
-    for (auto it = s.begin(); it != s.end(); ++it)
-      if (it.key() != "thickness" && it.key() != "density")
-        return "self_weight takes only thickness and density, found '" + it.key() + "'";
-    if (!s.contains("density") || !s["density"].is_number() || s["density"].get<double>() <= 0)
-      return "self_weight needs a positive number density";
-    if (s.contains("thickness") &&
-        (!s["thickness"].is_number() || s["thickness"].get<double>() <= 0))
-      return "self_weight needs a positive number thickness";
-    return "";
-  }
-  return kLoadsHelp;
+  const json& s = v["self_weight"];
+  if (!s.is_object()) return "self_weight must be {\"thickness\": t, \"density\": rho}";
+  for (auto it = v.begin(); it != v.end(); ++it)
+    if (it.key() != "self_weight" && it.key() != "tributary")
+      return "unknown key '" + it.key() + "'";
+  if (v.contains("tributary") && v["tributary"] != "one_ring" && v["tributary"] != "compas")
+    return "tributary must be \"one_ring\" (3D one-ring area / 3) or \"compas\" (RhinoVAULT)";
+  for (auto it = s.begin(); it != s.end(); ++it)
+    if (it.key() != "thickness" && it.key() != "density")
+      return "self_weight takes only thickness and density, found '" + it.key() + "'";
+  if (!s.contains("density") || !s["density"].is_number() || s["density"].get<double>() <= 0)
+    return "self_weight needs a positive number density";
+  if (s.contains("thickness") && (!s["thickness"].is_number() || s["thickness"].get<double>() <= 0))
+    return "self_weight needs a positive number thickness";
+  return "";
 }
 
-/// Loads on an imported polygonal network: a number, a list, or compas self-weight.
 /// The compas self-weight options from `loads` (thickness from the network when omitted).
 g::PolygonSelfWeight compasSelfWeight(const ComputeContext& ctx, const json& loads) {
   const json& sw = loads["self_weight"];
@@ -138,16 +125,7 @@ void compute(ComputeContext& ctx) {
     value->network = solveSelfWeight(ctx, *densities);
   } else {
     const g::PowerDiagram& d = densities->dual->diagram;
-    const g::Triangulation& t = d.triangulation;
-    g::VertexData<double> F;
-    if (loads.is_number())
-      F = uniformLoads(t.supported, loads.get<double>());
-    else if (loads.is_array())
-      F = perVertexField(loads, t.points, "loads");
-    else if (loads.contains("per_power_cell_area"))
-      F = g::loads_per_cell_area(d, loads["per_power_cell_area"].get<double>());
-    else
-      F = g::loads_pressure(d, perVertexField(loads["pressure"], t.points, "loads pressure"));
+    const g::VertexData<double> F = fixedLoads(loads, d, "loads");
     value->network = g::solve_heights(d, densities->densities, F);
   }
   ctx.setOutput("network", value);
@@ -165,7 +143,8 @@ NodeType heightSolveNode() {
       "down, so positive loads give a vault standing above its supports). Supports stay at "
       "their `support_z`. `loads`: a number (every free vertex), a list (one per vertex), "
       "`{\"per_power_cell_area\": c}` (F_i = c·A_i), `{\"pressure\": f, \"area\": \"primal\"}` "
-      "(F_i = f(p_i)·one-ring area/3, f a number or expression in x, y) or `{\"self_weight\": "
+      "(F_i = f(p_i)·one-ring area/3, f a number or expression in x, y), an expression in x, y "
+      "(F_i = f(p_i)) or `{\"self_weight\": "
       "{\"thickness\": t, \"density\": ρ}}` (t·ρ·tributary 3D area, iterated to a fixed point "
       "with the symbolic factorization kept; `max_iterations`, `tolerance`). With "
       "`\"tributary\": \"compas\"` the tributary areas are RhinoVAULT's (for each vertex u, a "
