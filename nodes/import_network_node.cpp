@@ -1,7 +1,9 @@
 // ImportNetwork: a thrust network someone already has — a RhinoVAULT session or COMPAS mesh
 // JSON (its thrust or form diagram with per-edge force densities q), or an OBJ/PLY/OFF mesh —
 // as a network and as force densities ready for HeightSolve's one input.
+#include <algorithm>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -63,6 +65,19 @@ void compute(ComputeContext& ctx) {
     *network = networkFromMesh(g::read_mesh(path), ctx.number("q"), ctx.number("thickness"));
     source = "mesh";
   }
+  if (ctx.string("supports") == "boundary") {  // every boundary vertex of the loaded faces
+    std::map<g::Edge, int> count;
+    for (std::size_t f = 0; f < network->faces.size(); ++f) {
+      if (!network->face_loaded[f]) continue;
+      const std::vector<int>& face = network->faces[f];
+      for (std::size_t k = 0; k < face.size(); ++k) {
+        const int u = face[k], v = face[(k + 1) % face.size()];
+        ++count[g::Edge{std::min(u, v), std::max(u, v)}];
+      }
+    }
+    for (const auto& [e, c] : count)
+      if (c == 1) network->supported[e[0]] = network->supported[e[1]] = true;
+  }
   auto densities = std::make_shared<ForceDensitiesValue>();
   densities->network = network;
   densities->densities = network->q;
@@ -106,7 +121,12 @@ NodeType importNetworkNode() {
   density.min = 0;
   ParamSpec bins = makeParam("bins", ParamKind::Integer, 20, "histogram bins of the q summary");
   bins.min = 1;
-  t.params = {file, diagram, q, thickness, density, bins};
+  ParamSpec supports =
+      makeParam("supports", ParamKind::Enum, "as_stored",
+                "as_stored, or boundary: also support every boundary vertex of the "
+                "loaded faces at its stored z");
+  supports.choices = {"as_stored", "boundary"};
+  t.params = {file, diagram, q, thickness, density, bins, supports};
   using N = NetworkValue;
   t.metrics = {makeMetric<N>("residual_max", "network", "max residual of the stored heights",
                              [](const N& v) { return v.network.residual_max; }),

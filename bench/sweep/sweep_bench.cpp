@@ -3,7 +3,7 @@
 //
 //   sweep_bench [ROWS=1000] [N=32]      (graphs/dome.json at N x N points, ~N^2 vertices)
 //
-//   upstream     vary pts.seed: every row runs the whole pipeline
+//   upstream     vary pts.seed: every row runs the whole pipeline (after one warm-up pass)
 //   downstream   vary hs.loads: PointSet .. ForceDensity run once, HeightSolve per row
 // each with 1 and 2 jobs; rows/s and the evaluation counts of pts and hs.
 #include <chrono>
@@ -27,7 +27,11 @@ int main(int argc, char** argv) {
   std::printf("%-11s %5s %10s %10s %8s %8s\n", "sweep", "jobs", "seconds", "rows/s", "pts", "hs");
   for (const char* kind : {"upstream", "downstream"}) {
     double base = 0;
-    for (int jobs : {1, 2}) {
+    // The first pass is a warm-up: it pays the process's first-touch page faults (costly on
+    // this VM), which would otherwise be charged to whichever job count runs first.
+    for (int jobs : {0, 1, 2}) {
+      const bool warmUp = jobs == 0;
+      if (warmUp) jobs = 1;
       SweepSpec s;
       const std::string spec_ = "1:" + std::to_string(rows) + ":" + std::to_string(rows);
       s.axes = {std::string(kind) == "upstream"
@@ -42,6 +46,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "%zu rows failed\n", st.failed);
         return 1;
       }
+      if (warmUp) continue;
       if (jobs == 1) base = st.seconds;
       std::printf("%-11s %5d %10.3f %10.1f %8zu %8zu%s\n", kind, jobs, st.seconds,
                   double(rows) / st.seconds, st.graph.nodes.at("pts").evaluations,

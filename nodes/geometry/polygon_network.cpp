@@ -106,7 +106,10 @@ ThrustNetwork assemble(const PolygonNetwork& net, const EdgeData<double>& q,
   out.vertices.resize(n);
   for (std::size_t i = 0; i < n; ++i)
     out.vertices[i] = Point3(net.vertices[i].x(), net.vertices[i].y(), z[i]);
-  out.faces = fan_triangulate(net.faces);
+  std::vector<std::vector<int>> loaded;  // unloaded faces are openings: not part of the surface
+  for (std::size_t f = 0; f < net.faces.size(); ++f)
+    if (net.face_loaded[f]) loaded.push_back(net.faces[f]);
+  out.faces = fan_triangulate(loaded);
   out.edges = net.edges;
   out.force_densities = q;
   out.loads = F;

@@ -46,8 +46,8 @@ struct PolygonSelfWeight {
 };
 
 /// Heights for fixed loads F (#V, downward) with force densities q (#E); supports at their
-/// stored z. Faces of the result are the polygons fanned into triangles (the added diagonals
-/// carry no force and are not edges).
+/// stored z. Faces of the result are the loaded polygons fanned into triangles (the added
+/// diagonals carry no force and are not edges; unloaded faces are openings).
 ThrustNetwork solve_polygon_network(const PolygonNetwork& net, const EdgeData<double>& q,
                                     const VertexData<double>& F);
 

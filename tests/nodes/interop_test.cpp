@@ -136,3 +136,26 @@ TEST_CASE("HeightSolve: compas tributary self-weight on a triangulation is a fix
   CHECK(d > 0);
   CHECK(d < 0.1);
 }
+
+TEST_CASE("FitWeights on RhinoVAULT sessions: power-diagram weights reproduce their equilibrium",
+          "[nodes][interop]") {
+  struct Case {
+    const char* file;
+    double reduction;  // required residual_after / residual_before
+  };
+  // measured: barrel 1.17 -> 2.6e-5, holes 0.65 -> 1.1e-3 (max vertical residual)
+  for (const Case& c : {Case{"examples_barrel_6.json", 1e-3}, Case{"examples_holes_5.json", 1e-2}}) {
+    INFO(c.file);
+    Graph g = loadString(R"({"vaultgraph": 1, "nodes": {
+      "rv": {"type": "ImportNetwork", "params": {"file": ")" + kRoot + "/tests/data/rhinovault/" +
+                         c.file + R"(", "supports": "boundary"}},
+      "fit": {"type": "FitWeights", "inputs": {"mesh": "rv.network"}}},
+      "outputs": {"report": "fit.report"}})");
+    json r = g.evaluate("report")->toJson();
+    const double before = r["residual_before"]["max"], after = r["residual_after"]["max"];
+    INFO("before " << before << " after " << after);
+    CHECK(before > 0.1);
+    CHECK(after < c.reduction * before);
+    CHECK(r["min_star"].get<double>() > -1e-9);  // locally regular: *1 >= 0
+  }
+}
