@@ -1,7 +1,7 @@
 // Sweep throughput (issue 5 targets: speed-up >= 1.8x from 1 to 2 jobs; a sweep that varies
 // only a downstream param computes the upstream nodes once).
 //
-//   sweep_bench [ROWS=1000] [N=32]      (graphs/dome.json at N x N points, ~N^2 vertices)
+//   sweep_bench [ROWS=1000] [N=32] [CACHE_MIB=256]   (graphs/dome.json at N x N points)
 //
 //   upstream     vary pts.seed: every row runs the whole pipeline (after one warm-up pass)
 //   downstream   vary hs.loads: PointSet .. ForceDensity run once, HeightSolve per row
@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
       s.metrics = {parseMetric("rise=hs.network:rise")};
       SweepOptions o;
       o.jobs = jobs;
-      o.cache = std::make_shared<Cache>(std::size_t(256) << 20);
+      o.cache = std::make_shared<Cache>(std::size_t(argc > 3 ? std::atoi(argv[3]) : 256) << 20);
       SweepStats st = runSweep(spec, builtinRegistry(), s, sweepRows(s), o);
       if (st.failed) {
         std::fprintf(stderr, "%zu rows failed\n", st.failed);
