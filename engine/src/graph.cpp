@@ -26,7 +26,12 @@ struct RuntimeNode {
   bool failed = false;
   bool cancelled = false;           ///< failed because the evaluation was cancelled
   std::vector<Diagnostic> failure;  ///< why, when failed (root cause first)
-  NodeStats* stats = nullptr;       ///< this node's entry in Graph::Impl::stats
+  bool transient = false;  ///< results kept in `memo` (latest only), not in the shared cache
+  bool hasMemo = false;
+  NodeKey memoKey = 0;
+  std::vector<ValuePtr> memo;
+  std::vector<Hash64> memoHashes;
+  NodeStats* stats = nullptr;  ///< this node's entry in Graph::Impl::stats
 };
 
 Hash64 hashText(const std::string& s) {
@@ -60,7 +65,8 @@ struct Graph::Impl {
   const Registry* registry = nullptr;
   GraphSpec spec;
   std::shared_ptr<Cache> cache;
-  std::vector<RuntimeNode> nodes;  ///< same order as spec.nodes: topological
+  std::set<std::string> transient;  ///< GraphOptions::transient
+  std::vector<RuntimeNode> nodes;   ///< same order as spec.nodes: topological
   std::unordered_map<std::string, int> index;
   std::map<std::string, NodeStats> stats;
   ProgressHandler progress;
@@ -93,6 +99,7 @@ struct Graph::Impl {
       const NodeSpec& ns = spec.nodes[i];
       RuntimeNode& rn = nodes[i];
       rn.spec = &ns;
+      rn.transient = transient.count(ns.id) != 0;
       rn.typeHash = hashText(ns.type->name + '\0' + std::to_string(ns.type->version));
       rn.paramsHash = paramsHash(ns);
       for (const PortSpec& in : ns.type->inputs) {
@@ -205,6 +212,12 @@ struct Graph::Impl {
       return;
     }
     n.key = computeKey(n);
+    if (n.transient && n.hasMemo && n.memoKey == n.key) {
+      n.outHashes = n.memoHashes;
+      pinned[i] = n.memo;
+      ++n.stats->cacheHits;
+      return;
+    }
     if (auto entry = cache->find(n.key)) {
       n.outHashes = entry->outputHashes;
       pinned[i] = std::move(entry->outputs);
@@ -219,6 +232,11 @@ struct Graph::Impl {
   const std::vector<ValuePtr>& materialize(int i) {
     auto p = pinned.find(i);
     if (p != pinned.end()) return p->second;
+    RuntimeNode& n = nodes[i];
+    if (n.transient && n.hasMemo && n.memoKey == n.key) {
+      ++n.stats->cacheHits;
+      return pinned[i] = n.memo;
+    }
     if (auto entry = cache->find(nodes[i].key)) {
       ++nodes[i].stats->cacheHits;
       return pinned[i] = std::move(entry->outputs);
@@ -284,7 +302,15 @@ struct Graph::Impl {
     }
     n.outHashes = entry.outputHashes;
     pinned[i] = entry.outputs;
-    cache->insert(n.key, std::move(entry));
+    if (n.transient) {
+      n.memo = entry.outputs;
+      n.memoHashes = entry.outputHashes;
+      n.memoKey = n.key;
+      n.hasMemo = true;
+      cache->abandon(n.key);  // release the claim: nothing goes into the shared cache
+    } else {
+      cache->insert(n.key, std::move(entry));
+    }
   }
 
   std::pair<int, int> locateOutput(std::string_view name) const {
@@ -379,6 +405,7 @@ Graph::Graph(GraphSpec spec, const Registry& registry, GraphOptions options)
     : impl_(std::make_unique<Impl>()) {
   impl_->registry = &registry;
   impl_->cache = options.cache ? options.cache : std::make_shared<Cache>();
+  impl_->transient = std::move(options.transient);
   impl_->build(std::move(spec));
 }
 

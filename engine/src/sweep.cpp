@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <mutex>
 #include <optional>
 #include <random>
@@ -427,7 +428,23 @@ SweepStats runSweep(const GraphSpec& graph, const Registry& registry, const Swee
     axisParams.push_back(
         graph.findNode(a.param.substr(0, dot))->type->findParam(a.param.substr(dot + 1)));
   }
-  GraphOptions graphOptions{options.cache ? options.cache : std::make_shared<Cache>()};
+  GraphOptions graphOptions{options.cache ? options.cache : std::make_shared<Cache>(), {}};
+  {
+    // A node's key repeats across rows unless it depends on every varied param (cartesian
+    // product), or on any of them (zip, samples: all params change together). Nodes whose
+    // key never repeats are kept out of the shared cache (GraphOptions::transient).
+    std::map<std::string, std::set<std::size_t>> depends;  // node -> axes it depends on
+    for (std::size_t k = 0; k < spec.axes.size(); ++k)
+      depends[spec.axes[k].param.substr(0, spec.axes[k].param.find('.'))].insert(k);
+    for (const NodeSpec& n : graph.nodes)  // topological order: inputs first
+      for (const auto& [port, ref] : n.inputs)
+        for (std::size_t k : depends[ref.node])
+          depends[n.id].insert(k);
+    const bool together = spec.zip || spec.samples > 0;
+    for (const auto& [id, axes] : depends)
+      if (!axes.empty() && (together || axes.size() == spec.axes.size()))
+        graphOptions.transient.insert(id);
+  }
 
   std::mutex mutex;
   std::vector<std::optional<SweepResult>> done(rows.size());

@@ -27,6 +27,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -57,7 +58,15 @@ struct OutputResult {
 };
 
 struct GraphOptions {
+  GraphOptions() = default;
+  GraphOptions(std::shared_ptr<Cache> c, std::set<std::string> t = {})  // NOLINT: implicit ok
+      : cache(std::move(c)), transient(std::move(t)) {}
   std::shared_ptr<Cache> cache;  ///< shared cache; a private 1 GiB one when null
+  /// Nodes whose results are kept only in this graph (its latest result per node) instead of
+  /// the shared cache. Sweeps use it for the nodes below the varied params: their keys differ
+  /// from row to row, so caching them would only fill the cache with values never asked for
+  /// again (and make every row write fresh memory).
+  std::set<std::string> transient;
 };
 
 class Graph {
