@@ -153,3 +153,23 @@ TEST_CASE("sweep: a failing row is reported in its row; the others run", "[engin
   CHECK(st.failed == 1);
   CHECK(shardRows(sweepRows(s), 1, 2).size() == 1);
 }
+
+TEST_CASE("sweep: values unique to one row stay out of the shared cache", "[engine][sweep]") {
+  GraphSpec g = parseGraph(kGraph, "g.json", testRegistry());
+  SweepSpec s;
+  s.axes = {parseAxis("c.offset", "0:9:40", false)};
+  s.metrics = {parseMetric("frac=s.frac_part")};
+  SweepOptions o;
+  o.jobs = 2;
+  o.cache = std::make_shared<Cache>();
+  runSweep(g, testRegistry(), s, sweepRows(s), o);
+  // a and b (upstream of c.offset) are shared; c and s change key every row: not cached
+  CHECK(o.cache->stats().entries == 2);
+  // two axes in a product: nodes depending on one axis only repeat, and stay cached
+  s.axes = {parseAxis("a.value", "[1, 2]", false), parseAxis("c.offset", "[0, 1, 2]", false)};
+  o.cache = std::make_shared<Cache>();
+  SweepStats st = runSweep(g, testRegistry(), s, sweepRows(s), o);
+  CHECK(st.graph.nodes.at("a").evaluations == 2);
+  CHECK(st.graph.nodes.at("b").evaluations == 2);
+  CHECK(o.cache->stats().entries == 4);  // a and b for both values of a.value
+}
