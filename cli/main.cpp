@@ -1,6 +1,7 @@
 // The vaultgraph command line: run, validate, nodes, session. Argument parsing with CLI11;
 // the work is in one file per subcommand (commands.hpp).
 #include <CLI/CLI.hpp>
+#include <cstdlib>
 #include <iostream>
 
 #include "commands.hpp"
@@ -9,6 +10,9 @@
 using namespace vaultgraph::cli;
 
 int main(int argc, char** argv) {
+  // The CLI owns its process: keep freed memory and use huge pages (engine/process_memory.hpp;
+  // at 1e6 points this saves ~240,000 page faults, about a second on a VM).
+  if (!std::getenv("VAULTGRAPH_PLAIN_MALLOC")) vaultgraph::configureProcessMemory();
   CLI::App app{"vaultgraph: node graphs for self-supporting masonry surfaces", "vaultgraph"};
   app.set_version_flag("--version", vaultgraph::version());
   app.require_subcommand(1);

@@ -9,6 +9,7 @@ add_library(vaultgraph_engine OBJECT
   src/json_source.cpp
   src/node_reference.cpp
   src/node_type.cpp
+  src/process_memory.cpp
   src/registry.cpp
   src/sweep.cpp
   src/sweep_table.cpp

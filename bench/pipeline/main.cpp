@@ -7,7 +7,6 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Regular_triangulation_2.h>
 
-#include <malloc.h>
 #include <sys/resource.h>
 #include <Eigen/Sparse>
 #include <chrono>
@@ -24,6 +23,7 @@
 #include "geometry/power_diagram.hpp"
 #include "geometry/triangulation.hpp"
 #include "geometry/weights.hpp"
+#include "vaultgraph/engine/process_memory.hpp"
 
 using namespace vaultgraph::geometry;
 using Clock = std::chrono::steady_clock;
@@ -33,20 +33,23 @@ static double since(Clock::time_point t0) {
 }
 
 int main(int argc, char** argv) {
-  // Process-level malloc settings (what the CLI can do at start-up too): never return freed
-  // memory to the OS and never serve big blocks by mmap, so memory freed by one stage is
-  // reused by the next without new page faults. Same effect as the environment variables
-  // MALLOC_MMAP_MAX_=0 MALLOC_TRIM_THRESHOLD_=4000000000 MALLOC_TOP_PAD_=536870912.
-  mallopt(M_MMAP_MAX, 0);
-  mallopt(M_TRIM_THRESHOLD, 2000000000);
-  mallopt(M_TOP_PAD, 512 << 20);
   std::vector<long> sizes;
   bool ldlt_baseline = true;
+  bool tune_memory = true;
   for (int a = 1; a < argc; ++a) {
     if (std::string(argv[a]) == "--no-ldlt")
       ldlt_baseline = false;  // development runs: skip the 20 s LDLT baseline at 1e6
+    else if (std::string(argv[a]) == "--plain-malloc")
+      tune_memory = false;  // measure what an untuned host process pays in page faults
     else
       sizes.push_back(std::atol(argv[a]));
+  }
+  // What the CLI does at start-up (engine/process_memory.hpp): malloc keeps freed memory and
+  // the heap uses transparent huge pages, so stages reuse memory instead of faulting it in.
+  if (tune_memory) {
+    const vaultgraph::ProcessMemoryReport memory = vaultgraph::configureProcessMemory();
+    std::printf("memory: malloc tuned %d, huge-page heap %.1f GB %s\n", memory.mallocTuned,
+                memory.hugePageBytes / 1e9, memory.note.c_str());
   }
   if (sizes.empty()) sizes = {1000, 10000, 100000};
   std::printf("%9s %8s %8s %8s %8s %8s %8s %8s | %9s %9s\n", "n", "points", "weights", "triang",

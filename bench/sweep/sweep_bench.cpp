@@ -14,6 +14,8 @@
 using namespace vaultgraph;
 
 int main(int argc, char** argv) {
+  // as the CLI does at start-up (unless VAULTGRAPH_PLAIN_MALLOC is set)
+  if (!std::getenv("VAULTGRAPH_PLAIN_MALLOC")) configureProcessMemory();
   const int rows = argc > 1 ? std::atoi(argv[1]) : 1000;
   const int n = argc > 2 ? std::atoi(argv[2]) : 32;
   GraphSpec spec = loadGraphFile(VAULTGRAPH_SOURCE_DIR "/graphs/dome.json", builtinRegistry());

@@ -33,6 +33,12 @@ enum vg_status {
 /* "MAJOR.MINOR.PATCH"; static storage. */
 const char* vg_version(void);
 
+/* Process-wide memory settings for hosts that own their process: glibc malloc keeps freed
+ * memory and the heap uses transparent huge pages (far fewer page faults on large graphs).
+ * Call once, early, before threads start; it changes malloc for the whole process. Returns
+ * the number of heap bytes advised to use huge pages (0 when unavailable). */
+size_t vg_configure_process_memory(void);
+
 /* Loads and validates a graph file (or JSON text; `name` is used in messages). On failure
  * returns NULL and, when `error` is not NULL, stores every diagnostic (one per line) in
  * *error, to be released with vg_free. */

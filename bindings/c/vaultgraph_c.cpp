@@ -81,6 +81,10 @@ const char* vg_version(void) {
   return v.c_str();
 }
 
+size_t vg_configure_process_memory(void) {
+  return vaultgraph::configureProcessMemory().hugePageBytes;
+}
+
 vg_graph* vg_load(const char* path, char** error) {
   if (!path) return nullptr;
   return loadWith([&] { return vaultgraph::load(path); }, error);

@@ -161,7 +161,7 @@ std::string portOf(const Graph& g, const std::string& output) {
 }
 
 py::list pySweep(const std::string& path, const py::dict& vary, const py::dict& metrics, bool zip,
-                  std::size_t samples, const std::string& method, std::uint64_t seed, int jobs) {
+                 std::size_t samples, const std::string& method, std::uint64_t seed, int jobs) {
   return translate([&] {
     GraphSpec spec = loadGraphFile(path, builtinRegistry());
     SweepSpec s = sweepFromGraph(spec);
@@ -292,6 +292,18 @@ PYBIND11_MODULE(vaultgraph, m) {
         py::arg("metrics") = py::dict(), py::arg("zip") = false, py::arg("samples") = 0,
         py::arg("method") = "", py::arg("seed") = 0, py::arg("jobs") = 1,
         "Run a sweep; rows as dicts {index, params, metrics, status, error, seconds}.");
+  m.def(
+      "configure_process_memory",
+      [] {
+        const ProcessMemoryReport r = configureProcessMemory();
+        py::dict d;
+        d["malloc_tuned"] = r.mallocTuned;
+        d["huge_page_bytes"] = r.hugePageBytes;
+        d["note"] = r.note;
+        return d;
+      },
+      "Process-wide: keep freed memory and use transparent huge pages (call once, early; "
+      "changes malloc for the whole interpreter).");
   m.def(
       "nodes",
       [] {

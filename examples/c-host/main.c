@@ -10,6 +10,8 @@ int main(int argc, char** argv) {
     fprintf(stderr, "usage: vaultgraph_c_host GRAPH OUTPUT METRIC NODE.PARAM JSON-VALUE\n");
     return 2;
   }
+  /* this program owns its process: let malloc keep memory and use huge pages */
+  vg_configure_process_memory();
   char* error = NULL;
   vg_graph* g = vg_load(argv[1], &error);
   if (!g) {

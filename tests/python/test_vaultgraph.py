@@ -84,6 +84,18 @@ class ModuleTest(unittest.TestCase):
         with self.assertRaises(vg.GraphError):
             vg.sweep(DOME, vary={"hs.loads": "1:2"}, metrics={"rise": "hs.network:rise"})
 
+    def test_configure_process_memory(self):
+        report = vg.configure_process_memory()
+        self.assertEqual(set(report), {"malloc_tuned", "huge_page_bytes", "note"})
+        self.assertTrue(report["malloc_tuned"])  # glibc
+        with open("/sys/kernel/mm/transparent_hugepage/enabled") as f:
+            mode = f.read()
+        thp = "[madvise]" in mode or "[always]" in mode
+        if thp:
+            self.assertGreater(report["huge_page_bytes"], 0)
+        self.assertEqual(vg.configure_process_memory(), report)  # idempotent
+        self.assertGreater(len(vg.load(DOME).get("vault")["vertices"]), 0)  # still works
+
 
 if __name__ == "__main__":
     unittest.main()

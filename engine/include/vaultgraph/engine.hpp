@@ -10,6 +10,7 @@
 #include "vaultgraph/engine/json_source.hpp"
 #include "vaultgraph/engine/node_reference.hpp"
 #include "vaultgraph/engine/node_type.hpp"
+#include "vaultgraph/engine/process_memory.hpp"
 #include "vaultgraph/engine/registry.hpp"
 #include "vaultgraph/engine/sweep.hpp"
 #include "vaultgraph/engine/sweep_table.hpp"
