@@ -3,16 +3,20 @@
 // Prints per-stage wall time and the bare baselines: CGAL Regular_triangulation_2 insertion
 // of the same weighted points, and one Eigen SimplicialLDLT (analyze + factorize + solve) of
 // the same height system.
-// Usage: bench_pipeline [n ...]   (default 1000 10000 100000)
+// Usage: bench_pipeline [--no-ldlt] [--threads N] [--plain-malloc] [n ...]
+//        (default n: 1000 10000 100000)
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Regular_triangulation_2.h>
 
 #include <sys/resource.h>
+#include <tbb/global_control.h>
+
 #include <Eigen/Sparse>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -36,9 +40,12 @@ int main(int argc, char** argv) {
   std::vector<long> sizes;
   bool ldlt_baseline = true;
   bool tune_memory = true;
+  int threads = 0;
   for (int a = 1; a < argc; ++a) {
     if (std::string(argv[a]) == "--no-ldlt")
       ldlt_baseline = false;  // development runs: skip the 20 s LDLT baseline at 1e6
+    else if (std::string(argv[a]) == "--threads" && a + 1 < argc)
+      threads = std::atoi(argv[++a]);  // 0: all cores
     else if (std::string(argv[a]) == "--plain-malloc")
       tune_memory = false;  // measure what an untuned host process pays in page faults
     else
@@ -52,6 +59,11 @@ int main(int argc, char** argv) {
                 memory.hugePageBytes / 1e9, memory.note.c_str());
   }
   if (sizes.empty()) sizes = {1000, 10000, 100000};
+  // --threads N limits the worker threads of the parallel kernels (HeightSolve's multigrid)
+  std::unique_ptr<tbb::global_control> limit;
+  if (threads > 0)
+    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                  threads);
   std::printf("%9s %8s %8s %8s %8s %8s %8s %8s | %9s %9s\n", "n", "points", "weights", "triang",
               "dual", "hodge", "solve", "total", "bareCGAL", "bareLDLT");
   for (long n : sizes) {
@@ -128,9 +140,9 @@ int main(int argc, char** argv) {
     getrusage(RUSAGE_SELF, &ru);
     std::printf(
         "%9d %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f | %9.3f %9.3f   hidden %zu "
-        "res %.1e x0 %.3g  cold CGAL %.3f  peak RSS %.2f GB (%.2f with LDLT)\n",
+        "cg %d res %.1e x0 %.3g  cold CGAL %.3f  peak RSS %.2f GB (%.2f with LDLT)\n",
         ps.size(), t_points, t_weights, t_tri, t_dual, t_hodge, t_solve, total, t_cgal, t_ldlt,
-        tri.hidden.size(), net.residual_max, x0, t_cgal_cold, rss_pipeline,
+        tri.hidden.size(), net.cg_iterations, net.residual_max, x0, t_cgal_cold, rss_pipeline,
         ru.ru_maxrss / 1048576.0);
   }
   return 0;

@@ -324,12 +324,16 @@ ThrustNetwork solve_heights(const PowerDiagram& d, const EdgeData<double>& r,
     throw GeometryError(std::to_string(F.size()) + " loads given for " +
                         std::to_string(d.triangulation.points.size()) + " vertices");
   VertexData<double> z;
+  int cg_iterations = 0;
   {
     HeightSolver solver(d.topology, fixed_flags(d), options);
     solver.factorize(r);
     z = solver.solve(F, fixed_heights(d));
+    cg_iterations = solver.last_iterations();
   }  // solver freed before the network is assembled: its memory is reused (fewer page faults)
-  return assemble(d, r, F, z);
+  ThrustNetwork net = assemble(d, r, F, z);
+  net.cg_iterations = cg_iterations;
+  return net;
 }
 
 ThrustNetwork solve_self_weight(const PowerDiagram& d, const EdgeData<double>& r,
@@ -357,6 +361,7 @@ ThrustNetwork solve_self_weight(const PowerDiagram& d, const EdgeData<double>& r
       z = solver.solve(F, z0);
       ThrustNetwork net = assemble(d, r, F, z);
       net.iterations = it;
+      net.cg_iterations = solver.last_iterations();
       return net;
     }
   }

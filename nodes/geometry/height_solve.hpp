@@ -33,7 +33,8 @@ struct ThrustNetwork {
   VertexData<double> power_cell_areas;  ///< A_i from the dual
   double residual_max = 0;              ///< max |sum_j r_ij (z_i - z_j) - F_i| over free i
   double residual_rms = 0;
-  int iterations = 1;  ///< self-weight fixed-point iterations (1 otherwise)
+  int iterations = 1;     ///< self-weight fixed-point iterations (1 otherwise)
+  int cg_iterations = 0;  ///< multigrid path: CG iterations of the last solve (0: direct)
 };
 
 /// How the SPD height system is solved.

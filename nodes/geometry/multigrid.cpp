@@ -1,11 +1,16 @@
-// Smoothed-aggregation AMG + PCG (see multigrid.hpp).
+// Smoothed-aggregation AMG + PCG (see multigrid.hpp). Every kernel that touches a whole
+// level runs on all cores through parallel.hpp's fixed-size chunks, so results do not depend
+// on the thread count.
 #include "geometry/multigrid.hpp"
+
+#include <tbb/enumerable_thread_specific.h>
 
 #include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
+#include "geometry/parallel.hpp"
 #include "geometry/types.hpp"
 
 namespace vaultgraph::geometry {
@@ -20,12 +25,77 @@ namespace {
 // reserved vector (never reallocated) and matrices are handed over with swap().
 struct Level {
   SpMat A;  // this level's operator (symmetric, column-major: column j == row j)
-  SpMat R;  // restriction from the next finer level, P^T (n x n_finer); prolongation = R^T
+  // transfer from the next finer level, both orientations so that both directions are
+  // gathers (parallel without write conflicts):
+  SpMat R;  // P^T (n x n_finer), column i = fine unknown i: prolongation x_f += R^T x
+  SpMat P;  // n_finer x n, column J = coarse unknown J: restriction b_c = P^T r_f
   Vec inv_diag;
   std::vector<int> diag;  // per column: position of the first entry with row >= column
+  // rows with an entry outside their smoother block, and their off-block sums (smoother)
+  std::vector<int> block_boundary;
+  std::vector<char> on_rim;  // per row: listed in block_boundary
+  mutable Vec off_block;
   // work vectors of the V-cycle, allocated once (no allocation per cycle)
   mutable Vec r, b, x;
 };
+
+// The smoother is Gauss-Seidel inside blocks of kSmootherBlock consecutive unknowns and
+// Jacobi between blocks ("hybrid" Gauss-Seidel, as in hypre): blocks run in parallel. The
+// block size is fixed (not the thread count), so the iteration is the same on any machine.
+// Forward sweeps before and backward sweeps after the coarse correction make the V-cycle
+// symmetric (M_backward = M_forward^T), and for these M-matrices M + M^T - A = D + |A_offblock|
+// is positive definite, so the smoother converges and CG may use the cycle. Numbered as the
+// vertices are (grids and CGAL's outputs are spatially coherent), a block is a compact
+// region and only its rim couples to other blocks (~5% of the rows at 1e6 unknowns).
+constexpr int kSmootherBlock = 16384;
+inline int block_begin(int i) {
+  return i - i % kSmootherBlock;
+}
+inline int block_end(int i, int n) {
+  return std::min(n, block_begin(i) + kSmootherBlock);
+}
+
+// y = A x (A symmetric: row i == column i), rows in parallel.
+void multiply(const SpMat& A, const Vec& x, Vec& y) {
+  const int* outer = A.outerIndexPtr();
+  const int* inner = A.innerIndexPtr();
+  const double* val = A.valuePtr();
+  parallel_chunks(static_cast<int>(A.rows()), kParallelChunk, [&](int i0, int i1) {
+    for (int i = i0; i < i1; ++i) {
+      double s = 0;
+      for (int p = outer[i]; p < outer[i + 1]; ++p)
+        s += val[p] * x(inner[p]);
+      y(i) = s;
+    }
+  });
+}
+
+// y = M^T x for a column-major M (column j of M gives y_j): a gather, columns in parallel.
+void multiply_transpose(const SpMat& M, const Vec& x, Vec& y, bool accumulate) {
+  const int* outer = M.outerIndexPtr();
+  const int* inner = M.innerIndexPtr();
+  const double* val = M.valuePtr();
+  parallel_chunks(static_cast<int>(M.cols()), kParallelChunk, [&](int j0, int j1) {
+    for (int j = j0; j < j1; ++j) {
+      double s = 0;
+      for (int p = outer[j]; p < outer[j + 1]; ++p)
+        s += val[p] * x(inner[p]);
+      y(j) = accumulate ? y(j) + s : s;
+    }
+  });
+}
+
+double dot(const Vec& a, const Vec& b) {
+  return parallel_sum(static_cast<int>(a.size()), [&](int i0, int i1) {
+    return a.segment(i0, i1 - i0).dot(b.segment(i0, i1 - i0));
+  });
+}
+
+double max_abs(const Vec& a) {
+  return parallel_max(static_cast<int>(a.size()), [&](int i0, int i1) {
+    return a.segment(i0, i1 - i0).lpNorm<Eigen::Infinity>();
+  });
+}
 
 // Greedy aggregation over strong connections; returns aggregate index per node.
 std::vector<int> aggregate(const SpMat& A, double theta, int& count) {
@@ -62,90 +132,148 @@ std::vector<int> aggregate(const SpMat& A, double theta, int& count) {
   return agg;
 }
 
-// rho(D^-1 A) by a few power iterations (deterministic start vector).
-double spectral_radius(const SpMat& A, const Vec& inv_diag) {
-  Vec x = Vec::LinSpaced(A.rows(), 1.0, 2.0), y(A.rows());
-  double rho = 1.0;
-  for (int k = 0; k < 8; ++k) {  // 8 steps: rho to a few %, enough for omega
-    y.noalias() = A * x;
-    y.array() *= inv_diag.array();
-    rho = y.norm() / x.norm();
-    x.swap(y);
-    x /= x.norm();
-  }
-  return rho;
+// Upper bound of rho(D^-1 A): its infinity norm max_i sum_j |a_ij| / a_ii (2 for a weighted
+// Laplacian). Power iteration would give rho itself, but costs 8 products with A for an omega
+// that changes the convergence by nothing measurable (18 CG iterations both ways at 1e6).
+double spectral_radius_bound(const SpMat& A, const Vec& inv_diag) {
+  const int* outer = A.outerIndexPtr();
+  const double* val = A.valuePtr();
+  return parallel_max(static_cast<int>(A.rows()), [&](int i0, int i1) {
+    double m = 0;
+    for (int i = i0; i < i1; ++i) {
+      double s = 0;
+      for (int p = outer[i]; p < outer[i + 1]; ++p)
+        s += std::abs(val[p]);
+      m = std::max(m, s * std::abs(inv_diag(i)));
+    }
+    return m;
+  });
 }
 
-// Symmetric matrix, column j holds row j: one Gauss-Seidel sweep, forward or backward.
-void gauss_seidel(const SpMat& A, const Vec& inv_diag, const Vec& b, Vec& x, bool forward) {
+// Backward hybrid Gauss-Seidel sweep x <- x + (D + U_block)^-1 (b - A x): the off-block
+// terms use x from before the sweep (summed first, for the rim rows only), then every block
+// sweeps backward on its own rows, blocks in parallel.
+void gauss_seidel_backward(const Level& L, const Vec& b, Vec& x) {
+  const SpMat& A = L.A;
   const int n = static_cast<int>(A.rows());
   const int* outer = A.outerIndexPtr();
   const int* inner = A.innerIndexPtr();
   const double* val = A.valuePtr();
-  for (int k = 0; k < n; ++k) {
-    const int i = forward ? k : n - 1 - k;
-    double s = b(i);
-    for (int p = outer[i]; p < outer[i + 1]; ++p)
-      if (inner[p] != i) s -= val[p] * x(inner[p]);
-    x(i) = s * inv_diag(i);
-  }
+  const int rim = static_cast<int>(L.block_boundary.size());
+  parallel_chunks(rim, kParallelChunk, [&](int k0, int k1) {
+    for (int k = k0; k < k1; ++k) {
+      const int i = L.block_boundary[k];
+      const int lo = block_begin(i), hi = block_end(i, n);
+      double s = 0;
+      for (int p = outer[i]; p < outer[i + 1]; ++p)
+        if (inner[p] < lo || inner[p] >= hi) s += val[p] * x(inner[p]);
+      L.off_block(i) = s;
+    }
+  });
+  parallel_chunks(n, kSmootherBlock, [&](int lo, int hi) {
+    for (int i = hi - 1; i >= lo; --i) {
+      const int d = L.diag[i];
+      double s = b(i);
+      if (L.on_rim[i]) {  // skip the off-block entries (their sum is in off_block)
+        s -= L.off_block(i);
+        for (int p = outer[i]; p < outer[i + 1]; ++p) {
+          const int j = inner[p];
+          if (j != i && j >= lo && j < hi) s -= val[p] * x(j);
+        }
+      } else {  // every entry in the block: two branch-free runs around the diagonal
+        for (int p = outer[i]; p < d; ++p)
+          s -= val[p] * x(inner[p]);
+        for (int p = d + 1; p < outer[i + 1]; ++p)
+          s -= val[p] * x(inner[p]);
+      }
+      x(i) = s * L.inv_diag(i);
+    }
+  });
 }
 
 // R = P^T (nc x n, column-major: column i of R is row i of P) of the smoothed prolongator
 // P = (I - omega D^-1 A) P0, P0 the aggregate indicator:
 //   P(i, J) = [agg_i == J] - omega / a_ii * sum_{j: agg_j == J} a_ij,
 // built row by row of P from column i of A (== row i, symmetric): O(nnz(A)), no global sort.
+// Chunks of rows in parallel, each into its own compact buffer (a row of P has at most one
+// entry per entry of column i of A, plus its own aggregate); the buffers are then copied
+// into R in chunk order. Compact buffers: only memory that holds entries is ever touched.
 SpMat restriction(const SpMat& A, const Vec& inv_diag, const std::vector<int>& agg, int nc,
                   double omega) {
   const int n = static_cast<int>(A.rows());
   const int* outer = A.outerIndexPtr();
   const int* inner = A.innerIndexPtr();
   const double* val = A.valuePtr();
-  // written straight into R's storage, sized for the bound nnz(A) + n (a row of P has at most
-  // one entry per entry of column i of A, plus its own aggregate) and trimmed at the end;
-  // pages past the final count are never touched
-  SpMat R(nc, n);
-  R.resizeNonZeros(A.nonZeros() + n);
-  int* r_outer = R.outerIndexPtr();
-  int* r_inner = R.innerIndexPtr();
-  double* r_val = R.valuePtr();
-  int count = 0;
-  r_outer[0] = 0;
-  for (int i = 0; i < n; ++i) {
-    const int row_start = count;
-    const double s = -omega * inv_diag(i);
-    auto add = [&](int J, double v) {
-      for (int q = row_start; q < count; ++q)
-        if (r_inner[q] == J) {
-          r_val[q] += v;
-          return;
+  struct Chunk {
+    std::vector<int> inner, count;
+    std::vector<double> val;
+  };
+  const int chunks = (n + kParallelChunk - 1) / kParallelChunk;
+  std::vector<Chunk> out(chunks);
+  parallel_chunks(n, kParallelChunk, [&](int i0, int i1) {
+    Chunk& c = out[i0 / kParallelChunk];
+    c.inner.resize(outer[i1] - outer[i0] + (i1 - i0));
+    c.val.resize(c.inner.size());
+    c.count.resize(i1 - i0);
+    int* r_inner = c.inner.data();
+    double* r_val = c.val.data();
+    int end = 0;
+    for (int i = i0; i < i1; ++i) {
+      const int row_start = end;
+      const double s = -omega * inv_diag(i);
+      auto add = [&](int J, double v) {
+        for (int q = row_start; q < end; ++q)
+          if (r_inner[q] == J) {
+            r_val[q] += v;
+            return;
+          }
+        // insertion keeps the row sorted by J (rows hold a handful of aggregates)
+        int q = end++;
+        for (; q > row_start && r_inner[q - 1] > J; --q) {
+          r_inner[q] = r_inner[q - 1];
+          r_val[q] = r_val[q - 1];
         }
-      // insertion keeps the row sorted by J (rows hold a handful of aggregates)
-      int q = count++;
-      for (; q > row_start && r_inner[q - 1] > J; --q) {
-        r_inner[q] = r_inner[q - 1];
-        r_val[q] = r_val[q - 1];
-      }
-      r_inner[q] = J;
-      r_val[q] = v;
-    };
-    add(agg[i], 1.0);
-    for (int p = outer[i]; p < outer[i + 1]; ++p)
-      add(agg[inner[p]], s * val[p]);
-    // drop exact zeros (e.g. an isolated node's 1 - omega a_ii / a_ii when omega == 1)
-    int w = row_start;
-    for (int q = row_start; q < count; ++q)
-      if (r_val[q] != 0.0) r_inner[w] = r_inner[q], r_val[w] = r_val[q], ++w;
-    count = w;
-    r_outer[i + 1] = count;
+        r_inner[q] = J;
+        r_val[q] = v;
+      };
+      add(agg[i], 1.0);
+      for (int p = outer[i]; p < outer[i + 1]; ++p)
+        add(agg[inner[p]], s * val[p]);
+      // drop exact zeros (e.g. an isolated node's 1 - omega a_ii / a_ii when omega == 1)
+      int w = row_start;
+      for (int q = row_start; q < end; ++q)
+        if (r_val[q] != 0.0) r_inner[w] = r_inner[q], r_val[w] = r_val[q], ++w;
+      end = w;
+      c.count[i - i0] = w - row_start;
+    }
+    c.inner.resize(end);
+    c.val.resize(end);
+  });
+  std::size_t total = 0;
+  for (const Chunk& c : out)
+    total += c.inner.size();
+  SpMat R(nc, n);
+  R.resizeNonZeros(static_cast<Eigen::Index>(total));
+  int* r_outer = R.outerIndexPtr();
+  r_outer[0] = 0;
+  std::size_t at = 0;
+  for (int k = 0; k < chunks; ++k) {
+    const Chunk& c = out[k];
+    std::copy(c.inner.begin(), c.inner.end(), R.innerIndexPtr() + at);
+    std::copy(c.val.begin(), c.val.end(), R.valuePtr() + at);
+    const int i0 = k * kParallelChunk;
+    for (std::size_t q = 0; q < c.count.size(); ++q)
+      r_outer[i0 + q + 1] = r_outer[i0 + q] + c.count[q];
+    at += c.inner.size();
   }
-  R.resizeNonZeros(count);  // shrinks the size only, no reallocation
   return R;
 }
 
 // Galerkin operator A_c = R A P, column J = R (A P(:, J)), fused: a dense accumulator with a
 // marker over the fine rows for A P(:, J), then one over the coarse rows for R (.). O(nnz(P)
 // * nnz per column of A + nnz(A P) * nnz per row of P); no intermediate matrix, no sort of A P.
+// Blocks of coarse columns in parallel, each thread with its own accumulators; the blocks'
+// columns are concatenated in order.
 SpMat galerkin(const SpMat& A, const SpMat& P, const SpMat& R) {
   const int n = static_cast<int>(A.rows()), nc = static_cast<int>(P.cols());
   const int *a_outer = A.outerIndexPtr(), *a_inner = A.innerIndexPtr();
@@ -154,77 +282,126 @@ SpMat galerkin(const SpMat& A, const SpMat& P, const SpMat& R) {
   const double* p_val = P.valuePtr();
   const int *r_outer = R.outerIndexPtr(), *r_inner = R.innerIndexPtr();
   const double* r_val = R.valuePtr();
-  std::vector<int> mark_f(n, -1), mark_c(nc, -1), rows_f, rows_c;
-  std::vector<double> acc_f(n), acc_c(nc);
-  std::vector<int> c_outer(nc + 1, 0), c_inner;
-  std::vector<double> c_val;
-  c_inner.reserve(static_cast<std::size_t>(nc) * 16);
-  c_val.reserve(c_inner.capacity());
-  for (int J = 0; J < nc; ++J) {
-    rows_f.clear();
-    for (int q = p_outer[J]; q < p_outer[J + 1]; ++q) {
-      const int k = p_inner[q];
-      const double pk = p_val[q];
-      for (int t = a_outer[k]; t < a_outer[k + 1]; ++t) {
-        const int i = a_inner[t];
-        if (mark_f[i] != J) {
-          mark_f[i] = J;
-          acc_f[i] = 0.0;
-          rows_f.push_back(i);
+  struct Work {
+    std::vector<int> mark_f, mark_c, rows_f, rows_c;
+    std::vector<double> acc_f, acc_c;
+  };
+  tbb::enumerable_thread_specific<Work> work;
+  constexpr int kColumns = 1024;
+  const int blocks = (nc + kColumns - 1) / kColumns;
+  struct Block {
+    std::vector<int> inner, count;
+    std::vector<double> val;
+  };
+  std::vector<Block> out(blocks);
+  parallel_chunks(blocks, 1, [&](int b0, int b1) {
+    Work& w = work.local();
+    if (w.mark_f.empty()) {
+      w.mark_f.assign(n, -1);
+      w.acc_f.resize(n);
+      w.mark_c.assign(nc, -1);
+      w.acc_c.resize(nc);
+    }
+    for (int blk = b0; blk < b1; ++blk) {
+      Block& o = out[blk];
+      const int J0 = blk * kColumns, J1 = std::min(nc, J0 + kColumns);
+      o.count.resize(J1 - J0);
+      o.inner.reserve(static_cast<std::size_t>(J1 - J0) * 20);
+      o.val.reserve(o.inner.capacity());
+      for (int J = J0; J < J1; ++J) {
+        w.rows_f.clear();
+        for (int q = p_outer[J]; q < p_outer[J + 1]; ++q) {
+          const int k = p_inner[q];
+          const double pk = p_val[q];
+          for (int t = a_outer[k]; t < a_outer[k + 1]; ++t) {
+            const int i = a_inner[t];
+            if (w.mark_f[i] != J) {
+              w.mark_f[i] = J;
+              w.acc_f[i] = 0.0;
+              w.rows_f.push_back(i);
+            }
+            w.acc_f[i] += a_val[t] * pk;
+          }
         }
-        acc_f[i] += a_val[t] * pk;
+        w.rows_c.clear();
+        for (int i : w.rows_f) {
+          const double v = w.acc_f[i];
+          for (int t = r_outer[i]; t < r_outer[i + 1]; ++t) {
+            const int I = r_inner[t];
+            if (w.mark_c[I] != J) {
+              w.mark_c[I] = J;
+              w.acc_c[I] = 0.0;
+              w.rows_c.push_back(I);
+            }
+            w.acc_c[I] += r_val[t] * v;
+          }
+        }
+        std::sort(w.rows_c.begin(), w.rows_c.end());
+        for (int I : w.rows_c) {
+          o.inner.push_back(I);
+          o.val.push_back(w.acc_c[I]);
+        }
+        o.count[J - J0] = static_cast<int>(w.rows_c.size());
       }
     }
-    rows_c.clear();
-    for (int i : rows_f) {
-      const double v = acc_f[i];
-      for (int t = r_outer[i]; t < r_outer[i + 1]; ++t) {
-        const int I = r_inner[t];
-        if (mark_c[I] != J) {
-          mark_c[I] = J;
-          acc_c[I] = 0.0;
-          rows_c.push_back(I);
-        }
-        acc_c[I] += r_val[t] * v;
-      }
-    }
-    std::sort(rows_c.begin(), rows_c.end());
-    for (int I : rows_c) {
-      c_inner.push_back(I);
-      c_val.push_back(acc_c[I]);
-    }
-    c_outer[J + 1] = static_cast<int>(c_inner.size());
-  }
+  });
+  std::size_t total = 0;
+  for (const Block& o : out)
+    total += o.inner.size();
   SpMat Ac(nc, nc);
-  Ac.resizeNonZeros(static_cast<Eigen::Index>(c_inner.size()));
-  std::copy(c_outer.begin(), c_outer.end(), Ac.outerIndexPtr());
-  std::copy(c_inner.begin(), c_inner.end(), Ac.innerIndexPtr());
-  std::copy(c_val.begin(), c_val.end(), Ac.valuePtr());
+  Ac.resizeNonZeros(static_cast<Eigen::Index>(total));
+  int* c_outer = Ac.outerIndexPtr();
+  c_outer[0] = 0;
+  std::size_t at = 0;
+  for (int blk = 0; blk < blocks; ++blk) {
+    const Block& o = out[blk];
+    std::copy(o.inner.begin(), o.inner.end(), Ac.innerIndexPtr() + at);
+    std::copy(o.val.begin(), o.val.end(), Ac.valuePtr() + at);
+    for (std::size_t k = 0; k < o.count.size(); ++k)
+      c_outer[blk * kColumns + k + 1] = c_outer[blk * kColumns + k] + o.count[k];
+    at += o.inner.size();
+  }
   return Ac;
 }
 
-// Pre-smoothing from x = 0 and its residual, one pass over A instead of two. Forward
-// Gauss-Seidel from zero reads only the lower triangle (x_j = 0 for j > i when row i is
-// updated); afterwards row i satisfies b_i - sum_{j<=i} a_ij x_j = 0 (what the sweep solved),
-// so r = b - A x is r_i = -sum_{j>i} a_ij x_j: the upper triangle.
-void presmooth_residual(const SpMat& A, const Vec& inv_diag, const std::vector<int>& diag,
-                        const Vec& b, Vec& x, Vec& r) {
+// Pre-smoothing from x = 0 (forward hybrid Gauss-Seidel, x = (D + L_block)^-1 b) and its
+// residual, one pass over A instead of two. Forward Gauss-Seidel from zero reads only the
+// in-block lower triangle (x_j = 0 for later j and, at the start, in other blocks); after it
+// row i satisfies b_i - sum_{j in block, j <= i} a_ij x_j = 0, so r = b - A x is
+// r_i = -sum_{j > i or j outside i's block} a_ij x_j.
+void presmooth_residual(const Level& L, const Vec& b, Vec& x, Vec& r) {
+  const SpMat& A = L.A;
   const int n = static_cast<int>(A.rows());
   const int* outer = A.outerIndexPtr();
   const int* inner = A.innerIndexPtr();
   const double* val = A.valuePtr();
-  for (int i = 0; i < n; ++i) {
-    double s = b(i);
-    for (int p = outer[i]; p < diag[i]; ++p)
-      s -= val[p] * x(inner[p]);
-    x(i) = s * inv_diag(i);
-  }
-  for (int i = 0; i < n; ++i) {
-    double s = 0;
-    for (int p = diag[i]; p < outer[i + 1]; ++p)
-      if (inner[p] != i) s -= val[p] * x(inner[p]);
-    r(i) = s;
-  }
+  parallel_chunks(n, kSmootherBlock, [&](int lo, int hi) {
+    for (int i = lo; i < hi; ++i) {
+      double s = b(i);
+      if (L.on_rim[i]) {
+        for (int p = outer[i]; p < L.diag[i]; ++p)
+          if (inner[p] >= lo) s -= val[p] * x(inner[p]);
+      } else {
+        for (int p = outer[i]; p < L.diag[i]; ++p)
+          s -= val[p] * x(inner[p]);
+      }
+      x(i) = s * L.inv_diag(i);
+    }
+  });
+  parallel_chunks(n, kParallelChunk, [&](int i0, int i1) {
+    for (int i = i0; i < i1; ++i) {
+      double s = 0;
+      if (L.on_rim[i]) {
+        const int lo = block_begin(i);
+        for (int p = outer[i]; p < outer[i + 1]; ++p)
+          if (inner[p] > i || inner[p] < lo) s -= val[p] * x(inner[p]);
+      } else {
+        for (int p = L.diag[i] + 1; p < outer[i + 1]; ++p)
+          s -= val[p] * x(inner[p]);
+      }
+      r(i) = s;
+    }
+  });
 }
 
 }  // namespace
@@ -247,11 +424,11 @@ struct AmgSolver::Impl {
     }
     const Level& L = levels[l];
     const Level& C = levels[l + 1];
-    presmooth_residual(L.A, L.inv_diag, L.diag, b, x, L.r);  // x = GS(0), r = b - A x
-    C.b.noalias() = C.R * L.r;
+    presmooth_residual(L, b, x, L.r);          // x = GS(0), r = b - A x
+    multiply_transpose(C.P, L.r, C.b, false);  // b_c = P^T r
     vcycle(l + 1, C.b, C.x);
-    x.noalias() += C.R.transpose() * C.x;  // P = R^T: a gather over the columns of R
-    gauss_seidel(L.A, L.inv_diag, b, x, false);
+    multiply_transpose(C.R, C.x, x, true);  // x += P x_c (P = R^T)
+    gauss_seidel_backward(L, b, x);
   }
 };
 
@@ -294,25 +471,36 @@ void AmgSolver::Impl::setup() {
     int nc = 0;
     const std::vector<int> agg = aggregate(L.A, opt.strength, nc);
     if (nc >= n * 0.9) break;  // coarsening stalled
-    const double omega = 4.0 / (3.0 * spectral_radius(L.A, L.inv_diag));
+    const double omega = 4.0 / (3.0 * spectral_radius_bound(L.A, L.inv_diag));
     levels.emplace_back();  // reserved: L stays valid
     Level& C = levels.back();
     {
       SpMat R = restriction(L.A, L.inv_diag, agg, nc, omega);
-      const SpMat P = R.transpose();  // only for the Galerkin product, freed right after
+      SpMat P = R.transpose();
       SpMat Ac = galerkin(L.A, P, R);
       C.A.swap(Ac);
       C.R.swap(R);
+      C.P.swap(P);
     }
   }
   for (auto& L : levels) {
     const int n = static_cast<int>(L.A.rows());
     L.diag.resize(n);
-    for (int j = 0; j < n; ++j) {  // rows are sorted within each column
-      const int* first = L.A.innerIndexPtr() + L.A.outerIndexPtr()[j];
-      const int* last = L.A.innerIndexPtr() + L.A.outerIndexPtr()[j + 1];
-      L.diag[j] = static_cast<int>(std::lower_bound(first, last, j) - L.A.innerIndexPtr());
-    }
+    const int* outer = L.A.outerIndexPtr();
+    const int* inner = L.A.innerIndexPtr();
+    for (int j = 0; j < n; ++j)  // rows are sorted within each column
+      L.diag[j] =
+          static_cast<int>(std::lower_bound(inner + outer[j], inner + outer[j + 1], j) - inner);
+    L.block_boundary.clear();
+    L.on_rim.assign(n, 0);
+    // rim rows take the smoother's careful path: entries outside the block, or (never for an
+    // SPD matrix, but then nothing is assumed) no stored diagonal
+    for (int i = 0; i < n; ++i)
+      if (outer[i + 1] == outer[i] || inner[outer[i]] < block_begin(i) ||
+          inner[outer[i + 1] - 1] >= block_end(i, n) || L.diag[i] == outer[i + 1] ||
+          inner[L.diag[i]] != i)
+        L.block_boundary.push_back(i), L.on_rim[i] = 1;
+    L.off_block = Vec::Zero(n);
     L.r.resize(L.A.rows());
     L.b.resize(L.A.rows());
     L.x.resize(L.A.rows());
@@ -326,32 +514,41 @@ Vec AmgSolver::solve(const Vec& b, const Vec* x0) const {
   const Impl& m = *impl_;
   if (m.levels.empty()) throw GeometryError("multigrid: solve() before compute()");
   const SpMat& A = m.levels.front().A;
-  Vec x = x0 ? *x0 : Vec::Zero(b.size());
-  Vec r = b - A * x;
-  const double bnorm = b.norm();
+  const int n = static_cast<int>(b.size());
+  Vec x = x0 ? *x0 : Vec::Zero(n);
+  Vec r(n), Ap(n);
+  multiply(A, x, Ap);
+  parallel_chunks(n, kParallelChunk, [&](int i0, int i1) {
+    r.segment(i0, i1 - i0) = b.segment(i0, i1 - i0) - Ap.segment(i0, i1 - i0);
+  });
+  const double bnorm = std::sqrt(dot(b, b));
   m.height_error = 0;
   if (bnorm == 0) {
     m.iterations = 0;
     m.residual = 0;
-    return Vec::Zero(b.size());
+    return Vec::Zero(n);
   }
-  Vec z(b.size()), Ap(b.size());
+  Vec z(n);
   m.vcycle(0, r, z);
   Vec p = z;
-  double rz = r.dot(z);
+  double rz = dot(r, z);
   // height-error estimate: e_k = x* - x_k = sum_{j>k} alpha_j p_j; the steps shrink
   // geometrically with the contraction q of the preconditioned iteration, so
   // |e_k|_inf <= |alpha_k p_k|_inf q / (1 - q), q estimated as the larger of the last two
   // ratios of successive step sizes (kept in [0.1, 0.95]; 0.95 disables the test).
   double step_prev = 0, ratio_prev = 0.95;
   for (int k = 1; k <= m.opt.max_iterations; ++k) {
-    Ap.noalias() = A * p;
-    const double alpha = rz / p.dot(Ap);
-    x += alpha * p;
-    r -= alpha * Ap;
+    multiply(A, p, Ap);
+    const double alpha = rz / dot(p, Ap);
+    // x += alpha p, r -= alpha Ap, and |r|^2 in the same pass
+    const double rr = parallel_sum(n, [&](int i0, int i1) {
+      x.segment(i0, i1 - i0) += alpha * p.segment(i0, i1 - i0);
+      r.segment(i0, i1 - i0) -= alpha * Ap.segment(i0, i1 - i0);
+      return r.segment(i0, i1 - i0).squaredNorm();
+    });
     m.iterations = k;
-    m.residual = r.norm() / bnorm;
-    const double step = std::abs(alpha) * p.lpNorm<Eigen::Infinity>();
+    m.residual = std::sqrt(rr) / bnorm;
+    const double step = std::abs(alpha) * max_abs(p);
     const double ratio = step_prev > 0 ? step / step_prev : 0.95;
     const double q = std::clamp(std::max(ratio, ratio_prev), 0.1, 0.95);
     m.height_error = step * q / (1 - q);
@@ -359,11 +556,14 @@ Vec AmgSolver::solve(const Vec& b, const Vec* x0) const {
     ratio_prev = ratio;
     if (m.residual <= m.opt.tolerance) return x;
     if (m.opt.height_tolerance > 0 && k >= 3 && q < 0.95 &&
-        m.height_error <= m.opt.height_tolerance * x.lpNorm<Eigen::Infinity>())
+        m.height_error <= m.opt.height_tolerance * max_abs(x))
       return x;
     m.vcycle(0, r, z);
-    const double rz_new = r.dot(z);
-    p = z + (rz_new / rz) * p;
+    const double rz_new = dot(r, z);
+    const double beta = rz_new / rz;
+    parallel_chunks(n, kParallelChunk, [&](int i0, int i1) {
+      p.segment(i0, i1 - i0) = z.segment(i0, i1 - i0) + beta * p.segment(i0, i1 - i0);
+    });
     rz = rz_new;
   }
   throw GeometryError("multigrid CG did not converge in " + std::to_string(m.opt.max_iterations) +

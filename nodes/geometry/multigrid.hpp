@@ -4,12 +4,14 @@
 // eliminated, r >= 0):
 //   aggregation: greedy over strong connections |a_ij| >= theta max_k |a_ik|;
 //   prolongation: P = (I - omega D^-1 A) P0, P0 the aggregate indicator, omega = 4 / (3 rho),
-//                 rho ~ spectral radius of D^-1 A (power iteration);
+//                 rho = |D^-1 A|_inf >= spectral radius of D^-1 A (2 for a Laplacian);
 //   coarse operator: A_c = P^T A P (Galerkin, one fused pass per coarse column), recursively
 //                 down to `coarse_size`, where a SimplicialLDLT factorization solves exactly;
 //                 only R = P^T is kept (the prolongation applies R^T);
-//   cycle: V(1,1) with symmetric Gauss-Seidel (forward before, backward after): symmetric,
-//          hence a valid CG preconditioner;
+//   cycle: V(1,1) with hybrid Gauss-Seidel (Gauss-Seidel inside fixed blocks of unknowns,
+//          Jacobi between them; forward before, backward after): symmetric, hence a valid
+//          CG preconditioner, and parallel (blocks, rows and vector kernels on all cores,
+//          with results independent of the thread count);
 //   stop: relative residual <= `tolerance`, or estimated max-norm error of x <=
 //          `height_tolerance` max |x| (from the size of the last CG step and the observed
 //          contraction; see height_solve.hpp for why 1e-9 suffices for heights).

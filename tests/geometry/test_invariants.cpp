@@ -1,5 +1,6 @@
 // The six invariants of DESIGN.md §6 (invariant 5 lives in test_triangulation.cpp), each on
 // seeded random inputs, plus the unsupported-segment and self-weight properties of issue 3.
+#include <tbb/task_arena.h>
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -549,6 +550,39 @@ TEST_CASE(
       }
     }
   }
+}
+
+TEST_CASE(
+    "height solve: multigrid with several smoother blocks agrees with LDLT and gives the same "
+    "bytes on one thread and on all",
+    "[geometry][multigrid]") {
+  // 45,000 unknowns: three blocks of the hybrid Gauss-Seidel smoother (16,384 rows each),
+  // so the Jacobi coupling between blocks and the parallel kernels are exercised
+  const PointSet ps = jittered_square(213, 5);
+  const auto p = run(ps, stress_potential_weights(ps.points, Expression("x^2 + 5*y^2 + x*y")));
+  const auto F = loads_per_cell_area(p.d, 1.0);
+  HeightSolverOptions direct, amg;
+  direct.method = SolveMethod::direct;
+  amg.method = SolveMethod::multigrid;
+  amg.tolerance = 1e-12;
+  amg.height_tolerance = 0;
+  const ThrustNetwork a = solve_heights(p.d, p.r, F, direct);
+  const ThrustNetwork b = solve_heights(p.d, p.r, F, amg);
+  ThrustNetwork c;
+  tbb::task_arena one_thread(1);
+  one_thread.execute([&] { c = solve_heights(p.d, p.r, F, amg); });
+  double zmax = 0, diff = 0;
+  bool identical = true;
+  for (int i = 0; i < ps.size(); ++i) {
+    zmax = std::max(zmax, std::abs(a.vertices[i].z()));
+    diff = std::max(diff, std::abs(a.vertices[i].z() - b.vertices[i].z()));
+    identical = identical && b.vertices[i].z() == c.vertices[i].z();
+  }
+  INFO("unknowns " << ps.size() << " CG iterations " << b.cg_iterations);
+  REQUIRE(diff <= 1e-9 * zmax);
+  REQUIRE(b.cg_iterations < 40);  // the block-Jacobi coupling keeps the V-cycle effective
+  REQUIRE(b.cg_iterations == c.cg_iterations);
+  REQUIRE(identical);
 }
 
 TEST_CASE("height solve: multigrid refactorization on a kept pattern matches a fresh solver",
