@@ -5,6 +5,7 @@ add_library(vaultgraph_nodes OBJECT
   import_network_node.cpp
   force_density_node.cpp
   height_solve_node.cpp
+  height_solver_pool.cpp
   math_node.cpp
   node_params.cpp
   number_node.cpp

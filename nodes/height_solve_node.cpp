@@ -7,6 +7,7 @@
 #include "geometry/height_solve.hpp"
 #include "geometry/network_metrics.hpp"
 #include "geometry/polygon_network.hpp"
+#include "height_solver_pool.hpp"
 #include "node_params.hpp"
 #include "processing_params.hpp"
 #include "values.hpp"
@@ -90,8 +91,20 @@ g::ThrustNetwork solveImported(const ComputeContext& ctx, const ForceDensitiesVa
   return g::solve_polygon_network(net, fd.densities, F);
 }
 
+/// --stats notes: which solver ran and what the kept solver spared.
+void noteSolver(ComputeContext& ctx, const HeightSolverPool::Lease& lease,
+                const g::ThrustNetwork& net) {
+  using R = HeightSolverPool::Reuse;
+  const bool mg = lease.solver().method() == g::SolveMethod::multigrid;
+  ctx.note("solver", mg ? "multigrid" : "direct");
+  ctx.note("reused", lease.reuse() == R::factorization ? (mg ? "multigrid setup" : "factorization")
+                     : lease.reuse() == R::pattern     ? (mg ? "pattern" : "symbolic analysis")
+                                                       : "nothing");
+  if (mg) ctx.note("cg_iterations", net.cg_iterations);
+}
+
 /// Self-weight on a triangulated network: one-ring 3D areas, or RhinoVAULT's (compas).
-g::ThrustNetwork solveSelfWeight(const ComputeContext& ctx, const ForceDensitiesValue& fd) {
+g::ThrustNetwork solveSelfWeight(ComputeContext& ctx, const ForceDensitiesValue& fd) {
   const g::PowerDiagram& d = fd.dual->diagram;
   const json& loads = ctx.param("loads");
   if (!loads["self_weight"].contains("thickness"))
@@ -111,7 +124,11 @@ g::ThrustNetwork solveSelfWeight(const ComputeContext& ctx, const ForceDensities
   s.density = o.density;
   s.max_iterations = o.max_iterations;
   s.tolerance = o.tolerance;
-  return g::solve_self_weight(d, fd.densities, s);
+  const HeightSolverPool::Lease lease = HeightSolverPool::instance().acquire(
+      d.topology, g::fixed_vertices(d), fd.densities, s.solver);
+  g::ThrustNetwork net = g::solve_self_weight(d, fd.densities, s, lease.solver());
+  noteSolver(ctx, lease, net);
+  return net;
 }
 
 void compute(ComputeContext& ctx) {
@@ -126,7 +143,12 @@ void compute(ComputeContext& ctx) {
   } else {
     const g::PowerDiagram& d = densities->dual->diagram;
     const g::VertexData<double> F = fixedLoads(loads, d, "loads");
-    value->network = g::solve_heights(d, densities->densities, F);
+    // a kept solver on the same connectivity skips the symbolic analysis, and with the same
+    // force densities the factorization too (height_solver_pool.hpp)
+    const HeightSolverPool::Lease lease = HeightSolverPool::instance().acquire(
+        d.topology, g::fixed_vertices(d), densities->densities);
+    value->network = g::solve_heights(d, densities->densities, F, lease.solver());
+    noteSolver(ctx, lease, value->network);
   }
   ctx.setOutput("network", value);
 }
@@ -154,7 +176,12 @@ NodeType heightSolveNode() {
       "thickness t (or a `thickness` for all); supports stay at their stored z.\n\n"
       "The network lists 3D vertices, faces, edges with r_e, axial forces r_e·|3D edge|, "
       "loads, support reactions and the residual (max, rms). A free vertex with no path to a "
-      "support, tension that makes the system indefinite, or non-finite data is an error.";
+      "support, tension that makes the system indefinite, or non-finite data is an error.\n\n"
+      "Solver: sparse LDLT up to 40,000 free vertices, multigrid-preconditioned CG (all cores) "
+      "above. The solver is kept for the next evaluation: on the same connectivity and "
+      "supports only the numeric factorization runs again, and with the same force densities "
+      "(new loads only) nothing but the solve; results are the same bytes as a fresh solve. "
+      "`--stats` notes which solver ran and what was reused.";
   t.inputs = {
       {"densities", "ForceDensities", true, "force densities (carry diagram and triangulation)"}};
   t.outputs = {{"network", "ThrustNetwork", true, "the 3D thrust network"}};

@@ -49,11 +49,13 @@ int portIndex(const std::vector<PortSpec>& ports, const std::string& name) {
 nlohmann::json GraphStats::toJson() const {
   nlohmann::json j;
   j["nodes"] = nlohmann::json::object();
-  for (const auto& [id, s] : nodes)
+  for (const auto& [id, s] : nodes) {
     j["nodes"][id] = {{"evaluations", s.evaluations},
                       {"cache_hits", s.cacheHits},
                       {"failures", s.failures},
                       {"seconds", s.seconds}};
+    if (!s.notes.empty()) j["nodes"][id]["notes"] = s.notes;
+  }
   j["cache"] = {{"entries", cache.entries},
                 {"bytes", cache.bytes},
                 {"budget_bytes", cache.budgetBytes},
@@ -283,6 +285,7 @@ struct Graph::Impl {
       error = "unknown exception";
     }
     st.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    st.notes = ctx.notes();
     if (!error.empty()) {
       ++st.failures;
       n.failed = true;

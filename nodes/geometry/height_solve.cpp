@@ -110,6 +110,27 @@ bool HeightSolver::same_pattern(const MeshTopology& topo, const VertexData<bool>
   return topo.edges == impl_->edges && fixed == impl_->fixed;
 }
 
+bool HeightSolver::factorized_for(const EdgeData<double>& r) const {
+  return !impl_->r.empty() && r == impl_->r;
+}
+
+void HeightSolver::reset_warm_start() {
+  impl_->last_x.resize(0);
+}
+
+std::size_t HeightSolver::approx_bytes() const {
+  const Impl& m = *impl_;
+  std::size_t bytes = m.edges.size() * (sizeof(Edge) + 2 * sizeof(int) + sizeof(double)) +
+                      m.slot.size() * (2 * sizeof(int) + 1) +
+                      static_cast<std::size_t>(m.A.nonZeros()) * (sizeof(double) + sizeof(int));
+  if (m.method == SolveMethod::direct)  // L of LDLT: fill measured ~ 3-6x nnz(A) on meshes
+    bytes += static_cast<std::size_t>(m.ldlt.matrixL().nestedExpression().nonZeros()) *
+             (sizeof(double) + sizeof(int));
+  else  // hierarchy: the fine matrix and coarse levels, ~2.3x nnz(A) in all
+    bytes += static_cast<std::size_t>(2.3 * 7 * m.n) * (sizeof(double) + sizeof(int));
+  return bytes;
+}
+
 void HeightSolver::factorize(const EdgeData<double>& r) {
   Impl& m = *impl_;
   if (r.size() != m.edges.size())
@@ -220,7 +241,7 @@ VertexData<double> HeightSolver::solve(const VertexData<double>& F,
   return z;
 }
 
-static VertexData<bool> fixed_flags(const PowerDiagram& d) {
+VertexData<bool> fixed_vertices(const PowerDiagram& d) {
   const auto& t = d.triangulation;
   VertexData<bool> fixed(t.points.size());
   for (std::size_t i = 0; i < fixed.size(); ++i)
@@ -229,7 +250,7 @@ static VertexData<bool> fixed_flags(const PowerDiagram& d) {
 }
 
 VertexData<double> loads_per_cell_area(const PowerDiagram& d, double c) {
-  const auto fixed = fixed_flags(d);
+  const auto fixed = fixed_vertices(d);
   VertexData<double> F(fixed.size(), 0.0);
   for (std::size_t i = 0; i < F.size(); ++i)
     if (!fixed[i]) F[i] = c * d.cell_areas[i];
@@ -268,7 +289,7 @@ static ThrustNetwork assemble(const PowerDiagram& d, const EdgeData<double>& r,
                               const VertexData<double>& F, const VertexData<double>& z) {
   const auto& t = d.triangulation;
   const auto& topo = d.topology;
-  const auto fixed = fixed_flags(d);
+  const auto fixed = fixed_vertices(d);
   ThrustNetwork net;
   const std::size_t nv = t.points.size();
   net.vertices.resize(nv);
@@ -326,7 +347,7 @@ ThrustNetwork solve_heights(const PowerDiagram& d, const EdgeData<double>& r,
   VertexData<double> z;
   int cg_iterations = 0;
   {
-    HeightSolver solver(d.topology, fixed_flags(d), options);
+    HeightSolver solver(d.topology, fixed_vertices(d), options);
     solver.factorize(r);
     z = solver.solve(F, fixed_heights(d));
     cg_iterations = solver.last_iterations();
@@ -336,10 +357,25 @@ ThrustNetwork solve_heights(const PowerDiagram& d, const EdgeData<double>& r,
   return net;
 }
 
+ThrustNetwork solve_heights(const PowerDiagram& d, const EdgeData<double>& r,
+                            const VertexData<double>& F, const HeightSolver& solver) {
+  if (F.size() != d.triangulation.points.size())
+    throw GeometryError(std::to_string(F.size()) + " loads given for " +
+                        std::to_string(d.triangulation.points.size()) + " vertices");
+  ThrustNetwork net = assemble(d, r, F, solver.solve(F, fixed_heights(d)));
+  net.cg_iterations = solver.last_iterations();
+  return net;
+}
+
 ThrustNetwork solve_self_weight(const PowerDiagram& d, const EdgeData<double>& r,
                                 const SelfWeightOptions& o) {
-  HeightSolver solver(d.topology, fixed_flags(d), o.solver);
+  HeightSolver solver(d.topology, fixed_vertices(d), o.solver);
   solver.factorize(r);
+  return solve_self_weight(d, r, o, solver);
+}
+
+ThrustNetwork solve_self_weight(const PowerDiagram& d, const EdgeData<double>& r,
+                                const SelfWeightOptions& o, const HeightSolver& solver) {
   const auto z0 = fixed_heights(d);
   const double tr = o.thickness * o.density;
   // start: free vertices at z = 0, supports at their heights (planar areas when all are 0)

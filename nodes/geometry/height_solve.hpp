@@ -81,6 +81,13 @@ class HeightSolver {
 
   /// True when this solver's pattern fits (same edges and fixed set): reuse it.
   bool same_pattern(const MeshTopology& topo, const VertexData<bool>& fixed) const;
+  /// True when factorize() was last called with exactly these force densities.
+  bool factorized_for(const EdgeData<double>& r) const;
+  /// Forget the previous solution, so the next multigrid solve starts from zero (its
+  /// result then depends only on the system, not on what was solved before).
+  void reset_warm_start();
+  /// Approximate heap bytes held (pattern, factorization or multigrid hierarchy).
+  std::size_t approx_bytes() const;
 
   /// Numeric factorization for force densities r (#E). Throws GeometryError naming a free
   /// vertex with no path (through r != 0 edges) to a fixed vertex, or when the matrix is not
@@ -101,9 +108,16 @@ VertexData<double> loads_pressure(const PowerDiagram& d, const VertexData<double
 /// Tributary 3D area (sum of the 3D areas of the faces around i) / 3 for heights z.
 VertexData<double> tributary_areas_3d(const PowerDiagram& d, const VertexData<double>& z);
 
+/// The vertices whose height is prescribed: supported or hidden (#V).
+VertexData<bool> fixed_vertices(const PowerDiagram& d);
+
 /// One solve of Eq. 2 for loads F (#V, downward); supports at support_z.
 ThrustNetwork solve_heights(const PowerDiagram& d, const EdgeData<double>& r,
                             const VertexData<double>& F, const HeightSolverOptions& options = {});
+/// Same with a solver already factorized for (d.topology, fixed_vertices(d), r), e.g. one
+/// kept from an earlier solve on the same connectivity.
+ThrustNetwork solve_heights(const PowerDiagram& d, const EdgeData<double>& r,
+                            const VertexData<double>& F, const HeightSolver& solver);
 
 struct SelfWeightOptions {
   double thickness = 0.1, density = 1.0;
@@ -115,5 +129,8 @@ struct SelfWeightOptions {
 /// Throws GeometryError when it has not converged after max_iterations.
 ThrustNetwork solve_self_weight(const PowerDiagram& d, const EdgeData<double>& r,
                                 const SelfWeightOptions& options);
+/// Same with a solver already factorized for (d.topology, fixed_vertices(d), r).
+ThrustNetwork solve_self_weight(const PowerDiagram& d, const EdgeData<double>& r,
+                                const SelfWeightOptions& options, const HeightSolver& solver);
 
 }  // namespace vaultgraph::geometry

@@ -352,3 +352,53 @@ TEST_CASE("outputs: the same graph gives the same bytes in every format", "[node
   CHECK(a.find("plyply") != std::string::npos);
   CHECK(a == render());
 }
+
+namespace {
+std::string solverNote(Graph& g) {
+  return g.stats().nodes.at("hs").notes.value("reused", std::string("?"));
+}
+}  // namespace
+
+TEST_CASE(
+    "HeightSolve keeps its solver: new loads reuse the factorization, new force densities on the "
+    "same connectivity the symbolic analysis; results equal a fresh solve byte for byte",
+    "[nodes][solver-reuse]") {
+  for (int side : {17, 205}) {  // direct path; multigrid path (> 40,000 free vertices)
+    INFO("side " << side);
+    const std::string points = R"({"layout": "jittered_grid", "nx": )" + std::to_string(side) +
+                               R"(, "ny": )" + std::to_string(side) +
+                               R"(, "seed": 913, "domain": {"rectangle": [-1, -1, 1, 1]}})";
+    releaseKeptSolvers();
+    Graph g = loadString(pipeline(points, R"({"mode": "stress_potential", "phi": "(x^2+y^2)/2"})"));
+    const json first = evalJson(g, "vault");
+    CHECK(solverNote(g) == "nothing");
+    CHECK(g.stats().nodes.at("hs").notes.at("solver") == (side > 200 ? "multigrid" : "direct"));
+    g.setParam("hs.loads", json{{"per_power_cell_area", 2.0}});
+    const json loads2 = evalJson(g, "vault");
+    CHECK(solverNote(g) == (side > 200 ? "multigrid setup" : "factorization"));
+    // Phi scaled by s = 0.7: w = (1 - s)|p|^2, the same (Delaunay) connectivity, weighted
+    // circumcenters s times the Voronoi vertices: every r_e = |dual| / |primal| scales by s,
+    // every power cell area (the loads) by s^2, so every height scales by s
+    g.setParam("w.phi", "0.7*(x^2+y^2)/2");
+    const json scaled = evalJson(g, "vault");
+    CHECK(solverNote(g) == (side > 200 ? "pattern" : "symbolic analysis"));
+    double zmax = 0, err = 0, err2 = 0;
+    for (std::size_t i = 0; i < first["vertices"].size(); ++i) {
+      const double z1 = first["vertices"][i][2], z2 = loads2["vertices"][i][2];
+      const double z3 = scaled["vertices"][i][2];
+      zmax = std::max(zmax, std::abs(z2));
+      err = std::max(err, std::abs(z3 - 0.7 * z2));
+      err2 = std::max(err2, std::abs(z2 - 2 * z1));
+    }
+    CHECK(err <= 1e-8 * zmax);
+    CHECK(err2 <= 1e-8 * zmax);
+    // a fresh solver for the final state gives the same bytes as the kept one
+    releaseKeptSolvers();
+    Graph fresh =
+        loadString(pipeline(points, R"({"mode": "stress_potential", "phi": "0.7*(x^2+y^2)/2"})",
+                            R"({"per_power_cell_area": 2.0})"));
+    const json again = evalJson(fresh, "vault");
+    CHECK(solverNote(fresh) == "nothing");
+    CHECK(again.dump() == scaled.dump());
+  }
+}

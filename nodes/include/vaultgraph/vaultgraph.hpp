@@ -23,6 +23,10 @@ void registerBuiltinNodes(Registry& registry);
 /// A registry holding every built-in node type (created on first use; thread-safe).
 const Registry& builtinRegistry();
 
+/// Frees the height solvers that HeightSolve keeps for re-evaluations on an unchanged
+/// connectivity (see docs/embedding.md, "Kept solvers"); those in use stay. Thread-safe.
+void releaseKeptSolvers();
+
 /// Loads a graph file with the built-in node types. Throws GraphError.
 inline Graph load(const std::string& path, GraphOptions options = {}) {
   return Graph::fromFile(path, builtinRegistry(), std::move(options));

@@ -42,6 +42,7 @@ struct NodeStats {
   std::size_t cacheHits = 0;    ///< times the node's outputs came from the cache instead
   std::size_t failures = 0;     ///< compute calls that threw
   double seconds = 0;           ///< time inside compute
+  nlohmann::json notes = nlohmann::json::object();  ///< ComputeContext::note of the last compute
 };
 
 struct GraphStats {

@@ -146,6 +146,12 @@ class ComputeContext {
   bool cancelled() const;
   void throwIfCancelled() const;
 
+  /// Records a fact about this compute for the node's statistics (`stats().nodes[id].notes`,
+  /// `--stats`): e.g. which solver ran or what was reused. Notes are runtime facts, never
+  /// part of a value, so outputs stay independent of them.
+  void note(const std::string& key, nlohmann::json value) { notes_[key] = std::move(value); }
+  const nlohmann::json& notes() const { return notes_; }
+
  private:
   [[noreturn]] void throwBadInput(std::string_view name, const Value* v,
                                   std::string_view expected) const;
@@ -157,6 +163,7 @@ class ComputeContext {
   const ProgressHandler* progress_;
   const std::atomic<bool>* cancel_;
   const std::string& baseDir_;
+  nlohmann::json notes_ = nlohmann::json::object();
 };
 
 }  // namespace vaultgraph
