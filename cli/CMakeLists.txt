@@ -12,5 +12,5 @@ add_executable(vaultgraph_cli
 set_target_properties(vaultgraph_cli PROPERTIES OUTPUT_NAME vaultgraph
   RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}"
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
-target_link_libraries(vaultgraph_cli PRIVATE vaultgraph CLI11::CLI11)
+target_link_libraries(vaultgraph_cli PRIVATE vaultgraph CLI11::CLI11 TBB::tbb)
 vaultgraph_warnings(vaultgraph_cli)

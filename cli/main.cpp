@@ -1,8 +1,10 @@
 // The vaultgraph command line: run, validate, nodes, session. Argument parsing with CLI11;
 // the work is in one file per subcommand (commands.hpp).
+#include <tbb/global_control.h>
 #include <CLI/CLI.hpp>
 #include <cstdlib>
 #include <iostream>
+#include <memory>
 
 #include "commands.hpp"
 #include "vaultgraph/vaultgraph.hpp"
@@ -16,6 +18,10 @@ int main(int argc, char** argv) {
   CLI::App app{"vaultgraph: node graphs for self-supporting masonry surfaces", "vaultgraph"};
   app.set_version_flag("--version", vaultgraph::version());
   app.require_subcommand(1);
+  int threads = 0;
+  app.add_option("--threads", threads,
+                 "worker threads of the parallel kernels (default: all cores; sweeps: --jobs)")
+      ->check(CLI::Range(1, 1024));
 
   RunOptions run;
   CLI::App* runCmd = app.add_subcommand("run", "Evaluate every output of a graph");
@@ -83,6 +89,12 @@ int main(int argc, char** argv) {
     app.exit(e);
     return kUsage;
   }
+
+  // results do not depend on it (parallel.hpp); only the wall time does
+  std::unique_ptr<tbb::global_control> threadLimit;
+  if (threads > 0)
+    threadLimit = std::make_unique<tbb::global_control>(
+        tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
 
   try {
     if (runCmd->parsed()) return runCommand(run);

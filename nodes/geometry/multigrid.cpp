@@ -183,7 +183,9 @@ void gauss_seidel_backward(const Level& L, const Vec& b, Vec& x) {
       } else {  // every entry in the block: two branch-free runs around the diagonal
         for (int p = outer[i]; p < d; ++p)
           s -= val[p] * x(inner[p]);
-        for (int p = d + 1; p < outer[i + 1]; ++p)
+        // upper part backwards: x_{i+1}, updated just before, comes last, so only one
+        // multiply-add per row waits for the previous row (a chain, not a stall per entry)
+        for (int p = outer[i + 1] - 1; p > d; --p)
           s -= val[p] * x(inner[p]);
       }
       x(i) = s * L.inv_diag(i);

@@ -40,6 +40,24 @@ TEST_CASE("cli run --out: writes NAME.json, the same bytes every run", "[cli]") 
   fs::remove_all(b);
 }
 
+TEST_CASE("cli run --threads 1: the same bytes as all cores on the multigrid path", "[cli]") {
+  // 205 x 205 points: > 40,000 free vertices, so HeightSolve runs the parallel multigrid
+  const std::string a = makeTempDir(), b = makeTempDir();
+  const std::string dome = kRoot + "/graphs/dome.json";
+  REQUIRE(runCli({"--threads", "1", "run", dome, "--set", "pts.nx=205", "--set", "pts.ny=205",
+                  "--out", a, "--stats"})
+              .exitCode == 0);
+  ProcessResult all =
+      runCli({"run", dome, "--set", "pts.nx=205", "--set", "pts.ny=205", "--out", b, "--stats"});
+  REQUIRE(all.exitCode == 0);
+  CHECK(nlohmann::json::parse(all.err)["nodes"]["hs"]["notes"]["solver"] == "multigrid");
+  CHECK(readFile(a + "/vault.json") == readFile(b + "/vault.json"));
+  CHECK(readFile(a + "/vault.json").size() > 1000000);
+  CHECK(runCli({"--threads", "0", "run", dome}).exitCode == 2);  // usage error
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
 TEST_CASE("cli run: --set overrides a param; bad --set is exit 1 naming the node", "[cli]") {
   ProcessResult r = runCli({"run", kExample, "--set", "span.value=6", "--set", "ratio.op=mul"});
   REQUIRE(r.exitCode == 0);
