@@ -49,6 +49,7 @@ json qpStatsJson(const g::QpSolution& s) {
   return {{"method", s.method},
           {"active_set_iterations", s.active_set_iterations},
           {"admm_iterations", s.admm_iterations},
+          {"dual_steps", s.dual_steps},
           {"factorizations", s.factorizations},
           {"kkt_residual", s.kkt_residual},
           {"max_violation", s.max_violation}};

@@ -22,6 +22,7 @@ add_library(vaultgraph_geometry OBJECT
   stress_potential.cpp
   cimc_smooth.cpp
   odt_remesh.cpp
+  qp_dual_active_set.cpp
   qp_solver.cpp
   qp_edit.cpp
   fit_weights.cpp

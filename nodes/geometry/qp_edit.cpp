@@ -2,6 +2,7 @@
 #include "geometry/qp_edit.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "geometry/hodge_star_linear.hpp"
@@ -21,7 +22,7 @@ struct QpEditor::Impl {
   Vec l, u;
   std::vector<double> h_hat, seg_a, seg_b;
   std::vector<int> hidden_rows;  // hidden vertex per row after the edge rows
-  int first_hidden_row = 0;
+  int first_hidden_row = 0, first_segment_row = 0, first_fixed_row = 0;
   std::unique_ptr<QpSolver> solver;
   std::vector<signed char> warm;
   bool has_warm = false;
@@ -73,6 +74,7 @@ QpEditor::QpEditor(const PowerDiagram& d, const QpEditOptions& o)
       ++row;
     }
   }
+  I.first_segment_row = row;
   // segment planes: -w_i/2 - h_k = a_k x_i + b_k y_i - |p_i|^2/2
   for (int k = 0; k < I.K; ++k) {
     const SegmentTuple& s = d.segments[k];
@@ -106,6 +108,7 @@ QpEditor::QpEditor(const PowerDiagram& d, const QpEditOptions& o)
       ++row;
     }
   }
+  I.first_fixed_row = row;
   // fixed weights: placeholders, values set per solve
   if (!o.fixed.empty())
     for (int i = 0; i < I.n; ++i)
@@ -155,8 +158,31 @@ QpEditResult QpEditor::solve(const VertexData<double>& w_hat) {
     std::string what = "*1_e >= " + std::to_string(I.opt.epsilon) + " on every interior edge";
     if (I.K) what += ", the segment planes";
     if (!I.opt.fixed.empty()) what += ", the fixed weights";
+    std::string cert;
+    if (s.farkas.size()) {
+      // which kinds of rows the Farkas certificate combines
+      int edges = 0, hidden = 0, segments = 0, fixed = 0;
+      for (int row = 0; row < int(s.farkas.size()); ++row) {
+        if (s.farkas[row] == 0) continue;
+        if (row < I.rows_edges)
+          ++edges;
+        else if (row < I.first_segment_row)
+          ++hidden;
+        else if (row < I.first_fixed_row)
+          ++segments;
+        else
+          ++fixed;
+      }
+      cert = " (Farkas certificate: a combination of " + std::to_string(edges) + " edge rows";
+      if (hidden) cert += ", " + std::to_string(hidden) + " hidden-vertex rows";
+      if (segments) cert += ", " + std::to_string(segments) + " segment-plane rows";
+      if (fixed) cert += ", " + std::to_string(fixed) + " fixed weights";
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "; margin %.3g)", s.farkas_margin);
+      cert += buf;
+    }
     throw GeometryError("qp_edit: infeasible: no weights satisfy " + what +
-                        " with this connectivity");
+                        " with this connectivity" + cert);
   }
   if (s.status != QpStatus::solved)
     throw GeometryError("qp_edit: the QP solver did not converge (max violation " +

@@ -1,4 +1,4 @@
-// Primal-dual active-set QP solver with an ADMM fallback (see qp_solver.hpp).
+// Primal-dual active-set QP solver with dual active-set and ADMM fallbacks (see qp_solver.hpp).
 #include "geometry/qp_solver.hpp"
 
 #include <Eigen/SparseCholesky>
@@ -7,6 +7,7 @@
 #include <limits>
 #include <set>
 
+#include "geometry/qp_dual_active_set.hpp"
 #include "geometry/types.hpp"
 
 namespace vaultgraph::geometry {
@@ -293,6 +294,7 @@ QpSolution QpSolver::solve(const Vec& q, const Vec& l0, const Vec& u0,
   QpSolution s = I.solve_scaled(q, l, u, warm);
   // back to the caller's rows: y = S y', violations of the unscaled rows
   s.y = I.row_scale_.cwiseProduct(s.y);
+  if (s.farkas.size()) s.farkas = I.row_scale_.cwiseProduct(s.farkas);
   const Vec Ax = I.A_orig * s.x;
   s.max_violation = 0;
   for (int i = 0; i < I.m; ++i)
@@ -337,6 +339,50 @@ QpSolution QpSolver::Impl::solve_scaled(const Vec& q, const Vec& l, const Vec& u
   if (ok) {
     I.finish(s, q, l, u);
     ok = s.max_violation <= 1e-7 * I.row_scale(l, u);
+  }
+  if (!ok && I.n <= I.opt.dense_limit) {
+    s.method = "dual-active-set";
+    DualActiveSetResult g = dual_active_set_qp(I.P, I.A, q, l, u);
+    s.dual_steps = g.steps;
+    if (g.status == QpStatus::infeasible) {
+      s.status = QpStatus::infeasible;
+      s.x = g.x;
+      s.y = g.y;
+      s.active = g.active;
+      s.farkas = g.farkas;
+      s.farkas_margin = g.farkas_margin;
+      I.finish(s, q, l, u);
+      return s;
+    }
+    if (g.status == QpStatus::solved) {
+      s.x = g.x;
+      s.y = g.y;
+      act = g.active;
+      I.finish(s, q, l, u);
+      ok = s.max_violation <= 1e-7 * I.row_scale(l, u);
+      // polish: one refined sparse KKT solve on the final (independent) active set
+      QpSolution p = s;
+      bool polished = false;
+      try {
+        I.eq_solve(act, q, l, u, p.x, p.y);
+        ++s.factorizations;
+        polished = true;
+      } catch (const GeometryError&) {
+      }
+      if (polished) {
+        I.finish(p, q, l, u);
+        bool signs = true;
+        for (int i = 0; i < I.m; ++i)
+          signs = signs && !(act[i] == -1 && p.y[i] > 0) && !(act[i] == 1 && p.y[i] < 0);
+        if (signs && p.kkt_residual < s.kkt_residual &&
+            p.max_violation <= std::max(s.max_violation, 1e-14 * I.row_scale(l, u))) {
+          s.x = p.x;
+          s.y = p.y;
+          s.kkt_residual = p.kkt_residual;
+          s.max_violation = p.max_violation;
+        }
+      }
+    }
   }
   if (!ok) {
     s.method = "admm+active-set";

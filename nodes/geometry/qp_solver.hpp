@@ -12,10 +12,14 @@
 // (constructor) and every iteration costs one numeric factorization, plus iterative
 // refinement against the unregularized K. W is updated from the multipliers' signs and the
 // violated rows until it repeats (then x is optimal: feasible, signs right). Warm starts pass
-// the previous active set. When the active-set iteration cycles or exceeds its budget, an
-// OSQP-style ADMM (Stellato et al. 2020; one factorization, rho fixed) runs and its active set
-// seeds a final active-set polish. ADMM also detects primal infeasibility (certificate
-// dy with A^T dy ~ 0, u^T dy+ + l^T dy- < 0): an infeasible problem is reported as such.
+// the previous active set. This is fast (1-3 factorizations on easy edits) but may cycle
+// (it is only guaranteed to converge for M-matrix-like problems). When it cycles, exceeds its
+// budget or hits a singular active set, the Goldfarb-Idnani dual active-set method
+// (qp_dual_active_set.hpp) solves the problem from scratch: it cannot cycle, finishes exactly
+// (active set, multipliers) and proves infeasibility by a checked Farkas certificate. Its
+// dense O(n^2) memory limits it to n <= QpOptions::dense_limit; above, an OSQP-style ADMM
+// (Stellato et al. 2020) runs and its active set seeds a final primal-dual polish, ADMM's
+// infeasibility certificate being dy with A^T dy ~ 0, u^T dy+ + l^T dy- < 0.
 //
 // Multiplier sign: P x + q + A^T y = 0; y_i <= 0 on an active lower bound, >= 0 on an upper.
 #pragma once
@@ -30,10 +34,11 @@ namespace vaultgraph::geometry {
 enum class QpStatus { solved, infeasible, not_converged };
 
 struct QpOptions {
-  int max_active_set_iterations = 60;
+  int max_active_set_iterations = 15;  ///< then the dual active-set fallback
   int max_admm_iterations = 20000;
   double tolerance = 1e-9;  ///< relative primal feasibility / dual sign tolerance
   double admm_eps = 1e-6;
+  int dense_limit = 3000;  ///< max #variables for the dense dual active-set fallback
 };
 
 struct QpSolution {
@@ -46,7 +51,12 @@ struct QpSolution {
   int factorizations = 0;
   double max_violation = 0;  ///< max_i of the bound violation of A x
   double kkt_residual = 0;   ///< |P x + q + A^T y|_inf
-  std::string method;        ///< "active-set", "admm+active-set"
+  int dual_steps = 0;        ///< added + dropped rows of the dual active-set fallback
+  std::string method;        ///< "active-set", "dual-active-set", "admm+active-set", "admm"
+  /// status infeasible: a Farkas certificate f (size m), A^T f ~ 0 and the margin
+  /// -(u^T f+ + l^T f-) > 0; empty when the ADMM fallback found the infeasibility
+  Eigen::VectorXd farkas;
+  double farkas_margin = 0;
 };
 
 class QpSolver {

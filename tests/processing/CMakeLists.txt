@@ -17,16 +17,36 @@ target_compile_definitions(processing_graphs_tests PRIVATE VAULTGRAPH_SOURCE_DIR
 vaultgraph_warnings(processing_graphs_tests)
 catch_discover_tests(processing_graphs_tests TEST_PREFIX "processing: ")
 
-# QPEdit against Ipopt (Debian coinor-libipopt-dev), when present.
-find_path(IPOPT_INCLUDE_DIR coin/IpStdCInterface.h)
-find_library(IPOPT_LIBRARY ipopt)
-if(IPOPT_INCLUDE_DIR AND IPOPT_LIBRARY)
+# QPEdit against Ipopt (Debian 12: coinor-libipopt-dev 3.11, header in coin/; Ipopt >= 3.14
+# installs it in coin-or/), when present and its C interface compiles as the test uses it.
+option(VAULTGRAPH_IPOPT_TEST "build the QPEdit-vs-Ipopt test when Ipopt is found" ON)
+if(VAULTGRAPH_IPOPT_TEST)
+  find_path(IPOPT_C_INCLUDE_DIR IpStdCInterface.h PATH_SUFFIXES coin coin-or)
+  find_library(IPOPT_LIBRARY ipopt)
+endif()
+if(VAULTGRAPH_IPOPT_TEST AND IPOPT_C_INCLUDE_DIR AND IPOPT_LIBRARY)
+  include(CheckCXXSourceCompiles)
+  unset(VAULTGRAPH_IPOPT_C_INTERFACE CACHE)  # re-checked on every configure (cheap)
+  set(CMAKE_REQUIRED_INCLUDES ${IPOPT_C_INCLUDE_DIR})
+  set(CMAKE_REQUIRED_LIBRARIES ${IPOPT_LIBRARY})
+  check_cxx_source_compiles("
+    #include <IpStdCInterface.h>
+    int main() {
+      Bool b = TRUE;
+      IpoptProblem p = nullptr;
+      if (b) FreeIpoptProblem(p);
+      return 0;
+    }" VAULTGRAPH_IPOPT_C_INTERFACE)
+  unset(CMAKE_REQUIRED_INCLUDES)
+  unset(CMAKE_REQUIRED_LIBRARIES)
+endif()
+if(VAULTGRAPH_IPOPT_TEST AND VAULTGRAPH_IPOPT_C_INTERFACE)
   add_executable(processing_ipopt_tests main.cpp test_qp_ipopt.cpp)
-  target_include_directories(processing_ipopt_tests PRIVATE ${IPOPT_INCLUDE_DIR})
+  target_include_directories(processing_ipopt_tests PRIVATE ${IPOPT_C_INCLUDE_DIR})
   target_link_libraries(processing_ipopt_tests PRIVATE vaultgraph_geometry Catch2::Catch2
                         ${IPOPT_LIBRARY})
   vaultgraph_warnings(processing_ipopt_tests)
   catch_discover_tests(processing_ipopt_tests TEST_PREFIX "processing: ")
 else()
-  message(STATUS "Ipopt not found: the QPEdit-vs-Ipopt test is not built")
+  message(STATUS "Ipopt (C interface) not found: the QPEdit-vs-Ipopt test is not built")
 endif()

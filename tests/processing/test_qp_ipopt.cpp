@@ -1,7 +1,7 @@
 // QPEdit (Eq. 15) against Ipopt (an interior-point solver, independent of ours), at the size
 // of the paper's Sec. 5 inset (~758 vertices). Built only when Ipopt is found
 // (Debian: coinor-libipopt-dev).
-#include <coin/IpStdCInterface.h>
+#include <IpStdCInterface.h>
 
 #include <catch2/catch.hpp>
 #include <cmath>
