@@ -91,8 +91,10 @@ NodeType qpEditNode() {
       "hidden vertices kept hidden. The output has the input's faces and the new weights.\n\n"
       "The report says whether the edit was feasible as asked (nothing corrected), the "
       "largest correction, the active edges (⋆1 = ε) and solver statistics. An infeasible "
-      "problem is an error. Solver: a primal-dual active-set method on a fixed KKT pattern "
-      "(one symbolic factorization), OSQP-style ADMM as a fallback.";
+      "problem is an error naming the kinds of rows of its Farkas certificate. Solver: a "
+      "primal-dual active-set method on a fixed KKT pattern (one symbolic factorization); "
+      "when it cycles, the Goldfarb–Idnani dual active-set method, which cannot cycle and "
+      "finishes exactly (ADMM above 3000 variables).";
   t.inputs = {{"triangulation", "Triangulation", true, "the current triangulation (kept)"},
               {"weights", "Weights", true, "the desired weights ŵ"}};
   t.outputs = {{"triangulation", "Triangulation", true, "same faces, edited weights"},

@@ -1,6 +1,7 @@
 // Processing benchmark and figure reproduction (paper Sec. 4.2, 4.3, 5, Table 1).
 // Prints one block per figure: our numbers beside the paper's, and wall times.
-// Usage: bench_processing [fig5|fig6|fig7|fig8|fig1|qp|fit|scale ...]  (default: all but scale)
+// Usage: bench_processing [fig5|fig6|fig7|fig8|fig1|qp|fig10|fit|scale ...]  (default: all but
+// scale)
 #include <Eigen/Dense>
 #include <chrono>
 #include <cmath>
@@ -21,6 +22,7 @@
 #include "geometry/triangulation.hpp"
 #include "geometry/weights.hpp"
 #include "geometry/weights_from_reciprocal.hpp"
+#include "setups.hpp"
 
 using namespace vaultgraph::geometry;
 using Clock = std::chrono::steady_clock;
@@ -214,6 +216,42 @@ static void qp() {
   }
 }
 
+// Fig. 10: the unsupported segment's dual vertex moved to (0, b), h penalized, eps = 1e-3:
+// the primal-dual iteration cycles and the dual active-set method finishes.
+static void fig10() {
+  std::printf("== Fig. 10: QPEdit moving an unsupported segment's dual vertex (eps = 1e-3)\n");
+  const setups::Fig10 f = setups::fig10(17);
+  const PowerDiagram d = power_dual(f.t);
+  for (double b : {2.2, 1.8, 1.4, 1.0}) {
+    QpEditOptions o;
+    o.epsilon = 1e-3;
+    o.segments = {{0, 0.0, b}};
+    double best = 1e300;
+    QpEditResult r;
+    for (int rep = 0; rep < 3; ++rep) {
+      const auto t0 = Clock::now();
+      r = qp_edit(d, f.t.weights, o);
+      best = std::min(best, ms_since(t0));
+    }
+    // the same with a single primal-dual iteration before the dual method
+    QpEditOptions o1 = o;
+    o1.qp.max_active_set_iterations = 1;
+    double best1 = 1e300;
+    for (int rep = 0; rep < 3; ++rep) {
+      const auto t0 = Clock::now();
+      qp_edit(d, f.t.weights, o1);
+      best1 = std::min(best1, ms_since(t0));
+    }
+    std::printf(
+        "  %d vertices, b = %.1f: %zu active rows, %s (%d primal-dual it, %d dual steps), "
+        "min *1 - eps %.2g, kkt %.2g, viol %.2g, %.1f ms (setup included, best of 3; %.1f ms "
+        "with 1 primal-dual it)\n",
+        f.ps.size(), b, r.active_edges.size(), r.qp.method.c_str(), r.qp.active_set_iterations,
+        r.qp.dual_steps, r.min_star - o.epsilon, r.qp.kkt_residual, r.qp.max_violation, best,
+        best1);
+  }
+}
+
 // Face stress tensor from the primal and reciprocal diagrams (our formula; the paper's is in
 // a supplement we do not have): sigma_f = 1/(2|f|) sum_{e in f} r_e e (x) e, half of every
 // edge's force to each of its faces. For Phi = (x^2+y^2)/2 the analytic tensor is
@@ -396,6 +434,7 @@ int main(int argc, char** argv) {
   if (want("fig5")) fig5();
   if (want("fig6")) fig6();
   if (want("qp")) qp();
+  if (want("fig10")) fig10();
   if (want("fig7")) fig7();
   if (want("fig8")) fig8();
   if (want("fig1")) fig1();

@@ -195,7 +195,7 @@ QpEditResult QpEditor::solve(const VertexData<double>& w_hat) {
     r.triangulation.weights[i] = s.x[i];
   for (int k = 0; k < I.K; ++k)
     r.h.push_back(s.x[I.n + k]);
-  // the segment planes hold exactly (the ADMM fallback meets them only to its tolerance):
+  // the segment planes hold exactly (an ADMM fallback meets them only to its tolerance):
   // w_i = |p_i|^2 - 2 (a_k x_i + b_k y_i + h_k)
   for (int k = 0; k < I.K; ++k)
     for (int v : I.d->segments[k].vertices) {

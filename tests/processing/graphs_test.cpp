@@ -135,7 +135,21 @@ TEST_CASE("graphs: Fig. 10 moves the segment's dual vertex and lowers its bounda
   const double r1 = boundary_mean(vault, seg["vertices"]);
   INFO("segment boundary force density " << r0 << " -> " << r1);
   CHECK(r1 < 0.9 * r0);
-  CHECK(eval(g, "report")["feasible_as_asked"] == false);
+  const json report = eval(g, "report");
+  CHECK(report["feasible_as_asked"] == false);
+  // exact: *1 >= eps on every interior edge (the solver's dual active set finishes it)
+  const double eps = g.param("qp.epsilon");
+  CHECK(report["min_star"].get<double>() >= eps - 1e-9);
+  CHECK(report["solver"]["kkt_residual"].get<double>() < 1e-9);
+  // the harder edits (dual vertex lower, down to b = 1) are feasible and solved too
+  for (double b : {1.8, 1.4, 1.0}) {
+    g.setParam("qp.segments", json::array({{{"segment", 0}, {"a", 0.0}, {"b", b}}}));
+    const json r = eval(g, "report");
+    INFO("b = " << b << ": " << r.dump());
+    CHECK(r["min_star"].get<double>() >= eps - 1e-9);
+    CHECK(eval(g, "diagram")["segments"][0]["b"].get<double>() == Approx(b).epsilon(1e-12));
+    CHECK(vertical_residual(eval(g, "vault")) < 1e-9);
+  }
 }
 
 TEST_CASE("graphs: Fig. 11 holds the feature weights fixed and keeps the connectivity",

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "geometry/boundary_segments.hpp"
 #include "geometry/hodge_star.hpp"
 #include "geometry/point_set.hpp"
 #include "geometry/power_diagram.hpp"
@@ -48,6 +49,38 @@ inline Fig5 fig5(double s = 0.3, std::uint64_t seed = 5) {
   const auto b = f.ps.boundary_flags();
   for (int i = 0; i < f.ps.size(); ++i)
     if (!b[i]) f.F[i] = 0.03;
+  return f;
+}
+
+/// Fig. 10 (graphs/fig10_segment_edit.json, up to the exact arc points): [-1, 1]^2 whose top
+/// edge is the concave arc of the circle about (0, 2.5) through (+-1, 1), 24 equal angle
+/// steps, unsupported; a jittered nx x nx grid (seed 2, jitter 0.2); weights of
+/// Phi = (x^2 + y^2)/2 + 0.02 xy (w = -0.04 xy) with the segment closed.
+struct Fig10 {
+  PointSet ps;
+  Triangulation t;
+};
+inline Fig10 fig10(int nx) {
+  Domain dom;
+  dom.outer = {Point2(-1, -1), Point2(1, -1)};
+  const double R = std::sqrt(1 + 1.5 * 1.5), phi = std::atan2(1.0, 1.5);
+  for (int k = 0; k <= 24; ++k) {
+    const double a = phi * (1 - 2.0 * k / 24);
+    dom.outer.emplace_back(R * std::sin(a), 2.5 - R * std::cos(a));
+  }
+  LayoutParams lp;
+  lp.layout = Layout::jittered_grid;
+  lp.nx = lp.ny = nx;
+  lp.seed = 2;
+  lp.jitter = 0.2;
+  Fig10 f;
+  f.ps = make_point_set(dom, lp);
+  for (int v : f.ps.loops[0])
+    if (f.ps.points[v].y() > 0.5 && std::abs(f.ps.points[v].x()) < 0.999) f.ps.supported[v] = false;
+  VertexData<double> w(f.ps.size());
+  for (int i = 0; i < f.ps.size(); ++i)
+    w[i] = -0.04 * f.ps.points[i].x() * f.ps.points[i].y();
+  f.t = regular_triangulation(f.ps, close_segments(f.ps, w));
   return f;
 }
 

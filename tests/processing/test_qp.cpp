@@ -4,10 +4,15 @@
 #include <CGAL/QP_functions.h>
 #include <CGAL/QP_models.h>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <limits>
+#include <optional>
+#include <random>
 
 #include "geometry/hodge_star_linear.hpp"
+#include "geometry/qp_dual_active_set.hpp"
 #include "geometry/qp_edit.hpp"
 #include "setups.hpp"
 
@@ -52,6 +57,119 @@ Eigen::VectorXd cgal_reference(const PowerDiagram& d, const VertexData<double>& 
   for (auto it = s.variable_values_begin(); it != s.variable_values_end(); ++it)
     x[j++] = CGAL::to_double(*it);
   return x;
+}
+
+using SpMat = Eigen::SparseMatrix<double>;
+using Vec = Eigen::VectorXd;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// A QP min 1/2 x^T P x + q^T x s.t. l <= A x <= u.
+struct Qp {
+  SpMat P, A;
+  Vec q, l, u;
+};
+
+// Eq. 15 written out here, independently of qp_edit.cpp: variables (w, h_k); *1_e >= eps
+// (rows of Eq. 5), the segment planes -w_v/2 - h_k = a_k x_v + b_k y_v - |p_v|^2/2 through
+// the targets (a_k, b_k), fixed weights w_i = w^_i; objective |w - w^|^2 + |h - h^|^2.
+Qp eq15(const PowerDiagram& d, const VertexData<double>& w_hat, const QpEditOptions& o) {
+  const auto& p = d.triangulation.points;
+  const int n = int(p.size()), K = int(d.segments.size());
+  const HodgeStarLinear hs = hodge_star_linear(p, d.topology);
+  std::vector<Eigen::Triplet<double>> t;
+  std::vector<double> l, u;
+  for (int j = 0; j < hs.A.outerSize(); ++j)
+    for (SpMat::InnerIterator it(hs.A, j); it; ++it)
+      t.emplace_back(int(it.row()), j, it.value());
+  for (int r = 0; r < hs.A.rows(); ++r) {
+    l.push_back(o.epsilon - hs.c0[r]);
+    u.push_back(kInf);
+  }
+  for (int k = 0; k < K; ++k) {
+    double a = d.segments[k].a, b = d.segments[k].b;
+    for (const SegmentTarget& st : o.segments)
+      if (st.segment == k) a = st.a, b = st.b;
+    for (int v : d.segments[k].vertices) {
+      const int row = int(l.size());
+      t.emplace_back(row, v, -0.5);
+      t.emplace_back(row, n + k, -1.0);
+      const double rhs = a * p[v].x() + b * p[v].y() - 0.5 * p[v].squaredNorm();
+      l.push_back(rhs);
+      u.push_back(rhs);
+    }
+  }
+  for (int i = 0; i < int(o.fixed.size()); ++i)
+    if (o.fixed[i]) {
+      t.emplace_back(int(l.size()), i, 1.0);
+      l.push_back(w_hat[i]);
+      u.push_back(w_hat[i]);
+    }
+  Qp qp;
+  qp.A.resize(Eigen::Index(l.size()), n + K);
+  qp.A.setFromTriplets(t.begin(), t.end());
+  qp.l = Eigen::Map<Vec>(l.data(), Eigen::Index(l.size()));
+  qp.u = Eigen::Map<Vec>(u.data(), Eigen::Index(u.size()));
+  qp.P.resize(n + K, n + K);
+  qp.P.setIdentity();
+  qp.P *= 2.0;
+  qp.q.resize(n + K);
+  for (int i = 0; i < n; ++i)
+    qp.q[i] = -2 * w_hat[i];
+  for (int k = 0; k < K; ++k)
+    qp.q[n + k] = -2 * d.segments[k].h;
+  return qp;
+}
+
+// CGAL's exact solver (Gmpzf arithmetic) on a Qp; nullopt when it proves infeasibility.
+std::optional<Vec> cgal_solve(const Qp& p) {
+  CGAL::Quadratic_program<double> qp(CGAL::EQUAL, false, 0, false, 0);
+  const Eigen::SparseMatrix<double, Eigen::RowMajor> A = p.A;
+  int row = 0;
+  auto add = [&](int i, double b, CGAL::Comparison_result r) {
+    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(A, i); it; ++it)
+      qp.set_a(int(it.col()), row, it.value());
+    qp.set_b(row, b);
+    qp.set_r(row, r);
+    ++row;
+  };
+  for (int i = 0; i < A.rows(); ++i) {
+    if (p.l[i] == p.u[i]) {
+      add(i, p.l[i], CGAL::EQUAL);
+      continue;
+    }
+    if (std::isfinite(p.l[i])) add(i, p.l[i], CGAL::LARGER);
+    if (std::isfinite(p.u[i])) add(i, p.u[i], CGAL::SMALLER);
+  }
+  for (int j = 0; j < p.P.outerSize(); ++j)
+    for (SpMat::InnerIterator it(p.P, j); it; ++it)
+      if (it.row() >= j) qp.set_d(int(it.row()), j, it.value());  // 2D = P
+  for (int j = 0; j < p.q.size(); ++j)
+    qp.set_c(j, p.q[j]);
+  const auto s = CGAL::solve_quadratic_program(qp, CGAL::Gmpzf());
+  if (s.is_infeasible()) return std::nullopt;
+  REQUIRE(s.is_optimal());
+  Vec x(p.q.size());
+  int j = 0;
+  for (auto it = s.variable_values_begin(); it != s.variable_values_end(); ++it)
+    x[j++] = CGAL::to_double(*it);
+  return x;
+}
+
+// A Farkas certificate f of l <= A x <= u: A^T f = 0 and -(u^T f+ + l^T f-) > 0.
+void check_farkas(const Qp& p, const Vec& f) {
+  REQUIRE(f.size() == p.A.rows());
+  const double fn = f.lpNorm<Eigen::Infinity>();
+  REQUIRE(fn > 0);
+  double margin = 0;
+  for (int i = 0; i < f.size(); ++i) {
+    if (f[i] > 0) margin -= f[i] * p.u[i];
+    if (f[i] < 0) margin -= f[i] * p.l[i];
+  }
+  const double res = (SpMat(p.A.transpose()) * f).lpNorm<Eigen::Infinity>();
+  INFO("certificate margin " << margin << ", |A^T f| " << res << ", |f| " << fn);
+  CHECK(std::isfinite(margin));
+  CHECK(margin > 1e-6 * fn);
+  CHECK(res <= 1e-9 * fn);
 }
 
 }  // namespace
@@ -136,4 +254,129 @@ TEST_CASE("qp: an infeasible edit is a clear error", "[qp]") {
   CHECK_THROWS_WITH(qp_edit(d, e.w_hat, o), Catch::Contains("infeasible"));
   CHECK_THROWS_WITH(qp_edit(d, VertexData<double>(3, 0.0)),
                     Catch::Contains("3 desired weights for 49 vertices"));
+}
+
+TEST_CASE("qp: a Fig. 10 edit on which the primal-dual iteration cycles agrees with CGAL", "[qp]") {
+  const setups::Fig10 f = setups::fig10(7);
+  const PowerDiagram d = power_dual(f.t);
+  REQUIRE(d.segments.size() == 1);
+  REQUIRE(f.t.hidden.empty());
+  const int n = f.ps.size();
+  int hard = 0;
+  for (double b : {1.4, 1.0})
+    for (double eps : {0.0, 1e-3}) {
+      QpEditOptions o;
+      o.epsilon = eps;
+      o.segments = {{0, 0.0, b}};
+      const QpEditResult r = qp_edit(d, f.t.weights, o);
+      INFO("b = " << b << ", eps = " << eps << ": " << r.qp.method << ", " << r.active_edges.size()
+                  << " active, " << r.qp.dual_steps << " dual steps");
+      hard += r.qp.method == "dual-active-set";
+      CHECK(r.triangulation.faces == f.t.faces);
+      CHECK(r.min_star >= eps - 1e-9);
+      CHECK(r.qp.max_violation < 1e-9);
+      CHECK(r.qp.kkt_residual < 1e-9);
+      const auto ref = cgal_solve(eq15(d, f.t.weights, o));
+      REQUIRE(ref);
+      for (int i = 0; i < n; ++i)
+        CHECK(r.triangulation.weights[i] == Approx((*ref)[i]).margin(1e-9));
+      CHECK(r.h[0] == Approx((*ref)[n]).margin(1e-9));
+    }
+  CHECK(hard >= 2);  // the cycling cases this test is about
+}
+
+TEST_CASE("qp: an infeasible feature edit on an exact grid is proved infeasible (CGAL agrees)",
+          "[qp]") {
+  // Fig. 11 on an exact 7 x 7 grid of [-1, 1]^2: +-0.01 held at the four vertices
+  // (+-1/3, +-1/3) (+ on the diagonal x = y); the cocircular squares leave no room.
+  LayoutParams lp;
+  lp.nx = lp.ny = 7;
+  const PointSet ps = make_point_set(Domain::rectangle(-1, -1, 1, 1), lp);
+  const Triangulation t = regular_triangulation(ps, VertexData<double>(ps.size(), 0.0));
+  const PowerDiagram d = power_dual(t);
+  VertexData<double> w_hat(ps.size(), 0.0);
+  QpEditOptions o;
+  o.fixed.assign(ps.size(), false);
+  for (int i = 0; i < ps.size(); ++i) {
+    const Point2 p = ps.points[i];
+    if (std::abs(std::abs(p.x()) - 1.0 / 3) < 1e-9 && std::abs(std::abs(p.y()) - 1.0 / 3) < 1e-9) {
+      o.fixed[i] = true;
+      w_hat[i] = p.x() * p.y() > 0 ? 0.01 : -0.01;
+    }
+  }
+  CHECK_THROWS_WITH(qp_edit(d, w_hat, o), Catch::Contains("infeasible") &&
+                                              Catch::Contains("Farkas certificate") &&
+                                              Catch::Contains("fixed weights"));
+  const Qp qp = eq15(d, w_hat, o);
+  CHECK_FALSE(cgal_solve(qp));
+  QpSolver solver(qp.P, qp.A);
+  const QpSolution s = solver.solve(qp.q, qp.l, qp.u);
+  REQUIRE(s.status == QpStatus::infeasible);
+  check_farkas(qp, s.farkas);
+  // the same edit with one of the four weights free is feasible, and optimal as CGAL says
+  o.fixed[std::size_t(std::find(o.fixed.begin(), o.fixed.end(), true) - o.fixed.begin())] = false;
+  const QpEditResult r = qp_edit(d, w_hat, o);
+  const auto ref = cgal_solve(eq15(d, w_hat, o));
+  REQUIRE(ref);
+  for (int i = 0; i < ps.size(); ++i)
+    CHECK(r.triangulation.weights[i] == Approx((*ref)[i]).margin(1e-9));
+}
+
+TEST_CASE("qp: the dual active-set method agrees with CGAL on random dense QPs", "[qp]") {
+  // general SPD P, equalities, two-sided and one-sided rows, a duplicated and a dependent
+  // row (degenerate), and an infeasible variant with a checked certificate
+  std::mt19937 rng(11);
+  std::normal_distribution<double> N(0, 1);
+  std::uniform_real_distribution<double> U(0.1, 1);
+  for (int trial = 0; trial < 12; ++trial) {
+    const int n = 5 + trial % 4, m = 3 * n;
+    Eigen::MatrixXd B(n, n), Ad = Eigen::MatrixXd::Zero(m, n);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j)
+        B(i, j) = N(rng);
+    Qp p;
+    p.P = (B * B.transpose() + 0.1 * Eigen::MatrixXd::Identity(n, n)).sparseView();
+    for (int i = 0; i < m - 2; ++i)
+      for (int j = 0; j < n; ++j)
+        if (U(rng) < 0.5) Ad(i, j) = N(rng);
+    Ad.row(m - 2) = Ad.row(3);                  // duplicate
+    Ad.row(m - 1) = Ad.row(4) + 2 * Ad.row(5);  // dependent
+    Vec x0(n), q(n);
+    for (int j = 0; j < n; ++j) {
+      x0[j] = std::round(8 * N(rng)) / 8;
+      q[j] = 5 * N(rng);
+    }
+    const Vec ax = Ad * x0;
+    p.l.resize(m);
+    p.u.resize(m);
+    for (int i = 0; i < m; ++i) {
+      p.l[i] = i < 2 ? ax[i] : ax[i] - U(rng);
+      p.u[i] = i < 2 ? ax[i] : i % 3 == 0 ? kInf : ax[i] + U(rng);
+    }
+    p.A = Ad.sparseView();
+    p.q = q;
+    INFO("trial " << trial);
+    const DualActiveSetResult g = dual_active_set_qp(p.P, p.A, p.q, p.l, p.u);
+    REQUIRE(g.status == QpStatus::solved);
+    const auto ref = cgal_solve(p);
+    REQUIRE(ref);
+    for (int j = 0; j < n; ++j)
+      CHECK(g.x[j] == Approx((*ref)[j]).margin(1e-8));
+    CHECK((p.P * g.x + p.q + SpMat(p.A.transpose()) * g.y).lpNorm<Eigen::Infinity>() < 1e-9);
+    const Vec Ax = p.A * g.x;
+    for (int i = 0; i < m; ++i) {
+      CHECK(Ax[i] >= p.l[i] - 1e-9);
+      CHECK(Ax[i] <= p.u[i] + 1e-9);
+      if (p.l[i] < p.u[i] && g.y[i] < -1e-12) CHECK(Ax[i] == Approx(p.l[i]).margin(1e-9));
+      if (p.l[i] < p.u[i] && g.y[i] > 1e-12) CHECK(Ax[i] == Approx(p.u[i]).margin(1e-9));
+    }
+    // infeasible: row 3 also bounded above below its lower bound (through the duplicate)
+    Qp bad = p;
+    bad.l[m - 2] = -kInf;
+    bad.u[m - 2] = p.l[3] - 0.5;
+    const DualActiveSetResult h = dual_active_set_qp(bad.P, bad.A, bad.q, bad.l, bad.u);
+    CHECK_FALSE(cgal_solve(bad));
+    REQUIRE(h.status == QpStatus::infeasible);
+    check_farkas(bad, h.farkas);
+  }
 }

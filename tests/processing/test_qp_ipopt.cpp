@@ -66,6 +66,28 @@ Bool eval_h(Index n, Number*, Bool, Number obj_factor, Index, Number*, Bool, Ind
   return TRUE;
 }
 
+// min |x - target|^2 s.t. gL <= A x <= gU (x free) by Ipopt, from x0.
+std::vector<double> ipopt_solve(const Eigen::SparseMatrix<double, Eigen::RowMajor>& A,
+                                std::vector<double> gL, std::vector<double> gU,
+                                const VertexData<double>& target, std::vector<double> x) {
+  const int n = int(target.size()), m = int(A.rows());
+  std::vector<double> xL(n, -2e19), xU(n, 2e19);
+  IpoptProblem p =
+      CreateIpoptProblem(n, xL.data(), xU.data(), m, gL.data(), gU.data(), int(A.nonZeros()), n, 0,
+                         eval_f, eval_g, eval_grad_f, eval_jac_g, eval_h);
+  AddIpoptNumOption(p, const_cast<char*>("tol"), 1e-12);
+  AddIpoptIntOption(p, const_cast<char*>("print_level"), 0);
+  AddIpoptStrOption(p, const_cast<char*>("hessian_constant"), const_cast<char*>("yes"));
+  AddIpoptStrOption(p, const_cast<char*>("jac_d_constant"), const_cast<char*>("yes"));
+  AddIpoptStrOption(p, const_cast<char*>("sb"), const_cast<char*>("yes"));
+  Data data{&A, &target};
+  double obj = 0;
+  const auto status = IpoptSolve(p, x.data(), nullptr, &obj, nullptr, nullptr, nullptr, &data);
+  FreeIpoptProblem(p);
+  REQUIRE(status == Solve_Succeeded);
+  return x;
+}
+
 }  // namespace
 
 TEST_CASE("qp: QPEdit agrees with Ipopt to 1e-6 at 756 vertices", "[qp][ipopt]") {
@@ -91,26 +113,57 @@ TEST_CASE("qp: QPEdit agrees with Ipopt to 1e-6 at 756 vertices", "[qp][ipopt]")
   const HodgeStarLinear hs = hodge_star_linear(t.points, d.topology);
   const Eigen::SparseMatrix<double, Eigen::RowMajor> A = hs.A;
   const int n = int(w_hat.size()), m = int(A.rows());
-  std::vector<double> xL(n, -2e19), xU(n, 2e19), gL(m), gU(m, 2e19);
+  std::vector<double> gL(m), gU(m, 2e19);
   for (int r = 0; r < m; ++r)
     gL[r] = eps - hs.c0[r];
-  IpoptProblem p =
-      CreateIpoptProblem(n, xL.data(), xU.data(), m, gL.data(), gU.data(), int(A.nonZeros()), n, 0,
-                         eval_f, eval_g, eval_grad_f, eval_jac_g, eval_h);
-  AddIpoptNumOption(p, const_cast<char*>("tol"), 1e-12);
-  AddIpoptIntOption(p, const_cast<char*>("print_level"), 0);
-  AddIpoptStrOption(p, const_cast<char*>("hessian_constant"), const_cast<char*>("yes"));
-  AddIpoptStrOption(p, const_cast<char*>("jac_d_constant"), const_cast<char*>("yes"));
-  AddIpoptStrOption(p, const_cast<char*>("sb"), const_cast<char*>("yes"));
-  std::vector<double> x = t.weights;
-  Data data{&A, &w_hat};
-  double obj = 0;
-  const auto status = IpoptSolve(p, x.data(), nullptr, &obj, nullptr, nullptr, nullptr, &data);
-  FreeIpoptProblem(p);
-  REQUIRE(status == Solve_Succeeded);
+  const std::vector<double> x = ipopt_solve(A, gL, gU, w_hat, t.weights);
   double worst = 0;
   for (int i = 0; i < n; ++i)
     worst = std::max(worst, std::abs(x[i] - ours.triangulation.weights[i]));
   INFO("max |w_ours - w_ipopt| = " << worst << " (weights ~ " << 8 * h * h << ")");
   CHECK(worst < 1e-6);
+}
+
+TEST_CASE("qp: QPEdit agrees with Ipopt to 1e-6 on the Fig. 10 edits (dual active set)",
+          "[qp][ipopt]") {
+  // variables (w, h); rows: *1 >= eps (Eq. 5) and the segment plane through (0, b)
+  const setups::Fig10 f = setups::fig10(17);
+  const PowerDiagram d = power_dual(f.t);
+  REQUIRE(d.segments.size() == 1);
+  const auto& p = f.t.points;
+  const int n = int(p.size());
+  const HodgeStarLinear hs = hodge_star_linear(p, d.topology);
+  for (double b : {2.2, 1.8, 1.0}) {
+    QpEditOptions o;
+    o.epsilon = 1e-3;
+    o.segments = {{0, 0.0, b}};
+    const QpEditResult ours = qp_edit(d, f.t.weights, o);
+    CHECK(ours.qp.method == "dual-active-set");
+    std::vector<Eigen::Triplet<double>> tr;
+    std::vector<double> gL, gU;
+    for (int j = 0; j < hs.A.outerSize(); ++j)
+      for (Eigen::SparseMatrix<double>::InnerIterator it(hs.A, j); it; ++it)
+        tr.emplace_back(int(it.row()), j, it.value());
+    for (int r = 0; r < hs.A.rows(); ++r) {
+      gL.push_back(o.epsilon - hs.c0[r]);
+      gU.push_back(2e19);
+    }
+    for (int v : d.segments[0].vertices) {
+      tr.emplace_back(int(gL.size()), v, -0.5);
+      tr.emplace_back(int(gL.size()), n, -1.0);
+      gL.push_back(b * p[v].y() - 0.5 * p[v].squaredNorm());
+      gU.push_back(gL.back());
+    }
+    Eigen::SparseMatrix<double, Eigen::RowMajor> A(Eigen::Index(gL.size()), n + 1);
+    A.setFromTriplets(tr.begin(), tr.end());
+    VertexData<double> target = f.t.weights;
+    target.push_back(d.segments[0].h);
+    const std::vector<double> x = ipopt_solve(A, gL, gU, target, target);
+    double worst = std::abs(x[n] - ours.h[0]);
+    for (int i = 0; i < n; ++i)
+      worst = std::max(worst, std::abs(x[i] - ours.triangulation.weights[i]));
+    INFO("b = " << b << ": max |x_ours - x_ipopt| = " << worst << ", " << ours.active_edges.size()
+                << " active rows");
+    CHECK(worst < 1e-6);
+  }
 }
