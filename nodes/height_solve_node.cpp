@@ -119,7 +119,18 @@ void compute(ComputeContext& ctx) {
   auto value = std::make_shared<NetworkValue>();
   value->densities = densities;
   const json& loads = ctx.param("loads");
-  if (!densities->dual) {
+  if (ctx.hasInput("loads")) {
+    // per-vertex loads from another node (ODTRemesh's step (e)): replace the param
+    const std::vector<double>& F = ctx.input<NumberListValue>("loads").values;
+    const std::size_t n = densities->dual ? densities->dual->diagram.triangulation.points.size()
+                                          : densities->network->vertices.size();
+    if (F.size() != n)
+      throw std::runtime_error("input loads has " + std::to_string(F.size()) + " values for " +
+                               std::to_string(n) + " vertices");
+    value->network = densities->dual
+                         ? g::solve_heights(densities->dual->diagram, densities->densities, F)
+                         : g::solve_polygon_network(*densities->network, densities->densities, F);
+  } else if (!densities->dual) {
     value->network = solveImported(ctx, *densities);
   } else if (loads.is_object() && loads.contains("self_weight")) {
     value->network = solveSelfWeight(ctx, *densities);
@@ -156,7 +167,10 @@ NodeType heightSolveNode() {
       "loads, support reactions and the residual (max, rms). A free vertex with no path to a "
       "support, tension that makes the system indefinite, or non-finite data is an error.";
   t.inputs = {
-      {"densities", "ForceDensities", true, "force densities (carry diagram and triangulation)"}};
+      {"densities", "ForceDensities", true, "force densities (carry diagram and triangulation)"},
+      {"loads", "NumberList", false,
+       "per-vertex loads (e.g. ODTRemesh's remapped loads); when connected they replace the "
+       "`loads` param"}};
   t.outputs = {{"network", "ThrustNetwork", true, "the 3D thrust network"}};
   ParamSpec loads = makeParam("loads", ParamKind::Json, json{{"per_power_cell_area", 1.0}},
                               "the vertical loads (see above)");

@@ -48,6 +48,7 @@ void compute(ComputeContext& ctx) {
   auto out = std::make_shared<TriangulationValue>();
   out->triangulation = std::move(r.triangulation);
   ctx.setOutput("triangulation", out);
+  ctx.setOutput("loads", std::make_shared<NumberListValue>(r.loads));
   ctx.setOutput("log", std::make_shared<RecordValue>(json{{"phi", phi.description},
                                                           {"converged", r.converged},
                                                           {"iterations", int(r.log.size()) - 1},
@@ -87,10 +88,13 @@ NodeType odtRemeshNode() {
       "discretization error E of Eq. 12, with the move preconditioned by the local Hessian of "
       "Φ0 (`precondition`; the Newton step of E for fixed connectivity); `plain` is Eq. 14 "
       "as printed (diverges for anisotropic Φ0), `damped` a fixed α = `damping`. Step (e): "
-      "the log's `loads` are A(p_i)·F(p_i), F the piecewise-linear pressure of the input "
-      "loads (`loads`, HeightSolve's fixed forms); pass them to HeightSolve as a list.";
+      "the output `loads` (also in the log) are A(p_i)·F(p_i) per vertex of the output, F the "
+      "piecewise-linear pressure of the input loads (`loads`, HeightSolve's fixed forms), "
+      "A(p_i) the new one-ring area / 3, 0 on supports; connect them to HeightSolve's `loads` "
+      "input.";
   t.inputs = {{"triangulation", "Triangulation", true, "a regular triangulation"}};
   t.outputs = {{"triangulation", "Triangulation", true, "the remeshed regular triangulation"},
+               {"loads", "NumberList", true, "step (e): the remapped per-vertex loads"},
                {"log", "Record", true, "per-iteration log and the remapped loads"}};
   ParamSpec phi =
       makeParam("phi", ParamKind::String, nullptr, "target Φ0(x, y) (default: estimated)");

@@ -110,6 +110,43 @@ TEST_CASE("graphs: bad inputs of the processing nodes are errors naming the node
   }
 }
 
+TEST_CASE("graphs: ODTRemesh's remapped loads feed HeightSolve's loads input (step e)",
+          "[graphs]") {
+  // a pressure p(x, y) before remeshing is A(p_i) p(p_i) after at free vertices (A the new
+  // one-ring area / 3, as HeightSolve's pressure loads): exactly for a constant pressure, and
+  // for a linear one wherever the piecewise-linear interpolation is exact (away from the
+  // supports, which take their neighbours' mean pressure); supports carry none
+  for (const char* pressure : {"1.0", "1 + 0.5*x - 0.25*y"}) {
+    Graph g = load(kGraphs + "fig6_odt.json");
+    const json p = std::string(pressure) == "1.0" ? json(1.0) : json(pressure);
+    g.setParam("odt.loads", json{{"pressure", p}});
+    const json vault = eval(g, "vault");
+    const json remapped = g.evaluate("odt.loads")->toJson();
+    REQUIRE(remapped.size() == vault["loads"].size());
+    CHECK(remapped == vault["loads"]);
+    CHECK(vertical_residual(vault) < 1e-9);
+    // the same pressure applied directly on the remeshed diagram
+    json text = json::parse(std::ifstream(kGraphs + "fig6_odt.json"));
+    text["nodes"]["hs"]["inputs"].erase("loads");
+    text["nodes"]["hs"]["params"]["loads"] = json{{"pressure", p}};
+    text["nodes"]["odt"]["params"]["loads"] = json{{"pressure", p}};
+    Graph direct = loadString(text.dump(), "direct.json");
+    const json ref = eval(direct, "vault");
+    int compared = 0;
+    for (std::size_t i = 0; i < remapped.size(); ++i) {
+      if (ref["supported"][i] == true) {
+        CHECK(remapped[i].get<double>() == 0.0);
+        continue;
+      }
+      const double x = ref["vertices"][i][0], y = ref["vertices"][i][1];
+      if (std::string(pressure) != "1.0" && (std::abs(x) > 0.6 || std::abs(y) > 0.6)) continue;
+      ++compared;
+      CHECK(remapped[i].get<double>() == Approx(ref["loads"][i].get<double>()).margin(1e-12));
+    }
+    CHECK(compared > 50);
+  }
+}
+
 TEST_CASE("graphs: Fig. 10 moves the segment's dual vertex and lowers its boundary forces",
           "[graphs]") {
   Graph g = load(kGraphs + "fig10_segment_edit.json");
