@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <sstream>
 #include <vaultgraph/vaultgraph.hpp>
 
 using namespace vaultgraph;
@@ -145,6 +146,65 @@ TEST_CASE("graphs: ODTRemesh's remapped loads feed HeightSolve's loads input (st
     }
     CHECK(compared > 50);
   }
+}
+
+TEST_CASE("graphs: Fig. 9 flips a mesh overlapping itself in xy into a locally regular one",
+          "[graphs]") {
+  Graph g = load(kGraphs + "fig9_overlapping_mesh.json");
+  const json t = eval(g, "triangulation");
+  CHECK(t["method"] == "given_mesh_flips");
+  CHECK(t["flips"].get<int>() > 0);  // the input was not regular
+  CHECK(t["hidden"].empty());
+  CHECK(t["nonregular_edges"].empty());
+  const auto& V = t["vertices"];
+  auto area = [&](const json& P, int a, int b, int c) {
+    const double ax = P[a][0], ay = P[a][1], bx = P[b][0], by = P[b][1], cx = P[c][0], cy = P[c][1];
+    return 0.5 * ((bx - ax) * (cy - ay) - (by - ay) * (cx - ax));
+  };
+  // every face counter-clockwise; their total area is the input mesh's (flips keep the
+  // covered region, counted with multiplicity)
+  double total = 0, min_area = 1e300;
+  for (const json& f : t["faces"]) {
+    const double a = area(V, f[0], f[1], f[2]);
+    min_area = std::min(min_area, a);
+    total += a;
+  }
+  CHECK(min_area > 0);
+  std::ifstream obj(kGraphs + "data/fig9_shell.obj");
+  json P = json::array();
+  double input_total = 0;
+  int input_faces = 0;
+  for (std::string line; std::getline(obj, line);) {
+    std::istringstream in(line);
+    std::string tag;
+    in >> tag;
+    if (tag == "v") {
+      double x, y, z;
+      in >> x >> y >> z;
+      P.push_back({float(x), float(y)});  // the mesh reader keeps single precision
+    } else if (tag == "f") {
+      int a, b, c;
+      in >> a >> b >> c;
+      input_total += area(P, a - 1, b - 1, c - 1);
+      ++input_faces;
+    }
+  }
+  REQUIRE(P.size() == V.size());
+  CHECK(int(t["faces"].size()) == input_faces);
+  CHECK(total == Approx(input_total).epsilon(1e-12));
+  // still overlapping: a point over the first quarter turn lies in faces of two sheets
+  const double px = 1.6 * std::cos(M_PI / 4), py = 1.6 * std::sin(M_PI / 4);
+  int covering = 0;
+  for (const json& f : t["faces"]) {
+    json Q = json::array({V[f[0].get<int>()], V[f[1].get<int>()], V[f[2].get<int>()], {px, py}});
+    covering += area(Q, 0, 1, 3) > 0 && area(Q, 1, 2, 3) > 0 && area(Q, 2, 0, 3) > 0;
+  }
+  CHECK(covering == 2);
+  // locally regular: *1 >= 0 on every interior edge, and the vault is in equilibrium
+  const json forces = eval(g, "forces");
+  CHECK(forces["negative"] == 0);
+  CHECK(forces["min"].get<double>() >= 0);
+  CHECK(vertical_residual(eval(g, "vault")) < 1e-9);
 }
 
 TEST_CASE("graphs: Fig. 10 moves the segment's dual vertex and lowers its boundary forces",
