@@ -85,6 +85,8 @@ void compute(ComputeContext& ctx) {
           {"min_star", r.min_star},
           {"active_edges", r.active_edges},
           {"fixed_vertices", r.fixed},
+          {"segments", r.segments},
+          {"proximal_iterations", r.proximal_iterations},
           {"solver", qpStatsJson(r.qp)}}));
 }
 
@@ -103,9 +105,12 @@ NodeType fitWeightsNode() {
       "(before) and at the fit (after).\n\n"
       "Input: a `mesh` (a ThrustNetwork, e.g. HeightSolve's) or a `file`: this project's "
       "network JSON (vertices, faces, supported, loads), or OBJ / PLY / OFF, whose boundary "
-      "is supported and whose free vertices carry `loads`. Every boundary vertex must be "
-      "supported (unsupported segments are not handled); a mesh with no supports, a "
-      "non-manifold mesh and mismatched sizes are errors.";
+      "is supported and whose free vertices carry `loads`. Unsupported boundary segments "
+      "(concave chains between supported vertices, or a whole hole) are fitted with their "
+      "segment tuple (a_k, b_k, h_k) as unknowns and the plane constraints that close their "
+      "cells (Sec. 3.4); their edges carry force. An unsupported convex boundary vertex "
+      "(outside angle ≥ π, e.g. on a straight edge), a mesh with no supports, a non-manifold "
+      "mesh and mismatched sizes are errors.";
   t.inputs = {{"mesh", "ThrustNetwork", false, "a 3D network with supports and loads"}};
   t.outputs = {{"triangulation", "Triangulation", true, "the mesh's faces with fitted weights"},
                {"report", "Record", true, "vertical residual before / after"}};

@@ -383,6 +383,21 @@ static void fit() {
         ps.size(), fr.residual_before_max, fr.residual_after_max, fr.residual_after_rms, ms,
         rr.equations, rr.unknowns, rr.rank, rr.kernel_dimension, rr.residual_max, ms2);
   }
+  // with an unsupported boundary segment: the Fig. 10 set-up made by the forward pipeline
+  for (int nx : {9, 17}) {
+    const setups::Fig10 f = setups::fig10(nx);
+    const PowerDiagram d = power_dual(f.t);
+    const ThrustNetwork net = solve_heights(d, hodge_star(d), loads_per_cell_area(d, 1.0));
+    FitMesh m{net.vertices, net.faces, net.supported, net.loads};
+    const auto t0 = Clock::now();
+    const FitWeightsResult fr = fit_weights(m);
+    const double ms = ms_since(t0);
+    std::printf(
+        "  %d vertices, %d unsupported segment: FitWeights residual %.3g -> %.3g (rms %.3g), "
+        "%d QP solves (%s), %d active, %.1f ms\n",
+        f.ps.size(), fr.segments, fr.residual_before_max, fr.residual_after_max,
+        fr.residual_after_rms, fr.proximal_iterations, fr.qp.method.c_str(), fr.active_edges, ms);
+  }
 }
 
 static void scale() {

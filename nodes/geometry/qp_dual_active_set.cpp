@@ -97,12 +97,43 @@ struct State {
 
 }  // namespace
 
+DualActiveSetFactor dual_active_set_factor(const SpMat& P) {
+  const int n = int(P.rows());
+  if (P.cols() != n) throw GeometryError("dual_active_set_qp: P is not square");
+  bool diagonal = true;
+  for (int j = 0; j < P.outerSize() && diagonal; ++j)
+    for (SpMat::InnerIterator it(P, j); it; ++it)
+      if (it.row() != j && it.value() != 0) diagonal = false;
+  DualActiveSetFactor f;
+  if (diagonal) {
+    f.diagonal = Vec(P.diagonal());
+    if (!(f.diagonal.minCoeff() > 0))
+      throw GeometryError("dual_active_set_qp: P is not positive definite");
+    f.J0 = f.diagonal.cwiseSqrt().cwiseInverse().asDiagonal();
+  } else {
+    f.llt.compute(Mat(P));
+    if (f.llt.info() != Eigen::Success)
+      throw GeometryError("dual_active_set_qp: P is not positive definite");
+    f.J0 = f.llt.matrixL().solve(Mat::Identity(n, n)).transpose();
+  }
+  return f;
+}
+
+Vec DualActiveSetFactor::solve(const Vec& b) const {
+  return diagonal.size() ? Vec(b.cwiseQuotient(diagonal)) : Vec(llt.solve(b));
+}
+
 DualActiveSetResult dual_active_set_qp(const SpMat& P, const SpMat& A, const Vec& q, const Vec& l,
                                        const Vec& u, const DualActiveSetOptions& o) {
-  const int n = int(P.rows()), m = int(A.rows());
-  if (P.cols() != n || A.cols() != n || q.size() != n || l.size() != m || u.size() != m)
-    throw GeometryError("dual_active_set_qp: inconsistent sizes (P " + std::to_string(P.rows()) +
-                        "x" + std::to_string(P.cols()) + ", A " + std::to_string(m) + "x" +
+  return dual_active_set_qp(dual_active_set_factor(P), A, q, l, u, o);
+}
+
+DualActiveSetResult dual_active_set_qp(const DualActiveSetFactor& F, const SpMat& A, const Vec& q,
+                                       const Vec& l, const Vec& u, const DualActiveSetOptions& o) {
+  const int n = int(F.J0.rows()), m = int(A.rows());
+  if (A.cols() != n || q.size() != n || l.size() != m || u.size() != m)
+    throw GeometryError("dual_active_set_qp: inconsistent sizes (P " + std::to_string(n) + "x" +
+                        std::to_string(n) + ", A " + std::to_string(m) + "x" +
                         std::to_string(A.cols()) + ")");
   State S;
   S.n = n;
@@ -112,28 +143,8 @@ DualActiveSetResult dual_active_set_qp(const SpMat& P, const SpMat& A, const Vec
   S.u = u;
   S.side.assign(m, 0);
   S.R = Mat::Zero(n, n);
-  // J = L^-T and x = -P^-1 q (diagonal P: no factorization)
-  bool diagonal = true;
-  for (int j = 0; j < P.outerSize() && diagonal; ++j)
-    for (SpMat::InnerIterator it(P, j); it; ++it)
-      if (it.row() != j && it.value() != 0) diagonal = false;
-  if (diagonal) {
-    S.J = Mat::Zero(n, n);
-    S.x.resize(n);
-    for (int j = 0; j < n; ++j) {
-      const double pjj = P.coeff(j, j);
-      if (!(pjj > 0)) throw GeometryError("dual_active_set_qp: P is not positive definite");
-      S.J(j, j) = 1 / std::sqrt(pjj);
-      S.x[j] = -q[j] / pjj;
-    }
-  } else {
-    const Mat Pd = Mat(P);
-    const Eigen::LLT<Mat> llt(Pd);
-    if (llt.info() != Eigen::Success)
-      throw GeometryError("dual_active_set_qp: P is not positive definite");
-    S.J = llt.matrixL().solve(Mat::Identity(n, n)).transpose();
-    S.x = -llt.solve(q);
-  }
+  S.J = F.J0;
+  S.x = -F.solve(q);
 
   DualActiveSetResult res;
   const int max_steps = o.max_steps > 0 ? o.max_steps : 10 * (m + n);

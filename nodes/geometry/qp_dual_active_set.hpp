@@ -46,8 +46,24 @@ struct DualActiveSetResult {
   int drops = 0;
 };
 
+/// The start of the method for a Hessian P: J0 = L^-T (P = L L^T; diagonal P: no
+/// factorization) and the means to apply P^-1. O(n^3) for a general P; keep it to re-solve
+/// with other q, l, u. Throws GeometryError when P is not positive definite.
+struct DualActiveSetFactor {
+  Eigen::MatrixXd J0;
+  Eigen::LLT<Eigen::MatrixXd> llt;                        ///< general P
+  Eigen::VectorXd diagonal;                               ///< diagonal P: its diagonal, else empty
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) const;  ///< P^-1 b
+};
+DualActiveSetFactor dual_active_set_factor(const Eigen::SparseMatrix<double>& P);
+
 /// Solves the QP above (q: n, l, u: m). Throws GeometryError on size mismatch or when P is
 /// not positive definite.
+DualActiveSetResult dual_active_set_qp(const DualActiveSetFactor& factor,
+                                       const Eigen::SparseMatrix<double>& A,
+                                       const Eigen::VectorXd& q, const Eigen::VectorXd& l,
+                                       const Eigen::VectorXd& u,
+                                       const DualActiveSetOptions& options = {});
 DualActiveSetResult dual_active_set_qp(const Eigen::SparseMatrix<double>& P,
                                        const Eigen::SparseMatrix<double>& A,
                                        const Eigen::VectorXd& q, const Eigen::VectorXd& l,

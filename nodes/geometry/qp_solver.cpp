@@ -31,6 +31,7 @@ struct QpSolver::Impl {
   Vec row_scale_;  // A_i scaled to unit inf-norm: A' = S A, l' = S l, u' = S u, y = S y'
   LDLT ldlt;
   bool analyzed = false;
+  std::unique_ptr<DualActiveSetFactor> dual;  // the dual fallback's start, kept for re-solves
 
   static int find(const SpMat& M, int r, int c) {
     const int* inner = M.innerIndexPtr();
@@ -342,7 +343,8 @@ QpSolution QpSolver::Impl::solve_scaled(const Vec& q, const Vec& l, const Vec& u
   }
   if (!ok && I.n <= I.opt.dense_limit) {
     s.method = "dual-active-set";
-    DualActiveSetResult g = dual_active_set_qp(I.P, I.A, q, l, u);
+    if (!I.dual) I.dual = std::make_unique<DualActiveSetFactor>(dual_active_set_factor(I.P));
+    DualActiveSetResult g = dual_active_set_qp(*I.dual, I.A, q, l, u);
     s.dual_steps = g.steps;
     if (g.status == QpStatus::infeasible) {
       s.status = QpStatus::infeasible;

@@ -51,12 +51,51 @@ TEST_CASE("fit_weights: a mesh made by HeightSolve from known weights is fitted 
   }
 }
 
+TEST_CASE("fit_weights: a mesh with an unsupported boundary segment (Fig. 10) is fitted too",
+          "[fit]") {
+  // the segment's tuple (a, b, h) joins the unknowns; its edges carry force
+  const setups::Fig10 f = setups::fig10(9);
+  const PowerDiagram d0 = power_dual(f.t);
+  REQUIRE(d0.segments.size() == 1);
+  const ThrustNetwork net = solve_heights(d0, hodge_star(d0), loads_per_cell_area(d0, 1.0));
+  const FitMesh m = mesh_of(net);
+  const FitWeightsResult r = fit_weights(m);
+  INFO("residual " << r.residual_before_max << " -> " << r.residual_after_max << ", " << r.qp.method
+                     << ", kkt " << r.qp.kkt_residual << ", active " << r.active_edges);
+  CHECK(r.segments == 1);
+  CHECK(r.residual_before_max > 1e-3);
+  CHECK(r.residual_after_max < 1e-9 * r.residual_before_max + 1e-12);
+  CHECK(r.min_star >= -1e-12);
+  // the fitted weights close the segment (power_dual checks it) and reproduce the heights
+  const PowerDiagram d = power_dual(r.triangulation);
+  REQUIRE(d.segments.size() == 1);
+  CHECK(d.segments[0].vertices == d0.segments[0].vertices);
+  const EdgeData<double> rs = hodge_star(d);
+  for (int e = 0; e < d.topology.num_edges(); ++e)
+    if (d.edge_segment[e] >= 0) CHECK(rs[e] > 0);  // the segment's boundary edges carry force
+  const ThrustNetwork again = solve_heights(d, rs, m.loads);
+  for (std::size_t i = 0; i < m.vertices.size(); ++i)
+    CHECK(again.vertices[i].z() == Approx(m.vertices[i].z()).margin(1e-8));
+}
+
 TEST_CASE("fit_weights: bad inputs give clear errors", "[fit]") {
   const PointSet ps = setups::grid(6, 1.0, 1);
   FitMesh m = mesh_of(forward(ps, VertexData<double>(ps.size(), 0.0)));
   FitMesh none = m;
   none.supported.assign(m.vertices.size(), false);
   CHECK_THROWS_WITH(fit_weights(none), Catch::Contains("unsupported"));
+  // a vertex on a straight boundary edge (outside angle pi) cannot hang free
+  FitMesh straight = m;
+  int v = -1;
+  for (int i = 0; i < int(m.vertices.size()) && v < 0; ++i)
+    if (m.supported[i] && std::abs(m.vertices[i].x()) < 1e-12 && m.vertices[i].y() > 0.1 &&
+        m.vertices[i].y() < 0.9)
+      v = i;
+  REQUIRE(v >= 0);
+  straight.supported[v] = false;
+  CHECK_THROWS_WITH(fit_weights(straight),
+                    Catch::Contains("boundary vertex " + std::to_string(v)) &&
+                        Catch::Contains("unsupported but convex"));
   FitMesh sizes = m;
   sizes.loads.resize(3);
   CHECK_THROWS_WITH(fit_weights(sizes), Catch::Contains("3 loads"));
