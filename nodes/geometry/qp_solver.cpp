@@ -137,6 +137,18 @@ struct QpSolver::Impl {
     s.kkt_residual = (P * s.x + q + At * s.y).lpNorm<Eigen::Infinity>();
   }
 
+  // max bound violation of x in the caller's (unscaled) rows, relative to max(1, |bounds|)
+  double caller_violation(const Vec& x, const Vec& l, const Vec& u) const {
+    const Vec Ax = A * x;
+    double v = 0, sc = 1;
+    for (int i = 0; i < m; ++i) {
+      v = std::max({v, (l[i] - Ax[i]) / row_scale_[i], (Ax[i] - u[i]) / row_scale_[i]});
+      if (std::isfinite(l[i])) sc = std::max(sc, std::abs(l[i] / row_scale_[i]));
+      if (std::isfinite(u[i])) sc = std::max(sc, std::abs(u[i] / row_scale_[i]));
+    }
+    return v / sc;
+  }
+
   double row_scale(const Vec& l, const Vec& u) const {
     double sc = 1;
     for (int i = 0; i < m; ++i) {
@@ -339,7 +351,8 @@ QpSolution QpSolver::Impl::solve_scaled(const Vec& q, const Vec& l, const Vec& u
   }
   if (ok) {
     I.finish(s, q, l, u);
-    ok = s.max_violation <= 1e-7 * I.row_scale(l, u);
+    // feasible in the caller's rows to 1e-10 relative, else the dual method finishes exactly
+    ok = I.caller_violation(s.x, l, u) <= 1e-10;
   }
   if (!ok && I.n <= I.opt.dense_limit) {
     s.method = "dual-active-set";
