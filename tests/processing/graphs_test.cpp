@@ -264,6 +264,20 @@ TEST_CASE("graphs: Fig. 11 holds the feature weights fixed and keeps the connect
   CHECK(vault["faces"] == eval(g, "initial")["faces"]);
 }
 
+TEST_CASE("graphs: FitWeights fits a vault with an unsupported boundary segment", "[graphs]") {
+  Graph g = load(kGraphs + "fit_weights_segment.json");
+  const json r = eval(g, "report");
+  INFO(r.dump());
+  CHECK(r["segments"] == 1);
+  CHECK(r["residual_before"]["max"].get<double>() > 1e-3);
+  CHECK(r["residual_after"]["max"].get<double>() < 1e-8);
+  CHECK(r["min_star"].get<double>() >= -1e-12);
+  // the fitted weights close the segment (PowerDual would reject them otherwise)
+  const json seg = eval(g, "diagram")["segments"][0];
+  CHECK(seg["residual"].get<double>() < 1e-9);
+  CHECK(seg["vertices"].size() > 10);
+}
+
 TEST_CASE("graphs: FitWeights reads this project's network JSON from a file", "[graphs]") {
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / "vaultgraph_fit_file_test";
