@@ -1,6 +1,7 @@
 // The processing nodes end to end through graphs: the paper's figure graphs run and meet the
 // numbers docs/reproduction.md reports, outputs are checked from their JSON, and bad inputs
 // are errors naming the node.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -204,7 +205,33 @@ TEST_CASE("graphs: Fig. 9 flips a mesh overlapping itself in xy into a locally r
   const json forces = eval(g, "forces");
   CHECK(forces["negative"] == 0);
   CHECK(forces["min"].get<double>() >= 0);
-  CHECK(vertical_residual(eval(g, "vault")) < 1e-9);
+  const json vault = eval(g, "vault");
+  CHECK(vertical_residual(vault) < 1e-9);
+  // the weight edit: flips from the same mesh change the connectivity under the bump only,
+  // the result stays locally regular, and the vault rises there
+  const json e = eval(g, "edited_triangulation");
+  CHECK(e["nonregular_edges"].empty());
+  CHECK(e["hidden"].empty());
+  CHECK(e["faces"] != t["faces"]);
+  for (const json& f : e["faces"]) {
+    CHECK(area(V, f[0], f[1], f[2]) > 0);
+    if (std::find(t["faces"].begin(), t["faces"].end(), f) == t["faces"].end())
+      for (int v : f)  // a new face: near the bump at (-1.6, 0)
+        CHECK(std::hypot(V[v][0].get<double>() + 1.6, V[v][1].get<double>()) < 1.0);
+  }
+  CHECK(eval(g, "edited_forces")["negative"] == 0);
+  const json edited = eval(g, "edited_vault");
+  CHECK(vertical_residual(edited) < 1e-9);
+  double rise = 0;
+  int top = -1;
+  for (std::size_t i = 0; i < V.size(); ++i) {
+    const double dz =
+        edited["vertices"][i][2].get<double>() - vault["vertices"][i][2].get<double>();
+    if (dz > rise) rise = dz, top = int(i);
+  }
+  REQUIRE(top >= 0);
+  CHECK(rise > 1e-3);
+  CHECK(std::hypot(V[top][0].get<double>() + 1.6, V[top][1].get<double>()) < 0.4);
 }
 
 TEST_CASE("graphs: Fig. 10 moves the segment's dual vertex and lowers its boundary forces",
