@@ -163,6 +163,7 @@ struct QpSolver::Impl {
                   QpSolution& s) {
     const double tol = opt.tolerance * row_scale(l, u);
     std::set<std::vector<signed char>> seen;
+    int best = std::numeric_limits<int>::max(), since_best = 0;
     for (int it = 0; it < opt.max_active_set_iterations; ++it) {
       ++s.active_set_iterations;
       ++s.factorizations;
@@ -186,6 +187,15 @@ struct QpSolver::Impl {
       }
       if (next == act) return true;
       if (!seen.insert(act).second) return false;  // cycle
+      // no progress: the number of rows changing (violated or of the wrong sign) has not
+      // reached a new low for 5 iterations (easy edits shrink it every iteration)
+      int changes = 0;
+      for (int i = 0; i < m; ++i)
+        changes += next[i] != act[i];
+      if (changes < best)
+        best = changes, since_best = 0;
+      else if (++since_best >= 5)
+        return false;
       act = std::move(next);
     }
     return false;

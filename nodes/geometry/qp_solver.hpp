@@ -14,7 +14,9 @@
 // violated rows until it repeats (then x is optimal: feasible, signs right). Warm starts pass
 // the previous active set. This is fast (1-3 factorizations on easy edits) but may cycle
 // (it is only guaranteed to converge for M-matrix-like problems). When it cycles, exceeds its
-// budget or hits a singular active set, the Goldfarb-Idnani dual active-set method
+// budget, makes no progress (the number of rows changing state has no new low for 5
+// iterations), hits a singular active set or ends infeasible by more than 1e-10 relative in
+// the caller's rows, the Goldfarb-Idnani dual active-set method
 // (qp_dual_active_set.hpp) solves the problem from scratch: it cannot cycle, finishes exactly
 // (active set, multipliers) and proves infeasibility by a checked Farkas certificate. Its
 // dense O(n^2) memory limits it to n <= QpOptions::dense_limit; above, an OSQP-style ADMM
