@@ -1,4 +1,4 @@
-// Primal-dual active-set QP solver with an ADMM fallback (see qp_solver.hpp).
+// Primal-dual active-set QP solver with dual active-set and ADMM fallbacks (see qp_solver.hpp).
 #include "geometry/qp_solver.hpp"
 
 #include <Eigen/SparseCholesky>
@@ -7,6 +7,7 @@
 #include <limits>
 #include <set>
 
+#include "geometry/qp_dual_active_set.hpp"
 #include "geometry/types.hpp"
 
 namespace vaultgraph::geometry {
@@ -30,6 +31,7 @@ struct QpSolver::Impl {
   Vec row_scale_;  // A_i scaled to unit inf-norm: A' = S A, l' = S l, u' = S u, y = S y'
   LDLT ldlt;
   bool analyzed = false;
+  std::unique_ptr<DualActiveSetFactor> dual;  // the dual fallback's start, kept for re-solves
 
   static int find(const SpMat& M, int r, int c) {
     const int* inner = M.innerIndexPtr();
@@ -135,6 +137,18 @@ struct QpSolver::Impl {
     s.kkt_residual = (P * s.x + q + At * s.y).lpNorm<Eigen::Infinity>();
   }
 
+  // max bound violation of x in the caller's (unscaled) rows, relative to max(1, |bounds|)
+  double caller_violation(const Vec& x, const Vec& l, const Vec& u) const {
+    const Vec Ax = A * x;
+    double v = 0, sc = 1;
+    for (int i = 0; i < m; ++i) {
+      v = std::max({v, (l[i] - Ax[i]) / row_scale_[i], (Ax[i] - u[i]) / row_scale_[i]});
+      if (std::isfinite(l[i])) sc = std::max(sc, std::abs(l[i] / row_scale_[i]));
+      if (std::isfinite(u[i])) sc = std::max(sc, std::abs(u[i] / row_scale_[i]));
+    }
+    return v / sc;
+  }
+
   double row_scale(const Vec& l, const Vec& u) const {
     double sc = 1;
     for (int i = 0; i < m; ++i) {
@@ -149,6 +163,7 @@ struct QpSolver::Impl {
                   QpSolution& s) {
     const double tol = opt.tolerance * row_scale(l, u);
     std::set<std::vector<signed char>> seen;
+    int best = std::numeric_limits<int>::max(), since_best = 0;
     for (int it = 0; it < opt.max_active_set_iterations; ++it) {
       ++s.active_set_iterations;
       ++s.factorizations;
@@ -172,6 +187,15 @@ struct QpSolver::Impl {
       }
       if (next == act) return true;
       if (!seen.insert(act).second) return false;  // cycle
+      // no progress: the number of rows changing (violated or of the wrong sign) has not
+      // reached a new low for 5 iterations (easy edits shrink it every iteration)
+      int changes = 0;
+      for (int i = 0; i < m; ++i)
+        changes += next[i] != act[i];
+      if (changes < best)
+        best = changes, since_best = 0;
+      else if (++since_best >= 5)
+        return false;
       act = std::move(next);
     }
     return false;
@@ -293,6 +317,7 @@ QpSolution QpSolver::solve(const Vec& q, const Vec& l0, const Vec& u0,
   QpSolution s = I.solve_scaled(q, l, u, warm);
   // back to the caller's rows: y = S y', violations of the unscaled rows
   s.y = I.row_scale_.cwiseProduct(s.y);
+  if (s.farkas.size()) s.farkas = I.row_scale_.cwiseProduct(s.farkas);
   const Vec Ax = I.A_orig * s.x;
   s.max_violation = 0;
   for (int i = 0; i < I.m; ++i)
@@ -336,7 +361,53 @@ QpSolution QpSolver::Impl::solve_scaled(const Vec& q, const Vec& l, const Vec& u
   }
   if (ok) {
     I.finish(s, q, l, u);
-    ok = s.max_violation <= 1e-7 * I.row_scale(l, u);
+    // feasible in the caller's rows to 1e-10 relative, else the dual method finishes exactly
+    ok = I.caller_violation(s.x, l, u) <= 1e-10;
+  }
+  if (!ok && I.n <= I.opt.dense_limit) {
+    s.method = "dual-active-set";
+    if (!I.dual) I.dual = std::make_unique<DualActiveSetFactor>(dual_active_set_factor(I.P));
+    DualActiveSetResult g = dual_active_set_qp(*I.dual, I.A, q, l, u);
+    s.dual_steps = g.steps;
+    if (g.status == QpStatus::infeasible) {
+      s.status = QpStatus::infeasible;
+      s.x = g.x;
+      s.y = g.y;
+      s.active = g.active;
+      s.farkas = g.farkas;
+      s.farkas_margin = g.farkas_margin;
+      I.finish(s, q, l, u);
+      return s;
+    }
+    if (g.status == QpStatus::solved) {
+      s.x = g.x;
+      s.y = g.y;
+      act = g.active;
+      I.finish(s, q, l, u);
+      ok = s.max_violation <= 1e-7 * I.row_scale(l, u);
+      // polish: one refined sparse KKT solve on the final (independent) active set
+      QpSolution p = s;
+      bool polished = false;
+      try {
+        I.eq_solve(act, q, l, u, p.x, p.y);
+        ++s.factorizations;
+        polished = true;
+      } catch (const GeometryError&) {
+      }
+      if (polished) {
+        I.finish(p, q, l, u);
+        bool signs = true;
+        for (int i = 0; i < I.m; ++i)
+          signs = signs && !(act[i] == -1 && p.y[i] > 0) && !(act[i] == 1 && p.y[i] < 0);
+        if (signs && p.kkt_residual < s.kkt_residual &&
+            p.max_violation <= std::max(s.max_violation, 1e-14 * I.row_scale(l, u))) {
+          s.x = p.x;
+          s.y = p.y;
+          s.kkt_residual = p.kkt_residual;
+          s.max_violation = p.max_violation;
+        }
+      }
+    }
   }
   if (!ok) {
     s.method = "admm+active-set";

@@ -1,11 +1,13 @@
 // The processing nodes end to end through graphs: the paper's figure graphs run and meet the
 // numbers docs/reproduction.md reports, outputs are checked from their JSON, and bad inputs
 // are errors naming the node.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <sstream>
 #include <vaultgraph/vaultgraph.hpp>
 
 using namespace vaultgraph;
@@ -110,6 +112,128 @@ TEST_CASE("graphs: bad inputs of the processing nodes are errors naming the node
   }
 }
 
+TEST_CASE("graphs: ODTRemesh's remapped loads feed HeightSolve's loads input (step e)",
+          "[graphs]") {
+  // a pressure p(x, y) before remeshing is A(p_i) p(p_i) after at free vertices (A the new
+  // one-ring area / 3, as HeightSolve's pressure loads): exactly for a constant pressure, and
+  // for a linear one wherever the piecewise-linear interpolation is exact (away from the
+  // supports, which take their neighbours' mean pressure); supports carry none
+  for (const char* pressure : {"1.0", "1 + 0.5*x - 0.25*y"}) {
+    Graph g = load(kGraphs + "fig6_odt.json");
+    const json p = std::string(pressure) == "1.0" ? json(1.0) : json(pressure);
+    g.setParam("odt.loads", json{{"pressure", p}});
+    const json vault = eval(g, "vault");
+    const json remapped = g.evaluate("odt.loads")->toJson();
+    REQUIRE(remapped.size() == vault["loads"].size());
+    CHECK(remapped == vault["loads"]);
+    CHECK(vertical_residual(vault) < 1e-9);
+    // the same pressure applied directly on the remeshed diagram
+    json text = json::parse(std::ifstream(kGraphs + "fig6_odt.json"));
+    text["nodes"]["hs"]["inputs"].erase("loads");
+    text["nodes"]["hs"]["params"]["loads"] = json{{"pressure", p}};
+    text["nodes"]["odt"]["params"]["loads"] = json{{"pressure", p}};
+    Graph direct = loadString(text.dump(), "direct.json");
+    const json ref = eval(direct, "vault");
+    int compared = 0;
+    for (std::size_t i = 0; i < remapped.size(); ++i) {
+      if (ref["supported"][i] == true) {
+        CHECK(remapped[i].get<double>() == 0.0);
+        continue;
+      }
+      const double x = ref["vertices"][i][0], y = ref["vertices"][i][1];
+      if (std::string(pressure) != "1.0" && (std::abs(x) > 0.6 || std::abs(y) > 0.6)) continue;
+      ++compared;
+      CHECK(remapped[i].get<double>() == Approx(ref["loads"][i].get<double>()).margin(1e-12));
+    }
+    CHECK(compared > 50);
+  }
+}
+
+TEST_CASE("graphs: Fig. 9 flips a mesh overlapping itself in xy into a locally regular one",
+          "[graphs]") {
+  Graph g = load(kGraphs + "fig9_overlapping_mesh.json");
+  const json t = eval(g, "triangulation");
+  CHECK(t["method"] == "given_mesh_flips");
+  CHECK(t["flips"].get<int>() > 0);  // the input was not regular
+  CHECK(t["hidden"].empty());
+  CHECK(t["nonregular_edges"].empty());
+  const auto& V = t["vertices"];
+  auto area = [&](const json& P, int a, int b, int c) {
+    const double ax = P[a][0], ay = P[a][1], bx = P[b][0], by = P[b][1], cx = P[c][0], cy = P[c][1];
+    return 0.5 * ((bx - ax) * (cy - ay) - (by - ay) * (cx - ax));
+  };
+  // every face counter-clockwise; their total area is the input mesh's (flips keep the
+  // covered region, counted with multiplicity)
+  double total = 0, min_area = 1e300;
+  for (const json& f : t["faces"]) {
+    const double a = area(V, f[0], f[1], f[2]);
+    min_area = std::min(min_area, a);
+    total += a;
+  }
+  CHECK(min_area > 0);
+  std::ifstream obj(kGraphs + "data/fig9_shell.obj");
+  json P = json::array();
+  double input_total = 0;
+  int input_faces = 0;
+  for (std::string line; std::getline(obj, line);) {
+    std::istringstream in(line);
+    std::string tag;
+    in >> tag;
+    if (tag == "v") {
+      double x, y, z;
+      in >> x >> y >> z;
+      P.push_back({float(x), float(y)});  // the mesh reader keeps single precision
+    } else if (tag == "f") {
+      int a, b, c;
+      in >> a >> b >> c;
+      input_total += area(P, a - 1, b - 1, c - 1);
+      ++input_faces;
+    }
+  }
+  REQUIRE(P.size() == V.size());
+  CHECK(int(t["faces"].size()) == input_faces);
+  CHECK(total == Approx(input_total).epsilon(1e-12));
+  // still overlapping: a point over the first quarter turn lies in faces of two sheets
+  const double px = 1.6 * std::cos(M_PI / 4), py = 1.6 * std::sin(M_PI / 4);
+  int covering = 0;
+  for (const json& f : t["faces"]) {
+    json Q = json::array({V[f[0].get<int>()], V[f[1].get<int>()], V[f[2].get<int>()], {px, py}});
+    covering += area(Q, 0, 1, 3) > 0 && area(Q, 1, 2, 3) > 0 && area(Q, 2, 0, 3) > 0;
+  }
+  CHECK(covering == 2);
+  // locally regular: *1 >= 0 on every interior edge, and the vault is in equilibrium
+  const json forces = eval(g, "forces");
+  CHECK(forces["negative"] == 0);
+  CHECK(forces["min"].get<double>() >= 0);
+  const json vault = eval(g, "vault");
+  CHECK(vertical_residual(vault) < 1e-9);
+  // the weight edit: flips from the same mesh change the connectivity under the bump only,
+  // the result stays locally regular, and the vault rises there
+  const json e = eval(g, "edited_triangulation");
+  CHECK(e["nonregular_edges"].empty());
+  CHECK(e["hidden"].empty());
+  CHECK(e["faces"] != t["faces"]);
+  for (const json& f : e["faces"]) {
+    CHECK(area(V, f[0], f[1], f[2]) > 0);
+    if (std::find(t["faces"].begin(), t["faces"].end(), f) == t["faces"].end())
+      for (int v : f)  // a new face: near the bump at (-1.6, 0)
+        CHECK(std::hypot(V[v][0].get<double>() + 1.6, V[v][1].get<double>()) < 1.0);
+  }
+  CHECK(eval(g, "edited_forces")["negative"] == 0);
+  const json edited = eval(g, "edited_vault");
+  CHECK(vertical_residual(edited) < 1e-9);
+  double rise = 0;
+  int top = -1;
+  for (std::size_t i = 0; i < V.size(); ++i) {
+    const double dz =
+        edited["vertices"][i][2].get<double>() - vault["vertices"][i][2].get<double>();
+    if (dz > rise) rise = dz, top = int(i);
+  }
+  REQUIRE(top >= 0);
+  CHECK(rise > 1e-3);
+  CHECK(std::hypot(V[top][0].get<double>() + 1.6, V[top][1].get<double>()) < 0.4);
+}
+
 TEST_CASE("graphs: Fig. 10 moves the segment's dual vertex and lowers its boundary forces",
           "[graphs]") {
   Graph g = load(kGraphs + "fig10_segment_edit.json");
@@ -135,7 +259,21 @@ TEST_CASE("graphs: Fig. 10 moves the segment's dual vertex and lowers its bounda
   const double r1 = boundary_mean(vault, seg["vertices"]);
   INFO("segment boundary force density " << r0 << " -> " << r1);
   CHECK(r1 < 0.9 * r0);
-  CHECK(eval(g, "report")["feasible_as_asked"] == false);
+  const json report = eval(g, "report");
+  CHECK(report["feasible_as_asked"] == false);
+  // exact: *1 >= eps on every interior edge (the solver's dual active set finishes it)
+  const double eps = g.param("qp.epsilon");
+  CHECK(report["min_star"].get<double>() >= eps - 1e-9);
+  CHECK(report["solver"]["kkt_residual"].get<double>() < 1e-9);
+  // the harder edits (dual vertex lower, down to b = 1) are feasible and solved too
+  for (double b : {1.8, 1.4, 1.0}) {
+    g.setParam("qp.segments", json::array({{{"segment", 0}, {"a", 0.0}, {"b", b}}}));
+    const json r = eval(g, "report");
+    INFO("b = " << b << ": " << r.dump());
+    CHECK(r["min_star"].get<double>() >= eps - 1e-9);
+    CHECK(eval(g, "diagram")["segments"][0]["b"].get<double>() == Approx(b).epsilon(1e-12));
+    CHECK(vertical_residual(eval(g, "vault")) < 1e-9);
+  }
 }
 
 TEST_CASE("graphs: Fig. 11 holds the feature weights fixed and keeps the connectivity",
@@ -151,6 +289,20 @@ TEST_CASE("graphs: Fig. 11 holds the feature weights fixed and keeps the connect
     CHECK(vault["weights"][v].get<double>() ==
           Approx(desired["weights"][v].get<double>()).margin(1e-12));
   CHECK(vault["faces"] == eval(g, "initial")["faces"]);
+}
+
+TEST_CASE("graphs: FitWeights fits a vault with an unsupported boundary segment", "[graphs]") {
+  Graph g = load(kGraphs + "fit_weights_segment.json");
+  const json r = eval(g, "report");
+  INFO(r.dump());
+  CHECK(r["segments"] == 1);
+  CHECK(r["residual_before"]["max"].get<double>() > 1e-3);
+  CHECK(r["residual_after"]["max"].get<double>() < 1e-8);
+  CHECK(r["min_star"].get<double>() >= -1e-12);
+  // the fitted weights close the segment (PowerDual would reject them otherwise)
+  const json seg = eval(g, "diagram")["segments"][0];
+  CHECK(seg["residual"].get<double>() < 1e-9);
+  CHECK(seg["vertices"].size() > 10);
 }
 
 TEST_CASE("graphs: FitWeights reads this project's network JSON from a file", "[graphs]") {
