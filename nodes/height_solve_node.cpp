@@ -131,29 +131,34 @@ g::ThrustNetwork solveSelfWeight(ComputeContext& ctx, const ForceDensitiesValue&
   return net;
 }
 
+/// Per-vertex loads from the `loads` input (ODTRemesh's step (e)), which replaces the param.
+const std::vector<double>& inputLoads(const ComputeContext& ctx, const ForceDensitiesValue& fd) {
+  const std::vector<double>& F = ctx.input<NumberListValue>("loads").values;
+  const std::size_t n =
+      fd.dual ? fd.dual->diagram.triangulation.points.size() : fd.network->vertices.size();
+  if (F.size() != n)
+    throw std::runtime_error("input loads has " + std::to_string(F.size()) + " values for " +
+                             std::to_string(n) + " vertices");
+  return F;
+}
+
 void compute(ComputeContext& ctx) {
   auto densities = ctx.inputShared<ForceDensitiesValue>("densities");
   auto value = std::make_shared<NetworkValue>();
   value->densities = densities;
   const json& loads = ctx.param("loads");
-  if (ctx.hasInput("loads")) {
-    // per-vertex loads from another node (ODTRemesh's step (e)): replace the param
-    const std::vector<double>& F = ctx.input<NumberListValue>("loads").values;
-    const std::size_t n = densities->dual ? densities->dual->diagram.triangulation.points.size()
-                                          : densities->network->vertices.size();
-    if (F.size() != n)
-      throw std::runtime_error("input loads has " + std::to_string(F.size()) + " values for " +
-                               std::to_string(n) + " vertices");
-    value->network = densities->dual
-                         ? g::solve_heights(densities->dual->diagram, densities->densities, F)
-                         : g::solve_polygon_network(*densities->network, densities->densities, F);
-  } else if (!densities->dual) {
-    value->network = solveImported(ctx, *densities);
-  } else if (loads.is_object() && loads.contains("self_weight")) {
+  const bool loadsInput = ctx.hasInput("loads");
+  if (!densities->dual) {
+    value->network = loadsInput
+                         ? g::solve_polygon_network(*densities->network, densities->densities,
+                                                    inputLoads(ctx, *densities))
+                         : solveImported(ctx, *densities);
+  } else if (!loadsInput && loads.is_object() && loads.contains("self_weight")) {
     value->network = solveSelfWeight(ctx, *densities);
   } else {
     const g::PowerDiagram& d = densities->dual->diagram;
-    const g::VertexData<double> F = fixedLoads(loads, d, "loads");
+    const g::VertexData<double> F =
+        loadsInput ? inputLoads(ctx, *densities) : fixedLoads(loads, d, "loads");
     // a kept solver on the same connectivity skips the symbolic analysis, and with the same
     // force densities the factorization too (height_solver_pool.hpp)
     const HeightSolverPool::Lease lease = HeightSolverPool::instance().acquire(
