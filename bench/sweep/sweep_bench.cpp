@@ -29,11 +29,12 @@ int main(int argc, char** argv) {
   std::printf("%-11s %5s %10s %10s %8s %8s\n", "sweep", "jobs", "seconds", "rows/s", "pts", "hs");
   for (const char* kind : {"upstream", "downstream"}) {
     double base = 0;
-    // The first pass is a warm-up: it pays the process's first-touch page faults (costly on
-    // this VM), which would otherwise be charged to whichever job count runs first.
+    // The first pass is a warm-up with 2 jobs: it pays the first-touch page faults (costly on
+    // this VM) of the main thread's heap and of the worker thread's malloc arena, which would
+    // otherwise be charged to whichever measured pass first uses them.
     for (int jobs : {0, 1, 2}) {
       const bool warmUp = jobs == 0;
-      if (warmUp) jobs = 1;
+      if (warmUp) jobs = 2;
       SweepSpec s;
       const std::string spec_ = "1:" + std::to_string(rows) + ":" + std::to_string(rows);
       s.axes = {std::string(kind) == "upstream"
