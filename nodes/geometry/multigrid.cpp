@@ -91,12 +91,6 @@ double dot(const Vec& a, const Vec& b) {
   });
 }
 
-double max_abs(const Vec& a) {
-  return parallel_max(static_cast<int>(a.size()), [&](int i0, int i1) {
-    return a.segment(i0, i1 - i0).lpNorm<Eigen::Infinity>();
-  });
-}
-
 // Greedy aggregation over strong connections; returns aggregate index per node.
 std::vector<int> aggregate(const SpMat& A, double theta, int& count) {
   const int n = static_cast<int>(A.rows());
@@ -301,9 +295,18 @@ SpMat galerkin(const SpMat& A, const SpMat& P, const SpMat& R) {
     if (w.mark_f.empty()) {
       w.mark_f.assign(n, -1);
       w.acc_f.resize(n);
+      w.rows_f.resize(n);
       w.mark_c.assign(nc, -1);
       w.acc_c.resize(nc);
+      w.rows_c.resize(nc);
     }
+    // raw pointers: the compiler cannot keep vector members in registers across the stores
+    int* mark_f = w.mark_f.data();
+    int* mark_c = w.mark_c.data();
+    int* rows_f = w.rows_f.data();
+    int* rows_c = w.rows_c.data();
+    double* acc_f = w.acc_f.data();
+    double* acc_c = w.acc_c.data();
     for (int blk = b0; blk < b1; ++blk) {
       Block& o = out[blk];
       const int J0 = blk * kColumns, J1 = std::min(nc, J0 + kColumns);
@@ -311,39 +314,42 @@ SpMat galerkin(const SpMat& A, const SpMat& P, const SpMat& R) {
       o.inner.reserve(static_cast<std::size_t>(J1 - J0) * 20);
       o.val.reserve(o.inner.capacity());
       for (int J = J0; J < J1; ++J) {
-        w.rows_f.clear();
+        int nf = 0;
         for (int q = p_outer[J]; q < p_outer[J + 1]; ++q) {
           const int k = p_inner[q];
           const double pk = p_val[q];
           for (int t = a_outer[k]; t < a_outer[k + 1]; ++t) {
             const int i = a_inner[t];
-            if (w.mark_f[i] != J) {
-              w.mark_f[i] = J;
-              w.acc_f[i] = 0.0;
-              w.rows_f.push_back(i);
+            if (mark_f[i] != J) {
+              mark_f[i] = J;
+              acc_f[i] = a_val[t] * pk;
+              rows_f[nf++] = i;
+            } else {
+              acc_f[i] += a_val[t] * pk;
             }
-            w.acc_f[i] += a_val[t] * pk;
           }
         }
-        w.rows_c.clear();
-        for (int i : w.rows_f) {
-          const double v = w.acc_f[i];
+        int ncr = 0;
+        for (int f = 0; f < nf; ++f) {
+          const int i = rows_f[f];
+          const double v = acc_f[i];
           for (int t = r_outer[i]; t < r_outer[i + 1]; ++t) {
             const int I = r_inner[t];
-            if (w.mark_c[I] != J) {
-              w.mark_c[I] = J;
-              w.acc_c[I] = 0.0;
-              w.rows_c.push_back(I);
+            if (mark_c[I] != J) {
+              mark_c[I] = J;
+              acc_c[I] = r_val[t] * v;
+              rows_c[ncr++] = I;
+            } else {
+              acc_c[I] += r_val[t] * v;
             }
-            w.acc_c[I] += r_val[t] * v;
           }
         }
-        std::sort(w.rows_c.begin(), w.rows_c.end());
-        for (int I : w.rows_c) {
-          o.inner.push_back(I);
-          o.val.push_back(w.acc_c[I]);
+        std::sort(rows_c, rows_c + ncr);
+        for (int k = 0; k < ncr; ++k) {
+          o.inner.push_back(rows_c[k]);
+          o.val.push_back(acc_c[rows_c[k]]);
         }
-        o.count[J - J0] = static_cast<int>(w.rows_c.size());
+        o.count[J - J0] = ncr;
       }
     }
   });
@@ -542,15 +548,26 @@ Vec AmgSolver::solve(const Vec& b, const Vec* x0) const {
   for (int k = 1; k <= m.opt.max_iterations; ++k) {
     multiply(A, p, Ap);
     const double alpha = rz / dot(p, Ap);
-    // x += alpha p, r -= alpha Ap, and |r|^2 in the same pass
-    const double rr = parallel_sum(n, [&](int i0, int i1) {
-      x.segment(i0, i1 - i0) += alpha * p.segment(i0, i1 - i0);
-      r.segment(i0, i1 - i0) -= alpha * Ap.segment(i0, i1 - i0);
-      return r.segment(i0, i1 - i0).squaredNorm();
-    });
+    // x += alpha p, r -= alpha Ap, and |r|^2, |p|_inf, |x|_inf in the same pass
+    struct Norms {
+      double rr = 0, p_inf = 0, x_inf = 0;
+    };
+    Norms norms;
+    for (const Norms& c : chunk_partials(n, [&](int i0, int i1) {
+           const int len = i1 - i0;
+           x.segment(i0, len) += alpha * p.segment(i0, len);
+           r.segment(i0, len) -= alpha * Ap.segment(i0, len);
+           return Norms{r.segment(i0, len).squaredNorm(),
+                        p.segment(i0, len).lpNorm<Eigen::Infinity>(),
+                        x.segment(i0, len).lpNorm<Eigen::Infinity>()};
+         })) {
+      norms.rr += c.rr;
+      norms.p_inf = std::max(norms.p_inf, c.p_inf);
+      norms.x_inf = std::max(norms.x_inf, c.x_inf);
+    }
     m.iterations = k;
-    m.residual = std::sqrt(rr) / bnorm;
-    const double step = std::abs(alpha) * max_abs(p);
+    m.residual = std::sqrt(norms.rr) / bnorm;
+    const double step = std::abs(alpha) * norms.p_inf;
     const double ratio = step_prev > 0 ? step / step_prev : 0.95;
     const double q = std::clamp(std::max(ratio, ratio_prev), 0.1, 0.95);
     m.height_error = step * q / (1 - q);
@@ -558,7 +575,7 @@ Vec AmgSolver::solve(const Vec& b, const Vec* x0) const {
     ratio_prev = ratio;
     if (m.residual <= m.opt.tolerance) return x;
     if (m.opt.height_tolerance > 0 && k >= 3 && q < 0.95 &&
-        m.height_error <= m.opt.height_tolerance * max_abs(x))
+        m.height_error <= m.opt.height_tolerance * norms.x_inf)
       return x;
     m.vcycle(0, r, z);
     const double rz_new = dot(r, z);

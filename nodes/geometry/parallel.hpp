@@ -10,6 +10,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <type_traits>
 #include <vector>
 
 namespace vaultgraph::geometry {
@@ -32,11 +33,12 @@ void parallel_chunks(int n, int chunk, const Body& body) {
   });
 }
 
-/// partial(begin, end) of every kParallelChunk-sized chunk of [0, n), in chunk order.
-template <class Partial>
-std::vector<double> chunk_partials(int n, const Partial& partial) {
+/// partial(begin, end) of every kParallelChunk-sized chunk of [0, n), in chunk order (T: what
+/// partial returns; combine the results in this order for a deterministic reduction).
+template <class Partial, class T = std::invoke_result_t<Partial, int, int>>
+std::vector<T> chunk_partials(int n, const Partial& partial) {
   const int chunks = (n + kParallelChunk - 1) / kParallelChunk;
-  std::vector<double> out(chunks);
+  std::vector<T> out(chunks);
   parallel_chunks(chunks, 1, [&](int c0, int c1) {
     for (int c = c0; c < c1; ++c)
       out[c] = partial(c * kParallelChunk, std::min(n, (c + 1) * kParallelChunk));
