@@ -48,6 +48,14 @@ NetworkMetrics network_metrics(const ThrustNetwork& net) {
     thrust[i] += net.force_densities[e] * d;
     thrust[j] -= net.force_densities[e] * d;
     m.max_axial_force = std::max(m.max_axial_force, std::fabs(net.axial_forces[e]));
+    m.load_path +=
+        std::fabs(net.force_densities[e]) * (net.vertices[j] - net.vertices[i]).squaredNorm();
+  }
+  for (const Face& f : net.faces) {
+    const Point3 &a = net.vertices[f[0]], &b = net.vertices[f[1]], &c = net.vertices[f[2]];
+    const double area =
+        0.5 * ((b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x()));
+    m.volume += area * (a.z() + b.z() + c.z()) / 3.0;
   }
   for (std::size_t i = 0; i < n; ++i)
     if (net.supported[i] && !net.hidden[i]) m.horizontal_thrust += thrust[i].norm();

@@ -16,6 +16,12 @@ struct NetworkMetrics {
   double total_load = 0, total_reaction = 0;
   double horizontal_thrust = 0;  ///< sum over supports of |H_s|
   double max_axial_force = 0;
+  /// volume between the surface and the plane z = 0: sum over faces of the xy area times the
+  /// mean of the three heights (exact for the piecewise-linear surface)
+  double volume = 0;
+  /// load path sum_e |axial force_e| |3D edge_e| = sum_e |r_e| |e|^2 (the structural volume
+  /// of the network per unit allowable stress)
+  double load_path = 0;
   int hidden = 0, supports = 0;
 };
 

@@ -161,6 +161,54 @@ TEST_CASE("paper Fig. 8: max |z - s| falls as O(h^2) under refinement", "[nodes]
   CHECK(e65 < 1e-4);
 }
 
+TEST_CASE(
+    "HeightSolve metrics: volume converges to the analytic integral, load path is sum |r| |e|^2",
+    "[nodes][metrics]") {
+  // Fig. 8: the heights approach s(x,y) = (-2x^2 - 4y^2 - xy + 1)/4 on [-1,1]^2, whose
+  // integral is (1/4)(-2 * 4/3 - 4 * 4/3 - 0 + 4) = -1. The metric integrates the
+  // piecewise-linear surface through the computed heights: it differs from the integral of
+  // s's own linear interpolant on the same faces (computed here from the JSON) by the heights'
+  // O(h^2) error only, and both approach -1 as O(h^2).
+  Graph g = load(kGraphs + "fig8_analytic.json");
+  const NodeType& hs = *builtinRegistry().find("HeightSolve");
+  auto s = [](double x, double y) { return (-2 * x * x - 4 * y * y - x * y + 1) / 4; };
+  double previous = 0;
+  ValuePtr v;
+  for (int n : {33, 65}) {
+    g.setParam("pts.nx", n);
+    g.setParam("pts.ny", n);
+    v = g.evaluate("surface");
+    const json net = v->toJson();
+    double interpolant = 0;
+    for (const json& f : net["faces"]) {
+      const json &a = net["vertices"][f[0].get<int>()], &b = net["vertices"][f[1].get<int>()],
+                 &c = net["vertices"][f[2].get<int>()];
+      const double ax = a[0], ay = a[1], bx = b[0], by = b[1], cx = c[0], cy = c[1];
+      const double area = 0.5 * ((bx - ax) * (cy - ay) - (by - ay) * (cx - ax));
+      interpolant += area * (s(ax, ay) + s(bx, by) + s(cx, cy)) / 3;
+    }
+    const double volume = hs.findMetric("network", "volume")->extract(*v);
+    INFO("n " << n << " volume " << volume << " interpolant " << interpolant);
+    CHECK(std::abs(volume - interpolant) < 2e-4);
+    CHECK(std::abs(volume + 1.0) < 1e-2);
+    if (previous != 0) CHECK(std::abs(previous + 1.0) / std::abs(volume + 1.0) > 3.0);
+    previous = volume;
+  }
+  // the load path recomputed here from the network's JSON
+  const json net = v->toJson();
+  double path = 0;
+  for (std::size_t e = 0; e < net["edges"].size(); ++e) {
+    const json &a = net["vertices"][net["edges"][e][0].get<int>()],
+               &b = net["vertices"][net["edges"][e][1].get<int>()];
+    double len2 = 0;
+    for (int k = 0; k < 3; ++k)
+      len2 += (b[k].get<double>() - a[k].get<double>()) * (b[k].get<double>() - a[k].get<double>());
+    path += std::abs(net["force_densities"][e].get<double>()) * len2;
+  }
+  CHECK(hs.findMetric("network", "load_path")->extract(*v) == Approx(path).epsilon(1e-12));
+  CHECK(path > 0);
+}
+
 TEST_CASE("unsupported segment: its cells close at one dual vertex (a_k, b_k)", "[nodes][graphs]") {
   Graph g = load(kGraphs + "unsupported_segment.json");
   json d = evalJson(g, "diagram");
