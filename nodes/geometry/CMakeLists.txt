@@ -11,6 +11,7 @@ add_library(vaultgraph_geometry OBJECT
   predicates.cpp
   cgal_triangulation.cpp
   regular_flip.cpp
+  regular_update.cpp
   triangulation.cpp
   power_diagram.cpp
   hodge_star.cpp

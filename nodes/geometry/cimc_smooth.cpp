@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <set>
 
 #include "geometry/hodge_star.hpp"
 #include "geometry/hodge_star_linear.hpp"
@@ -28,15 +27,8 @@ bool interior(const MeshTopology& topo, int i) {
   return !topo.isolated[i] && !topo.on_boundary[i];
 }
 
-std::set<Edge> edge_set(const Triangulation& t) {
-  std::set<Edge> s;
-  for (const Face& f : t.faces)
-    for (int k = 0; k < 3; ++k) {
-      int a = f[k], b = f[(k + 1) % 3];
-      if (a > b) std::swap(a, b);
-      s.insert({a, b});
-    }
-  return s;
+bool same_edges(const Triangulation& a, const Triangulation& b) {
+  return count_new_edges(a.faces, b.faces) == 0 && count_new_edges(b.faces, a.faces) == 0;
 }
 
 struct State {
@@ -207,7 +199,6 @@ CimcResult cimc_smooth(const Triangulation& t0, const VertexData<double>& F, con
       const double den = cimc_newton_denominator(cur.d, r, i);
       if (den > 0) dw[i] = (8 * F[i] / H - 4 * cur.d.cell_areas[i]) / den;
     }
-    const std::set<Edge> old_edges = o.keep_topology ? edge_set(cur.t) : std::set<Edge>{};
     bool accepted = false;
     CimcIteration L;
     int trials = 0;
@@ -216,7 +207,7 @@ CimcResult cimc_smooth(const Triangulation& t0, const VertexData<double>& F, con
       VertexData<double> w1 = w;
       for (int i = 0; i < n; ++i)
         w1[i] += lam * dw[i];
-      Triangulation t1 = regular_triangulation(ps, w1);
+      Triangulation t1 = regular_triangulation_update(cur.t, ps, w1);
       int hidden = 0, repaired = 0;
       for (int v : t1.hidden)
         hidden += free[v];
@@ -230,7 +221,7 @@ CimcResult cimc_smooth(const Triangulation& t0, const VertexData<double>& F, con
         t1 = regular_triangulation(ps, w1);
         ++trials;
       }
-      if (o.keep_topology && edge_set(t1) != old_edges) continue;
+      if (o.keep_topology && !same_edges(t1, cur.t)) continue;
       State next{t1, power_dual(t1), 0};
       next.merit = merit_of(next.d, F, H, free);
       if (!(next.merit < cur.merit)) continue;
@@ -238,9 +229,7 @@ CimcResult cimc_smooth(const Triangulation& t0, const VertexData<double>& F, con
       L.hidden = hidden;
       L.repaired = repaired;
       L.lambda = lam;
-      const std::set<Edge> before = edge_set(cur.t), after = edge_set(next.t);
-      for (const Edge& e : after)
-        L.flips += before.count(e) == 0;
+      L.flips = count_new_edges(cur.t.faces, next.t.faces);
       cur = std::move(next);
       lambda = std::min(1.0, 2 * lam);
       accepted = true;

@@ -2,6 +2,7 @@
 #include "geometry/mesh_topology.hpp"
 
 #include <algorithm>
+#include <cstdint>
 
 namespace vaultgraph::geometry {
 
@@ -195,6 +196,31 @@ std::vector<std::vector<int>> boundary_loops(int nv, const std::vector<Face>& fa
       if (!twin) next[u] = v;
     }
   return loops_from_next(next);
+}
+
+static std::vector<std::uint64_t> sorted_edge_keys(const std::vector<Face>& faces) {
+  std::vector<std::uint64_t> k;
+  k.reserve(3 * faces.size());
+  for (const Face& F : faces)
+    for (int i = 0; i < 3; ++i) {
+      const auto a = static_cast<std::uint32_t>(std::min(F[i], F[(i + 1) % 3]));
+      const auto b = static_cast<std::uint32_t>(std::max(F[i], F[(i + 1) % 3]));
+      k.push_back(static_cast<std::uint64_t>(a) << 32 | b);
+    }
+  std::sort(k.begin(), k.end());
+  k.erase(std::unique(k.begin(), k.end()), k.end());
+  return k;
+}
+
+int count_new_edges(const std::vector<Face>& before, const std::vector<Face>& after) {
+  const auto b = sorted_edge_keys(before), a = sorted_edge_keys(after);
+  int n = 0;
+  auto it = b.begin();
+  for (const std::uint64_t e : a) {
+    it = std::lower_bound(it, b.end(), e);
+    n += it == b.end() || *it != e;
+  }
+  return n;
 }
 
 }  // namespace vaultgraph::geometry

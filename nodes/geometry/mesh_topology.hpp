@@ -78,4 +78,8 @@ std::vector<std::vector<int>> boundary_loops(const MeshTopology& topo);
 /// Same from faces alone, without building the full topology (one sort of 3 #F keys).
 std::vector<std::vector<int>> boundary_loops(int num_vertices, const std::vector<Face>& faces);
 
+/// Number of undirected edges of `after` that are not edges of `before` (e.g. the edges a
+/// re-triangulation created). Cost O(#F log #F), no per-edge allocation.
+int count_new_edges(const std::vector<Face>& before, const std::vector<Face>& after);
+
 }  // namespace vaultgraph::geometry

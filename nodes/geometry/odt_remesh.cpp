@@ -4,9 +4,9 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-#include <set>
 
 #include "geometry/hodge_star_linear.hpp"
+#include "geometry/mesh_topology.hpp"
 #include "geometry/point_location.hpp"
 #include "geometry/polygon.hpp"
 #include "geometry/power_diagram.hpp"
@@ -28,17 +28,6 @@ VertexData<double> one_ring_third(const VertexData<Point2>& p, const std::vector
       A[v] += a;
   }
   return A;
-}
-
-std::set<Edge> edge_set(const std::vector<Face>& faces) {
-  std::set<Edge> s;
-  for (const Face& f : faces)
-    for (int k = 0; k < 3; ++k) {
-      int a = f[k], b = f[(k + 1) % 3];
-      if (a > b) std::swap(a, b);
-      s.insert({a, b});
-    }
-  return s;
 }
 
 // The domain's loops with collinear (straight-edge) vertices dropped: the same region, and
@@ -238,17 +227,14 @@ OdtResult odt_remesh(const Triangulation& t0, const StressPotential& phi0,
       }
       Triangulation t1;
       try {
-        t1 = regular_triangulation(next, w0_of(next.points, phi0));
+        t1 = regular_triangulation_update(cur, next, w0_of(next.points, phi0));
       } catch (const GeometryError&) {
         if (o.step != OdtStep::line_search) throw;
         continue;
       }
       const double E1 = odt_energy(t1, phi0);
       if (o.step == OdtStep::line_search && !(E1 < E)) continue;
-      OdtIteration L{it, E1, move, a, 0};
-      const auto before = edge_set(cur.faces), after = edge_set(t1.faces);
-      for (const Edge& e : after)
-        L.flips += before.count(e) == 0;
+      OdtIteration L{it, E1, move, a, count_new_edges(cur.faces, t1.faces)};
       res.log.push_back(L);
       cur = std::move(t1);
       ps = next;

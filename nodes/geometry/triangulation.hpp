@@ -46,6 +46,22 @@ Triangulation regular_triangulation(const PointSet& ps, const VertexData<double>
 Triangulation regular_triangulation(const PointSet& ps, const VertexData<double>& w,
                                     const std::vector<Face>& initial_faces);
 
+/// regular_triangulation(ps, w), warm-started from `previous`: the output of
+/// regular_triangulation (or of this function) for the same boundary (ps.loops, and the
+/// positions and weights of loop vertices, unchanged) before a change of interior weights or
+/// positions. Lawson flips (Sec. 3.2 Step 1) from the previous connectivity, O(#F + flips)
+/// instead of a rebuild. The result is exactly regular_triangulation(ps, w): it is returned
+/// only when it is strictly regular at every interior edge with no vertex hidden (then it is
+/// the unique regular triangulation of the points, which CGAL computes); otherwise (previous
+/// has hidden vertices, a face turned clockwise, a flip would need a hidden vertex, or some
+/// edge is degenerate, i.e. several regular triangulations exist) this calls
+/// regular_triangulation(ps, w). `flips` counts the Lawson flips (0 after a rebuild on the
+/// CGAL path). On a concave or holed domain the flips from constrained Delaunay may hide a
+/// vertex that a locally regular triangulation keeps (Lawson flips can get stuck); then the
+/// two differ and this function's result is the locally regular one.
+Triangulation regular_triangulation_update(const Triangulation& previous, const PointSet& ps,
+                                           const VertexData<double>& w);
+
 /// Bare CGAL Regular_triangulation_2 of the weighted points (the convex-hull domain):
 /// canonical faces and the hidden vertices. Used by the dispatch and as the test oracle.
 struct RegularFaces {

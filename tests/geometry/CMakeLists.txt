@@ -3,6 +3,7 @@ add_executable(geometry_tests
   main.cpp
   test_point_set.cpp
   test_triangulation.cpp
+  test_triangulation_update.cpp
   test_invariants.cpp
   test_mesh_io.cpp
 )
