@@ -1,10 +1,14 @@
 // Processing benchmark and figure reproduction (paper Sec. 4.2, 4.3, 5, Table 1).
 // Prints one block per figure: our numbers beside the paper's, and wall times.
-// Usage: bench_processing [fig5|fig6|fig7|fig8|fig1|qp|fit|scale ...]  (default: all but scale)
+// Usage: bench_processing [reps=N] [fig5|fig6|fig7|fig8|fig1|qp|fit|scale ...]  (default: all
+// but scale). Times of fig5, fig6, fig7, fig1 and scale are the best of N runs (default 5; 1
+// for scale): the machine is shared, the minimum is the least disturbed run.
 #include <Eigen/Dense>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -27,6 +31,21 @@ using Clock = std::chrono::steady_clock;
 
 static double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+static int g_reps = 5;
+static int g_scale_reps = 1;
+
+// Runs f() reps times (at least once); returns the best wall time in ms.
+template <class F>
+static double best_ms(F&& f, int reps = g_reps) {
+  double best = 1e300;
+  for (int k = 0; k < std::max(1, reps); ++k) {
+    const auto t0 = Clock::now();
+    f();
+    best = std::min(best, ms_since(t0));
+  }
+  return best;
 }
 
 static PointSet grid(int n, double x0, double x1, std::uint64_t seed, double jitter) {
@@ -84,9 +103,8 @@ static void fig5() {
       CimcOptions o;
       o.H = 1.0;
       o.iterations = its;
-      const auto t0 = Clock::now();
-      const CimcResult r = cimc_smooth(t, F, o);
-      const double ms = ms_since(t0);
+      CimcResult r;
+      const double ms = best_ms([&] { r = cimc_smooth(t, F, o); });
       const auto& L = r.log.back();
       std::printf(
           "  after %2d it: spread %.4g (x%.1f less), max|H_i-H| %.4g, hidden %d, lambda %.3g, "
@@ -148,10 +166,9 @@ static void fig6() {
       OdtOptions o;
       o.step = run.step;
       o.max_iterations = 300;
-      const auto t0 = Clock::now();
       try {
-        const OdtResult r = odt_remesh(t, *run.phi, F0, o);
-        const double ms = ms_since(t0);
+        OdtResult r;
+        const double ms = best_ms([&] { r = odt_remesh(t, *run.phi, F0, o); });
         const double r1 = mean_interior_r(power_dual(r.triangulation));
         std::printf(
             "  jitter %.2f, %-24s: %3zu it, converged %d, E %.6g -> %.6g, mean r %.4g -> %.4g "
@@ -283,9 +300,9 @@ static void fig7() {
   const Triangulation t = regular_triangulation(ps, stress_potential_weights(ps.points, phi));
   const PowerDiagram d0 = power_dual(t);
   const double r0 = mean_interior_r(d0);
-  const auto t0 = Clock::now();
-  const OdtResult r = odt_remesh(t, butterfly_stress_potential(t, 2), loads_per_cell_area(d0, 1.0));
-  const double ms = ms_since(t0);
+  OdtResult r;
+  const double ms = best_ms(
+      [&] { r = odt_remesh(t, butterfly_stress_potential(t, 2), loads_per_cell_area(d0, 1.0)); });
   const PowerDiagram d1 = power_dual(r.triangulation);
   const double r1 = mean_interior_r(d1);
   const auto s0 = summarize(hodge_star(d0)), s1 = summarize(hodge_star(d1));
@@ -311,9 +328,8 @@ static void fig1() {
   const Triangulation t = regular_triangulation(ps, w);
   CimcOptions o;
   o.iterations = 5;
-  const auto t0 = Clock::now();
-  const CimcResult r = cimc_smooth(t, F, o);
-  const double ms = ms_since(t0);
+  CimcResult r;
+  const double ms = best_ms([&] { r = cimc_smooth(t, F, o); });
   std::printf("  %d vertices: spread %.4g -> %.4g (x%.1f) in %zu it, %.1f ms [paper: 0.3 s]\n",
               ps.size(), r.log.front().spread, r.log.back().spread,
               r.log.front().spread / r.log.back().spread, r.log.size() - 1, ms);
@@ -363,16 +379,16 @@ static void scale() {
     const Triangulation t = regular_triangulation(ps, w);
     CimcOptions o;
     o.iterations = 1;
-    auto t0 = Clock::now();
-    const CimcResult r = cimc_smooth(t, F, o);
+    CimcResult r;
+    const double cimc_ms = best_ms([&] { r = cimc_smooth(t, F, o); }, g_scale_reps);
     std::printf("  CIMC, 1 iteration at %d vertices: %.1f ms (%d trial triangulations)\n",
-                ps.size(), ms_since(t0), r.log.back().trials + 1);
+                ps.size(), cimc_ms, r.log.back().trials + 1);
     const Expression phi("x^2 + 5*y^2 + x*y");
     const Triangulation tp = regular_triangulation(ps, stress_potential_weights(ps.points, phi));
     const PowerDiagram d0 = power_dual(tp);
     OdtOptions oo;
     oo.max_iterations = n > 200 ? 60 : 300;
-    t0 = Clock::now();
+    const auto t0 = Clock::now();
     const OdtResult rr =
         odt_remesh(tp, analytic_stress_potential(phi), loads_per_cell_area(d0, 1.0), oo);
     const double ms = ms_since(t0);
@@ -385,8 +401,13 @@ static void scale() {
 
 int main(int argc, char** argv) {
   std::vector<std::string> what;
-  for (int i = 1; i < argc; ++i)
+  for (int i = 1; i < argc; ++i) {
+    if (std::strncmp(argv[i], "reps=", 5) == 0) {
+      g_reps = g_scale_reps = std::max(1, std::atoi(argv[i] + 5));
+      continue;
+    }
     what.emplace_back(argv[i]);
+  }
   auto want = [&](const char* k) {
     if (what.empty()) return std::strcmp(k, "scale") != 0;
     for (const auto& w : what)

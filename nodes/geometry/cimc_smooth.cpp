@@ -27,10 +27,6 @@ bool interior(const MeshTopology& topo, int i) {
   return !topo.isolated[i] && !topo.on_boundary[i];
 }
 
-bool same_edges(const Triangulation& a, const Triangulation& b) {
-  return count_new_edges(a.faces, b.faces) == 0 && count_new_edges(b.faces, a.faces) == 0;
-}
-
 struct State {
   Triangulation t;
   PowerDiagram d;
@@ -218,18 +214,21 @@ CimcResult cimc_smooth(const Triangulation& t0, const VertexData<double>& F, con
         if (!any) break;
         // margin 1e-3 h^2, then 1e-2, 1e-1 for vertices that stayed hidden
         repaired += repair_hidden(t1, w1, free, 1e-3 * std::pow(10.0, pass));
-        t1 = regular_triangulation(ps, w1);
+        t1 = regular_triangulation_update(cur.t, ps, w1);  // warm from the visible one
         ++trials;
       }
-      if (o.keep_topology && !same_edges(t1, cur.t)) continue;
-      State next{t1, power_dual(t1), 0};
+      // same (canonical) faces = same edges
+      if (o.keep_topology && t1.faces != cur.t.faces) continue;
+      State next;
+      next.d = power_dual(t1);
+      next.t = std::move(t1);
       next.merit = merit_of(next.d, F, H, free);
       if (!(next.merit < cur.merit)) continue;
       L = log_line(next, it);
       L.hidden = hidden;
       L.repaired = repaired;
       L.lambda = lam;
-      L.flips = count_new_edges(cur.t.faces, next.t.faces);
+      L.flips = count_new_edges(cur.d.topology, next.d.topology);
       cur = std::move(next);
       lambda = std::min(1.0, 2 * lam);
       accepted = true;

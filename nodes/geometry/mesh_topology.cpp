@@ -110,7 +110,7 @@ MeshTopology build_topology(int nv, const std::vector<Face>& faces) {
     t.isolated[i] = false;
     // start: a corner whose edge i-a has no face on its right (boundary), else the first
     const Corner* first = &corner[start_of[i]];
-    for (int k = start_of[i]; k < start_of[i + 1]; ++k)
+    for (int k = start_of[i]; k < start_of[i + 1] && t.on_boundary[i]; ++k)
       if (!left_of(corner[k].a, i)) {
         first = &corner[k];
         break;
@@ -212,15 +212,24 @@ static std::vector<std::uint64_t> sorted_edge_keys(const std::vector<Face>& face
   return k;
 }
 
-int count_new_edges(const std::vector<Face>& before, const std::vector<Face>& after) {
-  const auto b = sorted_edge_keys(before), a = sorted_edge_keys(after);
+// elements of the sorted range a that are not in the sorted range b
+template <class T>
+static int count_missing(const std::vector<T>& a, const std::vector<T>& b) {
   int n = 0;
   auto it = b.begin();
-  for (const std::uint64_t e : a) {
+  for (const T& e : a) {
     it = std::lower_bound(it, b.end(), e);
     n += it == b.end() || *it != e;
   }
   return n;
+}
+
+int count_new_edges(const std::vector<Face>& before, const std::vector<Face>& after) {
+  return count_missing(sorted_edge_keys(after), sorted_edge_keys(before));
+}
+
+int count_new_edges(const MeshTopology& before, const MeshTopology& after) {
+  return count_missing(after.edges, before.edges);  // both sorted lexicographically
 }
 
 }  // namespace vaultgraph::geometry
