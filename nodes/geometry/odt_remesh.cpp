@@ -58,51 +58,78 @@ bool inside_domain(const std::vector<std::vector<Point2>>& loops, const Point2& 
   return true;
 }
 
-VertexData<double> w0_of(const VertexData<Point2>& p, const StressPotential& phi0) {
-  VertexData<double> w(p.size());
-  for (std::size_t i = 0; i < p.size(); ++i)
-    w[i] = phi0.weight(p[i]);
-  return w;
-}
-
 }  // namespace
 
 namespace {
 // Hessian of Phi_0 around p_i: least-squares fit of c + g.q + q^T Q q / 2 at p_i and its
-// neighbours (q = p_k - p_i). Eigenvalues clamped to >= 1e-2 of the largest; identity when
-// the fit is not possible or not convex.
-Eigen::Matrix2d local_hessian(const VertexData<Point2>& p, const StressPotential& phi0, int i,
-                              const std::vector<int>& ring) {
-  const int m = int(ring.size()) + 1;
+// neighbours (q = p_k - p_i), from phi = Phi_0 at every point. Eigenvalues clamped to >= 1e-2
+// of the largest; identity when the fit is not possible or not convex. Fixed-capacity
+// matrices (rings of up to 31 neighbours; larger ones use heap storage): no allocation.
+template <class Mat, class Vec>
+Eigen::Matrix2d local_hessian(const VertexData<Point2>& p, const VertexData<double>& phi, int i,
+                              const int* ring, int degree) {
+  const int m = degree + 1;
   if (m < 6) return Eigen::Matrix2d::Identity();
-  Eigen::MatrixXd M(m, 6);
-  Eigen::VectorXd b(m);
+  Mat M(m, 6);
+  Vec b(m);
   double scale = 0;
+  for (int k = 1; k < m; ++k)
+    scale = std::max(scale, (p[ring[k - 1]] - p[i]).norm());
   for (int k = 0; k < m; ++k) {
-    const Point2 q = k == 0 ? Point2(0, 0) : Point2(p[ring[k - 1]] - p[i]);
-    scale = std::max(scale, q.norm());
-  }
-  for (int k = 0; k < m; ++k) {
-    const Point2 x = k == 0 ? p[i] : p[ring[k - 1]];
-    const Point2 q = (x - p[i]) / scale;
+    const int v = k == 0 ? i : ring[k - 1];
+    const Point2 q = (p[v] - p[i]) / scale;
     M.row(k) << 1, q.x(), q.y(), 0.5 * q.x() * q.x(), q.x() * q.y(), 0.5 * q.y() * q.y();
-    b[k] = phi0(x);
+    b[k] = phi[v];
   }
-  const Eigen::VectorXd c = M.colPivHouseholderQr().solve(b);
+  // normal equations (6 x 6, fixed size); column-pivoting QR when they are near singular
+  const Eigen::Matrix<double, 6, 6> N = M.transpose() * M;
+  const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(N);
+  Eigen::Matrix<double, 6, 1> c;
+  if (ldlt.info() == Eigen::Success && ldlt.vectorD().cwiseAbs().minCoeff() > 1e-8 * N.trace())
+    c = ldlt.solve(M.transpose() * b);
+  else
+    c = M.colPivHouseholderQr().solve(b);
   Eigen::Matrix2d Q;
   Q << c[3], c[4], c[4], c[5];
   Q /= scale * scale;
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(Q);
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es;
+  es.computeDirect(Q);
   Eigen::Vector2d ev = es.eigenvalues();
   if (!(ev[1] > 0) || !Q.allFinite()) return Eigen::Matrix2d::Identity();
   ev[0] = std::max(ev[0], 1e-2 * ev[1]);
   return es.eigenvectors() * ev.asDiagonal() * es.eigenvectors().transpose();
 }
-}  // namespace
 
-VertexData<Point2> odt_proposal(const Triangulation& t, const StressPotential& phi0,
-                                const VertexData<bool>& movable, bool precondition) {
+Eigen::Matrix2d local_hessian(const VertexData<Point2>& p, const VertexData<double>& phi, int i,
+                              const int* ring, int degree) {
+  using Small = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, 32, 6>;
+  using SmallVec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 32, 1>;
+  if (degree + 1 <= 32) return local_hessian<Small, SmallVec>(p, phi, i, ring, degree);
+  return local_hessian<Eigen::Matrix<double, Eigen::Dynamic, 6>, Eigen::VectorXd>(p, phi, i, ring,
+                                                                                  degree);
+}
+
+VertexData<double> phi_at(const VertexData<Point2>& p, const StressPotential& phi0) {
+  VertexData<double> v(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i)
+    v[i] = phi0(p[i]);
+  return v;
+}
+
+// Eq. 10 from Phi_0 at the points: w_0 = |p|^2 - 2 Phi_0 (as StressPotential::weight)
+VertexData<double> weights_of(const VertexData<Point2>& p, const VertexData<double>& phi) {
+  VertexData<double> w(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i)
+    w[i] = p[i].squaredNorm() - 2 * phi[i];
+  return w;
+}
+
+// Eq. 14 with Phi_0 at t.points given (phi)
+VertexData<Point2> proposal(const Triangulation& t, const StressPotential& phi0,
+                            const VertexData<double>& phi, const VertexData<bool>& movable,
+                            bool precondition) {
   const auto& p = t.points;
+  const int n = static_cast<int>(p.size());
   VertexData<Point2> sum(p.size(), Point2::Zero());
   VertexData<double> area(p.size(), 0.0);
   for (const Face& f : t.faces) {
@@ -114,40 +141,52 @@ VertexData<Point2> odt_proposal(const Triangulation& t, const StressPotential& p
       area[v] += a;
     }
   }
-  VertexData<std::vector<int>> ring;
+  // one-ring neighbours (CSR): the vertex after v in each of its faces
+  std::vector<int> start, ring;
   if (precondition) {
-    ring.resize(p.size());
+    start.assign(n + 1, 0);
+    for (const Face& f : t.faces)
+      for (int v : f)
+        ++start[v + 1];
+    for (int i = 0; i < n; ++i)
+      start[i + 1] += start[i];
+    ring.resize(3 * t.faces.size());
+    std::vector<int> fill(start.begin(), start.end() - 1);
     for (const Face& f : t.faces)
       for (int k = 0; k < 3; ++k)
-        ring[f[k]].push_back(f[(k + 1) % 3]);
+        ring[fill[f[k]]++] = f[(k + 1) % 3];
   }
   VertexData<Point2> out = p;
-  for (std::size_t i = 0; i < p.size(); ++i)
+  for (int i = 0; i < n; ++i)
     if (movable[i] && area[i] > 0) {
       // Eq. 14, grad w_0 / 2 = p - grad Phi_0
       const Point2 d = sum[i] / area[i] - phi0.grad(p[i]);
-      out[i] = p[i] +
-               (precondition ? Point2(local_hessian(p, phi0, int(i), ring[i]).ldlt().solve(d)) : d);
+      out[i] = p[i] + (precondition ? Point2(local_hessian(p, phi, i, ring.data() + start[i],
+                                                           start[i + 1] - start[i])
+                                                 .ldlt()
+                                                 .solve(d))
+                                    : d);
     }
   return out;
 }
 
-double odt_energy(const Triangulation& t, const StressPotential& phi0) {
-  VertexData<double> ph(t.points.size(), 0.0);
-  std::vector<bool> done(t.points.size(), false);
+// Eq. 12 without the integral, with Phi_0 at t.points given
+double energy(const Triangulation& t, const VertexData<double>& phi) {
   double E = 0;
-  for (const Face& f : t.faces) {
-    double s = 0;
-    for (int v : f) {
-      if (!done[v]) {
-        ph[v] = phi0(t.points[v]);
-        done[v] = true;
-      }
-      s += ph[v];
-    }
-    E += std::abs(face_area(t.points, f)) * s / 3;
-  }
+  for (const Face& f : t.faces)
+    E += std::abs(face_area(t.points, f)) * (phi[f[0]] + phi[f[1]] + phi[f[2]]) / 3;
   return E;
+}
+
+}  // namespace
+
+VertexData<Point2> odt_proposal(const Triangulation& t, const StressPotential& phi0,
+                                const VertexData<bool>& movable, bool precondition) {
+  return proposal(t, phi0, phi_at(t.points, phi0), movable, precondition);
+}
+
+double odt_energy(const Triangulation& t, const StressPotential& phi0) {
+  return energy(t, phi_at(t.points, phi0));
 }
 
 OdtResult odt_remesh(const Triangulation& t0, const StressPotential& phi0,
@@ -192,13 +231,16 @@ OdtResult odt_remesh(const Triangulation& t0, const StressPotential& phi0,
   const FaceLocator initial(t0.points, t0.faces);
 
   // (b), (c): weights from Phi_0 at the current points, regular triangulation
-  Triangulation cur = regular_triangulation(ps, w0_of(ps.points, phi0));
-  double E = odt_energy(cur, phi0);
+  VertexData<double> phi = phi_at(ps.points, phi0);  // Phi_0 at the current points
+  Triangulation cur = regular_triangulation(ps, weights_of(ps.points, phi));
+  double E = energy(cur, phi);
   res.log.push_back({0, E, 0, 0, 0});
   double alpha = 1.0;
+  const bool line_search = o.step == OdtStep::line_search;
+  VertexData<Point2> previous;  // the points before the last accepted step (momentum)
   for (int it = 1; it <= o.max_iterations; ++it) {
     const VertexData<Point2> target =
-        odt_proposal(cur, phi0, movable, o.precondition && o.step == OdtStep::line_search);  // (a)
+        proposal(cur, phi0, phi, movable, o.precondition && line_search);  // (a)
     // (d) on the proposed move
     double move = 0;
     for (int i = 0; i < n; ++i)
@@ -209,44 +251,54 @@ OdtResult odt_remesh(const Triangulation& t0, const StressPotential& phi0,
       res.converged = true;
       break;
     }
-    double a = o.step == OdtStep::plain ? 1.0 : o.step == OdtStep::damped ? o.damping : alpha;
+    // trial steps: (alpha, momentum) first when there is a previous step, then the plain
+    // halving line search (alpha, 0), (alpha / 2, 0), ... down to 1/1024
+    const double a0 = o.step == OdtStep::plain    ? 1.0
+                      : o.step == OdtStep::damped ? o.damping
+                                                  : alpha;
+    const bool heavy = line_search && o.momentum > 0 && !previous.empty();
     bool accepted = false;
-    for (; a >= 1.0 / 1024; a /= 2) {
+    for (int trial = heavy ? -1 : 0; !accepted; ++trial) {
+      const double a = a0 / double(1 << std::max(trial, 0));
+      const double beta = trial < 0 ? o.momentum : 0.0;
+      if (a < 1.0 / 1024) break;
       PointSet next = ps;
       bool ok = true;
       for (int i = 0; i < n && ok; ++i)
         if (movable[i]) {
           next.points[i] = cur.points[i] + a * (target[i] - cur.points[i]);
+          if (beta > 0) next.points[i] += beta * (cur.points[i] - previous[i]);
           ok = inside_domain(corners, next.points[i]);
         }
       if (!ok) {
-        if (o.step != OdtStep::line_search)
+        if (!line_search)
           throw GeometryError("odt_remesh: iteration " + std::to_string(it) +
                               " moves a vertex out of the domain (use step line_search)");
         continue;
       }
+      VertexData<double> phi1 = phi_at(next.points, phi0);
       Triangulation t1;
       try {
-        t1 = regular_triangulation_update(cur, next, w0_of(next.points, phi0));
+        t1 = regular_triangulation_update(cur, next, weights_of(next.points, phi1));
       } catch (const GeometryError&) {
-        if (o.step != OdtStep::line_search) throw;
+        if (!line_search) throw;
         continue;
       }
-      const double E1 = odt_energy(t1, phi0);
-      if (o.step == OdtStep::line_search && !(E1 < E)) continue;
-      OdtIteration L{it, E1, move, a, count_new_edges(cur.faces, t1.faces)};
-      res.log.push_back(L);
+      const double E1 = energy(t1, phi1);
+      if (line_search && !(E1 < E)) continue;
+      res.log.push_back({it, E1, move, a, count_new_edges(cur.faces, t1.faces), beta});
+      previous = std::move(ps.points);
       cur = std::move(t1);
-      ps = next;
+      ps = std::move(next);
+      phi = std::move(phi1);
       E = E1;
       accepted = true;
-      break;
+      if (line_search) alpha = std::min(1.0, 2 * a);
     }
     if (!accepted) {
       res.converged = true;  // no step lowers E: a local minimum to round-off
       break;
     }
-    if (o.step == OdtStep::line_search) alpha = std::min(1.0, 2 * a);
   }
   // (e) loads follow the initial pressure field
   const VertexData<double> A = one_ring_third(cur.points, cur.faces);

@@ -48,6 +48,10 @@ struct OdtOptions {
   /// Q_i from a least-squares quadratic fit of Phi_0 at p_i and its one-ring (exact for a
   /// quadratic Phi_0; Q = I for Phi_0 = |p|^2/2, i.e. classic ODT is unchanged).
   bool precondition = true;
+  /// Heavy-ball momentum for OdtStep::line_search: the first trial of every step after the
+  /// first is p + alpha (p' - p) + momentum (p - p_previous); when it does not lower E the
+  /// step falls back to the plain line search (restart). 0: off (the plain line search).
+  double momentum = 0.0;
 };
 
 struct OdtIteration {
@@ -56,6 +60,7 @@ struct OdtIteration {
   double max_move = 0;  ///< max proposed |p' - p| + |w' - w| (step d)
   double alpha = 0;     ///< step taken
   int flips = 0;        ///< edges not present before the step
+  double momentum = 0;  ///< beta of the step's heavy-ball term (0: a plain line-search step)
 };
 
 struct OdtResult {
