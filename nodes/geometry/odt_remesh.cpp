@@ -4,6 +4,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "geometry/hodge_star_linear.hpp"
 #include "geometry/mesh_topology.hpp"
@@ -107,6 +108,13 @@ Eigen::Matrix2d local_hessian(const VertexData<Point2>& p, const VertexData<doub
   if (degree + 1 <= 32) return local_hessian<Small, SmallVec>(p, phi, i, ring, degree);
   return local_hessian<Eigen::Matrix<double, Eigen::Dynamic, 6>, Eigen::VectorXd>(p, phi, i, ring,
                                                                                   degree);
+}
+
+double min_face_area(const Triangulation& t) {
+  double m = std::numeric_limits<double>::infinity();
+  for (const Face& f : t.faces)
+    m = std::min(m, face_area(t.points, f));
+  return m;
 }
 
 VertexData<double> phi_at(const VertexData<Point2>& p, const StressPotential& phi0) {
@@ -230,76 +238,100 @@ OdtResult odt_remesh(const Triangulation& t0, const StressPotential& phi0,
   }
   const FaceLocator initial(t0.points, t0.faces);
 
-  // (b), (c): weights from Phi_0 at the current points, regular triangulation
-  VertexData<double> phi = phi_at(ps.points, phi0);  // Phi_0 at the current points
-  Triangulation cur = regular_triangulation(ps, weights_of(ps.points, phi));
-  double E = energy(cur, phi);
-  res.log.push_back({0, E, 0, 0, 0});
-  double alpha = 1.0;
+  const double mean_area = [&] {
+    double a = 0;
+    for (const Face& f : t0.faces)
+      a += std::abs(face_area(t0.points, f));
+    return a / double(t0.faces.size());
+  }();
   const bool line_search = o.step == OdtStep::line_search;
-  VertexData<Point2> previous;  // the points before the last accepted step (momentum)
-  for (int it = 1; it <= o.max_iterations; ++it) {
-    const VertexData<Point2> target =
-        proposal(cur, phi0, phi, movable, o.precondition && line_search);  // (a)
-    // (d) on the proposed move
-    double move = 0;
-    for (int i = 0; i < n; ++i)
-      if (movable[i])
-        move = std::max(move, (target[i] - cur.points[i]).norm() +
-                                  std::abs(phi0.weight(target[i]) - cur.weights[i]));
-    if (move < o.tolerance * res.L) {
-      res.converged = true;
-      break;
-    }
-    // trial steps: (alpha, momentum) first when there is a previous step, then the plain
-    // halving line search (alpha, 0), (alpha / 2, 0), ... down to 1/1024
-    const double a0 = o.step == OdtStep::plain    ? 1.0
-                      : o.step == OdtStep::damped ? o.damping
-                                                  : alpha;
-    const bool heavy = line_search && o.momentum > 0 && !previous.empty();
-    bool accepted = false;
-    for (int trial = heavy ? -1 : 0; !accepted; ++trial) {
-      const double a = a0 / double(1 << std::max(trial, 0));
-      const double beta = trial < 0 ? o.momentum : 0.0;
-      if (a < 1.0 / 1024) break;
-      PointSet next = ps;
-      bool ok = true;
-      for (int i = 0; i < n && ok; ++i)
-        if (movable[i]) {
-          next.points[i] = cur.points[i] + a * (target[i] - cur.points[i]);
-          if (beta > 0) next.points[i] += beta * (cur.points[i] - previous[i]);
-          ok = inside_domain(corners, next.points[i]);
+  const PointSet ps0 = ps;
+  Triangulation cur;
+  // Steps (a)-(d) from the input with the given momentum; true when they stop because no
+  // trial step lowers E, before the stopping rule (d) is met, next to a sliver (min_area).
+  auto iterate = [&](double momentum) {
+    ps = ps0;
+    res.log.clear();
+    res.converged = false;
+    // (b), (c): weights from Phi_0 at the current points, regular triangulation
+    VertexData<double> phi = phi_at(ps.points, phi0);  // Phi_0 at the current points
+    cur = regular_triangulation(ps, weights_of(ps.points, phi));
+    double E = energy(cur, phi);
+    res.log.push_back({0, E, 0, 0, 0});
+    double alpha = 1.0;
+    VertexData<Point2> previous;  // the points before the last accepted step (momentum)
+    bool full_step = false;       // the last accepted step had alpha = 1
+    for (int it = 1; it <= o.max_iterations; ++it) {
+      const VertexData<Point2> target =
+          proposal(cur, phi0, phi, movable, o.precondition && line_search);  // (a)
+      // (d) on the proposed move
+      double move = 0;
+      for (int i = 0; i < n; ++i)
+        if (movable[i])
+          move = std::max(move, (target[i] - cur.points[i]).norm() +
+                                    std::abs(phi0.weight(target[i]) - cur.weights[i]));
+      if (move < o.tolerance * res.L) {
+        res.converged = true;
+        return false;
+      }
+      // trial steps: (alpha, momentum) first when there is a previous step, then the plain
+      // halving line search (alpha, 0), (alpha / 2, 0), ... down to 1/1024
+      const double a0 = o.step == OdtStep::plain    ? 1.0
+                        : o.step == OdtStep::damped ? o.damping
+                                                    : alpha;
+      // momentum only after a full step (alpha = 1): a damped step signals a stiff region,
+      // where the heavy ball overshoots (restart)
+      const bool heavy = line_search && momentum > 0 && !previous.empty() && full_step;
+      bool accepted = false;
+      for (int trial = heavy ? -1 : 0; !accepted; ++trial) {
+        const double a = a0 / double(1 << std::max(trial, 0));
+        const double beta = trial < 0 ? momentum : 0.0;
+        if (a < 1.0 / 1024) break;
+        PointSet next = ps;
+        bool ok = true;
+        for (int i = 0; i < n && ok; ++i)
+          if (movable[i]) {
+            next.points[i] = cur.points[i] + a * (target[i] - cur.points[i]);
+            if (beta > 0) next.points[i] += beta * (cur.points[i] - previous[i]);
+            ok = inside_domain(corners, next.points[i]);
+          }
+        if (!ok) {
+          if (!line_search)
+            throw GeometryError("odt_remesh: iteration " + std::to_string(it) +
+                                " moves a vertex out of the domain (use step line_search)");
+          continue;
         }
-      if (!ok) {
-        if (!line_search)
-          throw GeometryError("odt_remesh: iteration " + std::to_string(it) +
-                              " moves a vertex out of the domain (use step line_search)");
-        continue;
+        VertexData<double> phi1 = phi_at(next.points, phi0);
+        Triangulation t1;
+        try {
+          t1 = regular_triangulation_update(cur, next, weights_of(next.points, phi1));
+        } catch (const GeometryError&) {
+          if (!line_search) throw;
+          continue;
+        }
+        const double E1 = energy(t1, phi1);
+        if (line_search && !(E1 < E)) continue;
+        if (line_search && min_face_area(t1) < o.min_area * mean_area) continue;
+        res.log.push_back({it, E1, move, a, count_new_edges(cur.faces, t1.faces), beta});
+        previous = std::move(ps.points);
+        cur = std::move(t1);
+        ps = std::move(next);
+        phi = std::move(phi1);
+        E = E1;
+        accepted = true;
+        if (line_search) alpha = std::min(1.0, 2 * a);
+        full_step = a >= 1.0;
       }
-      VertexData<double> phi1 = phi_at(next.points, phi0);
-      Triangulation t1;
-      try {
-        t1 = regular_triangulation_update(cur, next, weights_of(next.points, phi1));
-      } catch (const GeometryError&) {
-        if (!line_search) throw;
-        continue;
+      if (!accepted) {
+        res.converged = true;  // no step lowers E: a local minimum to round-off
+        return min_face_area(cur) < 2 * o.min_area * mean_area;  // or stuck at the guard
       }
-      const double E1 = energy(t1, phi1);
-      if (line_search && !(E1 < E)) continue;
-      res.log.push_back({it, E1, move, a, count_new_edges(cur.faces, t1.faces), beta});
-      previous = std::move(ps.points);
-      cur = std::move(t1);
-      ps = std::move(next);
-      phi = std::move(phi1);
-      E = E1;
-      accepted = true;
-      if (line_search) alpha = std::min(1.0, 2 * a);
     }
-    if (!accepted) {
-      res.converged = true;  // no step lowers E: a local minimum to round-off
-      break;
-    }
-  }
+    return false;
+  };
+  // an accelerated run that stalls at a sliver (a vertex pressed towards the boundary) is
+  // repeated without momentum
+  if (iterate(line_search ? o.momentum : 0.0) && line_search && o.momentum > 0) iterate(0.0);
   // (e) loads follow the initial pressure field
   const VertexData<double> A = one_ring_third(cur.points, cur.faces);
   res.loads.assign(n, 0.0);

@@ -51,7 +51,11 @@ struct OdtOptions {
   /// Heavy-ball momentum for OdtStep::line_search: the first trial of every step after the
   /// first is p + alpha (p' - p) + momentum (p - p_previous); when it does not lower E the
   /// step falls back to the plain line search (restart). 0: off (the plain line search).
-  double momentum = 0.0;
+  double momentum = 0.7;
+  /// OdtStep::line_search rejects a trial step whose triangulation has a face smaller than
+  /// min_area times the input's mean face area (a vertex pressed onto the boundary makes a
+  /// sliver there: E hardly notices, the force densities blow up, and the line search stalls).
+  double min_area = 1e-2;
 };
 
 struct OdtIteration {

@@ -45,7 +45,13 @@ struct Mls {
   double radius = 1;
   Point2 lo;
   int nx = 1, ny = 1;
-  std::vector<std::vector<int>> buckets;
+  // the points sorted by bucket (row-major, buckets of size radius): bucket k holds
+  // sorted[start[k] .. start[k + 1]), so a row of neighbouring buckets is one range
+  struct Site {
+    double x, y, z;
+  };
+  std::vector<Site> sorted;
+  std::vector<int> start;
   std::shared_ptr<FaceLocator> fallback;
 
   void build() {
@@ -57,9 +63,15 @@ struct Mls {
     }
     nx = std::max(1, int((hi.x() - lo.x()) / radius) + 1);
     ny = std::max(1, int((hi.y() - lo.y()) / radius) + 1);
-    buckets.assign(std::size_t(nx) * ny, {});
-    for (int i = 0; i < int(p.size()); ++i)
-      buckets[cell(p[i])].push_back(i);
+    start.assign(std::size_t(nx) * ny + 1, 0);
+    for (const Point2& q : p)
+      ++start[cell(q) + 1];
+    for (std::size_t k = 0; k + 1 < start.size(); ++k)
+      start[k + 1] += start[k];
+    sorted.resize(p.size());
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (std::size_t i = 0; i < p.size(); ++i)
+      sorted[fill[cell(p[i])]++] = {p[i].x(), p[i].y(), z[i]};
   }
   std::size_t cell(const Point2& q) const {
     const int x = std::clamp(int((q.x() - lo.x()) / radius), 0, nx - 1);
@@ -67,34 +79,89 @@ struct Mls {
     return std::size_t(y) * nx + x;
   }
   double operator()(const Point2& q) const {
+    double v;
+    return fit(q, v, nullptr) ? v : fallback->interpolate(z, q, true);
+  }
+  // gradient of the quadratic fitted at q (its linear coefficients): one fit instead of the
+  // four of central differences; central differences of operator() where the fit fails
+  Point2 gradient(const Point2& q, double fd_step) const {
+    double v;
+    Point2 g;
+    if (fit(q, v, &g)) return g;
+    const Point2 ex(fd_step, 0), ey(0, fd_step);
+    return Point2(((*this)(q + ex) - (*this)(q - ex)) / (2 * fd_step),
+                  ((*this)(q + ey) - (*this)(q - ey)) / (2 * fd_step));
+  }
+  // the weighted least-squares quadratic around q: its value (and gradient) at q; false when
+  // fewer than 6 points are near or the system is singular. Basis phi = (1, x, y, x^2, xy,
+  // y^2) of d = (p - q) / radius, Gaussian weights exp(-|d|^2 radius^2 / s^2), s = radius / 2,
+  // cut off at |d| = 1. M = sum w phi phi^T has only 15 distinct entries: the moments
+  // sum w x^a y^b, a + b <= 4.
+  bool fit(const Point2& q, double& value, Point2* grad) const {
     const int cx = std::clamp(int((q.x() - lo.x()) / radius), 0, nx - 1);
     const int cy = std::clamp(int((q.y() - lo.y()) / radius), 0, ny - 1);
-    Eigen::Matrix<double, 6, 6> M = Eigen::Matrix<double, 6, 6>::Zero();
-    Eigen::Matrix<double, 6, 1> b = Eigen::Matrix<double, 6, 1>::Zero();
+    const int x0 = std::max(0, cx - 1), x1 = std::min(nx - 1, cx + 1);
+    const double inv = 1 / radius;
+    double m00 = 0, m10 = 0, m01 = 0, m20 = 0, m11 = 0, m02 = 0, m30 = 0, m21 = 0, m12 = 0, m03 = 0,
+           m40 = 0, m31 = 0, m22 = 0, m13 = 0, m04 = 0;
+    double b0 = 0, b1 = 0, b2 = 0, b3 = 0, b4 = 0, b5 = 0;
     int used = 0;
-    const double s = radius / 2;
-    for (int y = std::max(0, cy - 1); y <= std::min(ny - 1, cy + 1); ++y)
-      for (int x = std::max(0, cx - 1); x <= std::min(nx - 1, cx + 1); ++x)
-        for (int i : buckets[std::size_t(y) * nx + x]) {
-          const Point2 d = (p[i] - q) / radius;
-          const double r2 = d.squaredNorm();
-          if (r2 > 1) continue;
-          const double wgt = std::exp(-r2 * radius * radius / (s * s));
-          Eigen::Matrix<double, 6, 1> phi;
-          phi << 1, d.x(), d.y(), d.x() * d.x(), d.x() * d.y(), d.y() * d.y();
-          M += wgt * phi * phi.transpose();
-          b += wgt * z[i] * phi;
-          ++used;
-        }
+    for (int y = std::max(0, cy - 1); y <= std::min(ny - 1, cy + 1); ++y) {
+      const int k0 = start[std::size_t(y) * nx + x0], k1 = start[std::size_t(y) * nx + x1 + 1];
+      for (int k = k0; k < k1; ++k) {
+        const Site& S = sorted[k];
+        const double dx = (S.x - q.x()) * inv, dy = (S.y - q.y()) * inv;
+        const double r2 = dx * dx + dy * dy;
+        if (r2 > 1) continue;
+        const double w = std::exp(-4 * r2);
+        const double xx = dx * dx, xy = dx * dy, yy = dy * dy;
+        m00 += w;
+        m10 += w * dx;
+        m01 += w * dy;
+        m20 += w * xx;
+        m11 += w * xy;
+        m02 += w * yy;
+        m30 += w * xx * dx;
+        m21 += w * xx * dy;
+        m12 += w * yy * dx;
+        m03 += w * yy * dy;
+        m40 += w * xx * xx;
+        m31 += w * xx * xy;
+        m22 += w * xx * yy;
+        m13 += w * xy * yy;
+        m04 += w * yy * yy;
+        const double wz = w * S.z;
+        b0 += wz;
+        b1 += wz * dx;
+        b2 += wz * dy;
+        b3 += wz * xx;
+        b4 += wz * xy;
+        b5 += wz * yy;
+        ++used;
+      }
+    }
+    Eigen::Matrix<double, 6, 6> M;
+    M << m00, m10, m01, m20, m11, m02,  //
+        m10, m20, m11, m30, m21, m12,   //
+        m01, m11, m02, m21, m12, m03,   //
+        m20, m30, m21, m40, m31, m22,   //
+        m11, m21, m12, m31, m22, m13,   //
+        m02, m12, m03, m22, m13, m04;
+    Eigen::Matrix<double, 6, 1> b;
+    b << b0, b1, b2, b3, b4, b5;
     if (used >= 6) {
       Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(M);
       if (ldlt.info() == Eigen::Success &&
           std::abs(ldlt.vectorD().minCoeff()) > 1e-10 * M.trace()) {
         const Eigen::Matrix<double, 6, 1> c = ldlt.solve(b);
-        if (c.allFinite()) return c[0];
+        if (c.allFinite()) {
+          value = c[0];
+          if (grad) *grad = Point2(c[1], c[2]) / radius;  // d = (p - q) / radius
+          return true;
+        }
       }
     }
-    return fallback->interpolate(z, q, true);
+    return false;
   }
 };
 
@@ -158,6 +225,7 @@ StressPotential butterfly_stress_potential(const Triangulation& t, int levels,
     m->fallback = loc;
     m->build();
     s.phi = [m](const Point2& q) { return (*m)(q); };
+    s.gradient = [m, h = s.fd_step](const Point2& q) { return m->gradient(q, h); };
     s.description = "butterfly x" + std::to_string(levels) + ", mls";
   } else {
     auto zz = std::make_shared<VertexData<double>>(std::move(z));
