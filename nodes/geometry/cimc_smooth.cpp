@@ -28,8 +28,7 @@ bool interior(const MeshTopology& topo, int i) {
 }
 
 struct State {
-  Triangulation t;
-  PowerDiagram d;
+  PowerDiagram d;  ///< d.triangulation is the current triangulation
   double merit = 0;
 };
 
@@ -118,7 +117,7 @@ CimcResult cimc_smooth(const Triangulation& t0, const VertexData<double>& F, con
   for (int i = 0; i < n; ++i)
     free[i] = !boundary[i] && !t0.supported[i];
 
-  State cur{t0, power_dual(t0), 0};
+  State cur{power_dual(t0), 0};
   // H: given, or the median of 2F_i/A_i over interior vertices of the input (Sec. 4.2).
   double H = 0;
   if (o.H) {
@@ -165,13 +164,12 @@ CimcResult cimc_smooth(const Triangulation& t0, const VertexData<double>& F, con
     input_hidden += free[v];
   for (int pass = 0; pass < 3 && o.repair_hidden; ++pass) {
     bool any = false;
-    for (int v : cur.t.hidden)
+    for (int v : cur.d.triangulation.hidden)
       any = any || free[v];
     if (!any) break;
-    VertexData<double> w = cur.t.weights;
-    input_repaired += repair_hidden(cur.t, w, free, 1e-3 * std::pow(10.0, pass));
-    cur.t = regular_triangulation(ps, w);
-    cur.d = power_dual(cur.t);
+    VertexData<double> w = cur.d.triangulation.weights;
+    input_repaired += repair_hidden(cur.d.triangulation, w, free, 1e-3 * std::pow(10.0, pass));
+    cur.d = power_dual(regular_triangulation(ps, w));
   }
   cur.merit = merit_of(cur.d, F, H, free);
   {
@@ -187,7 +185,7 @@ CimcResult cimc_smooth(const Triangulation& t0, const VertexData<double>& F, con
       break;
     }
     // Newton direction (Eq. 8) at every free visible vertex
-    const auto& w = cur.t.weights;
+    const auto& w = cur.d.triangulation.weights;
     VertexData<double> dw(n, 0.0);
     const EdgeData<double> r = hodge_star(cur.d);
     for (int i = 0; i < n; ++i) {
@@ -203,7 +201,7 @@ CimcResult cimc_smooth(const Triangulation& t0, const VertexData<double>& F, con
       VertexData<double> w1 = w;
       for (int i = 0; i < n; ++i)
         w1[i] += lam * dw[i];
-      Triangulation t1 = regular_triangulation_update(cur.t, ps, w1);
+      Triangulation t1 = regular_triangulation_update(cur.d.triangulation, ps, w1);
       int hidden = 0, repaired = 0;
       for (int v : t1.hidden)
         hidden += free[v];
@@ -214,14 +212,13 @@ CimcResult cimc_smooth(const Triangulation& t0, const VertexData<double>& F, con
         if (!any) break;
         // margin 1e-3 h^2, then 1e-2, 1e-1 for vertices that stayed hidden
         repaired += repair_hidden(t1, w1, free, 1e-3 * std::pow(10.0, pass));
-        t1 = regular_triangulation_update(cur.t, ps, w1);  // warm from the visible one
+        t1 =
+            regular_triangulation_update(cur.d.triangulation, ps, w1);  // warm from the visible one
         ++trials;
       }
       // same (canonical) faces = same edges
-      if (o.keep_topology && t1.faces != cur.t.faces) continue;
-      State next;
-      next.d = power_dual(t1);
-      next.t = std::move(t1);
+      if (o.keep_topology && t1.faces != cur.d.triangulation.faces) continue;
+      State next{power_dual(std::move(t1)), 0};
       next.merit = merit_of(next.d, F, H, free);
       if (!(next.merit < cur.merit)) continue;
       L = log_line(next, it);
@@ -239,7 +236,7 @@ CimcResult cimc_smooth(const Triangulation& t0, const VertexData<double>& F, con
     res.log.push_back(L);
   }
   if (res.log.back().max_deviation <= o.tolerance * H) res.converged = true;
-  res.triangulation = std::move(cur.t);
+  res.triangulation = std::move(cur.d.triangulation);
   return res;
 }
 

@@ -23,8 +23,13 @@ Point2 weighted_circumcenter(const Point2& p0, double w0, const Point2& p1, doub
 }
 
 PowerDiagram power_dual(const Triangulation& t, const PowerDualOptions& opt) {
+  return power_dual(Triangulation(t), opt);
+}
+
+PowerDiagram power_dual(Triangulation&& triangulation, const PowerDualOptions& opt) {
   PowerDiagram d;
-  d.triangulation = t;
+  d.triangulation = std::move(triangulation);
+  const Triangulation& t = d.triangulation;
   const int nv = static_cast<int>(t.points.size());
   d.topology = build_topology(nv, t.faces);
   const MeshTopology& topo = d.topology;

@@ -61,5 +61,7 @@ Point2 weighted_circumcenter(const Point2& p0, double w0, const Point2& p1, doub
 /// boundary vertex (outside angle >= pi) throws GeometryError naming it; a segment whose
 /// bisectors do not meet throws naming the vertex farthest off. Cost O(#F).
 PowerDiagram power_dual(const Triangulation& t, const PowerDualOptions& options = {});
+/// Same, moving t into the diagram (no copy of the triangulation).
+PowerDiagram power_dual(Triangulation&& t, const PowerDualOptions& options = {});
 
 }  // namespace vaultgraph::geometry
