@@ -312,7 +312,8 @@ OdtResult odt_remesh(const Triangulation& t0, const StressPotential& phi0,
         const double E1 = energy(t1, phi1);
         if (line_search && !(E1 < E)) continue;
         if (line_search && min_face_area(t1) < o.min_area * mean_area) continue;
-        res.log.push_back({it, E1, move, a, count_new_edges(cur.faces, t1.faces), beta});
+        const int new_edges = t1.faces == cur.faces ? 0 : count_new_edges(cur.faces, t1.faces);
+        res.log.push_back({it, E1, move, a, new_edges, beta});
         previous = std::move(ps.points);
         cur = std::move(t1);
         ps = std::move(next);

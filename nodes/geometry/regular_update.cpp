@@ -48,35 +48,38 @@ class FlipFaces {
   }
 
   /// Flips every non-regular edge with a strictly convex quadrilateral until none is left (or
-  /// max_flips). Returns the number of flips.
-  int flip_all(int max_flips) {
+  /// more than max_flips). Sets `flips`; returns the worst edge after them: +1 some interior
+  /// edge is still non-regular (its quadrilateral is concave), 0 some edge is degenerate
+  /// (cocircular in the power sense: the regular triangulation is not unique), -1 all are
+  /// strictly regular. Without a flip, one pass over the edges.
+  int flip_all(int max_flips, int& flips) {
     std::vector<std::pair<int, int>> stack;
-    for (int f = 0; f < static_cast<int>(f_.size()); ++f)
-      for (int k = 0; k < 3; ++k)
-        if (nb_[f][k] > f) stack.push_back({f, k});
-    int flips = 0;
+    flips = 0;
+    if (scan(&stack) < 0) return -1;
     while (!stack.empty() && flips <= max_flips) {
       const auto [f, k] = stack.back();
       stack.pop_back();
       if (nb_[f][k] < 0 || side(f, k) <= 0) continue;
       if (flip(f, k, stack)) ++flips;
     }
-    return flips;
-  }
-
-  /// +1: some interior edge is still non-regular; 0: some edge is degenerate (cocircular in
-  /// the power sense: the regular triangulation is not unique); -1: all strictly regular.
-  int worst_edge() const {
-    int worst = -1;
-    for (int f = 0; f < static_cast<int>(f_.size()); ++f)
-      for (int k = 0; k < 3; ++k)
-        if (nb_[f][k] > f) worst = std::max(worst, side(f, k));
-    return worst;
+    return scan(nullptr);
   }
 
   std::vector<Face>& faces() { return f_; }
 
  private:
+  // the worst side() over the interior edges; the non-regular ones pushed onto `bad`
+  int scan(std::vector<std::pair<int, int>>* bad) const {
+    int worst = -1;
+    for (int f = 0; f < static_cast<int>(f_.size()); ++f)
+      for (int k = 0; k < 3; ++k)
+        if (nb_[f][k] > f) {
+          const int s = side(f, k);
+          worst = std::max(worst, s);
+          if (s > 0 && bad) bad->push_back({f, k});
+        }
+    return worst;
+  }
   int index_of(int g, int v) const { return f_[g][0] == v ? 0 : f_[g][1] == v ? 1 : 2; }
   // power_side of the edge (f[k], f[k+1]) with its opposite vertex d in the neighbour face
   int side(int f, int k) const {
@@ -145,8 +148,9 @@ Triangulation regular_triangulation_update(const Triangulation& prev, const Poin
   FlipFaces mesh(ps.points, w, prev.faces);
   if (!mesh.all_ccw()) return regular_triangulation(ps, w);
   const int max_flips = 20 * static_cast<int>(prev.faces.size()) + 1000;
-  const int flips = mesh.flip_all(max_flips);
-  if (flips > max_flips || mesh.worst_edge() >= 0) return regular_triangulation(ps, w);
+  int flips = 0;
+  if (mesh.flip_all(max_flips, flips) >= 0 || flips > max_flips)
+    return regular_triangulation(ps, w);
   Triangulation t;
   t.points = ps.points;
   t.weights = w;

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "geometry/cimc_smooth.hpp"
+#include "geometry/hodge_star_linear.hpp"
 #include "setups.hpp"
 
 using namespace vaultgraph::geometry;
@@ -114,4 +115,28 @@ TEST_CASE("cimc: hidden vertices are repaired and reappear", "[cimc]") {
   o.repair_hidden = false;
   const CimcResult r2 = cimc_smooth(t, f.F, o);
   CHECK(r2.triangulation.hidden.size() >= 4);
+}
+
+TEST_CASE(
+    "cimc: the smoothed triangulation is exactly the from-scratch regular triangulation of its "
+    "weights (the iterations re-triangulate warm, by flips)",
+    "[cimc]") {
+  for (std::uint64_t seed : {3, 5, 8}) {
+    for (double s : {0.08, 0.3}) {
+      const auto f = setups::fig5(s, seed);
+      CimcOptions o;
+      o.H = 1.0;
+      o.iterations = 10;
+      const CimcResult r = cimc_smooth(f.t, f.F, o);
+      REQUIRE(r.log.size() > 1);
+      int flips = 0;
+      for (const auto& L : r.log)
+        flips += L.flips;
+      CHECK(flips > 0);  // the connectivity did change on the way
+      const Triangulation scratch =
+          regular_triangulation(point_set_of(r.triangulation), r.triangulation.weights);
+      CHECK(scratch.faces == r.triangulation.faces);
+      CHECK(scratch.hidden == r.triangulation.hidden);
+    }
+  }
 }

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "geometry/height_solve.hpp"
+#include "geometry/hodge_star_linear.hpp"
 #include "geometry/odt_remesh.hpp"
 #include "setups.hpp"
 
@@ -171,4 +172,78 @@ TEST_CASE("odt: the butterfly estimate is close to Phi_i at the vertices and to 
       CHECK(std::abs(mls(Point2(x, y)) - e(x, y)) < 0.05);
       CHECK(std::abs(lin(Point2(x, y)) - e(x, y)) < 0.05);
     }
+}
+
+TEST_CASE(
+    "odt: the remeshed triangulation is exactly the from-scratch regular triangulation of its "
+    "points and weights (the trial steps re-triangulate warm, by flips)",
+    "[odt]") {
+  const Expression e("x^2 + 5*y^2 + x*y");
+  for (std::uint64_t seed : {11, 3}) {
+    const PointSet ps = setups::grid(13, 2.0, seed, 0.25);
+    const Triangulation t = regular_triangulation(ps, stress_potential_weights(ps.points, e));
+    OdtOptions o;
+    o.max_iterations = 20;
+    const OdtResult r =
+        odt_remesh(t, analytic_stress_potential(e), VertexData<double>(ps.size(), 0.0), o);
+    int flips = 0;
+    for (const auto& L : r.log)
+      flips += L.flips;
+    CHECK(flips > 0);
+    const Triangulation scratch =
+        regular_triangulation(point_set_of(r.triangulation), r.triangulation.weights);
+    CHECK(scratch.faces == r.triangulation.faces);
+    CHECK(scratch.hidden == r.triangulation.hidden);
+  }
+  // a holed domain: the constrained Delaunay + flips path
+  Domain dom = Domain::rectangle(-1, -1, 1, 1);
+  dom.holes.push_back({{-0.6, -0.25}, {-0.25, -0.25}, {-0.25, 0.25}, {-0.6, 0.25}});
+  LayoutParams lp;
+  lp.layout = Layout::jittered_grid;
+  lp.jitter = 0.1;
+  lp.seed = 7;
+  lp.nx = lp.ny = 15;
+  const PointSet ps = make_point_set(dom, lp);
+  const Triangulation t = regular_triangulation(ps, stress_potential_weights(ps.points, e));
+  OdtOptions o;
+  o.max_iterations = 20;
+  const OdtResult r =
+      odt_remesh(t, analytic_stress_potential(e), VertexData<double>(ps.size(), 0.0), o);
+  const Triangulation scratch =
+      regular_triangulation(point_set_of(r.triangulation), r.triangulation.weights);
+  CHECK(scratch.faces == r.triangulation.faces);
+  CHECK(scratch.hidden == r.triangulation.hidden);
+}
+
+TEST_CASE("odt: momentum meets the same stopping rule in fewer iterations, E still monotone",
+          "[odt]") {
+  LayoutParams lp;  // the Fig. 6 set-up
+  lp.layout = Layout::jittered_grid;
+  lp.nx = lp.ny = 17;
+  lp.jitter = 0.25;
+  lp.seed = 11;
+  const PointSet ps = make_point_set(Domain::rectangle(-1, -1, 1, 1), lp);
+  const Expression e("x^2 + 5*y^2 + x*y");
+  const Triangulation t = regular_triangulation(ps, stress_potential_weights(ps.points, e));
+  const PowerDiagram d0 = power_dual(t);
+  const double r0 = setups::mean_interior(hodge_star(d0), d0);
+  std::size_t iterations[2];
+  for (int k = 0; k < 2; ++k) {
+    OdtOptions o;
+    o.momentum = k == 0 ? 0.0 : 0.7;
+    const OdtResult r =
+        odt_remesh(t, analytic_stress_potential(e), VertexData<double>(ps.size(), 0.0), o);
+    INFO("momentum " << o.momentum << ": " << r.log.size() - 1 << " iterations");
+    CHECK(r.converged);
+    for (std::size_t j = 1; j < r.log.size(); ++j)
+      CHECK(r.log[j].energy < r.log[j - 1].energy);
+    bool used = false;
+    for (const auto& L : r.log)
+      used = used || L.momentum > 0;
+    CHECK(used == (k == 1));
+    const PowerDiagram d1 = power_dual(r.triangulation);
+    CHECK(setups::mean_interior(hodge_star(d1), d1) < 0.8 * r0);
+    iterations[k] = r.log.size() - 1;
+  }
+  CHECK(2 * iterations[1] < iterations[0]);
 }
