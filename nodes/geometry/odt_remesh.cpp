@@ -257,6 +257,7 @@ OdtResult odt_remesh(const Triangulation& t0, const StressPotential& phi0,
     VertexData<double> phi = phi_at(ps.points, phi0);  // Phi_0 at the current points
     cur = regular_triangulation(ps, weights_of(ps.points, phi));
     double E = energy(cur, phi);
+    double cur_min = min_face_area(cur);
     res.log.push_back({0, E, 0, 0, 0});
     double alpha = 1.0;
     VertexData<Point2> previous;  // the points before the last accepted step (momentum)
@@ -273,6 +274,25 @@ OdtResult odt_remesh(const Triangulation& t0, const StressPotential& phi0,
       if (move < o.tolerance * res.L) {
         res.converged = true;
         return false;
+      }
+      // line search: each vertex's step at most max_step times its shortest one-ring edge
+      // (one outlier would otherwise shrink every vertex's step through the common alpha)
+      VertexData<Point2> step(n, Point2::Zero());
+      for (int i = 0; i < n; ++i)
+        step[i] = target[i] - cur.points[i];
+      if (line_search && o.max_step > 0) {
+        VertexData<double> shortest(n, std::numeric_limits<double>::infinity());
+        for (const Face& f : cur.faces)
+          for (int k = 0; k < 3; ++k) {
+            const int u = f[k], v = f[(k + 1) % 3];
+            const double l = (cur.points[u] - cur.points[v]).norm();
+            shortest[u] = std::min(shortest[u], l);
+            shortest[v] = std::min(shortest[v], l);
+          }
+        for (int i = 0; i < n; ++i) {
+          const double len = step[i].norm(), cap = o.max_step * shortest[i];
+          if (len > cap) step[i] *= cap / len;
+        }
       }
       // trial steps: (alpha, momentum) first when there is a previous step, then the plain
       // halving line search (alpha, 0), (alpha / 2, 0), ... down to 1/1024
@@ -291,7 +311,7 @@ OdtResult odt_remesh(const Triangulation& t0, const StressPotential& phi0,
         bool ok = true;
         for (int i = 0; i < n && ok; ++i)
           if (movable[i]) {
-            next.points[i] = cur.points[i] + a * (target[i] - cur.points[i]);
+            next.points[i] = cur.points[i] + a * step[i];
             if (beta > 0) next.points[i] += beta * (cur.points[i] - previous[i]);
             ok = inside_domain(corners, next.points[i]);
           }
@@ -311,7 +331,9 @@ OdtResult odt_remesh(const Triangulation& t0, const StressPotential& phi0,
         }
         const double E1 = energy(t1, phi1);
         if (line_search && !(E1 < E)) continue;
-        if (line_search && min_face_area(t1) < o.min_area * mean_area) continue;
+        // sliver guard: no new face below min_area (unless no smaller than the current ones)
+        const double min1 = min_face_area(t1);
+        if (line_search && min1 < o.min_area * mean_area && min1 < cur_min) continue;
         const int new_edges = t1.faces == cur.faces ? 0 : count_new_edges(cur.faces, t1.faces);
         res.log.push_back({it, E1, move, a, new_edges, beta});
         previous = std::move(ps.points);
@@ -319,6 +341,7 @@ OdtResult odt_remesh(const Triangulation& t0, const StressPotential& phi0,
         ps = std::move(next);
         phi = std::move(phi1);
         E = E1;
+        cur_min = min1;
         accepted = true;
         if (line_search) alpha = std::min(1.0, 2 * a);
         full_step = a >= 1.0;

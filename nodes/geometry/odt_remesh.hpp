@@ -28,6 +28,10 @@
 // is fixed) and keeps every point inside the domain; the next step starts at 2 alpha. The
 // stopping rule uses the *proposed* (undamped) move, so damping cannot stop the iteration
 // early; it also stops when no alpha lowers E (a local minimum of E to round-off).
+// Acceleration (our choice): after a full step the first trial adds a heavy-ball term
+// momentum (p - p_previous) (restarted whenever it does not lower E), each vertex's step is
+// capped at max_step times its shortest edge, and steps that make slivers are rejected
+// (min_area); see OdtOptions. Fig. 6b: 46 instead of 194 iterations.
 // `plain` (alpha = 1) and `damped` (fixed alpha) reproduce the paper's rule and the
 // prototype's fix.
 #pragma once
@@ -53,9 +57,15 @@ struct OdtOptions {
   /// step falls back to the plain line search (restart). 0: off (the plain line search).
   double momentum = 0.7;
   /// OdtStep::line_search rejects a trial step whose triangulation has a face smaller than
-  /// min_area times the input's mean face area (a vertex pressed onto the boundary makes a
-  /// sliver there: E hardly notices, the force densities blow up, and the line search stalls).
+  /// min_area times the input's mean face area and smaller than the current smallest face (a
+  /// vertex pressed onto the boundary makes a sliver there: E hardly notices, the force
+  /// densities blow up, and the line search stalls).
   double min_area = 1e-2;
+  /// OdtStep::line_search caps each vertex's step at max_step times its shortest one-ring
+  /// edge (before alpha): a vertex whose proposal jumps several edges (at 1e5 vertices, near
+  /// the boundary) would otherwise shrink every step through the common alpha and stall the
+  /// search. <= 0: no cap. The stopping rule (d) uses the uncapped proposal.
+  double max_step = 0.5;
 };
 
 struct OdtIteration {

@@ -30,7 +30,8 @@ struct Triangulation {
                                         ///< vertices dropped
   VertexData<bool> supported;
   VertexData<double> support_z;
-  int flips = 0;  ///< edge flips performed (0 for the CGAL path)
+  int flips = 0;  ///< edge flips performed (0 for the CGAL path; the Lawson flips when
+                  ///< regular_triangulation_update started from the previous connectivity)
   /// Edges still not locally regular at the end (their concave corner is a boundary vertex
   /// that may not be hidden); empty for a regular triangulation.
   std::vector<Edge> nonregular;
