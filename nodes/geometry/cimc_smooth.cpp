@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <set>
 
 #include "geometry/hodge_star.hpp"
 #include "geometry/hodge_star_linear.hpp"
@@ -28,20 +27,8 @@ bool interior(const MeshTopology& topo, int i) {
   return !topo.isolated[i] && !topo.on_boundary[i];
 }
 
-std::set<Edge> edge_set(const Triangulation& t) {
-  std::set<Edge> s;
-  for (const Face& f : t.faces)
-    for (int k = 0; k < 3; ++k) {
-      int a = f[k], b = f[(k + 1) % 3];
-      if (a > b) std::swap(a, b);
-      s.insert({a, b});
-    }
-  return s;
-}
-
 struct State {
-  Triangulation t;
-  PowerDiagram d;
+  PowerDiagram d;  ///< d.triangulation is the current triangulation
   double merit = 0;
 };
 
@@ -130,7 +117,7 @@ CimcResult cimc_smooth(const Triangulation& t0, const VertexData<double>& F, con
   for (int i = 0; i < n; ++i)
     free[i] = !boundary[i] && !t0.supported[i];
 
-  State cur{t0, power_dual(t0), 0};
+  State cur{power_dual(t0), 0};
   // H: given, or the median of 2F_i/A_i over interior vertices of the input (Sec. 4.2).
   double H = 0;
   if (o.H) {
@@ -177,13 +164,12 @@ CimcResult cimc_smooth(const Triangulation& t0, const VertexData<double>& F, con
     input_hidden += free[v];
   for (int pass = 0; pass < 3 && o.repair_hidden; ++pass) {
     bool any = false;
-    for (int v : cur.t.hidden)
+    for (int v : cur.d.triangulation.hidden)
       any = any || free[v];
     if (!any) break;
-    VertexData<double> w = cur.t.weights;
-    input_repaired += repair_hidden(cur.t, w, free, 1e-3 * std::pow(10.0, pass));
-    cur.t = regular_triangulation(ps, w);
-    cur.d = power_dual(cur.t);
+    VertexData<double> w = cur.d.triangulation.weights;
+    input_repaired += repair_hidden(cur.d.triangulation, w, free, 1e-3 * std::pow(10.0, pass));
+    cur.d = power_dual(regular_triangulation(ps, w));
   }
   cur.merit = merit_of(cur.d, F, H, free);
   {
@@ -199,7 +185,7 @@ CimcResult cimc_smooth(const Triangulation& t0, const VertexData<double>& F, con
       break;
     }
     // Newton direction (Eq. 8) at every free visible vertex
-    const auto& w = cur.t.weights;
+    const auto& w = cur.d.triangulation.weights;
     VertexData<double> dw(n, 0.0);
     const EdgeData<double> r = hodge_star(cur.d);
     for (int i = 0; i < n; ++i) {
@@ -207,7 +193,6 @@ CimcResult cimc_smooth(const Triangulation& t0, const VertexData<double>& F, con
       const double den = cimc_newton_denominator(cur.d, r, i);
       if (den > 0) dw[i] = (8 * F[i] / H - 4 * cur.d.cell_areas[i]) / den;
     }
-    const std::set<Edge> old_edges = o.keep_topology ? edge_set(cur.t) : std::set<Edge>{};
     bool accepted = false;
     CimcIteration L;
     int trials = 0;
@@ -216,7 +201,7 @@ CimcResult cimc_smooth(const Triangulation& t0, const VertexData<double>& F, con
       VertexData<double> w1 = w;
       for (int i = 0; i < n; ++i)
         w1[i] += lam * dw[i];
-      Triangulation t1 = regular_triangulation(ps, w1);
+      Triangulation t1 = regular_triangulation_update(cur.d.triangulation, ps, w1);
       int hidden = 0, repaired = 0;
       for (int v : t1.hidden)
         hidden += free[v];
@@ -227,20 +212,20 @@ CimcResult cimc_smooth(const Triangulation& t0, const VertexData<double>& F, con
         if (!any) break;
         // margin 1e-3 h^2, then 1e-2, 1e-1 for vertices that stayed hidden
         repaired += repair_hidden(t1, w1, free, 1e-3 * std::pow(10.0, pass));
-        t1 = regular_triangulation(ps, w1);
+        t1 =
+            regular_triangulation_update(cur.d.triangulation, ps, w1);  // warm from the visible one
         ++trials;
       }
-      if (o.keep_topology && edge_set(t1) != old_edges) continue;
-      State next{t1, power_dual(t1), 0};
+      // same (canonical) faces = same edges
+      if (o.keep_topology && t1.faces != cur.d.triangulation.faces) continue;
+      State next{power_dual(std::move(t1)), 0};
       next.merit = merit_of(next.d, F, H, free);
       if (!(next.merit < cur.merit)) continue;
       L = log_line(next, it);
       L.hidden = hidden;
       L.repaired = repaired;
       L.lambda = lam;
-      const std::set<Edge> before = edge_set(cur.t), after = edge_set(next.t);
-      for (const Edge& e : after)
-        L.flips += before.count(e) == 0;
+      L.flips = count_new_edges(cur.d.topology, next.d.topology);
       cur = std::move(next);
       lambda = std::min(1.0, 2 * lam);
       accepted = true;
@@ -251,7 +236,7 @@ CimcResult cimc_smooth(const Triangulation& t0, const VertexData<double>& F, con
     res.log.push_back(L);
   }
   if (res.log.back().max_deviation <= o.tolerance * H) res.converged = true;
-  res.triangulation = std::move(cur.t);
+  res.triangulation = std::move(cur.d.triangulation);
   return res;
 }
 

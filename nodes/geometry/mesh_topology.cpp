@@ -2,6 +2,7 @@
 #include "geometry/mesh_topology.hpp"
 
 #include <algorithm>
+#include <cstdint>
 
 namespace vaultgraph::geometry {
 
@@ -109,7 +110,7 @@ MeshTopology build_topology(int nv, const std::vector<Face>& faces) {
     t.isolated[i] = false;
     // start: a corner whose edge i-a has no face on its right (boundary), else the first
     const Corner* first = &corner[start_of[i]];
-    for (int k = start_of[i]; k < start_of[i + 1]; ++k)
+    for (int k = start_of[i]; k < start_of[i + 1] && t.on_boundary[i]; ++k)
       if (!left_of(corner[k].a, i)) {
         first = &corner[k];
         break;
@@ -195,6 +196,40 @@ std::vector<std::vector<int>> boundary_loops(int nv, const std::vector<Face>& fa
       if (!twin) next[u] = v;
     }
   return loops_from_next(next);
+}
+
+static std::vector<std::uint64_t> sorted_edge_keys(const std::vector<Face>& faces) {
+  std::vector<std::uint64_t> k;
+  k.reserve(3 * faces.size());
+  for (const Face& F : faces)
+    for (int i = 0; i < 3; ++i) {
+      const auto a = static_cast<std::uint32_t>(std::min(F[i], F[(i + 1) % 3]));
+      const auto b = static_cast<std::uint32_t>(std::max(F[i], F[(i + 1) % 3]));
+      k.push_back(static_cast<std::uint64_t>(a) << 32 | b);
+    }
+  std::sort(k.begin(), k.end());
+  k.erase(std::unique(k.begin(), k.end()), k.end());
+  return k;
+}
+
+// elements of the sorted range a that are not in the sorted range b
+template <class T>
+static int count_missing(const std::vector<T>& a, const std::vector<T>& b) {
+  int n = 0;
+  auto it = b.begin();
+  for (const T& e : a) {
+    it = std::lower_bound(it, b.end(), e);
+    n += it == b.end() || *it != e;
+  }
+  return n;
+}
+
+int count_new_edges(const std::vector<Face>& before, const std::vector<Face>& after) {
+  return count_missing(sorted_edge_keys(after), sorted_edge_keys(before));
+}
+
+int count_new_edges(const MeshTopology& before, const MeshTopology& after) {
+  return count_missing(after.edges, before.edges);  // both sorted lexicographically
 }
 
 }  // namespace vaultgraph::geometry

@@ -4,9 +4,10 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-#include <set>
+#include <limits>
 
 #include "geometry/hodge_star_linear.hpp"
+#include "geometry/mesh_topology.hpp"
 #include "geometry/point_location.hpp"
 #include "geometry/polygon.hpp"
 #include "geometry/power_diagram.hpp"
@@ -28,17 +29,6 @@ VertexData<double> one_ring_third(const VertexData<Point2>& p, const std::vector
       A[v] += a;
   }
   return A;
-}
-
-std::set<Edge> edge_set(const std::vector<Face>& faces) {
-  std::set<Edge> s;
-  for (const Face& f : faces)
-    for (int k = 0; k < 3; ++k) {
-      int a = f[k], b = f[(k + 1) % 3];
-      if (a > b) std::swap(a, b);
-      s.insert({a, b});
-    }
-  return s;
 }
 
 // The domain's loops with collinear (straight-edge) vertices dropped: the same region, and
@@ -69,51 +59,85 @@ bool inside_domain(const std::vector<std::vector<Point2>>& loops, const Point2& 
   return true;
 }
 
-VertexData<double> w0_of(const VertexData<Point2>& p, const StressPotential& phi0) {
-  VertexData<double> w(p.size());
-  for (std::size_t i = 0; i < p.size(); ++i)
-    w[i] = phi0.weight(p[i]);
-  return w;
-}
-
 }  // namespace
 
 namespace {
 // Hessian of Phi_0 around p_i: least-squares fit of c + g.q + q^T Q q / 2 at p_i and its
-// neighbours (q = p_k - p_i). Eigenvalues clamped to >= 1e-2 of the largest; identity when
-// the fit is not possible or not convex.
-Eigen::Matrix2d local_hessian(const VertexData<Point2>& p, const StressPotential& phi0, int i,
-                              const std::vector<int>& ring) {
-  const int m = int(ring.size()) + 1;
+// neighbours (q = p_k - p_i), from phi = Phi_0 at every point. Eigenvalues clamped to >= 1e-2
+// of the largest; identity when the fit is not possible or not convex. Fixed-capacity
+// matrices (rings of up to 31 neighbours; larger ones use heap storage): no allocation.
+template <class Mat, class Vec>
+Eigen::Matrix2d local_hessian(const VertexData<Point2>& p, const VertexData<double>& phi, int i,
+                              const int* ring, int degree) {
+  const int m = degree + 1;
   if (m < 6) return Eigen::Matrix2d::Identity();
-  Eigen::MatrixXd M(m, 6);
-  Eigen::VectorXd b(m);
+  Mat M(m, 6);
+  Vec b(m);
   double scale = 0;
+  for (int k = 1; k < m; ++k)
+    scale = std::max(scale, (p[ring[k - 1]] - p[i]).norm());
   for (int k = 0; k < m; ++k) {
-    const Point2 q = k == 0 ? Point2(0, 0) : Point2(p[ring[k - 1]] - p[i]);
-    scale = std::max(scale, q.norm());
-  }
-  for (int k = 0; k < m; ++k) {
-    const Point2 x = k == 0 ? p[i] : p[ring[k - 1]];
-    const Point2 q = (x - p[i]) / scale;
+    const int v = k == 0 ? i : ring[k - 1];
+    const Point2 q = (p[v] - p[i]) / scale;
     M.row(k) << 1, q.x(), q.y(), 0.5 * q.x() * q.x(), q.x() * q.y(), 0.5 * q.y() * q.y();
-    b[k] = phi0(x);
+    b[k] = phi[v];
   }
-  const Eigen::VectorXd c = M.colPivHouseholderQr().solve(b);
+  // normal equations (6 x 6, fixed size); column-pivoting QR when they are near singular
+  const Eigen::Matrix<double, 6, 6> N = M.transpose() * M;
+  const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(N);
+  Eigen::Matrix<double, 6, 1> c;
+  if (ldlt.info() == Eigen::Success && ldlt.vectorD().cwiseAbs().minCoeff() > 1e-8 * N.trace())
+    c = ldlt.solve(M.transpose() * b);
+  else
+    c = M.colPivHouseholderQr().solve(b);
   Eigen::Matrix2d Q;
   Q << c[3], c[4], c[4], c[5];
   Q /= scale * scale;
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(Q);
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es;
+  es.computeDirect(Q);
   Eigen::Vector2d ev = es.eigenvalues();
   if (!(ev[1] > 0) || !Q.allFinite()) return Eigen::Matrix2d::Identity();
   ev[0] = std::max(ev[0], 1e-2 * ev[1]);
   return es.eigenvectors() * ev.asDiagonal() * es.eigenvectors().transpose();
 }
-}  // namespace
 
-VertexData<Point2> odt_proposal(const Triangulation& t, const StressPotential& phi0,
-                                const VertexData<bool>& movable, bool precondition) {
+Eigen::Matrix2d local_hessian(const VertexData<Point2>& p, const VertexData<double>& phi, int i,
+                              const int* ring, int degree) {
+  using Small = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, 32, 6>;
+  using SmallVec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 32, 1>;
+  if (degree + 1 <= 32) return local_hessian<Small, SmallVec>(p, phi, i, ring, degree);
+  return local_hessian<Eigen::Matrix<double, Eigen::Dynamic, 6>, Eigen::VectorXd>(p, phi, i, ring,
+                                                                                  degree);
+}
+
+double min_face_area(const Triangulation& t) {
+  double m = std::numeric_limits<double>::infinity();
+  for (const Face& f : t.faces)
+    m = std::min(m, face_area(t.points, f));
+  return m;
+}
+
+VertexData<double> phi_at(const VertexData<Point2>& p, const StressPotential& phi0) {
+  VertexData<double> v(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i)
+    v[i] = phi0(p[i]);
+  return v;
+}
+
+// Eq. 10 from Phi_0 at the points: w_0 = |p|^2 - 2 Phi_0 (as StressPotential::weight)
+VertexData<double> weights_of(const VertexData<Point2>& p, const VertexData<double>& phi) {
+  VertexData<double> w(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i)
+    w[i] = p[i].squaredNorm() - 2 * phi[i];
+  return w;
+}
+
+// Eq. 14 with Phi_0 at t.points given (phi)
+VertexData<Point2> proposal(const Triangulation& t, const StressPotential& phi0,
+                            const VertexData<double>& phi, const VertexData<bool>& movable,
+                            bool precondition) {
   const auto& p = t.points;
+  const int n = static_cast<int>(p.size());
   VertexData<Point2> sum(p.size(), Point2::Zero());
   VertexData<double> area(p.size(), 0.0);
   for (const Face& f : t.faces) {
@@ -125,40 +149,52 @@ VertexData<Point2> odt_proposal(const Triangulation& t, const StressPotential& p
       area[v] += a;
     }
   }
-  VertexData<std::vector<int>> ring;
+  // one-ring neighbours (CSR): the vertex after v in each of its faces
+  std::vector<int> start, ring;
   if (precondition) {
-    ring.resize(p.size());
+    start.assign(n + 1, 0);
+    for (const Face& f : t.faces)
+      for (int v : f)
+        ++start[v + 1];
+    for (int i = 0; i < n; ++i)
+      start[i + 1] += start[i];
+    ring.resize(3 * t.faces.size());
+    std::vector<int> fill(start.begin(), start.end() - 1);
     for (const Face& f : t.faces)
       for (int k = 0; k < 3; ++k)
-        ring[f[k]].push_back(f[(k + 1) % 3]);
+        ring[fill[f[k]]++] = f[(k + 1) % 3];
   }
   VertexData<Point2> out = p;
-  for (std::size_t i = 0; i < p.size(); ++i)
+  for (int i = 0; i < n; ++i)
     if (movable[i] && area[i] > 0) {
       // Eq. 14, grad w_0 / 2 = p - grad Phi_0
       const Point2 d = sum[i] / area[i] - phi0.grad(p[i]);
-      out[i] = p[i] +
-               (precondition ? Point2(local_hessian(p, phi0, int(i), ring[i]).ldlt().solve(d)) : d);
+      out[i] = p[i] + (precondition ? Point2(local_hessian(p, phi, i, ring.data() + start[i],
+                                                           start[i + 1] - start[i])
+                                                 .ldlt()
+                                                 .solve(d))
+                                    : d);
     }
   return out;
 }
 
-double odt_energy(const Triangulation& t, const StressPotential& phi0) {
-  VertexData<double> ph(t.points.size(), 0.0);
-  std::vector<bool> done(t.points.size(), false);
+// Eq. 12 without the integral, with Phi_0 at t.points given
+double energy(const Triangulation& t, const VertexData<double>& phi) {
   double E = 0;
-  for (const Face& f : t.faces) {
-    double s = 0;
-    for (int v : f) {
-      if (!done[v]) {
-        ph[v] = phi0(t.points[v]);
-        done[v] = true;
-      }
-      s += ph[v];
-    }
-    E += std::abs(face_area(t.points, f)) * s / 3;
-  }
+  for (const Face& f : t.faces)
+    E += std::abs(face_area(t.points, f)) * (phi[f[0]] + phi[f[1]] + phi[f[2]]) / 3;
   return E;
+}
+
+}  // namespace
+
+VertexData<Point2> odt_proposal(const Triangulation& t, const StressPotential& phi0,
+                                const VertexData<bool>& movable, bool precondition) {
+  return proposal(t, phi0, phi_at(t.points, phi0), movable, precondition);
+}
+
+double odt_energy(const Triangulation& t, const StressPotential& phi0) {
+  return energy(t, phi_at(t.points, phi0));
 }
 
 OdtResult odt_remesh(const Triangulation& t0, const StressPotential& phi0,
@@ -202,66 +238,124 @@ OdtResult odt_remesh(const Triangulation& t0, const StressPotential& phi0,
   }
   const FaceLocator initial(t0.points, t0.faces);
 
-  // (b), (c): weights from Phi_0 at the current points, regular triangulation
-  Triangulation cur = regular_triangulation(ps, w0_of(ps.points, phi0));
-  double E = odt_energy(cur, phi0);
-  res.log.push_back({0, E, 0, 0, 0});
-  double alpha = 1.0;
-  for (int it = 1; it <= o.max_iterations; ++it) {
-    const VertexData<Point2> target =
-        odt_proposal(cur, phi0, movable, o.precondition && o.step == OdtStep::line_search);  // (a)
-    // (d) on the proposed move
-    double move = 0;
-    for (int i = 0; i < n; ++i)
-      if (movable[i])
-        move = std::max(move, (target[i] - cur.points[i]).norm() +
-                                  std::abs(phi0.weight(target[i]) - cur.weights[i]));
-    if (move < o.tolerance * res.L) {
-      res.converged = true;
-      break;
-    }
-    double a = o.step == OdtStep::plain ? 1.0 : o.step == OdtStep::damped ? o.damping : alpha;
-    bool accepted = false;
-    for (; a >= 1.0 / 1024; a /= 2) {
-      PointSet next = ps;
-      bool ok = true;
-      for (int i = 0; i < n && ok; ++i)
-        if (movable[i]) {
-          next.points[i] = cur.points[i] + a * (target[i] - cur.points[i]);
-          ok = inside_domain(corners, next.points[i]);
+  const double mean_area = [&] {
+    double a = 0;
+    for (const Face& f : t0.faces)
+      a += std::abs(face_area(t0.points, f));
+    return a / double(t0.faces.size());
+  }();
+  const bool line_search = o.step == OdtStep::line_search;
+  const PointSet ps0 = ps;
+  Triangulation cur;
+  // Steps (a)-(d) from the input with the given momentum; true when they stop because no
+  // trial step lowers E, before the stopping rule (d) is met, next to a sliver (min_area).
+  auto iterate = [&](double momentum) {
+    ps = ps0;
+    res.log.clear();
+    res.converged = false;
+    // (b), (c): weights from Phi_0 at the current points, regular triangulation
+    VertexData<double> phi = phi_at(ps.points, phi0);  // Phi_0 at the current points
+    cur = regular_triangulation(ps, weights_of(ps.points, phi));
+    double E = energy(cur, phi);
+    double cur_min = min_face_area(cur);
+    res.log.push_back({0, E, 0, 0, 0});
+    double alpha = 1.0;
+    VertexData<Point2> previous;  // the points before the last accepted step (momentum)
+    bool full_step = false;       // the last accepted step had alpha = 1
+    for (int it = 1; it <= o.max_iterations; ++it) {
+      const VertexData<Point2> target =
+          proposal(cur, phi0, phi, movable, o.precondition && line_search);  // (a)
+      // (d) on the proposed move
+      double move = 0;
+      for (int i = 0; i < n; ++i)
+        if (movable[i])
+          move = std::max(move, (target[i] - cur.points[i]).norm() +
+                                    std::abs(phi0.weight(target[i]) - cur.weights[i]));
+      if (move < o.tolerance * res.L) {
+        res.converged = true;
+        return false;
+      }
+      // line search: each vertex's step at most max_step times its shortest one-ring edge
+      // (one outlier would otherwise shrink every vertex's step through the common alpha)
+      VertexData<Point2> step(n, Point2::Zero());
+      for (int i = 0; i < n; ++i)
+        step[i] = target[i] - cur.points[i];
+      if (line_search && o.max_step > 0) {
+        VertexData<double> shortest(n, std::numeric_limits<double>::infinity());
+        for (const Face& f : cur.faces)
+          for (int k = 0; k < 3; ++k) {
+            const int u = f[k], v = f[(k + 1) % 3];
+            const double l = (cur.points[u] - cur.points[v]).norm();
+            shortest[u] = std::min(shortest[u], l);
+            shortest[v] = std::min(shortest[v], l);
+          }
+        for (int i = 0; i < n; ++i) {
+          const double len = step[i].norm(), cap = o.max_step * shortest[i];
+          if (len > cap) step[i] *= cap / len;
         }
-      if (!ok) {
-        if (o.step != OdtStep::line_search)
-          throw GeometryError("odt_remesh: iteration " + std::to_string(it) +
-                              " moves a vertex out of the domain (use step line_search)");
-        continue;
       }
-      Triangulation t1;
-      try {
-        t1 = regular_triangulation(next, w0_of(next.points, phi0));
-      } catch (const GeometryError&) {
-        if (o.step != OdtStep::line_search) throw;
-        continue;
+      // trial steps: (alpha, momentum) first when there is a previous step, then the plain
+      // halving line search (alpha, 0), (alpha / 2, 0), ... down to 1/1024
+      const double a0 = o.step == OdtStep::plain    ? 1.0
+                        : o.step == OdtStep::damped ? o.damping
+                                                    : alpha;
+      // momentum only after a full step (alpha = 1): a damped step signals a stiff region,
+      // where the heavy ball overshoots (restart)
+      const bool heavy = line_search && momentum > 0 && !previous.empty() && full_step;
+      bool accepted = false;
+      for (int trial = heavy ? -1 : 0; !accepted; ++trial) {
+        const double a = a0 / double(1 << std::max(trial, 0));
+        const double beta = trial < 0 ? momentum : 0.0;
+        if (a < 1.0 / 1024) break;
+        PointSet next = ps;
+        bool ok = true;
+        for (int i = 0; i < n && ok; ++i)
+          if (movable[i]) {
+            next.points[i] = cur.points[i] + a * step[i];
+            if (beta > 0) next.points[i] += beta * (cur.points[i] - previous[i]);
+            ok = inside_domain(corners, next.points[i]);
+          }
+        if (!ok) {
+          if (!line_search)
+            throw GeometryError("odt_remesh: iteration " + std::to_string(it) +
+                                " moves a vertex out of the domain (use step line_search)");
+          continue;
+        }
+        VertexData<double> phi1 = phi_at(next.points, phi0);
+        Triangulation t1;
+        try {
+          t1 = regular_triangulation_update(cur, next, weights_of(next.points, phi1));
+        } catch (const GeometryError&) {
+          if (!line_search) throw;
+          continue;
+        }
+        const double E1 = energy(t1, phi1);
+        if (line_search && !(E1 < E)) continue;
+        // sliver guard: no new face below min_area (unless no smaller than the current ones)
+        const double min1 = min_face_area(t1);
+        if (line_search && min1 < o.min_area * mean_area && min1 < cur_min) continue;
+        const int new_edges = t1.faces == cur.faces ? 0 : count_new_edges(cur.faces, t1.faces);
+        res.log.push_back({it, E1, move, a, new_edges, beta});
+        previous = std::move(ps.points);
+        cur = std::move(t1);
+        ps = std::move(next);
+        phi = std::move(phi1);
+        E = E1;
+        cur_min = min1;
+        accepted = true;
+        if (line_search) alpha = std::min(1.0, 2 * a);
+        full_step = a >= 1.0;
       }
-      const double E1 = odt_energy(t1, phi0);
-      if (o.step == OdtStep::line_search && !(E1 < E)) continue;
-      OdtIteration L{it, E1, move, a, 0};
-      const auto before = edge_set(cur.faces), after = edge_set(t1.faces);
-      for (const Edge& e : after)
-        L.flips += before.count(e) == 0;
-      res.log.push_back(L);
-      cur = std::move(t1);
-      ps = next;
-      E = E1;
-      accepted = true;
-      break;
+      if (!accepted) {
+        res.converged = true;  // no step lowers E: a local minimum to round-off
+        return min_face_area(cur) < 2 * o.min_area * mean_area;  // or stuck at the guard
+      }
     }
-    if (!accepted) {
-      res.converged = true;  // no step lowers E: a local minimum to round-off
-      break;
-    }
-    if (o.step == OdtStep::line_search) alpha = std::min(1.0, 2 * a);
-  }
+    return false;
+  };
+  // an accelerated run that stalls at a sliver (a vertex pressed towards the boundary) is
+  // repeated without momentum
+  if (iterate(line_search ? o.momentum : 0.0) && line_search && o.momentum > 0) iterate(0.0);
   // (e) loads follow the initial pressure field
   const VertexData<double> A = one_ring_third(cur.points, cur.faces);
   res.loads.assign(n, 0.0);

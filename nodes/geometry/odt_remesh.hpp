@@ -28,6 +28,10 @@
 // is fixed) and keeps every point inside the domain; the next step starts at 2 alpha. The
 // stopping rule uses the *proposed* (undamped) move, so damping cannot stop the iteration
 // early; it also stops when no alpha lowers E (a local minimum of E to round-off).
+// Acceleration (our choice): after a full step the first trial adds a heavy-ball term
+// momentum (p - p_previous) (restarted whenever it does not lower E), each vertex's step is
+// capped at max_step times its shortest edge, and steps that make slivers are rejected
+// (min_area); see OdtOptions. Fig. 6b: 46 instead of 194 iterations.
 // `plain` (alpha = 1) and `damped` (fixed alpha) reproduce the paper's rule and the
 // prototype's fix.
 #pragma once
@@ -48,6 +52,20 @@ struct OdtOptions {
   /// Q_i from a least-squares quadratic fit of Phi_0 at p_i and its one-ring (exact for a
   /// quadratic Phi_0; Q = I for Phi_0 = |p|^2/2, i.e. classic ODT is unchanged).
   bool precondition = true;
+  /// Heavy-ball momentum for OdtStep::line_search: the first trial of every step after the
+  /// first is p + alpha (p' - p) + momentum (p - p_previous); when it does not lower E the
+  /// step falls back to the plain line search (restart). 0: off (the plain line search).
+  double momentum = 0.7;
+  /// OdtStep::line_search rejects a trial step whose triangulation has a face smaller than
+  /// min_area times the input's mean face area and smaller than the current smallest face (a
+  /// vertex pressed onto the boundary makes a sliver there: E hardly notices, the force
+  /// densities blow up, and the line search stalls).
+  double min_area = 1e-2;
+  /// OdtStep::line_search caps each vertex's step at max_step times its shortest one-ring
+  /// edge (before alpha): a vertex whose proposal jumps several edges (at 1e5 vertices, near
+  /// the boundary) would otherwise shrink every step through the common alpha and stall the
+  /// search. <= 0: no cap. The stopping rule (d) uses the uncapped proposal.
+  double max_step = 0.5;
 };
 
 struct OdtIteration {
@@ -56,6 +74,7 @@ struct OdtIteration {
   double max_move = 0;  ///< max proposed |p' - p| + |w' - w| (step d)
   double alpha = 0;     ///< step taken
   int flips = 0;        ///< edges not present before the step
+  double momentum = 0;  ///< beta of the step's heavy-ball term (0: a plain line-search step)
 };
 
 struct OdtResult {
