@@ -2,6 +2,7 @@
 add_executable(vaultgraph_cli
   main.cpp
   nodes_command.cpp
+  json_writer.cpp
   output_files.cpp
   run_command.cpp
   session_command.cpp

@@ -5,6 +5,7 @@
 #include "byte_size.hpp"
 #include "commands.hpp"
 #include "diagnostics_output.hpp"
+#include "json_writer.hpp"
 #include "output_files.hpp"
 #include "set_assignment.hpp"
 
@@ -47,15 +48,14 @@ int runCommand(const RunOptions& options) {
       nlohmann::json all = nlohmann::json::object();
       for (const OutputResult& r : results)
         if (r.value) all[r.name] = r.value->toJson();
-      std::cout << all.dump(2) << '\n';
+      writeJson(std::cout, all);
+      std::cout << '\n';
     } else {
-      std::vector<OutputFile> files;
-      for (const OutputResult& r : results)
-        if (r.value)
-          for (OutputFile& f : filesForValue(r.name, *r.value))
-            files.push_back(std::move(f));
       try {
-        writeFilesAtomically(options.outDir, files);
+        StagedFiles files(options.outDir);
+        for (const OutputResult& r : results)
+          if (r.value) files.stageValue(r.name, *r.value);
+        files.commit();
       } catch (const std::exception& e) {
         std::cerr << "error: " << e.what() << '\n';
         return kInvalid;

@@ -3,9 +3,11 @@
 
 #include <algorithm>
 #include <map>
+#include <ostream>
 #include <set>
 #include <stdexcept>
 
+#include "geometry/number_text.hpp"
 #include "values.hpp"
 
 namespace vaultgraph::nodes {
@@ -144,62 +146,72 @@ g::PolygonNetwork readCompasNetwork(const json& doc, CompasDiagram which, std::s
   return net;
 }
 
-json compasMeshJson(const g::ThrustNetwork& net, const std::vector<std::vector<int>>& polygons) {
-  json vertex = json::object(), face = json::object(), edgedata = json::object();
+void writeCompasMeshJson(std::ostream& os, const g::ThrustNetwork& net,
+                         const std::vector<std::vector<int>>& polygons) {
+  std::vector<std::vector<int>> triangles;
+  if (polygons.empty())
+    for (const g::Face& f : net.faces)
+      triangles.push_back({f[0], f[1], f[2]});
+  const std::vector<std::vector<int>>& faces = polygons.empty() ? triangles : polygons;
+  os << "{\"dtype\": \"compas.datastructures/Mesh\", \"data\": {\n"
+     << " \"attributes\": {\"name\": \"vaultgraph thrust network\"},\n"
+     << " \"default_vertex_attributes\": {\"x\": 0.0, \"y\": 0.0, \"z\": 0.0, "
+        "\"is_support\": false, \"px\": 0.0, \"py\": 0.0, \"pz\": 0.0, \"t\": 1.0},\n"
+     << " \"default_edge_attributes\": {\"q\": 1.0, \"_is_edge\": true},\n"
+     << " \"default_face_attributes\": {\"_is_loaded\": true},\n";
+  os << " \"vertex\": {";
+  bool first = true;
   for (std::size_t i = 0; i < net.vertices.size(); ++i) {
     if (net.hidden[i]) continue;
-    vertex[std::to_string(i)] = {{"x", net.vertices[i].x()},
-                                 {"y", net.vertices[i].y()},
-                                 {"z", net.vertices[i].z()},
-                                 {"is_support", bool(net.supported[i])},
-                                 {"pz", -net.loads[i]}};
+    const g::Point3& v = net.vertices[i];
+    os << (first ? "\n  \"" : ",\n  \"") << i << "\": {\"x\": " << g::JsonNumber{v.x()}
+       << ", \"y\": " << g::JsonNumber{v.y()} << ", \"z\": " << g::JsonNumber{v.z()}
+       << ", \"is_support\": " << (net.supported[i] ? "true" : "false")
+       << ", \"pz\": " << g::JsonNumber{-net.loads[i]} << "}";
+    first = false;
   }
-  if (!polygons.empty())
-    for (std::size_t f = 0; f < polygons.size(); ++f)
-      face[std::to_string(f)] = polygons[f];
-  else
-    for (std::size_t f = 0; f < net.faces.size(); ++f)
-      face[std::to_string(f)] = {net.faces[f][0], net.faces[f][1], net.faces[f][2]};
-  std::set<g::Edge> carrying(net.edges.begin(), net.edges.end());
-  for (std::size_t e = 0; e < net.edges.size(); ++e)
-    edgedata["(" + std::to_string(net.edges[e][0]) + ", " + std::to_string(net.edges[e][1]) + ")"] =
-        {{"q", net.force_densities[e]}, {"_f", net.axial_forces[e]}, {"_is_edge", true}};
-  // Face edges that carry no force (diagonals of fanned polygons, supported boundary edges
-  // of triangulations with r = 0 are still edges) are marked so.
-  for (const auto& [key, f] : face.items()) {
-    (void)key;
+  os << "},\n \"face\": {";
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    os << (f ? ",\n  \"" : "\n  \"") << f << "\": [";
+    for (std::size_t k = 0; k < faces[f].size(); ++k)
+      os << (k ? ", " : "") << faces[f][k];
+    os << "]";
+  }
+  os << "},\n \"facedata\": {},\n \"edgedata\": {";
+  bool anyEdge = false;
+  auto edgeKey = [&](const g::Edge& e) {
+    os << (anyEdge ? ",\n  \"(" : "\n  \"(") << e[0] << ", " << e[1] << ")\": ";
+    anyEdge = true;
+  };
+  for (std::size_t e = 0; e < net.edges.size(); ++e) {
+    edgeKey(net.edges[e]);
+    os << "{\"q\": " << g::JsonNumber{net.force_densities[e]}
+       << ", \"_f\": " << g::JsonNumber{net.axial_forces[e]} << ", \"_is_edge\": true}";
+  }
+  std::vector<g::Edge> carrying(net.edges.begin(), net.edges.end());
+  std::sort(carrying.begin(), carrying.end());
+  // Face edges that carry no force (diagonals of fanned polygons) are marked so, once each.
+  std::vector<g::Edge> idle;
+  for (const auto& f : faces)
     for (std::size_t k = 0; k < f.size(); ++k) {
-      int u = f[k], v = f[(k + 1) % f.size()];
-      g::Edge e{std::min(u, v), std::max(u, v)};
-      if (!carrying.count(e))
-        edgedata["(" + std::to_string(e[0]) + ", " + std::to_string(e[1]) + ")"] = {
-            {"_is_edge", false}};
+      const int u = f[k], v = f[(k + 1) % f.size()];
+      idle.push_back({std::min(u, v), std::max(u, v)});
     }
-  }
-  json data = {{"attributes", {{"name", "vaultgraph thrust network"}}},
-               {"default_vertex_attributes",
-                {{"x", 0.0},
-                 {"y", 0.0},
-                 {"z", 0.0},
-                 {"is_support", false},
-                 {"px", 0.0},
-                 {"py", 0.0},
-                 {"pz", 0.0},
-                 {"t", 1.0}}},
-               {"default_edge_attributes", {{"q", 1.0}, {"_is_edge", true}}},
-               {"default_face_attributes", {{"_is_loaded", true}}},
-               {"vertex", vertex},
-               {"face", face},
-               {"facedata", json::object()},
-               {"edgedata", edgedata},
-               {"max_vertex", net.vertices.empty() ? -1 : int(net.vertices.size()) - 1},
-               {"max_face", int(face.size()) - 1}};
-  return {{"dtype", "compas.datastructures/Mesh"}, {"data", data}};
+  std::sort(idle.begin(), idle.end());
+  idle.erase(std::unique(idle.begin(), idle.end()), idle.end());
+  for (const g::Edge& e : idle)
+    if (!std::binary_search(carrying.begin(), carrying.end(), e)) {
+      edgeKey(e);
+      os << "{\"_is_edge\": false}";
+    }
+  os << "},\n \"max_vertex\": " << (net.vertices.empty() ? -1 : int(net.vertices.size()) - 1)
+     << ",\n \"max_face\": " << int(faces.size()) - 1 << "\n}}\n";
 }
 
-json compasMeshJson(const NetworkValue& v) {
-  return compasMeshJson(v.network, v.densities->network ? v.densities->network->faces
-                                                        : std::vector<std::vector<int>>{});
+void writeCompasMeshJson(std::ostream& out, const NetworkValue& v) {
+  writeCompasMeshJson(
+      out, v.network,
+      v.densities->network ? v.densities->network->faces : std::vector<std::vector<int>>{});
 }
 
 }  // namespace vaultgraph::nodes

@@ -25,8 +25,9 @@ geometry::PolygonNetwork readCompasNetwork(const nlohmann::json& doc, CompasDiag
                                            std::string& source);
 
 /// COMPAS mesh JSON of a solved network: vertex x, y, z, is_support, px/py/pz (loads as
-/// COMPAS point loads, + up), t; faces; edgedata q, _f (axial force), _is_edge.
-nlohmann::json compasMeshJson(const geometry::ThrustNetwork& net,
-                              const std::vector<std::vector<int>>& polygons);
+/// COMPAS point loads, + up), t; faces; edgedata q, _f (axial force), _is_edge. Written
+/// straight to `out` (no document in memory: at 10^6 vertices it would take gigabytes).
+void writeCompasMeshJson(std::ostream& out, const geometry::ThrustNetwork& net,
+                         const std::vector<std::vector<int>>& polygons);
 
 }  // namespace vaultgraph::nodes

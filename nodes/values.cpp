@@ -206,17 +206,28 @@ json TriangulationValue::toJson() const {
 }
 std::vector<ValueExport> TriangulationValue::exports() const {
   std::vector<ValueExport> out;
-  g::VertexData<g::Point3> flat;
-  for (const g::Point2& p : triangulation.points)
-    flat.emplace_back(p.x(), p.y(), 0.0);
-  out.push_back({"obj", g::write_obj(flat, triangulation.faces)});
+  out.push_back({"obj", [this](std::ostream& os) {
+                   g::VertexData<g::Point3> flat;
+                   for (const g::Point2& p : triangulation.points)
+                     flat.emplace_back(p.x(), p.y(), 0.0);
+                   os << g::write_obj(flat, triangulation.faces);
+                 }});
+  struct Dual {
+    g::PowerDiagram d;
+    g::EdgeData<double> r;
+  };
+  std::shared_ptr<Dual> dual;
   try {  // the dual needs valid boundary conditions; without them there is no PLY/SVG
-    g::PowerDiagram d = g::power_dual(triangulation);
-    g::EdgeData<double> r = g::hodge_star(d);
-    out.push_back({"ply", g::write_ply(flatNetwork(d, r), triangulation.weights)});
-    out.push_back({"svg", g::write_svg(d, r)});
+    dual = std::make_shared<Dual>();
+    dual->d = g::power_dual(triangulation);
+    dual->r = g::hodge_star(dual->d);
   } catch (const g::GeometryError&) {
+    return out;
   }
+  out.push_back({"ply", [this, dual](std::ostream& os) {
+                   os << g::write_ply(flatNetwork(dual->d, dual->r), triangulation.weights);
+                 }});
+  out.push_back({"svg", [dual](std::ostream& os) { os << g::write_svg(dual->d, dual->r); }});
   return out;
 }
 
@@ -242,8 +253,8 @@ json PowerDiagramValue::toJson() const {
   return diagramJson(diagram);
 }
 std::vector<ValueExport> PowerDiagramValue::exports() const {
-  g::EdgeData<double> r = g::hodge_star(diagram);
-  return {{"svg", g::write_svg(diagram, r)}};
+  return {
+      {"svg", [this](std::ostream& os) { os << g::write_svg(diagram, g::hodge_star(diagram)); }}};
 }
 
 // ---- ForceDensities ----------------------------------------------------------------------
@@ -282,7 +293,7 @@ json ForceDensitiesValue::toJson() const {
 }
 std::vector<ValueExport> ForceDensitiesValue::exports() const {
   if (!dual) return {};
-  return {{"svg", g::write_svg(dual->diagram, densities)}};
+  return {{"svg", [this](std::ostream& os) { os << g::write_svg(dual->diagram, densities); }}};
 }
 
 // ---- ThrustNetwork -----------------------------------------------------------------------
@@ -333,15 +344,19 @@ json NetworkValue::toJson() const {
   return j;
 }
 std::vector<ValueExport> NetworkValue::exports() const {
-  std::vector<ValueExport> out = {{"obj", g::write_obj(network)}};
+  std::vector<ValueExport> out = {
+      {"obj", [this](std::ostream& os) { os << g::write_obj(network); }}};
   if (densities->dual) {
-    const g::PowerDiagram& d = densities->dual->diagram;
-    out.push_back({"ply", g::write_ply(network, d.triangulation.weights)});
-    out.push_back({"svg", g::write_svg(d, network.force_densities)});
+    out.push_back({"ply", [this](std::ostream& os) {
+                     os << g::write_ply(network, densities->dual->diagram.triangulation.weights);
+                   }});
+    out.push_back({"svg", [this](std::ostream& os) {
+                     os << g::write_svg(densities->dual->diagram, network.force_densities);
+                   }});
   } else {
-    out.push_back({"ply", g::write_ply(network, {})});
+    out.push_back({"ply", [this](std::ostream& os) { os << g::write_ply(network, {}); }});
   }
-  out.push_back({"compas.json", compasMeshJson(*this).dump(1) + "\n"});
+  out.push_back({"compas.json", [this](std::ostream& os) { writeCompasMeshJson(os, *this); }});
   return out;
 }
 

@@ -95,7 +95,7 @@ struct NetworkValue final : Value {
 };
 
 /// A network as COMPAS mesh JSON (opens in COMPAS / RhinoVAULT; see compas_json.cpp).
-nlohmann::json compasMeshJson(const NetworkValue& network);
+void writeCompasMeshJson(std::ostream& out, const NetworkValue& network);
 
 /// The summary as JSON: {min, max, mean, median, negative, count, histogram, bin_width}.
 nlohmann::json summaryJson(const geometry::ForceDensitySummary& s);

@@ -147,12 +147,14 @@ int vg_metric(vg_graph* g, const char* output, const char* metric, double* value
 int vg_export(vg_graph* g, const char* output, const char* extension, char** bytes, size_t* size) {
   if (!output || !extension || !bytes || !size) return VG_USAGE;
   return guarded(g, [&] {
-    for (vaultgraph::ValueExport& e : g->graph.evaluate(output)->exports())
+    const vaultgraph::ValuePtr v = g->graph.evaluate(output);  // alive while exports render
+    for (vaultgraph::ValueExport& e : v->exports())
       if (e.extension == extension) {
-        *bytes = static_cast<char*>(std::malloc(e.bytes.size() + 1));
-        std::memcpy(*bytes, e.bytes.data(), e.bytes.size());
-        (*bytes)[e.bytes.size()] = '\0';
-        *size = e.bytes.size();
+        const std::string data = e.bytes();
+        *bytes = static_cast<char*>(std::malloc(data.size() + 1));
+        std::memcpy(*bytes, data.data(), data.size());
+        (*bytes)[data.size()] = '\0';
+        *size = data.size();
         return;
       }
     throw vaultgraph::GraphError({vaultgraph::makeDiagnostic(

@@ -269,8 +269,9 @@ PYBIND11_MODULE(vaultgraph, m) {
           "export",
           [](Graph& g, const std::string& o, const std::string& ext) {
             return translate([&] {
-              for (ValueExport& e : g.evaluate(o)->exports())
-                if (e.extension == ext) return py::bytes(e.bytes);
+              const ValuePtr v = g.evaluate(o);  // alive while its exports render
+              for (ValueExport& e : v->exports())
+                if (e.extension == ext) return py::bytes(e.bytes());
               throw GraphError({makeDiagnostic("output '" + o + "' has no ." + ext + " export")});
             });
           },

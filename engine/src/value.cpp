@@ -1,7 +1,15 @@
 // Content hashes and sizes of the built-in value types.
 #include "vaultgraph/engine/value.hpp"
 
+#include <sstream>
+
 namespace vaultgraph {
+
+std::string ValueExport::bytes() const {
+  std::ostringstream out;
+  write(out);
+  return out.str();
+}
 
 namespace {
 Hash64 typedHash(std::string_view type, const void* data, std::size_t size) {

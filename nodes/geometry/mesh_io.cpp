@@ -3,12 +3,14 @@
 // the instantiation inside PropertyT::push_back. Silence only that, only in this file.
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 // clang-format off
+
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 #include <OpenMesh/Core/System/omstream.hh>
 // clang-format on
 
 #include "geometry/mesh_io.hpp"
+#include "geometry/number_text.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -66,14 +68,15 @@ std::string write_ply(const ThrustNetwork& net, const VertexData<double>& weight
      << "end_header\n";
   for (std::size_t i = 0; i < net.vertices.size(); ++i) {
     const auto& p = net.vertices[i];
-    os << p.x() << ' ' << p.y() << ' ' << p.z() << ' ' << (weights.empty() ? 0.0 : weights[i])
-       << ' ' << net.loads[i] << ' ' << int(net.supported[i]) << ' ' << int(net.hidden[i]) << '\n';
+    os << Shortest{p.x()} << ' ' << Shortest{p.y()} << ' ' << Shortest{p.z()} << ' '
+       << Shortest{weights.empty() ? 0.0 : weights[i]} << ' ' << Shortest{net.loads[i]} << ' '
+       << int(net.supported[i]) << ' ' << int(net.hidden[i]) << '\n';
   }
   for (const auto& f : net.faces)
     os << "3 " << f[0] << ' ' << f[1] << ' ' << f[2] << '\n';
   for (std::size_t e = 0; e < net.edges.size(); ++e)
-    os << net.edges[e][0] << ' ' << net.edges[e][1] << ' ' << net.force_densities[e] << ' '
-       << net.axial_forces[e] << '\n';
+    os << net.edges[e][0] << ' ' << net.edges[e][1] << ' ' << Shortest{net.force_densities[e]}
+       << ' ' << Shortest{net.axial_forces[e]} << '\n';
   return os.str();
 }
 
@@ -102,8 +105,8 @@ std::string write_ply(const Triangulation& t) {
      << "element face " << t.faces.size() << "\n"
      << "property list uchar int vertex_indices\nend_header\n";
   for (std::size_t i = 0; i < t.points.size(); ++i)
-    os << t.points[i].x() << ' ' << t.points[i].y() << " 0 " << t.weights[i] << ' '
-       << int(t.supported[i]) << ' ' << int(hidden[i]) << '\n';
+    os << Shortest{t.points[i].x()} << ' ' << Shortest{t.points[i].y()} << " 0 "
+       << Shortest{t.weights[i]} << ' ' << int(t.supported[i]) << ' ' << int(hidden[i]) << '\n';
   for (const auto& f : t.faces)
     os << "3 " << f[0] << ' ' << f[1] << ' ' << f[2] << '\n';
   return os.str();
@@ -120,8 +123,8 @@ std::string write_svg(const PowerDiagram& d, const EdgeData<double>& r, const Sv
   const double s = W / (box.sizes().x() + 2 * margin);
   const double H = (box.sizes().y() + 2 * margin) * s;
   const double hist_h = o.histogram ? 0.25 * W : 0.0;
-  auto X = [&](const Point2& q) { return (q.x() - box.min().x() + margin) * s; };
-  auto Y = [&](const Point2& q) { return H - (q.y() - box.min().y() + margin) * s; };
+  auto X = [&](const Point2& q) { return G6{(q.x() - box.min().x() + margin) * s}; };
+  auto Y = [&](const Point2& q) { return G6{H - (q.y() - box.min().y() + margin) * s}; };
   std::ostringstream os;
   os << std::setprecision(6);
   os << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H + hist_h
@@ -137,7 +140,7 @@ std::string write_svg(const PowerDiagram& d, const EdgeData<double>& r, const Sv
     const double wpx = rmax > 0 ? std::max(0.3, o.max_edge_width_px * std::abs(r[e]) / rmax) : 0.5;
     os << "<line x1=\"" << X(p[i]) << "\" y1=\"" << Y(p[i]) << "\" x2=\"" << X(p[j]) << "\" y2=\""
        << Y(p[j]) << "\" stroke=\"" << (r[e] < 0 ? "#e08000" : "#2050c0") << "\" stroke-width=\""
-       << wpx << "\"" << (r[e] < 0 ? " stroke-dasharray=\"4 2\"" : "") << "/>\n";
+       << G6{wpx} << "\"" << (r[e] < 0 ? " stroke-dasharray=\"4 2\"" : "") << "/>\n";
   }
   os << "</g>\n";
   if (o.power_diagram) {

@@ -72,7 +72,7 @@ TEST_CASE("COMPAS mesh JSON: a solved network exported and imported again gives 
   ValuePtr net = dome.evaluate("vault");
   std::string compas;
   for (const ValueExport& e : net->exports())
-    if (e.extension == "compas.json") compas = e.bytes;
+    if (e.extension == "compas.json") compas = e.bytes();
   REQUIRE(!compas.empty());
   json doc = json::parse(compas);
   CHECK(doc["dtype"] == "compas.datastructures/Mesh");
@@ -91,8 +91,9 @@ TEST_CASE("ImportNetwork: an OBJ mesh imports with one q and solves into equilib
           "[nodes][interop]") {
   Graph dome = load(kRoot + "/graphs/dome.json");
   std::string obj;
-  for (const ValueExport& e : dome.evaluate("vault")->exports())
-    if (e.extension == "obj") obj = e.bytes;
+  const ValuePtr vault = dome.evaluate("vault");
+  for (const ValueExport& e : vault->exports())
+    if (e.extension == "obj") obj = e.bytes();
   const std::string path = std::string(VAULTGRAPH_BUILD_DIR) + "/dome-mesh.obj";
   std::ofstream(path) << obj;
   Graph g = loadString(importGraph(path, "0.01"));
@@ -144,11 +145,13 @@ TEST_CASE("FitWeights on RhinoVAULT sessions: power-diagram weights reproduce th
     double reduction;  // required residual_after / residual_before
   };
   // measured: barrel 1.17 -> 2.6e-5, holes 0.65 -> 1.1e-3 (max vertical residual)
-  for (const Case& c : {Case{"examples_barrel_6.json", 1e-3}, Case{"examples_holes_5.json", 1e-2}}) {
+  for (const Case& c :
+       {Case{"examples_barrel_6.json", 1e-3}, Case{"examples_holes_5.json", 1e-2}}) {
     INFO(c.file);
-    Graph g = loadString(R"({"vaultgraph": 1, "nodes": {
-      "rv": {"type": "ImportNetwork", "params": {"file": ")" + kRoot + "/tests/data/rhinovault/" +
-                         c.file + R"(", "supports": "boundary"}},
+    Graph g =
+        loadString(R"({"vaultgraph": 1, "nodes": {
+      "rv": {"type": "ImportNetwork", "params": {"file": ")" +
+                   kRoot + "/tests/data/rhinovault/" + c.file + R"(", "supports": "boundary"}},
       "fit": {"type": "FitWeights", "inputs": {"mesh": "rv.network"}}},
       "outputs": {"report": "fit.report"}})");
     json r = g.evaluate("report")->toJson();

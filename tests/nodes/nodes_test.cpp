@@ -392,7 +392,7 @@ TEST_CASE("outputs: the same graph gives the same bytes in every format", "[node
     ValuePtr v = g.evaluate("vault");
     all += v->toJson().dump();
     for (const ValueExport& e : v->exports())
-      all += e.extension + e.bytes;
+      all += e.extension + e.bytes();
     return all;
   };
   const std::string a = render();

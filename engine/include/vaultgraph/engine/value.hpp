@@ -11,9 +11,11 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -22,10 +24,13 @@
 
 namespace vaultgraph {
 
-/// A file rendering of a value beyond its JSON form, e.g. {"obj", "v 0 0 0\n..."}.
+/// A file rendering of a value beyond its JSON form, e.g. {"obj", writes "v 0 0 0\n..."}.
+/// Rendered on demand: a host asking for one format pays only for that one, and a writer
+/// streams each file to disk before rendering the next (a 10^6-vertex SVG is ~0.5 GB).
 struct ValueExport {
-  std::string extension;  ///< without the dot
-  std::string bytes;
+  std::string extension;                     ///< without the dot
+  std::function<void(std::ostream&)> write;  ///< renders the file; valid while the value lives
+  std::string bytes() const;                 ///< the rendering as a string
 };
 
 class Value {
