@@ -49,6 +49,8 @@ void compute(ComputeContext& ctx) {
   ctx.setOutput("log", std::make_shared<RecordValue>(
                            json{{"H", r.H},
                                 {"converged", r.converged},
+                                {"initial_spread", s0},
+                                {"spread", s1},
                                 {"iterations", int(r.log.size()) - 1},
                                 {"spread_reduction", s1 > 0 ? json(s0 / s1) : json(nullptr)},
                                 {"log", its}}));
@@ -99,6 +101,17 @@ NodeType cimcSmoothNode() {
               makeParam("repair_hidden", ParamKind::Bool, true,
                         "reset hidden vertices onto their lifted triangle")};
   t.compute = compute;
+  // sweep metrics (`--metric s=cimc.log:spread`), read from the log record
+  auto field = [](std::string name, std::string doc) {
+    return makeMetric<RecordValue>(name, "log", std::move(doc), [name](const RecordValue& v) {
+      const json& x = v.value.at(name);
+      return x.is_number() ? x.get<double>() : std::nan("");
+    });
+  };
+  t.metrics = {field("spread", "final spread (standard deviation) of 2F_i/A_i over free vertices"),
+               field("initial_spread", "spread of 2F_i/A_i before smoothing"),
+               field("spread_reduction", "initial spread / final spread"),
+               field("iterations", "iterations run"), field("H", "the curvature constant used")};
   return t;
 }
 

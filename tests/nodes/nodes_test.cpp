@@ -450,3 +450,18 @@ TEST_CASE(
     CHECK(again.dump() == scaled.dump());
   }
 }
+
+TEST_CASE("CIMCSmooth publishes its spread as sweep metrics, read from its log",
+          "[nodes][metrics]") {
+  Graph g = load(kGraphs + "fig5_cimc.json");
+  const ValuePtr log = g.evaluate("log");
+  const json j = log->toJson();
+  const NodeType& cimc = *builtinRegistry().find("CIMCSmooth");
+  auto metric = [&](const char* name) { return cimc.findMetric("log", name)->extract(*log); };
+  // the metrics agree with the per-iteration log they summarize
+  CHECK(metric("spread") == j["log"].back()["spread"].get<double>());
+  CHECK(metric("initial_spread") == j["log"].front()["spread"].get<double>());
+  CHECK(metric("spread_reduction") == Approx(metric("initial_spread") / metric("spread")));
+  CHECK(metric("iterations") == double(j["log"].size() - 1));
+  CHECK(metric("spread_reduction") >= 10.0);  // Fig. 5: the spread falls >= 10x in 35 iterations
+}
