@@ -169,7 +169,7 @@ CimcResult cimc_smooth(const Triangulation& t0, const VertexData<double>& F, con
     if (!any) break;
     VertexData<double> w = cur.d.triangulation.weights;
     input_repaired += repair_hidden(cur.d.triangulation, w, free, 1e-3 * std::pow(10.0, pass));
-    cur.d = power_dual(regular_triangulation(ps, w));
+    cur.d = power_dual(regular_triangulation_update(cur.d.triangulation, ps, w));
   }
   cur.merit = merit_of(cur.d, F, H, free);
   {

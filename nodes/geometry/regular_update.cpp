@@ -135,6 +135,14 @@ bool same_boundary(const Triangulation& prev, const PointSet& ps, const VertexDa
 
 Triangulation regular_triangulation_update(const Triangulation& prev, const PointSet& ps,
                                            const VertexData<double>& w) {
+  // A triangulation made from a given mesh (which may overlap itself in xy, Fig. 9) is not
+  // the triangulation of its points' domain: it is updated by the augmented flip algorithm
+  // from its own connectivity, never rebuilt from the points.
+  if (prev.method == TriangulationMethod::given_mesh_flips) {
+    PointSet mesh_ps = ps;
+    mesh_ps.loops = prev.loops;
+    return regular_triangulation(mesh_ps, w, prev.faces);
+  }
   const TriangulationMethod method = ps.convex ? TriangulationMethod::cgal_regular
                                                : TriangulationMethod::constrained_delaunay_flips;
   const bool warm = prev.method == method && prev.hidden.empty() && prev.nonregular.empty() &&

@@ -234,6 +234,39 @@ TEST_CASE("graphs: Fig. 9 flips a mesh overlapping itself in xy into a locally r
   CHECK(std::hypot(V[top][0].get<double>() + 1.6, V[top][1].get<double>()) < 0.4);
 }
 
+TEST_CASE("graphs: Fig. 9 smoothing keeps the overlapping mesh (CIMC by flips from its faces)",
+          "[graphs]") {
+  Graph g = load(kGraphs + "fig9_overlapping_mesh.json");
+  const json t = eval(g, "edited_triangulation"), s = eval(g, "smoothed_triangulation");
+  const json log = eval(g, "smoothing_log");
+  CHECK(s["method"] == "given_mesh_flips");
+  CHECK(s["faces"].size() == t["faces"].size());  // the same mesh, re-connected by flips
+  CHECK(s["hidden"].empty());
+  CHECK(s["nonregular_edges"].empty());
+  CHECK(log["iterations"] == 2);
+  CHECK(log["spread"].get<double>() < 0.5 * log["initial_spread"].get<double>());
+  const auto& V = s["vertices"];
+  auto area = [&](const json& P, int a, int b, int c) {
+    const double ax = P[a][0], ay = P[a][1], bx = P[b][0], by = P[b][1], cx = P[c][0], cy = P[c][1];
+    return 0.5 * ((bx - ax) * (cy - ay) - (by - ay) * (cx - ax));
+  };
+  double min_area = 1e300;
+  for (const json& f : s["faces"])
+    min_area = std::min(min_area, area(V, f[0], f[1], f[2]));
+  CHECK(min_area > 0);
+  // still two sheets over the first quarter turn
+  const double px = 1.6 * std::cos(M_PI / 4), py = 1.6 * std::sin(M_PI / 4);
+  int covering = 0;
+  for (const json& f : s["faces"]) {
+    json Q = json::array({V[f[0].get<int>()], V[f[1].get<int>()], V[f[2].get<int>()], {px, py}});
+    covering += area(Q, 0, 1, 3) > 0 && area(Q, 1, 2, 3) > 0 && area(Q, 2, 0, 3) > 0;
+  }
+  CHECK(covering == 2);
+  const json forces = eval(g, "smoothed_forces");
+  CHECK(forces["negative"] == 0);
+  CHECK(forces["min"].get<double>() >= 0);
+}
+
 TEST_CASE("graphs: Fig. 10 moves the segment's dual vertex and lowers its boundary forces",
           "[graphs]") {
   Graph g = load(kGraphs + "fig10_segment_edit.json");
