@@ -2,6 +2,7 @@
 #include "geometry/height_solve.hpp"
 
 #include "geometry/multigrid.hpp"
+#include "geometry/parallel.hpp"
 
 #include <Eigen/Geometry>
 #include <cmath>
@@ -45,50 +46,59 @@ HeightSolver::HeightSolver(const MeshTopology& topo, const VertexData<bool>& fix
   // CSC pattern built column by column from the vertex rings (no triplet sort): column
   // slot[v] holds the diagonal and the free neighbours of v, rows ascending. Per edge we keep
   // the value positions of (i,j), (j,i), (i,i), (j,j) so factorize() is a plain scatter.
+  // Two parallel passes over the vertices: column sizes (1 + free neighbours), then every
+  // column written at its place in A's own arrays (no temporary pattern copy).
   const std::size_t ne = m.edges.size();
   m.pos_ij.assign(ne, -1);
   m.pos_ji.assign(ne, -1);
-  // written straight into A's arrays (no temporary pattern copy): size them for the upper
-  // bound n + (free-free ring entries), trim to the count actually written
-  std::size_t bound = static_cast<std::size_t>(m.n);
-  for (int v = 0; v < m.nv; ++v)
-    if (m.slot[v] >= 0)
-      for (int u : topo.vertex_neighbors[v])
-        bound += m.slot[u] >= 0;
   m.A.resize(m.n, m.n);
-  m.A.resizeNonZeros(static_cast<Eigen::Index>(bound));
   int* outer = m.A.outerIndexPtr();
-  int* inner = m.A.innerIndexPtr();
+  std::vector<int> column_size(m.n);
+  parallel_chunks(m.nv, kParallelChunk, [&](int v0, int v1) {
+    for (int v = v0; v < v1; ++v)
+      if (m.slot[v] >= 0) {
+        int c = 1;
+        for (int u : topo.vertex_neighbors[v])
+          c += m.slot[u] >= 0;
+        column_size[m.slot[v]] = c;
+      }
+  });
   outer[0] = 0;
-  int count = 0;
+  for (int j = 0; j < m.n; ++j)
+    outer[j + 1] = outer[j] + column_size[j];
+  m.A.resizeNonZeros(outer[m.n]);
+  int* inner = m.A.innerIndexPtr();
   std::vector<int>& diag_pos = m.diag_pos;
   diag_pos.assign(m.nv, -1);
-  std::vector<std::pair<int, int>> col;  // (row, edge or -1 for the diagonal)
-  for (int v = 0; v < m.nv; ++v) {
-    if (m.slot[v] < 0) continue;
-    col.clear();
-    col.push_back({m.slot[v], -1});
-    const auto nb = topo.vertex_neighbors[v];
-    const auto ed = topo.vertex_edges[v];
-    for (std::size_t k = 0; k < nb.size(); ++k)
-      if (m.slot[nb[k]] >= 0) col.push_back({m.slot[nb[k]], ed[k]});
-    std::sort(col.begin(), col.end());
-    col.erase(std::unique(col.begin(), col.end()), col.end());
-    for (const auto& [row, e] : col) {
-      const int pos = count++;
-      inner[pos] = row;
-      if (e < 0) {
-        diag_pos[v] = pos;
-      } else if (m.edges[e][0] == v) {
-        m.pos_ji[e] = pos;  // entry (slot j, slot i) lives in column i
-      } else {
-        m.pos_ij[e] = pos;  // entry (slot i, slot j) lives in column j
+  parallel_chunks(m.nv, kParallelChunk, [&](int v0, int v1) {
+    std::vector<std::pair<int, int>> col;  // (row, edge or -1 for the diagonal)
+    for (int v = v0; v < v1; ++v) {
+      if (m.slot[v] < 0) continue;
+      col.clear();
+      col.push_back({m.slot[v], -1});
+      const auto nb = topo.vertex_neighbors[v];
+      const auto ed = topo.vertex_edges[v];
+      for (std::size_t k = 0; k < nb.size(); ++k)
+        if (m.slot[nb[k]] >= 0) col.push_back({m.slot[nb[k]], ed[k]});
+      std::sort(col.begin(), col.end());
+      int pos = outer[m.slot[v]];
+      for (const auto& [row, e] : col) {
+        inner[pos] = row;
+        if (e < 0) {
+          diag_pos[v] = pos;
+        } else if (m.edges[e][0] == v) {
+          m.pos_ji[e] = pos;  // entry (slot j, slot i) lives in column i
+        } else {
+          m.pos_ij[e] = pos;  // entry (slot i, slot j) lives in column j
+        }
+        ++pos;
       }
     }
-    outer[m.slot[v] + 1] = count;
-  }
-  m.A.resizeNonZeros(count);  // shrinks the size only, no reallocation
-  std::fill(m.A.valuePtr(), m.A.valuePtr() + count, 1.0);
+  });
+  const int count = outer[m.n];
+  parallel_chunks(count, 1 << 16, [&](int p0, int p1) {
+    std::fill(m.A.valuePtr() + p0, m.A.valuePtr() + p1, 1.0);
+  });
   m.method = options.method;
   if (m.method == SolveMethod::automatic)
     m.method = m.n > options.multigrid_threshold ? SolveMethod::multigrid : SolveMethod::direct;

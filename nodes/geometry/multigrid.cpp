@@ -191,77 +191,76 @@ void gauss_seidel_backward(const Level& L, const Vec& b, Vec& x) {
 // P = (I - omega D^-1 A) P0, P0 the aggregate indicator:
 //   P(i, J) = [agg_i == J] - omega / a_ii * sum_{j: agg_j == J} a_ij,
 // built row by row of P from column i of A (== row i, symmetric): O(nnz(A)), no global sort.
-// Chunks of rows in parallel, each into its own compact buffer (a row of P has at most one
-// entry per entry of column i of A, plus its own aggregate); the buffers are then copied
-// into R in chunk order. Compact buffers: only memory that holds entries is ever touched.
+// Two parallel passes over the rows: the first counts each row's entries, the second writes
+// them at their final place in R (so nothing but R itself is ever allocated or touched).
 SpMat restriction(const SpMat& A, const Vec& inv_diag, const std::vector<int>& agg, int nc,
                   double omega) {
   const int n = static_cast<int>(A.rows());
   const int* outer = A.outerIndexPtr();
   const int* inner = A.innerIndexPtr();
   const double* val = A.valuePtr();
-  struct Chunk {
-    std::vector<int> inner, count;
-    std::vector<double> val;
-  };
-  const int chunks = (n + kParallelChunk - 1) / kParallelChunk;
-  std::vector<Chunk> out(chunks);
-  parallel_chunks(n, kParallelChunk, [&](int i0, int i1) {
-    Chunk& c = out[i0 / kParallelChunk];
-    c.inner.resize(outer[i1] - outer[i0] + (i1 - i0));
-    c.val.resize(c.inner.size());
-    c.count.resize(i1 - i0);
-    int* r_inner = c.inner.data();
-    double* r_val = c.val.data();
+  // row i of P into (js, vs), sorted by aggregate, exact zeros dropped; returns its length.
+  // A row has at most one entry per entry of column i of A, plus its own aggregate.
+  auto row = [&](int i, int* js, double* vs) {
     int end = 0;
-    for (int i = i0; i < i1; ++i) {
-      const int row_start = end;
-      const double s = -omega * inv_diag(i);
-      auto add = [&](int J, double v) {
-        for (int q = row_start; q < end; ++q)
-          if (r_inner[q] == J) {
-            r_val[q] += v;
-            return;
-          }
-        // insertion keeps the row sorted by J (rows hold a handful of aggregates)
-        int q = end++;
-        for (; q > row_start && r_inner[q - 1] > J; --q) {
-          r_inner[q] = r_inner[q - 1];
-          r_val[q] = r_val[q - 1];
+    const double s = -omega * inv_diag(i);
+    auto add = [&](int J, double v) {
+      for (int q = 0; q < end; ++q)
+        if (js[q] == J) {
+          vs[q] += v;
+          return;
         }
-        r_inner[q] = J;
-        r_val[q] = v;
-      };
-      add(agg[i], 1.0);
-      for (int p = outer[i]; p < outer[i + 1]; ++p)
-        add(agg[inner[p]], s * val[p]);
-      // drop exact zeros (e.g. an isolated node's 1 - omega a_ii / a_ii when omega == 1)
-      int w = row_start;
-      for (int q = row_start; q < end; ++q)
-        if (r_val[q] != 0.0) r_inner[w] = r_inner[q], r_val[w] = r_val[q], ++w;
-      end = w;
-      c.count[i - i0] = w - row_start;
-    }
-    c.inner.resize(end);
-    c.val.resize(end);
-  });
-  std::size_t total = 0;
-  for (const Chunk& c : out)
-    total += c.inner.size();
+      int q = end++;  // insertion keeps the row sorted (rows hold a handful of aggregates)
+      for (; q > 0 && js[q - 1] > J; --q) {
+        js[q] = js[q - 1];
+        vs[q] = vs[q - 1];
+      }
+      js[q] = J;
+      vs[q] = v;
+    };
+    add(agg[i], 1.0);
+    for (int p = outer[i]; p < outer[i + 1]; ++p)
+      add(agg[inner[p]], s * val[p]);
+    // drop exact zeros (e.g. an isolated node's 1 - omega a_ii / a_ii when omega == 1)
+    int w = 0;
+    for (int q = 0; q < end; ++q)
+      if (vs[q] != 0.0) js[w] = js[q], vs[w] = vs[q], ++w;
+    return w;
+  };
+  int widest = 0;
+  for (int i = 0; i < n; ++i)
+    widest = std::max(widest, outer[i + 1] - outer[i] + 1);
+  struct Scratch {
+    std::vector<int> js;
+    std::vector<double> vs;
+  };
+  tbb::enumerable_thread_specific<Scratch> scratch;
   SpMat R(nc, n);
-  R.resizeNonZeros(static_cast<Eigen::Index>(total));
   int* r_outer = R.outerIndexPtr();
+  std::vector<int> count(n);
+  parallel_chunks(n, kParallelChunk, [&](int i0, int i1) {
+    Scratch& sc = scratch.local();
+    if (static_cast<int>(sc.js.size()) < widest) {
+      sc.js.resize(widest);
+      sc.vs.resize(widest);
+    }
+    for (int i = i0; i < i1; ++i)
+      count[i] = row(i, sc.js.data(), sc.vs.data());
+  });
   r_outer[0] = 0;
-  std::size_t at = 0;
-  for (int k = 0; k < chunks; ++k) {
-    const Chunk& c = out[k];
-    std::copy(c.inner.begin(), c.inner.end(), R.innerIndexPtr() + at);
-    std::copy(c.val.begin(), c.val.end(), R.valuePtr() + at);
-    const int i0 = k * kParallelChunk;
-    for (std::size_t q = 0; q < c.count.size(); ++q)
-      r_outer[i0 + q + 1] = r_outer[i0 + q] + c.count[q];
-    at += c.inner.size();
-  }
+  for (int i = 0; i < n; ++i)
+    r_outer[i + 1] = r_outer[i] + count[i];
+  R.resizeNonZeros(r_outer[n]);
+  int* r_inner = R.innerIndexPtr();
+  double* r_val = R.valuePtr();
+  parallel_chunks(n, kParallelChunk, [&](int i0, int i1) {
+    Scratch& sc = scratch.local();   // built in scratch: before dropping zeros a row may be
+    for (int i = i0; i < i1; ++i) {  // longer than its final slot
+      const int m = row(i, sc.js.data(), sc.vs.data());
+      std::copy(sc.js.begin(), sc.js.begin() + m, r_inner + r_outer[i]);
+      std::copy(sc.vs.begin(), sc.vs.begin() + m, r_val + r_outer[i]);
+    }
+  });
   return R;
 }
 
