@@ -234,16 +234,15 @@ SpMat restriction(const SpMat& A, const Vec& inv_diag, const std::vector<int>& a
     std::vector<int> js;
     std::vector<double> vs;
   };
-  tbb::enumerable_thread_specific<Scratch> scratch;
+  // per-thread row buffers, sized on first use (a thread may join in either pass only)
+  tbb::enumerable_thread_specific<Scratch> scratch([widest] {
+    return Scratch{std::vector<int>(widest), std::vector<double>(widest)};
+  });
   SpMat R(nc, n);
   int* r_outer = R.outerIndexPtr();
   std::vector<int> count(n);
   parallel_chunks(n, kParallelChunk, [&](int i0, int i1) {
     Scratch& sc = scratch.local();
-    if (static_cast<int>(sc.js.size()) < widest) {
-      sc.js.resize(widest);
-      sc.vs.resize(widest);
-    }
     for (int i = i0; i < i1; ++i)
       count[i] = row(i, sc.js.data(), sc.vs.data());
   });
