@@ -91,6 +91,17 @@ g::ThrustNetwork solveImported(const ComputeContext& ctx, const ForceDensitiesVa
   return g::solve_polygon_network(net, fd.densities, F);
 }
 
+/// The solver params (`solver`, `height_tolerance`) as options.
+g::HeightSolverOptions solverOptions(const ComputeContext& ctx) {
+  g::HeightSolverOptions o;
+  const std::string method = ctx.string("solver");
+  o.method = method == "direct"      ? g::SolveMethod::direct
+             : method == "multigrid" ? g::SolveMethod::multigrid
+                                     : g::SolveMethod::automatic;
+  o.height_tolerance = ctx.number("height_tolerance");
+  return o;
+}
+
 /// --stats notes: which solver ran and what the kept solver spared.
 void noteSolver(ComputeContext& ctx, const HeightSolverPool::Lease& lease,
                 const g::ThrustNetwork& net) {
@@ -124,6 +135,7 @@ g::ThrustNetwork solveSelfWeight(ComputeContext& ctx, const ForceDensitiesValue&
   s.density = o.density;
   s.max_iterations = o.max_iterations;
   s.tolerance = o.tolerance;
+  s.solver = solverOptions(ctx);
   const HeightSolverPool::Lease lease = HeightSolverPool::instance().acquire(
       d.topology, g::fixed_vertices(d), fd.densities, s.solver);
   g::ThrustNetwork net = g::solve_self_weight(d, fd.densities, s, lease.solver());
@@ -162,7 +174,7 @@ void compute(ComputeContext& ctx) {
     // a kept solver on the same connectivity skips the symbolic analysis, and with the same
     // force densities the factorization too (height_solver_pool.hpp)
     const HeightSolverPool::Lease lease = HeightSolverPool::instance().acquire(
-        d.topology, g::fixed_vertices(d), densities->densities);
+        d.topology, g::fixed_vertices(d), densities->densities, solverOptions(ctx));
     value->network = g::solve_heights(d, densities->densities, F, lease.solver());
     noteSolver(ctx, lease, value->network);
   }
@@ -213,7 +225,16 @@ NodeType heightSolveNode() {
   ParamSpec tolerance = makeParam("tolerance", ParamKind::Number, 1e-10,
                                   "self-weight: stop when max |ΔF| <= tolerance · max |F|");
   tolerance.min = 0;
-  t.params = {loads, iterations, tolerance};
+  ParamSpec solver = makeParam("solver", ParamKind::Enum, "auto",
+                               "auto (direct up to 40,000 free vertices, multigrid above), "
+                               "direct (sparse LDLT) or multigrid (AMG-preconditioned CG)");
+  solver.choices = {"auto", "direct", "multigrid"};
+  ParamSpec heightTolerance =
+      makeParam("height_tolerance", ParamKind::Number, 1e-9,
+                "multigrid: stop at an estimated max height error of this times max |z| "
+                "(0: iterate to a 1e-10 relative residual)");
+  heightTolerance.min = 0;
+  t.params = {loads, iterations, tolerance, solver, heightTolerance};
   using N = NetworkValue;
   auto m = [](std::string name, std::string doc,
               std::function<double(const g::NetworkMetrics&)> f) {

@@ -45,7 +45,7 @@ HeightSolverPool::Lease HeightSolverPool::acquire(const g::MeshTopology& topo,
   {
     std::lock_guard<std::mutex> pool(mutex_);
     for (Entry& e : entries_) {
-      if (e.in_use || !e.solver->same_pattern(topo, fixed)) continue;
+      if (e.in_use || !(e.options == options) || !e.solver->same_pattern(topo, fixed)) continue;
       e.in_use = true;
       e.last_use = ++clock_;
       lease.solver_ = e.solver;
@@ -83,6 +83,7 @@ HeightSolverPool::Lease HeightSolverPool::acquire(const g::MeshTopology& topo,
   ++counters_.factorizations;
   Entry entry;
   entry.solver = solver;
+  entry.options = options;
   entry.in_use = true;
   entry.bytes = solver->approx_bytes();
   entry.last_use = ++clock_;

@@ -69,7 +69,8 @@ class HeightSolverPool {
  private:
   struct Entry {
     std::shared_ptr<geometry::HeightSolver> solver;
-    bool in_use = false;  // leased to an evaluation
+    geometry::HeightSolverOptions options;  // what it was built with (part of the match)
+    bool in_use = false;                    // leased to an evaluation
     std::size_t bytes = 0;
     long last_use = 0;
   };

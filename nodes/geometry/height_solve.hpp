@@ -62,6 +62,11 @@ struct HeightSolverOptions {
   /// Measured at 1e6: 1e-9 is reached after ~17 iterations (relative residual ~1e-6); the
   /// residual test alone needs 25 for 1e-10. Tests check the estimate against LDLT.
   double height_tolerance = 1e-9;
+
+  bool operator==(const HeightSolverOptions& o) const {
+    return method == o.method && multigrid_threshold == o.multigrid_threshold &&
+           tolerance == o.tolerance && height_tolerance == o.height_tolerance;
+  }
 };
 
 /// Solver object for repeated solves on one connectivity (see SolveMethod for what is kept).

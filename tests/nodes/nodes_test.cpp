@@ -465,3 +465,35 @@ TEST_CASE("CIMCSmooth publishes its spread as sweep metrics, read from its log",
   CHECK(metric("iterations") == double(j["log"].size() - 1));
   CHECK(metric("spread_reduction") >= 10.0);  // Fig. 5: the spread falls >= 10x in 35 iterations
 }
+
+TEST_CASE(
+    "HeightSolve solver param: direct and multigrid agree; kept solvers are not shared "
+    "across solver settings; height_tolerance 0 gives round-off residuals",
+    "[nodes][solver-reuse]") {
+  const std::string points =
+      R"({"layout": "jittered_grid", "nx": 80, "ny": 80, "seed": 77, "domain": {"rectangle": [-1, -1, 1, 1]}})";
+  releaseKeptSolvers();
+  Graph g = loadString(pipeline(points, R"({"mode": "stress_potential", "phi": "(x^2+y^2)/2"})"));
+  g.setParam("hs.solver", "multigrid");
+  const json mg = evalJson(g, "vault");
+  CHECK(g.stats().nodes.at("hs").notes.at("solver") == "multigrid");
+  CHECK(solverNote(g) == "nothing");
+  g.setParam("hs.solver", "direct");
+  const json direct = evalJson(g, "vault");
+  CHECK(g.stats().nodes.at("hs").notes.at("solver") == "direct");
+  CHECK(solverNote(g) == "nothing");  // same pattern, other settings: a solver of its own
+  double zmax = 0, diff = 0;
+  for (std::size_t i = 0; i < direct["vertices"].size(); ++i) {
+    const double a = direct["vertices"][i][2], b = mg["vertices"][i][2];
+    zmax = std::max(zmax, std::abs(a));
+    diff = std::max(diff, std::abs(a - b));
+  }
+  CHECK(diff <= 1e-8 * zmax);  // the multigrid stops at an estimated 1e-9 max |z|
+  CHECK(direct["residual"]["max"].get<double>() < 1e-12);
+  g.setParam("hs.solver", "multigrid");
+  g.setParam("hs.height_tolerance", 0.0);
+  const json tight = evalJson(g, "vault");
+  CHECK(tight["residual"]["max"].get<double>() <
+        1e-9 * mg["residual"]["max"].get<double>() + 1e-12);
+  CHECK(tight["residual"]["max"].get<double>() < mg["residual"]["max"].get<double>());
+}
