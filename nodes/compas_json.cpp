@@ -148,11 +148,12 @@ g::PolygonNetwork readCompasNetwork(const json& doc, CompasDiagram which, std::s
 
 void writeCompasMeshJson(std::ostream& os, const g::ThrustNetwork& net,
                          const std::vector<std::vector<int>>& polygons) {
-  std::vector<std::vector<int>> triangles;
-  if (polygons.empty())
-    for (const g::Face& f : net.faces)
-      triangles.push_back({f[0], f[1], f[2]});
-  const std::vector<std::vector<int>>& faces = polygons.empty() ? triangles : polygons;
+  // the faces: the imported polygons, else the network's triangles (read in place)
+  const std::size_t face_count = polygons.empty() ? net.faces.size() : polygons.size();
+  auto face_size = [&](std::size_t f) { return polygons.empty() ? 3 : polygons[f].size(); };
+  auto corner = [&](std::size_t f, std::size_t k) {
+    return polygons.empty() ? net.faces[f][k] : polygons[f][k];
+  };
   os << "{\"dtype\": \"compas.datastructures/Mesh\", \"data\": {\n"
      << " \"attributes\": {\"name\": \"vaultgraph thrust network\"},\n"
      << " \"default_vertex_attributes\": {\"x\": 0.0, \"y\": 0.0, \"z\": 0.0, "
@@ -171,10 +172,10 @@ void writeCompasMeshJson(std::ostream& os, const g::ThrustNetwork& net,
     first = false;
   }
   os << "},\n \"face\": {";
-  for (std::size_t f = 0; f < faces.size(); ++f) {
+  for (std::size_t f = 0; f < face_count; ++f) {
     os << (f ? ",\n  \"" : "\n  \"") << f << "\": [";
-    for (std::size_t k = 0; k < faces[f].size(); ++k)
-      os << (k ? ", " : "") << faces[f][k];
+    for (std::size_t k = 0; k < face_size(f); ++k)
+      os << (k ? ", " : "") << corner(f, k);
     os << "]";
   }
   os << "},\n \"facedata\": {},\n \"edgedata\": {";
@@ -192,9 +193,9 @@ void writeCompasMeshJson(std::ostream& os, const g::ThrustNetwork& net,
   std::sort(carrying.begin(), carrying.end());
   // Face edges that carry no force (diagonals of fanned polygons) are marked so, once each.
   std::vector<g::Edge> idle;
-  for (const auto& f : faces)
-    for (std::size_t k = 0; k < f.size(); ++k) {
-      const int u = f[k], v = f[(k + 1) % f.size()];
+  for (std::size_t f = 0; f < face_count; ++f)
+    for (std::size_t k = 0, m = face_size(f); k < m; ++k) {
+      const int u = corner(f, k), v = corner(f, (k + 1) % m);
       idle.push_back({std::min(u, v), std::max(u, v)});
     }
   std::sort(idle.begin(), idle.end());
@@ -205,7 +206,7 @@ void writeCompasMeshJson(std::ostream& os, const g::ThrustNetwork& net,
       os << "{\"_is_edge\": false}";
     }
   os << "},\n \"max_vertex\": " << (net.vertices.empty() ? -1 : int(net.vertices.size()) - 1)
-     << ",\n \"max_face\": " << int(faces.size()) - 1 << "\n}}\n";
+     << ",\n \"max_face\": " << int(face_count) - 1 << "\n}}\n";
 }
 
 void writeCompasMeshJson(std::ostream& out, const NetworkValue& v) {

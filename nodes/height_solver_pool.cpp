@@ -56,8 +56,6 @@ HeightSolverPool::Lease HeightSolverPool::acquire(const g::MeshTopology& topo,
   if (lease.solver_) {
     lease.solver_->reset_warm_start();
     if (lease.solver_->factorized_for(r)) {
-      std::lock_guard<std::mutex> pool(mutex_);
-      ++counters_.reused_factorization;
       lease.reuse_ = Reuse::factorization;
       return lease;
     }
@@ -68,8 +66,6 @@ HeightSolverPool::Lease HeightSolverPool::acquire(const g::MeshTopology& topo,
       throw;
     }
     std::lock_guard<std::mutex> pool(mutex_);
-    ++counters_.factorizations;
-    ++counters_.reused_pattern;
     lease.reuse_ = Reuse::pattern;
     for (Entry& e : entries_)
       if (e.solver == lease.solver_) e.bytes = e.solver->approx_bytes();
@@ -79,8 +75,6 @@ HeightSolverPool::Lease HeightSolverPool::acquire(const g::MeshTopology& topo,
   auto solver = std::make_shared<g::HeightSolver>(topo, fixed, options);
   solver->factorize(r);
   std::lock_guard<std::mutex> pool(mutex_);
-  ++counters_.solvers_built;
-  ++counters_.factorizations;
   Entry entry;
   entry.solver = solver;
   entry.options = options;
@@ -107,11 +101,6 @@ void HeightSolverPool::trim() {
     if (oldest == entries_.end()) return;
     entries_.erase(oldest);
   }
-}
-
-HeightSolverPool::Counters HeightSolverPool::counters() const {
-  std::lock_guard<std::mutex> pool(mutex_);
-  return counters_;
 }
 
 void HeightSolverPool::clear() {

@@ -28,13 +28,6 @@ class HeightSolverPool {
   static constexpr std::size_t kMaxSolvers = 4;
   static constexpr std::size_t kBudgetBytes = std::size_t(768) << 20;
 
-  struct Counters {
-    long solvers_built = 0;         ///< new pattern (+ symbolic analysis)
-    long factorizations = 0;        ///< numeric factorizations / multigrid setups
-    long reused_pattern = 0;        ///< ... of those, on a kept pattern
-    long reused_factorization = 0;  ///< solves that needed no factorization at all
-  };
-
   /// What an acquire() could reuse.
   enum class Reuse { none, pattern, factorization };
 
@@ -62,7 +55,6 @@ class HeightSolverPool {
                 const geometry::EdgeData<double>& r,
                 const geometry::HeightSolverOptions& options = {});
 
-  Counters counters() const;
   /// Drops every kept solver that is not in use.
   void clear();
 
@@ -81,7 +73,6 @@ class HeightSolverPool {
   mutable std::mutex mutex_;
   std::vector<Entry> entries_;
   long clock_ = 0;
-  Counters counters_;
 };
 
 }  // namespace vaultgraph::nodes

@@ -133,11 +133,11 @@ std::size_t HeightSolver::approx_bytes() const {
   std::size_t bytes = m.edges.size() * (sizeof(Edge) + 2 * sizeof(int) + sizeof(double)) +
                       m.slot.size() * (2 * sizeof(int) + 1) +
                       static_cast<std::size_t>(m.A.nonZeros()) * (sizeof(double) + sizeof(int));
-  if (m.method == SolveMethod::direct)  // L of LDLT: fill measured ~ 3-6x nnz(A) on meshes
+  if (m.method == SolveMethod::direct)  // the factor L of LDLT
     bytes += static_cast<std::size_t>(m.ldlt.matrixL().nestedExpression().nonZeros()) *
              (sizeof(double) + sizeof(int));
-  else  // hierarchy: the fine matrix and coarse levels, ~2.3x nnz(A) in all
-    bytes += static_cast<std::size_t>(2.3 * 7 * m.n) * (sizeof(double) + sizeof(int));
+  else  // the hierarchy holds the fine matrix (m.A is empty then)
+    bytes += m.amg.approx_bytes();
   return bytes;
 }
 
@@ -299,7 +299,6 @@ static ThrustNetwork assemble(const PowerDiagram& d, const EdgeData<double>& r,
                               const VertexData<double>& F, const VertexData<double>& z) {
   const auto& t = d.triangulation;
   const auto& topo = d.topology;
-  const auto fixed = fixed_vertices(d);
   ThrustNetwork net;
   const std::size_t nv = t.points.size();
   net.vertices.resize(nv);
@@ -312,33 +311,40 @@ static ThrustNetwork assemble(const PowerDiagram& d, const EdgeData<double>& r,
   net.supported = t.supported;
   net.hidden = topo.isolated;
   net.power_cell_areas = d.cell_areas;
-  net.axial_forces.resize(r.size());
+  complete_equilibrium(net);
+  return net;
+}
+
+void complete_equilibrium(ThrustNetwork& net) {
+  const std::size_t nv = net.vertices.size();
+  net.axial_forces.resize(net.edges.size());
   VertexData<double> sum(nv, 0.0);  // sum_j r_ij (z_i - z_j)
-  for (std::size_t e = 0; e < r.size(); ++e) {
-    const auto [i, j] = topo.edges[e];
-    net.axial_forces[e] = r[e] * (net.vertices[j] - net.vertices[i]).norm();
-    sum[i] += r[e] * (z[i] - z[j]);
-    sum[j] += r[e] * (z[j] - z[i]);
+  for (std::size_t e = 0; e < net.edges.size(); ++e) {
+    const auto [i, j] = net.edges[e];
+    const double r = net.force_densities[e], zi = net.vertices[i].z(), zj = net.vertices[j].z();
+    net.axial_forces[e] = r * (net.vertices[j] - net.vertices[i]).norm();
+    sum[i] += r * (zi - zj);
+    sum[j] += r * (zj - zi);
   }
   net.reactions.assign(nv, 0.0);
+  net.residual_max = 0;
   double sq = 0;
   int nfree = 0;
   for (std::size_t i = 0; i < nv; ++i) {
-    if (topo.isolated[i]) {
+    if (net.hidden[i]) {
       net.loads[i] = 0;
       continue;
     }
-    if (fixed[i]) {
-      net.reactions[i] = F[i] - sum[i];
+    if (net.supported[i]) {
+      net.reactions[i] = net.loads[i] - sum[i];
     } else {
-      const double res = std::abs(sum[i] - F[i]);
+      const double res = std::abs(sum[i] - net.loads[i]);
       net.residual_max = std::max(net.residual_max, res);
       sq += res * res;
       ++nfree;
     }
   }
   net.residual_rms = nfree ? std::sqrt(sq / nfree) : 0.0;
-  return net;
 }
 
 static VertexData<double> fixed_heights(const PowerDiagram& d) {

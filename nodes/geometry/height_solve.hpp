@@ -113,6 +113,12 @@ VertexData<double> loads_pressure(const PowerDiagram& d, const VertexData<double
 /// Tributary 3D area (sum of the 3D areas of the faces around i) / 3 for heights z.
 VertexData<double> tributary_areas_3d(const PowerDiagram& d, const VertexData<double>& z);
 
+/// Completes a network whose vertices (with z), edges, force densities, loads, supported and
+/// hidden flags are set: axial forces r_e |3D edge|, support reactions R_i = F_i - sum_j
+/// r_ij (z_i - z_j) on the supported vertices, and the residual (max, rms) of the free ones.
+/// Hidden vertices take no part (their load is set to 0).
+void complete_equilibrium(ThrustNetwork& net);
+
 /// The vertices whose height is prescribed: supported or hidden (#V).
 VertexData<bool> fixed_vertices(const PowerDiagram& d);
 

@@ -587,6 +587,19 @@ Vec AmgSolver::solve(const Vec& b, const Vec* x0) const {
                       " iterations (relative residual " + std::to_string(m.residual) + ")");
 }
 
+std::size_t AmgSolver::approx_bytes() const {
+  auto matrix = [](const SpMat& M) {
+    return static_cast<std::size_t>(M.nonZeros()) * (sizeof(double) + sizeof(int)) +
+           static_cast<std::size_t>(M.outerSize() + 1) * sizeof(int);
+  };
+  std::size_t bytes = 0;
+  for (const Level& L : impl_->levels)
+    bytes += matrix(L.A) + matrix(L.R) + matrix(L.P) +
+             static_cast<std::size_t>(L.A.rows()) * (6 * sizeof(double) + sizeof(int) + 1) +
+             L.block_boundary.size() * sizeof(int);
+  return bytes;
+}
+
 int AmgSolver::levels() const {
   return static_cast<int>(impl_->levels.size());
 }

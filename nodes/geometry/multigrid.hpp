@@ -50,6 +50,7 @@ class AmgSolver {
   Eigen::VectorXd solve(const Eigen::VectorXd& b, const Eigen::VectorXd* x0 = nullptr) const;
 
   int levels() const;
+  std::size_t approx_bytes() const;      ///< heap bytes of the hierarchy (matrices and vectors)
   int iterations() const;                ///< of the last solve
   double relative_residual() const;      ///< of the last solve
   double height_error_estimate() const;  ///< estimated |x* - x|_inf of the last solve

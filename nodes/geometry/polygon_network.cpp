@@ -117,28 +117,7 @@ ThrustNetwork assemble(const PolygonNetwork& net, const EdgeData<double>& q,
   out.hidden.assign(n, false);
   out.power_cell_areas.assign(n, 0.0);
   out.iterations = iterations;
-  VertexData<double> lhs(n, 0.0);
-  for (std::size_t e = 0; e < net.edges.size(); ++e) {
-    const auto [i, j] = net.edges[e];
-    const double d = z[i] - z[j];
-    lhs[i] += q[e] * d;
-    lhs[j] -= q[e] * d;
-    out.axial_forces.push_back(q[e] * (out.vertices[i] - out.vertices[j]).norm());
-  }
-  out.reactions.assign(n, 0.0);
-  double sq = 0;
-  int free = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (net.supported[i]) {
-      out.reactions[i] = F[i] - lhs[i];
-      continue;
-    }
-    const double r = std::fabs(lhs[i] - F[i]);
-    out.residual_max = std::max(out.residual_max, r);
-    sq += r * r;
-    ++free;
-  }
-  out.residual_rms = free ? std::sqrt(sq / free) : 0.0;
+  complete_equilibrium(out);
   return out;
 }
 
