@@ -59,15 +59,7 @@ static PointSet grid(int n, double x0, double x1, std::uint64_t seed, double jit
 }
 
 static double mean_interior_r(const PowerDiagram& d) {
-  const EdgeData<double> r = hodge_star(d);
-  double s = 0;
-  int c = 0;
-  for (int e = 0; e < d.topology.num_edges(); ++e)
-    if (!d.topology.is_boundary_edge(e)) {
-      s += r[e];
-      ++c;
-    }
-  return s / c;
+  return setups::mean_interior(hodge_star(d), d);
 }
 
 static double spikes(const Triangulation& t, const VertexData<double>& F) {
