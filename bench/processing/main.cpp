@@ -431,7 +431,6 @@ static void scale() {
     const Triangulation tp = regular_triangulation(ps, stress_potential_weights(ps.points, phi));
     const PowerDiagram d0 = power_dual(tp);
     OdtOptions oo;
-    oo.max_iterations = n > 200 ? 60 : 300;
     const auto t0 = Clock::now();
     const OdtResult rr =
         odt_remesh(tp, analytic_stress_potential(phi), loads_per_cell_area(d0, 1.0), oo);

@@ -165,15 +165,33 @@ VertexData<Point2> proposal(const Triangulation& t, const StressPotential& phi0,
         ring[fill[f[k]]++] = f[(k + 1) % 3];
   }
   VertexData<Point2> out = p;
+  std::vector<int> two_ring;
   for (int i = 0; i < n; ++i)
     if (movable[i] && area[i] > 0) {
       // Eq. 14, grad w_0 / 2 = p - grad Phi_0
       const Point2 d = sum[i] / area[i] - phi0.grad(p[i]);
-      out[i] = p[i] + (precondition ? Point2(local_hessian(p, phi, i, ring.data() + start[i],
-                                                           start[i + 1] - start[i])
-                                                 .ldlt()
-                                                 .solve(d))
-                                    : d);
+      if (!precondition) {
+        out[i] = p[i] + d;
+        continue;
+      }
+      const int* fit = ring.data() + start[i];
+      int count = start[i + 1] - start[i];
+      // fewer than 5 neighbours (next to the boundary) cannot fix the 6 coefficients: fit on
+      // the two-ring instead. (With Q = I there the step is Hess Phi_0 times too long: at
+      // 1e5 vertices a degree-4 vertex beside the boundary overshot 10x and oscillated.)
+      if (count < 5) {
+        two_ring.clear();
+        for (int k = start[i]; k < start[i + 1]; ++k)
+          for (int j = start[ring[k]]; j < start[ring[k] + 1]; ++j)
+            two_ring.push_back(ring[j]);
+        two_ring.insert(two_ring.end(), fit, fit + count);
+        std::sort(two_ring.begin(), two_ring.end());
+        two_ring.erase(std::unique(two_ring.begin(), two_ring.end()), two_ring.end());
+        two_ring.erase(std::remove(two_ring.begin(), two_ring.end(), i), two_ring.end());
+        fit = two_ring.data();
+        count = int(two_ring.size());
+      }
+      out[i] = p[i] + Point2(local_hessian(p, phi, i, fit, count).ldlt().solve(d));
     }
   return out;
 }

@@ -1,4 +1,5 @@
 // ODT remeshing (paper Sec. 4.3, Eqs. 9-14, Remark 2).
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -74,6 +75,43 @@ TEST_CASE("odt: an exactly regular grid is a fixed point of Eq. 14", "[odt]") {
   CHECK(r.converged);
   CHECK(r.log.size() == 1);
   CHECK(r.triangulation.points == ps.points);
+}
+
+TEST_CASE("odt: the preconditioned step is Newton's even for a vertex with 4 neighbours", "[odt]") {
+  // With the connectivity fixed, E (Eq. 12) is (1/3)|Omega_i| Phi_0(p_i) + (linear in p_i), so
+  // for a quadratic Phi_0 the Newton target does not depend on where p_i starts. A vertex
+  // beside the boundary with 4 neighbours cannot fit the 6 coefficients of Hess Phi_0 on its
+  // one-ring; with Q = I its target would move by (I - Q) delta.
+  LayoutParams lp;
+  lp.nx = lp.ny = 6;  // spacing 0.2 on [0, 1]^2
+  PointSet ps = make_point_set(Domain::rectangle(0, 0, 1, 1), lp);
+  const int k = ps.size();
+  ps.points.push_back(Point2(0.99, 0.5));  // inside the cell [0.8, 1] x [0.4, 0.6]
+  ps.supported.push_back(false);
+  ps.support_z.push_back(0.0);
+  const Expression e("x^2 + 5*y^2 + x*y");
+  const StressPotential phi = analytic_stress_potential(e);
+  VertexData<bool> movable = ps.boundary_flags();
+  for (std::size_t i = 0; i < movable.size(); ++i)
+    movable[i] = !movable[i];
+  auto target_of_k = [&](const Point2& at, std::vector<Face>* faces) {
+    PointSet q = ps;
+    q.points[k] = at;
+    const Triangulation t = regular_triangulation(q, stress_potential_weights(q.points, e));
+    *faces = t.faces;
+    int degree = 0;
+    for (const Face& f : t.faces)
+      degree += int(std::count(f.begin(), f.end(), k));
+    CHECK(degree == 4);
+    return odt_proposal(t, phi, movable, true)[k];
+  };
+  std::vector<Face> f0, f1;
+  const Point2 a = target_of_k(ps.points[k], &f0);
+  const Point2 b = target_of_k(ps.points[k] + Point2(-0.004, 0.01), &f1);
+  REQUIRE(f0 == f1);  // same connectivity: one quadratic E
+  CHECK((a - b).norm() < 1e-9);
+  // and it is a proposal that moves (the test is not vacuous)
+  CHECK((a - ps.points[k]).norm() > 1e-3);
 }
 
 TEST_CASE("odt: Fig. 6 set-up, E decreases monotonically, mean force density drops >= 20% (15%)",
