@@ -17,6 +17,12 @@ using nlohmann::json;
 
 namespace {
 
+g::ButterflyEvaluation evaluation(const std::string& name) {
+  if (name == "linear") return g::ButterflyEvaluation::linear;
+  if (name == "mls_direct") return g::ButterflyEvaluation::mls_direct;
+  return g::ButterflyEvaluation::mls;
+}
+
 void compute(ComputeContext& ctx) {
   const auto& in = ctx.input<TriangulationValue>("triangulation");
   const g::PowerDiagram d = g::power_dual(in.triangulation);
@@ -25,9 +31,7 @@ void compute(ComputeContext& ctx) {
       ctx.hasParam("phi")
           ? g::analytic_stress_potential(g::Expression(ctx.string("phi")))
           : g::butterfly_stress_potential(in.triangulation, int(ctx.integer("levels")),
-                                          ctx.string("evaluation") == "linear"
-                                              ? g::ButterflyEvaluation::linear
-                                              : g::ButterflyEvaluation::mls);
+                                          evaluation(ctx.string("evaluation")));
   g::OdtOptions o;
   o.max_iterations = int(ctx.integer("max_iterations"));
   o.tolerance = ctx.number("tolerance");
@@ -82,14 +86,17 @@ NodeType odtRemeshNode() {
       "`tolerance` · L (L the bounding-box diagonal). Φ0 is the expression `phi`, or, when "
       "`phi` is omitted, the input's discrete potential Φ_i = (|p_i|² − w_i)/2 (Eq. 9) "
       "subdivided `levels` times by modified butterfly subdivision, evaluated between the "
-      "subdivided vertices by a moving-least-squares quadratic (`evaluation` `mls`, smooth) "
-      "or by point location and linear interpolation (`linear`, which has kinks at the "
-      "input's vertices that stall the line search on nearly optimal meshes). With Φ0 = (x² + "
-      "y²)/2 this is classic ODT.\n\n"
+      "subdivided vertices by a moving-least-squares quadratic over a radius of 1.25 input "
+      "edges: `mls` (default) tabulates the fit on a grid of half that spacing and "
+      "interpolates it by bicubic Hermite patches (C1, gradient and Hessian included: a few "
+      "dozen flops per evaluation), `mls_direct` fits anew at every point (the reference, "
+      "~5x slower on Fig. 6c), `linear` uses point location and linear interpolation (kinks "
+      "at the input's vertices that stall the line search on nearly optimal meshes). With "
+      "Φ0 = (x² + y²)/2 this is classic ODT.\n\n"
       "`step`: `line_search` (default) takes the largest α in {1, ½, …} that lowers the "
       "discretization error E of Eq. 12, with the move preconditioned by the local Hessian of "
       "Φ0 (`precondition`; the Newton step of E for fixed connectivity), first trying the "
-      "step plus `momentum` times the previous one after a full step (heavy ball; 194 → 53 "
+      "step plus `momentum` times the previous one after a full step (heavy ball; 194 → 48 "
       "iterations on Fig. 6b, each vertex's step capped at half its shortest edge, a run "
       "stalled at a sliver repeated without it); `plain` is "
       "Eq. 14 as printed (diverges for anisotropic Φ0), `damped` a fixed α = `damping`. Step (e): "
@@ -110,7 +117,7 @@ NodeType odtRemeshNode() {
   levels.max = 4;
   ParamSpec eval = makeParam("evaluation", ParamKind::Enum, "mls",
                              "how the subdivided estimate is evaluated between its vertices");
-  eval.choices = {"mls", "linear"};
+  eval.choices = {"mls", "mls_direct", "linear"};
   ParamSpec step = makeParam("step", ParamKind::Enum, "line_search", "how far to move");
   step.choices = {"line_search", "plain", "damped"};
   ParamSpec damping = makeParam("damping", ParamKind::Number, 0.1, "α for step `damped`");

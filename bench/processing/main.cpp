@@ -1,6 +1,6 @@
 // Processing benchmark and figure reproduction (paper Sec. 4.2, 4.3, 5, Table 1).
 // Prints one block per figure: our numbers beside the paper's, and wall times.
-// Usage: bench_processing [reps=N] [fig5|fig6|fig7|fig8|fig1|qp|fig10|fit|scale ...]
+// Usage: bench_processing [reps=N] [fig5|fig6|fig6b|fig6c|fig7|fig8|fig1|qp|fig10|fit|scale ...]
 // (default: all but scale). Times of fig5, fig6, fig7, fig1 and scale are the best of N runs
 // (default 5; 1 for scale): the machine is shared, the minimum is the least disturbed run.
 #include <Eigen/Dense>
@@ -136,11 +136,13 @@ static void fig5() {
   }
 }
 
-static void fig6() {
+// only: "" (every variant), "analytic" (Fig. 6b's run only) or "butterfly" (Fig. 6c's)
+static void fig6(const char* only = "") {
   std::printf("== Fig. 6: ODT remeshing, 17x17 grid of [-1,1]^2, Phi = x^2 + 5y^2 + xy\n");
   const Expression phi("x^2 + 5*y^2 + x*y");
   const StressPotential analytic = analytic_stress_potential(phi);
   for (double jitter : {0.0, 0.25}) {
+    if (*only && jitter == 0) continue;
     const PointSet ps = grid(17, -1, 1, 11, jitter);
     const Triangulation t = regular_triangulation(ps, stress_potential_weights(ps.points, phi));
     const PowerDiagram d0 = power_dual(t);
@@ -151,11 +153,16 @@ static void fig6() {
       OdtStep step;
       const StressPotential* phi;
     };
-    const StressPotential est = butterfly_stress_potential(t, 2);
+    StressPotential est;
+    const double est_ms = best_ms([&] { est = butterfly_stress_potential(t, 2); });
+    if (jitter > 0 && (!*only || std::strstr("butterfly", only)))
+      std::printf("  jitter %.2f, Phi_0 estimate (butterfly x2 + MLS set-up): %.2f ms\n", jitter,
+                  est_ms);
     for (const Run& run : {Run{"plain Eq.14, analytic", OdtStep::plain, &analytic},
                            Run{"damped 0.1, analytic", OdtStep::damped, &analytic},
                            Run{"line search, analytic", OdtStep::line_search, &analytic},
                            Run{"line search, butterfly", OdtStep::line_search, &est}}) {
+      if (*only && (run.step != OdtStep::line_search || !std::strstr(run.name, only))) continue;
       OdtOptions o;
       o.step = run.step;
       o.max_iterations = 300;
@@ -459,6 +466,8 @@ int main(int argc, char** argv) {
   };
   if (want("fig5")) fig5();
   if (want("fig6")) fig6();
+  if (want("fig6b")) fig6("analytic");
+  if (want("fig6c")) fig6("butterfly");
   if (want("qp")) qp();
   if (want("fig10")) fig10();
   if (want("fig7")) fig7();

@@ -20,6 +20,7 @@ add_library(vaultgraph_geometry OBJECT
   mesh_io.cpp
   hodge_star_linear.cpp
   point_location.cpp
+  hermite_grid.cpp
   stress_potential.cpp
   cimc_smooth.cpp
   odt_remesh.cpp

@@ -62,6 +62,8 @@ bool inside_domain(const std::vector<std::vector<Point2>>& loops, const Point2& 
 }  // namespace
 
 namespace {
+Eigen::Matrix2d convexified(const Eigen::Matrix2d& Q);
+
 // Hessian of Phi_0 around p_i: least-squares fit of c + g.q + q^T Q q / 2 at p_i and its
 // neighbours (q = p_k - p_i), from phi = Phi_0 at every point. Eigenvalues clamped to >= 1e-2
 // of the largest; identity when the fit is not possible or not convex. Fixed-capacity
@@ -93,6 +95,17 @@ Eigen::Matrix2d local_hessian(const VertexData<Point2>& p, const VertexData<doub
   Eigen::Matrix2d Q;
   Q << c[3], c[4], c[4], c[5];
   Q /= scale * scale;
+  return convexified(Q);
+}
+
+// Q with its eigenvalues clamped to >= 1e-2 of the largest; identity when Q is not finite or
+// has no positive eigenvalue.
+Eigen::Matrix2d convexified(const Eigen::Matrix2d& Q) {
+  // eigenvalues of the symmetric 2 x 2: (tr -+ sqrt(tr^2 - 4 det)) / 2; Q itself when they
+  // already satisfy the clamp (the common case: no eigenvectors needed)
+  const double tr = Q(0, 0) + Q(1, 1), det = Q(0, 0) * Q(1, 1) - Q(0, 1) * Q(0, 1);
+  const double disc = std::sqrt(std::max(0.0, 0.25 * tr * tr - det));
+  if (0.5 * tr - disc >= 1e-2 * (0.5 * tr + disc) && tr > 0 && std::isfinite(tr + det)) return Q;
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es;
   es.computeDirect(Q);
   Eigen::Vector2d ev = es.eigenvalues();
@@ -117,11 +130,31 @@ double min_face_area(const Triangulation& t) {
   return m;
 }
 
-VertexData<double> phi_at(const VertexData<Point2>& p, const StressPotential& phi0) {
-  VertexData<double> v(p.size());
-  for (std::size_t i = 0; i < p.size(); ++i)
-    v[i] = phi0(p[i]);
-  return v;
+// Phi_0 at the points; with its gradient and Hessian when the potential has a jet (then
+// the proposal needs no further evaluation and no one-ring fit)
+struct PhiSamples {
+  VertexData<double> value;
+  VertexData<Point2> gradient;           // empty: phi0.grad
+  std::vector<Eigen::Matrix2d> hessian;  // empty: the one-ring fit
+};
+
+PhiSamples phi_at(const VertexData<Point2>& p, const StressPotential& phi0) {
+  PhiSamples s;
+  s.value.resize(p.size());
+  if (!phi0.jet) {
+    for (std::size_t i = 0; i < p.size(); ++i)
+      s.value[i] = phi0(p[i]);
+    return s;
+  }
+  s.gradient.resize(p.size());
+  s.hessian.resize(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Jet2 j = phi0.jet(p[i]);
+    s.value[i] = j.value;
+    s.gradient[i] = j.gradient;
+    s.hessian[i] = j.hessian;
+  }
+  return s;
 }
 
 // Eq. 10 from Phi_0 at the points: w_0 = |p|^2 - 2 Phi_0 (as StressPotential::weight)
@@ -134,7 +167,7 @@ VertexData<double> weights_of(const VertexData<Point2>& p, const VertexData<doub
 
 // Eq. 14 with Phi_0 at t.points given (phi)
 VertexData<Point2> proposal(const Triangulation& t, const StressPotential& phi0,
-                            const VertexData<double>& phi, const VertexData<bool>& movable,
+                            const PhiSamples& phi, const VertexData<bool>& movable,
                             bool precondition) {
   const auto& p = t.points;
   const int n = static_cast<int>(p.size());
@@ -151,7 +184,8 @@ VertexData<Point2> proposal(const Triangulation& t, const StressPotential& phi0,
   }
   // one-ring neighbours (CSR): the vertex after v in each of its faces
   std::vector<int> start, ring;
-  if (precondition) {
+  const bool use_jet_hessian = !phi.hessian.empty();
+  if (precondition && !use_jet_hessian) {
     start.assign(n + 1, 0);
     for (const Face& f : t.faces)
       for (int v : f)
@@ -169,9 +203,14 @@ VertexData<Point2> proposal(const Triangulation& t, const StressPotential& phi0,
   for (int i = 0; i < n; ++i)
     if (movable[i] && area[i] > 0) {
       // Eq. 14, grad w_0 / 2 = p - grad Phi_0
-      const Point2 d = sum[i] / area[i] - phi0.grad(p[i]);
+      const Point2 d =
+          sum[i] / area[i] - (phi.gradient.empty() ? phi0.grad(p[i]) : phi.gradient[i]);
       if (!precondition) {
         out[i] = p[i] + d;
+        continue;
+      }
+      if (use_jet_hessian) {
+        out[i] = p[i] + Point2(convexified(phi.hessian[i]).ldlt().solve(d));
         continue;
       }
       const int* fit = ring.data() + start[i];
@@ -191,7 +230,7 @@ VertexData<Point2> proposal(const Triangulation& t, const StressPotential& phi0,
         fit = two_ring.data();
         count = int(two_ring.size());
       }
-      out[i] = p[i] + Point2(local_hessian(p, phi, i, fit, count).ldlt().solve(d));
+      out[i] = p[i] + Point2(local_hessian(p, phi.value, i, fit, count).ldlt().solve(d));
     }
   return out;
 }
@@ -212,7 +251,7 @@ VertexData<Point2> odt_proposal(const Triangulation& t, const StressPotential& p
 }
 
 double odt_energy(const Triangulation& t, const StressPotential& phi0) {
-  return energy(t, phi_at(t.points, phi0));
+  return energy(t, phi_at(t.points, phi0).value);
 }
 
 OdtResult odt_remesh(const Triangulation& t0, const StressPotential& phi0,
@@ -272,9 +311,9 @@ OdtResult odt_remesh(const Triangulation& t0, const StressPotential& phi0,
     res.log.clear();
     res.converged = false;
     // (b), (c): weights from Phi_0 at the current points, regular triangulation
-    VertexData<double> phi = phi_at(ps.points, phi0);  // Phi_0 at the current points
-    cur = regular_triangulation(ps, weights_of(ps.points, phi));
-    double E = energy(cur, phi);
+    PhiSamples phi = phi_at(ps.points, phi0);  // Phi_0 at the current points
+    cur = regular_triangulation(ps, weights_of(ps.points, phi.value));
+    double E = energy(cur, phi.value);
     double cur_min = min_face_area(cur);
     res.log.push_back({0, E, 0, 0, 0});
     double alpha = 1.0;
@@ -339,15 +378,15 @@ OdtResult odt_remesh(const Triangulation& t0, const StressPotential& phi0,
                                 " moves a vertex out of the domain (use step line_search)");
           continue;
         }
-        VertexData<double> phi1 = phi_at(next.points, phi0);
+        PhiSamples phi1 = phi_at(next.points, phi0);
         Triangulation t1;
         try {
-          t1 = regular_triangulation_update(cur, next, weights_of(next.points, phi1));
+          t1 = regular_triangulation_update(cur, next, weights_of(next.points, phi1.value));
         } catch (const GeometryError&) {
           if (!line_search) throw;
           continue;
         }
-        const double E1 = energy(t1, phi1);
+        const double E1 = energy(t1, phi1.value);
         if (line_search && !(E1 < E)) continue;
         // sliver guard: no new face below min_area (unless no smaller than the current ones)
         const double min1 = min_face_area(t1);

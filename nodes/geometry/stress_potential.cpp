@@ -13,12 +13,22 @@
 #include <algorithm>
 #include <cmath>
 
+#include "geometry/parallel.hpp"
 #include "geometry/point_location.hpp"
 #include "geometry/weights.hpp"
 
 namespace vaultgraph::geometry {
 
 using OMesh = OpenMesh::TriMesh_ArrayKernelT<OpenMesh::DefaultTraitsDouble>;
+
+// The moving-least-squares radius in mean input edge lengths, and the node spacing of the
+// tabulated estimate in radii (see ButterflyEvaluation::mls). Subdivision adds no information
+// below the input's spacing, so the fit spans about one input edge: on the Fig. 6 set-up
+// (exact quadratic Phi, 8 seeds) radius 0.5 / 1 / 1.25 / 1.5 input edges gave ODT mean force
+// density changes of -18..-22 / -24..-25 / -25..-26 / -25..-27 % (analytic Phi: -26..-27 %);
+// a spacing of one radius lost the C1 interpolant's accuracy (one seed: +17 %).
+constexpr double kMlsRadius = 1.25;
+constexpr double kTableSpacing = 0.5;
 
 Point2 StressPotential::grad(const Point2& q) const {
   if (gradient) return gradient(q);
@@ -79,34 +89,48 @@ struct Mls {
     return std::size_t(y) * nx + x;
   }
   double operator()(const Point2& q) const {
-    double v;
-    return fit(q, v, nullptr) ? v : fallback->interpolate(z, q, true);
+    Jet2 j;
+    return fit(q, 1, j) ? j.value : fallback->interpolate(z, q, true);
   }
   // gradient of the quadratic fitted at q (its linear coefficients): one fit instead of the
   // four of central differences; central differences of operator() where the fit fails
   Point2 gradient(const Point2& q, double fd_step) const {
-    double v;
-    Point2 g;
-    if (fit(q, v, &g)) return g;
+    Jet2 j;
+    if (fit(q, 1, j)) return j.gradient;
     const Point2 ex(fd_step, 0), ey(0, fd_step);
     return Point2(((*this)(q + ex) - (*this)(q - ex)) / (2 * fd_step),
                   ((*this)(q + ey) - (*this)(q - ey)) / (2 * fd_step));
   }
-  // the weighted least-squares quadratic around q: its value (and gradient) at q; false when
-  // fewer than 6 points are near or the system is singular. Basis phi = (1, x, y, x^2, xy,
-  // y^2) of d = (p - q) / radius, Gaussian weights exp(-|d|^2 radius^2 / s^2), s = radius / 2,
-  // cut off at |d| = 1. M = sum w phi phi^T has only 15 distinct entries: the moments
-  // sum w x^a y^b, a + b <= 4.
-  bool fit(const Point2& q, double& value, Point2* grad) const {
+  // the fit at q with the radius widened 1x, 2x, 4x, ... until it succeeds (grid nodes in
+  // holes or beyond the domain), at most to the whole point set; the mean z with zero
+  // derivatives when even that fails (fewer than 6 points, or all collinear)
+  Jet2 widening_fit(const Point2& q) const {
+    Jet2 j;
+    for (int scale = 1;; scale *= 2) {
+      if (fit(q, scale, j)) return j;
+      if (scale > 2 * std::max(nx, ny)) break;
+    }
+    j = Jet2{};
+    for (double v : z)
+      j.value += v / double(z.size());
+    return j;
+  }
+  // the weighted least-squares quadratic around q, its value, gradient and Hessian at q;
+  // false when fewer than 6 points are near or the system is singular. Basis (1, x, y, x^2,
+  // xy, y^2) of d = (p - q) / R, R = scale x radius, Gaussian weights exp(-4 |d|^2) cut off
+  // at |d| = 1. M = sum w phi phi^T has only 15 distinct entries: the moments sum w x^a y^b,
+  // a + b <= 4.
+  bool fit(const Point2& q, int scale, Jet2& out) const {
+    const double R = scale * radius;
     const int cx = std::clamp(int((q.x() - lo.x()) / radius), 0, nx - 1);
     const int cy = std::clamp(int((q.y() - lo.y()) / radius), 0, ny - 1);
-    const int x0 = std::max(0, cx - 1), x1 = std::min(nx - 1, cx + 1);
-    const double inv = 1 / radius;
+    const int x0 = std::max(0, cx - scale), x1 = std::min(nx - 1, cx + scale);
+    const double inv = 1 / R;
     double m00 = 0, m10 = 0, m01 = 0, m20 = 0, m11 = 0, m02 = 0, m30 = 0, m21 = 0, m12 = 0, m03 = 0,
            m40 = 0, m31 = 0, m22 = 0, m13 = 0, m04 = 0;
     double b0 = 0, b1 = 0, b2 = 0, b3 = 0, b4 = 0, b5 = 0;
     int used = 0;
-    for (int y = std::max(0, cy - 1); y <= std::min(ny - 1, cy + 1); ++y) {
+    for (int y = std::max(0, cy - scale); y <= std::min(ny - 1, cy + scale); ++y) {
       const int k0 = start[std::size_t(y) * nx + x0], k1 = start[std::size_t(y) * nx + x1 + 1];
       for (int k = k0; k < k1; ++k) {
         const Site& S = sorted[k];
@@ -140,6 +164,7 @@ struct Mls {
         ++used;
       }
     }
+    if (used < 6) return false;
     Eigen::Matrix<double, 6, 6> M;
     M << m00, m10, m01, m20, m11, m02,  //
         m10, m20, m11, m30, m21, m12,   //
@@ -149,19 +174,17 @@ struct Mls {
         m02, m12, m03, m22, m13, m04;
     Eigen::Matrix<double, 6, 1> b;
     b << b0, b1, b2, b3, b4, b5;
-    if (used >= 6) {
-      Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(M);
-      if (ldlt.info() == Eigen::Success &&
-          std::abs(ldlt.vectorD().minCoeff()) > 1e-10 * M.trace()) {
-        const Eigen::Matrix<double, 6, 1> c = ldlt.solve(b);
-        if (c.allFinite()) {
-          value = c[0];
-          if (grad) *grad = Point2(c[1], c[2]) / radius;  // d = (p - q) / radius
-          return true;
-        }
-      }
-    }
-    return false;
+    const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(M);
+    if (ldlt.info() != Eigen::Success || !(std::abs(ldlt.vectorD().minCoeff()) > 1e-10 * M.trace()))
+      return false;
+    const Eigen::Matrix<double, 6, 1> c = ldlt.solve(b);
+    if (!c.allFinite()) return false;
+    // back from d = (p - q) / R: c0 + c1 dx + c2 dy + c3 dx^2 + c4 dx dy + c5 dy^2
+    out.value = c[0];
+    out.gradient = Point2(c[1], c[2]) * inv;
+    out.hessian << 2 * c[3], c[4], c[4], 2 * c[5];
+    out.hessian *= inv * inv;
+    return true;
   }
 };
 
@@ -171,6 +194,11 @@ StressPotential butterfly_stress_potential(const Triangulation& t, int levels,
                                            ButterflyEvaluation eval) {
   if (levels < 0) throw GeometryError("butterfly_stress_potential: levels must be >= 0");
   const VertexData<double> Phi = lifted_heights(t.points, t.weights);  // Eq. 9
+  double input_edge = 0;  // mean xy length over the faces' edges
+  for (const Face& f : t.faces)
+    for (int k = 0; k < 3; ++k)
+      input_edge += (t.points[f[k]] - t.points[f[(k + 1) % 3]]).norm();
+  input_edge /= std::max<std::size_t>(1, 3 * t.faces.size());
   OMesh mesh;
   std::vector<OMesh::VertexHandle> vh(t.points.size());
   std::vector<bool> used(t.points.size(), false);
@@ -186,6 +214,15 @@ StressPotential butterfly_stress_potential(const Triangulation& t, int levels,
                           " is not manifold");
   }
   if (levels > 0) {
+    // room for the subdivided mesh up front: each level adds a vertex per edge, and turns
+    // E, F into 2E + 3F, 4F
+    std::size_t nv = mesh.n_vertices(), ne = mesh.n_edges(), nf = mesh.n_faces();
+    for (int l = 0; l < levels; ++l) {
+      nv += ne;
+      ne = 2 * ne + 3 * nf;
+      nf *= 4;
+    }
+    mesh.reserve(nv, ne, nf);
     OpenMesh::Subdivider::Uniform::ModifiedButterflyT<OMesh> sub;
     sub.attach(mesh);
     sub(std::size_t(levels));
@@ -193,45 +230,80 @@ StressPotential butterfly_stress_potential(const Triangulation& t, int levels,
   }
   VertexData<Point2> p;
   VertexData<double> z;
+  p.reserve(mesh.n_vertices());
+  z.reserve(mesh.n_vertices());
   for (auto v : mesh.vertices()) {
     const auto q = mesh.point(v);
     p.emplace_back(q[0], q[1]);
     z.push_back(q[2]);
   }
-  std::vector<Face> faces;
   double len = 0;
-  int ne = 0;
-  for (auto f : mesh.faces()) {
-    Face F{};
-    int k = 0;
-    for (auto v : mesh.fv_range(f))
-      F[k++] = v.idx();
-    faces.push_back(F);
-  }
   for (auto e : mesh.edges()) {  // xy length (the z of this mesh is Phi)
     const auto h = mesh.halfedge_handle(e, 0);
     const auto a = mesh.point(mesh.from_vertex_handle(h)), b = mesh.point(mesh.to_vertex_handle(h));
-    len += std::hypot(a[0] - b[0], a[1] - b[1]);
-    ++ne;
+    len += std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]));
   }
-  auto loc = std::make_shared<FaceLocator>(p, faces);
   StressPotential s;
-  s.fd_step = ne ? 0.5 * len / ne : 1e-6;
-  if (eval == ButterflyEvaluation::mls) {
-    auto m = std::make_shared<Mls>();
-    m->p = p;
-    m->z = z;
-    m->radius = 4 * s.fd_step;  // 2 x the mean subdivided edge
-    m->fallback = loc;
-    m->build();
-    s.phi = [m](const Point2& q) { return (*m)(q); };
-    s.gradient = [m, h = s.fd_step](const Point2& q) { return m->gradient(q, h); };
-    s.description = "butterfly x" + std::to_string(levels) + ", mls";
-  } else {
+  s.fd_step = mesh.n_edges() ? 0.5 * len / double(mesh.n_edges()) : 1e-6;
+  // point location in the subdivided mesh (the linear evaluation, and the direct fit's
+  // fallback where it fails)
+  auto locator = [&] {
+    std::vector<Face> faces;
+    faces.reserve(mesh.n_faces());
+    for (auto f : mesh.faces()) {
+      Face F{};
+      int k = 0;
+      for (auto v : mesh.fv_range(f))
+        F[k++] = v.idx();
+      faces.push_back(F);
+    }
+    return std::make_shared<FaceLocator>(p, faces);
+  };
+  if (eval == ButterflyEvaluation::linear) {
+    auto loc = locator();
     auto zz = std::make_shared<VertexData<double>>(std::move(z));
     s.phi = [loc, zz](const Point2& q) { return loc->interpolate(*zz, q, true); };
     s.description = "butterfly x" + std::to_string(levels) + ", linear";
+    return s;
   }
+  auto m = std::make_shared<Mls>();
+  m->radius = kMlsRadius * input_edge;
+  if (eval == ButterflyEvaluation::mls_direct) {
+    m->fallback = locator();
+    m->p = std::move(p);
+    m->z = std::move(z);
+    m->build();
+    s.phi = [m](const Point2& q) { return (*m)(q); };
+    s.gradient = [m, h = s.fd_step](const Point2& q) { return m->gradient(q, h); };
+    s.description = "butterfly x" + std::to_string(levels) + ", mls (direct)";
+    return s;
+  }
+  m->p = std::move(p);
+  m->z = std::move(z);
+  m->build();
+  // tabulated: nodes every kTableSpacing x radius over the bounding box, one cell beyond it
+  const double spacing = kTableSpacing * m->radius;
+  Point2 lo = m->p[0], hi = m->p[0];
+  for (const Point2& q : m->p) {
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  }
+  lo -= Point2(spacing, spacing);
+  const int gx = int(std::ceil((hi.x() - lo.x()) / spacing)) + 2;
+  const int gy = int(std::ceil((hi.y() - lo.y()) / spacing)) + 2;
+  auto grid = std::make_shared<HermiteGrid>(lo, spacing, gx, gy);
+  // chunks of 2048 nodes (~4 ms of fits): waking a worker thread costs ~1 ms on this VM
+  parallel_chunks(gx * gy, 2048, [&](int k0, int k1) {
+    for (int k = k0; k < k1; ++k) {
+      const int i = k % gx, j = k / gx;
+      const Jet2 J = m->widening_fit(grid->node(i, j));
+      grid->set(i, j, J.value, J.gradient, J.hessian(0, 1));
+    }
+  });
+  s.phi = [grid](const Point2& q) { return grid->jet(q).value; };
+  s.gradient = [grid](const Point2& q) { return grid->jet(q).gradient; };
+  s.jet = [grid](const Point2& q) { return grid->jet(q); };
+  s.description = "butterfly x" + std::to_string(levels) + ", mls";
   return s;
 }
 

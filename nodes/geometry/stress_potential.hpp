@@ -12,6 +12,7 @@
 #include <memory>
 
 #include "geometry/expression.hpp"
+#include "geometry/hermite_grid.hpp"
 #include "geometry/triangulation.hpp"
 
 namespace vaultgraph::geometry {
@@ -21,6 +22,9 @@ struct StressPotential {
   /// grad Phi_0; when empty, central differences with step `fd_step`.
   std::function<Point2(const Point2&)> gradient;
   double fd_step = 1e-6;
+  /// Value, gradient and Hessian in one evaluation, for potentials that have them at no
+  /// extra cost (the tabulated estimate); empty otherwise.
+  std::function<Jet2(const Point2&)> jet;
   std::string description;
 
   double operator()(const Point2& q) const { return phi(q); }
@@ -40,14 +44,22 @@ enum class ButterflyEvaluation {
   /// butterfly moves new vertices in xy too, the subdivided projection can fold slightly on
   /// irregular meshes, where point location may pick an overlapping face (~1e-3 errors)
   linear,
-  /// moving least squares: a quadratic fitted, with Gaussian weights of radius 2 x the mean
-  /// subdivided edge, to the subdivided vertices near the query point. Smooth (no kinks);
-  /// differs from the linear evaluation by the local interpolation error only.
+  /// moving least squares: a quadratic fitted, with Gaussian weights exp(-4 d^2 / r^2) cut
+  /// off at d = r, r = 1.25 mean input edges, to the subdivided vertices near the point,
+  /// tabulated (value, gradient, mixed derivative of the fit) on a grid of spacing r / 2 over
+  /// the bounding box and interpolated by bicubic Hermite patches (HermiteGrid). C1 (no
+  /// kinks), and an evaluation is a few dozen flops instead of a fit; gradient and Hessian
+  /// come with the value (StressPotential::jet). Where fewer than 6 vertices are near a node
+  /// (holes, beyond the domain) the node's fit widens its radius 2x, 4x, 8x.
   mls,
+  /// the same moving-least-squares quadratic fitted anew at every query point (a 6 x 6 solve
+  /// over ~40 weighted sites per evaluation): the reference the tabulation approximates.
+  mls_direct,
 };
 
 /// Phi_0 estimated from t's weights by `levels` modified-butterfly subdivisions (paper: 2).
-/// fd_step = half the mean xy edge length of the subdivided mesh.
+/// fd_step = half the mean xy edge length of the subdivided mesh. The tabulated evaluation
+/// fills its grid in parallel (deterministic: every node is independent).
 StressPotential butterfly_stress_potential(const Triangulation& t, int levels = 2,
                                            ButterflyEvaluation eval = ButterflyEvaluation::mls);
 

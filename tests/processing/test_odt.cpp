@@ -287,3 +287,80 @@ TEST_CASE(
   }
   CHECK(2 * iterations[1] < iterations[0]);
 }
+
+TEST_CASE("odt: the tabulated estimate is a C1 function whose jet is its own derivatives",
+          "[odt]") {
+  const PointSet ps = setups::grid(17, 2.0, 3, 0.25);
+  const Expression e("(x-1)^2 + 5*(y-1)^2 + (x-1)*(y-1)");
+  const Triangulation t = regular_triangulation(ps, stress_potential_weights(ps.points, e));
+  const StressPotential tab = butterfly_stress_potential(t, 2, ButterflyEvaluation::mls);
+  const StressPotential direct = butterfly_stress_potential(t, 2, ButterflyEvaluation::mls_direct);
+  const StressPotential lin = butterfly_stress_potential(t, 2, ButterflyEvaluation::linear);
+  REQUIRE(tab.jet);
+  REQUIRE_FALSE(direct.jet);
+  Uniform01 rng(9);
+  double err_tab = 0, err_direct = 0, gerr_tab = 0, gerr_direct = 0, gmean_tab = 0,
+         gmean_direct = 0, gmean_lin = 0;
+  for (int k = 0; k < 500; ++k) {
+    const Point2 q(rng(0.3, 1.7), rng(0.3, 1.7));
+    const Jet2 j = tab.jet(q);
+    // the jet's gradient and Hessian are derivatives of the value it reports (central
+    // differences; h^2-accurate, the Hessian inside a cell)
+    const double h = 1e-5;
+    const Point2 ex(h, 0), ey(0, h);
+    CHECK(j.value == tab(q));
+    CHECK(std::abs((tab(q + ex) - tab(q - ex)) / (2 * h) - j.gradient.x()) < 1e-5);
+    CHECK(std::abs((tab(q + ey) - tab(q - ey)) / (2 * h) - j.gradient.y()) < 1e-5);
+    const Point2 gx = (tab.jet(q + ex).gradient - tab.jet(q - ex).gradient) / (2 * h);
+    const Point2 gy = (tab.jet(q + ey).gradient - tab.jet(q - ey).gradient) / (2 * h);
+    if ((gx - j.hessian.col(0)).norm() < 1e-3 && (gy - j.hessian.col(1)).norm() < 1e-3) {
+    } else {
+      // only across a cell boundary may the Hessian jump: then the two one-sided ones differ
+      CHECK((tab.jet(q + ex).hessian - tab.jet(q - ex).hessian).norm() +
+                (tab.jet(q + ey).hessian - tab.jet(q - ey).hessian).norm() >
+            1e-6);
+    }
+    // against the true Phi: the tabulated estimate is as close as the direct fit
+    const Point2 ge(2 * (q.x() - 1) + (q.y() - 1), 10 * (q.y() - 1) + (q.x() - 1));
+    err_tab = std::max(err_tab, std::abs(j.value - e(q.x(), q.y())));
+    err_direct = std::max(err_direct, std::abs(direct(q) - e(q.x(), q.y())));
+    gerr_tab = std::max(gerr_tab, (j.gradient - ge).norm());
+    gerr_direct = std::max(gerr_direct, (direct.grad(q) - ge).norm());
+    gmean_tab += (j.gradient - ge).norm() / 500;
+    gmean_direct += (direct.grad(q) - ge).norm() / 500;
+    gmean_lin += (lin.grad(q) - ge).norm() / 500;
+  }
+  INFO("max |Phi_0 - Phi|: tabulated "
+       << err_tab << ", direct " << err_direct << "; max |grad error|: " << gerr_tab << ", "
+       << gerr_direct << "; mean " << gmean_tab << ", " << gmean_direct << " (linear: " << gmean_lin
+       << ")");
+  // h^2 |Hess| / 8 ~ 0.02 is the input's own PL error; |Hess| h / 2 ~ 0.6 its gradient's
+  CHECK(err_tab < 0.03);
+  CHECK(err_tab < 2 * err_direct);
+  CHECK(gerr_tab < 0.3);
+  // the fit's slope is smoother than the interpolant's derivative: about 2x the direct
+  // fit's gradient error on average, a fraction of the piecewise-linear estimate's
+  CHECK(gmean_tab < 2.5 * gmean_direct);
+  CHECK(gmean_tab < 0.5 * gmean_lin);
+}
+
+TEST_CASE("odt: without subdivision the tabulated estimate reproduces a quadratic Phi exactly",
+          "[odt]") {
+  // levels = 0: the sites are the vertices with the exact Phi_i of Eq. 9; a weighted
+  // least-squares quadratic through samples of a quadratic is that quadratic, and bicubic
+  // Hermite patches reproduce it from its exact nodal data, inside the domain and beyond
+  const PointSet ps = setups::grid(9, 2.0, 5, 0.3);
+  const Expression e("0.3 + (x-1)^2 + 5*(y-1)^2 + (x-1)*(y-1) - 0.2*x");
+  const Triangulation t = regular_triangulation(ps, stress_potential_weights(ps.points, e));
+  const StressPotential tab = butterfly_stress_potential(t, 0, ButterflyEvaluation::mls);
+  Eigen::Matrix2d H;
+  H << 2, 1, 1, 10;
+  for (double x = -0.2; x <= 2.2; x += 0.1)
+    for (double y = -0.2; y <= 2.2; y += 0.1) {
+      const Jet2 j = tab.jet(Point2(x, y));
+      CHECK(j.value == Approx(e(x, y)).margin(1e-9));
+      CHECK((j.gradient - Point2(2 * (x - 1) + (y - 1) - 0.2, 10 * (y - 1) + (x - 1))).norm() <
+            1e-8);
+      CHECK((j.hessian - H).norm() < 1e-6);
+    }
+}
