@@ -8,6 +8,8 @@
 #include <set>
 
 #include "geometry/qp_dual_active_set.hpp"
+#include "geometry/qp_interior_point.hpp"
+#include "geometry/sparse_slot.hpp"
 #include "geometry/types.hpp"
 
 namespace vaultgraph::geometry {
@@ -32,14 +34,9 @@ struct QpSolver::Impl {
   LDLT ldlt;
   bool analyzed = false;
   std::unique_ptr<DualActiveSetFactor> dual;  // the dual fallback's start, kept for re-solves
+  std::unique_ptr<InteriorPointQp> ipm;       // its reduced KKT pattern, kept for re-solves
 
-  static int find(const SpMat& M, int r, int c) {
-    const int* inner = M.innerIndexPtr();
-    const int b = M.outerIndexPtr()[c], e = M.outerIndexPtr()[c + 1];
-    const int* it = std::lower_bound(inner + b, inner + e, r);
-    if (it == inner + e || *it != r) throw GeometryError("QpSolver: KKT pattern entry missing");
-    return int(it - inner);
-  }
+  static int find(const SpMat& M, int r, int c) { return sparse_slot(M, r, c, "QpSolver"); }
 
   void build() {
     std::vector<Eigen::Triplet<double>> t;
@@ -363,6 +360,39 @@ QpSolution QpSolver::Impl::solve_scaled(const Vec& q, const Vec& l, const Vec& u
     I.finish(s, q, l, u);
     // feasible in the caller's rows to 1e-10 relative, else the dual method finishes exactly
     ok = I.caller_violation(s.x, l, u) <= 1e-10;
+  }
+  if (!ok && I.opt.interior_point) {
+    std::vector<bool> equality(I.m);
+    for (int i = 0; i < I.m; ++i)
+      equality[i] = l[i] == u[i];
+    if (!I.ipm || I.ipm->equality() != equality)
+      I.ipm = std::make_unique<InteriorPointQp>(I.P, I.A, equality);
+    const InteriorPointResult r = I.ipm->solve(q, l, u);
+    s.interior_point_iterations = r.iterations;
+    s.factorizations += r.iterations + 1;
+    if (r.status == QpStatus::solved) {
+      // the exact answer: the active-set method from the interior point's active set
+      QpSolution p = s;
+      std::vector<signed char> pact = r.active;
+      bool polished = false;
+      try {
+        polished = I.active_set(pact, q, l, u, p);
+      } catch (const GeometryError&) {
+      }
+      if (polished) {
+        I.finish(p, q, l, u);
+        polished = I.caller_violation(p.x, l, u) <= 1e-10;
+      }
+      if (polished) {
+        s = std::move(p);
+        act = std::move(pact);
+        s.method = "interior-point+active-set";
+        ok = true;
+      } else {
+        s.active_set_iterations = p.active_set_iterations;
+        s.factorizations = p.factorizations;
+      }
+    }
   }
   if (!ok && I.n <= I.opt.dense_limit) {
     s.method = "dual-active-set";

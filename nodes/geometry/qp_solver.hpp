@@ -16,7 +16,13 @@
 // (it is only guaranteed to converge for M-matrix-like problems). When it cycles, exceeds its
 // budget, makes no progress (the number of rows changing state has no new low for 5
 // iterations), hits a singular active set or ends infeasible by more than 1e-10 relative in
-// the caller's rows, the Goldfarb-Idnani dual active-set method
+// the caller's rows, a primal-dual interior-point method (qp_interior_point.hpp; sparse, on
+// the same row scaling, ~20 iterations whatever the number of active rows) solves it to
+// ~1e-10 and the active-set method, started from the interior point's active set, makes
+// the answer exact (1-2 factorizations when that set is right). When that fails too (a
+// degenerate active set; an infeasible problem, where the interior point does not
+// converge), the
+// Goldfarb-Idnani dual active-set method
 // (qp_dual_active_set.hpp) solves the problem from scratch: it cannot cycle, finishes exactly
 // (active set, multipliers) and proves infeasibility by a checked Farkas certificate. Its
 // dense O(n^2) memory limits it to n <= QpOptions::dense_limit; above, an OSQP-style ADMM
@@ -36,11 +42,16 @@ namespace vaultgraph::geometry {
 enum class QpStatus { solved, infeasible, not_converged };
 
 struct QpOptions {
-  int max_active_set_iterations = 15;  ///< then the dual active-set fallback
+  /// then the interior point (or the dual active set): easy edits converge in 1-3, hard ones
+  /// cycle, and a primal-dual iteration costs ~4 interior-point ones
+  int max_active_set_iterations = 3;
   int max_admm_iterations = 20000;
   double tolerance = 1e-9;  ///< relative primal feasibility / dual sign tolerance
   double admm_eps = 1e-6;
   int dense_limit = 3000;  ///< max #variables for the dense dual active-set fallback
+  /// When the active-set method stalls: the interior-point method (qp_interior_point.hpp)
+  /// and the active-set method from its active set, before the dual active set.
+  bool interior_point = true;
 };
 
 struct QpSolution {
@@ -54,7 +65,9 @@ struct QpSolution {
   double max_violation = 0;  ///< max_i of the bound violation of A x
   double kkt_residual = 0;   ///< |P x + q + A^T y|_inf
   int dual_steps = 0;        ///< added + dropped rows of the dual active-set fallback
-  std::string method;        ///< "active-set", "dual-active-set", "admm+active-set", "admm"
+  int interior_point_iterations = 0;
+  /// "active-set", "interior-point+active-set", "dual-active-set", "admm+active-set", "admm"
+  std::string method;
   /// status infeasible: a Farkas certificate f (size m), A^T f ~ 0 and the margin
   /// -(u^T f+ + l^T f-) > 0; empty when the ADMM fallback found the infeasibility
   Eigen::VectorXd farkas;

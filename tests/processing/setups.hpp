@@ -60,12 +60,14 @@ struct Fig10 {
   PointSet ps;
   Triangulation t;
 };
-inline Fig10 fig10(int nx) {
+/// arc_steps: chords of the arc; they must be shorter than the grid spacing 2 / (nx - 1), or
+/// the layout puts a vertex on a chord, collinear and so not allowed to be unsupported.
+inline Fig10 fig10(int nx, int arc_steps = 24) {
   Domain dom;
   dom.outer = {Point2(-1, -1), Point2(1, -1)};
   const double R = std::sqrt(1 + 1.5 * 1.5), phi = std::atan2(1.0, 1.5);
-  for (int k = 0; k <= 24; ++k) {
-    const double a = phi * (1 - 2.0 * k / 24);
+  for (int k = 0; k <= arc_steps; ++k) {
+    const double a = phi * (1 - 2.0 * k / arc_steps);
     dom.outer.emplace_back(R * std::sin(a), 2.5 - R * std::cos(a));
   }
   LayoutParams lp;

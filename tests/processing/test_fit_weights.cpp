@@ -61,7 +61,7 @@ TEST_CASE("fit_weights: a mesh with an unsupported boundary segment (Fig. 10) is
   const FitMesh m = mesh_of(net);
   const FitWeightsResult r = fit_weights(m);
   INFO("residual " << r.residual_before_max << " -> " << r.residual_after_max << ", " << r.qp.method
-                     << ", kkt " << r.qp.kkt_residual << ", active " << r.active_edges);
+                   << ", kkt " << r.qp.kkt_residual << ", active " << r.active_edges);
   CHECK(r.segments == 1);
   CHECK(r.residual_before_max > 1e-3);
   CHECK(r.residual_after_max < 1e-9 * r.residual_before_max + 1e-12);

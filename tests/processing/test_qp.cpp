@@ -14,6 +14,7 @@
 #include "geometry/hodge_star_linear.hpp"
 #include "geometry/qp_dual_active_set.hpp"
 #include "geometry/qp_edit.hpp"
+#include "geometry/qp_interior_point.hpp"
 #include "setups.hpp"
 
 using namespace vaultgraph::geometry;
@@ -256,33 +257,41 @@ TEST_CASE("qp: an infeasible edit is a clear error", "[qp]") {
                     Catch::Contains("3 desired weights for 49 vertices"));
 }
 
-TEST_CASE("qp: a Fig. 10 edit on which the primal-dual iteration cycles agrees with CGAL", "[qp]") {
+TEST_CASE(
+    "qp: a Fig. 10 edit on which the primal-dual iteration cycles agrees with CGAL (interior "
+    "point + active set, and the dual active set)",
+    "[qp]") {
   const setups::Fig10 f = setups::fig10(7);
   const PowerDiagram d = power_dual(f.t);
   REQUIRE(d.segments.size() == 1);
   REQUIRE(f.t.hidden.empty());
   const int n = f.ps.size();
-  int hard = 0;
-  for (double b : {1.4, 1.0})
-    for (double eps : {0.0, 1e-3}) {
-      QpEditOptions o;
-      o.epsilon = eps;
-      o.segments = {{0, 0.0, b}};
-      const QpEditResult r = qp_edit(d, f.t.weights, o);
-      INFO("b = " << b << ", eps = " << eps << ": " << r.qp.method << ", " << r.active_edges.size()
-                  << " active, " << r.qp.dual_steps << " dual steps");
-      hard += r.qp.method == "dual-active-set";
-      CHECK(r.triangulation.faces == f.t.faces);
-      CHECK(r.min_star >= eps - 1e-9);
-      CHECK(r.qp.max_violation < 1e-9);
-      CHECK(r.qp.kkt_residual < 1e-9);
-      const auto ref = cgal_solve(eq15(d, f.t.weights, o));
-      REQUIRE(ref);
-      for (int i = 0; i < n; ++i)
-        CHECK(r.triangulation.weights[i] == Approx((*ref)[i]).margin(1e-9));
-      CHECK(r.h[0] == Approx((*ref)[n]).margin(1e-9));
-    }
-  CHECK(hard >= 2);  // the cycling cases this test is about
+  for (bool interior_point : {true, false}) {
+    const std::string fallback = interior_point ? "interior-point+active-set" : "dual-active-set";
+    int hard = 0;
+    for (double b : {1.4, 1.0})
+      for (double eps : {0.0, 1e-3}) {
+        QpEditOptions o;
+        o.epsilon = eps;
+        o.segments = {{0, 0.0, b}};
+        o.qp.interior_point = interior_point;
+        const QpEditResult r = qp_edit(d, f.t.weights, o);
+        INFO("b = " << b << ", eps = " << eps << ": " << r.qp.method << ", "
+                    << r.active_edges.size() << " active, " << r.qp.dual_steps << " dual steps, "
+                    << r.qp.interior_point_iterations << " interior-point iterations");
+        hard += r.qp.method == fallback;
+        CHECK(r.triangulation.faces == f.t.faces);
+        CHECK(r.min_star >= eps - 1e-9);
+        CHECK(r.qp.max_violation < 1e-9);
+        CHECK(r.qp.kkt_residual < 1e-9);
+        const auto ref = cgal_solve(eq15(d, f.t.weights, o));
+        REQUIRE(ref);
+        for (int i = 0; i < n; ++i)
+          CHECK(r.triangulation.weights[i] == Approx((*ref)[i]).margin(1e-9));
+        CHECK(r.h[0] == Approx((*ref)[n]).margin(1e-9));
+      }
+    CHECK(hard >= 2);  // the cycling cases this test is about
+  }
 }
 
 TEST_CASE("qp: an infeasible feature edit on an exact grid is proved infeasible (CGAL agrees)",
@@ -322,7 +331,8 @@ TEST_CASE("qp: an infeasible feature edit on an exact grid is proved infeasible 
     CHECK(r.triangulation.weights[i] == Approx((*ref)[i]).margin(1e-9));
 }
 
-TEST_CASE("qp: the dual active-set method agrees with CGAL on random dense QPs", "[qp]") {
+TEST_CASE("qp: the dual active-set and interior-point methods agree with CGAL on random dense QPs",
+          "[qp]") {
   // general SPD P, equalities, two-sided and one-sided rows, a duplicated and a dependent
   // row (degenerate), and an infeasible variant with a checked certificate
   std::mt19937 rng(11);
@@ -370,6 +380,15 @@ TEST_CASE("qp: the dual active-set method agrees with CGAL on random dense QPs",
       if (p.l[i] < p.u[i] && g.y[i] < -1e-12) CHECK(Ax[i] == Approx(p.l[i]).margin(1e-9));
       if (p.l[i] < p.u[i] && g.y[i] > 1e-12) CHECK(Ax[i] == Approx(p.u[i]).margin(1e-9));
     }
+    // the interior-point method on the same problem (equality rows 0, 1): the same optimum
+    std::vector<bool> eq(m, false);
+    eq[0] = eq[1] = true;
+    InteriorPointQp ipm(p.P, p.A, eq);
+    const InteriorPointResult r = ipm.solve(p.q, p.l, p.u);
+    INFO("interior point: " << r.iterations << " iterations, error " << r.error);
+    REQUIRE(r.status == QpStatus::solved);
+    for (int j = 0; j < n; ++j)
+      CHECK(r.x[j] == Approx((*ref)[j]).margin(1e-7));
     // infeasible: row 3 also bounded above below its lower bound (through the duplicate)
     Qp bad = p;
     bad.l[m - 2] = -kInf;
@@ -378,5 +397,8 @@ TEST_CASE("qp: the dual active-set method agrees with CGAL on random dense QPs",
     CHECK_FALSE(cgal_solve(bad));
     REQUIRE(h.status == QpStatus::infeasible);
     check_farkas(bad, h.farkas);
+    // the interior point cannot meet its tolerance on it (no certificate: QpSolver then
+    // falls back to the dual method)
+    CHECK(ipm.solve(bad.q, bad.l, bad.u).status == QpStatus::not_converged);
   }
 }

@@ -124,8 +124,10 @@ TEST_CASE("qp: QPEdit agrees with Ipopt to 1e-6 at 756 vertices", "[qp][ipopt]")
   CHECK(worst < 1e-6);
 }
 
-TEST_CASE("qp: QPEdit agrees with Ipopt to 1e-6 on the Fig. 10 edits (dual active set)",
-          "[qp][ipopt]") {
+TEST_CASE(
+    "qp: QPEdit agrees with Ipopt to 1e-6 on the Fig. 10 edits (interior point + active set, "
+    "and the dual active set)",
+    "[qp][ipopt]") {
   // variables (w, h); rows: *1 >= eps (Eq. 5) and the segment plane through (0, b)
   const setups::Fig10 f = setups::fig10(17);
   const PowerDiagram d = power_dual(f.t);
@@ -133,37 +135,39 @@ TEST_CASE("qp: QPEdit agrees with Ipopt to 1e-6 on the Fig. 10 edits (dual activ
   const auto& p = f.t.points;
   const int n = int(p.size());
   const HodgeStarLinear hs = hodge_star_linear(p, d.topology);
-  for (double b : {2.2, 1.8, 1.0}) {
-    QpEditOptions o;
-    o.epsilon = 1e-3;
-    o.segments = {{0, 0.0, b}};
-    const QpEditResult ours = qp_edit(d, f.t.weights, o);
-    CHECK(ours.qp.method == "dual-active-set");
-    std::vector<Eigen::Triplet<double>> tr;
-    std::vector<double> gL, gU;
-    for (int j = 0; j < hs.A.outerSize(); ++j)
-      for (Eigen::SparseMatrix<double>::InnerIterator it(hs.A, j); it; ++it)
-        tr.emplace_back(int(it.row()), j, it.value());
-    for (int r = 0; r < hs.A.rows(); ++r) {
-      gL.push_back(o.epsilon - hs.c0[r]);
-      gU.push_back(2e19);
+  for (bool interior_point : {true, false})
+    for (double b : {2.2, 1.8, 1.0}) {
+      QpEditOptions o;
+      o.epsilon = 1e-3;
+      o.segments = {{0, 0.0, b}};
+      o.qp.interior_point = interior_point;
+      const QpEditResult ours = qp_edit(d, f.t.weights, o);
+      CHECK(ours.qp.method == (interior_point ? "interior-point+active-set" : "dual-active-set"));
+      std::vector<Eigen::Triplet<double>> tr;
+      std::vector<double> gL, gU;
+      for (int j = 0; j < hs.A.outerSize(); ++j)
+        for (Eigen::SparseMatrix<double>::InnerIterator it(hs.A, j); it; ++it)
+          tr.emplace_back(int(it.row()), j, it.value());
+      for (int r = 0; r < hs.A.rows(); ++r) {
+        gL.push_back(o.epsilon - hs.c0[r]);
+        gU.push_back(2e19);
+      }
+      for (int v : d.segments[0].vertices) {
+        tr.emplace_back(int(gL.size()), v, -0.5);
+        tr.emplace_back(int(gL.size()), n, -1.0);
+        gL.push_back(b * p[v].y() - 0.5 * p[v].squaredNorm());
+        gU.push_back(gL.back());
+      }
+      Eigen::SparseMatrix<double, Eigen::RowMajor> A(Eigen::Index(gL.size()), n + 1);
+      A.setFromTriplets(tr.begin(), tr.end());
+      VertexData<double> target = f.t.weights;
+      target.push_back(d.segments[0].h);
+      const std::vector<double> x = ipopt_solve(A, gL, gU, target, target);
+      double worst = std::abs(x[n] - ours.h[0]);
+      for (int i = 0; i < n; ++i)
+        worst = std::max(worst, std::abs(x[i] - ours.triangulation.weights[i]));
+      INFO("b = " << b << ": max |x_ours - x_ipopt| = " << worst << ", " << ours.active_edges.size()
+                  << " active rows");
+      CHECK(worst < 1e-6);
     }
-    for (int v : d.segments[0].vertices) {
-      tr.emplace_back(int(gL.size()), v, -0.5);
-      tr.emplace_back(int(gL.size()), n, -1.0);
-      gL.push_back(b * p[v].y() - 0.5 * p[v].squaredNorm());
-      gU.push_back(gL.back());
-    }
-    Eigen::SparseMatrix<double, Eigen::RowMajor> A(Eigen::Index(gL.size()), n + 1);
-    A.setFromTriplets(tr.begin(), tr.end());
-    VertexData<double> target = f.t.weights;
-    target.push_back(d.segments[0].h);
-    const std::vector<double> x = ipopt_solve(A, gL, gU, target, target);
-    double worst = std::abs(x[n] - ours.h[0]);
-    for (int i = 0; i < n; ++i)
-      worst = std::max(worst, std::abs(x[i] - ours.triangulation.weights[i]));
-    INFO("b = " << b << ": max |x_ours - x_ipopt| = " << worst << ", " << ours.active_edges.size()
-                << " active rows");
-    CHECK(worst < 1e-6);
-  }
 }

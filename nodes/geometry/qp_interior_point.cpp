@@ -1,0 +1,350 @@
+// Mehrotra predictor-corrector interior-point method for QpSolver's QPs (see
+// qp_interior_point.hpp).
+//
+// Newton step of the perturbed KKT conditions, per inequality row i with finite bounds
+// (terms of an absent bound are dropped):
+//   P dx + A^T dy          = -r_d,   r_d = P x + q + A^T y
+//   A_i dx - dt_l          = -r_l,   r_l = A_i x - t_l - l_i
+//   A_i dx + dt_u          = -r_u,   r_u = A_i x + t_u - u_i
+//   z_l dt_l + t_l dz_l    = c_l,    c_l = sigma mu - t_l z_l (- dt_l^aff dz_l^aff)
+//   z_u dt_u + t_u dz_u    = c_u
+//   dy_i = dz_u - dz_l.
+// Eliminating: dt_l = A_i dx + r_l, dz_l = (c_l - z_l dt_l) / t_l, dt_u = -r_u - A_i dx,
+// dz_u = (c_u - z_u dt_u) / t_u, so dy_i = g_i + D_i A_i dx with
+//   D_i = z_l / t_l + z_u / t_u,   g_i = (c_u + z_u r_u) / t_u - (c_l - z_l r_l) / t_l,
+// and the reduced system of the header remains.
+#include "geometry/qp_interior_point.hpp"
+
+#include <Eigen/SparseCholesky>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "geometry/sparse_slot.hpp"
+#include "geometry/types.hpp"
+
+namespace vaultgraph::geometry {
+
+using SpMat = Eigen::SparseMatrix<double>;
+using RowMat = Eigen::SparseMatrix<double, Eigen::RowMajor>;
+using Vec = Eigen::VectorXd;
+
+struct InteriorPointQp::Impl {
+  int n = 0, m = 0, me = 0;
+  SpMat P, A, At;
+  std::vector<bool> eq;
+  std::vector<int> eq_rows;  // k -> row
+  SpMat K;                   // lower triangle of the reduced matrix, (n + me) square
+  // value slots: P's lower entries, the x-block diagonal, per inequality row the pairs of its
+  // nonzeros (slot and a_ia a_ib, CSR by row), the equality rows' entries and diagonal
+  std::vector<int> p_slot, diag_slot, pair_start, pair_slot, e_slot, e_diag_slot;
+  std::vector<double> p_val, pair_val, e_val;
+  double delta = 1e-10;
+  Eigen::SimplicialLDLT<SpMat, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt;
+
+  static int slot(const SpMat& M, int r, int c) { return sparse_slot(M, r, c, "InteriorPointQp"); }
+
+  void build() {
+    const RowMat Ar = A;
+    std::vector<Eigen::Triplet<double>> t;
+    for (int j = 0; j < n; ++j) {
+      t.emplace_back(j, j, 0.0);
+      for (SpMat::InnerIterator it(P, j); it; ++it)
+        if (it.row() >= j) t.emplace_back(int(it.row()), j, 0.0);
+    }
+    for (int i = 0; i < m; ++i)
+      if (!eq[i])
+        for (RowMat::InnerIterator a(Ar, i); a; ++a)
+          for (RowMat::InnerIterator b(Ar, i); b; ++b)
+            if (a.col() >= b.col()) t.emplace_back(int(a.col()), int(b.col()), 0.0);
+    for (int k = 0; k < me; ++k) {
+      for (RowMat::InnerIterator a(Ar, eq_rows[k]); a; ++a)
+        t.emplace_back(n + k, int(a.col()), 0.0);
+      t.emplace_back(n + k, n + k, 0.0);
+    }
+    K.resize(n + me, n + me);
+    K.setFromTriplets(t.begin(), t.end());
+    K.makeCompressed();
+    double scale = 0;
+    for (int j = 0; j < n; ++j) {
+      diag_slot.push_back(slot(K, j, j));
+      for (SpMat::InnerIterator it(P, j); it; ++it)
+        if (it.row() >= j) {
+          p_slot.push_back(slot(K, int(it.row()), j));
+          p_val.push_back(it.value());
+          if (it.row() == j) scale = std::max(scale, std::abs(it.value()));
+        }
+    }
+    delta = 1e-12 * std::max(1.0, scale);
+    pair_start.assign(m + 1, 0);
+    for (int i = 0; i < m; ++i) {
+      if (!eq[i])
+        for (RowMat::InnerIterator a(Ar, i); a; ++a)
+          for (RowMat::InnerIterator b(Ar, i); b; ++b)
+            if (a.col() >= b.col()) {
+              pair_slot.push_back(slot(K, int(a.col()), int(b.col())));
+              pair_val.push_back(a.value() * b.value());
+            }
+      pair_start[i + 1] = int(pair_slot.size());
+    }
+    for (int k = 0; k < me; ++k) {
+      for (RowMat::InnerIterator a(Ar, eq_rows[k]); a; ++a) {
+        e_slot.push_back(slot(K, n + k, int(a.col())));
+        e_val.push_back(a.value());
+      }
+      e_diag_slot.push_back(slot(K, n + k, n + k));
+    }
+    ldlt.analyzePattern(K);
+  }
+
+  // K for row weights D (inequality rows), factorized; false on a zero pivot
+  bool factorize(const Vec& D) {
+    double* v = K.valuePtr();
+    std::fill(v, v + K.nonZeros(), 0.0);
+    for (std::size_t k = 0; k < p_slot.size(); ++k)
+      v[p_slot[k]] += p_val[k];
+    for (int j = 0; j < n; ++j)
+      v[diag_slot[j]] += delta;
+    for (int i = 0; i < m; ++i)
+      if (D[i] != 0)
+        for (int k = pair_start[i]; k < pair_start[i + 1]; ++k)
+          v[pair_slot[k]] += D[i] * pair_val[k];
+    for (std::size_t k = 0; k < e_slot.size(); ++k)
+      v[e_slot[k]] = e_val[k];
+    for (int k = 0; k < me; ++k)
+      v[e_diag_slot[k]] = -delta;
+    ldlt.factorize(K);
+    return ldlt.info() == Eigen::Success;
+  }
+
+  // solves K [dx; dy_E] = [rx; re]; dy_E scattered into the rows of a size-m vector
+  void solve(const Vec& rx, const Vec& re_rows, Vec& dx, Vec& dy_rows) const {
+    Vec rhs(n + me);
+    rhs.head(n) = rx;
+    for (int k = 0; k < me; ++k)
+      rhs[n + k] = re_rows[eq_rows[k]];
+    const Vec s = ldlt.solve(rhs);
+    dx = s.head(n);
+    dy_rows = Vec::Zero(m);
+    for (int k = 0; k < me; ++k)
+      dy_rows[eq_rows[k]] = s[n + k];
+  }
+};
+
+InteriorPointQp::InteriorPointQp(const SpMat& P, const SpMat& A, const std::vector<bool>& equality)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& I = *impl_;
+  I.n = int(P.rows());
+  I.m = int(A.rows());
+  if (P.cols() != I.n || A.cols() != I.n || int(equality.size()) != I.m)
+    throw GeometryError("InteriorPointQp: inconsistent sizes");
+  I.P = P;
+  I.A = A;
+  I.At = A.transpose();
+  I.eq = equality;
+  for (int i = 0; i < I.m; ++i)
+    if (equality[i]) I.eq_rows.push_back(i);
+  I.me = int(I.eq_rows.size());
+  I.build();
+}
+InteriorPointQp::~InteriorPointQp() = default;
+
+const std::vector<bool>& InteriorPointQp::equality() const {
+  return impl_->eq;
+}
+
+InteriorPointResult InteriorPointQp::solve(const Vec& q, const Vec& l, const Vec& u,
+                                           int max_iterations, double tolerance, double accept) {
+  const Impl& I = *impl_;
+  Impl& W = *impl_;
+  const int m = I.m;
+  InteriorPointResult res;
+  std::vector<char> has_l(m, 0), has_u(m, 0);
+  int pairs = 0;
+  double bound_scale = 1;
+  for (int i = 0; i < m; ++i) {
+    if (I.eq[i]) {
+      bound_scale = std::max(bound_scale, std::abs(l[i]));
+      continue;
+    }
+    has_l[i] = std::isfinite(l[i]);
+    has_u[i] = std::isfinite(u[i]);
+    pairs += has_l[i] + has_u[i];
+    if (has_l[i]) bound_scale = std::max(bound_scale, std::abs(l[i]));
+    if (has_u[i]) bound_scale = std::max(bound_scale, std::abs(u[i]));
+  }
+  // start: minimize 1/2 x^T P x + q^T x + 1/2 sum_I (A_i x - c_i)^2, c_i a finite bound (the
+  // midpoint of two), equalities held
+  Vec D = Vec::Zero(m), c = Vec::Zero(m), x, y, dummy;
+  for (int i = 0; i < m; ++i)
+    if (has_l[i] || has_u[i]) {
+      D[i] = 1;
+      c[i] = has_l[i] && has_u[i] ? 0.5 * (l[i] + u[i]) : has_l[i] ? l[i] : u[i];
+    }
+  if (!W.factorize(D)) return res;
+  I.solve(-q + I.At * c, l, x, y);
+  Vec Ax = I.A * x;
+  Vec tl = Vec::Zero(m), tu = Vec::Zero(m), zl = Vec::Zero(m), zu = Vec::Zero(m);
+  // slacks shifted positive (Mehrotra 1992), multipliers at the dual residual's scale, then
+  // balanced so that t z starts uniform-ish
+  double tmin = std::numeric_limits<double>::infinity(), scale_d = 1e-8;
+  for (int i = 0; i < m; ++i) {
+    if (has_l[i]) tl[i] = Ax[i] - l[i], tmin = std::min(tmin, tl[i]);
+    if (has_u[i]) tu[i] = u[i] - Ax[i], tmin = std::min(tmin, tu[i]);
+  }
+  scale_d = std::max({scale_d, q.lpNorm<Eigen::Infinity>(), (I.P * x).lpNorm<Eigen::Infinity>()});
+  const double shift = std::max(0.0, -1.5 * tmin) + 1e-3 * bound_scale;
+  double tz = 0, st = 0, sz = 0;
+  for (int i = 0; i < m; ++i) {
+    if (has_l[i]) tl[i] += shift, zl[i] = scale_d, tz += tl[i] * zl[i], st += tl[i], sz += zl[i];
+    if (has_u[i]) tu[i] += shift, zu[i] = scale_d, tz += tu[i] * zu[i], st += tu[i], sz += zu[i];
+  }
+  if (pairs > 0) {
+    const double dt = 0.5 * tz / sz, dz = 0.5 * tz / st;
+    for (int i = 0; i < m; ++i) {
+      if (has_l[i]) tl[i] += dt, zl[i] += dz;
+      if (has_u[i]) tu[i] += dt, zu[i] += dz;
+    }
+  }
+  // y: z_u - z_l on inequality rows, the equality multipliers (from the start solve) on E
+  for (int i = 0; i < m; ++i)
+    if (!I.eq[i]) y[i] = zu[i] - zl[i];
+
+  Vec rl(m), ru(m), re(m), g(m), dx, dyE, dtl(m), dtu(m), dzl(m), dzu(m);
+  // the direction for complementarity right-hand sides cl, cu (D factorized)
+  auto direction = [&](const Vec& rd, const Vec& cl, const Vec& cu) {
+    for (int i = 0; i < m; ++i) {
+      g[i] = 0;
+      if (has_u[i]) g[i] += (cu[i] + zu[i] * ru[i]) / tu[i];
+      if (has_l[i]) g[i] -= (cl[i] - zl[i] * rl[i]) / tl[i];
+    }
+    I.solve(-rd - I.At * g, -re, dx, dyE);
+    const Vec Adx = I.A * dx;
+    for (int i = 0; i < m; ++i) {
+      dtl[i] = dtu[i] = dzl[i] = dzu[i] = 0;
+      if (has_l[i]) {
+        dtl[i] = Adx[i] + rl[i];
+        dzl[i] = (cl[i] - zl[i] * dtl[i]) / tl[i];
+      }
+      if (has_u[i]) {
+        dtu[i] = -ru[i] - Adx[i];
+        dzu[i] = (cu[i] - zu[i] * dtu[i]) / tu[i];
+      }
+    }
+  };
+  // the largest step in [0, 1] that keeps t, z >= 0
+  auto max_step = [&] {
+    double a = 1;
+    for (int i = 0; i < m; ++i) {
+      if (has_l[i]) {
+        if (dtl[i] < 0) a = std::min(a, -tl[i] / dtl[i]);
+        if (dzl[i] < 0) a = std::min(a, -zl[i] / dzl[i]);
+      }
+      if (has_u[i]) {
+        if (dtu[i] < 0) a = std::min(a, -tu[i] / dtu[i]);
+        if (dzu[i] < 0) a = std::min(a, -zu[i] / dzu[i]);
+      }
+    }
+    return a;
+  };
+  Vec cl(m), cu(m);
+  double best_err = std::numeric_limits<double>::infinity();
+  int since_best = 0;
+  Vec best_x = x, best_y = y, best_tl = tl, best_tu = tu, best_zl = zl, best_zu = zu;
+  for (int it = 0;; ++it) {
+    Ax = I.A * x;
+    const Vec rd = I.P * x + q + I.At * y;
+    double rp = 0, mu = 0;
+    for (int i = 0; i < m; ++i) {
+      rl[i] = has_l[i] ? Ax[i] - tl[i] - l[i] : 0.0;
+      ru[i] = has_u[i] ? Ax[i] + tu[i] - u[i] : 0.0;
+      re[i] = I.eq[i] ? Ax[i] - l[i] : 0.0;
+      rp = std::max({rp, std::abs(rl[i]), std::abs(ru[i]), std::abs(re[i])});
+      mu += (has_l[i] ? tl[i] * zl[i] : 0.0) + (has_u[i] ? tu[i] * zu[i] : 0.0);
+    }
+    mu = pairs ? mu / pairs : 0.0;
+    res.mu = mu;
+    res.iterations = it;
+    const double sd =
+        1 + std::max({q.lpNorm<Eigen::Infinity>(), (I.P * x).lpNorm<Eigen::Infinity>(),
+                      (I.At * y).lpNorm<Eigen::Infinity>()});
+    const double sp = std::max(bound_scale, Ax.lpNorm<Eigen::Infinity>());
+    // relative error of this iterate; near the end the reduced system's round-off (D ~ 1/t)
+    // bounds the dual residual, so also stop when the error has not improved for 3 steps
+    // complementarity row by row: of each bound's slack and multiplier, the smaller one,
+    // relative to its scale (a mean like mu hides rows whose multiplier is ~1e-9: their
+    // slack may still be ~1e-5, and x with it)
+    const double ys = std::max(y.lpNorm<Eigen::Infinity>(), 1e-12 * sd);
+    double comp = 0;
+    for (int i = 0; i < m; ++i) {
+      if (has_l[i]) comp = std::max(comp, std::min(tl[i] / sp, zl[i] / ys));
+      if (has_u[i]) comp = std::max(comp, std::min(tu[i] / sp, zu[i] / ys));
+    }
+    const double err = std::max({rp / sp, rd.lpNorm<Eigen::Infinity>() / sd, comp});
+    if (!(err >= best_err)) {
+      best_err = err;
+      since_best = 0;
+      best_x = x, best_y = y, best_tl = tl, best_tu = tu, best_zl = zl, best_zu = zu;
+    }
+    if (err <= tolerance) break;
+    if (it >= max_iterations || !x.allFinite() || ++since_best > 3) break;
+    for (int i = 0; i < m; ++i)
+      D[i] = (has_l[i] ? zl[i] / tl[i] : 0.0) + (has_u[i] ? zu[i] / tu[i] : 0.0);
+    if (!W.factorize(D)) break;
+    // predictor (affine scaling, sigma = 0)
+    for (int i = 0; i < m; ++i) {
+      cl[i] = -tl[i] * zl[i];
+      cu[i] = -tu[i] * zu[i];
+    }
+    direction(rd, cl, cu);
+    const double a_aff = max_step();
+    double mu_aff = 0;
+    for (int i = 0; i < m; ++i) {
+      if (has_l[i]) mu_aff += (tl[i] + a_aff * dtl[i]) * (zl[i] + a_aff * dzl[i]);
+      if (has_u[i]) mu_aff += (tu[i] + a_aff * dtu[i]) * (zu[i] + a_aff * dzu[i]);
+    }
+    mu_aff = pairs ? mu_aff / pairs : 0.0;
+    const double sigma = mu > 0 ? std::pow(std::clamp(mu_aff / mu, 0.0, 1.0), 3) : 0.0;
+    // corrector: centring plus Mehrotra's second-order term
+    for (int i = 0; i < m; ++i) {
+      cl[i] = has_l[i] ? sigma * mu - tl[i] * zl[i] - dtl[i] * dzl[i] : 0.0;
+      cu[i] = has_u[i] ? sigma * mu - tu[i] * zu[i] - dtu[i] * dzu[i] : 0.0;
+    }
+    direction(rd, cl, cu);
+    const double a = std::min(1.0, 0.995 * max_step());
+    x += a * dx;
+    for (int i = 0; i < m; ++i) {
+      if (I.eq[i]) {
+        y[i] += a * dyE[i];
+        continue;
+      }
+      tl[i] += a * dtl[i];
+      tu[i] += a * dtu[i];
+      zl[i] += a * dzl[i];
+      zu[i] += a * dzu[i];
+      y[i] = zu[i] - zl[i];
+    }
+  }
+  // the best iterate: solved when it met the tolerance, or came within `accept` of it (the
+  // caller polishes the active set anyway)
+  res.status = best_err <= accept ? QpStatus::solved : QpStatus::not_converged;
+  res.error = best_err;
+  res.x = best_x;
+  res.y = best_y;
+  // active: the bound's multiplier dominates its slack and is not negligible (a weakly
+  // active row, t and z both ~0, carries no force: leaving it out keeps the active rows
+  // independent, and the optimum is the same without it)
+  double zmax = 0;
+  for (int i = 0; i < m; ++i)
+    zmax = std::max({zmax, best_zl[i], best_zu[i]});
+  const double zmin = 1e-7 * zmax;
+  res.active.assign(m, 0);
+  for (int i = 0; i < m; ++i)
+    res.active[i] = I.eq[i]                                                    ? 2
+                    : has_l[i] && best_zl[i] > best_tl[i] && best_zl[i] > zmin ? -1
+                    : has_u[i] && best_zu[i] > best_tu[i] && best_zu[i] > zmin ? 1
+                                                                               : 0;
+  return res;
+}
+
+}  // namespace vaultgraph::geometry
