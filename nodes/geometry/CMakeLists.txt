@@ -25,6 +25,7 @@ add_library(vaultgraph_geometry OBJECT
   cimc_smooth.cpp
   odt_remesh.cpp
   qp_dual_active_set.cpp
+  qp_normal_matrix.cpp
   qp_interior_point.cpp
   qp_solver.cpp
   qp_edit.cpp

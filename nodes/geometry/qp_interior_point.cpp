@@ -15,123 +15,43 @@
 // and the reduced system of the header remains.
 #include "geometry/qp_interior_point.hpp"
 
-#include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "geometry/sparse_slot.hpp"
 #include "geometry/types.hpp"
 
 namespace vaultgraph::geometry {
 
 using SpMat = Eigen::SparseMatrix<double>;
-using RowMat = Eigen::SparseMatrix<double, Eigen::RowMajor>;
 using Vec = Eigen::VectorXd;
 
 struct InteriorPointQp::Impl {
-  int n = 0, m = 0, me = 0;
+  int n = 0, m = 0;
   SpMat P, A, At;
   std::vector<bool> eq;
-  std::vector<int> eq_rows;  // k -> row
-  SpMat K;                   // lower triangle of the reduced matrix, (n + me) square
-  // value slots: P's lower entries, the x-block diagonal, per inequality row the pairs of its
-  // nonzeros (slot and a_ia a_ib, CSR by row), the equality rows' entries and diagonal
-  std::vector<int> p_slot, diag_slot, pair_start, pair_slot, e_slot, e_diag_slot;
-  std::vector<double> p_val, pair_val, e_val;
-  double delta = 1e-10;
-  Eigen::SimplicialLDLT<SpMat, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt;
+  std::shared_ptr<QpNormalMatrix> normal;
+  double delta = 1e-9;  // equalities: a_i a_i^T / delta in the normal matrix
+  Vec eq_weight;        // 1 / delta on equality rows, 0 elsewhere
 
-  static int slot(const SpMat& M, int r, int c) { return sparse_slot(M, r, c, "InteriorPointQp"); }
+  // The reduced system of the header in normal form: with dy_E = (A_E dx - re) / delta,
+  // (P + A_I^T D A_I + A_E^T A_E / delta) dx = rx + A_E^T re / delta. False on a non-positive
+  // pivot.
+  bool factorize(const Vec& D) { return normal->factorize(D + eq_weight, 1e-3 * delta); }
 
-  void build() {
-    const RowMat Ar = A;
-    std::vector<Eigen::Triplet<double>> t;
-    for (int j = 0; j < n; ++j) {
-      t.emplace_back(j, j, 0.0);
-      for (SpMat::InnerIterator it(P, j); it; ++it)
-        if (it.row() >= j) t.emplace_back(int(it.row()), j, 0.0);
-    }
-    for (int i = 0; i < m; ++i)
-      if (!eq[i])
-        for (RowMat::InnerIterator a(Ar, i); a; ++a)
-          for (RowMat::InnerIterator b(Ar, i); b; ++b)
-            if (a.col() >= b.col()) t.emplace_back(int(a.col()), int(b.col()), 0.0);
-    for (int k = 0; k < me; ++k) {
-      for (RowMat::InnerIterator a(Ar, eq_rows[k]); a; ++a)
-        t.emplace_back(n + k, int(a.col()), 0.0);
-      t.emplace_back(n + k, n + k, 0.0);
-    }
-    K.resize(n + me, n + me);
-    K.setFromTriplets(t.begin(), t.end());
-    K.makeCompressed();
-    double scale = 0;
-    for (int j = 0; j < n; ++j) {
-      diag_slot.push_back(slot(K, j, j));
-      for (SpMat::InnerIterator it(P, j); it; ++it)
-        if (it.row() >= j) {
-          p_slot.push_back(slot(K, int(it.row()), j));
-          p_val.push_back(it.value());
-          if (it.row() == j) scale = std::max(scale, std::abs(it.value()));
-        }
-    }
-    delta = 1e-12 * std::max(1.0, scale);
-    pair_start.assign(m + 1, 0);
-    for (int i = 0; i < m; ++i) {
-      if (!eq[i])
-        for (RowMat::InnerIterator a(Ar, i); a; ++a)
-          for (RowMat::InnerIterator b(Ar, i); b; ++b)
-            if (a.col() >= b.col()) {
-              pair_slot.push_back(slot(K, int(a.col()), int(b.col())));
-              pair_val.push_back(a.value() * b.value());
-            }
-      pair_start[i + 1] = int(pair_slot.size());
-    }
-    for (int k = 0; k < me; ++k) {
-      for (RowMat::InnerIterator a(Ar, eq_rows[k]); a; ++a) {
-        e_slot.push_back(slot(K, n + k, int(a.col())));
-        e_val.push_back(a.value());
-      }
-      e_diag_slot.push_back(slot(K, n + k, n + k));
-    }
-    ldlt.analyzePattern(K);
-  }
-
-  // K for row weights D (inequality rows), factorized; false on a zero pivot
-  bool factorize(const Vec& D) {
-    double* v = K.valuePtr();
-    std::fill(v, v + K.nonZeros(), 0.0);
-    for (std::size_t k = 0; k < p_slot.size(); ++k)
-      v[p_slot[k]] += p_val[k];
-    for (int j = 0; j < n; ++j)
-      v[diag_slot[j]] += delta;
-    for (int i = 0; i < m; ++i)
-      if (D[i] != 0)
-        for (int k = pair_start[i]; k < pair_start[i + 1]; ++k)
-          v[pair_slot[k]] += D[i] * pair_val[k];
-    for (std::size_t k = 0; k < e_slot.size(); ++k)
-      v[e_slot[k]] = e_val[k];
-    for (int k = 0; k < me; ++k)
-      v[e_diag_slot[k]] = -delta;
-    ldlt.factorize(K);
-    return ldlt.info() == Eigen::Success;
-  }
-
-  // solves K [dx; dy_E] = [rx; re]; dy_E scattered into the rows of a size-m vector
+  // dx and (scattered into the rows of a size-m vector) dy_E for right-hand sides rx, re
+  // (only the equality rows of re_rows are read: the others may hold infinite bounds)
   void solve(const Vec& rx, const Vec& re_rows, Vec& dx, Vec& dy_rows) const {
-    Vec rhs(n + me);
-    rhs.head(n) = rx;
-    for (int k = 0; k < me; ++k)
-      rhs[n + k] = re_rows[eq_rows[k]];
-    const Vec s = ldlt.solve(rhs);
-    dx = s.head(n);
-    dy_rows = Vec::Zero(m);
-    for (int k = 0; k < me; ++k)
-      dy_rows[eq_rows[k]] = s[n + k];
+    Vec re = Vec::Zero(m);
+    for (int i = 0; i < m; ++i)
+      if (eq[i]) re[i] = re_rows[i];
+    dx = normal->solve(rx + At * eq_weight.cwiseProduct(re));
+    dy_rows = eq_weight.cwiseProduct(A * dx - re);
   }
 };
 
-InteriorPointQp::InteriorPointQp(const SpMat& P, const SpMat& A, const std::vector<bool>& equality)
+InteriorPointQp::InteriorPointQp(const SpMat& P, const SpMat& A, const std::vector<bool>& equality,
+                                 std::shared_ptr<QpNormalMatrix> normal)
     : impl_(std::make_unique<Impl>()) {
   Impl& I = *impl_;
   I.n = int(P.rows());
@@ -142,10 +62,14 @@ InteriorPointQp::InteriorPointQp(const SpMat& P, const SpMat& A, const std::vect
   I.A = A;
   I.At = A.transpose();
   I.eq = equality;
+  I.normal = normal ? std::move(normal) : std::make_shared<QpNormalMatrix>(P, A);
+  double scale = 1;
+  for (int j = 0; j < I.n; ++j)
+    scale = std::max(scale, std::abs(P.coeff(j, j)));
+  I.delta = 1e-9 * scale;
+  I.eq_weight = Vec::Zero(I.m);
   for (int i = 0; i < I.m; ++i)
-    if (equality[i]) I.eq_rows.push_back(i);
-  I.me = int(I.eq_rows.size());
-  I.build();
+    if (equality[i]) I.eq_weight[i] = 1 / I.delta;
 }
 InteriorPointQp::~InteriorPointQp() = default;
 
@@ -265,10 +189,10 @@ InteriorPointResult InteriorPointQp::solve(const Vec& q, const Vec& l, const Vec
     mu = pairs ? mu / pairs : 0.0;
     res.mu = mu;
     res.iterations = it;
-    const double sd =
-        1 + std::max({q.lpNorm<Eigen::Infinity>(), (I.P * x).lpNorm<Eigen::Infinity>(),
-                      (I.At * y).lpNorm<Eigen::Infinity>()});
-    const double sp = std::max(bound_scale, Ax.lpNorm<Eigen::Infinity>());
+    // scales of the data only: measured against |A x| or |A^T y| the residuals of an
+    // infeasible problem would look small as its iterates diverge
+    const double sd = 1 + q.lpNorm<Eigen::Infinity>();
+    const double sp = bound_scale;
     // relative error of this iterate; near the end the reduced system's round-off (D ~ 1/t)
     // bounds the dual residual, so also stop when the error has not improved for 3 steps
     // complementarity row by row: of each bound's slack and multiplier, the smaller one,
@@ -281,13 +205,15 @@ InteriorPointResult InteriorPointQp::solve(const Vec& q, const Vec& l, const Vec
       if (has_u[i]) comp = std::max(comp, std::min(tu[i] / sp, zu[i] / ys));
     }
     const double err = std::max({rp / sp, rd.lpNorm<Eigen::Infinity>() / sd, comp});
-    if (!(err >= best_err)) {
+    // broken down (std::max drops NaNs, so test the iterate itself): keep the best so far
+    if (!std::isfinite(err) || !x.allFinite() || !y.allFinite()) break;
+    if (err < best_err) {
       best_err = err;
       since_best = 0;
       best_x = x, best_y = y, best_tl = tl, best_tu = tu, best_zl = zl, best_zu = zu;
     }
     if (err <= tolerance) break;
-    if (it >= max_iterations || !x.allFinite() || ++since_best > 3) break;
+    if (it >= max_iterations || ++since_best > 3) break;
     for (int i = 0; i < m; ++i)
       D[i] = (has_l[i] ? zl[i] / tl[i] : 0.0) + (has_u[i] ? zu[i] / tu[i] : 0.0);
     if (!W.factorize(D)) break;

@@ -12,9 +12,10 @@
 //   [ P + A_I^T D A_I + dI   A_E^T ] [dx  ]   [ -r_d - A_I^T g ]     D = z_l/t_l + z_u/t_u
 //   [ A_E                    -dI   ] [dy_E] = [ -r_E           ]
 //
-// (I: inequality rows, E: equalities, g from the residuals; see the .cpp). Its pattern is
-// fixed (that of P + A_I^T A_I plus A_E), so the AMD ordering and the symbolic
-// factorization are computed once and each iteration costs one numeric LDL^T and two solves
+// (I: inequality rows, E: equalities, g from the residuals; see the .cpp), solved in normal
+// form (dy_E = (A_E dx - r_E) / delta, QpNormalMatrix: P's pattern plus a_i a_i^T's, fixed, so
+// the AMD ordering and the symbolic factorization are computed once) by one numeric LDL^T
+// per iteration and two solves
 // (predictor, corrector). Unlike an active-set method it cannot cycle and its iteration count
 // hardly depends on how many constraints end active: ~15-30 iterations to 1e-10. QpSolver
 // uses it when the primal-dual active-set method stalls and polishes its answer there.
@@ -24,6 +25,7 @@
 #include <memory>
 #include <vector>
 
+#include "geometry/qp_normal_matrix.hpp"
 #include "geometry/qp_solver.hpp"
 
 namespace vaultgraph::geometry {
@@ -40,9 +42,11 @@ struct InteriorPointResult {
 
 class InteriorPointQp {
  public:
-  /// P (n x n, SPD), A (m x n); rows with `equality` set are A_i x = l_i (= u_i).
+  /// P (n x n, SPD), A (m x n); rows with `equality` set are A_i x = l_i (= u_i). `normal`:
+  /// the normal matrix of (P, A) to share (its symbolic factorization), else one is built.
   InteriorPointQp(const Eigen::SparseMatrix<double>& P, const Eigen::SparseMatrix<double>& A,
-                  const std::vector<bool>& equality);
+                  const std::vector<bool>& equality,
+                  std::shared_ptr<QpNormalMatrix> normal = nullptr);
   ~InteriorPointQp();
 
   const std::vector<bool>& equality() const;
@@ -52,7 +56,7 @@ class InteriorPointQp {
   /// when its error is within `accept`.
   InteriorPointResult solve(const Eigen::VectorXd& q, const Eigen::VectorXd& l,
                             const Eigen::VectorXd& u, int max_iterations = 80,
-                            double tolerance = 1e-11, double accept = 1e-8);
+                            double tolerance = 1e-8, double accept = 1e-6);
 
  private:
   struct Impl;

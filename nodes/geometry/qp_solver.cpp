@@ -9,6 +9,7 @@
 
 #include "geometry/qp_dual_active_set.hpp"
 #include "geometry/qp_interior_point.hpp"
+#include "geometry/qp_normal_matrix.hpp"
 #include "geometry/sparse_slot.hpp"
 #include "geometry/types.hpp"
 
@@ -31,8 +32,7 @@ struct QpSolver::Impl {
   Vec pdiag;
   double delta = 1e-7;
   Vec row_scale_;  // A_i scaled to unit inf-norm: A' = S A, l' = S l, u' = S u, y = S y'
-  LDLT ldlt;
-  bool analyzed = false;
+  std::shared_ptr<QpNormalMatrix> normal;     // P + delta I + sum d_i a_i a_i^T, pattern fixed
   std::unique_ptr<DualActiveSetFactor> dual;  // the dual fallback's start, kept for re-solves
   std::unique_ptr<InteriorPointQp> ipm;       // its reduced KKT pattern, kept for re-solves
 
@@ -73,21 +73,27 @@ struct QpSolver::Impl {
       diag_index[i] = find(K, n + i, n + i);
   }
 
-  // KKT values for active set `act` (0 = inactive), regularized.
-  void set_active(const std::vector<signed char>& act) {
-    double* v = K.valuePtr();
-    for (int j = 0; j < n; ++j)
-      v[pdiag_index[j]] = pdiag[j] + delta;
-    for (std::size_t k = 0; k < a_index.size(); ++k)
-      v[a_index[k]] = act[a_row[k]] ? a_val[k] : 0.0;
+  // The regularized KKT system of active set `act` (0 = inactive),
+  //   [P + delta I   A^T        ] [x]   [f]    rows not in act: -y_i = g_i,
+  //   [A_W           -delta I   ] [y] = [g]    so y_i = -g_i,
+  // in normal form: x = M^-1 (f + A_W^T g_W / delta), y_W = (A_W x - g_W) / delta with
+  // M = P + delta I + A_W^T A_W / delta (QpNormalMatrix, n x n; the pattern is fixed).
+  void factorize_active(const std::vector<signed char>& act) {
+    Vec d(m);
     for (int i = 0; i < m; ++i)
-      v[diag_index[i]] = act[i] ? -delta : -1.0;
-    if (!analyzed) {
-      ldlt.analyzePattern(K);
-      analyzed = true;
-    }
-    ldlt.factorize(K);
-    if (ldlt.info() != Eigen::Success) throw GeometryError("QpSolver: KKT factorization failed");
+      d[i] = act[i] ? 1 / delta : 0.0;
+    if (!normal->factorize(d, delta)) throw GeometryError("QpSolver: KKT factorization failed");
+  }
+  Vec regularized_solve(const std::vector<signed char>& act, const Vec& rhs) const {
+    Vec gw = Vec::Zero(m);
+    for (int i = 0; i < m; ++i)
+      if (act[i]) gw[i] = rhs[n + i] / delta;
+    Vec s(n + m);
+    s.head(n) = normal->solve(rhs.head(n) + At * gw);
+    const Vec Ax = A * s.head(n);
+    for (int i = 0; i < m; ++i)
+      s[n + i] = act[i] ? (Ax[i] - rhs[n + i]) / delta : -rhs[n + i];
+    return s;
   }
 
   // Unregularized KKT product for active set act.
@@ -106,18 +112,23 @@ struct QpSolver::Impl {
   // Equality-constrained solve for active set act.
   void eq_solve(const std::vector<signed char>& act, const Vec& q, const Vec& l, const Vec& u,
                 Vec& x, Vec& y) {
-    set_active(act);
+    factorize_active(act);
     Vec rhs(n + m);
     rhs.head(n) = -q;
     for (int i = 0; i < m; ++i)
       rhs[n + i] = act[i] == -1 ? l[i] : act[i] == 0 ? 0.0 : u[i];
-    Vec s = ldlt.solve(rhs);
-    // iterative refinement against the unregularized KKT matrix
+    Vec s = regularized_solve(act, rhs);
+    // iterative refinement against the unregularized KKT matrix, until the residual is at
+    // 1e-14 or stops halving (its round-off floor, or a nearly singular active set: on the
+    // hard Fig. 10 edits 25 refinements used to run for nothing)
     const double rn = std::max(1.0, rhs.lpNorm<Eigen::Infinity>());
+    double previous = std::numeric_limits<double>::infinity();
     for (int k = 0; k < 25; ++k) {
       const Vec res = rhs - kkt_mul(act, s);
-      if (!(res.lpNorm<Eigen::Infinity>() > 1e-14 * rn)) break;
-      s += ldlt.solve(res);
+      const double r = res.lpNorm<Eigen::Infinity>();
+      if (!(r > 1e-14 * rn) || !(r < 0.5 * previous)) break;
+      previous = r;
+      s += regularized_solve(act, res);
     }
     if (!s.allFinite()) throw GeometryError("QpSolver: KKT solve is not finite");
     x = s.head(n);
@@ -293,6 +304,7 @@ QpSolver::QpSolver(const SpMat& P, const SpMat& A, const QpOptions& options)
   impl_->At_orig = A.transpose();
   impl_->At = impl_->A.transpose();
   impl_->build();
+  impl_->normal = std::make_shared<QpNormalMatrix>(impl_->P, impl_->A);
 }
 QpSolver::~QpSolver() = default;
 QpSolver::QpSolver(QpSolver&&) noexcept = default;
@@ -366,7 +378,7 @@ QpSolution QpSolver::Impl::solve_scaled(const Vec& q, const Vec& l, const Vec& u
     for (int i = 0; i < I.m; ++i)
       equality[i] = l[i] == u[i];
     if (!I.ipm || I.ipm->equality() != equality)
-      I.ipm = std::make_unique<InteriorPointQp>(I.P, I.A, equality);
+      I.ipm = std::make_unique<InteriorPointQp>(I.P, I.A, equality, I.normal);
     const InteriorPointResult r = I.ipm->solve(q, l, u);
     s.interior_point_iterations = r.iterations;
     s.factorizations += r.iterations + 1;

@@ -399,6 +399,9 @@ TEST_CASE("qp: the dual active-set and interior-point methods agree with CGAL on
     check_farkas(bad, h.farkas);
     // the interior point cannot meet its tolerance on it (no certificate: QpSolver then
     // falls back to the dual method)
-    CHECK(ipm.solve(bad.q, bad.l, bad.u).status == QpStatus::not_converged);
+    const InteriorPointResult rb = ipm.solve(bad.q, bad.l, bad.u);
+    INFO("infeasible: " << rb.iterations << " iterations, error " << rb.error << ", a x "
+                        << (bad.A * rb.x)[3] << " l3 " << bad.l[3] << " u(m-2) " << bad.u[m - 2]);
+    CHECK(rb.status == QpStatus::not_converged);
   }
 }

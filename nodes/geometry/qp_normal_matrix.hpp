@@ -1,0 +1,36 @@
+// The normal matrix of a QP's KKT system on a fixed pattern:
+//
+//   M(d) = P + shift I + sum_i d_i a_i a_i^T      (a_i the rows of A, d_i >= 0)
+//
+// Eliminating the multipliers of a KKT system whose row block is regularized,
+// [P A^T; A -diag(1/d)], gives exactly M(d); so one SPD matrix of size n serves both the
+// primal-dual active-set method (d_i = 1/delta on active rows, 0 elsewhere: the regularized
+// equality-constrained QP) and the interior-point method (d_i = z/t on inequality rows,
+// 1/delta on equalities). Its pattern, P's plus a_i a_i^T's for every row, is fixed: the AMD
+// ordering and the symbolic factorization are computed once, each factorize() fills the
+// values from precomputed slots (no search, no allocation) and runs one numeric LDL^T.
+// An (n + m) augmented KKT matrix would cost ~4x more per factorization on QPEdit's
+// problems (m ~ 3n rows).
+#pragma once
+
+#include <Eigen/Sparse>
+#include <memory>
+
+namespace vaultgraph::geometry {
+
+class QpNormalMatrix {
+ public:
+  QpNormalMatrix(const Eigen::SparseMatrix<double>& P, const Eigen::SparseMatrix<double>& A);
+  ~QpNormalMatrix();
+
+  /// Factorizes M(d) (d: size m). False when a pivot is not positive (M not SPD).
+  bool factorize(const Eigen::VectorXd& d, double shift);
+  /// M^-1 b for the last factorize().
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace vaultgraph::geometry
