@@ -38,7 +38,17 @@ struct QpSolver::Impl {
 
   static int find(const SpMat& M, int r, int c) { return sparse_slot(M, r, c, "QpSolver"); }
 
-  void build() {
+  // P's diagonal and the regularization delta
+  void init_scales() {
+    pdiag = P.diagonal();
+    double scale = 0;
+    for (int j = 0; j < n; ++j)
+      scale = std::max(scale, std::abs(pdiag[j]));
+    delta = 1e-7 * std::max(1.0, scale);
+  }
+
+  // The (n + m) augmented KKT pattern, for the ADMM fallback only (built when it first runs).
+  void build_augmented() {
     std::vector<Eigen::Triplet<double>> t;
     for (int j = 0; j < n; ++j) {
       t.emplace_back(j, j, 0.0);
@@ -53,15 +63,9 @@ struct QpSolver::Impl {
     K.resize(n + m, n + m);
     K.setFromTriplets(t.begin(), t.end());
     K.makeCompressed();
-    double scale = 0;
-    pdiag.resize(n);
     pdiag_index.resize(n);
-    for (int j = 0; j < n; ++j) {
+    for (int j = 0; j < n; ++j)
       pdiag_index[j] = find(K, j, j);
-      pdiag[j] = K.valuePtr()[pdiag_index[j]];
-      scale = std::max(scale, std::abs(pdiag[j]));
-    }
-    delta = 1e-7 * std::max(1.0, scale);
     for (int j = 0; j < n; ++j)
       for (SpMat::InnerIterator it(A, j); it; ++it) {
         a_index.push_back(find(K, n + int(it.row()), j));
@@ -168,11 +172,11 @@ struct QpSolver::Impl {
 
   // Primal-dual active set iteration from `act`. Returns true when it converged.
   bool active_set(std::vector<signed char>& act, const Vec& q, const Vec& l, const Vec& u,
-                  QpSolution& s) {
+                  QpSolution& s, int max_iterations) {
     const double tol = opt.tolerance * row_scale(l, u);
     std::set<std::vector<signed char>> seen;
     int best = std::numeric_limits<int>::max(), since_best = 0;
-    for (int it = 0; it < opt.max_active_set_iterations; ++it) {
+    for (int it = 0; it < max_iterations; ++it) {
       ++s.active_set_iterations;
       ++s.factorizations;
       eq_solve(act, q, l, u, s.x, s.y);
@@ -222,6 +226,7 @@ struct QpSolver::Impl {
     Vec rho(m);
     for (int i = 0; i < m; ++i)
       rho[i] = (l[i] == u[i]) ? 1e3 * rho0 : rho0;
+    if (K.nonZeros() == 0) build_augmented();
     SpMat K2 = K;
     double* v = K2.valuePtr();
     for (int j = 0; j < n; ++j)
@@ -303,7 +308,7 @@ QpSolver::QpSolver(const SpMat& P, const SpMat& A, const QpOptions& options)
   impl_->A_orig = A;
   impl_->At_orig = A.transpose();
   impl_->At = impl_->A.transpose();
-  impl_->build();
+  impl_->init_scales();
   impl_->normal = std::make_shared<QpNormalMatrix>(impl_->P, impl_->A);
 }
 QpSolver::~QpSolver() = default;
@@ -364,7 +369,7 @@ QpSolution QpSolver::Impl::solve_scaled(const Vec& q, const Vec& l, const Vec& u
   s.method = "active-set";
   bool ok = false;
   try {
-    ok = I.active_set(act, q, l, u, s);
+    ok = I.active_set(act, q, l, u, s, I.opt.max_active_set_iterations);
   } catch (const GeometryError&) {
     ok = false;  // a singular active set (dependent active rows): go to ADMM
   }
@@ -388,7 +393,7 @@ QpSolution QpSolver::Impl::solve_scaled(const Vec& q, const Vec& l, const Vec& u
       std::vector<signed char> pact = r.active;
       bool polished = false;
       try {
-        polished = I.active_set(pact, q, l, u, p);
+        polished = I.active_set(pact, q, l, u, p, I.opt.max_polish_iterations);
       } catch (const GeometryError&) {
       }
       if (polished) {
@@ -463,7 +468,7 @@ QpSolution QpSolver::Impl::solve_scaled(const Vec& q, const Vec& l, const Vec& u
     for (int i = 0; i < I.m; ++i)
       if (act[i] != 2) act[i] = s.y[i] < 0 ? -1 : s.y[i] > 0 ? 1 : 0;
     try {
-      ok = I.active_set(act, q, l, u, s);
+      ok = I.active_set(act, q, l, u, s, I.opt.max_polish_iterations);
     } catch (const GeometryError&) {
       ok = false;  // a singular active set: keep the ADMM iterate's status below
     }

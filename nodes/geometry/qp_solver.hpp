@@ -45,6 +45,8 @@ struct QpOptions {
   /// then the interior point (or the dual active set): easy edits converge in 1-3, hard ones
   /// cycle, and a primal-dual iteration costs ~4 interior-point ones
   int max_active_set_iterations = 3;
+  /// primal-dual active-set iterations from the interior point's (or ADMM's) active set
+  int max_polish_iterations = 15;
   int max_admm_iterations = 20000;
   double tolerance = 1e-9;  ///< relative primal feasibility / dual sign tolerance
   double admm_eps = 1e-6;
