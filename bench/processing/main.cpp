@@ -235,29 +235,34 @@ static void qp() {
 // the primal-dual iteration cycles and the dual active-set method finishes.
 static void fig10() {
   std::printf("== Fig. 10: QPEdit moving an unsupported segment's dual vertex (eps = 1e-3)\n");
-  // 17 x 17: graphs/fig10_segment_edit.json; 27 x 27 (48 arc chords): the paper's size
-  for (int nx : {17, 27})
+  // 17 x 17: graphs/fig10_segment_edit.json; 27 x 27 (48 arc chords): the paper's size;
+  // 71 x 71 (140 chords, ~4,700 vertices): above QpOptions::dense_limit (no dual fallback)
+  for (int nx : {17, 27, 71})
     for (double b : {2.2, 1.8, 1.4, 1.0}) {
-      const setups::Fig10 f = setups::fig10(nx, nx > 17 ? 48 : 24);
+      const setups::Fig10 f = setups::fig10(nx, nx > 27 ? 140 : nx > 17 ? 48 : 24);
       const PowerDiagram d = power_dual(f.t);
       QpEditOptions o;
       o.epsilon = 1e-3;
       o.segments = {{0, 0.0, b}};
-      double best = 1e300;
+      double best = 1e300, best1 = 1e300;
       QpEditResult r;
-      for (int rep = 0; rep < 3; ++rep) {
-        const auto t0 = Clock::now();
-        r = qp_edit(d, f.t.weights, o);
-        best = std::min(best, ms_since(t0));
-      }
-      // the same with a single primal-dual iteration before the dual method
-      QpEditOptions o1 = o;
-      o1.qp.max_active_set_iterations = 1;
-      double best1 = 1e300;
-      for (int rep = 0; rep < 3; ++rep) {
-        const auto t0 = Clock::now();
-        qp_edit(d, f.t.weights, o1);
-        best1 = std::min(best1, ms_since(t0));
+      try {
+        for (int rep = 0; rep < 3; ++rep) {
+          const auto t0 = Clock::now();
+          r = qp_edit(d, f.t.weights, o);
+          best = std::min(best, ms_since(t0));
+        }
+        // the same with a single primal-dual iteration before the fallbacks
+        QpEditOptions o1 = o;
+        o1.qp.max_active_set_iterations = 1;
+        for (int rep = 0; rep < 3; ++rep) {
+          const auto t0 = Clock::now();
+          qp_edit(d, f.t.weights, o1);
+          best1 = std::min(best1, ms_since(t0));
+        }
+      } catch (const std::exception& e) {
+        std::printf("  %d vertices, b = %.1f: failed: %s\n", f.ps.size(), b, e.what());
+        continue;
       }
       std::printf(
           "  %d vertices, b = %.1f: %zu active rows, %s (%d primal-dual it, %d interior-point it, "

@@ -214,9 +214,14 @@ QpEditResult QpEditor::solve(const VertexData<double>& w_hat) {
   r.as_asked = std::max(r.max_change, hchange) <= 1e-9 * scale;
   const Vec star = I.hs.evaluate(r.triangulation.weights);
   r.min_star = star.size() ? star.minCoeff() : 0.0;
-  if (r.min_star < I.opt.epsilon - 1e-9)
-    throw GeometryError("qp_edit: the QP solver's solution violates *1 >= eps (min *1 - eps = " +
-                        std::to_string(r.min_star - I.opt.epsilon) + ")");
+  if (r.min_star < I.opt.epsilon - 1e-9) {
+    char msg[256];
+    std::snprintf(msg, sizeof msg,
+                  "qp_edit: the QP solver's solution violates *1 >= eps (min *1 - eps = %.3g, "
+                  "method %s, %d variables)",
+                  r.min_star - I.opt.epsilon, s.method.c_str(), int(s.x.size()));
+    throw GeometryError(msg);
+  }
   for (int row = 0; row < I.rows_edges; ++row)
     if (s.active[row] != 0) r.active_edges.push_back(I.d->topology.edges[I.hs.edges[row]]);
   for (std::size_t k = 0; k < I.hidden_rows.size(); ++k)

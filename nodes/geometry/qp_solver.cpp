@@ -408,6 +408,16 @@ QpSolution QpSolver::Impl::solve_scaled(const Vec& q, const Vec& l, const Vec& u
       } else {
         s.active_set_iterations = p.active_set_iterations;
         s.factorizations = p.factorizations;
+        // too large for the exact dual method: the interior point itself (~1e-8 relative)
+        // is the answer when it is feasible to 1e-9
+        if (I.n > I.opt.dense_limit) {
+          s.x = r.x;
+          s.y = r.y;
+          act = r.active;
+          I.finish(s, q, l, u);
+          ok = I.caller_violation(s.x, l, u) <= 1e-9;
+          s.method = "interior-point";
+        }
       }
     }
   }

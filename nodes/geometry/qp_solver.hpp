@@ -68,7 +68,8 @@ struct QpSolution {
   double kkt_residual = 0;   ///< |P x + q + A^T y|_inf
   int dual_steps = 0;        ///< added + dropped rows of the dual active-set fallback
   int interior_point_iterations = 0;
-  /// "active-set", "interior-point+active-set", "dual-active-set", "admm+active-set", "admm"
+  /// "active-set", "interior-point+active-set", "interior-point" (above dense_limit, when the
+  /// polish fails: accurate to ~1e-8), "dual-active-set", "admm+active-set", "admm"
   std::string method;
   /// status infeasible: a Farkas certificate f (size m), A^T f ~ 0 and the margin
   /// -(u^T f+ + l^T f-) > 0; empty when the ADMM fallback found the infeasibility
