@@ -172,7 +172,7 @@ struct QpSolver::Impl {
 
   // Primal-dual active set iteration from `act`. Returns true when it converged.
   bool active_set(std::vector<signed char>& act, const Vec& q, const Vec& l, const Vec& u,
-                  QpSolution& s, int max_iterations) {
+                  QpSolution& s, int max_iterations, int patience) {
     const double tol = opt.tolerance * row_scale(l, u);
     std::set<std::vector<signed char>> seen;
     int best = std::numeric_limits<int>::max(), since_best = 0;
@@ -200,13 +200,14 @@ struct QpSolver::Impl {
       if (next == act) return true;
       if (!seen.insert(act).second) return false;  // cycle
       // no progress: the number of rows changing (violated or of the wrong sign) has not
-      // reached a new low for 5 iterations (easy edits shrink it every iteration)
+      // reached a new low for `patience` iterations (easy edits shrink it every iteration;
+      // on the hard Fig. 10 edits it grows from the first: 208, 346, 523 changes)
       int changes = 0;
       for (int i = 0; i < m; ++i)
         changes += next[i] != act[i];
       if (changes < best)
         best = changes, since_best = 0;
-      else if (++since_best >= 5)
+      else if (++since_best >= patience)
         return false;
       act = std::move(next);
     }
@@ -369,7 +370,7 @@ QpSolution QpSolver::Impl::solve_scaled(const Vec& q, const Vec& l, const Vec& u
   s.method = "active-set";
   bool ok = false;
   try {
-    ok = I.active_set(act, q, l, u, s, I.opt.max_active_set_iterations);
+    ok = I.active_set(act, q, l, u, s, I.opt.max_active_set_iterations, 1);
   } catch (const GeometryError&) {
     ok = false;  // a singular active set (dependent active rows): go to ADMM
   }
@@ -393,7 +394,7 @@ QpSolution QpSolver::Impl::solve_scaled(const Vec& q, const Vec& l, const Vec& u
       std::vector<signed char> pact = r.active;
       bool polished = false;
       try {
-        polished = I.active_set(pact, q, l, u, p, I.opt.max_polish_iterations);
+        polished = I.active_set(pact, q, l, u, p, I.opt.max_polish_iterations, 5);
       } catch (const GeometryError&) {
       }
       if (polished) {
@@ -478,7 +479,7 @@ QpSolution QpSolver::Impl::solve_scaled(const Vec& q, const Vec& l, const Vec& u
     for (int i = 0; i < I.m; ++i)
       if (act[i] != 2) act[i] = s.y[i] < 0 ? -1 : s.y[i] > 0 ? 1 : 0;
     try {
-      ok = I.active_set(act, q, l, u, s, I.opt.max_polish_iterations);
+      ok = I.active_set(act, q, l, u, s, I.opt.max_polish_iterations, 5);
     } catch (const GeometryError&) {
       ok = false;  // a singular active set: keep the ADMM iterate's status below
     }
