@@ -90,7 +90,7 @@ NodeType odtRemeshNode() {
       "edges: `mls` (default) tabulates the fit on a grid of half that spacing and "
       "interpolates it by bicubic Hermite patches (C1, gradient and Hessian included: a few "
       "dozen flops per evaluation), `mls_direct` fits anew at every point (the reference, "
-      "~5x slower on Fig. 6c), `linear` uses point location and linear interpolation (kinks "
+      "~12x slower on Fig. 6c), `linear` uses point location and linear interpolation (kinks "
       "at the input's vertices that stall the line search on nearly optimal meshes). With "
       "Φ0 = (x² + y²)/2 this is classic ODT.\n\n"
       "`step`: `line_search` (default) takes the largest α in {1, ½, …} that lowers the "

@@ -48,6 +48,7 @@ g::VertexData<double> fixedLoads(const json& v, const g::PowerDiagram& d, const 
 json qpStatsJson(const g::QpSolution& s) {
   return {{"method", s.method},
           {"active_set_iterations", s.active_set_iterations},
+          {"interior_point_iterations", s.interior_point_iterations},
           {"admm_iterations", s.admm_iterations},
           {"dual_steps", s.dual_steps},
           {"factorizations", s.factorizations},

@@ -92,9 +92,11 @@ NodeType qpEditNode() {
       "The report says whether the edit was feasible as asked (nothing corrected), the "
       "largest correction, the active edges (⋆1 = ε) and solver statistics. An infeasible "
       "problem is an error naming the kinds of rows of its Farkas certificate. Solver: a "
-      "primal-dual active-set method on a fixed KKT pattern (one symbolic factorization); "
-      "when it cycles, the Goldfarb–Idnani dual active-set method, which cannot cycle and "
-      "finishes exactly (ADMM above 3000 variables).";
+      "primal-dual active-set method on the n × n normal matrix (one symbolic "
+      "factorization); when it cycles or stalls, a sparse interior point and the active-set "
+      "method from its answer (exact); when that fails, the Goldfarb–Idnani dual active-set "
+      "method, which cannot cycle and finishes exactly (up to 3000 variables; above, the "
+      "interior point's own answer).";
   t.inputs = {{"triangulation", "Triangulation", true, "the current triangulation (kept)"},
               {"weights", "Weights", true, "the desired weights ŵ"}};
   t.outputs = {{"triangulation", "Triangulation", true, "same faces, edited weights"},
