@@ -1,6 +1,6 @@
 // Processing benchmark and figure reproduction (paper Sec. 4.2, 4.3, 5, Table 1).
 // Prints one block per figure: our numbers beside the paper's, and wall times.
-// Usage: bench_processing [reps=N] [fig5|fig6|fig6b|fig6c|fig7|fig8|fig1|qp|fig10|fit|scale ...]
+// Usage: bench_processing [reps=N] [--plain-malloc] [fig5|fig6|fig6b|fig6c|fig7|fig8|fig1|qp|fig10|fit|scale ...]
 // (default: all but scale). Times of fig5, fig6, fig7, fig1 and scale are the best of N runs
 // (default 5; 1 for scale): the machine is shared, the minimum is the least disturbed run.
 #include <Eigen/Dense>
@@ -26,6 +26,7 @@
 #include "geometry/weights.hpp"
 #include "geometry/weights_from_reciprocal.hpp"
 #include "setups.hpp"
+#include "vaultgraph/engine/process_memory.hpp"
 
 using namespace vaultgraph::geometry;
 using Clock = std::chrono::steady_clock;
@@ -459,13 +460,22 @@ static void scale() {
 
 int main(int argc, char** argv) {
   std::vector<std::string> what;
+  bool tune_memory = true;
   for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--plain-malloc") == 0) {
+      tune_memory = false;  // what an untuned host process pays in page faults
+      continue;
+    }
     if (std::strncmp(argv[i], "reps=", 5) == 0) {
       g_reps = g_scale_reps = std::max(1, std::atoi(argv[i] + 5));
       continue;
     }
     what.emplace_back(argv[i]);
   }
+  // What the CLI does at start-up (engine/process_memory.hpp): malloc keeps freed memory, so
+  // the solvers' temporaries reuse it instead of faulting fresh pages in (Fig. 10 at 682
+  // vertices: 17 -> 12 ms).
+  if (tune_memory) vaultgraph::configureProcessMemory();
   auto want = [&](const char* k) {
     if (what.empty()) return std::strcmp(k, "scale") != 0;
     for (const auto& w : what)
