@@ -31,8 +31,12 @@ struct InteriorPointQp::Impl {
   SpMat P, A, At;
   std::vector<bool> eq;
   std::shared_ptr<QpNormalMatrix> normal;
-  double delta = 1e-9;  // equalities: a_i a_i^T / delta in the normal matrix
-  Vec eq_weight;        // 1 / delta on equality rows, 0 elsewhere
+  // equalities: a_i a_i^T / delta in the normal matrix. Each Newton step then meets them up
+  // to delta times its change of y_E; with 1e-9 (relative to P) the segment planes of a
+  // 4,608-vertex QPEdit ended 1e-8 off, which moved *1 by up to 1e-6 when QPEdit re-imposed
+  // them; 1e-12 meets them to round-off
+  double delta = 1e-12;
+  Vec eq_weight;  // 1 / delta on equality rows, 0 elsewhere
 
   // The reduced system of the header in normal form: with dy_E = (A_E dx - re) / delta,
   // (P + A_I^T D A_I + A_E^T A_E / delta) dx = rx + A_E^T re / delta. False on a non-positive
@@ -66,7 +70,7 @@ InteriorPointQp::InteriorPointQp(const SpMat& P, const SpMat& A, const std::vect
   double scale = 1;
   for (int j = 0; j < I.n; ++j)
     scale = std::max(scale, std::abs(P.coeff(j, j)));
-  I.delta = 1e-9 * scale;
+  I.delta = 1e-12 * scale;
   I.eq_weight = Vec::Zero(I.m);
   for (int i = 0; i < I.m; ++i)
     if (equality[i]) I.eq_weight[i] = 1 / I.delta;

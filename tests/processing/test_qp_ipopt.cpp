@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "geometry/hodge_star_linear.hpp"
+#include "geometry/point_location.hpp"
 #include "geometry/qp_edit.hpp"
 #include "setups.hpp"
 
@@ -124,17 +125,68 @@ TEST_CASE("qp: QPEdit agrees with Ipopt to 1e-6 at 756 vertices", "[qp][ipopt]")
   CHECK(worst < 1e-6);
 }
 
+namespace {
+
+// Eq. 15 of the Fig. 10 set-up written out for Ipopt (variables (w, h); rows: *1 >= eps,
+// Eq. 5, hidden vertices kept hidden, and the segment plane through (0, b)); the largest
+// |x_ours - x_ipopt|
+double fig10_gap_to_ipopt(const setups::Fig10& f, const PowerDiagram& d, const QpEditOptions& o,
+                          const QpEditResult& ours) {
+  const auto& p = f.t.points;
+  const int n = int(p.size());
+  const double b = o.segments[0].b;
+  const HodgeStarLinear hs = hodge_star_linear(p, d.topology);
+  std::vector<Eigen::Triplet<double>> tr;
+  std::vector<double> gL, gU;
+  for (int j = 0; j < hs.A.outerSize(); ++j)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(hs.A, j); it; ++it)
+      tr.emplace_back(int(it.row()), j, it.value());
+  for (int r = 0; r < hs.A.rows(); ++r) {
+    gL.push_back(o.epsilon - hs.c0[r]);
+    gU.push_back(2e19);
+  }
+  // hidden vertices stay hidden (Eq. 15's last rows): Phi_v >= the lifted triangle over p_v,
+  // Phi = (|p|^2 - w) / 2
+  const FaceLocator loc(p, f.t.faces);
+  for (int v : f.t.hidden) {
+    const auto hit = loc.locate(p[v], true);
+    if (hit.face < 0) continue;
+    const Face& F = loc.faces()[hit.face];
+    double rhs = -0.5 * p[v].squaredNorm();
+    tr.emplace_back(int(gL.size()), v, -0.5);
+    for (int k = 0; k < 3; ++k) {
+      tr.emplace_back(int(gL.size()), F[k], 0.5 * hit.bary[k]);
+      rhs += 0.5 * hit.bary[k] * p[F[k]].squaredNorm();
+    }
+    gL.push_back(rhs);
+    gU.push_back(2e19);
+  }
+  for (int v : d.segments[0].vertices) {
+    tr.emplace_back(int(gL.size()), v, -0.5);
+    tr.emplace_back(int(gL.size()), n, -1.0);
+    gL.push_back(b * p[v].y() - 0.5 * p[v].squaredNorm());
+    gU.push_back(gL.back());
+  }
+  Eigen::SparseMatrix<double, Eigen::RowMajor> A(Eigen::Index(gL.size()), n + 1);
+  A.setFromTriplets(tr.begin(), tr.end());
+  VertexData<double> target = f.t.weights;
+  target.push_back(d.segments[0].h);
+  const std::vector<double> x = ipopt_solve(A, gL, gU, target, target);
+  double worst = std::abs(x[n] - ours.h[0]);
+  for (int i = 0; i < n; ++i)
+    worst = std::max(worst, std::abs(x[i] - ours.triangulation.weights[i]));
+  return worst;
+}
+
+}  // namespace
+
 TEST_CASE(
     "qp: QPEdit agrees with Ipopt to 1e-6 on the Fig. 10 edits (interior point + active set, "
     "and the dual active set)",
     "[qp][ipopt]") {
-  // variables (w, h); rows: *1 >= eps (Eq. 5) and the segment plane through (0, b)
   const setups::Fig10 f = setups::fig10(17);
   const PowerDiagram d = power_dual(f.t);
   REQUIRE(d.segments.size() == 1);
-  const auto& p = f.t.points;
-  const int n = int(p.size());
-  const HodgeStarLinear hs = hodge_star_linear(p, d.topology);
   for (bool interior_point : {true, false})
     for (double b : {2.2, 1.8, 1.0}) {
       QpEditOptions o;
@@ -143,31 +195,33 @@ TEST_CASE(
       o.qp.interior_point = interior_point;
       const QpEditResult ours = qp_edit(d, f.t.weights, o);
       CHECK(ours.qp.method == (interior_point ? "interior-point+active-set" : "dual-active-set"));
-      std::vector<Eigen::Triplet<double>> tr;
-      std::vector<double> gL, gU;
-      for (int j = 0; j < hs.A.outerSize(); ++j)
-        for (Eigen::SparseMatrix<double>::InnerIterator it(hs.A, j); it; ++it)
-          tr.emplace_back(int(it.row()), j, it.value());
-      for (int r = 0; r < hs.A.rows(); ++r) {
-        gL.push_back(o.epsilon - hs.c0[r]);
-        gU.push_back(2e19);
-      }
-      for (int v : d.segments[0].vertices) {
-        tr.emplace_back(int(gL.size()), v, -0.5);
-        tr.emplace_back(int(gL.size()), n, -1.0);
-        gL.push_back(b * p[v].y() - 0.5 * p[v].squaredNorm());
-        gU.push_back(gL.back());
-      }
-      Eigen::SparseMatrix<double, Eigen::RowMajor> A(Eigen::Index(gL.size()), n + 1);
-      A.setFromTriplets(tr.begin(), tr.end());
-      VertexData<double> target = f.t.weights;
-      target.push_back(d.segments[0].h);
-      const std::vector<double> x = ipopt_solve(A, gL, gU, target, target);
-      double worst = std::abs(x[n] - ours.h[0]);
-      for (int i = 0; i < n; ++i)
-        worst = std::max(worst, std::abs(x[i] - ours.triangulation.weights[i]));
+      const double worst = fig10_gap_to_ipopt(f, d, o, ours);
       INFO("b = " << b << ": max |x_ours - x_ipopt| = " << worst << ", " << ours.active_edges.size()
                   << " active rows");
       CHECK(worst < 1e-6);
     }
+}
+
+TEST_CASE(
+    "qp: a hard Fig. 10 edit above the dense limit (4,608 vertices): the interior point agrees "
+    "with Ipopt to 1e-5 and meets *1 >= eps",
+    "[qp][ipopt]") {
+  // 71 x 71 points, 140 arc chords: the active rows are dependent, the polish fails and the
+  // dense dual method is out of reach, so the interior point's own answer is returned
+  const setups::Fig10 f = setups::fig10(71, 140);
+  const PowerDiagram d = power_dual(f.t);
+  REQUIRE(d.segments.size() == 1);
+  REQUIRE(f.ps.size() > QpOptions{}.dense_limit);
+  QpEditOptions o;
+  o.epsilon = 1e-3;
+  o.segments = {{0, 0.0, 1.8}};
+  const QpEditResult ours = qp_edit(d, f.t.weights, o);  // throws if *1 < eps - 1e-9
+  CHECK(ours.qp.method == "interior-point");
+  CHECK(ours.triangulation.faces == f.t.faces);
+  CHECK(ours.min_star >= o.epsilon - 1e-9);
+  const double worst = fig10_gap_to_ipopt(f, d, o, ours);
+  INFO("max |x_ours - x_ipopt| = " << worst << ", " << ours.active_edges.size() << " active rows");
+  // measured 2.2e-6 (weights ~0.1): without the polish the interior point's dual residual
+  // floors at ~2e-7 (its multiplier updates divide by slacks ~1e-14 on the active rows)
+  CHECK(worst < 1e-5);
 }
