@@ -1,8 +1,9 @@
 // Processing benchmark and figure reproduction (paper Sec. 4.2, 4.3, 5, Table 1).
 // Prints one block per figure: our numbers beside the paper's, and wall times.
-// Usage: bench_processing [reps=N] [--plain-malloc] [fig5|fig6|fig6b|fig6c|fig7|fig8|fig1|qp|fig10|fit|scale ...]
-// (default: all but scale). Times of fig5, fig6, fig7, fig1 and scale are the best of N runs
-// (default 5; 1 for scale): the machine is shared, the minimum is the least disturbed run.
+// Usage: bench_processing [reps=N] [--plain-malloc]
+// [fig5|fig6|fig6b|fig6c|fig7|fig8|fig1|qp|fig10|fig11|fit|scale ...] (default: all but scale).
+// Times of fig5, fig6, fig7, fig1 and scale are the best of N runs (default 5; 1 for scale): the
+// machine is shared, the minimum is the least disturbed run.
 #include <Eigen/Dense>
 #include <algorithm>
 #include <chrono>
@@ -276,6 +277,31 @@ static void fig10() {
     }
 }
 
+// Fig. 11 (graphs/fig11_sharp_features.json): all weights 0 on a jittered 17 x 17 grid of
+// [-1, 1]^2 (seed 3, jitter 0.2); +0.01 / -0.01 within 0.07 of the two diagonals, held fixed.
+static void fig11() {
+  std::printf("== Fig. 11: QPEdit with sharp features held fixed\n");
+  const PointSet ps = grid(17, -1, 1, 3, 0.2);
+  const VertexData<double> w0(ps.size(), 0.0);
+  const Triangulation t = regular_triangulation(ps, w0);
+  const PowerDiagram d = power_dual(t);
+  VertexData<double> w =
+      feature_offset(ps.points, w0, {{Point2(-0.6, -0.6), Point2(0.6, 0.6)}}, 0.07, 0.01);
+  w = feature_offset(ps.points, w, {{Point2(-0.6, 0.6), Point2(0.6, -0.6)}}, 0.07, -0.01);
+  QpEditOptions o;
+  o.fixed.assign(ps.size(), false);
+  int fixed = 0;
+  for (int i = 0; i < ps.size(); ++i)
+    if (w[i] != 0) o.fixed[i] = true, ++fixed;
+  QpEditResult r;
+  const double ms = best_ms([&] { r = qp_edit(d, w, o); }, std::max(g_reps, 10));
+  std::printf(
+      "  %d vertices, %d fixed: %zu active rows, %s (%d primal-dual it, %d interior-point it), "
+      "kkt %.2g, %.2f ms (setup included)  [paper: 0.1 s]\n",
+      ps.size(), fixed, r.active_edges.size(), r.qp.method.c_str(), r.qp.active_set_iterations,
+      r.qp.interior_point_iterations, r.qp.kkt_residual, ms);
+}
+
 // Face stress tensor from the primal and reciprocal diagrams (our formula; the paper's is in
 // a supplement we do not have): sigma_f = 1/(2|f|) sum_{e in f} r_e e (x) e, half of every
 // edge's force to each of its faces. For Phi = (x^2+y^2)/2 the analytic tensor is
@@ -488,6 +514,7 @@ int main(int argc, char** argv) {
   if (want("fig6c")) fig6("butterfly");
   if (want("qp")) qp();
   if (want("fig10")) fig10();
+  if (want("fig11")) fig11();
   if (want("fig7")) fig7();
   if (want("fig8")) fig8();
   if (want("fig1")) fig1();

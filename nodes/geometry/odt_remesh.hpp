@@ -49,8 +49,10 @@ struct OdtOptions {
   OdtStep step = OdtStep::line_search;
   double damping = 0.1;  ///< alpha for OdtStep::damped
   /// Precondition the Eq. 14 move d_i by the local Hessian Q_i of Phi_0 (d_i <- Q_i^-1 d_i):
-  /// Q_i from a least-squares quadratic fit of Phi_0 at p_i and its one-ring (exact for a
-  /// quadratic Phi_0; Q = I for Phi_0 = |p|^2/2, i.e. classic ODT is unchanged).
+  /// Q_i from a least-squares quadratic fit of Phi_0 at p_i and its one-ring (its two-ring
+  /// when it has fewer than 5 neighbours), or Phi_0's own Hessian when the potential has a
+  /// jet (the tabulated estimate); exact for a quadratic Phi_0; Q = I for Phi_0 = |p|^2/2,
+  /// i.e. classic ODT is unchanged.
   bool precondition = true;
   /// Heavy-ball momentum for OdtStep::line_search: the first trial of every step after the
   /// first is p + alpha (p' - p) + momentum (p - p_previous); when it does not lower E the
