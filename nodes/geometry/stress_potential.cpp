@@ -12,6 +12,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "geometry/parallel.hpp"
 #include "geometry/point_location.hpp"
@@ -21,7 +22,7 @@ namespace vaultgraph::geometry {
 
 using OMesh = OpenMesh::TriMesh_ArrayKernelT<OpenMesh::DefaultTraitsDouble>;
 
-// The moving-least-squares radius in mean input edge lengths, and the node spacing of the
+// The moving-least-squares radius in median input edge lengths, and the node spacing of the
 // tabulated estimate in radii (see ButterflyEvaluation::mls). Subdivision adds no information
 // below the input's spacing, so the fit spans about one input edge: on the Fig. 6 set-up
 // (exact quadratic Phi, 8 seeds) radius 0.5 / 1 / 1.25 / 1.5 input edges gave ODT mean force
@@ -115,6 +116,7 @@ struct Mls {
       j.value += v / double(z.size());
     return j;
   }
+
   // the weighted least-squares quadratic around q, its value, gradient and Hessian at q;
   // false when fewer than 6 points are near or the system is singular. Basis (1, x, y, x^2,
   // xy, y^2) of d = (p - q) / R, R = scale x radius, Gaussian weights exp(-4 |d|^2) cut off
@@ -194,11 +196,18 @@ StressPotential butterfly_stress_potential(const Triangulation& t, int levels,
                                            ButterflyEvaluation eval) {
   if (levels < 0) throw GeometryError("butterfly_stress_potential: levels must be >= 0");
   const VertexData<double> Phi = lifted_heights(t.points, t.weights);  // Eq. 9
-  double input_edge = 0;  // mean xy length over the faces' edges
+  // the typical xy edge: the median over the faces' edges (a mean is dragged up by the long
+  // edges that a sparsely sampled boundary makes: 0.45 for h = 0.1 on a thin diagonal strip)
+  std::vector<double> edges;
+  edges.reserve(3 * t.faces.size());
   for (const Face& f : t.faces)
     for (int k = 0; k < 3; ++k)
-      input_edge += (t.points[f[k]] - t.points[f[(k + 1) % 3]]).norm();
-  input_edge /= std::max<std::size_t>(1, 3 * t.faces.size());
+      edges.push_back((t.points[f[k]] - t.points[f[(k + 1) % 3]]).norm());
+  double input_edge = 1;
+  if (!edges.empty()) {
+    std::nth_element(edges.begin(), edges.begin() + edges.size() / 2, edges.end());
+    input_edge = edges[edges.size() / 2];
+  }
   OMesh mesh;
   std::vector<OMesh::VertexHandle> vh(t.points.size());
   std::vector<bool> used(t.points.size(), false);
@@ -281,7 +290,9 @@ StressPotential butterfly_stress_potential(const Triangulation& t, int levels,
   m->p = std::move(p);
   m->z = std::move(z);
   m->build();
-  // tabulated: nodes every kTableSpacing x radius over the bounding box, one cell beyond it
+  // tabulated: nodes every kTableSpacing x radius over the bounding box, one cell beyond it;
+  // only those near a vertex are fitted (the two rings of cells around every vertex's cell):
+  // the cost follows the mesh, not its bounding box (a thin diagonal strip, an L-shape)
   const double spacing = kTableSpacing * m->radius;
   Point2 lo = m->p[0], hi = m->p[0];
   for (const Point2& q : m->p) {
@@ -292,17 +303,34 @@ StressPotential butterfly_stress_potential(const Triangulation& t, int levels,
   const int gx = int(std::ceil((hi.x() - lo.x()) / spacing)) + 2;
   const int gy = int(std::ceil((hi.y() - lo.y()) / spacing)) + 2;
   auto grid = std::make_shared<HermiteGrid>(lo, spacing, gx, gy);
+  std::vector<char> near(std::size_t(gx) * gy, 0);
+  for (const Point2& q : m->p) {
+    const int ci = int((q.x() - lo.x()) / spacing), cj = int((q.y() - lo.y()) / spacing);
+    for (int j = std::max(0, cj - 2); j <= std::min(gy - 1, cj + 3); ++j)
+      for (int i = std::max(0, ci - 2); i <= std::min(gx - 1, ci + 3); ++i)
+        near[std::size_t(j) * gx + i] = 1;
+  }
+  const double nan = std::numeric_limits<double>::quiet_NaN();
   // chunks of 2048 nodes (~4 ms of fits): waking a worker thread costs ~1 ms on this VM
   parallel_chunks(gx * gy, 2048, [&](int k0, int k1) {
     for (int k = k0; k < k1; ++k) {
       const int i = k % gx, j = k / gx;
+      if (!near[k]) {
+        grid->set(i, j, nan, Point2(nan, nan), nan);  // far from the mesh: never interpolated
+        continue;
+      }
       const Jet2 J = m->widening_fit(grid->node(i, j));
       grid->set(i, j, J.value, J.gradient, J.hessian(0, 1));
     }
   });
-  s.phi = [grid](const Point2& q) { return grid->jet(q).value; };
-  s.gradient = [grid](const Point2& q) { return grid->jet(q).gradient; };
-  s.jet = [grid](const Point2& q) { return grid->jet(q); };
+  // a point whose cell touches an unfitted node (beyond the mesh) gets the fit itself
+  auto jet = [grid, m](const Point2& q) {
+    const Jet2 j = grid->jet(q);
+    return std::isfinite(j.value) ? j : m->widening_fit(q);
+  };
+  s.phi = [jet](const Point2& q) { return jet(q).value; };
+  s.gradient = [jet](const Point2& q) { return jet(q).gradient; };
+  s.jet = jet;
   s.description = "butterfly x" + std::to_string(levels) + ", mls";
   return s;
 }

@@ -45,12 +45,14 @@ enum class ButterflyEvaluation {
   /// irregular meshes, where point location may pick an overlapping face (~1e-3 errors)
   linear,
   /// moving least squares: a quadratic fitted, with Gaussian weights exp(-4 d^2 / r^2) cut
-  /// off at d = r, r = 1.25 mean input edges, to the subdivided vertices near the point,
+  /// off at d = r, r = 1.25 median input edges, to the subdivided vertices near the point,
   /// tabulated (value, gradient, mixed derivative of the fit) on a grid of spacing r / 2 over
   /// the bounding box and interpolated by bicubic Hermite patches (HermiteGrid). C1 (no
   /// kinks), and an evaluation is a few dozen flops instead of a fit; gradient and Hessian
-  /// come with the value (StressPotential::jet). Where fewer than 6 vertices are near a node
-  /// (holes, beyond the domain) the node's fit widens its radius 2x, 4x, 8x.
+  /// come with the value (StressPotential::jet). Only nodes within two cells of a vertex are
+  /// fitted (the cost follows the mesh, not its bounding box); a point whose cell has an
+  /// unfitted corner gets the fit itself. Where fewer than 6 vertices are near a node (holes)
+  /// its fit widens the radius 2x, 4x, ...
   mls,
   /// the same moving-least-squares quadratic fitted anew at every query point (a 6 x 6 solve
   /// over ~40 weighted sites per evaluation): the reference the tabulation approximates.

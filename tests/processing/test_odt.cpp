@@ -364,3 +364,38 @@ TEST_CASE("odt: without subdivision the tabulated estimate reproduces a quadrati
       CHECK((j.hessian - H).norm() < 1e-6);
     }
 }
+
+TEST_CASE("odt: the tabulated estimate of a thin mesh in a large bounding box", "[odt]") {
+  // a strip 1.4 wide (0.99 across) along the diagonal of [0, 40]^2, h = 0.1: of the ~400,000
+  // grid nodes over the bounding box only those near the mesh are fitted; the others are
+  // never interpolated, and a point beyond the mesh gets the fit itself
+  Domain dom;
+  dom.outer = {Point2(0, 0),   Point2(1.4, 0),   Point2(40, 38.6),
+               Point2(40, 40), Point2(38.6, 40), Point2(0, 1.4)};
+  LayoutParams lp;
+  lp.layout = Layout::jittered_grid;
+  lp.nx = lp.ny = 401;
+  lp.seed = 4;
+  lp.jitter = 0.2;
+  const PointSet ps = make_point_set(dom, lp);
+  const Expression e("0.5*(x^2 + y^2) + 0.1*x*y");
+  const Triangulation t = regular_triangulation(ps, stress_potential_weights(ps.points, e));
+  const StressPotential tab = butterfly_stress_potential(t, 2, ButterflyEvaluation::mls);
+  const StressPotential direct = butterfly_stress_potential(t, 2, ButterflyEvaluation::mls_direct);
+  REQUIRE(tab.jet);
+  // inside the strip, away from its sides and ends (near them both fits extrapolate)
+  double worst = 0;
+  int compared = 0;
+  for (int i = 0; i < ps.size(); ++i) {
+    const Point2& q = t.points[i];
+    if (std::abs(q.x() - q.y()) > 0.5 || q.x() + q.y() < 4 || q.x() + q.y() > 76) continue;
+    worst = std::max(worst, std::abs(tab(q) - direct(q)) / (1 + std::abs(direct(q))));
+    ++compared;
+  }
+  INFO(ps.size() << " vertices, " << compared << " compared: max relative |tabulated - direct| "
+                 << worst);
+  CHECK(compared > 1000);
+  CHECK(worst < 1e-3);
+  for (const Point2& far : {Point2(35, 5), Point2(2, 30), Point2(-3, -3)})
+    CHECK(std::isfinite(tab(far)));
+}
