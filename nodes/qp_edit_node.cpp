@@ -96,7 +96,7 @@ NodeType qpEditNode() {
       "factorization); when it cycles or stalls, a sparse interior point and the active-set "
       "method from its answer (exact); when that fails, the Goldfarb–Idnani dual active-set "
       "method, which cannot cycle and finishes exactly (up to 3000 variables; above, the "
-      "interior point's own answer).";
+      "interior point's own answer, ADMM if that failed too).";
   t.inputs = {{"triangulation", "Triangulation", true, "the current triangulation (kept)"},
               {"weights", "Weights", true, "the desired weights ŵ"}};
   t.outputs = {{"triangulation", "Triangulation", true, "same faces, edited weights"},

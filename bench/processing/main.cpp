@@ -503,7 +503,10 @@ int main(int argc, char** argv) {
   // vertices: 17 -> 12 ms).
   if (tune_memory) vaultgraph::configureProcessMemory();
   auto want = [&](const char* k) {
-    if (what.empty()) return std::strcmp(k, "scale") != 0;
+    // default: everything but scale and the subsets of fig6
+    if (what.empty())
+      return std::strcmp(k, "scale") != 0 && std::strcmp(k, "fig6b") != 0 &&
+             std::strcmp(k, "fig6c") != 0;
     for (const auto& w : what)
       if (w == k) return true;
     return false;

@@ -44,10 +44,16 @@ struct Basis {
 
 }  // namespace
 
+bool HermiteGrid::contains(const Point2& q) const {
+  const Point2 d = (q - origin_) / spacing_;
+  return d.x() >= 0 && d.y() >= 0 && d.x() <= nx_ - 1 && d.y() <= ny_ - 1;
+}
+
 Jet2 HermiteGrid::jet(const Point2& q) const {
   const double gx = (q.x() - origin_.x()) / spacing_, gy = (q.y() - origin_.y()) / spacing_;
-  const int i = std::clamp(int(std::floor(gx)), 0, nx_ - 2);
-  const int j = std::clamp(int(std::floor(gy)), 0, ny_ - 2);
+  // the cell, clamped in double (no int conversion of a huge or NaN coordinate)
+  const auto cell = [](double g, int n) { return g >= 0 ? (g < n - 2 ? int(g) : n - 2) : 0; };
+  const int i = cell(gx, nx_), j = cell(gy, ny_);
   const Basis U(gx - i), V(gy - j);
   const double s = spacing_;
   // sum over the cell's corners (a, b): the value, u- and v-derivative coefficients

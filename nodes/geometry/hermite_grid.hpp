@@ -37,7 +37,10 @@ class HermiteGrid {
   /// Sets node (i, j)'s data: f, grad f and the mixed derivative f_xy.
   void set(int i, int j, double f, const Point2& grad, double fxy);
 
+  /// q within the nodes' rectangle (outside it, jet() extrapolates the nearest cell).
+  bool contains(const Point2& q) const;
   /// The interpolant's value, gradient and Hessian at q (Hessian: piecewise, not continuous).
+  /// A NaN in any of the cell's corner data makes the result NaN.
   Jet2 jet(const Point2& q) const;
   double operator()(const Point2& q) const { return jet(q).value; }
 

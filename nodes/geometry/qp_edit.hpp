@@ -9,8 +9,8 @@
 // The segment points c_k = (a_k, b_k) are the current ones or the caller's targets (Fig. 10:
 // moving the dual vertices); the offsets h_k are variables penalized towards h^_k (their
 // current values), or fixed. The result keeps the input's faces: with *1 >= eps >= 0 it is
-// locally regular. Solved by QpSolver (primal-dual active set on the KKT pattern; warm starts
-// through QpEditor).
+// locally regular. Solved by QpSolver (primal-dual active set on the normal matrix, interior
+// point and dual active set as fallbacks; warm starts through QpEditor).
 #pragma once
 
 #include <memory>

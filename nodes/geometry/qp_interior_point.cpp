@@ -90,7 +90,13 @@ InteriorPointResult InteriorPointQp::solve(const Vec& q, const Vec& l, const Vec
   std::vector<char> has_l(m, 0), has_u(m, 0);
   int pairs = 0;
   double bound_scale = 1;
+  if (q.size() != I.n || l.size() != m || u.size() != m)
+    throw GeometryError("InteriorPointQp::solve: sizes do not match the constructor's");
   for (int i = 0; i < m; ++i) {
+    if (I.eq[i] != (l[i] == u[i]))
+      throw GeometryError("InteriorPointQp::solve: row " + std::to_string(i) +
+                          (I.eq[i] ? " was declared an equality but has l != u"
+                                   : " has l == u but was not declared an equality"));
     if (I.eq[i]) {
       bound_scale = std::max(bound_scale, std::abs(l[i]));
       continue;
@@ -160,9 +166,10 @@ InteriorPointResult InteriorPointQp::solve(const Vec& q, const Vec& l, const Vec
       }
     }
   };
-  // the largest step in [0, 1] that keeps t, z >= 0
+  // the largest step that keeps t, z >= 0 (not capped at 1: the step taken is
+  // min(1, 0.995 max_step), so a full Newton step is possible)
   auto max_step = [&] {
-    double a = 1;
+    double a = std::numeric_limits<double>::infinity();
     for (int i = 0; i < m; ++i) {
       if (has_l[i]) {
         if (dtl[i] < 0) a = std::min(a, -tl[i] / dtl[i]);
@@ -213,11 +220,14 @@ InteriorPointResult InteriorPointQp::solve(const Vec& q, const Vec& l, const Vec
     if (!std::isfinite(err) || !x.allFinite() || !y.allFinite()) break;
     if (err < best_err) {
       best_err = err;
-      since_best = 0;
+      since_best = -1;
       best_x = x, best_y = y, best_tl = tl, best_tu = tu, best_zl = zl, best_zu = zu;
     }
     if (err <= tolerance) break;
-    if (it >= max_iterations || ++since_best > 3) break;
+    // stalled: no new best for 3 iterations once close (early on the error need not fall
+    // monotonically while the iterates centre)
+    if (best_err < 1e-4) ++since_best;
+    if (it >= max_iterations || since_best >= 3) break;
     for (int i = 0; i < m; ++i)
       D[i] = (has_l[i] ? zl[i] / tl[i] : 0.0) + (has_u[i] ? zu[i] / tu[i] : 0.0);
     if (!W.factorize(D)) break;
@@ -227,7 +237,7 @@ InteriorPointResult InteriorPointQp::solve(const Vec& q, const Vec& l, const Vec
       cu[i] = -tu[i] * zu[i];
     }
     direction(rd, cl, cu);
-    const double a_aff = max_step();
+    const double a_aff = std::min(1.0, max_step());
     double mu_aff = 0;
     for (int i = 0; i < m; ++i) {
       if (has_l[i]) mu_aff += (tl[i] + a_aff * dtl[i]) * (zl[i] + a_aff * dzl[i]);
@@ -261,19 +271,19 @@ InteriorPointResult InteriorPointQp::solve(const Vec& q, const Vec& l, const Vec
   res.error = best_err;
   res.x = best_x;
   res.y = best_y;
-  // active: the bound's multiplier dominates its slack and is not negligible (a weakly
+  // active: the bound's multiplier dominates its slack, each relative to its own scale
+  // (multipliers to the largest one, slacks to the bounds), and is not negligible (a weakly
   // active row, t and z both ~0, carries no force: leaving it out keeps the active rows
   // independent, and the optimum is the same without it)
-  double zmax = 0;
-  for (int i = 0; i < m; ++i)
-    zmax = std::max({zmax, best_zl[i], best_zu[i]});
-  const double zmin = 1e-7 * zmax;
+  const double ys = std::max(best_y.lpNorm<Eigen::Infinity>(), 1e-300);
+  const double zmin = 1e-7 * ys;
+  const auto dominates = [&](double z, double t) { return z / ys > t / bound_scale && z > zmin; };
   res.active.assign(m, 0);
   for (int i = 0; i < m; ++i)
-    res.active[i] = I.eq[i]                                                    ? 2
-                    : has_l[i] && best_zl[i] > best_tl[i] && best_zl[i] > zmin ? -1
-                    : has_u[i] && best_zu[i] > best_tu[i] && best_zu[i] > zmin ? 1
-                                                                               : 0;
+    res.active[i] = I.eq[i]                                         ? 2
+                    : has_l[i] && dominates(best_zl[i], best_tl[i]) ? -1
+                    : has_u[i] && dominates(best_zu[i], best_tu[i]) ? 1
+                                                                    : 0;
   return res;
 }
 

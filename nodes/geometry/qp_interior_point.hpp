@@ -13,11 +13,11 @@
 //   [ A_E                    -dI   ] [dy_E] = [ -r_E           ]
 //
 // (I: inequality rows, E: equalities, g from the residuals; see the .cpp), solved in normal
-// form (dy_E = (A_E dx - r_E) / delta, QpNormalMatrix: P's pattern plus a_i a_i^T's, fixed, so
+// form (dy_E = (A_E dx + r_E) / delta, QpNormalMatrix: P's pattern plus a_i a_i^T's, fixed, so
 // the AMD ordering and the symbolic factorization are computed once) by one numeric LDL^T
 // per iteration and two solves
 // (predictor, corrector). Unlike an active-set method it cannot cycle and its iteration count
-// hardly depends on how many constraints end active: ~15-30 iterations to 1e-10. QpSolver
+// hardly depends on how many constraints end active: ~15-35 iterations to 1e-8. QpSolver
 // uses it when the primal-dual active-set method stalls and polishes its answer there.
 #pragma once
 

@@ -10,7 +10,8 @@
 // ordering and the symbolic factorization are computed once, each factorize() fills the
 // values from precomputed slots (no search, no allocation) and runs one numeric LDL^T.
 // An (n + m) augmented KKT matrix would cost ~4x more per factorization on QPEdit's
-// problems (m ~ 3n rows).
+// problems (m ~ 3n rows, 4 nonzeros each). A dense row of A would make M dense: the normal
+// form suits sparse rows only (QPEdit's and FitWeights' are).
 #pragma once
 
 #include <Eigen/Sparse>

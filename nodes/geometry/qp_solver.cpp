@@ -78,7 +78,7 @@ struct QpSolver::Impl {
   }
 
   // The regularized KKT system of active set `act` (0 = inactive),
-  //   [P + delta I   A^T        ] [x]   [f]    rows not in act: -y_i = g_i,
+  //   [P + delta I   A_W^T      ] [x]   [f]    rows not in act: -y_i = g_i,
   //   [A_W           -delta I   ] [y] = [g]    so y_i = -g_i,
   // in normal form: x = M^-1 (f + A_W^T g_W / delta), y_W = (A_W x - g_W) / delta with
   // M = P + delta I + A_W^T A_W / delta (QpNormalMatrix, n x n; the pattern is fixed).
@@ -372,11 +372,11 @@ QpSolution QpSolver::Impl::solve_scaled(const Vec& q, const Vec& l, const Vec& u
   try {
     ok = I.active_set(act, q, l, u, s, I.opt.max_active_set_iterations, 1);
   } catch (const GeometryError&) {
-    ok = false;  // a singular active set (dependent active rows): go to ADMM
+    ok = false;  // a singular active set (dependent active rows): the fallbacks below
   }
   if (ok) {
     I.finish(s, q, l, u);
-    // feasible in the caller's rows to 1e-10 relative, else the dual method finishes exactly
+    // feasible in the caller's rows to 1e-10 relative, else the fallbacks below finish it
     ok = I.caller_violation(s.x, l, u) <= 1e-10;
   }
   if (!ok && I.opt.interior_point) {
@@ -409,8 +409,8 @@ QpSolution QpSolver::Impl::solve_scaled(const Vec& q, const Vec& l, const Vec& u
       } else {
         s.active_set_iterations = p.active_set_iterations;
         s.factorizations = p.factorizations;
-        // too large for the exact dual method: the interior point itself (~1e-8 relative)
-        // is the answer when it is feasible to 1e-9
+        // too large for the exact dual method: the interior point itself is the answer when
+        // it is feasible to 1e-9 (optimal to its accepted error, <= 1e-6 relative)
         if (I.n > I.opt.dense_limit) {
           s.x = r.x;
           s.y = r.y;

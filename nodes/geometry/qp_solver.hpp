@@ -2,32 +2,35 @@
 //
 //   min_x 1/2 x^T P x + q^T x   s.t.  l <= A x <= u      (P SPD; l_i = u_i: equality)
 //
-// Method: a primal-dual active-set method (Hintermueller, Ito & Kunisch 2003) on the KKT
-// system. For an active set W the equality-constrained QP is one solve with
+// Method: a primal-dual active-set method (Hintermueller, Ito & Kunisch 2003). For an active
+// set W the equality-constrained QP is the regularized KKT system
 //
-//   K = [ P + d I   A^T ]    rows of A not in W are zeroed and get -1 on the diagonal
-//       [ A        -d I ]    (so y_i = 0), rows in W keep A_i and -d (d = 1e-10 scale),
+//   [ P + d I   A_W^T ] [x  ]   [ -q  ]    rows not in W: y_i = 0;  d = 1e-7 x max |P_jj|,
+//   [ A_W      -d I   ] [y_W] = [ b_W ]    b_W their active bounds,
 //
-// so the *pattern* of K never changes: the AMD ordering and symbolic LDL^T are computed once
-// (constructor) and every iteration costs one numeric factorization, plus iterative
-// refinement against the unregularized K. W is updated from the multipliers' signs and the
-// violated rows until it repeats (then x is optimal: feasible, signs right). Warm starts pass
-// the previous active set. This is fast (1-3 factorizations on easy edits) but may cycle
-// (it is only guaranteed to converge for M-matrix-like problems). When it cycles, exceeds its
-// budget, makes no progress (the number of rows changing state has no new low for 5
-// iterations), hits a singular active set or ends infeasible by more than 1e-10 relative in
-// the caller's rows, a primal-dual interior-point method (qp_interior_point.hpp; sparse, on
-// the same row scaling, ~20 iterations whatever the number of active rows) solves it to
-// ~1e-10 and the active-set method, started from the interior point's active set, makes
-// the answer exact (1-2 factorizations when that set is right). When that fails too (a
-// degenerate active set; an infeasible problem, where the interior point does not
-// converge), the
-// Goldfarb-Idnani dual active-set method
-// (qp_dual_active_set.hpp) solves the problem from scratch: it cannot cycle, finishes exactly
-// (active set, multipliers) and proves infeasibility by a checked Farkas certificate. Its
-// dense O(n^2) memory limits it to n <= QpOptions::dense_limit; above, an OSQP-style ADMM
-// (Stellato et al. 2020) runs and its active set seeds a final primal-dual polish, ADMM's
-// infeasibility certificate being dy with A^T dy ~ 0, u^T dy+ + l^T dy- < 0.
+// solved in normal form, x from M = P + d I + A_W^T A_W / d (QpNormalMatrix: an n x n matrix
+// on the fixed pattern of P + A^T A, so the AMD ordering and the symbolic LDL^T are computed
+// once in the constructor), with iterative refinement against the unregularized KKT system
+// until its residual stops halving. W is updated from the multipliers' signs and the violated
+// rows until it repeats (then x is optimal: feasible, signs right). Warm starts pass the
+// previous active set. This is fast (1-3 factorizations on easy edits) but may cycle (it is
+// only guaranteed to converge for M-matrix-like problems). When it cycles, exceeds its budget
+// (max_active_set_iterations), makes no progress (the number of rows changing state has no
+// new low for one iteration), hits a singular active set or ends infeasible by more than
+// 1e-10 relative in the caller's rows, a primal-dual interior-point method
+// (qp_interior_point.hpp; sparse, on the same matrix, ~20 iterations whatever the number of
+// active rows) solves it to ~1e-8 and the active-set method, started from the interior
+// point's active set (patience 5, max_polish_iterations), makes the answer exact (1-2
+// factorizations when that set is right). When that fails (a degenerate active set; an
+// infeasible problem, where the interior point does not converge), the Goldfarb-Idnani dual
+// active-set method (qp_dual_active_set.hpp) solves the problem from scratch: it cannot
+// cycle, finishes exactly (active set, multipliers) and proves infeasibility by a checked
+// Farkas certificate. Its dense O(n^2) memory limits it to n <= QpOptions::dense_limit; above,
+// the interior point's own answer stands (feasible to 1e-9; its optimality only to the
+// interior point's accepted error, up to 1e-6 relative: 2.2e-6 from Ipopt's on a 4,608-vertex
+// Fig. 10 edit), and only when it failed too an OSQP-style ADMM (Stellato et al. 2020) runs,
+// its active set seeding a final primal-dual polish, ADMM's infeasibility certificate being
+// dy with A^T dy ~ 0, u^T dy+ + l^T dy- < 0.
 //
 // Multiplier sign: P x + q + A^T y = 0; y_i <= 0 on an active lower bound, >= 0 on an upper.
 #pragma once
@@ -79,7 +82,7 @@ struct QpSolution {
 
 class QpSolver {
  public:
-  /// Keeps P, A and the symbolic factorization of the KKT pattern (cost: one AMD ordering).
+  /// Keeps P, A and the symbolic factorization of the normal matrix (cost: one AMD ordering).
   QpSolver(const Eigen::SparseMatrix<double>& P, const Eigen::SparseMatrix<double>& A,
            const QpOptions& options = {});
   ~QpSolver();

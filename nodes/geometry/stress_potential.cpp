@@ -54,9 +54,10 @@ struct Mls {
   VertexData<Point2> p;
   VertexData<double> z;
   double radius = 1;
+  double bucket = 1;  // >= radius, and at most 2048 buckets per side (a huge bounding box)
   Point2 lo;
   int nx = 1, ny = 1;
-  // the points sorted by bucket (row-major, buckets of size radius): bucket k holds
+  // the points sorted by bucket (row-major, buckets of size `bucket`): bucket k holds
   // sorted[start[k] .. start[k + 1]), so a row of neighbouring buckets is one range
   struct Site {
     double x, y, z;
@@ -72,8 +73,9 @@ struct Mls {
       lo = lo.cwiseMin(q);
       hi = hi.cwiseMax(q);
     }
-    nx = std::max(1, int((hi.x() - lo.x()) / radius) + 1);
-    ny = std::max(1, int((hi.y() - lo.y()) / radius) + 1);
+    bucket = std::max(radius, std::max(hi.x() - lo.x(), hi.y() - lo.y()) / 2048);
+    nx = std::max(1, int((hi.x() - lo.x()) / bucket) + 1);
+    ny = std::max(1, int((hi.y() - lo.y()) / bucket) + 1);
     start.assign(std::size_t(nx) * ny + 1, 0);
     for (const Point2& q : p)
       ++start[cell(q) + 1];
@@ -84,10 +86,14 @@ struct Mls {
     for (std::size_t i = 0; i < p.size(); ++i)
       sorted[fill[cell(p[i])]++] = {p[i].x(), p[i].y(), z[i]};
   }
+  // the bucket index of coordinate v along an axis of n buckets from v0 (clamped in double:
+  // no int conversion of a huge or NaN value)
+  int index(double v, double v0, int n) const {
+    const double t = (v - v0) / bucket;
+    return t >= 0 ? (t < n - 1 ? int(t) : n - 1) : 0;
+  }
   std::size_t cell(const Point2& q) const {
-    const int x = std::clamp(int((q.x() - lo.x()) / radius), 0, nx - 1);
-    const int y = std::clamp(int((q.y() - lo.y()) / radius), 0, ny - 1);
-    return std::size_t(y) * nx + x;
+    return std::size_t(index(q.y(), lo.y(), ny)) * nx + index(q.x(), lo.x(), nx);
   }
   double operator()(const Point2& q) const {
     Jet2 j;
@@ -109,7 +115,7 @@ struct Mls {
     Jet2 j;
     for (int scale = 1;; scale *= 2) {
       if (fit(q, scale, j)) return j;
-      if (scale > 2 * std::max(nx, ny)) break;
+      if (scale * radius > 2 * std::max(nx, ny) * bucket) break;
     }
     j = Jet2{};
     for (double v : z)
@@ -124,15 +130,15 @@ struct Mls {
   // a + b <= 4.
   bool fit(const Point2& q, int scale, Jet2& out) const {
     const double R = scale * radius;
-    const int cx = std::clamp(int((q.x() - lo.x()) / radius), 0, nx - 1);
-    const int cy = std::clamp(int((q.y() - lo.y()) / radius), 0, ny - 1);
-    const int x0 = std::max(0, cx - scale), x1 = std::min(nx - 1, cx + scale);
+    const int cx = index(q.x(), lo.x(), nx), cy = index(q.y(), lo.y(), ny);
+    const int reach = int(std::ceil(R / bucket));  // buckets each side within R
+    const int x0 = std::max(0, cx - reach), x1 = std::min(nx - 1, cx + reach);
     const double inv = 1 / R;
     double m00 = 0, m10 = 0, m01 = 0, m20 = 0, m11 = 0, m02 = 0, m30 = 0, m21 = 0, m12 = 0, m03 = 0,
            m40 = 0, m31 = 0, m22 = 0, m13 = 0, m04 = 0;
     double b0 = 0, b1 = 0, b2 = 0, b3 = 0, b4 = 0, b5 = 0;
     int used = 0;
-    for (int y = std::max(0, cy - scale); y <= std::min(ny - 1, cy + scale); ++y) {
+    for (int y = std::max(0, cy - reach); y <= std::min(ny - 1, cy + reach); ++y) {
       const int k0 = start[std::size_t(y) * nx + x0], k1 = start[std::size_t(y) * nx + x1 + 1];
       for (int k = k0; k < k1; ++k) {
         const Site& S = sorted[k];
@@ -195,6 +201,8 @@ struct Mls {
 StressPotential butterfly_stress_potential(const Triangulation& t, int levels,
                                            ButterflyEvaluation eval) {
   if (levels < 0) throw GeometryError("butterfly_stress_potential: levels must be >= 0");
+  if (t.faces.empty())
+    throw GeometryError("butterfly_stress_potential: the triangulation has no faces");
   const VertexData<double> Phi = lifted_heights(t.points, t.weights);  // Eq. 9
   // the typical xy edge: the median over the faces' edges (a mean is dragged up by the long
   // edges that a sparsely sampled boundary makes: 0.45 for h = 0.1 on a thin diagonal strip)
@@ -277,31 +285,36 @@ StressPotential butterfly_stress_potential(const Triangulation& t, int levels,
   }
   auto m = std::make_shared<Mls>();
   m->radius = kMlsRadius * input_edge;
-  if (eval == ButterflyEvaluation::mls_direct) {
+  // tabulated: nodes every kTableSpacing x radius over the bounding box, one cell beyond it;
+  // only those near a vertex are fitted (the two rings of cells around every vertex's cell):
+  // the cost follows the mesh, not its bounding box (a thin diagonal strip, an L-shape)
+  const double spacing = kTableSpacing * m->radius;
+  Point2 lo = p[0], hi = p[0];
+  for (const Point2& q : p) {
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  }
+  lo -= Point2(spacing, spacing);
+  const double gxd = std::ceil((hi.x() - lo.x()) / spacing) + 2;
+  const double gyd = std::ceil((hi.y() - lo.y()) / spacing) + 2;
+  // beyond 2e7 nodes (640 MB, a tiny mesh in a huge bounding box) the fit runs per point
+  const bool too_large = !(gxd * gyd <= 2e7);
+  if (eval == ButterflyEvaluation::mls_direct || too_large) {
     m->fallback = locator();
     m->p = std::move(p);
     m->z = std::move(z);
     m->build();
     s.phi = [m](const Point2& q) { return (*m)(q); };
     s.gradient = [m, h = s.fd_step](const Point2& q) { return m->gradient(q, h); };
-    s.description = "butterfly x" + std::to_string(levels) + ", mls (direct)";
+    s.description =
+        "butterfly x" + std::to_string(levels) + ", mls (direct" +
+        (eval == ButterflyEvaluation::mls_direct ? ")" : ": the grid would be too large)");
     return s;
   }
   m->p = std::move(p);
   m->z = std::move(z);
   m->build();
-  // tabulated: nodes every kTableSpacing x radius over the bounding box, one cell beyond it;
-  // only those near a vertex are fitted (the two rings of cells around every vertex's cell):
-  // the cost follows the mesh, not its bounding box (a thin diagonal strip, an L-shape)
-  const double spacing = kTableSpacing * m->radius;
-  Point2 lo = m->p[0], hi = m->p[0];
-  for (const Point2& q : m->p) {
-    lo = lo.cwiseMin(q);
-    hi = hi.cwiseMax(q);
-  }
-  lo -= Point2(spacing, spacing);
-  const int gx = int(std::ceil((hi.x() - lo.x()) / spacing)) + 2;
-  const int gy = int(std::ceil((hi.y() - lo.y()) / spacing)) + 2;
+  const int gx = int(gxd), gy = int(gyd);
   auto grid = std::make_shared<HermiteGrid>(lo, spacing, gx, gy);
   std::vector<char> near(std::size_t(gx) * gy, 0);
   for (const Point2& q : m->p) {
@@ -323,8 +336,10 @@ StressPotential butterfly_stress_potential(const Triangulation& t, int levels,
       grid->set(i, j, J.value, J.gradient, J.hessian(0, 1));
     }
   });
-  // a point whose cell touches an unfitted node (beyond the mesh) gets the fit itself
+  // a point whose cell touches an unfitted node (beyond the mesh), or outside the grid's
+  // rectangle, gets the fit itself
   auto jet = [grid, m](const Point2& q) {
+    if (!grid->contains(q)) return m->widening_fit(q);
     const Jet2 j = grid->jet(q);
     return std::isfinite(j.value) ? j : m->widening_fit(q);
   };

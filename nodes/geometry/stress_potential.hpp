@@ -3,8 +3,9 @@
 //  - estimated: the discrete potential Phi_i = (|p_i|^2 - w_i)/2 of a triangulation (Eq. 9),
 //    lifted to 3D points (x_i, y_i, Phi_i), subdivided `levels` times by modified butterfly
 //    subdivision (Zorin et al. 1996; OpenMesh's ModifiedButterflyT; 4-point rule on the
-//    boundary), and evaluated anywhere by point location in the subdivided mesh's xy
-//    projection with linear interpolation (a point outside it snaps to the nearest face).
+//    boundary), and evaluated anywhere by a moving-least-squares fit, tabulated on a grid
+//    (default) or fitted at every point, or by point location in the subdivided mesh's xy
+//    projection with linear interpolation (ButterflyEvaluation).
 // Weights follow from Eq. 10: w_0(x, y) = x^2 + y^2 - 2 Phi_0(x, y).
 #pragma once
 
@@ -51,8 +52,9 @@ enum class ButterflyEvaluation {
   /// kinks), and an evaluation is a few dozen flops instead of a fit; gradient and Hessian
   /// come with the value (StressPotential::jet). Only nodes within two cells of a vertex are
   /// fitted (the cost follows the mesh, not its bounding box); a point whose cell has an
-  /// unfitted corner gets the fit itself. Where fewer than 6 vertices are near a node (holes)
-  /// its fit widens the radius 2x, 4x, ...
+  /// unfitted corner, or outside the grid, gets the fit itself. Where fewer than 6 vertices
+  /// are near a node (holes) its fit widens the radius 2x, 4x, ... A grid beyond 2e7 nodes (a
+  /// tiny mesh in a huge bounding box) is not built: then every point gets the fit (no jet).
   mls,
   /// the same moving-least-squares quadratic fitted anew at every query point (a 6 x 6 solve
   /// over ~40 weighted sites per evaluation): the reference the tabulation approximates.

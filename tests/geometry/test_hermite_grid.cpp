@@ -1,6 +1,7 @@
 // HermiteGrid: bicubic Hermite patches reproduce bicubic polynomials and are C1.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <limits>
 
 #include "geometry/hermite_grid.hpp"
 
@@ -87,4 +88,22 @@ TEST_CASE("hermite grid: too few nodes or a bad spacing is an error", "[hermite]
   CHECK_THROWS_AS(HermiteGrid(Point2(0, 0), 1.0, 1, 4), GeometryError);
   CHECK_THROWS_AS(HermiteGrid(Point2(0, 0), 0.0, 3, 3), GeometryError);
   CHECK_THROWS_AS(HermiteGrid(Point2(0, 0), std::nan(""), 3, 3), GeometryError);
+}
+
+TEST_CASE("hermite grid: a NaN corner poisons its cells only; contains() is the node rectangle",
+          "[hermite]") {
+  HermiteGrid g = sampled(0.5, 5);  // nodes at -0.3 + 0.5 k, k = 0..4
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  g.set(0, 0, nan, Point2(nan, nan), nan);
+  CHECK(std::isnan(g.jet(Point2(-0.1, 0.0)).value));    // a cell with that corner
+  CHECK(std::isfinite(g.jet(Point2(1.2, 1.3)).value));  // a cell without it
+  CHECK(g.jet(Point2(1.2, 1.3)).value == Approx(f(1.2, 1.3)).margin(1e-12));
+  CHECK(g.contains(Point2(-0.3, -0.2)));
+  CHECK(g.contains(Point2(1.7, 1.8)));
+  CHECK_FALSE(g.contains(Point2(1.71, 0.5)));
+  CHECK_FALSE(g.contains(Point2(0.5, -0.21)));
+  CHECK_FALSE(g.contains(Point2(nan, 0.5)));
+  // beyond the rectangle the nearest cell's polynomial extrapolates (exact for a bicubic)
+  const HermiteGrid h = sampled(0.5, 5);
+  CHECK(h.jet(Point2(2.3, -0.6)).value == Approx(f(2.3, -0.6)).margin(1e-10));
 }

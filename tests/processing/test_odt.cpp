@@ -299,6 +299,7 @@ TEST_CASE("odt: the tabulated estimate is a C1 function whose jet is its own der
   REQUIRE(tab.jet);
   REQUIRE_FALSE(direct.jet);
   Uniform01 rng(9);
+  int hessian_mismatches = 0;  // samples within 1e-5 of a cell edge (~1e-4 of them)
   double err_tab = 0, err_direct = 0, gerr_tab = 0, gerr_direct = 0, gmean_tab = 0,
          gmean_direct = 0, gmean_lin = 0;
   for (int k = 0; k < 500; ++k) {
@@ -313,9 +314,9 @@ TEST_CASE("odt: the tabulated estimate is a C1 function whose jet is its own der
     CHECK(std::abs((tab(q + ey) - tab(q - ey)) / (2 * h) - j.gradient.y()) < 1e-5);
     const Point2 gx = (tab.jet(q + ex).gradient - tab.jet(q - ex).gradient) / (2 * h);
     const Point2 gy = (tab.jet(q + ey).gradient - tab.jet(q - ey).gradient) / (2 * h);
-    if ((gx - j.hessian.col(0)).norm() < 1e-3 && (gy - j.hessian.col(1)).norm() < 1e-3) {
-    } else {
+    if ((gx - j.hessian.col(0)).norm() > 1e-3 || (gy - j.hessian.col(1)).norm() > 1e-3) {
       // only across a cell boundary may the Hessian jump: then the two one-sided ones differ
+      ++hessian_mismatches;
       CHECK((tab.jet(q + ex).hessian - tab.jet(q - ex).hessian).norm() +
                 (tab.jet(q + ey).hessian - tab.jet(q - ey).hessian).norm() >
             1e-6);
@@ -335,6 +336,7 @@ TEST_CASE("odt: the tabulated estimate is a C1 function whose jet is its own der
        << gerr_direct << "; mean " << gmean_tab << ", " << gmean_direct << " (linear: " << gmean_lin
        << ")");
   // h^2 |Hess| / 8 ~ 0.02 is the input's own PL error; |Hess| h / 2 ~ 0.6 its gradient's
+  CHECK(hessian_mismatches <= 5);
   CHECK(err_tab < 0.03);
   CHECK(err_tab < 2 * err_direct);
   CHECK(gerr_tab < 0.3);
@@ -398,4 +400,26 @@ TEST_CASE("odt: the tabulated estimate of a thin mesh in a large bounding box", 
   CHECK(worst < 1e-3);
   for (const Point2& far : {Point2(35, 5), Point2(2, 30), Point2(-3, -3)})
     CHECK(std::isfinite(tab(far)));
+}
+
+TEST_CASE("odt: a tiny mesh in a huge bounding box is estimated without a grid", "[odt]") {
+  // an 11 x 11 cluster in [0, 1]^2 inside a triangle of side 10,000: the grid would need
+  // ~1e10 nodes, so the fit runs per point (the same function as `mls_direct`)
+  PointSet ps;
+  ps.points = {Point2(-5000, -5000), Point2(5000, -5000), Point2(0, 5000)};
+  for (int j = 0; j <= 10; ++j)
+    for (int i = 0; i <= 10; ++i)
+      ps.points.emplace_back(0.1 * i + 0.013 * ((i * 7 + j * 3) % 5), 0.1 * j);
+  ps.loops = {{0, 1, 2}};
+  ps.supported = ps.boundary_flags();
+  ps.support_z.assign(ps.size(), 0.0);
+  const Expression e("0.5*(x^2 + y^2)");
+  const Triangulation t = regular_triangulation(ps, stress_potential_weights(ps.points, e));
+  const StressPotential est = butterfly_stress_potential(t, 2, ButterflyEvaluation::mls);
+  const StressPotential direct = butterfly_stress_potential(t, 2, ButterflyEvaluation::mls_direct);
+  INFO(est.description);
+  CHECK(est.description.find("the grid would be too large") != std::string::npos);
+  CHECK_FALSE(est.jet);
+  for (int i = 3; i < ps.size(); i += 11)
+    CHECK(est(ps.points[i]) == direct(ps.points[i]));
 }

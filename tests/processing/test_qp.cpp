@@ -405,3 +405,58 @@ TEST_CASE("qp: the dual active-set and interior-point methods agree with CGAL on
     CHECK(rb.status == QpStatus::not_converged);
   }
 }
+
+TEST_CASE("qp: the interior point on degenerate shapes: no rows, free rows, only equalities",
+          "[qp]") {
+  // P = diag(1, 2, 4), q = (-1, -2, 4): unconstrained minimum x = (1, 1, -1)
+  SpMat P(3, 3);
+  P.insert(0, 0) = 1;
+  P.insert(1, 1) = 2;
+  P.insert(2, 2) = 4;
+  const Vec q = (Vec(3) << -1, -2, 4).finished();
+  {  // m = 0
+    SpMat A(0, 3);
+    InteriorPointQp ipm(P, A, {});
+    const InteriorPointResult r = ipm.solve(q, Vec(0), Vec(0));
+    REQUIRE(r.status == QpStatus::solved);
+    CHECK((r.x - Vec::Constant(3, 1.0).cwiseProduct((Vec(3) << 1, 1, -1).finished())).norm() <
+          1e-9);
+  }
+  {  // a free row, an equality x0 + x1 = 1 and a bound x2 >= 0
+    SpMat A(3, 3);
+    A.insert(0, 0) = 1;
+    A.insert(0, 2) = 1;  // free: -inf <= x0 + x2 <= inf
+    A.insert(1, 0) = 1;
+    A.insert(1, 1) = 1;
+    A.insert(2, 2) = 1;
+    const Vec l = (Vec(3) << -kInf, 1, 0).finished(), u = (Vec(3) << kInf, 1, kInf).finished();
+    InteriorPointQp ipm(P, A, {false, true, false});
+    const InteriorPointResult r = ipm.solve(q, l, u);
+    REQUIRE(r.status == QpStatus::solved);
+    // by hand: x2 = 0 (bound active), min (x0-1)^2/2 + (x1-1)^2 s.t. x0 + x1 = 1 -> x0 = 1/3,
+    // x1 = 2/3
+    CHECK(r.x[0] == Approx(1.0 / 3).margin(1e-8));
+    CHECK(r.x[1] == Approx(2.0 / 3).margin(1e-8));
+    CHECK(r.x[2] == Approx(0.0).margin(1e-8));
+    CHECK(r.active[0] == 0);
+    CHECK(r.active[1] == 2);
+    CHECK(r.active[2] == -1);
+    // a declared equality with l != u is a clear error
+    CHECK_THROWS_WITH(ipm.solve(q, l, (Vec(3) << kInf, 2, kInf).finished()),
+                      Catch::Contains("declared an equality"));
+  }
+  {  // only equalities: x0 = 2, x1 - x2 = 0
+    SpMat A(2, 3);
+    A.insert(0, 0) = 1;
+    A.insert(1, 1) = 1;
+    A.insert(1, 2) = -1;
+    const Vec b = (Vec(2) << 2, 0).finished();
+    InteriorPointQp ipm(P, A, {true, true});
+    const InteriorPointResult r = ipm.solve(q, b, b);
+    REQUIRE(r.status == QpStatus::solved);
+    // x1 = x2 = t minimizing t^2 + 2 t^2 - 2t + 4t -> t = -1/3
+    CHECK(r.x[0] == Approx(2.0).margin(1e-8));
+    CHECK(r.x[1] == Approx(-1.0 / 3).margin(1e-8));
+    CHECK(r.x[2] == Approx(-1.0 / 3).margin(1e-8));
+  }
+}

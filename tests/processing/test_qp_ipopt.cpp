@@ -216,7 +216,9 @@ TEST_CASE(
   o.epsilon = 1e-3;
   o.segments = {{0, 0.0, 1.8}};
   const QpEditResult ours = qp_edit(d, f.t.weights, o);  // throws if *1 < eps - 1e-9
-  CHECK(ours.qp.method == "interior-point");
+  // the interior point's own answer today (the polish fails on the dependent active rows);
+  // an exact polish would be as good
+  CHECK((ours.qp.method == "interior-point" || ours.qp.method == "interior-point+active-set"));
   CHECK(ours.triangulation.faces == f.t.faces);
   CHECK(ours.min_star >= o.epsilon - 1e-9);
   const double worst = fig10_gap_to_ipopt(f, d, o, ours);
