@@ -15,6 +15,7 @@
 #include "geometry/qp_dual_active_set.hpp"
 #include "geometry/qp_edit.hpp"
 #include "geometry/qp_interior_point.hpp"
+#include "geometry/qp_normal_matrix.hpp"
 #include "setups.hpp"
 
 using namespace vaultgraph::geometry;
@@ -459,4 +460,51 @@ TEST_CASE("qp: the interior point on degenerate shapes: no rows, free rows, only
     CHECK(r.x[1] == Approx(-1.0 / 3).margin(1e-8));
     CHECK(r.x[2] == Approx(-1.0 / 3).margin(1e-8));
   }
+}
+
+TEST_CASE("qp: the normal matrix's own LDL^T solves P + shift I + A^T diag(d) A like a dense one",
+          "[qp]") {
+  std::mt19937 rng(5);
+  std::normal_distribution<double> N(0, 1);
+  std::uniform_real_distribution<double> U(0, 1);
+  const int n = 60, m = 150;
+  std::vector<Eigen::Triplet<double>> tp, ta;
+  for (int j = 0; j < n; ++j) {
+    tp.emplace_back(j, j, 2 + U(rng));
+    if (j + 1 < n) {
+      const double o = 0.3 * N(rng);
+      tp.emplace_back(j + 1, j, o);
+      tp.emplace_back(j, j + 1, o);
+    }
+  }
+  for (int i = 0; i < m; ++i)
+    for (int k = 0; k < 4; ++k)
+      ta.emplace_back(i, int(U(rng) * n) % n, N(rng));
+  SpMat P(n, n), A(m, n);
+  P.setFromTriplets(tp.begin(), tp.end());
+  A.setFromTriplets(ta.begin(), ta.end());
+  QpNormalMatrix M(P, A);
+  for (int trial = 0; trial < 3; ++trial) {
+    Vec d(m);
+    for (int i = 0; i < m; ++i)  // zeros, ordinary and huge weights (active rows, 1/delta)
+      d[i] = i % 5 == 0 ? 0.0 : i % 7 == 0 ? 1e9 : U(rng);
+    REQUIRE(M.factorize(d, 1e-3));
+    const Eigen::MatrixXd dense =
+        Eigen::MatrixXd(P) + 1e-3 * Eigen::MatrixXd::Identity(n, n) +
+        Eigen::MatrixXd(A).transpose() * d.asDiagonal() * Eigen::MatrixXd(A);
+    Vec b(n);
+    for (int j = 0; j < n; ++j)
+      b[j] = N(rng);
+    const Vec x = M.solve(b), ref = dense.ldlt().solve(b);
+    CHECK((dense * x - b).norm() <= 1e-9 * b.norm() * (1 + dense.norm()));
+    CHECK((x - ref).norm() <= 1e-6 * ref.norm());
+  }
+  // not positive definite: a negative weight larger than P's diagonal
+  Vec bad = Vec::Zero(m);
+  bad[3] = -1e6;
+  CHECK_FALSE(M.factorize(bad, 0.0));
+  // and it recovers on the next factorization
+  REQUIRE(M.factorize(Vec::Zero(m), 0.0));
+  const Vec b = Vec::Ones(n);
+  CHECK((Eigen::MatrixXd(P) * M.solve(b) - b).norm() < 1e-12 * n);
 }
