@@ -144,26 +144,28 @@ InteriorPointResult InteriorPointQp::solve(const Vec& q, const Vec& l, const Vec
   for (int i = 0; i < m; ++i)
     if (!I.eq[i]) y[i] = zu[i] - zl[i];
 
-  Vec rl(m), ru(m), re(m), g(m), dx, dyE, dtl(m), dtu(m), dzl(m), dzu(m);
-  // the direction for complementarity right-hand sides cl, cu (D factorized)
+  Vec rl(m), ru(m), re(m), g(m), dx, dyE, dtl(m), dtu(m), dzl(m), dzu(m), Adx(m), rhs(I.n);
+  // 1 / t per bound, 0 where the bound is absent (then t = z = 0 and every term of that bound
+  // vanishes: the loops below need no branches and one division per bound and iteration)
+  Vec itl = Vec::Zero(m), itu = Vec::Zero(m), hl = Vec::Zero(m), hu = Vec::Zero(m);
+  for (int i = 0; i < m; ++i) {
+    hl[i] = has_l[i];
+    hu[i] = has_u[i];
+  }
+  // the direction for complementarity right-hand sides cl, cu (D factorized; cl, cu are 0
+  // on absent bounds)
   auto direction = [&](const Vec& rd, const Vec& cl, const Vec& cu) {
+    for (int i = 0; i < m; ++i)
+      g[i] = (cu[i] + zu[i] * ru[i]) * itu[i] - (cl[i] - zl[i] * rl[i]) * itl[i];
+    rhs.noalias() = -rd;
+    rhs.noalias() -= I.At * g;
+    I.solve(rhs, -re, dx, dyE);
+    Adx.noalias() = I.A * dx;
     for (int i = 0; i < m; ++i) {
-      g[i] = 0;
-      if (has_u[i]) g[i] += (cu[i] + zu[i] * ru[i]) / tu[i];
-      if (has_l[i]) g[i] -= (cl[i] - zl[i] * rl[i]) / tl[i];
-    }
-    I.solve(-rd - I.At * g, -re, dx, dyE);
-    const Vec Adx = I.A * dx;
-    for (int i = 0; i < m; ++i) {
-      dtl[i] = dtu[i] = dzl[i] = dzu[i] = 0;
-      if (has_l[i]) {
-        dtl[i] = Adx[i] + rl[i];
-        dzl[i] = (cl[i] - zl[i] * dtl[i]) / tl[i];
-      }
-      if (has_u[i]) {
-        dtu[i] = -ru[i] - Adx[i];
-        dzu[i] = (cu[i] - zu[i] * dtu[i]) / tu[i];
-      }
+      dtl[i] = hl[i] * (Adx[i] + rl[i]);
+      dzl[i] = (cl[i] - zl[i] * dtl[i]) * itl[i];
+      dtu[i] = hu[i] * (-ru[i] - Adx[i]);
+      dzu[i] = (cu[i] - zu[i] * dtu[i]) * itu[i];
     }
   };
   // the largest step that keeps t, z >= 0 (not capped at 1: the step taken is
@@ -228,12 +230,15 @@ InteriorPointResult InteriorPointQp::solve(const Vec& q, const Vec& l, const Vec
     // monotonically while the iterates centre)
     if (best_err < 1e-4) ++since_best;
     if (it >= max_iterations || since_best >= 3) break;
-    for (int i = 0; i < m; ++i)
-      D[i] = (has_l[i] ? zl[i] / tl[i] : 0.0) + (has_u[i] ? zu[i] / tu[i] : 0.0);
+    for (int i = 0; i < m; ++i) {
+      itl[i] = has_l[i] ? 1 / tl[i] : 0.0;
+      itu[i] = has_u[i] ? 1 / tu[i] : 0.0;
+      D[i] = zl[i] * itl[i] + zu[i] * itu[i];
+    }
     if (!W.factorize(D)) break;
     // predictor (affine scaling, sigma = 0)
     for (int i = 0; i < m; ++i) {
-      cl[i] = -tl[i] * zl[i];
+      cl[i] = -tl[i] * zl[i];  // 0 on absent bounds (t = z = 0 there)
       cu[i] = -tu[i] * zu[i];
     }
     direction(rd, cl, cu);
