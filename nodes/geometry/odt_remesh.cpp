@@ -62,7 +62,21 @@ bool inside_domain(const std::vector<std::vector<Point2>>& loops, const Point2& 
 }  // namespace
 
 namespace {
-Eigen::Matrix2d convexified(const Eigen::Matrix2d& Q);
+// Q with its eigenvalues clamped to >= 1e-2 of the largest; identity when Q is not finite or
+// has no positive eigenvalue.
+Eigen::Matrix2d convexified(const Eigen::Matrix2d& Q) {
+  // eigenvalues of the symmetric 2 x 2: (tr -+ sqrt(tr^2 - 4 det)) / 2; Q itself when they
+  // already satisfy the clamp (the common case: no eigenvectors needed)
+  const double tr = Q(0, 0) + Q(1, 1), det = Q(0, 0) * Q(1, 1) - Q(0, 1) * Q(0, 1);
+  const double disc = std::sqrt(std::max(0.0, 0.25 * tr * tr - det));
+  if (0.5 * tr - disc >= 1e-2 * (0.5 * tr + disc) && tr > 0 && std::isfinite(tr + det)) return Q;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es;
+  es.computeDirect(Q);
+  Eigen::Vector2d ev = es.eigenvalues();
+  if (!(ev[1] > 0) || !Q.allFinite()) return Eigen::Matrix2d::Identity();
+  ev[0] = std::max(ev[0], 1e-2 * ev[1]);
+  return es.eigenvectors() * ev.asDiagonal() * es.eigenvectors().transpose();
+}
 
 // Hessian of Phi_0 around p_i: least-squares fit of c + g.q + q^T Q q / 2 at p_i and its
 // neighbours (q = p_k - p_i), from phi = Phi_0 at every point. Eigenvalues clamped to >= 1e-2
@@ -96,22 +110,6 @@ Eigen::Matrix2d local_hessian(const VertexData<Point2>& p, const VertexData<doub
   Q << c[3], c[4], c[4], c[5];
   Q /= scale * scale;
   return convexified(Q);
-}
-
-// Q with its eigenvalues clamped to >= 1e-2 of the largest; identity when Q is not finite or
-// has no positive eigenvalue.
-Eigen::Matrix2d convexified(const Eigen::Matrix2d& Q) {
-  // eigenvalues of the symmetric 2 x 2: (tr -+ sqrt(tr^2 - 4 det)) / 2; Q itself when they
-  // already satisfy the clamp (the common case: no eigenvectors needed)
-  const double tr = Q(0, 0) + Q(1, 1), det = Q(0, 0) * Q(1, 1) - Q(0, 1) * Q(0, 1);
-  const double disc = std::sqrt(std::max(0.0, 0.25 * tr * tr - det));
-  if (0.5 * tr - disc >= 1e-2 * (0.5 * tr + disc) && tr > 0 && std::isfinite(tr + det)) return Q;
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es;
-  es.computeDirect(Q);
-  Eigen::Vector2d ev = es.eigenvalues();
-  if (!(ev[1] > 0) || !Q.allFinite()) return Eigen::Matrix2d::Identity();
-  ev[0] = std::max(ev[0], 1e-2 * ev[1]);
-  return es.eigenvectors() * ev.asDiagonal() * es.eigenvectors().transpose();
 }
 
 Eigen::Matrix2d local_hessian(const VertexData<Point2>& p, const VertexData<double>& phi, int i,

@@ -214,6 +214,21 @@ struct QpSolver::Impl {
     return false;
   }
 
+  // The active-set iteration from `act` to an exact answer: converged (a singular active
+  // set counts as not), and feasible in the caller's rows to 1e-10 relative.
+  bool exact_from(std::vector<signed char>& act, const Vec& q, const Vec& l, const Vec& u,
+                  QpSolution& s, int max_iterations, int patience) {
+    bool ok = false;
+    try {
+      ok = active_set(act, q, l, u, s, max_iterations, patience);
+    } catch (const GeometryError&) {
+      return false;  // dependent active rows
+    }
+    if (!ok) return false;
+    finish(s, q, l, u);
+    return caller_violation(s.x, l, u) <= 1e-10;
+  }
+
   QpSolution solve_scaled(const Vec& q, const Vec& l, const Vec& u,
                           const std::vector<signed char>* warm);
 
@@ -368,17 +383,8 @@ QpSolution QpSolver::Impl::solve_scaled(const Vec& q, const Vec& l, const Vec& u
   for (int i = 0; i < I.m; ++i)
     if (l[i] == u[i]) act[i] = 2;
   s.method = "active-set";
-  bool ok = false;
-  try {
-    ok = I.active_set(act, q, l, u, s, I.opt.max_active_set_iterations, 1);
-  } catch (const GeometryError&) {
-    ok = false;  // a singular active set (dependent active rows): the fallbacks below
-  }
-  if (ok) {
-    I.finish(s, q, l, u);
-    // feasible in the caller's rows to 1e-10 relative, else the fallbacks below finish it
-    ok = I.caller_violation(s.x, l, u) <= 1e-10;
-  }
+  // when it stalls, hits a singular active set or ends infeasible, the fallbacks below
+  bool ok = I.exact_from(act, q, l, u, s, I.opt.max_active_set_iterations, 1);
   if (!ok && I.opt.interior_point) {
     std::vector<bool> equality(I.m);
     for (int i = 0; i < I.m; ++i)
@@ -392,16 +398,7 @@ QpSolution QpSolver::Impl::solve_scaled(const Vec& q, const Vec& l, const Vec& u
       // the exact answer: the active-set method from the interior point's active set
       QpSolution p = s;
       std::vector<signed char> pact = r.active;
-      bool polished = false;
-      try {
-        polished = I.active_set(pact, q, l, u, p, I.opt.max_polish_iterations, 5);
-      } catch (const GeometryError&) {
-      }
-      if (polished) {
-        I.finish(p, q, l, u);
-        polished = I.caller_violation(p.x, l, u) <= 1e-10;
-      }
-      if (polished) {
+      if (I.exact_from(pact, q, l, u, p, I.opt.max_polish_iterations, 5)) {
         s = std::move(p);
         act = std::move(pact);
         s.method = "interior-point+active-set";

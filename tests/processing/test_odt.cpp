@@ -38,6 +38,20 @@ VertexData<Point2> classic_odt_step(const VertexData<Point2>& p, const VertexDat
   return out;
 }
 
+// The estimate tests' set-up: a jittered 17 x 17 grid of [0, 2]^2 with the weights of the
+// quadratic Phi = (x-1)^2 + 5(y-1)^2 + (x-1)(y-1) (Eq. 10), triangulated.
+struct EstimateSetup {
+  PointSet ps;
+  Expression e{"(x-1)^2 + 5*(y-1)^2 + (x-1)*(y-1)"};
+  Triangulation t;
+};
+EstimateSetup estimate_setup() {
+  EstimateSetup s;
+  s.ps = setups::grid(17, 2.0, 3, 0.25);
+  s.t = regular_triangulation(s.ps, stress_potential_weights(s.ps.points, s.e));
+  return s;
+}
+
 }  // namespace
 
 TEST_CASE("odt: Phi0 = (x^2+y^2)/2 is exactly classic ODT (Remark 2)", "[odt]") {
@@ -185,9 +199,10 @@ TEST_CASE("odt: bad inputs give clear errors", "[odt]") {
 
 TEST_CASE("odt: the butterfly estimate is close to Phi_i at the vertices and to Phi between them",
           "[odt]") {
-  const PointSet ps = setups::grid(17, 2.0, 3, 0.25);
-  const Expression e("(x-1)^2 + 5*(y-1)^2 + (x-1)*(y-1)");
-  const Triangulation t = regular_triangulation(ps, stress_potential_weights(ps.points, e));
+  const EstimateSetup es = estimate_setup();
+  const PointSet& ps = es.ps;
+  const Expression& e = es.e;
+  const Triangulation& t = es.t;
   const StressPotential lin = butterfly_stress_potential(t, 2, ButterflyEvaluation::linear);
   const StressPotential mls = butterfly_stress_potential(t, 2, ButterflyEvaluation::mls);
   const VertexData<double> Phi = lifted_heights(t.points, t.weights);
@@ -290,9 +305,9 @@ TEST_CASE(
 
 TEST_CASE("odt: the tabulated estimate is a C1 function whose jet is its own derivatives",
           "[odt]") {
-  const PointSet ps = setups::grid(17, 2.0, 3, 0.25);
-  const Expression e("(x-1)^2 + 5*(y-1)^2 + (x-1)*(y-1)");
-  const Triangulation t = regular_triangulation(ps, stress_potential_weights(ps.points, e));
+  const EstimateSetup es = estimate_setup();
+  const Expression& e = es.e;
+  const Triangulation& t = es.t;
   const StressPotential tab = butterfly_stress_potential(t, 2, ButterflyEvaluation::mls);
   const StressPotential direct = butterfly_stress_potential(t, 2, ButterflyEvaluation::mls_direct);
   const StressPotential lin = butterfly_stress_potential(t, 2, ButterflyEvaluation::linear);
