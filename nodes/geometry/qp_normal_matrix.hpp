@@ -8,7 +8,8 @@
 // equality-constrained QP) and the interior-point method (d_i = z/t on inequality rows,
 // 1/delta on equalities). Its pattern, P's plus a_i a_i^T's for every row, is fixed: the AMD
 // ordering and the symbolic factorization are computed once, each factorize() fills the
-// values from precomputed slots (no search, no allocation) and runs one numeric LDL^T.
+// values from precomputed slots (no search, no allocation) and runs one numeric supernodal
+// LDL^T.
 // An (n + m) augmented KKT matrix would cost ~4x more per factorization on QPEdit's
 // problems (m ~ 3n rows, 4 nonzeros each). A dense row of A would make M dense: the normal
 // form suits sparse rows only (QPEdit's and FitWeights' are).

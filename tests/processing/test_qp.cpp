@@ -462,6 +462,36 @@ TEST_CASE("qp: the interior point on degenerate shapes: no rows, free rows, only
   }
 }
 
+// M(d) = P + 1e-3 I + A^T diag(d) A factorized and solved by QpNormalMatrix, against a dense
+// LDL^T of it
+static void check_normal_solve(QpNormalMatrix& M, const SpMat& P, const SpMat& A, const Vec& d,
+                               std::mt19937& rng) {
+  std::normal_distribution<double> N(0, 1);
+  const int n = int(P.rows());
+  REQUIRE(M.factorize(d, 1e-3));
+  const Eigen::MatrixXd dense =
+      Eigen::MatrixXd(P) + 1e-3 * Eigen::MatrixXd::Identity(n, n) +
+      Eigen::MatrixXd(A).transpose() * d.asDiagonal() * Eigen::MatrixXd(A);
+  Vec b(n);
+  for (int j = 0; j < n; ++j)
+    b[j] = N(rng);
+  const Vec x = M.solve(b), ref = dense.ldlt().solve(b);
+  CHECK((dense * x - b).norm() <= 1e-9 * b.norm() * (1 + dense.norm()));
+  CHECK((x - ref).norm() <= 1e-6 * ref.norm());
+}
+
+// the same for a new QpNormalMatrix(P, A) and row weights over 8 orders of magnitude, some absent
+static void check_normal_matrix(const SpMat& P, const SpMat& A, std::mt19937& rng) {
+  std::uniform_real_distribution<double> U(0, 1);
+  QpNormalMatrix M(P, A);
+  for (int trial = 0; trial < 2; ++trial) {
+    Vec d(A.rows());
+    for (int i = 0; i < d.size(); ++i)
+      d[i] = i % 6 == 0 ? 0.0 : std::pow(10.0, 8 * U(rng) - 4);
+    check_normal_solve(M, P, A, d, rng);
+  }
+}
+
 TEST_CASE("qp: the normal matrix's own LDL^T solves P + shift I + A^T diag(d) A like a dense one",
           "[qp]") {
   std::mt19937 rng(5);
@@ -488,16 +518,7 @@ TEST_CASE("qp: the normal matrix's own LDL^T solves P + shift I + A^T diag(d) A 
     Vec d(m);
     for (int i = 0; i < m; ++i)  // zeros, ordinary and huge weights (active rows, 1/delta)
       d[i] = i % 5 == 0 ? 0.0 : i % 7 == 0 ? 1e9 : U(rng);
-    REQUIRE(M.factorize(d, 1e-3));
-    const Eigen::MatrixXd dense =
-        Eigen::MatrixXd(P) + 1e-3 * Eigen::MatrixXd::Identity(n, n) +
-        Eigen::MatrixXd(A).transpose() * d.asDiagonal() * Eigen::MatrixXd(A);
-    Vec b(n);
-    for (int j = 0; j < n; ++j)
-      b[j] = N(rng);
-    const Vec x = M.solve(b), ref = dense.ldlt().solve(b);
-    CHECK((dense * x - b).norm() <= 1e-9 * b.norm() * (1 + dense.norm()));
-    CHECK((x - ref).norm() <= 1e-6 * ref.norm());
+    check_normal_solve(M, P, A, d, rng);
   }
   // not positive definite: a negative weight larger than P's diagonal
   Vec bad = Vec::Zero(m);
@@ -507,4 +528,51 @@ TEST_CASE("qp: the normal matrix's own LDL^T solves P + shift I + A^T diag(d) A 
   REQUIRE(M.factorize(Vec::Zero(m), 0.0));
   const Vec b = Vec::Ones(n);
   CHECK((Eigen::MatrixXd(P) * M.solve(b) - b).norm() < 1e-12 * n);
+}
+
+TEST_CASE("qp: the normal matrix's supernodal LDL^T on mesh-shaped, dense and trivial patterns",
+          "[qp]") {
+  std::mt19937 rng(11);
+  std::normal_distribution<double> N(0, 1);
+  const auto identity = [](int n) {
+    SpMat P(n, n);
+    P.setIdentity();
+    return SpMat(2.0 * P);
+  };
+  SECTION("a 20 x 20 grid: rows on the four corners of each cell, one offset on the boundary") {
+    // QPEdit's shape: *1 rows couple the vertices of two triangles, segment rows a vertex and
+    // the offset variable (the last one), so L has many small and a few wide supernodes
+    const int k = 20, n = k * k + 1;
+    std::vector<Eigen::Triplet<double>> t;
+    int row = 0;
+    for (int i = 0; i + 1 < k; ++i)
+      for (int j = 0; j + 1 < k; ++j, ++row)
+        for (int c : {i * k + j, (i + 1) * k + j, i * k + j + 1, (i + 1) * k + j + 1})
+          t.emplace_back(row, c, N(rng));
+    for (int j = 0; j < k; ++j, ++row) {
+      t.emplace_back(row, j, -0.5);
+      t.emplace_back(row, n - 1, -1.0);
+    }
+    SpMat A(row, n);
+    A.setFromTriplets(t.begin(), t.end());
+    check_normal_matrix(identity(n), A, rng);
+  }
+  SECTION("a dense row makes M dense: one supernode") {
+    const int n = 70, m = 30;
+    std::vector<Eigen::Triplet<double>> t;
+    for (int c = 0; c < n; ++c)
+      t.emplace_back(0, c, N(rng));
+    for (int i = 1; i < m; ++i)
+      t.emplace_back(i, (7 * i) % n, N(rng));
+    SpMat A(m, n);
+    A.setFromTriplets(t.begin(), t.end());
+    check_normal_matrix(identity(n), A, rng);
+  }
+  SECTION("no rows: P alone, and a single unknown") {
+    check_normal_matrix(identity(25), SpMat(0, 25), rng);
+    SpMat A(2, 1);
+    A.insert(0, 0) = 3;
+    A.insert(1, 0) = -1;
+    check_normal_matrix(identity(1), A, rng);
+  }
 }
