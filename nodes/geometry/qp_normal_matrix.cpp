@@ -18,8 +18,8 @@
 //   column on; one dense product per descendant, then scattered into J's rows), then a dense
 //   LDL^T of J's diagonal block and L_J's rows below it divided by it.
 // The dense loops run over contiguous columns where a column-by-column LDL^T scatters one
-// entry at a time: on QPEdit's normal matrix at 683 unknowns (15,440 entries in L, 118
-// supernodes from 376 fundamental ones) one factorization takes 0.10 ms instead of 0.17 ms.
+// entry at a time: on QPEdit's normal matrix at 683 unknowns (15,700 entries in L, 120
+// supernodes from 378 fundamental ones) one factorization takes 0.10 ms instead of 0.17 ms.
 #include "geometry/qp_normal_matrix.hpp"
 
 #include <Eigen/OrderingMethods>
