@@ -37,6 +37,8 @@ struct InteriorPointQp::Impl {
   // them; 1e-12 meets them to round-off
   double delta = 1e-12;
   Vec eq_weight;  // 1 / delta on equality rows, 0 elsewhere
+  std::vector<int> eq_rows;  // the equality rows, and A's block of them (and transposed)
+  SpMat AE, AEt;
 
   // The reduced system of the header in normal form: with dy_E = (A_E dx - re) / delta,
   // (P + A_I^T D A_I + A_E^T A_E / delta) dx = rx + A_E^T re / delta. False on a non-positive
@@ -46,11 +48,16 @@ struct InteriorPointQp::Impl {
   // dx and (scattered into the rows of a size-m vector) dy_E for right-hand sides rx, re
   // (only the equality rows of re_rows are read: the others may hold infinite bounds)
   void solve(const Vec& rx, const Vec& re_rows, Vec& dx, Vec& dy_rows) const {
-    Vec re = Vec::Zero(m);
-    for (int i = 0; i < m; ++i)
-      if (eq[i]) re[i] = re_rows[i];
-    dx = normal->solve(rx + At * eq_weight.cwiseProduct(re));
-    dy_rows = eq_weight.cwiseProduct(A * dx - re);
+    const int mE = int(eq_rows.size());
+    Vec re(mE);
+    for (int k = 0; k < mE; ++k)
+      re[k] = re_rows[eq_rows[k]];
+    const double weight = 1 / delta;  // the equalities' row weight, as in the normal matrix
+    dx = normal->solve(rx + AEt * (re * weight));
+    const Vec dyE = (AE * dx - re) * weight;
+    dy_rows = Vec::Zero(m);
+    for (int k = 0; k < mE; ++k)
+      dy_rows[eq_rows[k]] = dyE[k];
   }
 };
 
@@ -73,7 +80,13 @@ InteriorPointQp::InteriorPointQp(const SpMat& P, const SpMat& A, const std::vect
   I.delta = 1e-12 * scale;
   I.eq_weight = Vec::Zero(I.m);
   for (int i = 0; i < I.m; ++i)
-    if (equality[i]) I.eq_weight[i] = 1 / I.delta;
+    if (equality[i]) I.eq_weight[i] = 1 / I.delta, I.eq_rows.push_back(i);
+  // A_E = (rows eq_rows of A): a selection matrix times A
+  SpMat select(Eigen::Index(I.eq_rows.size()), I.m);
+  for (std::size_t k = 0; k < I.eq_rows.size(); ++k)
+    select.insert(Eigen::Index(k), I.eq_rows[k]) = 1.0;
+  I.AE = select * A;
+  I.AEt = I.AE.transpose();
 }
 InteriorPointQp::~InteriorPointQp() = default;
 

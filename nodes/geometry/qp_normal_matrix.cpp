@@ -352,6 +352,23 @@ VAULTGRAPH_SIMD_CLONES bool factor_panels(Panels& sn) {
   return true;
 }
 
+// sum_r a[r] b[r] in four interleaved partial sums, added in a fixed order: independent
+// chains for the pipeline, and the same bits in every clone (the compiler may not reorder a
+// floating-point sum itself)
+inline double dot(const double* a, const double* b, int n) {
+  double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+  int r = 0;
+  for (; r + 4 <= n; r += 4) {
+    s0 += a[r] * b[r];
+    s1 += a[r + 1] * b[r + 1];
+    s2 += a[r + 2] * b[r + 2];
+    s3 += a[r + 3] * b[r + 3];
+  }
+  for (; r < n; ++r)
+    s0 += a[r] * b[r];
+  return (s0 + s1) + (s2 + s3);
+}
+
 // y <- L^-T D^-1 L^-1 y (permuted indices); `g` holds a supernode's rows below its columns
 VAULTGRAPH_SIMD_CLONES void solve_panels(const Panels& sn, double* y, double* g) {
   const int S = sn.supernodes();
@@ -383,12 +400,7 @@ VAULTGRAPH_SIMD_CLONES void solve_panels(const Panels& sn, double* y, double* g)
       g[r] = y[rows[w + r]];
     for (int c = w - 1; c >= 0; --c) {
       const double* Lc = LJ + std::size_t(c) * nr;
-      double s = y[f + c];
-      for (int r = c + 1; r < w; ++r)
-        s -= Lc[r] * y[f + r];
-      for (int r = 0; r < below; ++r)
-        s -= Lc[w + r] * g[r];
-      y[f + c] = s;
+      y[f + c] -= dot(Lc + c + 1, y + f + c + 1, w - c - 1) + dot(Lc + w, g, below);
     }
   }
 }
