@@ -36,7 +36,7 @@ struct InteriorPointQp::Impl {
   // 4,608-vertex QPEdit ended 1e-8 off, which moved *1 by up to 1e-6 when QPEdit re-imposed
   // them; 1e-12 meets them to round-off
   double delta = 1e-12;
-  Vec eq_weight;  // 1 / delta on equality rows, 0 elsewhere
+  Vec eq_weight;             // 1 / delta on equality rows, 0 elsewhere
   std::vector<int> eq_rows;  // the equality rows, and A's block of them (and transposed)
   SpMat AE, AEt;
 
