@@ -19,11 +19,13 @@
 //   LDL^T of J's diagonal block and L_J's rows below it divided by it.
 // The dense loops run over contiguous columns where a column-by-column LDL^T scatters one
 // entry at a time: on QPEdit's normal matrix at 683 unknowns (15,700 entries in L, 120
-// supernodes from 378 fundamental ones) one factorization takes 0.10 ms instead of 0.17 ms.
+// supernodes from 378 by the structure rule) one factorization takes 0.10 ms instead of 0.17 ms.
 #include "geometry/qp_normal_matrix.hpp"
 
 #include <Eigen/OrderingMethods>
 #include <algorithm>
+#include <limits>
+#include <string>
 #include <vector>
 
 #include "geometry/types.hpp"
@@ -53,7 +55,6 @@ struct QpNormalMatrix::Impl {
   std::vector<int> p_pos, diag_pos, pair_start, pair_pos;
   std::vector<double> p_val, pair_val;
   Panels sn;
-  mutable std::vector<double> y, g;  // the solve's permuted right-hand side, gathered rows
 };
 
 namespace {
@@ -95,6 +96,21 @@ QpNormalMatrix::QpNormalMatrix(const SpMat& P, const SpMat& A) : impl_(std::make
         I.p_val.push_back(it.value());
       }
   const RowMat Ar = A;
+  // sizes are int: refuse what would not fit (a dense row of A makes M dense)
+  const auto too_large = [](const char* what, long long size) {
+    if (size > std::numeric_limits<int>::max())
+      throw GeometryError(std::string("QpNormalMatrix: ") + what + " would have " +
+                          std::to_string(size) +
+                          " entries (more than an int indexes; is a row of A dense?)");
+  };
+  {
+    long long pairs = 2LL * n;
+    for (int i = 0; i < I.m; ++i) {
+      const long long k = Ar.outerIndexPtr()[i + 1] - Ar.outerIndexPtr()[i];
+      pairs += k * (k + 1) / 2;
+    }
+    too_large("the normal matrix's values", pairs + P.nonZeros());
+  }
   I.pair_start.assign(I.m + 1, 0);
   for (int i = 0; i < I.m; ++i) {
     for (RowMat::InnerIterator a(Ar, i); a; ++a)
@@ -180,14 +196,21 @@ QpNormalMatrix::QpNormalMatrix(const SpMat& P, const SpMat& A) : impl_(std::make
     }
   };
   row_subtree([&](int k, int) { ++count[k]; });
+  {
+    long long entries = 0;
+    for (int j = 0; j < n; ++j)
+      entries += count[j];
+    too_large("the factor L", entries);
+  }
   std::vector<int> Lp(n + 1, 0);
   for (int j = 0; j < n; ++j)
     Lp[j + 1] = Lp[j] + count[j];
   std::vector<int> Li(Lp[n]), fill(Lp.begin(), Lp.end() - 1);
   row_subtree([&](int k, int i) { Li[fill[k]++] = i; });
-  // fundamental supernodes, then relaxed: a run merges with the next one when that holds its
-  // last column's parent and the merged panel stays dense enough (explicit zeros; the
-  // thresholds are CHOLMOD's defaults)
+  // supernodes by the structure rule (Liu's fundamental ones without the one-child
+  // condition: a panel only needs shared rows), then relaxed: a run merges with the next one
+  // when that holds its last column's parent and the merged panel stays dense enough
+  // (explicit zeros; the thresholds are CHOLMOD's defaults)
   std::vector<int> last;  // last column of each supernode
   for (int j = 0; j < n; ++j)
     if (!(j + 1 < n && parent[j] == j + 1 && count[j] == count[j + 1] + 1)) last.push_back(j);
@@ -214,6 +237,14 @@ QpNormalMatrix::QpNormalMatrix(const SpMat& P, const SpMat& A) : impl_(std::make
       nonzeros = nz;
     }
     last = std::move(merged);
+  }
+  {
+    long long panels = 0;
+    for (std::size_t s = 0; s < last.size(); ++s) {
+      const long long w = last[s] - (s ? last[s - 1] : -1);
+      panels += w * (w + count[last[s]]);
+    }
+    too_large("the factor's panels", panels);
   }
   std::vector<int> sn_of(n);
   I.sn.col.push_back(0);
@@ -279,17 +310,28 @@ QpNormalMatrix::QpNormalMatrix(const SpMat& P, const SpMat& A) : impl_(std::make
     I.sn.upd_end.push_back(u_end[k]);
   }
   I.sn.work.assign(largest, 0.0);
-  I.y.assign(n, 0.0);
-  I.g.assign(n, 0.0);
 }
 
 QpNormalMatrix::~QpNormalMatrix() = default;
 
+QpNormalMatrix::Shape QpNormalMatrix::shape() const {
+  const Panels& sn = impl_->sn;
+  Shape s;
+  s.supernodes = sn.supernodes();
+  for (int J = 0; J < s.supernodes; ++J)
+    s.widest = std::max(s.widest, sn.col[J + 1] - sn.col[J]);
+  s.updates = int(sn.upd_from.size());
+  s.entries = (long long)sn.val.size();
+  return s;
+}
+
 namespace {
 
-// The dense loops below are element-wise (no reductions reordered), so the AVX2 clone gives
-// the same bits as the baseline one, about 1.35x faster.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+// An AVX2 clone of the dense loops, chosen at load time where the CPU has it (about 1.35x
+// faster). It gives the baseline's bits: the loops are element-wise or sum in a fixed order
+// (dot), and AVX2 without FMA cannot contract a * b + c (a build with -mfma, e.g.
+// -march=native, would round differently). Needs GCC's ifunc support (glibc, x86-64).
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__GLIBC__)
 #define VAULTGRAPH_SIMD_CLONES __attribute__((target_clones("avx2", "default")))
 #else
 #define VAULTGRAPH_SIMD_CLONES
@@ -409,6 +451,9 @@ VAULTGRAPH_SIMD_CLONES void solve_panels(const Panels& sn, double* y, double* g)
 
 bool QpNormalMatrix::factorize(const Eigen::VectorXd& d, double shift) {
   Impl& I = *impl_;
+  if (d.size() != I.m)
+    throw GeometryError("QpNormalMatrix::factorize: " + std::to_string(d.size()) +
+                        " row weights for " + std::to_string(I.m) + " rows");
   double* v = I.sn.val.data();
   std::fill(I.sn.val.begin(), I.sn.val.end(), 0.0);
   for (std::size_t k = 0; k < I.p_pos.size(); ++k)
@@ -424,11 +469,13 @@ bool QpNormalMatrix::factorize(const Eigen::VectorXd& d, double shift) {
 
 Eigen::VectorXd QpNormalMatrix::solve(const Eigen::VectorXd& b) const {
   const Impl& I = *impl_;
-  Eigen::VectorXd out(I.n);
-  double* y = I.y.data();
+  if (b.size() != I.n)
+    throw GeometryError("QpNormalMatrix::solve: " + std::to_string(b.size()) + " values for " +
+                        std::to_string(I.n) + " unknowns");
+  Eigen::VectorXd out(I.n), y(I.n), g(I.n);  // locals: solves may run concurrently
   for (int i = 0; i < I.n; ++i)
     y[I.perm[i]] = b[i];
-  solve_panels(I.sn, y, I.g.data());
+  solve_panels(I.sn, y.data(), g.data());
   for (int i = 0; i < I.n; ++i)
     out[i] = y[I.perm[i]];
   return out;

@@ -22,13 +22,23 @@ namespace vaultgraph::geometry {
 
 class QpNormalMatrix {
  public:
+  /// P symmetric, stored in full or as its lower triangle (the upper one is not read).
+  /// Throws GeometryError when the factor would be too large to index (a dense row of A).
   QpNormalMatrix(const Eigen::SparseMatrix<double>& P, const Eigen::SparseMatrix<double>& A);
   ~QpNormalMatrix();
 
   /// Factorizes M(d) (d: size m). False when a pivot is not positive (M not SPD).
   bool factorize(const Eigen::VectorXd& d, double shift);
-  /// M^-1 b for the last factorize().
+  /// M^-1 b for the last factorize(); may run concurrently with other solves.
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
+
+  /// The factor's shape: supernodes, the widest one's columns, descendant updates per
+  /// factorization, stored entries (explicit zeros of merged supernodes included)
+  struct Shape {
+    int supernodes = 0, widest = 0, updates = 0;
+    long long entries = 0;
+  };
+  Shape shape() const;
 
  private:
   struct Impl;

@@ -480,8 +480,10 @@ static void check_normal_solve(QpNormalMatrix& M, const SpMat& P, const SpMat& A
   CHECK((x - ref).norm() <= 1e-6 * ref.norm());
 }
 
-// the same for a new QpNormalMatrix(P, A) and row weights over 8 orders of magnitude, some absent
-static void check_normal_matrix(const SpMat& P, const SpMat& A, std::mt19937& rng) {
+// the same for a new QpNormalMatrix(P, A) and row weights over 8 orders of magnitude, some
+// absent; returns the factor's shape
+static QpNormalMatrix::Shape check_normal_matrix(const SpMat& P, const SpMat& A,
+                                                 std::mt19937& rng) {
   std::uniform_real_distribution<double> U(0, 1);
   QpNormalMatrix M(P, A);
   for (int trial = 0; trial < 2; ++trial) {
@@ -490,6 +492,7 @@ static void check_normal_matrix(const SpMat& P, const SpMat& A, std::mt19937& rn
       d[i] = i % 6 == 0 ? 0.0 : std::pow(10.0, 8 * U(rng) - 4);
     check_normal_solve(M, P, A, d, rng);
   }
+  return M.shape();
 }
 
 TEST_CASE("qp: the normal matrix's own LDL^T solves P + shift I + A^T diag(d) A like a dense one",
@@ -539,10 +542,10 @@ TEST_CASE("qp: the normal matrix's supernodal LDL^T on mesh-shaped, dense and tr
     P.setIdentity();
     return SpMat(2.0 * P);
   };
-  SECTION("a 20 x 20 grid: rows on the four corners of each cell, one offset on the boundary") {
+  SECTION("grids: rows on the four corners of each cell, one offset on the boundary") {
     // QPEdit's shape: *1 rows couple the vertices of two triangles, segment rows a vertex and
     // the offset variable (the last one), so L has many small and a few wide supernodes
-    const int k = 20, n = k * k + 1;
+    const int k = GENERATE(20, 40), n = k * k + 1;
     std::vector<Eigen::Triplet<double>> t;
     int row = 0;
     for (int i = 0; i + 1 < k; ++i)
@@ -555,7 +558,12 @@ TEST_CASE("qp: the normal matrix's supernodal LDL^T on mesh-shaped, dense and tr
     }
     SpMat A(row, n);
     A.setFromTriplets(t.begin(), t.end());
-    check_normal_matrix(identity(n), A, rng);
+    const QpNormalMatrix::Shape shape = check_normal_matrix(identity(n), A, rng);
+    // what the test is for: descendants updating merged supernodes (at 40 x 40 one wider
+    // than 16 columns, the relaxed rule's third threshold)
+    CHECK(shape.updates > 2 * shape.supernodes);
+    CHECK(shape.widest > (k == 20 ? 4 : 16));
+    CHECK(shape.entries > n * 5);
   }
   SECTION("a dense row makes M dense: one supernode") {
     const int n = 70, m = 30;
@@ -568,11 +576,18 @@ TEST_CASE("qp: the normal matrix's supernodal LDL^T on mesh-shaped, dense and tr
     A.setFromTriplets(t.begin(), t.end());
     check_normal_matrix(identity(n), A, rng);
   }
-  SECTION("no rows: P alone, and a single unknown") {
+  SECTION("no rows, empty rows, a single unknown, none") {
     check_normal_matrix(identity(25), SpMat(0, 25), rng);
+    SpMat E(4, 25);
+    E.insert(2, 3) = 1;
+    check_normal_matrix(identity(25), E, rng);
     SpMat A(2, 1);
     A.insert(0, 0) = 3;
     A.insert(1, 0) = -1;
     check_normal_matrix(identity(1), A, rng);
+    QpNormalMatrix none(SpMat(0, 0), SpMat(3, 0));
+    REQUIRE(none.factorize(Vec::Zero(3), 1.0));
+    CHECK(none.solve(Vec(0)).size() == 0);
+    CHECK_THROWS_AS(none.factorize(Vec::Zero(2), 1.0), GeometryError);
   }
 }
