@@ -198,20 +198,6 @@ std::vector<std::vector<int>> boundary_loops(int nv, const std::vector<Face>& fa
   return loops_from_next(next);
 }
 
-static std::vector<std::uint64_t> sorted_edge_keys(const std::vector<Face>& faces) {
-  std::vector<std::uint64_t> k;
-  k.reserve(3 * faces.size());
-  for (const Face& F : faces)
-    for (int i = 0; i < 3; ++i) {
-      const auto a = static_cast<std::uint32_t>(std::min(F[i], F[(i + 1) % 3]));
-      const auto b = static_cast<std::uint32_t>(std::max(F[i], F[(i + 1) % 3]));
-      k.push_back(static_cast<std::uint64_t>(a) << 32 | b);
-    }
-  std::sort(k.begin(), k.end());
-  k.erase(std::unique(k.begin(), k.end()), k.end());
-  return k;
-}
-
 // elements of the sorted range a that are not in the sorted range b
 template <class T>
 static int count_missing(const std::vector<T>& a, const std::vector<T>& b) {
@@ -225,7 +211,50 @@ static int count_missing(const std::vector<T>& a, const std::vector<T>& b) {
 }
 
 int count_new_edges(const std::vector<Face>& before, const std::vector<Face>& after) {
-  return count_missing(sorted_edge_keys(after), sorted_edge_keys(before));
+  // each vertex's neighbours in `before` (CSR by counting, duplicates kept), and the edges
+  // of `after` from their smaller end; then per vertex u: mark u's old neighbours, count
+  // the distinct new ones among the larger ends of u's edges in `after`
+  int n = 0;
+  for (const auto* faces : {&before, &after})
+    for (const Face& F : *faces)
+      for (int v : F)
+        n = std::max(n, v + 1);
+  const auto csr = [n](const std::vector<Face>& faces, bool both_ways, std::vector<int>& start,
+                       std::vector<int>& to) {
+    start.assign(n + 1, 0);
+    for (const Face& F : faces)
+      for (int i = 0; i < 3; ++i) {
+        const int a = F[i], b = F[(i + 1) % 3];
+        ++start[std::min(a, b) + 1];
+        if (both_ways) ++start[std::max(a, b) + 1];
+      }
+    for (int v = 0; v < n; ++v)
+      start[v + 1] += start[v];
+    to.resize(start[n]);
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (const Face& F : faces)
+      for (int i = 0; i < 3; ++i) {
+        const int a = std::min(F[i], F[(i + 1) % 3]), b = std::max(F[i], F[(i + 1) % 3]);
+        to[fill[a]++] = b;
+        if (both_ways) to[fill[b]++] = a;
+      }
+  };
+  std::vector<int> old_start, old_to, new_start, new_to;
+  csr(before, true, old_start, old_to);
+  csr(after, false, new_start, new_to);
+  std::vector<int> old_mark(n, -1), seen(n, -1);
+  int count = 0;
+  for (int u = 0; u < n; ++u) {
+    for (int k = old_start[u]; k < old_start[u + 1]; ++k)
+      old_mark[old_to[k]] = u;
+    for (int k = new_start[u]; k < new_start[u + 1]; ++k) {
+      const int v = new_to[k];
+      if (seen[v] == u) continue;
+      seen[v] = u;
+      count += old_mark[v] != u;
+    }
+  }
+  return count;
 }
 
 int count_new_edges(const MeshTopology& before, const MeshTopology& after) {

@@ -79,7 +79,7 @@ std::vector<std::vector<int>> boundary_loops(const MeshTopology& topo);
 std::vector<std::vector<int>> boundary_loops(int num_vertices, const std::vector<Face>& faces);
 
 /// Number of undirected edges of `after` that are not edges of `before` (e.g. the edges a
-/// re-triangulation created). Cost O(#F log #F), no per-edge allocation.
+/// re-triangulation created). Cost O(#F + #V), no sort.
 int count_new_edges(const std::vector<Face>& before, const std::vector<Face>& after);
 /// Same from two topologies (their sorted edge lists): O(#E), no sort.
 int count_new_edges(const MeshTopology& before, const MeshTopology& after);

@@ -1,6 +1,7 @@
 // Regular triangulation: CGAL oracle vs the flip algorithm (DESIGN.md §6 invariant 5), hidden
 // vertices, concave and holed domains, bad inputs.
 #include <catch2/catch.hpp>
+#include <set>
 
 #include "fixtures.hpp"
 #include "geometry/mesh_io.hpp"
@@ -281,4 +282,43 @@ TEST_CASE("canonical faces: rotated to the smallest index and sorted, as a plain
   faces.pop_back();
   expected.erase(expected.begin());  // the face starting at -1
   REQUIRE(canonical_faces(faces) == expected);
+}
+
+TEST_CASE("count_new_edges: the undirected edges of one face list missing from another",
+          "[geometry]") {
+  // against a std::set of the edges, on two regular triangulations of the same points and
+  // on arbitrary face lists (repeated faces, shared edges, vertices in one list only)
+  const auto edges = [](const std::vector<Face>& faces) {
+    std::set<std::pair<int, int>> e;
+    for (const Face& F : faces)
+      for (int i = 0; i < 3; ++i)
+        e.emplace(std::min(F[i], F[(i + 1) % 3]), std::max(F[i], F[(i + 1) % 3]));
+    return e;
+  };
+  const auto expected = [&](const std::vector<Face>& before, const std::vector<Face>& after) {
+    const auto b = edges(before);
+    int n = 0;
+    for (const auto& e : edges(after))
+      n += !b.count(e);
+    return n;
+  };
+  const PointSet ps = jittered_square(9, 4);
+  const Triangulation t0 = regular_triangulation(ps, VertexData<double>(ps.points.size(), 0.0));
+  const Triangulation t1 = regular_triangulation(ps, random_scaled_weights(ps, 1.0 / 8, 0.3, 7));
+  REQUIRE(expected(t0.faces, t1.faces) > 0);
+  CHECK(count_new_edges(t0.faces, t1.faces) == expected(t0.faces, t1.faces));
+  CHECK(count_new_edges(t1.faces, t0.faces) == expected(t1.faces, t0.faces));
+  CHECK(count_new_edges(t0.faces, t0.faces) == 0);
+  Uniform01 rng(9);
+  for (int trial = 0; trial < 20; ++trial) {
+    std::vector<Face> a, b;
+    for (int k = 0; k < 40; ++k) {
+      a.push_back({int(rng(0, 25)), int(rng(0, 25)), int(rng(0, 25))});
+      b.push_back({int(rng(0, 30)), int(rng(0, 30)), int(rng(0, 30))});
+    }
+    b.push_back(b.front());
+    CHECK(count_new_edges(a, b) == expected(a, b));
+  }
+  CHECK(count_new_edges({}, {{0, 1, 2}}) == 3);
+  CHECK(count_new_edges({{0, 1, 2}}, {}) == 0);
 }
