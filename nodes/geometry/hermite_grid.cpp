@@ -56,25 +56,27 @@ Jet2 HermiteGrid::jet(const Point2& q) const {
   const int i = cell(gx, nx_), j = cell(gy, ny_);
   const Basis U(gx - i), V(gy - j);
   const double s = spacing_;
-  // sum over the cell's corners (a, b): the value, u- and v-derivative coefficients
-  double f = 0, fu = 0, fv = 0, fuu = 0, fuv = 0, fvv = 0;
-  for (int b = 0; b < 2; ++b)
-    for (int a = 0; a < 2; ++a) {
-      const Node& n = nodes_[std::size_t(j + b) * nx_ + (i + a)];
-      const double c[4] = {n.f, s * n.fx, s * n.fy, s * s * n.fxy};
-      // basis index: value a, slope a + 2 in u; value b, slope b + 2 in v
-      const int ua = a, us = a + 2, va = b, vs = b + 2;
-      const auto term = [&](const double* bu, const double* bv) {
-        return c[0] * bu[ua] * bv[va] + c[1] * bu[us] * bv[va] + c[2] * bu[ua] * bv[vs] +
-               c[3] * bu[us] * bv[vs];
-      };
-      f += term(U.b, V.b);
-      fu += term(U.d, V.b);
-      fv += term(U.b, V.d);
-      fuu += term(U.dd, V.b);
-      fuv += term(U.d, V.d);
-      fvv += term(U.b, V.dd);
+  // tensor product, u first: per corner row b and u-derivative order o (basis Uo), the
+  // coefficients of v's value basis (A) and of v's slope basis (B),
+  //   A[o][b] = sum_a f Uo[a] + s f_x Uo[a + 2],  B[o][b] = sum_a s f_y Uo[a] + s^2 f_xy Uo[a + 2]
+  // (Uo[a]: value at corner a, Uo[a + 2]: slope at corner a); then each derivative is a sum
+  // over b with v's basis of the wanted order
+  const double* Uo[3] = {U.b, U.d, U.dd};
+  double A[3][2], B[3][2];
+  for (int b = 0; b < 2; ++b) {
+    const Node& n0 = nodes_[std::size_t(j + b) * nx_ + i];
+    const Node& n1 = nodes_[std::size_t(j + b) * nx_ + i + 1];
+    for (int o = 0; o < 3; ++o) {
+      const double* u = Uo[o];
+      A[o][b] = n0.f * u[0] + s * n0.fx * u[2] + n1.f * u[1] + s * n1.fx * u[3];
+      B[o][b] = s * (n0.fy * u[0] + s * n0.fxy * u[2] + n1.fy * u[1] + s * n1.fxy * u[3]);
     }
+  }
+  const auto in_v = [&](int o, const double* v) {
+    return A[o][0] * v[0] + B[o][0] * v[2] + A[o][1] * v[1] + B[o][1] * v[3];
+  };
+  const double f = in_v(0, V.b), fu = in_v(1, V.b), fuu = in_v(2, V.b);
+  const double fv = in_v(0, V.d), fuv = in_v(1, V.d), fvv = in_v(0, V.dd);
   Jet2 r;
   r.value = f;
   r.gradient = Point2(fu, fv) / s;
