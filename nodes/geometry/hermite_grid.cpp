@@ -49,38 +49,61 @@ bool HermiteGrid::contains(const Point2& q) const {
   return d.x() >= 0 && d.y() >= 0 && d.x() <= nx_ - 1 && d.y() <= ny_ - 1;
 }
 
-Jet2 HermiteGrid::jet(const Point2& q) const {
-  const double gx = (q.x() - origin_.x()) / spacing_, gy = (q.y() - origin_.y()) / spacing_;
-  // the cell, clamped in double (no int conversion of a huge or NaN coordinate)
-  const auto cell = [](double g, int n) { return g >= 0 ? (g < n - 2 ? int(g) : n - 2) : 0; };
-  const int i = cell(gx, nx_), j = cell(gy, ny_);
-  const Basis U(gx - i), V(gy - j);
+// The cell of grid coordinate g along an axis of n nodes, clamped in double (no int
+// conversion of a huge or NaN coordinate).
+static int cell_of(double g, int n) {
+  return g >= 0 ? (g < n - 2 ? int(g) : n - 2) : 0;
+}
+
+// The tensor product, u first. For corner row b of cell (i, j) and a u-basis u (values
+// u[0], u[1] at corners 0, 1; slopes u[2], u[3]), the coefficients of v's value basis
+// (A[b]) and of v's slope basis (B[b]):
+//   A[b] = sum_a f u[a] + s f_x u[a + 2],   B[b] = sum_a s f_y u[a] + s^2 f_xy u[a + 2].
+// Then a derivative of order (o_u, o_v) is sum_b A[b] v[b] + B[b] v[b + 2] with the u-basis
+// of order o_u and the v-basis v of order o_v. For `orders` u-bases at once (the corners
+// read once): u[o], A[o], B[o].
+inline void HermiteGrid::in_u(int i, int j, int orders, const double* const* u,
+                              double (*__restrict A)[2], double (*__restrict B)[2]) const {
   const double s = spacing_;
-  // tensor product, u first: per corner row b and u-derivative order o (basis Uo), the
-  // coefficients of v's value basis (A) and of v's slope basis (B),
-  //   A[o][b] = sum_a f Uo[a] + s f_x Uo[a + 2],  B[o][b] = sum_a s f_y Uo[a] + s^2 f_xy Uo[a + 2]
-  // (Uo[a]: value at corner a, Uo[a + 2]: slope at corner a); then each derivative is a sum
-  // over b with v's basis of the wanted order
-  const double* Uo[3] = {U.b, U.d, U.dd};
-  double A[3][2], B[3][2];
   for (int b = 0; b < 2; ++b) {
     const Node& n0 = nodes_[std::size_t(j + b) * nx_ + i];
     const Node& n1 = nodes_[std::size_t(j + b) * nx_ + i + 1];
-    for (int o = 0; o < 3; ++o) {
-      const double* u = Uo[o];
-      A[o][b] = n0.f * u[0] + s * n0.fx * u[2] + n1.f * u[1] + s * n1.fx * u[3];
-      B[o][b] = s * (n0.fy * u[0] + s * n0.fxy * u[2] + n1.fy * u[1] + s * n1.fxy * u[3]);
+    for (int o = 0; o < orders; ++o) {
+      const double* w = u[o];
+      A[o][b] = n0.f * w[0] + s * n0.fx * w[2] + n1.f * w[1] + s * n1.fx * w[3];
+      B[o][b] = s * (n0.fy * w[0] + s * n0.fxy * w[2] + n1.fy * w[1] + s * n1.fxy * w[3]);
     }
   }
-  const auto in_v = [&](int o, const double* v) {
-    return A[o][0] * v[0] + B[o][0] * v[2] + A[o][1] * v[1] + B[o][1] * v[3];
-  };
-  const double f = in_v(0, V.b), fu = in_v(1, V.b), fuu = in_v(2, V.b);
-  const double fv = in_v(0, V.d), fuv = in_v(1, V.d), fvv = in_v(0, V.dd);
+}
+
+static double in_v(const double A[2], const double B[2], const double* v) {
+  return A[0] * v[0] + B[0] * v[2] + A[1] * v[1] + B[1] * v[3];
+}
+
+double HermiteGrid::value(const Point2& q) const {
+  // jet()'s value by the same operations (the same bits), without the derivatives
+  const double gx = (q.x() - origin_.x()) / spacing_, gy = (q.y() - origin_.y()) / spacing_;
+  const int i = cell_of(gx, nx_), j = cell_of(gy, ny_);
+  const Basis U(gx - i), V(gy - j);
+  const double* u[1] = {U.b};
+  double A[1][2], B[1][2];
+  in_u(i, j, 1, u, A, B);
+  return in_v(A[0], B[0], V.b);
+}
+
+Jet2 HermiteGrid::jet(const Point2& q) const {
+  const double gx = (q.x() - origin_.x()) / spacing_, gy = (q.y() - origin_.y()) / spacing_;
+  const int i = cell_of(gx, nx_), j = cell_of(gy, ny_);
+  const Basis U(gx - i), V(gy - j);
+  const double* u[3] = {U.b, U.d, U.dd};  // u-derivatives of order 0, 1, 2
+  double A[3][2], B[3][2];
+  in_u(i, j, 3, u, A, B);
+  const double s = spacing_;
   Jet2 r;
-  r.value = f;
-  r.gradient = Point2(fu, fv) / s;
-  r.hessian << fuu, fuv, fuv, fvv;
+  r.value = in_v(A[0], B[0], V.b);
+  r.gradient = Point2(in_v(A[1], B[1], V.b), in_v(A[0], B[0], V.d)) / s;
+  const double fuv = in_v(A[1], B[1], V.d);
+  r.hessian << in_v(A[2], B[2], V.b), fuv, fuv, in_v(A[0], B[0], V.dd);
   r.hessian /= s * s;
   return r;
 }

@@ -42,12 +42,16 @@ class HermiteGrid {
   /// The interpolant's value, gradient and Hessian at q (Hessian: piecewise, not continuous).
   /// A NaN in any of the cell's corner data makes the result NaN.
   Jet2 jet(const Point2& q) const;
-  double operator()(const Point2& q) const { return jet(q).value; }
+  /// jet(q).value alone (the same bits, a third of the work).
+  double value(const Point2& q) const;
+  double operator()(const Point2& q) const { return value(q); }
 
  private:
   struct Node {
     double f, fx, fy, fxy;
   };
+  // cell (i, j)'s corner rows combined with the u-basis u (see hermite_grid.cpp)
+  void in_u(int i, int j, int orders, const double* const* u, double (*A)[2], double (*B)[2]) const;
   Point2 origin_;
   double spacing_;
   int nx_, ny_;

@@ -324,8 +324,9 @@ StressPotential butterfly_stress_potential(const Triangulation& t, int levels,
         near[std::size_t(j) * gx + i] = 1;
   }
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  // chunks of 2048 nodes (~4 ms of fits): waking a worker thread costs ~1 ms on this VM
-  parallel_chunks(gx * gy, 2048, [&](int k0, int k1) {
+  // chunks of 256 nodes (~0.4 ms of fits): Fig. 6c's 784 nodes on both cores, 0.5 ms less
+  // with the workers awake and no slower after they slept (measured: a 200 ms pause first)
+  parallel_chunks(gx * gy, 256, [&](int k0, int k1) {
     for (int k = k0; k < k1; ++k) {
       const int i = k % gx, j = k / gx;
       if (!near[k]) {
@@ -343,7 +344,10 @@ StressPotential butterfly_stress_potential(const Triangulation& t, int levels,
     const Jet2 j = grid->jet(q);
     return std::isfinite(j.value) ? j : m->widening_fit(q);
   };
-  s.phi = [jet](const Point2& q) { return jet(q).value; };
+  s.phi = [grid, m](const Point2& q) {  // the jet's value, without its derivatives
+    const double v = grid->contains(q) ? grid->value(q) : std::nan("");
+    return std::isfinite(v) ? v : m->widening_fit(q).value;
+  };
   s.gradient = [jet](const Point2& q) { return jet(q).gradient; };
   s.jet = jet;
   s.description = "butterfly x" + std::to_string(levels) + ", mls";

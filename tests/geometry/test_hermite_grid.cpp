@@ -82,6 +82,13 @@ TEST_CASE("hermite grid: arbitrary nodal data give a C1 interpolant", "[hermite]
     hessian_jump = std::max(hessian_jump, (a.hessian - b.hessian).norm());
   }
   CHECK(hessian_jump > 1e-3);  // C1, not C2: the test can tell the two apart
+  // value() is jet()'s value, bit for bit, inside, on cell edges and extrapolated
+  int differ = 0;
+  for (double y = -0.5; y < 3.6; y += 0.07)
+    for (double x = -0.5; x < 3.6; x += 0.11)
+      differ += g.value(Point2(x, y)) != g.jet(Point2(x, y)).value;
+  CHECK(differ == 0);
+  CHECK(g.value(Point2(1, 2)) == g.jet(Point2(1, 2)).value);
 }
 
 TEST_CASE("hermite grid: too few nodes or a bad spacing is an error", "[hermite]") {
