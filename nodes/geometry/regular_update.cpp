@@ -32,11 +32,16 @@ class FlipFaces {
     for (int f = 0; f < static_cast<int>(f_.size()); ++f)
       for (int k = 0; k < 3; ++k)
         half[fill[f_[f][k]]++] = {f_[f][(k + 1) % 3], f, k};
+    // each pair once, from its smaller end (the twin's side set at the same time)
     for (int u = 0; u < nv; ++u)
       for (int h = start[u]; h < start[u + 1]; ++h) {
         const int v = half[h].to;
+        if (v < u) continue;
         for (int g = start[v]; g < start[v + 1]; ++g)
-          if (half[g].to == u) nb_[half[h].face][half[h].k] = half[g].face;
+          if (half[g].to == u) {
+            nb_[half[h].face][half[h].k] = half[g].face;
+            nb_[half[g].face][half[g].k] = half[h].face;
+          }
       }
   }
 
