@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cstdint>
 
+#include "geometry/bucket_sort.hpp"
+
 namespace vaultgraph::geometry {
 
 int MeshTopology::find_edge(int i, int j) const {
@@ -211,37 +213,30 @@ static int count_missing(const std::vector<T>& a, const std::vector<T>& b) {
 }
 
 int count_new_edges(const std::vector<Face>& before, const std::vector<Face>& after) {
-  // each vertex's neighbours in `before` (CSR by counting, duplicates kept), and the edges
-  // of `after` from their smaller end; then per vertex u: mark u's old neighbours, count
-  // the distinct new ones among the larger ends of u's edges in `after`
+  // each vertex's neighbours in `before` (duplicates kept), and the edges of `after` from
+  // their smaller end; then per vertex u: mark u's old neighbours, count the distinct new
+  // ones among the larger ends of u's edges in `after`
   int n = 0;
   for (const auto* faces : {&before, &after})
     for (const Face& F : *faces)
       for (int v : F)
         n = std::max(n, v + 1);
-  const auto csr = [n](const std::vector<Face>& faces, bool both_ways, std::vector<int>& start,
-                       std::vector<int>& to) {
-    start.assign(n + 1, 0);
-    for (const Face& F : faces)
-      for (int i = 0; i < 3; ++i) {
-        const int a = F[i], b = F[(i + 1) % 3];
-        ++start[std::min(a, b) + 1];
-        if (both_ways) ++start[std::max(a, b) + 1];
-      }
-    for (int v = 0; v < n; ++v)
-      start[v + 1] += start[v];
-    to.resize(start[n]);
-    std::vector<int> fill(start.begin(), start.end() - 1);
-    for (const Face& F : faces)
-      for (int i = 0; i < 3; ++i) {
-        const int a = std::min(F[i], F[(i + 1) % 3]), b = std::max(F[i], F[(i + 1) % 3]);
-        to[fill[a]++] = b;
-        if (both_ways) to[fill[b]++] = a;
-      }
-  };
-  std::vector<int> old_start, old_to, new_start, new_to;
-  csr(before, true, old_start, old_to);
-  csr(after, false, new_start, new_to);
+  std::vector<int> key, value, old_start, old_to, new_start, new_to;
+  for (const Face& F : before)
+    for (int i = 0; i < 3; ++i) {
+      const int a = F[i], b = F[(i + 1) % 3];
+      key.insert(key.end(), {a, b});
+      value.insert(value.end(), {b, a});
+    }
+  bucket_sort(n, key, value, old_start, old_to);
+  key.clear();
+  value.clear();
+  for (const Face& F : after)
+    for (int i = 0; i < 3; ++i) {
+      key.push_back(std::min(F[i], F[(i + 1) % 3]));
+      value.push_back(std::max(F[i], F[(i + 1) % 3]));
+    }
+  bucket_sort(n, key, value, new_start, new_to);
   std::vector<int> old_mark(n, -1), seen(n, -1);
   int count = 0;
   for (int u = 0; u < n; ++u) {

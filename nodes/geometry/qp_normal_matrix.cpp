@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "geometry/bucket_sort.hpp"
 #include "geometry/types.hpp"
 
 namespace vaultgraph::geometry {
@@ -56,24 +57,6 @@ struct QpNormalMatrix::Impl {
   std::vector<double> p_val, pair_val;
   Panels sn;
 };
-
-namespace {
-
-// Counting sort of (key, value) pairs by key (stable): start[k] .. start[k+1] in `out`.
-void bucket(int keys, const std::vector<int>& key, const std::vector<int>& value,
-            std::vector<int>& start, std::vector<int>& out) {
-  start.assign(keys + 1, 0);
-  for (int k : key)
-    ++start[k + 1];
-  for (int k = 0; k < keys; ++k)
-    start[k + 1] += start[k];
-  out.resize(key.size());
-  std::vector<int> fill(start.begin(), start.end() - 1);
-  for (std::size_t e = 0; e < key.size(); ++e)
-    out[fill[key[e]]++] = value[e];
-}
-
-}  // namespace
 
 QpNormalMatrix::QpNormalMatrix(const SpMat& P, const SpMat& A) : impl_(std::make_unique<Impl>()) {
   Impl& I = *impl_;
@@ -126,7 +109,7 @@ QpNormalMatrix::QpNormalMatrix(const SpMat& P, const SpMat& A) : impl_(std::make
   std::vector<int> ids(values), by_col, col_start;
   for (int e = 0; e < values; ++e)
     ids[e] = e;
-  bucket(n, cc, ids, col_start, by_col);
+  bucket_sort(n, cc, ids, col_start, by_col);
   std::vector<int> slot(values), mark(n, -1), slot_of_row(n), slot_row, slot_col;
   std::vector<int> outer(n + 1, 0), inner;
   for (int c = 0; c < n; ++c) {
@@ -171,7 +154,7 @@ QpNormalMatrix::QpNormalMatrix(const SpMat& P, const SpMat& A) : impl_(std::make
     cj[s] = std::min(a, b);
     if (ci[s] > cj[s]) up_key.push_back(ci[s]), up_val.push_back(cj[s]);
   }
-  bucket(n, up_key, up_val, up_start, up);
+  bucket_sort(n, up_key, up_val, up_start, up);
   // elimination tree (with path compression through `ancestor`)
   std::vector<int> parent(n, -1), ancestor(n, -1);
   for (int i = 0; i < n; ++i)
@@ -303,7 +286,7 @@ QpNormalMatrix::QpNormalMatrix(const SpMat& P, const SpMat& A) : impl_(std::make
   std::vector<int> uid(u_to.size()), order;
   for (std::size_t k = 0; k < uid.size(); ++k)
     uid[k] = int(k);
-  bucket(S, u_to, uid, I.sn.upd_start, order);
+  bucket_sort(S, u_to, uid, I.sn.upd_start, order);
   for (int k : order) {
     I.sn.upd_from.push_back(u_from[k]);
     I.sn.upd_first.push_back(u_first[k]);
