@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "builtin_nodes.hpp"
-#include "geometry/cimc_smooth.hpp"
+#include "geometry/processing/cimc_smooth.hpp"
 #include "processing_params.hpp"
 #include "values.hpp"
 

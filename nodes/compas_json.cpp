@@ -7,7 +7,7 @@
 #include <set>
 #include <stdexcept>
 
-#include "geometry/number_text.hpp"
+#include "geometry/core/number_text.hpp"
 #include "values.hpp"
 
 namespace vaultgraph::nodes {

@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "geometry/polygon_network.hpp"
+#include "geometry/equilibrium/polygon_network.hpp"
 
 namespace vaultgraph::nodes {
 

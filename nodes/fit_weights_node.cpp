@@ -6,9 +6,9 @@
 #include <stdexcept>
 
 #include "builtin_nodes.hpp"
-#include "geometry/fit_weights.hpp"
-#include "geometry/mesh_io.hpp"
-#include "geometry/mesh_topology.hpp"
+#include "geometry/fitting/fit_weights.hpp"
+#include "geometry/io/mesh_io.hpp"
+#include "geometry/triangulation/mesh_topology.hpp"
 #include "processing_params.hpp"
 #include "values.hpp"
 

@@ -1,7 +1,7 @@
 // ForceDensity: r_e = *1_e, the discrete Hodge star of every edge (paper Eq. 4, or the cotan
 // form Eq. 5), and their summary. Positive = compression; tension is reported, not clamped.
 #include "builtin_nodes.hpp"
-#include "geometry/hodge_star.hpp"
+#include "geometry/equilibrium/hodge_star.hpp"
 #include "values.hpp"
 
 namespace vaultgraph::nodes {

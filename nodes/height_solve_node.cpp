@@ -4,9 +4,9 @@
 #include <stdexcept>
 
 #include "builtin_nodes.hpp"
-#include "geometry/height_solve.hpp"
-#include "geometry/network_metrics.hpp"
-#include "geometry/polygon_network.hpp"
+#include "geometry/equilibrium/height_solve.hpp"
+#include "geometry/equilibrium/network_metrics.hpp"
+#include "geometry/equilibrium/polygon_network.hpp"
 #include "height_solver_pool.hpp"
 #include "node_params.hpp"
 #include "processing_params.hpp"

@@ -19,7 +19,7 @@
 #include <mutex>
 #include <vector>
 
-#include "geometry/height_solve.hpp"
+#include "geometry/equilibrium/height_solve.hpp"
 
 namespace vaultgraph::nodes {
 

@@ -9,8 +9,8 @@
 
 #include "builtin_nodes.hpp"
 #include "compas_json.hpp"
-#include "geometry/mesh_io.hpp"
-#include "geometry/mesh_topology.hpp"
+#include "geometry/io/mesh_io.hpp"
+#include "geometry/triangulation/mesh_topology.hpp"
 #include "values.hpp"
 
 namespace vaultgraph::nodes {

@@ -6,7 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "geometry/expression.hpp"
+#include "geometry/input/expression.hpp"
 
 namespace vaultgraph::nodes {
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "geometry/point_set.hpp"
-#include "geometry/types.hpp"
+#include "geometry/core/types.hpp"
+#include "geometry/input/point_set.hpp"
 
 namespace vaultgraph::nodes {
 

@@ -4,9 +4,9 @@
 #include <stdexcept>
 
 #include "builtin_nodes.hpp"
-#include "geometry/expression.hpp"
-#include "geometry/odt_remesh.hpp"
-#include "geometry/stress_potential.hpp"
+#include "geometry/input/expression.hpp"
+#include "geometry/processing/odt_remesh.hpp"
+#include "geometry/processing/stress_potential.hpp"
 #include "processing_params.hpp"
 #include "values.hpp"
 

@@ -3,8 +3,8 @@
 #include <stdexcept>
 
 #include "builtin_nodes.hpp"
-#include "geometry/expression.hpp"
-#include "geometry/mesh_io.hpp"
+#include "geometry/input/expression.hpp"
+#include "geometry/io/mesh_io.hpp"
 #include "node_params.hpp"
 #include "values.hpp"
 

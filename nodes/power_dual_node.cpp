@@ -2,7 +2,7 @@
 // edges, power cells and their signed areas, and the segment tuples of unsupported boundary
 // segments (paper Sec. 3.2, 3.4; DESIGN.md §5, §7).
 #include "builtin_nodes.hpp"
-#include "geometry/power_diagram.hpp"
+#include "geometry/equilibrium/power_diagram.hpp"
 #include "values.hpp"
 
 namespace vaultgraph::nodes {

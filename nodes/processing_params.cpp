@@ -3,7 +3,7 @@
 
 #include <stdexcept>
 
-#include "geometry/height_solve.hpp"
+#include "geometry/equilibrium/height_solve.hpp"
 #include "node_params.hpp"
 
 namespace vaultgraph::nodes {

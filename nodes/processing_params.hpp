@@ -5,8 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "geometry/power_diagram.hpp"
-#include "geometry/qp_solver.hpp"
+#include "geometry/equilibrium/power_diagram.hpp"
+#include "geometry/optimization/qp_solver.hpp"
 
 namespace vaultgraph::nodes {
 

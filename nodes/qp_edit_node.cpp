@@ -4,7 +4,7 @@
 #include <stdexcept>
 
 #include "builtin_nodes.hpp"
-#include "geometry/qp_edit.hpp"
+#include "geometry/processing/qp_edit.hpp"
 #include "processing_params.hpp"
 #include "values.hpp"
 

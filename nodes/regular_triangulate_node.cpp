@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "builtin_nodes.hpp"
-#include "geometry/triangulation.hpp"
+#include "geometry/triangulation/triangulation.hpp"
 #include "values.hpp"
 
 namespace vaultgraph::nodes {

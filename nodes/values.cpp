@@ -1,7 +1,7 @@
 // JSON forms, content hashes, sizes and file exports of the domain value types.
 #include "values.hpp"
 
-#include "geometry/mesh_io.hpp"
+#include "geometry/io/mesh_io.hpp"
 
 namespace vaultgraph::nodes {
 

@@ -11,12 +11,12 @@
 
 #include <memory>
 
-#include "geometry/height_solve.hpp"
-#include "geometry/hodge_star.hpp"
-#include "geometry/point_set.hpp"
-#include "geometry/polygon_network.hpp"
-#include "geometry/power_diagram.hpp"
-#include "geometry/triangulation.hpp"
+#include "geometry/equilibrium/height_solve.hpp"
+#include "geometry/equilibrium/hodge_star.hpp"
+#include "geometry/equilibrium/polygon_network.hpp"
+#include "geometry/equilibrium/power_diagram.hpp"
+#include "geometry/input/point_set.hpp"
+#include "geometry/triangulation/triangulation.hpp"
 #include "vaultgraph/engine/value.hpp"
 
 namespace vaultgraph::nodes {

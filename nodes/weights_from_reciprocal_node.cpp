@@ -4,9 +4,9 @@
 #include <stdexcept>
 
 #include "builtin_nodes.hpp"
-#include "geometry/hodge_star_linear.hpp"
-#include "geometry/mesh_topology.hpp"
-#include "geometry/weights_from_reciprocal.hpp"
+#include "geometry/equilibrium/hodge_star_linear.hpp"
+#include "geometry/fitting/weights_from_reciprocal.hpp"
+#include "geometry/triangulation/mesh_topology.hpp"
 #include "values.hpp"
 
 namespace vaultgraph::nodes {

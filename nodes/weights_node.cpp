@@ -4,9 +4,9 @@
 #include <stdexcept>
 
 #include "builtin_nodes.hpp"
-#include "geometry/boundary_segments.hpp"
-#include "geometry/expression.hpp"
-#include "geometry/weights.hpp"
+#include "geometry/input/boundary_segments.hpp"
+#include "geometry/input/expression.hpp"
+#include "geometry/input/weights.hpp"
 #include "node_params.hpp"
 #include "values.hpp"
 

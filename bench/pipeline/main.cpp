@@ -20,13 +20,13 @@
 #include <string>
 #include <vector>
 
-#include "geometry/expression.hpp"
-#include "geometry/height_solve.hpp"
-#include "geometry/hodge_star.hpp"
-#include "geometry/point_set.hpp"
-#include "geometry/power_diagram.hpp"
-#include "geometry/triangulation.hpp"
-#include "geometry/weights.hpp"
+#include "geometry/equilibrium/height_solve.hpp"
+#include "geometry/equilibrium/hodge_star.hpp"
+#include "geometry/equilibrium/power_diagram.hpp"
+#include "geometry/input/expression.hpp"
+#include "geometry/input/point_set.hpp"
+#include "geometry/input/weights.hpp"
+#include "geometry/triangulation/triangulation.hpp"
 #include "vaultgraph/engine/process_memory.hpp"
 
 using namespace vaultgraph::geometry;

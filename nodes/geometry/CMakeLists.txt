@@ -1,38 +1,15 @@
 # nodes/geometry: the plain geometry library (no engine types). One concept per file.
-# CGAL is included only by predicates.cpp and cgal_triangulation.cpp (compile time).
+# Grouped by concept (one folder each, with a README). CGAL is included only by
+# triangulation/predicates.cpp and triangulation/cgal_triangulation.cpp (compile time).
 add_library(vaultgraph_geometry OBJECT
-  types.cpp
-  polygon.cpp
-  point_set.cpp
-  expression.cpp
-  weights.cpp
-  boundary_segments.cpp
-  mesh_topology.cpp
-  predicates.cpp
-  cgal_triangulation.cpp
-  regular_flip.cpp
-  regular_update.cpp
-  triangulation.cpp
-  power_diagram.cpp
-  hodge_star.cpp
-  height_solve.cpp
-  multigrid.cpp
-  mesh_io.cpp
-  hodge_star_linear.cpp
-  point_location.cpp
-  hermite_grid.cpp
-  stress_potential.cpp
-  cimc_smooth.cpp
-  odt_remesh.cpp
-  qp_dual_active_set.cpp
-  qp_normal_matrix.cpp
-  qp_interior_point.cpp
-  qp_solver.cpp
-  qp_edit.cpp
-  fit_weights.cpp
-  weights_from_reciprocal.cpp
-  network_metrics.cpp
-  polygon_network.cpp
+  core/types.cpp
+  input/boundary_segments.cpp input/expression.cpp input/point_set.cpp input/polygon.cpp input/weights.cpp
+  triangulation/cgal_triangulation.cpp triangulation/mesh_topology.cpp triangulation/point_location.cpp triangulation/predicates.cpp triangulation/regular_flip.cpp triangulation/regular_update.cpp triangulation/triangulation.cpp
+  equilibrium/height_solve.cpp equilibrium/hodge_star.cpp equilibrium/hodge_star_linear.cpp equilibrium/multigrid.cpp equilibrium/network_metrics.cpp equilibrium/polygon_network.cpp equilibrium/power_diagram.cpp
+  processing/cimc_smooth.cpp processing/hermite_grid.cpp processing/odt_remesh.cpp processing/qp_edit.cpp processing/stress_potential.cpp
+  optimization/qp_dual_active_set.cpp optimization/qp_interior_point.cpp optimization/qp_normal_matrix.cpp optimization/qp_solver.cpp
+  fitting/fit_weights.cpp fitting/weights_from_reciprocal.cpp
+  io/mesh_io.cpp
 )
 target_include_directories(vaultgraph_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(vaultgraph_geometry PUBLIC Eigen3::Eigen OpenMeshCore OpenMeshTools CGAL::CGAL muparser::muparser TBB::tbb)

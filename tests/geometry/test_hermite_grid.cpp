@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "geometry/hermite_grid.hpp"
+#include "geometry/processing/hermite_grid.hpp"
 
 using namespace vaultgraph::geometry;
 

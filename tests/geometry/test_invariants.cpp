@@ -5,9 +5,9 @@
 #include <cmath>
 
 #include "fixtures.hpp"
-#include "geometry/boundary_segments.hpp"
-#include "geometry/expression.hpp"
-#include "geometry/height_solve.hpp"
+#include "geometry/equilibrium/height_solve.hpp"
+#include "geometry/input/boundary_segments.hpp"
+#include "geometry/input/expression.hpp"
 
 using namespace vaultgraph::geometry;
 using namespace fixtures;

@@ -2,8 +2,8 @@
 #include <catch2/catch.hpp>
 
 #include "fixtures.hpp"
-#include "geometry/height_solve.hpp"
-#include "geometry/mesh_io.hpp"
+#include "geometry/equilibrium/height_solve.hpp"
+#include "geometry/io/mesh_io.hpp"
 
 using namespace vaultgraph::geometry;
 using namespace fixtures;

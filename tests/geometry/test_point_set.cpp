@@ -1,9 +1,9 @@
 // Point sets, expressions and weights: layouts, supports and every bad input of issue 3.
 #include <catch2/catch.hpp>
 
-#include "geometry/expression.hpp"
-#include "geometry/point_set.hpp"
-#include "geometry/weights.hpp"
+#include "geometry/input/expression.hpp"
+#include "geometry/input/point_set.hpp"
+#include "geometry/input/weights.hpp"
 
 using namespace vaultgraph::geometry;
 using Catch::Matchers::Contains;

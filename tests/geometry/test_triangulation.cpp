@@ -4,8 +4,8 @@
 #include <set>
 
 #include "fixtures.hpp"
-#include "geometry/mesh_io.hpp"
-#include "geometry/mesh_topology.hpp"
+#include "geometry/io/mesh_io.hpp"
+#include "geometry/triangulation/mesh_topology.hpp"
 
 using namespace vaultgraph::geometry;
 using namespace fixtures;

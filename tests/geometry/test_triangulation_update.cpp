@@ -6,7 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include "fixtures.hpp"
-#include "geometry/predicates.hpp"
+#include "geometry/triangulation/predicates.hpp"
 
 using namespace vaultgraph::geometry;
 using namespace fixtures;

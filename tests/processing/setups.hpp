@@ -3,12 +3,12 @@
 
 #include <cmath>
 
-#include "geometry/boundary_segments.hpp"
-#include "geometry/hodge_star.hpp"
-#include "geometry/point_set.hpp"
-#include "geometry/power_diagram.hpp"
-#include "geometry/triangulation.hpp"
-#include "geometry/weights.hpp"
+#include "geometry/equilibrium/hodge_star.hpp"
+#include "geometry/equilibrium/power_diagram.hpp"
+#include "geometry/input/boundary_segments.hpp"
+#include "geometry/input/point_set.hpp"
+#include "geometry/input/weights.hpp"
+#include "geometry/triangulation/triangulation.hpp"
 
 namespace setups {
 using namespace vaultgraph::geometry;

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <iostream>
 
-#include "geometry/cimc_smooth.hpp"
-#include "geometry/hodge_star_linear.hpp"
+#include "geometry/equilibrium/hodge_star_linear.hpp"
+#include "geometry/processing/cimc_smooth.hpp"
 #include "setups.hpp"
 
 using namespace vaultgraph::geometry;

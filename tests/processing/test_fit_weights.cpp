@@ -3,10 +3,10 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "geometry/fit_weights.hpp"
-#include "geometry/height_solve.hpp"
-#include "geometry/mesh_topology.hpp"
-#include "geometry/weights_from_reciprocal.hpp"
+#include "geometry/equilibrium/height_solve.hpp"
+#include "geometry/fitting/fit_weights.hpp"
+#include "geometry/fitting/weights_from_reciprocal.hpp"
+#include "geometry/triangulation/mesh_topology.hpp"
 #include "setups.hpp"
 
 using namespace vaultgraph::geometry;

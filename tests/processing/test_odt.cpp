@@ -3,9 +3,9 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "geometry/height_solve.hpp"
-#include "geometry/hodge_star_linear.hpp"
-#include "geometry/odt_remesh.hpp"
+#include "geometry/equilibrium/height_solve.hpp"
+#include "geometry/equilibrium/hodge_star_linear.hpp"
+#include "geometry/processing/odt_remesh.hpp"
 #include "setups.hpp"
 
 using namespace vaultgraph::geometry;

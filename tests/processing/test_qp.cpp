@@ -11,11 +11,11 @@
 #include <optional>
 #include <random>
 
-#include "geometry/hodge_star_linear.hpp"
-#include "geometry/qp_dual_active_set.hpp"
-#include "geometry/qp_edit.hpp"
-#include "geometry/qp_interior_point.hpp"
-#include "geometry/qp_normal_matrix.hpp"
+#include "geometry/equilibrium/hodge_star_linear.hpp"
+#include "geometry/optimization/qp_dual_active_set.hpp"
+#include "geometry/optimization/qp_interior_point.hpp"
+#include "geometry/optimization/qp_normal_matrix.hpp"
+#include "geometry/processing/qp_edit.hpp"
 #include "setups.hpp"
 
 using namespace vaultgraph::geometry;

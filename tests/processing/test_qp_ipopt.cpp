@@ -6,9 +6,9 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "geometry/hodge_star_linear.hpp"
-#include "geometry/point_location.hpp"
-#include "geometry/qp_edit.hpp"
+#include "geometry/equilibrium/hodge_star_linear.hpp"
+#include "geometry/processing/qp_edit.hpp"
+#include "geometry/triangulation/point_location.hpp"
 #include "setups.hpp"
 
 using namespace vaultgraph::geometry;

@@ -1,0 +1,424 @@
+// Vertical equilibrium solve (see height_solve.hpp).
+#include "geometry/equilibrium/height_solve.hpp"
+
+#include "geometry/core/parallel.hpp"
+#include "geometry/equilibrium/multigrid.hpp"
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+namespace vaultgraph::geometry {
+
+struct HeightSolver::Impl {
+  int nv = 0;
+  EdgeData<Edge> edges;
+  VertexData<bool> fixed;
+  std::vector<int> slot;  // vertex -> unknown index or -1
+  int n = 0;
+  Eigen::SparseMatrix<double> A;
+  // value positions inside A (CSC, lower triangle used by LDLT but we fill both halves)
+  std::vector<int> pos_ij, pos_ji;  // per edge, -1 when absent
+  std::vector<int> diag_pos;        // per vertex, -1 when fixed
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
+  SolveMethod method = SolveMethod::direct;
+  AmgSolver amg;
+  mutable Eigen::VectorXd last_x;  // warm start of the multigrid path
+  mutable int last_iterations = 0;
+  EdgeData<double> r;
+};
+
+HeightSolver::HeightSolver(const MeshTopology& topo, const VertexData<bool>& fixed,
+                           const HeightSolverOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  {
+    AmgSolver::Options ao;
+    ao.tolerance = options.tolerance;
+    ao.height_tolerance = options.height_tolerance;
+    m.amg = AmgSolver(ao);
+  }
+  m.nv = topo.num_vertices;
+  m.edges = topo.edges;
+  m.fixed = fixed;
+  m.slot.assign(m.nv, -1);
+  for (int i = 0; i < m.nv; ++i)
+    if (!fixed[i]) m.slot[i] = m.n++;
+  // CSC pattern built column by column from the vertex rings (no triplet sort): column
+  // slot[v] holds the diagonal and the free neighbours of v, rows ascending. Per edge we keep
+  // the value positions of (i,j), (j,i), (i,i), (j,j) so factorize() is a plain scatter.
+  // Two parallel passes over the vertices: column sizes (1 + free neighbours), then every
+  // column written at its place in A's own arrays (no temporary pattern copy).
+  const std::size_t ne = m.edges.size();
+  m.pos_ij.assign(ne, -1);
+  m.pos_ji.assign(ne, -1);
+  m.A.resize(m.n, m.n);
+  int* outer = m.A.outerIndexPtr();
+  std::vector<int> column_size(m.n);
+  parallel_chunks(m.nv, kParallelChunk, [&](int v0, int v1) {
+    for (int v = v0; v < v1; ++v)
+      if (m.slot[v] >= 0) {
+        int c = 1;
+        for (int u : topo.vertex_neighbors[v])
+          c += m.slot[u] >= 0;
+        column_size[m.slot[v]] = c;
+      }
+  });
+  outer[0] = 0;
+  for (int j = 0; j < m.n; ++j)
+    outer[j + 1] = outer[j] + column_size[j];
+  m.A.resizeNonZeros(outer[m.n]);
+  int* inner = m.A.innerIndexPtr();
+  std::vector<int>& diag_pos = m.diag_pos;
+  diag_pos.assign(m.nv, -1);
+  parallel_chunks(m.nv, kParallelChunk, [&](int v0, int v1) {
+    std::vector<std::pair<int, int>> col;  // (row, edge or -1 for the diagonal)
+    for (int v = v0; v < v1; ++v) {
+      if (m.slot[v] < 0) continue;
+      col.clear();
+      col.push_back({m.slot[v], -1});
+      const auto nb = topo.vertex_neighbors[v];
+      const auto ed = topo.vertex_edges[v];
+      for (std::size_t k = 0; k < nb.size(); ++k)
+        if (m.slot[nb[k]] >= 0) col.push_back({m.slot[nb[k]], ed[k]});
+      std::sort(col.begin(), col.end());
+      int pos = outer[m.slot[v]];
+      for (const auto& [row, e] : col) {
+        inner[pos] = row;
+        if (e < 0) {
+          diag_pos[v] = pos;
+        } else if (m.edges[e][0] == v) {
+          m.pos_ji[e] = pos;  // entry (slot j, slot i) lives in column i
+        } else {
+          m.pos_ij[e] = pos;  // entry (slot i, slot j) lives in column j
+        }
+        ++pos;
+      }
+    }
+  });
+  const int count = outer[m.n];
+  parallel_chunks(count, 1 << 16, [&](int p0, int p1) {
+    std::fill(m.A.valuePtr() + p0, m.A.valuePtr() + p1, 1.0);
+  });
+  m.method = options.method;
+  if (m.method == SolveMethod::automatic)
+    m.method = m.n > options.multigrid_threshold ? SolveMethod::multigrid : SolveMethod::direct;
+  if (m.n > 0 && m.method == SolveMethod::direct) m.ldlt.analyzePattern(m.A);
+}
+
+HeightSolver::~HeightSolver() = default;
+HeightSolver::HeightSolver(HeightSolver&&) noexcept = default;
+HeightSolver& HeightSolver::operator=(HeightSolver&&) noexcept = default;
+
+SolveMethod HeightSolver::method() const {
+  return impl_->method;
+}
+int HeightSolver::last_iterations() const {
+  return impl_->last_iterations;
+}
+
+bool HeightSolver::same_pattern(const MeshTopology& topo, const VertexData<bool>& fixed) const {
+  return topo.edges == impl_->edges && fixed == impl_->fixed;
+}
+
+bool HeightSolver::factorized_for(const EdgeData<double>& r) const {
+  return !impl_->r.empty() && r == impl_->r;
+}
+
+void HeightSolver::reset_warm_start() {
+  impl_->last_x.resize(0);
+}
+
+std::size_t HeightSolver::approx_bytes() const {
+  const Impl& m = *impl_;
+  std::size_t bytes = m.edges.size() * (sizeof(Edge) + 2 * sizeof(int) + sizeof(double)) +
+                      m.slot.size() * (2 * sizeof(int) + 1) +
+                      static_cast<std::size_t>(m.A.nonZeros()) * (sizeof(double) + sizeof(int));
+  if (m.method == SolveMethod::direct)  // the factor L of LDLT
+    bytes += static_cast<std::size_t>(m.ldlt.matrixL().nestedExpression().nonZeros()) *
+             (sizeof(double) + sizeof(int));
+  else  // the hierarchy holds the fine matrix (m.A is empty then)
+    bytes += m.amg.approx_bytes();
+  return bytes;
+}
+
+void HeightSolver::factorize(const EdgeData<double>& r) {
+  Impl& m = *impl_;
+  if (r.size() != m.edges.size())
+    throw GeometryError(std::to_string(r.size()) + " force densities given for " +
+                        std::to_string(m.edges.size()) + " edges");
+  double rmax = 0;
+  for (std::size_t e = 0; e < r.size(); ++e) {
+    if (!std::isfinite(r[e]))
+      throw GeometryError("force density of edge " + std::to_string(e) + " (" +
+                          std::to_string(m.edges[e][0]) + ", " + std::to_string(m.edges[e][1]) +
+                          ") is not finite");
+    rmax = std::max(rmax, std::abs(r[e]));
+  }
+  // every free vertex needs a path of r != 0 edges to a fixed vertex: union-find over those
+  // edges, then every component holding a free vertex must hold a fixed one
+  {
+    const double eps = 1e-14 * rmax;
+    std::vector<int> parent(m.nv);
+    for (int i = 0; i < m.nv; ++i)
+      parent[i] = i;
+    auto root = [&](int i) {
+      while (parent[i] != i)
+        i = parent[i] = parent[parent[i]];
+      return i;
+    };
+    for (std::size_t e = 0; e < r.size(); ++e)
+      if (std::abs(r[e]) > eps) {
+        const int a = root(m.edges[e][0]), b = root(m.edges[e][1]);
+        if (a != b) parent[std::max(a, b)] = std::min(a, b);
+      }
+    std::vector<char> anchored(m.nv, 0);
+    for (int i = 0; i < m.nv; ++i)
+      if (m.fixed[i]) anchored[root(i)] = 1;
+    for (int i = 0; i < m.nv; ++i)
+      if (!m.fixed[i] && !anchored[root(i)])
+        throw GeometryError("free vertex " + std::to_string(i) +
+                            " has no path to a support (through edges with non-zero force "
+                            "density); its height is undetermined");
+  }
+  if (m.A.nonZeros() == 0 && m.n > 0) {  // multigrid path: the matrix lives in the AMG
+    Eigen::SparseMatrix<double> A = m.amg.release_matrix();
+    m.A.swap(A);
+  }
+  double* val = m.A.valuePtr();
+  std::fill(val, val + m.A.nonZeros(), 0.0);
+  for (std::size_t e = 0; e < r.size(); ++e) {
+    // row i: + r (z_i - z_j)
+    const int pi = m.diag_pos[m.edges[e][0]], pj = m.diag_pos[m.edges[e][1]];
+    if (pi >= 0) val[pi] += r[e];
+    if (pj >= 0) val[pj] += r[e];
+    if (m.pos_ij[e] >= 0) val[m.pos_ij[e]] -= r[e], val[m.pos_ji[e]] -= r[e];
+  }
+  m.r = r;
+  if (m.n == 0) return;
+  if (m.method == SolveMethod::multigrid) {
+    for (int v = 0; v < m.nv; ++v)
+      if (m.diag_pos[v] >= 0 && !(val[m.diag_pos[v]] > 0))
+        throw GeometryError("height system is not positive definite (free vertex " +
+                            std::to_string(v) + " has non-positive total force density)");
+    m.amg.compute(std::move(m.A));  // swapped in, m.A left empty (no second copy)
+    return;
+  }
+  m.ldlt.factorize(m.A);
+  if (m.ldlt.info() != Eigen::Success)
+    throw GeometryError("height system could not be factorized (singular matrix)");
+  const auto D = m.ldlt.vectorD();
+  for (int k = 0; k < m.n; ++k)
+    if (!(D(k) > 0))
+      throw GeometryError(
+          "height system is not positive definite (tension edges make the "
+          "vertical equilibrium indefinite); min pivot " +
+          std::to_string(D.minCoeff()));
+}
+
+VertexData<double> HeightSolver::solve(const VertexData<double>& F,
+                                       const VertexData<double>& z_fixed) const {
+  const Impl& m = *impl_;
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(m.n);
+  for (int i = 0; i < m.nv; ++i) {
+    if (m.slot[i] < 0) continue;
+    if (!std::isfinite(F[i]))
+      throw GeometryError("load of vertex " + std::to_string(i) + " is not finite");
+    b(m.slot[i]) = F[i];
+  }
+  // move fixed neighbours to the right-hand side: r_ij z_j
+  for (std::size_t e = 0; e < m.edges.size(); ++e) {
+    const auto [i, j] = m.edges[e];
+    if (m.slot[i] >= 0 && m.slot[j] < 0) b(m.slot[i]) += m.r[e] * z_fixed[j];
+    if (m.slot[j] >= 0 && m.slot[i] < 0) b(m.slot[j]) += m.r[e] * z_fixed[i];
+  }
+  VertexData<double> z = z_fixed;
+  if (m.n > 0) {
+    Eigen::VectorXd x;
+    if (m.method == SolveMethod::multigrid) {
+      x = m.amg.solve(b, m.last_x.size() == m.n ? &m.last_x : nullptr);
+      m.last_x = x;
+      m.last_iterations = m.amg.iterations();
+    } else {
+      x = m.ldlt.solve(b);
+    }
+    for (int i = 0; i < m.nv; ++i)
+      if (m.slot[i] >= 0) {
+        z[i] = x(m.slot[i]);
+        if (!std::isfinite(z[i]))
+          throw GeometryError("height of vertex " + std::to_string(i) + " is not finite");
+      }
+  }
+  return z;
+}
+
+VertexData<bool> fixed_vertices(const PowerDiagram& d) {
+  const auto& t = d.triangulation;
+  VertexData<bool> fixed(t.points.size());
+  for (std::size_t i = 0; i < fixed.size(); ++i)
+    fixed[i] = t.supported[i] || d.topology.isolated[i];
+  return fixed;
+}
+
+VertexData<double> loads_per_cell_area(const PowerDiagram& d, double c) {
+  const auto fixed = fixed_vertices(d);
+  VertexData<double> F(fixed.size(), 0.0);
+  for (std::size_t i = 0; i < F.size(); ++i)
+    if (!fixed[i]) F[i] = c * d.cell_areas[i];
+  return F;
+}
+
+VertexData<double> loads_pressure(const PowerDiagram& d, const VertexData<double>& f) {
+  const auto& p = d.triangulation.points;
+  VertexData<double> F(p.size(), 0.0);
+  for (const Face& fc : d.topology.faces) {
+    const double a = 0.5 * std::abs((p[fc[1]] - p[fc[0]]).x() * (p[fc[2]] - p[fc[0]]).y() -
+                                    (p[fc[1]] - p[fc[0]]).y() * (p[fc[2]] - p[fc[0]]).x());
+    for (int v : fc)
+      F[v] += a / 3.0;
+  }
+  for (std::size_t i = 0; i < F.size(); ++i)
+    F[i] *= f[i];
+  return F;
+}
+
+VertexData<double> tributary_areas_3d(const PowerDiagram& d, const VertexData<double>& z) {
+  const auto& p = d.triangulation.points;
+  VertexData<double> A(p.size(), 0.0);
+  for (const Face& fc : d.topology.faces) {
+    const Point3 a(p[fc[0]].x(), p[fc[0]].y(), z[fc[0]]);
+    const Point3 b(p[fc[1]].x(), p[fc[1]].y(), z[fc[1]]);
+    const Point3 c(p[fc[2]].x(), p[fc[2]].y(), z[fc[2]]);
+    const double area = 0.5 * (b - a).cross(c - a).norm();
+    for (int v : fc)
+      A[v] += area / 3.0;
+  }
+  return A;
+}
+
+static ThrustNetwork assemble(const PowerDiagram& d, const EdgeData<double>& r,
+                              const VertexData<double>& F, const VertexData<double>& z) {
+  const auto& t = d.triangulation;
+  const auto& topo = d.topology;
+  ThrustNetwork net;
+  const std::size_t nv = t.points.size();
+  net.vertices.resize(nv);
+  for (std::size_t i = 0; i < nv; ++i)
+    net.vertices[i] = Point3(t.points[i].x(), t.points[i].y(), z[i]);
+  net.faces = t.faces;
+  net.edges = topo.edges;
+  net.force_densities = r;
+  net.loads = F;
+  net.supported = t.supported;
+  net.hidden = topo.isolated;
+  net.power_cell_areas = d.cell_areas;
+  complete_equilibrium(net);
+  return net;
+}
+
+void complete_equilibrium(ThrustNetwork& net) {
+  const std::size_t nv = net.vertices.size();
+  net.axial_forces.resize(net.edges.size());
+  VertexData<double> sum(nv, 0.0);  // sum_j r_ij (z_i - z_j)
+  for (std::size_t e = 0; e < net.edges.size(); ++e) {
+    const auto [i, j] = net.edges[e];
+    const double r = net.force_densities[e], zi = net.vertices[i].z(), zj = net.vertices[j].z();
+    net.axial_forces[e] = r * (net.vertices[j] - net.vertices[i]).norm();
+    sum[i] += r * (zi - zj);
+    sum[j] += r * (zj - zi);
+  }
+  net.reactions.assign(nv, 0.0);
+  net.residual_max = 0;
+  double sq = 0;
+  int nfree = 0;
+  for (std::size_t i = 0; i < nv; ++i) {
+    if (net.hidden[i]) {
+      net.loads[i] = 0;
+      continue;
+    }
+    if (net.supported[i]) {
+      net.reactions[i] = net.loads[i] - sum[i];
+    } else {
+      const double res = std::abs(sum[i] - net.loads[i]);
+      net.residual_max = std::max(net.residual_max, res);
+      sq += res * res;
+      ++nfree;
+    }
+  }
+  net.residual_rms = nfree ? std::sqrt(sq / nfree) : 0.0;
+}
+
+static VertexData<double> fixed_heights(const PowerDiagram& d) {
+  const auto& t = d.triangulation;
+  VertexData<double> z(t.points.size(), 0.0);
+  for (std::size_t i = 0; i < z.size(); ++i)
+    if (t.supported[i] && !d.topology.isolated[i]) z[i] = t.support_z[i];
+  return z;
+}
+
+ThrustNetwork solve_heights(const PowerDiagram& d, const EdgeData<double>& r,
+                            const VertexData<double>& F, const HeightSolverOptions& options) {
+  if (F.size() != d.triangulation.points.size())
+    throw GeometryError(std::to_string(F.size()) + " loads given for " +
+                        std::to_string(d.triangulation.points.size()) + " vertices");
+  VertexData<double> z;
+  int cg_iterations = 0;
+  {
+    HeightSolver solver(d.topology, fixed_vertices(d), options);
+    solver.factorize(r);
+    z = solver.solve(F, fixed_heights(d));
+    cg_iterations = solver.last_iterations();
+  }  // solver freed before the network is assembled: its memory is reused (fewer page faults)
+  ThrustNetwork net = assemble(d, r, F, z);
+  net.cg_iterations = cg_iterations;
+  return net;
+}
+
+ThrustNetwork solve_heights(const PowerDiagram& d, const EdgeData<double>& r,
+                            const VertexData<double>& F, const HeightSolver& solver) {
+  if (F.size() != d.triangulation.points.size())
+    throw GeometryError(std::to_string(F.size()) + " loads given for " +
+                        std::to_string(d.triangulation.points.size()) + " vertices");
+  ThrustNetwork net = assemble(d, r, F, solver.solve(F, fixed_heights(d)));
+  net.cg_iterations = solver.last_iterations();
+  return net;
+}
+
+ThrustNetwork solve_self_weight(const PowerDiagram& d, const EdgeData<double>& r,
+                                const SelfWeightOptions& o) {
+  HeightSolver solver(d.topology, fixed_vertices(d), o.solver);
+  solver.factorize(r);
+  return solve_self_weight(d, r, o, solver);
+}
+
+ThrustNetwork solve_self_weight(const PowerDiagram& d, const EdgeData<double>& r,
+                                const SelfWeightOptions& o, const HeightSolver& solver) {
+  const auto z0 = fixed_heights(d);
+  const double tr = o.thickness * o.density;
+  // start: free vertices at z = 0, supports at their heights (planar areas when all are 0)
+  VertexData<double> z = z0;
+  VertexData<double> F = tributary_areas_3d(d, z);
+  for (auto& f : F)
+    f *= tr;
+  for (int it = 1; it <= o.max_iterations; ++it) {
+    z = solver.solve(F, z0);
+    VertexData<double> Fn = tributary_areas_3d(d, z);
+    double change = 0, scale = 0;
+    for (std::size_t i = 0; i < Fn.size(); ++i) {
+      Fn[i] *= tr;
+      change = std::max(change, std::abs(Fn[i] - F[i]));
+      scale = std::max(scale, std::abs(Fn[i]));
+    }
+    F = std::move(Fn);
+    if (change <= o.tolerance * scale) {
+      z = solver.solve(F, z0);
+      ThrustNetwork net = assemble(d, r, F, z);
+      net.iterations = it;
+      net.cg_iterations = solver.last_iterations();
+      return net;
+    }
+  }
+  throw GeometryError("self-weight iteration did not converge in " +
+                      std::to_string(o.max_iterations) + " iterations");
+}
+
+}  // namespace vaultgraph::geometry

@@ -1,0 +1,330 @@
+// Point-set generation and validation (see point_set.hpp).
+#include "geometry/input/point_set.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+
+#include "geometry/input/polygon.hpp"
+
+namespace vaultgraph::geometry {
+
+Domain Domain::rectangle(double xmin, double ymin, double xmax, double ymax) {
+  Domain d;
+  d.outer = {{xmin, ymin}, {xmax, ymin}, {xmax, ymax}, {xmin, ymax}};
+  return d;
+}
+
+VertexData<bool> PointSet::boundary_flags() const {
+  VertexData<bool> b(points.size(), false);
+  for (const auto& loop : loops)
+    for (int v : loop)
+      b[v] = true;
+  return b;
+}
+
+void validate_points(const std::vector<Point2>& p, bool check_duplicates) {
+  const int n = static_cast<int>(p.size());
+  if (n < 3)
+    throw GeometryError("point set has " + std::to_string(n) +
+                        " point(s); at least 3 are needed for a triangulation");
+  double scale = 0.0;
+  for (int i = 0; i < n; ++i) {
+    if (!std::isfinite(p[i].x()) || !std::isfinite(p[i].y()))
+      throw GeometryError("point " + std::to_string(i) + " has a non-finite coordinate " +
+                          format_point(p[i]));
+    scale = std::max({scale, std::abs(p[i].x()), std::abs(p[i].y())});
+  }
+  // duplicates: sort (x, y, index) records directly (no indirection through p)
+  if (check_duplicates) {
+    struct Key {
+      double x, y;
+      int i;
+    };
+    std::vector<Key> keys(n);
+    for (int i = 0; i < n; ++i)
+      keys[i] = {p[i].x(), p[i].y(), i};
+    std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
+      return a.x < b.x || (a.x == b.x && (a.y < b.y || (a.y == b.y && a.i < b.i)));
+    });
+    for (int k = 1; k < n; ++k) {
+      if (keys[k].x == keys[k - 1].x && keys[k].y == keys[k - 1].y) {
+        const int a = std::min(keys[k].i, keys[k - 1].i), b = std::max(keys[k].i, keys[k - 1].i);
+        throw GeometryError("points " + std::to_string(a) + " and " + std::to_string(b) +
+                            " are duplicates at " + format_point(p[a]));
+      }
+    }
+  }
+  // all collinear? line through p0 and the point farthest from it
+  int far = 0;
+  for (int i = 1; i < n; ++i)
+    if ((p[i] - p[0]).squaredNorm() > (p[far] - p[0]).squaredNorm()) far = i;
+  const double len = (p[far] - p[0]).norm();
+  const double eps = 1e-12 * std::max(scale, 1.0);
+  bool all = true;
+  for (int i = 0; i < n && all; ++i)
+    if (std::abs(cross(p[0], p[far], p[i])) / len > eps) all = false;
+  if (all)
+    throw GeometryError("all " + std::to_string(n) +
+                        " points are collinear (on the line through point 0 and point " +
+                        std::to_string(far) + "); no triangle can be formed");
+}
+
+static std::vector<Point2> loop_points(const PointSet& ps, const std::vector<int>& loop) {
+  std::vector<Point2> q;
+  q.reserve(loop.size());
+  for (int v : loop)
+    q.push_back(ps.points[v]);
+  return q;
+}
+
+void check_duplicates_among(const std::vector<Point2>& p, const std::vector<int>& candidates) {
+  if (candidates.empty()) return;
+  std::vector<std::pair<std::pair<double, double>, int>> c;
+  for (int v : candidates)
+    c.push_back({{p[v].x(), p[v].y()}, v});
+  std::sort(c.begin(), c.end());
+  // the group validate_points would report: smallest (x, y), its two smallest indices
+  bool found = false;
+  std::pair<double, double> key;
+  int a = -1, b = -1;
+  for (int i = 0; i < static_cast<int>(p.size()); ++i) {
+    const std::pair<double, double> k{p[i].x(), p[i].y()};
+    auto it = std::lower_bound(c.begin(), c.end(), std::make_pair(k, -1));
+    bool dup = false;
+    for (; it != c.end() && it->first == k; ++it)
+      dup = dup || it->second != i;
+    if (!dup) continue;
+    if (!found || k < key) {
+      found = true, key = k, a = i, b = -1;
+    } else if (k == key) {
+      if (i < a)
+        b = a, a = i;
+      else if (b < 0 || i < b)
+        b = i;
+    }
+  }
+  if (found && b < 0) {  // a's partner: the other index at the same position
+    for (int i = 0; i < static_cast<int>(p.size()); ++i)
+      if (i != a && p[i] == p[a]) {
+        b = i;
+        break;
+      }
+    if (b < a) std::swap(a, b);
+  }
+  if (found)
+    throw GeometryError("points " + std::to_string(a) + " and " + std::to_string(b) +
+                        " are duplicates at " + format_point(p[a]));
+}
+
+void validate_point_set(const PointSet& ps, bool check_duplicates) {
+  validate_points(ps.points, check_duplicates);
+  const int n = ps.size();
+  if (ps.supported.size() != ps.points.size())
+    throw GeometryError("supported flags: " + std::to_string(ps.supported.size()) + " given for " +
+                        std::to_string(n) + " points");
+  if (ps.support_z.size() != ps.points.size())
+    throw GeometryError("support_z: " + std::to_string(ps.support_z.size()) + " given for " +
+                        std::to_string(n) + " points");
+  for (int i = 0; i < n; ++i)
+    if (!std::isfinite(ps.support_z[i]))
+      throw GeometryError("support_z of point " + std::to_string(i) + " is not finite");
+  if (ps.loops.empty()) throw GeometryError("point set has no outer boundary loop");
+  std::vector<int> seen(n, -1);
+  for (std::size_t l = 0; l < ps.loops.size(); ++l) {
+    if (ps.loops[l].size() < 3)
+      throw GeometryError("boundary loop " + std::to_string(l) + " has fewer than 3 vertices");
+    for (int v : ps.loops[l]) {
+      if (v < 0 || v >= n)
+        throw GeometryError("boundary loop " + std::to_string(l) + " names vertex " +
+                            std::to_string(v) + ", out of range [0, " + std::to_string(n) + ")");
+      if (seen[v] >= 0)
+        throw GeometryError("vertex " + std::to_string(v) + " appears twice on boundary loops (" +
+                            std::to_string(seen[v]) + " and " + std::to_string(l) + ")");
+      seen[v] = static_cast<int>(l);
+    }
+  }
+}
+
+// Normalise orientation: outer CCW, holes CW.
+static void orient_loops(const std::vector<Point2>& p, std::vector<std::vector<int>>& loops) {
+  for (std::size_t l = 0; l < loops.size(); ++l) {
+    std::vector<Point2> q;
+    for (int v : loops[l])
+      q.push_back(p[v]);
+    const double a = signed_area(q);
+    if ((l == 0 && a < 0) || (l > 0 && a > 0)) std::reverse(loops[l].begin(), loops[l].end());
+  }
+}
+
+static PointSet finish(PointSet ps) {
+  ps.supported = ps.boundary_flags();
+  ps.support_z.assign(ps.points.size(), 0.0);
+  // convex: one convex loop that is the convex hull of all points (nothing outside it)
+  ps.convex = ps.loops.size() == 1 && is_convex_polygon(loop_points(ps, ps.loops[0]));
+  if (ps.convex) {
+    std::vector<int> hull = convex_hull_loop(ps.points), loop = ps.loops[0];
+    std::sort(hull.begin(), hull.end());
+    std::sort(loop.begin(), loop.end());
+    ps.convex = hull == loop;
+  }
+  validate_point_set(ps);
+  return ps;
+}
+
+PointSet make_point_set(const std::vector<Point2>& points) {
+  validate_points(points);
+  PointSet ps;
+  ps.points = points;
+  ps.loops.push_back(convex_hull_loop(points));
+  return finish(std::move(ps));
+}
+
+PointSet make_point_set(const std::vector<Point2>& points, std::vector<std::vector<int>> loops) {
+  PointSet ps;
+  ps.points = points;
+  validate_points(points);
+  for (std::size_t l = 0; l < loops.size(); ++l)
+    for (int v : loops[l])
+      if (v < 0 || v >= static_cast<int>(points.size()))
+        throw GeometryError("boundary loop " + std::to_string(l) + " names vertex " +
+                            std::to_string(v) + ", out of range");
+  orient_loops(points, loops);
+  ps.loops = std::move(loops);
+  return finish(std::move(ps));
+}
+
+// Domain checks: finite corners, non-degenerate loops, holes inside the outer loop, no
+// crossings between any two loops and no self-crossing of a loop.
+static void validate_domain(const Domain& d) {
+  std::vector<const std::vector<Point2>*> loops{&d.outer};
+  for (const auto& h : d.holes)
+    loops.push_back(&h);
+  auto name = [](std::size_t l) {
+    return l == 0 ? std::string("outer loop") : "hole " + std::to_string(l - 1);
+  };
+  for (std::size_t l = 0; l < loops.size(); ++l) {
+    const auto& L = *loops[l];
+    if (L.size() < 3) throw GeometryError(name(l) + " has fewer than 3 corners");
+    for (std::size_t i = 0; i < L.size(); ++i)
+      if (!std::isfinite(L[i].x()) || !std::isfinite(L[i].y()))
+        throw GeometryError(name(l) + " corner " + std::to_string(i) +
+                            " has a non-finite coordinate");
+    if (std::abs(signed_area(L)) <= 0) throw GeometryError(name(l) + " has zero area");
+  }
+  for (std::size_t l = 0; l < loops.size(); ++l) {
+    for (std::size_t m = l; m < loops.size(); ++m) {
+      const auto& A = *loops[l];
+      const auto& B = *loops[m];
+      for (std::size_t i = 0; i < A.size(); ++i) {
+        for (std::size_t j = (l == m ? i + 1 : 0); j < B.size(); ++j) {
+          if (l == m) {  // adjacent edges of the same loop share a corner
+            if (j == i + 1 || (i == 0 && j == A.size() - 1)) continue;
+          }
+          if (segments_intersect(A[i], A[(i + 1) % A.size()], B[j], B[(j + 1) % B.size()])) {
+            throw GeometryError(name(m) + " edge " + std::to_string(j) + " (corners " +
+                                std::to_string(j) + "-" + std::to_string((j + 1) % B.size()) +
+                                ") crosses " + name(l) + " edge " + std::to_string(i));
+          }
+        }
+      }
+    }
+  }
+  for (std::size_t l = 1; l < loops.size(); ++l) {
+    if (!point_in_polygon((*loops[l])[0], d.outer))
+      throw GeometryError(name(l) + " corner 0 " + format_point((*loops[l])[0]) +
+                          " lies outside the outer loop");
+    for (std::size_t m = 1; m < loops.size(); ++m)
+      if (m != l && point_in_polygon((*loops[l])[0], *loops[m]))
+        throw GeometryError(name(l) + " lies inside " + name(m));
+  }
+}
+
+PointSet make_point_set(const Domain& domain_in, const LayoutParams& prm) {
+  validate_domain(domain_in);
+  Domain domain = domain_in;
+  if (signed_area(domain.outer) < 0) std::reverse(domain.outer.begin(), domain.outer.end());
+  for (auto& h : domain.holes)
+    if (signed_area(h) > 0) std::reverse(h.begin(), h.end());
+
+  double xmin = domain.outer[0].x(), xmax = xmin, ymin = domain.outer[0].y(), ymax = ymin;
+  for (const auto& q : domain.outer) {
+    xmin = std::min(xmin, q.x()), xmax = std::max(xmax, q.x());
+    ymin = std::min(ymin, q.y()), ymax = std::max(ymax, q.y());
+  }
+  double area = signed_area(domain.outer);
+  for (const auto& h : domain.holes)
+    area += signed_area(h);  // holes are CW: negative
+
+  const bool grid = prm.layout != Layout::random;
+  if (grid && (prm.nx < 2 || prm.ny < 2))
+    throw GeometryError("grid layout needs nx >= 2 and ny >= 2 (got " + std::to_string(prm.nx) +
+                        " x " + std::to_string(prm.ny) + ")");
+  if (!grid && prm.n < 0) throw GeometryError("random layout needs n >= 0");
+  const double hx = grid ? (xmax - xmin) / (prm.nx - 1) : 0.0;
+  const double hy = grid ? (ymax - ymin) / (prm.ny - 1) : 0.0;
+  double spacing = prm.boundary_spacing;
+  if (spacing <= 0) spacing = grid ? std::min(hx, hy) : std::sqrt(area / std::max(prm.n, 1));
+  if (!(spacing > 0) || !std::isfinite(spacing))
+    throw GeometryError("boundary spacing must be positive and finite");
+
+  PointSet ps;
+  std::vector<const std::vector<Point2>*> loops{&domain.outer};
+  for (const auto& h : domain.holes)
+    loops.push_back(&h);
+  for (const auto* L : loops) {
+    std::vector<int> loop;
+    for (std::size_t i = 0; i < L->size(); ++i) {
+      const Point2 a = (*L)[i], b = (*L)[(i + 1) % L->size()];
+      const int m = std::max(1, static_cast<int>(std::ceil((b - a).norm() / spacing - 1e-9)));
+      for (int k = 0; k < m; ++k) {
+        loop.push_back(ps.size());
+        ps.points.push_back(a + (b - a) * (static_cast<double>(k) / m));
+      }
+    }
+    ps.loops.push_back(std::move(loop));
+  }
+
+  const double margin = 0.5 * spacing;
+  auto accept = [&](const Point2& q) {
+    if (!point_in_polygon(q, domain.outer)) return false;
+    for (const auto& h : domain.holes)
+      if (point_in_polygon(q, h)) return false;
+    for (const auto* L : loops)
+      for (std::size_t i = 0; i < L->size(); ++i)
+        if (distance_to_segment(q, (*L)[i], (*L)[(i + 1) % L->size()]) < margin) return false;
+    return true;
+  };
+
+  Uniform01 rng(prm.seed);
+  if (grid) {
+    for (int j = 0; j < prm.ny; ++j) {
+      for (int i = 0; i < prm.nx; ++i) {
+        Point2 q(xmin + i * hx, ymin + j * hy);
+        if (prm.layout == Layout::jittered_grid) {
+          // two draws per lattice node, always, so the jitter of a node does not depend on
+          // which other nodes were accepted
+          const double dx = rng(-1.0, 1.0), dy = rng(-1.0, 1.0);
+          q += Point2(dx * prm.jitter * hx, dy * prm.jitter * hy);
+        }
+        if (accept(q)) ps.points.push_back(q);
+      }
+    }
+  } else {
+    const long max_tries = 1000L * std::max(prm.n, 1) + 1000;
+    long tries = 0;
+    int got = 0;
+    while (got < prm.n) {
+      if (++tries > max_tries)
+        throw GeometryError("random layout: could only place " + std::to_string(got) + " of " +
+                            std::to_string(prm.n) + " points inside the domain");
+      const double x = rng(xmin, xmax), y = rng(ymin, ymax);
+      const Point2 q(x, y);
+      if (accept(q)) ps.points.push_back(q), ++got;
+    }
+  }
+  return finish(std::move(ps));
+}
+
+}  // namespace vaultgraph::geometry

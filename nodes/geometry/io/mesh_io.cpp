@@ -1,0 +1,261 @@
+// Mesh I/O (see mesh_io.hpp).
+// OpenMesh's VectorT default constructor leaves its data uninitialized on purpose; GCC 12 flags
+// the instantiation inside PropertyT::push_back. Silence only that, only in this file.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+// clang-format off
+
+#include <OpenMesh/Core/IO/MeshIO.hh>
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#include <OpenMesh/Core/System/omstream.hh>
+// clang-format on
+
+#include "geometry/io/mesh_io.hpp"
+#include "geometry/core/number_text.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+#include "geometry/equilibrium/hodge_star.hpp"
+#include "geometry/input/polygon.hpp"
+#include "geometry/triangulation/mesh_topology.hpp"
+
+namespace vaultgraph::geometry {
+
+using OMesh = OpenMesh::TriMesh_ArrayKernelT<OpenMesh::DefaultTraitsDouble>;
+
+// OpenMesh's readers and writers chat on omlog() ("[OBJWriter] : write file"); the library
+// returns strings and must stay silent. Errors still go to omerr().
+static void quiet_openmesh() {
+  omlog().disable();
+}
+
+std::string write_obj(const VertexData<Point3>& v, const std::vector<Face>& faces) {
+  quiet_openmesh();
+  OMesh m;
+  std::vector<OMesh::VertexHandle> vh;
+  vh.reserve(v.size());
+  for (const auto& p : v)
+    vh.push_back(m.add_vertex(OMesh::Point(p.x(), p.y(), p.z())));
+  for (const auto& f : faces)
+    m.add_face(vh[f[0]], vh[f[1]], vh[f[2]]);
+  std::ostringstream os;
+  if (!OpenMesh::IO::write_mesh(m, os, ".obj", OpenMesh::IO::Options::Default, 17))
+    throw GeometryError("OpenMesh could not write OBJ");
+  return os.str();
+}
+
+std::string write_obj(const ThrustNetwork& net) {
+  return write_obj(net.vertices, net.faces);
+}
+
+std::string write_ply(const ThrustNetwork& net, const VertexData<double>& weights) {
+  std::ostringstream os;
+  os << std::setprecision(17);
+  os << "ply\nformat ascii 1.0\ncomment vaultgraph thrust network\n"
+     << "element vertex " << net.vertices.size() << "\n"
+     << "property double x\nproperty double y\nproperty double z\n"
+     << "property double weight\nproperty double load\n"
+     << "property uchar supported\nproperty uchar hidden\n"
+     << "element face " << net.faces.size() << "\n"
+     << "property list uchar int vertex_indices\n"
+     << "element edge " << net.edges.size() << "\n"
+     << "property int vertex1\nproperty int vertex2\n"
+     << "property double force_density\nproperty double axial_force\n"
+     << "end_header\n";
+  for (std::size_t i = 0; i < net.vertices.size(); ++i) {
+    const auto& p = net.vertices[i];
+    os << Shortest{p.x()} << ' ' << Shortest{p.y()} << ' ' << Shortest{p.z()} << ' '
+       << Shortest{weights.empty() ? 0.0 : weights[i]} << ' ' << Shortest{net.loads[i]} << ' '
+       << int(net.supported[i]) << ' ' << int(net.hidden[i]) << '\n';
+  }
+  for (const auto& f : net.faces)
+    os << "3 " << f[0] << ' ' << f[1] << ' ' << f[2] << '\n';
+  for (std::size_t e = 0; e < net.edges.size(); ++e)
+    os << net.edges[e][0] << ' ' << net.edges[e][1] << ' ' << Shortest{net.force_densities[e]}
+       << ' ' << Shortest{net.axial_forces[e]} << '\n';
+  return os.str();
+}
+
+static VertexData<Point3> planar(const VertexData<Point2>& p) {
+  VertexData<Point3> v;
+  v.reserve(p.size());
+  for (const auto& q : p)
+    v.emplace_back(q.x(), q.y(), 0.0);
+  return v;
+}
+
+std::string write_obj(const Triangulation& t) {
+  return write_obj(planar(t.points), t.faces);
+}
+
+std::string write_ply(const Triangulation& t) {
+  std::vector<char> hidden(t.points.size(), 0);
+  for (int v : t.hidden)
+    hidden[v] = 1;
+  std::ostringstream os;
+  os << std::setprecision(17);
+  os << "ply\nformat ascii 1.0\ncomment vaultgraph regular triangulation\n"
+     << "element vertex " << t.points.size() << "\n"
+     << "property double x\nproperty double y\nproperty double z\n"
+     << "property double weight\nproperty uchar supported\nproperty uchar hidden\n"
+     << "element face " << t.faces.size() << "\n"
+     << "property list uchar int vertex_indices\nend_header\n";
+  for (std::size_t i = 0; i < t.points.size(); ++i)
+    os << Shortest{t.points[i].x()} << ' ' << Shortest{t.points[i].y()} << " 0 "
+       << Shortest{t.weights[i]} << ' ' << int(t.supported[i]) << ' ' << int(hidden[i]) << '\n';
+  for (const auto& f : t.faces)
+    os << "3 " << f[0] << ' ' << f[1] << ' ' << f[2] << '\n';
+  return os.str();
+}
+
+std::string write_svg(const PowerDiagram& d, const EdgeData<double>& r, const SvgOptions& o) {
+  const auto& p = d.triangulation.points;
+  Eigen::AlignedBox2d box;
+  for (const auto& q : p)
+    box.extend(q);
+  const double span = std::max(box.sizes().maxCoeff(), 1e-300);
+  const double margin = 0.05 * span;
+  const double W = o.width_px;
+  const double s = W / (box.sizes().x() + 2 * margin);
+  const double H = (box.sizes().y() + 2 * margin) * s;
+  const double hist_h = o.histogram ? 0.25 * W : 0.0;
+  auto X = [&](const Point2& q) { return G6{(q.x() - box.min().x() + margin) * s}; };
+  auto Y = [&](const Point2& q) { return G6{H - (q.y() - box.min().y() + margin) * s}; };
+  std::ostringstream os;
+  os << std::setprecision(6);
+  os << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H + hist_h
+     << "\" viewBox=\"0 0 " << W << ' ' << H + hist_h << "\">\n"
+     << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  double rmax = 0;
+  for (double x : r)
+    rmax = std::max(rmax, std::abs(x));
+  // primal edges, width ~ |r_e|
+  os << "<g id=\"primal\" stroke-linecap=\"round\">\n";
+  for (int e = 0; e < d.topology.num_edges(); ++e) {
+    const auto [i, j] = d.topology.edges[e];
+    const double wpx = rmax > 0 ? std::max(0.3, o.max_edge_width_px * std::abs(r[e]) / rmax) : 0.5;
+    os << "<line x1=\"" << X(p[i]) << "\" y1=\"" << Y(p[i]) << "\" x2=\"" << X(p[j]) << "\" y2=\""
+       << Y(p[j]) << "\" stroke=\"" << (r[e] < 0 ? "#e08000" : "#2050c0") << "\" stroke-width=\""
+       << G6{wpx} << "\"" << (r[e] < 0 ? " stroke-dasharray=\"4 2\"" : "") << "/>\n";
+  }
+  os << "</g>\n";
+  if (o.power_diagram) {
+    os << "<g id=\"power-diagram\" stroke=\"#d02020\" stroke-width=\"0.8\">\n";
+    for (const auto& de : d.dual_edges) {
+      if ((de[0] - de[1]).norm() == 0) continue;
+      os << "<line x1=\"" << X(de[0]) << "\" y1=\"" << Y(de[0]) << "\" x2=\"" << X(de[1])
+         << "\" y2=\"" << Y(de[1]) << "\"/>\n";
+    }
+    os << "</g>\n";
+  }
+  os << "<g id=\"vertices\">\n";
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (d.topology.isolated[i])
+      os << "<circle cx=\"" << X(p[i]) << "\" cy=\"" << Y(p[i])
+         << "\" r=\"3\" fill=\"none\" stroke=\"#10a010\"/>\n";
+    else if (d.triangulation.supported[i])
+      os << "<circle cx=\"" << X(p[i]) << "\" cy=\"" << Y(p[i])
+         << "\" r=\"1.5\" fill=\"black\"/>\n";
+  }
+  os << "</g>\n";
+  if (o.histogram) {
+    const ForceDensitySummary sm = summarize(r, 30);
+    int hmax = 1;
+    for (int c : sm.histogram)
+      hmax = std::max(hmax, c);
+    const double x0 = 0.1 * W, bw = 0.8 * W / sm.histogram.size(), base = H + 0.85 * hist_h;
+    os << "<g id=\"histogram\" font-family=\"sans-serif\" font-size=\"11\">\n";
+    for (std::size_t k = 0; k < sm.histogram.size(); ++k) {
+      const double hh = 0.65 * hist_h * sm.histogram[k] / hmax;
+      os << "<rect x=\"" << x0 + k * bw << "\" y=\"" << base - hh << "\" width=\"" << bw * 0.9
+         << "\" height=\"" << hh << "\" fill=\"#2050c0\"/>\n";
+    }
+    os << "<text x=\"" << x0 << "\" y=\"" << base + 14 << "\">" << sm.min << "</text>\n"
+       << "<text x=\"" << x0 + 0.8 * W << "\" y=\"" << base + 14 << "\" text-anchor=\"end\">"
+       << sm.max << "</text>\n"
+       << "<text x=\"" << 0.5 * W << "\" y=\"" << H + 0.12 * hist_h
+       << "\" text-anchor=\"middle\">force density r_e: " << sm.count << " edges, " << sm.negative
+       << " negative, median " << sm.median << "</text>\n</g>\n";
+  }
+  os << "</svg>\n";
+  return os.str();
+}
+
+static MeshData from_openmesh(OMesh& m, const std::string& what) {
+  MeshData out;
+  for (auto v : m.vertices()) {
+    const auto q = m.point(v);
+    out.vertices.emplace_back(q[0], q[1], q[2]);
+  }
+  for (auto f : m.faces()) {
+    Face F{};
+    int k = 0;
+    for (auto v : m.fv_range(f)) {
+      if (k < 3) F[k] = v.idx();
+      ++k;
+    }
+    out.faces.push_back(F);
+  }
+  if (out.faces.empty()) throw GeometryError(what + ": mesh has no faces");
+  // orient CCW in xy by majority (a mesh may overlap itself in xy, Fig. 9)
+  int ccw = 0;
+  for (const auto& F : out.faces) {
+    const Point2 a = out.vertices[F[0]].head<2>(), b = out.vertices[F[1]].head<2>(),
+                 c = out.vertices[F[2]].head<2>();
+    ccw += cross(a, b, c) > 0 ? 1 : -1;
+  }
+  if (ccw < 0)
+    for (auto& F : out.faces)
+      std::swap(F[1], F[2]);
+  return out;
+}
+
+MeshData read_mesh(const std::string& path) {
+  quiet_openmesh();
+  OMesh m;
+  OpenMesh::IO::Options opt;
+  if (!OpenMesh::IO::read_mesh(m, path, opt))
+    throw GeometryError("cannot read mesh '" + path + "'");
+  return from_openmesh(m, "'" + path + "'");
+}
+
+MeshData read_mesh_text(const std::string& text, const std::string& ext) {
+  quiet_openmesh();
+  OMesh m;
+  OpenMesh::IO::Options opt;
+  std::istringstream is(text);
+  if (!OpenMesh::IO::read_mesh(m, is, ext, opt))
+    throw GeometryError("cannot read mesh text as '" + ext + "'");
+  return from_openmesh(m, "mesh text");
+}
+
+PointSet point_set_from_mesh(const MeshData& mesh) {
+  std::vector<Point2> p;
+  for (const auto& v : mesh.vertices)
+    p.push_back(v.head<2>());
+  const MeshTopology topo = build_topology(static_cast<int>(p.size()), mesh.faces);
+  for (int i = 0; i < topo.num_vertices; ++i)
+    if (topo.isolated[i])
+      throw GeometryError("mesh vertex " + std::to_string(i) + " is in no face");
+  auto loops = boundary_loops(topo);
+  if (loops.empty()) throw GeometryError("mesh has no boundary (closed surface)");
+  std::stable_sort(loops.begin(), loops.end(), [&](const auto& a, const auto& b) {
+    auto area = [&](const std::vector<int>& L) {
+      std::vector<Point2> q;
+      for (int v : L)
+        q.push_back(p[v]);
+      return std::abs(signed_area(q));
+    };
+    return area(a) > area(b);
+  });
+  PointSet ps = make_point_set(p, loops);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    ps.support_z[i] = mesh.vertices[i].z();
+  return ps;
+}
+
+}  // namespace vaultgraph::geometry

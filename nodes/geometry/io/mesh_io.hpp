@@ -1,0 +1,57 @@
+// Mesh input/output as strings (the engine writes files atomically itself):
+// OBJ via OpenMesh, ASCII PLY with per-vertex weight / load / support and per-edge force
+// density (hand-written: OpenMesh's PLY writer has no edge element), an SVG drawing in the
+// spirit of the paper's figures (primal triangulation, power diagram, edge width ~ force
+// density, force-density histogram), and OFF / OBJ / PLY reading via OpenMesh.
+#pragma once
+
+#include <string>
+
+#include "geometry/equilibrium/height_solve.hpp"
+#include "geometry/equilibrium/power_diagram.hpp"
+#include "geometry/input/point_set.hpp"
+
+namespace vaultgraph::geometry {
+
+/// Wavefront OBJ of 3D vertices and faces (every vertex written, hidden ones too, so indices
+/// match the triangulation; 17 significant digits).
+std::string write_obj(const VertexData<Point3>& vertices, const std::vector<Face>& faces);
+std::string write_obj(const ThrustNetwork& net);
+
+/// ASCII PLY: vertex (x y z weight load supported hidden), face (vertex_indices), edge
+/// (vertex1 vertex2 force_density axial_force). `weights` may be empty (written as 0).
+std::string write_ply(const ThrustNetwork& net, const VertexData<double>& weights);
+
+/// A triangulation (no heights yet) as OBJ / ASCII PLY, z = 0: PLY vertex (x y z weight
+/// supported hidden), face (vertex_indices).
+std::string write_obj(const Triangulation& t);
+std::string write_ply(const Triangulation& t);
+
+struct SvgOptions {
+  double width_px = 800;         ///< drawing width; height follows the aspect ratio
+  bool power_diagram = true;     ///< draw the dual edges (red)
+  bool histogram = true;         ///< force-density histogram below the drawing
+  double max_edge_width_px = 4;  ///< width of the edge with the largest |r_e|
+};
+/// Primal edges in blue with width proportional to |r_e| (tension edges dashed orange),
+/// dual edges in red, hidden vertices as green circles, supported vertices as black dots.
+std::string write_svg(const PowerDiagram& d, const EdgeData<double>& r,
+                      const SvgOptions& options = {});
+
+/// A mesh read from a file: 3D vertices (z is kept, e.g. as support heights) and triangles
+/// (polygons are triangulated by OpenMesh), oriented CCW in xy by majority.
+struct MeshData {
+  VertexData<Point3> vertices;
+  std::vector<Face> faces;
+};
+/// Reads OFF / OBJ / PLY (by extension). Throws GeometryError when the file cannot be read
+/// or has no faces.
+MeshData read_mesh(const std::string& path);
+/// Same from text; ext is ".off", ".obj" or ".ply".
+MeshData read_mesh_text(const std::string& text, const std::string& ext);
+
+/// The point set of a mesh: xy positions, its boundary loops (outer = largest area),
+/// boundary supported at the mesh's z.
+PointSet point_set_from_mesh(const MeshData& mesh);
+
+}  // namespace vaultgraph::geometry

@@ -1,0 +1,467 @@
+// P + shift I + sum_i d_i a_i a_i^T on a fixed pattern, factorized by a supernodal LDL^T (see
+// qp_normal_matrix.hpp).
+//
+// Symbolic analysis, once (permuted indices, C = Perm M Perm^T):
+//   - AMD ordering of M's pattern (Eigen's, as its SimplicialLDLT would compute it);
+//   - elimination tree and the pattern of L by row subtrees: row i of L holds every column on
+//     the tree paths from the k < i with C(i, k) != 0 up to i (Liu 1986; Davis, "Direct
+//     Methods for Sparse Linear Systems", Sec. 4.1);
+//   - supernodes: runs of columns j, j+1, ... with parent(j) = j + 1 and
+//     struct(L(:, j)) = {j + 1} u struct(L(:, j + 1)), then merged with their parent run
+//     while the panel stays dense enough (relaxed supernodes, CHOLMOD's thresholds: explicit
+//     zeros buy longer dense loops and fewer updates); one dense column-major panel each (its
+//     rows: its own columns, then the rows below its last column);
+//   - every value of M (P's entries, the shift, a_ia a_ib of each row) goes straight to its
+//     place in a panel.
+// Numeric factorization, per supernode J in order (left-looking):
+//   L_J <- C_J - sum_{K below J} L_K(R, :) D_K L_K(R_J, :)^T   (R: K's rows from J's first
+//   column on; one dense product per descendant, then scattered into J's rows), then a dense
+//   LDL^T of J's diagonal block and L_J's rows below it divided by it.
+// The dense loops run over contiguous columns where a column-by-column LDL^T scatters one
+// entry at a time: on QPEdit's normal matrix at 683 unknowns (15,700 entries in L, 120
+// supernodes from 378 by the structure rule) one factorization takes 0.10 ms instead of 0.17 ms.
+#include "geometry/optimization/qp_normal_matrix.hpp"
+
+#include <Eigen/OrderingMethods>
+#include <algorithm>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "geometry/core/bucket_sort.hpp"
+#include "geometry/core/types.hpp"
+
+namespace vaultgraph::geometry {
+
+using SpMat = Eigen::SparseMatrix<double>;
+using RowMat = Eigen::SparseMatrix<double, Eigen::RowMajor>;
+
+// The supernodal factor: panels and the symbolic data the numeric steps walk.
+struct Panels {
+  // supernodes J: columns [col[J], col[J + 1]), rows rows[row[J] .. row[J + 1]) (the first
+  // ones its own columns), panel at val[at[J]], column-major
+  std::vector<int> col, row, rows, at;
+  std::vector<int> upd_start, upd_from, upd_first, upd_end;  // per J: descendants K, rows of K
+  std::vector<double> val, D;
+  std::vector<double> work;  // one dense update
+  std::vector<int> where;    // row -> position in the current supernode
+  int supernodes() const { return int(col.size()) - 1; }
+};
+
+struct QpNormalMatrix::Impl {
+  int n = 0, m = 0;
+  std::vector<int> perm;  // new index of old i
+  // where each value of M goes in `sn.val`: P's lower entries, the diagonal (shift), and per
+  // row i of A the pairs (a >= b) of its nonzeros with a_ia a_ib (CSR by row)
+  std::vector<int> p_pos, diag_pos, pair_start, pair_pos;
+  std::vector<double> p_val, pair_val;
+  Panels sn;
+};
+
+QpNormalMatrix::QpNormalMatrix(const SpMat& P, const SpMat& A) : impl_(std::make_unique<Impl>()) {
+  Impl& I = *impl_;
+  const int n = int(P.rows());
+  I.n = n;
+  I.m = int(A.rows());
+  if (P.cols() != n || A.cols() != n)
+    throw GeometryError("QpNormalMatrix: P is " + std::to_string(P.rows()) + "x" +
+                        std::to_string(P.cols()) + ", A has " + std::to_string(A.cols()) +
+                        " columns");
+  // every value of M as (row, column) with row >= column, original indices: the diagonal,
+  // P's lower entries, the pairs of each row of A
+  std::vector<int> cr, cc;
+  for (int j = 0; j < n; ++j)
+    cr.push_back(j), cc.push_back(j);
+  for (int j = 0; j < n; ++j)
+    for (SpMat::InnerIterator it(P, j); it; ++it)
+      if (it.row() >= j) {
+        cr.push_back(int(it.row())), cc.push_back(j);
+        I.p_val.push_back(it.value());
+      }
+  const RowMat Ar = A;
+  // sizes are int: refuse what would not fit (a dense row of A makes M dense)
+  const auto too_large = [](const char* what, long long size) {
+    if (size > std::numeric_limits<int>::max())
+      throw GeometryError(std::string("QpNormalMatrix: ") + what + " would have " +
+                          std::to_string(size) +
+                          " entries (more than an int indexes; is a row of A dense?)");
+  };
+  {
+    long long pairs = 2LL * n;
+    for (int i = 0; i < I.m; ++i) {
+      const long long k = Ar.outerIndexPtr()[i + 1] - Ar.outerIndexPtr()[i];
+      pairs += k * (k + 1) / 2;
+    }
+    too_large("the normal matrix's values", pairs + P.nonZeros());
+  }
+  I.pair_start.assign(I.m + 1, 0);
+  for (int i = 0; i < I.m; ++i) {
+    for (RowMat::InnerIterator a(Ar, i); a; ++a)
+      for (RowMat::InnerIterator b(Ar, i); b; ++b)
+        if (a.col() >= b.col()) {
+          cr.push_back(int(a.col())), cc.push_back(int(b.col()));
+          I.pair_val.push_back(a.value() * b.value());
+        }
+    I.pair_start[i + 1] = int(I.pair_val.size());
+  }
+  const int values = int(cr.size());
+  // distinct entries of M's lower triangle (`slot` of each value), columns sorted
+  std::vector<int> ids(values), by_col, col_start;
+  for (int e = 0; e < values; ++e)
+    ids[e] = e;
+  bucket_sort(n, cc, ids, col_start, by_col);
+  std::vector<int> slot(values), mark(n, -1), slot_of_row(n), slot_row, slot_col;
+  std::vector<int> outer(n + 1, 0), inner;
+  for (int c = 0; c < n; ++c) {
+    const std::size_t first = inner.size();
+    for (int q = col_start[c]; q < col_start[c + 1]; ++q) {
+      const int e = by_col[q], r = cr[e];
+      if (mark[r] != c) {
+        mark[r] = c;
+        slot_of_row[r] = int(slot_row.size());
+        slot_row.push_back(r);
+        slot_col.push_back(c);
+        inner.push_back(r);
+      }
+      slot[e] = slot_of_row[r];
+    }
+    std::sort(inner.begin() + first, inner.end());
+    outer[c + 1] = int(inner.size());
+  }
+  // the ordering, as Eigen's SimplicialLDLT computes it
+  {
+    std::vector<double> zeros(inner.size(), 0.0);
+    const Eigen::Map<const SpMat> lower(n, n, Eigen::Index(inner.size()), outer.data(),
+                                        inner.data(), zeros.data());
+    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> pinv;
+    Eigen::AMDOrdering<int>()(lower.selfadjointView<Eigen::Lower>(), pinv);
+    I.perm.resize(n);
+    if (pinv.size() == n) {
+      const Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> p = pinv.inverse();
+      for (int i = 0; i < n; ++i)
+        I.perm[i] = p.indices()[i];
+    } else {
+      for (int i = 0; i < n; ++i)
+        I.perm[i] = i;
+    }
+  }
+  // C's strictly upper entries by column: up[i] = {k < i : C(i, k) != 0}
+  const int slots = int(slot_row.size());
+  std::vector<int> ci(slots), cj(slots), up_key, up_val, up_start, up;
+  for (int s = 0; s < slots; ++s) {
+    const int a = I.perm[slot_row[s]], b = I.perm[slot_col[s]];
+    ci[s] = std::max(a, b);
+    cj[s] = std::min(a, b);
+    if (ci[s] > cj[s]) up_key.push_back(ci[s]), up_val.push_back(cj[s]);
+  }
+  bucket_sort(n, up_key, up_val, up_start, up);
+  // elimination tree (with path compression through `ancestor`)
+  std::vector<int> parent(n, -1), ancestor(n, -1);
+  for (int i = 0; i < n; ++i)
+    for (int q = up_start[i]; q < up_start[i + 1]; ++q)
+      for (int k = up[q]; k != -1 && k < i;) {
+        const int next = ancestor[k];
+        ancestor[k] = i;
+        if (next == -1) parent[k] = i;
+        k = next;
+      }
+  // L's pattern by row subtrees: counts, then rows (increasing within each column)
+  std::vector<int> count(n, 0), flag(n, -1);
+  auto row_subtree = [&](auto&& visit) {
+    std::fill(flag.begin(), flag.end(), -1);
+    for (int i = 0; i < n; ++i) {
+      flag[i] = i;
+      for (int q = up_start[i]; q < up_start[i + 1]; ++q)
+        for (int k = up[q]; flag[k] != i; k = parent[k]) {
+          flag[k] = i;
+          visit(k, i);
+        }
+    }
+  };
+  row_subtree([&](int k, int) { ++count[k]; });
+  {
+    long long entries = 0;
+    for (int j = 0; j < n; ++j)
+      entries += count[j];
+    too_large("the factor L", entries);
+  }
+  std::vector<int> Lp(n + 1, 0);
+  for (int j = 0; j < n; ++j)
+    Lp[j + 1] = Lp[j] + count[j];
+  std::vector<int> Li(Lp[n]), fill(Lp.begin(), Lp.end() - 1);
+  row_subtree([&](int k, int i) { Li[fill[k]++] = i; });
+  // supernodes by the structure rule (Liu's fundamental ones without the one-child
+  // condition: a panel only needs shared rows), then relaxed: a run merges with the next one
+  // when that holds its last column's parent and the merged panel stays dense enough
+  // (explicit zeros; the thresholds are CHOLMOD's defaults)
+  std::vector<int> last;  // last column of each supernode
+  for (int j = 0; j < n; ++j)
+    if (!(j + 1 < n && parent[j] == j + 1 && count[j] == count[j + 1] + 1)) last.push_back(j);
+  {
+    std::vector<int> merged;
+    double nonzeros = 0;  // of the run being built
+    int first = 0;
+    for (std::size_t s = 0; s < last.size(); ++s) {
+      const int f = s ? last[s - 1] + 1 : 0, l = last[s];
+      double nz = 0;
+      for (int c = f; c <= l; ++c)
+        nz += count[c] + 1;
+      if (!merged.empty() && parent[merged.back()] == f) {
+        const double w = l + 1 - first, rows = w + count[l];
+        const double all = w * rows - w * (w - 1) / 2, zeros = 1 - (nonzeros + nz) / all;
+        if (w <= 4 || (w <= 16 && zeros < 0.8) || (w <= 48 && zeros < 0.1) || zeros < 0.05) {
+          merged.back() = l;
+          nonzeros += nz;
+          continue;
+        }
+      }
+      merged.push_back(l);
+      first = f;
+      nonzeros = nz;
+    }
+    last = std::move(merged);
+  }
+  {
+    long long panels = 0;
+    for (std::size_t s = 0; s < last.size(); ++s) {
+      const long long w = last[s] - (s ? last[s - 1] : -1);
+      panels += w * (w + count[last[s]]);
+    }
+    too_large("the factor's panels", panels);
+  }
+  std::vector<int> sn_of(n);
+  I.sn.col.push_back(0);
+  I.sn.row.push_back(0);
+  I.sn.at.push_back(0);
+  for (const int l : last) {
+    const int f = I.sn.col.back(), w = l + 1 - f;
+    for (int c = f; c <= l; ++c) {
+      sn_of[c] = int(I.sn.col.size()) - 1;
+      I.sn.rows.push_back(c);
+    }
+    I.sn.rows.insert(I.sn.rows.end(), Li.begin() + Lp[l], Li.begin() + Lp[l + 1]);
+    const int rows = w + count[l];
+    I.sn.col.push_back(l + 1);
+    I.sn.row.push_back(int(I.sn.rows.size()));
+    I.sn.at.push_back(I.sn.at.back() + rows * w);
+  }
+  const int S = int(I.sn.col.size()) - 1;
+  I.sn.val.assign(I.sn.at.back(), 0.0);
+  I.sn.D.assign(n, 0.0);
+  I.sn.where.assign(n, 0);
+  // position of C(i, j), i >= j, in its supernode's panel
+  auto position = [&](int i, int j) {
+    const int J = sn_of[j], f = I.sn.col[J];
+    const int* rows = I.sn.rows.data() + I.sn.row[J];
+    const int nr = I.sn.row[J + 1] - I.sn.row[J];
+    const int r = int(std::lower_bound(rows, rows + nr, i) - rows);
+    return I.sn.at[J] + (j - f) * nr + r;
+  };
+  std::vector<int> slot_pos(slots);
+  for (int s = 0; s < slots; ++s)
+    slot_pos[s] = position(ci[s], cj[s]);
+  int e = 0;
+  for (int j = 0; j < n; ++j)
+    I.diag_pos.push_back(slot_pos[slot[e++]]);
+  for (std::size_t k = 0; k < I.p_val.size(); ++k)
+    I.p_pos.push_back(slot_pos[slot[e++]]);
+  for (std::size_t k = 0; k < I.pair_val.size(); ++k)
+    I.pair_pos.push_back(slot_pos[slot[e++]]);
+  // updates: descendant K's rows below its own columns, grouped by the supernode J whose
+  // columns they hit; K's rows from that group on are all rows of J
+  std::vector<int> u_to, u_from, u_first, u_end;
+  std::size_t largest = 0;
+  for (int K = 0; K < S; ++K) {
+    const int w = I.sn.col[K + 1] - I.sn.col[K], b = I.sn.row[K], nr = I.sn.row[K + 1] - b;
+    for (int r = w; r < nr;) {
+      const int J = sn_of[I.sn.rows[b + r]];
+      int r1 = r;
+      while (r1 < nr && I.sn.rows[b + r1] < I.sn.col[J + 1])
+        ++r1;
+      u_to.push_back(J), u_from.push_back(K), u_first.push_back(r), u_end.push_back(r1);
+      largest = std::max(largest, std::size_t(nr - r) * std::size_t(r1 - r));
+      r = r1;
+    }
+  }
+  std::vector<int> uid(u_to.size()), order;
+  for (std::size_t k = 0; k < uid.size(); ++k)
+    uid[k] = int(k);
+  bucket_sort(S, u_to, uid, I.sn.upd_start, order);
+  for (int k : order) {
+    I.sn.upd_from.push_back(u_from[k]);
+    I.sn.upd_first.push_back(u_first[k]);
+    I.sn.upd_end.push_back(u_end[k]);
+  }
+  I.sn.work.assign(largest, 0.0);
+}
+
+QpNormalMatrix::~QpNormalMatrix() = default;
+
+QpNormalMatrix::Shape QpNormalMatrix::shape() const {
+  const Panels& sn = impl_->sn;
+  Shape s;
+  s.supernodes = sn.supernodes();
+  for (int J = 0; J < s.supernodes; ++J)
+    s.widest = std::max(s.widest, sn.col[J + 1] - sn.col[J]);
+  s.updates = int(sn.upd_from.size());
+  s.entries = (long long)sn.val.size();
+  return s;
+}
+
+namespace {
+
+// An AVX2 clone of the dense loops, chosen at load time where the CPU has it (about 1.35x
+// faster). It gives the baseline's bits: the loops are element-wise or sum in a fixed order
+// (dot), and AVX2 without FMA cannot contract a * b + c (a build with -mfma, e.g.
+// -march=native, would round differently). Needs GCC's ifunc support (glibc, x86-64).
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__GLIBC__)
+#define VAULTGRAPH_SIMD_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define VAULTGRAPH_SIMD_CLONES
+#endif
+
+// Numeric LDL^T of the assembled panels (see the top of the file). False on a pivot <= 0.
+VAULTGRAPH_SIMD_CLONES bool factor_panels(Panels& sn) {
+  double* v = sn.val.data();
+  const int S = sn.supernodes();
+  for (int J = 0; J < S; ++J) {
+    const int f = sn.col[J], w = sn.col[J + 1] - f;
+    const int* rows = sn.rows.data() + sn.row[J];
+    const int nr = sn.row[J + 1] - sn.row[J];
+    double* LJ = v + sn.at[J];
+    for (int r = 0; r < nr; ++r)
+      sn.where[rows[r]] = r;
+    // L_J -= L_K(R, :) D_K L_K(R_J, :)^T for each descendant K
+    for (int u = sn.upd_start[J]; u < sn.upd_start[J + 1]; ++u) {
+      const int K = sn.upd_from[u], fK = sn.col[K], wK = sn.col[K + 1] - fK;
+      const int* rowsK = sn.rows.data() + sn.row[K];
+      const int nrK = sn.row[K + 1] - sn.row[K];
+      const int a0 = sn.upd_first[u], nc = sn.upd_end[u] - a0, nrow = nrK - a0;
+      const double* LK = v + sn.at[K];
+      double* U = sn.work.data();  // U(r, c), r >= c, column-major nrow x nc
+      std::fill(U, U + std::size_t(nrow) * nc, 0.0);
+      for (int t = 0; t < wK; ++t) {
+        const double* col = LK + std::size_t(t) * nrK + a0;
+        const double dt = sn.D[fK + t];
+        for (int c = 0; c < nc; ++c) {
+          const double coef = col[c] * dt;
+          double* Uc = U + std::size_t(c) * nrow;
+          for (int r = c; r < nrow; ++r)
+            Uc[r] += col[r] * coef;
+        }
+      }
+      for (int c = 0; c < nc; ++c) {
+        double* Lc = LJ + std::size_t(rowsK[a0 + c] - f) * nr;
+        const double* Uc = U + std::size_t(c) * nrow;
+        for (int r = c; r < nrow; ++r)
+          Lc[sn.where[rowsK[a0 + r]]] -= Uc[r];
+      }
+    }
+    // dense LDL^T of the diagonal block, the rows below divided by it (right-looking)
+    for (int c = 0; c < w; ++c) {
+      double* Lc = LJ + std::size_t(c) * nr;
+      const double dc = Lc[c];
+      if (!(dc > 0)) return false;  // not positive definite (or NaN)
+      sn.D[f + c] = dc;
+      const double inv = 1 / dc;
+      for (int r = c + 1; r < nr; ++r)
+        Lc[r] *= inv;
+      for (int c2 = c + 1; c2 < w; ++c2) {
+        const double coef = Lc[c2] * dc;
+        double* L2 = LJ + std::size_t(c2) * nr;
+        for (int r = c2; r < nr; ++r)
+          L2[r] -= Lc[r] * coef;
+      }
+    }
+  }
+  return true;
+}
+
+// sum_r a[r] b[r] in four interleaved partial sums, added in a fixed order: independent
+// chains for the pipeline, and the same bits in every clone (the compiler may not reorder a
+// floating-point sum itself)
+inline double dot(const double* a, const double* b, int n) {
+  double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+  int r = 0;
+  for (; r + 4 <= n; r += 4) {
+    s0 += a[r] * b[r];
+    s1 += a[r + 1] * b[r + 1];
+    s2 += a[r + 2] * b[r + 2];
+    s3 += a[r + 3] * b[r + 3];
+  }
+  for (; r < n; ++r)
+    s0 += a[r] * b[r];
+  return (s0 + s1) + (s2 + s3);
+}
+
+// y <- L^-T D^-1 L^-1 y (permuted indices); `g` holds a supernode's rows below its columns
+VAULTGRAPH_SIMD_CLONES void solve_panels(const Panels& sn, double* y, double* g) {
+  const int S = sn.supernodes();
+  for (int J = 0; J < S; ++J) {  // L y = y: the diagonal block, then the rows below at once
+    const int f = sn.col[J], w = sn.col[J + 1] - f;
+    const int* rows = sn.rows.data() + sn.row[J];
+    const int nr = sn.row[J + 1] - sn.row[J], below = nr - w;
+    const double* LJ = sn.val.data() + sn.at[J];
+    std::fill(g, g + below, 0.0);
+    for (int c = 0; c < w; ++c) {
+      const double* Lc = LJ + std::size_t(c) * nr;
+      const double yc = y[f + c];
+      for (int r = c + 1; r < w; ++r)
+        y[f + r] -= Lc[r] * yc;
+      for (int r = 0; r < below; ++r)
+        g[r] += Lc[w + r] * yc;
+    }
+    for (int r = 0; r < below; ++r)
+      y[rows[w + r]] -= g[r];
+  }
+  for (std::size_t j = 0; j < sn.D.size(); ++j)
+    y[j] /= sn.D[j];
+  for (int J = S - 1; J >= 0; --J) {  // L^T y = y
+    const int f = sn.col[J], w = sn.col[J + 1] - f;
+    const int* rows = sn.rows.data() + sn.row[J];
+    const int nr = sn.row[J + 1] - sn.row[J], below = nr - w;
+    const double* LJ = sn.val.data() + sn.at[J];
+    for (int r = 0; r < below; ++r)
+      g[r] = y[rows[w + r]];
+    for (int c = w - 1; c >= 0; --c) {
+      const double* Lc = LJ + std::size_t(c) * nr;
+      y[f + c] -= dot(Lc + c + 1, y + f + c + 1, w - c - 1) + dot(Lc + w, g, below);
+    }
+  }
+}
+
+}  // namespace
+
+bool QpNormalMatrix::factorize(const Eigen::VectorXd& d, double shift) {
+  Impl& I = *impl_;
+  if (d.size() != I.m)
+    throw GeometryError("QpNormalMatrix::factorize: " + std::to_string(d.size()) +
+                        " row weights for " + std::to_string(I.m) + " rows");
+  double* v = I.sn.val.data();
+  std::fill(I.sn.val.begin(), I.sn.val.end(), 0.0);
+  for (std::size_t k = 0; k < I.p_pos.size(); ++k)
+    v[I.p_pos[k]] += I.p_val[k];
+  for (int j = 0; j < I.n; ++j)
+    v[I.diag_pos[j]] += shift;
+  for (int i = 0; i < I.m; ++i)
+    if (d[i] != 0)
+      for (int k = I.pair_start[i]; k < I.pair_start[i + 1]; ++k)
+        v[I.pair_pos[k]] += d[i] * I.pair_val[k];
+  return factor_panels(I.sn);
+}
+
+Eigen::VectorXd QpNormalMatrix::solve(const Eigen::VectorXd& b) const {
+  const Impl& I = *impl_;
+  if (b.size() != I.n)
+    throw GeometryError("QpNormalMatrix::solve: " + std::to_string(b.size()) + " values for " +
+                        std::to_string(I.n) + " unknowns");
+  Eigen::VectorXd out(I.n), y(I.n), g(I.n);  // locals: solves may run concurrently
+  for (int i = 0; i < I.n; ++i)
+    y[I.perm[i]] = b[i];
+  solve_panels(I.sn, y.data(), g.data());
+  for (int i = 0; i < I.n; ++i)
+    out[i] = y[I.perm[i]];
+  return out;
+}
+
+}  // namespace vaultgraph::geometry
