@@ -35,6 +35,15 @@ add_test(NAME "sweep: GNU parallel shards merged equal one process"
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_parallel_test.sh $<TARGET_FILE:vaultgraph_cli>
           ${CMAKE_SOURCE_DIR}/graphs/dome.json ${CMAKE_BINARY_DIR}/sweep-parallel-test)
 
+# Sweeps as a Slurm job array (Debian packages slurm-wlm, munge): a private one-node cluster on
+# localhost runs the script of docs/sweeps.md; merged shards equal one process. Skips where
+# Slurm cannot start (not root, no binaries).
+add_test(NAME "sweep: Slurm job array of docs/sweeps.md merged equals one process"
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_sweep_test.sh $<TARGET_FILE:vaultgraph_cli>
+          ${CMAKE_SOURCE_DIR})
+set_tests_properties("sweep: Slurm job array of docs/sweeps.md merged equals one process"
+  PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
+
 # The Python module under Debian's python3 (stdlib unittest), and the stdlib session client.
 if(VAULTGRAPH_BUILD_PYTHON)
   add_test(NAME "python: the vaultgraph module"
