@@ -7,12 +7,15 @@
 # root, or no Slurm/munge binaries; under CI (CI set) those are failures instead.
 # usage: slurm_sweep_test.sh VAULTGRAPH SOURCE_DIR
 set -euo pipefail
+source "$(dirname "$0")/sweep_table.sh"
 vg=$1 src=$2
 doc=$src/docs/sweeps.md
 lifetime=140  # seconds any daemon may live, even if this script is killed before its trap
 
 skip() {
-  if [ -n "${CI:-}" ] && [ "$CI" != false ]; then echo "FAIL: CI must run this test, but $*"; exit 1; fi
+  if [ -n "${CI:-}" ] && [ "$CI" != false ]; then
+    echo "FAIL: CI must run this test, but $*"; exit 1
+  fi
   echo "SKIP: $*"; exit 77
 }
 [ "$(id -u)" -eq 0 ] || skip "the Slurm test needs root (slurmd starts jobs as their user)"
@@ -155,8 +158,8 @@ vaultgraph merge "$dir"/work/results/shard-*.csv --out "$dir/merged.csv" 2> /dev
     bash ../sweep-array.sh 2> /dev/null) || fail "the single-process sweep failed"
 one=$dir/single/results/shard-0.csv
 
-strip() { cut -d, -f1-$(($(head -1 "$1" | tr ',' '\n' | wc -l) - 1)) "$1"; }  # drop seconds
-diff <(strip "$one") <(strip "$dir/merged.csv") || fail "merged shards differ from one process"
+diff <(without_seconds "$one") <(without_seconds "$dir/merged.csv") ||
+  fail "merged shards differ from one process"
 tasks=$(ls "$dir"/work/results/shard-*.csv | wc -l)
 rows=$(($(wc -l < "$one") - 1))
 [ "$tasks" -ge 2 ] || fail "expected several array tasks, found $tasks shard(s)"

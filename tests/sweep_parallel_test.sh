@@ -3,6 +3,7 @@
 # `vaultgraph merge`, equal (but for the seconds column) to the same sweep in one process.
 # usage: sweep_parallel_test.sh VAULTGRAPH GRAPH WORKDIR
 set -euo pipefail
+source "$(dirname "$0")/sweep_table.sh"
 vg=$1 graph=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
 args=(--vary 'hs.loads=[{"per_power_cell_area": 1}, {"per_power_cell_area": 2.5}]' --vary pts.seed=1:4:4 --vary 'w.phi=["(x^2+y^2)/2","(x^2+2*y^2)/2"]'
@@ -11,8 +12,7 @@ args=(--vary 'hs.loads=[{"per_power_cell_area": 1}, {"per_power_cell_area": 2.5}
 N=3
 parallel --will-cite -q --halt now,fail=1 "$vg" sweep "$graph" "${args[@]}" --shard {}/$N --out "$work/shard{}.csv" ::: $(seq 1 $N) 2>/dev/null
 "$vg" merge "$work"/shard*.csv --out "$work/merged.csv" 2>/dev/null
-strip() { cut -d, -f1-$(( $(head -1 "$1" | tr ',' '\n' | wc -l) - 1 )) "$1"; }  # drop seconds
-if ! diff <(strip "$work/one.csv") <(strip "$work/merged.csv"); then
+if ! diff <(without_seconds "$work/one.csv") <(without_seconds "$work/merged.csv"); then
   echo "merged shards differ from one process"; exit 1
 fi
 rows=$(($(wc -l < "$work/one.csv") - 1))
