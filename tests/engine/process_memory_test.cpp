@@ -70,10 +70,12 @@ TEST_CASE("process memory: a large block lands in the huge-page heap and is reus
   const std::string flags = vmFlagsOf(block + size / 2);
   INFO("VmFlags: " << flags);
   CHECK(flags.find(" hg") != std::string::npos);
+  // as integers: Catch would print char pointers as strings, reading the freed block
+  const auto blockAddress = reinterpret_cast<std::uintptr_t>(block);
   std::free(block);
   // freed memory stays in the heap: the same block comes back
   char* again = static_cast<char*>(std::malloc(size));
-  CHECK(again == block);
+  CHECK(reinterpret_cast<std::uintptr_t>(again) == blockAddress);
   std::free(again);
   // idempotent: a second call reports the first call's result
   const vaultgraph::ProcessMemoryReport second = vaultgraph::configureProcessMemory();

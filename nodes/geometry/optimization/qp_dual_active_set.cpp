@@ -111,16 +111,16 @@ DualActiveSetFactor dual_active_set_factor(const SpMat& P) {
       throw GeometryError("dual_active_set_qp: P is not positive definite");
     f.J0 = f.diagonal.cwiseSqrt().cwiseInverse().asDiagonal();
   } else {
-    f.llt.compute(Mat(P));
-    if (f.llt.info() != Eigen::Success)
+    f.llt.emplace(Mat(P));
+    if (f.llt->info() != Eigen::Success)
       throw GeometryError("dual_active_set_qp: P is not positive definite");
-    f.J0 = f.llt.matrixL().solve(Mat::Identity(n, n)).transpose();
+    f.J0 = f.llt->matrixL().solve(Mat::Identity(n, n)).transpose();
   }
   return f;
 }
 
 Vec DualActiveSetFactor::solve(const Vec& b) const {
-  return diagonal.size() ? Vec(b.cwiseQuotient(diagonal)) : Vec(llt.solve(b));
+  return diagonal.size() ? Vec(b.cwiseQuotient(diagonal)) : Vec(llt->solve(b));
 }
 
 DualActiveSetResult dual_active_set_qp(const SpMat& P, const SpMat& A, const Vec& q, const Vec& l,

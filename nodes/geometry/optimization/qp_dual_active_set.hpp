@@ -23,6 +23,7 @@
 
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
+#include <optional>
 #include <vector>
 
 #include "geometry/optimization/qp_solver.hpp"
@@ -51,7 +52,9 @@ struct DualActiveSetResult {
 /// with other q, l, u. Throws GeometryError when P is not positive definite.
 struct DualActiveSetFactor {
   Eigen::MatrixXd J0;
-  Eigen::LLT<Eigen::MatrixXd> llt;                        ///< general P
+  /// general P: its factorization; empty for a diagonal P (an LLT that was never computed
+  /// holds an uninitialised status, which moving the factor would read)
+  std::optional<Eigen::LLT<Eigen::MatrixXd>> llt;
   Eigen::VectorXd diagonal;                               ///< diagonal P: its diagonal, else empty
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const;  ///< P^-1 b
 };
