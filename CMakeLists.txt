@@ -32,6 +32,18 @@ function(vaultgraph_warnings target)
   endif()
 endfunction()
 
+# libFuzzer harnesses (fuzz/README.md): every target is instrumented for coverage and checked
+# by ASan + UBSan, so this is a build folder of its own (`make fuzz` uses build-fuzz/).
+option(VAULTGRAPH_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang only)" OFF)
+if(VAULTGRAPH_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "VAULTGRAPH_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Dependencies. Find the CONFIG packages *before* CGAL: CGAL's find modules shadow them.
 find_package(nlohmann_json 3.10 CONFIG REQUIRED)
 find_package(Eigen3 3.3 CONFIG REQUIRED)
@@ -80,6 +92,9 @@ endif()
 if(VAULTGRAPH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(VAULTGRAPH_FUZZ OR VAULTGRAPH_BUILD_TESTS)
+  add_subdirectory(fuzz)          # fuzz harnesses; their replay over the corpora is a test
 endif()
 if(VAULTGRAPH_BUILD_BENCH)
   add_subdirectory(bench)

@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "diagnostics_output.hpp"
+#include "session_line.hpp"
 #include "set_assignment.hpp"
 
 namespace vaultgraph::cli {
@@ -40,7 +41,7 @@ json errorJson(const std::vector<Diagnostic>& diagnostics) {
 
 class Session {
  public:
-  explicit Session(Graph graph) : graph_(std::move(graph)) {}
+  explicit Session(Graph& graph) : graph_(graph) {}
 
   /// Handles one request line; returns false when the session should end.
   bool handle(const std::string& line, json& reply) {
@@ -102,25 +103,30 @@ class Session {
     reply["ok"] = false;
     reply["error"] = errorJson(diagnostics);
   }
-  Graph graph_;
+  Graph& graph_;
 };
 
 }  // namespace
 
+std::string handleSessionLine(Graph& graph, const std::string& line, bool& more) {
+  json reply;
+  more = Session(graph).handle(line, reply);
+  return reply.dump();
+}
+
 int sessionCommand(const std::string& path) {
-  std::optional<Session> session;
+  std::optional<Graph> graph;
   try {
-    session.emplace(load(path));
+    graph.emplace(load(path));
   } catch (const GraphError& e) {
     printDiagnostics(e.diagnostics());
     return kInvalid;
   }
   std::string line;
-  json reply;
   while (std::getline(std::cin, line)) {
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    bool more = session->handle(line, reply);
-    std::cout << reply.dump() << '\n' << std::flush;
+    bool more = true;
+    std::cout << handleSessionLine(*graph, line, more) << '\n' << std::flush;
     if (!more) break;
   }
   return kOk;
