@@ -6,6 +6,8 @@ add_library(vaultgraph_engine OBJECT
   src/graph.cpp
   src/graph_spec.cpp
   src/hash.cpp
+  src/input_file.cpp
+  src/json_data.cpp
   src/json_source.cpp
   src/node_reference.cpp
   src/node_type.cpp

@@ -1,7 +1,6 @@
 // FitWeights: power weights that reproduce a given self-supporting mesh (paper Sec. 3.4,
 // second procedure): least vertical disequilibrium subject to *1 >= 0 on the mesh's edges.
 #include <algorithm>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
@@ -9,8 +8,11 @@
 #include "geometry/fitting/fit_weights.hpp"
 #include "geometry/io/mesh_io.hpp"
 #include "geometry/triangulation/mesh_topology.hpp"
+#include "node_params.hpp"
 #include "processing_params.hpp"
 #include "values.hpp"
+#include "vaultgraph/engine/input_file.hpp"
+#include "vaultgraph/engine/json_data.hpp"
 
 namespace vaultgraph::nodes {
 
@@ -55,13 +57,10 @@ void compute(ComputeContext& ctx) {
     std::string ext = path.substr(std::min(path.size(), path.find_last_of('.')));
     std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
     if (ext == ".json") {
-      std::ifstream f(path);
-      std::stringstream ss;
-      ss << f.rdbuf();
-      m = fromNetworkJson(json::parse(ss.str()), path);
+      m = fromNetworkJson(parseJsonData(readInputFile(path), path), path);
     } else {
       // OBJ / PLY / OFF: boundary supported at its z, every free vertex loaded by `loads`
-      const g::MeshData md = g::read_mesh(path);
+      const g::MeshData md = readMeshFile(path);
       m.vertices = md.vertices;
       m.faces = md.faces;
       const g::MeshTopology topo = g::build_topology(int(md.vertices.size()), md.faces);

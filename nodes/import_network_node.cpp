@@ -2,7 +2,6 @@
 // JSON (its thrust or form diagram with per-edge force densities q), or an OBJ/PLY/OFF mesh —
 // as a network and as force densities ready for HeightSolve's one input.
 #include <algorithm>
-#include <fstream>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -11,7 +10,10 @@
 #include "compas_json.hpp"
 #include "geometry/io/mesh_io.hpp"
 #include "geometry/triangulation/mesh_topology.hpp"
+#include "node_params.hpp"
 #include "values.hpp"
+#include "vaultgraph/engine/input_file.hpp"
+#include "vaultgraph/engine/json_data.hpp"
 
 namespace vaultgraph::nodes {
 
@@ -46,15 +48,7 @@ void compute(ComputeContext& ctx) {
   auto network = std::make_shared<g::PolygonNetwork>();
   std::string source;
   if (endsWith(path, ".json")) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    json doc;
-    try {
-      doc = json::parse(text.str());
-    } catch (const json::parse_error& e) {
-      throw std::runtime_error(path + ": " + e.what());
-    }
+    const json doc = parseJsonData(readInputFile(path), path);
     const std::string d = ctx.string("diagram");
     *network = readCompasNetwork(doc,
                                  d == "thrust" ? CompasDiagram::Thrust
@@ -62,7 +56,7 @@ void compute(ComputeContext& ctx) {
                                                : CompasDiagram::Automatic,
                                  source);
   } else {
-    *network = networkFromMesh(g::read_mesh(path), ctx.number("q"), ctx.number("thickness"));
+    *network = networkFromMesh(readMeshFile(path), ctx.number("q"), ctx.number("thickness"));
     source = "mesh";
   }
   if (ctx.string("supports") == "boundary") {  // every boundary vertex of the loaded faces

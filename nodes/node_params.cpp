@@ -2,11 +2,12 @@
 #include "node_params.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 #include "geometry/input/expression.hpp"
+#include "vaultgraph/engine/input_file.hpp"
+#include "vaultgraph/engine/json_data.hpp"
 
 namespace vaultgraph::nodes {
 
@@ -16,13 +17,6 @@ using nlohmann::json;
 namespace {
 bool isPoint(const json& p) {
   return p.is_array() && p.size() == 2 && p[0].is_number() && p[1].is_number();
-}
-std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 }  // namespace
 
@@ -112,12 +106,7 @@ g::Domain readDomainFile(const std::string& path) {
     d.outer = readPointsCsv(path);
     return d;
   }
-  json v;
-  try {
-    v = json::parse(readText(path));
-  } catch (const json::parse_error& e) {
-    throw std::runtime_error(path + ": " + e.what());
-  }
+  const json v = parseJsonData(readInputFile(path), path);
   try {
     return domainFromJson(v);
   } catch (const std::exception& e) {
@@ -125,8 +114,12 @@ g::Domain readDomainFile(const std::string& path) {
   }
 }
 
+g::MeshData readMeshFile(const std::string& path) {
+  return g::read_mesh_text(readInputFile(path), path, path);
+}
+
 std::vector<g::Point2> readPointsCsv(const std::string& path) {
-  std::istringstream in(readText(path));
+  std::istringstream in(readInputFile(path));
   std::string line;
   std::vector<g::Point2> points;
   int xCol = 0, yCol = 1, lineNo = 0;
@@ -149,7 +142,7 @@ std::vector<g::Point2> readPointsCsv(const std::string& path) {
       if (col >= int(cells.size())) return false;
       char* end = nullptr;
       out = std::strtod(cells[col].c_str(), &end);
-      return !cells[col].empty() && end && *end == '\0';
+      return !cells[col].empty() && end && *end == '\0' && std::isfinite(out);
     };
     double x = 0, y = 0;
     if (points.empty() && (!number(xCol, x) || !number(yCol, y))) {  // a header row?
@@ -164,7 +157,8 @@ std::vector<g::Point2> readPointsCsv(const std::string& path) {
       continue;
     }
     if (!number(xCol, x) || !number(yCol, y))
-      throw std::runtime_error(path + ":" + std::to_string(lineNo) + ": expected numbers x, y");
+      throw std::runtime_error(path + ":" + std::to_string(lineNo) +
+                               ": expected finite numbers x, y");
     points.emplace_back(x, y);
   }
   return points;

@@ -9,6 +9,7 @@
 
 #include "geometry/core/types.hpp"
 #include "geometry/input/point_set.hpp"
+#include "geometry/io/mesh_read.hpp"
 
 namespace vaultgraph::nodes {
 
@@ -25,6 +26,8 @@ std::vector<geometry::Point2> pointsFromJson(const nlohmann::json& v, const std:
 geometry::Domain domainFromJson(const nlohmann::json& v);
 /// A domain file: JSON {"outer": [[x,y]...], "holes": [...]} or CSV (the outer loop).
 geometry::Domain readDomainFile(const std::string& path);
+/// An OBJ / OFF / PLY mesh file (by extension), read as an input file (regular, size-limited).
+geometry::MeshData readMeshFile(const std::string& path);
 /// Points from a CSV file with x, y columns (a header row naming x and y is optional).
 std::vector<geometry::Point2> readPointsCsv(const std::string& path);
 /// A per-vertex field from a number (constant), a list (one per vertex) or an expression in

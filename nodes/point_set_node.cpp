@@ -94,7 +94,7 @@ void compute(ComputeContext& ctx) {
   } else if (layout == "mesh") {
     if (!ctx.hasParam("file"))
       throw std::runtime_error("layout 'mesh' needs param 'file' (OBJ/OFF/PLY)");
-    g::MeshData mesh = g::read_mesh(ctx.path("file"));
+    g::MeshData mesh = readMeshFile(ctx.path("file"));
     ps = g::point_set_from_mesh(mesh);
     value->initialFaces = mesh.faces;
   } else {

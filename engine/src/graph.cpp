@@ -449,14 +449,8 @@ void Graph::setParam(std::string_view address, const nlohmann::json& value) {
   } else {
     std::string why;
     canonical = canonicalParam(*ps, value, why);
-    if (why.empty() && ps->kind == ParamKind::Path) {
-      std::error_code ec;
-      const std::string resolved =
-          resolveGraphPath(impl_->spec.baseDir, canonical.get<std::string>());
-      if (!std::filesystem::is_regular_file(resolved, ec))
-        why = "names a file that does not exist: '" + canonical.get<std::string>() +
-              "' (looked for " + resolved + ")";
-    }
+    if (why.empty() && ps->kind == ParamKind::Path)
+      why = pathProblem(impl_->spec.baseDir, canonical.get<std::string>());
     if (!why.empty())
       throw GraphError({makeDiagnostic("param '" + ps->name + "' " + why, ns.id, pointer)});
   }

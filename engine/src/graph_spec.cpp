@@ -1,6 +1,7 @@
 // Loading and validating a graph file. Every check that can be made before a node runs is
 // made here, and every error found is reported (not only the first). See graph_spec.hpp.
 #include "vaultgraph/engine/graph_spec.hpp"
+#include "vaultgraph/engine/input_file.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -258,12 +259,7 @@ class Validator {
   }
 
   std::string checkPath(const json& value) const {
-    const std::string resolved = resolveGraphPath(spec_.baseDir, value.get<std::string>());
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(resolved, ec))
-      return "names a file that does not exist: '" + value.get<std::string>() + "' (looked for " +
-             resolved + ")";
-    return "";
+    return pathProblem(spec_.baseDir, value.get<std::string>());
   }
 
   void checkInputs(NodeSpec& node, const json& inputs) {
@@ -444,6 +440,13 @@ class Validator {
 json canonicalParam(const ParamSpec& spec, const json& v, std::string& error) {
   error.clear();
   json out;
+  if (v.is_string())  // JSON text is UTF-8; raw bytes can still come from --set or a host
+    if (std::size_t bad = invalidUtf8Offset(v.get_ref<const std::string&>());
+        bad != std::string::npos) {
+      error = "is not valid UTF-8 text (byte " + std::to_string(bad) +
+              " of the string; names must be UTF-8)";
+      return {};
+    }
   switch (spec.kind) {
     case ParamKind::Number: {
       if (!v.is_number()) {
@@ -553,6 +556,13 @@ std::string resolveGraphPath(const std::string& baseDir, const std::string& path
   return (std::filesystem::path(baseDir) / p).lexically_normal().string();
 }
 
+std::string pathProblem(const std::string& baseDir, const std::string& path) {
+  const std::string resolved = resolveGraphPath(baseDir, path);
+  const std::string why = inputFileProblem(resolved);
+  if (why.empty()) return "";
+  return "names a file that " + why + ": '" + path + "' (looked for " + resolved + ")";
+}
+
 const NodeSpec* GraphSpec::findNode(std::string_view id) const {
   for (const NodeSpec& n : nodes)
     if (n.id == id) return &n;
@@ -564,11 +574,14 @@ GraphSpec parseGraph(std::string_view text, const std::string& fileName, const R
 }
 
 GraphSpec loadGraphFile(const std::string& path, const Registry& registry) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw GraphError({{SourceLoc{path, 0, 0}, "", "", "cannot read the graph file"}});
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseGraph(text.str(), path, registry);
+  std::string text;
+  try {
+    text = readInputFile(path);
+  } catch (const InputFileError& e) {
+    throw GraphError(
+        {{SourceLoc{path, 0, 0}, "", "", "cannot read the graph file: it " + e.reason()}});
+  }
+  return parseGraph(text, path, registry);
 }
 
 }  // namespace vaultgraph

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 
+#include "vaultgraph/engine/json_data.hpp"
+
 namespace vaultgraph {
 
 std::string appendPointer(const std::string& pointer, std::string_view token) {
@@ -20,6 +22,41 @@ std::string appendPointer(const std::string& pointer, std::string_view token) {
       out += c;
   }
   return out;
+}
+
+namespace {
+/// The length of the well-formed UTF-8 sequence starting at text[i], or 0 (RFC 3629 table).
+std::size_t utf8SequenceLength(std::string_view text, std::size_t i) {
+  const auto byte = [&](std::size_t k) {
+    return i + k < text.size() ? static_cast<unsigned char>(text[i + k]) : 0u;
+  };
+  const unsigned b0 = byte(0);
+  if (b0 < 0x80) return 1;
+  const auto continuation = [&](std::size_t k, unsigned lo, unsigned hi) {
+    return byte(k) >= lo && byte(k) <= hi;
+  };
+  if (b0 >= 0xC2 && b0 <= 0xDF) return continuation(1, 0x80, 0xBF) ? 2 : 0;
+  if (b0 >= 0xE0 && b0 <= 0xEF) {
+    const unsigned lo = b0 == 0xE0 ? 0xA0 : 0x80, hi = b0 == 0xED ? 0x9F : 0xBF;
+    return continuation(1, lo, hi) && continuation(2, 0x80, 0xBF) ? 3 : 0;
+  }
+  if (b0 >= 0xF0 && b0 <= 0xF4) {
+    const unsigned lo = b0 == 0xF0 ? 0x90 : 0x80, hi = b0 == 0xF4 ? 0x8F : 0xBF;
+    return continuation(1, lo, hi) && continuation(2, 0x80, 0xBF) && continuation(3, 0x80, 0xBF)
+               ? 4
+               : 0;
+  }
+  return 0;
+}
+}  // namespace
+
+std::size_t invalidUtf8Offset(std::string_view text) {
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t n = utf8SequenceLength(text, i);
+    if (n == 0) return i;
+    i += n;
+  }
+  return std::string_view::npos;
 }
 
 SourceLoc LocatedJson::locate(std::string_view pointer) const {
@@ -53,8 +90,6 @@ class Parser {
   }
 
  private:
-  static constexpr int kMaxDepth = 256;
-
   [[noreturn]] void fail(const std::string& message) { throw SyntaxError{line_, col_, message}; }
 
   std::string describeHere() const {
@@ -95,7 +130,8 @@ class Parser {
   }
 
   nlohmann::json parseValue(const std::string& pointer, int depth) {
-    if (depth > kMaxDepth) fail("nesting deeper than 256 levels");
+    if (depth > kMaxJsonDepth)
+      fail("nesting deeper than " + std::to_string(kMaxJsonDepth) + " levels");
     out_.locations[pointer] = SourceLoc{file_, line_, col_};
     if (atEnd()) fail("unexpected end of input, expected a value");
     char c = peek();
@@ -241,6 +277,14 @@ class Parser {
         return s;
       }
       if (c < 0x20) fail("control character (byte 0x" + hex(c) + ") in string; use an escape");
+      if (c >= 0x80) {
+        const std::size_t n = utf8SequenceLength(text_, pos_);
+        if (n == 0) fail("invalid UTF-8 byte 0x" + hex(c) + " in string (JSON text must be UTF-8)");
+        s.append(text_.substr(pos_, n));
+        for (std::size_t k = 0; k < n; ++k)
+          advance();
+        continue;
+      }
       if (c != '\\') {
         s += char(c);
         advance();

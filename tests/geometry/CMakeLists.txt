@@ -6,8 +6,11 @@ add_executable(geometry_tests
   test_triangulation_update.cpp
   test_invariants.cpp
   test_mesh_io.cpp
+  test_mesh_read.cpp
   test_hermite_grid.cpp
 )
 target_link_libraries(geometry_tests PRIVATE vaultgraph_geometry Catch2::Catch2)
 vaultgraph_warnings(geometry_tests)
 catch_discover_tests(geometry_tests)
+set_source_files_properties(test_mesh_read.cpp PROPERTIES
+  COMPILE_DEFINITIONS VAULTGRAPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -7,6 +7,8 @@
 #include "vaultgraph/engine/graph.hpp"
 #include "vaultgraph/engine/graph_spec.hpp"
 #include "vaultgraph/engine/hash.hpp"
+#include "vaultgraph/engine/input_file.hpp"
+#include "vaultgraph/engine/json_data.hpp"
 #include "vaultgraph/engine/json_source.hpp"
 #include "vaultgraph/engine/node_reference.hpp"
 #include "vaultgraph/engine/node_type.hpp"

@@ -185,54 +185,6 @@ std::string write_svg(const PowerDiagram& d, const EdgeData<double>& r, const Sv
   return os.str();
 }
 
-static MeshData from_openmesh(OMesh& m, const std::string& what) {
-  MeshData out;
-  for (auto v : m.vertices()) {
-    const auto q = m.point(v);
-    out.vertices.emplace_back(q[0], q[1], q[2]);
-  }
-  for (auto f : m.faces()) {
-    Face F{};
-    int k = 0;
-    for (auto v : m.fv_range(f)) {
-      if (k < 3) F[k] = v.idx();
-      ++k;
-    }
-    out.faces.push_back(F);
-  }
-  if (out.faces.empty()) throw GeometryError(what + ": mesh has no faces");
-  // orient CCW in xy by majority (a mesh may overlap itself in xy, Fig. 9)
-  int ccw = 0;
-  for (const auto& F : out.faces) {
-    const Point2 a = out.vertices[F[0]].head<2>(), b = out.vertices[F[1]].head<2>(),
-                 c = out.vertices[F[2]].head<2>();
-    ccw += cross(a, b, c) > 0 ? 1 : -1;
-  }
-  if (ccw < 0)
-    for (auto& F : out.faces)
-      std::swap(F[1], F[2]);
-  return out;
-}
-
-MeshData read_mesh(const std::string& path) {
-  quiet_openmesh();
-  OMesh m;
-  OpenMesh::IO::Options opt;
-  if (!OpenMesh::IO::read_mesh(m, path, opt))
-    throw GeometryError("cannot read mesh '" + path + "'");
-  return from_openmesh(m, "'" + path + "'");
-}
-
-MeshData read_mesh_text(const std::string& text, const std::string& ext) {
-  quiet_openmesh();
-  OMesh m;
-  OpenMesh::IO::Options opt;
-  std::istringstream is(text);
-  if (!OpenMesh::IO::read_mesh(m, is, ext, opt))
-    throw GeometryError("cannot read mesh text as '" + ext + "'");
-  return from_openmesh(m, "mesh text");
-}
-
 PointSet point_set_from_mesh(const MeshData& mesh) {
   std::vector<Point2> p;
   for (const auto& v : mesh.vertices)

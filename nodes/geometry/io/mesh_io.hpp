@@ -2,7 +2,7 @@
 // OBJ via OpenMesh, ASCII PLY with per-vertex weight / load / support and per-edge force
 // density (hand-written: OpenMesh's PLY writer has no edge element), an SVG drawing in the
 // spirit of the paper's figures (primal triangulation, power diagram, edge width ~ force
-// density, force-density histogram), and OFF / OBJ / PLY reading via OpenMesh.
+// density, force-density histogram). Reading is in mesh_read.hpp.
 #pragma once
 
 #include <string>
@@ -10,6 +10,7 @@
 #include "geometry/equilibrium/height_solve.hpp"
 #include "geometry/equilibrium/power_diagram.hpp"
 #include "geometry/input/point_set.hpp"
+#include "geometry/io/mesh_read.hpp"
 
 namespace vaultgraph::geometry {
 
@@ -37,18 +38,6 @@ struct SvgOptions {
 /// dual edges in red, hidden vertices as green circles, supported vertices as black dots.
 std::string write_svg(const PowerDiagram& d, const EdgeData<double>& r,
                       const SvgOptions& options = {});
-
-/// A mesh read from a file: 3D vertices (z is kept, e.g. as support heights) and triangles
-/// (polygons are triangulated by OpenMesh), oriented CCW in xy by majority.
-struct MeshData {
-  VertexData<Point3> vertices;
-  std::vector<Face> faces;
-};
-/// Reads OFF / OBJ / PLY (by extension). Throws GeometryError when the file cannot be read
-/// or has no faces.
-MeshData read_mesh(const std::string& path);
-/// Same from text; ext is ".off", ".obj" or ".ply".
-MeshData read_mesh_text(const std::string& text, const std::string& ext);
 
 /// The point set of a mesh: xy positions, its boundary loops (outer = largest area),
 /// boundary supported at the mesh's z.

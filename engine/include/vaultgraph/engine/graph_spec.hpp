@@ -58,6 +58,10 @@ GraphSpec loadGraphFile(const std::string& path, const Registry& registry);
 /// `path` resolved against `baseDir` (absolute paths are kept).
 std::string resolveGraphPath(const std::string& baseDir, const std::string& path);
 
+/// Why a Path param `path` (resolved against `baseDir`) cannot be read, as the end of a
+/// "param 'file' ..." message ("names a file that is a directory: ..."), or "" when it can.
+std::string pathProblem(const std::string& baseDir, const std::string& path);
+
 /// Checks one param value against its spec and returns it in canonical form (Number as
 /// double, Integer as int64). Returns "" in `error` on success.
 nlohmann::json canonicalParam(const ParamSpec& spec, const nlohmann::json& value,

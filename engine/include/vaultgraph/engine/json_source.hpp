@@ -31,6 +31,10 @@ struct LocatedJson {
 /// numbers too large for a double become +-infinity (validation reports them as non-finite).
 LocatedJson parseLocatedJson(std::string_view text, const std::string& fileName);
 
+/// The offset of the first byte of `text` that does not belong to a well-formed UTF-8
+/// sequence (overlong forms, surrogates and code points above U+10FFFF included), or npos.
+std::size_t invalidUtf8Offset(std::string_view text);
+
 /// Appends one reference token to a JSON Pointer, escaping '~' and '/'.
 std::string appendPointer(const std::string& pointer, std::string_view token);
 
