@@ -19,7 +19,7 @@ build: configure
 	cmake --build $(BUILD) -j$(JOBS)
 
 run: build
-	$(BUILD)/vaultgraph run $(EXAMPLE) --out out/$(basename $(notdir $(EXAMPLE))) --stats
+	$(BUILD)/vaultgraph run $(EXAMPLE) --out out/$(basename $(notdir $(EXAMPLE))) --format all --stats
 	@echo "outputs written to out/$(basename $(notdir $(EXAMPLE)))/"
 
 test: build

@@ -2,8 +2,9 @@
 add_executable(vaultgraph_cli
   main.cpp
   nodes_command.cpp
-  json_writer.cpp
   output_files.cpp
+  output_formats.cpp
+  resident_memory.cpp
   run_command.cpp
   session_command.cpp
   set_assignment.cpp

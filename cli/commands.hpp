@@ -14,6 +14,8 @@ struct RunOptions {
   std::string graph;
   std::vector<std::string> sets;  ///< "node.param=JSON"
   std::string outDir;             ///< empty: print the outputs as one JSON object on stdout
+  std::string formats;            ///< --format "json,ply" / "all"
+  bool formatsGiven = false;      ///< false: each output's "formats", else the default set
   bool stats = false;
   bool keepGoing = false;   ///< write the outputs that succeeded even when others failed
   std::string cacheBudget;  ///< e.g. "512M"; empty = default

@@ -29,6 +29,10 @@ int main(int argc, char** argv) {
   runCmd->add_option("--set", run.sets, "override a param: node.param=JSON (repeatable)");
   runCmd->add_option("--out", run.outDir,
                      "write each output to DIR/NAME.json (+ other formats); default: print JSON");
+  CLI::Option* formatOption = runCmd->add_option(
+      "--format", run.formats,
+      "files to write with --out: a list like json,ply,svg or all (json, obj, ply, "
+      "svg, compas; default: each output's \"formats\", else json,ply)");
   runCmd->add_flag("--stats", run.stats, "print per-node statistics as JSON on stderr");
   runCmd->add_flag("--keep-going", run.keepGoing,
                    "write the outputs that succeeded even when another failed");
@@ -97,6 +101,7 @@ int main(int argc, char** argv) {
         tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
 
   try {
+    run.formatsGiven = formatOption->count() > 0;
     if (runCmd->parsed()) return runCommand(run);
     if (validateCmd->parsed()) return validateCommand(validateGraphs);
     if (nodesCmd->parsed()) return nodesCommand(nodes);

@@ -1,15 +1,64 @@
-// `vaultgraph run GRAPH [--set node.param=JSON]... [--out DIR] [--stats] [--keep-going]`:
-// evaluates every graph output and writes them (or prints them as one JSON object).
+// `vaultgraph run GRAPH [--set node.param=JSON]... [--out DIR] [--format LIST] [--stats]
+// [--keep-going]`: evaluates every graph output and writes the chosen files of each (or
+// prints them as one JSON object).
+#include <algorithm>
+#include <chrono>
 #include <iostream>
+#include <set>
 
 #include "byte_size.hpp"
 #include "commands.hpp"
 #include "diagnostics_output.hpp"
-#include "json_writer.hpp"
 #include "output_files.hpp"
+#include "output_formats.hpp"
+#include "resident_memory.hpp"
 #include "set_assignment.hpp"
+#include "vaultgraph/engine/json_text.hpp"
 
 namespace vaultgraph::cli {
+
+namespace {
+
+/// Writes the chosen files of every output that has a value into `dir`, all or nothing.
+/// `formats` (from --format) replaces every output's own choice. Returns --stats' "files"
+/// record; throws naming the file on failure.
+nlohmann::json writeOutputFiles(const std::string& dir, const Graph& graph,
+                                const std::vector<OutputResult>& results,
+                                const std::optional<std::vector<std::string>>& formats) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::size_t residentBefore = residentBytes();
+  resetPeakResident();
+  const std::vector<std::string> defaults = defaultFormats();
+  StagedFiles files(dir);
+  std::set<std::string> unwritten;  // --format names no value knew
+  if (formats) unwritten.insert(formats->begin(), formats->end());
+  for (const OutputResult& r : results) {
+    if (!r.value) continue;
+    const auto chosen = graph.spec().outputFormats.find(r.name);
+    const bool perOutput = !formats && chosen != graph.spec().outputFormats.end();
+    const std::vector<std::string>& wanted = formats     ? *formats
+                                             : perOutput ? chosen->second
+                                                         : defaults;
+    const std::vector<std::string> missing = files.stageValue(r.name, *r.value, wanted);
+    for (const std::string& f : wanted)
+      if (std::find(missing.begin(), missing.end(), f) == missing.end()) unwritten.erase(f);
+    if (perOutput)
+      for (const std::string& f : missing)
+        std::cerr << "note: output '" << r.name << "' (a " << r.value->typeName() << ") has no "
+                  << f << " format\n";
+  }
+  for (const std::string& f : unwritten)
+    std::cerr << "note: --format " << f << ": no output has that format\n";
+  files.commit();
+  return {
+      {"count", files.fileCount()},
+      {"bytes", files.bytes()},
+      {"seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()},
+      {"resident_bytes_before", residentBefore},
+      {"peak_resident_bytes", peakResidentBytes()}};
+}
+
+}  // namespace
 
 int runCommand(const RunOptions& options) {
   GraphOptions graphOptions;
@@ -19,6 +68,15 @@ int runCommand(const RunOptions& options) {
     } catch (const std::exception&) {
       std::cerr << "error: --cache-budget: expected bytes like 512M or 2G, found '"
                 << options.cacheBudget << "'\n";
+      return kUsage;
+    }
+  }
+  std::optional<std::vector<std::string>> formats;  // --format: replaces every output's choice
+  if (options.formatsGiven) {
+    std::string error;
+    formats = parseFormatList(options.formats, error);
+    if (!formats) {
+      std::cerr << "error: --format: " << error << '\n';
       return kUsage;
     }
   }
@@ -41,7 +99,8 @@ int runCommand(const RunOptions& options) {
       failed = true;
       printDiagnostics(r.diagnostics);
     }
-  if (options.stats) std::cerr << graph->stats().toJson().dump(2) << '\n';
+  nlohmann::json stats = graph->stats().toJson();
+  int exitCode = failed ? kNodeFailed : kOk;
 
   if (!failed || options.keepGoing) {
     if (options.outDir.empty()) {
@@ -52,20 +111,18 @@ int runCommand(const RunOptions& options) {
       std::cout << '\n';
     } else {
       try {
-        StagedFiles files(options.outDir);
-        for (const OutputResult& r : results)
-          if (r.value) files.stageValue(r.name, *r.value);
-        files.commit();
+        stats["files"] = writeOutputFiles(options.outDir, *graph, results, formats);
       } catch (const std::exception& e) {
         std::cerr << "error: " << e.what() << '\n';
-        return kInvalid;
+        exitCode = kInvalid;
       }
     }
   } else if (!options.outDir.empty()) {
     std::cerr << "note: nothing written to " << options.outDir
               << " (an output failed; --keep-going writes the others)\n";
   }
-  return failed ? kNodeFailed : kOk;
+  if (options.stats) std::cerr << stats.dump(2) << '\n';
+  return exitCode;
 }
 
 }  // namespace vaultgraph::cli

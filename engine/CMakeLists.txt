@@ -7,6 +7,7 @@ add_library(vaultgraph_engine OBJECT
   src/graph_spec.cpp
   src/hash.cpp
   src/json_source.cpp
+  src/json_text.cpp
   src/node_reference.cpp
   src/node_type.cpp
   src/process_memory.cpp

@@ -12,6 +12,8 @@ add_library(vaultgraph_nodes OBJECT
   point_set_node.cpp
   power_dual_node.cpp
   regular_triangulate_node.cpp
+  streamed_json.cpp
+  value_arrays.cpp
   values.cpp
   weights_node.cpp
   processing_params.cpp

@@ -1,7 +1,10 @@
 // JSON forms, content hashes, sizes and file exports of the domain value types.
 #include "values.hpp"
 
+#include <stdexcept>
+
 #include "geometry/io/mesh_io.hpp"
+#include "geometry/io/stream_writers.hpp"
 
 namespace vaultgraph::nodes {
 
@@ -60,8 +63,6 @@ void hashTriangulation(Hasher& h, const g::Triangulation& t) {
 }
 
 json triangulationJson(const g::Triangulation& t) {
-  static const char* kMethods[] = {"cgal_regular", "constrained_delaunay_flips",
-                                   "given_mesh_flips"};
   json j;
   j["vertices"] = pointsJson(t.points);
   j["weights"] = t.weights;
@@ -71,7 +72,7 @@ json triangulationJson(const g::Triangulation& t) {
   j["support_z"] = t.support_z;
   j["loops"] = t.loops;
   j["flips"] = t.flips;
-  j["method"] = kMethods[int(t.method)];
+  j["method"] = triangulationMethodName(t.method);
   json nonregular = json::array();
   for (const g::Edge& e : t.nonregular)
     nonregular.push_back({e[0], e[1]});
@@ -114,28 +115,13 @@ json diagramJson(const g::PowerDiagram& d) {
   return j;
 }
 
-/// The triangulation as a flat network (z = 0, no loads) with the given force densities, so
-/// the network writers serve triangulations too.
-g::ThrustNetwork flatNetwork(const g::PowerDiagram& d, const g::EdgeData<double>& r) {
-  const g::Triangulation& t = d.triangulation;
-  g::ThrustNetwork n;
-  for (const g::Point2& p : t.points)
-    n.vertices.emplace_back(p.x(), p.y(), 0.0);
-  n.faces = t.faces;
-  n.edges = d.topology.edges;
-  n.force_densities = r;
-  n.axial_forces.assign(r.size(), 0.0);
-  n.loads.assign(t.points.size(), 0.0);
-  n.supported = t.supported;
-  n.hidden.assign(t.points.size(), false);
-  for (int h : t.hidden)
-    n.hidden[h] = true;
-  n.reactions.assign(t.points.size(), 0.0);
-  n.power_cell_areas = d.cell_areas;
-  return n;
-}
-
 }  // namespace
+
+const char* triangulationMethodName(g::TriangulationMethod method) {
+  static const char* kMethods[] = {"cgal_regular", "constrained_delaunay_flips",
+                                   "given_mesh_flips"};
+  return kMethods[int(method)];
+}
 
 json summaryJson(const g::ForceDensitySummary& s) {
   return {{"min", s.min},
@@ -205,30 +191,26 @@ json TriangulationValue::toJson() const {
   return triangulationJson(triangulation);
 }
 std::vector<ValueExport> TriangulationValue::exports() const {
-  std::vector<ValueExport> out;
-  out.push_back({"obj", [this](std::ostream& os) {
-                   g::VertexData<g::Point3> flat;
-                   for (const g::Point2& p : triangulation.points)
-                     flat.emplace_back(p.x(), p.y(), 0.0);
-                   os << g::write_obj(flat, triangulation.faces);
-                 }});
-  struct Dual {
-    g::PowerDiagram d;
-    g::EdgeData<double> r;
-  };
-  std::shared_ptr<Dual> dual;
-  try {  // the dual needs valid boundary conditions; without them there is no PLY/SVG
-    dual = std::make_shared<Dual>();
-    dual->d = g::power_dual(triangulation);
-    dual->r = g::hodge_star(dual->d);
-  } catch (const g::GeometryError&) {
-    return out;
-  }
-  out.push_back({"ply", [this, dual](std::ostream& os) {
-                   os << g::write_ply(flatNetwork(dual->d, dual->r), triangulation.weights);
-                 }});
-  out.push_back({"svg", [dual](std::ostream& os) { os << g::write_svg(dual->d, dual->r); }});
-  return out;
+  return {{"json", [this](std::ostream& os) { writeTriangulationJson(os, triangulation); }},
+          {"obj",
+           [this](std::ostream& os) {
+             g::VertexData<g::Point3> flat;
+             flat.reserve(triangulation.points.size());
+             for (const g::Point2& p : triangulation.points)
+               flat.emplace_back(p.x(), p.y(), 0.0);
+             g::write_obj(os, flat, triangulation.faces);
+           }},
+          {"ply", [this](std::ostream& os) { g::write_ply_binary(os, triangulation); }},
+          {"svg", [this](std::ostream& os) {
+             // the drawing needs the dual, built only when the SVG is asked for
+             g::PowerDiagram d;
+             try {
+               d = g::power_dual(triangulation);
+             } catch (const g::GeometryError& e) {
+               throw std::runtime_error(std::string("no power diagram to draw: ") + e.what());
+             }
+             os << g::write_svg(d, g::hodge_star(d));
+           }}};
 }
 
 // ---- PowerDiagram ------------------------------------------------------------------------
@@ -344,18 +326,19 @@ json NetworkValue::toJson() const {
   return j;
 }
 std::vector<ValueExport> NetworkValue::exports() const {
+  const auto& dual = densities->dual;
   std::vector<ValueExport> out = {
-      {"obj", [this](std::ostream& os) { os << g::write_obj(network); }}};
-  if (densities->dual) {
-    out.push_back({"ply", [this](std::ostream& os) {
-                     os << g::write_ply(network, densities->dual->diagram.triangulation.weights);
-                   }});
+      {"json", [this](std::ostream& os) { writeNetworkJson(os, *this); }},
+      {"obj", [this](std::ostream& os) { g::write_obj(os, network.vertices, network.faces); }},
+      {"ply", [this](std::ostream& os) {
+         const auto& dual = densities->dual;
+         g::write_ply_binary(os, network,
+                             dual ? dual->diagram.triangulation.weights : g::VertexData<double>{});
+       }}};
+  if (dual)
     out.push_back({"svg", [this](std::ostream& os) {
                      os << g::write_svg(densities->dual->diagram, network.force_densities);
                    }});
-  } else {
-    out.push_back({"ply", [this](std::ostream& os) { os << g::write_ply(network, {}); }});
-  }
   out.push_back({"compas.json", [this](std::ostream& os) { writeCompasMeshJson(os, *this); }});
   return out;
 }

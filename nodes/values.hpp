@@ -18,6 +18,7 @@
 #include "geometry/input/point_set.hpp"
 #include "geometry/triangulation/triangulation.hpp"
 #include "vaultgraph/engine/value.hpp"
+#include "vaultgraph/engine/value_arrays.hpp"
 
 namespace vaultgraph::nodes {
 
@@ -43,8 +44,9 @@ struct WeightsValue final : Value {
   nlohmann::json toJson() const override;
 };
 
-/// A (locally) regular triangulation. Exports OBJ (z = 0), PLY and SVG.
-struct TriangulationValue final : Value {
+/// A (locally) regular triangulation. Exports its JSON streamed, OBJ and binary PLY (z = 0),
+/// and SVG (with its power diagram; an error when the triangulation has none).
+struct TriangulationValue final : Value, ArrayValue {
   geometry::Triangulation triangulation;
   static constexpr std::string_view kTypeName = "Triangulation";
   std::string_view typeName() const override { return kTypeName; }
@@ -52,6 +54,8 @@ struct TriangulationValue final : Value {
   std::optional<Hash64> contentHash() const override;
   nlohmann::json toJson() const override;
   std::vector<ValueExport> exports() const override;
+  std::vector<ValueArray> arrays() const override;
+  nlohmann::json nonArrayJson() const override;
 };
 
 /// The power dual of a triangulation (holds the triangulation). Exports SVG.
@@ -81,9 +85,9 @@ struct ForceDensitiesValue final : Value {
   std::vector<ValueExport> exports() const override;
 };
 
-/// The solved thrust network. Exports OBJ, PLY, SVG (for power-diagram networks) and
-/// COMPAS mesh JSON (`NAME.compas.json`).
-struct NetworkValue final : Value {
+/// The solved thrust network. Exports its JSON streamed, OBJ, binary PLY, SVG (for
+/// power-diagram networks) and COMPAS mesh JSON (`NAME.compas.json`).
+struct NetworkValue final : Value, ArrayValue {
   std::shared_ptr<const ForceDensitiesValue> densities;
   geometry::ThrustNetwork network;
   static constexpr std::string_view kTypeName = "ThrustNetwork";
@@ -92,10 +96,20 @@ struct NetworkValue final : Value {
   std::optional<Hash64> contentHash() const override;
   nlohmann::json toJson() const override;
   std::vector<ValueExport> exports() const override;
+  std::vector<ValueArray> arrays() const override;
+  nlohmann::json nonArrayJson() const override;
 };
 
 /// A network as COMPAS mesh JSON (opens in COMPAS / RhinoVAULT; see compas_json.cpp).
 void writeCompasMeshJson(std::ostream& out, const NetworkValue& network);
+
+/// NAME.json of a network / triangulation streamed without a JSON document: the same bytes
+/// as writeJson(value.toJson()) plus a newline (streamed_json.cpp).
+void writeNetworkJson(std::ostream& out, const NetworkValue& network);
+void writeTriangulationJson(std::ostream& out, const geometry::Triangulation& triangulation);
+
+/// "cgal_regular", "constrained_delaunay_flips", "given_mesh_flips".
+const char* triangulationMethodName(geometry::TriangulationMethod method);
 
 /// The summary as JSON: {min, max, mean, median, negative, count, histogram, bin_width}.
 nlohmann::json summaryJson(const geometry::ForceDensitySummary& s);

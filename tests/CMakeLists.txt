@@ -16,10 +16,12 @@ add_test(NAME "schema: example graphs match docs/graph.schema.json"
   COMMAND ${VAULTGRAPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/schema_check.py
           ${CMAKE_SOURCE_DIR}/docs/graph.schema.json
           --valid ${example_graphs} ${CMAKE_CURRENT_SOURCE_DIR}/data/cli/two_outputs.json
+                  ${CMAKE_CURRENT_SOURCE_DIR}/data/cli/output_formats.json
           --invalid ${CMAKE_CURRENT_SOURCE_DIR}/data/bad/version_missing.json
                     ${CMAKE_CURRENT_SOURCE_DIR}/data/bad/version_unsupported.json
                     ${CMAKE_CURRENT_SOURCE_DIR}/data/schema/bad_port_ref.json
-                    ${CMAKE_CURRENT_SOURCE_DIR}/data/schema/bad_top_level.json)
+                    ${CMAKE_CURRENT_SOURCE_DIR}/data/schema/bad_top_level.json
+                    ${CMAKE_CURRENT_SOURCE_DIR}/data/schema/bad_output_formats.json)
 
 # The installed package works for a host: install into a temporary prefix, build
 # examples/host against it with find_package(vaultgraph), run it.

@@ -6,6 +6,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <vaultgraph/engine/value_arrays.hpp>
 #include <vaultgraph/vaultgraph.hpp>
 
 namespace py = pybind11;
@@ -103,6 +104,36 @@ py::object toPython(const json& j) {
     default:
       return py::none();
   }
+}
+
+/// A read-only numpy array over `a`, in place: its base object keeps `value` (and a copied
+/// buffer, if any) alive for as long as Python holds the array.
+py::array inPlace(const ValueArray& a, const ValuePtr& value) {
+  py::dtype dtype = a.element == ValueArray::Element::float64 ? py::dtype::of<double>()
+                    : a.element == ValueArray::Element::int32 ? py::dtype::of<std::int32_t>()
+                                                              : py::dtype::of<bool>();
+  std::vector<py::ssize_t> shape(a.shape.begin(), a.shape.end()), strides(shape.size());
+  py::ssize_t stride = dtype.itemsize();
+  for (std::size_t k = shape.size(); k-- > 0;) {
+    strides[k] = stride;
+    stride *= shape[k];
+  }
+  using Keep = std::pair<ValuePtr, std::shared_ptr<const void>>;
+  py::capsule base(new Keep(value, a.owned), [](void* p) { delete static_cast<Keep*>(p); });
+  static const double kNoData = 0;  // numpy wants a pointer even for 0 elements
+  py::array out(dtype, shape, strides, a.data ? a.data : &kNoData, base);
+  out.attr("setflags")(py::arg("write") = false);
+  return out;
+}
+
+/// A value as Python data: array members in place (ArrayValue), the rest through JSON.
+py::object valueToPython(const ValuePtr& v) {
+  const auto* arrays = dynamic_cast<const ArrayValue*>(v.get());
+  if (!arrays) return toPython(v->toJson());
+  py::dict d(toPython(arrays->nonArrayJson()));
+  for (const ValueArray& a : arrays->arrays())
+    d[py::str(a.name)] = inPlace(a, v);
+  return std::move(d);
 }
 
 json fromPython(const py::handle& o) {
@@ -246,10 +277,12 @@ PYBIND11_MODULE(vaultgraph, m) {
                 py::gil_scoped_release release;
                 v = g.evaluate(o);
               }
-              return toPython(v->toJson());
+              return valueToPython(v);
             });
           },
-          py::arg("output"), "A graph output or 'node.port' as Python data (numpy arrays).")
+          py::arg("output"),
+          "A graph output or 'node.port' as Python data (numpy arrays; a network's or "
+          "triangulation's arrays are read-only views into the value, not copies).")
       .def(
           "metric",
           [](Graph& g, const std::string& o, const std::string& name) {

@@ -86,6 +86,13 @@ std::optional<PortRef> parsePortRef(const std::string& s) {
   return r;
 }
 
+std::string joinNames(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names)
+    out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
 template <class Specs>
 std::vector<std::string> namesOf(const Specs& specs) {
   std::vector<std::string> out;
@@ -346,17 +353,66 @@ class Validator {
         error(at, "", "invalid output name '" + it.key() + "': use letters, digits, '_' and '-'");
         continue;
       }
+      const json* port = &it.value();
+      std::string portAt = at;
+      if (it.value().is_object()) {  // {"port": "node.port", "formats": [...]}
+        port = checkOutputObject(it.key(), it.value(), at);
+        portAt = at + "/port";
+        if (!port) continue;
+      }
       std::optional<PortRef> ref;
-      if (it.value().is_string()) ref = parsePortRef(it.value().get<std::string>());
+      if (port->is_string()) ref = parsePortRef(port->get<std::string>());
       if (!ref) {
-        error(at, "",
-              "output '" + it.key() + "' must name a port \"node.port\", found " +
-                  describe(it.value()));
+        error(portAt, "",
+              "output '" + it.key() + "' must name a port \"node.port\", found " + describe(*port));
         continue;
       }
-      if (checkRef(*ref, at, ref->node, "output '" + it.key() + "'"))
+      if (checkRef(*ref, portAt, ref->node, "output '" + it.key() + "'"))
         spec_.outputs[it.key()] = *ref;
     }
+  }
+
+  /// The long form of a graph output: checks its keys and its "formats" list (recorded in
+  /// spec_.outputFormats); returns its "port" value, or nullptr when it has none.
+  const json* checkOutputObject(const std::string& name, const json& entry, const std::string& at) {
+    static const std::vector<std::string> kKeys = {"port", "formats"};
+    for (auto it = entry.begin(); it != entry.end(); ++it)
+      if (std::find(kKeys.begin(), kKeys.end(), it.key()) == kKeys.end())
+        error(appendPointer(at, it.key()), "",
+              "unknown key '" + it.key() + "' in output '" + name + "'" +
+                  didYouMean(it.key(), kKeys));
+    if (entry.contains("formats")) {
+      const json& formats = entry["formats"];
+      const std::string formatsAt = at + "/formats";
+      const std::vector<std::string> known(kOutputFormats.begin(), kOutputFormats.end());
+      if (!formats.is_array() || formats.empty()) {
+        error(formatsAt, "",
+              "\"formats\" of output '" + name +
+                  "' must be a non-empty array of format names, found " + describe(formats));
+      } else {
+        std::vector<std::string> chosen;
+        for (std::size_t k = 0; k < formats.size(); ++k) {
+          const std::string fAt = formatsAt + "/" + std::to_string(k);
+          const std::string f = formats[k].is_string() ? formats[k].get<std::string>() : "";
+          if (std::find(known.begin(), known.end(), f) == known.end())
+            error(fAt, "",
+                  "unknown format " +
+                      (formats[k].is_string() ? "'" + f + "'" : describe(formats[k])) +
+                      " in output '" + name + "' (one of " + joinNames(known) + ")" +
+                      didYouMean(f, known));
+          else if (std::find(chosen.begin(), chosen.end(), f) != chosen.end())
+            error(fAt, "", "format '" + f + "' is listed twice in output '" + name + "'");
+          else
+            chosen.push_back(f);
+        }
+        spec_.outputFormats[name] = chosen;
+      }
+    }
+    if (!entry.contains("port")) {
+      error(at, "", "output '" + name + "' has no \"port\" (the \"node.port\" it writes)");
+      return nullptr;
+    }
+    return &entry["port"];
   }
 
   void checkCycles() {

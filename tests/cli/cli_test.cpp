@@ -1,5 +1,6 @@
 // The vaultgraph binary end to end: exit codes, atomic and deterministic output files,
 // --set, --stats, validate, nodes, and the generated docs/nodes.md being current.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -38,6 +39,24 @@ TEST_CASE("cli run --out: writes NAME.json, the same bytes every run", "[cli]") 
   CHECK(files == 2);  // no temporaries left behind
   fs::remove_all(a);
   fs::remove_all(b);
+}
+
+TEST_CASE("cli run --out: an occupied target writes nothing and keeps the old files", "[cli]") {
+  const std::string dir = makeTempDir();
+  REQUIRE(runCli({"run", kTwo, "--out", dir}).exitCode == 0);  // area.json = 9
+  fs::remove(dir + "/ratio.json");
+  fs::create_directory(dir + "/ratio.json");  // renamed after area.json, and it cannot be
+  ProcessResult r = runCli({"run", kTwo, "--out", dir, "--set", "rise.value=2"});
+  CHECK(r.exitCode == 1);
+  CHECK_THAT(r.err, Catch::Contains(dir + "/ratio.json: cannot write file: a directory is in "
+                                          "the way"));
+  CHECK(nlohmann::json::parse(readFile(dir + "/area.json")) == 9.0);  // not 4: all or nothing
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir))
+    names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  CHECK(names == std::vector<std::string>{"area.json", "ratio.json"});  // no temporaries
+  fs::remove_all(dir);
 }
 
 TEST_CASE("cli run --threads 1: the same bytes as all cores on the multigrid path", "[cli]") {
@@ -152,4 +171,83 @@ TEST_CASE("docs/nodes.md is the current output of `vaultgraph nodes --markdown`"
   REQUIRE(r.exitCode == 0);
   INFO("regenerate with: make docs");
   CHECK(r.out == readFile(kRoot + "/docs/nodes.md"));
+}
+
+namespace {
+std::vector<std::string> filesIn(const std::string& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir))
+    names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+using Names = std::vector<std::string>;
+}  // namespace
+
+TEST_CASE("cli run --out: the default set is JSON plus binary PLY for meshes", "[cli]") {
+  const std::string dir = makeTempDir();
+  REQUIRE(runCli({"run", kRoot + "/graphs/dome.json", "--out", dir}).exitCode == 0);
+  CHECK(filesIn(dir) ==
+        Names{"forces.json", "triangulation.json", "triangulation.ply", "vault.json", "vault.ply"});
+  CHECK(readFile(dir + "/vault.ply").rfind("ply\nformat binary_little_endian 1.0\n", 0) == 0);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("cli run --format: chooses the files; all; unknown names are usage errors", "[cli]") {
+  const std::string dome = kRoot + "/graphs/dome.json";
+  const std::string all = makeTempDir(), obj = makeTempDir();
+  ProcessResult r = runCli({"run", dome, "--out", all, "--format", "all"});
+  REQUIRE(r.exitCode == 0);
+  CHECK(r.err.empty());
+  CHECK(filesIn(all) == Names{"forces.json", "triangulation.json", "triangulation.obj",
+                              "triangulation.ply", "triangulation.svg", "vault.compas.json",
+                              "vault.json", "vault.obj", "vault.ply", "vault.svg"});
+  r = runCli({"run", dome, "--out", obj, "--format", "obj,svg"});
+  REQUIRE(r.exitCode == 0);
+  CHECK(filesIn(obj) == Names{"triangulation.obj", "triangulation.svg", "vault.obj", "vault.svg"});
+  CHECK(readFile(obj + "/vault.obj") == readFile(all + "/vault.obj"));  // the same bytes
+  r = runCli({"run", dome, "--out", obj, "--format", "compas,json"});
+  CHECK(r.exitCode == 0);
+  r = runCli({"run", kTwo, "--out", obj, "--format", "svg,json"});
+  CHECK(r.exitCode == 0);
+  CHECK_THAT(r.err, Catch::Contains("note: --format svg: no output has that format"));
+  for (const char* bad : {"plyy", "json,,ply", "json,json", ""}) {
+    r = runCli({"run", dome, "--out", obj, "--format", bad});
+    INFO(bad);
+    CHECK(r.exitCode == 2);
+    CHECK_THAT(r.err, Catch::Contains("error: --format: "));
+  }
+  CHECK_THAT(runCli({"run", dome, "--out", obj, "--format", "plyy"}).err,
+             Catch::Contains("unknown format 'plyy' (one of json, obj, ply, svg, compas, or all) "
+                             "(did you mean 'ply'?)"));
+  fs::remove_all(all);
+  fs::remove_all(obj);
+}
+
+TEST_CASE("cli run --out: an output's \"formats\" in the graph, and --format over it", "[cli]") {
+  const std::string graph = kRoot + "/tests/data/cli/output_formats.json";
+  const std::string dir = makeTempDir(), over = makeTempDir();
+  ProcessResult r = runCli({"run", graph, "--out", dir});
+  REQUIRE(r.exitCode == 0);
+  CHECK(filesIn(dir) ==
+        Names{"forces.json", "triangulation.json", "triangulation.ply", "vault.json", "vault.obj"});
+  CHECK_THAT(r.err, Catch::Contains("note: output 'forces' (a Record) has no svg format"));
+  REQUIRE(runCli({"run", graph, "--out", over, "--format", "json"}).exitCode == 0);
+  CHECK(filesIn(over) == Names{"forces.json", "triangulation.json", "vault.json"});
+  CHECK(readFile(over + "/vault.json") == readFile(dir + "/vault.json"));
+  fs::remove_all(dir);
+  fs::remove_all(over);
+}
+
+TEST_CASE("cli validate: a bad output entry is located and named", "[cli]") {
+  ProcessResult r = runCli({"validate", kRoot + "/tests/data/schema/bad_output_formats.json"});
+  CHECK(r.exitCode == 1);
+  CHECK_THAT(r.err, Catch::Contains("bad_output_formats.json:7:50: error: unknown format 'plyy' "
+                                    "in output 'a' (one of json, obj, ply, svg, compas) (did you "
+                                    "mean 'ply'?)") &&
+                        Catch::Contains("/outputs/a/formats/1"));
+  CHECK_THAT(r.err, Catch::Contains("bad_output_formats.json:7:58: error: format 'json' is "
+                                    "listed twice in output 'a'"));
+  CHECK_THAT(r.err, Catch::Contains("unknown key 'prot' in output 'b' (did you mean 'port'?)"));
+  CHECK_THAT(r.err, Catch::Contains("output 'b' has no \"port\""));
 }

@@ -6,6 +6,7 @@ add_executable(geometry_tests
   test_triangulation_update.cpp
   test_invariants.cpp
   test_mesh_io.cpp
+  test_stream_writers.cpp
   test_hermite_grid.cpp
 )
 target_link_libraries(geometry_tests PRIVATE vaultgraph_geometry Catch2::Catch2)

@@ -5,7 +5,9 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
+#include <sstream>
 #include <vaultgraph/vaultgraph.hpp>
 
 using namespace vaultgraph;
@@ -496,4 +498,44 @@ TEST_CASE(
   CHECK(tight["residual"]["max"].get<double>() <
         1e-9 * mg["residual"]["max"].get<double>() + 1e-12);
   CHECK(tight["residual"]["max"].get<double>() < mg["residual"]["max"].get<double>());
+}
+
+TEST_CASE("outputs: streamed NAME.json is the same bytes as the JSON document", "[nodes]") {
+  // networks with hidden vertices and unsupported segments, a triangulation, an imported one
+  for (const char* file :
+       {"dome.json", "hidden_vertex.json", "unsupported_segment.json", "rhinovault_barrel.json"}) {
+    Graph g = load(kGraphs + file);
+    for (const std::string& name : g.outputNames()) {
+      const ValuePtr v = g.evaluate(name);
+      for (const ValueExport& e : v->exports())
+        if (e.extension == "json") {
+          std::ostringstream document;
+          writeJson(document, v->toJson());
+          document << '\n';
+          INFO(file << " output " << name);
+          CHECK(e.bytes() == document.str());
+        }
+    }
+  }
+}
+
+TEST_CASE("PointSet: a CSV file with header, comments, blanks and '+' signs", "[nodes]") {
+  const std::string dir = std::string(VAULTGRAPH_BUILD_DIR);
+  const std::string csv = dir + "/points_test.csv";
+  std::ofstream(csv) << "# a comment\n\nid, X ,y\n0, 0, 0\r\n1, 1,+0\n2,1 ,1\n 3, 0, 1e0\n";
+  const std::string graph = R"({"vaultgraph": 1, "nodes": {"pts": {"type": "PointSet",
+      "params": {"layout": "explicit", "file": ")" +
+                            csv + R"("}}}, "outputs": {"p": "pts.points"}})";
+  Graph g = loadString(graph, "csv.json");
+  CHECK(g.evaluate("p")->toJson()["vertices"] == json::parse("[[0,0],[1,0],[1,1],[0,1]]"));
+  std::ofstream(csv) << "x,y\n0,0\n1,0\n1,1x\n";
+  Graph bad = loadString(graph, "csv.json");
+  OutputResult r = bad.evaluateAll().front();
+  REQUIRE_FALSE(r.value);
+  CHECK_THAT(r.diagnostics.front().message, Catch::Contains(csv + ":4: expected numbers x, y"));
+  std::ofstream(csv) << "a,b\n0,0\n";
+  Graph header = loadString(graph, "csv.json");
+  CHECK_THAT(header.evaluateAll().front().diagnostics.front().message,
+             Catch::Contains(csv + ":1: expected numbers or a header naming columns x and y"));
+  std::filesystem::remove(csv);
 }

@@ -18,7 +18,7 @@ class ModuleTest(unittest.TestCase):
         V, E, r, F = net["vertices"], net["edges"], net["force_densities"], net["loads"]
         self.assertIsInstance(V, np.ndarray)
         self.assertEqual(V.shape[1], 3)
-        self.assertEqual(E.dtype, np.int64)
+        self.assertEqual(E.dtype, np.int32)  # read in place, not converted
         self.assertEqual(net["supported"].dtype, np.bool_)
         self.assertEqual(len(E), len(r))
         # vertical equilibrium recomputed with numpy: sum_j r_ij (z_i - z_j) = F_i (free i)
@@ -27,6 +27,29 @@ class ModuleTest(unittest.TestCase):
         np.add.at(lhs, E[:, 1], r * (V[E[:, 1], 2] - V[E[:, 0], 2]))
         free = ~net["supported"]
         self.assertLess(np.abs(lhs[free] - F[free]).max(), 1e-10)
+
+    def test_network_arrays_are_read_only_views_that_keep_the_value(self):
+        g = vg.load(DOME)
+        net = g.get("vault")
+        doc = json.loads(g.export("vault", "json"))  # the streamed NAME.json
+        self.assertEqual(set(net), set(doc))
+        for key in ("vertices", "faces", "edges", "force_densities", "loads", "weights",
+                    "supported", "hidden", "reactions", "power_cell_areas", "axial_forces"):
+            self.assertTrue(np.array_equal(net[key], np.array(doc[key]).reshape(net[key].shape)),
+                            key)
+        self.assertEqual(net["residual"], doc["residual"])
+        V = net["vertices"]
+        self.assertFalse(V.flags.writeable)
+        self.assertFalse(V.flags.owndata)  # a view into the network, not a copy
+        with self.assertRaises(ValueError):
+            V[0, 0] = 1.0
+        z = V[:, 2].copy()
+        g.set("hs.loads", {"per_power_cell_area": 2.0})
+        del g, net  # the arrays keep their network alive
+        self.assertTrue(np.array_equal(V[:, 2], z))
+        tri = vg.load(DOME).get("triangulation")
+        self.assertEqual(tri["vertices"].shape[1], 2)
+        self.assertEqual(tri["method"], "cgal_regular")
 
     def test_set_recomputes_only_downstream(self):
         g = vg.load(DOME)

@@ -8,6 +8,7 @@
 #include "vaultgraph/engine/graph_spec.hpp"
 #include "vaultgraph/engine/hash.hpp"
 #include "vaultgraph/engine/json_source.hpp"
+#include "vaultgraph/engine/json_text.hpp"
 #include "vaultgraph/engine/node_reference.hpp"
 #include "vaultgraph/engine/node_type.hpp"
 #include "vaultgraph/engine/process_memory.hpp"

@@ -11,6 +11,7 @@
 
 #include "geometry/io/mesh_io.hpp"
 #include "geometry/core/number_text.hpp"
+#include "geometry/io/stream_writers.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -34,17 +35,9 @@ static void quiet_openmesh() {
 }
 
 std::string write_obj(const VertexData<Point3>& v, const std::vector<Face>& faces) {
-  quiet_openmesh();
-  OMesh m;
-  std::vector<OMesh::VertexHandle> vh;
-  vh.reserve(v.size());
-  for (const auto& p : v)
-    vh.push_back(m.add_vertex(OMesh::Point(p.x(), p.y(), p.z())));
-  for (const auto& f : faces)
-    m.add_face(vh[f[0]], vh[f[1]], vh[f[2]]);
+  // our own writer: OpenMesh's OBJ writer goes through float (v -2.9219999313354492)
   std::ostringstream os;
-  if (!OpenMesh::IO::write_mesh(m, os, ".obj", OpenMesh::IO::Options::Default, 17))
-    throw GeometryError("OpenMesh could not write OBJ");
+  write_obj(os, v, faces);
   return os.str();
 }
 
@@ -55,17 +48,7 @@ std::string write_obj(const ThrustNetwork& net) {
 std::string write_ply(const ThrustNetwork& net, const VertexData<double>& weights) {
   std::ostringstream os;
   os << std::setprecision(17);
-  os << "ply\nformat ascii 1.0\ncomment vaultgraph thrust network\n"
-     << "element vertex " << net.vertices.size() << "\n"
-     << "property double x\nproperty double y\nproperty double z\n"
-     << "property double weight\nproperty double load\n"
-     << "property uchar supported\nproperty uchar hidden\n"
-     << "element face " << net.faces.size() << "\n"
-     << "property list uchar int vertex_indices\n"
-     << "element edge " << net.edges.size() << "\n"
-     << "property int vertex1\nproperty int vertex2\n"
-     << "property double force_density\nproperty double axial_force\n"
-     << "end_header\n";
+  write_ply_header(os, net, "ascii");
   for (std::size_t i = 0; i < net.vertices.size(); ++i) {
     const auto& p = net.vertices[i];
     os << Shortest{p.x()} << ' ' << Shortest{p.y()} << ' ' << Shortest{p.z()} << ' '
@@ -98,12 +81,7 @@ std::string write_ply(const Triangulation& t) {
     hidden[v] = 1;
   std::ostringstream os;
   os << std::setprecision(17);
-  os << "ply\nformat ascii 1.0\ncomment vaultgraph regular triangulation\n"
-     << "element vertex " << t.points.size() << "\n"
-     << "property double x\nproperty double y\nproperty double z\n"
-     << "property double weight\nproperty uchar supported\nproperty uchar hidden\n"
-     << "element face " << t.faces.size() << "\n"
-     << "property list uchar int vertex_indices\nend_header\n";
+  write_ply_header(os, t, "ascii");
   for (std::size_t i = 0; i < t.points.size(); ++i)
     os << Shortest{t.points[i].x()} << ' ' << Shortest{t.points[i].y()} << " 0 "
        << Shortest{t.weights[i]} << ' ' << int(t.supported[i]) << ' ' << int(hidden[i]) << '\n';

@@ -1,8 +1,9 @@
 // Mesh input/output as strings (the engine writes files atomically itself):
-// OBJ via OpenMesh, ASCII PLY with per-vertex weight / load / support and per-edge force
-// density (hand-written: OpenMesh's PLY writer has no edge element), an SVG drawing in the
-// spirit of the paper's figures (primal triangulation, power diagram, edge width ~ force
-// density, force-density histogram), and OFF / OBJ / PLY reading via OpenMesh.
+// OBJ (stream_writers.hpp, doubles in shortest round-trip text), ASCII PLY with per-vertex weight /
+// load / support and per-edge force density (hand-written: OpenMesh's PLY writer has no edge
+// element), an SVG drawing in the spirit of the paper's figures (primal triangulation, power
+// diagram, edge width ~ force density, force-density histogram), and OFF / OBJ / PLY reading via
+// OpenMesh.
 #pragma once
 
 #include <string>
@@ -14,7 +15,7 @@
 namespace vaultgraph::geometry {
 
 /// Wavefront OBJ of 3D vertices and faces (every vertex written, hidden ones too, so indices
-/// match the triangulation; 17 significant digits).
+/// match the triangulation; shortest round-trip doubles).
 std::string write_obj(const VertexData<Point3>& vertices, const std::vector<Face>& faces);
 std::string write_obj(const ThrustNetwork& net);
 

@@ -7,6 +7,7 @@
 // required inputs, cycles, and graph outputs that name missing ports.
 #pragma once
 
+#include <array>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -21,6 +22,11 @@ namespace vaultgraph {
 
 /// The graph format version this build reads and writes.
 inline constexpr int kGraphFormatVersion = 1;
+
+/// The file formats a graph output may ask for with "formats" (docs/formats.md). The engine
+/// only checks the names; a value writes those of them it knows (every value knows "json").
+inline constexpr std::array<std::string_view, 5> kOutputFormats = {"json", "obj", "ply", "svg",
+                                                                   "compas"};
 
 /// "node.port": an output port of a node.
 struct PortRef {
@@ -43,8 +49,10 @@ struct GraphSpec {
   std::string baseDir;                     ///< Path params are relative to it (file's folder)
   std::vector<NodeSpec> nodes;             ///< in a deterministic topological order
   std::map<std::string, PortRef> outputs;  ///< graph output name -> port
-  LocatedJson source;                      ///< the parsed file, for locating later errors
-  nlohmann::json sweep;                    ///< the optional "sweep" block (null if absent)
+  /// graph output name -> the formats its "formats" list chose (absent: the default set)
+  std::map<std::string, std::vector<std::string>> outputFormats;
+  LocatedJson source;    ///< the parsed file, for locating later errors
+  nlohmann::json sweep;  ///< the optional "sweep" block (null if absent)
 
   const NodeSpec* findNode(std::string_view id) const;
 };
