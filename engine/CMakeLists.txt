@@ -9,6 +9,7 @@ add_library(vaultgraph_engine OBJECT
   src/input_file.cpp
   src/json_data.cpp
   src/json_source.cpp
+  src/json_text.cpp
   src/node_reference.cpp
   src/node_type.cpp
   src/process_memory.cpp

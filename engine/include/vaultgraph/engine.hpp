@@ -10,6 +10,7 @@
 #include "vaultgraph/engine/input_file.hpp"
 #include "vaultgraph/engine/json_data.hpp"
 #include "vaultgraph/engine/json_source.hpp"
+#include "vaultgraph/engine/json_text.hpp"
 #include "vaultgraph/engine/node_reference.hpp"
 #include "vaultgraph/engine/node_type.hpp"
 #include "vaultgraph/engine/process_memory.hpp"
