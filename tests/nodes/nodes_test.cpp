@@ -532,7 +532,7 @@ TEST_CASE("PointSet: a CSV file with header, comments, blanks and '+' signs", "[
   Graph bad = loadString(graph, "csv.json");
   OutputResult r = bad.evaluateAll().front();
   REQUIRE_FALSE(r.value);
-  CHECK_THAT(r.diagnostics.front().message, Catch::Contains(csv + ":4: expected numbers x, y"));
+  CHECK_THAT(r.diagnostics.front().message, Catch::Contains(csv + ":4: expected finite numbers x, y"));
   std::ofstream(csv) << "a,b\n0,0\n";
   Graph header = loadString(graph, "csv.json");
   CHECK_THAT(header.evaluateAll().front().diagnostics.front().message,
