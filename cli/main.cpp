@@ -6,16 +6,45 @@
 #include <iostream>
 #include <memory>
 
+#include "byte_size.hpp"
 #include "commands.hpp"
 #include "vaultgraph/vaultgraph.hpp"
 
 using namespace vaultgraph::cli;
+
+namespace {
+/// The first positional word when it names no subcommand (e.g. "runn"), else "".
+std::string unknownSubcommand(CLI::App& app, int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word == "--threads") {
+      ++i;  // its value
+      continue;
+    }
+    if (word.empty() || word[0] == '-') continue;
+    for (const CLI::App* sub : app.get_subcommands({}))
+      if (sub->check_name(word)) return "";
+    return word;
+  }
+  return "";
+}
+}  // namespace
 
 int main(int argc, char** argv) {
   // The CLI owns its process: keep freed memory and use huge pages (engine/process_memory.hpp;
   // at 1e6 points this saves ~240,000 page faults, about a second on a VM).
   if (!std::getenv("VAULTGRAPH_PLAIN_MALLOC")) vaultgraph::configureProcessMemory();
   CLI::App app{"vaultgraph: node graphs for self-supporting masonry surfaces", "vaultgraph"};
+  const CLI::Validator byteSize(
+      [](std::string& text) -> std::string {
+        try {
+          parseBytes(text);
+          return "";
+        } catch (const std::invalid_argument&) {
+          return "expected bytes like 512M or 2G (at most 2^62), found '" + text + "'";
+        }
+      },
+      "BYTES");
   app.set_version_flag("--version", vaultgraph::version());
   app.require_subcommand(1);
   int threads = 0;
@@ -32,7 +61,8 @@ int main(int argc, char** argv) {
   runCmd->add_flag("--stats", run.stats, "print per-node statistics as JSON on stderr");
   runCmd->add_flag("--keep-going", run.keepGoing,
                    "write the outputs that succeeded even when another failed");
-  runCmd->add_option("--cache-budget", run.cacheBudget, "cache size, e.g. 512M (default 1G)");
+  runCmd->add_option("--cache-budget", run.cacheBudget, "cache size, e.g. 512M (default 1G)")
+      ->check(byteSize);
 
   std::vector<std::string> validateGraphs;
   CLI::App* validateCmd = app.add_subcommand("validate", "Check graph files without running them");
@@ -68,7 +98,8 @@ int main(int argc, char** argv) {
                        "run shard K of N (K/N, 1-based; default: SLURM array)");
   sweepCmd->add_flag("--resume", sweep.resume, "skip the rows already in --out");
   sweepCmd->add_flag("--stats", sweep.stats, "print per-node statistics on stderr");
-  sweepCmd->add_option("--cache-budget", sweep.cacheBudget, "cache size, e.g. 512M (default 1G)");
+  sweepCmd->add_option("--cache-budget", sweep.cacheBudget, "cache size, e.g. 512M (default 1G)")
+      ->check(byteSize);
 
   std::vector<std::string> mergeInputs;
   std::string mergeOut;
@@ -86,6 +117,15 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
+    if (const std::string typo = unknownSubcommand(app, argc, argv); !typo.empty()) {
+      std::vector<std::string> names;
+      for (const CLI::App* sub : app.get_subcommands({}))
+        names.push_back(sub->get_name());
+      std::cerr << "error: unknown subcommand '" << typo << "'"
+                << vaultgraph::didYouMean(typo, names)
+                << "\nRun with --help for more information.\n";
+      return kUsage;
+    }
     app.exit(e);
     return kUsage;
   }

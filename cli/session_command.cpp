@@ -120,7 +120,9 @@ int sessionCommand(const std::string& path) {
   while (std::getline(std::cin, line)) {
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     bool more = session->handle(line, reply);
-    std::cout << reply.dump() << '\n' << std::flush;
+    // bytes that are not UTF-8 (say, in a message quoting a file name) become U+FFFD: the
+    // reply is always sent and the session goes on
+    std::cout << reply.dump(-1, ' ', false, json::error_handler_t::replace) << '\n' << std::flush;
     if (!more) break;
   }
   return kOk;

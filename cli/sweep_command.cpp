@@ -147,12 +147,6 @@ int sweepCommand(const SweepOptionsCli& o) {
   } catch (const GraphError& e) {
     errors.insert(errors.end(), e.diagnostics().begin(), e.diagnostics().end());
   }
-  if (!o.cacheBudget.empty()) try {
-      parseBytes(o.cacheBudget);
-    } catch (const std::exception&) {
-      errors.push_back(makeDiagnostic("--cache-budget: expected bytes like 512M or 2G, found '" +
-                                      o.cacheBudget + "'"));
-    }
   std::vector<SweepRow> rows;
   if (errors.empty()) try {
       rows = shardRows(sweepRows(sweep), shardK, shardN);
@@ -199,8 +193,8 @@ int sweepCommand(const SweepOptionsCli& o) {
   ProgressBar bar;
   SweepOptions options;
   options.jobs = o.jobs;
-  if (!o.cacheBudget.empty())
-    options.cache = std::make_shared<Cache>(std::size_t(std::stod(o.cacheBudget) * 1048576.0));
+  if (!o.cacheBudget.empty())  // (main's --cache-budget validator has checked the size)
+    options.cache = std::make_shared<Cache>(parseBytes(o.cacheBudget));
   options.onResult = [&](const SweepResult& r) {
     out << tableLine(format, sweep, r) << '\n' << std::flush;
   };
@@ -233,12 +227,13 @@ int mergeCommand(const std::vector<std::string>& inputs, const std::string& outP
       std::cerr << "error: " << in << ": not the same format as " << outPath << '\n';
       return kInvalid;
     }
-    std::ifstream probe(in);
-    if (!probe) {
-      std::cerr << "error: " << in << ": cannot read\n";
+    TableContents t;
+    try {
+      t = readFinishedTable(in, format);
+    } catch (const GraphError& e) {
+      printDiagnostics(e.diagnostics());
       return kInvalid;
     }
-    TableContents t = readTable(in, format);
     if (first) merged.header = t.header;
     if (format == TableFormat::Csv && t.header != merged.header) {
       std::cerr << "error: " << in << ": its columns differ from " << inputs.front() << '\n';

@@ -86,6 +86,7 @@ NodeType cimcSmoothNode() {
   H.min = 0;
   ParamSpec it = makeParam("iterations", ParamKind::Integer, 35, "maximal iterations");
   it.min = 0;
+  it.max = kMaxIterations;
   ParamSpec tol = makeParam("tolerance", ParamKind::Number, 1e-6,
                             "stop when max |2F_i/A_i − H| <= tolerance · H");
   tol.min = 0;
@@ -108,10 +109,12 @@ NodeType cimcSmoothNode() {
       return x.is_number() ? x.get<double>() : std::nan("");
     });
   };
+  MetricSpec iterations = field("iterations", "iterations run");
+  iterations.integer = true;
   t.metrics = {field("spread", "final spread (standard deviation) of 2F_i/A_i over free vertices"),
                field("initial_spread", "spread of 2F_i/A_i before smoothing"),
-               field("spread_reduction", "initial spread / final spread"),
-               field("iterations", "iterations run"), field("H", "the curvature constant used")};
+               field("spread_reduction", "initial spread / final spread"), iterations,
+               field("H", "the curvature constant used")};
   return t;
 }
 

@@ -30,7 +30,7 @@ NodeType forceDensityNode() {
   bins.max = 1000;
   t.params = {formula, bins};
   using FD = ForceDensitiesValue;
-  auto m = [](std::string name, std::string doc, std::function<double(const FD&)> f) {
+  auto m = [](std::string name, std::string doc, auto f) {
     return makeMetric<FD>(std::move(name), "densities", std::move(doc), std::move(f));
   };
   t.metrics = {
@@ -39,8 +39,8 @@ NodeType forceDensityNode() {
       m("mean", "mean r_e over interior edges", [](const FD& v) { return v.summary.mean; }),
       m("median", "median r_e over interior edges", [](const FD& v) { return v.summary.median; }),
       m("negative", "number of tension (r_e < 0) interior edges",
-        [](const FD& v) { return double(v.summary.negative); }),
-      m("count", "number of interior edges", [](const FD& v) { return double(v.summary.count); }),
+        [](const FD& v) { return v.summary.negative; }),
+      m("count", "number of interior edges", [](const FD& v) { return v.summary.count; }),
   };
   t.compute = [](ComputeContext& ctx) {
     auto dual = ctx.inputShared<PowerDiagramValue>("dual");

@@ -1,6 +1,6 @@
 // HeightSolve: the heights of the thrust network from vertical equilibrium (paper Eq. 2 with
-// DESIGN.md §5 signs): every free vertex satisfies sum_j r_ij (z_i - z_j) = F_i, supports
-// stay at their z. One sparse SPD solve (a fixed point of such solves for self-weight).
+// the signs of docs/conventions.md): every free vertex satisfies sum_j r_ij (z_i - z_j) = F_i,
+// supports stay at their z. One sparse SPD solve (a fixed point of such solves for self-weight).
 #include <stdexcept>
 
 #include "builtin_nodes.hpp"
@@ -83,6 +83,7 @@ g::ThrustNetwork solveImported(const ComputeContext& ctx, const ForceDensitiesVa
     if (F.size() != net.vertices.size())
       throw std::runtime_error("loads has " + std::to_string(F.size()) + " values for " +
                                std::to_string(net.vertices.size()) + " vertices");
+    requireDownwardLoads(F, {}, "loads");
   } else {
     throw std::runtime_error(
         "loads per power-cell area or pressure need a power diagram; an imported "
@@ -151,6 +152,9 @@ const std::vector<double>& inputLoads(const ComputeContext& ctx, const ForceDens
   if (F.size() != n)
     throw std::runtime_error("input loads has " + std::to_string(F.size()) + " values for " +
                              std::to_string(n) + " vertices");
+  requireDownwardLoads(F,
+                       fd.dual ? fd.dual->diagram.triangulation.points : g::VertexData<g::Point2>{},
+                       "input loads");
   return F;
 }
 
@@ -204,7 +208,11 @@ NodeType heightSolveNode() {
       "thickness t (or a `thickness` for all); supports stay at their stored z.\n\n"
       "The network lists 3D vertices, faces, edges with r_e, axial forces r_e·|3D edge|, "
       "loads, support reactions and the residual (max, rms). A free vertex with no path to a "
-      "support, tension that makes the system indefinite, or non-finite data is an error.\n\n"
+      "support, tension that makes the system indefinite, or non-finite data (in the loads or in "
+      "any result, e.g. axial forces that overflow) is an error. So is a negative load in any "
+      "form — a number, a list, an expression, `per_power_cell_area`, `pressure` or the "
+      "`loads` input: loads point down. `max_iterations` and `tolerance` apply to self-weight "
+      "loads only; giving them with other loads is an error.\n\n"
       "Solver: sparse LDLT up to 40,000 free vertices, multigrid-preconditioned CG (all cores) "
       "above. The solver is kept for the next evaluation: on the same connectivity and "
       "supports only the numeric factorization runs again, and with the same force densities "
@@ -222,6 +230,7 @@ NodeType heightSolveNode() {
   ParamSpec iterations = makeParam("max_iterations", ParamKind::Integer, 100,
                                    "self-weight: fixed-point iterations at most");
   iterations.min = 1;
+  iterations.max = kMaxIterations;
   ParamSpec tolerance = makeParam("tolerance", ParamKind::Number, 1e-10,
                                   "self-weight: stop when max |ΔF| <= tolerance · max |F|");
   tolerance.min = 0;
@@ -234,13 +243,16 @@ NodeType heightSolveNode() {
                 "multigrid: stop at an estimated max height error of this times max |z| "
                 "(0: iterate to a 1e-10 relative residual)");
   heightTolerance.min = 0;
+  iterations.usedOnlyWith = tolerance.usedOnlyWith = ParamSpec::Use{
+      "self-weight loads ({\"self_weight\": ...})", [](const json& params) {
+        auto it = params.find("loads");
+        return it == params.end() || (it->is_object() && it->contains("self_weight"));
+      }};
   t.params = {loads, iterations, tolerance, solver, heightTolerance};
   using N = NetworkValue;
-  auto m = [](std::string name, std::string doc,
-              std::function<double(const g::NetworkMetrics&)> f) {
-    return makeMetric<N>(
-        std::move(name), "network", std::move(doc),
-        [f = std::move(f)](const N& v) { return f(g::network_metrics(v.network)); });
+  auto m = [](std::string name, std::string doc, auto f) {
+    return makeMetric<N>(std::move(name), "network", std::move(doc),
+                         [f](const N& v) { return f(g::network_metrics(v.network)); });
   };
   t.metrics = {
       m("max_height", "largest z", [](const g::NetworkMetrics& x) { return x.max_height; }),
@@ -263,14 +275,13 @@ NodeType heightSolveNode() {
         [](const g::NetworkMetrics& x) { return x.volume; }),
       m("load_path", "sum over edges of |axial force| * |3D edge| (= sum |r_e| |e|^2)",
         [](const g::NetworkMetrics& x) { return x.load_path; }),
-      m("hidden", "number of hidden vertices",
-        [](const g::NetworkMetrics& x) { return double(x.hidden); }),
+      m("hidden", "number of hidden vertices", [](const g::NetworkMetrics& x) { return x.hidden; }),
       makeMetric<N>("residual_max", "network", "max vertical equilibrium residual",
                     [](const N& v) { return v.network.residual_max; }),
       makeMetric<N>("residual_rms", "network", "rms vertical equilibrium residual",
                     [](const N& v) { return v.network.residual_rms; }),
       makeMetric<N>("iterations", "network", "self-weight fixed-point iterations",
-                    [](const N& v) { return double(v.network.iterations); }),
+                    [](const N& v) { return v.network.iterations; }),
   };
   t.compute = compute;
   return t;

@@ -121,17 +121,29 @@ NodeType importNetworkNode() {
   density.min = 0;
   ParamSpec bins = makeParam("bins", ParamKind::Integer, 20, "histogram bins of the q summary");
   bins.min = 1;
+  bins.max = 1000;
   ParamSpec supports =
       makeParam("supports", ParamKind::Enum, "as_stored",
                 "as_stored, or boundary: also support every boundary vertex of the "
                 "loaded faces at its stored z");
   supports.choices = {"as_stored", "boundary"};
+  // which params a file kind reads (an invalid `file` is its own error: then all count as read)
+  auto readWith = [](bool json) {
+    return [json](const nlohmann::json& params) {
+      auto it = params.find("file");
+      if (it == params.end() || !it->is_string()) return true;
+      return endsWith(it->get<std::string>(), ".json") == json;
+    };
+  };
+  diagram.usedOnlyWith = ParamSpec::Use{"a session or COMPAS `file` (.json)", readWith(true)};
+  q.usedOnlyWith = thickness.usedOnlyWith =
+      ParamSpec::Use{"a mesh `file` (OBJ / PLY / OFF)", readWith(false)};
   t.params = {file, diagram, q, thickness, density, bins, supports};
   using N = NetworkValue;
   t.metrics = {makeMetric<N>("residual_max", "network", "max residual of the stored heights",
                              [](const N& v) { return v.network.residual_max; }),
                makeMetric<N>("vertices", "network", "number of vertices",
-                             [](const N& v) { return double(v.network.vertices.size()); })};
+                             [](const N& v) { return v.network.vertices.size(); })};
   t.compute = compute;
   return t;
 }

@@ -48,6 +48,7 @@ NodeType mathNode() {
        {"add", "sub", "mul", "div", "pow", "min", "max", "neg", "abs", "sqrt"},
        "the operation",
        false,
+       {},
        {}},
       {"b",
        ParamKind::Number,
@@ -57,6 +58,7 @@ NodeType mathNode() {
        {},
        "right operand when input b is not connected",
        false,
+       {},
        {}},
   };
   t.metrics = {makeMetric<NumberValue>("value", "value", "the result",

@@ -10,7 +10,7 @@ NodeType numberNode() {
   t.summary = "A constant number, to share one parameter between several nodes.";
   t.doc = "Outputs its `value` param. Sweep or `--set` it to drive everything downstream.";
   t.outputs = {{"value", "Number", true, "the number"}};
-  t.params = {{"value", ParamKind::Number, 0.0, {}, {}, {}, "the number", false, {}}};
+  t.params = {makeParam("value", ParamKind::Number, 0.0, "the number")};
   t.metrics = {makeMetric<NumberValue>("value", "value", "the number",
                                        [](const NumberValue& v) { return v.value; })};
   t.compute = [](ComputeContext& ctx) {

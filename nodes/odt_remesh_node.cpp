@@ -129,23 +129,22 @@ NodeType odtRemeshNode() {
   momentum.max = 0.95;
   ParamSpec its = makeParam("max_iterations", ParamKind::Integer, 300, "maximal iterations");
   its.min = 0;
+  its.max = kMaxIterations;
   ParamSpec tol = makeParam("tolerance", ParamKind::Number, 1e-4,
                             "stop when the largest proposed move < tolerance · L");
   tol.min = 0;
   ParamSpec loads = makeParam("loads", ParamKind::Json, json{{"per_power_cell_area", 1.0}},
                               "loads on the input mesh (step e)");
   loads.check = checkFixedLoads;
-  t.params = {phi,
-              levels,
-              eval,
-              step,
-              damping,
-              momentum,
-              makeParam("precondition", ParamKind::Bool, true,
-                        "precondition moves by the local Hessian of Φ0 (line_search)"),
-              its,
-              tol,
-              loads};
+  ParamSpec precondition = makeParam("precondition", ParamKind::Bool, true,
+                                     "precondition moves by the local Hessian of Φ0 (line_search)");
+  const ParamSpec::Use estimated = {"the estimated Φ0 (no `phi`)", [](const json& params) {
+                                      return !params.contains("phi") || params["phi"].is_null();
+                                    }};
+  levels.usedOnlyWith = eval.usedOnlyWith = estimated;
+  damping.usedOnlyWith = usedWithMode("step", {"damped"});
+  momentum.usedOnlyWith = precondition.usedOnlyWith = usedWithMode("step", {"line_search"});
+  t.params = {phi, levels, eval, step, damping, momentum, precondition, its, tol, loads};
   t.compute = compute;
   return t;
 }

@@ -143,7 +143,10 @@ NodeType pointSetNode() {
       "loop vertices where an expression `\"where\": \"f(x,y)\"` is positive, left unsupported. "
       "Unsupported boundary vertices must be concave (paper Sec. 3.4): an "
       "unsupported convex vertex is an error in PowerDual. `support_z` is a number, a list "
-      "(one per point) or an expression in x and y.";
+      "(one per point) or an expression in x and y.\n\n"
+      "A param that the chosen `layout` does not read (say `points` with `grid`) is an error "
+      "naming the layouts that read it. A layout makes at most 30,000,000 points (boundary "
+      "points included): a `boundary_spacing` that would make more is an error.";
   t.outputs = {{"points", "PointSet", true, "sites, loops, supports"}};
   ParamSpec layout = makeParam("layout", ParamKind::Enum, "grid", "how the points are made");
   layout.choices = {"grid", "jittered_grid", "random", "explicit", "mesh"};
@@ -184,6 +187,15 @@ NodeType pointSetNode() {
                                  "support heights: number, list or expression in x, y (default 0; "
                                  "for meshes the mesh's z)");
   supportZ.check = checkNumberListOrExpression;
+  const std::vector<std::string> generated = {"grid", "jittered_grid", "random"};
+  for (ParamSpec* p : {&domain, &domainFile, &spacing})
+    p->usedOnlyWith = usedWithMode("layout", generated);
+  nx.usedOnlyWith = ny.usedOnlyWith = usedWithMode("layout", {"grid", "jittered_grid"});
+  n.usedOnlyWith = usedWithMode("layout", {"random"});
+  seed.usedOnlyWith = usedWithMode("layout", {"jittered_grid", "random"});
+  jitter.usedOnlyWith = usedWithMode("layout", {"jittered_grid"});
+  points.usedOnlyWith = usedWithMode("layout", {"explicit"});
+  file.usedOnlyWith = usedWithMode("layout", {"explicit", "mesh"});
   t.params = {layout, domain,  domainFile, nx,   ny,        n,       seed,
               jitter, spacing, points,     file, supported, supportZ};
   t.compute = compute;

@@ -1,6 +1,6 @@
 // PowerDual: the power diagram of a regular triangulation — weighted circumcenters, dual
 // edges, power cells and their signed areas, and the segment tuples of unsupported boundary
-// segments (paper Sec. 3.2, 3.4; DESIGN.md §5, §7).
+// segments (paper Sec. 3.2, 3.4; docs/conventions.md).
 #include "builtin_nodes.hpp"
 #include "geometry/equilibrium/power_diagram.hpp"
 #include "values.hpp"
@@ -31,7 +31,7 @@ NodeType powerDualNode() {
   t.params = {tol};
   t.metrics = {makeMetric<PowerDiagramValue>(
       "segments", "diagram", "number of unsupported segments (segment tuples)",
-      [](const PowerDiagramValue& v) { return double(v.diagram.segments.size()); })};
+      [](const PowerDiagramValue& v) { return v.diagram.segments.size(); })};
   t.compute = [](ComputeContext& ctx) {
     const auto& tri = ctx.input<TriangulationValue>("triangulation");
     g::PowerDualOptions options;

@@ -17,6 +17,12 @@ std::string checkFixedLoads(const nlohmann::json& v);
 /// input and then held fixed by the processing node. Throws std::runtime_error naming `what`.
 geometry::VertexData<double> fixedLoads(const nlohmann::json& v, const geometry::PowerDiagram& d,
                                         const std::string& what);
+/// Throws std::runtime_error naming `what`, the vertex and its position unless every F_i is
+/// finite and >= 0 (up to round-off: -1e-9 max |F|): one rule for every load form (negative
+/// loads would hang the vault below its supports). `points` may be empty (no positions).
+void requireDownwardLoads(const geometry::VertexData<double>& F,
+                          const geometry::VertexData<geometry::Point2>& points,
+                          const std::string& what);
 /// Solver statistics of a QP solve.
 nlohmann::json qpStatsJson(const geometry::QpSolution& s);
 

@@ -69,13 +69,13 @@ NodeType regularTriangulateNode() {
   using T = TriangulationValue;
   t.metrics = {
       makeMetric<T>("hidden", "triangulation", "number of hidden vertices",
-                    [](const T& v) { return double(v.triangulation.hidden.size()); }),
+                    [](const T& v) { return v.triangulation.hidden.size(); }),
       makeMetric<T>("flips", "triangulation", "edge flips performed",
-                    [](const T& v) { return double(v.triangulation.flips); }),
+                    [](const T& v) { return v.triangulation.flips; }),
       makeMetric<T>("faces", "triangulation", "number of triangles",
-                    [](const T& v) { return double(v.triangulation.faces.size()); }),
+                    [](const T& v) { return v.triangulation.faces.size(); }),
       makeMetric<T>("vertices", "triangulation", "number of sites (hidden included)",
-                    [](const T& v) { return double(v.triangulation.points.size()); }),
+                    [](const T& v) { return v.triangulation.points.size(); }),
   };
   t.compute = compute;
   return t;

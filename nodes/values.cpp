@@ -2,6 +2,7 @@
 #include "values.hpp"
 
 #include "geometry/io/mesh_io.hpp"
+#include "non_finite_scan.hpp"
 
 namespace vaultgraph::nodes {
 
@@ -133,6 +134,33 @@ g::ThrustNetwork flatNetwork(const g::PowerDiagram& d, const g::EdgeData<double>
   n.reactions.assign(t.points.size(), 0.0);
   n.power_cell_areas = d.cell_areas;
   return n;
+}
+
+NonFiniteScan& scanTriangulation(NonFiniteScan& scan, const g::Triangulation& t) {
+  return scan.add("vertices", t.points).add("weights", t.weights).add("support_z", t.support_z);
+}
+
+NonFiniteScan& scanDiagram(NonFiniteScan& scan, const g::PowerDiagram& d) {
+  scanTriangulation(scan, d.triangulation)
+      .add("circumcenters", d.circumcenters)
+      .add("power_cell_areas", d.cell_areas);
+  for (std::size_t e = 0; e < d.dual_edges.size() && !scan.result(); ++e)
+    scan.add("dual_edges[" + std::to_string(e) + "]",
+             std::vector<g::Point2>{d.dual_edges[e][0], d.dual_edges[e][1]});
+  for (std::size_t k = 0; k < d.segments.size() && !scan.result(); ++k) {
+    const g::SegmentTuple& s = d.segments[k];
+    const std::string at = "segments[" + std::to_string(k) + "].";
+    scan.add(at + "a", s.a).add(at + "b", s.b).add(at + "h", s.h).add(at + "residual", s.residual);
+  }
+  return scan;
+}
+
+NonFiniteScan& scanSummary(NonFiniteScan& scan, const g::ForceDensitySummary& s) {
+  return scan.add("summary.min", s.min)
+      .add("summary.max", s.max)
+      .add("summary.mean", s.mean)
+      .add("summary.median", s.median)
+      .add("summary.bin_width", s.bin_width);
 }
 
 }  // namespace
@@ -358,6 +386,44 @@ std::vector<ValueExport> NetworkValue::exports() const {
   }
   out.push_back({"compas.json", [this](std::ostream& os) { writeCompasMeshJson(os, *this); }});
   return out;
+}
+
+}  // namespace vaultgraph::nodes
+
+// ---- non-finite numbers (Value::firstNonFinite) ------------------------------------------
+
+namespace vaultgraph::nodes {
+
+std::optional<std::string> PointSetValue::firstNonFinite() const {
+  return NonFiniteScan().add("vertices", points.points).add("support_z", points.support_z).result();
+}
+std::optional<std::string> WeightsValue::firstNonFinite() const {
+  return NonFiniteScan().add("weights", weights).result();
+}
+std::optional<std::string> TriangulationValue::firstNonFinite() const {
+  NonFiniteScan scan;
+  return scanTriangulation(scan, triangulation).result();
+}
+std::optional<std::string> PowerDiagramValue::firstNonFinite() const {
+  NonFiniteScan scan;
+  return scanDiagram(scan, diagram).result();
+}
+std::optional<std::string> ForceDensitiesValue::firstNonFinite() const {
+  NonFiniteScan scan;
+  scan.add("densities", densities);
+  return scanSummary(scan, summary).result();
+}
+std::optional<std::string> NetworkValue::firstNonFinite() const {
+  return NonFiniteScan()
+      .add("vertices", network.vertices)
+      .add("force_densities", network.force_densities)
+      .add("axial_forces", network.axial_forces)
+      .add("loads", network.loads)
+      .add("reactions", network.reactions)
+      .add("power_cell_areas", network.power_cell_areas)
+      .add("residual_max", network.residual_max)
+      .add("residual_rms", network.residual_rms)
+      .result();
 }
 
 }  // namespace vaultgraph::nodes

@@ -30,6 +30,7 @@ struct PointSetValue final : Value {
   std::size_t approxBytes() const override;
   std::optional<Hash64> contentHash() const override;
   nlohmann::json toJson() const override;
+  std::optional<std::string> firstNonFinite() const override;
 };
 
 /// One weight per point (power distance |x - p_i|^2 - w_i).
@@ -41,6 +42,7 @@ struct WeightsValue final : Value {
   std::size_t approxBytes() const override;
   std::optional<Hash64> contentHash() const override;
   nlohmann::json toJson() const override;
+  std::optional<std::string> firstNonFinite() const override;
 };
 
 /// A (locally) regular triangulation. Exports OBJ (z = 0), PLY and SVG.
@@ -51,6 +53,7 @@ struct TriangulationValue final : Value {
   std::size_t approxBytes() const override;
   std::optional<Hash64> contentHash() const override;
   nlohmann::json toJson() const override;
+  std::optional<std::string> firstNonFinite() const override;
   std::vector<ValueExport> exports() const override;
 };
 
@@ -62,6 +65,7 @@ struct PowerDiagramValue final : Value {
   std::size_t approxBytes() const override;
   std::optional<Hash64> contentHash() const override;
   nlohmann::json toJson() const override;
+  std::optional<std::string> firstNonFinite() const override;
   std::vector<ValueExport> exports() const override;
 };
 
@@ -78,6 +82,7 @@ struct ForceDensitiesValue final : Value {
   std::size_t approxBytes() const override;
   std::optional<Hash64> contentHash() const override;
   nlohmann::json toJson() const override;
+  std::optional<std::string> firstNonFinite() const override;
   std::vector<ValueExport> exports() const override;
 };
 
@@ -91,6 +96,7 @@ struct NetworkValue final : Value {
   std::size_t approxBytes() const override;
   std::optional<Hash64> contentHash() const override;
   nlohmann::json toJson() const override;
+  std::optional<std::string> firstNonFinite() const override;
   std::vector<ValueExport> exports() const override;
 };
 

@@ -85,14 +85,17 @@ NodeType weightsFromReciprocalNode() {
   ParamSpec fv = makeParam("fixed_vertex", ParamKind::Integer, -1,
                            "weight fixed to 0 (-1: the first vertex in a face)");
   fv.min = -1;
+  fv.max = kMaxIndexParam;
   ParamSpec ff =
       makeParam("fixed_face", ParamKind::Integer, -1, "face whose circumcenter is fixed");
   ff.min = -1;
+  ff.max = kMaxIndexParam;
   ParamSpec cc = makeParam("circumcenter", ParamKind::NumberList, nullptr, "[x, y] of that face");
   cc.check = [](const json& v) -> std::string { return v.size() == 2 ? "" : "must be [x, y]"; };
   ParamSpec svd = makeParam("svd_max_unknowns", ParamKind::Integer, 2500,
                             "skip the SVD above this many unknowns");
   svd.min = 0;
+  svd.max = kMaxIndexParam;
   t.params = {makeParam("densities", ParamKind::NumberList, nullptr, "r_e per edge"), fv, ff, cc,
               svd};
   t.compute = compute;

@@ -117,7 +117,8 @@ NodeType weightsNode() {
       "`mode`: `constant` (`value`), `list` (`values`, one per point), `random` (uniform in "
       "`range`, `seed`), `expression` (w(x, y) in `expression`) or `stress_potential` (Φ(x, y) "
       "in `phi`; w = x² + y² − 2Φ, paper Eq. 10, so the lifted heights are Φ). Expressions use "
-      "muparser syntax (`x^2 + 5*y^2 + x*y`, `sin`, `exp`, `pi`).\n\n"
+      "muparser syntax (`x^2 + 5*y^2 + x*y`, `sin`, `exp`, `pi`). A param of another mode "
+      "(say `phi` with `constant`) is an error.\n\n"
       "Edits (paper Sec. 5), applied in order: `bumps` add Δw·exp(−|p − p*|²/σ) around a "
       "vertex or a point; `features` add `offset` to the weights of points within `distance` "
       "of a polyline (sharp features, Fig. 11). Finally `close_segments` moves the weights of "
@@ -153,8 +154,14 @@ NodeType weightsNode() {
       makeParam("features", ParamKind::Json, nullptr,
                 "[{\"polyline\": [[x, y], ...], \"distance\": d, \"offset\": o}, ...]");
   features.check = checkFeatures;
+  ParamSpec value = makeParam("value", ParamKind::Number, 0.0, "the weight (constant)");
+  value.usedOnlyWith = usedWithMode("mode", {"constant"});
+  values.usedOnlyWith = usedWithMode("mode", {"list"});
+  range.usedOnlyWith = seed.usedOnlyWith = usedWithMode("mode", {"random"});
+  expression.usedOnlyWith = usedWithMode("mode", {"expression"});
+  phi.usedOnlyWith = usedWithMode("mode", {"stress_potential"});
   t.params = {mode,
-              makeParam("value", ParamKind::Number, 0.0, "the weight (constant)"),
+              value,
               values,
               range,
               seed,

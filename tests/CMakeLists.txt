@@ -21,6 +21,11 @@ add_test(NAME "schema: example graphs match docs/graph.schema.json"
                     ${CMAKE_CURRENT_SOURCE_DIR}/data/schema/bad_port_ref.json
                     ${CMAKE_CURRENT_SOURCE_DIR}/data/schema/bad_top_level.json)
 
+# Docs and code comments stand alone: they cite the repository's docs, never a file outside it.
+add_test(NAME "docs: no file cites a plan outside the repository"
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/self_contained_docs.cmake)
+
 # The installed package works for a host: install into a temporary prefix, build
 # examples/host against it with find_package(vaultgraph), run it.
 add_test(NAME "install: examples/host builds against the installed package and runs"

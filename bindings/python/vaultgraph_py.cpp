@@ -5,6 +5,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
+#include <cmath>
 
 #include <vaultgraph/vaultgraph.hpp>
 
@@ -256,12 +257,15 @@ PYBIND11_MODULE(vaultgraph, m) {
             return translate([&] {
               const std::string port = portOf(g, o);
               SweepSpec s;
-              s.metrics = {{"metric", port, name}};
+              s.metrics = {{name, port, name}};  // errors then say "metric 'NAME': ..."
               checkSweep(s, g.spec());
               const NodeSpec* n = g.spec().findNode(port.substr(0, port.find('.')));
               const MetricSpec* ms = n->type->findMetric(port.substr(port.find('.') + 1), name);
               if (!ms) throw GraphError({makeDiagnostic("no metric '" + name + "' on " + port)});
-              return ms->extract(*g.evaluate(o));
+              const double x = ms->extract(*g.evaluate(o));
+              if (ms->integer && std::isfinite(x))
+                return py::object(py::int_(static_cast<long long>(std::llround(x))));
+              return py::object(py::float_(x));
             });
           },
           py::arg("output"), py::arg("metric"), "A metric the producing node publishes.")

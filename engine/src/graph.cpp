@@ -273,8 +273,13 @@ struct Graph::Impl {
     try {
       ctx.throwIfCancelled();
       ns.type->compute(ctx);
-      for (std::size_t k = 0; k < ctx.outputs().size(); ++k)
-        if (!ctx.outputs()[k]) error = "did not set its output '" + ns.type->outputs[k].name + "'";
+      for (std::size_t k = 0; k < ctx.outputs().size() && error.empty(); ++k) {
+        const std::string& port = ns.type->outputs[k].name;
+        if (!ctx.outputs()[k])
+          error = "did not set its output '" + port + "'";
+        else if (auto bad = ctx.outputs()[k]->firstNonFinite())
+          error = "output '" + port + "' is not finite: " + *bad;
+      }
     } catch (const Cancelled& e) {
       error = e.what();
       n.cancelled = true;
@@ -456,6 +461,11 @@ void Graph::setParam(std::string_view address, const nlohmann::json& value) {
       if (!std::filesystem::is_regular_file(resolved, ec))
         why = "names a file that does not exist: '" + canonical.get<std::string>() +
               "' (looked for " + resolved + ")";
+    }
+    if (why.empty()) {  // read by the node's mode (with the other params as they are now)?
+      nlohmann::json withValue = ns.params;
+      withValue[ps->name] = canonical;
+      why = unusedParamMessage(*ps, withValue);
     }
     if (!why.empty())
       throw GraphError({makeDiagnostic("param '" + ps->name + "' " + why, ns.id, pointer)});

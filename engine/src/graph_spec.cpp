@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <queue>
 #include <set>
 #include <sstream>
@@ -46,27 +47,20 @@ std::string formatNumber(double d) {
   return out.str();
 }
 
+/// A bound as written in messages: integers of Integer params in full (1000000, not 1e+06).
+std::string boundText(const ParamSpec& spec, double bound) {
+  if (spec.kind == ParamKind::Integer) return std::to_string(static_cast<std::int64_t>(bound));
+  return formatNumber(bound);
+}
+
 std::string rangeText(const ParamSpec& spec) {
-  std::string lo = spec.min ? formatNumber(*spec.min) : "-inf";
-  std::string hi = spec.max ? formatNumber(*spec.max) : "inf";
+  std::string lo = spec.min ? boundText(spec, *spec.min) : "-inf";
+  std::string hi = spec.max ? boundText(spec, *spec.max) : "inf";
   return "[" + lo + ", " + hi + "]";
 }
 
 bool inRange(const ParamSpec& spec, double d) {
   return (!spec.min || d >= *spec.min) && (!spec.max || d <= *spec.max);
-}
-
-/// First non-finite number inside `v`, as a relative pointer, or nullopt.
-std::optional<std::string> findNonFinite(const json& v, const std::string& at) {
-  if (v.is_number_float() && !std::isfinite(v.get<double>())) return at;
-  if (v.is_array()) {
-    for (std::size_t i = 0; i < v.size(); ++i)
-      if (auto p = findNonFinite(v[i], at + "/" + std::to_string(i))) return p;
-  } else if (v.is_object()) {
-    for (auto it = v.begin(); it != v.end(); ++it)
-      if (auto p = findNonFinite(it.value(), appendPointer(at, it.key()))) return p;
-  }
-  return std::nullopt;
 }
 
 bool isIdentifier(std::string_view s) {
@@ -253,6 +247,12 @@ class Validator {
         std::string why;
         params[spec.name] = canonicalParam(spec, spec.defaultValue, why);
       }
+    }
+    for (auto it = given.begin(); it != given.end(); ++it) {  // given, but the mode ignores it
+      const ParamSpec* spec = node.type->findParam(it.key());
+      if (!spec || !params.contains(it.key())) continue;
+      if (std::string why = unusedParamMessage(*spec, params); !why.empty())
+        error(appendPointer(ptr, it.key()), node.id, "param '" + it.key() + "' " + why);
     }
     return params;
   }
@@ -463,6 +463,18 @@ json canonicalParam(const ParamSpec& spec, const json& v, std::string& error) {
       break;
     }
     case ParamKind::Integer: {
+      // integers beyond 64 bits (unsigned ones, or whole doubles past 2^53) are out of
+      // range, never wrapped or truncated
+      if (v.is_number_unsigned() &&
+          v.get<std::uint64_t>() > std::uint64_t(std::numeric_limits<std::int64_t>::max())) {
+        error = "= " + v.dump() + " is out of range " + rangeText(spec);
+        return {};
+      }
+      if (v.is_number_float() && std::isfinite(v.get<double>()) &&
+          std::floor(v.get<double>()) == v.get<double>() && std::fabs(v.get<double>()) >= 9e15) {
+        error = "= " + formatNumber(v.get<double>()) + " is out of range " + rangeText(spec);
+        return {};
+      }
       bool integral =
           v.is_number_integer() ||
           (v.is_number_float() && std::isfinite(v.get<double>()) &&
@@ -533,7 +545,7 @@ json canonicalParam(const ParamSpec& spec, const json& v, std::string& error) {
       break;
     }
     case ParamKind::Json:
-      if (auto at = findNonFinite(v, "")) {
+      if (auto at = firstNonFinitePointer(v)) {
         error = "contains a non-finite number" + (at->empty() ? "" : " at " + *at);
         return {};
       }

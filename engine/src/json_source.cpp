@@ -4,6 +4,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace vaultgraph {
@@ -230,6 +231,27 @@ class Parser {
     }
   }
 
+  /// Length of the well-formed UTF-8 sequence starting `bytes` (RFC 3629: no overlong
+  /// forms, no surrogates, at most U+10FFFF), 0 when it is not one.
+  static std::size_t utf8SequenceLength(std::string_view bytes) {
+    auto at = [&](std::size_t i) {
+      return i < bytes.size() ? unsigned(std::uint8_t(bytes[i])) : 0u;
+    };
+    const unsigned b0 = at(0);
+    std::size_t n = b0 >= 0xC2 && b0 <= 0xDF   ? 2
+                    : b0 >= 0xE0 && b0 <= 0xEF ? 3
+                    : b0 >= 0xF0 && b0 <= 0xF4 ? 4
+                                               : 0;
+    if (n == 0) return 0;
+    for (std::size_t i = 1; i < n; ++i)
+      if ((at(i) & 0xC0) != 0x80) return 0;
+    const unsigned b1 = at(1);
+    if ((b0 == 0xE0 && b1 < 0xA0) || (b0 == 0xED && b1 > 0x9F) || (b0 == 0xF0 && b1 < 0x90) ||
+        (b0 == 0xF4 && b1 > 0x8F))
+      return 0;
+    return n;
+  }
+
   std::string parseString() {
     advance();  // opening quote
     std::string s;
@@ -241,6 +263,14 @@ class Parser {
         return s;
       }
       if (c < 0x20) fail("control character (byte 0x" + hex(c) + ") in string; use an escape");
+      if (c >= 0x80) {  // a multi-byte UTF-8 sequence, copied whole once it is valid
+        const std::size_t n = utf8SequenceLength(text_.substr(pos_));
+        if (n == 0) fail("invalid UTF-8 (byte 0x" + hex(c) + ") in string");
+        s.append(text_.substr(pos_, n));
+        for (std::size_t k = 0; k < n; ++k)
+          advance();
+        continue;
+      }
       if (c != '\\') {
         s += char(c);
         advance();

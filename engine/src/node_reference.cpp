@@ -2,6 +2,7 @@
 #include "vaultgraph/engine/node_reference.hpp"
 
 #include <cctype>
+#include <cstdint>
 #include <sstream>
 
 namespace vaultgraph {
@@ -13,14 +14,20 @@ nlohmann::json portJson(const PortSpec& p, bool input) {
   return j;
 }
 
+/// A min / max bound as JSON: an integer for Integer params (5000, not 5000.0).
+nlohmann::json boundJson(const ParamSpec& p, double bound) {
+  if (p.kind == ParamKind::Integer) return static_cast<std::int64_t>(bound);
+  return bound;
+}
+
 nlohmann::json paramJson(const ParamSpec& p) {
   nlohmann::json j = {{"name", p.name},
                       {"kind", std::string(paramKindName(p.kind))},
                       {"doc", p.doc},
                       {"required", p.required}};
   if (!p.defaultValue.is_null()) j["default"] = p.defaultValue;
-  if (p.min) j["min"] = *p.min;
-  if (p.max) j["max"] = *p.max;
+  if (p.min) j["min"] = boundJson(p, *p.min);
+  if (p.max) j["max"] = boundJson(p, *p.max);
   if (!p.choices.empty()) j["choices"] = p.choices;
   return j;
 }
@@ -44,8 +51,8 @@ std::string paramConstraint(const ParamSpec& p) {
     for (std::size_t i = 0; i < p.choices.size(); ++i)
       out << (i ? ", " : "") << '`' << p.choices[i] << '`';
   } else if (p.min || p.max) {
-    out << (p.min ? nlohmann::json(*p.min).dump() : "-inf") << " … "
-        << (p.max ? nlohmann::json(*p.max).dump() : "inf");
+    out << (p.min ? boundJson(p, *p.min).dump() : "-inf") << " … "
+        << (p.max ? boundJson(p, *p.max).dump() : "inf");
   }
   return out.str();
 }

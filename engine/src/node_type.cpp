@@ -29,6 +29,11 @@ std::string_view paramKindName(ParamKind kind) {
   return "?";
 }
 
+std::string unusedParamMessage(const ParamSpec& spec, const nlohmann::json& params) {
+  if (!spec.usedOnlyWith || spec.usedOnlyWith->when(params)) return "";
+  return "is used only with " + spec.usedOnlyWith->modes + "; here it would be ignored";
+}
+
 namespace {
 template <class Spec>
 const Spec* findByName(const std::vector<Spec>& specs, std::string_view name) {

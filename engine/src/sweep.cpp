@@ -146,14 +146,21 @@ ResolvedMetric resolveMetric(const GraphSpec& g, const SweepMetric& m) {
        "'" + didYouMean(m.field, published) + (list.empty() ? "" : "; its metrics are: " + list));
 }
 
-double metricValue(Graph& graph, const ResolvedMetric& m, const std::string& name) {
+/// The metric as a JSON number: an integer for counts (published integer metrics, Integer
+/// values, integers in records), else a double.
+json metricValue(Graph& graph, const ResolvedMetric& m, const std::string& name) {
   ValuePtr v = graph.evaluate(m.port);
-  if (m.metric) return m.metric->extract(*v);
+  if (m.metric) {
+    const double x = m.metric->extract(*v);
+    if (m.metric->integer && std::isfinite(x)) return static_cast<std::int64_t>(std::llround(x));
+    return x;
+  }
   json j = v->toJson();
   const json* x = m.path.empty() ? &j : followPath(j, m.path);
   if (!x || !x->is_number())
     throw std::runtime_error("metric '" + name + "': '" + m.path + "' is not a number in " +
                              m.port);
+  if (x->is_number_integer()) return *x;
   return x->get<double>();
 }
 

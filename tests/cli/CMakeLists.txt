@@ -1,5 +1,6 @@
 # CLI tests: the real vaultgraph binary, run as a child process.
-add_executable(cli_tests cli_test.cpp main.cpp process.cpp session_test.cpp sweep_cli_test.cpp)
+add_executable(cli_tests cli_test.cpp cli_hardening_test.cpp main.cpp process.cpp session_test.cpp
+  sweep_cli_test.cpp)
 target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json Catch2::Catch2)
 target_compile_definitions(cli_tests PRIVATE
   VAULTGRAPH_CLI="$<TARGET_FILE:vaultgraph_cli>"

@@ -1,6 +1,7 @@
 # Engine tests: the runtime with test-only node types (no geometry, no built-in nodes).
 add_executable(engine_tests
   evaluation_test.cpp
+  hardening_test.cpp
   main.cpp
   test_nodes.cpp
   sweep_test.cpp

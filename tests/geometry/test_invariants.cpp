@@ -1,4 +1,4 @@
-// The six invariants of DESIGN.md §6 (invariant 5 lives in test_triangulation.cpp), each on
+// The invariants of docs/conventions.md (invariant 5 lives in test_triangulation.cpp), each on
 // seeded random inputs, plus the unsupported-segment and self-weight properties of issue 3.
 #include <tbb/task_arena.h>
 #include <catch2/catch.hpp>
@@ -111,7 +111,7 @@ TEST_CASE("invariant 4: w_i + 2 a.p_i + k translates the power diagram by -a, r 
           "[geometry][invariant4]") {
   // Derivation: |c' - p_i|^2 - w_i - 2 a.p_i = |c' + a - p_i|^2 - w_i - |a|^2 - 2 a.c', the
   // last two terms equal for all i, so c' + a is the old circumcenter: c' = c - a.
-  // (DESIGN.md §6 says "by a"; with its sign of the weight change the shift is -a.)
+  // (So the shift is -a, not +a, with this sign of the weight change.)
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
     const PointSet ps = jittered_square(12, seed);
     const auto w = random_scaled_weights(ps, 1.0 / 11, 0.7, seed);

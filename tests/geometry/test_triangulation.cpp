@@ -1,5 +1,5 @@
-// Regular triangulation: CGAL oracle vs the flip algorithm (DESIGN.md §6 invariant 5), hidden
-// vertices, concave and holed domains, bad inputs.
+// Regular triangulation: CGAL oracle vs the flip algorithm (invariant 5 of docs/conventions.md),
+// hidden vertices, concave and holed domains, bad inputs.
 #include <catch2/catch.hpp>
 #include <set>
 

@@ -8,8 +8,11 @@
 #include <map>
 #include <vaultgraph/vaultgraph.hpp>
 
+#include "graph_errors.hpp"
+
 using namespace vaultgraph;
 using nlohmann::json;
+using vaultgraph::test::failureOf;
 
 namespace {
 
@@ -80,16 +83,6 @@ Residuals equilibrium(const json& net) {
     }
   }
   return res;
-}
-
-std::string failureOf(const std::string& text, const std::string& output = "vault") {
-  Graph g = loadString(text, "bad.json");
-  try {
-    g.evaluate(output);
-  } catch (const EvaluationError& e) {
-    return e.diagnostics().at(0).node + ": " + e.diagnostics().at(0).message;
-  }
-  return "no error";
 }
 
 }  // namespace

@@ -74,6 +74,19 @@ class ModuleTest(unittest.TestCase):
         self.assertEqual(c.exception.diagnostics[0]["node"], "pts")
         self.assertIsInstance(c.exception, vg.Error)
 
+    def test_metric_errors_name_the_metric_and_counts_are_ints(self):
+        g = vg.load(DOME)
+        with self.assertRaises(vg.GraphError) as c:
+            g.metric("vault", "rse")
+        message = c.exception.diagnostics[0]["message"]
+        self.assertIn("metric 'rse'", message)
+        self.assertIn("did you mean 'rise'", message)
+        self.assertNotIn("metric 'metric'", message)
+        hidden = g.metric("vault", "hidden")
+        self.assertIsInstance(hidden, int)
+        self.assertEqual(hidden, 0)
+        self.assertIsInstance(g.metric("vault", "rise"), float)
+
     def test_sweep_shares_one_cache(self):
         rows = vg.sweep(DOME, vary={"hs.loads": [0.5, 1, 2], "pts.seed": "1:2:2"},
                         metrics={"rise": "hs.network:rise"}, jobs=2)

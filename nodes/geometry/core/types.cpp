@@ -2,7 +2,9 @@
 #include "geometry/core/types.hpp"
 
 #include <random>
+
 #include <sstream>
+#include "geometry/core/number_text.hpp"
 
 namespace vaultgraph::geometry {
 
@@ -22,8 +24,7 @@ double Uniform01::operator()() {
 
 std::string format_point(const Point2& p) {
   std::ostringstream s;
-  s.precision(17);
-  s << "(" << p.x() << ", " << p.y() << ")";
+  s << "(" << Shortest{p.x()} << ", " << Shortest{p.y()} << ")";  // reads back exactly
   return s.str();
 }
 

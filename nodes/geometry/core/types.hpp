@@ -1,5 +1,5 @@
 // Basic vocabulary of the geometry library: 2D points, per-element data, the error type.
-// Conventions (DESIGN.md §5): power distance d(x, p_i) = |x - p_i|^2 - w_i; z is up.
+// Conventions (docs/conventions.md): power distance d(x, p_i) = |x - p_i|^2 - w_i; z is up.
 #pragma once
 
 #include <Eigen/Core>

@@ -1,4 +1,4 @@
-// Vertical equilibrium: heights of the thrust network (paper Eq. 2, DESIGN.md §5 signs).
+// Vertical equilibrium: heights of the thrust network (paper Eq. 2, signs of docs/conventions.md).
 //
 //   free vertex i:  sum_j r_ij (z_i - z_j) = F_i      (F_i >= 0 downward load)
 //   supported i:    z_i = support_z_i                  reaction R_i = F_i - sum_j r_ij (z_i - z_j)

@@ -1,4 +1,4 @@
-// Discrete Hodge star on primal edges = force density (paper Eqs. 3-5, DESIGN.md §5):
+// Discrete Hodge star on primal edges = force density (paper Eqs. 3-5, docs/conventions.md):
 //
 //  Eq. 4:  *1_ij = sgn((c_ijk - c_ijl) . e_ij^perp) |c_ijk - c_ijl| / |e_ij|
 //  Eq. 5:  *1_ij = 1/2 ( cot a_k + cot a_l

@@ -2,7 +2,7 @@
 // form or thrust diagram: vertices, polygon faces, edges with q, supports, thickness, point
 // loads), and their vertical equilibrium (thrust network analysis, Block & Ochsendorf 2007):
 //
-//   free vertex i:  sum_j q_ij (z_i - z_j) = F_i        (F_i >= 0 downward, DESIGN.md §5)
+//   free vertex i:  sum_j q_ij (z_i - z_j) = F_i        (F_i >= 0 downward, docs/conventions.md)
 //
 // with self-weight computed the way compas_tna / RhinoVAULT do it:
 //

@@ -1,4 +1,4 @@
-// Power dual of a (locally) regular triangulation (paper Sec. 3.2, 3.4; DESIGN.md §5, §7):
+// Power dual of a (locally) regular triangulation (paper Sec. 3.2, 3.4; docs/conventions.md):
 // weighted circumcenters c_f per face, dual edges, power-cell polygons in ring order with
 // signed areas, and the segment tuples (a_k, b_k, h_k) of unsupported boundary segments.
 //
@@ -57,8 +57,8 @@ struct PowerDiagram {
 Point2 weighted_circumcenter(const Point2& p0, double w0, const Point2& p1, double w1,
                              const Point2& p2, double w2);
 
-/// Builds the power dual. Boundary conditions (Sec. 3.4, DESIGN.md §7): an unsupported convex
-/// boundary vertex (outside angle >= pi) throws GeometryError naming it; a segment whose
+/// Builds the power dual. Boundary conditions (Sec. 3.4, docs/conventions.md): an unsupported
+/// convex boundary vertex (outside angle >= pi) throws GeometryError naming it; a segment whose
 /// bisectors do not meet throws naming the vertex farthest off. Cost O(#F).
 PowerDiagram power_dual(const Triangulation& t, const PowerDualOptions& options = {});
 /// Same, moving t into the diagram (no copy of the triangulation).

@@ -4,13 +4,12 @@
 //   min_w  sum_{free i} ( sum_{j~i} *1_ij(w) (z_i - z_j) - F_i )^2      s.t. *1_ij(w) >= eps
 //
 // with *1 affine in w for the mesh's connectivity (Eq. 5). The objective is invariant under
-// w -> w + 2a.p + k (DESIGN.md invariant 4), so three weights at non-collinear supported
-// vertices are fixed to 0 (the paper fixes one; the other two directions are its kernel of
-// dimension 2) and a tiny Tikhonov term mu |x - x_prev|^2 (mu = 1e-12 x the mean diagonal)
-// keeps the QP strictly convex; it is iterated (proximal point, x_prev the previous solution)
-// while that lowers the residual, so its O(mu) bias vanishes. Unsupported boundary segments
-// (Sec. 3.4, "Boundary conditions") add their tuple (a_k, b_k, h_k) as variables with the plane
-// constraints
+// w -> w + 2a.p + k (invariant 4 of docs/conventions.md), so three weights at non-collinear
+// supported vertices are fixed to 0 (the paper fixes one; the other two directions are its kernel
+// of dimension 2) and a tiny Tikhonov term mu |x - x_prev|^2 (mu = 1e-12 x the mean diagonal) keeps
+// the QP strictly convex; it is iterated (proximal point, x_prev the previous solution) while that
+// lowers the residual, so its O(mu) bias vanishes. Unsupported boundary segments (Sec. 3.4,
+// "Boundary conditions") add their tuple (a_k, b_k, h_k) as variables with the plane constraints
 // (|p_v|^2 - w_v)/2 = a_k x_v + b_k y_v + h_k on every vertex of the segment (so its cells
 // close at (a_k, b_k)), and their edges' *1 (one face's half of Eq. 5 plus the distance of
 // (a_k, b_k) from the edge, affine in (w, a_k, b_k)) enter the residual and the constraints;

@@ -1,4 +1,4 @@
-// Unsupported boundary segments (paper Sec. 3.4, Fig. 4; DESIGN.md §7). Unsupported boundary
+// Unsupported boundary segments (paper Sec. 3.4, Fig. 4; docs/conventions.md). Unsupported boundary
 // vertices form segments between supported ones; each segment k includes its two supported
 // end vertices, and all its cells share one dual vertex c_k = (a_k, b_k): the weighted
 // bisectors of all its edges meet there, i.e. the lifted points Phi_i = (|p_i|^2 - w_i)/2 lie

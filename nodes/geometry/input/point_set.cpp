@@ -6,6 +6,7 @@
 #include <numeric>
 #include <sstream>
 
+#include "geometry/core/number_text.hpp"
 #include "geometry/input/polygon.hpp"
 
 namespace vaultgraph::geometry {
@@ -269,15 +270,34 @@ PointSet make_point_set(const Domain& domain_in, const LayoutParams& prm) {
   if (!(spacing > 0) || !std::isfinite(spacing))
     throw GeometryError("boundary spacing must be positive and finite");
 
-  PointSet ps;
   std::vector<const std::vector<Point2>*> loops{&domain.outer};
   for (const auto& h : domain.holes)
     loops.push_back(&h);
+  // counts in double first: a tiny spacing must not overflow the int counts below
+  auto edgeParts = [&](const Point2& a, const Point2& b) {
+    return std::max(1.0, std::ceil((b - a).norm() / spacing - 1e-9));
+  };
+  double boundaryPoints = 0;
+  for (const auto* L : loops)
+    for (std::size_t i = 0; i < L->size(); ++i)
+      boundaryPoints += edgeParts((*L)[i], (*L)[(i + 1) % L->size()]);
+  const double layoutPoints = grid ? double(prm.nx) * double(prm.ny) : double(prm.n);
+  if (!(boundaryPoints + layoutPoints <= kMaxPoints)) {
+    std::ostringstream why;
+    why << "boundary_spacing " << Shortest{spacing} << " and "
+        << (grid ? "nx x ny = " + std::to_string(prm.nx) + " x " + std::to_string(prm.ny)
+                 : "n = " + std::to_string(prm.n))
+        << " would make " << G6{boundaryPoints + layoutPoints} << " points (" << G6{boundaryPoints}
+        << " on the boundary); the limit is " << kMaxPoints;
+    throw GeometryError(why.str());
+  }
+
+  PointSet ps;
   for (const auto* L : loops) {
     std::vector<int> loop;
     for (std::size_t i = 0; i < L->size(); ++i) {
       const Point2 a = (*L)[i], b = (*L)[(i + 1) % L->size()];
-      const int m = std::max(1, static_cast<int>(std::ceil((b - a).norm() / spacing - 1e-9)));
+      const int m = static_cast<int>(edgeParts(a, b));
       for (int k = 0; k < m; ++k) {
         loop.push_back(ps.size());
         ps.points.push_back(a + (b - a) * (static_cast<double>(k) / m));

@@ -1,6 +1,6 @@
 // Point sets: the 2D sites p_i of the primal diagram (paper Sec. 3.4, "Computing the 3D
 // mesh", input 1), their boundary loops as vertex index cycles, and the support conditions
-// (DESIGN.md §7): supported flag and support height per point.
+// (docs/conventions.md): supported flag and support height per point.
 #pragma once
 
 #include <cstdint>
@@ -48,11 +48,16 @@ struct LayoutParams {
   double boundary_spacing = 0.0;
 };
 
+/// The most points make_point_set makes (boundary points plus nx x ny or n): 30 million, above
+/// the largest lattice the PointSet node allows (5000 x 5000) and any size the solvers handle.
+inline constexpr int kMaxPoints = 30000000;
+
 /// Points inside `domain`: boundary points along every loop edge, plus the layout's points
 /// strictly inside the domain and at least boundary_spacing / 2 from its boundary.
 /// On a rectangle with nx x ny grid and the default spacing this is exactly the lattice.
 /// Throws GeometryError on a degenerate domain or a hole crossing the outer loop / another
-/// hole (naming loop and corner indices).
+/// hole (naming loop and corner indices), and when the points would be more than kMaxPoints
+/// (e.g. a tiny boundary_spacing).
 PointSet make_point_set(const Domain& domain, const LayoutParams& params);
 
 /// Explicit points; the boundary loop is their convex hull (points on hull edges included),

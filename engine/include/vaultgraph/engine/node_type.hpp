@@ -59,7 +59,20 @@ struct ParamSpec {
   bool required = false;
   /// Extra validation: returns "" when fine, else a message. Called after the kind check.
   std::function<std::string(const nlohmann::json&)> check;
+  /// For a param that only some modes of its node read (PointSet's `points` only with
+  /// `layout` 'explicit'): `modes` names them for messages ("layout 'explicit'"), `when`
+  /// tells from the node's complete params whether it is read. Giving the param when it is
+  /// not read is a validation error naming `modes`; unset: the param is always read.
+  struct Use {
+    std::string modes;
+    std::function<bool(const nlohmann::json& params)> when;
+  };
+  std::optional<Use> usedOnlyWith;
 };
+
+/// "" when `spec` is read with the node's complete `params`, else the error message
+/// ("is used only with layout 'explicit'; here it would be ignored").
+std::string unusedParamMessage(const ParamSpec& spec, const nlohmann::json& params);
 
 class ComputeContext;
 
@@ -70,6 +83,7 @@ struct MetricSpec {
   std::string port;  ///< the output it is read from
   std::string doc;
   std::function<double(const Value&)> extract;
+  bool integer = false;  ///< a count: sweep tables write it as an integer (3, not 3.0)
 };
 
 struct NodeType {

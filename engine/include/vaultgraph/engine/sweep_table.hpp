@@ -28,6 +28,11 @@ struct TableContents {
   std::map<std::size_t, std::string> lines;
 };
 TableContents readTable(const std::string& path, TableFormat format);
+/// The same for a finished table (`vaultgraph merge`): every line must be what a sweep
+/// writes, else GraphError at FILE:LINE. CSV: a header "index,...,status,error,seconds", then
+/// rows of as many cells starting with an index and with status ok or error. JSONL: objects
+/// with an integer "index" and a "status". A truncated last line is an error too.
+TableContents readFinishedTable(const std::string& path, TableFormat format);
 
 /// Writes header + lines sorted by index to `path` atomically (temp file + rename).
 void writeTable(const std::string& path, const TableContents& contents);

@@ -47,7 +47,18 @@ class Value {
   virtual nlohmann::json toJson() const = 0;
   /// Further file formats this value knows (OBJ, PLY, SVG ...). Default: none.
   virtual std::vector<ValueExport> exports() const { return {}; }
+  /// The first non-finite number of the value, named ("axial_forces[12] = inf"), or nullopt
+  /// when every number is finite. The engine asks every output after its node computed and
+  /// fails the node otherwise, so no output is ever non-finite. Default: searches toJson()
+  /// (override it for large values).
+  virtual std::optional<std::string> firstNonFinite() const;
 };
+
+/// "NAME = inf" / "NAME = -inf" / "NAME = nan" when x is not finite, else nullopt.
+std::optional<std::string> nonFiniteText(const std::string& name, double x);
+/// The JSON Pointer (relative to `v`; "" is `v` itself) of the first non-finite number
+/// inside `v`, or nullopt.
+std::optional<std::string> firstNonFinitePointer(const nlohmann::json& v);
 
 using ValuePtr = std::shared_ptr<const Value>;
 
@@ -65,6 +76,9 @@ struct NumberValue final : Value {
   std::size_t approxBytes() const override { return sizeof(*this); }
   std::optional<Hash64> contentHash() const override;
   nlohmann::json toJson() const override { return value; }
+  std::optional<std::string> firstNonFinite() const override {
+    return nonFiniteText("value", value);
+  }
 };
 
 /// A 64-bit integer. Type name "Integer".
@@ -100,6 +114,7 @@ struct NumberListValue final : Value {
   }
   std::optional<Hash64> contentHash() const override;
   nlohmann::json toJson() const override { return values; }
+  std::optional<std::string> firstNonFinite() const override;
 };
 
 /// A JSON record (reports, logs, metrics). Type name "Record".
