@@ -111,7 +111,9 @@ class Session {
 std::string handleSessionLine(Graph& graph, const std::string& line, bool& more) {
   json reply;
   more = Session(graph).handle(line, reply);
-  return reply.dump();
+  // bytes that are not UTF-8 (say, in a message quoting a file name) become U+FFFD: the
+  // reply is always sent and the session goes on
+  return reply.dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
 int sessionCommand(const std::string& path) {

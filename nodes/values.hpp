@@ -31,6 +31,7 @@ struct PointSetValue final : Value {
   std::size_t approxBytes() const override;
   std::optional<Hash64> contentHash() const override;
   nlohmann::json toJson() const override;
+  std::optional<std::string> firstNonFinite() const override;
 };
 
 /// One weight per point (power distance |x - p_i|^2 - w_i).
@@ -42,6 +43,7 @@ struct WeightsValue final : Value {
   std::size_t approxBytes() const override;
   std::optional<Hash64> contentHash() const override;
   nlohmann::json toJson() const override;
+  std::optional<std::string> firstNonFinite() const override;
 };
 
 /// A (locally) regular triangulation. Exports its JSON streamed, OBJ and binary PLY (z = 0),
@@ -53,6 +55,7 @@ struct TriangulationValue final : Value, ArrayValue {
   std::size_t approxBytes() const override;
   std::optional<Hash64> contentHash() const override;
   nlohmann::json toJson() const override;
+  std::optional<std::string> firstNonFinite() const override;
   std::vector<ValueExport> exports() const override;
   std::vector<ValueArray> arrays() const override;
   nlohmann::json nonArrayJson() const override;
@@ -66,6 +69,7 @@ struct PowerDiagramValue final : Value {
   std::size_t approxBytes() const override;
   std::optional<Hash64> contentHash() const override;
   nlohmann::json toJson() const override;
+  std::optional<std::string> firstNonFinite() const override;
   std::vector<ValueExport> exports() const override;
 };
 
@@ -82,6 +86,7 @@ struct ForceDensitiesValue final : Value {
   std::size_t approxBytes() const override;
   std::optional<Hash64> contentHash() const override;
   nlohmann::json toJson() const override;
+  std::optional<std::string> firstNonFinite() const override;
   std::vector<ValueExport> exports() const override;
 };
 
@@ -95,6 +100,7 @@ struct NetworkValue final : Value, ArrayValue {
   std::size_t approxBytes() const override;
   std::optional<Hash64> contentHash() const override;
   nlohmann::json toJson() const override;
+  std::optional<std::string> firstNonFinite() const override;
   std::vector<ValueExport> exports() const override;
   std::vector<ValueArray> arrays() const override;
   nlohmann::json nonArrayJson() const override;

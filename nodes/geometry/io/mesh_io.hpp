@@ -1,16 +1,9 @@
 // Mesh input/output as strings (the engine writes files atomically itself):
-<<<<<<< HEAD
-// OBJ via OpenMesh, ASCII PLY with per-vertex weight / load / support and per-edge force
-// density (hand-written: OpenMesh's PLY writer has no edge element), an SVG drawing in the
-// spirit of the paper's figures (primal triangulation, power diagram, edge width ~ force
-// density, force-density histogram). Reading is in mesh_read.hpp.
-=======
-// OBJ (stream_writers.hpp, doubles in shortest round-trip text), ASCII PLY with per-vertex weight /
-// load / support and per-edge force density (hand-written: OpenMesh's PLY writer has no edge
-// element), an SVG drawing in the spirit of the paper's figures (primal triangulation, power
-// diagram, edge width ~ force density, force-density histogram), and OFF / OBJ / PLY reading via
-// OpenMesh.
->>>>>>> h5
+// OBJ (stream_writers.hpp, doubles in shortest round-trip text), ASCII PLY with per-vertex
+// weight / load / support and per-edge force density (hand-written: OpenMesh's PLY writer has
+// no edge element), an SVG drawing in the spirit of the paper's figures (primal triangulation,
+// power diagram, edge width ~ force density, force-density histogram). Reading is in
+// mesh_read.hpp.
 #pragma once
 
 #include <string>
