@@ -14,36 +14,36 @@ namespace g = geometry;
 namespace {
 
 template <class T>
-void writeScalar(std::ostream& out, const T& x) {
+void appendScalar(std::string& text, const T& x) {
   if constexpr (std::is_same_v<T, bool>)
-    out << (x ? "true" : "false");
+    text += x ? "true" : "false";
   else if constexpr (std::is_floating_point_v<T>)
-    writeJsonNumber(out, double(x));
+    appendJsonNumber(text, double(x));
   else
-    writeJsonNumber(out, static_cast<long long>(x));
+    appendJsonNumber(text, static_cast<long long>(x));
 }
 
 /// [a, b, c] of a short fixed-size tuple (a point, a face, an edge).
 template <class Tuple>
-void writeTuple(std::ostream& out, const Tuple& t, int size) {
-  out << '[';
+void appendTuple(std::string& text, const Tuple& t, int size) {
+  text += '[';
   for (int i = 0; i < size; ++i) {
-    if (i) out << ", ";
-    writeScalar(out, t[i]);
+    if (i) text += ", ";
+    appendScalar(text, t[i]);
   }
-  out << ']';
+  text += ']';
 }
 
 template <class T>
 void scalars(JsonObjectStream& j, std::string_view key, const std::vector<T>& v) {
   j.array(key, v.size(), true,
-          [&](std::ostream& out, std::size_t k) { writeScalar(out, T(v[k])); });
+          [&](std::string& text, std::size_t k) { appendScalar(text, T(v[k])); });
 }
 
 template <class T>
 void tuples(JsonObjectStream& j, std::string_view key, const std::vector<T>& v, int size) {
   j.array(key, v.size(), false,
-          [&](std::ostream& out, std::size_t k) { writeTuple(out, v[k], size); });
+          [&](std::string& text, std::size_t k) { appendTuple(text, v[k], size); });
 }
 
 }  // namespace

@@ -24,21 +24,21 @@ void lineBreak(std::ostream& out, int indent) {
 
 }  // namespace
 
-void writeJsonNumber(std::ostream& out, double x) {
+void appendJsonNumber(std::string& text, double x) {
   if (!std::isfinite(x)) {
-    out << "null";
+    text += "null";
     return;
   }
   char buf[64];
   // the digit generation nlohmann-json's dump() uses, so streamed files match dumped ones
   const char* end = nlohmann::detail::to_chars(buf, buf + sizeof buf, x);
-  out.write(buf, end - buf);
+  text.append(buf, std::size_t(end - buf));
 }
 
-void writeJsonNumber(std::ostream& out, long long x) {
+void appendJsonNumber(std::string& text, long long x) {
   char buf[24];
   const auto r = std::to_chars(buf, buf + sizeof buf, x);
-  out.write(buf, r.ptr - buf);
+  text.append(buf, std::size_t(r.ptr - buf));
 }
 
 void writeJson(std::ostream& out, const nlohmann::json& value, int indent) {

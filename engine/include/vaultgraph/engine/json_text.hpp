@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <nlohmann/json.hpp>
 #include <ostream>
+#include <string>
 #include <string_view>
 
 namespace vaultgraph {
@@ -18,9 +19,9 @@ namespace vaultgraph {
 /// Writes `value` at nesting depth `indent` (the first line is not indented).
 void writeJson(std::ostream& out, const nlohmann::json& value, int indent = 0);
 
-/// Scalars exactly as nlohmann-json's dump() writes them.
-void writeJsonNumber(std::ostream& out, double x);
-void writeJsonNumber(std::ostream& out, long long x);
+/// Scalars exactly as nlohmann-json's dump() writes them, appended to `text`.
+void appendJsonNumber(std::string& text, double x);
+void appendJsonNumber(std::string& text, long long x);
 
 /// An object written member by member in writeJson's layout (the same bytes as writeJson of
 /// the whole document). The constructor writes nothing; finish() closes the object.
@@ -29,24 +30,32 @@ class JsonObjectStream {
   explicit JsonObjectStream(std::ostream& out, int indent = 0) : out_(out), indent_(indent) {}
   /// "key": value, for small members.
   void member(std::string_view key, const nlohmann::json& value);
-  /// "key": an array of `count` elements; element(out, k) writes element k, which must be a
-  /// scalar when `scalars` (then short arrays go on one line) or else a short inline array.
-  template <class WriteElement>
-  void array(std::string_view key, std::size_t count, bool scalars, WriteElement&& element) {
+  /// "key": an array of `count` elements; element(text, k) appends element k to `text`; it
+  /// must be a scalar when `scalars` (then short arrays go on one line) or else a short
+  /// inline array. Elements are formatted into a buffer written out every 256 KB.
+  template <class AppendElement>
+  void array(std::string_view key, std::size_t count, bool scalars, AppendElement&& element) {
     beginMember(key);
     const bool inline_ = count == 0 || (scalars && count <= 8);
-    out_ << '[';
+    const std::string lineStart = "\n" + std::string(std::size_t(indent_ + 4), ' ');
+    std::string text = "[";
+    text.reserve(kBufferBytes + 256);
     for (std::size_t k = 0; k < count; ++k) {
       if (inline_) {
-        if (k) out_ << ", ";
+        if (k) text += ", ";
       } else {
-        if (k) out_ << ',';
-        newline(indent_ + 4);
+        if (k) text += ',';
+        text += lineStart;
       }
-      element(out_, k);
+      element(text, k);
+      if (text.size() >= kBufferBytes) {
+        out_.write(text.data(), std::streamsize(text.size()));
+        text.clear();
+      }
     }
-    if (!inline_) newline(indent_ + 2);
-    out_ << ']';
+    if (!inline_) text.append(lineStart, 0, lineStart.size() - 2);
+    text += ']';
+    out_.write(text.data(), std::streamsize(text.size()));
   }
   /// Writes the closing brace ("{}" when no member was written).
   void finish();
@@ -54,6 +63,7 @@ class JsonObjectStream {
  private:
   void beginMember(std::string_view key);
   void newline(int indent);
+  static constexpr std::size_t kBufferBytes = 1 << 18;
   std::ostream& out_;
   int indent_;
   bool empty_ = true;
