@@ -12,7 +12,7 @@
 namespace vaultgraph::cli {
 
 /// Written when neither `--format` nor the output's "formats" chooses: the full JSON and the
-/// binary PLY (the mesh with every per-vertex and per-edge quantity, about a quarter of the
+/// binary PLY (the mesh with every per-vertex and per-edge quantity, about a third of the
 /// JSON's size). OBJ, SVG and COMPAS JSON are asked for by name (docs/formats.md).
 std::vector<std::string> defaultFormats();
 
