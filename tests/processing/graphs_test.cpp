@@ -182,7 +182,7 @@ TEST_CASE("graphs: Fig. 9 flips a mesh overlapping itself in xy into a locally r
     if (tag == "v") {
       double x, y, z;
       in >> x >> y >> z;
-      P.push_back({float(x), float(y)});  // the mesh reader keeps single precision
+      P.push_back({x, y});  // the mesh reader keeps the doubles written
     } else if (tag == "f") {
       int a, b, c;
       in >> a >> b >> c;
