@@ -1,14 +1,4 @@
 // Mesh I/O (see mesh_io.hpp).
-// OpenMesh's VectorT default constructor leaves its data uninitialized on purpose; GCC 12 flags
-// the instantiation inside PropertyT::push_back. Silence only that, only in this file.
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-// clang-format off
-
-#include <OpenMesh/Core/IO/MeshIO.hh>
-#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
-#include <OpenMesh/Core/System/omstream.hh>
-// clang-format on
-
 #include "geometry/io/mesh_io.hpp"
 #include "geometry/core/number_text.hpp"
 #include "geometry/io/stream_writers.hpp"
@@ -25,14 +15,6 @@
 #include "geometry/triangulation/mesh_topology.hpp"
 
 namespace vaultgraph::geometry {
-
-using OMesh = OpenMesh::TriMesh_ArrayKernelT<OpenMesh::DefaultTraitsDouble>;
-
-// OpenMesh's readers and writers chat on omlog() ("[OBJWriter] : write file"); the library
-// returns strings and must stay silent. Errors still go to omerr().
-static void quiet_openmesh() {
-  omlog().disable();
-}
 
 std::string write_obj(const VertexData<Point3>& v, const std::vector<Face>& faces) {
   // our own writer: OpenMesh's OBJ writer goes through float (v -2.9219999313354492)
