@@ -30,6 +30,10 @@ function(vaultgraph_warnings target)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
   endif()
+  # clang (the fuzz build) does not know that GCC warning, which two files silence by pragma
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    target_compile_options(${target} PRIVATE -Wno-unknown-warning-option)
+  endif()
 endfunction()
 
 # libFuzzer harnesses (fuzz/README.md): every target is instrumented for coverage and checked
