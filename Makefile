@@ -34,13 +34,14 @@ test: build
 #   which is not built with ASan: the ASan runtime must be the first library loaded);
 # - the benchmarks (timings under ASan mean nothing);
 # - "install: examples/host ..." (it builds the host without the sanitizer flags against
-#   the instrumented library, which then cannot load its runtime: same reason as Python);
+#   the instrumented library; running the host fails, as the ASan runtime is not loaded
+#   first: same reason as Python);
 # - "engine: process memory ..." (it checks glibc malloc's heap, which ASan replaces by its
 #   own allocator with quarantine: freed blocks are not handed out again by design).
 SANITIZE_BUILD ?= build-sanitize
 SANITIZE_FLAGS = -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all \
                  -fno-omit-frame-pointer
-SANITIZE_EXCLUDE = ^install: examples/host|^engine: process memory
+SANITIZE_EXCLUDE = ^install: examples/host|^engine: ?process memory
 sanitize: deps
 	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \

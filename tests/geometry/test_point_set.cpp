@@ -93,6 +93,9 @@ TEST_CASE("expression: evaluates x, y and reports the position of a syntax error
   REQUIRE(f(2.0, 1.0) == Approx(7.0));
   REQUIRE_THROWS_WITH(Expression("x + * y"), Contains("position 4"));
   REQUIRE_THROWS_WITH(Expression("x + z"), Contains("z"));
+  // found by fuzzing: muparser stopped at the NUL and took "x" for the whole expression
+  REQUIRE_THROWS_WITH(Expression(std::string("x\0 + (", 6)),
+                      Contains("NUL character (at position 1)"));
   REQUIRE_THROWS_WITH(evaluate(Expression("log(x)"), {{1, 0}, {-1, 0}}), Contains("point 1"));
 }
 

@@ -13,6 +13,10 @@ struct Expression::Impl {
 };
 
 std::unique_ptr<Expression::Impl> Expression::compile(const std::string& text) {
+  // muparser reads up to a NUL: the rest would be ignored silently
+  if (const auto nul = text.find('\0'); nul != std::string::npos)
+    throw GeometryError("expression contains a NUL character (at position " + std::to_string(nul) +
+                        ")");
   auto impl = std::make_unique<Expression::Impl>();
   try {
     impl->parser.DefineVar("x", &impl->x);
