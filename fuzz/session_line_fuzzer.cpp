@@ -7,12 +7,11 @@
 
 #include "fuzz_graphs.hpp"
 #include "fuzz_input.hpp"
-#include "known_defects.hpp"
 #include "session_line.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const auto text = vaultgraph::fuzz::fuzzInput(data, size);
-  if (!text || !vaultgraph::fuzz::isValidUtf8(*text)) return 0;
+  if (!text) return 0;
   vaultgraph::Graph graph = vaultgraph::loadString(vaultgraph::fuzz::kFuzzGraph, "fuzz.json");
   std::istringstream lines(*text);
   std::string line;
