@@ -28,12 +28,6 @@ namespace vaultgraph::geometry {
 
 using OMesh = OpenMesh::TriMesh_ArrayKernelT<OpenMesh::DefaultTraitsDouble>;
 
-// OpenMesh's readers and writers chat on omlog() ("[OBJWriter] : write file"); the library
-// returns strings and must stay silent. Errors still go to omerr().
-static void quiet_openmesh() {
-  omlog().disable();
-}
-
 std::string write_obj(const VertexData<Point3>& v, const std::vector<Face>& faces) {
   // our own writer: OpenMesh's OBJ writer goes through float (v -2.9219999313354492)
   std::ostringstream os;
