@@ -48,10 +48,8 @@ NodeType forceDensityNode() {
     value->dual = dual;
     value->densities = ctx.string("formula") == "eq4" ? g::hodge_star(dual->diagram)
                                                       : g::hodge_star_cotan(dual->diagram);
-    std::vector<bool> interior(dual->diagram.topology.edges.size());
-    for (std::size_t e = 0; e < interior.size(); ++e)
-      interior[e] = !dual->diagram.topology.is_boundary_edge(int(e));
-    value->summary = g::summarize(value->densities, int(ctx.integer("bins")), interior);
+    value->summary =
+        g::summarize_interior(value->densities, dual->diagram.topology, int(ctx.integer("bins")));
     ctx.setOutput("summary", makeValue<RecordValue>(summaryJson(value->summary)));
     ctx.setOutput("densities", value);
   };

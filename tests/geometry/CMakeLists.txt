@@ -8,6 +8,7 @@ add_executable(geometry_tests
   test_mesh_io.cpp
   test_mesh_read.cpp
   test_stream_writers.cpp
+  test_force_density_summary.cpp
   test_hermite_grid.cpp
 )
 target_link_libraries(geometry_tests PRIVATE vaultgraph_geometry Catch2::Catch2)

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "geometry/core/parallel.hpp"
+
 namespace vaultgraph::geometry {
 
 static Point2 perp(const Point2& e) {
@@ -12,14 +14,19 @@ static Point2 perp(const Point2& e) {
 
 EdgeData<double> hodge_star(const PowerDiagram& d) {
   const auto& p = d.triangulation.points;
+  const auto& edges = d.topology.edges;
+  const auto& dual_edges = d.dual_edges;
   EdgeData<double> r(d.topology.num_edges());
-  for (int e = 0; e < d.topology.num_edges(); ++e) {
-    const auto [i, j] = d.topology.edges[e];
-    const Point2 ev = p[j] - p[i];
-    const Point2 dual = d.dual_edges[e][0] - d.dual_edges[e][1];  // c_ijk - c_ijl
-    const double s = dual.dot(perp(ev));
-    r[e] = (s > 0 ? 1.0 : s < 0 ? -1.0 : 0.0) * dual.norm() / ev.norm();  // Eq. 4
-  }
+  // element-wise, so the chunks give the same bytes on any number of threads
+  parallel_chunks(d.topology.num_edges(), kParallelChunk, [&](int begin, int end) {
+    for (int e = begin; e < end; ++e) {
+      const auto [i, j] = edges[e];
+      const Point2 ev = p[j] - p[i];
+      const Point2 dual = dual_edges[e][0] - dual_edges[e][1];  // c_ijk - c_ijl
+      const double s = dual.dot(perp(ev));
+      r[e] = (s > 0 ? 1.0 : s < 0 ? -1.0 : 0.0) * dual.norm() / ev.norm();  // Eq. 4
+    }
+  });
   return r;
 }
 
@@ -67,36 +74,120 @@ EdgeData<double> hodge_star_cotan(const PowerDiagram& d) {
   return r;
 }
 
+// The summary in parallel passes over fixed chunks of edges, so it is the same bytes on any
+// number of threads: (1) count, negatives, min, max and the sum (added in chunk order);
+// (2) the histogram and a fine histogram of kMedianBuckets buckets over [min, max] (integer
+// counts: any order); (3) the values of the bucket(s) holding the middle rank(s), where a
+// selection finds the median. No copy of all values and no sort of them.
+namespace {
+
+constexpr int kMedianBuckets = 4096;
+constexpr int kCountChunk = 1 << 16;  // edges per chunk of the counting passes
+
+// Bucket of t = (x - min) * scale in [0, buckets); monotone in x, NaN to 0 (never UB).
+int bucket_of(double t, int buckets) {
+  return t >= buckets ? buckets - 1 : t > 0 ? static_cast<int>(t) : 0;
+}
+
+struct Moments {
+  int count = 0, negative = 0;
+  double min = 0, max = 0, sum = 0;
+};
+
+template <class Include>
+ForceDensitySummary summarize_where(const EdgeData<double>& r, int bins, const Include& include) {
+  ForceDensitySummary s;
+  const int n = static_cast<int>(r.size());
+  Moments total;
+  for (const Moments& m : chunk_partials(n, [&](int begin, int end) {
+         Moments m;
+         for (int e = begin; e < end; ++e) {
+           if (!include(e)) continue;
+           const double x = r[e];
+           m.min = m.count ? std::min(m.min, x) : x;
+           m.max = m.count ? std::max(m.max, x) : x;
+           m.sum += x, m.negative += x < 0 ? 1 : 0, ++m.count;
+         }
+         return m;
+       })) {
+    if (!m.count) continue;
+    total.min = total.count ? std::min(total.min, m.min) : m.min;
+    total.max = total.count ? std::max(total.max, m.max) : m.max;
+    total.sum += m.sum, total.negative += m.negative, total.count += m.count;
+  }
+  s.count = total.count;
+  if (!s.count) return s;
+  s.min = total.min, s.max = total.max, s.negative = total.negative;
+  s.mean = total.sum / s.count;
+  bins = std::max(bins, 1);
+  s.bin_width = (s.max - s.min) / bins;
+  const double fine_scale = s.max > s.min ? kMedianBuckets / (s.max - s.min) : 0.0;
+
+  // (2) both histograms, one row of counts per chunk, added afterwards
+  const int chunks = (n + kCountChunk - 1) / kCountChunk;
+  const int row = bins + kMedianBuckets;
+  std::vector<int> rows(std::size_t(chunks) * row, 0);
+  parallel_chunks(n, kCountChunk, [&](int begin, int end) {
+    int* hist = rows.data() + std::size_t(begin / kCountChunk) * row;
+    int* fine = hist + bins;
+    for (int e = begin; e < end; ++e) {
+      if (!include(e)) continue;
+      const double x = r[e];
+      // (x - min) / w, divided as before: a multiplication could move a value across a bin edge
+      hist[s.bin_width > 0 ? bucket_of((x - s.min) / s.bin_width, bins) : 0]++;
+      fine[bucket_of((x - s.min) * fine_scale, kMedianBuckets)]++;
+    }
+  });
+  s.histogram.assign(bins, 0);
+  std::vector<long long> fine(kMedianBuckets, 0);
+  for (int c = 0; c < chunks; ++c) {
+    const int* hist = rows.data() + std::size_t(c) * row;
+    for (int k = 0; k < bins; ++k)
+      s.histogram[k] += hist[k];
+    for (int k = 0; k < kMedianBuckets; ++k)
+      fine[k] += hist[bins + k];
+  }
+
+  // (3) the median: rank m (and m - 1 for an even count) lies in buckets [lo, hi]
+  const long long m = s.count / 2, first_rank = s.count % 2 ? m : m - 1;
+  long long before = 0;  // values in buckets below lo
+  int lo = 0;
+  while (before + fine[lo] <= first_rank)
+    before += fine[lo++];
+  int hi = lo;
+  for (long long upto = before + fine[lo]; upto <= m;)
+    upto += fine[++hi];
+  std::vector<std::vector<double>> picked(chunks);
+  parallel_chunks(n, kCountChunk, [&](int begin, int end) {
+    auto& out = picked[begin / kCountChunk];
+    for (int e = begin; e < end; ++e) {
+      if (!include(e)) continue;
+      const int k = bucket_of((r[e] - s.min) * fine_scale, kMedianBuckets);
+      if (k >= lo && k <= hi) out.push_back(r[e]);
+    }
+  });
+  std::vector<double> middle;
+  for (const auto& part : picked)
+    middle.insert(middle.end(), part.begin(), part.end());
+  const std::size_t at = static_cast<std::size_t>(m - before);
+  std::nth_element(middle.begin(), middle.begin() + at, middle.end());
+  const double upper = middle[at];
+  s.median =
+      s.count % 2 ? upper : 0.5 * (*std::max_element(middle.begin(), middle.begin() + at) + upper);
+  return s;
+}
+
+}  // namespace
+
 ForceDensitySummary summarize(const EdgeData<double>& r, int bins,
                               const std::vector<bool>& include) {
-  ForceDensitySummary s;
-  std::vector<double> v;
-  v.reserve(r.size());
-  for (std::size_t e = 0; e < r.size(); ++e)
-    if (include.empty() || include[e]) v.push_back(r[e]);
-  s.count = static_cast<int>(v.size());
-  if (v.empty()) return s;
-  s.min = s.max = v.front();
-  double sum = 0;
-  for (double x : v) {
-    s.min = std::min(s.min, x);
-    s.max = std::max(s.max, x);
-    sum += x, s.negative += x < 0 ? 1 : 0;
-  }
-  s.mean = sum / v.size();
-  // the median by selection, not a full sort (3e6 edges: ~0.3 s -> ~0.02 s)
-  const std::size_t n = v.size();
-  std::nth_element(v.begin(), v.begin() + n / 2, v.end());
-  const double upper = v[n / 2];
-  s.median = n % 2 ? upper : 0.5 * (*std::max_element(v.begin(), v.begin() + n / 2) + upper);
-  bins = std::max(bins, 1);
-  s.histogram.assign(bins, 0);
-  s.bin_width = (s.max - s.min) / bins;
-  for (double x : v) {
-    int k = s.bin_width > 0 ? static_cast<int>((x - s.min) / s.bin_width) : 0;
-    s.histogram[std::clamp(k, 0, bins - 1)]++;
-  }
-  return s;
+  if (include.empty()) return summarize_where(r, bins, [](int) { return true; });
+  return summarize_where(r, bins, [&](int e) { return bool(include[e]); });
+}
+
+ForceDensitySummary summarize_interior(const EdgeData<double>& r, const MeshTopology& topology,
+                                       int bins) {
+  return summarize_where(r, bins, [&](int e) { return !topology.is_boundary_edge(e); });
 }
 
 }  // namespace vaultgraph::geometry

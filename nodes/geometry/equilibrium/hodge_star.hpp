@@ -26,7 +26,8 @@ EdgeData<double> hodge_star(const PowerDiagram& d);
 EdgeData<double> hodge_star_cotan(const PowerDiagram& d);
 
 /// Summary of force densities: min, max, mean, median, count of negative (tension) edges,
-/// and a histogram of `bins` equal bins over [min, max].
+/// and a histogram of `bins` equal bins over [min, max]. Computed in fixed parallel chunks:
+/// the same bytes on any number of threads (the mean is summed chunk by chunk).
 struct ForceDensitySummary {
   double min = 0, max = 0, mean = 0, median = 0;
   int negative = 0;
@@ -37,5 +38,8 @@ struct ForceDensitySummary {
 /// Only edges with include[e] (e.g. interior edges) when given; else all edges.
 ForceDensitySummary summarize(const EdgeData<double>& r, int bins = 20,
                               const std::vector<bool>& include = {});
+/// The summary over the interior edges of `topology` (what ForceDensity reports).
+ForceDensitySummary summarize_interior(const EdgeData<double>& r, const MeshTopology& topology,
+                                       int bins = 20);
 
 }  // namespace vaultgraph::geometry
