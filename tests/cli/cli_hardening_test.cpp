@@ -11,12 +11,6 @@ using namespace vaultgraph::test;
 using nlohmann::json;
 namespace fs = std::filesystem;
 
-namespace {
-const std::string kRoot = VAULTGRAPH_SOURCE_DIR;
-const std::string kExample = kRoot + "/graphs/arithmetic.json";
-const std::string kTwo = kRoot + "/tests/data/cli/two_outputs.json";
-}  // namespace
-
 TEST_CASE("cli --cache-budget: out-of-range sizes are usage errors", "[cli][hardening]") {
   for (const char* size :
        {"1e30", "inf", "nan", "99999999999999999999G", "-1", "1e400", "12Q", "abc", "5e9G"}) {

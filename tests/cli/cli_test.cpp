@@ -10,12 +10,6 @@
 using namespace vaultgraph::test;
 namespace fs = std::filesystem;
 
-namespace {
-const std::string kRoot = VAULTGRAPH_SOURCE_DIR;
-const std::string kExample = kRoot + "/graphs/arithmetic.json";
-const std::string kTwo = kRoot + "/tests/data/cli/two_outputs.json";
-}  // namespace
-
 TEST_CASE("cli run: prints every output as one JSON object", "[cli]") {
   ProcessResult r = runCli({"run", kExample});
   REQUIRE(r.exitCode == 0);

@@ -13,7 +13,6 @@ using namespace vaultgraph::test;
 namespace fs = std::filesystem;
 
 namespace {
-const std::string kRoot = VAULTGRAPH_SOURCE_DIR;
 const std::string kBad = kRoot + "/tests/data/bad_inputs/";
 
 /// A graph whose ImportNetwork node `rv` reads `file` (a JSON string literal's contents).

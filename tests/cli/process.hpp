@@ -16,6 +16,11 @@ struct ProcessResult {
 /// Runs `VAULTGRAPH_CLI args...` with `input` on stdin.
 ProcessResult runCli(const std::vector<std::string>& args, const std::string& input = "");
 
+/// The source tree and the two small graphs most CLI tests run.
+inline const std::string kRoot = VAULTGRAPH_SOURCE_DIR;
+inline const std::string kExample = kRoot + "/graphs/arithmetic.json";
+inline const std::string kTwo = kRoot + "/tests/data/cli/two_outputs.json";
+
 std::string readFile(const std::string& path);
 void writeFile(const std::string& path, const std::string& text);
 /// A fresh empty directory under the system temp dir.
