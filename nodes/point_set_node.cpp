@@ -116,7 +116,8 @@ void compute(ComputeContext& ctx) {
   if (!(layout == "mesh" && !ctx.hasParam("support_z")))
     ps.support_z = perVertexField(ctx.hasParam("support_z") ? ctx.param("support_z") : json(0.0),
                                   ps.points, "support_z");
-  g::validate_point_set(ps);
+  // the points themselves (duplicates included) were checked by make_point_set
+  g::validate_point_set(ps, /*check_duplicates=*/false);
   ctx.setOutput("points", value);
 }
 

@@ -5,6 +5,10 @@
 // the same height system.
 // Usage: bench_pipeline [--no-ldlt] [--threads N] [--plain-malloc] [n ...]
 //        (default n: 1000 10000 100000)
+//        bench_pipeline --points-csv FILE [--phi EXPR] ...: the points of a CSV "x,y" file
+//        instead (e.g. the one that `vaultgraph run bench/outputs/csv_dome.json` reads, with
+//        its --phi "(x^2 + y^2)/2"), so that RegularTriangulate through the CLI can be set
+//        beside bare CGAL on the very same weighted points.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Regular_triangulation_2.h>
 
@@ -16,6 +20,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <memory>
 #include <string>
 #include <vector>
@@ -36,13 +41,35 @@ static double since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
+// "x,y" lines after a header line (bench/outputs/make_points_csv.py); not timed.
+static std::vector<Point2> read_points_csv(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);  // header
+  std::vector<Point2> points;
+  double x, y;
+  char comma;
+  while (in >> x >> comma >> y)
+    points.emplace_back(x, y);
+  if (points.empty()) {
+    std::fprintf(stderr, "%s: no points read\n", path.c_str());
+    std::exit(2);
+  }
+  return points;
+}
+
 int main(int argc, char** argv) {
   std::vector<long> sizes;
   bool ldlt_baseline = true;
   bool tune_memory = true;
   int threads = 0;
+  std::string points_csv, phi = "x^2 + 5*y^2 + x*y";
   for (int a = 1; a < argc; ++a) {
-    if (std::string(argv[a]) == "--no-ldlt")
+    if (std::string(argv[a]) == "--points-csv" && a + 1 < argc)
+      points_csv = argv[++a];
+    else if (std::string(argv[a]) == "--phi" && a + 1 < argc)
+      phi = argv[++a];
+    else if (std::string(argv[a]) == "--no-ldlt")
       ldlt_baseline = false;  // development runs: skip the 20 s LDLT baseline at 1e6
     else if (std::string(argv[a]) == "--threads" && a + 1 < argc)
       threads = std::atoi(argv[++a]);  // 0: all cores
@@ -58,7 +85,10 @@ int main(int argc, char** argv) {
     std::printf("memory: malloc tuned %d, huge-page heap %.1f GB %s\n", memory.mallocTuned,
                 memory.hugePageBytes / 1e9, memory.note.c_str());
   }
-  if (sizes.empty()) sizes = {1000, 10000, 100000};
+  if (!points_csv.empty())
+    sizes = {0};  // one run, on the file's points
+  else if (sizes.empty())
+    sizes = {1000, 10000, 100000};
   // --threads N limits the worker threads of the parallel kernels (HeightSolve's multigrid)
   std::unique_ptr<tbb::global_control> limit;
   if (threads > 0)
@@ -73,10 +103,11 @@ int main(int argc, char** argv) {
     lp.layout = Layout::jittered_grid;
     lp.nx = lp.ny = side;
     lp.seed = 1;
-    const PointSet ps = make_point_set(Domain::rectangle(0, 0, 1, 1), lp);
+    const PointSet ps = points_csv.empty() ? make_point_set(Domain::rectangle(0, 0, 1, 1), lp)
+                                           : make_point_set(read_points_csv(points_csv));
     const double t_points = since(t);
     t = Clock::now();
-    const auto w = stress_potential_weights(ps.points, Expression("x^2 + 5*y^2 + x*y"));
+    const auto w = stress_potential_weights(ps.points, Expression(phi));
     const double t_weights = since(t);
     // bare CGAL: insertion of the same weighted points, run twice before the pipeline. The
     // first (cold) run pays the first-touch page faults of fresh memory (on the dev VM ~15 us

@@ -25,6 +25,17 @@ VertexData<bool> PointSet::boundary_flags() const {
   return b;
 }
 
+// Duplicates are neighbours in lexicographic order; ties in order are broken by index, so the
+// first equal pair is the smallest duplicated position with its two smallest indices.
+static void check_no_duplicates(const SortedPoints& sorted) {
+  for (std::size_t k = 1; k < sorted.points.size(); ++k)
+    if (sorted.points[k] == sorted.points[k - 1]) {
+      const int a = sorted.index[k - 1], b = sorted.index[k];  // a < b: ties sorted by index
+      throw GeometryError("points " + std::to_string(a) + " and " + std::to_string(b) +
+                          " are duplicates at " + format_point(sorted.points[k]));
+    }
+}
+
 void validate_points(const std::vector<Point2>& p, bool check_duplicates) {
   const int n = static_cast<int>(p.size());
   if (n < 3)
@@ -37,26 +48,8 @@ void validate_points(const std::vector<Point2>& p, bool check_duplicates) {
                           format_point(p[i]));
     scale = std::max({scale, std::abs(p[i].x()), std::abs(p[i].y())});
   }
-  // duplicates: sort (x, y, index) records directly (no indirection through p)
-  if (check_duplicates) {
-    struct Key {
-      double x, y;
-      int i;
-    };
-    std::vector<Key> keys(n);
-    for (int i = 0; i < n; ++i)
-      keys[i] = {p[i].x(), p[i].y(), i};
-    std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
-      return a.x < b.x || (a.x == b.x && (a.y < b.y || (a.y == b.y && a.i < b.i)));
-    });
-    for (int k = 1; k < n; ++k) {
-      if (keys[k].x == keys[k - 1].x && keys[k].y == keys[k - 1].y) {
-        const int a = std::min(keys[k].i, keys[k - 1].i), b = std::max(keys[k].i, keys[k - 1].i);
-        throw GeometryError("points " + std::to_string(a) + " and " + std::to_string(b) +
-                            " are duplicates at " + format_point(p[a]));
-      }
-    }
-  }
+  if (check_duplicates) check_no_duplicates(sort_lexicographically(p));
+
   // all collinear? line through p0 and the point farthest from it
   int far = 0;
   for (int i = 1; i < n; ++i)
@@ -159,27 +152,34 @@ static void orient_loops(const std::vector<Point2>& p, std::vector<std::vector<i
   }
 }
 
-static PointSet finish(PointSet ps) {
+// The common end of every make_point_set: supports, the convex flag, validation.
+// `hull_loop`: loops[0] is convex_hull_loop of all points (no need to compute it again);
+// `points_checked`: the points passed validate_points with duplicates already.
+static PointSet finish(PointSet ps, bool hull_loop = false, bool points_checked = false) {
   ps.supported = ps.boundary_flags();
   ps.support_z.assign(ps.points.size(), 0.0);
   // convex: one convex loop that is the convex hull of all points (nothing outside it)
   ps.convex = ps.loops.size() == 1 && is_convex_polygon(loop_points(ps, ps.loops[0]));
-  if (ps.convex) {
+  if (ps.convex && !hull_loop) {
     std::vector<int> hull = convex_hull_loop(ps.points), loop = ps.loops[0];
     std::sort(hull.begin(), hull.end());
     std::sort(loop.begin(), loop.end());
     ps.convex = hull == loop;
   }
-  validate_point_set(ps);
+  validate_point_set(ps, /*check_duplicates=*/!points_checked);
   return ps;
 }
 
-PointSet make_point_set(const std::vector<Point2>& points) {
-  validate_points(points);
+PointSet make_point_set(std::vector<Point2> points) {
+  // one lexicographic sort serves the duplicate search and the hull (1e6 points: 3 sorts
+  // before, of which 2 duplicate searches)
+  validate_points(points, /*check_duplicates=*/false);
+  const SortedPoints sorted = sort_lexicographically(points);
+  check_no_duplicates(sorted);
   PointSet ps;
-  ps.points = points;
-  ps.loops.push_back(convex_hull_loop(points));
-  return finish(std::move(ps));
+  ps.points = std::move(points);
+  ps.loops.push_back(convex_hull_loop(sorted));
+  return finish(std::move(ps), /*hull_loop=*/true, /*points_checked=*/true);
 }
 
 PointSet make_point_set(const std::vector<Point2>& points, std::vector<std::vector<int>> loops) {
@@ -193,7 +193,7 @@ PointSet make_point_set(const std::vector<Point2>& points, std::vector<std::vect
                             std::to_string(v) + ", out of range");
   orient_loops(points, loops);
   ps.loops = std::move(loops);
-  return finish(std::move(ps));
+  return finish(std::move(ps), /*hull_loop=*/false, /*points_checked=*/true);
 }
 
 // Domain checks: finite corners, non-degenerate loops, holes inside the outer loop, no

@@ -62,7 +62,7 @@ PointSet make_point_set(const Domain& domain, const LayoutParams& params);
 
 /// Explicit points; the boundary loop is their convex hull (points on hull edges included),
 /// supported. Throws GeometryError on < 3 points, NaN/inf, duplicates or all collinear.
-PointSet make_point_set(const std::vector<Point2>& points);
+PointSet make_point_set(std::vector<Point2> points);
 
 /// Explicit points with explicit loops (outer first): e.g. the boundary of a given mesh.
 /// Loops are re-oriented (outer CCW, holes CW); supported = boundary vertices.

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numeric>
 
+#include <tbb/parallel_sort.h>
+
 namespace vaultgraph::geometry {
 
 double signed_area(const std::vector<Point2>& poly) {
@@ -58,52 +60,80 @@ double distance_to_segment(const Point2& q, const Point2& a, const Point2& b) {
   return (q - (a + t * ab)).norm();
 }
 
-std::vector<int> convex_hull_loop(const std::vector<Point2>& p) {
+SortedPoints sort_lexicographically(const std::vector<Point2>& p) {
+  // sort (x, y, index) records, not indices through p: no indirection in the comparisons
+  struct Key {
+    double x, y;
+    int i;
+  };
   const int n = static_cast<int>(p.size());
-  std::vector<int> idx(n);
-  std::iota(idx.begin(), idx.end(), 0);
-  std::sort(idx.begin(), idx.end(), [&](int a, int b) {
-    return p[a].x() < p[b].x() || (p[a].x() == p[b].x() && p[a].y() < p[b].y());
+  std::vector<Key> keys(n);
+  for (int i = 0; i < n; ++i)
+    keys[i] = {p[i].x(), p[i].y(), i};
+  tbb::parallel_sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
+    return a.x < b.x || (a.x == b.x && (a.y < b.y || (a.y == b.y && a.i < b.i)));
   });
+  SortedPoints s;
+  s.points.resize(n);
+  s.index.resize(n);
+  for (int k = 0; k < n; ++k)
+    s.points[k] = {keys[k].x, keys[k].y}, s.index[k] = keys[k].i;
+  return s;
+}
+
+std::vector<int> convex_hull_loop(const std::vector<Point2>& p) {
+  return convex_hull_loop(sort_lexicographically(p));
+}
+
+std::vector<int> convex_hull_loop(const SortedPoints& sorted) {
+  // Everything below works on positions k in the sorted order (sequential memory access);
+  // the loop is mapped back to the caller's indices at the end.
+  const std::vector<Point2>& q = sorted.points;
+  const int n = static_cast<int>(q.size());
   // Andrew's monotone chain, strict corners only.
   std::vector<int> h(2 * n);
   int k = 0;
   for (int i = 0; i < n; ++i) {
-    while (k >= 2 && cross(p[h[k - 2]], p[h[k - 1]], p[idx[i]]) <= 0)
+    while (k >= 2 && cross(q[h[k - 2]], q[h[k - 1]], q[i]) <= 0)
       --k;
-    h[k++] = idx[i];
+    h[k++] = i;
   }
   for (int i = n - 2, t = k + 1; i >= 0; --i) {
-    while (k >= t && cross(p[h[k - 2]], p[h[k - 1]], p[idx[i]]) <= 0)
+    while (k >= t && cross(q[h[k - 2]], q[h[k - 1]], q[i]) <= 0)
       --k;
-    h[k++] = idx[i];
+    h[k++] = i;
   }
   h.resize(k - 1);
-  // Add the points lying on each hull edge, ordered along the edge.
+  // Add the points lying on each hull edge (within eps of it), ordered along the edge. Such a
+  // point has 0 < t < 1 along the edge, so its x lies within eps of the edge's x-range: only
+  // that window of the sorted order is examined.
   double scale = 0.0;
-  for (const auto& q : p)
-    scale = std::max({scale, std::abs(q.x()), std::abs(q.y())});
+  for (const auto& r : q)
+    scale = std::max({scale, std::abs(r.x()), std::abs(r.y())});
   const double eps = 1e-12 * std::max(scale, 1.0);
   std::vector<char> is_corner(n, 0);
   for (int c : h)
     is_corner[c] = 1;
+  const auto by_x = [](const Point2& r, double x) { return r.x() < x; };
   std::vector<int> loop;
   for (std::size_t e = 0; e < h.size(); ++e) {
-    const Point2& a = p[h[e]];
-    const Point2& b = p[h[(e + 1) % h.size()]];
+    const Point2& a = q[h[e]];
+    const Point2& b = q[h[(e + 1) % h.size()]];
     const Point2 ab = b - a;
     const double len = ab.norm();
+    const int first = static_cast<int>(
+        std::lower_bound(q.begin(), q.end(), std::min(a.x(), b.x()) - eps, by_x) - q.begin());
     std::vector<std::pair<double, int>> on;
-    for (int i = 0; i < n; ++i) {
+    for (int i = first; i < n && q[i].x() <= std::max(a.x(), b.x()) + eps; ++i) {
       if (is_corner[i]) continue;
-      const double t = (p[i] - a).dot(ab) / (len * len);
+      const double t = (q[i] - a).dot(ab) / (len * len);
       if (t <= 0 || t >= 1) continue;
-      if (std::abs(cross(a, b, p[i])) / len <= eps) on.push_back({t, i});
+      if (std::abs(cross(a, b, q[i])) / len <= eps) on.push_back({t, i});
     }
     std::sort(on.begin(), on.end());
-    loop.push_back(h[e]);
+    loop.push_back(sorted.index[h[e]]);
     for (auto& [t, i] : on)
-      loop.push_back(i);
+      loop.push_back(sorted.index[i]);
   }
   return loop;
 }

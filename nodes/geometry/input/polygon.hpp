@@ -25,10 +25,22 @@ inline double cross(const Point2& a, const Point2& b, const Point2& c) {
   return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
 }
 
+/// Points sorted by x, then y, then index (a total order, so the result does not depend on
+/// the sort algorithm), with their coordinates for sequential access.
+struct SortedPoints {
+  std::vector<Point2> points;  ///< points[k] = p[index[k]]
+  std::vector<int> index;
+};
+/// Sorts in parallel (oneTBB).
+SortedPoints sort_lexicographically(const std::vector<Point2>& p);
+
 /// Convex hull of `p` as a CCW cycle of indices into p, including points that lie on hull
 /// edges (they are boundary vertices of any triangulation of p). Requires >= 3 non-collinear
-/// points. Cost O(n log n + n h), h = number of hull corners.
+/// points. Cost O(n log n) for the sort plus O(n) for the points on edges (each edge looks
+/// only at the points whose x lies in its x-range).
 std::vector<int> convex_hull_loop(const std::vector<Point2>& p);
+/// The same from sort_lexicographically(p), already at hand.
+std::vector<int> convex_hull_loop(const SortedPoints& sorted);
 
 /// True when the polygon (CCW or CW) has no reflex corner; collinear corners allowed.
 bool is_convex_polygon(const std::vector<Point2>& polygon);
