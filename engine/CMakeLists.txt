@@ -12,6 +12,7 @@ add_library(vaultgraph_engine OBJECT
   src/json_text.cpp
   src/node_reference.cpp
   src/node_type.cpp
+  src/param_link.cpp
   src/process_memory.cpp
   src/registry.cpp
   src/sweep.cpp

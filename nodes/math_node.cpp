@@ -39,28 +39,10 @@ NodeType mathNode() {
       "zero, a square root of a negative number or a non-finite result is an error.";
   t.inputs = {{"a", "Number", true, "left operand"}, {"b", "Number", false, "right operand"}};
   t.outputs = {{"value", "Number", true, "the result"}};
+  ParamSpec op = makeParam("op", ParamKind::Enum, "add", "the operation");
+  op.choices = {"add", "sub", "mul", "div", "pow", "min", "max", "neg", "abs", "sqrt"};
   t.params = {
-      {"op",
-       ParamKind::Enum,
-       "add",
-       {},
-       {},
-       {"add", "sub", "mul", "div", "pow", "min", "max", "neg", "abs", "sqrt"},
-       "the operation",
-       false,
-       {},
-       {}},
-      {"b",
-       ParamKind::Number,
-       0.0,
-       {},
-       {},
-       {},
-       "right operand when input b is not connected",
-       false,
-       {},
-       {}},
-  };
+      op, makeParam("b", ParamKind::Number, 0.0, "right operand when input b is not connected")};
   t.metrics = {makeMetric<NumberValue>("value", "value", "the result",
                                        [](const NumberValue& v) { return v.value; })};
   t.compute = [](ComputeContext& ctx) {

@@ -1,6 +1,7 @@
 // The evaluator: demand-driven, cached by key, with early cut-off (see graph.hpp for the
 // worked example). The passes are iterative, so a 10,000-node chain needs no deep stack.
 #include "vaultgraph/engine/graph.hpp"
+#include "vaultgraph/engine/param_link.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -15,12 +16,18 @@ namespace {
 
 struct RuntimeNode {
   const NodeSpec* spec = nullptr;
-  std::vector<int> inputNode;  ///< per declared input: upstream node index, -1 = unconnected
-  std::vector<int> inputPort;  ///< per declared input: upstream output port index
-  std::vector<int> consumers;  ///< nodes that read any of our outputs (unique)
-  Hash64 typeHash = 0;         ///< hash of type name and version
-  Hash64 paramsHash = 0;       ///< hash of the canonical params
-  bool dirty = true;           ///< key and outHashes must be recomputed
+  /// Per declared input, then per linked param (NodeSpec::paramLinks order): the upstream
+  /// node index (-1 = unconnected input) and output port index. Both kinds enter the key.
+  std::vector<int> inputNode;
+  std::vector<int> inputPort;
+  std::size_t declaredInputs = 0;              ///< inputNode[k] for k >= this drive a param
+  std::vector<std::string> moreInputNames;     ///< NodeType::moreInputs, after the declared
+  std::vector<const ParamSpec*> linkedParams;  ///< the params driven, in that order
+  bool linksPath = false;                      ///< a linked Path param: its file enters the key
+  std::vector<int> consumers;                  ///< nodes that read any of our outputs (unique)
+  Hash64 typeHash = 0;                         ///< hash of type name and version
+  Hash64 paramsHash = 0;                       ///< hash of the canonical params
+  bool dirty = true;                           ///< key and outHashes must be recomputed
   NodeKey key = 0;
   std::vector<Hash64> outHashes;
   bool failed = false;
@@ -104,6 +111,13 @@ struct Graph::Impl {
       rn.transient = transient.count(ns.id) != 0;
       rn.typeHash = hashText(ns.type->name + '\0' + std::to_string(ns.type->version));
       rn.paramsHash = paramsHash(ns);
+      auto link = [&](const PortRef& ref) {
+        int up = index.at(ref.node);
+        rn.inputNode.push_back(up);
+        rn.inputPort.push_back(portIndex(spec.nodes[up].type->outputs, ref.port));
+        auto& cs = nodes[up].consumers;
+        if (std::find(cs.begin(), cs.end(), int(i)) == cs.end()) cs.push_back(int(i));
+      };
       for (const PortSpec& in : ns.type->inputs) {
         auto it = ns.inputs.find(in.name);
         if (it == ns.inputs.end()) {
@@ -111,11 +125,18 @@ struct Graph::Impl {
           rn.inputPort.push_back(-1);
           continue;
         }
-        int up = index.at(it->second.node);
-        rn.inputNode.push_back(up);
-        rn.inputPort.push_back(portIndex(spec.nodes[up].type->outputs, it->second.port));
-        auto& cs = nodes[up].consumers;
-        if (std::find(cs.begin(), cs.end(), int(i)) == cs.end()) cs.push_back(int(i));
+        link(it->second);
+      }
+      for (const auto& [name, ref] : ns.inputs)
+        if (!ns.type->findInput(name)) {
+          rn.moreInputNames.push_back(name);
+          link(ref);
+        }
+      rn.declaredInputs = rn.inputNode.size();
+      for (const auto& [name, ref] : ns.paramLinks) {
+        link(ref);
+        rn.linkedParams.push_back(ns.type->findParam(name));
+        rn.linksPath = rn.linksPath || rn.linkedParams.back()->kind == ParamKind::Path;
       }
       kept[ns.id] = stats[ns.id];
     }
@@ -124,10 +145,13 @@ struct Graph::Impl {
       rn.stats = &stats.at(rn.spec->id);
   }
 
-  /// Hash of the canonical params and of the bytes of every file a Path param names.
+  /// Hash of the canonical params, the names of the linked params (their values enter the
+  /// key as input hashes) and the bytes of every file a Path param names.
   Hash64 paramsHash(const NodeSpec& ns) const {
     Hasher h;
     h.add(ns.params.dump());
+    for (const auto& [name, ref] : ns.paramLinks)
+      h.add("linked param").add(name);
     for (const ParamSpec& ps : ns.type->params) {
       if (ps.kind != ParamKind::Path) continue;
       auto it = ns.params.find(ps.name);
@@ -170,9 +194,67 @@ struct Graph::Impl {
     return hashBytes(words.data(), words.size() * sizeof(Hash64));
   }
 
-  Diagnostic nodeDiagnostic(int i, const std::string& message) const {
+  Diagnostic nodeDiagnostic(int i, const std::string& message,
+                            const std::string& pointer = {}) const {
     const NodeSpec& ns = *nodes[i].spec;
-    return Diagnostic{spec.source.locate(ns.pointer), ns.pointer, ns.id, message};
+    const std::string& at = pointer.empty() ? ns.pointer : pointer;
+    return Diagnostic{spec.source.locate(at), at, ns.id, message};
+  }
+
+  /// `key` extended with the bytes of the files that linked Path params name (the hash
+  /// contract: a file's bytes are part of the key of the node reading it).
+  NodeKey withLinkedFiles(int i, NodeKey key) {
+    const RuntimeNode& n = nodes[i];
+    Hasher h;
+    h.add(key);
+    for (std::size_t j = 0; j < n.linkedParams.size(); ++j) {
+      if (n.linkedParams[j]->kind != ParamKind::Path) continue;
+      const std::size_t k = n.declaredInputs + j;
+      const nlohmann::json name = materialize(n.inputNode[k])[n.inputPort[k]]->toJson();
+      if (!name.is_string()) continue;
+      std::ifstream in(resolveGraphPath(spec.baseDir, name.get<std::string>()), std::ios::binary);
+      std::ostringstream bytes;
+      bytes << in.rdbuf();
+      h.add(bytes.str());
+    }
+    return h.digest();
+  }
+
+  /// Where a param of `ns` is written: /nodes/ID/inputs/NAME when linked, else its params.
+  static std::string paramPointer(const NodeSpec& ns, const std::string& param) {
+    return appendPointer(ns.pointer + (ns.paramLinks.count(param) ? "/inputs" : "/params"), param);
+  }
+
+  /// The node's params with the linked ones filled in from their upstream values, each
+  /// checked like a value in the file. nullopt (and the node failed) when one is invalid.
+  std::optional<nlohmann::json> linkedParams(int i) {
+    RuntimeNode& n = nodes[i];
+    const NodeSpec& ns = *n.spec;
+    auto fail = [&](const std::string& param, const std::string& message) {
+      ++n.stats->failures;
+      n.failed = true;
+      n.failure = {
+          nodeDiagnostic(i, ns.type->name + " failed: " + message, paramPointer(ns, param))};
+      n.outHashes.clear();
+      return std::nullopt;
+    };
+    nlohmann::json params = ns.params;
+    for (std::size_t j = 0; j < n.linkedParams.size(); ++j) {
+      const ParamSpec& ps = *n.linkedParams[j];
+      const std::size_t k = n.declaredInputs + j;
+      std::string why;
+      nlohmann::json value = checkLinkedParam(ps, *materialize(n.inputNode[k])[n.inputPort[k]],
+                                              ns.paramLinks.at(ps.name).str(), spec.baseDir, why);
+      if (!why.empty()) return fail(ps.name, why);
+      params[ps.name] = std::move(value);
+    }
+    for (const ParamSpec* ps : n.linkedParams)  // a linked mode param may ignore another
+      if (std::string why = unusedParamMessage(*ps, params); !why.empty())
+        return fail(ps->name, "param '" + ps->name + "' " + why);
+    if (ns.type->checkParams)
+      if (std::optional<ParamProblem> p = ns.type->checkParams(params))
+        return fail(p->param, p->message);
+    return params;
   }
 
   /// Brings key, outHashes (or failure) of every node in the upstream cone of `target` up to
@@ -214,6 +296,7 @@ struct Graph::Impl {
       return;
     }
     n.key = computeKey(n);
+    if (n.linksPath) n.key = withLinkedFiles(i, n.key);
     if (n.transient && n.hasMemo && n.memoKey == n.key) {
       n.outHashes = n.memoHashes;
       pinned[i] = n.memo;
@@ -251,9 +334,14 @@ struct Graph::Impl {
   void compute(int i) {
     RuntimeNode& n = nodes[i];
     const NodeSpec& ns = *n.spec;
-    std::vector<ValuePtr> inputs(n.inputNode.size());
-    for (std::size_t k = 0; k < n.inputNode.size(); ++k)
+    std::vector<ValuePtr> inputs(n.declaredInputs);
+    for (std::size_t k = 0; k < n.declaredInputs; ++k)
       if (n.inputNode[k] >= 0) inputs[k] = materialize(n.inputNode[k])[n.inputPort[k]];
+    std::optional<nlohmann::json> withLinks;
+    if (!n.linkedParams.empty()) {
+      withLinks = linkedParams(i);
+      if (!withLinks) return;
+    }
 
     // Graphs sharing the cache on other threads: compute each key once.
     while (!cache->claim(n.key)) {
@@ -266,10 +354,10 @@ struct Graph::Impl {
     }
     NodeStats& st = *n.stats;
     ++st.evaluations;
-    ComputeContext ctx(*ns.type, ns.id, ns.params, std::move(inputs), &progress, &cancelFlag,
-                       spec.baseDir);
+    ComputeContext ctx(*ns.type, ns.id, withLinks ? *withLinks : ns.params, std::move(inputs),
+                       &progress, &cancelFlag, spec.baseDir, &n.moreInputNames);
     auto t0 = std::chrono::steady_clock::now();
-    std::string error;
+    std::string error, errorAt;
     try {
       ctx.throwIfCancelled();
       ns.type->compute(ctx);
@@ -284,6 +372,9 @@ struct Graph::Impl {
       error = e.what();
       n.cancelled = true;
       anyCancelled = true;
+    } catch (const ParamError& e) {
+      error = e.what();
+      errorAt = paramPointer(ns, e.param);
     } catch (const std::exception& e) {
       error = e.what();
     } catch (...) {
@@ -294,7 +385,7 @@ struct Graph::Impl {
     if (!error.empty()) {
       ++st.failures;
       n.failed = true;
-      n.failure = {nodeDiagnostic(i, ns.type->name + " failed: " + error)};
+      n.failure = {nodeDiagnostic(i, ns.type->name + " failed: " + error, errorAt)};
       n.outHashes.clear();
       cache->abandon(n.key);
       return;
@@ -444,6 +535,11 @@ std::vector<std::string> Graph::outputNames() const {
 void Graph::setParam(std::string_view address, const nlohmann::json& value) {
   auto [i, ps] = impl_->locateParam(address);
   NodeSpec& ns = impl_->spec.nodes[i];
+  if (auto link = ns.paramLinks.find(ps->name); link != ns.paramLinks.end()) {
+    const std::string at = appendPointer(ns.pointer + "/inputs", ps->name);
+    throw GraphError({{impl_->spec.source.locate(at), at, ns.id,
+                       linkedParamSetMessage(ps->name, link->second.str())}});
+  }
   const std::string pointer = ns.pointer + "/params/" + ps->name;
   nlohmann::json canonical;
   if (value.is_null()) {  // null resets to the default
@@ -463,6 +559,17 @@ void Graph::setParam(std::string_view address, const nlohmann::json& value) {
     }
     if (!why.empty())
       throw GraphError({makeDiagnostic("param '" + ps->name + "' " + why, ns.id, pointer)});
+  }
+  if (ns.type->checkParams) {  // e.g. Number's value within its min / max
+    nlohmann::json withValue = ns.params;
+    if (canonical.is_null())
+      withValue.erase(ps->name);
+    else
+      withValue[ps->name] = canonical;
+    if (std::optional<ParamProblem> p = ns.type->checkParams(withValue)) {
+      const std::string at = Impl::paramPointer(ns, p->param);
+      throw GraphError({{impl_->spec.source.locate(at), at, ns.id, p->message}});
+    }
   }
   auto current = ns.params.find(ps->name);
   bool had = current != ns.params.end();

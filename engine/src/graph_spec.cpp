@@ -2,6 +2,7 @@
 // made here, and every error found is reported (not only the first). See graph_spec.hpp.
 #include "vaultgraph/engine/graph_spec.hpp"
 #include "vaultgraph/engine/input_file.hpp"
+#include "vaultgraph/engine/param_link.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -52,12 +53,6 @@ std::string formatNumber(double d) {
 std::string boundText(const ParamSpec& spec, double bound) {
   if (spec.kind == ParamKind::Integer) return std::to_string(static_cast<std::int64_t>(bound));
   return formatNumber(bound);
-}
-
-std::string rangeText(const ParamSpec& spec) {
-  std::string lo = spec.min ? boundText(spec, *spec.min) : "-inf";
-  std::string hi = spec.max ? boundText(spec, *spec.max) : "inf";
-  return "[" + lo + ", " + hi + "]";
 }
 
 bool inRange(const ParamSpec& spec, double d) {
@@ -217,12 +212,25 @@ class Validator {
     node.id = id;
     node.type = type;
     node.pointer = ptr;
-    node.params = checkParams(node, n.contains("params") ? n["params"] : json::object());
-    if (n.contains("inputs")) checkInputs(node, n["inputs"]);
+    const json& inputs = n.contains("inputs") ? n["inputs"] : json::object();
+    node.params = checkParams(node, n.contains("params") ? n["params"] : json::object(),
+                              linkedParamNames(*type, inputs));
+    if (n.contains("inputs")) checkInputs(node, inputs);
     spec_.nodes.push_back(std::move(node));
   }
 
-  json checkParams(const NodeSpec& node, const json& given) {
+  /// The names in a node's "inputs" that link params (params of the type, not inputs).
+  static std::set<std::string> linkedParamNames(const NodeType& type, const json& inputs) {
+    std::set<std::string> names;
+    if (!inputs.is_object()) return names;
+    for (auto it = inputs.begin(); it != inputs.end(); ++it)
+      if (!type.findInput(it.key()) && type.findParam(it.key())) names.insert(it.key());
+    return names;
+  }
+
+  /// Checks the given params; a param in `linked` gets its value at evaluation, so it takes
+  /// no default, needs no value when required and may not be given as well.
+  json checkParams(const NodeSpec& node, const json& given, const std::set<std::string>& linked) {
     const std::string ptr = node.pointer + "/params";
     json params = json::object();
     if (!given.is_object()) {
@@ -237,6 +245,12 @@ class Validator {
                   didYouMean(it.key(), namesOf(node.type->params)));
         continue;
       }
+      if (linked.count(it.key())) {
+        error(appendPointer(node.pointer + "/inputs", it.key()), node.id,
+              "param '" + it.key() +
+                  "' is both given in \"params\" and linked in \"inputs\": " + "keep one");
+        continue;
+      }
       std::string why;
       json value = canonicalParam(*spec, it.value(), why);
       if (why.empty() && spec->kind == ParamKind::Path) why = checkPath(value);
@@ -246,7 +260,8 @@ class Validator {
         params[it.key()] = std::move(value);
     }
     for (const ParamSpec& spec : node.type->params) {
-      if (params.contains(spec.name) || given.contains(spec.name)) continue;
+      if (params.contains(spec.name) || given.contains(spec.name) || linked.count(spec.name))
+        continue;
       if (spec.required)
         error(given.empty() ? node.pointer : ptr, node.id,
               "missing required param '" + spec.name + "' (" +
@@ -262,6 +277,14 @@ class Validator {
       if (std::string why = unusedParamMessage(*spec, params); !why.empty())
         error(appendPointer(ptr, it.key()), node.id, "param '" + it.key() + "' " + why);
     }
+    for (const std::string& name : linked)  // linked, but the mode ignores it
+      if (std::string why = unusedParamMessage(*node.type->findParam(name), params); !why.empty())
+        error(appendPointer(node.pointer + "/inputs", name), node.id,
+              "param '" + name + "' " + why);
+    if (node.type->checkParams)
+      if (std::optional<ParamProblem> p = node.type->checkParams(params))
+        error(given.contains(p->param) ? appendPointer(ptr, p->param) : node.pointer, node.id,
+              p->message);
     return params;
   }
 
@@ -277,21 +300,36 @@ class Validator {
     }
     for (auto it = inputs.begin(); it != inputs.end(); ++it) {
       const std::string at = appendPointer(ptr, it.key());
-      if (!node.type->findInput(it.key())) {
+      const ParamSpec* param =
+          node.type->findInput(it.key()) ? nullptr : node.type->findParam(it.key());
+      const bool isInput = !param && (node.type->findInput(it.key()) || node.type->moreInputs);
+      if (isInput && !node.type->findInput(it.key()) && !isIdentifier(it.key())) {
         error(at, node.id,
-              "unknown input '" + it.key() + "' of " + node.type->name +
-                  didYouMean(it.key(), namesOf(node.type->inputs)));
+              "invalid input name '" + it.key() + "': use letters, digits, '_' and '-'");
         continue;
       }
+      if (!isInput && !param) {
+        std::vector<std::string> names = namesOf(node.type->inputs);
+        for (const ParamSpec& p : node.type->params)
+          names.push_back(p.name);
+        error(at, node.id,
+              "unknown input or param '" + it.key() + "' of " + node.type->name +
+                  didYouMean(it.key(), names));
+        continue;
+      }
+      const std::string what = (isInput ? "input '" : "param '") + it.key() + "'";
+      if (param)
+        if (std::string why = paramLinkBlocker(*node.type, *param); !why.empty()) {
+          error(at, node.id, what + " of " + node.type->name + " cannot be linked: " + why);
+          continue;
+        }
       std::optional<PortRef> ref;
       if (it.value().is_string()) ref = parsePortRef(it.value().get<std::string>());
       if (!ref) {
-        error(
-            at, node.id,
-            "input '" + it.key() + "' must be a link \"node.port\", found " + describe(it.value()));
+        error(at, node.id, what + " must be a link \"node.port\", found " + describe(it.value()));
         continue;
       }
-      node.inputs[it.key()] = *ref;
+      (isInput ? node.inputs : node.paramLinks)[it.key()] = *ref;
     }
   }
 
@@ -327,10 +365,21 @@ class Validator {
         const std::string at = appendPointer(n.pointer + "/inputs", name);
         const PortSpec* out = checkRef(ref, at, n.id, "input '" + name + "'");
         const PortSpec* in = n.type->findInput(name);
+        if (!in) in = &*n.type->moreInputs;
         if (out && in->type != kAnyType && in->type != out->type)
           error(at, n.id,
                 "type mismatch: input '" + name + "' expects a " + in->type + ", but '" +
                     ref.str() + "' is a " + out->type);
+      }
+      for (const auto& [name, ref] : n.paramLinks) {
+        const std::string at = appendPointer(n.pointer + "/inputs", name);
+        const PortSpec* out = checkRef(ref, at, n.id, "param '" + name + "'");
+        const ParamSpec* param = n.type->findParam(name);
+        if (out && !linkCanDrive(param->kind, out->type))
+          error(at, n.id,
+                "type mismatch: param '" + name + "' (" + std::string(paramKindName(param->kind)) +
+                    ") can be driven by " + linkDriverTypes(param->kind) + ", but '" + ref.str() +
+                    "' is a " + out->type);
       }
       for (const PortSpec& in : n.type->inputs)
         if (in.required && !n.inputs.count(in.name))
@@ -420,18 +469,19 @@ class Validator {
       if (state[root.id]) continue;
       struct Frame {
         const NodeSpec* n;
-        std::map<std::string, PortRef>::const_iterator next;
+        std::vector<const PortRef*> links;
+        std::size_t next = 0;
       };
-      std::vector<Frame> stack{{&root, root.inputs.begin()}};
+      std::vector<Frame> stack{{&root, root.links()}};
       state[root.id] = 1;
       while (!stack.empty()) {
         Frame& f = stack.back();
-        if (f.next == f.n->inputs.end()) {
+        if (f.next == f.links.size()) {
           state[f.n->id] = 2;
           stack.pop_back();
           continue;
         }
-        const PortRef& ref = (f.next++)->second;
+        const PortRef& ref = *f.links[f.next++];
         const NodeSpec* up = node(ref.node);
         if (!up) continue;
         if (state[up->id] == 1) {
@@ -452,7 +502,7 @@ class Validator {
           error(node(first)->pointer, first, "cycle: " + path);
         } else if (state[up->id] == 0) {
           state[up->id] = 1;
-          stack.push_back({up, up->inputs.begin()});
+          stack.push_back({up, up->links()});
         }
       }
     }
@@ -464,8 +514,8 @@ class Validator {
     std::map<std::string, std::vector<std::string>> consumers;
     for (const NodeSpec& n : spec_.nodes) {
       std::set<std::string> ups;
-      for (const auto& [name, ref] : n.inputs)
-        ups.insert(ref.node);
+      for (const PortRef* ref : n.links())
+        ups.insert(ref->node);
       indegree[n.id] = int(ups.size());
       for (const std::string& u : ups)
         consumers[u].push_back(n.id);
@@ -493,6 +543,12 @@ class Validator {
 
 }  // namespace
 
+std::string paramRangeText(const ParamSpec& spec) {
+  std::string lo = spec.min ? boundText(spec, *spec.min) : "-inf";
+  std::string hi = spec.max ? boundText(spec, *spec.max) : "inf";
+  return "[" + lo + ", " + hi + "]";
+}
+
 json canonicalParam(const ParamSpec& spec, const json& v, std::string& error) {
   error.clear();
   json out;
@@ -515,7 +571,7 @@ json canonicalParam(const ParamSpec& spec, const json& v, std::string& error) {
         return {};
       }
       if (!inRange(spec, d)) {
-        error = "= " + formatNumber(d) + " is out of range " + rangeText(spec);
+        error = "= " + formatNumber(d) + " is out of range " + paramRangeText(spec);
         return {};
       }
       out = d;
@@ -526,12 +582,12 @@ json canonicalParam(const ParamSpec& spec, const json& v, std::string& error) {
       // range, never wrapped or truncated
       if (v.is_number_unsigned() &&
           v.get<std::uint64_t>() > std::uint64_t(std::numeric_limits<std::int64_t>::max())) {
-        error = "= " + v.dump() + " is out of range " + rangeText(spec);
+        error = "= " + v.dump() + " is out of range " + paramRangeText(spec);
         return {};
       }
       if (v.is_number_float() && std::isfinite(v.get<double>()) &&
           std::floor(v.get<double>()) == v.get<double>() && std::fabs(v.get<double>()) >= 9e15) {
-        error = "= " + formatNumber(v.get<double>()) + " is out of range " + rangeText(spec);
+        error = "= " + formatNumber(v.get<double>()) + " is out of range " + paramRangeText(spec);
         return {};
       }
       bool integral =
@@ -545,7 +601,7 @@ json canonicalParam(const ParamSpec& spec, const json& v, std::string& error) {
       std::int64_t i = v.is_number_integer() ? v.get<std::int64_t>()
                                              : static_cast<std::int64_t>(v.get<double>());
       if (!inRange(spec, double(i))) {
-        error = "= " + std::to_string(i) + " is out of range " + rangeText(spec);
+        error = "= " + std::to_string(i) + " is out of range " + paramRangeText(spec);
         return {};
       }
       out = i;
@@ -596,7 +652,7 @@ json canonicalParam(const ParamSpec& spec, const json& v, std::string& error) {
         }
         if (!inRange(spec, v[i].get<double>())) {
           error = "element " + std::to_string(i) + " = " + v[i].dump() + " is out of range " +
-                  rangeText(spec);
+                  paramRangeText(spec);
           return {};
         }
         out.push_back(v[i].get<double>());
@@ -629,6 +685,16 @@ std::string pathProblem(const std::string& baseDir, const std::string& path) {
   const std::string why = inputFileProblem(resolved);
   if (why.empty()) return "";
   return "names a file that " + why + ": '" + path + "' (looked for " + resolved + ")";
+}
+
+std::vector<const PortRef*> NodeSpec::links() const {
+  std::vector<const PortRef*> out;
+  out.reserve(inputs.size() + paramLinks.size());
+  for (const auto& [name, ref] : inputs)
+    out.push_back(&ref);
+  for (const auto& [name, ref] : paramLinks)
+    out.push_back(&ref);
+  return out;
 }
 
 const NodeSpec* GraphSpec::findNode(std::string_view id) const {

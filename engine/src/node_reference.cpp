@@ -1,5 +1,6 @@
 // Renders node type descriptors as JSON and Markdown (see node_reference.hpp).
 #include "vaultgraph/engine/node_reference.hpp"
+#include "vaultgraph/engine/param_link.hpp"
 
 #include <cctype>
 #include <cstdint>
@@ -20,7 +21,7 @@ nlohmann::json boundJson(const ParamSpec& p, double bound) {
   return bound;
 }
 
-nlohmann::json paramJson(const ParamSpec& p) {
+nlohmann::json paramJson(const NodeType& t, const ParamSpec& p) {
   nlohmann::json j = {{"name", p.name},
                       {"kind", std::string(paramKindName(p.kind))},
                       {"doc", p.doc},
@@ -29,6 +30,9 @@ nlohmann::json paramJson(const ParamSpec& p) {
   if (p.min) j["min"] = boundJson(p, *p.min);
   if (p.max) j["max"] = boundJson(p, *p.max);
   if (!p.choices.empty()) j["choices"] = p.choices;
+  const std::string blocker = paramLinkBlocker(t, p);
+  j["linkable"] = blocker.empty();
+  if (!blocker.empty()) j["not_linkable"] = blocker;
   return j;
 }
 
@@ -64,12 +68,13 @@ nlohmann::json nodeTypeJson(const NodeType& t) {
   j["inputs"] = nlohmann::json::array();
   for (const PortSpec& p : t.inputs)
     j["inputs"].push_back(portJson(p, true));
+  if (t.moreInputs) j["more_inputs"] = portJson(*t.moreInputs, false);
   j["outputs"] = nlohmann::json::array();
   for (const PortSpec& p : t.outputs)
     j["outputs"].push_back(portJson(p, false));
   j["params"] = nlohmann::json::array();
   for (const ParamSpec& p : t.params)
-    j["params"].push_back(paramJson(p));
+    j["params"].push_back(paramJson(t, p));
   j["metrics"] = nlohmann::json::array();
   for (const MetricSpec& m : t.metrics)
     j["metrics"].push_back({{"name", m.name}, {"port", m.port}, {"doc", m.doc}});
@@ -81,11 +86,14 @@ std::string nodeTypeMarkdown(const NodeType& t) {
   out << "## " << t.name << "\n\n";
   out << "*" << t.summary << "* (version " << t.version << ")\n\n";
   if (!t.doc.empty()) out << t.doc << "\n\n";
-  if (!t.inputs.empty()) {
+  if (!t.inputs.empty() || t.moreInputs) {
     out << "**Inputs**\n\n| name | type | required | description |\n|---|---|---|---|\n";
     for (const PortSpec& p : t.inputs)
       out << "| `" << p.name << "` | " << p.type << " | " << (p.required ? "yes" : "no") << " | "
           << cell(p.doc) << " |\n";
+    if (const auto& m = t.moreInputs)
+      out << "| any other name (`" << m->name << "`) | " << m->type << " | no | " << cell(m->doc)
+          << " |\n";
     out << "\n";
   }
   if (!t.outputs.empty()) {
@@ -95,14 +103,19 @@ std::string nodeTypeMarkdown(const NodeType& t) {
     out << "\n";
   }
   if (!t.params.empty()) {
-    out << "**Params**\n\n| name | kind | default | range / choices | description |\n"
+    out << "**Params** (each can be driven by a link, `\"inputs\": {\"PARAM\": \"node.port\"}`, "
+           "unless its row says why not)\n\n"
+           "| name | kind | default | range / choices | description |\n"
            "|---|---|---|---|---|\n";
-    for (const ParamSpec& p : t.params)
+    for (const ParamSpec& p : t.params) {
+      const std::string blocker = paramLinkBlocker(t, p);
       out << "| `" << p.name << "` | " << paramKindName(p.kind) << " | "
           << (p.required                 ? "required"
               : p.defaultValue.is_null() ? "—"
                                          : "`" + cell(p.defaultValue.dump()) + "`")
-          << " | " << paramConstraint(p) << " | " << cell(p.doc) << " |\n";
+          << " | " << paramConstraint(p) << " | " << cell(p.doc)
+          << (blocker.empty() ? "" : " *Not linkable: " + cell(blocker) + ".*") << " |\n";
+    }
     out << "\n";
   }
   if (!t.metrics.empty()) {

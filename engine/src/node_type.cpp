@@ -61,7 +61,8 @@ const ParamSpec* NodeType::findParam(std::string_view n) const {
 ComputeContext::ComputeContext(const NodeType& type, const std::string& nodeId,
                                const nlohmann::json& params, std::vector<ValuePtr> inputs,
                                const ProgressHandler* progress, const std::atomic<bool>* cancel,
-                               const std::string& baseDir)
+                               const std::string& baseDir,
+                               const std::vector<std::string>* moreInputNames)
     : type_(type),
       nodeId_(nodeId),
       params_(params),
@@ -69,7 +70,16 @@ ComputeContext::ComputeContext(const NodeType& type, const std::string& nodeId,
       outputs_(type.outputs.size()),
       progress_(progress),
       cancel_(cancel),
-      baseDir_(baseDir) {}
+      baseDir_(baseDir),
+      moreInputNames_(moreInputNames) {}
+
+std::vector<std::pair<std::string, ValuePtr>> ComputeContext::moreInputs() const {
+  std::vector<std::pair<std::string, ValuePtr>> out;
+  if (!moreInputNames_) return out;
+  for (std::size_t k = 0; k < moreInputNames_->size(); ++k)
+    out.emplace_back((*moreInputNames_)[k], inputs_[type_.inputs.size() + k]);
+  return out;
+}
 
 namespace {
 std::size_t indexOf(const std::vector<PortSpec>& ports, std::string_view name, const NodeType& type,

@@ -28,6 +28,8 @@ void checkDescriptor(const NodeType& t) {
       if (p.type.empty()) fail("port '" + p.name + "' has no type");
     }
   }
+  if (t.moreInputs && (t.moreInputs->name.empty() || t.moreInputs->type.empty()))
+    fail("moreInputs without a name or a type");
   for (const PortSpec& p : t.outputs)
     if (p.type == kAnyType) fail("output '" + p.name + "' cannot be of type Any");
   for (const MetricSpec& m : t.metrics)

@@ -1,5 +1,6 @@
 // Sweep specs, rows, up-front checks and the parallel runner (see sweep.hpp).
 #include "vaultgraph/engine/sweep.hpp"
+#include "vaultgraph/engine/param_link.hpp"
 
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
@@ -390,6 +391,11 @@ void checkSweep(const SweepSpec& spec, const GraphSpec& graph) {
                                       n->id));
       continue;
     }
+    if (auto link = n->paramLinks.find(p->name); link != n->paramLinks.end()) {
+      errors.push_back(
+          makeDiagnostic(what + ": " + linkedParamSetMessage(p->name, link->second.str()), n->id));
+      continue;
+    }
     std::vector<json> probe = a.values;
     if (a.isRange) probe = {a.lo, a.hi};
     for (const json& v : probe) {
@@ -444,8 +450,8 @@ SweepStats runSweep(const GraphSpec& graph, const Registry& registry, const Swee
     for (std::size_t k = 0; k < spec.axes.size(); ++k)
       depends[spec.axes[k].param.substr(0, spec.axes[k].param.find('.'))].insert(k);
     for (const NodeSpec& n : graph.nodes)  // topological order: inputs first
-      for (const auto& [port, ref] : n.inputs)
-        for (std::size_t k : depends[ref.node])
+      for (const PortRef* ref : n.links())
+        for (std::size_t k : depends[ref->node])
           depends[n.id].insert(k);
     const bool together = spec.zip || spec.samples > 0;
     for (const auto& [id, axes] : depends)

@@ -68,6 +68,14 @@ std::optional<Hash64> StringValue::contentHash() const {
 std::optional<Hash64> NumberListValue::contentHash() const {
   return typedHash(kTypeName, values.data(), values.size() * sizeof(double));
 }
+std::optional<Hash64> BoolValue::contentHash() const {
+  const char b = value ? 1 : 0;
+  return typedHash(kTypeName, &b, 1);
+}
+std::optional<Hash64> PointValue::contentHash() const {
+  double xy[2] = {x == 0.0 ? 0.0 : x, y == 0.0 ? 0.0 : y};  // -0 and +0 are the same
+  return typedHash(kTypeName, xy, sizeof xy);
+}
 std::size_t RecordValue::approxBytes() const {
   return sizeof(*this) + value.dump().size();
 }

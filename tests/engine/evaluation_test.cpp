@@ -8,6 +8,9 @@
 #include "test_nodes.hpp"
 
 using namespace vaultgraph;
+using vaultgraph::test::evals;
+using vaultgraph::test::hits;
+using vaultgraph::test::number;
 using vaultgraph::test::testRegistry;
 
 namespace {
@@ -26,16 +29,6 @@ const char* kChain = R"({
   },
   "outputs": {"c": "c.sum", "e": "e.sum", "g": "g.sum"}
 })";
-
-std::size_t evals(const Graph& g, const std::string& id) {
-  return g.stats().nodes.at(id).evaluations;
-}
-std::size_t hits(const Graph& g, const std::string& id) {
-  return g.stats().nodes.at(id).cacheHits;
-}
-double number(const ValuePtr& v) {
-  return dynamic_cast<const NumberValue&>(*v).value;
-}
 
 }  // namespace
 

@@ -196,13 +196,40 @@ NodeType readFile() {
   return t;
 }
 
+// One output of each JSON-like type (and a Blob), for the param-link type rules; `list` is a
+// number list param to link into.
+NodeType values() {
+  NodeType t;
+  t.name = "Values";
+  t.summary = "One value of each JSON-like type.";
+  t.outputs = {{"flag", "Bool", true, "param flag"},        {"text", "String", true, "param text"},
+               {"list", "NumberList", true, "param list"},  {"record", "Record", true, "{text}"},
+               {"integer", "Integer", true, "param count"}, {"blob", "Blob", true, "a blob"}};
+  ParamSpec flag = param("flag", ParamKind::Bool, false);
+  ParamSpec text = param("text", ParamKind::String, "plain");
+  ParamSpec list = param("list", ParamKind::NumberList, nlohmann::json::array());
+  ParamSpec count = param("count", ParamKind::Integer, 3);
+  ParamSpec locked = param("locked", ParamKind::Number, 0.0);
+  locked.notLinkable = "it is a test of notLinkable";
+  t.params = {flag, text, list, count, locked};
+  t.compute = [](ComputeContext& ctx) {
+    ctx.setOutput("flag", makeValue<BoolValue>(ctx.flag("flag")));
+    ctx.setOutput("text", makeValue<StringValue>(ctx.string("text")));
+    ctx.setOutput("list", makeValue<NumberListValue>(ctx.param("list").get<std::vector<double>>()));
+    ctx.setOutput("record", makeValue<RecordValue>(nlohmann::json{{"text", ctx.string("text")}}));
+    ctx.setOutput("integer", makeValue<IntegerValue>(ctx.integer("count")));
+    ctx.setOutput("blob", makeValue<BlobValue>(10, 0));
+  };
+  return t;
+}
+
 }  // namespace
 
 const Registry& testRegistry() {
   static const Registry registry = [] {
     Registry r;
-    for (NodeType t :
-         {source(), add(), floorNode(), split(), fail(), blob(), spin(), opaque(), readFile()})
+    for (NodeType t : {source(), add(), floorNode(), split(), fail(), blob(), spin(), opaque(),
+                       readFile(), values()})
       r.add(std::move(t));
     return r;
   }();

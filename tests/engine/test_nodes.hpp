@@ -9,6 +9,9 @@
 //   Blob    param bytes, tag       -> out blob of approxBytes = bytes (for the LRU budget)
 //   Spin    in x, param steps      -> out value = x; checks cancellation and reports progress
 //   Opaque  in x                   -> out value without a content hash (no early cut-off)
+//   ReadFile param file (path)     -> out text (String): the file's bytes
+//   Values  params flag, text, list, count, locked (not linkable)
+//                                  -> out flag, text, list, record, integer, blob
 #pragma once
 
 #include <atomic>
@@ -19,6 +22,18 @@ namespace vaultgraph::test {
 
 /// A registry holding the test node types above.
 const Registry& testRegistry();
+
+/// The engine's counters of node `id`: compute calls and cache hits.
+inline std::size_t evals(const Graph& g, const std::string& id) {
+  return g.stats().nodes.at(id).evaluations;
+}
+inline std::size_t hits(const Graph& g, const std::string& id) {
+  return g.stats().nodes.at(id).cacheHits;
+}
+/// A Number value's double.
+inline double number(const ValuePtr& v) {
+  return dynamic_cast<const NumberValue&>(*v).value;
+}
 
 /// Incremented by every Spin step; the cancellation test cancels from inside.
 extern std::atomic<int> spinSteps;

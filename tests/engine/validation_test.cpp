@@ -42,7 +42,7 @@ TEST_CASE("validation: each bad graph is rejected with message, position and nod
       {"duplicate_key.json", 4, 52, "a", "duplicate key 'value'"},
       {"unknown_node_type.json", 4, 19, "a", "unknown node type 'Sorce' (did you mean 'Source'?)"},
       {"unknown_param.json", 4, 49, "a", "unknown param 'valeu' of Source (did you mean 'value'?)"},
-      {"unknown_input.json", 5, 58, "b", "unknown input 'c' of Add"},
+      {"unknown_input.json", 5, 58, "b", "unknown input or param 'c' of Add"},
       {"unknown_output_port.json", 5, 42, "b", "has no output 'valu' (did you mean 'value'?)"},
       {"param_wrong_type.json", 4, 49, "a", "param 'value' expects a number, found a string"},
       {"param_out_of_range.json", 4, 49, "a", "param 'count' = 101 is out of range [0, 100]"},

@@ -13,6 +13,7 @@
 #include "vaultgraph/engine/json_text.hpp"
 #include "vaultgraph/engine/node_reference.hpp"
 #include "vaultgraph/engine/node_type.hpp"
+#include "vaultgraph/engine/param_link.hpp"
 #include "vaultgraph/engine/process_memory.hpp"
 #include "vaultgraph/engine/registry.hpp"
 #include "vaultgraph/engine/sweep.hpp"

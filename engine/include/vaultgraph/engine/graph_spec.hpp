@@ -41,7 +41,13 @@ struct NodeSpec {
   const NodeType* type = nullptr;
   nlohmann::json params;                  ///< complete: defaults filled in, numbers canonical
   std::map<std::string, PortRef> inputs;  ///< input name -> upstream output
-  std::string pointer;                    ///< "/nodes/ID"
+  /// param name -> the upstream output driving it; a linked param is absent from `params`
+  /// (its value arrives at evaluation, checked by checkLinkedParam)
+  std::map<std::string, PortRef> paramLinks;
+  std::string pointer;  ///< "/nodes/ID"
+
+  /// Every link into this node: its inputs, then its param links (each in name order).
+  std::vector<const PortRef*> links() const;
 };
 
 struct GraphSpec {

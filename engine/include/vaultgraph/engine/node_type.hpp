@@ -68,6 +68,9 @@ struct ParamSpec {
     std::function<bool(const nlohmann::json& params)> when;
   };
   std::optional<Use> usedOnlyWith;
+  /// Why this param cannot be driven by a link (`"inputs": {"PARAM": "node.port"}`), shown
+  /// in the node reference; empty: it can (docs/graph-format.md, "Params driven by links").
+  std::string notLinkable;
 };
 
 /// "" when `spec` is read with the node's complete `params`, else the error message
@@ -86,17 +89,32 @@ struct MetricSpec {
   bool integer = false;  ///< a count: sweep tables write it as an integer (3, not 3.0)
 };
 
+/// A problem across params, found by NodeType::checkParams: the param it is located at.
+struct ParamProblem {
+  std::string param;
+  std::string message;  ///< "param 'value' = 12 is outside [min, max] = [0, 10]"
+};
+
 struct NodeType {
   std::string name;
   int version = 1;
   std::string summary;  ///< one line
   std::string doc;      ///< long description (Markdown)
   std::vector<PortSpec> inputs;
+  /// Optional inputs beyond `inputs`, named by the graph (Expression's variables): any name
+  /// in a node's "inputs" that is neither an input nor a param is one of these, of type
+  /// `moreInputs->type` (its `name` describes them in the reference, e.g. "VARIABLE").
+  /// Compute reads them with ComputeContext::moreInputs.
+  std::optional<PortSpec> moreInputs;
   std::vector<PortSpec> outputs;
   std::vector<ParamSpec> params;
   /// Reads inputs and params from the context and sets every output (or throws).
   std::function<void(ComputeContext&)> compute;
   std::vector<MetricSpec> metrics;
+  /// Checks across params (Number's `value` within its `min` / `max`), given the complete
+  /// params (linked ones filled in at evaluation, absent at load): nullopt when fine. Called
+  /// when loading, on every set, and before a compute whose params are linked.
+  std::function<std::optional<ParamProblem>(const nlohmann::json& params)> checkParams;
 
   const MetricSpec* findMetric(std::string_view port, std::string_view name) const;
 
@@ -109,6 +127,14 @@ struct NodeType {
 using ProgressHandler =
     std::function<void(const std::string& node, double fraction, const std::string& message)>;
 
+/// Thrown by a compute for a problem with one of its params (an Expression's formula naming
+/// an unconnected variable): the evaluation error is located at that param.
+struct ParamError : std::runtime_error {
+  ParamError(std::string paramName, const std::string& message)
+      : std::runtime_error(message), param(std::move(paramName)) {}
+  std::string param;
+};
+
 /// Thrown by ComputeContext::throwIfCancelled when the host cancelled the evaluation.
 struct Cancelled : std::runtime_error {
   Cancelled() : std::runtime_error("evaluation cancelled") {}
@@ -118,9 +144,11 @@ struct Cancelled : std::runtime_error {
 /// defaults filled in), progress reporting and cancellation. Lifetime: one compute call.
 class ComputeContext {
  public:
+  /// `inputs`: one per declared input, then one per name of `moreInputNames`.
   ComputeContext(const NodeType& type, const std::string& nodeId, const nlohmann::json& params,
                  std::vector<ValuePtr> inputs, const ProgressHandler* progress,
-                 const std::atomic<bool>* cancel, const std::string& baseDir);
+                 const std::atomic<bool>* cancel, const std::string& baseDir,
+                 const std::vector<std::string>* moreInputNames = nullptr);
 
   const std::string& nodeId() const { return nodeId_; }
   const NodeType& type() const { return type_; }
@@ -142,6 +170,9 @@ class ComputeContext {
     (void)input<T>(name);
     return std::static_pointer_cast<const T>(inputValue(name));
   }
+
+  /// The inputs beyond the declared ones (NodeType::moreInputs), by name in name order.
+  std::vector<std::pair<std::string, ValuePtr>> moreInputs() const;
 
   bool hasParam(std::string_view name) const;
   const nlohmann::json& param(std::string_view name) const;  ///< throws when absent
@@ -177,6 +208,7 @@ class ComputeContext {
   const ProgressHandler* progress_;
   const std::atomic<bool>* cancel_;
   const std::string& baseDir_;
+  const std::vector<std::string>* moreInputNames_;
   nlohmann::json notes_ = nlohmann::json::object();
 };
 

@@ -117,6 +117,28 @@ struct NumberListValue final : Value {
   std::optional<std::string> firstNonFinite() const override;
 };
 
+/// A bool. Type name "Bool".
+struct BoolValue final : Value {
+  explicit BoolValue(bool v) : value(v) {}
+  bool value;
+  static constexpr std::string_view kTypeName = "Bool";
+  std::string_view typeName() const override { return kTypeName; }
+  std::size_t approxBytes() const override { return sizeof(*this); }
+  std::optional<Hash64> contentHash() const override;
+  nlohmann::json toJson() const override { return value; }
+};
+
+/// A point of the plane, as JSON [x, y]. Type name "Point".
+struct PointValue final : Value {
+  PointValue(double px, double py) : x(px), y(py) {}
+  double x, y;
+  static constexpr std::string_view kTypeName = "Point";
+  std::string_view typeName() const override { return kTypeName; }
+  std::size_t approxBytes() const override { return sizeof(*this); }
+  std::optional<Hash64> contentHash() const override;
+  nlohmann::json toJson() const override { return {x, y}; }
+};
+
 /// A JSON record (reports, logs, metrics). Type name "Record".
 struct RecordValue final : Value {
   explicit RecordValue(nlohmann::json v) : value(std::move(v)) {}
