@@ -1,9 +1,9 @@
 // Processing benchmark and figure reproduction (paper Sec. 4.2, 4.3, 5, Table 1).
 // Prints one block per figure: our numbers beside the paper's, and wall times.
 // Usage: bench_processing [reps=N] [--plain-malloc]
-// [fig5|fig6|fig6b|fig6c|fig7|fig8|fig1|qp|fig10|fig11|fit|scale ...] (default: all but scale).
-// Times of fig5, fig6, fig7, fig1 and scale are the best of N runs (default 5; 1 for scale): the
-// machine is shared, the minimum is the least disturbed run.
+// [fig5|fig6|fig6b|fig6c|fig7|fig8|fig1|qp|qprand|fig10|fig11|fit|scale ...] (default: all but
+// scale). Times of fig5, fig6, fig7, fig1 and scale are the best of N runs (default 5; 1 for
+// scale): the machine is shared, the minimum is the least disturbed run.
 #include <Eigen/Dense>
 #include <algorithm>
 #include <chrono>
@@ -231,6 +231,60 @@ static void qp() {
           r.qp.kkt_residual, ytop, r.qp.max_violation);
     }
   }
+}
+
+// What a weight slider calls on every move (issue 13): a random edit, w^ uniform in
+// [-0.004, 0.004], of the zero weights on a jittered 27 x 28 grid of the unit square (756 sites,
+// graphs/sec5_qp_edit.json's), eps = 1e-3. "node" is what the QPEdit node does per evaluation
+// (power_dual + QpEditor + one cold solve); "warm" re-solves the same editor after a slider
+// step (w^ of the next seed blended 10 % in), the way a session re-evaluates.
+static void qprand() {
+  std::printf("== QPEdit, random edits +-0.004 of a 756-vertex jittered grid (eps = 1e-3)\n");
+  LayoutParams lp;
+  lp.layout = Layout::jittered_grid;
+  lp.nx = 27;
+  lp.ny = 28;
+  lp.seed = 5;
+  const PointSet ps = make_point_set(Domain::rectangle(0, 0, 1, 1), lp);
+  const Triangulation t = regular_triangulation(ps, VertexData<double>(ps.size(), 0.0));
+  double worst_node = 0, worst_warm = 0, sum_node = 0, sum_warm = 0;
+  const int seeds = 20;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    const VertexData<double> w_hat = random_weights(ps.size(), -0.004, 0.004, seed);
+    const VertexData<double> w_next = random_weights(ps.size(), -0.004, 0.004, seed + 1000);
+    QpEditOptions o;
+    o.epsilon = 1e-3;
+    QpEditResult r;
+    double node = 1e300, warm = 1e300;
+    for (int rep = 0; rep < std::max(1, g_reps); ++rep) {
+      auto t0 = Clock::now();
+      const PowerDiagram d = power_dual(t);
+      QpEditor ed(d, o);
+      r = ed.solve(w_hat);
+      node = std::min(node, ms_since(t0));
+      VertexData<double> w2 = w_hat;
+      for (int i = 0; i < ps.size(); ++i)
+        w2[i] = 0.9 * w_hat[i] + 0.1 * w_next[i];
+      t0 = Clock::now();
+      ed.solve(w2);
+      warm = std::min(warm, ms_since(t0));
+    }
+    worst_node = std::max(worst_node, node);
+    worst_warm = std::max(worst_warm, warm);
+    sum_node += node;
+    sum_warm += warm;
+    if (seed <= 3)
+      std::printf(
+          "  seed %d: %zu active, %s (%d active-set it, %d interior-point it, %d "
+          "factorizations), node %.2f ms, warm %.2f ms\n",
+          seed, r.active_edges.size(), r.qp.method.c_str(), r.qp.active_set_iterations,
+          r.qp.interior_point_iterations, r.qp.factorizations, node, warm);
+  }
+  std::printf(
+      "  %d seeds (%d vertices): node mean %.2f ms, worst %.2f ms; "
+      "warm re-solve mean %.2f ms, worst %.2f ms (best of %d each)  [target: <= 5, <= 2]\n",
+      seeds, ps.size(), sum_node / seeds, worst_node, sum_warm / seeds, worst_warm,
+      std::max(1, g_reps));
 }
 
 // Fig. 10: the unsupported segment's dual vertex moved to (0, b), h penalized, eps = 1e-3:
@@ -516,6 +570,7 @@ int main(int argc, char** argv) {
   if (want("fig6b")) fig6("analytic");
   if (want("fig6c")) fig6("butterfly");
   if (want("qp")) qp();
+  if (want("qprand")) qprand();
   if (want("fig10")) fig10();
   if (want("fig11")) fig11();
   if (want("fig7")) fig7();
