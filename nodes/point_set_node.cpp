@@ -4,6 +4,7 @@
 
 #include "builtin_nodes.hpp"
 #include "geometry/input/expression.hpp"
+#include "geometry/input/free_edges.hpp"
 #include "geometry/io/mesh_io.hpp"
 #include "node_params.hpp"
 #include "values.hpp"
@@ -113,6 +114,12 @@ void compute(ComputeContext& ctx) {
     ps = g::make_point_set(domain, lp);
   }
   if (ctx.hasParam("supported")) applySupported(ps, ctx.param("supported"));
+  if (layout != "explicit" && layout != "mesh") {
+    // the layout's points along free edges: on an arc into the domain (Sec. 3.4), then every
+    // unsupported vertex must be concave (an error names the loop and corner of the domain)
+    g::bow_unsupported_edges(ps);
+    g::check_unsupported_concave(ps);
+  }
   if (!(layout == "mesh" && !ctx.hasParam("support_z")))
     ps.support_z = perVertexField(ctx.hasParam("support_z") ? ctx.param("support_z") : json(0.0),
                                   ps.points, "support_z");
@@ -141,8 +148,15 @@ NodeType pointSetNode() {
       "per point or `{\"unsupported\": [{\"loop\": K}, {\"loop\": K, \"from\": I, \"to\": J}]}` "
       "naming whole loops (0 = outer, then holes), inclusive ranges of loop positions, or the "
       "loop vertices where an expression `\"where\": \"f(x,y)\"` is positive, left unsupported. "
-      "Unsupported boundary vertices must be concave (paper Sec. 3.4): an "
-      "unsupported convex vertex is an error in PowerDual. `support_z` is a number, a list "
+      "Unsupported boundary vertices must be concave (paper Sec. 3.4). With a generated "
+      "layout, the points it puts along a domain edge whose points are all unsupported (a "
+      "free edge) are moved onto a circular arc through the edge's corners, bowing into the "
+      "domain (half-angle at most 0.3 rad, 0.4 of each unsupported end corner's turn, sag at "
+      "most a quarter of the points' spacing), so that a valid design stays valid at every "
+      "lattice size; an unsupported vertex that is still convex is an error naming the loop "
+      "and the domain corner (or the edge between two corners) it is at. For explicit points "
+      "and meshes an unsupported convex vertex is an error in PowerDual. `support_z` is a number, "
+      "a list "
       "(one per point) or an expression in x and y.\n\n"
       "A param that the chosen `layout` does not read (say `points` with `grid`) is an error "
       "naming the layouts that read it. A layout makes at most 30,000,000 points (boundary "

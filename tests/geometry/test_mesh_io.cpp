@@ -1,5 +1,6 @@
 // Writers and readers: OBJ / PLY / SVG strings and OpenMesh reading of a given initial mesh.
 #include <catch2/catch.hpp>
+#include <sstream>
 
 #include "fixtures.hpp"
 #include "geometry/equilibrium/height_solve.hpp"
@@ -82,4 +83,29 @@ TEST_CASE("mesh io: a given OFF mesh becomes a point set and flips to a regular 
   REQUIRE(t.faces.size() == 4);
   REQUIRE(t.hidden.empty());
   REQUIRE_THROWS_AS(read_mesh("/nonexistent/mesh.off"), GeometryError);
+}
+
+TEST_CASE(
+    "mesh io: OBJ coordinates are doubles in shortest round-trip form (issue 13: -2.922 was "
+    "written as -2.9219999313354492)",
+    "[geometry][io]") {
+  Solved s = solved(5);
+  s.net.vertices[0] = Eigen::Vector3d(-4.75, -2.922, 0.1 + 0.2);  // 0.1 + 0.2 needs 17 digits
+  const std::string obj = write_obj(s.net);
+  CHECK_THAT(obj, Contains("v -4.75 -2.922 0.30000000000000004\n"));
+  // every coordinate parses back to the same double
+  std::istringstream in(obj);
+  std::string tag;
+  std::size_t i = 0;
+  while (in >> tag)
+    if (tag == "v") {
+      double x, y, z;
+      in >> x >> y >> z;
+      REQUIRE(i < s.net.vertices.size());
+      CHECK(Eigen::Vector3d(x, y, z) == s.net.vertices[i]);
+      ++i;
+    } else {
+      std::getline(in, tag);
+    }
+  CHECK(i == s.net.vertices.size());
 }

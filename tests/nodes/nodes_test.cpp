@@ -341,8 +341,8 @@ TEST_CASE("bad inputs: each is a clear error naming the node", "[nodes][errors]"
       failureOf(pipeline(
           R"({"layout": "grid", "supported": {"unsupported": [{"loop": 0, "where": "x > 0.99"}]}})",
           zero)),
-      Catch::StartsWith("dual: PowerDual failed") && Catch::Contains("is convex") &&
-          Catch::Contains("unsupported"));
+      Catch::StartsWith("pts: PointSet failed") &&
+          Catch::Contains("loop 0 (outer), corner 1 (1, -1): unsupported but convex"));
   CHECK_THAT(failureOf(pipeline(R"({"layout": "grid"})",
                                 R"J({"mode": "expression", "expression": "100*(x^2+y^2)"})J")),
              Catch::StartsWith("rt: RegularTriangulate failed") &&
@@ -525,7 +525,8 @@ TEST_CASE("PointSet: a CSV file with header, comments, blanks and '+' signs", "[
   Graph bad = loadString(graph, "csv.json");
   OutputResult r = bad.evaluateAll().front();
   REQUIRE_FALSE(r.value);
-  CHECK_THAT(r.diagnostics.front().message, Catch::Contains(csv + ":4: expected finite numbers x, y"));
+  CHECK_THAT(r.diagnostics.front().message,
+             Catch::Contains(csv + ":4: expected finite numbers x, y"));
   std::ofstream(csv) << "a,b\n0,0\n";
   Graph header = loadString(graph, "csv.json");
   CHECK_THAT(header.evaluateAll().front().diagnostics.front().message,

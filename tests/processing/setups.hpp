@@ -13,6 +13,22 @@
 namespace setups {
 using namespace vaultgraph::geometry;
 
+/// Issue 13's oculus plan: [-4, 4]^2 with a 32-gon hole of radius 1.2, an nx x nx grid, the
+/// hole's rim unsupported (its points along the 32-gon's edges as the layout placed them).
+inline PointSet oculus(int nx) {
+  Domain dom = Domain::rectangle(-4, -4, 4, 4);
+  std::vector<Point2> hole;
+  for (int k = 0; k < 32; ++k)
+    hole.emplace_back(1.2 * std::cos(2 * M_PI * k / 32), 1.2 * std::sin(2 * M_PI * k / 32));
+  dom.holes.push_back(hole);
+  LayoutParams lp;
+  lp.nx = lp.ny = nx;
+  PointSet ps = make_point_set(dom, lp);
+  for (int v : ps.loops[1])
+    ps.supported[v] = false;
+  return ps;
+}
+
 /// Jittered n x n grid of [0, size]^2, boundary supported at z = 0.
 inline PointSet grid(int n, double size, std::uint64_t seed, double jitter = 0.3) {
   LayoutParams lp;

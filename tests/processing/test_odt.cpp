@@ -5,6 +5,8 @@
 
 #include "geometry/equilibrium/height_solve.hpp"
 #include "geometry/equilibrium/hodge_star_linear.hpp"
+#include "geometry/input/boundary_segments.hpp"
+#include "geometry/input/free_edges.hpp"
 #include "geometry/processing/odt_remesh.hpp"
 #include "setups.hpp"
 
@@ -437,4 +439,54 @@ TEST_CASE("odt: a tiny mesh in a huge bounding box is estimated without a grid",
   CHECK_FALSE(est.jet);
   for (int i = 3; i < ps.size(); i += 11)
     CHECK(est(ps.points[i]) == direct(ps.points[i]));
+}
+
+TEST_CASE(
+    "odt: an unsupported segment keeps one dual vertex through ODT with the estimated Phi0, "
+    "and the next PowerDual and HeightSolve succeed (issue 13)",
+    "[odt]") {
+  const setups::Fig10 f = setups::fig10(17);
+  const PowerDiagram d0 = power_dual(f.t);
+  REQUIRE(d0.segments.size() == 1);
+  OdtOptions o;
+  o.max_iterations = 40;
+  const OdtResult r =
+      odt_remesh(f.t, butterfly_stress_potential(f.t, 2), loads_per_cell_area(d0, 1.0), o);
+  REQUIRE(r.log.size() > 1);  // the vertices did move
+  const PowerDiagram d1 = power_dual(r.triangulation);
+  REQUIRE(d1.segments.size() == 1);
+  // the segment's bisectors meet at one point (Sec. 3.4), to round-off of the domain's size
+  CHECK(d1.segments[0].residual < 1e-9);
+  const ThrustNetwork net = solve_heights(d1, hodge_star(d1), r.loads);
+  for (const auto& v : net.vertices)
+    CHECK(std::isfinite(v.z()));
+}
+
+TEST_CASE(
+    "odt: on the issue's 101 x 101 oculus plan (unsupported rim) no interior vertex is pressed "
+    "onto a supported edge and the largest force density does not jump (issue 13)",
+    "[odt]") {
+  PointSet ps = setups::oculus(101);
+  bow_unsupported_edges(ps);
+  const Triangulation t =
+      regular_triangulation(ps, close_segments(ps, VertexData<double>(ps.size(), 0.0)));
+  const PowerDiagram d0 = power_dual(t);
+  const OdtResult r =
+      odt_remesh(t, butterfly_stress_potential(t, 2), loads_per_cell_area(d0, 1.0), OdtOptions{});
+  const PowerDiagram d1 = power_dual(r.triangulation);
+  const EdgeData<double> r0 = hodge_star(d0), r1 = hodge_star(d1);
+  const double max0 = *std::max_element(r0.begin(), r0.end());
+  const double max1 = *std::max_element(r1.begin(), r1.end());
+  INFO("max force density " << max0 << " -> " << max1);
+  CHECK(max1 <= 2 * max0);
+  // the distance of every interior vertex from the square's (supported) sides: at least a
+  // tenth of the lattice spacing 0.08
+  const VertexData<bool> boundary = ps.boundary_flags();
+  double closest = 1e300;
+  for (int i = 0; i < ps.size(); ++i)
+    if (!boundary[i]) {
+      const Point2& p = r.triangulation.points[i];
+      closest = std::min({closest, 4 - std::abs(p.x()), 4 - std::abs(p.y())});
+    }
+  CHECK(closest >= 0.008);
 }

@@ -8,6 +8,7 @@
 
 #include "geometry/equilibrium/hodge_star_linear.hpp"
 #include "geometry/equilibrium/power_diagram.hpp"
+#include "geometry/input/boundary_segments.hpp"
 #include "geometry/input/polygon.hpp"
 #include "geometry/triangulation/mesh_topology.hpp"
 #include "geometry/triangulation/point_location.hpp"
@@ -301,6 +302,18 @@ OdtResult odt_remesh(const Triangulation& t0, const StressPotential& phi0,
   }();
   const bool line_search = o.step == OdtStep::line_search;
   const PointSet ps0 = ps;
+  // Vertices of unsupported segments (boundary, never moved) keep their input weights: the
+  // segment's cells must keep one dual vertex, i.e. Phi_i = (|p_i|^2 - w_i)/2 on one plane
+  // a_k x + b_k y + h_k (Sec. 3.4), which an estimated (or any) Phi_0 does not satisfy there.
+  std::vector<int> kept;
+  for (const BoundarySegment& s : boundary_segments(ps.loops, ps.supported))
+    kept.insert(kept.end(), s.vertices.begin(), s.vertices.end());
+  auto phi_at_points = [&](const VertexData<Point2>& p) {
+    PhiSamples s = phi_at(p, phi0);
+    for (int i : kept)
+      s.value[i] = 0.5 * (p[i].squaredNorm() - t0.weights[i]);
+    return s;
+  };
   Triangulation cur;
   // Steps (a)-(d) from the input with the given momentum; true when they stop because no
   // trial step lowers E, before the stopping rule (d) is met, next to a sliver (min_area).
@@ -309,7 +322,7 @@ OdtResult odt_remesh(const Triangulation& t0, const StressPotential& phi0,
     res.log.clear();
     res.converged = false;
     // (b), (c): weights from Phi_0 at the current points, regular triangulation
-    PhiSamples phi = phi_at(ps.points, phi0);  // Phi_0 at the current points
+    PhiSamples phi = phi_at_points(ps.points);  // Phi_0 at the current points
     cur = regular_triangulation(ps, weights_of(ps.points, phi.value));
     double E = energy(cur, phi.value);
     double cur_min = min_face_area(cur);
@@ -376,7 +389,7 @@ OdtResult odt_remesh(const Triangulation& t0, const StressPotential& phi0,
                                 " moves a vertex out of the domain (use step line_search)");
           continue;
         }
-        PhiSamples phi1 = phi_at(next.points, phi0);
+        PhiSamples phi1 = phi_at_points(next.points);
         Triangulation t1;
         try {
           t1 = regular_triangulation_update(cur, next, weights_of(next.points, phi1.value));
