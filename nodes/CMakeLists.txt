@@ -6,6 +6,8 @@ add_library(vaultgraph_nodes OBJECT
   force_density_node.cpp
   height_solve_node.cpp
   height_solver_pool.cpp
+  loads/loads_node.cpp
+  loads/loads_value.cpp
   math_node.cpp
   node_params.cpp
   number_node.cpp

@@ -18,6 +18,7 @@ void registerBuiltinNodes(Registry& registry) {
   registry.add(nodes::regularTriangulateNode());
   registry.add(nodes::powerDualNode());
   registry.add(nodes::forceDensityNode());
+  registry.add(nodes::loadsNode());
   registry.add(nodes::heightSolveNode());
   registry.add(nodes::cimcSmoothNode());
   registry.add(nodes::odtRemeshNode());

@@ -62,6 +62,7 @@ NodeType regularTriangulateNode();     // regular_triangulate_node.cpp
 NodeType powerDualNode();              // power_dual_node.cpp
 NodeType forceDensityNode();           // force_density_node.cpp
 NodeType heightSolveNode();            // height_solve_node.cpp
+NodeType loadsNode();                  // loads/loads_node.cpp
 NodeType cimcSmoothNode();             // cimc_smooth_node.cpp
 NodeType odtRemeshNode();              // odt_remesh_node.cpp
 NodeType qpEditNode();                 // qp_edit_node.cpp

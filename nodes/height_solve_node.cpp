@@ -1,6 +1,7 @@
 // HeightSolve: the heights of the thrust network from vertical equilibrium (paper Eq. 2 with
 // the signs of docs/conventions.md): every free vertex satisfies sum_j r_ij (z_i - z_j) = F_i,
 // supports stay at their z. One sparse SPD solve (a fixed point of such solves for self-weight).
+#include <limits>
 #include <stdexcept>
 
 #include "builtin_nodes.hpp"
@@ -8,6 +9,7 @@
 #include "geometry/equilibrium/network_metrics.hpp"
 #include "geometry/equilibrium/polygon_network.hpp"
 #include "height_solver_pool.hpp"
+#include "loads/loads_value.hpp"
 #include "node_params.hpp"
 #include "processing_params.hpp"
 #include "values.hpp"
@@ -57,11 +59,86 @@ g::PolygonSelfWeight compasSelfWeight(const ComputeContext& ctx, const json& loa
   return o;
 }
 
+/// {"z": m, "vertex": i} | {"z": m, "at": [x, y]} (target_z).
+std::string checkTargetZ(const json& v) {
+  const char* help = "must be {\"z\": m, \"vertex\": i} or {\"z\": m, \"at\": [x, y]}";
+  if (!v.is_object() || !v.contains("z") || !v["z"].is_number()) return help;
+  for (auto it = v.begin(); it != v.end(); ++it)
+    if (it.key() != "z" && it.key() != "vertex" && it.key() != "at")
+      return "unknown key '" + it.key() + "'; " + help;
+  if (v.contains("vertex") == v.contains("at")) return help;
+  if (v.contains("vertex") &&
+      !(v["vertex"].is_number_integer() && v["vertex"].get<long long>() >= 0 &&
+        v["vertex"].get<long long>() <= kMaxIndexParam))
+    return "vertex must be an index >= 0";
+  if (v.contains("at") && !(v["at"].is_array() && v["at"].size() == 2 && v["at"][0].is_number() &&
+                            v["at"][1].is_number()))
+    return "at must be [x, y]";
+  return "";
+}
+
+/// The target of `target_rise` / `target_z` (none when neither is given): a point (x, y)
+/// names the nearest free vertex.
+g::HeightTarget heightTarget(const ComputeContext& ctx, const g::VertexData<g::Point3>& p,
+                             const g::VertexData<bool>& fixed) {
+  g::HeightTarget t;
+  const double rise = ctx.number("target_rise");
+  const bool hasZ = ctx.hasParam("target_z");
+  if (rise > 0 && hasZ) throw std::runtime_error("give target_rise or target_z, not both");
+  if (rise > 0) {
+    t.kind = g::HeightTarget::Kind::rise;
+    t.value = rise;
+  } else if (hasZ) {
+    const json& z = ctx.param("target_z");
+    t.kind = g::HeightTarget::Kind::vertex_height;
+    t.value = z["z"].get<double>();
+    if (z.contains("vertex")) {
+      t.vertex = z["vertex"].get<int>();
+    } else {
+      const g::Point2 at(z["at"][0].get<double>(), z["at"][1].get<double>());
+      double best = std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        const double d = (p[i].head<2>() - at).squaredNorm();
+        if (!fixed[i] && d < best) best = d, t.vertex = int(i);
+      }
+    }
+  }
+  return t;
+}
+
+/// The fixed-point options from `max_iterations`, `tolerance`.
+g::LoadFixedPointOptions fixedPointOptions(const ComputeContext& ctx) {
+  g::LoadFixedPointOptions o;
+  o.max_iterations = int(ctx.integer("max_iterations"));
+  o.tolerance = ctx.number("tolerance");
+  return o;
+}
+
 /// F_i = c at free vertices, 0 at supports.
 g::VertexData<double> uniformLoads(const g::VertexData<bool>& supported, double c) {
   g::VertexData<double> F(supported.size(), 0.0);
   for (std::size_t i = 0; i < F.size(); ++i)
     if (!supported[i]) F[i] = c;
+  return F;
+}
+
+/// Fixed loads (param) on an imported network: a number or a list.
+g::VertexData<double> importedFixedLoads(const json& loads, const g::PolygonNetwork& net) {
+  g::VertexData<double> F;
+  if (loads.is_number()) {
+    F = uniformLoads(net.supported, loads.get<double>());
+  } else if (loads.is_array()) {
+    F = loads.get<std::vector<double>>();
+    if (F.size() != net.vertices.size())
+      throw std::runtime_error("loads has " + std::to_string(F.size()) + " values for " +
+                               std::to_string(net.vertices.size()) + " vertices");
+    requireDownwardLoads(F, {}, "loads");
+  } else {
+    throw std::runtime_error(
+        "loads per power-cell area need a power diagram; an imported network takes a number, "
+        "a list, {\"self_weight\": ..., \"tributary\": \"compas\"} or a Loads node "
+        "(self-weight, pressures with one-ring areas, fill, point loads)");
+  }
   return F;
 }
 
@@ -75,21 +152,7 @@ g::ThrustNetwork solveImported(const ComputeContext& ctx, const ForceDensitiesVa
           "an imported network takes self-weight with \"tributary\": \"compas\"");
     return g::solve_polygon_self_weight(net, fd.densities, compasSelfWeight(ctx, loads));
   }
-  g::VertexData<double> F;
-  if (loads.is_number()) {
-    F = uniformLoads(net.supported, loads.get<double>());
-  } else if (loads.is_array()) {
-    F = loads.get<std::vector<double>>();
-    if (F.size() != net.vertices.size())
-      throw std::runtime_error("loads has " + std::to_string(F.size()) + " values for " +
-                               std::to_string(net.vertices.size()) + " vertices");
-    requireDownwardLoads(F, {}, "loads");
-  } else {
-    throw std::runtime_error(
-        "loads per power-cell area or pressure need a power diagram; an imported "
-        "network takes a number, a list or {\"self_weight\": ..., \"tributary\": \"compas\"}");
-  }
-  return g::solve_polygon_network(net, fd.densities, F);
+  return g::solve_polygon_network(net, fd.densities, importedFixedLoads(loads, net));
 }
 
 /// The solver params (`solver`, `height_tolerance`) as options.
@@ -158,13 +221,130 @@ const std::vector<double>& inputLoads(const ComputeContext& ctx, const ForceDens
   return F;
 }
 
+/// A Loads model resolved on the network the densities belong to.
+struct Resolved {
+  g::VertexData<g::Point2> points;
+  std::vector<g::Face> faces;
+  g::VertexData<bool> excluded, fixed;
+  g::ResolvedLoads loads;
+  g::LoadMesh mesh() const {
+    g::LoadMesh m;
+    m.points = &points;
+    m.faces = &faces;
+    m.excluded = &excluded;
+    return m;
+  }
+};
+
+/// The `loads` input as a model, or null when it is a per-vertex list (ODTRemesh).
+const LoadsValue* inputModel(const ComputeContext& ctx) {
+  if (!ctx.hasInput("loads")) return nullptr;
+  const ValuePtr v = ctx.inputValue("loads");
+  if (auto m = dynamic_cast<const LoadsValue*>(v.get())) return m;
+  if (dynamic_cast<const NumberListValue*>(v.get())) return nullptr;
+  throw std::runtime_error(
+      "input loads must be Loads (a Loads node) or a NumberList (one load "
+      "per vertex), not " +
+      std::string(v->typeName()));
+}
+
+/// Solves for a Loads model and/or a target rise (the general path).
+g::ThrustNetwork solveModel(ComputeContext& ctx, const ForceDensitiesValue& fd,
+                            const LoadsValue* model) {
+  const json& loads = ctx.param("loads");
+  auto res = std::make_shared<Resolved>();
+  const g::PowerDiagram* d = fd.dual ? &fd.dual->diagram : nullptr;
+  if (d) {
+    res->points = d->triangulation.points;
+    res->faces = d->topology.faces;
+    res->excluded = d->topology.isolated;
+    res->fixed = g::fixed_vertices(*d);
+  } else {
+    for (const g::Point3& v : fd.network->vertices)
+      res->points.push_back(v.head<2>());
+    res->faces = g::loaded_triangles(*fd.network);
+    res->excluded.assign(res->points.size(), false);
+    res->fixed = fd.network->supported;
+  }
+  g::HeightLoads F;
+  bool constant = true;
+  if (model) {
+    g::LoadMesh m = res->mesh();
+    if (d) m.cell_areas = &d->cell_areas;
+    m.fixed = &res->fixed;
+    try {
+      res->loads = g::resolve_loads(model->model, m);
+    } catch (const g::GeometryError& e) {
+      throw std::runtime_error(std::string("input loads: ") + e.what());
+    }
+    constant = !res->loads.depends_on_heights;
+    F = [res](const g::VertexData<double>& z) {
+      return g::evaluate_loads(res->loads, res->mesh(), z);
+    };
+  } else if (ctx.hasInput("loads")) {
+    const g::VertexData<double> fixed = inputLoads(ctx, fd);
+    F = [fixed](const g::VertexData<double>&) { return fixed; };
+  } else if (loads.is_object() && loads.contains("self_weight")) {
+    if (!loads["self_weight"].contains("thickness") && d)
+      throw std::runtime_error("self_weight on a triangulation needs a thickness");
+    const g::PolygonSelfWeight o = compasSelfWeight(ctx, loads);
+    if (!d || loads.value("tributary", "one_ring") == "compas") {
+      const g::PolygonNetwork net =
+          d ? g::polygon_network_from(*d, fd.densities, o.thickness) : *fd.network;
+      g::ThrustNetwork out = g::solve_polygon_self_weight(
+          net, fd.densities, o, heightTarget(ctx, net.vertices, net.supported));
+      if (d) {
+        out.faces = d->triangulation.faces;
+        out.power_cell_areas = d->cell_areas;
+        for (int h : d->triangulation.hidden)
+          out.hidden[h] = true;
+      }
+      return out;
+    }
+    const double tr = o.thickness * o.density;
+    F = [res, tr](const g::VertexData<double>& z) {
+      g::VertexData<double> A = g::surface_tributary_areas(res->points, res->faces, z);
+      for (std::size_t i = 0; i < A.size(); ++i)
+        A[i] = res->excluded[i] ? 0.0 : tr * A[i];
+      return A;
+    };
+    constant = false;
+  } else {
+    const g::VertexData<double> fixed =
+        d ? fixedLoads(loads, *d, "loads") : importedFixedLoads(loads, *fd.network);
+    F = [fixed](const g::VertexData<double>&) { return fixed; };
+  }
+  const g::LoadFixedPointOptions fp = fixedPointOptions(ctx);
+  if (!d) {
+    g::VertexData<g::Point3> p = fd.network->vertices;
+    return g::solve_polygon_loaded(*fd.network, fd.densities, F, constant,
+                                   heightTarget(ctx, p, res->fixed), fp);
+  }
+  g::VertexData<g::Point3> p(res->points.size());
+  for (std::size_t i = 0; i < p.size(); ++i)
+    p[i] = g::Point3(res->points[i].x(), res->points[i].y(), 0);
+  const HeightSolverPool::Lease lease = HeightSolverPool::instance().acquire(
+      d->topology, res->fixed, fd.densities, solverOptions(ctx));
+  g::ThrustNetwork net = g::solve_loaded(*d, fd.densities, F, constant,
+                                         heightTarget(ctx, p, res->fixed), fp, lease.solver());
+  noteSolver(ctx, lease, net);
+  return net;
+}
+
+bool hasTarget(const ComputeContext& ctx) {
+  return ctx.number("target_rise") > 0 || ctx.hasParam("target_z");
+}
+
 void compute(ComputeContext& ctx) {
   auto densities = ctx.inputShared<ForceDensitiesValue>("densities");
   auto value = std::make_shared<NetworkValue>();
   value->densities = densities;
   const json& loads = ctx.param("loads");
+  const LoadsValue* model = inputModel(ctx);
   const bool loadsInput = ctx.hasInput("loads");
-  if (!densities->dual) {
+  if (model || hasTarget(ctx)) {
+    value->network = solveModel(ctx, *densities, model);
+  } else if (!densities->dual) {
     value->network = loadsInput
                          ? g::solve_polygon_network(*densities->network, densities->densities,
                                                     inputLoads(ctx, *densities))
@@ -195,7 +375,22 @@ NodeType heightSolveNode() {
   t.doc =
       "Solves the sparse SPD system of vertical equilibrium (paper Eq. 2; loads F_i ≥ 0 point "
       "down, so positive loads give a vault standing above its supports). Supports stay at "
-      "their `support_z`. `loads`: a number (every free vertex), a list (one per vertex), "
+      "their `support_z`. Units: m, kN, force densities kN/m (docs/conventions.md).\n\n"
+      "Loads come best from a Loads node linked to the `loads` input (self-weight from a "
+      "thickness and a density, recomputed on the 3D surface as the heights change; plan and "
+      "surface pressures; fill; point loads; load cases with factors; or the paper's load per "
+      "power-cell area). Height-dependent loads are solved as a fixed point z = solve(F(z)) "
+      "with Anderson acceleration (`max_iterations`, `tolerance`); when none exists (the force "
+      "diagram is too weak for the load) the error says by how much to scale the force "
+      "densities.\n\n"
+      "`target_rise` (m) or `target_z` ({\"z\": m, \"vertex\": i} or {\"z\": m, \"at\": [x, "
+      "y]}) scale all force densities by the one factor λ that reaches that rise (max z − "
+      "lowest support) or that height, exactly (to round-off), with height-dependent loads "
+      "too (λ and z solved together: z = z_h + L⁻¹F(z)/λ); the network reports `lambda`, its "
+      "force densities are λ·r and `scaled_weights` give the force diagram scaled by λ (Φ → "
+      "λΦ). An unreachable target (below the supports' own rise, or no load) is an error.\n\n"
+      "The older `loads` param (kept for existing graphs): a number (every free vertex), a list "
+      "(one per vertex), "
       "`{\"per_power_cell_area\": c}` (F_i = c·A_i), `{\"pressure\": f, \"area\": \"primal\"}` "
       "(F_i = f(p_i)·one-ring area/3, f a number or expression in x, y), an expression in x, y "
       "(F_i = f(p_i)) or `{\"self_weight\": "
@@ -207,7 +402,11 @@ NodeType heightSolveNode() {
       "`{\"self_weight\": {\"density\": ρ}, \"tributary\": \"compas\"}` with the network's own "
       "thickness t (or a `thickness` for all); supports stay at their stored z.\n\n"
       "The network lists 3D vertices, faces, edges with r_e, axial forces r_e·|3D edge|, "
-      "loads, support reactions and the residual (max, rms). A free vertex with no path to a "
+      "loads, support reactions (upward, `reactions`) and their 3D vectors (`reaction_vectors`: "
+      "horizontal Σ_j r_sj (p_j − p_s), pointing into the vault, and vertical), the support "
+      "loops (supports joined by edges: vertices, total thrust Σ|H_s|, resultant), the units "
+      "and the residual (max, rms); the SVG draws the horizontal reactions as arrows. A free "
+      "vertex with no path to a "
       "support, tension that makes the system indefinite, or non-finite data (in the loads or in "
       "any result, e.g. axial forces that overflow) is an error. So is a negative load in any "
       "form — a number, a list, an expression, `per_power_cell_area`, `pressure` or the "
@@ -220,9 +419,9 @@ NodeType heightSolveNode() {
       "`--stats` notes which solver ran and what was reused.";
   t.inputs = {
       {"densities", "ForceDensities", true, "force densities (carry diagram and triangulation)"},
-      {"loads", "NumberList", false,
-       "per-vertex loads (e.g. ODTRemesh's remapped loads); when connected they replace the "
-       "`loads` param"}};
+      {"loads", "Any", false,
+       "Loads (a Loads node: physical loads in kN) or a NumberList (per-vertex loads in kN, e.g. "
+       "ODTRemesh's remapped loads); when connected it replaces the `loads` param"}};
   t.outputs = {{"network", "ThrustNetwork", true, "the 3D thrust network"}};
   ParamSpec loads = makeParam("loads", ParamKind::Json, json{{"per_power_cell_area", 1.0}},
                               "the vertical loads (see above)");
@@ -244,11 +443,24 @@ NodeType heightSolveNode() {
                 "(0: iterate to a 1e-10 relative residual)");
   heightTolerance.min = 0;
   iterations.usedOnlyWith = tolerance.usedOnlyWith = ParamSpec::Use{
-      "self-weight loads ({\"self_weight\": ...})", [](const json& params) {
+      "self-weight loads ({\"self_weight\": ...}, or a Loads input) or a target",
+      [](const json& params) {
         auto it = params.find("loads");
-        return it == params.end() || (it->is_object() && it->contains("self_weight"));
+        return it == params.end() || (it->is_object() && it->contains("self_weight")) ||
+               params.value("target_rise", 0.0) > 0 ||
+               (params.contains("target_z") && !params["target_z"].is_null());
       }};
-  t.params = {loads, iterations, tolerance, solver, heightTolerance};
+  ParamSpec targetRise =
+      makeParam("target_rise", ParamKind::Number, 0.0,
+                "scale all force densities by the one λ that gives this rise (m; max z − lowest "
+                "support); 0: no target");
+  targetRise.min = 0;
+  ParamSpec targetZ = makeParam("target_z", ParamKind::Json, nullptr,
+                                "scale all force densities by the one λ that puts a vertex at a "
+                                "height: {\"z\": m, \"vertex\": i} or {\"z\": m, \"at\": [x, y]} "
+                                "(the free vertex nearest (x, y))");
+  targetZ.check = checkTargetZ;
+  t.params = {loads, iterations, tolerance, solver, heightTolerance, targetRise, targetZ};
   using N = NetworkValue;
   auto m = [](std::string name, std::string doc, auto f) {
     return makeMetric<N>(std::move(name), "network", std::move(doc),
@@ -282,6 +494,13 @@ NodeType heightSolveNode() {
                     [](const N& v) { return v.network.residual_rms; }),
       makeMetric<N>("iterations", "network", "self-weight fixed-point iterations",
                     [](const N& v) { return v.network.iterations; }),
+      makeMetric<N>("lambda", "network",
+                    "the factor on all force densities (target_rise / target_z; 1 otherwise)",
+                    [](const N& v) { return v.network.lambda; }),
+      m("max_horizontal_reaction", "largest |horizontal reaction| of a support (kN)",
+        [](const g::NetworkMetrics& x) { return x.max_horizontal_reaction; }),
+      m("max_loop_thrust", "largest total thrust sum |H_s| of a support loop (kN)",
+        [](const g::NetworkMetrics& x) { return x.max_loop_thrust; }),
   };
   t.compute = compute;
   return t;

@@ -61,12 +61,17 @@ void writeNetworkJson(std::ostream& out, const NetworkValue& value) {
   j.member("force_density_summary", summaryJson(value.densities->summary));
   scalars(j, "hidden", hidden);
   j.member("iterations", n.iterations);
+  j.member("lambda", n.lambda);
   scalars(j, "loads", n.loads);
   if (value.densities->network) j.member("polygons", value.densities->network->faces);
   scalars(j, "power_cell_areas", n.power_cell_areas);
+  tuples(j, "reaction_vectors", n.reaction_vectors, 3);
   scalars(j, "reactions", n.reactions);
   j.member("residual", {{"max", n.residual_max}, {"rms", n.residual_rms}});
+  if (n.lambda != 1 && value.densities->dual) scalars(j, "scaled_weights", scaledWeights(value));
+  j.member("support_loops", supportLoopsJson(n));
   scalars(j, "supported", n.supported);
+  j.member("units", networkUnitsJson());
   tuples(j, "vertices", n.vertices, 3);
   if (value.densities->dual)
     scalars(j, "weights", value.densities->dual->diagram.triangulation.weights);

@@ -52,7 +52,8 @@ std::vector<ValueArray> NetworkValue::arrays() const {
                                  doubles("axial_forces", n.axial_forces),
                                  doubles("loads", n.loads),
                                  doubles("power_cell_areas", n.power_cell_areas),
-                                 doubles("reactions", n.reactions)};
+                                 doubles("reactions", n.reactions),
+                                 rows("reaction_vectors", Element::float64, n.reaction_vectors, 3)};
   if (densities->dual)
     out.push_back(doubles("weights", densities->dual->diagram.triangulation.weights));
   return out;
@@ -63,6 +64,10 @@ nlohmann::json NetworkValue::nonArrayJson() const {
   if (densities->network) j["polygons"] = densities->network->faces;
   j["residual"] = {{"max", network.residual_max}, {"rms", network.residual_rms}};
   j["iterations"] = network.iterations;
+  j["lambda"] = network.lambda;
+  if (network.lambda != 1 && densities->dual) j["scaled_weights"] = scaledWeights(*this);
+  j["support_loops"] = supportLoopsJson(network);
+  j["units"] = networkUnitsJson();
   j["force_density_summary"] = summaryJson(densities->summary);
   return j;
 }

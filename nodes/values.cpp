@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 
+#include "geometry/equilibrium/network_metrics.hpp"
 #include "geometry/io/mesh_io.hpp"
 #include "geometry/io/stream_writers.hpp"
 #include "non_finite_scan.hpp"
@@ -149,6 +150,30 @@ const char* triangulationMethodName(g::TriangulationMethod method) {
   static const char* kMethods[] = {"cgal_regular", "constrained_delaunay_flips",
                                    "given_mesh_flips"};
   return kMethods[int(method)];
+}
+
+std::vector<double> scaledWeights(const NetworkValue& v) {
+  // Phi -> lambda Phi with Phi_i = (|p_i|^2 - w_i)/2 (Eq. 9): w' = (1 - lambda)|p|^2 + lambda w
+  const g::Triangulation& t = v.densities->dual->diagram.triangulation;
+  const double lambda = v.network.lambda;
+  std::vector<double> w(t.weights.size());
+  for (std::size_t i = 0; i < w.size(); ++i)
+    w[i] = (1 - lambda) * t.points[i].squaredNorm() + lambda * t.weights[i];
+  return w;
+}
+
+json networkUnitsJson() {
+  return {{"length", "m"},           {"force", "kN"},       {"load", "kN"},  {"reaction", "kN"},
+          {"force_density", "kN/m"}, {"axial_force", "kN"}, {"area", "m^2"}, {"weight", "m^2"}};
+}
+
+json supportLoopsJson(const g::ThrustNetwork& network) {
+  json loops = json::array();
+  for (const g::SupportLoop& l : g::support_loops(network))
+    loops.push_back({{"vertices", l.vertices},
+                     {"thrust", l.thrust},
+                     {"resultant", {l.resultant.x(), l.resultant.y(), l.resultant.z()}}});
+  return loops;
 }
 
 json summaryJson(const g::ForceDensitySummary& s) {
@@ -312,7 +337,7 @@ std::size_t NetworkValue::approxBytes() const {
   const g::ThrustNetwork& n = network;
   return sizeof(*this) + bytesOf(n.vertices) + bytesOf(n.faces) + bytesOf(n.edges) +
          bytesOf(n.force_densities) + bytesOf(n.axial_forces) + bytesOf(n.loads) +
-         bytesOf(n.reactions) + bytesOf(n.power_cell_areas);
+         bytesOf(n.reactions) + bytesOf(n.reaction_vectors) + bytesOf(n.power_cell_areas);
 }
 std::optional<Hash64> NetworkValue::contentHash() const {
   const g::ThrustNetwork& n = network;
@@ -322,6 +347,8 @@ std::optional<Hash64> NetworkValue::contentHash() const {
   for (const g::Point3& v : n.vertices)
     h.add(v.x()).add(v.y()).add(v.z());
   h.add(n.loads).add(n.reactions).add(n.iterations);
+  for (const g::Point3& R : n.reaction_vectors)
+    h.add(R.x()).add(R.y());
   return h.digest();
 }
 json NetworkValue::toJson() const {
@@ -348,8 +375,16 @@ json NetworkValue::toJson() const {
   j["loads"] = n.loads;
   j["power_cell_areas"] = n.power_cell_areas;
   j["reactions"] = n.reactions;
+  json reactionVectors = json::array();
+  for (const g::Point3& R : n.reaction_vectors)
+    reactionVectors.push_back({R.x(), R.y(), R.z()});
+  j["reaction_vectors"] = reactionVectors;
+  j["support_loops"] = supportLoopsJson(n);
+  j["units"] = networkUnitsJson();
   j["residual"] = {{"max", n.residual_max}, {"rms", n.residual_rms}};
   j["iterations"] = n.iterations;
+  j["lambda"] = n.lambda;
+  if (n.lambda != 1 && densities->dual) j["scaled_weights"] = scaledWeights(*this);
   j["force_density_summary"] = summaryJson(densities->summary);
   return j;
 }
@@ -365,7 +400,11 @@ std::vector<ValueExport> NetworkValue::exports() const {
        }}};
   if (dual)
     out.push_back({"svg", [this](std::ostream& os) {
-                     os << g::write_svg(densities->dual->diagram, network.force_densities);
+                     g::SvgOptions o;
+                     o.reactions.reserve(network.reaction_vectors.size());
+                     for (const g::Point3& R : network.reaction_vectors)
+                       o.reactions.push_back(R.head<2>());
+                     os << g::write_svg(densities->dual->diagram, network.force_densities, o);
                    }});
   out.push_back({"compas.json", [this](std::ostream& os) { writeCompasMeshJson(os, *this); }});
   return out;
@@ -403,6 +442,7 @@ std::optional<std::string> NetworkValue::firstNonFinite() const {
       .add("axial_forces", network.axial_forces)
       .add("loads", network.loads)
       .add("reactions", network.reactions)
+      .add("reaction_vectors", network.reaction_vectors)
       .add("power_cell_areas", network.power_cell_areas)
       .add("residual_max", network.residual_max)
       .add("residual_rms", network.residual_rms)

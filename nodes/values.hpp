@@ -117,6 +117,13 @@ void writeTriangulationJson(std::ostream& out, const geometry::Triangulation& tr
 /// "cgal_regular", "constrained_delaunay_flips", "given_mesh_flips".
 const char* triangulationMethodName(geometry::TriangulationMethod method);
 
+/// The weights of the force diagram scaled by the network's lambda (Phi -> lambda Phi).
+std::vector<double> scaledWeights(const NetworkValue& network);
+/// The units of a network's numbers (docs/conventions.md): {"length": "m", "force": "kN", ...}.
+nlohmann::json networkUnitsJson();
+/// The support loops of a network (network_metrics.hpp) as [{vertices, thrust, resultant}].
+nlohmann::json supportLoopsJson(const geometry::ThrustNetwork& network);
+
 /// The summary as JSON: {min, max, mean, median, negative, count, histogram, bin_width}.
 nlohmann::json summaryJson(const geometry::ForceDensitySummary& s);
 

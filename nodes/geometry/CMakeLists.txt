@@ -5,10 +5,11 @@ add_library(vaultgraph_geometry OBJECT
   core/types.cpp
   input/boundary_segments.cpp input/expression.cpp input/point_set.cpp input/polygon.cpp input/weights.cpp
   triangulation/cgal_triangulation.cpp triangulation/mesh_topology.cpp triangulation/point_location.cpp triangulation/predicates.cpp triangulation/regular_flip.cpp triangulation/regular_update.cpp triangulation/triangulation.cpp
-  equilibrium/height_solve.cpp equilibrium/hodge_star.cpp equilibrium/hodge_star_linear.cpp equilibrium/multigrid.cpp equilibrium/network_metrics.cpp equilibrium/polygon_network.cpp equilibrium/power_diagram.cpp
+  equilibrium/height_solve.cpp equilibrium/load_fixed_point.cpp equilibrium/hodge_star.cpp equilibrium/hodge_star_linear.cpp equilibrium/multigrid.cpp equilibrium/network_metrics.cpp equilibrium/polygon_network.cpp equilibrium/power_diagram.cpp
   processing/cimc_smooth.cpp processing/hermite_grid.cpp processing/odt_remesh.cpp processing/qp_edit.cpp processing/stress_potential.cpp
   optimization/qp_dual_active_set.cpp optimization/qp_interior_point.cpp optimization/qp_normal_matrix.cpp optimization/qp_solver.cpp
   fitting/fit_weights.cpp fitting/weights_from_reciprocal.cpp
+  loads/load_model.cpp
   io/mesh_io.cpp io/mesh_read.cpp io/mesh_read_ply.cpp io/stream_writers.cpp
 )
 target_include_directories(vaultgraph_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -10,6 +10,8 @@ add_executable(geometry_tests
   test_stream_writers.cpp
   test_force_density_summary.cpp
   test_hermite_grid.cpp
+  test_reactions.cpp
+  test_target_rise.cpp
 )
 target_link_libraries(geometry_tests PRIVATE vaultgraph_geometry Catch2::Catch2)
 vaultgraph_warnings(geometry_tests)

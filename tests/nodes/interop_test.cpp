@@ -57,12 +57,46 @@ TEST_CASE("RhinoVAULT sessions: re-solving the thrust diagram with its own q rep
     CHECK(dz < 1e-4 * zmax);  // RhinoVAULT stops its own iteration at a tolerance of this order
     CHECK(solved["residual"]["max"].get<double>() < 1e-8);
     CHECK(solved["iterations"].get<int>() > 2);
+    CHECK(solved["iterations"].get<int>() <= 20);  // Anderson-accelerated fixed point
     // the stored state is in equilibrium to RhinoVAULT's tolerance, not to round-off
     CHECK(stored["residual"]["max"].get<double>() < 1e-3);
     // with no self-weight (zero loads) the vault would be flat at its supports' height: the
     // result really depends on the loads
     g.setParam("hs.loads", 0.0);
     CHECK(maxDz(stored, g.evaluate("solved")->toJson()) > 0.1 * zmax);
+  }
+}
+
+TEST_CASE("RhinoVAULT sessions take Loads: one-ring plan pressure and self-weight",
+          "[nodes][interop][loads]") {
+  for (const char* file : {"examples_barrel_6.json", "examples_holes_5.json"}) {
+    INFO(file);
+    const std::string text = R"({"vaultgraph": 1, "nodes": {
+      "rv": {"type": "ImportNetwork", "params": {"file": ")" +
+                             kRoot + "/tests/data/rhinovault/" + file + R"("}},
+      "ld": {"type": "Loads", "params": {"thickness": 0, "plan_pressure": 1.5}},
+      "sw": {"type": "Loads", "params": {"thickness": 0.05, "density": 1}},
+      "hs": {"type": "HeightSolve", "inputs": {"densities": "rv.densities", "loads": "ld.loads"}},
+      "hw": {"type": "HeightSolve", "inputs": {"densities": "rv.densities", "loads": "sw.loads"}}},
+      "outputs": {"pressure": "hs.network", "weight": "hw.network"}})";
+    Graph g = loadString(text);
+    const json net = g.evaluate("pressure")->toJson();
+    double plan = 0, load = 0;
+    for (const json& f : net["faces"]) {
+      const json &a = net["vertices"][f[0].get<int>()], &b = net["vertices"][f[1].get<int>()],
+                 &c = net["vertices"][f[2].get<int>()];
+      plan += 0.5 * std::fabs((b[0].get<double>() - a[0].get<double>()) *
+                                  (c[1].get<double>() - a[1].get<double>()) -
+                              (b[1].get<double>() - a[1].get<double>()) *
+                                  (c[0].get<double>() - a[0].get<double>()));
+    }
+    for (const json& F : net["loads"])
+      load += F.get<double>();
+    CHECK(load == Approx(1.5 * plan).epsilon(1e-12));
+    CHECK(net["residual"]["max"].get<double>() < 1e-8);
+    const json w = g.evaluate("weight")->toJson();
+    CHECK(w["iterations"].get<int>() <= 20);
+    CHECK(w["residual"]["max"].get<double>() < 1e-8);
   }
 }
 

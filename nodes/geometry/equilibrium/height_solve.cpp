@@ -3,6 +3,7 @@
 
 #include "geometry/core/parallel.hpp"
 #include "geometry/equilibrium/multigrid.hpp"
+#include "geometry/loads/load_model.hpp"
 
 #include <Eigen/Geometry>
 #include <cmath>
@@ -268,31 +269,14 @@ VertexData<double> loads_per_cell_area(const PowerDiagram& d, double c) {
 }
 
 VertexData<double> loads_pressure(const PowerDiagram& d, const VertexData<double>& f) {
-  const auto& p = d.triangulation.points;
-  VertexData<double> F(p.size(), 0.0);
-  for (const Face& fc : d.topology.faces) {
-    const double a = 0.5 * std::abs((p[fc[1]] - p[fc[0]]).x() * (p[fc[2]] - p[fc[0]]).y() -
-                                    (p[fc[1]] - p[fc[0]]).y() * (p[fc[2]] - p[fc[0]]).x());
-    for (int v : fc)
-      F[v] += a / 3.0;
-  }
+  VertexData<double> F = plan_tributary_areas(d.triangulation.points, d.topology.faces);
   for (std::size_t i = 0; i < F.size(); ++i)
     F[i] *= f[i];
   return F;
 }
 
 VertexData<double> tributary_areas_3d(const PowerDiagram& d, const VertexData<double>& z) {
-  const auto& p = d.triangulation.points;
-  VertexData<double> A(p.size(), 0.0);
-  for (const Face& fc : d.topology.faces) {
-    const Point3 a(p[fc[0]].x(), p[fc[0]].y(), z[fc[0]]);
-    const Point3 b(p[fc[1]].x(), p[fc[1]].y(), z[fc[1]]);
-    const Point3 c(p[fc[2]].x(), p[fc[2]].y(), z[fc[2]]);
-    const double area = 0.5 * (b - a).cross(c - a).norm();
-    for (int v : fc)
-      A[v] += area / 3.0;
-  }
-  return A;
+  return surface_tributary_areas(d.triangulation.points, d.topology.faces, z);
 }
 
 static ThrustNetwork assemble(const PowerDiagram& d, const EdgeData<double>& r,
@@ -319,12 +303,19 @@ void complete_equilibrium(ThrustNetwork& net) {
   const std::size_t nv = net.vertices.size();
   net.axial_forces.resize(net.edges.size());
   VertexData<double> sum(nv, 0.0);  // sum_j r_ij (z_i - z_j)
+  net.reaction_vectors.assign(nv, Point3::Zero());
   for (std::size_t e = 0; e < net.edges.size(); ++e) {
     const auto [i, j] = net.edges[e];
     const double r = net.force_densities[e], zi = net.vertices[i].z(), zj = net.vertices[j].z();
     net.axial_forces[e] = r * (net.vertices[j] - net.vertices[i]).norm();
     sum[i] += r * (zi - zj);
     sum[j] += r * (zj - zi);
+    if (net.supported[i] || net.supported[j]) {  // horizontal reaction sum_j r_sj (p_j - p_s)
+      const double dx = net.vertices[j].x() - net.vertices[i].x();
+      const double dy = net.vertices[j].y() - net.vertices[i].y();
+      net.reaction_vectors[i] += Point3(r * dx, r * dy, 0);
+      net.reaction_vectors[j] -= Point3(r * dx, r * dy, 0);
+    }
   }
   net.reactions.assign(nv, 0.0);
   net.residual_max = 0;
@@ -333,11 +324,14 @@ void complete_equilibrium(ThrustNetwork& net) {
   for (std::size_t i = 0; i < nv; ++i) {
     if (net.hidden[i]) {
       net.loads[i] = 0;
+      net.reaction_vectors[i] = Point3::Zero();
       continue;
     }
     if (net.supported[i]) {
       net.reactions[i] = net.loads[i] - sum[i];
+      net.reaction_vectors[i].z() = net.reactions[i];
     } else {
+      net.reaction_vectors[i] = Point3::Zero();
       const double res = std::abs(sum[i] - net.loads[i]);
       net.residual_max = std::max(net.residual_max, res);
       sq += res * res;
@@ -390,35 +384,50 @@ ThrustNetwork solve_self_weight(const PowerDiagram& d, const EdgeData<double>& r
   return solve_self_weight(d, r, o, solver);
 }
 
+ThrustNetwork solve_loaded(const PowerDiagram& d, const EdgeData<double>& r,
+                           const HeightLoads& loads, bool constant_loads,
+                           const HeightTarget& target, const LoadFixedPointOptions& options,
+                           const HeightSolver& solver) {
+  HeightTarget t = target;
+  t.hidden = d.topology.isolated;
+  LoadFixedPointOptions o = options;
+  if (o.span == 0) o.span = plan_span(d);
+  const auto solve = [&](const VertexData<double>& F, const VertexData<double>& zf) {
+    return solver.solve(F, zf);
+  };
+  const LoadFixedPointResult x = solve_load_fixed_point(solve, loads, fixed_heights(d),
+                                                        fixed_vertices(d), constant_loads, t, o);
+  EdgeData<double> scaled = r;
+  if (x.lambda != 1)
+    for (double& v : scaled)
+      v *= x.lambda;
+  ThrustNetwork net = assemble(d, scaled, x.F, x.z);
+  net.iterations = x.iterations;
+  net.lambda = x.lambda;
+  net.cg_iterations = solver.last_iterations();
+  return net;
+}
+
+double plan_span(const PowerDiagram& d) {
+  Eigen::AlignedBox2d box;
+  for (std::size_t i = 0; i < d.triangulation.points.size(); ++i)
+    if (!d.topology.isolated[i]) box.extend(d.triangulation.points[i]);
+  return box.isEmpty() ? 0.0 : box.sizes().maxCoeff();
+}
+
 ThrustNetwork solve_self_weight(const PowerDiagram& d, const EdgeData<double>& r,
                                 const SelfWeightOptions& o, const HeightSolver& solver) {
-  const auto z0 = fixed_heights(d);
   const double tr = o.thickness * o.density;
-  // start: free vertices at z = 0, supports at their heights (planar areas when all are 0)
-  VertexData<double> z = z0;
-  VertexData<double> F = tributary_areas_3d(d, z);
-  for (auto& f : F)
-    f *= tr;
-  for (int it = 1; it <= o.max_iterations; ++it) {
-    z = solver.solve(F, z0);
-    VertexData<double> Fn = tributary_areas_3d(d, z);
-    double change = 0, scale = 0;
-    for (std::size_t i = 0; i < Fn.size(); ++i) {
-      Fn[i] *= tr;
-      change = std::max(change, std::abs(Fn[i] - F[i]));
-      scale = std::max(scale, std::abs(Fn[i]));
-    }
-    F = std::move(Fn);
-    if (change <= o.tolerance * scale) {
-      z = solver.solve(F, z0);
-      ThrustNetwork net = assemble(d, r, F, z);
-      net.iterations = it;
-      net.cg_iterations = solver.last_iterations();
-      return net;
-    }
-  }
-  throw GeometryError("self-weight iteration did not converge in " +
-                      std::to_string(o.max_iterations) + " iterations");
+  const HeightLoads loads = [&](const VertexData<double>& z) {
+    VertexData<double> F = tributary_areas_3d(d, z);
+    for (double& f : F)
+      f *= tr;
+    return F;
+  };
+  LoadFixedPointOptions fp;
+  fp.max_iterations = o.max_iterations;
+  fp.tolerance = o.tolerance;
+  return solve_loaded(d, r, loads, false, {}, fp, solver);
 }
 
 }  // namespace vaultgraph::geometry

@@ -12,8 +12,10 @@
 
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
+#include <functional>
 #include <memory>
 
+#include "geometry/equilibrium/load_fixed_point.hpp"
 #include "geometry/equilibrium/power_diagram.hpp"
 
 namespace vaultgraph::geometry {
@@ -29,11 +31,17 @@ struct ThrustNetwork {
   VertexData<double> loads;          ///< F_i, downward
   VertexData<bool> supported;
   VertexData<bool> hidden;
-  VertexData<double> reactions;         ///< upward support reaction R_i; 0 on free vertices
+  VertexData<double> reactions;  ///< upward support reaction R_i; 0 on free vertices
+  /// the 3D force the support exerts on the network, R_s = (sum_j r_sj (p_j - p_s), R_s^z)
+  /// (kN; horizontal part from the incident edge forces, vertical = reactions); 0 when free
+  VertexData<Point3> reaction_vectors;
   VertexData<double> power_cell_areas;  ///< A_i from the dual
   double residual_max = 0;              ///< max |sum_j r_ij (z_i - z_j) - F_i| over free i
   double residual_rms = 0;
-  int iterations = 1;     ///< self-weight fixed-point iterations (1 otherwise)
+  int iterations = 1;  ///< self-weight fixed-point iterations (1 otherwise)
+  /// the factor applied to all force densities (target rise / height; 1 otherwise):
+  /// force_densities are lambda times the given ones, the force diagram scaled by lambda
+  double lambda = 1;
   int cg_iterations = 0;  ///< multigrid path: CG iterations of the last solve (0: direct)
 };
 
@@ -115,7 +123,8 @@ VertexData<double> tributary_areas_3d(const PowerDiagram& d, const VertexData<do
 
 /// Completes a network whose vertices (with z), edges, force densities, loads, supported and
 /// hidden flags are set: axial forces r_e |3D edge|, support reactions R_i = F_i - sum_j
-/// r_ij (z_i - z_j) on the supported vertices, and the residual (max, rms) of the free ones.
+/// r_ij (z_i - z_j) on the supported vertices with their horizontal parts sum_j r_sj (p_j - p_s)
+/// (reaction_vectors), and the residual (max, rms) of the free ones.
 /// Hidden vertices take no part (their load is set to 0).
 void complete_equilibrium(ThrustNetwork& net);
 
@@ -130,14 +139,29 @@ ThrustNetwork solve_heights(const PowerDiagram& d, const EdgeData<double>& r,
 ThrustNetwork solve_heights(const PowerDiagram& d, const EdgeData<double>& r,
                             const VertexData<double>& F, const HeightSolver& solver);
 
+/// Loads F(z) of the network's heights z (#V each), e.g. self-weight t rho A3(z).
+using HeightLoads = std::function<VertexData<double>(const VertexData<double>&)>;
+/// Heights for loads F(z) (constant_loads: F does not depend on z, one solve), with all force
+/// densities scaled by the lambda that meets `target` (load_fixed_point.hpp; none: lambda =
+/// 1). The network's force_densities are lambda r; its `lambda` and `iterations` are set.
+/// The solver is factorized for (d.topology, fixed_vertices(d), r).
+ThrustNetwork solve_loaded(const PowerDiagram& d, const EdgeData<double>& r,
+                           const HeightLoads& loads, bool constant_loads,
+                           const HeightTarget& target, const LoadFixedPointOptions& options,
+                           const HeightSolver& solver);
+/// The larger side of the xy bounding box of the non-hidden vertices.
+double plan_span(const PowerDiagram& d);
+
 struct SelfWeightOptions {
   double thickness = 0.1, density = 1.0;
   int max_iterations = 100;
   double tolerance = 1e-10;  ///< stop when max |F_new - F_old| <= tolerance * max |F|
   HeightSolverOptions solver;
 };
-/// Self-weight F_i = t rho A3_i(z), fixed point z = solve(F(z)) starting from planar areas.
-/// Throws GeometryError when it has not converged after max_iterations.
+/// Self-weight F_i = t rho A3_i(z), fixed point z = solve(F(z)) starting from planar areas,
+/// Anderson-accelerated (load_fixed_point.hpp). Throws GeometryError when it has not
+/// converged after max_iterations, and, when no fixed point exists, says by how much the
+/// force densities must be scaled.
 ThrustNetwork solve_self_weight(const PowerDiagram& d, const EdgeData<double>& r,
                                 const SelfWeightOptions& options);
 /// Same with a solver already factorized for (d.topology, fixed_vertices(d), r).

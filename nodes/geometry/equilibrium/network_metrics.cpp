@@ -40,13 +40,8 @@ NetworkMetrics network_metrics(const ThrustNetwork& net) {
   m.mean_height = sum / count;
   m.rise = m.supports ? hi - lowestSupport : 0;
   m.span = std::max(xmax - xmin, ymax - ymin);
-  std::vector<Point2> thrust(n, Point2::Zero());
   for (std::size_t e = 0; e < net.edges.size(); ++e) {
     const int i = net.edges[e][0], j = net.edges[e][1];
-    const Point2 d(net.vertices[j].x() - net.vertices[i].x(),
-                   net.vertices[j].y() - net.vertices[i].y());
-    thrust[i] += net.force_densities[e] * d;
-    thrust[j] -= net.force_densities[e] * d;
     m.max_axial_force = std::max(m.max_axial_force, std::fabs(net.axial_forces[e]));
     m.load_path +=
         std::fabs(net.force_densities[e]) * (net.vertices[j] - net.vertices[i]).squaredNorm();
@@ -58,8 +53,49 @@ NetworkMetrics network_metrics(const ThrustNetwork& net) {
     m.volume += area * (a.z() + b.z() + c.z()) / 3.0;
   }
   for (std::size_t i = 0; i < n; ++i)
-    if (net.supported[i] && !net.hidden[i]) m.horizontal_thrust += thrust[i].norm();
+    if (net.supported[i] && !net.hidden[i]) {
+      const double H = net.reaction_vectors[i].head<2>().norm();
+      m.horizontal_thrust += H;
+      m.max_horizontal_reaction = std::max(m.max_horizontal_reaction, H);
+    }
+  m.support_loops = support_loops(net);
+  for (const SupportLoop& l : m.support_loops)
+    m.max_loop_thrust = std::max(m.max_loop_thrust, l.thrust);
   return m;
+}
+
+std::vector<SupportLoop> support_loops(const ThrustNetwork& net) {
+  // union-find over the edges joining two supports
+  const std::size_t n = net.vertices.size();
+  std::vector<int> parent(n);
+  for (std::size_t i = 0; i < n; ++i)
+    parent[i] = int(i);
+  auto root = [&](int i) {
+    while (parent[i] != i)
+      i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (const Edge& e : net.edges)
+    if (net.supported[e[0]] && net.supported[e[1]]) {
+      const int a = root(e[0]), b = root(e[1]);
+      parent[std::max(a, b)] = std::min(a, b);
+    }
+  std::vector<int> loopOf(n, -1);
+  std::vector<SupportLoop> loops;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!net.supported[i] || net.hidden[i]) continue;
+    const int r = root(int(i));
+    if (loopOf[r] < 0) {
+      loopOf[r] = int(loops.size());
+      loops.emplace_back();
+    }
+    SupportLoop& l = loops[loopOf[r]];
+    const Point3& R = net.reaction_vectors[i];
+    l.vertices.push_back(int(i));
+    l.thrust += R.head<2>().norm();
+    l.resultant += R;
+  }
+  return loops;
 }
 
 }  // namespace vaultgraph::geometry

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace vaultgraph::geometry {
 
@@ -106,10 +107,7 @@ ThrustNetwork assemble(const PolygonNetwork& net, const EdgeData<double>& q,
   out.vertices.resize(n);
   for (std::size_t i = 0; i < n; ++i)
     out.vertices[i] = Point3(net.vertices[i].x(), net.vertices[i].y(), z[i]);
-  std::vector<std::vector<int>> loaded;  // unloaded faces are openings: not part of the surface
-  for (std::size_t f = 0; f < net.faces.size(); ++f)
-    if (net.face_loaded[f]) loaded.push_back(net.faces[f]);
-  out.faces = fan_triangulate(loaded);
+  out.faces = loaded_triangles(net);  // unloaded faces are openings: not part of the surface
   out.edges = net.edges;
   out.force_densities = q;
   out.loads = F;
@@ -149,36 +147,61 @@ ThrustNetwork solve_polygon_network(const PolygonNetwork& net, const EdgeData<do
   return assemble(net, q, F, z, 1);
 }
 
-ThrustNetwork solve_polygon_self_weight(const PolygonNetwork& net, const EdgeData<double>& q,
-                                        const PolygonSelfWeight& o) {
+std::vector<Face> loaded_triangles(const PolygonNetwork& net) {
+  std::vector<std::vector<int>> loaded;
+  for (std::size_t f = 0; f < net.faces.size(); ++f)
+    if (net.face_loaded[f]) loaded.push_back(net.faces[f]);
+  return fan_triangulate(loaded);
+}
+
+ThrustNetwork solve_polygon_loaded(const PolygonNetwork& net, const EdgeData<double>& q,
+                                   const HeightLoads& loads, bool constant_loads,
+                                   const HeightTarget& target, LoadFixedPointOptions o) {
   validate_polygon_network(net);
   HeightSolver solver(edgeTopology(net), fixedFlags(net), directOptions());
   solver.factorize(q);  // once: q and the connectivity stay fixed through the iteration
+  const auto solve = [&](const VertexData<double>& F, const VertexData<double>& zf) {
+    return solver.solve(F, zf);
+  };
+  if (o.span == 0) {
+    double lo[2] = {std::numeric_limits<double>::infinity(),
+                    std::numeric_limits<double>::infinity()};
+    double hi[2] = {-lo[0], -lo[1]};
+    for (const Point3& v : net.vertices)
+      for (int k = 0; k < 2; ++k)
+        lo[k] = std::min(lo[k], v[k]), hi[k] = std::max(hi[k], v[k]);
+    o.span = std::max(hi[0] - lo[0], hi[1] - lo[1]);
+  }
+  const LoadFixedPointResult x = solve_load_fixed_point(solve, loads, storedSupportHeights(net),
+                                                        fixedFlags(net), constant_loads, target, o);
+  EdgeData<double> scaled = q;
+  for (double& v : scaled)
+    v *= x.lambda;
+  ThrustNetwork out = assemble(net, scaled, x.F, x.z, x.iterations);
+  out.lambda = x.lambda;
+  return out;
+}
+
+ThrustNetwork solve_polygon_self_weight(const PolygonNetwork& net, const EdgeData<double>& q,
+                                        const PolygonSelfWeight& o) {
+  return solve_polygon_self_weight(net, q, o, {});
+}
+
+ThrustNetwork solve_polygon_self_weight(const PolygonNetwork& net, const EdgeData<double>& q,
+                                        const PolygonSelfWeight& o, const HeightTarget& target) {
   const std::size_t n = net.vertices.size();
-  VertexData<double> z = storedSupportHeights(net), F(n, 0.0);
-  for (int it = 1; it <= o.max_iterations; ++it) {
+  const auto loads = [&](const VertexData<double>& z) {
     const VertexData<double> area = compas_tributary_areas(net, z);
+    VertexData<double> F(n);
     for (std::size_t i = 0; i < n; ++i)
       F[i] = o.density * (o.use_network_thickness ? net.thickness[i] : o.thickness) * area[i] -
              net.point_loads[i].z();
-    VertexData<double> next = solver.solve(F, storedSupportHeights(net));
-    double change = 0, scale = 1;
-    for (std::size_t i = 0; i < n; ++i) {
-      change = std::max(change, std::fabs(next[i] - z[i]));
-      scale = std::max(scale, 1 + std::fabs(next[i]));
-    }
-    z = std::move(next);
-    if (change <= o.tolerance * scale) {
-      const VertexData<double> finalArea = compas_tributary_areas(net, z);
-      for (std::size_t i = 0; i < n; ++i)
-        F[i] =
-            o.density * (o.use_network_thickness ? net.thickness[i] : o.thickness) * finalArea[i] -
-            net.point_loads[i].z();
-      return assemble(net, q, F, z, it);
-    }
-  }
-  throw GeometryError("self-weight iteration did not converge in " +
-                      std::to_string(o.max_iterations) + " iterations");
+    return F;
+  };
+  LoadFixedPointOptions fp;
+  fp.max_iterations = o.max_iterations;
+  fp.tolerance = o.tolerance;
+  return solve_polygon_loaded(net, q, loads, false, target, fp);
 }
 
 ThrustNetwork polygon_network_state(const PolygonNetwork& net, const EdgeData<double>& q,

@@ -10,7 +10,8 @@
 //         1/4 |(p_v - p_u) x (c_f - p_u)|,      c_f = centroid of f's vertices (3D)
 //   F_u = rho t_u A_u - pz_u                      (pz: COMPAS point load, + up)
 //
-// iterated to a fixed point z = solve(F(z)) from a planar start.
+// iterated to a fixed point z = solve(F(z)) from a planar start (Anderson-accelerated,
+// load_fixed_point.hpp).
 #pragma once
 
 #include <vector>
@@ -42,7 +43,7 @@ struct PolygonSelfWeight {
   bool use_network_thickness = true;  ///< t per vertex from the network, else `thickness`
   double thickness = 1.0;
   int max_iterations = 200;
-  double tolerance = 1e-12;  ///< stop when max |z_new - z_old| <= tolerance * (1 + max |z|)
+  double tolerance = 1e-12;  ///< stop when max |F(z_new) - F(z)| <= tolerance * max |F|
 };
 
 /// Heights for fixed loads F (#V, downward) with force densities q (#E); supports at their
@@ -51,9 +52,22 @@ struct PolygonSelfWeight {
 ThrustNetwork solve_polygon_network(const PolygonNetwork& net, const EdgeData<double>& q,
                                     const VertexData<double>& F);
 
+/// Heights for loads F(z) (constant_loads: fixed F), with the force densities scaled by the
+/// lambda that meets `target` (load_fixed_point.hpp); supports at their stored z. The
+/// network's force_densities are lambda q.
+ThrustNetwork solve_polygon_loaded(const PolygonNetwork& net, const EdgeData<double>& q,
+                                   const HeightLoads& loads, bool constant_loads,
+                                   const HeightTarget& target, LoadFixedPointOptions options);
+/// The loaded polygons fanned into triangles: the surface that loads act on.
+std::vector<Face> loaded_triangles(const PolygonNetwork& net);
+
 /// Self-weight fixed point (compas tributary areas), from z = 0 at free vertices.
 ThrustNetwork solve_polygon_self_weight(const PolygonNetwork& net, const EdgeData<double>& q,
                                         const PolygonSelfWeight& options);
+/// Same with a target rise / height (lambda on all q).
+ThrustNetwork solve_polygon_self_weight(const PolygonNetwork& net, const EdgeData<double>& q,
+                                        const PolygonSelfWeight& options,
+                                        const HeightTarget& target);
 
 /// The network as stored (its own z), with loads = rho t A - pz from the compas tributary
 /// areas at that z, reactions and the equilibrium residual of the stored state.

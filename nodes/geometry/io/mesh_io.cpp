@@ -72,13 +72,34 @@ std::string write_ply(const Triangulation& t) {
   return os.str();
 }
 
+/// Arrows R_s (xy) ending at p_s, the longest `longest` long (drawing units before X, Y).
+template <class ToX, class ToY>
+static void write_reaction_arrows(std::ostream& os, const VertexData<Point2>& p,
+                                  const VertexData<Point2>& R, double longest, ToX X, ToY Y) {
+  double rmax = 0;
+  for (const Point2& v : R)
+    rmax = std::max(rmax, v.norm());
+  if (!(rmax > 0)) return;
+  os << "<defs><marker id=\"reaction-head\" viewBox=\"0 0 10 10\" refX=\"10\" refY=\"5\" "
+        "markerWidth=\"6\" markerHeight=\"6\" orient=\"auto-start-reverse\"><path d=\"M 0 0 "
+        "L 10 5 L 0 10 z\" fill=\"#107040\"/></marker></defs>\n"
+     << "<g id=\"reactions\" stroke=\"#107040\" stroke-width=\"1.5\">\n";
+  for (std::size_t i = 0; i < p.size() && i < R.size(); ++i) {
+    if (R[i].norm() <= 1e-12 * rmax) continue;
+    const Point2 tail = p[i] - R[i] * (longest / rmax);
+    os << "<line x1=\"" << X(tail) << "\" y1=\"" << Y(tail) << "\" x2=\"" << X(p[i]) << "\" y2=\""
+       << Y(p[i]) << "\" marker-end=\"url(#reaction-head)\"/>\n";
+  }
+  os << "</g>\n";
+}
+
 std::string write_svg(const PowerDiagram& d, const EdgeData<double>& r, const SvgOptions& o) {
   const auto& p = d.triangulation.points;
   Eigen::AlignedBox2d box;
   for (const auto& q : p)
     box.extend(q);
   const double span = std::max(box.sizes().maxCoeff(), 1e-300);
-  const double margin = 0.05 * span;
+  const double margin = (o.reactions.empty() ? 0.05 : 0.15) * span;  // room for the arrows
   const double W = o.width_px;
   const double s = W / (box.sizes().x() + 2 * margin);
   const double H = (box.sizes().y() + 2 * margin) * s;
@@ -122,6 +143,7 @@ std::string write_svg(const PowerDiagram& d, const EdgeData<double>& r, const Sv
          << "\" r=\"1.5\" fill=\"black\"/>\n";
   }
   os << "</g>\n";
+  if (!o.reactions.empty()) write_reaction_arrows(os, p, o.reactions, 0.1 * span, X, Y);
   if (o.histogram) {
     const ForceDensitySummary sm = summarize(r, 30);
     int hmax = 1;

@@ -34,6 +34,10 @@ struct SvgOptions {
   bool power_diagram = true;     ///< draw the dual edges (red)
   bool histogram = true;         ///< force-density histogram below the drawing
   double max_edge_width_px = 4;  ///< width of the edge with the largest |r_e|
+  /// horizontal support reactions (#V, kN; empty: none drawn), as dark green arrows that end
+  /// at the support and point the way the support pushes the network; the longest is 10 % of
+  /// the drawing's span, zero ones are not drawn
+  VertexData<Point2> reactions;
 };
 /// Primal edges in blue with width proportional to |r_e| (tension edges dashed orange),
 /// dual edges in red, hidden vertices as green circles, supported vertices as black dots.

@@ -1,0 +1,210 @@
+// Height-dependent loads and target heights (see load_fixed_point.hpp).
+#include "geometry/equilibrium/load_fixed_point.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <sstream>
+
+#include "geometry/core/number_text.hpp"
+
+namespace vaultgraph::geometry {
+
+namespace {
+
+using Vec = VertexData<double>;
+
+std::string text(double x) {
+  std::ostringstream s;
+  s << Shortest{x};
+  return s.str();
+}
+
+bool counted(const HeightTarget& t, std::size_t i) {
+  return t.hidden.empty() || !t.hidden[i];
+}
+
+/// mu = 1/lambda for the target, from z = z_h + mu u (header). For a rise T with c = T +
+/// lowest support: max_i (z_h,i + mu u_i) = c holds at mu = min over u_i > 0 of
+/// (c - z_h,i) / u_i (g(mu) = max_i (...) is continuous and increasing, and g(mu) >= c exactly
+/// when some term reaches c), provided c > max_i z_h,i.
+double target_mu(const Vec& zh, const Vec& u, const VertexData<bool>& fixed,
+                 const HeightTarget& t) {
+  const std::size_t n = zh.size();
+  if (t.kind == HeightTarget::Kind::vertex_height) {
+    const int v = t.vertex;
+    if (v < 0 || std::size_t(v) >= n)
+      throw GeometryError("target vertex " + std::to_string(v) + " is not a vertex (0.." +
+                          std::to_string(n - 1) + ")");
+    if (fixed[v])
+      throw GeometryError("target vertex " + std::to_string(v) +
+                          " is a support (or hidden): its height is fixed, no scale of the "
+                          "force densities moves it");
+    if (!(u[v] > 0))
+      throw GeometryError("target vertex " + std::to_string(v) +
+                          " carries no load: its height does not depend on the force densities");
+    const double mu = (t.value - zh[v]) / u[v];
+    if (!(mu > 0))
+      throw GeometryError("target_z " + text(t.value) + " at vertex " + std::to_string(v) +
+                          " is unreachable: any compression-only scale keeps it above " +
+                          text(zh[v]) + " (its height without load)");
+    return mu;
+  }
+  double lowest = std::numeric_limits<double>::infinity(), highest = -lowest;
+  for (std::size_t i = 0; i < n; ++i)
+    if (counted(t, i)) {
+      if (fixed[i]) lowest = std::min(lowest, zh[i]);
+      highest = std::max(highest, zh[i]);
+    }
+  if (!std::isfinite(lowest)) throw GeometryError("target_rise needs a support");
+  const double c = t.value + lowest;
+  if (!(c > highest))
+    throw GeometryError("target_rise " + text(t.value) +
+                        " is unreachable: the supports alone span a rise of " +
+                        text(highest - lowest) + " (the target must be larger)");
+  double mu = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n; ++i)
+    if (counted(t, i) && !fixed[i] && u[i] > 0) mu = std::min(mu, (c - zh[i]) / u[i]);
+  if (!std::isfinite(mu))
+    throw GeometryError("target_rise " + text(t.value) +
+                        " is unreachable: no free vertex carries load, so no scale of the "
+                        "force densities lifts the vault");
+  return mu;
+}
+
+double max_abs(const Vec& v) {
+  double m = 0;
+  for (double x : v)
+    m = std::max(m, std::fabs(x));
+  return m;
+}
+
+/// Anderson mixing (type II) over the last `depth` steps.
+class Anderson {
+ public:
+  explicit Anderson(int depth) : depth_(depth) {}
+  /// Next iterate from x_k and g_k = G(x_k).
+  Vec next(const Vec& x, const Vec& g) {
+    const Eigen::Index n = Eigen::Index(x.size());
+    Eigen::VectorXd f(n);
+    for (Eigen::Index i = 0; i < n; ++i)
+      f[i] = g[i] - x[i];
+    if (depth_ <= 0) return g;
+    if (have_) {
+      dF_.push_back(f - f_);
+      dG_.push_back(Eigen::Map<const Eigen::VectorXd>(g.data(), n) - g_);
+      if (int(dF_.size()) > depth_) dF_.pop_front(), dG_.pop_front();
+    }
+    f_ = f;
+    g_ = Eigen::Map<const Eigen::VectorXd>(g.data(), n);
+    have_ = true;
+    if (dF_.empty()) return g;
+    const Eigen::Index m = Eigen::Index(dF_.size());
+    Eigen::MatrixXd A(n, m), B(n, m);
+    for (Eigen::Index k = 0; k < m; ++k)
+      A.col(k) = dF_[k], B.col(k) = dG_[k];
+    const Eigen::VectorXd gamma = A.colPivHouseholderQr().solve(f);
+    if (!gamma.allFinite()) return g;
+    const Eigen::VectorXd y = g_ - B * gamma;
+    return Vec(y.data(), y.data() + n);
+  }
+
+ private:
+  int depth_;
+  bool have_ = false;
+  Eigen::VectorXd f_, g_;
+  std::deque<Eigen::VectorXd> dF_, dG_;
+};
+
+}  // namespace
+
+LoadFixedPointResult solve_load_fixed_point(const std::function<Vec(const Vec&, const Vec&)>& solve,
+                                            const std::function<Vec(const Vec&)>& loads,
+                                            const Vec& z_fixed, const VertexData<bool>& fixed,
+                                            bool constant_loads, const HeightTarget& target,
+                                            const LoadFixedPointOptions& o) {
+  const std::size_t n = z_fixed.size();
+  Vec zfix(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+    if (fixed[i]) zfix[i] = z_fixed[i];
+  const bool targeted = target.kind != HeightTarget::Kind::none;
+  const Vec zero(n, 0.0);
+  const Vec zh = targeted ? solve(zero, zfix) : Vec{};
+  // G(z) for loads F: the heights, with mu chosen for the target
+  double mu = 1;
+  auto heights = [&](const Vec& F) {
+    if (!targeted) return solve(F, zfix);
+    const Vec u = solve(F, zero);
+    mu = target_mu(zh, u, fixed, target);
+    Vec z(n);
+    for (std::size_t i = 0; i < n; ++i)
+      z[i] = zh[i] + mu * u[i];
+    return z;
+  };
+  LoadFixedPointResult out;
+  Vec x = zfix, F = loads(x);
+  if (constant_loads) {
+    out.z = heights(F);
+    out.F = std::move(F);
+    out.lambda = 1 / mu;
+    return out;
+  }
+  Anderson mixer(o.anderson_depth);
+  const double bound = 1e6 * std::max(o.span, 1.0) + 1e6 * max_abs(zfix);
+  bool diverged = false;
+  for (int it = 1; it <= o.max_iterations; ++it) {
+    const Vec g = heights(F);
+    const Vec Fg = loads(g);
+    double change = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      change = std::max(change, std::fabs(Fg[i] - F[i]));
+    if (change <= o.tolerance * max_abs(Fg)) {
+      out.z = heights(Fg);
+      out.F = Fg;
+      out.lambda = 1 / mu;
+      out.iterations = it;
+      return out;
+    }
+    x = mixer.next(x, g);
+    const double size = max_abs(x);
+    if (!std::isfinite(size) || size > bound) {
+      diverged = true;
+      break;
+    }
+    for (std::size_t i = 0; i < n; ++i)
+      if (fixed[i]) x[i] = zfix[i];
+    F = loads(x);
+  }
+  if (!targeted && o.span > 0) {
+    // no fixed point at lambda = 1? The factor each rise needs, over rises span/8 .. 8 span
+    double least = std::numeric_limits<double>::infinity(), quarter = 0;
+    for (double ratio : {0.125, 0.25, 0.5, 1.0, 2.0, 4.0, 8.0}) {
+      HeightTarget t = target;
+      t.kind = HeightTarget::Kind::rise;
+      t.value = ratio * o.span;
+      LoadFixedPointOptions q = o;
+      q.span = 0;
+      try {
+        const double lambda =
+            solve_load_fixed_point(solve, loads, z_fixed, fixed, false, t, q).lambda;
+        least = std::min(least, lambda);
+        if (ratio == 0.25) quarter = lambda;
+      } catch (const GeometryError&) {
+      }
+    }
+    if (least > 1 && std::isfinite(least))
+      throw GeometryError(
+          "the force diagram is too weak for this self-weight: no heights carry it (they grow "
+          "without bound). Scale the force densities (the force diagram, or Phi) by more than " +
+          text(least) + (quarter > 0 ? " (a rise of span/4 needs " + text(quarter) + ")" : "") +
+          ", or prescribe the rise with target_rise");
+  }
+  throw GeometryError(diverged
+                          ? "self-weight iteration diverged (heights beyond " + text(bound) + ")"
+                          : "self-weight iteration did not converge in " +
+                                std::to_string(o.max_iterations) + " iterations");
+}
+
+}  // namespace vaultgraph::geometry

@@ -1,0 +1,69 @@
+// Heights for loads that depend on the heights (self-weight, surface pressure, fill), and the
+// one scale factor on all force densities that gives a prescribed rise (issue 13 §1, §2).
+//
+// Scaling every force density by lambda scales the height system (paper Eq. 2) by lambda:
+//
+//   z = z_h + u / lambda,   L z_h = 0 with z_h = support heights,   L u = F with u = 0 there
+//
+// (L the Laplacian of r, docs/conventions.md). So for fixed loads a target rise T picks
+// mu = 1/lambda from max_i (z_h,i + mu u_i) - min_supports z = T, a convex, nondecreasing,
+// piecewise-linear equation in mu (u >= 0 for F >= 0) that Newton's method solves exactly in
+// a few steps from above; a target height z_v at vertex v gives mu = (z_v - z_h,v) / u_v.
+// With loads F(z) the map z -> z_h + mu(z) L^-1 F(z) (mu chosen for the target each time, or
+// mu = 1 without one) is iterated to its fixed point with Anderson acceleration (depth m,
+// Walker & Ni 2011): x_{k+1} = G(x_k) - dG gamma, gamma = argmin |f_k - dF gamma|, f = G(x) - x.
+// Every step is one solve with the factorization kept (lambda does not change L's pattern
+// or its factor: L/lambda^-1 is the same matrix up to the scale carried by mu).
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "geometry/core/types.hpp"
+
+namespace vaultgraph::geometry {
+
+/// What the scale factor lambda is chosen for.
+struct HeightTarget {
+  enum class Kind { none, rise, vertex_height };
+  Kind kind = Kind::none;
+  double value = 0;         ///< the rise (max z - lowest support) or the height z_v (m)
+  int vertex = -1;          ///< vertex_height: the vertex v
+  VertexData<bool> hidden;  ///< vertices not in the network (not counted in the rise); may be empty
+};
+
+struct LoadFixedPointOptions {
+  int max_iterations = 100;
+  /// stop when max |F(z_new) - F(z)| <= tolerance * max |F|
+  double tolerance = 1e-10;
+  int anderson_depth = 5;  ///< 0: plain fixed-point iteration
+  /// plan span (m), for the "force diagram too weak" diagnosis (0: no diagnosis)
+  double span = 0;
+};
+
+struct LoadFixedPointResult {
+  VertexData<double> z;  ///< heights (#V)
+  VertexData<double> F;  ///< the loads in equilibrium with z (#V)
+  double lambda = 1;     ///< the factor on all force densities (1 without a target)
+  int iterations = 1;    ///< solves of the fixed point (1 for fixed loads)
+};
+
+/// Heights (and lambda) for loads F(z).
+/// @param solve      z = solve(F, z_fixed): one height solve with the force densities as
+///                   given (factorization kept by the caller); z_fixed prescribes the fixed
+///                   vertices, and on them solve returns z_fixed.
+/// @param loads      F(z) (#V); called with the start heights z_fixed first.
+/// @param z_fixed    #V, the fixed vertices' heights (others ignored).
+/// @param fixed      #V, true where the height is prescribed.
+/// @param constant_loads  true when loads(z) does not depend on z (one solve, no iteration)
+/// Throws GeometryError: an unreachable target (naming why), non-convergence, and a force
+/// diagram too weak for self-weight (no fixed point: heights grow without bound), with the
+/// factor to scale the force densities by.
+LoadFixedPointResult solve_load_fixed_point(
+    const std::function<VertexData<double>(const VertexData<double>&, const VertexData<double>&)>&
+        solve,
+    const std::function<VertexData<double>(const VertexData<double>&)>& loads,
+    const VertexData<double>& z_fixed, const VertexData<bool>& fixed, bool constant_loads,
+    const HeightTarget& target, const LoadFixedPointOptions& options);
+
+}  // namespace vaultgraph::geometry

@@ -1,0 +1,208 @@
+// Load models resolved on a mesh and evaluated for heights (see load_model.hpp).
+#include "geometry/loads/load_model.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+#include "geometry/input/expression.hpp"
+
+namespace vaultgraph::geometry {
+
+VertexData<double> ScalarField::at(const VertexData<Point2>& points,
+                                   const std::string& what) const {
+  if (!values.empty()) {
+    if (values.size() != points.size())
+      throw GeometryError(what + " has " + std::to_string(values.size()) + " values for " +
+                          std::to_string(points.size()) + " vertices");
+    return values;
+  }
+  if (!expression.empty()) {
+    try {
+      return evaluate(Expression(expression), points);
+    } catch (const GeometryError& e) {
+      throw GeometryError(what + ": " + e.what());
+    }
+  }
+  return VertexData<double>(points.size(), constant);
+}
+
+bool LoadModel::depends_on_heights() const {
+  for (const LoadCase& c : cases)
+    if ((!c.thickness.is_zero() && c.density != 0) || !c.surface_pressure.is_zero() ||
+        c.fill_density != 0)
+      return true;
+  return false;
+}
+
+bool LoadModel::needs_power_cells() const {
+  for (const LoadCase& c : cases)
+    if (c.per_power_cell_area != 0) return true;
+  return false;
+}
+
+VertexData<double> plan_tributary_areas(const VertexData<Point2>& p,
+                                        const std::vector<Face>& faces) {
+  VertexData<double> A(p.size(), 0.0);
+  for (const Face& f : faces) {
+    const Point2 a = p[f[1]] - p[f[0]], b = p[f[2]] - p[f[0]];
+    const double area = 0.5 * std::abs(a.x() * b.y() - a.y() * b.x());
+    for (int v : f)
+      A[v] += area / 3.0;
+  }
+  return A;
+}
+
+VertexData<double> surface_tributary_areas(const VertexData<Point2>& p,
+                                           const std::vector<Face>& faces,
+                                           const VertexData<double>& z) {
+  VertexData<double> A(p.size(), 0.0);
+  for (const Face& f : faces) {
+    const Point3 a(p[f[0]].x(), p[f[0]].y(), z[f[0]]);
+    const Point3 b(p[f[1]].x(), p[f[1]].y(), z[f[1]]);
+    const Point3 c(p[f[2]].x(), p[f[2]].y(), z[f[2]]);
+    const double area = 0.5 * (b - a).cross(c - a).norm();
+    for (int v : f)
+      A[v] += area / 3.0;
+  }
+  return A;
+}
+
+namespace {
+
+std::string caseName(std::size_t k) {
+  return "load case " + std::to_string(k);
+}
+
+void requireNonNegative(const VertexData<double>& f, const VertexData<Point2>& p,
+                        const std::string& what) {
+  for (std::size_t i = 0; i < f.size(); ++i)
+    if (!(f[i] >= 0) || !std::isfinite(f[i]))
+      throw GeometryError(what + " at vertex " + std::to_string(i) + " " + format_point(p[i]) +
+                          " is " + std::to_string(f[i]) +
+                          ": it must be finite and >= 0 (loads point down)");
+}
+
+/// P at (x, y) split by barycentric weights over the face containing it (closest face when on
+/// no face within round-off: throws).
+void addPointLoad(VertexData<double>& C, const PointLoad& P, const LoadMesh& m,
+                  const std::string& what) {
+  const auto& p = *m.points;
+  if (P.vertex >= 0) {
+    if (std::size_t(P.vertex) >= p.size())
+      throw GeometryError(what + ": vertex " + std::to_string(P.vertex) + " is not a vertex (0.." +
+                          std::to_string(p.size() - 1) + ")");
+    C[P.vertex] += P.force;
+    return;
+  }
+  for (const Face& f : *m.faces) {
+    const Point2 a = p[f[0]], b = p[f[1]], c = p[f[2]];
+    const double det = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+    if (det == 0) continue;
+    const Point2 q = P.at - a;
+    const double l1 = (q.x() * (c - a).y() - q.y() * (c - a).x()) / det;
+    const double l2 = ((b - a).x() * q.y() - (b - a).y() * q.x()) / det;
+    const double l0 = 1 - l1 - l2, eps = -1e-12;
+    if (l0 >= eps && l1 >= eps && l2 >= eps) {
+      C[f[0]] += std::max(l0, 0.0) * P.force;
+      C[f[1]] += std::max(l1, 0.0) * P.force;
+      C[f[2]] += std::max(l2, 0.0) * P.force;
+      return;
+    }
+  }
+  throw GeometryError(what + ": " + format_point(P.at) + " is outside the plan (on no face)");
+}
+
+}  // namespace
+
+ResolvedLoads resolve_loads(const LoadModel& model, const LoadMesh& m) {
+  const auto& p = *m.points;
+  const std::size_t n = p.size();
+  ResolvedLoads out;
+  out.constant.assign(n, 0.0);
+  out.surface.assign(n, 0.0);
+  out.fill.assign(n, 0.0);
+  out.fill_level.assign(n, 0.0);
+  out.depends_on_heights = model.depends_on_heights();
+  const VertexData<double> plan = plan_tributary_areas(p, *m.faces);
+  bool fillSeen = false;
+  for (std::size_t k = 0; k < model.cases.size(); ++k) {
+    const LoadCase& c = model.cases[k];
+    const std::string name = caseName(k);
+    if (!(c.factor >= 0) || !std::isfinite(c.factor))
+      throw GeometryError(name + ": factor must be finite and >= 0 (loads point down)");
+    if (!c.thickness.is_zero() && c.density != 0) {
+      const VertexData<double> t = c.thickness.at(p, name + " thickness");
+      requireNonNegative(t, p, name + " thickness");
+      for (std::size_t i = 0; i < n; ++i)
+        out.surface[i] += c.factor * c.density * t[i];
+    }
+    if (!c.surface_pressure.is_zero()) {
+      const VertexData<double> q = c.surface_pressure.at(p, name + " surface_pressure");
+      requireNonNegative(q, p, name + " surface_pressure");
+      for (std::size_t i = 0; i < n; ++i)
+        out.surface[i] += c.factor * q[i];
+    }
+    if (!c.plan_pressure.is_zero()) {
+      const VertexData<double> q = c.plan_pressure.at(p, name + " plan_pressure");
+      requireNonNegative(q, p, name + " plan_pressure");
+      for (std::size_t i = 0; i < n; ++i)
+        out.constant[i] += c.factor * q[i] * plan[i];
+    }
+    if (c.fill_density != 0) {
+      if (fillSeen) throw GeometryError(name + ": only one load case may have a fill (one level)");
+      fillSeen = true;
+      for (std::size_t i = 0; i < n; ++i) {
+        out.fill[i] = c.factor * c.fill_density * plan[i];
+        out.fill_level[i] = c.fill_level;
+      }
+    }
+    for (std::size_t j = 0; j < c.point_loads.size(); ++j) {
+      const PointLoad& P = c.point_loads[j];
+      PointLoad scaled = P;
+      scaled.force *= c.factor;
+      addPointLoad(out.constant, scaled, m, name + " point load " + std::to_string(j));
+    }
+    if (c.per_power_cell_area != 0) {
+      if (!m.cell_areas)
+        throw GeometryError(name +
+                            ": per_power_cell_area loads need a power diagram; an imported "
+                            "network takes self-weight, pressures, fill and point loads");
+      for (std::size_t i = 0; i < n; ++i)
+        if (!(m.fixed && (*m.fixed)[i]))
+          out.constant[i] += c.factor * c.per_power_cell_area * (*m.cell_areas)[i];
+    }
+    if (!c.per_vertex.empty()) {
+      if (c.per_vertex.size() != n)
+        throw GeometryError(name + ": " + std::to_string(c.per_vertex.size()) +
+                            " per-vertex loads for " + std::to_string(n) + " vertices");
+      for (std::size_t i = 0; i < n; ++i)
+        out.constant[i] += c.factor * c.per_vertex[i];
+    }
+  }
+  if (m.excluded)
+    for (std::size_t i = 0; i < n; ++i)
+      if ((*m.excluded)[i]) out.constant[i] = out.surface[i] = out.fill[i] = 0;
+  // round-off below zero (power-cell areas) is no upward load: at most 1e-9 max |C|
+  double largest = 0;
+  for (double f : out.constant)
+    largest = std::max(largest, std::fabs(f));
+  for (std::size_t i = 0; i < n; ++i)
+    if (!(out.constant[i] >= -1e-9 * largest) || !std::isfinite(out.constant[i]))
+      throw GeometryError("the load at vertex " + std::to_string(i) + " " + format_point(p[i]) +
+                          " is " + std::to_string(out.constant[i]) +
+                          ": loads must be finite and >= 0 (they point down)");
+  return out;
+}
+
+VertexData<double> evaluate_loads(const ResolvedLoads& L, const LoadMesh& m,
+                                  const VertexData<double>& z) {
+  VertexData<double> F = L.constant;
+  if (!L.depends_on_heights) return F;
+  const VertexData<double> A3 = surface_tributary_areas(*m.points, *m.faces, z);
+  for (std::size_t i = 0; i < F.size(); ++i)
+    F[i] += L.surface[i] * A3[i] + L.fill[i] * std::max(0.0, L.fill_level[i] - z[i]);
+  return F;
+}
+
+}  // namespace vaultgraph::geometry

@@ -1,0 +1,195 @@
+// Target rise / target height (one factor lambda on all force densities, issue 13 §2) and the
+// self-weight fixed point (Anderson-accelerated, "too weak" diagnosis, issue 13 §1). The
+// truths: z = z_h + u / lambda exactly (the height system is linear in r), and the plain
+// solvers run independently with the force densities scaled by the reported lambda.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "fixtures.hpp"
+#include "geometry/equilibrium/height_solve.hpp"
+#include "geometry/equilibrium/network_metrics.hpp"
+#include "geometry/input/expression.hpp"
+
+using namespace vaultgraph::geometry;
+using namespace fixtures;
+using Catch::Matchers::Contains;
+
+namespace {
+struct Setup {
+  PowerDiagram d;
+  EdgeData<double> r;
+};
+Setup setup(const PointSet& ps, const VertexData<double>& w) {
+  Setup s{power_dual(regular_triangulation(ps, w)), {}};
+  s.r = hodge_star(s.d);
+  return s;
+}
+EdgeData<double> scaled(EdgeData<double> r, double lambda) {
+  for (double& x : r)
+    x *= lambda;
+  return r;
+}
+HeightTarget rise(double T) {
+  HeightTarget t;
+  t.kind = HeightTarget::Kind::rise;
+  t.value = T;
+  return t;
+}
+ThrustNetwork targeted(const Setup& s, const HeightLoads& loads, bool constant,
+                       const HeightTarget& t) {
+  HeightSolver solver(s.d.topology, fixed_vertices(s.d));
+  solver.factorize(s.r);
+  return solve_loaded(s.d, s.r, loads, constant, t, {}, solver);
+}
+HeightLoads selfWeight(const PowerDiagram& d, double tr) {
+  return [&d, tr](const VertexData<double>& z) {
+    VertexData<double> F = tributary_areas_3d(d, z);
+    for (double& f : F)
+      f *= tr;
+    return F;
+  };
+}
+// the network's loads are t rho A3(z) of its own heights (interior vertices); returns z
+VertexData<double> require_self_weight_loads(const PowerDiagram& d, const ThrustNetwork& net,
+                                             double tr) {
+  VertexData<double> z(net.vertices.size());
+  for (std::size_t i = 0; i < z.size(); ++i)
+    z[i] = net.vertices[i].z();
+  const VertexData<double> A3 = tributary_areas_3d(d, z);
+  for (int i : interior_vertices(d))
+    REQUIRE(net.loads[i] == Approx(tr * A3[i]).epsilon(1e-8));
+  return z;
+}
+}  // namespace
+
+TEST_CASE("target rise: fixed loads reach the rise exactly with lambda = plain rise / target",
+          "[geometry][target]") {
+  const PointSet ps = jittered_square(14, 2, 10.0);  // 10 m square
+  const Setup s = setup(ps, random_scaled_weights(ps, 10.0 / 13, 0.3, 2));
+  const VertexData<double> F = loads_pressure(s.d, VertexData<double>(ps.size(), 5.0));
+  const double plain = network_metrics(solve_heights(s.d, s.r, F)).rise;
+  for (double T : {0.5, 2.5, 4.0}) {
+    const ThrustNetwork net = targeted(
+        s, [&](const VertexData<double>&) { return F; }, true, rise(T));
+    INFO("target " << T);
+    REQUIRE(std::abs(network_metrics(net).rise - T) <= 1e-9 * T);
+    // supports all at z = 0: z = u / lambda, so lambda = plain rise / T
+    REQUIRE(net.lambda == Approx(plain / T).epsilon(1e-12));
+    // the independent solve with the scaled force densities gives the same vault
+    const ThrustNetwork check = solve_heights(s.d, scaled(s.r, net.lambda), F);
+    for (int i = 0; i < ps.size(); ++i)
+      REQUIRE(std::abs(check.vertices[i].z() - net.vertices[i].z()) <= 1e-12 * T);
+    REQUIRE(net.force_densities[5] == Approx(net.lambda * s.r[5]).epsilon(1e-15));
+    REQUIRE(net.residual_max < 1e-10);
+  }
+}
+
+TEST_CASE("target rise: supports at different heights and a target height at a vertex",
+          "[geometry][target]") {
+  PointSet ps = jittered_square(12, 4, 8.0);
+  for (int i = 0; i < ps.size(); ++i)
+    if (ps.supported[i]) ps.support_z[i] = 0.1 * ps.points[i].x();  // 0 .. 0.8 m
+  const Setup s = setup(ps, constant_weights(ps.size(), 0.0));
+  const VertexData<double> F = loads_pressure(s.d, VertexData<double>(ps.size(), 3.0));
+  const HeightLoads fixedF = [&](const VertexData<double>&) { return F; };
+  const ThrustNetwork a = targeted(s, fixedF, true, rise(2.0));
+  REQUIRE(std::abs(network_metrics(a).rise - 2.0) <= 2e-9);
+  const int v = interior_vertices(s.d)[7];
+  HeightTarget t;
+  t.kind = HeightTarget::Kind::vertex_height;
+  t.vertex = v;
+  t.value = 1.7;
+  const ThrustNetwork b = targeted(s, fixedF, true, t);
+  REQUIRE(std::abs(b.vertices[v].z() - 1.7) <= 1.7e-9);
+  // independent: the plain solve at b's lambda puts v at 1.7
+  REQUIRE(solve_heights(s.d, scaled(s.r, b.lambda), F).vertices[v].z() ==
+          Approx(1.7).epsilon(1e-12));
+  SECTION("unreachable targets are errors saying why") {
+    REQUIRE_THROWS_WITH(targeted(s, fixedF, true, rise(0.5)),
+                        Contains("unreachable") && Contains("supports alone span a rise of 0.8"));
+    t.value = -1;
+    REQUIRE_THROWS_WITH(targeted(s, fixedF, true, t), Contains("unreachable"));
+    int support = 0;
+    while (!ps.supported[support])
+      ++support;
+    t.vertex = support;
+    REQUIRE_THROWS_WITH(targeted(s, fixedF, true, t), Contains("is a support"));
+    const VertexData<double> none(ps.size(), 0.0);
+    REQUIRE_THROWS_WITH(targeted(
+                            s, [&](const VertexData<double>&) { return none; }, true, rise(2.0)),
+                        Contains("no free vertex carries load"));
+  }
+}
+
+TEST_CASE("target rise with self-weight: rise exact, loads the self-weight of that surface",
+          "[geometry][target][selfweight]") {
+  const PointSet ps = jittered_square(16, 5, 6.0);
+  const Setup s = setup(ps, stress_potential_weights(ps.points, Expression("(x^2 + 2*y^2)/2")));
+  const double tr = 0.12 * 20;  // t = 0.12 m, rho = 20 kN/m^3
+  for (double T : {0.6, 1.5, 3.0}) {
+    const ThrustNetwork net = targeted(s, selfWeight(s.d, tr), false, rise(T));
+    INFO("target " << T << ": lambda " << net.lambda << ", " << net.iterations << " iterations");
+    REQUIRE(std::abs(network_metrics(net).rise - T) <= 1e-9 * T);
+    REQUIRE(net.iterations <= 20);
+    const VertexData<double> z = require_self_weight_loads(s.d, net, tr);
+    // independent: the plain self-weight fixed point with r scaled by lambda is this vault
+    SelfWeightOptions o;
+    o.thickness = 0.12;
+    o.density = 20;
+    o.tolerance = 1e-12;
+    const ThrustNetwork plain = solve_self_weight(s.d, scaled(s.r, net.lambda), o);
+    for (int i = 0; i < ps.size(); ++i)
+      REQUIRE(std::abs(plain.vertices[i].z() - z[i]) <= 1e-7 * T);
+  }
+}
+
+TEST_CASE("self-weight: Anderson acceleration converges within 20 iterations on a steep vault",
+          "[geometry][selfweight]") {
+  const PointSet ps = jittered_square(20, 8, 4.0);
+  const Setup s = setup(ps, stress_potential_weights(ps.points, Expression("2*(x^2 + y^2)")));
+  SelfWeightOptions o;
+  o.thickness = 0.2;
+  o.density = 20;
+  const ThrustNetwork net = solve_self_weight(s.d, s.r, o);
+  const NetworkMetrics m = network_metrics(net);
+  INFO("rise " << m.rise << " m, " << net.iterations << " iterations");
+  REQUIRE(m.rise > 0.25 * m.span);  // strongly curved
+  REQUIRE(net.iterations <= 20);
+  require_self_weight_loads(s.d, net, 4.0);
+}
+
+TEST_CASE("self-weight: a force diagram too weak for the load says by how much to scale it",
+          "[geometry][selfweight]") {
+  // L-shaped plan 10 m, Phi = (x^2 + y^2)/2 (1 kN/m per unit force-diagram length),
+  // t = 0.12 m, rho = 20 kN/m^3: no heights carry it
+  LayoutParams lp;
+  lp.layout = Layout::jittered_grid;
+  lp.nx = lp.ny = 15;
+  lp.seed = 3;
+  Domain dom;
+  dom.outer = {{0, 0}, {10, 0}, {10, 5}, {5, 5}, {5, 10}, {0, 10}};
+  const PointSet ps = make_point_set(dom, lp);
+  const Setup s = setup(ps, constant_weights(ps.size(), 0.0));
+  SelfWeightOptions o;
+  o.thickness = 0.12;
+  o.density = 20;
+  std::string message;
+  try {
+    solve_self_weight(s.d, s.r, o);
+  } catch (const GeometryError& e) {
+    message = e.what();
+  }
+  INFO(message);
+  REQUIRE_THAT(message, Contains("too weak") && Contains("Scale the force densities"));
+  const auto at = message.find("by more than ");
+  REQUIRE(at != std::string::npos);
+  const double factor = std::stod(message.substr(at + 13));
+  REQUIRE(factor > 1);
+  // the factor is a real threshold: 1.5 times it carries the load (rise/span 0.75) within 20
+  // iterations, 0.8 times it still does not. (Closer to the threshold the vault is taller
+  // and the iteration slower: 1.2 times gives rise/span 1.5 in 25 iterations.)
+  const ThrustNetwork net = solve_self_weight(s.d, scaled(s.r, 1.5 * factor), o);
+  REQUIRE(net.iterations <= 20);
+  REQUIRE(network_metrics(net).rise < 10);
+  REQUIRE_THROWS_WITH(solve_self_weight(s.d, scaled(s.r, 0.8 * factor), o), Contains("too weak"));
+}
