@@ -2,4 +2,5 @@
 add_subdirectory(engine)
 add_subdirectory(processing)
 add_subdirectory(pipeline)
+add_subdirectory(loads)
 add_subdirectory(sweep)

@@ -131,7 +131,9 @@ LoadFixedPointResult solve_load_fixed_point(const std::function<Vec(const Vec&, 
     if (fixed[i]) zfix[i] = z_fixed[i];
   const bool targeted = target.kind != HeightTarget::Kind::none;
   const Vec zero(n, 0.0);
-  const Vec zh = targeted ? solve(zero, zfix) : Vec{};
+  // z_h: the heights the supports alone give (0 without a solve when they are all at 0)
+  const bool flat = max_abs(zfix) == 0;
+  const Vec zh = !targeted ? Vec{} : flat ? zero : solve(zero, zfix);
   // G(z) for loads F: the heights, with mu chosen for the target
   double mu = 1;
   auto heights = [&](const Vec& F) {
@@ -161,8 +163,9 @@ LoadFixedPointResult solve_load_fixed_point(const std::function<Vec(const Vec&, 
     for (std::size_t i = 0; i < n; ++i)
       change = std::max(change, std::fabs(Fg[i] - F[i]));
     if (change <= o.tolerance * max_abs(Fg)) {
-      out.z = heights(Fg);
-      out.F = Fg;
+      // g is in exact equilibrium with F, which is F(g) to the tolerance: no further solve
+      out.z = g;
+      out.F = std::move(F);
       out.lambda = 1 / mu;
       out.iterations = it;
       return out;
