@@ -6,9 +6,7 @@ add_library(vaultgraph_nodes OBJECT
   force_density_node.cpp
   height_solve_node.cpp
   height_solver_pool.cpp
-  math_node.cpp
   node_params.cpp
-  number_node.cpp
   point_set_node.cpp
   power_dual_node.cpp
   regular_triangulate_node.cpp
@@ -22,6 +20,17 @@ add_library(vaultgraph_nodes OBJECT
   qp_edit_node.cpp
   fit_weights_node.cpp
   weights_from_reciprocal_node.cpp
+  values/choice_node.cpp
+  values/expression_node.cpp
+  values/integer_node.cpp
+  values/math_node.cpp
+  values/number_list_node.cpp
+  values/number_node.cpp
+  values/point_node.cpp
+  values/record_node.cpp
+  values/slider.cpp
+  values/text_node.cpp
+  values/toggle_node.cpp
 )
 target_include_directories(vaultgraph_nodes PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

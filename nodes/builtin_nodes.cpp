@@ -12,7 +12,15 @@ std::string version() {
 
 void registerBuiltinNodes(Registry& registry) {
   registry.add(nodes::numberNode());
+  registry.add(nodes::integerNode());
+  registry.add(nodes::toggleNode());
+  registry.add(nodes::textNode());
+  registry.add(nodes::choiceNode());
+  registry.add(nodes::pointNode());
+  registry.add(nodes::numberListNode());
+  registry.add(nodes::recordNode());
   registry.add(nodes::mathNode());
+  registry.add(nodes::expressionNode());
   registry.add(nodes::pointSetNode());
   registry.add(nodes::weightsNode());
   registry.add(nodes::regularTriangulateNode());

@@ -54,8 +54,16 @@ MetricSpec makeMetric(std::string name, std::string port, std::string doc, F f) 
                     std::is_integral_v<Result>};
 }
 
-NodeType numberNode();                 // number_node.cpp
-NodeType mathNode();                   // math_node.cpp
+NodeType numberNode();                 // values/number_node.cpp
+NodeType integerNode();                // values/integer_node.cpp
+NodeType toggleNode();                 // values/toggle_node.cpp
+NodeType textNode();                   // values/text_node.cpp
+NodeType choiceNode();                 // values/choice_node.cpp
+NodeType pointNode();                  // values/point_node.cpp
+NodeType numberListNode();             // values/number_list_node.cpp
+NodeType recordNode();                 // values/record_node.cpp
+NodeType mathNode();                   // values/math_node.cpp
+NodeType expressionNode();             // values/expression_node.cpp
 NodeType pointSetNode();               // point_set_node.cpp
 NodeType weightsNode();                // weights_node.cpp
 NodeType regularTriangulateNode();     // regular_triangulate_node.cpp

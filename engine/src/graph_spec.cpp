@@ -212,7 +212,8 @@ class Validator {
     node.id = id;
     node.type = type;
     node.pointer = ptr;
-    const json& inputs = n.contains("inputs") ? n["inputs"] : json::object();
+    static const json kNone = json::object();
+    const json& inputs = n.contains("inputs") ? n["inputs"] : kNone;
     node.params = checkParams(node, n.contains("params") ? n["params"] : json::object(),
                               linkedParamNames(*type, inputs));
     if (n.contains("inputs")) checkInputs(node, inputs);

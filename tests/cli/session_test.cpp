@@ -89,3 +89,63 @@ TEST_CASE("session: an invalid graph ends the session with exit 1", "[cli][sessi
   CHECK(r.exitCode == 1);
   CHECK_THAT(r.err, Catch::Contains("unknown node type 'Numbr'"));
 }
+
+TEST_CASE(
+    "session: graphs/span_vault.json, one Number linked into params: a change re-runs "
+    "its cone, setting it back is all cache hits, an unchanged link stops the cascade",
+    "[cli][session][links]") {
+  SessionProcess s(kRoot + "/graphs/span_vault.json");
+  auto evaluations = [&](const std::string& node) {
+    return ask(s, {{"op", "stats"}})["value"]["nodes"][node]["evaluations"].get<int>();
+  };
+  auto hits = [&](const std::string& node) {
+    return ask(s, {{"op", "stats"}})["value"]["nodes"][node]["cache_hits"].get<int>();
+  };
+  const std::vector<std::string> all = {"span", "rise", "thickness", "cells", "domain", "pts",
+                                        "w",    "rt",   "dual",      "fd",    "hs"};
+  auto getAll = [&] {
+    for (const char* out : {"vault", "rise", "thickness", "cells"})
+      REQUIRE(ask(s, {{"op", "get"}, {"output", out}})["ok"] == true);
+  };
+  getAll();
+  CHECK(ask(s, {{"op", "get"}, {"output", "rise"}})["value"] == Approx(0.4));
+  CHECK(ask(s, {{"op", "get"}, {"output", "thickness"}})["value"] == Approx(0.05));
+  json vault = ask(s, {{"op", "get"}, {"output", "vault"}})["value"];
+  CHECK(vault["vertices"].size() == 17u * 17u);  // cells = 8 * 2 + 1 columns and rows
+  for (const std::string& n : all)
+    CHECK(evaluations(n) == 1);
+
+  REQUIRE(ask(s, {{"op", "set"}, {"param", "span.value"}, {"value", 3.0}})["ok"] == true);
+  getAll();
+  CHECK(ask(s, {{"op", "get"}, {"output", "rise"}})["value"] == Approx(0.6));
+  CHECK(ask(s, {{"op", "get"}, {"output", "vault"}})["value"]["vertices"].size() == 25u * 25u);
+  for (const std::string& n : all)
+    CHECK(evaluations(n) == 2);  // every node is below span: the whole graph is its cone
+
+  REQUIRE(ask(s, {{"op", "set"}, {"param", "span.value"}, {"value", 2.0}})["ok"] == true);
+  getAll();
+  for (const std::string& n : all) {
+    INFO(n);
+    CHECK(evaluations(n) == 2);  // set back: all cache hits
+    CHECK(hits(n) >= 1);
+  }
+
+  // an equivalent formula: cells re-runs, its value (17) is unchanged, so the lattice and
+  // everything below it stay cached (early cut-off through a link)
+  const int ptsBefore = evaluations("pts");
+  REQUIRE(ask(s, {{"op", "set"},
+                  {"param", "cells.expression"},
+                  {"value", "min(rint(8*span), 24) + 1 + 0*span"}})["ok"] == true);
+  getAll();
+  CHECK(evaluations("cells") == 3);
+  CHECK(evaluations("pts") == ptsBefore);
+
+  json bad = ask(s, {{"op", "set"}, {"param", "pts.nx"}, {"value", 5}});
+  CHECK(bad["ok"] == false);
+  CHECK_THAT(bad["error"][0]["message"].get<std::string>(),
+             Catch::Contains("driven by the link 'cells.value'"));
+  bad = ask(s, {{"op", "set"}, {"param", "span.value"}, {"value", 7.0}});
+  CHECK(bad["ok"] == false);
+  CHECK_THAT(bad["error"][0]["message"].get<std::string>(),
+             Catch::Contains("outside [min, max] = [1.0, 6.0]"));
+}

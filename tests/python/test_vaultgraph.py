@@ -64,6 +64,27 @@ class ModuleTest(unittest.TestCase):
         self.assertEqual(g.param("hs.loads"), {"per_power_cell_area": 1.0})
         self.assertEqual(sorted(g.outputs), ["forces", "triangulation", "vault"])
 
+    def test_value_nodes_set_through_links(self):
+        g = vg.load(os.path.join(ROOT, "graphs", "span_vault.json"))
+        self.assertAlmostEqual(g.get("rise"), 0.4, places=15)
+        g.set("span.value", 3.0)
+        self.assertAlmostEqual(g.get("rise"), 0.6, places=15)
+        self.assertAlmostEqual(g.get("thickness"), 0.075, places=15)
+        self.assertEqual(g.get("cells"), 25.0)
+        with self.assertRaises(Exception) as linked:
+            g.set("pts.nx", 5)
+        self.assertIn("driven by the link 'cells.value'", str(linked.exception))
+        t = vg.loads(json.dumps({"vaultgraph": 1, "nodes": {
+            "on": {"type": "Toggle"}, "pick": {"type": "Choice", "params": {"choices": ["a", "b"]}},
+            "p": {"type": "Point"}},
+            "outputs": {"on": "on.value", "pick": "pick.value", "p": "p.point"}}))
+        t.set("on.value", True)
+        t.set("pick.value", "b")
+        t.set("p.x", 2.0)
+        self.assertEqual(t.get("on"), True)
+        self.assertEqual(t.get("pick"), "b")
+        self.assertEqual(list(t.get("p")), [2.0, 0.0])
+
     def test_numpy_values_can_be_set(self):
         g = vg.loads(json.dumps({"vaultgraph": 1, "nodes": {
             "a": {"type": "Number", "params": {"value": 1}},

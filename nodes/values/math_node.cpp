@@ -2,7 +2,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "builtin_nodes.hpp"
+#include "../builtin_nodes.hpp"
 
 namespace vaultgraph::nodes {
 
