@@ -360,7 +360,37 @@ class Validator {
     return port;
   }
 
+  /// A name that is both an input and a param of the node (HeightSolve's `loads`) links the
+  /// input when the output's type is the input's, else the param when the type can drive it
+  /// (paramLinkBlocker). The param then loses its default; giving it as well is an error.
+  void routeSharedNames() {
+    for (NodeSpec& n : spec_.nodes) {
+      std::vector<std::string> toParam;
+      for (const auto& [name, ref] : n.inputs) {
+        const PortSpec* in = n.type->findInput(name);
+        const ParamSpec* param = n.type->findParam(name);
+        if (!in || !param || in->type == kAnyType || !paramLinkBlocker(*n.type, *param).empty())
+          continue;
+        const NodeSpec* up = node(ref.node);
+        const PortSpec* out = up ? up->type->findOutput(ref.port) : nullptr;
+        if (out && out->type != in->type && linkCanDrive(param->kind, out->type))
+          toParam.push_back(name);
+      }
+      const json& raw = spec_.source.value.at("nodes").at(n.id);
+      for (const std::string& name : toParam) {
+        n.paramLinks[name] = n.inputs.at(name);
+        n.inputs.erase(name);
+        n.params.erase(name);  // its default
+        if (raw.contains("params") && raw["params"].is_object() && raw["params"].contains(name))
+          error(appendPointer(n.pointer + "/inputs", name), n.id,
+                "param '" + name +
+                    "' is both given in \"params\" and linked in \"inputs\": " + "keep one");
+      }
+    }
+  }
+
   void checkLinks() {
+    routeSharedNames();
     for (const NodeSpec& n : spec_.nodes) {
       for (const auto& [name, ref] : n.inputs) {
         const std::string at = appendPointer(n.pointer + "/inputs", name);

@@ -21,8 +21,12 @@ bool isOneOf(std::string_view type, std::initializer_list<std::string_view> name
 
 std::string paramLinkBlocker(const NodeType& type, const ParamSpec& param) {
   if (!param.notLinkable.empty()) return param.notLinkable;
-  if (type.findInput(param.name))
+  // A name shared with an input links the param only from types the input does not take.
+  if (const PortSpec* in = type.findInput(param.name)) {
+    for (std::string_view t : kJsonLikeTypes)
+      if (in->type != kAnyType && t != in->type && linkCanDrive(param.kind, t)) return "";
     return "\"inputs\": {\"" + param.name + "\": ...} links the input of that name";
+  }
   return "";
 }
 

@@ -102,7 +102,7 @@ TEST_CASE(
     return ask(s, {{"op", "stats"}})["value"]["nodes"][node]["cache_hits"].get<int>();
   };
   const std::vector<std::string> all = {"span", "rise", "thickness", "cells", "domain", "pts",
-                                        "w",    "rt",   "dual",      "fd",    "hs"};
+                                        "w",    "rt",   "dual",      "fd",    "loads",  "hs"};
   auto getAll = [&] {
     for (const char* out : {"vault", "rise", "thickness", "cells"})
       REQUIRE(ask(s, {{"op", "get"}, {"output", out}})["ok"] == true);

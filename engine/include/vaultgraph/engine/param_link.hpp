@@ -12,7 +12,9 @@
 namespace vaultgraph {
 
 /// Why `param` of `type` cannot be linked ("" when it can): its ParamSpec::notLinkable, or an
-/// input of the same name (that name in "inputs" links the input).
+/// input of the same name that takes every type able to drive the param (Math's `b`). A name
+/// shared with an input links the input when the output's type is the input's, else the param
+/// (HeightSolve's `loads`: a NumberList feeds the input, a Record the param).
 std::string paramLinkBlocker(const NodeType& type, const ParamSpec& param);
 
 /// Whether an output of type `outputType` may drive a param of `kind`: Number and Integer
