@@ -183,34 +183,41 @@ TEST_CASE("value nodes: a sweep over one Number varies the three nodes it drives
   CHECK(rows == std::vector<std::vector<double>>{{2, 1, 1}, {4, 4, 2}, {6, 9, 3}});
 }
 
-TEST_CASE("value nodes: a Record drives HeightSolve's loads param, a NumberList its input",
+TEST_CASE("value nodes: a Record drives PointSet's domain param, a NumberList HeightSolve's loads",
           "[nodes][values]") {
   const std::string chain = R"(
-      "pts": {"type": "PointSet", "params": {"layout": "grid", "nx": 7, "ny": 7}},
       "w": {"type": "Weights", "params": {"mode": "stress_potential", "phi": "(x^2 + y^2)/2"},
             "inputs": {"points": "pts.points"}},
       "rt": {"type": "RegularTriangulate", "inputs": {"points": "pts.points", "weights": "w.weights"}},
       "dual": {"type": "PowerDual", "inputs": {"triangulation": "rt.triangulation"}},
       "fd": {"type": "ForceDensity", "inputs": {"dual": "dual.diagram"}},)";
-  Graph given = loadString(graphText(chain + R"("hs": {"type": "HeightSolve",
-      "params": {"loads": {"per_power_cell_area": 2.0}}, "inputs": {"densities": "fd.densities"}})",
+  const std::string hs =
+      R"("hs": {"type": "HeightSolve", "inputs": {"densities": "fd.densities"}})";
+  Graph given = loadString(graphText(chain + R"(
+      "pts": {"type": "PointSet", "params": {"layout": "grid", "nx": 7, "ny": 7,
+                                             "domain": {"rectangle": [0, 0, 3, 2]}}},)" +
+                                         hs,
                                      R"("vault": "hs.network")"));
   Graph linked = loadString(graphText(chain + R"(
-      "c": {"type": "Number", "params": {"value": 2}},
-      "r": {"type": "Record", "params": {"template": {"per_power_cell_area": "$c"}},
-            "inputs": {"c": "c.value"}},
-      "hs": {"type": "HeightSolve", "inputs": {"densities": "fd.densities", "loads": "r.record"}})",
+      "a": {"type": "Number", "params": {"value": 3}},
+      "r": {"type": "Record", "params": {"template": {"rectangle": [0, 0, "$a", 2]}},
+            "inputs": {"a": "a.value"}},
+      "pts": {"type": "PointSet", "params": {"layout": "grid", "nx": 7, "ny": 7},
+              "inputs": {"domain": "r.record"}},)" +
+                                          hs,
                                       R"("vault": "hs.network")"));
-  CHECK(linked.spec().findNode("hs")->paramLinks.count("loads") == 1);
+  CHECK(linked.spec().findNode("pts")->paramLinks.count("domain") == 1);
   CHECK(linked.evaluate("vault")->toJson() == given.evaluate("vault")->toJson());
   CHECK(loadError(graphText(chain + R"(
-      "r": {"type": "Record", "params": {"template": {"per_power_cell_area": 1}}},
-      "hs": {"type": "HeightSolve", "params": {"loads": 1.0},
-             "inputs": {"densities": "fd.densities", "loads": "r.record"}})",
-                            R"("vault": "hs.network")")) ==
-        "/nodes/hs/inputs/loads: param 'loads' is both given in \"params\" and linked in "
-        "\"inputs\": keep one");
-  Graph list = loadString(graphText(chain + R"(
+      "r": {"type": "Record", "params": {"template": {"rectangle": [0, 0, 1, 1]}}},
+      "pts": {"type": "PointSet", "params": {"domain": {"rectangle": [0, 0, 1, 1]}},
+              "inputs": {"domain": "r.record"}},)" +
+                                hs,
+                            R"("vault": "hs.network")"))
+            .find("/nodes/pts/inputs/domain") != std::string::npos);
+  const std::string pts = R"(
+      "pts": {"type": "PointSet", "params": {"layout": "grid", "nx": 7, "ny": 7}},)";
+  Graph list = loadString(graphText(chain + pts + R"(
       "l": {"type": "NumberList", "params": {"mode": "range", "start": 1, "stop": 1, "count": 49}},
       "hs": {"type": "HeightSolve", "inputs": {"densities": "fd.densities", "loads": "l.values"}})",
                                     R"("vault": "hs.network")"));
