@@ -2,6 +2,7 @@
 // hosts in any language can embed the engine (docs/session-protocol.md). One request per
 // line; one reply per request, carrying the request's "id" and "ok". A bad request gets an
 // error reply and the session goes on; end of input or {"op":"quit"} ends it.
+#include <cmath>
 #include <iostream>
 #include <string>
 
@@ -9,6 +10,7 @@
 #include "diagnostics_output.hpp"
 #include "session_line.hpp"
 #include "set_assignment.hpp"
+#include "vaultgraph/engine/graph_description.hpp"
 
 namespace vaultgraph::cli {
 
@@ -74,6 +76,16 @@ class Session {
             field(request, "param", json::value_t::string, "a string node.param")
                 .get<std::string>();
         reply["value"] = graph_.param(param);
+      } else if (op == "metric") {
+        const std::string output =
+            field(request, "output", json::value_t::string, "an output name or node.port")
+                .get<std::string>();
+        const std::string metric =
+            field(request, "metric", json::value_t::string, "a metric name").get<std::string>();
+        const MetricValue m = graphMetric(graph_, output, metric);
+        reply["value"] = m.integer ? json(std::llround(m.value)) : json(m.value);
+      } else if (op == "describe") {
+        reply["value"] = describeGraph(graph_);
       } else if (op == "outputs") {
         reply["value"] = graph_.outputNames();
       } else if (op == "stats") {
@@ -84,7 +96,8 @@ class Session {
         return false;
       } else {
         badRequest("unknown op '" + op + "'" +
-                   didYouMean(op, {"get", "set", "param", "outputs", "stats", "reload", "quit"}));
+                   didYouMean(op, {"get", "set", "param", "metric", "describe", "outputs", "stats",
+                                   "reload", "quit"}));
       }
     } catch (const RequestError& e) {
       fail(reply, e.diagnostics);

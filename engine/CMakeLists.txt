@@ -4,6 +4,7 @@ add_library(vaultgraph_engine OBJECT
   src/cache.cpp
   src/diagnostic.cpp
   src/graph.cpp
+  src/graph_description.cpp
   src/graph_spec.cpp
   src/hash.cpp
   src/input_file.cpp

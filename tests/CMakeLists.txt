@@ -4,6 +4,7 @@ include(Catch)
 
 add_subdirectory(engine)
 add_subdirectory(cli)
+add_subdirectory(capi)
 add_subdirectory(nodes)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/geometry/CMakeLists.txt)
   add_subdirectory(geometry)
@@ -63,3 +64,11 @@ add_test(NAME "session: the example Python client drives the real binary"
           $<TARGET_FILE:vaultgraph_cli> ${CMAKE_SOURCE_DIR}/graphs/dome.json)
 set_tests_properties("session: the example Python client drives the real binary" PROPERTIES
   PASS_REGULAR_EXPRESSION "after doubling the load: max z 0\\.587425.*did you mean 'loads'.*'hs': 2, 'pts': 1")
+
+# Every example in the docs runs: graphs validate and run, CLI lines exit 0, Python and C++
+# snippets run (tests/docs_examples.py lists the few run by other tests instead).
+add_test(NAME "docs: every example in the docs runs"
+  COMMAND ${VAULTGRAPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs_examples.py ${CMAKE_SOURCE_DIR}
+          $<TARGET_FILE:vaultgraph_cli> ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/python
+          ${CMAKE_CXX_COMPILER})
+set_tests_properties("docs: every example in the docs runs" PROPERTIES TIMEOUT 600)

@@ -56,6 +56,11 @@ int vg_evaluate_number(vg_graph* graph, const char* output, double* value);
 /* A metric that the producing node publishes (see the node reference), e.g.
  * vg_metric(g, "hs.network", "rise", &x). */
 int vg_metric(vg_graph* graph, const char* output, const char* metric, double* value);
+/* Every settable param and the graph outputs, as JSON (what a UI builds its controls from):
+ * {"params": [{"address", "node", "type", "param", "kind", "value", "default", "min", "max",
+ *              "choices", "doc", "required", "value_node"}], "outputs": [{"name", "port",
+ * "type"}]}; see docs/session-protocol.md ("describe"). */
+int vg_describe_json(vg_graph* graph, char** json_out);
 /* Another file format of an output ("obj", "ply", "svg"): bytes and size. */
 int vg_export(vg_graph* graph, const char* output, const char* extension, char** bytes,
               size_t* size);

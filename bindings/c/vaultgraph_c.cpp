@@ -4,6 +4,7 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <vaultgraph/engine/graph_description.hpp>
 #include <vaultgraph/vaultgraph.hpp>
 
 struct vg_graph {
@@ -126,22 +127,12 @@ int vg_evaluate_number(vg_graph* g, const char* output, double* value) {
 
 int vg_metric(vg_graph* g, const char* output, const char* metric, double* value) {
   if (!output || !metric || !value) return VG_USAGE;
-  return guarded(g, [&] {
-    vaultgraph::SweepMetric m{"metric", output, metric};
-    vaultgraph::SweepSpec spec;
-    spec.metrics = {m};
-    vaultgraph::checkSweep(spec, g->graph.spec());  // validates node, port and metric name
-    vaultgraph::ValuePtr v = g->graph.evaluate(output);
-    std::string port = output;
-    if (auto it = g->graph.spec().outputs.find(port); it != g->graph.spec().outputs.end())
-      port = it->second.str();
-    const vaultgraph::NodeSpec* n = g->graph.spec().findNode(port.substr(0, port.find('.')));
-    const vaultgraph::MetricSpec* ms = n->type->findMetric(port.substr(port.find('.') + 1), metric);
-    if (!ms)
-      throw vaultgraph::GraphError(
-          {vaultgraph::makeDiagnostic(std::string("no metric '") + metric + "'")});
-    *value = ms->extract(*v);
-  });
+  return guarded(g, [&] { *value = vaultgraph::graphMetric(g->graph, output, metric).value; });
+}
+
+int vg_describe_json(vg_graph* g, char** json_out) {
+  if (!json_out) return VG_USAGE;
+  return guarded(g, [&] { *json_out = copyString(vaultgraph::describeGraph(g->graph).dump()); });
 }
 
 int vg_export(vg_graph* g, const char* output, const char* extension, char** bytes, size_t* size) {

@@ -7,6 +7,7 @@
 #include <pybind11/stl.h>
 #include <cmath>
 
+#include <vaultgraph/engine/graph_description.hpp>
 #include <vaultgraph/engine/value_arrays.hpp>
 #include <vaultgraph/vaultgraph.hpp>
 
@@ -187,11 +188,6 @@ auto translate(F&& f) -> decltype(f()) {
   }
 }
 
-std::string portOf(const Graph& g, const std::string& output) {
-  auto it = g.spec().outputs.find(output);
-  return it != g.spec().outputs.end() ? it->second.str() : output;
-}
-
 py::list pySweep(const std::string& path, const py::dict& vary, const py::dict& metrics, bool zip,
                  std::size_t samples, const std::string& method, std::uint64_t seed, int jobs) {
   return translate([&] {
@@ -288,17 +284,10 @@ PYBIND11_MODULE(vaultgraph, m) {
           "metric",
           [](Graph& g, const std::string& o, const std::string& name) {
             return translate([&] {
-              const std::string port = portOf(g, o);
-              SweepSpec s;
-              s.metrics = {{name, port, name}};  // errors then say "metric 'NAME': ..."
-              checkSweep(s, g.spec());
-              const NodeSpec* n = g.spec().findNode(port.substr(0, port.find('.')));
-              const MetricSpec* ms = n->type->findMetric(port.substr(port.find('.') + 1), name);
-              if (!ms) throw GraphError({makeDiagnostic("no metric '" + name + "' on " + port)});
-              const double x = ms->extract(*g.evaluate(o));
-              if (ms->integer && std::isfinite(x))
-                return py::object(py::int_(static_cast<long long>(std::llround(x))));
-              return py::object(py::float_(x));
+              const MetricValue m = graphMetric(g, o, name);
+              if (m.integer && std::isfinite(m.value))
+                return py::object(py::int_(static_cast<long long>(std::llround(m.value))));
+              return py::object(py::float_(m.value));
             });
           },
           py::arg("output"), py::arg("metric"), "A metric the producing node publishes.")
@@ -313,6 +302,10 @@ PYBIND11_MODULE(vaultgraph, m) {
             });
           },
           py::arg("output"), py::arg("extension"), "Another file format (obj, ply, svg) as bytes.")
+      .def(
+          "describe", [](const Graph& g) { return toPython(describeGraph(g)); },
+          "Every settable param (address, kind, value, default, min/max/choices, doc, "
+          "value_node) and every graph output (name, port, type): what a UI needs.")
       .def_property_readonly("outputs", &Graph::outputNames)
       .def("stats", [](const Graph& g) { return toPython(g.stats().toJson()); })
       .def("reload", [](Graph& g) { translate([&] { g.reload(); }); });

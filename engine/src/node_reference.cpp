@@ -20,18 +20,6 @@ nlohmann::json boundJson(const ParamSpec& p, double bound) {
   return bound;
 }
 
-nlohmann::json paramJson(const ParamSpec& p) {
-  nlohmann::json j = {{"name", p.name},
-                      {"kind", std::string(paramKindName(p.kind))},
-                      {"doc", p.doc},
-                      {"required", p.required}};
-  if (!p.defaultValue.is_null()) j["default"] = p.defaultValue;
-  if (p.min) j["min"] = boundJson(p, *p.min);
-  if (p.max) j["max"] = boundJson(p, *p.max);
-  if (!p.choices.empty()) j["choices"] = p.choices;
-  return j;
-}
-
 std::string cell(std::string s) {
   std::string out;
   for (char c : s) {
@@ -58,6 +46,18 @@ std::string paramConstraint(const ParamSpec& p) {
 }
 }  // namespace
 
+nlohmann::json paramSpecJson(const ParamSpec& p) {
+  nlohmann::json j = {{"name", p.name},
+                      {"kind", std::string(paramKindName(p.kind))},
+                      {"doc", p.doc},
+                      {"required", p.required}};
+  if (!p.defaultValue.is_null()) j["default"] = p.defaultValue;
+  if (p.min) j["min"] = boundJson(p, *p.min);
+  if (p.max) j["max"] = boundJson(p, *p.max);
+  if (!p.choices.empty()) j["choices"] = p.choices;
+  return j;
+}
+
 nlohmann::json nodeTypeJson(const NodeType& t) {
   nlohmann::json j = {
       {"name", t.name}, {"version", t.version}, {"summary", t.summary}, {"doc", t.doc}};
@@ -69,7 +69,7 @@ nlohmann::json nodeTypeJson(const NodeType& t) {
     j["outputs"].push_back(portJson(p, false));
   j["params"] = nlohmann::json::array();
   for (const ParamSpec& p : t.params)
-    j["params"].push_back(paramJson(p));
+    j["params"].push_back(paramSpecJson(p));
   j["metrics"] = nlohmann::json::array();
   for (const MetricSpec& m : t.metrics)
     j["metrics"].push_back({{"name", m.name}, {"port", m.port}, {"doc", m.doc}});

@@ -1,7 +1,9 @@
 // The JSON-lines session protocol end to end through the real binary: each request gets one
 // reply with its id and "ok"; a bad request gets an error reply and the session goes on.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "process.hpp"
@@ -88,4 +90,67 @@ TEST_CASE("session: an invalid graph ends the session with exit 1", "[cli][sessi
       runCli({"session", std::string(VAULTGRAPH_SOURCE_DIR) + "/tests/data/cli/invalid.json"});
   CHECK(r.exitCode == 1);
   CHECK_THAT(r.err, Catch::Contains("unknown node type 'Numbr'"));
+}
+
+TEST_CASE("session: describe lists every settable param, outputs and metric", "[cli][session]") {
+  SessionProcess s(std::string(VAULTGRAPH_SOURCE_DIR) + "/tests/data/cli/two_outputs.json");
+  json r = ask(s, {{"id", 1}, {"op", "set"}, {"param", "span.value"}, {"value", 6}});
+  REQUIRE(r["ok"] == true);
+  r = ask(s, {{"id", 2}, {"op", "describe"}});
+  REQUIRE(r["ok"] == true);
+  const json& params = r["value"]["params"];
+  std::map<std::string, json> byAddress;
+  for (const json& p : params)
+    byAddress[p["address"].get<std::string>()] = p;
+  // Number has one param (value), Math two (op, b): two of each, six params, nothing else.
+  CHECK(byAddress.size() == 6);
+  REQUIRE(byAddress.count("span.value"));
+  const json& span = byAddress["span.value"];
+  CHECK(span["value"] == 6.0);  // the session's value, not the file's 12
+  CHECK(span["kind"] == "number");
+  CHECK(span["type"] == "Number");
+  CHECK(span["node"] == "span");
+  CHECK(span["value_node"] == true);
+  CHECK(!span["doc"].get<std::string>().empty());
+  const json& op = byAddress["ratio.op"];
+  CHECK(op["value"] == "div");
+  CHECK(op["value_node"] == false);
+  CHECK(std::find(op["choices"].begin(), op["choices"].end(), "mul") != op["choices"].end());
+  CHECK(r["value"]["outputs"] ==
+        json::parse(R"([{"name":"area","port":"area.value","type":"Number"},
+                        {"name":"ratio","port":"ratio.value","type":"Number"}])"));
+
+  r = ask(s, {{"id", 3}, {"op", "outputs"}});
+  CHECK(r["value"] == json{"area", "ratio"});
+  r = ask(s, {{"id", 4}, {"op", "metric"}, {"output", "ratio"}});
+  CHECK(r["ok"] == false);
+  CHECK_THAT(r["error"][0]["message"].get<std::string>(), Catch::Contains("\"metric\""));
+  r = ask(s, {{"id", 5}, {"op", "descrbe"}});
+  CHECK_THAT(r["error"][0]["message"].get<std::string>(),
+             Catch::Contains("did you mean 'describe'"));
+  CHECK(ask(s, {{"op", "quit"}})["ok"] == true);
+  CHECK(s.finish() == 0);
+}
+
+TEST_CASE("session: metric reads a published metric; heights scale with the load",
+          "[cli][session]") {
+  SessionProcess s(std::string(VAULTGRAPH_SOURCE_DIR) + "/graphs/dome.json");
+  json r = ask(s, {{"id", 1}, {"op", "metric"}, {"output", "vault"}, {"metric", "rise"}});
+  REQUIRE(r["ok"] == true);
+  const double rise = r["value"].get<double>();
+  CHECK(rise > 0);
+  // Eq. 2 is linear in the loads: twice the load, twice the heights (an exact identity).
+  r = ask(
+      s,
+      {{"id", 2}, {"op", "set"}, {"param", "hs.loads"}, {"value", {{"per_power_cell_area", 2.0}}}});
+  REQUIRE(r["ok"] == true);
+  r = ask(s, {{"id", 3}, {"op", "metric"}, {"output", "hs.network"}, {"metric", "rise"}});
+  CHECK(r["value"].get<double>() == Approx(2 * rise).epsilon(1e-12));
+  r = ask(s, {{"id", 4}, {"op", "metric"}, {"output", "vault"}, {"metric", "hidden"}});
+  CHECK(r["value"].is_number_integer());  // a count is an integer, as in Python
+  r = ask(s, {{"id", 5}, {"op", "metric"}, {"output", "vault"}, {"metric", "rse"}});
+  CHECK(r["ok"] == false);
+  CHECK_THAT(r["error"][0]["message"].get<std::string>(), Catch::Contains("did you mean 'rise'"));
+  CHECK(ask(s, {{"op", "quit"}})["ok"] == true);
+  CHECK(s.finish() == 0);
 }

@@ -110,6 +110,20 @@ class ModuleTest(unittest.TestCase):
         self.assertEqual(hidden, 0)
         self.assertIsInstance(g.metric("vault", "rise"), float)
 
+    def test_describe_lists_params_and_outputs(self):
+        g = vg.load(DOME)
+        g.set("pts.nx", 9)
+        d = g.describe()
+        by = {p["address"]: p for p in d["params"]}
+        self.assertEqual(by["pts.nx"]["value"], 9)  # the value set, not the file's 17
+        self.assertEqual(by["pts.nx"]["kind"], "integer")
+        self.assertEqual(by["pts.nx"]["type"], "PointSet")
+        self.assertFalse(by["pts.nx"]["value_node"])
+        self.assertIn("stress_potential", by["w.mode"]["choices"])
+        self.assertEqual(by["w.phi"]["value"], "(x^2 + y^2)/2")
+        self.assertEqual([o["name"] for o in d["outputs"]], sorted(g.outputs))
+        self.assertEqual({o["name"]: o["port"] for o in d["outputs"]}["vault"], "hs.network")
+
     def test_sweep_shares_one_cache(self):
         rows = vg.sweep(DOME, vary={"hs.loads": [0.5, 1, 2], "pts.seed": "1:2:2"},
                         metrics={"rise": "hs.network:rise"}, jobs=2)

@@ -12,6 +12,9 @@ namespace vaultgraph {
 
 /// One node type as JSON: name, version, summary, doc, inputs, outputs, params.
 nlohmann::json nodeTypeJson(const NodeType& type);
+/// One param descriptor as JSON: name, kind, doc, required, and default, min, max, choices
+/// when it has them (the form `describe` and the node reference share).
+nlohmann::json paramSpecJson(const ParamSpec& param);
 /// One node type as a Markdown section.
 std::string nodeTypeMarkdown(const NodeType& type);
 /// The whole reference (a title, an index, one section per type) as Markdown.
