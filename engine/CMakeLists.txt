@@ -6,6 +6,7 @@ add_library(vaultgraph_engine OBJECT
   src/graph.cpp
   src/graph_description.cpp
   src/graph_spec.cpp
+  src/subgraph.cpp
   src/hash.cpp
   src/input_file.cpp
   src/json_data.cpp

@@ -12,7 +12,7 @@ endif()
 
 # Every example graph (and every valid test graph) matches the shipped JSON Schema; graphs
 # that break the shape are rejected by it.
-file(GLOB example_graphs ${CMAKE_SOURCE_DIR}/graphs/*.json)
+file(GLOB example_graphs ${CMAKE_SOURCE_DIR}/graphs/*.json ${CMAKE_SOURCE_DIR}/graphs/lib/*.json)
 add_test(NAME "schema: example graphs match docs/graph.schema.json"
   COMMAND ${VAULTGRAPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/schema_check.py
           ${CMAKE_SOURCE_DIR}/docs/graph.schema.json

@@ -132,7 +132,8 @@ struct Graph::Impl {
       if (ps.kind != ParamKind::Path) continue;
       auto it = ns.params.find(ps.name);
       if (it == ns.params.end()) continue;
-      std::ifstream in(resolveGraphPath(spec.baseDir, it->get<std::string>()), std::ios::binary);
+      std::ifstream in(resolveGraphPath(spec.baseDirOf(ns), it->get<std::string>()),
+                       std::ios::binary);
       std::ostringstream bytes;
       bytes << in.rdbuf();
       h.add(ps.name).add(bytes.str());
@@ -172,7 +173,8 @@ struct Graph::Impl {
 
   Diagnostic nodeDiagnostic(int i, const std::string& message) const {
     const NodeSpec& ns = *nodes[i].spec;
-    return Diagnostic{spec.source.locate(ns.pointer), ns.pointer, ns.id, message};
+    return Diagnostic{spec.sourceOf(ns).locate(ns.pointer), ns.pointer, ns.id,
+                      ns.includedFrom.empty() ? message : message + " " + ns.includedFrom};
   }
 
   /// Brings key, outHashes (or failure) of every node in the upstream cone of `target` up to
@@ -267,7 +269,7 @@ struct Graph::Impl {
     NodeStats& st = *n.stats;
     ++st.evaluations;
     ComputeContext ctx(*ns.type, ns.id, ns.params, std::move(inputs), &progress, &cancelFlag,
-                       spec.baseDir);
+                       spec.baseDirOf(ns));
     auto t0 = std::chrono::steady_clock::now();
     std::string error;
     try {
@@ -326,6 +328,9 @@ struct Graph::Impl {
     auto it = spec.outputs.find(std::string(name));
     if (it != spec.outputs.end()) {
       ref = it->second;
+    } else if (auto alias = spec.portAliases.find(std::string(name));
+               alias != spec.portAliases.end()) {
+      ref = alias->second;  // "INSTANCE.OUTPUT" of a sub-graph
     } else if (auto dot = name.find('.'); dot != std::string_view::npos) {
       ref = {std::string(name.substr(0, dot)), std::string(name.substr(dot + 1))};
     } else {
@@ -351,7 +356,7 @@ struct Graph::Impl {
       for (const PortSpec& p : ns.type->outputs)
         ports.push_back(p.name);
       throw GraphError(
-          {{spec.source.locate(ns.pointer), ns.pointer, ns.id,
+          {{spec.sourceOf(ns).locate(ns.pointer), ns.pointer, ns.id,
             ns.type->name + " has no output '" + ref.port + "'" + didYouMean(ref.port, ports)}});
     }
     return {ni->second, port};
@@ -381,7 +386,9 @@ struct Graph::Impl {
     }
   }
 
-  std::pair<int, const ParamSpec*> locateParam(std::string_view address) const {
+  std::pair<int, const ParamSpec*> locateParam(std::string_view given) const {
+    const std::string resolved = spec.resolveParamAddress(given);  // sub-graph inputs
+    const std::string_view address = resolved;
     auto dot = address.find('.');
     std::string id(address.substr(0, dot));
     auto ni = index.find(id);
@@ -455,7 +462,7 @@ void Graph::setParam(std::string_view address, const nlohmann::json& value) {
     std::string why;
     canonical = canonicalParam(*ps, value, why);
     if (why.empty() && ps->kind == ParamKind::Path)
-      why = pathProblem(impl_->spec.baseDir, canonical.get<std::string>());
+      why = pathProblem(impl_->spec.baseDirOf(ns), canonical.get<std::string>());
     if (why.empty()) {  // read by the node's mode (with the other params as they are now)?
       nlohmann::json withValue = ns.params;
       withValue[ps->name] = canonical;

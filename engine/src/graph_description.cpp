@@ -12,10 +12,24 @@ bool isValueNode(const NodeType& type) {
   return type.inputs.empty() && type.outputs.size() == 1 && type.outputs.front().name == "value";
 }
 
-/// The "node.port" that a graph output name stands for (other names are returned as given).
+/// The "node.port" that a graph output name or a sub-graph's "INSTANCE.OUTPUT" stands for.
 std::string portOf(const GraphSpec& spec, std::string_view output) {
   auto it = spec.outputs.find(std::string(output));
-  return it != spec.outputs.end() ? it->second.str() : std::string(output);
+  return it != spec.outputs.end() ? it->second.str() : spec.resolvePortAddress(output);
+}
+
+/// One param of one node as describe lists it, under `address`.
+nlohmann::json paramEntry(const NodeSpec& node, const ParamSpec& ps, const std::string& address) {
+  nlohmann::json p = paramSpecJson(ps);
+  p.erase("name");
+  p["address"] = address;
+  p["node"] = node.id;
+  p["type"] = node.type->name;
+  p["param"] = ps.name;
+  auto value = node.params.find(ps.name);
+  p["value"] = value == node.params.end() ? nlohmann::json() : *value;
+  p["value_node"] = isValueNode(*node.type);
+  return p;
 }
 
 }  // namespace
@@ -24,25 +38,30 @@ nlohmann::json describeGraph(const Graph& graph) {
   const GraphSpec& spec = graph.spec();
   nlohmann::json params = nlohmann::json::array();
   for (const NodeSpec& node : spec.nodes)
-    for (const ParamSpec& ps : node.type->params) {
-      nlohmann::json p = paramSpecJson(ps);
-      p.erase("name");
-      p["address"] = node.id + "." + ps.name;
-      p["node"] = node.id;
-      p["type"] = node.type->name;
-      p["param"] = ps.name;
-      auto value = node.params.find(ps.name);
-      p["value"] = value == node.params.end() ? nlohmann::json() : *value;
-      p["value_node"] = isValueNode(*node.type);
-      params.push_back(std::move(p));
-    }
+    for (const ParamSpec& ps : node.type->params)
+      params.push_back(paramEntry(node, ps, node.id + "." + ps.name));
+  // The inputs of included sub-graphs, under their instance names ("light.columns").
+  nlohmann::json inputs = nlohmann::json::array();
+  for (const auto& [alias, target] : spec.paramAliases) {
+    const NodeSpec* node = spec.findNode(target.substr(0, target.find('.')));
+    const ParamSpec* ps = node->type->findParam(target.substr(target.find('.') + 1));
+    nlohmann::json entry = paramEntry(*node, *ps, alias);
+    entry["of"] = target;
+    inputs.push_back(std::move(entry));
+  }
+  nlohmann::json declared = nlohmann::json::object();  // this graph's own "inputs"
+  for (const auto& [name, input] : spec.inputs)
+    declared[name] = {{"param", input.param}, {"doc", input.doc}};
   nlohmann::json outputs = nlohmann::json::array();
   for (const auto& [name, ref] : spec.outputs) {
     const NodeSpec* node = spec.findNode(ref.node);
     outputs.push_back(
         {{"name", name}, {"port", ref.str()}, {"type", node->type->findOutput(ref.port)->type}});
   }
-  return {{"params", std::move(params)}, {"outputs", std::move(outputs)}};
+  return {{"params", std::move(params)},
+          {"inputs", std::move(inputs)},
+          {"graph_inputs", std::move(declared)},
+          {"outputs", std::move(outputs)}};
 }
 
 MetricValue graphMetric(Graph& graph, std::string_view output, std::string_view metric) {

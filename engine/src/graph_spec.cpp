@@ -1,6 +1,7 @@
 // Loading and validating a graph file. Every check that can be made before a node runs is
 // made here, and every error found is reported (not only the first). See graph_spec.hpp.
 #include "vaultgraph/engine/graph_spec.hpp"
+#include "subgraph.hpp"
 #include "vaultgraph/engine/input_file.hpp"
 
 #include <algorithm>
@@ -98,8 +99,9 @@ std::vector<std::string> namesOf(const Specs& specs) {
 
 class Validator {
  public:
-  Validator(const std::string& file, const Registry& registry, LocatedJson source)
-      : registry_(registry) {
+  Validator(const std::string& file, const Registry& registry, LocatedJson source,
+            IncludeContext& context)
+      : registry_(registry), context_(context) {
     spec_.file = file;
     std::error_code ec;
     std::filesystem::path dir = std::filesystem::path(file).parent_path();
@@ -122,19 +124,29 @@ class Validator {
       byId_[spec_.nodes[i].id] = i;
     checkLinks();
     if (root.contains("outputs")) checkOutputs(root["outputs"]);
+    if (root.contains("inputs")) checkGraphInputs(root["inputs"]);
     if (root.contains("sweep")) spec_.sweep = root["sweep"];
     checkCycles();
-    if (!diags_.empty()) {
+    if (!diags_.empty() || !included_.empty()) {
       for (Diagnostic& d : diags_)  // e.g. duplicate keys found by the parser
         if (d.node.empty() && d.pointer.rfind("/nodes/", 0) == 0) {
           std::string rest = d.pointer.substr(7);
           std::string id = rest.substr(0, rest.find('/'));
           if (knownIds_.count(id)) d.node = id;  // (ids with '~' or '/' are invalid anyway)
         }
-      std::stable_sort(diags_.begin(), diags_.end(), [](const Diagnostic& a, const Diagnostic& b) {
-        return std::tie(a.at.line, a.at.col) < std::tie(b.at.line, b.at.col);
+      // sorted by their place in this file; a sub-graph's errors at the node that includes it
+      std::vector<std::pair<SourceLoc, Diagnostic>> all;
+      for (Diagnostic& d : diags_)
+        all.emplace_back(d.at, std::move(d));
+      for (auto& entry : included_)
+        all.push_back(std::move(entry));
+      std::stable_sort(all.begin(), all.end(), [](const auto& a, const auto& b) {
+        return std::tie(a.first.line, a.first.col) < std::tie(b.first.line, b.first.col);
       });
-      throw GraphError(diags_);
+      std::vector<Diagnostic> sorted;
+      for (auto& [at, d] : all)
+        sorted.push_back(std::move(d));
+      throw GraphError(sorted);
     }
     orderTopologically();
     return std::move(spec_);
@@ -146,7 +158,7 @@ class Validator {
   }
 
   void checkTopLevel(const json& root) {
-    static const std::vector<std::string> kKeys = {"vaultgraph", "description", "nodes",
+    static const std::vector<std::string> kKeys = {"vaultgraph", "description", "nodes",   "inputs",
                                                    "outputs",    "sweep",       "metadata"};
     for (auto it = root.begin(); it != root.end(); ++it)
       if (std::find(kKeys.begin(), kKeys.end(), it.key()) == kKeys.end())
@@ -205,8 +217,12 @@ class Validator {
     }
     const std::string typeName = n["type"].get<std::string>();
     const NodeType* type = registry_.find(typeName);
+    if (!type && typeName == kGraphNodeType) {
+      includeSubgraph(id, n, ptr);
+      return;
+    }
     if (!type) {
-      std::vector<std::string> names;
+      std::vector<std::string> names{kGraphNodeType};
       for (const NodeType* t : registry_.types())
         names.push_back(t->name);
       error(ptr + "/type", id,
@@ -220,6 +236,98 @@ class Validator {
     node.params = checkParams(node, n.contains("params") ? n["params"] : json::object());
     if (n.contains("inputs")) checkInputs(node, n["inputs"]);
     spec_.nodes.push_back(std::move(node));
+  }
+
+  /// A Graph node: the sub-graph's nodes join this graph as "ID/NODE" (subgraph.hpp).
+  void includeSubgraph(const std::string& id, const json& n, const std::string& ptr) {
+    SubgraphExpansion e = expandSubgraph(id, n, ptr, spec_, registry_, context_);
+    const SourceLoc at = spec_.source.locate(ptr);
+    for (Diagnostic& d : e.errors) {
+      if (d.at.file == spec_.file)
+        diags_.push_back(std::move(d));
+      else
+        included_.emplace_back(at, std::move(d));
+    }
+    for (NodeSpec& node : e.nodes) {
+      knownIds_.insert(node.id);
+      spec_.nodes.push_back(std::move(node));
+    }
+    spec_.paramAliases.insert(e.paramAliases.begin(), e.paramAliases.end());
+    for (const auto& [output, ref] : e.outputs)
+      spec_.portAliases[id + "." + output] = ref;
+    if (!e.nodes.empty() || e.errors.empty()) {  // the sub-graph was read: its outputs are known
+      const json* params = n.contains("params") ? &n["params"] : nullptr;
+      instances_[id] = {params && params->contains("file") && (*params)["file"].is_string()
+                            ? (*params)["file"].get<std::string>()
+                            : std::string(),
+                        std::move(e.outputs)};
+    }
+  }
+
+  /// A link "INSTANCE.OUTPUT" to a sub-graph's output becomes a link to the flattened port;
+  /// false (with an error) when the sub-graph has no such output.
+  bool resolveInstanceOutput(PortRef& ref, const std::string& at, const std::string& nodeId,
+                             const std::string& what) {
+    auto inst = instances_.find(ref.node);
+    if (inst == instances_.end()) return true;
+    auto out = inst->second.outputs.find(ref.port);
+    if (out != inst->second.outputs.end()) {
+      ref = out->second;
+      return true;
+    }
+    std::vector<std::string> names;
+    for (const auto& [name, r] : inst->second.outputs)
+      names.push_back(name);
+    error(at, nodeId,
+          what + " links to '" + ref.str() + "', but graph '" + inst->second.file + "' (node '" +
+              ref.node + "') has no output '" + ref.port + "'" + didYouMean(ref.port, names));
+    return false;
+  }
+
+  void checkGraphInputs(const json& inputs) {
+    if (!inputs.is_object()) {
+      error("/inputs", "", "\"inputs\" must be an object, found " + describe(inputs));
+      return;
+    }
+    static const std::vector<std::string> kKeys = {"param", "doc"};
+    for (auto it = inputs.begin(); it != inputs.end(); ++it) {
+      const std::string at = appendPointer("/inputs", it.key());
+      if (!isIdentifier(it.key())) {
+        error(at, "", "invalid input name '" + it.key() + "': use letters, digits, '_' and '-'");
+        continue;
+      }
+      const json& entry = it.value();
+      if (!entry.is_object() || !entry.contains("param") || !entry["param"].is_string()) {
+        error(at, "", "input '" + it.key() + "' must be {\"param\": \"node.param\", \"doc\": ...}");
+        continue;
+      }
+      for (auto k = entry.begin(); k != entry.end(); ++k)
+        if (std::find(kKeys.begin(), kKeys.end(), k.key()) == kKeys.end())
+          error(appendPointer(at, k.key()), "",
+                "unknown key '" + k.key() + "' in input '" + it.key() + "'" +
+                    didYouMean(k.key(), kKeys));
+      if (entry.contains("doc") && !entry["doc"].is_string())
+        error(at + "/doc", "", "the doc of input '" + it.key() + "' must be a string");
+      const std::string address = spec_.resolveParamAddress(entry["param"].get<std::string>());
+      const auto dot = address.find('.');
+      const NodeSpec* target = dot == std::string::npos ? nullptr : node(address.substr(0, dot));
+      if (!target) {
+        error(at + "/param", "",
+              "input '" + it.key() + "' names param '" + address + "' of no node" +
+                  (dot == std::string::npos
+                       ? std::string(" (write \"node.param\")")
+                       : didYouMean(address.substr(0, dot), {knownIds_.begin(), knownIds_.end()})));
+        continue;
+      }
+      if (!target->type->findParam(address.substr(dot + 1))) {
+        error(at + "/param", target->id,
+              "input '" + it.key() + "' names unknown param '" + address.substr(dot + 1) + "' of " +
+                  target->type->name +
+                  didYouMean(address.substr(dot + 1), namesOf(target->type->params)));
+        continue;
+      }
+      spec_.inputs[it.key()] = {address, entry.value("doc", std::string())};
+    }
   }
 
   json checkParams(const NodeSpec& node, const json& given) {
@@ -322,9 +430,10 @@ class Validator {
   }
 
   void checkLinks() {
-    for (const NodeSpec& n : spec_.nodes) {
-      for (const auto& [name, ref] : n.inputs) {
+    for (NodeSpec& n : spec_.nodes) {
+      for (auto& [name, ref] : n.inputs) {
         const std::string at = appendPointer(n.pointer + "/inputs", name);
+        if (!resolveInstanceOutput(ref, at, n.id, "input '" + name + "'")) continue;
         const PortSpec* out = checkRef(ref, at, n.id, "input '" + name + "'");
         const PortSpec* in = n.type->findInput(name);
         if (out && in->type != kAnyType && in->type != out->type)
@@ -363,6 +472,7 @@ class Validator {
               "output '" + it.key() + "' must name a port \"node.port\", found " + describe(*port));
         continue;
       }
+      if (!resolveInstanceOutput(*ref, portAt, "", "output '" + it.key() + "'")) continue;
       if (checkRef(*ref, portAt, ref->node, "output '" + it.key() + "'"))
         spec_.outputs[it.key()] = *ref;
     }
@@ -484,9 +594,18 @@ class Validator {
     spec_.nodes = std::move(ordered);
   }
 
+  struct Instance {
+    std::string file;                        ///< as written in its "file" param
+    std::map<std::string, PortRef> outputs;  ///< sub-graph output -> flattened port
+  };
+
   const Registry& registry_;
+  IncludeContext& context_;
   GraphSpec spec_;
   std::vector<Diagnostic> diags_;
+  /// Errors inside included sub-graphs, each with the place of its Graph node in this file.
+  std::vector<std::pair<SourceLoc, Diagnostic>> included_;
+  std::map<std::string, Instance> instances_;  ///< Graph nodes by id
   std::set<std::string> knownIds_;
   std::unordered_map<std::string, std::size_t> byId_;  ///< into spec_.nodes (before ordering)
 };
@@ -637,8 +756,37 @@ const NodeSpec* GraphSpec::findNode(std::string_view id) const {
   return nullptr;
 }
 
+std::string GraphSpec::resolveParamAddress(std::string_view address) const {
+  auto it = paramAliases.find(std::string(address));
+  return it == paramAliases.end() ? std::string(address) : it->second;
+}
+
+std::string GraphSpec::resolvePortAddress(std::string_view port) const {
+  auto it = portAliases.find(std::string(port));
+  return it == portAliases.end() ? std::string(port) : it->second.str();
+}
+
+const LocatedJson& GraphSpec::sourceOf(const NodeSpec& node) const {
+  return node.source ? *node.source : source;
+}
+
+const std::string& GraphSpec::baseDirOf(const NodeSpec& node) const {
+  return node.source ? node.baseDir : baseDir;
+}
+
+GraphSpec parseGraphIncluded(std::string_view text, const std::string& fileName,
+                             const Registry& registry, IncludeContext& context) {
+  return Validator(fileName, registry, parseLocatedJson(text, fileName), context).run();
+}
+
 GraphSpec parseGraph(std::string_view text, const std::string& fileName, const Registry& registry) {
-  return Validator(fileName, registry, parseLocatedJson(text, fileName)).run();
+  IncludeContext context;
+  if (!fileName.empty() && fileName.front() != '<') {
+    std::error_code ec;
+    std::filesystem::path p = std::filesystem::weakly_canonical(fileName, ec);
+    context.chain.push_back(ec ? fileName : p.string());
+  }
+  return parseGraphIncluded(text, fileName, registry, context);
 }
 
 GraphSpec loadGraphFile(const std::string& path, const Registry& registry) {

@@ -62,8 +62,11 @@ std::pair<const NodeSpec*, int> resolveTarget(const GraphSpec& g, const std::str
                                               const std::string& what) {
   PortRef ref;
   auto out = g.outputs.find(target);
+  auto alias = g.portAliases.find(target);  // "INSTANCE.OUTPUT" of a sub-graph
   if (out != g.outputs.end()) {
     ref = out->second;
+  } else if (alias != g.portAliases.end()) {
+    ref = alias->second;
   } else {
     auto dot = target.find('.');
     if (dot == std::string::npos) {
@@ -369,24 +372,25 @@ void checkSweep(const SweepSpec& spec, const GraphSpec& graph) {
   std::vector<Diagnostic> errors;
   for (const SweepAxis& a : spec.axes) {
     const std::string what = "--vary " + a.param + "=" + a.spec;
-    auto dot = a.param.find('.');
-    const NodeSpec* n = dot == std::string::npos ? nullptr : graph.findNode(a.param.substr(0, dot));
+    const std::string param = graph.resolveParamAddress(a.param);  // sub-graph inputs too
+    auto dot = param.find('.');
+    const NodeSpec* n = dot == std::string::npos ? nullptr : graph.findNode(param.substr(0, dot));
     if (!n) {
       std::vector<std::string> ids;
       for (const NodeSpec& s : graph.nodes)
         ids.push_back(s.id);
       errors.push_back(
-          makeDiagnostic(what + ": unknown node" + didYouMean(a.param.substr(0, dot), ids)));
+          makeDiagnostic(what + ": unknown node" + didYouMean(param.substr(0, dot), ids)));
       continue;
     }
-    const ParamSpec* p = n->type->findParam(a.param.substr(dot + 1));
+    const ParamSpec* p = n->type->findParam(param.substr(dot + 1));
     if (!p) {
       std::vector<std::string> names;
       for (const ParamSpec& s : n->type->params)
         names.push_back(s.name);
       errors.push_back(makeDiagnostic(what + ": " + n->type->name + " has no param '" +
-                                          a.param.substr(dot + 1) + "'" +
-                                          didYouMean(a.param.substr(dot + 1), names),
+                                          param.substr(dot + 1) + "'" +
+                                          didYouMean(param.substr(dot + 1), names),
                                       n->id));
       continue;
     }
@@ -431,9 +435,10 @@ SweepStats runSweep(const GraphSpec& graph, const Registry& registry, const Swee
     metrics.push_back(resolveMetric(graph, m));
   std::vector<const ParamSpec*> axisParams;
   for (const SweepAxis& a : spec.axes) {
-    auto dot = a.param.find('.');
+    const std::string param = graph.resolveParamAddress(a.param);
+    auto dot = param.find('.');
     axisParams.push_back(
-        graph.findNode(a.param.substr(0, dot))->type->findParam(a.param.substr(dot + 1)));
+        graph.findNode(param.substr(0, dot))->type->findParam(param.substr(dot + 1)));
   }
   GraphOptions graphOptions{options.cache ? options.cache : std::make_shared<Cache>(), {}};
   {

@@ -154,3 +154,38 @@ TEST_CASE("session: metric reads a published metric; heights scale with the load
   CHECK(ask(s, {{"op", "quit"}})["ok"] == true);
   CHECK(s.finish() == 0);
 }
+
+TEST_CASE("session: a graph with sub-graphs: describe lists their inputs, set and metric use them",
+          "[cli][session][subgraph]") {
+  SessionProcess s(std::string(VAULTGRAPH_SOURCE_DIR) + "/graphs/two_vaults.json");
+  json r = ask(s, {{"id", 1}, {"op", "describe"}});
+  REQUIRE(r["ok"] == true);
+  json columns;
+  for (const json& input : r["value"]["inputs"])
+    if (input["address"] == "light.columns") columns = input;
+  REQUIRE(columns.is_object());
+  CHECK(columns["of"] == "light/pts.nx");
+  CHECK(columns["value"] == 13);  // the instance's value, not the sub-graph's 9
+  CHECK(columns["kind"] == "integer");
+  CHECK(columns["min"] == 2);
+
+  r = ask(s, {{"id", 2}, {"op", "metric"}, {"output", "light"}, {"metric", "rise"}});
+  const double light = r["value"].get<double>();
+  r = ask(s, {{"id", 3}, {"op", "metric"}, {"output", "heavy.vault"}, {"metric", "rise"}});
+  CHECK(r["value"].get<double>() == Approx(2 * light).epsilon(1e-12));  // twice the load (Eq. 2)
+  r = ask(s, {{"id", 4}, {"op", "stats"}});
+  // the heavy instance's nodes above HeightSolve have the light one's keys: cache hits
+  CHECK(r["value"]["nodes"]["heavy/fd"]["evaluations"] == 0);
+  CHECK(r["value"]["nodes"]["heavy/hs"]["evaluations"] == 1);
+
+  r = ask(s, {{"id", 5}, {"op", "set"}, {"param", "heavy.loads"}, {"value", 4.5}});
+  CHECK(r["ok"] == true);
+  r = ask(s, {{"id", 6}, {"op", "param"}, {"param", "heavy/hs.loads"}});
+  CHECK(r["value"] == 4.5);
+  r = ask(s, {{"id", 7}, {"op", "set"}, {"param", "heavy.columns"}, {"value", 1}});
+  CHECK(r["ok"] == false);
+  CHECK_THAT(r["error"][0]["message"].get<std::string>(),
+             Catch::Contains("out of range [2, 5000]"));
+  CHECK(ask(s, {{"op", "quit"}})["ok"] == true);
+  CHECK(s.finish() == 0);
+}

@@ -4,6 +4,7 @@ add_executable(engine_tests
   hardening_test.cpp
   main.cpp
   test_nodes.cpp
+  subgraph_test.cpp
   sweep_test.cpp
   validation_test.cpp
 )

@@ -14,9 +14,12 @@ namespace vaultgraph {
 
 /// {"params": [{"address", "node", "type", "param", "kind", "value", "doc", "required",
 ///              "value_node", and "default", "min", "max", "choices" when known}, ...],
+///  "inputs": [the same entries for the inputs of included sub-graphs, "address" being
+///             "INSTANCE.INPUT" and "of" the flattened "INSTANCE/NODE.param" it sets],
+///  "graph_inputs": {NAME: {"param", "doc"}} (this graph's own declared inputs),
 ///  "outputs": [{"name", "port", "type"}, ...]}
-/// Params in the graph's node order, then declaration order; outputs by name. A value node
-/// is a node without inputs whose only output is `value` (Number and the like).
+/// Params in the graph's node order, then declaration order; inputs and outputs by name. A
+/// value node is a node without inputs whose only output is `value` (Number and the like).
 nlohmann::json describeGraph(const Graph& graph);
 
 struct MetricValue {

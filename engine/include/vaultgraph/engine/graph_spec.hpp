@@ -9,6 +9,7 @@
 
 #include <array>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
@@ -42,6 +43,20 @@ struct NodeSpec {
   nlohmann::json params;                  ///< complete: defaults filled in, numbers canonical
   std::map<std::string, PortRef> inputs;  ///< input name -> upstream output
   std::string pointer;                    ///< "/nodes/ID"
+  /// Nodes of an included sub-graph (id "INSTANCE/ID", docs/graph-format.md "Graphs as
+  /// nodes") keep their own file: `source` to locate `pointer` in, `baseDir` for their Path
+  /// params, and the note their diagnostics end with ("in graph included from
+  /// OUTER:LINE:COL [node 'INSTANCE']"). Null / empty for the graph's own nodes.
+  std::shared_ptr<const LocatedJson> source;
+  std::string baseDir;
+  std::string includedFrom;
+};
+
+/// An input that a graph declares for graphs that use it as a node: a name for one param of
+/// one of its nodes ("inputs": {"span": {"param": "pts.size", "doc": "..."}}).
+struct GraphInput {
+  std::string param;  ///< the "node.param" it sets (of a flattened node when nested)
+  std::string doc;
 };
 
 struct GraphSpec {
@@ -51,10 +66,23 @@ struct GraphSpec {
   std::map<std::string, PortRef> outputs;  ///< graph output name -> port
   /// graph output name -> the formats its "formats" list chose (absent: the default set)
   std::map<std::string, std::vector<std::string>> outputFormats;
+  std::map<std::string, GraphInput> inputs;  ///< the graph's declared inputs, by name
+  /// "INSTANCE.INPUT" -> "INSTANCE/NODE.param": the inputs of included sub-graphs, settable
+  /// under these names (--set, sessions, sweeps, hosts) like any param.
+  std::map<std::string, std::string> paramAliases;
+  /// "INSTANCE.OUTPUT" -> the flattened port: the outputs of included sub-graphs.
+  std::map<std::string, PortRef> portAliases;
   LocatedJson source;    ///< the parsed file, for locating later errors
   nlohmann::json sweep;  ///< the optional "sweep" block (null if absent)
 
   const NodeSpec* findNode(std::string_view id) const;
+  /// The "node.param" that `address` names: itself, or what a sub-graph input stands for.
+  std::string resolveParamAddress(std::string_view address) const;
+  /// The "node.port" that `port` names: itself, or the sub-graph output it stands for.
+  std::string resolvePortAddress(std::string_view port) const;
+  /// Where `node`'s pointer is located (its own file for sub-graph nodes) and its folder.
+  const LocatedJson& sourceOf(const NodeSpec& node) const;
+  const std::string& baseDirOf(const NodeSpec& node) const;
 };
 
 /// Parses and validates a graph. Throws GraphError carrying every diagnostic found.
