@@ -19,30 +19,12 @@
 #include <string>
 #include <vector>
 
-#include "vaultgraph/engine.hpp"
+#include "bench_common.hpp"
 
 using namespace vaultgraph;
-using Clock = std::chrono::steady_clock;
+using namespace vaultgraph::bench;
 
 namespace {
-
-NodeType incNode() {
-  NodeType t;
-  t.name = "Inc";
-  t.summary = "x + offset (x = 0 when unconnected).";
-  t.inputs = {{"x", "Number", false, "x"}};
-  t.outputs = {{"value", "Number", true, "x + offset"}};
-  ParamSpec offset;
-  offset.name = "offset";
-  offset.kind = ParamKind::Number;
-  offset.defaultValue = 1.0;
-  t.params = {offset};
-  t.compute = [](ComputeContext& ctx) {
-    double x = ctx.hasInput("x") ? ctx.input<NumberValue>("x").value : 0.0;
-    ctx.setOutput("value", makeValue<NumberValue>(x + ctx.number("offset")));
-  };
-  return t;
-}
 
 // Node i adds i + 1, so that no two nodes share a key (the cache is content-addressed: two
 // nodes with equal type, params and inputs would share one entry).
@@ -54,15 +36,6 @@ std::string chainGraph(int n) {
             "}, \"inputs\": {\"x\": \"n" + std::to_string(i - 1) + ".value\"}}";
   text += "}, \"outputs\": {\"tail\": \"n" + std::to_string(n - 1) + ".value\"}}";
   return text;
-}
-
-double seconds(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
 }
 
 }  // namespace

@@ -67,12 +67,16 @@ SubgraphExpansion expandSubgraph(const std::string& id, const json& node,
     return out;
   }
   const std::string file = params["file"].get<std::string>();
-  if (std::string why = pathProblem(outer.baseDir, file); !why.empty()) {
-    error(filePointer, "param 'file' " + why);
-    return out;
-  }
   const std::string resolved = resolveGraphPath(outer.baseDir, file);
-  const std::string canonical = canonicalPath(resolved);
+  auto known = context.canonicalOf.find(resolved);
+  if (known == context.canonicalOf.end()) {
+    if (std::string why = pathProblem(outer.baseDir, file); !why.empty()) {
+      error(filePointer, "param 'file' " + why);
+      return out;
+    }
+    known = context.canonicalOf.emplace(resolved, canonicalPath(resolved)).first;
+  }
+  const std::string canonical = known->second;
   // A file that includes itself, directly or through others, is an error, not a recursion.
   auto loop = std::find(context.chain.begin(), context.chain.end(), canonical);
   if (loop != context.chain.end()) {

@@ -28,6 +28,9 @@ struct IncludeContext {
   /// Sub-graphs already parsed in this load, by canonical path (a graph instancing one
   /// sub-graph 1,000 times reads and validates it once).
   std::map<std::string, std::shared_ptr<const GraphSpec>> parsed;
+  /// Resolved path -> canonical path of the sub-graph files read so far (no file-system
+  /// calls for the next instance of the same file).
+  std::map<std::string, std::string> canonicalOf;
 };
 
 /// parseGraph with the include chain of the file (graph_spec.cpp).
