@@ -29,6 +29,9 @@ nlohmann::json paramEntry(const NodeSpec& node, const ParamSpec& ps, const std::
   auto value = node.params.find(ps.name);
   p["value"] = value == node.params.end() ? nlohmann::json() : *value;
   p["value_node"] = isValueNode(*node.type);
+  auto link = node.paramLinks.find(ps.name);  // driven by a link: a UI shows it read-only
+  p["linked_from"] =
+      link == node.paramLinks.end() ? nlohmann::json() : nlohmann::json(link->second.str());
   return p;
 }
 

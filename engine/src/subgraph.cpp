@@ -117,6 +117,8 @@ SubgraphExpansion expandSubgraph(const std::string& id, const json& node,
     n.id = prefix + n.id;
     for (auto& [input, ref] : n.inputs)
       ref.node = prefix + ref.node;
+    for (auto& [param, ref] : n.paramLinks)
+      ref.node = prefix + ref.node;
     if (!n.source) {
       n.source = subSource;
       n.baseDir = sub->baseDir;
@@ -172,9 +174,28 @@ SubgraphExpansion expandSubgraph(const std::string& id, const json& node,
                       didYouMean(it.key(), inputNames(*sub)));
         continue;
       }
-      error(at, "input '" + it.key() +
-                    "' is linked, but this build cannot drive a param from a link yet; give "
-                    "its value in \"params\" instead");
+      const std::string link = it.value().is_string() ? it.value().get<std::string>() : "";
+      const auto dot = link.find('.');
+      if (dot == std::string::npos || dot == 0 || dot + 1 == link.size() ||
+          link.find('.', dot + 1) != std::string::npos) {
+        error(at,
+              "input '" + it.key() + "' must be a link \"node.port\", found " + it.value().dump());
+        continue;
+      }
+      if (params.contains(it.key())) {
+        error(at, "input '" + it.key() +
+                      "' is both given in \"params\" and linked in \"inputs\": keep one");
+        continue;
+      }
+      // The sub-graph's param is driven by the link (a param link of the flattened node).
+      const std::string& address = sub->inputs.at(it.key()).param;
+      const std::string nodeId = prefix + address.substr(0, address.find('.'));
+      const std::string param = address.substr(address.find('.') + 1);
+      auto target = std::find_if(out.nodes.begin(), out.nodes.end(),
+                                 [&](const NodeSpec& n) { return n.id == nodeId; });
+      target->params.erase(param);
+      target->paramLinks[param] = {link.substr(0, dot), link.substr(dot + 1)};
+      out.linkPointers[nodeId + "." + param] = at;
     }
   else if (node.contains("inputs"))
     error(pointer + "/inputs", "\"inputs\" must be an object");

@@ -41,7 +41,9 @@ struct SubgraphExpansion {
   std::vector<NodeSpec> nodes;                      ///< flattened: ids "INSTANCE/ID"
   std::map<std::string, PortRef> outputs;           ///< OUTPUT -> flattened port
   std::map<std::string, std::string> paramAliases;  ///< "INSTANCE.INPUT" -> flattened param
-  std::map<std::string, PortRef> inputLinks;        ///< INPUT -> outer port (param links)
+  /// "INSTANCE/NODE.param" -> where the outer file links it ("/nodes/INSTANCE/inputs/IN"):
+  /// inputs linked to outer outputs become param links of the flattened nodes
+  std::map<std::string, std::string> linkPointers;
   std::vector<Diagnostic> errors;  ///< located in the outer file, or in the sub-graph's file
                                    ///< with "in graph included from" the outer node
 };

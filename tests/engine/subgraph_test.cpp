@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "test_nodes.hpp"
+#include "vaultgraph/engine/graph_description.hpp"
 
 using namespace vaultgraph;
 using vaultgraph::test::testRegistry;
@@ -234,4 +235,55 @@ TEST_CASE("sub-graph: a sweep varies a sub-graph input", "[engine][subgraph]") {
   options.onResult = [&](const SweepResult& r) { totals.push_back(r.metrics.at(0).get<double>()); };
   runSweep(spec, testRegistry(), s, sweepRows(s), options);
   CHECK(totals == std::vector<double>{9, 11});
+}
+
+TEST_CASE("sub-graph: an input linked to an outer output drives the sub-graph's param",
+          "[engine][subgraph]") {
+  Files f;
+  f.write("lib/sub.json", kSub);
+  const std::string outer = f.write("linked.json", R"({
+  "vaultgraph": 1,
+  "nodes": {
+    "n": {"type": "Source", "params": {"value": 4}},
+    "p": {"type": "Graph", "params": {"file": "lib/sub.json"}, "inputs": {"x": "n.value"}},
+    "q": {"type": "Graph", "params": {"file": "lib/sub.json"}, "inputs": {"x": "p.sum"}}
+  },
+  "outputs": {"p": "p.sum", "q": "q.sum"}
+})");
+  Graph g = Graph::fromFile(outer, testRegistry());
+  CHECK(number(g.evaluate("p")) == 5);  // 4 + 1
+  CHECK(number(g.evaluate("q")) == 6);  // (4 + 1) + 1: an instance's output into another's input
+  g.resetStats();
+  g.setParam("n.value", 10);
+  CHECK(number(g.evaluate("q")) == 12);
+  CHECK(evals(g, "p/x") == 1);
+  bool sawLinked = false;
+  const nlohmann::json described = describeGraph(g);
+  for (const nlohmann::json& input : described["inputs"])
+    if (input["address"] == "p.x") {
+      sawLinked = true;
+      CHECK(input["linked_from"] == "n.value");  // what a UI needs to grey the control out
+      CHECK(input["value"].is_null());
+    }
+  CHECK(sawLinked);
+  CHECK_THROWS_WITH(g.setParam("p.x", 1), Catch::Contains("is driven by the link 'n.value'"));
+
+  const std::string bad = f.write("bad_link.json", R"({
+  "vaultgraph": 1,
+  "nodes": {
+    "p": {"type": "Graph", "params": {"file": "lib/sub.json", "x": 1}, "inputs": {"x": "m.value"}}
+  },
+  "outputs": {}
+})");
+  CHECK_THAT(errorsOf(bad), Catch::Contains("bad_link.json:4:88: error: input 'x' is both given in "
+                                            "\"params\" and linked in \"inputs\": keep one"));
+  f.write("bad_link.json", R"({
+  "vaultgraph": 1,
+  "nodes": {
+    "p": {"type": "Graph", "params": {"file": "lib/sub.json"}, "inputs": {"x": "m.value"}}
+  },
+  "outputs": {}
+})");
+  CHECK_THAT(errorsOf(bad), Catch::Contains("bad_link.json:4:80: error: param 'value' links to "
+                                            "missing node 'm'"));
 }

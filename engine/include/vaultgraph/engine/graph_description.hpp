@@ -13,7 +13,8 @@
 namespace vaultgraph {
 
 /// {"params": [{"address", "node", "type", "param", "kind", "value", "doc", "required",
-///              "value_node", and "default", "min", "max", "choices" when known}, ...],
+///              "value_node", "linked_from" ("node.port" driving it, or null), and
+///              "default", "min", "max", "choices" when known}, ...],
 ///  "inputs": [the same entries for the inputs of included sub-graphs, "address" being
 ///             "INSTANCE.INPUT" and "of" the flattened "INSTANCE/NODE.param" it sets],
 ///  "graph_inputs": {NAME: {"param", "doc"}} (this graph's own declared inputs),

@@ -42,7 +42,10 @@ struct NodeSpec {
   const NodeType* type = nullptr;
   nlohmann::json params;                  ///< complete: defaults filled in, numbers canonical
   std::map<std::string, PortRef> inputs;  ///< input name -> upstream output
-  std::string pointer;                    ///< "/nodes/ID"
+  /// param name -> the upstream output driving it; a linked param is absent from `params`
+  /// (its value arrives at evaluation, checked by checkLinkedParam)
+  std::map<std::string, PortRef> paramLinks;
+  std::string pointer;  ///< "/nodes/ID"
   /// Nodes of an included sub-graph (id "INSTANCE/ID", docs/graph-format.md "Graphs as
   /// nodes") keep their own file: `source` to locate `pointer` in, `baseDir` for their Path
   /// params, and the note their diagnostics end with ("in graph included from
@@ -50,6 +53,9 @@ struct NodeSpec {
   std::shared_ptr<const LocatedJson> source;
   std::string baseDir;
   std::string includedFrom;
+
+  /// Every link into this node: its inputs, then its param links (each in name order).
+  std::vector<const PortRef*> links() const;
 };
 
 /// An input that a graph declares for graphs that use it as a node: a name for one param of
