@@ -4,7 +4,9 @@ add_library(vaultgraph_engine OBJECT
   src/cache.cpp
   src/diagnostic.cpp
   src/graph.cpp
+  src/graph_description.cpp
   src/graph_spec.cpp
+  src/subgraph.cpp
   src/hash.cpp
   src/input_file.cpp
   src/json_data.cpp

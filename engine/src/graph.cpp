@@ -156,7 +156,8 @@ struct Graph::Impl {
       if (ps.kind != ParamKind::Path) continue;
       auto it = ns.params.find(ps.name);
       if (it == ns.params.end()) continue;
-      std::ifstream in(resolveGraphPath(spec.baseDir, it->get<std::string>()), std::ios::binary);
+      std::ifstream in(resolveGraphPath(spec.baseDirOf(ns), it->get<std::string>()),
+                       std::ios::binary);
       std::ostringstream bytes;
       bytes << in.rdbuf();
       h.add(ps.name).add(bytes.str());
@@ -198,7 +199,8 @@ struct Graph::Impl {
                             const std::string& pointer = {}) const {
     const NodeSpec& ns = *nodes[i].spec;
     const std::string& at = pointer.empty() ? ns.pointer : pointer;
-    return Diagnostic{spec.source.locate(at), at, ns.id, message};
+    return Diagnostic{spec.sourceOf(ns).locate(at), at, ns.id,
+                      ns.includedFrom.empty() ? message : message + " " + ns.includedFrom};
   }
 
   /// `key` extended with the bytes of the files that linked Path params name (the hash
@@ -212,7 +214,8 @@ struct Graph::Impl {
       const std::size_t k = n.declaredInputs + j;
       const nlohmann::json name = materialize(n.inputNode[k])[n.inputPort[k]]->toJson();
       if (!name.is_string()) continue;
-      std::ifstream in(resolveGraphPath(spec.baseDir, name.get<std::string>()), std::ios::binary);
+      std::ifstream in(resolveGraphPath(spec.baseDirOf(*n.spec), name.get<std::string>()),
+                       std::ios::binary);
       std::ostringstream bytes;
       bytes << in.rdbuf();
       h.add(bytes.str());
@@ -243,8 +246,9 @@ struct Graph::Impl {
       const ParamSpec& ps = *n.linkedParams[j];
       const std::size_t k = n.declaredInputs + j;
       std::string why;
-      nlohmann::json value = checkLinkedParam(ps, *materialize(n.inputNode[k])[n.inputPort[k]],
-                                              ns.paramLinks.at(ps.name).str(), spec.baseDir, why);
+      nlohmann::json value =
+          checkLinkedParam(ps, *materialize(n.inputNode[k])[n.inputPort[k]],
+                           ns.paramLinks.at(ps.name).str(), spec.baseDirOf(ns), why);
       if (!why.empty()) return fail(ps.name, why);
       params[ps.name] = std::move(value);
     }
@@ -355,7 +359,7 @@ struct Graph::Impl {
     NodeStats& st = *n.stats;
     ++st.evaluations;
     ComputeContext ctx(*ns.type, ns.id, withLinks ? *withLinks : ns.params, std::move(inputs),
-                       &progress, &cancelFlag, spec.baseDir, &n.moreInputNames);
+                       &progress, &cancelFlag, spec.baseDirOf(ns), &n.moreInputNames);
     auto t0 = std::chrono::steady_clock::now();
     std::string error, errorAt;
     try {
@@ -417,6 +421,9 @@ struct Graph::Impl {
     auto it = spec.outputs.find(std::string(name));
     if (it != spec.outputs.end()) {
       ref = it->second;
+    } else if (auto alias = spec.portAliases.find(std::string(name));
+               alias != spec.portAliases.end()) {
+      ref = alias->second;  // "INSTANCE.OUTPUT" of a sub-graph
     } else if (auto dot = name.find('.'); dot != std::string_view::npos) {
       ref = {std::string(name.substr(0, dot)), std::string(name.substr(dot + 1))};
     } else {
@@ -442,7 +449,7 @@ struct Graph::Impl {
       for (const PortSpec& p : ns.type->outputs)
         ports.push_back(p.name);
       throw GraphError(
-          {{spec.source.locate(ns.pointer), ns.pointer, ns.id,
+          {{spec.sourceOf(ns).locate(ns.pointer), ns.pointer, ns.id,
             ns.type->name + " has no output '" + ref.port + "'" + didYouMean(ref.port, ports)}});
     }
     return {ni->second, port};
@@ -472,7 +479,9 @@ struct Graph::Impl {
     }
   }
 
-  std::pair<int, const ParamSpec*> locateParam(std::string_view address) const {
+  std::pair<int, const ParamSpec*> locateParam(std::string_view given) const {
+    const std::string resolved = spec.resolveParamAddress(given);  // sub-graph inputs
+    const std::string_view address = resolved;
     auto dot = address.find('.');
     std::string id(address.substr(0, dot));
     auto ni = index.find(id);
@@ -537,7 +546,7 @@ void Graph::setParam(std::string_view address, const nlohmann::json& value) {
   NodeSpec& ns = impl_->spec.nodes[i];
   if (auto link = ns.paramLinks.find(ps->name); link != ns.paramLinks.end()) {
     const std::string at = appendPointer(ns.pointer + "/inputs", ps->name);
-    throw GraphError({{impl_->spec.source.locate(at), at, ns.id,
+    throw GraphError({{impl_->spec.sourceOf(ns).locate(at), at, ns.id,
                        linkedParamSetMessage(ps->name, link->second.str())}});
   }
   const std::string pointer = ns.pointer + "/params/" + ps->name;
@@ -551,7 +560,7 @@ void Graph::setParam(std::string_view address, const nlohmann::json& value) {
     std::string why;
     canonical = canonicalParam(*ps, value, why);
     if (why.empty() && ps->kind == ParamKind::Path)
-      why = pathProblem(impl_->spec.baseDir, canonical.get<std::string>());
+      why = pathProblem(impl_->spec.baseDirOf(ns), canonical.get<std::string>());
     if (why.empty()) {  // read by the node's mode (with the other params as they are now)?
       nlohmann::json withValue = ns.params;
       withValue[ps->name] = canonical;
@@ -568,7 +577,7 @@ void Graph::setParam(std::string_view address, const nlohmann::json& value) {
       withValue[ps->name] = canonical;
     if (std::optional<ParamProblem> p = ns.type->checkParams(withValue)) {
       const std::string at = Impl::paramPointer(ns, p->param);
-      throw GraphError({{impl_->spec.source.locate(at), at, ns.id, p->message}});
+      throw GraphError({{impl_->spec.sourceOf(ns).locate(at), at, ns.id, p->message}});
     }
   }
   auto current = ns.params.find(ps->name);

@@ -21,15 +21,9 @@ nlohmann::json boundJson(const ParamSpec& p, double bound) {
   return bound;
 }
 
+/// A param in the node reference: its descriptor, and whether (or why not) it can be linked.
 nlohmann::json paramJson(const NodeType& t, const ParamSpec& p) {
-  nlohmann::json j = {{"name", p.name},
-                      {"kind", std::string(paramKindName(p.kind))},
-                      {"doc", p.doc},
-                      {"required", p.required}};
-  if (!p.defaultValue.is_null()) j["default"] = p.defaultValue;
-  if (p.min) j["min"] = boundJson(p, *p.min);
-  if (p.max) j["max"] = boundJson(p, *p.max);
-  if (!p.choices.empty()) j["choices"] = p.choices;
+  nlohmann::json j = paramSpecJson(p);
   const std::string blocker = paramLinkBlocker(t, p);
   j["linkable"] = blocker.empty();
   if (!blocker.empty()) j["not_linkable"] = blocker;
@@ -61,6 +55,18 @@ std::string paramConstraint(const ParamSpec& p) {
   return out.str();
 }
 }  // namespace
+
+nlohmann::json paramSpecJson(const ParamSpec& p) {
+  nlohmann::json j = {{"name", p.name},
+                      {"kind", std::string(paramKindName(p.kind))},
+                      {"doc", p.doc},
+                      {"required", p.required}};
+  if (!p.defaultValue.is_null()) j["default"] = p.defaultValue;
+  if (p.min) j["min"] = boundJson(p, *p.min);
+  if (p.max) j["max"] = boundJson(p, *p.max);
+  if (!p.choices.empty()) j["choices"] = p.choices;
+  return j;
+}
 
 nlohmann::json nodeTypeJson(const NodeType& t) {
   nlohmann::json j = {
