@@ -87,6 +87,8 @@ set_target_properties(vaultgraph PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")
 
 vaultgraph_warnings(vaultgraph)
+add_subdirectory(server)          # vaultgraph_server (STATIC): HTTP + WebSocket of `serve`
+add_subdirectory(web web-build)            # the studio page, copied into build/web
 add_subdirectory(cli)
 option(VAULTGRAPH_BUILD_PYTHON "Build the Python module" ON)
 if(VAULTGRAPH_BUILD_PYTHON)

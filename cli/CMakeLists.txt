@@ -6,6 +6,7 @@ add_executable(vaultgraph_cli
   output_formats.cpp
   resident_memory.cpp
   run_command.cpp
+  serve_command.cpp
   session_command.cpp
   set_assignment.cpp
   sweep_command.cpp
@@ -14,5 +15,5 @@ add_executable(vaultgraph_cli
 set_target_properties(vaultgraph_cli PROPERTIES OUTPUT_NAME vaultgraph
   RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}"
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
-target_link_libraries(vaultgraph_cli PRIVATE vaultgraph CLI11::CLI11 TBB::tbb)
+target_link_libraries(vaultgraph_cli PRIVATE vaultgraph vaultgraph_server CLI11::CLI11 TBB::tbb)
 vaultgraph_warnings(vaultgraph_cli)

@@ -33,6 +33,15 @@ int nodesCommand(const NodesOptions& options);
 
 int sessionCommand(const std::string& graph);
 
+struct ServeOptions {
+  std::string graph;
+  std::string host = "127.0.0.1";
+  unsigned short port = 8080;  ///< 0: a free port
+  std::string webRoot;         ///< empty: the page installed beside the binary
+  bool open = false;           ///< open the URL in the desktop's browser
+};
+int serveCommand(const ServeOptions& options);
+
 struct SweepOptionsCli {
   std::string graph;
   std::vector<std::string> vary;     ///< "node.param=SPEC"

@@ -1,5 +1,5 @@
-// The vaultgraph command line: run, validate, nodes, session. Argument parsing with CLI11;
-// the work is in one file per subcommand (commands.hpp).
+// The vaultgraph command line: run, validate, nodes, session, serve, sweep, merge. Argument
+// parsing with CLI11; the work is in one file per subcommand (commands.hpp).
 #include <tbb/global_control.h>
 #include <CLI/CLI.hpp>
 #include <cstdlib>
@@ -83,6 +83,17 @@ int main(int argc, char** argv) {
       app.add_subcommand("session", "Drive one live graph with JSON lines on stdin/stdout");
   sessionCmd->add_option("graph", sessionGraph, "graph file (JSON)")->required();
 
+  ServeOptions serve;
+  CLI::App* serveCmd =
+      app.add_subcommand("serve", "Serve the browser studio of one live graph (prints a URL)");
+  serveCmd->add_option("graph", serve.graph, "graph file (JSON)")->required();
+  serveCmd->add_option("--port", serve.port, "TCP port (default 8080; 0: a free one)");
+  serveCmd->add_option("--host", serve.host,
+                       "address to bind (default 127.0.0.1; others print a warning)");
+  serveCmd->add_option("--web-root", serve.webRoot,
+                       "folder of the page (default: beside the binary)");
+  serveCmd->add_flag("--open", serve.open, "open the URL in the desktop's browser");
+
   SweepOptionsCli sweep;
   CLI::App* sweepCmd = app.add_subcommand("sweep", "Evaluate a graph over many param values");
   sweepCmd->add_option("graph", sweep.graph, "graph file (JSON)")->required();
@@ -146,6 +157,7 @@ int main(int argc, char** argv) {
     if (validateCmd->parsed()) return validateCommand(validateGraphs);
     if (nodesCmd->parsed()) return nodesCommand(nodes);
     if (sessionCmd->parsed()) return sessionCommand(sessionGraph);
+    if (serveCmd->parsed()) return serveCommand(serve);
     if (sweepCmd->parsed()) return sweepCommand(sweep);
     if (mergeCmd->parsed()) return mergeCommand(mergeInputs, mergeOut);
   } catch (const std::exception& e) {

@@ -63,3 +63,14 @@ add_test(NAME "session: the example Python client drives the real binary"
           $<TARGET_FILE:vaultgraph_cli> ${CMAKE_SOURCE_DIR}/graphs/dome.json)
 set_tests_properties("session: the example Python client drives the real binary" PROPERTIES
   PASS_REGULAR_EXPRESSION "after doubling the load: max z 0\\.587425.*did you mean 'loads'.*'hs': 2, 'pts': 1")
+add_test(NAME "server: serve over HTTP and WebSocket (traversal, bad messages, disconnects, two clients, reload)"
+  COMMAND ${VAULTGRAPH_PYTHON} -W ignore ${CMAKE_CURRENT_SOURCE_DIR}/server/serve_test.py
+          $<TARGET_FILE:vaultgraph_cli> ${CMAKE_BINARY_DIR}/web ${CMAKE_SOURCE_DIR}/graphs/dome.json)
+# In a real browser (Debian chromium via puppeteer-core from web/node_modules); exits 77
+# (skipped) where the browser cannot start, except in CI (CI=true) where that fails.
+add_test(NAME "browser: the studio page of serve in chromium (draws, slider = run --set, reload, located error, .glb)"
+  COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/browser/studio_browser_test.mjs
+          $<TARGET_FILE:vaultgraph_cli> ${CMAKE_BINARY_DIR}/web ${CMAKE_SOURCE_DIR}/graphs/dome.json
+          ${CMAKE_BINARY_DIR}/browser-shots)
+set_tests_properties("browser: the studio page of serve in chromium (draws, slider = run --set, reload, located error, .glb)"
+  PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -1,0 +1,84 @@
+// Packing a value's arrays into one binary message (see array_message.hpp).
+#include "array_message.hpp"
+
+#include <cstdint>
+#include <cstring>
+#include <vector>
+
+namespace vaultgraph::server {
+
+namespace {
+
+std::size_t elementBytes(ValueArray::Element e) {
+  switch (e) {
+    case ValueArray::Element::float64:
+      return 8;
+    case ValueArray::Element::int32:
+      return 4;
+    case ValueArray::Element::boolean:
+      return 1;
+  }
+  return 1;
+}
+
+const char* elementName(ValueArray::Element e) {
+  switch (e) {
+    case ValueArray::Element::float64:
+      return "float64";
+    case ValueArray::Element::int32:
+      return "int32";
+    case ValueArray::Element::boolean:
+      return "uint8";
+  }
+  return "uint8";
+}
+
+std::size_t roundUp8(std::size_t n) {
+  return (n + 7) / 8 * 8;
+}
+
+}  // namespace
+
+std::string arrayMessage(nlohmann::json reply, const Value& /*value*/, const ArrayValue& arrays) {
+  const std::vector<ValueArray> list = arrays.arrays();
+  reply["value"] = arrays.nonArrayJson();
+  // offsets depend on the header's length, which depends on the offsets' digits: lay the
+  // arrays out relative to the data start, then fix the data start once the header is known
+  std::vector<std::size_t> sizes, relative;
+  std::size_t total = 0;
+  for (const ValueArray& a : list) {
+    std::size_t count = 1;
+    for (std::size_t s : a.shape)
+      count *= s;
+    sizes.push_back(count * elementBytes(a.element));
+    relative.push_back(total);
+    total += roundUp8(sizes.back());
+  }
+  std::size_t dataStart = 0;
+  std::string header;
+  for (;;) {
+    nlohmann::json described = nlohmann::json::array();
+    for (std::size_t i = 0; i < list.size(); ++i)
+      described.push_back({{"name", list[i].name},
+                           {"element", elementName(list[i].element)},
+                           {"shape", list[i].shape},
+                           {"offset", dataStart + relative[i]},
+                           {"bytes", sizes[i]}});
+    reply["arrays"] = described;
+    header = reply.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+    if (4 + header.size() <= dataStart) break;    // fits (the gap is padded)
+    dataStart = roundUp8(4 + header.size()) + 8;  // room for a few more digits
+  }
+  std::string message(dataStart + total, '\0');
+  const std::uint32_t headerLength = std::uint32_t(header.size());
+  std::memcpy(message.data(), &headerLength, 4);
+  std::memcpy(message.data() + 4, header.data(), header.size());
+  // pad the header with spaces (still valid JSON after it is cut at H) up to the data start
+  for (std::size_t i = 4 + header.size(); i < dataStart; ++i)
+    message[i] = ' ';
+  for (std::size_t i = 0; i < list.size(); ++i)
+    if (sizes[i] > 0) std::memcpy(message.data() + dataStart + relative[i], list[i].data, sizes[i]);
+  return message;
+}
+
+}  // namespace vaultgraph::server

@@ -1,0 +1,25 @@
+// A value's typed arrays as one binary WebSocket message, so that geometry reaches the page
+// as typed arrays instead of JSON text (a 10^5-vertex network is ~10 MB of arrays):
+//
+//   bytes 0..3   header length H (uint32, little-endian)
+//   bytes 4..    the header, H bytes of UTF-8 JSON: the session reply ({"id", "ok", "type",
+//                "value": the value's non-array members}) plus "arrays": [{"name",
+//                "element": "float64"|"int32"|"uint8", "shape", "offset", "bytes"}]
+//   then         each array's bytes at its offset (from the message start, a multiple of 8,
+//                so the page views them in place as Float64Array / Int32Array / Uint8Array)
+//
+// Numbers are in the host's byte order (little-endian on every platform we build for).
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "vaultgraph/engine/value.hpp"
+#include "vaultgraph/engine/value_arrays.hpp"
+
+namespace vaultgraph::server {
+
+/// The message for `value` (which must be an ArrayValue); `reply` holds id/ok/type.
+std::string arrayMessage(nlohmann::json reply, const Value& value, const ArrayValue& arrays);
+
+}  // namespace vaultgraph::server

@@ -1,0 +1,71 @@
+// Shared by the browser tests and bench/serve: start `vaultgraph serve` on a free port, start
+// Debian's chromium through puppeteer-core (software WebGL), and the skip rule: where the
+// browser cannot start, exit 77 (ctest SKIP_RETURN_CODE) saying so — except in CI
+// (CI=true), where that is a failure.
+import { spawn } from 'node:child_process';
+import { createRequire } from 'node:module';
+import { existsSync } from 'node:fs';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const here = path.dirname(fileURLToPath(import.meta.url));
+const require = createRequire(path.join(here, '../../web/package.json'));
+
+export function skipOrFail(why) {
+  if (process.env.CI === 'true') {
+    console.error(`FAIL: ${why} (CI=true: the browser tests must run)`);
+    process.exit(1);
+  }
+  console.log(`SKIP: ${why}`);
+  process.exit(77);
+}
+
+export async function launchBrowser() {
+  let puppeteer;
+  try {
+    puppeteer = require('puppeteer-core');
+  } catch (e) {
+    skipOrFail(`puppeteer-core is not installed in web/node_modules (run scripts/install-deps): ${e.message}`);
+  }
+  const executablePath = process.env.CHROMIUM ?? '/usr/bin/chromium';
+  if (!existsSync(executablePath)) skipOrFail(`no browser at ${executablePath} (Debian package chromium)`);
+  try {
+    return await puppeteer.launch({
+      executablePath, headless: true, protocolTimeout: 120000,
+      args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--window-size=1400,900'],
+      defaultViewport: { width: 1400, height: 900 },
+    });
+  } catch (e) {
+    skipOrFail(`chromium did not start: ${e.message.split('\n')[0]}`);
+  }
+}
+
+/// Starts `vaultgraph serve GRAPH --port 0`; resolves with {proc, url} once it printed the URL.
+export function startServer(vaultgraph, graph, webRoot) {
+  return new Promise((resolve, reject) => {
+    const proc = spawn(vaultgraph, ['serve', graph, '--port', '0', '--web-root', webRoot], { stdio: ['ignore', 'pipe', 'pipe'] });
+    let out = '', err = '';
+    proc.stderr.on('data', (d) => { err += d; });
+    proc.stdout.on('data', (d) => {
+      out += d;
+      const m = out.match(/vaultgraph serve: (http:\/\/\S+)/);
+      if (m) resolve({ proc, url: m[1] });
+    });
+    proc.on('exit', (code) => reject(new Error(`vaultgraph serve exited ${code}: ${err}`)));
+  });
+}
+
+/// Non-background pixels of the 3D canvas (it keeps its drawing buffer).
+export async function drawnPixels(page) {
+  return page.evaluate(() => {
+    const src = document.querySelector('#view3d canvas');
+    const c = document.createElement('canvas');
+    c.width = src.width; c.height = src.height;
+    const ctx = c.getContext('2d');
+    ctx.drawImage(src, 0, 0);
+    const d = ctx.getImageData(0, 0, c.width, c.height).data;
+    let n = 0;
+    for (let i = 0; i < d.length; i += 4) if (Math.abs(d[i] - 247) + Math.abs(d[i + 1] - 247) + Math.abs(d[i + 2] - 245) > 30) n++;
+    return n;
+  });
+}

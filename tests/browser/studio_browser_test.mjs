@@ -1,0 +1,123 @@
+// `vaultgraph serve graphs/dome.json` in a real browser (Debian chromium via puppeteer-core):
+// the 3D canvas draws, a slider changes the displayed rise to what `vaultgraph run --set`
+// gives, a saved edit reloads, a broken save shows the located error and keeps the picture,
+// the exported .glb parses back to the network's vertices. Screenshots go to SHOT_DIR.
+//
+// usage: node studio_browser_test.mjs VAULTGRAPH WEB_ROOT GRAPH SHOT_DIR
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { copyFileSync, mkdirSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { drawnPixels, launchBrowser, startServer } from './browser_support.mjs';
+import { accessorValues, readGlb } from './glb_reader.mjs';
+
+const [vaultgraph, webRoot, sourceGraph, shotDir] = process.argv.slice(2);
+mkdirSync(shotDir, { recursive: true });
+const dir = mkdtempSync(path.join(os.tmpdir(), 'vaultgraph-browser-'));
+const graph = path.join(dir, 'dome.json');
+copyFileSync(sourceGraph, graph);
+const original = readFileSync(graph, 'utf8');
+
+/// `vaultgraph run GRAPH --set ...`: the vault's JSON, and its rise computed here (max z
+/// minus the lowest support), independently of the server.
+function runVault(...sets) {
+  const args = ['run', graph];
+  for (const s of sets) args.push('--set', s);
+  const vault = JSON.parse(execFileSync(vaultgraph, args, { encoding: 'utf8', maxBuffer: 1 << 28 })).vault;
+  const zs = vault.vertices.map((v) => v[2]);
+  const supportZ = vault.vertices.filter((_, i) => vault.supported[i]).map((v) => v[2]);
+  return { vault, rise: Math.max(...zs) - Math.min(...supportZ) };
+}
+
+let passed = 0;
+async function check(name, body) {
+  await body();
+  passed += 1;
+  console.log(`ok - ${name}`);
+}
+
+const browser = await launchBrowser();
+const { proc, url } = await startServer(vaultgraph, graph, webRoot);
+try {
+  const page = await browser.newPage();
+  const consoleErrors = [];
+  page.on('pageerror', (e) => consoleErrors.push(e.message));
+  await page.goto(url);
+  await page.waitForFunction(() => window.studio?.ready, { timeout: 60000 });
+
+  await check('the 3D canvas draws the vault (pixels not blank)', async () => {
+    const pixels = await drawnPixels(page);
+    assert.ok(pixels > 5000, `only ${pixels} pixels differ from the background`);
+    await page.screenshot({ path: path.join(shotDir, 'studio.png') });
+  });
+
+  await check('the displayed rise is the one of vaultgraph run', async () => {
+    const shown = await page.evaluate(() => window.studio.rise);
+    assert.ok(Math.abs(shown - runVault().rise) < 1e-12, `${shown} vs ${runVault().rise}`);
+  });
+
+  await check('moving the pts.jitter slider shows the rise of run --set', async () => {
+    const before = await page.evaluate(() => window.studio.rise);
+    await page.evaluate(() => {
+      const slider = document.querySelector('input[type=range][data-param="pts.jitter"]');
+      window.studio.ready = false;
+      slider.value = String(Number(slider.min) + 0.9 * (Number(slider.max) - Number(slider.min)));
+      slider.dispatchEvent(new Event('input', { bubbles: true }));
+    });
+    await page.waitForFunction(() => window.studio.ready && window.studio.sets['pts.jitter'] !== undefined, { timeout: 60000 });
+    const { rise, jitter, text } = await page.evaluate(() => ({
+      rise: window.studio.rise, jitter: window.studio.sets['pts.jitter'], text: document.getElementById('measure').textContent }));
+    const expected = runVault(`pts.jitter=${JSON.stringify(jitter)}`).rise;
+    assert.notEqual(rise, before);
+    assert.ok(Math.abs(rise - expected) < 1e-12, `page ${rise}, run --set pts.jitter=${jitter}: ${expected}`);
+    assert.ok(text.includes(`rise ${expected.toFixed(4)}`), text);
+    await page.screenshot({ path: path.join(shotDir, 'studio-slider.png') });
+  });
+
+  await check('a saved edit of the graph file reloads the page', async () => {
+    writeFileSync(graph, original.replace('"nx": 17, "ny": 17', '"nx": 9, "ny": 9'));
+    await page.waitForFunction(() => window.studio.reloads >= 1 && window.studio.ready && window.studio.vertexCount !== 289, { timeout: 60000 });
+    const count = await page.evaluate(() => window.studio.vertexCount);
+    assert.equal(count, runVault().vault.vertices.length);
+  });
+
+  await check('a broken save shows the located error and keeps the last picture', async () => {
+    const count = await page.evaluate(() => window.studio.vertexCount);
+    writeFileSync(graph, original.replace('"nx": 9, "ny": 9', '"nx": 9, "ny": 9').replace('"nx": 17,', '"nx": "many",'));
+    await page.waitForFunction(() => window.studio.reloads >= 2, { timeout: 60000 });
+    const { banner, hidden, after } = await page.evaluate(() => ({
+      banner: document.getElementById('errors').textContent, hidden: document.getElementById('errors').hidden,
+      after: window.studio.vertexCount }));
+    assert.equal(hidden, false);
+    assert.match(banner, /dome\.json:6:\d+: error: .*\[node 'pts' at \/nodes\/pts\/params\/nx\]/);
+    assert.equal(after, count);
+    assert.ok(await drawnPixels(page) > 5000);
+    await page.screenshot({ path: path.join(shotDir, 'studio-broken-save.png') });
+    writeFileSync(graph, original);
+    await page.waitForFunction(() => window.studio.reloads >= 3 && window.studio.errors.length === 0, { timeout: 60000 });
+  });
+
+  await check('the exported .glb parses back to the network', async () => {
+    await page.waitForFunction(() => window.studio.ready && window.studio.vertexCount === 289, { timeout: 60000 });
+    const { bytes, origin } = await page.evaluate(async () => {
+      const glb = await window.studio.exportGlb();
+      return { bytes: Array.from(new Uint8Array(glb)), origin: window.studio.originOf() };
+    });
+    const glb = readGlb(Uint8Array.from(bytes));
+    const node = glb.json.nodes.find((n) => n.name === 'thrust surface');
+    assert.ok(node, 'a node named "thrust surface"');
+    const positions = accessorValues(glb, glb.json.meshes[node.mesh].primitives[0].attributes.POSITION);
+    const { vault } = runVault();
+    assert.equal(positions.length / 3, vault.vertices.length);
+    let worst = 0;
+    vault.vertices.forEach((v, i) => { for (let k = 0; k < 3; ++k) worst = Math.max(worst, Math.abs(positions[3 * i + k] + origin[k] - v[k])); });
+    assert.ok(worst < 1e-6, `largest position error ${worst}`);
+  });
+
+  assert.deepEqual(consoleErrors, []);
+} finally {
+  proc.kill('SIGTERM');
+  await browser.close();
+}
+console.log(`${passed} passed, 0 failed`);

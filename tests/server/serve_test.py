@@ -1,0 +1,260 @@
+"""`vaultgraph serve` without a browser: static files and path traversal, the Origin check,
+the session protocol over the WebSocket (binary geometry checked against `vaultgraph run`),
+bad and oversized messages, a client that disconnects mid-evaluation, two clients seeing each
+other's changes, live reload of the graph file (and a broken save), the --host warning.
+
+usage: serve_test.py VAULTGRAPH WEB_ROOT GRAPH"""
+import json
+import os
+import re
+import shutil
+import socket
+import struct
+import subprocess
+import sys
+import tempfile
+import time
+import unittest
+
+sys.path.insert(0, os.path.dirname(__file__))
+from websocket_client import Closed, WebSocket  # noqa: E402
+
+VAULTGRAPH, WEB_ROOT, GRAPH = sys.argv[1:4]
+del sys.argv[1:4]
+
+
+def start_server(graph, *extra):
+    proc = subprocess.Popen([VAULTGRAPH, "serve", graph, "--port", "0", "--web-root", WEB_ROOT, *extra],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    line = proc.stdout.readline()
+    m = re.match(r"vaultgraph serve: http://([\d.]+):(\d+)/", line)
+    if not m:
+        proc.kill()
+        raise RuntimeError(f"no URL printed: {line!r} {proc.stderr.read()}")
+    return proc, "127.0.0.1", int(m.group(2))
+
+
+def http_get(port, target, extra_headers=""):
+    with socket.create_connection(("127.0.0.1", port), timeout=10) as s:
+        s.sendall(f"GET {target} HTTP/1.1\r\nHost: 127.0.0.1:{port}\r\nConnection: close\r\n{extra_headers}\r\n".encode())
+        data = b""
+        while True:
+            chunk = s.recv(65536)
+            if not chunk:
+                break
+            data += chunk
+    head, _, body = data.partition(b"\r\n\r\n")
+    return int(head.split(b" ")[1]), body
+
+
+def decode_arrays(message):
+    """The binary reply format of docs/session-protocol.md, decoded independently."""
+    (length,) = struct.unpack_from("<I", message, 0)
+    header = json.loads(message[4:4 + length])
+    kinds = {"float64": "d", "int32": "i", "uint8": "B"}
+    arrays = {}
+    for a in header["arrays"]:
+        assert a["offset"] % 8 == 0 and a["offset"] >= 4 + length
+        count = a["bytes"] // struct.calcsize(kinds[a["element"]])
+        arrays[a["name"]] = struct.unpack_from(f"<{count}{kinds[a['element']]}", message, a["offset"])
+    return header, arrays
+
+
+class Client:
+    """A WebSocket client that keeps the pushes apart from the replies."""
+
+    def __init__(self, port, **kw):
+        self.ws = WebSocket("127.0.0.1", port, **kw)
+        self.pushes = []
+        self.next_id = 1
+        self.hello = self.wait_push("hello")
+
+    def _next(self):
+        opcode, data = self.ws.recv()
+        return (json.loads(data), None) if opcode == 1 else decode_arrays(data)
+
+    def request(self, message, raw=None):
+        rid = self.next_id
+        self.next_id += 1
+        self.ws.send(raw if raw is not None else json.dumps({**message, "id": rid}))
+        while True:
+            reply, arrays = self._next()
+            if "push" in reply:
+                self.pushes.append(reply)
+                continue
+            if raw is not None or reply.get("id") == rid:
+                return reply, arrays
+
+    def wait_push(self, kind, timeout=20):
+        deadline = time.time() + timeout
+        while time.time() < deadline:
+            for i, p in enumerate(self.pushes):
+                if p["push"] == kind:
+                    return self.pushes.pop(i)
+            reply, _ = self._next()
+            if "push" in reply:
+                self.pushes.append(reply)
+        raise AssertionError(f"no '{kind}' push within {timeout} s; got {self.pushes}")
+
+
+class ServeTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.dir = tempfile.mkdtemp()
+        cls.graph = os.path.join(cls.dir, "dome.json")
+        shutil.copy(GRAPH, cls.graph)
+        cls.proc, cls.host, cls.port = start_server(cls.graph)
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.proc.terminate()
+        cls.proc.wait(10)
+        shutil.rmtree(cls.dir)
+
+    def run_json(self, *sets):
+        args = [VAULTGRAPH, "run", self.graph]
+        for s in sets:
+            args += ["--set", s]
+        return json.loads(subprocess.run(args, check=True, capture_output=True, text=True).stdout)
+
+    def test_static_files_and_no_path_traversal(self):
+        status, body = http_get(self.port, "/")
+        self.assertEqual(status, 200)
+        self.assertIn(b"vaultgraph studio", body)
+        status, _ = http_get(self.port, "/vendor/three.module.js")
+        self.assertEqual(status, 200)
+        # a file that exists one level above the web root must stay unreachable
+        outside = os.path.join(os.path.dirname(os.path.abspath(WEB_ROOT)), "CMakeCache.txt")
+        self.assertTrue(os.path.exists(outside))
+        for target in ["/../CMakeCache.txt", "/%2e%2e/CMakeCache.txt", "/vendor/../../CMakeCache.txt",
+                       "/..%2fCMakeCache.txt", "/" + os.path.abspath(outside), "//etc/passwd",
+                       "/..\\CMakeCache.txt", "/index.html%00.js", "/nonexistent.js"]:
+            status, body = http_get(self.port, target)
+            self.assertEqual(status, 404, target)
+            self.assertNotIn(b"CMAKE", body, target)
+
+    def test_foreign_origin_cannot_open_the_websocket(self):
+        with self.assertRaises(Closed) as caught:
+            WebSocket("127.0.0.1", self.port, origin="http://example.com")
+        self.assertIn("403", str(caught.exception))
+        WebSocket("127.0.0.1", self.port, origin=f"http://127.0.0.1:{self.port}").close()
+
+    def test_geometry_arrives_as_binary_arrays_equal_to_run(self):
+        c = Client(self.port)
+        graph = c.hello["graph"]
+        self.assertEqual(graph["outputs"]["vault"], "hs.network")
+        self.assertIn("HeightSolve", graph["types"])
+        reply, arrays = c.request({"op": "get", "output": "vault", "binary": True})
+        self.assertTrue(reply["ok"], reply)
+        self.assertEqual(reply["type"], "ThrustNetwork")
+        expected = self.run_json()["vault"]
+        vertices = [arrays["vertices"][i:i + 3] for i in range(0, len(arrays["vertices"]), 3)]
+        self.assertEqual(len(vertices), len(expected["vertices"]))
+        for got, want in zip(vertices, expected["vertices"]):
+            self.assertEqual(list(got), want)  # the same doubles, bit for bit
+        self.assertEqual(list(arrays["edges"]), [i for e in expected["edges"] for i in e])
+        # the rise metric against max z minus the lowest support, from run's JSON
+        supports = [v[2] for v, s in zip(expected["vertices"], expected["supported"]) if s]
+        rise = max(v[2] for v in expected["vertices"]) - min(supports)
+        self.assertAlmostEqual(reply["metrics"]["rise"], rise, places=12)
+        # a value without arrays gets the ordinary JSON reply
+        reply, arrays = c.request({"op": "get", "output": "forces", "binary": True})
+        self.assertTrue(reply["ok"])
+        self.assertIsNone(arrays)
+        self.assertEqual(reply["value"]["count"], self.run_json()["forces"]["count"])
+        c.ws.close()
+
+    def test_bad_and_oversized_messages_get_error_replies(self):
+        c = Client(self.port)
+        reply, _ = c.request(None, raw="this is not json")
+        self.assertFalse(reply["ok"])
+        self.assertTrue(reply["error"][0]["text"].startswith("<request>:1:1: error: JSON syntax"))
+        reply, _ = c.request(None, raw=b"\x00\x01binary")
+        self.assertFalse(reply["ok"])
+        self.assertIn("text messages", reply["error"][0]["message"])
+        reply, _ = c.request(None, raw=json.dumps({"op": "get", "output": "x" * (2 << 20)}))
+        self.assertFalse(reply["ok"])
+        self.assertIn("over the limit", reply["error"][0]["message"])
+        reply, _ = c.request({"op": "frobnicate"})
+        self.assertFalse(reply["ok"])
+        self.assertIn("unknown op", reply["error"][0]["message"])
+        reply, _ = c.request({"op": "get", "output": "nope", "binary": True})
+        self.assertFalse(reply["ok"])
+        # the connection is still served
+        reply, _ = c.request({"op": "outputs"})
+        self.assertEqual(reply["value"], ["forces", "triangulation", "vault"])
+        # beyond the hard limit the connection closes (1009), the server goes on
+        with self.assertRaises((Closed, OSError)):  # a close frame, or the socket reset
+            c.request(None, raw="x" * (17 << 20))
+        reply, _ = Client(self.port).request({"op": "outputs"})
+        self.assertTrue(reply["ok"])
+
+    def test_disconnect_mid_evaluation_and_two_clients(self):
+        a, b = Client(self.port), Client(self.port)
+        try:
+            reply, _ = a.request({"op": "set", "param": "pts.nx", "value": 160})
+            self.assertTrue(reply["ok"])
+            pushed = b.wait_push("changed")
+            self.assertEqual((pushed["param"], pushed["value"]), ("pts.nx", 160))
+            a.ws.send(json.dumps({"op": "get", "output": "vault", "binary": True, "id": 99}))
+            a.ws.close()  # gone before the evaluation ends
+            reply, arrays = b.request({"op": "get", "output": "vault", "binary": True})
+            self.assertTrue(reply["ok"])
+            expected = self.run_json("pts.nx=160")["vault"]["vertices"]
+            self.assertEqual(len(arrays["vertices"]) // 3, len(expected))
+        finally:
+            reply, _ = b.request({"op": "set", "param": "pts.nx", "value": 17})
+            self.assertTrue(reply["ok"])
+
+    def test_zz_live_reload_and_broken_save(self):
+        c = Client(self.port)
+        with open(self.graph) as f:
+            text = f.read()
+        with open(self.graph, "w") as f:
+            f.write(text.replace('"nx": 17, "ny": 17', '"nx": 9, "ny": 9'))
+        push = c.wait_push("reload")
+        self.assertTrue(push["ok"], push)
+        pts = next(n for n in push["graph"]["nodes"] if n["id"] == "pts")
+        self.assertEqual(pts["params"]["nx"], 9)
+        reply, arrays = c.request({"op": "get", "output": "vault", "binary": True})
+        self.assertEqual(len(arrays["vertices"]) // 3, len(self.run_json()["vault"]["vertices"]))
+        last_good = len(arrays["vertices"])
+        time.sleep(0.05)
+        with open(self.graph, "w") as f:
+            f.write(text.replace('"nx": 17,', '"nx": "many",'))
+        push = c.wait_push("reload")
+        self.assertFalse(push["ok"])
+        error = push["error"][0]
+        self.assertEqual(error["line"], 6)  # where "nx": "many" stands
+        self.assertEqual(error.get("node"), "pts")
+        self.assertIn("dome.json:6:", error["text"])
+        # the last good graph is still served
+        reply, arrays = c.request({"op": "get", "output": "vault", "binary": True})
+        self.assertTrue(reply["ok"])
+        self.assertEqual(len(arrays["vertices"]), last_good)
+        with open(self.graph, "w") as f:
+            f.write(text)
+        self.assertTrue(c.wait_push("reload")["ok"])
+
+
+class HostTest(unittest.TestCase):
+    def test_binding_all_interfaces_warns(self):
+        proc, _, port = start_server(GRAPH, "--host", "0.0.0.0")
+        try:
+            status, _ = http_get(port, "/")
+            self.assertEqual(status, 200)
+        finally:
+            proc.terminate()
+            proc.wait(10)
+        self.assertIn("warning: serving on 0.0.0.0", proc.stderr.read())
+
+    def test_missing_graph_is_a_located_error(self):
+        r = subprocess.run([VAULTGRAPH, "serve", "/nonexistent/g.json", "--port", "0", "--web-root", WEB_ROOT],
+                           capture_output=True, text=True, timeout=20)
+        self.assertEqual(r.returncode, 1)
+        self.assertIn("/nonexistent/g.json", r.stderr)
+        self.assertEqual(r.stdout, "")
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)

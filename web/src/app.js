@@ -1,0 +1,203 @@
+// The studio page: connects to the server, builds the controls and panels from the graph,
+// fetches geometry as binary arrays, redraws after every change (own, another client's, or a
+// file reload), and exports. window.studio exposes the state the browser tests read.
+import { GLTFExporter } from 'three/addons/GLTFExporter.js';
+import { Connection } from './protocol.js';
+import { View3D } from './view3d.js';
+import { Panel2D, planSegments, forceSegments } from './plan2d.js';
+import { buildControls } from './controls.js';
+import { drawGraph } from './graph_panel.js';
+
+const $ = (id) => document.getElementById(id);
+const kForceDiagramEdgeLimit = 60000;  // larger diagrams come as JSON text: too slow for a panel
+
+const studio = window.studio = {
+  ready: false, frames: 0, rise: null, lastLatency: null, latencies: [], errors: [], reloads: 0,
+  sets: {}, graph: null, lastGlb: null,
+};
+const view = new View3D($('view3d'));
+const plan = new Panel2D($('plan')), force = new Panel2D($('force'));
+view.onFrame = () => { studio.frames += 1; };
+
+const connection = new Connection(`ws://${location.host}/ws`);
+let shown = null;       // the output drawn in 3D
+let busy = false, queuedSet = null, inputTime = null;
+
+function showErrors(diagnostics) {
+  studio.errors = diagnostics;
+  $('errors').hidden = diagnostics.length === 0;
+  $('errors').textContent = diagnostics.map((d) => d.text).join('\n');
+}
+
+function setStatus(text) { $('status').textContent = text; }
+
+function fmt(x) { return Math.abs(x) >= 1e4 || (Math.abs(x) < 1e-3 && x !== 0) ? x.toExponential(4) : x.toFixed(4); }
+
+function showMetrics(all) {
+  const table = $('metrics');
+  table.innerHTML = '';
+  for (const [output, metrics] of Object.entries(all))
+    for (const [name, value] of Object.entries(metrics)) {
+      const row = table.insertRow();
+      row.insertCell().textContent = `${output}.${name}`;
+      row.insertCell().textContent = typeof value === 'number' ? fmt(value) : String(value);
+      row.dataset.metric = `${output}.${name}`;
+    }
+}
+
+function spatialOutputs(graph) {
+  // thrust networks first, then triangulations (drawn flat)
+  const rank = { ThrustNetwork: 0, Triangulation: 1 };
+  const typeOf = ([, ref]) => {
+    const [id, port] = ref.split('.');
+    const node = graph.nodes.find((n) => n.id === id);
+    return graph.types[node.type].outputs.find((o) => o.name === port)?.type;
+  };
+  return Object.entries(graph.outputs).filter((o) => typeOf(o) in rank)
+    .sort((a, b) => rank[typeOf(a)] - rank[typeOf(b)] || (a[0] < b[0] ? -1 : 1)).map(([name]) => name);
+}
+
+function onGraph(graph) {
+  studio.graph = graph;
+  $('file').textContent = graph.file;
+  buildControls($('controls'), graph, requestSet);
+  const select = $('output-select'), outputs = spatialOutputs(graph);
+  select.innerHTML = '';
+  for (const name of outputs) select.add(new Option(name, name));
+  shown = outputs.includes(shown) ? shown : outputs[0] ?? null;
+  if (shown) select.value = shown;
+}
+
+/// Re-evaluates what the page shows and redraws it.
+async function refresh() {
+  const graph = studio.graph, failures = {}, metrics = {}, errors = [];
+  setStatus('evaluating…');
+  const started = performance.now();
+  for (const name of Object.keys(graph.outputs)) {
+    if (name === shown) continue;
+    const reply = await connection.request({ op: 'get', output: name, binary: true });
+    if (reply.ok) { if (Object.keys(reply.metrics ?? {}).length) metrics[name] = reply.metrics; }
+    else for (const d of reply.error) { errors.push(d); if (d.node) failures[d.node] = d.text; }
+  }
+  if (shown) {
+    const reply = await connection.request({ op: 'get', output: shown, binary: true });
+    if (reply.ok && reply.arrays_by_name) {
+      metrics[shown] = reply.metrics ?? {};
+      view.setNetwork(reply);
+      const a = reply.arrays_by_name, n = a.vertices.shape[0];
+      let x0 = Infinity, x1 = -Infinity, y0 = Infinity, y1 = -Infinity;
+      const v = a.vertices.data, cols = a.vertices.shape[1];
+      for (let i = 0; i < n; ++i) { x0 = Math.min(x0, v[i * cols]); x1 = Math.max(x1, v[i * cols]); y0 = Math.min(y0, v[i * cols + 1]); y1 = Math.max(y1, v[i * cols + 1]); }
+      studio.rise = reply.metrics?.rise ?? null;
+      studio.vertexCount = n;
+      $('measure').textContent = `span ${fmt(Math.max(x1 - x0, y1 - y0))}` +
+        (studio.rise !== null ? ` · rise ${fmt(studio.rise)}` : '') + ` · ${n} vertices`;
+      $('measure').dataset.rise = studio.rise ?? '';
+      const forces = a.axial_forces?.data;
+      $('cb-min').textContent = forces ? '0' : '';
+      $('cb-max').textContent = forces ? fmt(view.forceMax) : '';
+      if (a.edges) plan.set(planSegments(reply), forces, view.forceMax);
+      await drawForceDiagram(graph, a.edges ? a.edges.shape[0] : 0, forces);
+    } else if (!reply.ok) {
+      for (const d of reply.error) { errors.push(d); if (d.node) failures[d.node] = d.text; }
+    }
+  }
+  const stats = await connection.request({ op: 'stats' });
+  drawGraph($('graph-panel'), graph, stats.value?.nodes, failures);
+  showMetrics(metrics);
+  showErrors(errors);
+  studio.lastEvaluation = performance.now() - started;
+  setStatus(errors.length ? 'failed' : 'ready');
+  // the frame with the new picture is on screen at the next animation frame
+  await new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve)));
+  if (inputTime !== null) {
+    studio.lastLatency = performance.now() - inputTime;
+    studio.latencies.push(studio.lastLatency);
+    inputTime = null;
+  }
+  studio.ready = true;
+}
+
+async function drawForceDiagram(graph, edgeCount, forces) {
+  const dual = graph.nodes.find((n) => n.type === 'PowerDual');
+  if (!dual || edgeCount > kForceDiagramEdgeLimit) { force.set(new Float64Array(0)); return; }
+  const reply = await connection.request({ op: 'get', output: `${dual.id}.diagram` });
+  if (reply.ok && reply.value.dual_edges.length === edgeCount) force.set(forceSegments(reply.value), forces, view.forceMax);
+  else force.set(new Float64Array(0));
+}
+
+/// A control moved: at most one set in flight; moves meanwhile collapse into the latest.
+function requestSet(address, value) {
+  if (inputTime === null) inputTime = performance.now();
+  queuedSet = { address, value };
+  if (!busy) drain();
+}
+
+async function drain() {
+  busy = true;
+  while (queuedSet) {
+    const { address, value } = queuedSet;
+    queuedSet = null;
+    const reply = await connection.request({ op: 'set', param: address, value });
+    if (!reply.ok) { showErrors(reply.error); continue; }
+    studio.sets[address] = value;
+    const [id, name] = address.split('.');
+    const node = studio.graph.nodes.find((n) => n.id === id);
+    if (node) node.params[name] = value;
+    if (!queuedSet) await refresh();
+  }
+  busy = false;
+}
+
+connection.onPush = async (push) => {
+  if (push.push === 'hello') { studio.client = push.client; onGraph(push.graph); await refresh(); }
+  else if (push.push === 'changed' && push.by !== studio.client) {
+    if (push.graph) onGraph(push.graph);
+    else {
+      studio.sets[push.param] = push.value;
+      const control = document.querySelector(`[data-param="${push.param}"]`);
+      if (control && control.type === 'range') control.value = push.value;
+    }
+    await refresh();
+  } else if (push.push === 'reload') {
+    studio.reloads += 1;
+    if (push.ok) { onGraph(push.graph); await refresh(); }
+    else { showErrors(push.error); setStatus('the saved file has errors; showing the last good graph'); }
+  } else if (push.push === 'progress') {
+    $('progress').hidden = push.fraction >= 1;
+    $('progress-bar').value = push.fraction;
+    $('progress-text').textContent = `${push.node}: ${push.message}`;
+  }
+};
+connection.onClose = () => setStatus('disconnected');
+
+$('cancel').addEventListener('click', () => connection.request({ op: 'cancel' }));
+$('output-select').addEventListener('change', (e) => { shown = e.target.value; refresh(); });
+for (const b of document.querySelectorAll('[data-preset]')) b.addEventListener('click', () => view.preset(b.dataset.preset));
+
+function hover(panel) {
+  return (event) => {
+    const r = panel.canvas.getBoundingClientRect();
+    const e = panel.edgeAt(event.clientX - r.left, event.clientY - r.top);
+    for (const p of [plan, force, view]) p.setHighlight(e);
+    $('hover-info').textContent = e >= 0 && view.forces ? `edge ${e}: r·|e| = ${fmt(view.forces[e])}` : '';
+  };
+}
+$('plan').addEventListener('mousemove', hover(plan));
+$('force').addEventListener('mousemove', hover(force));
+
+function download(blob, name) {
+  const a = document.createElement('a');
+  a.href = URL.createObjectURL(blob);
+  a.download = name;
+  a.click();
+}
+
+studio.exportGlb = () => new Promise((resolve, reject) => {
+  new GLTFExporter().parse(view.group, (glb) => { studio.lastGlb = glb; resolve(glb); }, reject, { binary: true });
+});
+$('export-glb').addEventListener('click', async () => download(new Blob([await studio.exportGlb()]), `${shown}.glb`));
+$('export-png').addEventListener('click', () => { view.render(); view.renderer.domElement.toBlob((b) => download(b, `${shown}.png`)); });
+studio.setList = () => Object.entries(studio.sets).map(([k, v]) => `--set '${k}=${JSON.stringify(v)}'`).join(' ');
+$('export-set').addEventListener('click', () => { const t = $('set-list'); t.hidden = false; t.value = studio.setList(); });
+studio.originOf = () => view.origin;

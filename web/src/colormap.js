@@ -1,0 +1,15 @@
+// Colour ramp for forces (turbo-like, the same stops as the colour bar in studio.css).
+const stops = [[0x30, 0x12, 0x3b], [0x46, 0x62, 0xd7], [0x36, 0xaa, 0xf9], [0x1a, 0xe4, 0xb6], [0x72, 0xfe, 0x5e],
+  [0xc8, 0xef, 0x34], [0xfa, 0xba, 0x39], [0xf6, 0x6b, 0x19], [0xca, 0x2a, 0x04], [0x7a, 0x04, 0x03]];
+
+/// t in [0,1] -> [r, g, b] in [0,1].
+export function ramp(t) {
+  const x = Math.min(Math.max(t, 0), 1) * (stops.length - 1);
+  const i = Math.min(Math.floor(x), stops.length - 2), f = x - i;
+  return stops[i].map((c, k) => (c + f * (stops[i + 1][k] - c)) / 255);
+}
+
+export function cssColor(t) {
+  const [r, g, b] = ramp(t);
+  return `rgb(${Math.round(r * 255)},${Math.round(g * 255)},${Math.round(b * 255)})`;
+}

@@ -1,0 +1,196 @@
+// The 3D view: the thrust surface shaded, edges as pipes (radius ~ sqrt of the force, so the
+// pipe's section is proportional to r_e·|e|) coloured by force, supports as cubes with
+// their vertical reactions as arrows, hidden vertices as red points; orbit/pan/zoom and
+// plan/elevation/axonometric presets. Positions are float32 relative to the network's centre
+// (kept in double), so large coordinates keep their precision on the GPU.
+import * as THREE from 'three';
+import { OrbitControls } from 'three/addons/OrbitControls.js';
+import { ramp } from './colormap.js';
+
+const kPipeLimit = 30000;  // more edges than this are drawn as coloured lines
+
+export class View3D {
+  constructor(container) {
+    this.container = container;
+    this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    this.renderer.setPixelRatio(window.devicePixelRatio);
+    container.appendChild(this.renderer.domElement);
+    this.scene = new THREE.Scene();
+    this.scene.background = new THREE.Color(0xf7f7f5);
+    this.camera = new THREE.PerspectiveCamera(40, 1, 0.01, 1e7);
+    this.camera.up.set(0, 0, 1);
+    this.controls = new OrbitControls(this.camera, this.renderer.domElement);
+    this.controls.addEventListener('change', () => this.render());
+    this.scene.add(new THREE.HemisphereLight(0xffffff, 0x887766, 1.6));
+    const sun = new THREE.DirectionalLight(0xffffff, 1.8);
+    sun.position.set(1, -2, 3);
+    this.scene.add(sun);
+    this.group = new THREE.Group();
+    this.scene.add(this.group);
+    this.highlight = null;
+    this.onFrame = () => {};
+    new ResizeObserver(() => this.resize()).observe(container);
+    this.resize();
+  }
+
+  resize() {
+    const w = this.container.clientWidth || 600, h = this.container.clientHeight || 400;
+    this.renderer.setSize(w, h);
+    this.camera.aspect = w / h;
+    this.camera.updateProjectionMatrix();
+    this.render();
+  }
+
+  render() {
+    this.renderer.render(this.scene, this.camera);
+    this.onFrame(performance.now());
+  }
+
+  clear() {
+    for (const child of [...this.group.children]) {
+      this.group.remove(child);
+      child.traverse((o) => { o.geometry?.dispose(); o.material?.dispose?.(); });
+    }
+    this.highlight = null;
+  }
+
+  /// net: a decoded ThrustNetwork (protocol.js) or a Triangulation (z = 0).
+  setNetwork(net) {
+    const a = net.arrays_by_name;
+    const v = a.vertices.data, cols = a.vertices.shape[1];
+    const n = a.vertices.shape[0];
+    const first = this.positions === undefined;
+    let min = [Infinity, Infinity, Infinity], max = [-Infinity, -Infinity, -Infinity];
+    for (let i = 0; i < n; ++i)
+      for (let k = 0; k < cols; ++k) { min[k] = Math.min(min[k], v[i * cols + k]); max[k] = Math.max(max[k], v[i * cols + k]); }
+    if (cols === 2) { min[2] = 0; max[2] = 0; }
+    this.origin = [(min[0] + max[0]) / 2, (min[1] + max[1]) / 2, min[2]];
+    const p = new Float32Array(n * 3);
+    for (let i = 0; i < n; ++i) for (let k = 0; k < 3; ++k) p[i * 3 + k] = k < cols ? v[i * cols + k] - this.origin[k] : 0;
+    this.positions = p;
+    this.size = Math.max(max[0] - min[0], max[1] - min[1], max[2] - min[2], 1e-9);
+    this.clear();
+
+    const surface = new THREE.BufferGeometry();
+    surface.setAttribute('position', new THREE.BufferAttribute(p, 3));
+    surface.setIndex(new THREE.BufferAttribute(new Uint32Array(a.faces.data.buffer, a.faces.data.byteOffset, a.faces.data.length), 1));
+    surface.computeVertexNormals();
+    const mesh = new THREE.Mesh(surface, new THREE.MeshStandardMaterial({
+      color: 0xd9c7a6, roughness: 0.85, side: THREE.DoubleSide, polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1 }));
+    mesh.name = 'thrust surface';
+    this.group.add(mesh);
+
+    const edges = a.edges?.data;
+    const force = a.axial_forces?.data;
+    if (edges) this.addEdges(edges, force, p);
+    this.addSupports(a.supported?.data, a.reactions?.data, p);
+    this.addHidden(a.hidden?.data, p);
+    this.edges = edges;
+    this.forces = force;
+    if (first) this.preset('axo'); else this.render();
+  }
+
+  addEdges(edges, force, p) {
+    const m = edges.length / 2;
+    let fmax = 0;
+    if (force) for (let e = 0; e < m; ++e) fmax = Math.max(fmax, force[e]);
+    this.forceMax = fmax;
+    const colorOf = (e) => ramp(force && fmax > 0 ? force[e] / fmax : 0.5);
+    if (m <= kPipeLimit) {
+      const rmax = this.size * 0.006;
+      const pipe = new THREE.CylinderGeometry(1, 1, 1, 6, 1, true);
+      pipe.rotateX(Math.PI / 2);  // along z
+      const pipes = new THREE.InstancedMesh(pipe, new THREE.MeshStandardMaterial({ roughness: 0.6 }), m);
+      const a = new THREE.Vector3(), b = new THREE.Vector3(), mid = new THREE.Vector3(), z = new THREE.Vector3(0, 0, 1);
+      const q = new THREE.Quaternion(), s = new THREE.Vector3(), mat = new THREE.Matrix4(), c = new THREE.Color();
+      for (let e = 0; e < m; ++e) {
+        a.fromArray(p, edges[2 * e] * 3); b.fromArray(p, edges[2 * e + 1] * 3);
+        mid.addVectors(a, b).multiplyScalar(0.5);
+        const d = b.sub(a), len = d.length();
+        q.setFromUnitVectors(z, d.normalize());
+        const r = rmax * Math.sqrt(force && fmax > 0 ? Math.max(force[e], 0) / fmax : 0.3) + rmax * 0.1;
+        s.set(r, r, len);
+        pipes.setMatrixAt(e, mat.compose(mid, q, s));
+        pipes.setColorAt(e, c.setRGB(...colorOf(e)));
+      }
+      pipes.name = 'edges';
+      this.group.add(pipes);
+    } else {
+      const pos = new Float32Array(m * 6), col = new Float32Array(m * 6);
+      for (let e = 0; e < m; ++e) {
+        const rgb = colorOf(e);
+        for (let end = 0; end < 2; ++end) {
+          const vtx = edges[2 * e + end];
+          pos.set(p.subarray(vtx * 3, vtx * 3 + 3), e * 6 + end * 3);
+          col.set(rgb, e * 6 + end * 3);
+        }
+      }
+      const g = new THREE.BufferGeometry();
+      g.setAttribute('position', new THREE.BufferAttribute(pos, 3));
+      g.setAttribute('color', new THREE.BufferAttribute(col, 3));
+      const lines = new THREE.LineSegments(g, new THREE.LineBasicMaterial({ vertexColors: true }));
+      lines.name = 'edges';
+      this.group.add(lines);
+    }
+  }
+
+  addSupports(supported, reactions, p) {
+    if (!supported) return;
+    const ids = [];
+    for (let i = 0; i < supported.length; ++i) if (supported[i]) ids.push(i);
+    const box = this.size * 0.012;
+    const cubes = new THREE.InstancedMesh(new THREE.BoxGeometry(box, box, box),
+      new THREE.MeshStandardMaterial({ color: 0x333333 }), ids.length);
+    const mat = new THREE.Matrix4();
+    ids.forEach((i, k) => cubes.setMatrixAt(k, mat.makeTranslation(p[3 * i], p[3 * i + 1], p[3 * i + 2])));
+    cubes.name = 'supports';
+    this.group.add(cubes);
+    if (!reactions || ids.length > 2000) return;
+    let rmax = 0;
+    for (const i of ids) rmax = Math.max(rmax, Math.abs(reactions[i]));
+    if (rmax <= 0) return;
+    const arrows = new THREE.Group();
+    arrows.name = 'reactions';
+    for (const i of ids) {
+      const len = this.size * 0.12 * Math.abs(reactions[i]) / rmax;
+      if (len <= 0) continue;
+      const from = new THREE.Vector3(p[3 * i], p[3 * i + 1], p[3 * i + 2] - len);
+      arrows.add(new THREE.ArrowHelper(new THREE.Vector3(0, 0, 1), from, len, 0x1565c0, len * 0.3, len * 0.15));
+    }
+    this.group.add(arrows);
+  }
+
+  addHidden(hidden, p) {
+    if (!hidden || hidden.length === 0) return;
+    const pos = new Float32Array(hidden.length * 3);
+    hidden.forEach((i, k) => pos.set(p.subarray(3 * i, 3 * i + 3), 3 * k));
+    const g = new THREE.BufferGeometry();
+    g.setAttribute('position', new THREE.BufferAttribute(pos, 3));
+    const pts = new THREE.Points(g, new THREE.PointsMaterial({ color: 0xd32f2f, size: 8, sizeAttenuation: false }));
+    pts.name = 'hidden vertices';
+    this.group.add(pts);
+  }
+
+  /// Marks edge e (or none for -1) in this view.
+  setHighlight(e) {
+    if (this.highlight) { this.group.remove(this.highlight); this.highlight.geometry.dispose(); this.highlight = null; }
+    if (e >= 0 && this.edges) {
+      const p = this.positions, i = this.edges[2 * e], j = this.edges[2 * e + 1];
+      const g = new THREE.BufferGeometry();
+      g.setAttribute('position', new THREE.BufferAttribute(new Float32Array([...p.subarray(3 * i, 3 * i + 3), ...p.subarray(3 * j, 3 * j + 3)]), 3));
+      this.highlight = new THREE.LineSegments(g, new THREE.LineBasicMaterial({ color: 0xff00ff, depthTest: false }));
+      this.group.add(this.highlight);
+    }
+    this.render();
+  }
+
+  preset(name) {
+    const d = this.size * 1.8;
+    const at = new THREE.Vector3(0, 0, 0);
+    const from = { plan: [0, -1e-4, 1], elevation: [0, -1, 0.05], axo: [0.9, -1.2, 0.8] }[name];
+    this.camera.position.set(from[0] * d, from[1] * d, from[2] * d + this.size * 0.1);
+    this.controls.target.copy(at);
+    this.controls.update();
+    this.render();
+  }
+}
