@@ -61,7 +61,7 @@ int main(int argc, char** argv) {
   CLI::Option* formatOption = runCmd->add_option(
       "--format", run.formats,
       "files to write with --out: a list like json,ply,svg or all (json, obj, ply, "
-      "svg, compas; default: each output's \"formats\", else json,ply)");
+      "svg, compas, glb; default: each output's \"formats\", else json,ply)");
   runCmd->add_flag("--stats", run.stats, "print per-node statistics as JSON on stderr");
   runCmd->add_flag("--keep-going", run.keepGoing,
                    "write the outputs that succeeded even when another failed");

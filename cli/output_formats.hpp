@@ -1,5 +1,5 @@
 // Which files `run --out` writes for each output: the format names a user chooses from
-// (json, obj, ply, svg, compas; kOutputFormats), the compact default set, and `--format`
+// (json, obj, ply, svg, compas, glb; kOutputFormats), the compact default set, and `--format`
 // lists. A value writes the chosen formats it knows; every value knows "json".
 #pragma once
 

@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 
+#include "geometry/io/glb_writer.hpp"
 #include "geometry/io/mesh_io.hpp"
 #include "geometry/io/stream_writers.hpp"
 #include "non_finite_scan.hpp"
@@ -368,6 +369,9 @@ std::vector<ValueExport> NetworkValue::exports() const {
                      os << g::write_svg(densities->dual->diagram, network.force_densities);
                    }});
   out.push_back({"compas.json", [this](std::ostream& os) { writeCompasMeshJson(os, *this); }});
+  out.push_back({"glb", [this](std::ostream& os) {
+                   g::write_glb(os, network.vertices, network.faces, network.edges);
+                 }});
   return out;
 }
 

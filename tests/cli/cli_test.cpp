@@ -195,7 +195,7 @@ TEST_CASE("cli run --format: chooses the files; all; unknown names are usage err
   CHECK(r.err.empty());
   CHECK(filesIn(all) == Names{"forces.json", "triangulation.json", "triangulation.obj",
                               "triangulation.ply", "triangulation.svg", "vault.compas.json",
-                              "vault.json", "vault.obj", "vault.ply", "vault.svg"});
+                              "vault.glb", "vault.json", "vault.obj", "vault.ply", "vault.svg"});
   r = runCli({"run", dome, "--out", obj, "--format", "obj,svg"});
   REQUIRE(r.exitCode == 0);
   CHECK(filesIn(obj) == Names{"triangulation.obj", "triangulation.svg", "vault.obj", "vault.svg"});
@@ -212,7 +212,7 @@ TEST_CASE("cli run --format: chooses the files; all; unknown names are usage err
     CHECK_THAT(r.err, Catch::Contains("error: --format: "));
   }
   CHECK_THAT(runCli({"run", dome, "--out", obj, "--format", "plyy"}).err,
-             Catch::Contains("unknown format 'plyy' (one of json, obj, ply, svg, compas, or all) "
+             Catch::Contains("unknown format 'plyy' (one of json, obj, ply, svg, compas, glb, or all) "
                              "(did you mean 'ply'?)"));
   fs::remove_all(all);
   fs::remove_all(obj);
@@ -237,7 +237,7 @@ TEST_CASE("cli validate: a bad output entry is located and named", "[cli]") {
   ProcessResult r = runCli({"validate", kRoot + "/tests/data/schema/bad_output_formats.json"});
   CHECK(r.exitCode == 1);
   CHECK_THAT(r.err, Catch::Contains("bad_output_formats.json:7:50: error: unknown format 'plyy' "
-                                    "in output 'a' (one of json, obj, ply, svg, compas) (did you "
+                                    "in output 'a' (one of json, obj, ply, svg, compas, glb) (did you "
                                     "mean 'ply'?)") &&
                         Catch::Contains("/outputs/a/formats/1"));
   CHECK_THAT(r.err, Catch::Contains("bad_output_formats.json:7:58: error: format 'json' is "

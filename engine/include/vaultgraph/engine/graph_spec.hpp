@@ -25,8 +25,8 @@ inline constexpr int kGraphFormatVersion = 1;
 
 /// The file formats a graph output may ask for with "formats" (docs/formats.md). The engine
 /// only checks the names; a value writes those of them it knows (every value knows "json").
-inline constexpr std::array<std::string_view, 5> kOutputFormats = {"json", "obj", "ply", "svg",
-                                                                   "compas"};
+inline constexpr std::array<std::string_view, 6> kOutputFormats = {"json", "obj", "ply", "svg",
+                                                                   "compas", "glb"};
 
 /// "node.port": an output port of a node.
 struct PortRef {
