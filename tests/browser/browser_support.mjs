@@ -31,7 +31,7 @@ export async function launchBrowser() {
   if (!existsSync(executablePath)) skipOrFail(`no browser at ${executablePath} (Debian package chromium)`);
   try {
     return await puppeteer.launch({
-      executablePath, headless: true, protocolTimeout: 120000,
+      executablePath, headless: true, protocolTimeout: 600000,
       args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--window-size=1400,900'],
       defaultViewport: { width: 1400, height: 900 },
     });

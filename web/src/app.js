@@ -9,7 +9,7 @@ import { buildControls } from './controls.js';
 import { drawGraph } from './graph_panel.js';
 
 const $ = (id) => document.getElementById(id);
-const kForceDiagramEdgeLimit = 60000;  // larger diagrams come as JSON text: too slow for a panel
+const kForceDiagramEdgeLimit = 5000;  // larger diagrams come as JSON text: too slow for the page (see docs/performance.md)
 
 const studio = window.studio = {
   ready: false, frames: 0, rise: null, lastLatency: null, latencies: [], errors: [], reloads: 0,
