@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "geometry/equilibrium/network_metrics.hpp"
+#include "geometry/io/glb_writer.hpp"
 #include "geometry/io/mesh_io.hpp"
 #include "geometry/io/stream_writers.hpp"
 #include "non_finite_scan.hpp"
@@ -407,6 +408,9 @@ std::vector<ValueExport> NetworkValue::exports() const {
                      os << g::write_svg(densities->dual->diagram, network.force_densities, o);
                    }});
   out.push_back({"compas.json", [this](std::ostream& os) { writeCompasMeshJson(os, *this); }});
+  out.push_back({"glb", [this](std::ostream& os) {
+                   g::write_glb(os, network.vertices, network.faces, network.edges);
+                 }});
   return out;
 }
 

@@ -72,3 +72,17 @@ add_test(NAME "docs: every example in the docs runs"
           $<TARGET_FILE:vaultgraph_cli> ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/python
           ${CMAKE_CXX_COMPILER})
 set_tests_properties("docs: every example in the docs runs" PROPERTIES TIMEOUT 600)
+add_test(NAME "server: serve over HTTP and WebSocket (traversal, bad messages, disconnects, two clients, reload)"
+  COMMAND ${VAULTGRAPH_PYTHON} -W ignore ${CMAKE_CURRENT_SOURCE_DIR}/server/serve_test.py
+          $<TARGET_FILE:vaultgraph_cli> ${CMAKE_BINARY_DIR}/web ${CMAKE_SOURCE_DIR}/graphs/dome.json)
+# In a real browser (Debian chromium via puppeteer-core from web/node_modules); exits 77
+# (skipped) where the browser cannot start, except in CI (CI=true) where that fails.
+add_test(NAME "browser: the studio page of serve in chromium (draws, slider = run --set, reload, located error, .glb)"
+  COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/browser/studio_browser_test.mjs
+          $<TARGET_FILE:vaultgraph_cli> ${CMAKE_BINARY_DIR}/web ${CMAKE_SOURCE_DIR}/graphs/dome.json
+          ${CMAKE_BINARY_DIR}/browser-shots)
+set_tests_properties("browser: the studio page of serve in chromium (draws, slider = run --set, reload, located error, .glb)"
+  PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+add_test(NAME "formats: run --format glb parses back to the JSON's doubles 1e4 m from the origin"
+  COMMAND ${VAULTGRAPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/formats/glb_roundtrip_test.py
+          $<TARGET_FILE:vaultgraph_cli> ${CMAKE_SOURCE_DIR}/graphs/dome.json)
