@@ -485,7 +485,9 @@ class Validator {
         if (out && out->type != in->type && linkCanDrive(param->kind, out->type))
           toParam.push_back(name);
       }
-      const json& raw = spec_.source.value.at("nodes").at(n.id);
+      if (toParam.empty()) continue;
+      // the node as written, in its own file (a sub-graph node's id is INSTANCE/ID there)
+      const json& raw = spec_.sourceOf(n).value.at(json::json_pointer(n.pointer));
       for (const std::string& name : toParam) {
         n.paramLinks[name] = n.inputs.at(name);
         n.inputs.erase(name);

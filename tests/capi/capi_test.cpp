@@ -33,7 +33,7 @@ TEST_CASE("C API: describe lists params with values, outputs with ports", "[capi
       CHECK(p["value_node"] == true);
     }
   CHECK(sawRise);
-  CHECK(d["params"].size() == 6);  // value, value, op and b twice
+  CHECK(d["params"].size() == 12);  // Number: value, min, max, step; Math: op, b; two of each
   CHECK(d["outputs"].size() == 2);
   CHECK(vg_describe_json(g, nullptr) == VG_USAGE);
   vg_graph_free(g);

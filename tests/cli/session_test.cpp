@@ -162,8 +162,9 @@ TEST_CASE("session: describe lists every settable param, outputs and metric", "[
   std::map<std::string, json> byAddress;
   for (const json& p : params)
     byAddress[p["address"].get<std::string>()] = p;
-  // Number has one param (value), Math two (op, b): two of each, six params, nothing else.
-  CHECK(byAddress.size() == 6);
+  // Number has four params (value and the slider's min, max, step), Math two (op, b): two of
+  // each, twelve params, nothing else.
+  CHECK(byAddress.size() == 12);
   REQUIRE(byAddress.count("span.value"));
   const json& span = byAddress["span.value"];
   CHECK(span["value"] == 6.0);  // the session's value, not the file's 12
