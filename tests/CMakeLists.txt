@@ -83,6 +83,10 @@ add_test(NAME "browser: the studio page of serve in chromium (draws, slider = ru
           ${CMAKE_BINARY_DIR}/browser-shots)
 set_tests_properties("browser: the studio page of serve in chromium (draws, slider = run --set, reload, located error, .glb)"
   PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+# A sub-graph with span, rise and thickness inputs, given and linked (graphs/vault_family.json)
+add_test(NAME "graphs: vault_family.json, lib/masonry_vault.json with span, rise, thickness given and linked"
+  COMMAND ${VAULTGRAPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/graphs/vault_family_test.py
+          $<TARGET_FILE:vaultgraph_cli> ${CMAKE_SOURCE_DIR}/graphs)
 add_test(NAME "formats: run --format glb parses back to the JSON's doubles 1e4 m from the origin"
   COMMAND ${VAULTGRAPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/formats/glb_roundtrip_test.py
           $<TARGET_FILE:vaultgraph_cli> ${CMAKE_SOURCE_DIR}/graphs/dome.json)
