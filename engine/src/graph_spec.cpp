@@ -420,8 +420,8 @@ class Validator {
       }
       if (!isInput && !param) {
         std::vector<std::string> names = namesOf(node.type->inputs);
-        for (const ParamSpec& p : node.type->params)
-          names.push_back(p.name);
+        for (const ParamSpec& p : node.type->params)  // once: Math's b is both
+          if (std::find(names.begin(), names.end(), p.name) == names.end()) names.push_back(p.name);
         error(at, node.id,
               "unknown input or param '" + it.key() + "' of " + node.type->name +
                   didYouMean(it.key(), names));

@@ -223,3 +223,12 @@ TEST_CASE("value nodes: a Record drives PointSet's domain param, a NumberList He
                                     R"("vault": "hs.network")"));
   CHECK(list.spec().findNode("hs")->inputs.count("loads") == 1);
 }
+
+TEST_CASE("value nodes: an unknown name on Math suggests its input-and-param b once",
+          "[nodes][values]") {
+  // Math's b is both an input and a param: the suggestion names it once
+  CHECK(loadError(graphText(R"("n": {"type": "Number", "params": {"value": 1}},
+      "m": {"type": "Math", "inputs": {"a": "n.value", "bb": "n.value"}})",
+                            R"("out": "m.value")")) ==
+        "/nodes/m/inputs/bb: unknown input or param 'bb' of Math (did you mean 'b', 'a' or 'op'?)");
+}
