@@ -38,10 +38,13 @@ test: build
 #   first: same reason as Python);
 # - "engine: process memory ..." (it checks glibc malloc's heap, which ASan replaces by its
 #   own allocator with quarantine: freed blocks are not handed out again by design).
+# - "docs: every example in the docs runs" (its C++ snippets are compiled without the
+#   sanitizer flags against the instrumented library, like the install-host test, and its
+#   Python snippets need the Python module; `make test` runs it whole).
 SANITIZE_BUILD ?= build-sanitize
 SANITIZE_FLAGS = -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all \
                  -fno-omit-frame-pointer
-SANITIZE_EXCLUDE = ^install: examples/host|^engine: ?process memory
+SANITIZE_EXCLUDE = ^install: examples/host|^engine: ?process memory|^docs: every example in the docs runs
 sanitize: deps
 	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
