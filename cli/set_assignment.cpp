@@ -21,7 +21,12 @@ std::vector<Diagnostic> applyAssignments(Graph& graph, const std::vector<std::st
       graph.setParam(set.substr(0, eq), parseAssignedValue(set.substr(eq + 1)));
     } catch (const GraphError& e) {
       for (Diagnostic d : e.diagnostics()) {
-        d.at.file = "--set " + set;
+        // The error is the assignment's; where the graph (or the sub-graph file an instance
+        // comes from) declares the param goes into the message, not into the location.
+        if (d.at.line > 0)
+          d.message += " (declared at " + d.at.file + ":" + std::to_string(d.at.line) + ":" +
+                       std::to_string(d.at.col) + ")";
+        d.at = {"--set " + set, 0, 0};
         errors.push_back(std::move(d));
       }
     }
