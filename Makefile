@@ -37,7 +37,9 @@ test: build
 #   the instrumented library; running the host fails, as the ASan runtime is not loaded
 #   first: same reason as Python);
 # - "engine: process memory ..." (it checks glibc malloc's heap, which ASan replaces by its
-#   own allocator with quarantine: freed blocks are not handed out again by design).
+#   own allocator with quarantine: freed blocks are not handed out again by design; under
+#   ASan configureProcessMemory() leaves malloc alone, which also spares every process start
+#   the poisoning of a 6 GiB reservation, ~5 s each).
 # - "docs: every example in the docs runs" (its C++ snippets are compiled without the
 #   sanitizer flags against the instrumented library, like the install-host test, and its
 #   Python snippets need the Python module; `make test` runs it whole).

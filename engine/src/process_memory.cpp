@@ -18,11 +18,22 @@
 #include <unistd.h>
 #endif
 
+// Under AddressSanitizer its own allocator replaces glibc's malloc: the settings do nothing
+// and the reservation would be poisoned and quarantined byte by byte (about 5 s per process
+// start for the default 6 GiB), so both are skipped.
+#if defined(__SANITIZE_ADDRESS__)
+#define VAULTGRAPH_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define VAULTGRAPH_ASAN 1
+#endif
+#endif
+
 namespace vaultgraph {
 
 namespace {
 
-#if defined(__GLIBC__)
+#if defined(__GLIBC__) && !defined(VAULTGRAPH_ASAN)
 constexpr std::size_t kHugePage = std::size_t(2) << 20;
 
 std::size_t defaultReserve() {
@@ -51,7 +62,10 @@ ProcessMemoryReport configureProcessMemory(std::size_t reserveBytes) {
   static ProcessMemoryReport report;
   if (done) return report;
   done = true;
-#if defined(__GLIBC__)
+#if defined(VAULTGRAPH_ASAN)
+  (void)reserveBytes;
+  report.note = "address sanitizer: its allocator replaces malloc, left as it is";
+#elif defined(__GLIBC__)
   report.mallocTuned = mallopt(M_MMAP_MAX, 0) == 1 && mallopt(M_TRIM_THRESHOLD, -1) == 1 &&
                        mallopt(M_TOP_PAD, 64 << 20) == 1;
   const std::string mode = transparentHugePageMode();
