@@ -16,7 +16,8 @@ NodeType forceDensityNode() {
   t.doc =
       "`formula` `eq4`: r_e = sgn((c_ijk − c_ijl)·e⊥) |c_ijk − c_ijl| / |e| from the dual edge; "
       "`eq5`: the cotan form from positions and weights (they agree to round-off). r_e ≥ 0 is "
-      "compression; negative (tension) edges are counted in the summary. The summary (min, "
+      "compression; tension edges (r_e < −1e-12·max|r_e|: smaller magnitudes are round-off zeros) "
+      "are counted in the summary. The summary (min, "
       "max, mean, median, negative count, histogram of `bins` bins) is over interior edges "
       "and is also published as the `summary` record (for sweeps and metrics).";
   t.inputs = {{"dual", "PowerDiagram", true, "the power diagram"}};
@@ -38,7 +39,7 @@ NodeType forceDensityNode() {
       m("max", "largest r_e over interior edges", [](const FD& v) { return v.summary.max; }),
       m("mean", "mean r_e over interior edges", [](const FD& v) { return v.summary.mean; }),
       m("median", "median r_e over interior edges", [](const FD& v) { return v.summary.median; }),
-      m("negative", "number of tension (r_e < 0) interior edges",
+      m("negative", "number of tension (r_e < -1e-12 max |r_e|) interior edges",
         [](const FD& v) { return v.summary.negative; }),
       m("count", "number of interior edges", [](const FD& v) { return v.summary.count; }),
   };

@@ -25,9 +25,11 @@ ForceDensitySummary reference_summary(const std::vector<double>& r, int bins,
   std::sort(v.begin(), v.end());
   s.min = v.front();
   s.max = v.back();
+  // tension: below -1e-12 times the largest magnitude (docs/conventions.md)
+  const double zero = 1e-12 * std::max(-s.min, s.max);
   double sum = 0;
   for (double x : v)
-    sum += x, s.negative += x < 0;
+    sum += x, s.negative += x < -zero;
   s.mean = sum / v.size();
   const std::size_t n = v.size();
   s.median = n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
@@ -116,4 +118,17 @@ TEST_CASE("force density summary: skewed, repeated and constant values", "[geome
     check(r, 20, {});
     check(r, 5, random_mask(r.size(), rng));
   }
+}
+
+TEST_CASE("force density summary: round-off negatives are zero, real tension counts (issue 13)",
+          "[geometry][summary][tension]") {
+  // max |r| = 2: the zero band is |r| <= 2e-12
+  const std::vector<double> r = {2.0, 1.0, -1.1e-14, -1.9e-12, -2.1e-12, -0.3, 0.0};
+  const ForceDensitySummary s = summarize(r, 4);
+  CHECK(s.negative == 2);  // -2.1e-12 and -0.3
+  CHECK(s.min == -0.3);
+  CHECK(summarize({1.0, -1.1e-14, 0.5}, 3).negative == 0);
+  CHECK(summarize({1.0, -0.25, 0.5}, 3).negative == 1);
+  CHECK(!is_tension(-1.1e-14, 1.0));
+  CHECK(is_tension(-1e-9, 1.0));
 }

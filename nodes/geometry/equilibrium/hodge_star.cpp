@@ -75,10 +75,11 @@ EdgeData<double> hodge_star_cotan(const PowerDiagram& d) {
 }
 
 // The summary in parallel passes over fixed chunks of edges, so it is the same bytes on any
-// number of threads: (1) count, negatives, min, max and the sum (added in chunk order);
-// (2) the histogram and a fine histogram of kMedianBuckets buckets over [min, max] (integer
-// counts: any order); (3) the values of the bucket(s) holding the middle rank(s), where a
-// selection finds the median. No copy of all values and no sort of them.
+// number of threads: (1) count, min, max and the sum (added in chunk order); (2) the tension
+// count (is_tension needs max |r| from pass 1), the histogram and a fine histogram of
+// kMedianBuckets buckets over [min, max] (integer counts: any order); (3) the values of the
+// bucket(s) holding the middle rank(s), where a selection finds the median. No copy of all values
+// and no sort of them.
 namespace {
 
 constexpr int kMedianBuckets = 4096;
@@ -90,7 +91,7 @@ int bucket_of(double t, int buckets) {
 }
 
 struct Moments {
-  int count = 0, negative = 0;
+  int count = 0;
   double min = 0, max = 0, sum = 0;
 };
 
@@ -106,18 +107,19 @@ ForceDensitySummary summarize_where(const EdgeData<double>& r, int bins, const I
            const double x = r[e];
            m.min = m.count ? std::min(m.min, x) : x;
            m.max = m.count ? std::max(m.max, x) : x;
-           m.sum += x, m.negative += x < 0 ? 1 : 0, ++m.count;
+           m.sum += x, ++m.count;
          }
          return m;
        })) {
     if (!m.count) continue;
     total.min = total.count ? std::min(total.min, m.min) : m.min;
     total.max = total.count ? std::max(total.max, m.max) : m.max;
-    total.sum += m.sum, total.negative += m.negative, total.count += m.count;
+    total.sum += m.sum, total.count += m.count;
   }
   s.count = total.count;
   if (!s.count) return s;
-  s.min = total.min, s.max = total.max, s.negative = total.negative;
+  s.min = total.min, s.max = total.max;
+  const double max_abs = std::max(std::abs(s.min), std::abs(s.max));
   s.mean = total.sum / s.count;
   bins = std::max(bins, 1);
   s.bin_width = (s.max - s.min) / bins;
@@ -125,14 +127,16 @@ ForceDensitySummary summarize_where(const EdgeData<double>& r, int bins, const I
 
   // (2) both histograms, one row of counts per chunk, added afterwards
   const int chunks = (n + kCountChunk - 1) / kCountChunk;
-  const int row = bins + kMedianBuckets;
+  const int row = bins + kMedianBuckets + 1;  // + the tension count
   std::vector<int> rows(std::size_t(chunks) * row, 0);
   parallel_chunks(n, kCountChunk, [&](int begin, int end) {
     int* hist = rows.data() + std::size_t(begin / kCountChunk) * row;
     int* fine = hist + bins;
+    int* tension = fine + kMedianBuckets;
     for (int e = begin; e < end; ++e) {
       if (!include(e)) continue;
       const double x = r[e];
+      *tension += is_tension(x, max_abs) ? 1 : 0;
       // (x - min) / w, divided as before: a multiplication could move a value across a bin edge
       hist[s.bin_width > 0 ? bucket_of((x - s.min) / s.bin_width, bins) : 0]++;
       fine[bucket_of((x - s.min) * fine_scale, kMedianBuckets)]++;
@@ -146,6 +150,7 @@ ForceDensitySummary summarize_where(const EdgeData<double>& r, int bins, const I
       s.histogram[k] += hist[k];
     for (int k = 0; k < kMedianBuckets; ++k)
       fine[k] += hist[bins + k];
+    s.negative += hist[bins + kMedianBuckets];
   }
 
   // (3) the median: rank m (and m - 1 for an even count) lies in buckets [lo, hi]

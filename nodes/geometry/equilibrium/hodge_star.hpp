@@ -25,7 +25,16 @@ EdgeData<double> hodge_star(const PowerDiagram& d);
 /// the edge line / |e| (the outer "half-dual" edge), which equals Eq. 4 there.
 EdgeData<double> hodge_star_cotan(const PowerDiagram& d);
 
-/// Summary of force densities: min, max, mean, median, count of negative (tension) edges,
+/// Round-off zero of force densities (docs/conventions.md, "Tension by round-off"): r_e is
+/// tension only when r_e < -kRoundOffZero * max|r|; smaller magnitudes are zero (a grid with a
+/// hole gave r_e = -1.1e-14 on edges whose exact value is 0).
+constexpr double kRoundOffZero = 1e-12;
+inline bool is_tension(double r, double max_abs_r) {
+  return r < -kRoundOffZero * max_abs_r;
+}
+
+/// Summary of force densities: min, max, mean, median, count of negative (tension) edges
+/// (is_tension against the largest |r_e| summarized),
 /// and a histogram of `bins` equal bins over [min, max]. Computed in fixed parallel chunks:
 /// the same bytes on any number of threads (the mean is summed chunk by chunk).
 struct ForceDensitySummary {

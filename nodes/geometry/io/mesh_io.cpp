@@ -120,8 +120,9 @@ std::string write_svg(const PowerDiagram& d, const EdgeData<double>& r, const Sv
     const auto [i, j] = d.topology.edges[e];
     const double wpx = rmax > 0 ? std::max(0.3, o.max_edge_width_px * std::abs(r[e]) / rmax) : 0.5;
     os << "<line x1=\"" << X(p[i]) << "\" y1=\"" << Y(p[i]) << "\" x2=\"" << X(p[j]) << "\" y2=\""
-       << Y(p[j]) << "\" stroke=\"" << (r[e] < 0 ? "#e08000" : "#2050c0") << "\" stroke-width=\""
-       << G6{wpx} << "\"" << (r[e] < 0 ? " stroke-dasharray=\"4 2\"" : "") << "/>\n";
+       << Y(p[j]) << "\" stroke=\"" << (is_tension(r[e], rmax) ? "#e08000" : "#2050c0")
+       << "\" stroke-width=\"" << G6{wpx} << "\""
+       << (is_tension(r[e], rmax) ? " stroke-dasharray=\"4 2\"" : "") << "/>\n";
   }
   os << "</g>\n";
   if (o.power_diagram) {
