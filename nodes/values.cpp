@@ -7,6 +7,7 @@
 #include "geometry/io/glb_writer.hpp"
 #include "geometry/io/mesh_io.hpp"
 #include "geometry/io/stream_writers.hpp"
+#include "geometry/io/svg_pictures.hpp"
 #include "non_finite_scan.hpp"
 
 namespace vaultgraph::nodes {
@@ -255,16 +256,7 @@ std::vector<ValueExport> TriangulationValue::exports() const {
              g::write_obj(os, flat, triangulation.faces);
            }},
           {"ply", [this](std::ostream& os) { g::write_ply_binary(os, triangulation); }},
-          {"svg", [this](std::ostream& os) {
-             // the drawing needs the dual, built only when the SVG is asked for
-             g::PowerDiagram d;
-             try {
-               d = g::power_dual(triangulation);
-             } catch (const g::GeometryError& e) {
-               throw std::runtime_error(std::string("no power diagram to draw: ") + e.what());
-             }
-             os << g::write_svg(d, g::hodge_star(d));
-           }}};
+          {"svg", [this](std::ostream& os) { g::write_triangulation_svg(os, triangulation); }}};
 }
 
 // ---- PowerDiagram ------------------------------------------------------------------------
@@ -289,8 +281,12 @@ json PowerDiagramValue::toJson() const {
   return diagramJson(diagram);
 }
 std::vector<ValueExport> PowerDiagramValue::exports() const {
-  return {
-      {"svg", [this](std::ostream& os) { os << g::write_svg(diagram, g::hodge_star(diagram)); }}};
+  return {{"svg", [this](std::ostream& os) {
+             // the densities and summary ForceDensity computes by default (Eq. 4, 20 bins)
+             const g::EdgeData<double> r = g::hodge_star(diagram);
+             g::write_force_diagram_svg(os, diagram, r,
+                                        g::summarize_interior(r, diagram.topology, 20));
+           }}};
 }
 
 // ---- ForceDensities ----------------------------------------------------------------------
@@ -329,7 +325,9 @@ json ForceDensitiesValue::toJson() const {
 }
 std::vector<ValueExport> ForceDensitiesValue::exports() const {
   if (!dual) return {};
-  return {{"svg", [this](std::ostream& os) { os << g::write_svg(dual->diagram, densities); }}};
+  return {{"svg", [this](std::ostream& os) {
+             g::write_force_diagram_svg(os, dual->diagram, densities, summary);
+           }}};
 }
 
 // ---- ThrustNetwork -----------------------------------------------------------------------
@@ -390,7 +388,6 @@ json NetworkValue::toJson() const {
   return j;
 }
 std::vector<ValueExport> NetworkValue::exports() const {
-  const auto& dual = densities->dual;
   std::vector<ValueExport> out = {
       {"json", [this](std::ostream& os) { writeNetworkJson(os, *this); }},
       {"obj", [this](std::ostream& os) { g::write_obj(os, network.vertices, network.faces); }},
@@ -399,14 +396,7 @@ std::vector<ValueExport> NetworkValue::exports() const {
          g::write_ply_binary(os, network,
                              dual ? dual->diagram.triangulation.weights : g::VertexData<double>{});
        }}};
-  if (dual)
-    out.push_back({"svg", [this](std::ostream& os) {
-                     g::SvgOptions o;
-                     o.reactions.reserve(network.reaction_vectors.size());
-                     for (const g::Point3& R : network.reaction_vectors)
-                       o.reactions.push_back(R.head<2>());
-                     os << g::write_svg(densities->dual->diagram, network.force_densities, o);
-                   }});
+  out.push_back({"svg", [this](std::ostream& os) { g::write_network_svg(os, network); }});
   out.push_back({"compas.json", [this](std::ostream& os) { writeCompasMeshJson(os, *this); }});
   out.push_back({"glb", [this](std::ostream& os) {
                    g::write_glb(os, network.vertices, network.faces, network.edges);

@@ -10,7 +10,7 @@ add_library(vaultgraph_geometry OBJECT
   optimization/qp_dual_active_set.cpp optimization/qp_interior_point.cpp optimization/qp_normal_matrix.cpp optimization/qp_solver.cpp
   fitting/fit_weights.cpp fitting/weights_from_reciprocal.cpp
   loads/load_model.cpp
-  io/glb_writer.cpp io/mesh_io.cpp io/mesh_read.cpp io/mesh_read_ply.cpp io/stream_writers.cpp
+  io/glb_writer.cpp io/mesh_io.cpp io/mesh_read.cpp io/mesh_read_ply.cpp io/stream_writers.cpp io/svg_canvas.cpp io/svg_pictures.cpp
 )
 target_include_directories(vaultgraph_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(vaultgraph_geometry PUBLIC Eigen3::Eigen OpenMeshCore OpenMeshTools CGAL::CGAL muparser::muparser TBB::tbb)

@@ -61,13 +61,6 @@ TEST_CASE("mesh io: a triangulation writes as OBJ and PLY that OpenMesh reads ba
   REQUIRE(read_mesh_text(ply, ".ply").faces.size() == s.t.faces.size());
 }
 
-TEST_CASE("mesh io: SVG draws primal, power diagram and histogram", "[geometry][io]") {
-  const Solved s = solved(6);
-  const std::string svg = write_svg(s.d, s.r);
-  REQUIRE_THAT(svg, Contains("<svg") && Contains("id=\"primal\"") &&
-                        Contains("id=\"power-diagram\"") && Contains("id=\"histogram\""));
-}
-
 TEST_CASE("mesh io: a given OFF mesh becomes a point set and flips to a regular triangulation",
           "[geometry][io]") {
   // unit square split into 4 triangles around a centre vertex, listed clockwise

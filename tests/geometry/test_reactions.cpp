@@ -1,5 +1,5 @@
 // Support reactions as 3D vectors (issue 13 §3): global equilibrium of the whole network,
-// an analytic truss, support loops and the SVG arrows.
+// an analytic truss and support loops (the SVG arrows: test_svg_pictures.cpp).
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -7,7 +7,6 @@
 #include "geometry/equilibrium/height_solve.hpp"
 #include "geometry/equilibrium/network_metrics.hpp"
 #include "geometry/input/boundary_segments.hpp"
-#include "geometry/io/mesh_io.hpp"
 
 using namespace vaultgraph::geometry;
 using namespace fixtures;
@@ -110,28 +109,4 @@ TEST_CASE("reactions: a supported boundary is one support loop carrying all the 
   // the loop's resultant is the whole load, straight up
   REQUIRE(m.support_loops[0].resultant.z() == Approx(m.total_load).epsilon(1e-12));
   REQUIRE(std::abs(m.support_loops[0].resultant.x()) < 1e-12 * m.horizontal_thrust);
-}
-
-TEST_CASE("reactions: the SVG draws one arrow per support with a horizontal reaction",
-          "[geometry][reactions][svg]") {
-  const PointSet ps = jittered_square(8, 4);
-  const PowerDiagram d = power_dual(regular_triangulation(ps, constant_weights(ps.size(), 0.0)));
-  const EdgeData<double> r = hodge_star(d);
-  const ThrustNetwork net = solve_heights(d, r, loads_per_cell_area(d, 1.0));
-  SvgOptions o;
-  int expected = 0;
-  for (const Point3& R : net.reaction_vectors) {
-    o.reactions.push_back(R.head<2>());
-    expected += R.head<2>().norm() > 0;
-  }
-  const std::string svg = write_svg(d, r, o);
-  const auto group = svg.find("<g id=\"reactions\"");
-  REQUIRE(group != std::string::npos);
-  int arrows = 0;
-  for (auto k = svg.find("marker-end", group); k != std::string::npos;
-       k = svg.find("marker-end", k + 1))
-    ++arrows;
-  REQUIRE(expected > 0);
-  REQUIRE(arrows == expected);
-  REQUIRE(write_svg(d, r).find("id=\"reactions\"") == std::string::npos);
 }
