@@ -89,6 +89,7 @@ void writeTriangulationJson(std::ostream& out, const g::Triangulation& t) {
   tuples(j, "nonregular_edges", t.nonregular, 2);
   scalars(j, "support_z", t.support_z);
   scalars(j, "supported", t.supported);
+  j.member("units", triangulationUnitsJson());
   tuples(j, "vertices", t.points, 2);
   scalars(j, "weights", t.weights);
   j.finish();

@@ -92,6 +92,7 @@ nlohmann::json TriangulationValue::nonArrayJson() const {
   for (const g::Edge& e : t.nonregular)
     nonregular.push_back({e[0], e[1]});
   j["nonregular_edges"] = nonregular;
+  j["units"] = triangulationUnitsJson();
   return j;
 }
 

@@ -81,6 +81,7 @@ json triangulationJson(const g::Triangulation& t) {
   for (const g::Edge& e : t.nonregular)
     nonregular.push_back({e[0], e[1]});
   j["nonregular_edges"] = nonregular;
+  j["units"] = triangulationUnitsJson();
   return j;
 }
 
@@ -116,6 +117,7 @@ json diagramJson(const g::PowerDiagram& d) {
   j["power_cells"] = cells;
   j["power_cell_areas"] = d.cell_areas;
   j["segments"] = segmentsJson(d.segments);
+  j["units"] = diagramUnitsJson();
   return j;
 }
 
@@ -164,9 +166,50 @@ std::vector<double> scaledWeights(const NetworkValue& v) {
   return w;
 }
 
+// Units (docs/conventions.md): positions in m, weights in m^2 (Eq. 10), force densities in
+// kN/m; the power diagram's points are gradients of Phi (kN m / m = kN), so a dual edge is
+// r_e |e| long in kN and a power cell's area is in kN^2.
 json networkUnitsJson() {
-  return {{"length", "m"},           {"force", "kN"},       {"load", "kN"},  {"reaction", "kN"},
-          {"force_density", "kN/m"}, {"axial_force", "kN"}, {"area", "m^2"}, {"weight", "m^2"}};
+  return {// the base units by kind, as before
+          {"length", "m"},
+          {"force", "kN"},
+          {"load", "kN"},
+          {"reaction", "kN"},
+          {"force_density", "kN/m"},
+          {"axial_force", "kN"},
+          {"area", "m^2"},
+          {"weight", "m^2"},
+          // every member with numbers
+          {"vertices", "m"},
+          {"weights", "m^2"},
+          {"scaled_weights", "m^2"},
+          {"force_densities", "kN/m"},
+          {"axial_forces", "kN"},
+          {"loads", "kN"},
+          {"reactions", "kN"},
+          {"reaction_vectors", "kN"},
+          {"power_cell_areas", "kN^2"},
+          {"support_loops", "kN"},
+          {"residual", "kN"},
+          {"lambda", "1"}};
+}
+
+json pointSetUnitsJson() {
+  return {{"vertices", "m"}, {"support_z", "m"}};
+}
+
+json triangulationUnitsJson() {
+  return {{"vertices", "m"}, {"weights", "m^2"}, {"support_z", "m"}};
+}
+
+json diagramUnitsJson() {
+  json u = triangulationUnitsJson();
+  for (const char* dual : {"circumcenters", "dual_edges", "power_cells", "segments.a", "segments.b",
+                           "segments.residual"})
+    u[dual] = "kN";
+  u["power_cell_areas"] = "kN^2";
+  u["segments.h"] = "kN m";
+  return u;
 }
 
 json supportLoopsJson(const g::ThrustNetwork& network) {
@@ -186,7 +229,13 @@ json summaryJson(const g::ForceDensitySummary& s) {
           {"negative", s.negative},
           {"count", s.count},
           {"histogram", s.histogram},
-          {"bin_width", s.bin_width}};
+          {"bin_width", s.bin_width},
+          {"units",
+           {{"min", "kN/m"},
+            {"max", "kN/m"},
+            {"mean", "kN/m"},
+            {"median", "kN/m"},
+            {"bin_width", "kN/m"}}}};
 }
 
 // ---- PointSet ----------------------------------------------------------------------------
@@ -212,6 +261,7 @@ json PointSetValue::toJson() const {
   j["support_z"] = points.support_z;
   j["convex"] = points.convex;
   if (!initialFaces.empty()) j["initial_faces"] = facesJson(initialFaces);
+  j["units"] = pointSetUnitsJson();
   return j;
 }
 
@@ -226,7 +276,7 @@ std::optional<Hash64> WeightsValue::contentHash() const {
   return h.digest();
 }
 json WeightsValue::toJson() const {
-  return {{"weights", weights}};
+  return {{"weights", weights}, {"units", {{"weights", "m^2"}}}};
 }
 
 // ---- Triangulation -----------------------------------------------------------------------
@@ -321,7 +371,10 @@ json ForceDensitiesValue::toJson() const {
   json edgeList = json::array();
   for (const g::Edge& e : edges())
     edgeList.push_back({e[0], e[1]});
-  return {{"edges", edgeList}, {"force_densities", densities}, {"summary", summaryJson(summary)}};
+  return {{"edges", edgeList},
+          {"force_densities", densities},
+          {"summary", summaryJson(summary)},
+          {"units", {{"force_densities", "kN/m"}}}};
 }
 std::vector<ValueExport> ForceDensitiesValue::exports() const {
   if (!dual) return {};

@@ -119,12 +119,18 @@ const char* triangulationMethodName(geometry::TriangulationMethod method);
 
 /// The weights of the force diagram scaled by the network's lambda (Phi -> lambda Phi).
 std::vector<double> scaledWeights(const NetworkValue& network);
-/// The units of a network's numbers (docs/conventions.md): {"length": "m", "force": "kN", ...}.
+/// The `units` member of each value's JSON (docs/conventions.md, "Units in the JSON"): the
+/// unit of every member that holds measured numbers, by member name ("segments.a" for a
+/// member of the objects in an array), "1" when dimensionless; integers (counts, indices) and
+/// flags have none. The network's also keeps the base units by kind ("length", "force", ...).
 nlohmann::json networkUnitsJson();
+nlohmann::json pointSetUnitsJson();
+nlohmann::json triangulationUnitsJson();
+nlohmann::json diagramUnitsJson();
 /// The support loops of a network (network_metrics.hpp) as [{vertices, thrust, resultant}].
 nlohmann::json supportLoopsJson(const geometry::ThrustNetwork& network);
 
-/// The summary as JSON: {min, max, mean, median, negative, count, histogram, bin_width}.
+/// The summary as JSON: {min, max, mean, median, negative, count, histogram, bin_width, units}.
 nlohmann::json summaryJson(const geometry::ForceDensitySummary& s);
 
 }  // namespace vaultgraph::nodes

@@ -23,7 +23,19 @@ json loadUnitsJson() {
           {"density", "kN/m^3"},
           {"pressure", "kN/m^2"},
           {"point_load", "kN"},
-          {"per_power_cell_area", "kN per unit force-diagram area"}};
+          {"per_power_cell_area", "kN per unit force-diagram area"},
+          // every member with numbers (docs/conventions.md, "Units in the JSON")
+          {"cases.factor", "1"},
+          {"cases.self_weight.thickness", "m"},
+          {"cases.self_weight.density", "kN/m^3"},
+          {"cases.plan_pressure", "kN/m^2"},
+          {"cases.surface_pressure", "kN/m^2"},
+          {"cases.fill.density", "kN/m^3"},
+          {"cases.fill.level", "m"},
+          {"cases.point_loads.at", "m"},
+          {"cases.point_loads.force", "kN"},
+          {"cases.per_power_cell_area", "kN per unit force-diagram area"},
+          {"cases.per_vertex", "kN"}};
 }
 
 std::size_t LoadsValue::approxBytes() const {
