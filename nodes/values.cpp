@@ -7,6 +7,7 @@
 #include "geometry/io/glb_writer.hpp"
 #include "geometry/io/mesh_io.hpp"
 #include "geometry/io/stream_writers.hpp"
+#include "geometry/io/svg_pictures.hpp"
 #include "non_finite_scan.hpp"
 
 namespace vaultgraph::nodes {
@@ -80,6 +81,7 @@ json triangulationJson(const g::Triangulation& t) {
   for (const g::Edge& e : t.nonregular)
     nonregular.push_back({e[0], e[1]});
   j["nonregular_edges"] = nonregular;
+  j["units"] = triangulationUnitsJson();
   return j;
 }
 
@@ -115,6 +117,7 @@ json diagramJson(const g::PowerDiagram& d) {
   j["power_cells"] = cells;
   j["power_cell_areas"] = d.cell_areas;
   j["segments"] = segmentsJson(d.segments);
+  j["units"] = diagramUnitsJson();
   return j;
 }
 
@@ -163,9 +166,50 @@ std::vector<double> scaledWeights(const NetworkValue& v) {
   return w;
 }
 
+// Units (docs/conventions.md): positions in m, weights in m^2 (Eq. 10), force densities in
+// kN/m; the power diagram's points are gradients of Phi (kN m / m = kN), so a dual edge is
+// r_e |e| long in kN and a power cell's area is in kN^2.
 json networkUnitsJson() {
-  return {{"length", "m"},           {"force", "kN"},       {"load", "kN"},  {"reaction", "kN"},
-          {"force_density", "kN/m"}, {"axial_force", "kN"}, {"area", "m^2"}, {"weight", "m^2"}};
+  return {// the base units by kind, as before
+          {"length", "m"},
+          {"force", "kN"},
+          {"load", "kN"},
+          {"reaction", "kN"},
+          {"force_density", "kN/m"},
+          {"axial_force", "kN"},
+          {"area", "m^2"},
+          {"weight", "m^2"},
+          // every member with numbers
+          {"vertices", "m"},
+          {"weights", "m^2"},
+          {"scaled_weights", "m^2"},
+          {"force_densities", "kN/m"},
+          {"axial_forces", "kN"},
+          {"loads", "kN"},
+          {"reactions", "kN"},
+          {"reaction_vectors", "kN"},
+          {"power_cell_areas", "kN^2"},
+          {"support_loops", "kN"},
+          {"residual", "kN"},
+          {"lambda", "1"}};
+}
+
+json pointSetUnitsJson() {
+  return {{"vertices", "m"}, {"support_z", "m"}};
+}
+
+json triangulationUnitsJson() {
+  return {{"vertices", "m"}, {"weights", "m^2"}, {"support_z", "m"}};
+}
+
+json diagramUnitsJson() {
+  json u = triangulationUnitsJson();
+  for (const char* dual : {"circumcenters", "dual_edges", "power_cells", "segments.a", "segments.b",
+                           "segments.residual"})
+    u[dual] = "kN";
+  u["power_cell_areas"] = "kN^2";
+  u["segments.h"] = "kN m";
+  return u;
 }
 
 json supportLoopsJson(const g::ThrustNetwork& network) {
@@ -185,7 +229,13 @@ json summaryJson(const g::ForceDensitySummary& s) {
           {"negative", s.negative},
           {"count", s.count},
           {"histogram", s.histogram},
-          {"bin_width", s.bin_width}};
+          {"bin_width", s.bin_width},
+          {"units",
+           {{"min", "kN/m"},
+            {"max", "kN/m"},
+            {"mean", "kN/m"},
+            {"median", "kN/m"},
+            {"bin_width", "kN/m"}}}};
 }
 
 // ---- PointSet ----------------------------------------------------------------------------
@@ -211,6 +261,7 @@ json PointSetValue::toJson() const {
   j["support_z"] = points.support_z;
   j["convex"] = points.convex;
   if (!initialFaces.empty()) j["initial_faces"] = facesJson(initialFaces);
+  j["units"] = pointSetUnitsJson();
   return j;
 }
 
@@ -225,7 +276,7 @@ std::optional<Hash64> WeightsValue::contentHash() const {
   return h.digest();
 }
 json WeightsValue::toJson() const {
-  return {{"weights", weights}};
+  return {{"weights", weights}, {"units", {{"weights", "m^2"}}}};
 }
 
 // ---- Triangulation -----------------------------------------------------------------------
@@ -255,16 +306,7 @@ std::vector<ValueExport> TriangulationValue::exports() const {
              g::write_obj(os, flat, triangulation.faces);
            }},
           {"ply", [this](std::ostream& os) { g::write_ply_binary(os, triangulation); }},
-          {"svg", [this](std::ostream& os) {
-             // the drawing needs the dual, built only when the SVG is asked for
-             g::PowerDiagram d;
-             try {
-               d = g::power_dual(triangulation);
-             } catch (const g::GeometryError& e) {
-               throw std::runtime_error(std::string("no power diagram to draw: ") + e.what());
-             }
-             os << g::write_svg(d, g::hodge_star(d));
-           }}};
+          {"svg", [this](std::ostream& os) { g::write_triangulation_svg(os, triangulation); }}};
 }
 
 // ---- PowerDiagram ------------------------------------------------------------------------
@@ -289,8 +331,12 @@ json PowerDiagramValue::toJson() const {
   return diagramJson(diagram);
 }
 std::vector<ValueExport> PowerDiagramValue::exports() const {
-  return {
-      {"svg", [this](std::ostream& os) { os << g::write_svg(diagram, g::hodge_star(diagram)); }}};
+  return {{"svg", [this](std::ostream& os) {
+             // the densities and summary ForceDensity computes by default (Eq. 4, 20 bins)
+             const g::EdgeData<double> r = g::hodge_star(diagram);
+             g::write_force_diagram_svg(os, diagram, r,
+                                        g::summarize_interior(r, diagram.topology, 20));
+           }}};
 }
 
 // ---- ForceDensities ----------------------------------------------------------------------
@@ -325,11 +371,16 @@ json ForceDensitiesValue::toJson() const {
   json edgeList = json::array();
   for (const g::Edge& e : edges())
     edgeList.push_back({e[0], e[1]});
-  return {{"edges", edgeList}, {"force_densities", densities}, {"summary", summaryJson(summary)}};
+  return {{"edges", edgeList},
+          {"force_densities", densities},
+          {"summary", summaryJson(summary)},
+          {"units", {{"force_densities", "kN/m"}}}};
 }
 std::vector<ValueExport> ForceDensitiesValue::exports() const {
   if (!dual) return {};
-  return {{"svg", [this](std::ostream& os) { os << g::write_svg(dual->diagram, densities); }}};
+  return {{"svg", [this](std::ostream& os) {
+             g::write_force_diagram_svg(os, dual->diagram, densities, summary);
+           }}};
 }
 
 // ---- ThrustNetwork -----------------------------------------------------------------------
@@ -390,7 +441,6 @@ json NetworkValue::toJson() const {
   return j;
 }
 std::vector<ValueExport> NetworkValue::exports() const {
-  const auto& dual = densities->dual;
   std::vector<ValueExport> out = {
       {"json", [this](std::ostream& os) { writeNetworkJson(os, *this); }},
       {"obj", [this](std::ostream& os) { g::write_obj(os, network.vertices, network.faces); }},
@@ -399,14 +449,7 @@ std::vector<ValueExport> NetworkValue::exports() const {
          g::write_ply_binary(os, network,
                              dual ? dual->diagram.triangulation.weights : g::VertexData<double>{});
        }}};
-  if (dual)
-    out.push_back({"svg", [this](std::ostream& os) {
-                     g::SvgOptions o;
-                     o.reactions.reserve(network.reaction_vectors.size());
-                     for (const g::Point3& R : network.reaction_vectors)
-                       o.reactions.push_back(R.head<2>());
-                     os << g::write_svg(densities->dual->diagram, network.force_densities, o);
-                   }});
+  out.push_back({"svg", [this](std::ostream& os) { g::write_network_svg(os, network); }});
   out.push_back({"compas.json", [this](std::ostream& os) { writeCompasMeshJson(os, *this); }});
   out.push_back({"glb", [this](std::ostream& os) {
                    g::write_glb(os, network.vertices, network.faces, network.edges);
