@@ -1,5 +1,7 @@
 # nodes/: the built-in node types, one per file, each a thin adapter over nodes/geometry.
 add_library(vaultgraph_nodes OBJECT
+  assessment/envelope_node.cpp
+  assessment/envelope_value.cpp
   builtin_nodes.cpp
   compas_json.cpp
   import_network_node.cpp

@@ -34,6 +34,7 @@ void registerBuiltinNodes(Registry& registry) {
   registry.add(nodes::fitWeightsNode());
   registry.add(nodes::weightsFromReciprocalNode());
   registry.add(nodes::importNetworkNode());
+  registry.add(nodes::envelopeNode());
 }
 
 const Registry& builtinRegistry() {

@@ -77,5 +77,6 @@ NodeType qpEditNode();                 // qp_edit_node.cpp
 NodeType fitWeightsNode();             // fit_weights_node.cpp
 NodeType weightsFromReciprocalNode();  // weights_from_reciprocal_node.cpp
 NodeType importNetworkNode();          // import_network_node.cpp
+NodeType envelopeNode();               // assessment/envelope_node.cpp
 
 }  // namespace vaultgraph::nodes

@@ -10,6 +10,7 @@ using nlohmann::json;
 
 namespace {
 json fieldJson(const g::ScalarField& f) {
+  if (f.function) return json{{"function", f.function_name}};
   if (!f.values.empty()) return f.values;
   if (!f.expression.empty()) return f.expression;
   return f.constant;

@@ -11,6 +11,14 @@ namespace vaultgraph::geometry {
 
 VertexData<double> ScalarField::at(const VertexData<Point2>& points,
                                    const std::string& what) const {
+  if (function) {
+    VertexData<double> out(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i)
+      if (!std::isfinite(out[i] = function(points[i])))
+        throw GeometryError(what + " (" + function_name + ") is not finite at vertex " +
+                            std::to_string(i) + " " + format_point(points[i]));
+    return out;
+  }
   if (!values.empty()) {
     if (values.size() != points.size())
       throw GeometryError(what + " has " + std::to_string(values.size()) + " values for " +

@@ -23,6 +23,7 @@
 // the surface coefficients S (rho t + q) and the fill coefficients R (rho_f A^plan) and h.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,10 @@ struct ScalarField {
   double constant = 0;
   std::string expression;      ///< used when not empty
   std::vector<double> values;  ///< used when not empty (one per vertex)
+  /// used when set: a field of a geometry (an Envelope's masonry per plan area), evaluated at
+  /// each vertex; `function_name` describes it (JSON, cache keys) and must change with it
+  std::function<double(const Point2&)> function;
+  std::string function_name;
   static ScalarField of(double c) {
     ScalarField f;
     f.constant = c;
@@ -43,7 +48,9 @@ struct ScalarField {
   /// the values at the points (throws GeometryError naming `what` on a size mismatch or a
   /// non-finite expression value)
   VertexData<double> at(const VertexData<Point2>& points, const std::string& what) const;
-  bool is_zero() const { return expression.empty() && values.empty() && constant == 0; }
+  bool is_zero() const {
+    return !function && expression.empty() && values.empty() && constant == 0;
+  }
 };
 
 struct PointLoad {
