@@ -11,7 +11,7 @@ add_library(vaultgraph_geometry OBJECT
   fitting/fit_weights.cpp fitting/weights_from_reciprocal.cpp
   assessment/arch_profile.cpp assessment/barrel_envelope.cpp assessment/crossing_vault_envelope.cpp assessment/dome_envelope.cpp assessment/envelope.cpp assessment/mesh_envelope.cpp assessment/plan_locator.cpp
   loads/load_model.cpp
-  io/glb_writer.cpp io/mesh_io.cpp io/mesh_read.cpp io/mesh_read_ply.cpp io/stream_writers.cpp
+  io/glb_writer.cpp io/mesh_io.cpp io/mesh_read.cpp io/mesh_read_ply.cpp io/section_svg.cpp io/stream_writers.cpp
 )
 target_include_directories(vaultgraph_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(vaultgraph_geometry PUBLIC Eigen3::Eigen OpenMeshCore OpenMeshTools CGAL::CGAL muparser::muparser TBB::tbb)

@@ -21,7 +21,7 @@ set_source_files_properties(test_mesh_read.cpp PROPERTIES
   COMPILE_DEFINITIONS VAULTGRAPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # The assessment envelopes (issue 15): parametric families, meshes, section pictures.
-add_executable(envelope_tests main.cpp test_envelopes.cpp test_mesh_envelope.cpp)
+add_executable(envelope_tests main.cpp test_envelopes.cpp test_mesh_envelope.cpp test_section_svg.cpp)
 target_link_libraries(envelope_tests PRIVATE vaultgraph_geometry Catch2::Catch2)
 vaultgraph_warnings(envelope_tests)
 catch_discover_tests(envelope_tests)
