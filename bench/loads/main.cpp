@@ -3,7 +3,8 @@
 // the same network. n jittered-grid points on a 10 m square, Phi = (x^2 + y^2)/2, boundary
 // supported at z = 0; self-weight 0.1 m at 20 kN/m^3, target rise 2 m. Each timing is the
 // solver set-up (symbolic analysis or AMG hierarchy) + factorization + solve(s), best of
-// `repeats` runs. Target of the issue: target rise <= 3x plain.
+// `repeats` runs. Target of the issue: target rise <= 3x plain. "exact" is the same target
+// solve with every step's solve exact (LoadFixedPointOptions::forcing = 0), for comparison.
 // Usage: bench_loads [--repeats R] [n ...]   (default n: 10000 100000)
 #include <chrono>
 #include <cmath>
@@ -40,8 +41,8 @@ int main(int argc, char** argv) {
   }
   if (sizes.empty()) sizes = {10000, 100000};
   vaultgraph::configureProcessMemory();
-  std::printf("%8s %9s | %9s %9s %6s | %10s %6s %9s\n", "n", "solver", "plain s", "target s",
-              "ratio", "iterations", "lambda", "rise m");
+  std::printf("%8s %9s | %9s %9s %6s | %10s %6s %9s | %9s %6s %5s\n", "n", "solver", "plain s",
+              "target s", "ratio", "iterations", "lambda", "rise m", "exact s", "ratio", "its");
   for (long n : sizes) {
     const int side = static_cast<int>(std::lround(std::sqrt(static_cast<double>(n))));
     LayoutParams lp;
@@ -62,8 +63,8 @@ int main(int argc, char** argv) {
     HeightTarget target;
     target.kind = HeightTarget::Kind::rise;
     target.value = 2.0;
-    double plain = 1e300, targeted = 1e300, lambda = 0, rise = 0;
-    int iterations = 0;
+    double plain = 1e300, targeted = 1e300, exact = 1e300, lambda = 0, rise = 0;
+    int iterations = 0, exact_iterations = 0;
     SolveMethod method = SolveMethod::automatic;
     for (int k = 0; k < repeats; ++k) {
       auto t = Clock::now();
@@ -84,14 +85,26 @@ int main(int argc, char** argv) {
         lambda = net.lambda;
         rise = network_metrics(net).rise;
       }
+      t = Clock::now();
+      {
+        HeightSolver solver(d.topology, fixed_vertices(d));
+        solver.factorize(r);
+        LoadFixedPointOptions every_solve_exact;
+        every_solve_exact.forcing = 0;
+        const ThrustNetwork net =
+            solve_loaded(d, r, selfWeight, false, target, every_solve_exact, solver);
+        exact = std::min(exact, since(t));
+        exact_iterations = net.iterations;
+      }
     }
     if (std::getenv("BENCH_LOADS_PARTS")) {  // where the time goes: CG iterations per solve
       HeightSolver solver(d.topology, fixed_vertices(d));
       solver.factorize(r);
       std::string log;
-      const auto solve = [&](const VertexData<double>& b, const VertexData<double>& zf) {
+      const auto solve = [&](const VertexData<double>& b, const VertexData<double>& zf,
+                             double accuracy) {
         const auto t = Clock::now();
-        VertexData<double> z = solver.solve(b, zf);
+        VertexData<double> z = solver.solve(b, zf, accuracy);
         log += " " + std::to_string(solver.last_iterations()) + "/" +
                std::to_string(int(1000 * since(t))) + "ms";
         return z;
@@ -102,9 +115,9 @@ int main(int argc, char** argv) {
       solve_load_fixed_point(solve, selfWeight, z0, fixed_vertices(d), false, target, o);
       std::printf("solves (cg iterations/time):%s\n", log.c_str());
     }
-    std::printf("%8d %9s | %9.3f %9.3f %6.2f | %10d %6.3f %9.6f\n", ps.size(),
+    std::printf("%8d %9s | %9.3f %9.3f %6.2f | %10d %6.3f %9.6f | %9.3f %6.2f %5d\n", ps.size(),
                 method == SolveMethod::multigrid ? "multigrid" : "direct", plain, targeted,
-                targeted / plain, iterations, lambda, rise);
+                targeted / plain, iterations, lambda, rise, exact, exact / plain, exact_iterations);
   }
   return 0;
 }

@@ -143,6 +143,40 @@ TEST_CASE("target rise with self-weight: rise exact, loads the self-weight of th
   }
 }
 
+TEST_CASE(
+    "target rise with self-weight on the multigrid path: the inexact early solves end on the "
+    "direct solver's vault",
+    "[geometry][target][selfweight][multigrid]") {
+  // 90 x 90 points (8,100 unknowns: a multigrid hierarchy of several levels). The early steps'
+  // CG solves stop at forcing x the last load change (LoadFixedPointOptions::forcing); the
+  // truth is the same fixed point solved by the direct factorization (exact solves)
+  const PointSet ps = jittered_square(90, 7, 10.0);
+  const Setup s = setup(ps, stress_potential_weights(ps.points, Expression("(x^2 + y^2)/2")));
+  const double tr = 0.1 * 20, T = 2.0;
+  HeightSolverOptions mg;
+  mg.method = SolveMethod::multigrid;
+  HeightSolver iterative(s.d.topology, fixed_vertices(s.d), mg);
+  iterative.factorize(s.r);
+  REQUIRE(iterative.method() == SolveMethod::multigrid);
+  HeightSolverOptions ldlt;
+  ldlt.method = SolveMethod::direct;
+  HeightSolver direct(s.d.topology, fixed_vertices(s.d), ldlt);
+  direct.factorize(s.r);
+  const ThrustNetwork a =
+      solve_loaded(s.d, s.r, selfWeight(s.d, tr), false, rise(T), {}, iterative);
+  const ThrustNetwork b = solve_loaded(s.d, s.r, selfWeight(s.d, tr), false, rise(T), {}, direct);
+  INFO("lambda " << a.lambda << " (direct " << b.lambda << "), " << a.iterations << " iterations");
+  REQUIRE(std::abs(network_metrics(a).rise - T) <= 1e-9 * T);
+  REQUIRE(a.iterations <= 20);
+  REQUIRE(a.lambda == Approx(b.lambda).epsilon(1e-8));
+  double worst = 0;
+  for (int i = 0; i < ps.size(); ++i)
+    worst = std::max(worst, std::abs(a.vertices[i].z() - b.vertices[i].z()));
+  INFO("max |z_multigrid - z_direct| = " << worst);
+  REQUIRE(worst <= 1e-8 * T);
+  require_self_weight_loads(s.d, a, tr);
+}
+
 TEST_CASE("self-weight: Anderson acceleration converges within 20 iterations on a steep vault",
           "[geometry][selfweight]") {
   const PointSet ps = jittered_square(20, 8, 4.0);

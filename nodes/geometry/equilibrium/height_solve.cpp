@@ -217,7 +217,7 @@ void HeightSolver::factorize(const EdgeData<double>& r) {
 }
 
 VertexData<double> HeightSolver::solve(const VertexData<double>& F,
-                                       const VertexData<double>& z_fixed) const {
+                                       const VertexData<double>& z_fixed, double accuracy) const {
   const Impl& m = *impl_;
   Eigen::VectorXd b = Eigen::VectorXd::Zero(m.n);
   for (int i = 0; i < m.nv; ++i) {
@@ -236,7 +236,7 @@ VertexData<double> HeightSolver::solve(const VertexData<double>& F,
   if (m.n > 0) {
     Eigen::VectorXd x;
     if (m.method == SolveMethod::multigrid) {
-      x = m.amg.solve(b, m.last_x.size() == m.n ? &m.last_x : nullptr);
+      x = m.amg.solve(b, m.last_x.size() == m.n ? &m.last_x : nullptr, accuracy);
       m.last_x = x;
       m.last_iterations = m.amg.iterations();
     } else {
@@ -392,9 +392,8 @@ ThrustNetwork solve_loaded(const PowerDiagram& d, const EdgeData<double>& r,
   t.hidden = d.topology.isolated;
   LoadFixedPointOptions o = options;
   if (o.span == 0) o.span = plan_span(d);
-  const auto solve = [&](const VertexData<double>& F, const VertexData<double>& zf) {
-    return solver.solve(F, zf);
-  };
+  const auto solve = [&](const VertexData<double>& F, const VertexData<double>& zf,
+                         double accuracy) { return solver.solve(F, zf, accuracy); };
   const LoadFixedPointResult x = solve_load_fixed_point(solve, loads, fixed_heights(d),
                                                         fixed_vertices(d), constant_loads, t, o);
   EdgeData<double> scaled = r;

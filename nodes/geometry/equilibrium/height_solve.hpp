@@ -107,7 +107,10 @@ class HeightSolver {
   /// positive definite (tension edges), or on non-finite r.
   void factorize(const EdgeData<double>& r);
   /// z (#V): free vertices solved for loads F (#V), fixed ones copied from z_fixed (#V).
-  VertexData<double> solve(const VertexData<double>& F, const VertexData<double>& z_fixed) const;
+  /// `accuracy` > height_tolerance: the multigrid path may stop at that estimated relative
+  /// height error (an inexact solve for a fixed point's early steps); the direct one is exact.
+  VertexData<double> solve(const VertexData<double>& F, const VertexData<double>& z_fixed,
+                           double accuracy = 0) const;
 
  private:
   struct Impl;

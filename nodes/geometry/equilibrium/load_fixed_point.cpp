@@ -120,11 +120,10 @@ class Anderson {
 
 }  // namespace
 
-LoadFixedPointResult solve_load_fixed_point(const std::function<Vec(const Vec&, const Vec&)>& solve,
-                                            const std::function<Vec(const Vec&)>& loads,
-                                            const Vec& z_fixed, const VertexData<bool>& fixed,
-                                            bool constant_loads, const HeightTarget& target,
-                                            const LoadFixedPointOptions& o) {
+LoadFixedPointResult solve_load_fixed_point(
+    const std::function<Vec(const Vec&, const Vec&, double)>& solve,
+    const std::function<Vec(const Vec&)>& loads, const Vec& z_fixed, const VertexData<bool>& fixed,
+    bool constant_loads, const HeightTarget& target, const LoadFixedPointOptions& o) {
   const std::size_t n = z_fixed.size();
   Vec zfix(n, 0.0);
   for (std::size_t i = 0; i < n; ++i)
@@ -133,12 +132,12 @@ LoadFixedPointResult solve_load_fixed_point(const std::function<Vec(const Vec&, 
   const Vec zero(n, 0.0);
   // z_h: the heights the supports alone give (0 without a solve when they are all at 0)
   const bool flat = max_abs(zfix) == 0;
-  const Vec zh = !targeted ? Vec{} : flat ? zero : solve(zero, zfix);
-  // G(z) for loads F: the heights, with mu chosen for the target
+  const Vec zh = !targeted ? Vec{} : flat ? zero : solve(zero, zfix, 0.0);
+  // G(z) for loads F: the heights, with mu chosen for the target (accuracy: see solve)
   double mu = 1;
-  auto heights = [&](const Vec& F) {
-    if (!targeted) return solve(F, zfix);
-    const Vec u = solve(F, zero);
+  auto heights = [&](const Vec& F, double accuracy) {
+    if (!targeted) return solve(F, zfix, accuracy);
+    const Vec u = solve(F, zero, accuracy);
     mu = target_mu(zh, u, fixed, target);
     Vec z(n);
     for (std::size_t i = 0; i < n; ++i)
@@ -148,7 +147,7 @@ LoadFixedPointResult solve_load_fixed_point(const std::function<Vec(const Vec&, 
   LoadFixedPointResult out;
   Vec x = zfix, F = loads(x);
   if (constant_loads) {
-    out.z = heights(F);
+    out.z = heights(F, 0.0);
     out.F = std::move(F);
     out.lambda = 1 / mu;
     return out;
@@ -156,12 +155,29 @@ LoadFixedPointResult solve_load_fixed_point(const std::function<Vec(const Vec&, 
   Anderson mixer(o.anderson_depth);
   const double bound = 1e6 * std::max(o.span, 1.0) + 1e6 * max_abs(zfix);
   bool diverged = false;
+  // relative height accuracy of this step's solve: forcing x the last relative load change;
+  // below 1e-9 (the height solver's own default) the solve is simply exact
+  double last_change = 0.1;
+  const auto accuracy = [&] {
+    const double a = o.forcing * last_change;
+    return a > 1e-9 ? a : 0.0;
+  };
   for (int it = 1; it <= o.max_iterations; ++it) {
-    const Vec g = heights(F);
-    const Vec Fg = loads(g);
+    const double step_accuracy = accuracy();
+    Vec g = heights(F, step_accuracy);
+    Vec Fg = loads(g);
     double change = 0;
     for (std::size_t i = 0; i < n; ++i)
       change = std::max(change, std::fabs(Fg[i] - F[i]));
+    if (change <= o.tolerance * max_abs(Fg) && step_accuracy > 0) {
+      // converged on an inexact solve: the answer is the exact one, checked again
+      g = heights(F, 0.0);
+      Fg = loads(g);
+      change = 0;
+      for (std::size_t i = 0; i < n; ++i)
+        change = std::max(change, std::fabs(Fg[i] - F[i]));
+    }
+    last_change = change / std::max(max_abs(Fg), std::numeric_limits<double>::min());
     if (change <= o.tolerance * max_abs(Fg)) {
       // g is in exact equilibrium with F, which is F(g) to the tolerance: no further solve
       out.z = g;

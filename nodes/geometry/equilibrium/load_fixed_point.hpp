@@ -13,7 +13,11 @@
 // mu = 1 without one) is iterated to its fixed point with Anderson acceleration (depth m,
 // Walker & Ni 2011): x_{k+1} = G(x_k) - dG gamma, gamma = argmin |f_k - dF gamma|, f = G(x) - x.
 // Every step is one solve with the factorization kept (lambda does not change L's pattern
-// or its factor: L/lambda^-1 is the same matrix up to the scale carried by mu).
+// or its factor: L/lambda^-1 is the same matrix up to the scale carried by mu). The early
+// steps are inexact (Dembo, Eisenstat & Steihaug's forcing, applied to the fixed point): step
+// k's solve may stop at a relative height error of `forcing` times the previous step's
+// relative load change (an iterative solver then runs fewer iterations while the fixed point
+// is still far); the step that meets the tolerance is always an exact solve.
 #pragma once
 
 #include <functional>
@@ -37,6 +41,9 @@ struct LoadFixedPointOptions {
   /// stop when max |F(z_new) - F(z)| <= tolerance * max |F|
   double tolerance = 1e-10;
   int anderson_depth = 5;  ///< 0: plain fixed-point iteration
+  /// inexact early solves: relative height accuracy = forcing x the previous relative load
+  /// change (the first step: forcing x 0.1); 0: every solve exact
+  double forcing = 1e-2;
   /// plan span (m), for the "force diagram too weak" diagnosis (0: no diagnosis)
   double span = 0;
 };
@@ -49,9 +56,11 @@ struct LoadFixedPointResult {
 };
 
 /// Heights (and lambda) for loads F(z).
-/// @param solve      z = solve(F, z_fixed): one height solve with the force densities as
-///                   given (factorization kept by the caller); z_fixed prescribes the fixed
-///                   vertices, and on them solve returns z_fixed.
+/// @param solve      z = solve(F, z_fixed, accuracy): one height solve with the force
+///                   densities as given (factorization kept by the caller); z_fixed
+///                   prescribes the fixed vertices, and on them solve returns z_fixed.
+///                   accuracy 0: as exact as the solver is; > 0: a relative height error up
+///                   to that is enough (an iterative solver may stop there).
 /// @param loads      F(z) (#V); called with the start heights z_fixed first.
 /// @param z_fixed    #V, the fixed vertices' heights (others ignored).
 /// @param fixed      #V, true where the height is prescribed.
@@ -60,8 +69,8 @@ struct LoadFixedPointResult {
 /// diagram too weak for self-weight (no fixed point: heights grow without bound), with the
 /// factor to scale the force densities by.
 LoadFixedPointResult solve_load_fixed_point(
-    const std::function<VertexData<double>(const VertexData<double>&, const VertexData<double>&)>&
-        solve,
+    const std::function<VertexData<double>(const VertexData<double>&, const VertexData<double>&,
+                                           double)>& solve,
     const std::function<VertexData<double>(const VertexData<double>&)>& loads,
     const VertexData<double>& z_fixed, const VertexData<bool>& fixed, bool constant_loads,
     const HeightTarget& target, const LoadFixedPointOptions& options);

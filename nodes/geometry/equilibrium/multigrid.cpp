@@ -516,8 +516,9 @@ void AmgSolver::Impl::setup() {
     throw GeometryError("multigrid: coarsest system could not be factorized");
 }
 
-Vec AmgSolver::solve(const Vec& b, const Vec* x0) const {
+Vec AmgSolver::solve(const Vec& b, const Vec* x0, double height_tolerance) const {
   const Impl& m = *impl_;
+  const double htol = std::max(m.opt.height_tolerance, height_tolerance);
   if (m.levels.empty()) throw GeometryError("multigrid: solve() before compute()");
   const SpMat& A = m.levels.front().A;
   const int n = static_cast<int>(b.size());
@@ -572,9 +573,7 @@ Vec AmgSolver::solve(const Vec& b, const Vec* x0) const {
     step_prev = step;
     ratio_prev = ratio;
     if (m.residual <= m.opt.tolerance) return x;
-    if (m.opt.height_tolerance > 0 && k >= 3 && q < 0.95 &&
-        m.height_error <= m.opt.height_tolerance * norms.x_inf)
-      return x;
+    if (htol > 0 && k >= 3 && q < 0.95 && m.height_error <= htol * norms.x_inf) return x;
     m.vcycle(0, r, z);
     const double rz_new = dot(r, z);
     const double beta = rz_new / rz;

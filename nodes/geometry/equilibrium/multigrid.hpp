@@ -47,7 +47,10 @@ class AmgSolver {
   /// caller refill the values of a fixed pattern without keeping a second copy.
   Eigen::SparseMatrix<double> release_matrix();
   /// Preconditioned CG from x0 (zero when null). Throws GeometryError when not converged.
-  Eigen::VectorXd solve(const Eigen::VectorXd& b, const Eigen::VectorXd* x0 = nullptr) const;
+  /// `height_tolerance` > the options' one: an inexact solve, stopped at that estimated
+  /// |x* - x|_inf <= height_tolerance |x|_inf (a fixed point's early steps need no more).
+  Eigen::VectorXd solve(const Eigen::VectorXd& b, const Eigen::VectorXd* x0 = nullptr,
+                        double height_tolerance = 0) const;
 
   int levels() const;
   std::size_t approx_bytes() const;      ///< heap bytes of the hierarchy (matrices and vectors)

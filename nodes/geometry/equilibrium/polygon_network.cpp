@@ -160,9 +160,8 @@ ThrustNetwork solve_polygon_loaded(const PolygonNetwork& net, const EdgeData<dou
   validate_polygon_network(net);
   HeightSolver solver(edgeTopology(net), fixedFlags(net), directOptions());
   solver.factorize(q);  // once: q and the connectivity stay fixed through the iteration
-  const auto solve = [&](const VertexData<double>& F, const VertexData<double>& zf) {
-    return solver.solve(F, zf);
-  };
+  const auto solve = [&](const VertexData<double>& F, const VertexData<double>& zf,
+                         double accuracy) { return solver.solve(F, zf, accuracy); };
   if (o.span == 0) {
     double lo[2] = {std::numeric_limits<double>::infinity(),
                     std::numeric_limits<double>::infinity()};
