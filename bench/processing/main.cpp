@@ -248,6 +248,7 @@ static void qprand() {
   const PointSet ps = make_point_set(Domain::rectangle(0, 0, 1, 1), lp);
   const Triangulation t = regular_triangulation(ps, VertexData<double>(ps.size(), 0.0));
   double worst_node = 0, worst_warm = 0, sum_node = 0, sum_warm = 0;
+  double sum_dual = 0, sum_setup = 0, sum_cold = 0;  // the node's parts, in its best run
   const int seeds = 20;
   for (int seed = 1; seed <= seeds; ++seed) {
     const VertexData<double> w_hat = random_weights(ps.size(), -0.004, 0.004, seed);
@@ -255,13 +256,17 @@ static void qprand() {
     QpEditOptions o;
     o.epsilon = 1e-3;
     QpEditResult r;
-    double node = 1e300, warm = 1e300;
+    double node = 1e300, warm = 1e300, parts[3] = {0, 0, 0};
     for (int rep = 0; rep < std::max(1, g_reps); ++rep) {
       auto t0 = Clock::now();
       const PowerDiagram d = power_dual(t);
+      const double dual = ms_since(t0);
       QpEditor ed(d, o);
+      const double setup = ms_since(t0) - dual;
       r = ed.solve(w_hat);
-      node = std::min(node, ms_since(t0));
+      const double total = ms_since(t0);
+      if (total < node) parts[0] = dual, parts[1] = setup, parts[2] = total - dual - setup;
+      node = std::min(node, total);
       VertexData<double> w2 = w_hat;
       for (int i = 0; i < ps.size(); ++i)
         w2[i] = 0.9 * w_hat[i] + 0.1 * w_next[i];
@@ -273,6 +278,9 @@ static void qprand() {
     worst_warm = std::max(worst_warm, warm);
     sum_node += node;
     sum_warm += warm;
+    sum_dual += parts[0];
+    sum_setup += parts[1];
+    sum_cold += parts[2];
     if (seed <= 3)
       std::printf(
           "  seed %d: %zu active, %s (%d active-set it, %d interior-point it, %d "
@@ -285,6 +293,10 @@ static void qprand() {
       "warm re-solve mean %.2f ms, worst %.2f ms (best of %d each)  [target: <= 5, <= 2]\n",
       seeds, ps.size(), sum_node / seeds, worst_node, sum_warm / seeds, worst_warm,
       std::max(1, g_reps));
+  std::printf(
+      "  node time, mean of the parts: power_dual %.2f ms, QpEditor set-up %.2f ms, cold "
+      "solve %.2f ms\n",
+      sum_dual / seeds, sum_setup / seeds, sum_cold / seeds);
 }
 
 // Fig. 10: the unsupported segment's dual vertex moved to (0, b), h penalized, eps = 1e-3:
