@@ -4,6 +4,8 @@
 // V = 2 pi / 3 [R_e^3 - (R_e^2 - R^2)^(3/2) - R_i^3], R_e,i = R +- t/2.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <vaultgraph/vaultgraph.hpp>
 
 using namespace vaultgraph;
@@ -101,4 +103,50 @@ TEST_CASE("Envelope: fill above the extrados, cache identity, located errors", "
     CHECK_THAT(d.message, Catch::Matchers::Contains("rise 6 exceeds the radius 5"));
     CHECK_THAT(d.format(), Catch::Matchers::StartsWith("bad.json:"));
   }
+}
+
+TEST_CASE("Envelope(middle_mesh): a middle-surface file gives the dome's plan and weight",
+          "[envelope]") {
+  // The sphere r = 5 as a polar-grid OBJ (a centre, 16 rings of 64 vertices).
+  const std::string path = std::string(VAULTGRAPH_BUILD_DIR) + "/envelope_middle_sphere.obj";
+  {
+    std::ofstream obj(path);
+    obj.precision(17);
+    obj << "v 0 0 5\n";
+    for (int k = 1; k <= 16; ++k)
+      for (int j = 0; j < 64; ++j) {
+        const double r = 5.0 * k / 16, th = 2 * M_PI * j / 64;
+        obj << "v " << r * std::cos(th) << " " << r * std::sin(th) << " "
+            << std::sqrt(std::max(0.0, 25 - r * r)) << "\n";
+      }
+    auto id = [](int k, int j) { return k == 0 ? 1 : 2 + (k - 1) * 64 + (j % 64); };
+    for (int j = 0; j < 64; ++j)
+      obj << "f 1 " << id(1, j) << " " << id(1, j + 1) << "\n";
+    for (int k = 1; k < 16; ++k)
+      for (int j = 0; j < 64; ++j)
+        obj << "f " << id(k, j) << " " << id(k + 1, j) << " " << id(k + 1, j + 1) << " "
+            << id(k, j + 1) << "\n";
+  }
+  Graph g =
+      loadString(domeGraph(R"({"kind": "middle_mesh", "middle_file": ")" + path +
+                               R"(", "thickness": 0.5, "density": 18, "outline_spacing": 1.0})",
+                           21));
+  const json domain = g.evaluate("domain")->toJson();
+  CHECK(domain["outer"].size() >= 64);
+  for (const json& p : domain["outer"])
+    CHECK(std::hypot(p[0].get<double>(), p[1].get<double>()) == Approx(5).epsilon(2e-3));
+  // The mesh's column (z_m -+ (t/2) sqrt(1 + |grad|^2), the intrados cut at the springing)
+  // weighs about what the dome's does: within the rim's lumping error (O(h), as above) and
+  // the chords' (measured -5.5 % on this 21 x 21 lattice).
+  const double weight = 18 * shellVolumeOverPlan(5, 0.5);
+  CHECK(totalLoad(g.evaluate("vault")->toJson()) == Approx(weight).epsilon(0.08));  // -5.5 %
+  const json description = g.evaluate("envelope")->toJson();
+  CHECK(description["kind"] == "middle_mesh");
+  CHECK(description["middle_file"]["bytes"].get<int>() > 1000);
+  // A missing file is an error naming it, located at the param (when the graph is loaded).
+  CHECK_THROWS_WITH(
+      loadString(domeGraph(R"({"kind": "middle_mesh", "middle_file": "/nonexistent/m.obj"})", 9),
+                 "bad.json"),
+      Catch::Matchers::Contains("/nonexistent/m.obj") &&
+          Catch::Matchers::Contains("/nodes/env/params/middle_file"));
 }
