@@ -1,5 +1,6 @@
 // Regular triangulation: CGAL oracle vs the flip algorithm (invariant 5 of docs/conventions.md),
 // hidden vertices, concave and holed domains, bad inputs.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <set>
 
@@ -321,4 +322,56 @@ TEST_CASE("count_new_edges: the undirected edges of one face list missing from a
   }
   CHECK(count_new_edges({}, {{0, 1, 2}}) == 3);
   CHECK(count_new_edges({{0, 1, 2}}, {}) == 0);
+}
+
+TEST_CASE(
+    "triangulation: points on the slanted straight edges of a convex domain leave no zero-area "
+    "boundary face (PowerDual dualises the result; the boundary is the point set's loop)",
+    "[geometry]") {
+  // A quadrilateral with no axis-aligned edge: the points a + k/m (b - a) are on the chord
+  // only up to round-off, and some land a few ulps outside it.
+  const std::vector<Point2> corners = {{0, -3.1}, {5.3, 0.2}, {0.1, 4.7}, {-5.2, 0.3}};
+  int slivers_seen = 0;
+  for (int m : {4, 7, 12, 25, 40}) {
+    std::vector<Point2> pts;
+    std::vector<int> loop;
+    for (int c = 0; c < 4; ++c)
+      for (int k = 0; k < m; ++k) {
+        loop.push_back(static_cast<int>(pts.size()));
+        pts.push_back(corners[c] + (double(k) / m) * (corners[(c + 1) % 4] - corners[c]));
+      }
+    // interior points: a lattice strictly inside (barycentric combinations of the corners)
+    for (int i = 1; i < m; ++i)
+      for (int j = 1; j < m; ++j) {
+        const double u = double(i) / m, v = double(j) / m;
+        pts.push_back((1 - u) * (1 - v) * corners[0] + u * (1 - v) * corners[1] +
+                      u * v * corners[2] + (1 - u) * v * corners[3]);
+      }
+    const PointSet ps = make_point_set(pts, {loop});
+    REQUIRE(ps.convex);
+    const VertexData<double> w(ps.size(), 0.0);
+    // CGAL's own faces, as the oracle of what round-off does: count its slivers
+    for (const Face& f : cgal_regular_faces(ps.points, w).faces) {
+      const Point2 &a = ps.points[f[0]], &b = ps.points[f[1]], &c = ps.points[f[2]];
+      if ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x() == 0.0) ++slivers_seen;
+    }
+    const Triangulation t = regular_triangulation(ps, w);
+    INFO("m = " << m);
+    for (const Face& f : t.faces) {
+      const Point2 &a = t.points[f[0]], &b = t.points[f[1]], &c = t.points[f[2]];
+      REQUIRE((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x() > 0.0);
+    }
+    REQUIRE(t.hidden.empty());
+    REQUIRE(t.loops.size() == 1);
+    // the mesh's boundary is the loop the points were given in (same cyclic sequence)
+    std::vector<int> expect = ps.loops[0];
+    std::rotate(expect.begin(), std::min_element(expect.begin(), expect.end()), expect.end());
+    CHECK(t.loops[0] == expect);
+    // Euler: V - E + F = 1 for a disk with every vertex used
+    const PowerDiagram d = power_dual(t);
+    CHECK(static_cast<int>(t.points.size()) - static_cast<int>(d.topology.edges.size()) +
+              static_cast<int>(t.faces.size()) ==
+          1);
+  }
+  CHECK(slivers_seen > 0);  // the set-up does produce CGAL slivers (else the test tests nothing)
 }

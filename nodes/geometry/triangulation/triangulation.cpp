@@ -2,6 +2,7 @@
 #include "geometry/triangulation/triangulation.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "geometry/input/polygon.hpp"
 #include "geometry/input/weights.hpp"
@@ -67,6 +68,48 @@ void finish(Triangulation& t, const PointSet& ps, std::vector<std::vector<int>> 
                         "): the weights leave no free vertex");
 }
 
+// Points that a point set puts on a straight edge of a convex domain (boundary spacing,
+// a circle's polygon) are collinear with the edge's ends only up to round-off: a point a few
+// ulps outside the chord is a hull vertex of CGAL's triangulation and leaves a face of three
+// boundary points with zero area in double precision (PowerDual cannot dualise it). With the
+// points exactly on the chord that face does not exist, so it is removed: a face whose three
+// vertices are on the outer loop and whose doubled area is at most 1e-9 |longest edge|^2
+// (round-off is ~1e-16 of it; a genuine thin corner of a domain is far above). A face is kept
+// when removing it would leave one of its vertices in no face. Returns true when some face
+// was removed (the boundary is then no longer CGAL's hull).
+bool drop_boundary_slivers(Triangulation& t, const PointSet& ps) {
+  if (ps.loops.empty()) return false;
+  std::vector<char> on_outer(t.points.size(), 0);
+  for (int v : ps.loops[0])
+    on_outer[v] = 1;
+  std::vector<int> faces_at(t.points.size(), 0);
+  for (const Face& f : t.faces)
+    for (int v : f)
+      ++faces_at[v];
+  std::vector<char> drop(t.faces.size(), 0);
+  bool any = false;
+  for (std::size_t k = 0; k < t.faces.size(); ++k) {
+    const Face& f = t.faces[k];
+    if (!on_outer[f[0]] || !on_outer[f[1]] || !on_outer[f[2]]) continue;
+    const Point2 &a = t.points[f[0]], &b = t.points[f[1]], &c = t.points[f[2]];
+    const double cross = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+    const double longest =
+        std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
+    if (std::abs(cross) > 1e-9 * longest) continue;
+    if (faces_at[f[0]] < 2 || faces_at[f[1]] < 2 || faces_at[f[2]] < 2) continue;
+    for (int v : f)
+      --faces_at[v];
+    drop[k] = 1;
+    any = true;
+  }
+  if (!any) return false;
+  std::size_t kept = 0;
+  for (std::size_t k = 0; k < t.faces.size(); ++k)
+    if (!drop[k]) t.faces[kept++] = t.faces[k];
+  t.faces.resize(kept);  // still sorted: removal keeps the order
+  return true;
+}
+
 }  // namespace
 
 Triangulation regular_triangulation(const PointSet& ps, const VertexData<double>& w) {
@@ -79,7 +122,10 @@ Triangulation regular_triangulation(const PointSet& ps, const VertexData<double>
     t.faces = std::move(rf.faces);
     t.hidden = std::move(rf.hidden);
     t.method = TriangulationMethod::cgal_regular;
-    finish(t, ps, {std::move(rf.hull)});  // the hull from CGAL: no boundary scan of the faces
+    if (drop_boundary_slivers(t, ps))
+      finish(t, ps);  // the boundary from the faces
+    else
+      finish(t, ps, {std::move(rf.hull)});  // the hull from CGAL: no boundary scan of the faces
     return t;
   } else {
     FlipResult r = regular_flips(ps.points, w, constrained_delaunay_faces(ps), loop_edges(ps));
