@@ -1,8 +1,10 @@
 // Packing a value's arrays into one binary message (see array_message.hpp).
 #include "array_message.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <stdexcept>
 #include <vector>
 
 namespace vaultgraph::server {
@@ -37,10 +39,28 @@ std::size_t roundUp8(std::size_t n) {
   return (n + 7) / 8 * 8;
 }
 
+/// The arrays of `all` that `only` names (all of them when `only` is empty).
+std::vector<ValueArray> selected(std::vector<ValueArray> all,
+                                 const std::vector<std::string>& only) {
+  if (only.empty()) return all;
+  for (const std::string& name : only)
+    if (std::none_of(all.begin(), all.end(), [&](const ValueArray& a) { return a.name == name; })) {
+      std::string known;
+      for (const ValueArray& a : all)
+        known += (known.empty() ? "" : ", ") + a.name;
+      throw std::invalid_argument("no array '" + name + "' in this value (it has " + known + ")");
+    }
+  std::vector<ValueArray> kept;
+  for (ValueArray& a : all)
+    if (std::find(only.begin(), only.end(), a.name) != only.end()) kept.push_back(std::move(a));
+  return kept;
+}
+
 }  // namespace
 
-std::string arrayMessage(nlohmann::json reply, const Value& /*value*/, const ArrayValue& arrays) {
-  const std::vector<ValueArray> list = arrays.arrays();
+std::string arrayMessage(nlohmann::json reply, const Value& /*value*/, const ArrayValue& arrays,
+                         const std::vector<std::string>& only) {
+  const std::vector<ValueArray> list = selected(arrays.arrays(), only);
   reply["value"] = arrays.nonArrayJson();
   // offsets depend on the header's length, which depends on the offsets' digits: lay the
   // arrays out relative to the data start, then fix the data start once the header is known

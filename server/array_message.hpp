@@ -13,13 +13,17 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "vaultgraph/engine/value.hpp"
 #include "vaultgraph/engine/value_arrays.hpp"
 
 namespace vaultgraph::server {
 
-/// The message for `value` (which must be an ArrayValue); `reply` holds id/ok/type.
-std::string arrayMessage(nlohmann::json reply, const Value& value, const ArrayValue& arrays);
+/// The message for `value` (which must be an ArrayValue); `reply` holds id/ok/type. With
+/// `only` non-empty, just the arrays it names (in the value's order); a name the value does
+/// not have throws std::invalid_argument naming the ones it has.
+std::string arrayMessage(nlohmann::json reply, const Value& value, const ArrayValue& arrays,
+                         const std::vector<std::string>& only = {});
 
 }  // namespace vaultgraph::server

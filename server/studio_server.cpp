@@ -252,14 +252,31 @@ class Studio {
   }
 
   /// {"op":"get","output":X,"binary":true}: the value's arrays as one binary message
-  /// (array_message.hpp); a value without arrays gets the ordinary JSON reply.
+  /// (array_message.hpp); a value without arrays gets the ordinary JSON reply. "arrays":
+  /// [NAMES] sends only those arrays; "arrays":false only the type and metrics (the page
+  /// checks the outputs it does not draw without fetching them).
   static std::pair<std::string, bool> binaryGet(Graph& g, const json& request, const json& id) {
     try {
+      const json select = request.value("arrays", json(true));
+      std::vector<std::string> only;
+      if (select.is_array()) {
+        for (const json& name : select)
+          if (name.is_string()) only.push_back(name.get<std::string>());
+        if (only.size() != select.size() || only.empty())
+          return {dumpJson(errorReply(id,
+                                      "\"arrays\" must be false, true or a non-empty list "
+                                      "of array names")),
+                  false};
+      } else if (!select.is_boolean()) {
+        return {dumpJson(errorReply(id, "\"arrays\" must be false, true or a list of array names")),
+                false};
+      }
       ValuePtr v = g.evaluate(request["output"].get<std::string>());
       json reply = {{"id", id}, {"ok", true}, {"type", std::string(v->typeName())}};
       reply["metrics"] = metricsOf(g.spec(), request["output"].get<std::string>(), *v);
+      if (select == json(false)) return {dumpJson(reply), false};
       if (auto* arrays = dynamic_cast<const ArrayValue*>(v.get()))
-        return {arrayMessage(reply, *v, *arrays), true};
+        return {arrayMessage(reply, *v, *arrays, only), true};
       reply["value"] = v->toJson();
       return {dumpJson(reply), false};
     } catch (const DiagnosticError& e) {
@@ -430,6 +447,7 @@ void Studio::accept() {
 void Client::start(http::request<http::string_body> upgrade) {
   ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
   ws_.read_message_max(studio_.options().maxMessageBytes * 16);
+  ws_.auto_fragment(false);  // a reply is one frame: chromium reassembles 4 KiB frames slowly
   ws_.async_accept(upgrade, [self = shared_from_this()](beast::error_code ec) {
     if (ec) return;
     self->studio_.connected(self);

@@ -1,68 +1,101 @@
-// bench/serve: slider-to-redraw latency of the studio page in chromium, measured in the page
-// (performance.now() from the control's event to the animation frame after the redraw):
-// a HeightSolve param (hs.loads) on ~10k and ~100k vertices, a PointSet param (pts.jitter) on
-// ~10k; and the page's JS heap at ~100k. Graphs: graphs/dome.json with nx = ny = 100 / 317.
+// bench/serve: the studio page in chromium, measured in the page (performance.now()):
+//   - slider-to-redraw latency, from the control's event to the animation frame after the
+//     redraw, for a HeightSolve-side param (default hs.loads) at ~10k and ~100k vertices and a
+//     PointSet param (pts.jitter) at ~10k, with the time of each stage of the redraw;
+//   - the time for the shown network to reach the page (binary `get` of a cached value,
+//     request to decoded typed arrays) and the first full picture after loading;
+//   - the page's JS heap at ~100k vertices.
+// Graphs: GRAPH (graphs/dome.json) with pts.nx = pts.ny = N for each N of SIZES.
 //
-// usage: node bench/serve/bench_serve.mjs build/vaultgraph build/web graphs/dome.json [REPS]
+// usage: node bench/serve/bench_serve.mjs VAULTGRAPH WEB_ROOT GRAPH [REPS] [SIZES] [HS_PARAM]
+//   REPS: moves per control (5); SIZES: "100,317"; HS_PARAM: the HeightSolve-side param moved
+//   (hs.loads; e.g. loads.density where a Loads node feeds HeightSolve). Its value is scaled
+//   by 1 + 0.1 k (every number in it, so an object like {"per_power_cell_area": 1} works too).
 import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { launchBrowser, startServer } from '../../tests/browser/browser_support.mjs';
 
-const [vaultgraph, webRoot, dome, repsText, sizesText] = process.argv.slice(2);
+const [vaultgraph, webRoot, source, repsText, sizesText, hsParamText] = process.argv.slice(2);
 const reps = Number(repsText ?? 5);
+const hsParam = hsParamText ?? 'hs.loads';
 const dir = mkdtempSync(path.join(os.tmpdir(), 'vaultgraph-bench-serve-'));
 
 function graphWith(n) {
-  const g = JSON.parse(readFileSync(dome, 'utf8'));
+  const g = JSON.parse(readFileSync(source, 'utf8'));
   Object.assign(g.nodes.pts.params, { nx: n, ny: n });
-  const file = path.join(dir, `dome${n}.json`);
+  const file = path.join(dir, `graph${n}.json`);
   writeFileSync(file, JSON.stringify(g, null, 1));
   return file;
 }
 
-/// Moves control `param` `reps` times; returns the latencies (ms) the page measured.
+/// Every number in `value` times f.
+function scaled(value, f) {
+  if (typeof value === 'number') return value * f;
+  if (Array.isArray(value)) return value.map((v) => scaled(v, f));
+  if (value && typeof value === 'object') return Object.fromEntries(Object.entries(value).map(([k, v]) => [k, scaled(v, f)]));
+  return value;
+}
+
+/// Moves control `param` to each of `values`; returns the latencies (ms) and the mean stages.
 async function latencies(page, param, values) {
-  const out = [];
+  const out = [], stages = {};
   for (const v of values) {
     await page.evaluate((param, v) => {
       window.studio.ready = false;
+      window.studio.latencies = [];
       const control = document.querySelector(`[data-param="${param}"]`);
-      control.value = typeof v === 'string' ? v : String(v);
+      if (!control) throw new Error(`no control for ${param}`);
+      control.value = control.type === 'range' || control.type === 'number' ? String(v) : JSON.stringify(v);
       control.dispatchEvent(new Event(control.type === 'range' ? 'input' : 'change', { bubbles: true }));
     }, param, v);
     await page.waitForFunction(() => window.studio.ready && window.studio.latencies.length >= 1, { timeout: 600000 });
-    out.push(await page.evaluate(() => window.studio.lastLatency));
-    await page.evaluate(() => { window.studio.latencies = []; });
+    const { latency, st } = await page.evaluate(() => ({ latency: window.studio.lastLatency, st: window.studio.stages }));
+    out.push(latency);
+    for (const [k, t] of Object.entries(st)) stages[k] = (stages[k] ?? 0) + t / values.length;
   }
-  return out;
+  return { out, stages };
 }
 
-function summary(xs) {
-  const s = [...xs].sort((a, b) => a - b);
-  return `median ${s[Math.floor(s.length / 2)].toFixed(0)} ms (min ${s[0].toFixed(0)}, max ${s[s.length - 1].toFixed(0)}, n=${s.length})`;
+function summary({ out, stages }) {
+  const s = [...out].sort((a, b) => a - b);
+  const parts = Object.entries(stages).map(([k, t]) => `${k} ${t.toFixed(1)}`).join(', ');
+  return `median ${s[Math.floor(s.length / 2)].toFixed(0)} ms (min ${s[0].toFixed(0)}, max ${s[s.length - 1].toFixed(0)}, n=${s.length}); mean stages (ms): ${parts}`;
+}
+
+/// Request to decoded arrays of the (cached) shown output, `times` times: the median in ms.
+async function transfer(page, times) {
+  return page.evaluate(async (times) => {
+    const ms = [];
+    for (let k = 0; k < times; ++k) ms.push(await window.studio.timeTransfer());
+    ms.sort((a, b) => a - b);
+    return { median: ms[Math.floor(ms.length / 2)], bytes: window.studio.lastTransferBytes };
+  }, times);
 }
 
 const browser = await launchBrowser();
-for (const n of (sizesText ?? "100,317").split(",").map(Number)) {
+for (const n of (sizesText ?? '100,317').split(',').map(Number)) {
   const { proc, url } = await startServer(vaultgraph, graphWith(n), webRoot);
   try {
     const page = await browser.newPage();
+    const loaded = Date.now();
     await page.goto(url);
     await page.waitForFunction(() => window.studio?.ready, { timeout: 600000 });
     const vertices = await page.evaluate(() => window.studio.vertexCount);
-    const loads = Array.from({ length: reps }, (_, k) => JSON.stringify({ per_power_cell_area: 1 + 0.1 * (k + 1) }));
-    await page.evaluate(() => { window.studio.latencies = []; });
-    const hs = await latencies(page, 'hs.loads', loads);
-    console.log(`HeightSolve hs.loads, ${vertices} vertices: ${summary(hs)}`);
-    if (n === 100) {
-      const jitter = Array.from({ length: reps }, (_, k) => 0.05 + 0.03 * k);
-      const ps = await latencies(page, 'pts.jitter', jitter);
-      console.log(`PointSet pts.jitter, ${vertices} vertices: ${summary(ps)}`);
-    } else {
-      const m = await page.metrics();
-      console.log(`page JS heap at ${vertices} vertices: ${(m.JSHeapUsedSize / 2 ** 20).toFixed(0)} MiB used of ${(m.JSHeapTotalSize / 2 ** 20).toFixed(0)} MiB`);
+    console.log(`--- ${vertices} vertices (nx = ny = ${n})`);
+    console.log(`first full picture after page load: ${Date.now() - loaded} ms (includes the first evaluation of the graph)`);
+    const t = await transfer(page, 7);
+    console.log(`network to the page (binary get of the cached output, request to typed arrays): median ${t.median.toFixed(1)} ms for ${(t.bytes / 2 ** 20).toFixed(1)} MiB`);
+    const start = await page.evaluate((p) => window.studio.graph.nodes.find((x) => x.id === p.split('.')[0])?.params[p.split('.')[1]], hsParam);
+    if (start === undefined) throw new Error(`${hsParam}: no such param with a value in the graph`);
+    const hs = await latencies(page, hsParam, Array.from({ length: reps }, (_, k) => scaled(start, 1 + 0.1 * (k + 1))));
+    console.log(`${hsParam} (only HeightSolve re-runs): ${summary(hs)}`);
+    if (n <= 100) {
+      const ps = await latencies(page, 'pts.jitter', Array.from({ length: reps }, (_, k) => 0.05 + 0.03 * k));
+      console.log(`pts.jitter (the whole pipeline re-runs): ${summary(ps)}`);
     }
+    const m = await page.metrics();
+    console.log(`page JS heap: ${(m.JSHeapUsedSize / 2 ** 20).toFixed(0)} MiB used of ${(m.JSHeapTotalSize / 2 ** 20).toFixed(0)} MiB`);
     await page.close();
   } finally {
     proc.kill('SIGTERM');

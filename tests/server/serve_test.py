@@ -157,6 +157,25 @@ class ServeTest(unittest.TestCase):
         supports = [v[2] for v, s in zip(expected["vertices"], expected["supported"]) if s]
         rise = max(v[2] for v in expected["vertices"]) - min(supports)
         self.assertAlmostEqual(reply["metrics"]["rise"], rise, places=12)
+        # "arrays": a list sends only those arrays, the same bytes; false only type and metrics
+        full = arrays
+        reply, arrays = c.request({"op": "get", "output": "vault", "binary": True,
+                                   "arrays": ["edges", "vertices"]})
+        self.assertTrue(reply["ok"], reply)
+        self.assertEqual(sorted(arrays), ["edges", "vertices"])
+        self.assertEqual(arrays["vertices"], full["vertices"])
+        self.assertEqual(arrays["edges"], full["edges"])
+        reply, arrays = c.request({"op": "get", "output": "vault", "binary": True, "arrays": False})
+        self.assertTrue(reply["ok"], reply)
+        self.assertIsNone(arrays)
+        self.assertNotIn("value", reply)
+        self.assertAlmostEqual(reply["metrics"]["rise"], rise, places=12)
+        reply, _ = c.request({"op": "get", "output": "vault", "binary": True, "arrays": ["vertexes"]})
+        self.assertFalse(reply["ok"])
+        self.assertIn("no array 'vertexes' in this value (it has vertices, ", reply["error"][0]["message"])
+        reply, _ = c.request({"op": "get", "output": "vault", "binary": True, "arrays": "all"})
+        self.assertFalse(reply["ok"])
+        self.assertIn('"arrays" must be', reply["error"][0]["message"])
         # a value without arrays gets the ordinary JSON reply
         reply, arrays = c.request({"op": "get", "output": "forces", "binary": True})
         self.assertTrue(reply["ok"])

@@ -13,9 +13,18 @@ const kForceDiagramEdgeLimit = 5000;  // larger diagrams come as JSON text: too 
 
 const studio = window.studio = {
   ready: false, frames: 0, rise: null, lastLatency: null, latencies: [], errors: [], reloads: 0,
-  sets: {}, graph: null, lastGlb: null,
+  sets: {}, graph: null, lastGlb: null, stages: {},
 };
+
+/// Runs `body` and adds its wall time (ms) to studio.stages[name] for this refresh (bench/serve).
+async function timed(name, body) {
+  const t = performance.now();
+  const result = await body();
+  studio.stages[name] = (studio.stages[name] ?? 0) + performance.now() - t;
+  return result;
+}
 const view = new View3D($('view3d'));
+studio.view = view;
 const plan = new Panel2D($('plan')), force = new Panel2D($('force'));
 view.onFrame = () => { studio.frames += 1; };
 
@@ -45,16 +54,25 @@ function showMetrics(all) {
     }
 }
 
+/// The value type of graph output `name` (from the node type's descriptor).
+function outputType(graph, name) {
+  const [id, port] = graph.outputs[name].split('.');
+  const node = graph.nodes.find((n) => n.id === id);
+  return graph.types[node.type].outputs.find((o) => o.name === port)?.type;
+}
+
 function spatialOutputs(graph) {
   // thrust networks first, then triangulations (drawn flat)
   const rank = { ThrustNetwork: 0, Triangulation: 1 };
-  const typeOf = ([, ref]) => {
-    const [id, port] = ref.split('.');
-    const node = graph.nodes.find((n) => n.id === id);
-    return graph.types[node.type].outputs.find((o) => o.name === port)?.type;
-  };
-  return Object.entries(graph.outputs).filter((o) => typeOf(o) in rank)
-    .sort((a, b) => rank[typeOf(a)] - rank[typeOf(b)] || (a[0] < b[0] ? -1 : 1)).map(([name]) => name);
+  return Object.keys(graph.outputs).filter((name) => outputType(graph, name) in rank)
+    .sort((a, b) => rank[outputType(graph, a)] - rank[outputType(graph, b)] || (a < b ? -1 : 1));
+}
+
+/// The arrays the views draw (a thrust network has more, e.g. loads and weights, that stay on
+/// the server); a triangulation's are all drawn.
+function arraysDrawn(graph, name) {
+  return outputType(graph, name) === 'ThrustNetwork'
+    ? ['vertices', 'faces', 'edges', 'hidden', 'supported', 'axial_forces', 'reactions', 'reaction_vectors'] : true;
 }
 
 function onGraph(graph) {
@@ -68,54 +86,66 @@ function onGraph(graph) {
   if (shown) select.value = shown;
 }
 
-/// Re-evaluates what the page shows and redraws it.
+/// Re-evaluates what the page shows and redraws it. The requests go out at once (the server
+/// answers them in order: the shown output first, then the others' metrics, then the node
+/// stats after all of them), so their round trips overlap the drawing.
 async function refresh() {
   const graph = studio.graph, failures = {}, metrics = {}, errors = [];
+  const noteErrors = (reply) => { for (const d of reply.error) { errors.push(d); if (d.node) failures[d.node] = d.text; } };
   setStatus('evaluating…');
+  studio.stages = {};
   const started = performance.now();
-  for (const name of Object.keys(graph.outputs)) {
-    if (name === shown) continue;
-    const reply = await connection.request({ op: 'get', output: name, binary: true });
-    if (reply.ok) { if (Object.keys(reply.metrics ?? {}).length) metrics[name] = reply.metrics; }
-    else for (const d of reply.error) { errors.push(d); if (d.node) failures[d.node] = d.text; }
-  }
-  if (shown) {
-    const reply = await connection.request({ op: 'get', output: shown, binary: true });
+  const shownReply = shown ? timed('get shown output', () => connection.request({ op: 'get', output: shown, binary: true, arrays: arraysDrawn(graph, shown) })) : null;
+  const others = Object.keys(graph.outputs).filter((name) => name !== shown)
+    .map((name) => [name, connection.request({ op: 'get', output: name, binary: true, arrays: false })]);
+  const stats = connection.request({ op: 'stats' });
+  if (shownReply) {
+    const reply = await shownReply;
     if (reply.ok && reply.arrays_by_name) {
       metrics[shown] = reply.metrics ?? {};
-      view.setNetwork(reply);
-      const a = reply.arrays_by_name, n = a.vertices.shape[0];
-      let x0 = Infinity, x1 = -Infinity, y0 = Infinity, y1 = -Infinity;
-      const v = a.vertices.data, cols = a.vertices.shape[1];
-      for (let i = 0; i < n; ++i) { x0 = Math.min(x0, v[i * cols]); x1 = Math.max(x1, v[i * cols]); y0 = Math.min(y0, v[i * cols + 1]); y1 = Math.max(y1, v[i * cols + 1]); }
-      studio.rise = reply.metrics?.rise ?? null;
-      studio.vertexCount = n;
-      $('measure').textContent = `span ${fmt(Math.max(x1 - x0, y1 - y0))}` +
-        (studio.rise !== null ? ` · rise ${fmt(studio.rise)}` : '') + ` · ${n} vertices`;
-      $('measure').dataset.rise = studio.rise ?? '';
-      const forces = a.axial_forces?.data;
+      await timed('3D view', () => view.setNetwork(reply));
+      showMeasure(reply);
+      const a = reply.arrays_by_name, forces = a.axial_forces?.data;
+      const units = reply.value?.units ?? {};
       $('cb-min').textContent = forces ? '0' : '';
-      $('cb-max').textContent = forces ? fmt(view.forceMax) : '';
-      if (a.edges) plan.set(planSegments(reply), forces, view.forceMax);
-      await drawForceDiagram(graph, a.edges ? a.edges.shape[0] : 0, forces);
-    } else if (!reply.ok) {
-      for (const d of reply.error) { errors.push(d); if (d.node) failures[d.node] = d.text; }
-    }
+      $('cb-max').textContent = forces ? `${fmt(view.forceMax)} ${units.axial_force ?? ''}` : '';
+      $('reaction-legend').textContent = view.reactionMax > 0
+        ? `blue arrows: 3D support reactions, the longest ${fmt(view.reactionMax)} ${units.reaction ?? ''} (1 m of arrow = ${fmt(1 / view.reactionScale)} ${units.reaction ?? ''})` : '';
+      if (a.edges) await timed('plan panel', () => plan.set(planSegments(reply), forces, view.forceMax));
+      await timed('force diagram', () => drawForceDiagram(graph, a.edges ? a.edges.shape[0] : 0, forces));
+    } else if (!reply.ok) noteErrors(reply);
   }
-  const stats = await connection.request({ op: 'stats' });
-  drawGraph($('graph-panel'), graph, stats.value?.nodes, failures);
+  await timed('other outputs', async () => {
+    for (const [name, request] of others) {
+      const reply = await request;
+      if (!reply.ok) noteErrors(reply);
+      else if (Object.keys(reply.metrics ?? {}).length) metrics[name] = reply.metrics;
+    }
+  });
+  const nodeStats = (await timed('stats', () => stats)).value?.nodes;
+  await timed('graph panel', () => drawGraph($('graph-panel'), graph, nodeStats, failures));
   showMetrics(metrics);
   showErrors(errors);
   studio.lastEvaluation = performance.now() - started;
   setStatus(errors.length ? 'failed' : 'ready');
   // the frame with the new picture is on screen at the next animation frame
-  await new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve)));
+  await timed('frame', () => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
   if (inputTime !== null) {
     studio.lastLatency = performance.now() - inputTime;
     studio.latencies.push(studio.lastLatency);
     inputTime = null;
   }
   studio.ready = true;
+}
+
+/// The toolbar's measure of the shown network: span (the larger plan extent), rise.
+function showMeasure(reply) {
+  const n = reply.arrays_by_name.vertices.shape[0], [x0, y0] = view.min, [x1, y1] = view.max;
+  studio.rise = reply.metrics?.rise ?? null;
+  studio.vertexCount = n;
+  $('measure').textContent = `span ${fmt(Math.max(x1 - x0, y1 - y0))} m` +
+    (studio.rise !== null ? ` · rise ${fmt(studio.rise)} m` : '') + ` · ${n} vertices`;
+  $('measure').dataset.rise = studio.rise ?? '';
 }
 
 async function drawForceDiagram(graph, edgeCount, forces) {
@@ -201,3 +231,11 @@ $('export-png').addEventListener('click', () => { view.render(); view.renderer.d
 studio.setList = () => Object.entries(studio.sets).map(([k, v]) => `--set '${k}=${JSON.stringify(v)}'`).join(' ');
 $('export-set').addEventListener('click', () => { const t = $('set-list'); t.hidden = false; t.value = studio.setList(); });
 studio.originOf = () => view.origin;
+/// bench/serve: ms from a binary `get` of the shown output to its decoded typed arrays.
+studio.timeTransfer = async () => {
+  const t = performance.now();
+  const reply = await connection.request({ op: 'get', output: shown, binary: true, arrays: arraysDrawn(studio.graph, shown) });
+  const ms = performance.now() - t;
+  studio.lastTransferBytes = reply.byteLength;
+  return ms;
+};

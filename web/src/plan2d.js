@@ -4,6 +4,8 @@
 // same index (both in MeshTopology order), so a hovered edge is highlighted in both.
 import { cssColor } from './colormap.js';
 
+const kBands = 32;  // colour bands of the force ramp in the 2D panels
+
 /// Segments [x0, y0, x1, y1] * m drawn fitted into `canvas`; returns the transform used.
 function fit(segments, canvas) {
   let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
@@ -37,12 +39,20 @@ export class Panel2D {
     if (!this.view) return;
     const seg = this.segments, m = seg.length / 4;
     ctx.lineWidth = m > 20000 ? 0.3 : 1;
+    // one path per colour band (kBands of the ramp): a few strokes instead of one per edge
+    const coloured = this.force && this.forceMax > 0;
+    const bandOf = (e) => coloured ? Math.min(kBands - 1, Math.max(0, Math.floor(this.force[e] / this.forceMax * kBands))) : 0;
+    const paths = Array.from({ length: coloured ? kBands : 1 }, () => new Path2D());
     for (let e = 0; e < m; ++e) {
       const [ax, ay] = this.view.toScreen(seg[4 * e], seg[4 * e + 1]);
       const [bx, by] = this.view.toScreen(seg[4 * e + 2], seg[4 * e + 3]);
-      ctx.strokeStyle = this.force && this.forceMax > 0 ? cssColor(this.force[e] / this.forceMax) : '#666';
-      ctx.beginPath(); ctx.moveTo(ax, ay); ctx.lineTo(bx, by); ctx.stroke();
+      const path = paths[bandOf(e)];
+      path.moveTo(ax, ay); path.lineTo(bx, by);
     }
+    paths.forEach((path, band) => {
+      ctx.strokeStyle = coloured ? cssColor((band + 0.5) / kBands) : '#666';
+      ctx.stroke(path);
+    });
     if (this.highlighted >= 0 && this.highlighted < m) {
       const e = this.highlighted;
       const [ax, ay] = this.view.toScreen(seg[4 * e], seg[4 * e + 1]);

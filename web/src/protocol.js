@@ -8,6 +8,7 @@ export function decodeArrayMessage(buffer) {
   const header = JSON.parse(new TextDecoder().decode(new Uint8Array(buffer, 4, headerLength)));
   const kinds = { float64: Float64Array, int32: Int32Array, uint8: Uint8Array };
   header.arrays_by_name = {};
+  header.byteLength = buffer.byteLength;
   for (const a of header.arrays) {
     const Kind = kinds[a.element];
     header.arrays_by_name[a.name] = { data: new Kind(buffer, a.offset, a.bytes / Kind.BYTES_PER_ELEMENT), shape: a.shape };

@@ -7,12 +7,32 @@ import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/OrbitControls.js';
 import { ramp } from './colormap.js';
 
-const kPipeLimit = 30000;  // more edges than this are drawn as coloured lines
+const kReactionLength = 0.15;  // the longest reaction arrow, as a fraction of the network's size
+const kPipeLimit = 5000;  // more edges than this are drawn as coloured lines (software WebGL draws 30k pipes in seconds: docs/performance.md)
+
+/// Whether two integer arrays (or both undefined) hold the same values.
+function sameInts(a, b) {
+  if (!a || !b) return a === b;
+  if (a.length !== b.length) return false;
+  for (let i = 0; i < a.length; ++i) if (a[i] !== b[i]) return false;
+  return true;
+}
+
+/// Whether WebGL runs in software (SwiftShader, llvmpipe), as in headless chromium.
+function softwareRenderer(renderer) {
+  const gl = renderer.getContext(), info = gl.getExtension('WEBGL_debug_renderer_info');
+  const name = info ? gl.getParameter(info.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER);
+  return /swiftshader|llvmpipe|software/i.test(String(name));
+}
 
 export class View3D {
   constructor(container) {
     this.container = container;
     this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    if (softwareRenderer(this.renderer)) {  // multisampling in software costs seconds a frame at 10^5 vertices
+      this.renderer.dispose();
+      this.renderer = new THREE.WebGLRenderer({ antialias: false, preserveDrawingBuffer: true });
+    }
     this.renderer.setPixelRatio(window.devicePixelRatio);
     container.appendChild(this.renderer.domElement);
     this.scene = new THREE.Scene();
@@ -35,6 +55,10 @@ export class View3D {
 
   resize() {
     const w = this.container.clientWidth || 600, h = this.container.clientHeight || 400;
+    // the canvas is absolutely placed (studio.css), so its size does not feed back into the
+    // container's; redraw only on a real change
+    if (w === this.width && h === this.height) return;
+    this.width = w; this.height = h;
     this.renderer.setSize(w, h);
     this.camera.aspect = w / h;
     this.camera.updateProjectionMatrix();
@@ -52,6 +76,9 @@ export class View3D {
       child.traverse((o) => { o.geometry?.dispose(); o.material?.dispose?.(); });
     }
     this.highlight = null;
+    this.surface = null;
+    this.lines = null;
+    this.markers = null;
   }
 
   /// net: a decoded ThrustNetwork (protocol.js) or a Triangulation (z = 0).
@@ -64,37 +91,59 @@ export class View3D {
     for (let i = 0; i < n; ++i)
       for (let k = 0; k < cols; ++k) { min[k] = Math.min(min[k], v[i * cols + k]); max[k] = Math.max(max[k], v[i * cols + k]); }
     if (cols === 2) { min[2] = 0; max[2] = 0; }
+    this.min = min; this.max = max;
     this.origin = [(min[0] + max[0]) / 2, (min[1] + max[1]) / 2, min[2]];
     const p = new Float32Array(n * 3);
     for (let i = 0; i < n; ++i) for (let k = 0; k < 3; ++k) p[i * 3 + k] = k < cols ? v[i * cols + k] - this.origin[k] : 0;
     this.positions = p;
     this.size = Math.max(max[0] - min[0], max[1] - min[1], max[2] - min[2], 1e-9);
-    this.clear();
-
-    const surface = new THREE.BufferGeometry();
-    surface.setAttribute('position', new THREE.BufferAttribute(p, 3));
-    surface.setIndex(new THREE.BufferAttribute(new Uint32Array(a.faces.data.buffer, a.faces.data.byteOffset, a.faces.data.length), 1));
-    surface.computeVertexNormals();
-    const mesh = new THREE.Mesh(surface, new THREE.MeshStandardMaterial({
-      color: 0xd9c7a6, roughness: 0.85, side: THREE.DoubleSide, polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1 }));
-    mesh.name = 'thrust surface';
-    this.group.add(mesh);
-
-    const edges = a.edges?.data;
-    const force = a.axial_forces?.data;
-    if (edges) this.addEdges(edges, force, p);
-    this.addSupports(a.supported?.data, a.reactions?.data, p);
-    this.addHidden(a.hidden?.data, p);
-    this.edges = edges;
+    const faces = a.faces.data, edges = a.edges?.data, force = a.axial_forces?.data;
+    // a param below the topology (e.g. HeightSolve's) moves the vertices only: update the
+    // surface and the edge lines in place instead of building new geometry
+    const sameTopology = this.surface && this.surface.geometry.attributes.position.count === n &&
+      sameInts(this.faceIndex, faces) && sameInts(this.edges, edges) && this.lines;
+    if (sameTopology) {
+      const surface = this.surface.geometry;
+      surface.attributes.position.array.set(p);
+      surface.attributes.position.needsUpdate = true;
+      surface.computeVertexNormals();
+      surface.computeBoundingSphere();
+      this.fillLines(edges, force, p);
+    } else {
+      this.clear();
+      const surface = new THREE.BufferGeometry();
+      surface.setAttribute('position', new THREE.BufferAttribute(p.slice(), 3));
+      surface.setIndex(new THREE.BufferAttribute(new Uint32Array(faces), 1));
+      surface.computeVertexNormals();
+      this.surface = new THREE.Mesh(surface, new THREE.MeshStandardMaterial({
+        color: 0xd9c7a6, roughness: 0.85, side: THREE.DoubleSide, polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1 }));
+      this.surface.name = 'thrust surface';
+      this.group.add(this.surface);
+      this.faceIndex = faces.slice();
+      this.lines = null;
+      if (edges) this.addEdges(edges, force, p);
+    }
+    this.edges = edges ? edges.slice() : undefined;
     this.forces = force;
+    if (this.markers) { this.group.remove(this.markers); this.markers.traverse((o) => { o.geometry?.dispose(); o.material?.dispose?.(); }); }
+    this.markers = new THREE.Group();
+    this.markers.name = 'markers';
+    this.group.add(this.markers);
+    this.addSupports(a.supported?.data, a.reaction_vectors?.data, p);
+    this.addHidden(a.hidden?.data, p);
     if (first) this.preset('axo'); else this.render();
   }
 
-  addEdges(edges, force, p) {
-    const m = edges.length / 2;
+  /// The largest edge force; colours of the edges relative to it.
+  forceRange(force, m) {
     let fmax = 0;
     if (force) for (let e = 0; e < m; ++e) fmax = Math.max(fmax, force[e]);
     this.forceMax = fmax;
+    return fmax;
+  }
+
+  addEdges(edges, force, p) {
+    const m = edges.length / 2, fmax = this.forceRange(force, m);
     const colorOf = (e) => ramp(force && fmax > 0 ? force[e] / fmax : 0.5);
     if (m <= kPipeLimit) {
       const rmax = this.size * 0.006;
@@ -116,25 +165,36 @@ export class View3D {
       pipes.name = 'edges';
       this.group.add(pipes);
     } else {
-      const pos = new Float32Array(m * 6), col = new Float32Array(m * 6);
-      for (let e = 0; e < m; ++e) {
-        const rgb = colorOf(e);
-        for (let end = 0; end < 2; ++end) {
-          const vtx = edges[2 * e + end];
-          pos.set(p.subarray(vtx * 3, vtx * 3 + 3), e * 6 + end * 3);
-          col.set(rgb, e * 6 + end * 3);
-        }
-      }
       const g = new THREE.BufferGeometry();
-      g.setAttribute('position', new THREE.BufferAttribute(pos, 3));
-      g.setAttribute('color', new THREE.BufferAttribute(col, 3));
-      const lines = new THREE.LineSegments(g, new THREE.LineBasicMaterial({ vertexColors: true }));
-      lines.name = 'edges';
-      this.group.add(lines);
+      g.setAttribute('position', new THREE.BufferAttribute(new Float32Array(m * 6), 3));
+      g.setAttribute('color', new THREE.BufferAttribute(new Float32Array(m * 6), 3));
+      this.lines = new THREE.LineSegments(g, new THREE.LineBasicMaterial({ vertexColors: true }));
+      this.lines.name = 'edges';
+      this.fillLines(edges, force, p);
+      this.group.add(this.lines);
     }
   }
 
-  addSupports(supported, reactions, p) {
+  /// Edge lines (many edges): both ends' positions and the edge's force colour, in place.
+  fillLines(edges, force, p) {
+    const m = edges.length / 2, fmax = this.forceRange(force, m), g = this.lines.geometry;
+    const pos = g.attributes.position.array, col = g.attributes.color.array;
+    for (let e = 0; e < m; ++e) {
+      const rgb = ramp(force && fmax > 0 ? force[e] / fmax : 0.5);
+      for (let end = 0; end < 2; ++end) {
+        const vtx = edges[2 * e + end], at = e * 6 + end * 3;
+        pos[at] = p[3 * vtx]; pos[at + 1] = p[3 * vtx + 1]; pos[at + 2] = p[3 * vtx + 2];
+        col[at] = rgb[0]; col[at + 1] = rgb[1]; col[at + 2] = rgb[2];
+      }
+    }
+    g.attributes.position.needsUpdate = true;
+    g.attributes.color.needsUpdate = true;
+    g.computeBoundingSphere();
+  }
+
+  /// Supports as cubes; the 3D reaction vectors R_s (the force the support exerts on the
+  /// network, kN) as arrows ending at the support, the longest kReactionLength x the size.
+  addSupports(supported, reactionVectors, p) {
     if (!supported) return;
     const ids = [];
     for (let i = 0; i < supported.length; ++i) if (supported[i]) ids.push(i);
@@ -144,20 +204,34 @@ export class View3D {
     const mat = new THREE.Matrix4();
     ids.forEach((i, k) => cubes.setMatrixAt(k, mat.makeTranslation(p[3 * i], p[3 * i + 1], p[3 * i + 2])));
     cubes.name = 'supports';
-    this.group.add(cubes);
-    if (!reactions || ids.length > 2000) return;
-    let rmax = 0;
-    for (const i of ids) rmax = Math.max(rmax, Math.abs(reactions[i]));
-    if (rmax <= 0) return;
+    this.markers.add(cubes);
+    this.reactionMax = 0;
+    this.reactionScale = 0;
+    if (!reactionVectors) return;
+    const length = (i) => Math.hypot(reactionVectors[3 * i], reactionVectors[3 * i + 1], reactionVectors[3 * i + 2]);
+    for (const i of ids) this.reactionMax = Math.max(this.reactionMax, length(i));
+    if (this.reactionMax <= 0) return;
+    this.reactionScale = this.size * kReactionLength / this.reactionMax;  // m per kN
+    // one instanced shaft and one instanced head for all arrows (unit arrow along +z, tip at 0)
+    const shaft = new THREE.CylinderGeometry(0.02, 0.02, 0.75, 6).rotateX(Math.PI / 2).translate(0, 0, -0.625);
+    const head = new THREE.ConeGeometry(0.07, 0.25, 8).rotateX(Math.PI / 2).translate(0, 0, -0.125);
+    const material = new THREE.MeshStandardMaterial({ color: 0x1565c0 });
+    const shafts = new THREE.InstancedMesh(shaft, material, ids.length), heads = new THREE.InstancedMesh(head, material, ids.length);
+    const at = new THREE.Vector3(), dir = new THREE.Vector3(), q = new THREE.Quaternion(), z = new THREE.Vector3(0, 0, 1), s = new THREE.Vector3();
+    ids.forEach((i, k) => {
+      const len = length(i) * this.reactionScale;
+      at.fromArray(p, 3 * i);
+      dir.fromArray(reactionVectors, 3 * i).normalize();
+      q.setFromUnitVectors(z, len > 0 ? dir : z);
+      s.set(this.size * kReactionLength, this.size * kReactionLength, Math.max(len, 1e-12));  // thickness of the longest
+      mat.compose(at, q, s);
+      shafts.setMatrixAt(k, mat);
+      heads.setMatrixAt(k, mat);
+    });
     const arrows = new THREE.Group();
     arrows.name = 'reactions';
-    for (const i of ids) {
-      const len = this.size * 0.12 * Math.abs(reactions[i]) / rmax;
-      if (len <= 0) continue;
-      const from = new THREE.Vector3(p[3 * i], p[3 * i + 1], p[3 * i + 2] - len);
-      arrows.add(new THREE.ArrowHelper(new THREE.Vector3(0, 0, 1), from, len, 0x1565c0, len * 0.3, len * 0.15));
-    }
-    this.group.add(arrows);
+    arrows.add(shafts, heads);
+    this.markers.add(arrows);
   }
 
   addHidden(hidden, p) {
@@ -168,7 +242,7 @@ export class View3D {
     g.setAttribute('position', new THREE.BufferAttribute(pos, 3));
     const pts = new THREE.Points(g, new THREE.PointsMaterial({ color: 0xd32f2f, size: 8, sizeAttenuation: false }));
     pts.name = 'hidden vertices';
-    this.group.add(pts);
+    this.markers.add(pts);
   }
 
   /// Marks edge e (or none for -1) in this view.
