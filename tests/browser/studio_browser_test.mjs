@@ -21,8 +21,9 @@ const original = readFileSync(graph, 'utf8');
 
 /// `vaultgraph run GRAPH --set ...`: the vault's JSON, and its rise computed here (max z
 /// minus the lowest support), independently of the server.
-function runVault(...sets) {
-  const args = ['run', graph];
+function runVault(...sets) { return runVaultOf(graph, ...sets); }
+function runVaultOf(file, ...sets) {
+  const args = ['run', file];
   for (const s of sets) args.push('--set', s);
   const vault = JSON.parse(execFileSync(vaultgraph, args, { encoding: 'utf8', maxBuffer: 1 << 28 })).vault;
   const zs = vault.vertices.map((v) => v[2]);
@@ -116,6 +117,49 @@ try {
   });
 
   assert.deepEqual(consoleErrors, []);
+  await page.close();
+
+  // graphs/span_vault.json: one Number value node drives the design (controls from describe)
+  const spanGraph = path.join(dir, 'span_vault.json');
+  copyFileSync(path.join(path.dirname(sourceGraph), 'span_vault.json'), spanGraph);
+  const span = await startServer(vaultgraph, spanGraph, webRoot);
+  try {
+    const page2 = await browser.newPage();
+    page2.on('pageerror', (e) => consoleErrors.push(e.message));
+    await page2.goto(span.url);
+    await page2.waitForFunction(() => window.studio?.ready, { timeout: 60000 });
+    await check('a Number value node is a slider over its min/max/step; a linked param is no control', async () => {
+      const c = await page2.evaluate(() => {
+        const s = document.querySelector('input[type=range][data-param="span.value"]');
+        const linked = document.querySelector('[data-address="pts.nx"]');
+        return { min: s?.min, max: s?.max, step: s?.step, value: s?.value,
+          first: document.querySelector('#controls .node-title').textContent,
+          nxControl: document.querySelectorAll('[data-param="pts.nx"]').length, nxText: linked?.textContent };
+      });
+      assert.deepEqual([c.min, c.max, c.step, c.value], ['1', '6', '0.5', '2'], JSON.stringify(c));
+      assert.equal(c.first, 'span (Number)');  // value nodes come first
+      assert.equal(c.nxControl, 0, 'pts.nx is linked from cells.value: no control');
+      assert.match(c.nxText, /nx← cells\.value/);
+    });
+    await check('moving the span slider shows the rise of run --set span.value=3', async () => {
+      await page2.evaluate(() => {
+        const s = document.querySelector('input[type=range][data-param="span.value"]');
+        window.studio.ready = false;
+        s.value = '3';
+        s.dispatchEvent(new Event('input', { bubbles: true }));
+      });
+      await page2.waitForFunction(() => window.studio.ready && window.studio.sets['span.value'] === 3, { timeout: 60000 });
+      const { rise, text } = await page2.evaluate(() => ({ rise: window.studio.rise, text: document.getElementById('measure').textContent }));
+      const expected = runVaultOf(spanGraph, 'span.value=3').rise;
+      assert.ok(Math.abs(expected - 3 / 5) < 1e-9, `target rise span/5: ${expected}`);
+      assert.ok(Math.abs(rise - expected) < 1e-12, `page ${rise}, run --set span.value=3: ${expected}`);
+      assert.ok(text.includes(`span 3.0000 m`) && text.includes(`rise ${expected.toFixed(4)} m`), text);
+      await page2.screenshot({ path: path.join(shotDir, 'studio-span-vault.png') });
+    });
+    assert.deepEqual(consoleErrors, []);
+  } finally {
+    span.proc.kill('SIGTERM');
+  }
 } finally {
   proc.kill('SIGTERM');
   await browser.close();

@@ -75,10 +75,12 @@ function arraysDrawn(graph, name) {
     ? ['vertices', 'faces', 'edges', 'hidden', 'supported', 'axial_forces', 'reactions', 'reaction_vectors'] : true;
 }
 
-function onGraph(graph) {
+async function onGraph(graph) {
   studio.graph = graph;
   $('file').textContent = graph.file;
-  buildControls($('controls'), graph, requestSet);
+  const description = await connection.request({ op: 'describe' });
+  if (description.ok) { studio.description = description.value; buildControls($('controls'), description.value, requestSet); }
+  else showErrors(description.error);
   const select = $('output-select'), outputs = spatialOutputs(graph);
   select.innerHTML = '';
   for (const name of outputs) select.add(new Option(name, name));
@@ -180,9 +182,9 @@ async function drain() {
 }
 
 connection.onPush = async (push) => {
-  if (push.push === 'hello') { studio.client = push.client; onGraph(push.graph); await refresh(); }
+  if (push.push === 'hello') { studio.client = push.client; await onGraph(push.graph); await refresh(); }
   else if (push.push === 'changed' && push.by !== studio.client) {
-    if (push.graph) onGraph(push.graph);
+    if (push.graph) await onGraph(push.graph);
     else {
       studio.sets[push.param] = push.value;
       const control = document.querySelector(`[data-param="${push.param}"]`);
@@ -191,7 +193,7 @@ connection.onPush = async (push) => {
     await refresh();
   } else if (push.push === 'reload') {
     studio.reloads += 1;
-    if (push.ok) { onGraph(push.graph); await refresh(); }
+    if (push.ok) { await onGraph(push.graph); await refresh(); }
     else { showErrors(push.error); setStatus('the saved file has errors; showing the last good graph'); }
   } else if (push.push === 'progress') {
     $('progress').hidden = push.fraction >= 1;

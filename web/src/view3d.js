@@ -131,7 +131,9 @@ export class View3D {
     this.group.add(this.markers);
     this.addSupports(a.supported?.data, a.reaction_vectors?.data, p);
     this.addHidden(a.hidden?.data, p);
-    if (first) this.preset('axo'); else this.render();
+    // a new picture much larger or smaller than the last (e.g. the span changed) is fitted again
+    const refit = first || !(this.fittedSize > 0) || this.size > 1.3 * this.fittedSize || this.size < this.fittedSize / 1.3;
+    if (refit) this.preset(this.lastPreset ?? 'axo'); else this.render();
   }
 
   /// The largest edge force; colours of the edges relative to it.
@@ -259,6 +261,8 @@ export class View3D {
   }
 
   preset(name) {
+    this.lastPreset = name;
+    this.fittedSize = this.size;
     const d = this.size * 1.8;
     const at = new THREE.Vector3(0, 0, 0);
     const from = { plan: [0, -1e-4, 1], elevation: [0, -1, 0.05], axo: [0.9, -1.2, 0.8] }[name];
