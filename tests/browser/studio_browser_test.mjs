@@ -58,6 +58,34 @@ try {
     assert.ok(Math.abs(shown - runVault().rise) < 1e-12, `${shown} vs ${runVault().rise}`);
   });
 
+  await check('reaction arrows are the 3D reaction vectors of run, scaled, with a legend in kN', async () => {
+    const { vault } = runVault();
+    const supports = vault.vertices.map((_, i) => i).filter((i) => vault.supported[i]);
+    const norm = (r) => Math.hypot(...r);
+    const longest = Math.max(...supports.map((i) => norm(vault.reaction_vectors[i])));
+    const drawn = await page.evaluate(() => {
+      const v = window.studio.view, arrows = v.markers.getObjectByName('reactions');
+      const shafts = arrows.children[0], m = new window.studio.THREE.Matrix4(), out = [];
+      for (let k = 0; k < shafts.count; ++k) {
+        shafts.getMatrixAt(k, m);
+        const e = m.elements;  // column 2: the arrow's axis times its length; column 3: its tip
+        out.push({ axis: [e[8], e[9], e[10]], tip: [e[12], e[13], e[14]] });
+      }
+      return { out, size: v.size, origin: v.origin, legend: document.getElementById('reaction-legend').textContent };
+    });
+    assert.equal(drawn.out.length, supports.length);
+    supports.forEach((i, k) => {
+      const R = vault.reaction_vectors[i], { axis, tip } = drawn.out[k];
+      const expected = R.map((c) => c / longest * 0.15 * drawn.size);  // the longest is 0.15 x the size
+      for (let c = 0; c < 3; ++c) {
+        assert.ok(Math.abs(axis[c] - expected[c]) < 1e-5 * drawn.size, `support ${i}: axis ${axis} vs ${expected}`);
+        assert.ok(Math.abs(tip[c] + drawn.origin[c] - vault.vertices[i][c]) < 1e-5, `support ${i}: the tip is at the support`);
+      }
+    });
+    assert.ok(supports.some((i) => norm(vault.reaction_vectors[i].slice(0, 2)) > 0.1 * norm(vault.reaction_vectors[i])), 'some reactions are not vertical');
+    assert.ok(drawn.legend.includes(`the longest ${longest.toFixed(4)} kN`), drawn.legend);
+  });
+
   await check('moving the pts.jitter slider shows the rise of run --set', async () => {
     const before = await page.evaluate(() => window.studio.rise);
     await page.evaluate(() => {

@@ -1,6 +1,7 @@
 // The studio page: connects to the server, builds the controls and panels from the graph,
 // fetches geometry as binary arrays, redraws after every change (own, another client's, or a
 // file reload), and exports. window.studio exposes the state the browser tests read.
+import * as THREE from 'three';
 import { GLTFExporter } from 'three/addons/GLTFExporter.js';
 import { Connection } from './protocol.js';
 import { View3D } from './view3d.js';
@@ -25,6 +26,7 @@ async function timed(name, body) {
 }
 const view = new View3D($('view3d'));
 studio.view = view;
+studio.THREE = THREE;  // for the browser tests
 const plan = new Panel2D($('plan')), force = new Panel2D($('force'));
 view.onFrame = () => { studio.frames += 1; };
 
