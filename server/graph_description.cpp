@@ -10,8 +10,14 @@ nlohmann::json describeGraph(const GraphSpec& spec) {
     nlohmann::json inputs = nlohmann::json::object();
     for (const auto& [name, ref] : n.inputs)
       inputs[name] = ref.str();
-    nodes.push_back(
-        {{"id", n.id}, {"type", n.type->name}, {"params", n.params}, {"inputs", inputs}});
+    nlohmann::json paramLinks = nlohmann::json::object();
+    for (const auto& [name, ref] : n.paramLinks)
+      paramLinks[name] = ref.str();
+    nodes.push_back({{"id", n.id},
+                     {"type", n.type->name},
+                     {"params", n.params},
+                     {"inputs", inputs},
+                     {"param_links", paramLinks}});
     if (!types.contains(n.type->name)) types[n.type->name] = nodeTypeJson(*n.type);
   }
   nlohmann::json outputs = nlohmann::json::object();

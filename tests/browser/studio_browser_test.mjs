@@ -184,6 +184,21 @@ try {
       assert.ok(text.includes(`span 3.0000 m`) && text.includes(`rise ${expected.toFixed(4)} m`), text);
       await page2.screenshot({ path: path.join(shotDir, 'studio-span-vault.png') });
     });
+    await check('the graph panel shows every node: scrolling at 1:1, inside the panel when fitted', async () => {
+      const inside = () => page2.evaluate(() => {
+        const wrap = document.getElementById('graph-wrap').getBoundingClientRect();
+        const nodes = [...document.querySelectorAll('#graph-panel .node')].map((g) => g.getBoundingClientRect());
+        return { count: nodes.length, out: nodes.filter((r) => r.left < wrap.left - 0.5 || r.right > wrap.right + 0.5 || r.bottom > wrap.bottom + 0.5).length,
+          scrollWidth: document.getElementById('graph-wrap').scrollWidth, contentWidth: Number(document.getElementById('graph-panel').dataset.width) };
+      });
+      const natural = await inside();
+      assert.equal(natural.count, 12);
+      assert.ok(natural.out > 0 && natural.scrollWidth >= natural.contentWidth, JSON.stringify(natural));  // 1:1: the rest is reached by scrolling
+      await page2.click('#graph-fit');
+      const fitted = await inside();
+      assert.equal(fitted.out, 0, JSON.stringify(fitted));
+      await page2.screenshot({ path: path.join(shotDir, 'studio-graph-fitted.png') });
+    });
     assert.deepEqual(consoleErrors, []);
   } finally {
     span.proc.kill('SIGTERM');

@@ -7,7 +7,7 @@ import { Connection } from './protocol.js';
 import { View3D } from './view3d.js';
 import { Panel2D, planSegments, forceSegments } from './plan2d.js';
 import { buildControls } from './controls.js';
-import { drawGraph } from './graph_panel.js';
+import { drawGraph, layout as layoutGraph } from './graph_panel.js';
 
 const $ = (id) => document.getElementById(id);
 const kForceDiagramEdgeLimit = 5000;  // larger diagrams come as JSON text: too slow for the page (see docs/performance.md)
@@ -205,6 +205,12 @@ connection.onPush = async (push) => {
 };
 connection.onClose = () => setStatus('disconnected');
 
+$('graph-fit').addEventListener('click', () => {
+  const svg = $('graph-panel'), fit = svg.dataset.fit !== 'true';
+  svg.dataset.fit = String(fit);
+  $('graph-fit').textContent = fit ? '1:1' : 'fit';
+  layoutGraph(svg);
+});
 $('cancel').addEventListener('click', () => connection.request({ op: 'cancel' }));
 $('output-select').addEventListener('change', (e) => { shown = e.target.value; refresh(); });
 for (const b of document.querySelectorAll('[data-preset]')) b.addEventListener('click', () => view.preset(b.dataset.preset));
