@@ -1,5 +1,5 @@
-# web/: the studio page of `vaultgraph serve`, copied with its three.js files (from the npm
-# package pinned in web/package-lock.json; scripts/install-deps runs `npm ci`) into
+# web/: the studio page of `vaultgraph serve`, copied with its three.js and rhino3dm files
+# (from the npm packages pinned in web/package-lock.json; scripts/install-deps runs `npm ci`) into
 # build/web, which the server serves. No CDN: the page works offline.
 set(VAULTGRAPH_THREE "${CMAKE_CURRENT_SOURCE_DIR}/node_modules/three")
 file(GLOB VAULTGRAPH_WEB_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*")
@@ -7,7 +7,10 @@ set(VAULTGRAPH_THREE_FILES
   "${VAULTGRAPH_THREE}/build/three.module.js"
   "${VAULTGRAPH_THREE}/build/three.core.js"
   "${VAULTGRAPH_THREE}/examples/jsm/controls/OrbitControls.js"
-  "${VAULTGRAPH_THREE}/examples/jsm/exporters/GLTFExporter.js")
+  "${VAULTGRAPH_THREE}/examples/jsm/exporters/GLTFExporter.js"
+  # rhino3dm (OpenNURBS in WebAssembly) for the .3dm export: the module finds its .wasm beside it
+  "${CMAKE_CURRENT_SOURCE_DIR}/node_modules/rhino3dm/rhino3dm.module.js"
+  "${CMAKE_CURRENT_SOURCE_DIR}/node_modules/rhino3dm/rhino3dm.wasm")
 if(EXISTS "${VAULTGRAPH_THREE}/build/three.module.js")
   set(outputs)
   # copies `file` to build/web/`folder`, appending the copy to `outputs`

@@ -1,18 +1,22 @@
 // `vaultgraph serve graphs/dome.json` in a real browser (Debian chromium via puppeteer-core):
-// the 3D canvas draws, a slider changes the displayed rise to what `vaultgraph run --set`
+// the 3D canvas draws, the reaction arrows are the 3D reactions, a slider changes the displayed rise to what `vaultgraph run --set`
 // gives, a saved edit reloads, a broken save shows the located error and keeps the picture,
-// the exported .glb parses back to the network's vertices. Screenshots go to SHOT_DIR.
+// the exported .glb and .3dm parse back to the network's vertices; on graphs/span_vault.json
+// the Number's slider = run --set, a linked param is no control, the graph panel fits. Screenshots go to SHOT_DIR.
 //
 // usage: node studio_browser_test.mjs VAULTGRAPH WEB_ROOT GRAPH SHOT_DIR
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
 import { copyFileSync, mkdirSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { createRequire } from 'node:module';
 import os from 'node:os';
 import path from 'node:path';
+import { pathToFileURL } from 'node:url';
 import { drawnPixels, launchBrowser, startServer } from './browser_support.mjs';
 import { accessorValues, readGlb } from './glb_reader.mjs';
 
 const [vaultgraph, webRoot, sourceGraph, shotDir] = process.argv.slice(2);
+const require = createRequire(new URL('../../web/package.json', import.meta.url));
 mkdirSync(shotDir, { recursive: true });
 const dir = mkdtempSync(path.join(os.tmpdir(), 'vaultgraph-browser-'));
 const graph = path.join(dir, 'dome.json');
@@ -142,6 +146,28 @@ try {
     let worst = 0;
     vault.vertices.forEach((v, i) => { for (let k = 0; k < 3; ++k) worst = Math.max(worst, Math.abs(positions[3 * i + k] + origin[k] - v[k])); });
     assert.ok(worst < 1e-6, `largest position error ${worst}`);
+  });
+
+  await check('the exported .3dm parses back (rhino3dm in node) to the network, in doubles', async () => {
+    const bytes = await page.evaluate(async () => Array.from(await window.studio.export3dm()));
+    const rh = await (await import(pathToFileURL(require.resolve('rhino3dm/rhino3dm.module.js')).href)).default();
+    const file = rh.File3dm.fromByteArray(Uint8Array.from(bytes));
+    const { vault } = runVault();
+    const objects = file.objects(), meshes = [], lines = [];
+    for (let k = 0; k < objects.count; ++k) {
+      const o = objects.get(k);
+      (o.geometry() instanceof rh.Mesh ? meshes : lines).push(o);
+    }
+    assert.equal(meshes.length, 1);
+    assert.equal(meshes[0].attributes().name, 'vault: thrust surface');
+    const mesh = meshes[0].geometry();
+    assert.equal(mesh.vertices().count, vault.vertices.length);
+    assert.equal(mesh.faces().count, vault.faces.length);
+    for (const i of [0, 1, 144, vault.vertices.length - 1])
+      assert.deepEqual(mesh.vertices().point3dAt(i), vault.vertices[i]);  // the same doubles
+    assert.deepEqual(mesh.faces().get(7).slice(0, 3), vault.faces[7]);
+    assert.equal(lines.length, vault.edges.length);
+    assert.equal(file.settings().modelUnitSystem, rh.UnitSystem.Meters);
   });
 
   assert.deepEqual(consoleErrors, []);

@@ -8,6 +8,7 @@ import { View3D } from './view3d.js';
 import { Panel2D, planSegments, forceSegments } from './plan2d.js';
 import { buildControls } from './controls.js';
 import { drawGraph, layout as layoutGraph } from './graph_panel.js';
+import { export3dm } from './export_3dm.js';
 
 const $ = (id) => document.getElementById(id);
 const kForceDiagramEdgeLimit = 5000;  // larger diagrams come as JSON text: too slow for the page (see docs/performance.md)
@@ -107,6 +108,7 @@ async function refresh() {
     const reply = await shownReply;
     if (reply.ok && reply.arrays_by_name) {
       metrics[shown] = reply.metrics ?? {};
+      studio.network = reply;  // the last drawn network, in doubles (for the .3dm export)
       await timed('3D view', () => view.setNetwork(reply));
       showMeasure(reply);
       const a = reply.arrays_by_name, forces = a.axial_forces?.data;
@@ -237,6 +239,8 @@ studio.exportGlb = () => new Promise((resolve, reject) => {
   new GLTFExporter().parse(view.group, (glb) => { studio.lastGlb = glb; resolve(glb); }, reject, { binary: true });
 });
 $('export-glb').addEventListener('click', async () => download(new Blob([await studio.exportGlb()]), `${shown}.glb`));
+studio.export3dm = () => export3dm(studio.network, shown);
+$('export-3dm').addEventListener('click', async () => download(new Blob([await studio.export3dm()]), `${shown}.3dm`));
 $('export-png').addEventListener('click', () => { view.render(); view.renderer.domElement.toBlob((b) => download(b, `${shown}.png`)); });
 studio.setList = () => Object.entries(studio.sets).map(([k, v]) => `--set '${k}=${JSON.stringify(v)}'`).join(' ');
 $('export-set').addEventListener('click', () => { const t = $('set-list'); t.hidden = false; t.value = studio.setList(); });
