@@ -208,6 +208,11 @@ try {
       assert.ok(Math.abs(expected - 3 / 5) < 1e-9, `target rise span/5: ${expected}`);
       assert.ok(Math.abs(rise - expected) < 1e-12, `page ${rise}, run --set span.value=3: ${expected}`);
       assert.ok(text.includes(`span 3.0000 m`) && text.includes(`rise ${expected.toFixed(4)} m`), text);
+      assert.ok(text.includes('thickness 0.0750 m'), text);  // the graph's thickness = span/40
+      // the page's graph file runs to the same vault
+      const exported = path.join(dir, 'exported.json');
+      writeFileSync(exported, await page2.evaluate(() => window.studio.graphFile()));
+      assert.ok(Math.abs(runVaultOf(exported).rise - expected) < 1e-12, 'the exported graph file gives the same rise');
       await page2.screenshot({ path: path.join(shotDir, 'studio-span-vault.png') });
     });
     await check('the graph panel shows every node: scrolling at 1:1, inside the panel when fitted', async () => {

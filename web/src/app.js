@@ -75,7 +75,7 @@ function spatialOutputs(graph) {
 /// the server); a triangulation's are all drawn.
 function arraysDrawn(graph, name) {
   return outputType(graph, name) === 'ThrustNetwork'
-    ? ['vertices', 'faces', 'edges', 'hidden', 'supported', 'axial_forces', 'reactions', 'reaction_vectors'] : true;
+    ? ['vertices', 'faces', 'edges', 'hidden', 'supported', 'force_densities', 'axial_forces', 'reactions', 'reaction_vectors'] : true;
 }
 
 async function onGraph(graph) {
@@ -110,7 +110,7 @@ async function refresh() {
       metrics[shown] = reply.metrics ?? {};
       studio.network = reply;  // the last drawn network, in doubles (for the .3dm export)
       await timed('3D view', () => view.setNetwork(reply));
-      showMeasure(reply);
+      await showMeasure(graph, reply);
       const a = reply.arrays_by_name, forces = a.axial_forces?.data;
       const units = reply.value?.units ?? {};
       $('cb-min').textContent = forces ? '0' : '';
@@ -144,13 +144,25 @@ async function refresh() {
   studio.ready = true;
 }
 
-/// The toolbar's measure of the shown network: span (the larger plan extent), rise.
-function showMeasure(reply) {
+/// The thickness the loads use: the Loads node's thickness param, or the value linked into it.
+async function thicknessOf(graph) {
+  const loads = graph.nodes.find((n) => n.type === 'Loads');
+  if (!loads) return null;
+  const link = loads.param_links?.thickness ?? loads.inputs?.thickness;
+  if (!link) return typeof loads.params.thickness === 'number' ? loads.params.thickness : null;
+  const reply = await connection.request({ op: 'get', output: link });
+  return reply.ok && typeof reply.value === 'number' ? reply.value : null;
+}
+
+/// The toolbar's measure of the shown network: span (the larger plan extent), rise, thickness.
+async function showMeasure(graph, reply) {
   const n = reply.arrays_by_name.vertices.shape[0], [x0, y0] = view.min, [x1, y1] = view.max;
   studio.rise = reply.metrics?.rise ?? null;
+  studio.thickness = await thicknessOf(graph);
   studio.vertexCount = n;
   $('measure').textContent = `span ${fmt(Math.max(x1 - x0, y1 - y0))} m` +
-    (studio.rise !== null ? ` · rise ${fmt(studio.rise)} m` : '') + ` · ${n} vertices`;
+    (studio.rise !== null ? ` · rise ${fmt(studio.rise)} m` : '') +
+    (studio.thickness !== null ? ` · thickness ${fmt(studio.thickness)} m` : '') + ` · ${n} vertices`;
   $('measure').dataset.rise = studio.rise ?? '';
 }
 
@@ -222,7 +234,9 @@ function hover(panel) {
     const r = panel.canvas.getBoundingClientRect();
     const e = panel.edgeAt(event.clientX - r.left, event.clientY - r.top);
     for (const p of [plan, force, view]) p.setHighlight(e);
-    $('hover-info').textContent = e >= 0 && view.forces ? `edge ${e}: r·|e| = ${fmt(view.forces[e])}` : '';
+    const q = studio.network?.arrays_by_name.force_densities?.data;
+    $('hover-info').textContent = e >= 0 && view.forces
+      ? `edge ${e}: r_e = ${q ? fmt(q[e]) : '?'} kN/m, r_e·|e| = ${fmt(view.forces[e])} kN` : '';
   };
 }
 $('plan').addEventListener('mousemove', hover(plan));
@@ -242,6 +256,22 @@ $('export-glb').addEventListener('click', async () => download(new Blob([await s
 studio.export3dm = () => export3dm(studio.network, shown);
 $('export-3dm').addEventListener('click', async () => download(new Blob([await studio.export3dm()]), `${shown}.3dm`));
 $('export-png').addEventListener('click', () => { view.render(); view.renderer.domElement.toBlob((b) => download(b, `${shown}.png`)); });
+/// The graph with the page's current params, as a graph file (param links become inputs
+/// again). A graph with sub-graphs comes flattened (its instances' nodes), as the server has it.
+studio.graphFile = () => {
+  const g = studio.graph, nodes = {};
+  for (const n of g.nodes) {
+    const params = { ...n.params }, inputs = { ...n.inputs, ...(n.param_links ?? {}) };
+    for (const name of Object.keys(n.param_links ?? {})) delete params[name];
+    // a param at its default is left out (the described params are complete: defaults of
+    // other modes would be refused as ignored)
+    for (const spec of g.types[n.type]?.params ?? [])
+      if (spec.name in params && 'default' in spec && JSON.stringify(params[spec.name]) === JSON.stringify(spec.default)) delete params[spec.name];
+    nodes[n.id] = { type: n.type, ...(Object.keys(params).length ? { params } : {}), ...(Object.keys(inputs).length ? { inputs } : {}) };
+  }
+  return JSON.stringify({ vaultgraph: 1, nodes, outputs: g.outputs }, null, 1) + '\n';
+};
+$('export-graph').addEventListener('click', () => download(new Blob([studio.graphFile()], { type: 'application/json' }), 'graph.json'));
 studio.setList = () => Object.entries(studio.sets).map(([k, v]) => `--set '${k}=${JSON.stringify(v)}'`).join(' ');
 $('export-set').addEventListener('click', () => { const t = $('set-list'); t.hidden = false; t.value = studio.setList(); });
 studio.originOf = () => view.origin;
