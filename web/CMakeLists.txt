@@ -7,10 +7,15 @@ set(VAULTGRAPH_THREE_FILES
   "${VAULTGRAPH_THREE}/build/three.module.js"
   "${VAULTGRAPH_THREE}/build/three.core.js"
   "${VAULTGRAPH_THREE}/examples/jsm/controls/OrbitControls.js"
-  "${VAULTGRAPH_THREE}/examples/jsm/exporters/GLTFExporter.js"
-  # rhino3dm (OpenNURBS in WebAssembly) for the .3dm export: the module finds its .wasm beside it
-  "${CMAKE_CURRENT_SOURCE_DIR}/node_modules/rhino3dm/rhino3dm.module.js"
-  "${CMAKE_CURRENT_SOURCE_DIR}/node_modules/rhino3dm/rhino3dm.wasm")
+  "${VAULTGRAPH_THREE}/examples/jsm/exporters/GLTFExporter.js")
+# rhino3dm (OpenNURBS in WebAssembly) for the .3dm export: the module finds its .wasm beside it
+set(VAULTGRAPH_RHINO3DM "${CMAKE_CURRENT_SOURCE_DIR}/node_modules/rhino3dm")
+if(EXISTS "${VAULTGRAPH_RHINO3DM}/rhino3dm.module.js")
+  list(APPEND VAULTGRAPH_THREE_FILES "${VAULTGRAPH_RHINO3DM}/rhino3dm.module.js"
+       "${VAULTGRAPH_RHINO3DM}/rhino3dm.wasm")
+elseif(EXISTS "${VAULTGRAPH_THREE}/build/three.module.js")
+  message(WARNING "web/node_modules has no rhino3dm (run `npm ci` in web/ again): the page's .3dm export will fail")
+endif()
 if(EXISTS "${VAULTGRAPH_THREE}/build/three.module.js")
   set(outputs)
   # copies `file` to build/web/`folder`, appending the copy to `outputs`

@@ -2,14 +2,14 @@
 // vendor/ and loaded on first use, offline): the thrust surface as a mesh with double-precision
 // vertices in the network's own coordinates (not the 3D view's float32 offsets), model units
 // metres, and up to kEdgeLimit edges as lines on a layer of their own.
-import rhino3dm from 'rhino3dm';
 
 const kEdgeLimit = 20000;
 let loading = null;
 
 /// net: a decoded ThrustNetwork or Triangulation (protocol.js); resolves with the file's bytes.
 export async function export3dm(net, name) {
-  const rh = await (loading ??= rhino3dm());
+  // imported on first use: the page works without it (a build whose node_modules lacks it)
+  const rh = await (loading ??= import('rhino3dm').then((m) => m.default()));
   const a = net.arrays_by_name, v = a.vertices.data, cols = a.vertices.shape[1], n = a.vertices.shape[0];
   const file = new rh.File3dm();
   file.settings().modelUnitSystem = rh.UnitSystem.Meters;
