@@ -1,21 +1,33 @@
 // The studio page: connects to the server, builds the controls and panels from the graph,
 // fetches geometry as binary arrays, redraws after every change (own, another client's, or a
 // file reload), and exports. window.studio exposes the state the browser tests read.
+import * as THREE from 'three';
 import { GLTFExporter } from 'three/addons/GLTFExporter.js';
 import { Connection } from './protocol.js';
 import { View3D } from './view3d.js';
 import { Panel2D, planSegments, forceSegments } from './plan2d.js';
 import { buildControls } from './controls.js';
-import { drawGraph } from './graph_panel.js';
+import { drawGraph, layout as layoutGraph } from './graph_panel.js';
+import { export3dm } from './export_3dm.js';
 
 const $ = (id) => document.getElementById(id);
 const kForceDiagramEdgeLimit = 5000;  // larger diagrams come as JSON text: too slow for the page (see docs/performance.md)
 
 const studio = window.studio = {
   ready: false, frames: 0, rise: null, lastLatency: null, latencies: [], errors: [], reloads: 0,
-  sets: {}, graph: null, lastGlb: null,
+  sets: {}, graph: null, lastGlb: null, stages: {},
 };
+
+/// Runs `body` and adds its wall time (ms) to studio.stages[name] for this refresh (bench/serve).
+async function timed(name, body) {
+  const t = performance.now();
+  const result = await body();
+  studio.stages[name] = (studio.stages[name] ?? 0) + performance.now() - t;
+  return result;
+}
 const view = new View3D($('view3d'));
+studio.view = view;
+studio.THREE = THREE;  // for the browser tests
 const plan = new Panel2D($('plan')), force = new Panel2D($('force'));
 view.onFrame = () => { studio.frames += 1; };
 
@@ -45,22 +57,33 @@ function showMetrics(all) {
     }
 }
 
+/// The value type of graph output `name` (from the node type's descriptor).
+function outputType(graph, name) {
+  const [id, port] = graph.outputs[name].split('.');
+  const node = graph.nodes.find((n) => n.id === id);
+  return graph.types[node.type].outputs.find((o) => o.name === port)?.type;
+}
+
 function spatialOutputs(graph) {
   // thrust networks first, then triangulations (drawn flat)
   const rank = { ThrustNetwork: 0, Triangulation: 1 };
-  const typeOf = ([, ref]) => {
-    const [id, port] = ref.split('.');
-    const node = graph.nodes.find((n) => n.id === id);
-    return graph.types[node.type].outputs.find((o) => o.name === port)?.type;
-  };
-  return Object.entries(graph.outputs).filter((o) => typeOf(o) in rank)
-    .sort((a, b) => rank[typeOf(a)] - rank[typeOf(b)] || (a[0] < b[0] ? -1 : 1)).map(([name]) => name);
+  return Object.keys(graph.outputs).filter((name) => outputType(graph, name) in rank)
+    .sort((a, b) => rank[outputType(graph, a)] - rank[outputType(graph, b)] || (a < b ? -1 : 1));
 }
 
-function onGraph(graph) {
+/// The arrays the views draw (a thrust network has more, e.g. loads and weights, that stay on
+/// the server); a triangulation's are all drawn.
+function arraysDrawn(graph, name) {
+  return outputType(graph, name) === 'ThrustNetwork'
+    ? ['vertices', 'faces', 'edges', 'hidden', 'supported', 'force_densities', 'axial_forces', 'reactions', 'reaction_vectors'] : true;
+}
+
+async function onGraph(graph) {
   studio.graph = graph;
   $('file').textContent = graph.file;
-  buildControls($('controls'), graph, requestSet);
+  const description = await connection.request({ op: 'describe' });
+  if (description.ok) { studio.description = description.value; buildControls($('controls'), description.value, requestSet); }
+  else showErrors(description.error);
   const select = $('output-select'), outputs = spatialOutputs(graph);
   select.innerHTML = '';
   for (const name of outputs) select.add(new Option(name, name));
@@ -68,54 +91,79 @@ function onGraph(graph) {
   if (shown) select.value = shown;
 }
 
-/// Re-evaluates what the page shows and redraws it.
+/// Re-evaluates what the page shows and redraws it. The requests go out at once (the server
+/// answers them in order: the shown output first, then the others' metrics, then the node
+/// stats after all of them), so their round trips overlap the drawing.
 async function refresh() {
   const graph = studio.graph, failures = {}, metrics = {}, errors = [];
+  const noteErrors = (reply) => { for (const d of reply.error) { errors.push(d); if (d.node) failures[d.node] = d.text; } };
   setStatus('evaluating…');
+  studio.stages = {};
   const started = performance.now();
-  for (const name of Object.keys(graph.outputs)) {
-    if (name === shown) continue;
-    const reply = await connection.request({ op: 'get', output: name, binary: true });
-    if (reply.ok) { if (Object.keys(reply.metrics ?? {}).length) metrics[name] = reply.metrics; }
-    else for (const d of reply.error) { errors.push(d); if (d.node) failures[d.node] = d.text; }
-  }
-  if (shown) {
-    const reply = await connection.request({ op: 'get', output: shown, binary: true });
+  const shownReply = shown ? timed('get shown output', () => connection.request({ op: 'get', output: shown, binary: true, arrays: arraysDrawn(graph, shown) })) : null;
+  const others = Object.keys(graph.outputs).filter((name) => name !== shown)
+    .map((name) => [name, connection.request({ op: 'get', output: name, binary: true, arrays: false })]);
+  const stats = connection.request({ op: 'stats' });
+  if (shownReply) {
+    const reply = await shownReply;
     if (reply.ok && reply.arrays_by_name) {
       metrics[shown] = reply.metrics ?? {};
-      view.setNetwork(reply);
-      const a = reply.arrays_by_name, n = a.vertices.shape[0];
-      let x0 = Infinity, x1 = -Infinity, y0 = Infinity, y1 = -Infinity;
-      const v = a.vertices.data, cols = a.vertices.shape[1];
-      for (let i = 0; i < n; ++i) { x0 = Math.min(x0, v[i * cols]); x1 = Math.max(x1, v[i * cols]); y0 = Math.min(y0, v[i * cols + 1]); y1 = Math.max(y1, v[i * cols + 1]); }
-      studio.rise = reply.metrics?.rise ?? null;
-      studio.vertexCount = n;
-      $('measure').textContent = `span ${fmt(Math.max(x1 - x0, y1 - y0))}` +
-        (studio.rise !== null ? ` · rise ${fmt(studio.rise)}` : '') + ` · ${n} vertices`;
-      $('measure').dataset.rise = studio.rise ?? '';
-      const forces = a.axial_forces?.data;
+      studio.network = reply;  // the last drawn network, in doubles (for the .3dm export)
+      await timed('3D view', () => view.setNetwork(reply));
+      await showMeasure(graph, reply);
+      const a = reply.arrays_by_name, forces = a.axial_forces?.data;
+      const units = reply.value?.units ?? {};
       $('cb-min').textContent = forces ? '0' : '';
-      $('cb-max').textContent = forces ? fmt(view.forceMax) : '';
-      if (a.edges) plan.set(planSegments(reply), forces, view.forceMax);
-      await drawForceDiagram(graph, a.edges ? a.edges.shape[0] : 0, forces);
-    } else if (!reply.ok) {
-      for (const d of reply.error) { errors.push(d); if (d.node) failures[d.node] = d.text; }
-    }
+      $('cb-max').textContent = forces ? `${fmt(view.forceMax)} ${units.axial_force ?? ''}` : '';
+      $('reaction-legend').textContent = view.reactionMax > 0
+        ? `blue arrows: 3D support reactions, the longest ${fmt(view.reactionMax)} ${units.reaction ?? ''} (1 m of arrow = ${fmt(1 / view.reactionScale)} ${units.reaction ?? ''})` : '';
+      if (a.edges) await timed('plan panel', () => plan.set(planSegments(reply), forces, view.forceMax));
+      await timed('force diagram', () => drawForceDiagram(graph, a.edges ? a.edges.shape[0] : 0, forces));
+    } else if (!reply.ok) noteErrors(reply);
   }
-  const stats = await connection.request({ op: 'stats' });
-  drawGraph($('graph-panel'), graph, stats.value?.nodes, failures);
+  await timed('other outputs', async () => {
+    for (const [name, request] of others) {
+      const reply = await request;
+      if (!reply.ok) noteErrors(reply);
+      else if (Object.keys(reply.metrics ?? {}).length) metrics[name] = reply.metrics;
+    }
+  });
+  const nodeStats = (await timed('stats', () => stats)).value?.nodes;
+  await timed('graph panel', () => drawGraph($('graph-panel'), graph, nodeStats, failures));
   showMetrics(metrics);
   showErrors(errors);
   studio.lastEvaluation = performance.now() - started;
   setStatus(errors.length ? 'failed' : 'ready');
   // the frame with the new picture is on screen at the next animation frame
-  await new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve)));
+  await timed('frame', () => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
   if (inputTime !== null) {
     studio.lastLatency = performance.now() - inputTime;
     studio.latencies.push(studio.lastLatency);
     inputTime = null;
   }
   studio.ready = true;
+}
+
+/// The thickness the loads use: the Loads node's thickness param, or the value linked into it.
+async function thicknessOf(graph) {
+  const loads = graph.nodes.find((n) => n.type === 'Loads');
+  if (!loads) return null;
+  const link = loads.param_links?.thickness ?? loads.inputs?.thickness;
+  if (!link) return typeof loads.params.thickness === 'number' ? loads.params.thickness : null;
+  const reply = await connection.request({ op: 'get', output: link });
+  return reply.ok && typeof reply.value === 'number' ? reply.value : null;
+}
+
+/// The toolbar's measure of the shown network: span (the larger plan extent), rise, thickness.
+async function showMeasure(graph, reply) {
+  const n = reply.arrays_by_name.vertices.shape[0], [x0, y0] = view.min, [x1, y1] = view.max;
+  studio.rise = reply.metrics?.rise ?? null;
+  studio.thickness = await thicknessOf(graph);
+  studio.vertexCount = n;
+  $('measure').textContent = `span ${fmt(Math.max(x1 - x0, y1 - y0))} m` +
+    (studio.rise !== null ? ` · rise ${fmt(studio.rise)} m` : '') +
+    (studio.thickness !== null ? ` · thickness ${fmt(studio.thickness)} m` : '') + ` · ${n} vertices`;
+  $('measure').dataset.rise = studio.rise ?? '';
 }
 
 async function drawForceDiagram(graph, edgeCount, forces) {
@@ -150,9 +198,9 @@ async function drain() {
 }
 
 connection.onPush = async (push) => {
-  if (push.push === 'hello') { studio.client = push.client; onGraph(push.graph); await refresh(); }
+  if (push.push === 'hello') { studio.client = push.client; await onGraph(push.graph); await refresh(); }
   else if (push.push === 'changed' && push.by !== studio.client) {
-    if (push.graph) onGraph(push.graph);
+    if (push.graph) await onGraph(push.graph);
     else {
       studio.sets[push.param] = push.value;
       const control = document.querySelector(`[data-param="${push.param}"]`);
@@ -161,7 +209,7 @@ connection.onPush = async (push) => {
     await refresh();
   } else if (push.push === 'reload') {
     studio.reloads += 1;
-    if (push.ok) { onGraph(push.graph); await refresh(); }
+    if (push.ok) { await onGraph(push.graph); await refresh(); }
     else { showErrors(push.error); setStatus('the saved file has errors; showing the last good graph'); }
   } else if (push.push === 'progress') {
     $('progress').hidden = push.fraction >= 1;
@@ -171,6 +219,12 @@ connection.onPush = async (push) => {
 };
 connection.onClose = () => setStatus('disconnected');
 
+$('graph-fit').addEventListener('click', () => {
+  const svg = $('graph-panel'), fit = svg.dataset.fit !== 'true';
+  svg.dataset.fit = String(fit);
+  $('graph-fit').textContent = fit ? '1:1' : 'fit';
+  layoutGraph(svg);
+});
 $('cancel').addEventListener('click', () => connection.request({ op: 'cancel' }));
 $('output-select').addEventListener('change', (e) => { shown = e.target.value; refresh(); });
 for (const b of document.querySelectorAll('[data-preset]')) b.addEventListener('click', () => view.preset(b.dataset.preset));
@@ -180,7 +234,9 @@ function hover(panel) {
     const r = panel.canvas.getBoundingClientRect();
     const e = panel.edgeAt(event.clientX - r.left, event.clientY - r.top);
     for (const p of [plan, force, view]) p.setHighlight(e);
-    $('hover-info').textContent = e >= 0 && view.forces ? `edge ${e}: r·|e| = ${fmt(view.forces[e])}` : '';
+    const q = studio.network?.arrays_by_name.force_densities?.data;
+    $('hover-info').textContent = e >= 0 && view.forces
+      ? `edge ${e}: r_e = ${q ? fmt(q[e]) : '?'} kN/m, r_e·|e| = ${fmt(view.forces[e])} kN` : '';
   };
 }
 $('plan').addEventListener('mousemove', hover(plan));
@@ -197,7 +253,33 @@ studio.exportGlb = () => new Promise((resolve, reject) => {
   new GLTFExporter().parse(view.group, (glb) => { studio.lastGlb = glb; resolve(glb); }, reject, { binary: true });
 });
 $('export-glb').addEventListener('click', async () => download(new Blob([await studio.exportGlb()]), `${shown}.glb`));
+studio.export3dm = () => export3dm(studio.network, shown);
+$('export-3dm').addEventListener('click', async () => download(new Blob([await studio.export3dm()]), `${shown}.3dm`));
 $('export-png').addEventListener('click', () => { view.render(); view.renderer.domElement.toBlob((b) => download(b, `${shown}.png`)); });
+/// The graph with the page's current params, as a graph file (param links become inputs
+/// again). A graph with sub-graphs comes flattened (its instances' nodes), as the server has it.
+studio.graphFile = () => {
+  const g = studio.graph, nodes = {};
+  for (const n of g.nodes) {
+    const params = { ...n.params }, inputs = { ...n.inputs, ...(n.param_links ?? {}) };
+    for (const name of Object.keys(n.param_links ?? {})) delete params[name];
+    // a param at its default is left out (the described params are complete: defaults of
+    // other modes would be refused as ignored)
+    for (const spec of g.types[n.type]?.params ?? [])
+      if (spec.name in params && 'default' in spec && JSON.stringify(params[spec.name]) === JSON.stringify(spec.default)) delete params[spec.name];
+    nodes[n.id] = { type: n.type, ...(Object.keys(params).length ? { params } : {}), ...(Object.keys(inputs).length ? { inputs } : {}) };
+  }
+  return JSON.stringify({ vaultgraph: 1, nodes, outputs: g.outputs }, null, 1) + '\n';
+};
+$('export-graph').addEventListener('click', () => download(new Blob([studio.graphFile()], { type: 'application/json' }), 'graph.json'));
 studio.setList = () => Object.entries(studio.sets).map(([k, v]) => `--set '${k}=${JSON.stringify(v)}'`).join(' ');
 $('export-set').addEventListener('click', () => { const t = $('set-list'); t.hidden = false; t.value = studio.setList(); });
 studio.originOf = () => view.origin;
+/// bench/serve: ms from a binary `get` of the shown output to its decoded typed arrays.
+studio.timeTransfer = async () => {
+  const t = performance.now();
+  const reply = await connection.request({ op: 'get', output: shown, binary: true, arrays: arraysDrawn(studio.graph, shown) });
+  const ms = performance.now() - t;
+  studio.lastTransferBytes = reply.byteLength;
+  return ms;
+};
