@@ -37,6 +37,7 @@ add_test(NAME "install: examples/host builds against the installed package and r
           -DWORK_DIR=${CMAKE_BINARY_DIR}/install-test
           -P ${CMAKE_CURRENT_SOURCE_DIR}/install_host_test.cmake)
 add_subdirectory(processing)
+add_subdirectory(assessment)
 
 # Sweeps as shards under GNU parallel (Debian package `parallel`), merged, equal to one run.
 add_test(NAME "sweep: GNU parallel shards merged equal one process"

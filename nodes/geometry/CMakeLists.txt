@@ -9,10 +9,24 @@ add_library(vaultgraph_geometry OBJECT
   processing/cimc_smooth.cpp processing/hermite_grid.cpp processing/odt_remesh.cpp processing/qp_edit.cpp processing/stress_potential.cpp
   optimization/qp_dual_active_set.cpp optimization/qp_interior_point.cpp optimization/qp_normal_matrix.cpp optimization/qp_solver.cpp
   fitting/fit_weights.cpp fitting/weights_from_reciprocal.cpp
-  assessment/envelope.cpp
+  assessment/envelope.cpp assessment/polynomial_nlp.cpp assessment/sparse_polynomial.cpp assessment/thrust_in_envelope.cpp
   loads/load_model.cpp
   io/glb_writer.cpp io/mesh_io.cpp io/mesh_read.cpp io/mesh_read_ply.cpp io/stream_writers.cpp
 )
 target_include_directories(vaultgraph_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(vaultgraph_geometry PUBLIC Eigen3::Eigen OpenMeshCore OpenMeshTools CGAL::CGAL muparser::muparser TBB::tbb)
+# Ipopt (the thrust-in-envelope solver, assessment/polynomial_nlp.cpp): Debian 12's
+# coinor-libipopt-dev 3.11 installs its C++ headers in coin/ (Ipopt >= 3.14: coin-or/).
+find_path(IPOPT_CXX_INCLUDE_DIR IpTNLP.hpp PATH_SUFFIXES coin coin-or)
+find_library(IPOPT_LIBRARY ipopt)
+if(NOT IPOPT_CXX_INCLUDE_DIR OR NOT IPOPT_LIBRARY)
+  message(FATAL_ERROR "Ipopt not found (IpTNLP.hpp / libipopt): the thrust-in-envelope solver "
+                      "needs it. Debian/Ubuntu: apt-get install coinor-libipopt-dev "
+                      "(scripts/install-deps), or set IPOPT_CXX_INCLUDE_DIR and IPOPT_LIBRARY.")
+endif()
+# SYSTEM: Ipopt's headers are not -Wextra clean; they expect the HAVE_C* of Ipopt's own build
+target_include_directories(vaultgraph_geometry SYSTEM PRIVATE ${IPOPT_CXX_INCLUDE_DIR})
+set_source_files_properties(assessment/polynomial_nlp.cpp PROPERTIES
+  COMPILE_DEFINITIONS "HAVE_CSTDDEF;HAVE_CASSERT;HAVE_CSTDARG;HAVE_CSTDIO")
+target_link_libraries(vaultgraph_geometry PUBLIC ${IPOPT_LIBRARY})
 vaultgraph_warnings(vaultgraph_geometry)

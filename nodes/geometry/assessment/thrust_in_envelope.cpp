@@ -1,0 +1,403 @@
+// Thrust within the envelope: the NLP (A1)-(A4) of thrust_in_envelope.hpp, its starting point
+// from the pipeline (a height solve with the given weights, scaled to fit the target), and
+// the evaluation of Ipopt's answer (network, thrust, hinges).
+#include "geometry/assessment/thrust_in_envelope.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "geometry/loads/load_model.hpp"
+
+namespace vaultgraph::geometry {
+
+namespace {
+
+const std::vector<std::pair<AssessmentObjective, std::string>> kObjectives{
+    {AssessmentObjective::feasible, "feasible"},
+    {AssessmentObjective::best_fit, "best_fit"},
+    {AssessmentObjective::min_thrust, "min_thrust"},
+    {AssessmentObjective::max_thrust, "max_thrust"},
+    {AssessmentObjective::min_thickness, "min_thickness"}};
+const std::vector<std::pair<SupportModel, std::string>> kSupportModels{
+    {SupportModel::fixed, "fixed"}, {SupportModel::free, "free"}, {SupportModel::joint, "joint"}};
+
+template <class E>
+E enum_from(const std::vector<std::pair<E, std::string>>& names, const std::string& name,
+            const std::string& what) {
+  std::string valid;
+  for (const auto& [value, text] : names) {
+    if (text == name) return value;
+    valid += (valid.empty() ? "'" : ", '") + text + "'";
+  }
+  throw GeometryError("unknown " + what + " '" + name + "' (valid: " + valid + ")");
+}
+template <class E>
+std::string name_of(const std::vector<std::pair<E, std::string>>& names, E value) {
+  for (const auto& [v, text] : names)
+    if (v == value) return text;
+  return "?";
+}
+
+/// One term c * x[var] (var = -1: the constant c) of a linear form multiplying r_e.
+struct LinearTerm {
+  double c;
+  int var;
+};
+
+/// r_e(w) = sum_v A_ev w_v + c0_e as rows, for building monomials.
+struct ForceDensityRows {
+  Eigen::SparseMatrix<double, Eigen::RowMajor> A;
+  const Eigen::VectorXd* c0;
+  const EdgeData<int>* row_of_edge;
+  const ThrustProblem* layout;
+
+  /// poly += r_e(w) * (sum_k c_k x_k) * x[extra]   (extra = -1: no factor)
+  void add_times(SparsePolynomial& poly, int e, std::initializer_list<LinearTerm> terms,
+                 int extra = -1) const {
+    const int row = (*row_of_edge)[e];
+    if (row < 0) return;  // boundary edge between supports: r = 0
+    for (const LinearTerm& t : terms) {
+      for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(A, row); it; ++it)
+        poly.add(it.value() * t.c, layout->w(static_cast<int>(it.col())), t.var, extra);
+      poly.add((*c0)[row] * t.c, t.var, extra);
+    }
+  }
+};
+
+/// Outward normals of the boundary loops (mesh on the left: outward = tangent turned right).
+VertexData<Point2> outward_normals(const MeshTopology& topo, const VertexData<Point2>& p) {
+  VertexData<Point2> normals(p.size(), Point2::Zero());
+  for (const std::vector<int>& loop : boundary_loops(topo)) {
+    const std::size_t m = loop.size();
+    for (std::size_t k = 0; k < m; ++k) {
+      const Point2 tangent = p[loop[(k + 1) % m]] - p[loop[(k + m - 1) % m]];
+      normals[loop[k]] = Point2(tangent.y(), -tangent.x()).normalized();
+    }
+  }
+  return normals;
+}
+
+}  // namespace
+
+std::string to_string(AssessmentObjective o) {
+  return name_of(kObjectives, o);
+}
+std::string to_string(SupportModel m) {
+  return name_of(kSupportModels, m);
+}
+AssessmentObjective assessment_objective_from(const std::string& name) {
+  return enum_from(kObjectives, name, "objective");
+}
+SupportModel support_model_from(const std::string& name) {
+  return enum_from(kSupportModels, name, "support model");
+}
+
+EdgeData<double> ThrustProblem::force_densities(const double* x) const {
+  const Eigen::VectorXd r = star.A * Eigen::Map<const Eigen::VectorXd>(x, n) + star.c0;
+  EdgeData<double> out(topology.num_edges(), 0.0);
+  for (int e = 0; e < topology.num_edges(); ++e)
+    if (star_row[e] >= 0) out[e] = r[star_row[e]];
+  return out;
+}
+
+double ThrustProblem::thrust(const double* x) const {
+  const EdgeData<double> r = force_densities(x);
+  const VertexData<Point2>& p = positions;
+  double T = 0;
+  for (int v : supports)
+    for (std::size_t k = 0; k < topology.vertex_edges[v].size(); ++k) {
+      const int e = topology.vertex_edges[v][k], j = topology.vertex_neighbors[v][k];
+      T += r[e] * (p[v] - p[j]).dot(support_normals[v]);
+    }
+  return T;
+}
+
+ThrustProblem build_thrust_problem(const Triangulation& t, const Envelope& envelope,
+                                   const ThrustInEnvelopeOptions& o) {
+  const int n = static_cast<int>(t.points.size());
+  const VertexData<Point2>& p = t.points;
+  if (!(o.density > 0) || !std::isfinite(o.density))
+    throw GeometryError("density must be finite and > 0");
+  if (!(o.eps_relative >= 0) || !std::isfinite(o.eps_relative))
+    throw GeometryError("eps must be finite and >= 0");
+  if (!(o.s_min > 0 && o.s_min < o.s_max && std::isfinite(o.s_max)))
+    throw GeometryError("thickness scale range must satisfy 0 < s_min < s_max");
+  if (!o.target.empty() && static_cast<int>(o.target.size()) != n)
+    throw GeometryError("target has " + std::to_string(o.target.size()) + " heights for " +
+                        std::to_string(n) + " vertices");
+  if (!o.unit_loads.empty() && static_cast<int>(o.unit_loads.size()) != n)
+    throw GeometryError("loads have " + std::to_string(o.unit_loads.size()) + " values for " +
+                        std::to_string(n) + " vertices");
+
+  ThrustProblem P;
+  P.n = n;
+  P.positions = p;
+  P.topology = build_topology(n, t.faces);
+  P.star = hodge_star_linear(p, P.topology);
+  P.star_row.assign(P.topology.num_edges(), -1);
+  for (std::size_t row = 0; row < P.star.edges.size(); ++row)
+    P.star_row[P.star.edges[row]] = static_cast<int>(row);
+  VertexData<bool> hidden(n, false), fixed(n, false);
+  for (int i = 0; i < n; ++i)
+    hidden[i] = P.topology.isolated[i];
+  for (int h : t.hidden)
+    hidden[h] = true;
+  for (int e = 0; e < P.topology.num_edges(); ++e)
+    if (P.topology.is_boundary_edge(e))
+      for (int v : P.topology.edges[e])
+        if (!t.supported[v])
+          throw GeometryError("vertex " + std::to_string(v) + " at " + format_point(p[v]) +
+                              " is an unsupported boundary vertex: the thrust-in-envelope "
+                              "solver needs every boundary vertex supported");
+  const bool joint = o.supports == SupportModel::joint;
+  const bool thrust_objective = o.objective == AssessmentObjective::min_thrust ||
+                                o.objective == AssessmentObjective::max_thrust;
+  const bool scale_free = o.objective == AssessmentObjective::min_thickness;
+  P.support_normals = outward_normals(P.topology, p);
+  P.free_height.assign(n, false);
+  for (int i = 0; i < n; ++i) {
+    fixed[i] = hidden[i] || t.supported[i];
+    if (hidden[i]) continue;
+    if (!t.supported[i]) {
+      P.free_vertices.push_back(i);
+      P.free_height[i] = true;
+    } else {
+      P.supports.push_back(i);
+      P.free_height[i] = o.supports != SupportModel::fixed;
+      if ((joint || thrust_objective) && !P.topology.on_boundary[i])
+        throw GeometryError("support " + std::to_string(i) + " at " + format_point(p[i]) +
+                            " is not on the boundary: the joint model and the thrust "
+                            "objectives need the outward normal of a boundary support");
+    }
+  }
+  if (P.free_vertices.empty()) throw GeometryError("no free vertex: nothing to assess");
+
+  // loads f_i (A1): self-weight lumped at the vertex over its plan one-ring area / 3
+  P.unit_loads.assign(n, 0.0);
+  const VertexData<double> plan_area = plan_tributary_areas(p, t.faces);
+  for (int i : P.free_vertices) {
+    P.unit_loads[i] = o.unit_loads.empty()
+                          ? envelope.weight_per_plan_area(p[i], 1.0, o.density) * plan_area[i]
+                          : o.unit_loads[i];
+    if (!std::isfinite(P.unit_loads[i]) || P.unit_loads[i] < 0)
+      throw GeometryError("the load at vertex " + std::to_string(i) + " at " + format_point(p[i]) +
+                          " is not finite and >= 0 (" + std::to_string(P.unit_loads[i]) + ")");
+  }
+  P.target.assign(n, 0.0);
+  for (int i = 0; i < n; ++i)
+    if (!hidden[i]) P.target[i] = o.target.empty() ? envelope.middle(p[i]) : o.target[i];
+
+  // starting point: heights of the given weights (supports at the springing), the force
+  // densities scaled by mu so that the heights fit the target best (least squares in 1/mu):
+  // r(mu w + (1 - mu)|p|^2) = mu r(w) because r(|p|^2) = 0 (all weighted circumcentres at 0)
+  const double z0 = envelope.springing_height();
+  const EdgeData<double> r_given = P.force_densities(t.weights.data());
+  HeightSolver solver(P.topology, fixed);
+  solver.factorize(r_given);
+  VertexData<double> z_fixed(n, 0.0);
+  for (int v : P.supports)
+    z_fixed[v] = z0;
+  const VertexData<double> z_start = solver.solve(P.unit_loads, z_fixed);
+  double num = 0, den = 0;
+  for (int i : P.free_vertices) {
+    num += (z_start[i] - z0) * (P.target[i] - z0);
+    den += (z_start[i] - z0) * (z_start[i] - z0);
+  }
+  const double k = den > 0 && num > 0 ? num / den : 1.0;
+  const double mu = 1.0 / k;
+  double mean_r = 0;
+  for (std::size_t row = 0; row < P.star.edges.size(); ++row)
+    mean_r += mu * r_given[P.star.edges[row]];
+  mean_r /= std::max<std::size_t>(1, P.star.edges.size());
+  P.eps = o.eps_relative * mean_r;
+
+  PolynomialNlp& nlp = P.nlp;
+  nlp.num_variables = 2 * n + 1;
+  nlp.x_lo.assign(nlp.num_variables, -PolynomialNlp::infinity);
+  nlp.x_hi.assign(nlp.num_variables, PolynomialNlp::infinity);
+  nlp.x0.assign(nlp.num_variables, 0.0);
+  const auto fix = [&](int var, double value) {
+    nlp.x_lo[var] = nlp.x_hi[var] = nlp.x0[var] = value;
+  };
+  for (int i = 0; i < n; ++i) {
+    nlp.x0[P.w(i)] = mu * t.weights[i] + (1 - mu) * p[i].squaredNorm();
+    nlp.x0[P.z(i)] = t.supported[i] ? z0 : z0 + k * (z_start[i] - z0);
+    if (hidden[i]) {
+      fix(P.w(i), nlp.x0[P.w(i)]);
+      fix(P.z(i), 0.0);
+    } else if (!P.free_height[i]) {
+      fix(P.z(i), z0);
+    } else if (!scale_free) {
+      const EnvelopeBounds b = envelope.bounds(p[i], 1.0);
+      nlp.x_lo[P.z(i)] = b.lo;
+      nlp.x_hi[P.z(i)] = b.hi;
+    }
+  }
+  // the weights are defined up to an affine function (Phi + a.x + b leaves r unchanged):
+  // fix the three weights of one face
+  for (int v : t.faces.front())
+    fix(P.w(v), nlp.x0[P.w(v)]);
+  if (scale_free) {
+    nlp.x_lo[P.s()] = o.s_min;
+    nlp.x_hi[P.s()] = o.s_max;
+    nlp.x0[P.s()] = std::clamp(1.0, o.s_min, o.s_max);
+  } else {
+    fix(P.s(), 1.0);
+  }
+
+  const ForceDensityRows rows{P.star.A, &P.star.c0, &P.star_row, &P};
+  const auto add_constraint = [&](SparsePolynomial&& g, double lo, double hi) {
+    nlp.constraints.push_back(std::move(g));
+    nlp.g_lo.push_back(lo);
+    nlp.g_hi.push_back(hi);
+  };
+  // (A1)
+  for (int i : P.free_vertices) {
+    SparsePolynomial g;
+    for (std::size_t a = 0; a < P.topology.vertex_edges[i].size(); ++a) {
+      const int e = P.topology.vertex_edges[i][a], j = P.topology.vertex_neighbors[i][a];
+      rows.add_times(g, e, {{1.0, P.z(i)}, {-1.0, P.z(j)}});
+    }
+    g.add(-P.unit_loads[i], P.s());
+    add_constraint(std::move(g), 0.0, 0.0);
+  }
+  // (A2)
+  for (std::size_t row = 0; row < P.star.edges.size(); ++row) {
+    SparsePolynomial g;
+    rows.add_times(g, P.star.edges[row], {{1.0, -1}});
+    add_constraint(std::move(g), P.eps, PolynomialNlp::infinity);
+  }
+  // (A3) as constraints when s is a variable (else variable bounds, above)
+  std::vector<int> bounded;
+  if (scale_free)
+    for (int i = 0; i < n; ++i)
+      if (P.free_height[i]) {
+        const int k2 = 2 * static_cast<int>(bounded.size());
+        bounded.push_back(i);
+        SparsePolynomial lo, hi;
+        lo.add(1.0, P.z(i));
+        lo.univariate.push_back({-1.0, k2, P.s()});
+        hi.add(-1.0, P.z(i));
+        hi.univariate.push_back({1.0, k2 + 1, P.s()});
+        add_constraint(std::move(lo), 0.0, PolynomialNlp::infinity);
+        add_constraint(std::move(hi), 0.0, PolynomialNlp::infinity);
+      }
+  nlp.num_univariate = 2 * static_cast<int>(bounded.size());
+  if (!bounded.empty()) {
+    const Envelope* env = &envelope;
+    const int s_var = P.s();
+    nlp.univariate = [env, bounded, p, s_var](const double* x, UnivariateValues& u) {
+      for (std::size_t k = 0; k < bounded.size(); ++k) {
+        const EnvelopeBounds b = env->bounds(p[bounded[k]], x[s_var]);
+        u[2 * k] = {b.lo, b.dlo_ds, b.d2lo_ds2};
+        u[2 * k + 1] = {b.hi, b.dhi_ds, b.d2hi_ds2};
+      }
+    };
+  }
+  // (A4)
+  if (joint)
+    for (int v : P.supports) {
+      const Point2 g = envelope.middle_gradient(p[v]);
+      const double slope = g.norm();
+      const double horizontal = std::isfinite(slope) ? slope / std::sqrt(1 + slope * slope) : 1.0;
+      const double half_joint = 0.5 * envelope.thickness(p[v]) * horizontal;
+      SparsePolynomial moment, vertical;  // (z_s - z0) H.n  and  s a V
+      for (std::size_t a = 0; a < P.topology.vertex_edges[v].size(); ++a) {
+        const int e = P.topology.vertex_edges[v][a], j = P.topology.vertex_neighbors[v][a];
+        const double d = (p[v] - p[j]).dot(P.support_normals[v]);
+        rows.add_times(moment, e, {{d, P.z(v)}, {-z0 * d, -1}});
+        rows.add_times(vertical, e, {{half_joint, P.z(j)}, {-half_joint, P.z(v)}}, P.s());
+      }
+      SparsePolynomial upper = moment, lower = moment;
+      for (Monomial m : vertical.monomials) {
+        upper.monomials.push_back({-m.c, m.v});
+        lower.monomials.push_back(m);
+      }
+      add_constraint(std::move(upper), -PolynomialNlp::infinity, 0.0);
+      add_constraint(std::move(lower), 0.0, PolynomialNlp::infinity);
+    }
+
+  // objective
+  SparsePolynomial& f = nlp.objective;
+  switch (o.objective) {
+    case AssessmentObjective::feasible:
+    case AssessmentObjective::best_fit:
+      for (int i = 0; i < n; ++i)
+        if (P.free_height[i]) {
+          f.add(1.0, P.z(i), P.z(i));
+          f.add(-2.0 * P.target[i], P.z(i));
+          f.add(P.target[i] * P.target[i]);
+        }
+      break;
+    case AssessmentObjective::min_thrust:
+    case AssessmentObjective::max_thrust: {
+      const double sign = o.objective == AssessmentObjective::min_thrust ? 1.0 : -1.0;
+      for (int v : P.supports)
+        for (std::size_t a = 0; a < P.topology.vertex_edges[v].size(); ++a) {
+          const int e = P.topology.vertex_edges[v][a], j = P.topology.vertex_neighbors[v][a];
+          rows.add_times(f, e, {{sign * (p[v] - p[j]).dot(P.support_normals[v]), -1}});
+        }
+      break;
+    }
+    case AssessmentObjective::min_thickness:
+      f.add(1.0, P.s());
+      break;
+  }
+  return P;
+}
+
+ThrustAssessment solve_thrust_problem(const ThrustProblem& P, const Triangulation& t,
+                                      const Envelope& envelope, const ThrustInEnvelopeOptions& o) {
+  const NlpSolution sol = solve_with_ipopt(P.nlp, o.ipopt);
+  ThrustAssessment out;
+  out.objective = o.objective;
+  out.supports = o.supports;
+  out.status = sol.status;
+  out.feasible = sol.solved();
+  out.objective_value = sol.objective;
+  out.iterations = sol.iterations;
+  out.violation = sol.constraint_violation;
+  out.eps = P.eps;
+  const double* x = sol.x.data();
+  out.thickness_scale = x[P.s()];
+  out.gsf = o.objective == AssessmentObjective::min_thickness ? 1.0 / out.thickness_scale : 0.0;
+  out.thrust = P.thrust(x);
+
+  ThrustNetwork& net = out.network;
+  const int n = P.n;
+  net.vertices.resize(n);
+  for (int i = 0; i < n; ++i)
+    net.vertices[i] = Point3(t.points[i].x(), t.points[i].y(), x[P.z(i)]);
+  net.faces = t.faces;
+  net.edges = P.topology.edges;
+  net.force_densities = P.force_densities(x);
+  net.loads.assign(n, 0.0);
+  for (int i : P.free_vertices)
+    net.loads[i] = out.thickness_scale * P.unit_loads[i];
+  net.supported = t.supported;
+  net.hidden.assign(n, false);
+  for (int i = 0; i < n; ++i)
+    net.hidden[i] = P.topology.isolated[i];
+  for (int h : t.hidden)
+    net.hidden[h] = true;
+  net.power_cell_areas.assign(n, 0.0);
+  complete_equilibrium(net);
+
+  // hinges: vertices within 1e-4 of the local thickness of the intrados or extrados
+  for (int i = 0; i < n; ++i) {
+    if (!P.free_height[i]) continue;
+    const EnvelopeBounds b = envelope.bounds(t.points[i], out.thickness_scale);
+    const double tol = 1e-4 * std::max(b.hi - b.lo, 1e-12);
+    if (x[P.z(i)] - b.lo <= tol) out.intrados_contacts.push_back(i);
+    if (b.hi - x[P.z(i)] <= tol) out.extrados_contacts.push_back(i);
+  }
+  return out;
+}
+
+ThrustAssessment assess_thrust_in_envelope(const Triangulation& t, const Envelope& envelope,
+                                           const ThrustInEnvelopeOptions& options) {
+  return solve_thrust_problem(build_thrust_problem(t, envelope, options), t, envelope, options);
+}
+
+}  // namespace vaultgraph::geometry
