@@ -1,7 +1,7 @@
 // Exact derivatives of the thrust-in-envelope NLP: the sparse polynomials against hand
 // derivatives, and the assembled problem's gradient, Jacobian and Hessian of the Lagrangian
-// against central finite differences of its own values (every constraint family: (A1)
-// equilibrium, (A2) r >= eps, (A3) envelope bounds in s, (A4) the joint constraint).
+// against central finite differences of its own values (every constraint family: (T1)
+// equilibrium, (T2) r >= eps, (T3) envelope bounds in s, (T4) the joint constraint).
 #include <catch2/catch.hpp>
 #include <cmath>
 

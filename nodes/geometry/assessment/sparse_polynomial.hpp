@@ -1,6 +1,6 @@
 // Sparse polynomials of degree <= 3 in the variables of an NLP, plus terms that are a given
 // function of one variable (the envelope's bounds lo_i(s), hi_i(s) in the thickness scale s).
-// Every function of the thrust-in-envelope problem (docs/assessment.md, Eqs. A1-A6) is of this
+// Every function of the thrust-in-envelope problem (docs/assessment.md, Eqs. T1-T4) is of this
 // form: equilibrium sum_j r_ij(p) (z_i - z_j) - s f_i is bilinear, the joint constraint is
 // cubic, the objectives are linear or quadratic. Value, gradient and Hessian follow exactly
 // from the monomials, so the NLP's first and second derivatives are exact by construction:

@@ -1,4 +1,4 @@
-// Thrust within the envelope: the NLP (A1)-(A4) of thrust_in_envelope.hpp, its starting point
+// Thrust within the envelope: the NLP (T1)-(T4) of thrust_in_envelope.hpp, its starting point
 // from the pipeline (a height solve with the given weights, scaled to fit the target), and
 // the evaluation of Ipopt's answer (network, thrust, hinges).
 #include "geometry/assessment/thrust_in_envelope.hpp"
@@ -173,7 +173,7 @@ ThrustProblem build_thrust_problem(const Triangulation& t, const Envelope& envel
   }
   if (P.free_vertices.empty()) throw GeometryError("no free vertex: nothing to assess");
 
-  // loads f_i (A1): self-weight lumped at the vertex over its plan one-ring area / 3
+  // loads f_i (T1): self-weight lumped at the vertex over its plan one-ring area / 3
   P.unit_loads.assign(n, 0.0);
   const VertexData<double> plan_area = plan_tributary_areas(p, t.faces);
   for (int i : P.free_vertices) {
@@ -252,7 +252,7 @@ ThrustProblem build_thrust_problem(const Triangulation& t, const Envelope& envel
     nlp.g_lo.push_back(lo);
     nlp.g_hi.push_back(hi);
   };
-  // (A1)
+  // (T1)
   for (int i : P.free_vertices) {
     SparsePolynomial g;
     for (std::size_t a = 0; a < P.topology.vertex_edges[i].size(); ++a) {
@@ -262,13 +262,13 @@ ThrustProblem build_thrust_problem(const Triangulation& t, const Envelope& envel
     g.add(-P.unit_loads[i], P.s());
     add_constraint(std::move(g), 0.0, 0.0);
   }
-  // (A2)
+  // (T2)
   for (std::size_t row = 0; row < P.star.edges.size(); ++row) {
     SparsePolynomial g;
     rows.add_times(g, P.star.edges[row], {{1.0, -1}});
     add_constraint(std::move(g), P.eps, PolynomialNlp::infinity);
   }
-  // (A3) as constraints when s is a variable (else variable bounds, above)
+  // (T3) as constraints when s is a variable (else variable bounds, above)
   std::vector<int> bounded;
   if (scale_free)
     for (int i = 0; i < n; ++i)
@@ -295,7 +295,7 @@ ThrustProblem build_thrust_problem(const Triangulation& t, const Envelope& envel
       }
     };
   }
-  // (A4)
+  // (T4)
   if (joint)
     for (int v : P.supports) {
       const Point2 g = envelope.middle_gradient(p[v]);

@@ -6,12 +6,12 @@
 //   z   the heights of the vertices (supports: fixed, or free, per SupportModel)
 //   s   the thickness scale (a variable for min_thickness, else 1)
 //
-//   (A1) sum_j r_ij(w) (z_i - z_j) = s f_i     every free vertex i (f_i = weight_per_plan_area
+//   (T1) sum_j r_ij(w) (z_i - z_j) = s f_i     every free vertex i (f_i = weight_per_plan_area
 //                                             (p_i, 1, rho) * A_i, A_i the plan one-ring area/3)
-//   (A2) r_e(w) >= eps                         every interior edge: compression AND a valid
+//   (T2) r_e(w) >= eps                         every interior edge: compression AND a valid
 //                                             regular triangulation (the QPEdit constraints)
-//   (A3) lo_i(s) <= z_i <= hi_i(s)             every vertex whose height is free
-//   (A4) joint model, each support s: the reaction line through (p_s, z_s) meets the
+//   (T3) lo_i(s) <= z_i <= hi_i(s)             every vertex whose height is free
+//   (T4) joint model, each support s: the reaction line through (p_s, z_s) meets the
 //        springing plane within the joint: |(z_s - z_0) H_s.n_s| <= s a_s V_s, with
 //        H_s = sum_j r_sj (p_s - p_j) (horizontal thrust on the support), V_s = sum_j r_sj
 //        (z_j - z_s) (its vertical part), n_s the outward boundary normal and a_s = t_s/2 *
@@ -38,7 +38,7 @@ enum class AssessmentObjective { feasible, best_fit, min_thrust, max_thrust, min
 /// How the supports meet the ground (docs/assessment.md):
 ///  fixed  z_s = springing height (the thrust must leave through the middle of the joint);
 ///  free   z_s free within the shell's vertical extent above p_s (lo_s(s) <= z_s <= hi_s(s));
-///  joint  free, and (A4): the reaction line meets the springing plane within the joint.
+///  joint  free, and (T4): the reaction line meets the springing plane within the joint.
 enum class SupportModel { fixed, free, joint };
 
 std::string to_string(AssessmentObjective o);
@@ -51,7 +51,7 @@ struct ThrustInEnvelopeOptions {
   AssessmentObjective objective = AssessmentObjective::feasible;
   SupportModel supports = SupportModel::joint;
   double density = 1;               ///< kN/m^3 (f_i above)
-  double eps_relative = 1e-6;       ///< eps in (A2) = eps_relative * mean r of the starting point
+  double eps_relative = 1e-6;       ///< eps in (T2) = eps_relative * mean r of the starting point
   double s_min = 1e-3, s_max = 10;  ///< range of s for min_thickness
   /// best_fit target heights per vertex (empty: the envelope's middle surface)
   VertexData<double> target;
@@ -74,7 +74,7 @@ struct ThrustProblem {
   VertexData<Point2> support_normals;  ///< outward boundary normal at boundary supports
   VertexData<bool> free_height;        ///< z_i is a variable
   VertexData<double> target;           ///< best_fit target
-  std::vector<int> free_vertices;      ///< the vertices of (A1)
+  std::vector<int> free_vertices;      ///< the vertices of (T1)
   std::vector<int> supports;           ///< supported, not hidden
   VertexData<Point2> positions;
   double eps = 0;
@@ -94,7 +94,7 @@ ThrustProblem build_thrust_problem(const Triangulation& t, const Envelope& envel
 struct ThrustAssessment {
   AssessmentObjective objective = AssessmentObjective::feasible;
   SupportModel supports = SupportModel::joint;
-  bool feasible = false;  ///< Ipopt converged to a point satisfying (A1)-(A4)
+  bool feasible = false;  ///< Ipopt converged to a point satisfying (T1)-(T4)
   std::string status;     ///< Ipopt's (polynomial_nlp.hpp)
   double objective_value = 0;
   double thrust = 0;           ///< T at the solution (kN for a density in kN/m^3)

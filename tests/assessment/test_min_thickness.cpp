@@ -1,0 +1,93 @@
+// The hemispherical dome's minimum thickness (issue 15's truths) and the objectives around it.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "geometry/assessment/parametric_envelopes.hpp"
+#include "geometry/assessment/thrust_in_envelope.hpp"
+#include "sphere_dome.hpp"
+
+using namespace vaultgraph::geometry;
+
+namespace {
+std::shared_ptr<const Envelope> hemisphere(double t) {
+  DomeParams d;
+  d.radius = 1;
+  d.rise = 1;
+  d.thickness = t;
+  return make_dome_envelope(d);
+}
+}  // namespace
+
+double t_min_over_R(const Triangulation& tri, SupportModel model) {
+  ThrustInEnvelopeOptions o;
+  o.objective = AssessmentObjective::min_thickness;
+  o.supports = model;
+  const ThrustAssessment a = assess_thrust_in_envelope(tri, *hemisphere(0.1), o);
+  REQUIRE(a.feasible);
+  CHECK(a.gsf == Approx(1 / a.thickness_scale));
+  return 0.1 * a.thickness_scale;
+}
+
+ThrustAssessment at_thickness(const Triangulation& tri, double t, AssessmentObjective objective,
+                              SupportModel model = SupportModel::fixed) {
+  ThrustInEnvelopeOptions o;
+  o.objective = objective;
+  o.supports = model;
+  o.ipopt.max_iterations = 1000;
+  return assess_thrust_in_envelope(tri, *hemisphere(t), o);
+}
+
+TEST_CASE(
+    "Hemispherical dome, supports fixed at the springing: t_min / R as the issue's prototype") {
+  // prototype (dense SLSQP, same formulation): 0.086 on a triangulation of 127 vertices
+  const Triangulation tri = fixtures::ring_dome_triangulation(1.0, 6, 0.3);
+  const double t_min = t_min_over_R(tri, SupportModel::fixed);
+  INFO("t_min / R = " << t_min);
+  CHECK(t_min == Approx(0.086).epsilon(0.05));
+}
+
+TEST_CASE("Hemispherical dome, supports free within the shell at r = R: t_min / R ~ 0.020-0.024") {
+  const Triangulation tri = fixtures::ring_dome_triangulation(1.0, 4, 0.3);  // 61 vertices
+  const double t_min = t_min_over_R(tri, SupportModel::free);
+  INFO("t_min / R = " << t_min);
+  CHECK(t_min >= 0.019);
+  CHECK(t_min <= 0.025);
+}
+
+TEST_CASE(
+    "min_thickness agrees with a bisection on feasible (a second method) to 1 %, and "
+    "feasible succeeds at +5 %, fails at -5 %") {
+  const Triangulation tri = fixtures::ring_dome_triangulation(1.0, 4, 0.3);  // 61 vertices
+  const double t_min = t_min_over_R(tri, SupportModel::fixed);
+  CHECK(at_thickness(tri, 1.05 * t_min, AssessmentObjective::feasible).feasible);
+  const ThrustAssessment below = at_thickness(tri, 0.95 * t_min, AssessmentObjective::feasible);
+  INFO("at 0.95 t_min: " << below.status << ", violation " << below.violation);
+  CHECK_FALSE(below.feasible);
+  double lo = 0.5 * t_min, hi = 2 * t_min;  // bisection: feasible(hi), not feasible(lo)
+  REQUIRE(at_thickness(tri, hi, AssessmentObjective::feasible).feasible);
+  REQUIRE_FALSE(at_thickness(tri, lo, AssessmentObjective::feasible).feasible);
+  while (hi - lo > 0.002 * t_min) {
+    const double mid = 0.5 * (lo + hi);
+    (at_thickness(tri, mid, AssessmentObjective::feasible).feasible ? hi : lo) = mid;
+  }
+  INFO("min_thickness " << t_min << ", bisection " << hi);
+  CHECK(hi == Approx(t_min).epsilon(0.01));
+}
+
+TEST_CASE("min and max thrust approach each other as t -> t_min") {
+  const Triangulation tri = fixtures::ring_dome_triangulation(1.0, 4, 0.3);
+  const double t_min = t_min_over_R(tri, SupportModel::fixed);
+  double previous_gap = INFINITY;
+  for (double factor : {2.0, 1.3, 1.05, 1.01}) {
+    const ThrustAssessment lo = at_thickness(tri, factor * t_min, AssessmentObjective::min_thrust);
+    const ThrustAssessment hi = at_thickness(tri, factor * t_min, AssessmentObjective::max_thrust);
+    REQUIRE(lo.feasible);
+    REQUIRE(hi.feasible);
+    const double gap = (hi.thrust - lo.thrust) / hi.thrust;
+    INFO("t = " << factor << " t_min: thrust " << lo.thrust << " .. " << hi.thrust);
+    CHECK(gap >= 0);
+    CHECK(gap < previous_gap);
+    previous_gap = gap;
+  }
+  CHECK(previous_gap < 0.05);
+}
