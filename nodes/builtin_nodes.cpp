@@ -35,6 +35,7 @@ void registerBuiltinNodes(Registry& registry) {
   registry.add(nodes::weightsFromReciprocalNode());
   registry.add(nodes::importNetworkNode());
   registry.add(nodes::envelopeNode());
+  registry.add(nodes::thrustInEnvelopeNode());
 }
 
 const Registry& builtinRegistry() {

@@ -78,5 +78,6 @@ NodeType fitWeightsNode();             // fit_weights_node.cpp
 NodeType weightsFromReciprocalNode();  // weights_from_reciprocal_node.cpp
 NodeType importNetworkNode();          // import_network_node.cpp
 NodeType envelopeNode();               // assessment/envelope_node.cpp
+NodeType thrustInEnvelopeNode();       // assessment/thrust_in_envelope_node.cpp
 
 }  // namespace vaultgraph::nodes

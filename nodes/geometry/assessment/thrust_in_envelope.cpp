@@ -363,6 +363,7 @@ ThrustAssessment solve_thrust_problem(const ThrustProblem& P, const Triangulatio
   out.thickness_scale = x[P.s()];
   out.gsf = o.objective == AssessmentObjective::min_thickness ? 1.0 / out.thickness_scale : 0.0;
   out.thrust = P.thrust(x);
+  out.weights.assign(x, x + P.n);
 
   ThrustNetwork& net = out.network;
   const int n = P.n;

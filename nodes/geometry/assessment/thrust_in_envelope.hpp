@@ -105,6 +105,7 @@ struct ThrustAssessment {
                          ///< violation when infeasible: the restoration phase minimises it)
   std::vector<int> intrados_contacts, extrados_contacts;  ///< hinge vertices (sorted)
   ThrustNetwork network;
+  VertexData<double> weights;  ///< w at the solution (its force diagram: r = *1(w))
   double eps = 0;
 };
 
