@@ -7,6 +7,7 @@ add_library(vaultgraph_nodes OBJECT
   height_solve_node.cpp
   height_solver_pool.cpp
   loads/loads_node.cpp
+  loads/loads_params.cpp
   loads/loads_value.cpp
   node_params.cpp
   point_set_node.cpp

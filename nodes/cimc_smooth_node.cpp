@@ -5,6 +5,8 @@
 
 #include "builtin_nodes.hpp"
 #include "geometry/processing/cimc_smooth.hpp"
+#include "loads/loads_params.hpp"
+#include "loads/loads_value.hpp"
 #include "processing_params.hpp"
 #include "values.hpp"
 
@@ -22,7 +24,11 @@ json finite(double v) {
 void compute(ComputeContext& ctx) {
   const auto& in = ctx.input<TriangulationValue>("triangulation");
   const g::PowerDiagram d = g::power_dual(in.triangulation);
-  const g::VertexData<double> F = fixedLoads(ctx.param("loads"), d, "loads");
+  // without a loads input: 1 at every free vertex (the paper's loads of Sec. 4.2)
+  g::LoadModel unit{{g::LoadCase{}}};
+  unit.cases[0].per_vertex = g::ScalarField::of(1.0);
+  const g::VertexData<double> F = fixedLoadsOn(
+      ctx.hasInput("loads") ? ctx.input<LoadsValue>("loads").model : unit, d, "input loads");
   g::CimcOptions o;
   if (ctx.hasParam("H")) o.H = ctx.number("H");
   o.iterations = int(ctx.integer("iterations"));
@@ -67,20 +73,22 @@ NodeType cimcSmoothNode() {
       "Newton updates of the interior weights (paper Eq. 8) so that every free vertex meets "
       "2 F_i = A_i H (Eq. 6, A_i the power-cell area); boundary weights stay fixed and the "
       "regular triangulation and its dual are recomputed after every iteration. `H` defaults "
-      "to the median of 2F_i/A_i on the input. `loads` takes HeightSolve's fixed forms "
-      "(number, list, expression, `{\"per_power_cell_area\": c}`, `{\"pressure\": f}`), "
-      "evaluated once on the input and then held fixed.\n\n"
+      "to the median of 2F_i/A_i on the input. The `loads` input (a Loads node) is evaluated "
+      "once on the input's plan (heights 0) and then held fixed; without it every free vertex "
+      "carries 1 (a Loads node in mode per_vertex).\n\n"
       "Damping: a step λ·Δw is kept only if it lowers Σ(4A_i − 8F_i/H)²; otherwise λ is "
       "halved (down to 1/1024), and after a kept step it doubles again (≤ 1). Hidden vertices "
       "(`repair_hidden`) get the weight that puts their lifted point just below the lifted "
       "triangle containing them. `keep_topology` halves λ until no edge changes. The log "
       "lists per iteration the spread (standard deviation) and max |2F_i/A_i − H|, flips, "
       "hidden vertices and λ.";
-  t.inputs = {{"triangulation", "Triangulation", true, "a regular triangulation"}};
+  t.inputs = {{"triangulation", "Triangulation", true, "a regular triangulation"},
+              {"loads", "Loads", false, "fixed vertical loads F_i (default: 1 per free vertex)"}};
   t.outputs = {{"triangulation", "Triangulation", true, "the smoothed regular triangulation"},
                {"log", "Record", true, "per-iteration log"}};
-  ParamSpec loads = makeParam("loads", ParamKind::Json, 1.0, "fixed vertical loads F_i");
-  loads.check = checkFixedLoads;
+  ParamSpec loads = makeParam("loads", ParamKind::Json, nullptr,
+                              "removed: link a Loads node to the `loads` input");
+  loads.check = removedLoadsParam("1 at every free vertex");
   ParamSpec H = makeParam("H", ParamKind::Number, nullptr,
                           "curvature constant (default: median of 2F_i/A_i)");
   H.min = 0;

@@ -9,6 +9,7 @@
 #include "geometry/equilibrium/network_metrics.hpp"
 #include "geometry/equilibrium/polygon_network.hpp"
 #include "height_solver_pool.hpp"
+#include "loads/loads_params.hpp"
 #include "loads/loads_value.hpp"
 #include "node_params.hpp"
 #include "processing_params.hpp"
@@ -20,44 +21,6 @@ namespace g = geometry;
 using nlohmann::json;
 
 namespace {
-
-/// The fixed load forms (checkFixedLoads) or self-weight.
-std::string checkLoads(const json& v) {
-  if (!v.is_object() || !v.contains("self_weight")) {
-    const std::string e = checkFixedLoads(v);
-    if (e.empty() || !v.is_object()) return e;
-    return e +
-           ", or {\"self_weight\": {\"thickness\": t, \"density\": rho}, \"tributary\": "
-           "\"one_ring\" | \"compas\"}";
-  }
-  const json& s = v["self_weight"];
-  if (!s.is_object()) return "self_weight must be {\"thickness\": t, \"density\": rho}";
-  for (auto it = v.begin(); it != v.end(); ++it)
-    if (it.key() != "self_weight" && it.key() != "tributary")
-      return "unknown key '" + it.key() + "'";
-  if (v.contains("tributary") && v["tributary"] != "one_ring" && v["tributary"] != "compas")
-    return "tributary must be \"one_ring\" (3D one-ring area / 3) or \"compas\" (RhinoVAULT)";
-  for (auto it = s.begin(); it != s.end(); ++it)
-    if (it.key() != "thickness" && it.key() != "density")
-      return "self_weight takes only thickness and density, found '" + it.key() + "'";
-  if (!s.contains("density") || !s["density"].is_number() || s["density"].get<double>() <= 0)
-    return "self_weight needs a positive number density";
-  if (s.contains("thickness") && (!s["thickness"].is_number() || s["thickness"].get<double>() <= 0))
-    return "self_weight needs a positive number thickness";
-  return "";
-}
-
-/// The compas self-weight options from `loads` (thickness from the network when omitted).
-g::PolygonSelfWeight compasSelfWeight(const ComputeContext& ctx, const json& loads) {
-  const json& sw = loads["self_weight"];
-  g::PolygonSelfWeight o;
-  o.density = sw["density"];
-  o.use_network_thickness = !sw.contains("thickness");
-  if (!o.use_network_thickness) o.thickness = sw["thickness"];
-  o.max_iterations = int(ctx.integer("max_iterations"));
-  o.tolerance = ctx.number("tolerance");
-  return o;
-}
 
 /// {"z": m, "vertex": i} | {"z": m, "at": [x, y]} (target_z).
 std::string checkTargetZ(const json& v) {
@@ -114,47 +77,6 @@ g::LoadFixedPointOptions fixedPointOptions(const ComputeContext& ctx) {
   return o;
 }
 
-/// F_i = c at free vertices, 0 at supports.
-g::VertexData<double> uniformLoads(const g::VertexData<bool>& supported, double c) {
-  g::VertexData<double> F(supported.size(), 0.0);
-  for (std::size_t i = 0; i < F.size(); ++i)
-    if (!supported[i]) F[i] = c;
-  return F;
-}
-
-/// Fixed loads (param) on an imported network: a number or a list.
-g::VertexData<double> importedFixedLoads(const json& loads, const g::PolygonNetwork& net) {
-  g::VertexData<double> F;
-  if (loads.is_number()) {
-    F = uniformLoads(net.supported, loads.get<double>());
-  } else if (loads.is_array()) {
-    F = loads.get<std::vector<double>>();
-    if (F.size() != net.vertices.size())
-      throw std::runtime_error("loads has " + std::to_string(F.size()) + " values for " +
-                               std::to_string(net.vertices.size()) + " vertices");
-    requireDownwardLoads(F, {}, "loads");
-  } else {
-    throw std::runtime_error(
-        "loads per power-cell area need a power diagram; an imported network takes a number, "
-        "a list, {\"self_weight\": ..., \"tributary\": \"compas\"} or a Loads node "
-        "(self-weight, pressures with one-ring areas, fill, point loads)");
-  }
-  return F;
-}
-
-/// Loads on an imported polygonal network: a number, a list, or compas self-weight.
-g::ThrustNetwork solveImported(const ComputeContext& ctx, const ForceDensitiesValue& fd) {
-  const g::PolygonNetwork& net = *fd.network;
-  const json& loads = ctx.param("loads");
-  if (loads.is_object() && loads.contains("self_weight")) {
-    if (loads.value("tributary", "compas") != "compas")
-      throw std::runtime_error(
-          "an imported network takes self-weight with \"tributary\": \"compas\"");
-    return g::solve_polygon_self_weight(net, fd.densities, compasSelfWeight(ctx, loads));
-  }
-  return g::solve_polygon_network(net, fd.densities, importedFixedLoads(loads, net));
-}
-
 /// The solver params (`solver`, `height_tolerance`) as options.
 g::HeightSolverOptions solverOptions(const ComputeContext& ctx) {
   g::HeightSolverOptions o;
@@ -178,36 +100,7 @@ void noteSolver(ComputeContext& ctx, const HeightSolverPool::Lease& lease,
   if (mg) ctx.note("cg_iterations", net.cg_iterations);
 }
 
-/// Self-weight on a triangulated network: one-ring 3D areas, or RhinoVAULT's (compas).
-g::ThrustNetwork solveSelfWeight(ComputeContext& ctx, const ForceDensitiesValue& fd) {
-  const g::PowerDiagram& d = fd.dual->diagram;
-  const json& loads = ctx.param("loads");
-  if (!loads["self_weight"].contains("thickness"))
-    throw std::runtime_error("self_weight on a triangulation needs a thickness");
-  const g::PolygonSelfWeight o = compasSelfWeight(ctx, loads);
-  if (loads.value("tributary", "one_ring") == "compas") {
-    g::ThrustNetwork net = g::solve_polygon_self_weight(
-        g::polygon_network_from(d, fd.densities, o.thickness), fd.densities, o);
-    net.faces = d.triangulation.faces;
-    net.power_cell_areas = d.cell_areas;
-    for (int h : d.triangulation.hidden)
-      net.hidden[h] = true;
-    return net;
-  }
-  g::SelfWeightOptions s;
-  s.thickness = o.thickness;
-  s.density = o.density;
-  s.max_iterations = o.max_iterations;
-  s.tolerance = o.tolerance;
-  s.solver = solverOptions(ctx);
-  const HeightSolverPool::Lease lease = HeightSolverPool::instance().acquire(
-      d.topology, g::fixed_vertices(d), fd.densities, s.solver);
-  g::ThrustNetwork net = g::solve_self_weight(d, fd.densities, s, lease.solver());
-  noteSolver(ctx, lease, net);
-  return net;
-}
-
-/// Per-vertex loads from the `loads` input (ODTRemesh's step (e)), which replaces the param.
+/// Per-vertex loads from a NumberList `loads` input (ODTRemesh's step (e)).
 const std::vector<double>& inputLoads(const ComputeContext& ctx, const ForceDensitiesValue& fd) {
   const std::vector<double>& F = ctx.input<NumberListValue>("loads").values;
   const std::size_t n =
@@ -248,10 +141,64 @@ const LoadsValue* inputModel(const ComputeContext& ctx) {
       std::string(v->typeName()));
 }
 
-/// Solves for a Loads model and/or a target rise (the general path).
+bool hasTarget(const ComputeContext& ctx) {
+  return ctx.number("target_rise") > 0 || ctx.hasParam("target_z");
+}
+
+/// Fixed loads F without a target: one solve (kept solver on a power diagram).
+g::ThrustNetwork solveFixed(ComputeContext& ctx, const ForceDensitiesValue& fd,
+                            const g::VertexData<double>& F) {
+  if (!fd.dual) return g::solve_polygon_network(*fd.network, fd.densities, F);
+  const g::PowerDiagram& d = fd.dual->diagram;
+  // a kept solver on the same connectivity skips the symbolic analysis, and with the same
+  // force densities the factorization too (height_solver_pool.hpp)
+  const HeightSolverPool::Lease lease = HeightSolverPool::instance().acquire(
+      d.topology, g::fixed_vertices(d), fd.densities, solverOptions(ctx));
+  g::ThrustNetwork net = g::solve_heights(d, fd.densities, F, lease.solver());
+  noteSolver(ctx, lease, net);
+  return net;
+}
+
+/// Self-weight with RhinoVAULT's tributary areas (Loads `tributary` compas): a case of its
+/// own, solved on the polygon network (the power dual's triangulation as one, or the imported
+/// network).
+g::ThrustNetwork solveCompas(const ComputeContext& ctx, const ForceDensitiesValue& fd,
+                             const g::LoadModel& model) {
+  if (model.cases.size() != 1)
+    throw std::runtime_error(
+        "input loads: self-weight with tributary \"compas\" must be the only load case (it is "
+        "solved with RhinoVAULT's areas; other loads cannot be added to it)");
+  const g::LoadCase& c = model.cases.front();
+  const g::PowerDiagram* d = fd.dual ? &fd.dual->diagram : nullptr;
+  if (d && c.network_thickness)
+    throw std::runtime_error(
+        "input loads: thickness \"network\" needs an imported network; on a triangulation "
+        "give the thickness as a number");
+  g::PolygonSelfWeight o;
+  o.density = c.factor * c.density;
+  o.use_network_thickness = c.network_thickness;
+  o.thickness = c.thickness.constant;
+  o.max_iterations = int(ctx.integer("max_iterations"));
+  o.tolerance = ctx.number("tolerance");
+  const g::PolygonNetwork net =
+      d ? g::polygon_network_from(*d, fd.densities, o.thickness) : *fd.network;
+  g::ThrustNetwork out =
+      hasTarget(ctx) ? g::solve_polygon_self_weight(net, fd.densities, o,
+                                                    heightTarget(ctx, net.vertices, net.supported))
+                     : g::solve_polygon_self_weight(net, fd.densities, o);
+  if (d) {
+    out.faces = d->triangulation.faces;
+    out.power_cell_areas = d->cell_areas;
+    for (int h : d->triangulation.hidden)
+      out.hidden[h] = true;
+  }
+  return out;
+}
+
+/// Solves for a load model or per-vertex loads (`list`), with or without a target rise.
+/// Fixed loads without a target take one solve (solveFixed).
 g::ThrustNetwork solveModel(ComputeContext& ctx, const ForceDensitiesValue& fd,
-                            const LoadsValue* model) {
-  const json& loads = ctx.param("loads");
+                            const g::LoadModel* model) {
   auto res = std::make_shared<Resolved>();
   const g::PowerDiagram* d = fd.dual ? &fd.dual->diagram : nullptr;
   if (d) {
@@ -273,45 +220,19 @@ g::ThrustNetwork solveModel(ComputeContext& ctx, const ForceDensitiesValue& fd,
     if (d) m.cell_areas = &d->cell_areas;
     m.fixed = &res->fixed;
     try {
-      res->loads = g::resolve_loads(model->model, m);
+      res->loads = g::resolve_loads(*model, m);
     } catch (const g::GeometryError& e) {
       throw std::runtime_error(std::string("input loads: ") + e.what());
     }
     constant = !res->loads.depends_on_heights;
+    if (constant && !hasTarget(ctx))
+      return solveFixed(ctx, fd, g::evaluate_loads(res->loads, res->mesh(), {}));
     F = [res](const g::VertexData<double>& z) {
       return g::evaluate_loads(res->loads, res->mesh(), z);
     };
-  } else if (ctx.hasInput("loads")) {
-    const g::VertexData<double> fixed = inputLoads(ctx, fd);
-    F = [fixed](const g::VertexData<double>&) { return fixed; };
-  } else if (loads.is_object() && loads.contains("self_weight")) {
-    if (!loads["self_weight"].contains("thickness") && d)
-      throw std::runtime_error("self_weight on a triangulation needs a thickness");
-    const g::PolygonSelfWeight o = compasSelfWeight(ctx, loads);
-    if (!d || loads.value("tributary", "one_ring") == "compas") {
-      const g::PolygonNetwork net =
-          d ? g::polygon_network_from(*d, fd.densities, o.thickness) : *fd.network;
-      g::ThrustNetwork out = g::solve_polygon_self_weight(
-          net, fd.densities, o, heightTarget(ctx, net.vertices, net.supported));
-      if (d) {
-        out.faces = d->triangulation.faces;
-        out.power_cell_areas = d->cell_areas;
-        for (int h : d->triangulation.hidden)
-          out.hidden[h] = true;
-      }
-      return out;
-    }
-    const double tr = o.thickness * o.density;
-    F = [res, tr](const g::VertexData<double>& z) {
-      g::VertexData<double> A = g::surface_tributary_areas(res->points, res->faces, z);
-      for (std::size_t i = 0; i < A.size(); ++i)
-        A[i] = res->excluded[i] ? 0.0 : tr * A[i];
-      return A;
-    };
-    constant = false;
   } else {
-    const g::VertexData<double> fixed =
-        d ? fixedLoads(loads, *d, "loads") : importedFixedLoads(loads, *fd.network);
+    const g::VertexData<double> fixed = inputLoads(ctx, fd);
+    if (!hasTarget(ctx)) return solveFixed(ctx, fd, fixed);
     F = [fixed](const g::VertexData<double>&) { return fixed; };
   }
   const g::LoadFixedPointOptions fp = fixedPointOptions(ctx);
@@ -331,37 +252,22 @@ g::ThrustNetwork solveModel(ComputeContext& ctx, const ForceDensitiesValue& fd,
   return net;
 }
 
-bool hasTarget(const ComputeContext& ctx) {
-  return ctx.number("target_rise") > 0 || ctx.hasParam("target_z");
+/// The loads when no `loads` input is linked: the Loads node's default self-weight.
+const g::LoadModel& defaultLoads() {
+  static const g::LoadModel m{{defaultLoadCase()}};
+  return m;
 }
 
 void compute(ComputeContext& ctx) {
   auto densities = ctx.inputShared<ForceDensitiesValue>("densities");
   auto value = std::make_shared<NetworkValue>();
   value->densities = densities;
-  const json& loads = ctx.param("loads");
-  const LoadsValue* model = inputModel(ctx);
-  const bool loadsInput = ctx.hasInput("loads");
-  if (model || hasTarget(ctx)) {
-    value->network = solveModel(ctx, *densities, model);
-  } else if (!densities->dual) {
-    value->network = loadsInput
-                         ? g::solve_polygon_network(*densities->network, densities->densities,
-                                                    inputLoads(ctx, *densities))
-                         : solveImported(ctx, *densities);
-  } else if (!loadsInput && loads.is_object() && loads.contains("self_weight")) {
-    value->network = solveSelfWeight(ctx, *densities);
-  } else {
-    const g::PowerDiagram& d = densities->dual->diagram;
-    const g::VertexData<double> F =
-        loadsInput ? inputLoads(ctx, *densities) : fixedLoads(loads, d, "loads");
-    // a kept solver on the same connectivity skips the symbolic analysis, and with the same
-    // force densities the factorization too (height_solver_pool.hpp)
-    const HeightSolverPool::Lease lease = HeightSolverPool::instance().acquire(
-        d.topology, g::fixed_vertices(d), densities->densities, solverOptions(ctx));
-    value->network = g::solve_heights(d, densities->densities, F, lease.solver());
-    noteSolver(ctx, lease, value->network);
-  }
+  const LoadsValue* input = inputModel(ctx);
+  const g::LoadModel* model = input                   ? &input->model
+                              : ctx.hasInput("loads") ? nullptr
+                                                      : &defaultLoads();
+  value->network = model && model->uses_compas_tributary() ? solveCompas(ctx, *densities, *model)
+                                                           : solveModel(ctx, *densities, model);
   ctx.setOutput("network", value);
 }
 
@@ -376,31 +282,26 @@ NodeType heightSolveNode() {
       "Solves the sparse SPD system of vertical equilibrium (paper Eq. 2; loads F_i ≥ 0 point "
       "down, so positive loads give a vault standing above its supports). Supports stay at "
       "their `support_z`. Units: m, kN, force densities kN/m (docs/conventions.md).\n\n"
-      "Loads come best from a Loads node linked to the `loads` input (self-weight from a "
-      "thickness and a density, recomputed on the 3D surface as the heights change; plan and "
-      "surface pressures; fill; point loads; load cases with factors; or the paper's load per "
-      "power-cell area). Height-dependent loads are solved as a fixed point z = solve(F(z)) "
-      "with Anderson acceleration (`max_iterations`, `tolerance`); when none exists (the force "
-      "diagram is too weak for the load) the error says by how much to scale the force "
-      "densities.\n\n"
+      "Loads come from a Loads node linked to the `loads` input (self-weight from a thickness "
+      "and a density, recomputed on the 3D surface as the heights change; plan and surface "
+      "pressures; fill; point loads; load cases with factors; RhinoVAULT's tributary "
+      "self-weight; or the paper's loads per power-cell area or per vertex), or from a "
+      "NumberList (one load per vertex in kN, e.g. ODTRemesh's remapped loads). Without a "
+      "`loads` input the load is the Loads node's default: the self-weight of 0.1 m of "
+      "masonry at 20 kN/m³ (2 kN/m² of surface). Height-dependent loads are solved as a fixed "
+      "point z = solve(F(z)) with Anderson acceleration (`max_iterations`, `tolerance`); when "
+      "none exists (the force diagram is too weak for the load) the error says by how much to "
+      "scale the force densities.\n\n"
       "`target_rise` (m) or `target_z` ({\"z\": m, \"vertex\": i} or {\"z\": m, \"at\": [x, "
       "y]}) scale all force densities by the one factor λ that reaches that rise (max z − "
       "lowest support) or that height, exactly (to round-off), with height-dependent loads "
       "too (λ and z solved together: z = z_h + L⁻¹F(z)/λ); the network reports `lambda`, its "
       "force densities are λ·r and `scaled_weights` give the force diagram scaled by λ (Φ → "
       "λΦ). An unreachable target (below the supports' own rise, or no load) is an error.\n\n"
-      "The older `loads` param (kept for existing graphs): a number (every free vertex), a list "
-      "(one per vertex), "
-      "`{\"per_power_cell_area\": c}` (F_i = c·A_i), `{\"pressure\": f, \"area\": \"primal\"}` "
-      "(F_i = f(p_i)·one-ring area/3, f a number or expression in x, y), an expression in x, y "
-      "(F_i = f(p_i)) or `{\"self_weight\": "
-      "{\"thickness\": t, \"density\": ρ}}` (t·ρ·tributary 3D area, iterated to a fixed point "
-      "with the symbolic factorization kept; `max_iterations`, `tolerance`). With "
-      "`\"tributary\": \"compas\"` the tributary areas are RhinoVAULT's (for each vertex u, a "
-      "quarter of |(p_v − p_u) × (c_f − p_u)| per edge (u, v) and loaded face f beside it).\n\n"
-      "Force densities from ImportNetwork (any polygonal network) take a number, a list, or "
-      "`{\"self_weight\": {\"density\": ρ}, \"tributary\": \"compas\"}` with the network's own "
-      "thickness t (or a `thickness` for all); supports stay at their stored z.\n\n"
+      "The `loads` param of earlier versions (a JSON mini-language of load forms) was removed: "
+      "a graph that still gives it is an error that names the Loads node to write instead.\n\n"
+      "Force densities from ImportNetwork (any polygonal network) take every load form that "
+      "needs only the mesh (all but per power-cell area); supports stay at their stored z.\n\n"
       "The network lists 3D vertices, faces, edges with r_e, axial forces r_e·|3D edge|, "
       "loads, support reactions (upward, `reactions`) and their 3D vectors (`reaction_vectors`: "
       "horizontal Σ_j r_sj (p_j − p_s), pointing into the vault, and vertical), the support "
@@ -409,9 +310,7 @@ NodeType heightSolveNode() {
       "vertex with no path to a "
       "support, tension that makes the system indefinite, or non-finite data (in the loads or in "
       "any result, e.g. axial forces that overflow) is an error. So is a negative load in any "
-      "form — a number, a list, an expression, `per_power_cell_area`, `pressure` or the "
-      "`loads` input: loads point down. `max_iterations` and `tolerance` apply to self-weight "
-      "loads only; giving them with other loads is an error.\n\n"
+      "form: loads point down.\n\n"
       "Solver: sparse LDLT up to 40,000 free vertices, multigrid-preconditioned CG (all cores) "
       "above. The solver is kept for the next evaluation: on the same connectivity and "
       "supports only the numeric factorization runs again, and with the same force densities "
@@ -420,18 +319,21 @@ NodeType heightSolveNode() {
   t.inputs = {
       {"densities", "ForceDensities", true, "force densities (carry diagram and triangulation)"},
       {"loads", "Any", false,
-       "Loads (a Loads node: physical loads in kN) or a NumberList (per-vertex loads in kN, e.g. "
-       "ODTRemesh's remapped loads); when connected it replaces the `loads` param"}};
+       "Loads (a Loads node: loads in kN) or a NumberList (per-vertex loads in kN, e.g. "
+       "ODTRemesh's remapped loads); default: self-weight of 0.1 m at 20 kN/m³"}};
   t.outputs = {{"network", "ThrustNetwork", true, "the 3D thrust network"}};
-  ParamSpec loads = makeParam("loads", ParamKind::Json, json{{"per_power_cell_area", 1.0}},
-                              "the vertical loads (see above)");
-  loads.check = checkLoads;
-  ParamSpec iterations = makeParam("max_iterations", ParamKind::Integer, 100,
-                                   "self-weight: fixed-point iterations at most");
+  ParamSpec loads = makeParam("loads", ParamKind::Json, nullptr,
+                              "removed: link a Loads node to the `loads` input (giving it is an "
+                              "error that names the Loads node to write)");
+  loads.check = removedLoadsParam("the self-weight of 0.1 m at 20 kN/m^3");
+  ParamSpec iterations =
+      makeParam("max_iterations", ParamKind::Integer, 100,
+                "height-dependent loads or a target: fixed-point iterations at most");
   iterations.min = 1;
   iterations.max = kMaxIterations;
-  ParamSpec tolerance = makeParam("tolerance", ParamKind::Number, 1e-10,
-                                  "self-weight: stop when max |ΔF| <= tolerance · max |F|");
+  ParamSpec tolerance =
+      makeParam("tolerance", ParamKind::Number, 1e-10,
+                "height-dependent loads or a target: stop when max |ΔF| <= tolerance · max |F|");
   tolerance.min = 0;
   ParamSpec solver = makeParam("solver", ParamKind::Enum, "auto",
                                "auto (direct up to 40,000 free vertices, multigrid above), "
@@ -442,14 +344,6 @@ NodeType heightSolveNode() {
                 "multigrid: stop at an estimated max height error of this times max |z| "
                 "(0: iterate to a 1e-10 relative residual)");
   heightTolerance.min = 0;
-  iterations.usedOnlyWith = tolerance.usedOnlyWith = ParamSpec::Use{
-      "self-weight loads ({\"self_weight\": ...}, or a Loads input) or a target",
-      [](const json& params) {
-        auto it = params.find("loads");
-        return it == params.end() || (it->is_object() && it->contains("self_weight")) ||
-               params.value("target_rise", 0.0) > 0 ||
-               (params.contains("target_z") && !params["target_z"].is_null());
-      }};
   ParamSpec targetRise =
       makeParam("target_rise", ParamKind::Number, 0.0,
                 "scale all force densities by the one λ that gives this rise (m; max z − lowest "

@@ -7,6 +7,8 @@
 #include "geometry/input/expression.hpp"
 #include "geometry/processing/odt_remesh.hpp"
 #include "geometry/processing/stress_potential.hpp"
+#include "loads/loads_params.hpp"
+#include "loads/loads_value.hpp"
 #include "processing_params.hpp"
 #include "values.hpp"
 
@@ -26,7 +28,11 @@ g::ButterflyEvaluation evaluation(const std::string& name) {
 void compute(ComputeContext& ctx) {
   const auto& in = ctx.input<TriangulationValue>("triangulation");
   const g::PowerDiagram d = g::power_dual(in.triangulation);
-  const g::VertexData<double> F0 = fixedLoads(ctx.param("loads"), d, "loads");
+  // without a loads input: the paper's load per power-cell area, c = 1
+  g::LoadModel perCell{{g::LoadCase{}}};
+  perCell.cases[0].per_power_cell_area = 1.0;
+  const g::VertexData<double> F0 = fixedLoadsOn(
+      ctx.hasInput("loads") ? ctx.input<LoadsValue>("loads").model : perCell, d, "input loads");
   const g::StressPotential phi =
       ctx.hasParam("phi")
           ? g::analytic_stress_potential(g::Expression(ctx.string("phi")))
@@ -101,10 +107,14 @@ NodeType odtRemeshNode() {
       "stalled at a sliver repeated without it); `plain` is "
       "Eq. 14 as printed (diverges for anisotropic Φ0), `damped` a fixed α = `damping`. Step (e): "
       "the output `loads` (also in the log) are A(p_i)·F(p_i) per vertex of the output, F the "
-      "piecewise-linear pressure of the input loads (`loads`, HeightSolve's fixed forms), "
+      "piecewise-linear pressure of the input loads (the `loads` input, a Loads node evaluated "
+      "on the input's plan with heights 0; default: the paper's load per power-cell area, "
+      "c = 1), "
       "A(p_i) the new one-ring area / 3, 0 on supports; connect them to HeightSolve's `loads` "
       "input.";
-  t.inputs = {{"triangulation", "Triangulation", true, "a regular triangulation"}};
+  t.inputs = {{"triangulation", "Triangulation", true, "a regular triangulation"},
+              {"loads", "Loads", false,
+               "loads on the input mesh, step (e) (default: 1 per unit power-cell area)"}};
   t.outputs = {{"triangulation", "Triangulation", true, "the remeshed regular triangulation"},
                {"loads", "NumberList", true, "step (e): the remapped per-vertex loads"},
                {"log", "Record", true, "per-iteration log and the remapped loads"}};
@@ -133,9 +143,9 @@ NodeType odtRemeshNode() {
   ParamSpec tol = makeParam("tolerance", ParamKind::Number, 1e-4,
                             "stop when the largest proposed move < tolerance · L");
   tol.min = 0;
-  ParamSpec loads = makeParam("loads", ParamKind::Json, json{{"per_power_cell_area", 1.0}},
-                              "loads on the input mesh (step e)");
-  loads.check = checkFixedLoads;
+  ParamSpec loads = makeParam("loads", ParamKind::Json, nullptr,
+                              "removed: link a Loads node to the `loads` input");
+  loads.check = removedLoadsParam("1 per unit power-cell area");
   ParamSpec precondition = makeParam("precondition", ParamKind::Bool, true,
                                      "precondition moves by the local Hessian of Φ0 (line_search)");
   const ParamSpec::Use estimated = {"the estimated Φ0 (no `phi`)", [](const json& params) {

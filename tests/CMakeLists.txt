@@ -63,7 +63,7 @@ add_test(NAME "session: the example Python client drives the real binary"
   COMMAND ${VAULTGRAPH_PYTHON} ${CMAKE_SOURCE_DIR}/examples/session-client/client.py
           $<TARGET_FILE:vaultgraph_cli> ${CMAKE_SOURCE_DIR}/graphs/dome.json)
 set_tests_properties("session: the example Python client drives the real binary" PROPERTIES
-  PASS_REGULAR_EXPRESSION "after doubling the load: max z 0\\.587425.*did you mean 'loads'.*'hs': 2, 'pts': 1")
+  PASS_REGULAR_EXPRESSION "after a heavier masonry \\(25 kN/m3\\): max z 0\\.942538.*did you mean 'density'.*'hs': 2, 'ld': 2, 'pts': 1")
 
 # Every example in the docs runs: graphs validate and run, CLI lines exit 0, Python and C++
 # snippets run (tests/docs_examples.py lists the few run by other tests instead).

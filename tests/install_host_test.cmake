@@ -30,10 +30,10 @@ run_step("configure C host" ${CMAKE_COMMAND} -S "${SOURCE_DIR}/examples/c-host" 
          -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DCMAKE_BUILD_TYPE=Release)
 run_step("build C host" ${CMAKE_COMMAND} --build "${WORK_DIR}/c-build")
 run_step("run C host" "${WORK_DIR}/c-build/vaultgraph_c_host" "${SOURCE_DIR}/graphs/dome.json"
-         hs.network rise hs.loads "{\"per_power_cell_area\": 2}")
+         hs.network rise ld.density 25)
 message(STATUS "C host printed:\n${step_output}")
-foreach(expected "vaultgraph 0.1.0, 3 outputs" "hs.network:rise = 0.293713"
-                 "after hs.loads = {\"per_power_cell_area\": 2}: hs.network:rise = 0.587425"
+foreach(expected "vaultgraph 0.1.0, 3 outputs" "hs.network:rise = 0.686346"
+                 "after ld.density = 25: hs.network:rise = 0.942538"
                  "bad param: status 1, error: unknown node 'nope'" "\"evaluations\":1")
   string(FIND "${step_output}" "${expected}" at)
   if(at EQUAL -1)

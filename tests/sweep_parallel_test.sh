@@ -6,7 +6,7 @@ set -euo pipefail
 source "$(dirname "$0")/sweep_table.sh"
 vg=$1 graph=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
-args=(--vary 'hs.loads=[{"per_power_cell_area": 1}, {"per_power_cell_area": 2.5}]' --vary pts.seed=1:4:4 --vary 'w.phi=["(x^2+y^2)/2","(x^2+2*y^2)/2"]'
+args=(--vary 'ld.thickness=[0.05, 0.1]' --vary pts.seed=1:4:4 --vary 'w.phi=["(x^2+y^2)/2","(x^2+2*y^2)/2"]'
       --metric rise=hs.network:rise --metric fmax=fd.densities:max --metric hidden=rt.triangulation:hidden)
 "$vg" sweep "$graph" "${args[@]}" --out "$work/one.csv" 2>/dev/null
 N=3

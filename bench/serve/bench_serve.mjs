@@ -1,6 +1,6 @@
 // bench/serve: slider-to-redraw latency of the studio page in chromium, measured in the page
 // (performance.now() from the control's event to the animation frame after the redraw):
-// a HeightSolve param (hs.loads) on ~10k and ~100k vertices, a PointSet param (pts.jitter) on
+// a load param (ld.density: Loads and HeightSolve re-run) on ~10k and ~100k vertices, a PointSet param (pts.jitter) on
 // ~10k; and the page's JS heap at ~100k. Graphs: graphs/dome.json with nx = ny = 100 / 317.
 //
 // usage: node bench/serve/bench_serve.mjs build/vaultgraph build/web graphs/dome.json [REPS]
@@ -51,10 +51,10 @@ for (const n of (sizesText ?? "100,317").split(",").map(Number)) {
     await page.goto(url);
     await page.waitForFunction(() => window.studio?.ready, { timeout: 600000 });
     const vertices = await page.evaluate(() => window.studio.vertexCount);
-    const loads = Array.from({ length: reps }, (_, k) => JSON.stringify({ per_power_cell_area: 1 + 0.1 * (k + 1) }));
+    const loads = Array.from({ length: reps }, (_, k) => 20 + k + 1);
     await page.evaluate(() => { window.studio.latencies = []; });
-    const hs = await latencies(page, 'hs.loads', loads);
-    console.log(`HeightSolve hs.loads, ${vertices} vertices: ${summary(hs)}`);
+    const hs = await latencies(page, 'ld.density', loads);
+    console.log(`Loads ld.density, ${vertices} vertices: ${summary(hs)}`);
     if (n === 100) {
       const jitter = Array.from({ length: reps }, (_, k) => 0.05 + 0.03 * k);
       const ps = await latencies(page, 'pts.jitter', jitter);

@@ -4,7 +4,8 @@
 //   sweep_bench [ROWS=1000] [N=32] [CACHE_MIB=256]   (graphs/dome.json at N x N points)
 //
 //   upstream     vary pts.seed: every row runs the whole pipeline (after one warm-up pass)
-//   downstream   vary hs.loads: PointSet .. ForceDensity run once, HeightSolve per row
+//   downstream   vary ld.thickness: PointSet .. ForceDensity run once, Loads and HeightSolve
+//                (a self-weight fixed point) per row
 // each with 1 and 2 jobs; rows/s and the evaluation counts of pts and hs.
 #include <chrono>
 #include <cstdio>
@@ -39,7 +40,7 @@ int main(int argc, char** argv) {
       const std::string spec_ = "1:" + std::to_string(rows) + ":" + std::to_string(rows);
       s.axes = {std::string(kind) == "upstream"
                     ? parseAxis("pts.seed", spec_, false)
-                    : parseAxis("hs.loads", "0.001:1:" + std::to_string(rows), false)};
+                    : parseAxis("ld.thickness", "0.001:0.1:" + std::to_string(rows), false)};
       s.metrics = {parseMetric("rise=hs.network:rise")};
       SweepOptions o;
       o.jobs = jobs;

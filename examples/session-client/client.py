@@ -35,11 +35,11 @@ def main(exe, graph):
     s = Session(exe, graph)
     net = s.ask(op="get", output="vault")
     print("vertices", len(net["vertices"]), "max z %.6f" % max(v[2] for v in net["vertices"]))
-    s.ask(op="set", param="hs.loads", value={"per_power_cell_area": 2.0})
+    s.ask(op="set", param="ld.density", value=25.0)
     net = s.ask(op="get", output="vault")
-    print("after doubling the load: max z %.6f" % max(v[2] for v in net["vertices"]))
+    print("after a heavier masonry (25 kN/m3): max z %.6f" % max(v[2] for v in net["vertices"]))
     try:
-        s.ask(op="set", param="hs.lods", value=1)
+        s.ask(op="set", param="ld.densty", value=1)
     except RuntimeError as e:
         print("error:", e)
     stats = s.ask(op="stats")["nodes"]

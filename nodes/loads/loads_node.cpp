@@ -1,6 +1,7 @@
 // Loads: one load case with units — self-weight from a thickness and a density, plan and
 // surface pressures, fill, point loads — times a factor, plus the cases linked to `add`
-// (load combinations). Or the paper's load per power-cell area (mode per_power_cell_area).
+// (load combinations). Or the paper's loads: per power-cell area (mode per_power_cell_area) or
+// per vertex (mode per_vertex).
 // HeightSolve resolves the model on its network (nodes/geometry/loads/load_model.hpp).
 #include <stdexcept>
 
@@ -65,14 +66,29 @@ std::string checkPointLoads(const json& v) {
   return "";
 }
 
+/// The thickness field: also the word "network" (the imported network's own t, with
+/// tributary compas).
+std::string checkThickness(const json& v) {
+  return v == "network" ? "" : checkNonNegativeField(v);
+}
+
 void compute(ComputeContext& ctx) {
   auto value = std::make_shared<LoadsValue>();
   g::LoadCase c;
   c.factor = ctx.number("factor");
-  if (ctx.string("mode") == "per_power_cell_area") {
+  const std::string mode = ctx.string("mode");
+  if (mode == "per_power_cell_area") {
     c.per_power_cell_area = ctx.number("per_power_cell_area");
+  } else if (mode == "per_vertex") {
+    c.per_vertex = fieldFrom(ctx.param("per_vertex"));
   } else {
-    c.thickness = fieldFrom(ctx.param("thickness"));
+    c.compas_tributary = ctx.string("tributary") == "compas";
+    c.network_thickness = ctx.param("thickness") == "network";
+    if (c.network_thickness && !c.compas_tributary)
+      throw ParamError("thickness",
+                       "thickness \"network\" (the imported network's own t) needs tributary "
+                       "\"compas\"");
+    c.thickness = c.network_thickness ? g::ScalarField::of(1.0) : fieldFrom(ctx.param("thickness"));
     c.density = ctx.number("density");
     c.plan_pressure = fieldFrom(ctx.param("plan_pressure"));
     c.surface_pressure = fieldFrom(ctx.param("surface_pressure"));
@@ -87,6 +103,14 @@ void compute(ComputeContext& ctx) {
       P.force = p["force"].get<double>();
       c.point_loads.push_back(P);
     }
+    const bool selfWeightOnly = c.plan_pressure.is_zero() && c.surface_pressure.is_zero() &&
+                                c.fill_density == 0 && c.point_loads.empty();
+    if (c.compas_tributary && (!selfWeightOnly || c.thickness.is_zero() || c.density == 0 ||
+                               !c.thickness.expression.empty() || !c.thickness.values.empty()))
+      throw ParamError("tributary",
+                       "tributary \"compas\" (RhinoVAULT's areas) takes self-weight only, of a "
+                       "thickness number or \"network\": put pressures, fill and point loads "
+                       "in a Loads node linked to `add`");
   }
   value->model.cases.push_back(c);
   if (ctx.hasInput("add"))
@@ -115,6 +139,15 @@ NodeType loadsNode() {
       "Mode `per_power_cell_area` is the paper's load: F_i = c·A_i with A_i the power-cell area "
       "(measured in the force diagram, so the load scales with Φ; CIMC's 2F = A·H and the "
       "paper's figures use it). It needs a power diagram (not an imported network).\n\n"
+      "Mode `per_vertex`: F_i = `per_vertex` (kN) — a number at every free vertex (supports "
+      "carry nothing), or a list (one per vertex) or an expression in x, y at every vertex: the "
+      "paper's per-vertex loads (Fig. 5, Fig. 9), not a physical load.\n\n"
+      "`tributary` `compas` shares the self-weight by RhinoVAULT's tributary areas (for each "
+      "vertex u, a quarter of |(p_v − p_u) × (c_f − p_u)| per edge (u, v) and loaded face f "
+      "beside it, c_f the face centroid) instead of one-ring thirds; `thickness` may then be "
+      "\"network\": an imported RhinoVAULT / COMPAS network's own t per vertex. It takes "
+      "self-weight only (other terms go in a Loads node linked to `add`), in a case of its "
+      "own.\n\n"
       "Everything is multiplied by `factor` (a load-case factor, e.g. 1.35 for dead load); the "
       "cases linked to `add` are added unchanged, so a chain of Loads nodes is a load "
       "combination. All terms must be ≥ 0: loads point down.";
@@ -122,7 +155,7 @@ NodeType loadsNode() {
   t.outputs = {{"loads", "Loads", true, "the load model (cases with their factors)"}};
   ParamSpec mode = makeParam("mode", ParamKind::Enum, "physical",
                              "physical (the terms below) or per_power_cell_area (the paper's)");
-  mode.choices = {"physical", "per_power_cell_area"};
+  mode.choices = {"physical", "per_power_cell_area", "per_vertex"};
   const auto physical = usedWithMode("mode", {"physical"});
   auto field = [&](std::string name, json dflt, std::string doc) {
     ParamSpec p = makeParam(std::move(name), ParamKind::Json, std::move(dflt), std::move(doc));
@@ -144,17 +177,33 @@ NodeType loadsNode() {
                                 "c: F_i = c·A_i (power-cell area), mode per_power_cell_area");
   perCell.min = 0;
   perCell.usedOnlyWith = usedWithMode("mode", {"per_power_cell_area"});
+  ParamSpec perVertex = makeParam("per_vertex", ParamKind::Json, 1.0,
+                                  "F_i (kN), mode per_vertex: a number (every free vertex), a "
+                                  "list or an expression");
+  perVertex.check = checkNonNegativeField;
+  perVertex.usedOnlyWith = usedWithMode("mode", {"per_vertex"});
+  ParamSpec tributary = makeParam("tributary", ParamKind::Enum, "one_ring",
+                                  "self-weight areas: one_ring (3D one-ring area / 3) or compas "
+                                  "(RhinoVAULT's)");
+  tributary.choices = {"one_ring", "compas"};
+  tributary.usedOnlyWith = physical;
+  ParamSpec thickness = field("thickness", kDefaultThickness,
+                              "self-weight: thickness t (m), number, expression or list (or "
+                              "\"network\" with tributary compas)");
+  thickness.check = checkThickness;
   ParamSpec factor = makeParam("factor", ParamKind::Number, 1.0, "load-case factor (≥ 0)");
   factor.min = 0;
   t.params = {mode,
-              field("thickness", 0.1, "self-weight: thickness t (m), number, expression or list"),
-              number("density", 20.0, "self-weight: density ρ (kN/m³)"),
+              thickness,
+              number("density", kDefaultDensity, "self-weight: density ρ (kN/m³)"),
+              tributary,
               field("plan_pressure", 0.0, "pressure per plan area (kN/m²)"),
               field("surface_pressure", 0.0, "pressure per surface area (kN/m²)"),
               number("fill_density", 0.0, "fill: density ρ_f (kN/m³), 0: no fill"),
               number("fill_level", 0.0, "fill: its top z (m)"),
               points,
               perCell,
+              perVertex,
               factor};
   for (ParamSpec& p : t.params)
     if (p.name == "fill_level") p.min.reset();

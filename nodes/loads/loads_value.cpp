@@ -16,6 +16,13 @@ json fieldJson(const g::ScalarField& f) {
 }
 }  // namespace
 
+g::LoadCase defaultLoadCase() {
+  g::LoadCase c;
+  c.thickness = g::ScalarField::of(kDefaultThickness);
+  c.density = kDefaultDensity;
+  return c;
+}
+
 json loadUnitsJson() {
   return {{"length", "m"},
           {"force", "kN"},
@@ -31,7 +38,7 @@ std::size_t LoadsValue::approxBytes() const {
   for (const g::LoadCase& c : model.cases)
     n += sizeof(c) +
          8 * (c.thickness.values.size() + c.plan_pressure.values.size() +
-              c.surface_pressure.values.size() + c.per_vertex.size()) +
+              c.surface_pressure.values.size() + c.per_vertex.values.size()) +
          sizeof(g::PointLoad) * c.point_loads.size();
   return n;
 }
@@ -47,8 +54,12 @@ json LoadsValue::toJson() const {
   for (const g::LoadCase& c : model.cases) {
     json j;
     j["factor"] = c.factor;
-    if (!c.thickness.is_zero() && c.density != 0)
-      j["self_weight"] = {{"thickness", fieldJson(c.thickness)}, {"density", c.density}};
+    if (!c.thickness.is_zero() && c.density != 0) {
+      j["self_weight"] = {
+          {"thickness", c.network_thickness ? json("network") : fieldJson(c.thickness)},
+          {"density", c.density}};
+      if (c.compas_tributary) j["self_weight"]["tributary"] = "compas";
+    }
     if (!c.plan_pressure.is_zero()) j["plan_pressure"] = fieldJson(c.plan_pressure);
     if (!c.surface_pressure.is_zero()) j["surface_pressure"] = fieldJson(c.surface_pressure);
     if (c.fill_density != 0) j["fill"] = {{"density", c.fill_density}, {"level", c.fill_level}};
@@ -60,7 +71,7 @@ json LoadsValue::toJson() const {
       j["point_loads"] = points;
     }
     if (c.per_power_cell_area != 0) j["per_power_cell_area"] = c.per_power_cell_area;
-    if (!c.per_vertex.empty()) j["per_vertex"] = c.per_vertex;
+    if (!c.per_vertex.is_zero()) j["per_vertex"] = fieldJson(c.per_vertex);
     cases.push_back(j);
   }
   return {{"cases", cases}, {"units", loadUnitsJson()}};

@@ -18,6 +18,12 @@ struct LoadsValue final : Value {
   nlohmann::json toJson() const override;
 };
 
+/// The default load case (the Loads node's defaults, and HeightSolve's load when no `loads`
+/// input is linked): the self-weight of 0.1 m of masonry at 20 kN/m^3 (2 kN/m^2 of surface).
+constexpr double kDefaultThickness = 0.1;  // m
+constexpr double kDefaultDensity = 20.0;   // kN/m^3
+geometry::LoadCase defaultLoadCase();
+
 /// The units of load models: {"thickness": "m", "density": "kN/m^3", ...}.
 nlohmann::json loadUnitsJson();
 

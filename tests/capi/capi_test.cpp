@@ -44,8 +44,10 @@ TEST_CASE("C API: metric, and a misspelt metric is an error naming it", "[capi]"
   vg_graph* g = vg_load((kSource + "/graphs/dome.json").c_str(), &error);
   REQUIRE(g);
   double rise = 0, doubled = 0;
+  REQUIRE(vg_set_param(g, "ld.thickness", "0") == VG_OK);  // a plan pressure: fixed loads
+  REQUIRE(vg_set_param(g, "ld.plan_pressure", "1") == VG_OK);
   REQUIRE(vg_metric(g, "vault", "rise", &rise) == VG_OK);
-  REQUIRE(vg_set_param(g, "hs.loads", "{\"per_power_cell_area\": 2}") == VG_OK);
+  REQUIRE(vg_set_param(g, "ld.plan_pressure", "2") == VG_OK);
   REQUIRE(vg_metric(g, "hs.network", "rise", &doubled) == VG_OK);
   CHECK(doubled == Approx(2 * rise).epsilon(1e-12));  // heights are linear in the loads (Eq. 2)
   CHECK(vg_metric(g, "vault", "rse", &rise) == VG_INVALID);

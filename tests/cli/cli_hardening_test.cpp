@@ -121,12 +121,12 @@ TEST_CASE("sweep: count metrics are written as integers", "[cli][sweep][hardenin
   const std::string dir = makeTempDir();
   const std::string out = dir + "/t.csv";
   ProcessResult r =
-      runCli({"sweep", kRoot + "/graphs/dome.json", "--vary", "hs.loads=[1, 2]", "--metric",
-              "hidden=rt.triangulation:hidden", "--metric", "faces=rt.triangulation:faces",
-              "--metric", "rise=hs.network:rise", "--out", out});
+      runCli({"sweep", kRoot + "/graphs/dome.json", "--vary", "ld.thickness=[0.05, 0.1]",
+              "--metric", "hidden=rt.triangulation:hidden", "--metric",
+              "faces=rt.triangulation:faces", "--metric", "rise=hs.network:rise", "--out", out});
   REQUIRE(r.exitCode == 0);
   const std::string text = readFile(out);
-  const std::string header = "index,hs.loads,hidden,faces,rise,status,error,seconds\n";
+  const std::string header = "index,ld.thickness,hidden,faces,rise,status,error,seconds\n";
   REQUIRE(text.rfind(header, 0) == 0);
   const std::string row =
       text.substr(header.size(), text.find('\n', header.size()) - header.size());

@@ -200,13 +200,17 @@ TEST_CASE("session: metric reads a published metric; heights scale with the load
   REQUIRE(r["ok"] == true);
   const double rise = r["value"].get<double>();
   CHECK(rise > 0);
-  // Eq. 2 is linear in the loads: twice the load, twice the heights (an exact identity).
-  r = ask(
-      s,
-      {{"id", 2}, {"op", "set"}, {"param", "hs.loads"}, {"value", {{"per_power_cell_area", 2.0}}}});
+  // Eq. 2 is linear in fixed loads: twice the plan pressure, twice the heights (an exact
+  // identity)
+  REQUIRE(ask(s, {{"op", "set"}, {"param", "ld.thickness"}, {"value", 0.0}})["ok"] == true);
+  REQUIRE(ask(s, {{"op", "set"}, {"param", "ld.plan_pressure"}, {"value", 1.0}})["ok"] == true);
+  r = ask(s, {{"id", 1}, {"op", "metric"}, {"output", "vault"}, {"metric", "rise"}});
+  const double pressed = r["value"].get<double>();
+  CHECK(pressed != rise);
+  r = ask(s, {{"id", 2}, {"op", "set"}, {"param", "ld.plan_pressure"}, {"value", 2.0}});
   REQUIRE(r["ok"] == true);
   r = ask(s, {{"id", 3}, {"op", "metric"}, {"output", "hs.network"}, {"metric", "rise"}});
-  CHECK(r["value"].get<double>() == Approx(2 * rise).epsilon(1e-12));
+  CHECK(r["value"].get<double>() == Approx(2 * pressed).epsilon(1e-12));
   r = ask(s, {{"id", 4}, {"op", "metric"}, {"output", "vault"}, {"metric", "hidden"}});
   CHECK(r["value"].is_number_integer());  // a count is an integer, as in Python
   r = ask(s, {{"id", 5}, {"op", "metric"}, {"output", "vault"}, {"metric", "rse"}});
@@ -233,16 +237,19 @@ TEST_CASE("session: a graph with sub-graphs: describe lists their inputs, set an
   r = ask(s, {{"id", 2}, {"op", "metric"}, {"output", "light"}, {"metric", "rise"}});
   const double light = r["value"].get<double>();
   r = ask(s, {{"id", 3}, {"op", "metric"}, {"output", "heavy.vault"}, {"metric", "rise"}});
-  CHECK(r["value"].get<double>() == Approx(2 * light).epsilon(1e-12));  // twice the load (Eq. 2)
+  CHECK(r["value"].get<double>() > 1.5 * light);  // twice the thickness: more than 1.5x the rise
   r = ask(s, {{"id", 4}, {"op", "stats"}});
   // the heavy instance's nodes above HeightSolve have the light one's keys: cache hits
   CHECK(r["value"]["nodes"]["heavy/fd"]["evaluations"] == 0);
   CHECK(r["value"]["nodes"]["heavy/hs"]["evaluations"] == 1);
 
-  r = ask(s, {{"id", 5}, {"op", "set"}, {"param", "heavy.loads"}, {"value", 4.5}});
+  r = ask(s, {{"id", 5}, {"op", "set"}, {"param", "heavy.thickness"}, {"value", 0.05}});
   CHECK(r["ok"] == true);
-  r = ask(s, {{"id", 6}, {"op", "param"}, {"param", "heavy/hs.loads"}});
-  CHECK(r["value"] == 4.5);
+  r = ask(s, {{"id", 6}, {"op", "param"}, {"param", "heavy/ld.thickness"}});
+  CHECK(r["value"] == 0.05);
+  // the same thickness as the light instance: the same vault
+  r = ask(s, {{"op", "metric"}, {"output", "heavy.vault"}, {"metric", "rise"}});
+  CHECK(r["value"].get<double>() == light);
   r = ask(s, {{"id", 7}, {"op", "set"}, {"param", "heavy.columns"}, {"value", 1}});
   CHECK(r["ok"] == false);
   CHECK_THAT(r["error"][0]["message"].get<std::string>(),

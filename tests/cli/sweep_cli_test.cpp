@@ -14,7 +14,7 @@ namespace fs = std::filesystem;
 namespace {
 const std::string kDome = std::string(VAULTGRAPH_SOURCE_DIR) + "/graphs/dome.json";
 const std::vector<std::string> kArgs = {"--vary",   "pts.seed=1:3:3",
-                                        "--vary",   "hs.loads=[0.5, 1, 2]",
+                                        "--vary",   "ld.thickness=[0.05, 0.08, 0.1]",
                                         "--metric", "rise=hs.network:rise",
                                         "--metric", "fmax=fd.densities:max",
                                         "--metric", "thrust=hs.network:horizontal_thrust"};
@@ -46,8 +46,9 @@ TEST_CASE("sweep: one job and two jobs write the same table", "[cli][sweep]") {
   const std::string a = readFile(dir + "/a.csv");
   CHECK(withoutSeconds(a) == withoutSeconds(readFile(dir + "/b.csv")));
   CHECK(std::count(a.begin(), a.end(), '\n') == 10);  // header + 9 rows
-  CHECK_THAT(a, Catch::StartsWith(
-                    "index,pts.seed,hs.loads,rise,fmax,thrust,status,error,seconds\n0,1,0.5,"));
+  CHECK_THAT(a,
+             Catch::StartsWith(
+                 "index,pts.seed,ld.thickness,rise,fmax,thrust,status,error,seconds\n0,1,0.05,"));
   // the stats prove it: PointSet ran once per seed, HeightSolve once per row
   nlohmann::json stats = nlohmann::json::parse(r.err.substr(r.err.find('{')));
   CHECK(stats["nodes"]["pts"]["evaluations"] == 3);
@@ -56,11 +57,11 @@ TEST_CASE("sweep: one job and two jobs write the same table", "[cli][sweep]") {
   fs::remove_all(dir);
 }
 
-TEST_CASE("sweep: varying only a HeightSolve param runs the upstream nodes once", "[cli][sweep]") {
+TEST_CASE("sweep: varying only a load param runs the upstream nodes once", "[cli][sweep]") {
   const std::string dir = makeTempDir();
   ProcessResult r =
-      runCli({"sweep", kDome, "--vary", "hs.loads=0.1:2:12", "--metric", "rise=hs.network:rise",
-              "--out", dir + "/s.jsonl", "--jobs", "2", "--stats"});
+      runCli({"sweep", kDome, "--vary", "ld.thickness=0.01:0.1:12", "--metric",
+              "rise=hs.network:rise", "--out", dir + "/s.jsonl", "--jobs", "2", "--stats"});
   REQUIRE(r.exitCode == 0);
   nlohmann::json stats = nlohmann::json::parse(r.err.substr(r.err.find('{')));
   for (const char* id : {"pts", "w", "rt", "dual", "fd"})
@@ -171,7 +172,7 @@ TEST_CASE("sweep: a graph file's sweep block runs as declared", "[cli][sweep]") 
   INFO(r.err);
   REQUIRE(r.exitCode == 0);
   const std::string t = readFile(dir + "/s.csv");
-  CHECK_THAT(t, Catch::StartsWith("index,hs.loads,pts.nx,fmean,rise,status,error,seconds\n"));
+  CHECK_THAT(t, Catch::StartsWith("index,ld.thickness,pts.nx,fmean,rise,status,error,seconds\n"));
   CHECK(std::count(t.begin(), t.end(), '\n') == 7);
   fs::remove_all(dir);
 }

@@ -16,8 +16,9 @@ std::string importGraph(const std::string& file, const std::string& loads) {
   return R"({"vaultgraph": 1, "nodes": {
     "rv": {"type": "ImportNetwork", "params": {"file": ")" +
          file + R"("}},
-    "hs": {"type": "HeightSolve", "params": {"loads": )" +
-         loads + R"(}, "inputs": {"densities": "rv.densities"}}},
+    "ld": {"type": "Loads", "params": )" +
+         loads + R"(},
+    "hs": {"type": "HeightSolve", "inputs": {"densities": "rv.densities", "loads": "ld.loads"}}},
     "outputs": {"stored": "rv.network", "solved": "hs.network"}})";
 }
 
@@ -40,8 +41,9 @@ TEST_CASE("RhinoVAULT sessions: re-solving the thrust diagram with its own q rep
   for (const Session& s : {Session{"examples_barrel_6.json", 121, 200, 22},
                            Session{"examples_holes_5.json", 132, 220, 22}}) {
     INFO(s.file);
-    Graph g = loadString(importGraph(kRoot + "/tests/data/rhinovault/" + s.file,
-                                     R"({"self_weight": {"density": 1}, "tributary": "compas"})"));
+    Graph g =
+        loadString(importGraph(kRoot + "/tests/data/rhinovault/" + s.file,
+                               R"({"thickness": "network", "density": 1, "tributary": "compas"})"));
     json stored = g.evaluate("stored")->toJson(), solved = g.evaluate("solved")->toJson();
     CHECK(stored["vertices"].size() == s.vertices);
     CHECK(stored["edges"].size() == s.edges);
@@ -62,8 +64,9 @@ TEST_CASE("RhinoVAULT sessions: re-solving the thrust diagram with its own q rep
     CHECK(stored["residual"]["max"].get<double>() < 1e-3);
     // with no self-weight (zero loads) the vault would be flat at its supports' height: the
     // result really depends on the loads
-    g.setParam("hs.loads", 0.0);
-    CHECK(maxDz(stored, g.evaluate("solved")->toJson()) > 0.1 * zmax);
+    Graph zero = loadString(importGraph(kRoot + "/tests/data/rhinovault/" + s.file,
+                                        R"({"mode": "per_vertex", "per_vertex": 0})"));
+    CHECK(maxDz(stored, zero.evaluate("solved")->toJson()) > 0.1 * zmax);
   }
 }
 
@@ -114,7 +117,8 @@ TEST_CASE("COMPAS mesh JSON: a solved network exported and imported again gives 
   std::ofstream(path) << compas;
   json original = net->toJson();
   json loads = original["loads"];
-  Graph g = loadString(importGraph(path, loads.dump()));
+  Graph g =
+      loadString(importGraph(path, json{{"mode", "per_vertex"}, {"per_vertex", loads}}.dump()));
   json again = g.evaluate("solved")->toJson();
   CHECK(again["vertices"].size() == original["vertices"].size());
   CHECK(again["edges"] == original["edges"]);
@@ -130,7 +134,7 @@ TEST_CASE("ImportNetwork: an OBJ mesh imports with one q and solves into equilib
     if (e.extension == "obj") obj = e.bytes();
   const std::string path = std::string(VAULTGRAPH_BUILD_DIR) + "/dome-mesh.obj";
   std::ofstream(path) << obj;
-  Graph g = loadString(importGraph(path, "0.01"));
+  Graph g = loadString(importGraph(path, R"({"mode": "per_vertex", "per_vertex": 0.01})"));
   json net = g.evaluate("solved")->toJson();
   CHECK(net["residual"]["max"].get<double>() < 1e-10);
   double zmax = 0;
@@ -142,7 +146,7 @@ TEST_CASE("ImportNetwork: an OBJ mesh imports with one q and solves into equilib
 TEST_CASE("ImportNetwork: malformed files are errors naming the node", "[nodes][interop]") {
   const std::string path = std::string(VAULTGRAPH_BUILD_DIR) + "/not-a-session.json";
   std::ofstream(path) << R"({"scene": {"data": {"items": [{"dtype": "x/Pattern", "data": {}}]}}})";
-  Graph g = loadString(importGraph(path, "1"));
+  Graph g = loadString(importGraph(path, "{}"));
   try {
     g.evaluate("solved");
     FAIL("accepted");
@@ -151,20 +155,20 @@ TEST_CASE("ImportNetwork: malformed files are errors naming the node", "[nodes][
     CHECK_THAT(e.diagnostics()[0].message, Catch::Contains("no ThrustDiagram or FormDiagram"));
   }
   Graph h = loadString(importGraph(kRoot + "/tests/data/rhinovault/examples_barrel_6.json",
-                                   R"({"per_power_cell_area": 1})"));
+                                   R"({"mode": "per_power_cell_area", "per_power_cell_area": 1})"));
   CHECK_THROWS_WITH(h.evaluate("solved"), Catch::Contains("need a power diagram"));
 }
 
 TEST_CASE("HeightSolve: compas tributary self-weight on a triangulation is a fixed point",
           "[nodes][interop]") {
   Graph g = load(kRoot + "/graphs/dome.json");
-  g.setParam(
-      "hs.loads",
-      json::parse(R"({"self_weight": {"thickness": 0.2, "density": 1}, "tributary": "compas"})"));
+  g.setParam("ld.thickness", 0.2);
+  g.setParam("ld.density", 1.0);
+  g.setParam("ld.tributary", "compas");
   json net = g.evaluate("vault")->toJson();
   CHECK(net["iterations"].get<int>() > 1);
   CHECK(net["residual"]["max"].get<double>() < 1e-9);
-  g.setParam("hs.loads", json::parse(R"({"self_weight": {"thickness": 0.2, "density": 1}})"));
+  g.setParam("ld.tributary", "one_ring");
   json oneRing = g.evaluate("vault")->toJson();
   // both are self-weight of the same surface: close, but not the same tributary rule
   const double d = maxDz(net, oneRing);

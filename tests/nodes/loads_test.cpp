@@ -3,6 +3,7 @@
 // output faces, the load resultant and its moment, the rise, global equilibrium.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <sstream>
 #include <vaultgraph/vaultgraph.hpp>
@@ -159,14 +160,81 @@ TEST_CASE("Loads: fill up to a level weighs rho_f times the volume between surfa
   REQUIRE(t.load == Approx(16 * (5 * 24 - volume)).epsilon(1e-9));
 }
 
-TEST_CASE("Loads: per_power_cell_area mode is the paper's load (the old loads param)",
+TEST_CASE("HeightSolve: the removed loads param is a located error naming the Loads node",
+          "[nodes][loads][migration]") {
+  struct Old {
+    const char* loads;  // the old HeightSolve param
+    const char* node;   // the Loads params the error must name
+  };
+  for (const Old& o :
+       {Old{R"({"per_power_cell_area": 2})",
+            R"({"mode":"per_power_cell_area","per_power_cell_area":2})"},
+        Old{"0.5", R"({"mode":"per_vertex","per_vertex":0.5})"},
+        Old{R"("1 + x")", R"({"mode":"per_vertex","per_vertex":"1 + x"})"},
+        Old{R"({"pressure": 1.5, "area": "primal"})", R"({"plan_pressure":1.5,"thickness":0})"},
+        Old{R"({"self_weight": {"thickness": 0.2, "density": 18}})",
+            R"({"density":18,"thickness":0.2})"},
+        Old{R"({"self_weight": {"density": 1}, "tributary": "compas"})",
+            R"({"density":1,"thickness":"network","tributary":"compas"})"}}) {
+    INFO(o.loads);
+    std::string text = graph("{}", std::string(R"({"loads": )") + o.loads + "}");
+    try {
+      loadString(text, "old.json");
+      FAIL("the old param was accepted");
+    } catch (const GraphError& e) {
+      const Diagnostic& d = e.diagnostics().at(0);
+      CHECK(d.node == "hs");
+      CHECK(d.pointer == "/nodes/hs/params/loads");
+      CHECK(d.at.line == 9);
+      CHECK_THAT(d.message, Catch::Contains("param 'loads' was removed") &&
+                                Catch::Contains(std::string("\"ld\": {\"type\": \"Loads\", "
+                                                            "\"params\": ") +
+                                                o.node + "}") &&
+                                Catch::Contains("\"inputs\": {\"loads\": \"ld.loads\"}"));
+    }
+  }
+  // what the hint says to write is the old load: per power-cell area c gives F_i = c A_i
+  // (A_i the power-cell areas the network reports) at free vertices
+  Graph g = loadString(graph(R"({"mode":"per_power_cell_area","per_power_cell_area":2})"));
+  const json net = g.evaluate("vault")->toJson();
+  for (std::size_t i = 0; i < net["loads"].size(); ++i) {
+    const double c = net["supported"][i].get<bool>() ? 0.0 : 2.0;
+    CHECK(net["loads"][i].get<double>() ==
+          Approx(c * net["power_cell_areas"][i].get<double>()).epsilon(1e-14));
+  }
+}
+
+TEST_CASE("HeightSolve without a loads input takes the Loads node's default self-weight",
           "[nodes][loads]") {
-  Graph a = loadString(graph(R"({"mode": "per_power_cell_area", "per_power_cell_area": 2})"));
-  std::string text = graph("{}", R"({"loads": {"per_power_cell_area": 2}})");
+  std::string text = graph("{}");
   text.replace(text.find(", \"loads\": \"ld.loads\""),
                std::string(", \"loads\": \"ld.loads\"").size(), "");
-  Graph b = loadString(text);
-  REQUIRE(a.evaluate("vault")->toJson()["vertices"] == b.evaluate("vault")->toJson()["vertices"]);
+  Graph bare = loadString(text);
+  const json net = bare.evaluate("vault")->toJson();
+  // 0.1 m at 20 kN/m^3 over the 3D surface (areas from the output faces)
+  REQUIRE(totals(net).load == Approx(0.1 * 20 * totals(net).surface).epsilon(1e-9));
+  Graph linked = loadString(graph("{}"));
+  CHECK(linked.evaluate("vault")->toJson()["vertices"] == net["vertices"]);
+}
+
+TEST_CASE("Loads per_vertex: a number loads the free vertices, a list or an expression every one",
+          "[nodes][loads]") {
+  Graph g = loadString(graph(R"({"mode": "per_vertex", "per_vertex": 0.25})"));
+  json net = g.evaluate("vault")->toJson();
+  int free = 0;
+  for (std::size_t i = 0; i < net["loads"].size(); ++i) {
+    const bool s = net["supported"][i].get<bool>();
+    free += !s;
+    CHECK(net["loads"][i].get<double>() == (s ? 0.0 : 0.25));
+  }
+  REQUIRE(free > 50);
+  g.setParam("ld.per_vertex", "1 + x");
+  net = g.evaluate("vault")->toJson();
+  for (std::size_t i = 0; i < net["loads"].size(); ++i)
+    CHECK(net["loads"][i].get<double>() ==
+          Approx(1 + net["vertices"][i][0].get<double>()).epsilon(1e-15));
+  CHECK_THAT(failureOf(graph(R"({"mode": "per_vertex", "per_vertex": [1, 2]})")),
+             Catch::Contains("hs:") && Catch::Contains("2 values for 117 vertices"));
 }
 
 TEST_CASE("HeightSolve target_rise: the rise exactly, lambda and the scaled force diagram",
@@ -218,4 +286,119 @@ TEST_CASE("HeightSolve: reactions in the network JSON close global equilibrium",
   REQUIRE(metric(g, "max_horizontal_reaction") == Approx(hmax).epsilon(1e-14));
   REQUIRE(net["support_loops"].size() == 1);
   REQUIRE(net["support_loops"][0]["thrust"].get<double>() == Approx(H).epsilon(1e-12));
+}
+
+namespace {
+const std::string kSource = VAULTGRAPH_SOURCE_DIR;
+
+/// Sum of a JSON list of numbers.
+double sum(const json& values) {
+  double s = 0;
+  for (const json& v : values)
+    s += v.get<double>();
+  return s;
+}
+
+/// Planar one-ring areas / 3 of the network's (triangle) faces, from its JSON.
+std::vector<double> planThirds(const json& net) {
+  std::vector<double> A(net["vertices"].size(), 0.0);
+  const json& v = net["vertices"];
+  for (const json& f : net["faces"]) {
+    const json &a = v[f[0].get<int>()], &b = v[f[1].get<int>()], &c = v[f[2].get<int>()];
+    const double area = 0.5 * std::fabs((b[0].get<double>() - a[0].get<double>()) *
+                                            (c[1].get<double>() - a[1].get<double>()) -
+                                        (b[1].get<double>() - a[1].get<double>()) *
+                                            (c[0].get<double>() - a[0].get<double>()));
+    for (const json& i : f)
+      A[i.get<int>()] += area / 3;
+  }
+  return A;
+}
+}  // namespace
+
+TEST_CASE("graphs/: every graph that is not a paper figure gives a plausible vault",
+          "[nodes][loads][graphs]") {
+  // paper figures and their set-ups keep the paper's loads (fig*, sec5*, fit_weights*); every
+  // other graph's networks must stand with 1/10 <= rise / span <= 1/2 (span: the larger side
+  // of the plan's bounding box, rise: max z - lowest support), both computed from the JSON
+  int checked = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kSource + "/graphs")) {
+    const std::string name = entry.path().filename().string();
+    if (entry.path().extension() != ".json" || name.rfind("fig", 0) == 0 ||
+        name.rfind("sec", 0) == 0 || name.rfind("fit_weights", 0) == 0)
+      continue;
+    Graph g = load(entry.path().string());
+    for (const std::string& out : g.outputNames()) {
+      const json net = g.evaluate(out)->toJson();
+      if (!net.is_object() || !net.contains("supported") || !net.contains("loads")) continue;
+      INFO(name << " output " << out);
+      double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300, zmax = -1e300, zs = 1e300;
+      for (std::size_t i = 0; i < net["vertices"].size(); ++i) {
+        const json& p = net["vertices"][i];
+        x0 = std::min(x0, p[0].get<double>()), x1 = std::max(x1, p[0].get<double>());
+        y0 = std::min(y0, p[1].get<double>()), y1 = std::max(y1, p[1].get<double>());
+        zmax = std::max(zmax, p[2].get<double>());
+        if (net["supported"][i].get<bool>()) zs = std::min(zs, p[2].get<double>());
+      }
+      const double ratio = (zmax - zs) / std::max(x1 - x0, y1 - y0);
+      INFO("rise / span = " << ratio);
+      CHECK(ratio >= 0.1);
+      CHECK(ratio <= 0.5);
+      ++checked;
+    }
+  }
+  CHECK(checked >= 12);
+}
+
+TEST_CASE("RhinoVAULT sessions take every mesh-only load form; reactions carry the total load",
+          "[nodes][interop][loads]") {
+  for (const char* file : {"examples_barrel_6.json", "examples_holes_5.json"}) {
+    INFO(file);
+    auto text = [&](const std::string& dead, const std::string& live) {
+      return R"({"vaultgraph": 1, "nodes": {
+        "rv": {"type": "ImportNetwork", "params": {"file": ")" +
+             kSource + "/tests/data/rhinovault/" + file + R"("}},
+        "live": {"type": "Loads", "params": )" +
+             live + R"(},
+        "dead": {"type": "Loads", "params": )" +
+             dead + R"(, "inputs": {"add": "live.loads"}},
+        "hs": {"type": "HeightSolve", "params": {"target_rise": 2},
+               "inputs": {"densities": "rv.densities", "loads": "dead.loads"}}},
+        "outputs": {"vault": "hs.network"}})";
+    };
+    // a point inside the plan: the centroid of the first loaded triangle
+    Graph probe =
+        loadString(text(R"({"thickness": 0, "plan_pressure": 1})", R"({"thickness": 0})"));
+    const json first = probe.evaluate("vault")->toJson();
+    const json& f0 = first["faces"][0];
+    double cx = 0, cy = 0;
+    for (const json& i : f0)
+      cx += first["vertices"][i.get<int>()][0].get<double>() / 3,
+          cy += first["vertices"][i.get<int>()][1].get<double>() / 3;
+    // (a target rise of 2 m: the barrel's own force diagram is too weak for these loads)
+    // dead: 1.35 x (self-weight 0.05 m at 20 kN/m^3 + 0.5 kN/m^2 on the surface); live: 1.5 x
+    // (1.5 kN/m^2 of plan + 10 kN at (cx, cy) + fill of 18 kN/m^3 up to z = 0.5)
+    Graph g = loadString(
+        text(R"({"thickness": 0.05, "density": 20, "surface_pressure": 0.5, "factor": 1.35})",
+             R"({"thickness": 0, "plan_pressure": 1.5, "fill_density": 18, "fill_level": 0.5,
+            "factor": 1.5, "point_loads": [{"at": [)" +
+                 exact(cx) + ", " + exact(cy) + R"(], "force": 10}]})"));
+    const json net = g.evaluate("vault")->toJson();
+    CHECK(net["iterations"].get<int>() <= 20);
+    CHECK(net["residual"]["max"].get<double>() < 1e-8);
+    const Totals t = totals(net);
+    const std::vector<double> A = planThirds(net);
+    double fill = 0;
+    for (std::size_t i = 0; i < A.size(); ++i)
+      fill += 18 * std::max(0.0, 0.5 - net["vertices"][i][2].get<double>()) * A[i];
+    REQUIRE(fill > 0);  // the fill level is above part of the vault
+    const double expected = 1.35 * (0.05 * 20 + 0.5) * t.surface + 1.5 * (1.5 * t.plan + 10 + fill);
+    CHECK(t.load == Approx(expected).epsilon(1e-9));
+    // global equilibrium: the supports carry it all (vertical reactions, an independent sum)
+    CHECK(sum(net["reactions"]) == Approx(t.load).epsilon(1e-9));
+    // plan pressure alone totals the pressure times the plan area of the mesh
+    const json p = probe.evaluate("vault")->toJson();
+    CHECK(sum(p["loads"]) == Approx(totals(p).plan).epsilon(1e-12));
+    CHECK(sum(p["reactions"]) == Approx(totals(p).plan).epsilon(1e-9));
+  }
 }

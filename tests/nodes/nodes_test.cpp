@@ -24,9 +24,11 @@ json evalJson(Graph& g, const std::string& out) {
   return g.evaluate(out)->toJson();
 }
 
-/// A graph text: PointSet params P and Weights params W, then the standard chain.
-std::string pipeline(const std::string& pointParams, const std::string& weightParams,
-                     const std::string& loads = R"({"per_power_cell_area": 1.0})") {
+/// A graph text: PointSet params P and Weights params W, then the standard chain with a Loads
+/// node of params L (the paper's load per power-cell area by default).
+std::string pipeline(
+    const std::string& pointParams, const std::string& weightParams,
+    const std::string& loads = R"({"mode": "per_power_cell_area", "per_power_cell_area": 1.0})") {
   return R"({"vaultgraph": 1, "nodes": {
     "pts": {"type": "PointSet", "params": )" +
          pointParams + R"(},
@@ -35,8 +37,9 @@ std::string pipeline(const std::string& pointParams, const std::string& weightPa
     "rt": {"type": "RegularTriangulate", "inputs": {"points": "pts.points", "weights": "w.weights"}},
     "dual": {"type": "PowerDual", "inputs": {"triangulation": "rt.triangulation"}},
     "fd": {"type": "ForceDensity", "inputs": {"dual": "dual.diagram"}},
-    "hs": {"type": "HeightSolve", "params": {"loads": )" +
-         loads + R"(}, "inputs": {"densities": "fd.densities"}}},
+    "ld": {"type": "Loads", "params": )" +
+         loads + R"(},
+    "hs": {"type": "HeightSolve", "inputs": {"densities": "fd.densities", "loads": "ld.loads"}}},
     "outputs": {"vault": "hs.network", "diagram": "dual.diagram", "tri": "rt.triangulation"}})";
 }
 
@@ -276,13 +279,14 @@ TEST_CASE("HeightSolve: changing the loads reruns only HeightSolve", "[nodes]") 
   Graph g = load(kGraphs + "dome.json");
   g.evaluate("vault");
   g.resetStats();
-  g.setParam("hs.loads", json{{"per_power_cell_area", 2.0}});
+  g.setParam("ld.thickness", 0.0);
+  g.setParam("ld.plan_pressure", 2.0);
   json net = evalJson(g, "vault");
   for (const char* id : {"pts", "w", "rt", "dual", "fd"})
     CHECK(g.stats().nodes.at(id).evaluations == 0);
   CHECK(g.stats().nodes.at("hs").evaluations == 1);
   // linearity: twice the load, twice the rise (supports at 0)
-  g.setParam("hs.loads", json{{"per_power_cell_area", 1.0}});
+  g.setParam("ld.plan_pressure", 1.0);
   json base = evalJson(g, "vault");
   for (std::size_t i = 0; i < net["vertices"].size(); ++i)
     CHECK(net["vertices"][i][2].get<double>() ==
@@ -291,7 +295,7 @@ TEST_CASE("HeightSolve: changing the loads reruns only HeightSolve", "[nodes]") 
 
 TEST_CASE("HeightSolve: the self-weight iteration converges to a fixed point", "[nodes]") {
   Graph g = load(kGraphs + "dome.json");
-  g.setParam("hs.loads", json{{"self_weight", {{"thickness", 0.1}, {"density", 2.0}}}});
+  g.setParam("ld.density", 2.0);
   json net = evalJson(g, "vault");
   CHECK(net["iterations"].get<int>() > 1);
   Residuals r = equilibrium(net);
@@ -375,9 +379,9 @@ TEST_CASE("bad params: structure errors are found before anything runs", "[nodes
   CHECK_THAT(loadError(pipeline("{}", R"({"mode": "stress_potential", "phi": "x^2 + foo"})")),
              Catch::StartsWith("w: param 'phi'"));
   CHECK_THAT(loadError(pipeline("{}", zero, R"({"presure": 1})")),
-             Catch::StartsWith("hs: param 'loads'"));
-  CHECK_THAT(loadError(pipeline("{}", zero, R"({"self_weight": {"thickness": -1, "density": 1}})")),
-             Catch::StartsWith("hs: param 'loads'") && Catch::Contains("thickness"));
+             Catch::StartsWith("ld: unknown param 'presure'"));
+  CHECK_THAT(loadError(pipeline("{}", zero, R"({"thickness": -1, "density": 1})")),
+             Catch::StartsWith("ld: param 'thickness'") && Catch::Contains(">= 0"));
 }
 
 TEST_CASE("outputs: the same graph gives the same bytes in every format", "[nodes]") {
@@ -416,7 +420,7 @@ TEST_CASE(
     const json first = evalJson(g, "vault");
     CHECK(solverNote(g) == "nothing");
     CHECK(g.stats().nodes.at("hs").notes.at("solver") == (side > 200 ? "multigrid" : "direct"));
-    g.setParam("hs.loads", json{{"per_power_cell_area", 2.0}});
+    g.setParam("ld.per_power_cell_area", 2.0);
     const json loads2 = evalJson(g, "vault");
     CHECK(solverNote(g) == (side > 200 ? "multigrid setup" : "factorization"));
     // Phi scaled by s = 0.7: w = (1 - s)|p|^2, the same (Delaunay) connectivity, weighted
@@ -439,7 +443,7 @@ TEST_CASE(
     releaseKeptSolvers();
     Graph fresh =
         loadString(pipeline(points, R"({"mode": "stress_potential", "phi": "0.7*(x^2+y^2)/2"})",
-                            R"({"per_power_cell_area": 2.0})"));
+                            R"({"mode": "per_power_cell_area", "per_power_cell_area": 2.0})"));
     const json again = evalJson(fresh, "vault");
     CHECK(solverNote(fresh) == "nothing");
     CHECK(again.dump() == scaled.dump());

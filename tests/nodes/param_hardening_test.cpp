@@ -15,9 +15,11 @@ namespace {
 
 const std::string kGraphs = std::string(VAULTGRAPH_SOURCE_DIR) + "/graphs/";
 
-/// PointSet params P, Weights params W and HeightSolve params H in the standard chain.
-std::string chain(const std::string& points, const std::string& weights,
-                  const std::string& heights = R"({"loads": {"per_power_cell_area": 1.0}})") {
+/// PointSet params P, Weights params W, HeightSolve params H and Loads params L in the
+/// standard chain.
+std::string chain(
+    const std::string& points, const std::string& weights, const std::string& heights = "{}",
+    const std::string& loads = R"({"mode": "per_power_cell_area", "per_power_cell_area": 1.0})") {
   return R"({"vaultgraph": 1, "nodes": {
     "pts": {"type": "PointSet", "params": )" +
          points + R"(},
@@ -26,8 +28,10 @@ std::string chain(const std::string& points, const std::string& weights,
     "rt": {"type": "RegularTriangulate", "inputs": {"points": "pts.points", "weights": "w.weights"}},
     "dual": {"type": "PowerDual", "inputs": {"triangulation": "rt.triangulation"}},
     "fd": {"type": "ForceDensity", "inputs": {"dual": "dual.diagram"}},
+    "ld": {"type": "Loads", "params": )" +
+         loads + R"(},
     "hs": {"type": "HeightSolve", "params": )" +
-         heights + R"(, "inputs": {"densities": "fd.densities"}}},
+         heights + R"(, "inputs": {"densities": "fd.densities", "loads": "ld.loads"}}},
     "outputs": {"vault": "hs.network"}})";
 }
 
@@ -48,42 +52,58 @@ std::string loadError(const std::string& text) {
 
 TEST_CASE("HeightSolve: a negative load is an error in every load form", "[nodes][hardening]") {
   const std::string grid = R"({"nx": 5, "ny": 5})";
-  // forms checked when the graph is loaded
-  for (const char* loads : {R"(-1)", R"([0, 0, 0, 0, 0, 0, -1])", R"({"per_power_cell_area": -1})",
-                            R"({"pressure": -2, "area": "primal"})"})
-    CHECK_THAT(loadError(chain(grid, kDome, std::string(R"({"loads": )") + loads + "}")),
-               Catch::StartsWith("hs: param 'loads'") && Catch::Contains(">= 0") &&
-                   Catch::EndsWith("[/nodes/hs/params/loads]"));
-  // forms known only per vertex: expressions, pressure expressions
-  for (const char* loads : {R"("x - 2")", R"({"pressure": "x - 2", "area": "primal"})"})
-    CHECK_THAT(failureOf(chain(grid, kDome, std::string(R"({"loads": )") + loads + "}")),
-               Catch::StartsWith("hs: HeightSolve failed: loads at vertex ") &&
+  // forms checked when the graph is loaded (Loads params)
+  struct Form {
+    const char* loads;
+    const char* param;
+  };
+  for (const Form& f :
+       {Form{R"({"mode": "per_vertex", "per_vertex": -1})", "per_vertex"},
+        Form{R"({"mode": "per_vertex", "per_vertex": [0, 0, 0, 0, 0, 0, -1]})", "per_vertex"},
+        Form{R"({"mode": "per_power_cell_area", "per_power_cell_area": -1})",
+             "per_power_cell_area"},
+        Form{R"({"thickness": 0, "plan_pressure": -2})", "plan_pressure"},
+        Form{R"({"thickness": -0.1})", "thickness"}, Form{R"({"density": -20})", "density"}})
+    CHECK_THAT(loadError(chain(grid, kDome, "{}", f.loads)),
+               Catch::StartsWith(std::string("ld: param '") + f.param + "'") &&
+                   Catch::Contains("0") &&
+                   Catch::EndsWith(std::string("[/nodes/ld/params/") + f.param + "]"));
+  // forms known only per vertex: expressions
+  for (const char* loads :
+       {R"({"mode": "per_vertex", "per_vertex": "x - 2"})",
+        R"({"thickness": 0, "plan_pressure": "x - 2"})", R"({"thickness": "x - 2"})"})
+    CHECK_THAT(failureOf(chain(grid, kDome, "{}", loads)),
+               Catch::StartsWith("hs: HeightSolve failed: input loads: load case 0 ") &&
                    Catch::Contains("must be finite and >= 0"));
   // zero loads are fine, and a positive expression too
-  CHECK(failureOf(chain(grid, kDome, R"({"loads": "x + 2"})")) == "no error");
-  CHECK(failureOf(chain(grid, kDome, R"({"loads": 0})")) == "no error");
+  CHECK(failureOf(chain(grid, kDome, "{}", R"({"mode": "per_vertex", "per_vertex": "x + 2"})")) ==
+        "no error");
+  CHECK(failureOf(chain(grid, kDome, "{}", R"({"mode": "per_vertex", "per_vertex": 0})")) ==
+        "no error");
 }
 
 TEST_CASE("CIMCSmooth: its fixed loads follow the same rule", "[nodes][hardening]") {
-  // CIMCSmooth (and ODTRemesh) share HeightSolve's fixed load forms and their unpacking
+  // CIMCSmooth (and ODTRemesh) resolve Loads as HeightSolve does, held fixed
   const std::string text = R"({"vaultgraph": 1, "nodes": {
     "pts": {"type": "PointSet", "params": {"nx": 5, "ny": 5}},
     "w": {"type": "Weights", "params": {"mode": "stress_potential", "phi": "(x^2 + y^2)/2"},
           "inputs": {"points": "pts.points"}},
     "rt": {"type": "RegularTriangulate", "inputs": {"points": "pts.points", "weights": "w.weights"}},
-    "cimc": {"type": "CIMCSmooth", "params": {"loads": "y - 5"},
-             "inputs": {"triangulation": "rt.triangulation"}}},
+    "ld": {"type": "Loads", "params": {"mode": "per_vertex", "per_vertex": "y - 5"}},
+    "cimc": {"type": "CIMCSmooth", "inputs": {"triangulation": "rt.triangulation", "loads": "ld.loads"}}},
     "outputs": {"tri": "cimc.triangulation"}})";
   CHECK_THAT(
       failureOf(text, "tri"),
-      Catch::StartsWith("cimc: CIMCSmooth failed: loads at vertex") && Catch::Contains("is -"));
+      Catch::StartsWith("cimc: CIMCSmooth failed: input loads: load case 0 per_vertex at vertex") &&
+          Catch::Contains("is -"));
 }
 
 TEST_CASE("no output is ever non-finite: the node fails naming the first such number",
           "[nodes][hardening]") {
   // 1e300 per unit of power-cell area: finite loads, infinite axial forces
   const std::string text =
-      chain(R"({"nx": 5, "ny": 5})", kDome, R"({"loads": {"per_power_cell_area": 1e300}})");
+      chain(R"({"nx": 5, "ny": 5})", kDome, "{}",
+            R"({"mode": "per_power_cell_area", "per_power_cell_area": 1e300})");
   CHECK_THAT(failureOf(text), Catch::StartsWith("hs: HeightSolve failed: output 'network' is not "
                                                 "finite: ") &&
                                   Catch::Contains(" = inf"));
@@ -103,8 +123,7 @@ TEST_CASE("PointSet: a count derived from a spacing is bounded, not overflowed",
 
 TEST_CASE("integer params: no silent narrowing; iteration counts have a documented maximum",
           "[nodes][hardening]") {
-  const std::string selfWeight =
-      R"({"loads": {"self_weight": {"thickness": 0.1, "density": 1}}, "max_iterations": )";
+  const std::string selfWeight = R"({"max_iterations": )";
   CHECK_THAT(loadError(chain("{}", kDome, selfWeight + "4294967301}")),
              Catch::StartsWith("hs: param 'max_iterations' = 4294967301 is out of range [1, "
                                "1000000]"));
@@ -140,8 +159,6 @@ TEST_CASE("a param that the chosen mode ignores is a located error naming the mo
   CHECK(loadError(chain("{}", R"({"value": 1, "seed": 3})")) ==
         "w: param 'seed' is used only with mode 'random'; here it would be ignored "
         "[/nodes/w/params/seed]");
-  CHECK_THAT(loadError(chain("{}", kDome, R"({"loads": 1, "max_iterations": 5})")),
-             Catch::StartsWith("hs: param 'max_iterations' is used only with self-weight loads"));
   // the mode that uses them: fine
   CHECK(loadError(chain(R"({"layout": "jittered_grid", "nx": 5, "jitter": 0.1, "seed": 2})",
                         R"({"mode": "random", "range": [0, 0.1], "seed": 3})")) == "no error");

@@ -121,7 +121,7 @@ TEST_CASE("graphs: ODTRemesh's remapped loads feed HeightSolve's loads input (st
   for (const char* pressure : {"1.0", "1 + 0.5*x - 0.25*y"}) {
     Graph g = load(kGraphs + "fig6_odt.json");
     const json p = std::string(pressure) == "1.0" ? json(1.0) : json(pressure);
-    g.setParam("odt.loads", json{{"pressure", p}});
+    g.setParam("ld.plan_pressure", p);
     const json vault = eval(g, "vault");
     const json remapped = g.evaluate("odt.loads")->toJson();
     REQUIRE(remapped.size() == vault["loads"].size());
@@ -129,9 +129,8 @@ TEST_CASE("graphs: ODTRemesh's remapped loads feed HeightSolve's loads input (st
     CHECK(vertical_residual(vault) < 1e-9);
     // the same pressure applied directly on the remeshed diagram
     json text = json::parse(std::ifstream(kGraphs + "fig6_odt.json"));
-    text["nodes"]["hs"]["inputs"].erase("loads");
-    text["nodes"]["hs"]["params"]["loads"] = json{{"pressure", p}};
-    text["nodes"]["odt"]["params"]["loads"] = json{{"pressure", p}};
+    text["nodes"]["hs"]["inputs"]["loads"] = "ld.loads";
+    text["nodes"]["ld"]["params"]["plan_pressure"] = p;
     Graph direct = loadString(text.dump(), "direct.json");
     const json ref = eval(direct, "vault");
     int compared = 0;

@@ -44,7 +44,7 @@ class ModuleTest(unittest.TestCase):
         with self.assertRaises(ValueError):
             V[0, 0] = 1.0
         z = V[:, 2].copy()
-        g.set("hs.loads", {"per_power_cell_area": 2.0})
+        g.set("ld.density", 25.0)
         del g, net  # the arrays keep their network alive
         self.assertTrue(np.array_equal(V[:, 2], z))
         tri = vg.load(DOME).get("triangulation")
@@ -53,15 +53,17 @@ class ModuleTest(unittest.TestCase):
 
     def test_set_recomputes_only_downstream(self):
         g = vg.load(DOME)
+        g.set("ld.thickness", 0.0)  # a plan pressure: heights linear in the load
+        g.set("ld.plan_pressure", 1.0)
         rise1 = g.metric("vault", "rise")
-        g.set("hs.loads", {"per_power_cell_area": 2.0})
+        g.set("ld.plan_pressure", 2.0)
         self.assertAlmostEqual(g.metric("vault", "rise"), 2 * rise1, places=12)
         stats = g.stats()["nodes"]
         self.assertEqual(stats["pts"]["evaluations"], 1)
         self.assertEqual(stats["hs"]["evaluations"], 2)
-        self.assertEqual(g.param("hs.loads"), {"per_power_cell_area": 2.0})
-        g.set("hs.loads", None)  # back to the default
-        self.assertEqual(g.param("hs.loads"), {"per_power_cell_area": 1.0})
+        self.assertEqual(g.param("ld.plan_pressure"), 2.0)
+        g.set("ld.plan_pressure", None)  # back to the default
+        self.assertEqual(g.param("ld.plan_pressure"), 0.0)
         self.assertEqual(sorted(g.outputs), ["forces", "triangulation", "vault"])
 
     def test_value_nodes_set_through_links(self):
@@ -146,14 +148,16 @@ class ModuleTest(unittest.TestCase):
         self.assertEqual({o["name"]: o["port"] for o in d["outputs"]}["vault"], "hs.network")
 
     def test_sweep_shares_one_cache(self):
-        rows = vg.sweep(DOME, vary={"hs.loads": [0.5, 1, 2], "pts.seed": "1:2:2"},
+        rows = vg.sweep(DOME, vary={"ld.thickness": [0], "ld.plan_pressure": [0.5, 1, 2],
+                                    "pts.seed": "1:2:2"},
                         metrics={"rise": "hs.network:rise"}, jobs=2)
         self.assertEqual([r["index"] for r in rows], list(range(6)))
         self.assertTrue(all(r["status"] == "ok" for r in rows))
-        by = {(r["params"]["hs.loads"], r["params"]["pts.seed"]): r["metrics"]["rise"] for r in rows}
+        by = {(r["params"]["ld.plan_pressure"], r["params"]["pts.seed"]): r["metrics"]["rise"]
+              for r in rows}
         self.assertAlmostEqual(by[(2, 1)], 4 * by[(0.5, 1)], places=10)  # heights scale with loads
         with self.assertRaises(vg.GraphError):
-            vg.sweep(DOME, vary={"hs.loads": "1:2"}, metrics={"rise": "hs.network:rise"})
+            vg.sweep(DOME, vary={"ld.plan_pressure": "1:2"}, metrics={"rise": "hs.network:rise"})
 
     def test_configure_process_memory(self):
         report = vg.configure_process_memory()

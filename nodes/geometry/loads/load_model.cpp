@@ -35,6 +35,12 @@ bool LoadModel::depends_on_heights() const {
   return false;
 }
 
+bool LoadModel::uses_compas_tributary() const {
+  for (const LoadCase& c : cases)
+    if (c.compas_tributary) return true;
+  return false;
+}
+
 bool LoadModel::needs_power_cells() const {
   for (const LoadCase& c : cases)
     if (c.per_power_cell_area != 0) return true;
@@ -172,12 +178,18 @@ ResolvedLoads resolve_loads(const LoadModel& model, const LoadMesh& m) {
         if (!(m.fixed && (*m.fixed)[i]))
           out.constant[i] += c.factor * c.per_power_cell_area * (*m.cell_areas)[i];
     }
-    if (!c.per_vertex.empty()) {
-      if (c.per_vertex.size() != n)
-        throw GeometryError(name + ": " + std::to_string(c.per_vertex.size()) +
-                            " per-vertex loads for " + std::to_string(n) + " vertices");
+    if (c.compas_tributary)
+      throw GeometryError(name +
+                          ": self-weight with compas tributary areas is solved on the polygon "
+                          "network, not resolved per vertex");
+    if (!c.per_vertex.is_zero()) {
+      // a number loads the free vertices (supports carry nothing); a list or an expression
+      // gives every vertex its value
+      const bool everywhere = !c.per_vertex.values.empty() || !c.per_vertex.expression.empty();
+      const VertexData<double> f = c.per_vertex.at(p, name + " per_vertex");
+      requireNonNegative(f, p, name + " per_vertex");
       for (std::size_t i = 0; i < n; ++i)
-        out.constant[i] += c.factor * c.per_vertex[i];
+        if (everywhere || !(m.fixed && (*m.fixed)[i])) out.constant[i] += c.factor * f[i];
     }
   }
   if (m.excluded)

@@ -16,7 +16,10 @@
 //   per power cell    F_i = c A_i^power at free vertices: the paper's figures and CIMC's
 //                     2F = A H (A_i measured in the force diagram, so the load scales with
 //                     Phi: it is not a physical load)
-//   per vertex        F_i = f_i (kN), e.g. ODTRemesh's remapped loads
+//   per vertex        F_i = f_i (kN): a number at every free vertex, or a list / an
+//                     expression at every vertex (the paper's per-vertex loads, e.g. Fig. 5)
+//   compas tributary  self-weight with RhinoVAULT's tributary areas (polygon_network.hpp):
+//                     not resolved here; HeightSolve solves it on the polygon network
 //
 // Terms whose coefficient is a field take a number, an expression in x, y, or one value per
 // vertex. F(z) = C + S A3(z) + R max(0, h - z): a resolved model keeps the constant part C,
@@ -63,7 +66,11 @@ struct LoadCase {
   double fill_level = 0;         ///< m
   std::vector<PointLoad> point_loads;
   double per_power_cell_area = 0;  ///< c (kN per unit force-diagram area)
-  std::vector<double> per_vertex;  ///< kN per vertex (empty: none)
+  ScalarField per_vertex;          ///< kN: a constant at every free vertex, else at every vertex
+  /// self-weight with RhinoVAULT's tributary areas (solved by the polygon-network path, not
+  /// by resolve_loads), the thickness the network's own when network_thickness
+  bool compas_tributary = false;
+  bool network_thickness = false;
 };
 
 /// A load model: the sum of its cases.
@@ -73,6 +80,8 @@ struct LoadModel {
   bool depends_on_heights() const;
   /// true when some term needs the power diagram (per power-cell area)
   bool needs_power_cells() const;
+  /// true when a case has self-weight with RhinoVAULT's (compas) tributary areas
+  bool uses_compas_tributary() const;
 };
 
 /// The mesh a model is resolved on: plan points, triangles (CCW or not), vertices whose
@@ -82,7 +91,7 @@ struct LoadMesh {
   const std::vector<Face>* faces = nullptr;
   const VertexData<bool>* excluded = nullptr;      ///< may be null
   const VertexData<double>* cell_areas = nullptr;  ///< may be null (no power diagram)
-  const VertexData<bool>* fixed = nullptr;         ///< with cell_areas: no cell load there
+  const VertexData<bool>* fixed = nullptr;  ///< no power-cell or constant per-vertex load there
 };
 
 /// F(z) = C + S A3(z) + R max(0, h - z) (header).
