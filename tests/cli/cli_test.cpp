@@ -211,10 +211,9 @@ TEST_CASE("cli run --format: chooses the files; all; unknown names are usage err
     CHECK(r.exitCode == 2);
     CHECK_THAT(r.err, Catch::Contains("error: --format: "));
   }
-  CHECK_THAT(
-      runCli({"run", dome, "--out", obj, "--format", "plyy"}).err,
-      Catch::Contains("unknown format 'plyy' (one of json, obj, ply, svg, compas, glb, or all) "
-                      "(did you mean 'ply'?)"));
+  CHECK_THAT(runCli({"run", dome, "--out", obj, "--format", "plyy"}).err,
+             Catch::Contains("unknown format 'plyy' (one of json, obj, ply, svg, compas, glb, or all) "
+                             "(did you mean 'ply'?)"));
   fs::remove_all(all);
   fs::remove_all(obj);
 }
@@ -237,11 +236,10 @@ TEST_CASE("cli run --out: an output's \"formats\" in the graph, and --format ove
 TEST_CASE("cli validate: a bad output entry is located and named", "[cli]") {
   ProcessResult r = runCli({"validate", kRoot + "/tests/data/schema/bad_output_formats.json"});
   CHECK(r.exitCode == 1);
-  CHECK_THAT(r.err,
-             Catch::Contains("bad_output_formats.json:7:50: error: unknown format 'plyy' "
-                             "in output 'a' (one of json, obj, ply, svg, compas, glb) (did you "
-                             "mean 'ply'?)") &&
-                 Catch::Contains("/outputs/a/formats/1"));
+  CHECK_THAT(r.err, Catch::Contains("bad_output_formats.json:7:50: error: unknown format 'plyy' "
+                                    "in output 'a' (one of json, obj, ply, svg, compas, glb) (did you "
+                                    "mean 'ply'?)") &&
+                        Catch::Contains("/outputs/a/formats/1"));
   CHECK_THAT(r.err, Catch::Contains("bad_output_formats.json:7:58: error: format 'json' is "
                                     "listed twice in output 'a'"));
   CHECK_THAT(r.err, Catch::Contains("unknown key 'prot' in output 'b' (did you mean 'port'?)"));
