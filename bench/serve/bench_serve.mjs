@@ -1,6 +1,6 @@
 // bench/serve: the studio page in chromium, measured in the page (performance.now()):
 //   - slider-to-redraw latency, from the control's event to the animation frame after the
-//     redraw, for a HeightSolve-side param (default hs.loads) at ~10k and ~100k vertices and a
+//     redraw, for a HeightSolve-side param (default ld.density, the Loads node of graphs/dome.json) at ~10k and ~100k vertices and a
 //     PointSet param (pts.jitter) at ~10k, with the time of each stage of the redraw;
 //   - the time for the shown network to reach the page (binary `get` of a cached value,
 //     request to decoded typed arrays) and the first full picture after loading;
@@ -9,7 +9,7 @@
 //
 // usage: node bench/serve/bench_serve.mjs VAULTGRAPH WEB_ROOT GRAPH [REPS] [SIZES] [HS_PARAM]
 //   REPS: moves per control (5); SIZES: "100,317"; HS_PARAM: the HeightSolve-side param moved
-//   (hs.loads; e.g. loads.density where a Loads node feeds HeightSolve). Its value is scaled
+//   (ld.density; the figures of docs/performance.md before the loads migration moved the removed hs.loads). Its value is scaled
 //   by 1 + 0.1 k (every number in it, so an object like {"per_power_cell_area": 1} works too).
 import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import os from 'node:os';
@@ -18,7 +18,7 @@ import { launchBrowser, startServer } from '../../tests/browser/browser_support.
 
 const [vaultgraph, webRoot, source, repsText, sizesText, hsParamText] = process.argv.slice(2);
 const reps = Number(repsText ?? 5);
-const hsParam = hsParamText ?? 'hs.loads';
+const hsParam = hsParamText ?? 'ld.density';
 const dir = mkdtempSync(path.join(os.tmpdir(), 'vaultgraph-bench-serve-'));
 
 function graphWith(n) {
