@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <sstream>
 #include <vaultgraph/vaultgraph.hpp>
@@ -320,13 +321,22 @@ TEST_CASE("graphs/: every graph that is not a paper figure gives a plausible vau
           "[nodes][loads][graphs]") {
   // paper figures and their set-ups keep the paper's loads (fig*, sec5*, fit_weights*); every
   // other graph's networks must stand with 1/10 <= rise / span <= 1/2 (span: the larger side
-  // of the plan's bounding box, rise: max z - lowest support), both computed from the JSON
+  // of the plan's bounding box, rise: max z - lowest support), both computed from the JSON.
+  // Graphs with an Envelope node model an existing vault as it stands (a hemisphere has
+  // rise / span = 1/2, its thrust may rise to the extrados): they are not designs and are
+  // checked against their envelope by their own tests.
   int checked = 0;
   for (const auto& entry : std::filesystem::directory_iterator(kSource + "/graphs")) {
     const std::string name = entry.path().filename().string();
     if (entry.path().extension() != ".json" || name.rfind("fig", 0) == 0 ||
         name.rfind("sec", 0) == 0 || name.rfind("fit_weights", 0) == 0)
       continue;
+    std::ifstream file(entry.path());
+    const json spec = json::parse(file);
+    bool envelope = false;
+    for (const auto& node : spec["nodes"].items())
+      envelope = envelope || node.value().value("type", "") == "Envelope";
+    if (envelope) continue;
     Graph g = load(entry.path().string());
     for (const std::string& out : g.outputNames()) {
       const json net = g.evaluate(out)->toJson();

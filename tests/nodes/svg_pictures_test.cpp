@@ -78,11 +78,12 @@ void checkGraph(const std::string& file, const std::string& networkPort) {
 
 TEST_CASE("svg pictures: dome.json", "[nodes][svg]") {
   checkGraph("dome.json", "hs.network");
-  // every support of the dome carries a reaction but three corners that no edge force reaches
+  // under its self-weight every support of the dome carries a reaction, the corners too
+  // (their own tributary load, though no edge force reaches three of them)
   Graph g = Graph::fromFile(kGraphs + "dome.json", builtinRegistry());
   const auto [all, loaded] = supports(g.evaluate("vault")->toJson());
   CHECK(all == 64);
-  CHECK(loaded == 61);
+  CHECK(loaded == 64);
 }
 
 TEST_CASE("svg pictures: an oculus (vault_with_hole.json)", "[nodes][svg]") {
