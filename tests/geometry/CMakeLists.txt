@@ -2,6 +2,7 @@
 add_executable(geometry_tests
   main.cpp
   test_point_set.cpp
+  test_plan.cpp
   test_triangulation.cpp
   test_triangulation_update.cpp
   test_invariants.cpp

@@ -99,7 +99,36 @@ int bow_unsupported_edges(PointSet& ps, double max_half_angle) {
   return moved;
 }
 
-void check_unsupported_concave(const PointSet& ps) {
+namespace {
+
+// Where loop position j of loop k is in the plan as written: "corner i (x, y)" or "on the
+// edge from corner i (x, y) to corner i' (x, y)" (the last corner at or before j in loop
+// order, and the next one), at the vertex's position.
+std::string written_place(const PlanPlacement& plan, int k, int j, const Point2& at) {
+  const std::vector<int>& pos = plan.corner_position[k];
+  const std::vector<Point2>& corners = plan.corners[k];
+  const int n = int(pos.size());
+  int before = -1, after = -1;
+  for (int i = 0; i < n; ++i) {
+    if (pos[i] == j) return "corner " + std::to_string(i) + " " + position(corners[i]);
+    if (pos[i] < j && (before < 0 || pos[i] > pos[before])) before = i;
+  }
+  if (before < 0)  // j before every corner: after the last one, cyclically
+    for (int i = 0; i < n; ++i)
+      if (before < 0 || pos[i] > pos[before]) before = i;
+  for (int i = 0; i < n; ++i)  // the next corner in loop order
+    if (pos[i] > pos[before] && (after < 0 || pos[i] < pos[after])) after = i;
+  if (after < 0)
+    for (int i = 0; i < n; ++i)
+      if (after < 0 || pos[i] < pos[after]) after = i;
+  return "on the edge from corner " + std::to_string(before) + " " + position(corners[before]) +
+         " to corner " + std::to_string(after) + " " + position(corners[after]) + ", at " +
+         position(at);
+}
+
+}  // namespace
+
+void check_unsupported_concave(const PointSet& ps, const PlanPlacement* placement) {
   for (int k = 0; k < int(ps.loops.size()); ++k) {
     const std::vector<int>& L = ps.loops[k];
     const int m = int(L.size());
@@ -109,6 +138,12 @@ void check_unsupported_concave(const PointSet& ps) {
       if (ps.supported[v] ||
           orientation(ps.points[L[(j + m - 1) % m]], ps.points[v], ps.points[L[(j + 1) % m]]) < 0)
         continue;
+      if (placement)
+        throw GeometryError("loop " + std::to_string(k) + " (" + plan_loop_name(k) + "), " +
+                            written_place(*placement, k, j, ps.points[v]) +
+                            ": unsupported but convex (outside angle >= pi); a free boundary "
+                            "must bow into the domain (paper Sec. 3.4): give its edges a sag > 0, "
+                            "support that corner, or give the loop a concave shape there");
       // where the user wrote it: a corner, or the edge after the last corner before j
       std::string where;
       int before = -1;

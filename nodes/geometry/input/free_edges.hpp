@@ -7,7 +7,7 @@
 // when an unsupported vertex is still convex.
 #pragma once
 
-#include "geometry/input/point_set.hpp"
+#include "geometry/input/plan.hpp"
 
 namespace vaultgraph::geometry {
 
@@ -25,7 +25,9 @@ int bow_unsupported_edges(PointSet& ps, double max_half_angle = 0.3);
 
 /// Throws GeometryError when an unsupported loop vertex is convex or straight (outside angle
 /// >= pi), naming the loop, the corner (index into loop_corners) or the edge between two
-/// corners it lies on, and its position.
-void check_unsupported_concave(const PointSet& ps);
+/// corners it lies on, and its position. With the placement of make_point_set(Plan): the
+/// loop, corner and edge as the plan wrote them (hole 0, corner 3 (x, y)), whatever the arcs'
+/// sampling.
+void check_unsupported_concave(const PointSet& ps, const PlanPlacement* placement = nullptr);
 
 }  // namespace vaultgraph::geometry

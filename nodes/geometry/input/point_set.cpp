@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "geometry/core/number_text.hpp"
+#include "geometry/input/plan.hpp"
 #include "geometry/input/polygon.hpp"
 
 namespace vaultgraph::geometry {
@@ -196,155 +197,8 @@ PointSet make_point_set(const std::vector<Point2>& points, std::vector<std::vect
   return finish(std::move(ps), /*hull_loop=*/false, /*points_checked=*/true);
 }
 
-// Domain checks: finite corners, non-degenerate loops, holes inside the outer loop, no
-// crossings between any two loops and no self-crossing of a loop.
-static void validate_domain(const Domain& d) {
-  std::vector<const std::vector<Point2>*> loops{&d.outer};
-  for (const auto& h : d.holes)
-    loops.push_back(&h);
-  auto name = [](std::size_t l) {
-    return l == 0 ? std::string("outer loop") : "hole " + std::to_string(l - 1);
-  };
-  for (std::size_t l = 0; l < loops.size(); ++l) {
-    const auto& L = *loops[l];
-    if (L.size() < 3) throw GeometryError(name(l) + " has fewer than 3 corners");
-    for (std::size_t i = 0; i < L.size(); ++i)
-      if (!std::isfinite(L[i].x()) || !std::isfinite(L[i].y()))
-        throw GeometryError(name(l) + " corner " + std::to_string(i) +
-                            " has a non-finite coordinate");
-    if (std::abs(signed_area(L)) <= 0) throw GeometryError(name(l) + " has zero area");
-  }
-  for (std::size_t l = 0; l < loops.size(); ++l) {
-    for (std::size_t m = l; m < loops.size(); ++m) {
-      const auto& A = *loops[l];
-      const auto& B = *loops[m];
-      for (std::size_t i = 0; i < A.size(); ++i) {
-        for (std::size_t j = (l == m ? i + 1 : 0); j < B.size(); ++j) {
-          if (l == m) {  // adjacent edges of the same loop share a corner
-            if (j == i + 1 || (i == 0 && j == A.size() - 1)) continue;
-          }
-          if (segments_intersect(A[i], A[(i + 1) % A.size()], B[j], B[(j + 1) % B.size()])) {
-            throw GeometryError(name(m) + " edge " + std::to_string(j) + " (corners " +
-                                std::to_string(j) + "-" + std::to_string((j + 1) % B.size()) +
-                                ") crosses " + name(l) + " edge " + std::to_string(i));
-          }
-        }
-      }
-    }
-  }
-  for (std::size_t l = 1; l < loops.size(); ++l) {
-    if (!point_in_polygon((*loops[l])[0], d.outer))
-      throw GeometryError(name(l) + " corner 0 " + format_point((*loops[l])[0]) +
-                          " lies outside the outer loop");
-    for (std::size_t m = 1; m < loops.size(); ++m)
-      if (m != l && point_in_polygon((*loops[l])[0], *loops[m]))
-        throw GeometryError(name(l) + " lies inside " + name(m));
-  }
-}
-
-PointSet make_point_set(const Domain& domain_in, const LayoutParams& prm) {
-  validate_domain(domain_in);
-  Domain domain = domain_in;
-  if (signed_area(domain.outer) < 0) std::reverse(domain.outer.begin(), domain.outer.end());
-  for (auto& h : domain.holes)
-    if (signed_area(h) > 0) std::reverse(h.begin(), h.end());
-
-  double xmin = domain.outer[0].x(), xmax = xmin, ymin = domain.outer[0].y(), ymax = ymin;
-  for (const auto& q : domain.outer) {
-    xmin = std::min(xmin, q.x()), xmax = std::max(xmax, q.x());
-    ymin = std::min(ymin, q.y()), ymax = std::max(ymax, q.y());
-  }
-  double area = signed_area(domain.outer);
-  for (const auto& h : domain.holes)
-    area += signed_area(h);  // holes are CW: negative
-
-  const bool grid = prm.layout != Layout::random;
-  if (grid && (prm.nx < 2 || prm.ny < 2))
-    throw GeometryError("grid layout needs nx >= 2 and ny >= 2 (got " + std::to_string(prm.nx) +
-                        " x " + std::to_string(prm.ny) + ")");
-  if (!grid && prm.n < 0) throw GeometryError("random layout needs n >= 0");
-  const double hx = grid ? (xmax - xmin) / (prm.nx - 1) : 0.0;
-  const double hy = grid ? (ymax - ymin) / (prm.ny - 1) : 0.0;
-  double spacing = prm.boundary_spacing;
-  if (spacing <= 0) spacing = grid ? std::min(hx, hy) : std::sqrt(area / std::max(prm.n, 1));
-  if (!(spacing > 0) || !std::isfinite(spacing))
-    throw GeometryError("boundary spacing must be positive and finite");
-
-  std::vector<const std::vector<Point2>*> loops{&domain.outer};
-  for (const auto& h : domain.holes)
-    loops.push_back(&h);
-  // counts in double first: a tiny spacing must not overflow the int counts below
-  auto edgeParts = [&](const Point2& a, const Point2& b) {
-    return std::max(1.0, std::ceil((b - a).norm() / spacing - 1e-9));
-  };
-  double boundaryPoints = 0;
-  for (const auto* L : loops)
-    for (std::size_t i = 0; i < L->size(); ++i)
-      boundaryPoints += edgeParts((*L)[i], (*L)[(i + 1) % L->size()]);
-  const double layoutPoints = grid ? double(prm.nx) * double(prm.ny) : double(prm.n);
-  if (!(boundaryPoints + layoutPoints <= kMaxPoints)) {
-    std::ostringstream why;
-    why << "boundary_spacing " << Shortest{spacing} << " and "
-        << (grid ? "nx x ny = " + std::to_string(prm.nx) + " x " + std::to_string(prm.ny)
-                 : "n = " + std::to_string(prm.n))
-        << " would make " << G6{boundaryPoints + layoutPoints} << " points (" << G6{boundaryPoints}
-        << " on the boundary); the limit is " << kMaxPoints;
-    throw GeometryError(why.str());
-  }
-
-  PointSet ps;
-  for (const auto* L : loops) {
-    std::vector<int> loop;
-    for (std::size_t i = 0; i < L->size(); ++i) {
-      const Point2 a = (*L)[i], b = (*L)[(i + 1) % L->size()];
-      const int m = static_cast<int>(edgeParts(a, b));
-      for (int k = 0; k < m; ++k) {
-        loop.push_back(ps.size());
-        ps.points.push_back(a + (b - a) * (static_cast<double>(k) / m));
-      }
-    }
-    ps.loops.push_back(std::move(loop));
-  }
-
-  const double margin = 0.5 * spacing;
-  auto accept = [&](const Point2& q) {
-    if (!point_in_polygon(q, domain.outer)) return false;
-    for (const auto& h : domain.holes)
-      if (point_in_polygon(q, h)) return false;
-    for (const auto* L : loops)
-      for (std::size_t i = 0; i < L->size(); ++i)
-        if (distance_to_segment(q, (*L)[i], (*L)[(i + 1) % L->size()]) < margin) return false;
-    return true;
-  };
-
-  Uniform01 rng(prm.seed);
-  if (grid) {
-    for (int j = 0; j < prm.ny; ++j) {
-      for (int i = 0; i < prm.nx; ++i) {
-        Point2 q(xmin + i * hx, ymin + j * hy);
-        if (prm.layout == Layout::jittered_grid) {
-          // two draws per lattice node, always, so the jitter of a node does not depend on
-          // which other nodes were accepted
-          const double dx = rng(-1.0, 1.0), dy = rng(-1.0, 1.0);
-          q += Point2(dx * prm.jitter * hx, dy * prm.jitter * hy);
-        }
-        if (accept(q)) ps.points.push_back(q);
-      }
-    }
-  } else {
-    const long max_tries = 1000L * std::max(prm.n, 1) + 1000;
-    long tries = 0;
-    int got = 0;
-    while (got < prm.n) {
-      if (++tries > max_tries)
-        throw GeometryError("random layout: could only place " + std::to_string(got) + " of " +
-                            std::to_string(prm.n) + " points inside the domain");
-      const double x = rng(xmin, xmax), y = rng(ymin, ymax);
-      const Point2 q(x, y);
-      if (accept(q)) ps.points.push_back(q), ++got;
-    }
-  }
-  return finish(std::move(ps));
+PointSet make_point_set(const Domain& domain, const LayoutParams& prm) {
+  return make_point_set(plan_from_domain(domain), prm);
 }
 
 }  // namespace vaultgraph::geometry
