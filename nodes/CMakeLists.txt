@@ -9,6 +9,7 @@ add_library(vaultgraph_nodes OBJECT
   loads/loads_node.cpp
   loads/loads_value.cpp
   node_params.cpp
+  plan_json.cpp
   point_set_node.cpp
   power_dual_node.cpp
   regular_triangulate_node.cpp

@@ -29,35 +29,6 @@ std::string checkPointList(const json& v) {
   return "";
 }
 
-std::string checkDomain(const json& v) {
-  if (!v.is_object())
-    return "must be {\"rectangle\": [xmin, ymin, xmax, ymax]} or {\"outer\": [...], \"holes\": "
-           "[...]}";
-  if (v.contains("rectangle")) {
-    const json& r = v["rectangle"];
-    if (!r.is_array() || r.size() != 4 || !r[0].is_number() || !r[1].is_number() ||
-        !r[2].is_number() || !r[3].is_number())
-      return "rectangle must be [xmin, ymin, xmax, ymax]";
-    if (!(r[0].get<double>() < r[2].get<double>() && r[1].get<double>() < r[3].get<double>()))
-      return "rectangle must have xmin < xmax and ymin < ymax";
-    return v.size() == 1 ? "" : "a rectangle domain takes no other keys";
-  }
-  if (!v.contains("outer")) return "needs \"rectangle\" or \"outer\"";
-  if (std::string e = checkPointList(v["outer"]); !e.empty()) return "outer " + e;
-  if (v["outer"].size() < 3) return "outer needs at least 3 points";
-  if (v.contains("holes")) {
-    if (!v["holes"].is_array()) return "holes must be a list of loops";
-    for (std::size_t k = 0; k < v["holes"].size(); ++k) {
-      if (std::string e = checkPointList(v["holes"][k]); !e.empty())
-        return "hole " + std::to_string(k) + " " + e;
-      if (v["holes"][k].size() < 3) return "hole " + std::to_string(k) + " needs at least 3 points";
-    }
-  }
-  for (auto it = v.begin(); it != v.end(); ++it)
-    if (it.key() != "outer" && it.key() != "holes") return "unknown key '" + it.key() + "'";
-  return "";
-}
-
 std::string checkNumberListOrExpression(const json& v) {
   if (v.is_number()) return "";
   if (v.is_string()) return checkExpression(v);
@@ -85,35 +56,6 @@ std::vector<g::Point2> pointsFromJson(const json& v, const std::string& what) {
   for (const json& q : v)
     p.emplace_back(q[0].get<double>(), q[1].get<double>());
   return p;
-}
-
-g::Domain domainFromJson(const json& v) {
-  if (std::string e = checkDomain(v); !e.empty()) throw std::runtime_error("domain " + e);
-  if (v.contains("rectangle")) {
-    const json& r = v["rectangle"];
-    return g::Domain::rectangle(r[0], r[1], r[2], r[3]);
-  }
-  g::Domain d;
-  d.outer = pointsFromJson(v["outer"], "outer");
-  if (v.contains("holes"))
-    for (const json& h : v["holes"])
-      d.holes.push_back(pointsFromJson(h, "hole"));
-  return d;
-}
-
-g::Domain readDomainFile(const std::string& path) {
-  const bool csv = path.size() > 4 && path.substr(path.size() - 4) == ".csv";
-  if (csv) {
-    g::Domain d;
-    d.outer = readPointsCsv(path);
-    return d;
-  }
-  const json v = parseJsonData(readInputFile(path), path);
-  try {
-    return domainFromJson(v);
-  } catch (const std::exception& e) {
-    throw std::runtime_error(path + ": " + e.what());
-  }
 }
 
 g::MeshData readMeshFile(const std::string& path) {

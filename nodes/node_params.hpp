@@ -15,7 +15,6 @@ namespace vaultgraph::nodes {
 
 // ---- checks (return "" when fine, else a message; used as ParamSpec::check) ----
 std::string checkPointList(const nlohmann::json& v);  ///< [[x, y], ...]
-std::string checkDomain(const nlohmann::json& v);     ///< {"rectangle": [...]} | {"outer", "holes"}
 /// number | [numbers] | "f(x,y)" (an expression must compile)
 std::string checkNumberListOrExpression(const nlohmann::json& v);
 /// a string that compiles as an expression in x, y
@@ -23,9 +22,6 @@ std::string checkExpression(const nlohmann::json& v);
 
 // ---- unpacking (throw std::runtime_error naming the param) ----
 std::vector<geometry::Point2> pointsFromJson(const nlohmann::json& v, const std::string& what);
-geometry::Domain domainFromJson(const nlohmann::json& v);
-/// A domain file: JSON {"outer": [[x,y]...], "holes": [...]} or CSV (the outer loop).
-geometry::Domain readDomainFile(const std::string& path);
 /// An OBJ / OFF / PLY mesh file (by extension), read as an input file (regular, size-limited).
 geometry::MeshData readMeshFile(const std::string& path);
 /// Points from a CSV file with x, y columns (a header row naming x and y is optional).

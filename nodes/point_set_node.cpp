@@ -7,6 +7,7 @@
 #include "geometry/input/free_edges.hpp"
 #include "geometry/io/mesh_io.hpp"
 #include "node_params.hpp"
+#include "plan_json.hpp"
 #include "values.hpp"
 
 namespace vaultgraph::nodes {
@@ -31,6 +32,13 @@ std::string checkSupported(const json& v) {
     if (r.contains("from") != r.contains("to")) return "a range needs both \"from\" and \"to\"";
     for (const char* k : {"from", "to"})
       if (r.contains(k) && !r[k].is_number_integer()) return std::string(k) + " must be an integer";
+    if (r.contains("sag")) {
+      if (r.contains("from") || r.contains("where"))
+        return "sag shapes a whole free loop ({\"loop\": K, \"sag\": s}); a range's points "
+               "bow automatically";
+      if (!r["sag"].is_number() || !(r["sag"].get<double>() >= 0))
+        return "sag must be a number >= 0 (arc height / chord)";
+    }
     if (r.contains("where"))
       if (std::string e = checkExpression(r["where"]); !e.empty()) return "where " + e;
   }
@@ -83,6 +91,30 @@ void applySupported(g::PointSet& ps, const json& v) {
   }
 }
 
+/// The rules of `supported` that free a whole loop ({"loop": K}, optionally with "sag"), set
+/// on the plan before its points are made: the loop's straight edges become arcs.
+void wholeLoopsUnsupported(g::Plan& plan, const json& v) {
+  if (!v.is_object()) return;
+  for (const json& rule : v["unsupported"]) {
+    if (rule.contains("from") || rule.contains("where")) continue;
+    const int k = rule["loop"];
+    if (k < 0 || k >= int(plan.loops.size()))
+      throw ParamError("supported", "supported: loop " + std::to_string(k) + " does not exist (" +
+                                        std::to_string(plan.loops.size()) +
+                                        " loops: 0 is the outer one)");
+    plan.loops[k].supported = false;
+    if (rule.contains("sag")) plan.loops[k].sag = rule["sag"];
+  }
+}
+
+std::string checkSupportLines(const json& v) {
+  if (!v.is_array()) return "must be a list of segments [[[x0, y0], [x1, y1]], ...]";
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (!v[i].is_array() || v[i].size() != 2 || !checkPointList(v[i]).empty())
+      return "element " + std::to_string(i) + " is not a segment [[x0, y0], [x1, y1]]";
+  return "";
+}
+
 void compute(ComputeContext& ctx) {
   const std::string layout = ctx.string("layout");
   auto value = std::make_shared<PointSetValue>();
@@ -109,17 +141,47 @@ void compute(ComputeContext& ctx) {
     lp.seed = std::uint64_t(ctx.integer("seed"));
     lp.jitter = ctx.number("jitter");
     lp.boundary_spacing = ctx.number("boundary_spacing");
-    g::Domain domain = ctx.hasParam("domain_file") ? readDomainFile(ctx.path("domain_file"))
-                                                   : domainFromJson(ctx.param("domain"));
-    ps = g::make_point_set(domain, lp);
+    const std::string domainParam = ctx.hasParam("domain_file") ? "domain_file" : "domain";
+    g::Plan plan;
+    try {
+      plan = ctx.hasParam("domain_file") ? readPlanFile(ctx.path("domain_file"))
+                                         : planFromJson(ctx.param("domain"));
+    } catch (const std::exception& e) {
+      throw ParamError(domainParam, e.what());
+    }
+    if (ctx.hasParam("supported")) wholeLoopsUnsupported(plan, ctx.param("supported"));
+    if (ctx.hasParam("columns")) plan.columns = pointsFromJson(ctx.param("columns"), "columns");
+    if (ctx.hasParam("support_lines"))
+      for (const json& l : ctx.param("support_lines")) {
+        const std::vector<g::Point2> ends = pointsFromJson(l, "support_lines");
+        plan.support_lines.push_back({ends[0], ends[1]});
+      }
+    g::PlanPlacement where;
+    try {
+      ps = g::make_point_set(plan, lp, &where);
+    } catch (const g::GeometryError& e) {
+      const std::string m = e.what();
+      throw ParamError(m.rfind("column", 0) == 0         ? "columns"
+                       : m.rfind("support line", 0) == 0 ? "support_lines"
+                                                         : domainParam,
+                       m);
+    }
+    if (ctx.hasParam("supported")) applySupported(ps, ctx.param("supported"));
+    // points of a loop range left unsupported: on an arc into the domain (Sec. 3.4), then
+    // every unsupported vertex must be concave (an error names the loop and the corner or
+    // edge as the domain wrote them)
+    std::vector<bool> shaped;  // the plan's free loops: their sag is the user's
+    for (const g::PlanLoop& L : plan.loops)
+      shaped.push_back(!L.supported);
+    g::bow_unsupported_edges(ps, 0.3, shaped);
+    try {
+      g::check_unsupported_concave(ps, &where);
+    } catch (const g::GeometryError& e) {
+      throw ParamError(ctx.hasParam("supported") ? "supported" : domainParam, e.what());
+    }
   }
-  if (ctx.hasParam("supported")) applySupported(ps, ctx.param("supported"));
-  if (layout != "explicit" && layout != "mesh") {
-    // the layout's points along free edges: on an arc into the domain (Sec. 3.4), then every
-    // unsupported vertex must be concave (an error names the loop and corner of the domain)
-    g::bow_unsupported_edges(ps);
-    g::check_unsupported_concave(ps);
-  }
+  if (layout == "explicit" || layout == "mesh")
+    if (ctx.hasParam("supported")) applySupported(ps, ctx.param("supported"));
   if (!(layout == "mesh" && !ctx.hasParam("support_z")))
     ps.support_z = perVertexField(ctx.hasParam("support_z") ? ctx.param("support_z") : json(0.0),
                                   ps.points, "support_z");
@@ -169,7 +231,7 @@ NodeType pointSetNode() {
       makeParam("domain", ParamKind::Json, json{{"rectangle", {-1, -1, 1, 1}}},
                 "{\"rectangle\": [xmin, ymin, xmax, ymax]} or {\"outer\": [[x, y], ...], "
                 "\"holes\": [[[x, y], ...], ...]}");
-  domain.check = checkDomain;
+  domain.check = checkPlanDomain;
   ParamSpec nx = makeParam("nx", ParamKind::Integer, 11, "lattice columns (grid, jittered_grid)");
   nx.min = 2;
   nx.max = 5000;
@@ -202,8 +264,15 @@ NodeType pointSetNode() {
                                  "support heights: number, list or expression in x, y (default 0; "
                                  "for meshes the mesh's z)");
   supportZ.check = checkNumberListOrExpression;
+  ParamSpec columns = makeParam("columns", ParamKind::Json, nullptr,
+                                "columns [[x, y], ...]: supported sites inside the plan");
+  columns.check = checkPointList;
+  ParamSpec supportLines =
+      makeParam("support_lines", ParamKind::Json, nullptr,
+                "support lines [[[x0, y0], [x1, y1]], ...]: supported sites along each segment");
+  supportLines.check = checkSupportLines;
   const std::vector<std::string> generated = {"grid", "jittered_grid", "random"};
-  for (ParamSpec* p : {&domain, &domainFile, &spacing})
+  for (ParamSpec* p : {&domain, &domainFile, &spacing, &columns, &supportLines})
     p->usedOnlyWith = usedWithMode("layout", generated);
   nx.usedOnlyWith = ny.usedOnlyWith = usedWithMode("layout", {"grid", "jittered_grid"});
   n.usedOnlyWith = usedWithMode("layout", {"random"});
@@ -211,8 +280,8 @@ NodeType pointSetNode() {
   jitter.usedOnlyWith = usedWithMode("layout", {"jittered_grid"});
   points.usedOnlyWith = usedWithMode("layout", {"explicit"});
   file.usedOnlyWith = usedWithMode("layout", {"explicit", "mesh"});
-  t.params = {layout, domain,  domainFile, nx,   ny,        n,       seed,
-              jitter, spacing, points,     file, supported, supportZ};
+  t.params = {layout,  domain, domainFile, nx,        ny,       n,       seed,        jitter,
+              spacing, points, file,       supported, supportZ, columns, supportLines};
   t.compute = compute;
   return t;
 }

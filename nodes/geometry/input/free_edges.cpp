@@ -40,9 +40,10 @@ std::vector<int> loop_corners(const PointSet& ps, int k) {
   return corners;
 }
 
-int bow_unsupported_edges(PointSet& ps, double max_half_angle) {
+int bow_unsupported_edges(PointSet& ps, double max_half_angle, const std::vector<bool>& keep) {
   int moved = 0;
   for (int k = 0; k < int(ps.loops.size()); ++k) {
+    if (k < int(keep.size()) && keep[k]) continue;
     const std::vector<int>& L = ps.loops[k];
     const int m = int(L.size());
     const std::vector<int> corners = loop_corners(ps, k);
@@ -139,7 +140,8 @@ void check_unsupported_concave(const PointSet& ps, const PlanPlacement* placemen
           orientation(ps.points[L[(j + m - 1) % m]], ps.points[v], ps.points[L[(j + 1) % m]]) < 0)
         continue;
       if (placement)
-        throw GeometryError("loop " + std::to_string(k) + " (" + plan_loop_name(k) + "), " +
+        throw GeometryError("loop " + std::to_string(k) + " (" +
+                            (k == 0 ? "outer" : "hole " + std::to_string(k - 1)) + "), " +
                             written_place(*placement, k, j, ps.points[v]) +
                             ": unsupported but convex (outside angle >= pi); a free boundary "
                             "must bow into the domain (paper Sec. 3.4): give its edges a sag > 0, "

@@ -20,8 +20,10 @@ std::vector<int> loop_corners(const PointSet& ps, int k);
 /// the chord at half-angle theta into the domain, theta = min(max_half_angle, 0.4 x the turn
 /// of each unsupported end corner) and at most a sag (arc height) of a quarter of the points'
 /// spacing along the edge (the layout keeps interior points half a spacing away). Sets
-/// ps.convex = false when the outer loop changed. Returns the number of points moved.
-int bow_unsupported_edges(PointSet& ps, double max_half_angle = 0.3);
+/// ps.convex = false when the outer loop changed. Returns the number of points moved. Loops k
+/// with keep[k] (a plan's free loops, shaped by their own sag) are left as they are.
+int bow_unsupported_edges(PointSet& ps, double max_half_angle = 0.3,
+                          const std::vector<bool>& keep = {});
 
 /// Throws GeometryError when an unsupported loop vertex is convex or straight (outside angle
 /// >= pi), naming the loop, the corner (index into loop_corners) or the edge between two

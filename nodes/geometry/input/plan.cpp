@@ -390,7 +390,10 @@ PointSet make_point_set(const Plan& plan, const LayoutParams& prm, PlanPlacement
     for (const ArcEdge& e : loops[k].edges)
       boundaryPoints += std::max(1.0, std::ceil(e.length() / loop_spacing[k] - 1e-9));
   const double layoutPoints = grid ? double(prm.nx) * double(prm.ny) : double(prm.n);
-  if (!(boundaryPoints + layoutPoints + double(plan.columns.size()) <= kMaxPoints)) {
+  double linePoints = 0;
+  for (const auto& [a, b] : plan.support_lines)
+    linePoints += std::ceil((b - a).norm() / spacing) + 1;
+  if (!(boundaryPoints + layoutPoints + double(plan.columns.size()) + linePoints <= kMaxPoints)) {
     std::ostringstream why;
     why << "boundary_spacing " << Shortest{spacing} << " and "
         << (grid ? "nx x ny = " + std::to_string(prm.nx) + " x " + std::to_string(prm.ny)
@@ -432,14 +435,34 @@ PointSet make_point_set(const Plan& plan, const LayoutParams& prm, PlanPlacement
     return -1;
   };
 
-  // columns: inside, half a spacing from the loops and from one another
+  // columns and support line sites: inside, half a spacing from the loops and one another
+  struct Site {
+    std::string name;
+    Point2 p;
+    int line;  // -1: a column
+  };
+  std::vector<Site> sites;
+  for (std::size_t i = 0; i < plan.columns.size(); ++i)
+    sites.push_back({"column " + std::to_string(i), plan.columns[i], -1});
+  for (std::size_t i = 0; i < plan.support_lines.size(); ++i) {
+    const auto& [a, b] = plan.support_lines[i];
+    if (!(a != b)) throw GeometryError("support line " + std::to_string(i) + " has equal ends");
+    const int parts = int(std::max(1.0, std::ceil((b - a).norm() / spacing - 1e-9)));
+    for (int k = 0; k <= parts; ++k)
+      sites.push_back({"support line " + std::to_string(i) + " site " + std::to_string(k),
+                       k == parts ? b : a + (b - a) * (double(k) / parts), int(i)});
+  }
+  where.support_line_vertices.resize(plan.support_lines.size());
   const double margin = 0.5 * spacing;
   NearGrid columns(margin);
-  for (std::size_t i = 0; i < plan.columns.size(); ++i) {
-    const Point2& c = plan.columns[i];
-    const std::string name = "column " + std::to_string(i) + " " + format_point(c);
+  std::vector<int> added;  // added[k]: the site of the k-th point in `columns`
+  for (std::size_t i = 0; i < sites.size(); ++i) {
+    const Point2& c = sites[i].p;
+    const std::string name = sites[i].name + " " + format_point(c);
     if (!std::isfinite(c.x()) || !std::isfinite(c.y()))
       throw GeometryError(name + " has a non-finite coordinate");
+    // a support line may run up to a loop: its sites there are the loop's
+    if (sites[i].line >= 0 && near_loop(c) >= 0) continue;
     if (!inside_loop(loops[0], 0, c)) throw GeometryError(name + " lies outside the outer loop");
     for (std::size_t k = 1; k < loops.size(); ++k)
       if (inside_loop(loops[k], int(k), c))
@@ -451,15 +474,18 @@ PointSet make_point_set(const Plan& plan, const LayoutParams& prm, PlanPlacement
           << " (on top of a boundary site)";
       throw GeometryError(why.str());
     }
-    if (const int j = columns.near(c); j >= 0) {
+    if (const int near = columns.near(c); near >= 0) {
+      const int j = added[near];
       std::ostringstream why;
-      why << name << " is " << G6{(c - plan.columns[j]).norm()} << " from column " << j << " "
-          << format_point(plan.columns[j]) << ", closer than half the boundary spacing "
-          << G6{spacing} << " (on top of another site)";
+      why << name << " is " << G6{(c - sites[j].p).norm()} << " from " << sites[j].name << " "
+          << format_point(sites[j].p) << ", closer than half the boundary spacing " << G6{spacing}
+          << " (on top of another site)";
       throw GeometryError(why.str());
     }
     columns.add(c);
-    where.column_vertex.push_back(int(points.size()));
+    added.push_back(int(i));
+    (sites[i].line < 0 ? where.column_vertex : where.support_line_vertices[sites[i].line])
+        .push_back(int(points.size()));
     points.push_back(c);
   }
 
@@ -500,6 +526,9 @@ PointSet make_point_set(const Plan& plan, const LayoutParams& prm, PlanPlacement
         ps.supported[v] = false;
   for (int v : where.column_vertex)
     ps.supported[v] = true;
+  for (const auto& line : where.support_line_vertices)
+    for (int v : line)
+      ps.supported[v] = true;
   if (placement) *placement = std::move(where);
   return ps;
 }

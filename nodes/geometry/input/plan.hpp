@@ -33,10 +33,12 @@ struct PlanLoop {
 };
 
 /// A plan: loops[0] the outer boundary, loops[1..] holes (any orientation; normalised to outer
-/// CCW, holes CW), and columns: supported sites at given points strictly inside.
+/// CCW, holes CW), columns (supported sites at given points strictly inside) and support
+/// lines (segments inside whose sites, at the boundary spacing, ends included, are supported).
 struct Plan {
   std::vector<PlanLoop> loops;
   std::vector<Point2> columns;
+  std::vector<std::pair<Point2, Point2>> support_lines;
 };
 
 /// A polygon's corners, straight edges.
@@ -62,15 +64,17 @@ Plan plan_from_domain(const Domain& domain);
 struct PlanPlacement {
   std::vector<std::vector<int>> corner_position;
   std::vector<int> column_vertex;
-  std::vector<std::vector<Point2>> corners;  ///< the plan's corners as written, per loop
+  std::vector<std::vector<int>> support_line_vertices;  ///< per line, from its first end
+  std::vector<std::vector<Point2>> corners;             ///< the plan's corners as written, per loop
 };
 
 /// Points in the plan: the boundary points on every loop (arcs sampled at the loop's spacing),
-/// the columns, and the layout's points strictly inside, at least half a spacing from the
-/// boundary and from every column. Supported: the points of supported loops and the columns.
-/// Throws GeometryError on a degenerate loop, crossing loops, a hole outside, a column outside
-/// the plan (in a hole, or within half a spacing of a loop) or within half a spacing of another
-/// column (naming the loop, corner or column as written), and past kMaxPoints.
+/// the columns and support line sites, and the layout's points strictly inside, at least half
+/// a spacing from the boundary and from every column. Supported: the points of supported
+/// loops, the columns and the support lines. Throws GeometryError on a degenerate loop,
+/// crossing loops, a hole outside, a column (or line site) outside the plan, in a hole, within
+/// half a loop's spacing of it or within half the spacing of another column (naming the loop,
+/// corner, column or line as written), and past kMaxPoints.
 PointSet make_point_set(const Plan& plan, const LayoutParams& params,
                         PlanPlacement* placement = nullptr);
 
