@@ -22,7 +22,8 @@ add_test(NAME "schema: example graphs match docs/graph.schema.json"
                     ${CMAKE_CURRENT_SOURCE_DIR}/data/bad/version_unsupported.json
                     ${CMAKE_CURRENT_SOURCE_DIR}/data/schema/bad_port_ref.json
                     ${CMAKE_CURRENT_SOURCE_DIR}/data/schema/bad_top_level.json
-                    ${CMAKE_CURRENT_SOURCE_DIR}/data/schema/bad_output_formats.json)
+                    ${CMAKE_CURRENT_SOURCE_DIR}/data/schema/bad_output_formats.json
+                    ${CMAKE_CURRENT_SOURCE_DIR}/data/schema/bad_domain_loop.json)
 
 # Docs and code comments stand alone: they cite the repository's docs, never a file outside it.
 add_test(NAME "docs: no file cites a plan outside the repository"

@@ -106,8 +106,9 @@ TEST_CASE("graphs: every example graph validates and evaluates every output", "[
 
 TEST_CASE("graphs: example networks are in equilibrium, recomputed from their JSON",
           "[nodes][graphs]") {
-  for (const char* name : {"dome.json", "vault_with_hole.json", "unsupported_segment.json",
-                           "hidden_vertex.json", "fig8_analytic.json", "masonry_vault.json"}) {
+  for (const char* name :
+       {"dome.json", "vault_with_hole.json", "unsupported_segment.json", "hidden_vertex.json",
+        "fig8_analytic.json", "masonry_vault.json", "vault_column_oculus.json"}) {
     INFO(name);
     Graph g = load(kGraphs + name);
     const std::string out = g.spec().outputs.count("vault") ? "vault" : "surface";
