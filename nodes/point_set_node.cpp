@@ -156,6 +156,11 @@ void compute(ComputeContext& ctx) {
         const std::vector<g::Point2> ends = pointsFromJson(l, "support_lines");
         plan.support_lines.push_back({ends[0], ends[1]});
       }
+    if (ctx.hasParam("walls"))
+      for (const json& l : ctx.param("walls")) {
+        const std::vector<g::Point2> ends = pointsFromJson(l, "walls");
+        plan.walls.push_back({ends[0], ends[1]});
+      }
     g::PlanPlacement where;
     try {
       ps = g::make_point_set(plan, lp, &where);
@@ -163,6 +168,7 @@ void compute(ComputeContext& ctx) {
       const std::string m = e.what();
       throw ParamError(m.rfind("column", 0) == 0         ? "columns"
                        : m.rfind("support line", 0) == 0 ? "support_lines"
+                       : m.rfind("wall", 0) == 0         ? "walls"
                                                          : domainParam,
                        m);
     }
@@ -237,7 +243,10 @@ NodeType pointSetNode() {
       "the plan, in an opening, within half a loop's spacing of it or of another column is an "
       "error naming the column. `support_lines` `[[[x0, y0], [x1, y1]], ...]` are supported "
       "sites along each segment at the boundary spacing (ends included; sites within half a "
-      "spacing of a loop are the loop's). For explicit points and meshes an unsupported "
+      "spacing of a loop are the loop's). `walls` `[[[x0, y0], [x1, y1]], ...]` are segments on "
+      "the boundary: the straight loop edges that lie on one stay straight and are supported, "
+      "corners included, also on an unsupported loop (a wall on no loop edge is an error). For "
+      "explicit points and meshes an unsupported "
       "convex vertex is an error in PowerDual. `support_z` is a number, a list (one per point) "
       "or an expression in x and y.\n\n"
       "A param that the chosen `layout` does not read (say `points` with `grid`) is an error "
@@ -291,8 +300,11 @@ NodeType pointSetNode() {
       makeParam("support_lines", ParamKind::Json, nullptr,
                 "support lines [[[x0, y0], [x1, y1]], ...]: supported sites along each segment");
   supportLines.check = checkSupportLines;
+  ParamSpec walls = makeParam("walls", ParamKind::Json, nullptr,
+                              "walls [[[x0, y0], [x1, y1]], ...]: loop edges on them supported");
+  walls.check = checkSupportLines;
   const std::vector<std::string> generated = {"grid", "jittered_grid", "random"};
-  for (ParamSpec* p : {&domain, &domainFile, &spacing, &columns, &supportLines})
+  for (ParamSpec* p : {&domain, &domainFile, &spacing, &columns, &supportLines, &walls})
     p->usedOnlyWith = usedWithMode("layout", generated);
   nx.usedOnlyWith = ny.usedOnlyWith = usedWithMode("layout", {"grid", "jittered_grid"});
   n.usedOnlyWith = usedWithMode("layout", {"random"});
@@ -300,8 +312,8 @@ NodeType pointSetNode() {
   jitter.usedOnlyWith = usedWithMode("layout", {"jittered_grid"});
   points.usedOnlyWith = usedWithMode("layout", {"explicit"});
   file.usedOnlyWith = usedWithMode("layout", {"explicit", "mesh"});
-  t.params = {layout,  domain, domainFile, nx,        ny,       n,       seed,        jitter,
-              spacing, points, file,       supported, supportZ, columns, supportLines};
+  t.params = {layout,  domain, domainFile, nx,        ny,       n,       seed,         jitter,
+              spacing, points, file,       supported, supportZ, columns, supportLines, walls};
   t.compute = compute;
   return t;
 }

@@ -298,3 +298,42 @@ TEST_CASE("plan: a column carries its reaction; the reactions sum to the total l
   CHECK(net.reaction_vectors[col].z() == Approx(load - boundary_reaction).epsilon(1e-12));
   CHECK(net.reaction_vectors[col].z() > 0.01 * load);
 }
+
+TEST_CASE("plan: walls stay straight and supported on a free loop; its other edges bow",
+          "[plan][walls]") {
+  // a barrel vault's plan: [0, 6] x [0, 4] unsupported (sag 0.1) but for its walls y = 0 and
+  // y = 4; the free ends x = 0 and x = 6 arch into the vault by 0.1 x 4 at every lattice size
+  Plan plan;
+  plan.loops.push_back(polygon_loop({{0, 0}, {6, 0}, {6, 4}, {0, 4}}));
+  plan.loops[0].supported = false;
+  plan.loops[0].sag = 0.1;
+  plan.walls = {{{0, 0}, {6, 0}}, {{6, 4}, {0, 4}}};
+  for (int nx = 7; nx <= 61; nx += 6) {
+    INFO("nx = " << nx);
+    LayoutParams lp;
+    lp.nx = nx, lp.ny = (nx - 1) * 2 / 3 + 1;
+    PlanPlacement where;
+    const PointSet ps = make_point_set(plan, lp, &where);
+    REQUIRE_NOTHROW(check_unsupported_concave(ps, &where));
+    for (int v : ps.loops[0]) {
+      const Point2 p = ps.points[v];
+      const bool wall = p.y() == 0 || p.y() == 4;
+      CHECK(ps.supported[v] == wall);
+      if (wall) continue;
+      // on the arc of an end: circumcircle with its corners, sag 0.4
+      const double x0 = p.x() < 3 ? 0.0 : 6.0;
+      const Point2 o = circumcentre({x0, 0}, p, {x0, 4});
+      const double R = (o - Point2(x0, 0)).norm();
+      CHECK(std::abs(R - (o - Point2(x0, 2)).norm() - 0.4) <= 1e-12 * 4);
+      CHECK(std::abs(p.x() - x0) > 0);
+      CHECK(std::abs(p.x() - 3) < 3);  // into the vault
+    }
+    const Triangulation t =
+        regular_triangulation(ps, close_segments(ps, VertexData<double>(ps.size(), 0.0)));
+    CHECK_NOTHROW(power_dual(t));
+  }
+  Plan off = plan;
+  off.walls.push_back({{1, 1}, {2, 1}});
+  CHECK_THROWS_WITH(make_point_set(off, LayoutParams{}),
+                    Contains("wall 2 (1, 1) - (2, 1) lies along no straight edge"));
+}

@@ -142,3 +142,25 @@ TEST_CASE("plan graphs: columns and support lines are supported sites; bad ones 
                  .message,
              Catch::Contains("0 < to - from < 360"));
 }
+
+TEST_CASE("plan graphs: a barrel vault on two walls with free arched ends", "[nodes][plan]") {
+  const std::string barrel =
+      R"({"layout": "grid", "nx": 25, "ny": 17, "domain": {"outer": {"polygon": [[0, 0], [6, 0],
+         [6, 4], [0, 4]], "support": "unsupported", "sag": 0.1}}, "walls": )";
+  Graph g = loadString(graph(barrel + R"([[[0, 0], [6, 0]], [[0, 4], [6, 4]]]})"), "barrel.json");
+  const json net = g.evaluate("vault")->toJson();
+  double load = 0, reaction = 0;
+  int free = 0;
+  for (std::size_t i = 0; i < net["vertices"].size(); ++i) {
+    const double y = net["vertices"][i][1];
+    load += net["loads"][i].get<double>();
+    reaction += net["reactions"][i].get<double>();
+    if (net["supported"][i] == true) CHECK((y == 0 || y == 4));
+    free += net["supported"][i] == false && net["vertices"][i][2].get<double>() > 0;
+  }
+  CHECK(reaction == Approx(load).epsilon(1e-12));
+  CHECK(free > 0);
+  const Diagnostic off = failure(graph(barrel + R"([[[1, 1], [2, 1]]]})"));
+  CHECK(off.pointer == "/nodes/pts/params/walls");
+  CHECK_THAT(off.message, Catch::Contains("wall 0 (1, 1) - (2, 1) lies along no straight edge"));
+}

@@ -95,7 +95,16 @@ struct Loop {
   PlanLoop plan;
   std::vector<int> written;  // written[j]: the index as written of corner j
   std::vector<ArcEdge> edges;
+  std::vector<bool> wall;  // edge j lies on a wall: straight and supported
 };
+
+// Whether the straight edge a-b lies on wall segment w (both ends within 1e-9 of it, scaled).
+bool on_wall(const Point2& a, const Point2& b, const std::pair<Point2, Point2>& w) {
+  const double tol =
+      1e-9 * (1 + std::max({std::abs(a.x()), std::abs(a.y()), std::abs(b.x()), std::abs(b.y())}));
+  return distance_to_segment(a, w.first, w.second) <= tol &&
+         distance_to_segment(b, w.first, w.second) <= tol;
+}
 
 // The user's edge index of normalised edge j (from written corner written[j] to written[j+1],
 // which is written edge written[j] as given, or written[j + 1] when the loop was reversed).
@@ -132,8 +141,9 @@ void check_loop(const PlanLoop& L, int k) {
 
 // Orient (outer CCW, holes CW: the domain to the left of every edge) and bow an unsupported
 // loop's straight edges into the domain (to the left) by its sag.
-Loop normalise(const PlanLoop& in, int k, bool* reversed) {
-  Loop L{in, {}, {}};
+Loop normalise(const PlanLoop& in, int k, bool* reversed,
+               const std::vector<std::pair<Point2, Point2>>& walls, std::vector<bool>* wall_used) {
+  Loop L{in, {}, {}, {}};
   const int m = int(in.corners.size());
   if (L.plan.bulge.empty()) L.plan.bulge.assign(m, 0.0);
   for (int j = 0; j < m; ++j)
@@ -150,6 +160,14 @@ Loop normalise(const PlanLoop& in, int k, bool* reversed) {
     std::reverse(L.written.begin(), L.written.end());
     L.plan.bulge = bulge;
   }
+  L.wall.assign(m, false);
+  for (int j = 0; j < m; ++j)
+    for (std::size_t w = 0; w < walls.size(); ++w)
+      if (L.plan.bulge[j] == 0 &&
+          on_wall(L.plan.corners[j], L.plan.corners[(j + 1) % m], walls[w])) {
+        L.wall[j] = true;
+        (*wall_used)[w] = true;
+      }
   if (!in.supported) {
     // turns at the corners, with the half-angles of the arcs already there (an arc bulging
     // left turns the tangent left by theta at its start and right by theta at its end)
@@ -163,6 +181,7 @@ Loop normalise(const PlanLoop& in, int k, bool* reversed) {
     // room at corner j for the straight edges next to it: 0.8 of what keeps it a right turn
     auto room = [&](int j) {
       const int before = (j + m - 1) % m;
+      if (L.wall[before] || L.wall[j]) return M_PI;  // a wall's corner is supported
       const Point2 &a = L.plan.corners[before], &b = L.plan.corners[j],
                    &c = L.plan.corners[(j + 1) % m];
       double turn = turn_angle(a, b, c) + theta[before] + theta[j];
@@ -170,7 +189,7 @@ Loop normalise(const PlanLoop& in, int k, bool* reversed) {
       return turn < 0 && free > 0 ? 0.8 * -turn / free : 0.0;
     };
     for (int j = 0; j < m; ++j) {
-      if (!straight(j)) continue;
+      if (!straight(j) || L.wall[j]) continue;
       double th;
       if (std::isnan(in.sag))
         th = std::min({2 * std::atan(2 * kDefaultFreeSag), room(j), room((j + 1) % m)});
@@ -349,13 +368,19 @@ Plan plan_from_domain(const Domain& domain) {
 PointSet make_point_set(const Plan& plan, const LayoutParams& prm, PlanPlacement* placement) {
   if (plan.loops.empty()) throw GeometryError("the plan has no outer loop");
   std::vector<Loop> loops;
-  std::vector<bool> reversed;
+  std::vector<bool> reversed, wall_used(plan.walls.size(), false);
   for (std::size_t k = 0; k < plan.loops.size(); ++k) {
     check_loop(plan.loops[k], int(k));
     bool rev = false;
-    loops.push_back(normalise(plan.loops[k], int(k), &rev));
+    loops.push_back(normalise(plan.loops[k], int(k), &rev, plan.walls, &wall_used));
     reversed.push_back(rev);
   }
+  for (std::size_t w = 0; w < plan.walls.size(); ++w)
+    if (!wall_used[w])
+      throw GeometryError("wall " + std::to_string(w) + " " + format_point(plan.walls[w].first) +
+                          " - " + format_point(plan.walls[w].second) +
+                          " lies along no straight edge of a loop (a wall is a boundary edge, "
+                          "its ends at corners)");
   check_crossings(loops, reversed);
 
   double xmin = loops[0].plan.corners[0].x(), xmax = xmin;
@@ -415,9 +440,12 @@ PointSet make_point_set(const Plan& plan, const LayoutParams& prm, PlanPlacement
       where.corner_position[k][L.written[j]] = int(loop.size());
       for (const Point2& q :
            sample_edge(L.edges[j].a, L.edges[j].b, L.plan.bulge[j], loop_spacing[k])) {
+        if (L.wall[j]) where.wall_vertices.push_back(int(points.size()));
         loop.push_back(int(points.size()));
         points.push_back(q);
       }
+      if (L.wall[j])  // the wall's far corner: the first point of the next edge
+        where.wall_vertices.push_back(j + 1 < L.edges.size() ? int(points.size()) : loop[0]);
     }
     loopIndex.push_back(std::move(loop));
   }
@@ -525,6 +553,8 @@ PointSet make_point_set(const Plan& plan, const LayoutParams& prm, PlanPlacement
       for (int v : ps.loops[k])
         ps.supported[v] = false;
   for (int v : where.column_vertex)
+    ps.supported[v] = true;
+  for (int v : where.wall_vertices)
     ps.supported[v] = true;
   for (const auto& line : where.support_line_vertices)
     for (int v : line)

@@ -39,6 +39,10 @@ struct Plan {
   std::vector<PlanLoop> loops;
   std::vector<Point2> columns;
   std::vector<std::pair<Point2, Point2>> support_lines;
+  /// wall segments on the boundary: the straight loop edges lying on one (both corners within
+  /// 1e-9 of it) stay straight and their points, corners included, are supported, also on an
+  /// unsupported loop (a barrel vault's walls between free arched ends)
+  std::vector<std::pair<Point2, Point2>> walls;
 };
 
 /// A polygon's corners, straight edges.
@@ -65,6 +69,7 @@ struct PlanPlacement {
   std::vector<std::vector<int>> corner_position;
   std::vector<int> column_vertex;
   std::vector<std::vector<int>> support_line_vertices;  ///< per line, from its first end
+  std::vector<int> wall_vertices;                       ///< the points on walls
   std::vector<std::vector<Point2>> corners;             ///< the plan's corners as written, per loop
 };
 
@@ -74,7 +79,7 @@ struct PlanPlacement {
 /// loops, the columns and the support lines. Throws GeometryError on a degenerate loop,
 /// crossing loops, a hole outside, a column (or line site) outside the plan, in a hole, within
 /// half a loop's spacing of it or within half the spacing of another column (naming the loop,
-/// corner, column or line as written), and past kMaxPoints.
+/// corner, column or line as written), a wall on no loop edge, and past kMaxPoints.
 PointSet make_point_set(const Plan& plan, const LayoutParams& params,
                         PlanPlacement* placement = nullptr);
 
