@@ -3,6 +3,7 @@
 #include "geometry/input/plan.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 #include <unordered_map>
@@ -450,16 +451,32 @@ PointSet make_point_set(const Plan& plan, const LayoutParams& prm, PlanPlacement
     loopIndex.push_back(std::move(loop));
   }
 
+  // each loop's bounding box grown by half its spacing: a point outside it is neither in the
+  // loop nor near it (most lattice points, for an opening)
+  std::vector<std::array<double, 4>> box;
+  for (std::size_t k = 0; k < loops.size(); ++k) {
+    const double h = 0.5 * loop_spacing[k];
+    std::array<double, 4> b{loops[k].edges[0].a.x(), loops[k].edges[0].a.y(),
+                            loops[k].edges[0].a.x(), loops[k].edges[0].a.y()};
+    for (const ArcEdge& e : loops[k].edges)
+      for (const Point2& q : e.extremes())
+        b = {std::min(b[0], q.x()), std::min(b[1], q.y()), std::max(b[2], q.x()),
+             std::max(b[3], q.y())};
+    box.push_back({b[0] - h, b[1] - h, b[2] + h, b[3] + h});
+  }
+  auto in_box = [&](std::size_t k, const Point2& q) {
+    return q.x() >= box[k][0] && q.y() >= box[k][1] && q.x() <= box[k][2] && q.y() <= box[k][3];
+  };
   auto inside = [&](const Point2& q) {
     if (!inside_loop(loops[0], 0, q)) return false;
     for (std::size_t k = 1; k < loops.size(); ++k)
-      if (inside_loop(loops[k], int(k), q)) return false;
+      if (in_box(k, q) && inside_loop(loops[k], int(k), q)) return false;
     return true;
   };
   // the loop closer to q than half its spacing, or -1
   auto near_loop = [&](const Point2& q) {
     for (std::size_t k = 0; k < loops.size(); ++k)
-      if (distance_to_loop(loops[k], q) < 0.5 * loop_spacing[k]) return int(k);
+      if (in_box(k, q) && distance_to_loop(loops[k], q) < 0.5 * loop_spacing[k]) return int(k);
     return -1;
   };
 
