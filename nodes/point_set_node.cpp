@@ -7,6 +7,7 @@
 #include "geometry/input/free_edges.hpp"
 #include "geometry/io/mesh_io.hpp"
 #include "node_params.hpp"
+#include "plan_json.hpp"
 #include "values.hpp"
 
 namespace vaultgraph::nodes {
@@ -31,6 +32,13 @@ std::string checkSupported(const json& v) {
     if (r.contains("from") != r.contains("to")) return "a range needs both \"from\" and \"to\"";
     for (const char* k : {"from", "to"})
       if (r.contains(k) && !r[k].is_number_integer()) return std::string(k) + " must be an integer";
+    if (r.contains("sag")) {
+      if (r.contains("from") || r.contains("where"))
+        return "sag shapes a whole free loop ({\"loop\": K, \"sag\": s}); a range's points "
+               "bow automatically";
+      if (!r["sag"].is_number() || !(r["sag"].get<double>() >= 0))
+        return "sag must be a number >= 0 (arc height / chord)";
+    }
     if (r.contains("where"))
       if (std::string e = checkExpression(r["where"]); !e.empty()) return "where " + e;
   }
@@ -83,6 +91,30 @@ void applySupported(g::PointSet& ps, const json& v) {
   }
 }
 
+/// The rules of `supported` that free a whole loop ({"loop": K}, optionally with "sag"), set
+/// on the plan before its points are made: the loop's straight edges become arcs.
+void wholeLoopsUnsupported(g::Plan& plan, const json& v) {
+  if (!v.is_object()) return;
+  for (const json& rule : v["unsupported"]) {
+    if (rule.contains("from") || rule.contains("where")) continue;
+    const int k = rule["loop"];
+    if (k < 0 || k >= int(plan.loops.size()))
+      throw ParamError("supported", "supported: loop " + std::to_string(k) + " does not exist (" +
+                                        std::to_string(plan.loops.size()) +
+                                        " loops: 0 is the outer one)");
+    plan.loops[k].supported = false;
+    if (rule.contains("sag")) plan.loops[k].sag = rule["sag"];
+  }
+}
+
+std::string checkSupportLines(const json& v) {
+  if (!v.is_array()) return "must be a list of segments [[[x0, y0], [x1, y1]], ...]";
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (!v[i].is_array() || v[i].size() != 2 || !checkPointList(v[i]).empty())
+      return "element " + std::to_string(i) + " is not a segment [[x0, y0], [x1, y1]]";
+  return "";
+}
+
 void compute(ComputeContext& ctx) {
   const std::string layout = ctx.string("layout");
   auto value = std::make_shared<PointSetValue>();
@@ -109,17 +141,53 @@ void compute(ComputeContext& ctx) {
     lp.seed = std::uint64_t(ctx.integer("seed"));
     lp.jitter = ctx.number("jitter");
     lp.boundary_spacing = ctx.number("boundary_spacing");
-    g::Domain domain = ctx.hasParam("domain_file") ? readDomainFile(ctx.path("domain_file"))
-                                                   : domainFromJson(ctx.param("domain"));
-    ps = g::make_point_set(domain, lp);
+    const std::string domainParam = ctx.hasParam("domain_file") ? "domain_file" : "domain";
+    g::Plan plan;
+    try {
+      plan = ctx.hasParam("domain_file") ? readPlanFile(ctx.path("domain_file"))
+                                         : planFromJson(ctx.param("domain"));
+    } catch (const std::exception& e) {
+      throw ParamError(domainParam, e.what());
+    }
+    if (ctx.hasParam("supported")) wholeLoopsUnsupported(plan, ctx.param("supported"));
+    if (ctx.hasParam("columns")) plan.columns = pointsFromJson(ctx.param("columns"), "columns");
+    if (ctx.hasParam("support_lines"))
+      for (const json& l : ctx.param("support_lines")) {
+        const std::vector<g::Point2> ends = pointsFromJson(l, "support_lines");
+        plan.support_lines.push_back({ends[0], ends[1]});
+      }
+    if (ctx.hasParam("walls"))
+      for (const json& l : ctx.param("walls")) {
+        const std::vector<g::Point2> ends = pointsFromJson(l, "walls");
+        plan.walls.push_back({ends[0], ends[1]});
+      }
+    g::PlanPlacement where;
+    try {
+      ps = g::make_point_set(plan, lp, &where);
+    } catch (const g::GeometryError& e) {
+      const std::string m = e.what();
+      throw ParamError(m.rfind("column", 0) == 0         ? "columns"
+                       : m.rfind("support line", 0) == 0 ? "support_lines"
+                       : m.rfind("wall", 0) == 0         ? "walls"
+                                                         : domainParam,
+                       m);
+    }
+    if (ctx.hasParam("supported")) applySupported(ps, ctx.param("supported"));
+    // points of a loop range left unsupported: on an arc into the domain (Sec. 3.4), then
+    // every unsupported vertex must be concave (an error names the loop and the corner or
+    // edge as the domain wrote them)
+    std::vector<bool> shaped;  // the plan's free loops: their sag is the user's
+    for (const g::PlanLoop& L : plan.loops)
+      shaped.push_back(!L.supported);
+    g::bow_unsupported_edges(ps, 0.3, shaped);
+    try {
+      g::check_unsupported_concave(ps, &where);
+    } catch (const g::GeometryError& e) {
+      throw ParamError(ctx.hasParam("supported") ? "supported" : domainParam, e.what());
+    }
   }
-  if (ctx.hasParam("supported")) applySupported(ps, ctx.param("supported"));
-  if (layout != "explicit" && layout != "mesh") {
-    // the layout's points along free edges: on an arc into the domain (Sec. 3.4), then every
-    // unsupported vertex must be concave (an error names the loop and corner of the domain)
-    g::bow_unsupported_edges(ps);
-    g::check_unsupported_concave(ps);
-  }
+  if (layout == "explicit" || layout == "mesh")
+    if (ctx.hasParam("supported")) applySupported(ps, ctx.param("supported"));
   if (!(layout == "mesh" && !ctx.hasParam("support_z")))
     ps.support_z = perVertexField(ctx.hasParam("support_z") ? ctx.param("support_z") : json(0.0),
                                   ps.points, "support_z");
@@ -139,26 +207,48 @@ NodeType pointSetNode() {
       "mesh.";
   t.doc =
       "Layouts `grid` and `jittered_grid` (`nx` × `ny` lattice over the domain's bounding box, "
-      "`seed`, `jitter` in lattice spacings) and `random` (`n` points, `seed`) fill a `domain` "
-      "(a rectangle, or an outer loop with hole loops, inline or from `domain_file`), with "
-      "boundary points along every domain edge at `boundary_spacing` (0 = the lattice spacing). "
+      "`seed`, `jitter` in lattice spacings) and `random` (`n` points, `seed`) fill a `domain`, "
+      "inline or from `domain_file`, with boundary points along every loop at "
+      "`boundary_spacing` (0 = the lattice spacing) and `columns` and `support_lines` inside. "
       "`explicit` takes `points` inline or a CSV `file` (x, y columns; the convex hull is the "
       "boundary). `mesh` reads an OBJ/OFF/PLY `file`: its vertices, boundary loops and faces "
       "(RegularTriangulate then starts from those faces; boundary heights from the mesh's z).\n\n"
-      "Supports: by default every boundary vertex is supported. `supported` is either a bool "
-      "per point or `{\"unsupported\": [{\"loop\": K}, {\"loop\": K, \"from\": I, \"to\": J}]}` "
-      "naming whole loops (0 = outer, then holes), inclusive ranges of loop positions, or the "
-      "loop vertices where an expression `\"where\": \"f(x,y)\"` is positive, left unsupported. "
-      "Unsupported boundary vertices must be concave (paper Sec. 3.4). With a generated "
-      "layout, the points it puts along a domain edge whose points are all unsupported (a "
-      "free edge) are moved onto a circular arc through the edge's corners, bowing into the "
-      "domain (half-angle at most 0.3 rad, 0.4 of each unsupported end corner's turn, sag at "
-      "most a quarter of the points' spacing), so that a valid design stays valid at every "
-      "lattice size; an unsupported vertex that is still convex is an error naming the loop "
-      "and the domain corner (or the edge between two corners) it is at. For explicit points "
-      "and meshes an unsupported convex vertex is an error in PowerDual. `support_z` is a number, "
-      "a list "
-      "(one per point) or an expression in x and y.\n\n"
+      "Domain: `{\"rectangle\": [xmin, ymin, xmax, ymax]}` or `{\"outer\": LOOP, \"holes\": "
+      "[LOOP, ...]}`. A LOOP is a list of corners `[[x, y], ...]` or an object with one shape, "
+      "`{\"polygon\": [[x, y], ...]}`, `{\"circle\": {\"centre\": [x, y], \"radius\": r}}`, "
+      "`{\"arc\": {\"centre\": [x, y], \"radius\": r, \"degrees\": [from, to]}}` or "
+      "`{\"arc\": {\"points\": [start, on the arc, end]}}` (an arc is closed by its chord), "
+      "and optionally `\"spacing\"` (m, this loop's boundary point spacing), `\"support\": "
+      "\"supported\" | \"unsupported\"` and, for an unsupported loop, `\"sag\"`. Points on a "
+      "circle or arc lie on it exactly (each quarter or arc split into ceil(length / spacing) "
+      "equal parts).\n\n"
+      "Supports: by default every boundary vertex is supported. Unsupported boundary vertices "
+      "must be concave (paper Sec. 3.4), so the straight edges of an unsupported loop become "
+      "circular arcs bowing into the domain with a sag (arc height) of `sag` × the chord; by "
+      "default 0.1, reduced where an unsupported corner would otherwise turn convex (the two "
+      "arcs at a corner take at most 0.8 of its turn). The arc is the plan's, not the "
+      "lattice's: its points are resampled on it at every `nx`, so refinement never breaks a "
+      "valid design. `supported` is either a bool per point or `{\"unsupported\": [{\"loop\": "
+      "K}, {\"loop\": K, \"sag\": s}, {\"loop\": K, \"from\": I, \"to\": J}, {\"loop\": K, "
+      "\"where\": \"f(x,y)\"}]}` naming whole loops (0 = outer, then holes; the same as "
+      "`\"support\": \"unsupported\"` in the domain, with `sag`), inclusive ranges of loop "
+      "positions, or the loop vertices where an expression is positive, left unsupported. The "
+      "points of a range or expression that lie on a domain edge whose points are all "
+      "unsupported are moved onto an arc through the edge's corners (half-angle at most 0.3 "
+      "rad, 0.4 of each unsupported end corner's turn, sag at most a quarter of the points' "
+      "spacing). An unsupported vertex that is still convex is an error naming the loop, and "
+      "the corner or the edge between two corners as the domain wrote them. `columns` `[[x, "
+      "y], ...]` are sites inserted at those points, supported (their heights from "
+      "`support_z`); lattice points closer than half the spacing are left out; a column outside "
+      "the plan, in an opening, within half a loop's spacing of it or of another column is an "
+      "error naming the column. `support_lines` `[[[x0, y0], [x1, y1]], ...]` are supported "
+      "sites along each segment at the boundary spacing (ends included; sites within half a "
+      "spacing of a loop are the loop's). `walls` `[[[x0, y0], [x1, y1]], ...]` are segments on "
+      "the boundary: the straight loop edges that lie on one stay straight and are supported, "
+      "corners included, also on an unsupported loop (a wall on no loop edge is an error). For "
+      "explicit points and meshes an unsupported "
+      "convex vertex is an error in PowerDual. `support_z` is a number, a list (one per point) "
+      "or an expression in x and y.\n\n"
       "A param that the chosen `layout` does not read (say `points` with `grid`) is an error "
       "naming the layouts that read it. A layout makes at most 30,000,000 points (boundary "
       "points included): a `boundary_spacing` that would make more is an error.";
@@ -167,9 +257,10 @@ NodeType pointSetNode() {
   layout.choices = {"grid", "jittered_grid", "random", "explicit", "mesh"};
   ParamSpec domain =
       makeParam("domain", ParamKind::Json, json{{"rectangle", {-1, -1, 1, 1}}},
-                "{\"rectangle\": [xmin, ymin, xmax, ymax]} or {\"outer\": [[x, y], ...], "
-                "\"holes\": [[[x, y], ...], ...]}");
-  domain.check = checkDomain;
+                "{\"rectangle\": [xmin, ymin, xmax, ymax]} or {\"outer\": LOOP, \"holes\": "
+                "[LOOP, ...]}; LOOP: [[x, y], ...] or {polygon | circle | arc, spacing, support, "
+                "sag}");
+  domain.check = checkPlanDomain;
   ParamSpec nx = makeParam("nx", ParamKind::Integer, 11, "lattice columns (grid, jittered_grid)");
   nx.min = 2;
   nx.max = 5000;
@@ -202,8 +293,18 @@ NodeType pointSetNode() {
                                  "support heights: number, list or expression in x, y (default 0; "
                                  "for meshes the mesh's z)");
   supportZ.check = checkNumberListOrExpression;
+  ParamSpec columns = makeParam("columns", ParamKind::Json, nullptr,
+                                "columns [[x, y], ...]: supported sites inside the plan");
+  columns.check = checkPointList;
+  ParamSpec supportLines =
+      makeParam("support_lines", ParamKind::Json, nullptr,
+                "support lines [[[x0, y0], [x1, y1]], ...]: supported sites along each segment");
+  supportLines.check = checkSupportLines;
+  ParamSpec walls = makeParam("walls", ParamKind::Json, nullptr,
+                              "walls [[[x0, y0], [x1, y1]], ...]: loop edges on them supported");
+  walls.check = checkSupportLines;
   const std::vector<std::string> generated = {"grid", "jittered_grid", "random"};
-  for (ParamSpec* p : {&domain, &domainFile, &spacing})
+  for (ParamSpec* p : {&domain, &domainFile, &spacing, &columns, &supportLines, &walls})
     p->usedOnlyWith = usedWithMode("layout", generated);
   nx.usedOnlyWith = ny.usedOnlyWith = usedWithMode("layout", {"grid", "jittered_grid"});
   n.usedOnlyWith = usedWithMode("layout", {"random"});
@@ -211,8 +312,8 @@ NodeType pointSetNode() {
   jitter.usedOnlyWith = usedWithMode("layout", {"jittered_grid"});
   points.usedOnlyWith = usedWithMode("layout", {"explicit"});
   file.usedOnlyWith = usedWithMode("layout", {"explicit", "mesh"});
-  t.params = {layout, domain,  domainFile, nx,   ny,        n,       seed,
-              jitter, spacing, points,     file, supported, supportZ};
+  t.params = {layout,  domain, domainFile, nx,        ny,       n,       seed,         jitter,
+              spacing, points, file,       supported, supportZ, columns, supportLines, walls};
   t.compute = compute;
   return t;
 }

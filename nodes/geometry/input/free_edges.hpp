@@ -7,7 +7,7 @@
 // when an unsupported vertex is still convex.
 #pragma once
 
-#include "geometry/input/point_set.hpp"
+#include "geometry/input/plan.hpp"
 
 namespace vaultgraph::geometry {
 
@@ -20,12 +20,16 @@ std::vector<int> loop_corners(const PointSet& ps, int k);
 /// the chord at half-angle theta into the domain, theta = min(max_half_angle, 0.4 x the turn
 /// of each unsupported end corner) and at most a sag (arc height) of a quarter of the points'
 /// spacing along the edge (the layout keeps interior points half a spacing away). Sets
-/// ps.convex = false when the outer loop changed. Returns the number of points moved.
-int bow_unsupported_edges(PointSet& ps, double max_half_angle = 0.3);
+/// ps.convex = false when the outer loop changed. Returns the number of points moved. Loops k
+/// with keep[k] (a plan's free loops, shaped by their own sag) are left as they are.
+int bow_unsupported_edges(PointSet& ps, double max_half_angle = 0.3,
+                          const std::vector<bool>& keep = {});
 
 /// Throws GeometryError when an unsupported loop vertex is convex or straight (outside angle
 /// >= pi), naming the loop, the corner (index into loop_corners) or the edge between two
-/// corners it lies on, and its position.
-void check_unsupported_concave(const PointSet& ps);
+/// corners it lies on, and its position. With the placement of make_point_set(Plan): the
+/// loop, corner and edge as the plan wrote them (hole 0, corner 3 (x, y)), whatever the arcs'
+/// sampling.
+void check_unsupported_concave(const PointSet& ps, const PlanPlacement* placement = nullptr);
 
 }  // namespace vaultgraph::geometry
