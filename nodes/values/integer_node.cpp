@@ -16,6 +16,8 @@ NodeType integerNode() {
       "`value` must lie within [min, max].";
   t.outputs = {{"value", "Integer", true, "the integer"}};
   t.params = {makeParam("value", ParamKind::Integer, 0, "the integer")};
+  t.params[0].min = -2147483648.0;  // it feeds int params: no silent narrowing
+  t.params[0].max = 2147483647.0;
   for (ParamSpec& p : sliderParams(ParamKind::Integer))
     t.params.push_back(std::move(p));
   t.checkParams = checkSlider;

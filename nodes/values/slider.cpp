@@ -12,6 +12,9 @@ std::vector<ParamSpec> sliderParams(ParamKind kind) {
   step.check = [](const nlohmann::json& v) {
     return v.get<double>() > 0 ? std::string() : "must be > 0, found " + v.dump();
   };
+  if (kind == ParamKind::Integer)  // Integers feed int params: no silent narrowing
+    for (ParamSpec* p : {&min, &max, &step})
+      p->min = -2147483648.0, p->max = 2147483647.0;
   return {min, max, step};
 }
 

@@ -7,4 +7,4 @@ target_compile_definitions(cli_tests PRIVATE
   VAULTGRAPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(cli_tests vaultgraph_cli)
 vaultgraph_warnings(cli_tests)
-catch_discover_tests(cli_tests TEST_PREFIX "cli: ")
+catch_discover_tests(cli_tests TEST_PREFIX "cli: " EXTRA_ARGS --warn NoTests)

@@ -39,7 +39,7 @@ TEST_CASE("cli: a mistyped subcommand suggests the right one", "[cli][hardening]
   CHECK_THAT(r.err, Catch::Contains("unknown subcommand 'valdate' (did you mean 'validate'?)"));
 }
 
-TEST_CASE("session: a request that is not UTF-8 gets an error reply; the session goes on",
+TEST_CASE("session: a request that is not UTF-8 gets an error reply, the session goes on",
           "[cli][session][hardening]") {
   SessionProcess s(kTwo);
   json r = json::parse(s.request("{\"id\": 1, \"op\": \"get\", \"output\": \"rat\xff\xfeio\"}"));

@@ -71,7 +71,7 @@ TEST_CASE("cli run --threads 1: the same bytes as all cores on the multigrid pat
   fs::remove_all(b);
 }
 
-TEST_CASE("cli run: --set overrides a param; bad --set is exit 1 naming the node", "[cli]") {
+TEST_CASE("cli run: --set overrides a param, bad --set is exit 1 naming the node", "[cli]") {
   ProcessResult r = runCli({"run", kExample, "--set", "span.value=6", "--set", "ratio.op=mul"});
   REQUIRE(r.exitCode == 0);
   CHECK(nlohmann::json::parse(r.out)["rise_to_span"] == 18.0);
@@ -200,7 +200,7 @@ TEST_CASE("cli run --out: the default set is JSON plus binary PLY for meshes", "
   fs::remove_all(dir);
 }
 
-TEST_CASE("cli run --format: chooses the files; all; unknown names are usage errors", "[cli]") {
+TEST_CASE("cli run --format: chooses the files, all, unknown names are usage errors", "[cli]") {
   const std::string dome = kRoot + "/graphs/dome.json";
   const std::string all = makeTempDir(), obj = makeTempDir();
   ProcessResult r = runCli({"run", dome, "--out", all, "--format", "all"});

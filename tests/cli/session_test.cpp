@@ -193,7 +193,7 @@ TEST_CASE("session: describe lists every settable param, outputs and metric", "[
   CHECK(s.finish() == 0);
 }
 
-TEST_CASE("session: metric reads a published metric; heights scale with the load",
+TEST_CASE("session: metric reads a published metric, heights scale with the load",
           "[cli][session]") {
   SessionProcess s(std::string(VAULTGRAPH_SOURCE_DIR) + "/graphs/dome.json");
   json r = ask(s, {{"id", 1}, {"op", "metric"}, {"output", "vault"}, {"metric", "rise"}});

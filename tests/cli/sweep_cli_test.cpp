@@ -81,7 +81,7 @@ TEST_CASE("sweep: varying only a load param runs the upstream nodes once", "[cli
   fs::remove_all(dir);
 }
 
-TEST_CASE("sweep: shards merged equal one process; SLURM variables pick the shard",
+TEST_CASE("sweep: shards merged equal one process, SLURM variables pick the shard",
           "[cli][sweep]") {
   const std::string dir = makeTempDir();
   REQUIRE(runCli(sweepArgs(dir + "/all.csv")).exitCode == 0);

@@ -175,7 +175,7 @@ TEST_CASE("evaluator: an evicted upstream value is recomputed when a consumer ne
   CHECK(cache->stats().entries == 0);
 }
 
-TEST_CASE("evaluator: a failing node is a diagnostic; other outputs still evaluate", "[engine]") {
+TEST_CASE("evaluator: a failing node is a diagnostic, other outputs still evaluate", "[engine]") {
   Graph g = Graph::fromString(R"({"vaultgraph": 1, "nodes": {
       "a": {"type": "Source", "params": {"value": 1}},
       "bad": {"type": "Fail", "inputs": {"x": "a.value"}},
@@ -206,7 +206,7 @@ TEST_CASE("evaluator: a failing node is a diagnostic; other outputs still evalua
   CHECK(number(g.evaluate("broken")) == Approx(1));
 }
 
-TEST_CASE("evaluator: cancellation stops a long compute; the next pull recomputes", "[engine]") {
+TEST_CASE("evaluator: cancellation stops a long compute, the next pull recomputes", "[engine]") {
   Graph g = Graph::fromString(R"({"vaultgraph": 1, "nodes": {
       "a": {"type": "Source", "params": {"value": 1}},
       "s": {"type": "Spin", "inputs": {"x": "a.value"}, "params": {"steps": 100, "cancel_at": 5}}},

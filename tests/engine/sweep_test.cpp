@@ -35,7 +35,7 @@ TEST_CASE("sweep: SPECs a:b:n, log:a:b:n and JSON lists", "[engine][sweep]") {
   CHECK_THROWS_WITH(parseAxis("a.value", "1:2", false), Catch::Contains("needs a count"));
 }
 
-TEST_CASE("sweep: the cartesian product varies the first axis slowest; zip pairs",
+TEST_CASE("sweep: the cartesian product varies the first axis slowest, zip pairs",
           "[engine][sweep]") {
   SweepSpec s;
   s.axes = {parseAxis("a.value", "[1, 2]", false), parseAxis("b.offset", "[10, 20, 30]", false)};
@@ -104,7 +104,7 @@ TEST_CASE("sweep: unknown params, invalid values and unknown metrics fail up fro
 }
 
 TEST_CASE(
-    "sweep: points share one cache; upstream of the varied param runs once, on any "
+    "sweep: points share one cache, upstream of the varied param runs once, on any "
     "number of threads",
     "[engine][sweep]") {
   GraphSpec g = parseGraph(kGraph, "g.json", testRegistry());
@@ -131,7 +131,7 @@ TEST_CASE(
   }
 }
 
-TEST_CASE("sweep: a failing row is reported in its row; the others run", "[engine][sweep]") {
+TEST_CASE("sweep: a failing row is reported in its row, the others run", "[engine][sweep]") {
   GraphSpec g = parseGraph(R"({"vaultgraph": 1, "nodes": {
       "a": {"type": "Source"}, "f": {"type": "Fail", "inputs": {"x": "a.value"}}},
     "outputs": {"f": "f.value"}})",

@@ -18,7 +18,7 @@ add_executable(geometry_tests
 )
 target_link_libraries(geometry_tests PRIVATE vaultgraph_geometry Catch2::Catch2)
 vaultgraph_warnings(geometry_tests)
-catch_discover_tests(geometry_tests)
+catch_discover_tests(geometry_tests EXTRA_ARGS --warn NoTests)
 set_source_files_properties(test_mesh_read.cpp PROPERTIES
   COMPILE_DEFINITIONS VAULTGRAPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
@@ -26,4 +26,4 @@ set_source_files_properties(test_mesh_read.cpp PROPERTIES
 add_executable(envelope_tests main.cpp test_envelopes.cpp test_mesh_envelope.cpp test_section_svg.cpp)
 target_link_libraries(envelope_tests PRIVATE vaultgraph_geometry Catch2::Catch2)
 vaultgraph_warnings(envelope_tests)
-catch_discover_tests(envelope_tests)
+catch_discover_tests(envelope_tests EXTRA_ARGS --warn NoTests)

@@ -97,7 +97,7 @@ TEST_CASE("hermite grid: too few nodes or a bad spacing is an error", "[hermite]
   CHECK_THROWS_AS(HermiteGrid(Point2(0, 0), std::nan(""), 3, 3), GeometryError);
 }
 
-TEST_CASE("hermite grid: a NaN corner poisons its cells only; contains() is the node rectangle",
+TEST_CASE("hermite grid: a NaN corner poisons its cells only, contains() is the node rectangle",
           "[hermite]") {
   HermiteGrid g = sampled(0.5, 5);  // nodes at -0.3 + 0.5 k, k = 0..4
   const double nan = std::numeric_limits<double>::quiet_NaN();

@@ -614,7 +614,7 @@ TEST_CASE("height solve: multigrid refactorization on a kept pattern matches a f
   REQUIRE(err <= amg.height_tolerance * zmax);
 }
 
-TEST_CASE("loads: pressure loads with f = 1 sum to the domain area; cell areas tile it",
+TEST_CASE("loads: pressure loads with f = 1 sum to the domain area, cell areas tile it",
           "[geometry]") {
   const PointSet ps = make_point_set(l_shape(), LayoutParams{});
   const auto p = run(ps, constant_weights(ps.size(), 0.0));

@@ -95,7 +95,7 @@ TEST_CASE("mesh read: binary PLY, little and big endian, keeps double coordinate
   }
 }
 
-TEST_CASE("mesh read: polygons fan-triangulate; OBJ corners may be v/t/n or negative",
+TEST_CASE("mesh read: polygons fan-triangulate, OBJ corners may be v/t/n or negative",
           "[geometry][io]") {
   const MeshData m = read_mesh_text(
       "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\nf -4/1/1 -3/1/1 -2//1 -1\n", ".obj");

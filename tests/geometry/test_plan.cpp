@@ -152,7 +152,7 @@ TEST_CASE("plan: an arc by centre and degrees is the arc through three of its po
 
 // Issue 13 §4: a free edge's sag is the designer's fraction of the chord, whatever the
 // lattice; the oculus with an unsupported rim stays valid from nx = 9 to 129.
-TEST_CASE("plan: per-loop sag; the oculus with an unsupported rim is valid at every nx 9..129",
+TEST_CASE("plan: per-loop sag, the oculus with an unsupported rim is valid at every nx 9..129",
           "[plan][free_edges]") {
   // the 32-gon's corners turn by 2 pi / 32: two arcs of half-angle theta keep them concave
   // for 2 theta < 2 pi / 32; sag 0.02 is theta = 2 atan(0.04) = 0.080 < 0.098
@@ -231,7 +231,7 @@ TEST_CASE("plan: a free edge left straight (sag 0) is named by its loop and writ
                     Contains("loop 1 (hole 0), corner ") && Contains("unsupported but convex"));
 }
 
-TEST_CASE("plan: columns are supported sites; a column in an opening, outside or on a site fails",
+TEST_CASE("plan: columns are supported sites, a column in an opening, outside or on a site fails",
           "[plan][columns]") {
   Plan plan;
   plan.loops.push_back(polygon_loop({{0, 0}, {6, 0}, {6, 4}, {0, 4}}));
@@ -273,7 +273,7 @@ TEST_CASE("plan: columns are supported sites; a column in an opening, outside or
   CHECK_THAT(fails({{3, 0.05}}), Contains("from the outer loop") && Contains("boundary site"));
 }
 
-TEST_CASE("plan: a column carries its reaction; the reactions sum to the total load",
+TEST_CASE("plan: a column carries its reaction, the reactions sum to the total load",
           "[plan][columns][reactions]") {
   Plan plan;
   plan.loops.push_back(polygon_loop({{0, 0}, {4, 0}, {4, 4}, {0, 4}}));
@@ -299,7 +299,7 @@ TEST_CASE("plan: a column carries its reaction; the reactions sum to the total l
   CHECK(net.reaction_vectors[col].z() > 0.01 * load);
 }
 
-TEST_CASE("plan: walls stay straight and supported on a free loop; its other edges bow",
+TEST_CASE("plan: walls stay straight and supported on a free loop, its other edges bow",
           "[plan][walls]") {
   // a barrel vault's plan: [0, 6] x [0, 4] unsupported (sag 0.1) but for its walls y = 0 and
   // y = 4; the free ends x = 0 and x = 6 arch into the vault by 0.1 x 4 at every lattice size

@@ -326,7 +326,7 @@ TEST_CASE("count_new_edges: the undirected edges of one face list missing from a
 
 TEST_CASE(
     "triangulation: points on the slanted straight edges of a convex domain leave no zero-area "
-    "boundary face (PowerDual dualises the result; the boundary is the point set's loop)",
+    "boundary face (PowerDual dualises the result, the boundary is the point set's loop)",
     "[geometry]") {
   // A quadrilateral with no axis-aligned edge: the points a + k/m (b - a) are on the chord
   // only up to round-off, and some land a few ulps outside it.

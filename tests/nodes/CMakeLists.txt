@@ -6,4 +6,4 @@ target_link_libraries(nodes_tests PRIVATE vaultgraph Catch2::Catch2)
 target_compile_definitions(nodes_tests PRIVATE VAULTGRAPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   VAULTGRAPH_BUILD_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 vaultgraph_warnings(nodes_tests)
-catch_discover_tests(nodes_tests TEST_PREFIX "nodes: ")
+catch_discover_tests(nodes_tests TEST_PREFIX "nodes: " EXTRA_ARGS --warn NoTests)

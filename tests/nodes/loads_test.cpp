@@ -83,7 +83,7 @@ Totals totals(const json& net) {
 
 }  // namespace
 
-TEST_CASE("Loads: plan pressure totals q times the plan area; units in the outputs",
+TEST_CASE("Loads: plan pressure totals q times the plan area, units in the outputs",
           "[nodes][loads]") {
   Graph g = loadString(graph(R"({"thickness": 0, "plan_pressure": 3.5})"));
   const json net = g.evaluate("vault")->toJson();
@@ -115,7 +115,7 @@ TEST_CASE("Loads: the default is the self-weight of 0.1 m at 20 kN/m^3 on the 3D
   REQUIRE(t.rise / 6.0 < 0.5);
 }
 
-TEST_CASE("Loads: point loads keep their resultant and moment; cases combine with factors",
+TEST_CASE("Loads: point loads keep their resultant and moment, cases combine with factors",
           "[nodes][loads]") {
   Graph g = loadString(graph(
       R"({"thickness": 0, "point_loads": [{"at": [2.3, 1.7], "force": 10}, {"vertex": 40, "force": 4}]})"));
@@ -360,7 +360,7 @@ TEST_CASE("graphs/: every graph that is not a paper figure gives a plausible vau
   CHECK(checked >= 12);
 }
 
-TEST_CASE("RhinoVAULT sessions take every mesh-only load form; reactions carry the total load",
+TEST_CASE("RhinoVAULT sessions take every mesh-only load form, reactions carry the total load",
           "[nodes][interop][loads]") {
   for (const char* file : {"examples_barrel_6.json", "examples_holes_5.json"}) {
     INFO(file);

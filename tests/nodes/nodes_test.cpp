@@ -409,7 +409,7 @@ std::string solverNote(Graph& g) {
 
 TEST_CASE(
     "HeightSolve keeps its solver: new loads reuse the factorization, new force densities on the "
-    "same connectivity the symbolic analysis; results equal a fresh solve byte for byte",
+    "same connectivity the symbolic analysis, results equal a fresh solve byte for byte",
     "[nodes][solver-reuse]") {
   for (int side : {17, 205}) {  // direct path; multigrid path (> 40,000 free vertices)
     INFO("side " << side);
@@ -467,8 +467,8 @@ TEST_CASE("CIMCSmooth publishes its spread as sweep metrics, read from its log",
 }
 
 TEST_CASE(
-    "HeightSolve solver param: direct and multigrid agree; kept solvers are not shared "
-    "across solver settings; height_tolerance 0 gives round-off residuals",
+    "HeightSolve solver param: direct and multigrid agree, kept solvers are not shared "
+    "across solver settings, height_tolerance 0 gives round-off residuals",
     "[nodes][solver-reuse]") {
   const std::string points =
       R"({"layout": "jittered_grid", "nx": 80, "ny": 80, "seed": 77, "domain": {"rectangle": [-1, -1, 1, 1]}})";

@@ -121,7 +121,7 @@ TEST_CASE("PointSet: a count derived from a spacing is bounded, not overflowed",
   CHECK(failureOf(chain(R"({"nx": 3, "ny": 3, "boundary_spacing": 0.25})", kDome)) == "no error");
 }
 
-TEST_CASE("integer params: no silent narrowing; iteration counts have a documented maximum",
+TEST_CASE("integer params: no silent narrowing, iteration counts have a documented maximum",
           "[nodes][hardening]") {
   const std::string selfWeight = R"({"max_iterations": )";
   CHECK_THAT(loadError(chain("{}", kDome, selfWeight + "4294967301}")),

@@ -53,7 +53,7 @@ std::string oculus(const std::string& rule) {
 
 }  // namespace
 
-TEST_CASE("plan graphs: the example's column carries its reaction; reactions sum to the load",
+TEST_CASE("plan graphs: the example's column carries its reaction, reactions sum to the load",
           "[nodes][plan]") {
   Graph g = load(kGraphs + "vault_column_oculus.json");
   const json net = g.evaluate("vault")->toJson();
@@ -84,7 +84,7 @@ TEST_CASE("plan graphs: the example's column carries its reaction; reactions sum
 }
 
 TEST_CASE(
-    "plan graphs: the issue's oculus at 101 x 101 runs with the default sag; sag 0 is "
+    "plan graphs: the issue's oculus at 101 x 101 runs with the default sag, sag 0 is "
     "named by its loop and corners",
     "[nodes][plan]") {
   CHECK(failure(oculus(R"({"loop": 1})")).message.empty());
@@ -99,7 +99,7 @@ TEST_CASE(
              Catch::Contains("sag shapes a whole free loop"));
 }
 
-TEST_CASE("plan graphs: columns and support lines are supported sites; bad ones are located",
+TEST_CASE("plan graphs: columns and support lines are supported sites, bad ones are located",
           "[nodes][plan]") {
   const std::string domain =
       R"("layout": "grid", "nx": 21, "ny": 13, "domain": {"outer": [[0, 0], [10, 0], [10, 6],

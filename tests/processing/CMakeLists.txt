@@ -8,14 +8,14 @@ add_executable(processing_tests
 )
 target_link_libraries(processing_tests PRIVATE vaultgraph_geometry Catch2::Catch2)
 vaultgraph_warnings(processing_tests)
-catch_discover_tests(processing_tests TEST_PREFIX "processing: ")
+catch_discover_tests(processing_tests TEST_PREFIX "processing: " EXTRA_ARGS --warn NoTests)
 
 # The processing nodes through graphs, against the public library.
 add_executable(processing_graphs_tests main.cpp graphs_test.cpp)
 target_link_libraries(processing_graphs_tests PRIVATE vaultgraph Catch2::Catch2)
 target_compile_definitions(processing_graphs_tests PRIVATE VAULTGRAPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 vaultgraph_warnings(processing_graphs_tests)
-catch_discover_tests(processing_graphs_tests TEST_PREFIX "processing: ")
+catch_discover_tests(processing_graphs_tests TEST_PREFIX "processing: " EXTRA_ARGS --warn NoTests)
 
 # QPEdit against Ipopt (Debian 12: coinor-libipopt-dev 3.11, header in coin/; Ipopt >= 3.14
 # installs it in coin-or/), when present and its C interface compiles as the test uses it.
@@ -46,7 +46,7 @@ if(VAULTGRAPH_IPOPT_TEST AND VAULTGRAPH_IPOPT_C_INTERFACE)
   target_link_libraries(processing_ipopt_tests PRIVATE vaultgraph_geometry Catch2::Catch2
                         ${IPOPT_LIBRARY})
   vaultgraph_warnings(processing_ipopt_tests)
-  catch_discover_tests(processing_ipopt_tests TEST_PREFIX "processing: ")
+  catch_discover_tests(processing_ipopt_tests TEST_PREFIX "processing: " EXTRA_ARGS --warn NoTests)
 else()
   message(STATUS "Ipopt (C interface) not found: the QPEdit-vs-Ipopt test is not built")
 endif()

@@ -80,7 +80,7 @@ TEST_CASE("graphs: Sec. 5 QPEdit keeps the connectivity with *1 >= epsilon", "[g
   CHECK(eval(g, "report")["feasible_as_asked"] == true);
 }
 
-TEST_CASE("graphs: FitWeights on a forward-made mesh has zero residual; reciprocal kernel is 2",
+TEST_CASE("graphs: FitWeights on a forward-made mesh has zero residual, reciprocal kernel is 2",
           "[graphs]") {
   Graph g = load(kGraphs + "fit_weights.json");
   const json fit = eval(g, "fit_report");
