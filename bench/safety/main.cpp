@@ -9,8 +9,7 @@
 
 #include "geometry/assessment/parametric_envelopes.hpp"
 #include "geometry/assessment/thrust_in_envelope.hpp"
-#include "geometry/input/point_set.hpp"
-#include "geometry/triangulation/triangulation.hpp"
+#include "sphere_dome.hpp"
 
 using namespace vaultgraph::geometry;
 
@@ -19,23 +18,9 @@ int main(int argc, char** argv) {
   const std::string objective = argc > 2 ? argv[2] : "min_thickness";
   const std::string model = argc > 3 ? argv[3] : "fixed";
   const double R = 5, t = 0.5;
-  PointSet ps;
-  ps.points.push_back(Point2::Zero());
-  for (int k = 1; k <= rings; ++k)
-    for (int a = 0; a < 6 * k; ++a) {
-      const double phi = 2 * M_PI * (a + (k % 2) * 0.3) / (6 * k);
-      ps.points.push_back(R * k / rings * Point2(std::cos(phi), std::sin(phi)));
-    }
-  const int n = static_cast<int>(ps.points.size());
-  std::vector<int> outer;
-  for (int i = n - 6 * rings; i < n; ++i)
-    outer.push_back(i);
-  ps.loops = {outer};
-  ps.supported.assign(n, false);
-  for (int i : outer)
-    ps.supported[i] = true;
-  ps.support_z.assign(n, 0.0);
-  const Triangulation tri = regular_triangulation(ps, VertexData<double>(n, 0.0));
+  // the ring triangulation of the thrust-in-envelope tests (tests/assessment/sphere_dome.hpp)
+  const Triangulation tri = fixtures::ring_dome_triangulation(R, rings, /*twist=*/0.3);
+  const int n = static_cast<int>(tri.points.size());
   DomeParams d;
   d.radius = R;
   d.rise = R;
