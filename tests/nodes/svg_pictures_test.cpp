@@ -67,7 +67,8 @@ void checkGraph(const std::string& file, const std::string& networkPort) {
   // the histogram counts exactly the summary's edges (703 drawn vs 575 counted before)
   const json summary = g.evaluate("fd.summary")->toJson();
   int bars = 0, total = 0;
-  for (const auto* b : svg_test::parse(densities).in("histogram", "rect"))
+  const svg_test::Picture histogram = svg_test::parse(densities);  // named: in() points into it
+  for (const auto* b : histogram.in("histogram", "rect"))
     ++bars, total += std::stoi(b->attr.at("data-count"));
   CHECK(bars == int(summary["histogram"].size()));
   CHECK(total == summary["count"].get<int>());
