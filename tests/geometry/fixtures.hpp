@@ -60,4 +60,22 @@ inline Domain square_with_hole() {
   return d;
 }
 
+/// The unit square with a concave polyline top y = 1 - 0.3 sin(pi x) - c x^2 (7 interior
+/// corners; c != 0: not a circular arc), an 11 x 11 jittered grid with boundary spacing 0.2.
+inline PointSet square_with_concave_top(double c = 0.0) {
+  Domain dom;
+  dom.outer = {{0, 0}, {1, 0}, {1, 1}};
+  for (int k = 1; k < 8; ++k) {
+    const double x = 1.0 - k / 8.0;
+    dom.outer.push_back({x, 1.0 - 0.3 * std::sin(M_PI * x) - c * x * x});
+  }
+  dom.outer.push_back({0, 1});
+  LayoutParams lp;
+  lp.layout = Layout::jittered_grid;
+  lp.nx = lp.ny = 11;
+  lp.boundary_spacing = 0.2;
+  lp.seed = 5;
+  return make_point_set(dom, lp);
+}
+
 }  // namespace fixtures

@@ -438,19 +438,7 @@ TEST_CASE(
     "keeping the supported ends",
     "[geometry][segments]") {
   // square with a concave polyline top (not a circle: c_k must be fitted)
-  Domain dom;
-  dom.outer = {{0, 0}, {1, 0}, {1, 1}};
-  for (int k = 1; k < 8; ++k) {
-    const double x = 1.0 - k / 8.0;
-    dom.outer.push_back({x, 1.0 - 0.3 * std::sin(M_PI * x) - 0.05 * x * x});
-  }
-  dom.outer.push_back({0, 1});
-  LayoutParams lp;
-  lp.layout = Layout::jittered_grid;
-  lp.nx = lp.ny = 11;
-  lp.boundary_spacing = 0.2;
-  lp.seed = 5;
-  PointSet ps = make_point_set(dom, lp);
+  PointSet ps = square_with_concave_top(0.05);
   std::vector<int> top;
   for (int i = 0; i < ps.size(); ++i)
     if (ps.points[i].y() > 0.6 && ps.points[i].x() > 1e-9 && ps.points[i].x() < 1 - 1e-9 &&

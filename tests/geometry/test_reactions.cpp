@@ -41,19 +41,7 @@ TEST_CASE("reactions: the 3D reactions sum to the total load vertically and to z
     require_global_equilibrium(solved(ps, random_scaled_weights(ps, 1.0 / 11, 0.5, 3)));
   }
   SECTION("an unsupported concave segment between supports (weights from close_segments)") {
-    Domain dom;
-    dom.outer = {{0, 0}, {1, 0}, {1, 1}};
-    for (int k = 1; k < 8; ++k) {
-      const double x = 1.0 - k / 8.0;
-      dom.outer.push_back({x, 1.0 - 0.3 * std::sin(M_PI * x)});
-    }
-    dom.outer.push_back({0, 1});
-    LayoutParams lp;
-    lp.layout = Layout::jittered_grid;
-    lp.nx = lp.ny = 11;
-    lp.boundary_spacing = 0.2;
-    lp.seed = 5;
-    PointSet ps = make_point_set(dom, lp);
+    PointSet ps = square_with_concave_top();
     int freed = 0;
     for (int i = 0; i < ps.size(); ++i)
       if (ps.points[i].y() > 0.6 && ps.points[i].x() > 1e-9 && ps.points[i].x() < 1 - 1e-9 &&

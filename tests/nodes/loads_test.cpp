@@ -26,19 +26,11 @@ std::string exact(double x) {
 /// A 6 m x 4 m jittered grid, Phi = k (x^2 + y^2)/2 (kN m), a Loads node with params L, HeightSolve
 /// params H.
 std::string graph(const std::string& loads, const std::string& hs = "{}", double k = 4) {
-  return R"({"vaultgraph": 1, "nodes": {
-    "pts": {"type": "PointSet", "params": {"layout": "jittered_grid", "nx": 13, "ny": 9, "seed": 4,
-            "domain": {"rectangle": [0, 0, 6, 4]}}},
-    "w": {"type": "Weights", "params": {"mode": "stress_potential", "phi": ")" +
-         exact(k) + R"(*(x^2 + y^2)/2"}, "inputs": {"points": "pts.points"}},
-    "rt": {"type": "RegularTriangulate", "inputs": {"points": "pts.points", "weights": "w.weights"}},
-    "dual": {"type": "PowerDual", "inputs": {"triangulation": "rt.triangulation"}},
-    "fd": {"type": "ForceDensity", "inputs": {"dual": "dual.diagram"}},
-    "ld": {"type": "Loads", "params": )" +
-         loads + R"(},
-    "hs": {"type": "HeightSolve", "params": )" +
-         hs + R"(, "inputs": {"densities": "fd.densities", "loads": "ld.loads"}}},
-    "outputs": {"vault": "hs.network", "loads": "ld.loads"}})";
+  return test::pipelineGraph(
+      R"({"layout": "jittered_grid", "nx": 13, "ny": 9, "seed": 4,
+          "domain": {"rectangle": [0, 0, 6, 4]}})",
+      R"({"mode": "stress_potential", "phi": ")" + exact(k) + R"(*(x^2 + y^2)/2"})", loads, hs,
+      R"({"vault": "hs.network", "loads": "ld.loads"})");
 }
 
 /// HeightSolve metric `name` of the graph's "vault" output.

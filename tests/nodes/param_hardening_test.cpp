@@ -20,19 +20,7 @@ const std::string kGraphs = std::string(VAULTGRAPH_SOURCE_DIR) + "/graphs/";
 std::string chain(
     const std::string& points, const std::string& weights, const std::string& heights = "{}",
     const std::string& loads = R"({"mode": "per_power_cell_area", "per_power_cell_area": 1.0})") {
-  return R"({"vaultgraph": 1, "nodes": {
-    "pts": {"type": "PointSet", "params": )" +
-         points + R"(},
-    "w": {"type": "Weights", "params": )" +
-         weights + R"(, "inputs": {"points": "pts.points"}},
-    "rt": {"type": "RegularTriangulate", "inputs": {"points": "pts.points", "weights": "w.weights"}},
-    "dual": {"type": "PowerDual", "inputs": {"triangulation": "rt.triangulation"}},
-    "fd": {"type": "ForceDensity", "inputs": {"dual": "dual.diagram"}},
-    "ld": {"type": "Loads", "params": )" +
-         loads + R"(},
-    "hs": {"type": "HeightSolve", "params": )" +
-         heights + R"(, "inputs": {"densities": "fd.densities", "loads": "ld.loads"}}},
-    "outputs": {"vault": "hs.network"}})";
+  return vaultgraph::test::pipelineGraph(points, weights, loads, heights);
 }
 
 const std::string kDome = R"({"mode": "stress_potential", "phi": "(x^2 + y^2)/2"})";
