@@ -21,6 +21,15 @@ json finite(double v) {
   return std::isfinite(v) ? json(v) : json(nullptr);
 }
 
+/// 2F_i/A_i: loads (kN) over power-cell areas (kN^2, docs/conventions.md).
+json cimcUnits() {
+  return {{"H", "1/kN"},          {"initial_spread", "1/kN"},
+          {"spread", "1/kN"},     {"spread_reduction", "1"},
+          {"log.spread", "1/kN"}, {"log.max_deviation", "1/kN"},
+          {"log.merit", "kN^4"},  // sum (4 A_i - 8 F_i / H)^2
+          {"log.lambda", "1"}};
+}
+
 void compute(ComputeContext& ctx) {
   const auto& in = ctx.input<TriangulationValue>("triangulation");
   const g::PowerDiagram d = g::power_dual(in.triangulation);
@@ -59,7 +68,8 @@ void compute(ComputeContext& ctx) {
                                 {"spread", s1},
                                 {"iterations", int(r.log.size()) - 1},
                                 {"spread_reduction", s1 > 0 ? json(s0 / s1) : json(nullptr)},
-                                {"log", its}}));
+                                {"log", its},
+                                {"units", cimcUnits()}}));
 }
 
 }  // namespace

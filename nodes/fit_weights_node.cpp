@@ -86,7 +86,9 @@ void compute(ComputeContext& ctx) {
           {"fixed_vertices", r.fixed},
           {"segments", r.segments},
           {"proximal_iterations", r.proximal_iterations},
-          {"solver", qpStatsJson(r.qp)}}));
+          // objective sum of squared residuals (kN^2) over weights (m^2)
+          {"solver", qpStatsJson(r.qp, "kN^2/m^2")},
+          {"units", {{"residual_before", "kN"}, {"residual_after", "kN"}, {"min_star", "kN/m"}}}}));
 }
 
 }  // namespace

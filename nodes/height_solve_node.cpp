@@ -69,12 +69,36 @@ g::HeightTarget heightTarget(const ComputeContext& ctx, const g::VertexData<g::P
   return t;
 }
 
+/// Defaults of `max_iterations` and `tolerance` (the params are null unless given).
+constexpr int kDefaultIterations = 100;
+constexpr double kDefaultTolerance = 1e-10;
+
+int maxIterations(const ComputeContext& ctx) {
+  return ctx.hasParam("max_iterations") ? int(ctx.integer("max_iterations")) : kDefaultIterations;
+}
+double fixedPointTolerance(const ComputeContext& ctx) {
+  return ctx.hasParam("tolerance") ? ctx.number("tolerance") : kDefaultTolerance;
+}
+
 /// The fixed-point options from `max_iterations`, `tolerance`.
 g::LoadFixedPointOptions fixedPointOptions(const ComputeContext& ctx) {
   g::LoadFixedPointOptions o;
-  o.max_iterations = int(ctx.integer("max_iterations"));
-  o.tolerance = ctx.number("tolerance");
+  o.max_iterations = maxIterations(ctx);
+  o.tolerance = fixedPointTolerance(ctx);
   return o;
+}
+
+/// Loads that do not depend on the heights take one solve (a target too: its λ is in closed
+/// form), so `max_iterations` and `tolerance` cannot matter: giving one is an error at it.
+void requireNoIterationParams(const ComputeContext& ctx, const std::string& loads) {
+  for (const char* name : {"max_iterations", "tolerance"})
+    if (ctx.hasParam(name))
+      throw ParamError(name, std::string(name) +
+                                 " is used only with loads that depend on the heights "
+                                 "(self-weight, surface pressure, fill); " +
+                                 loads +
+                                 " do not (one solve, no iteration), so it would be ignored: "
+                                 "remove it");
 }
 
 /// The solver params (`solver`, `height_tolerance`) as options.
@@ -178,8 +202,8 @@ g::ThrustNetwork solveCompas(const ComputeContext& ctx, const ForceDensitiesValu
   o.density = c.factor * c.density;
   o.use_network_thickness = c.network_thickness;
   o.thickness = c.thickness.constant;
-  o.max_iterations = int(ctx.integer("max_iterations"));
-  o.tolerance = ctx.number("tolerance");
+  o.max_iterations = maxIterations(ctx);
+  o.tolerance = fixedPointTolerance(ctx);
   const g::PolygonNetwork net =
       d ? g::polygon_network_from(*d, fd.densities, o.thickness) : *fd.network;
   g::ThrustNetwork out =
@@ -225,12 +249,14 @@ g::ThrustNetwork solveModel(ComputeContext& ctx, const ForceDensitiesValue& fd,
       throw std::runtime_error(std::string("input loads: ") + e.what());
     }
     constant = !res->loads.depends_on_heights;
+    if (constant) requireNoIterationParams(ctx, "the input loads (Loads node)");
     if (constant && !hasTarget(ctx))
       return solveFixed(ctx, fd, g::evaluate_loads(res->loads, res->mesh(), {}));
     F = [res](const g::VertexData<double>& z) {
       return g::evaluate_loads(res->loads, res->mesh(), z);
     };
   } else {
+    requireNoIterationParams(ctx, "per-vertex input loads (a NumberList)");
     const g::VertexData<double> fixed = inputLoads(ctx, fd);
     if (!hasTarget(ctx)) return solveFixed(ctx, fd, fixed);
     F = [fixed](const g::VertexData<double>&) { return fixed; };
@@ -289,8 +315,10 @@ NodeType heightSolveNode() {
       "NumberList (one load per vertex in kN, e.g. ODTRemesh's remapped loads). Without a "
       "`loads` input the load is the Loads node's default: the self-weight of 0.1 m of "
       "masonry at 20 kN/m³ (2 kN/m² of surface). Height-dependent loads are solved as a fixed "
-      "point z = solve(F(z)) with Anderson acceleration (`max_iterations`, `tolerance`); when "
-      "none exists (the force diagram is too weak for the load) the error says by how much to "
+      "point z = solve(F(z)) with Anderson acceleration (`max_iterations`, `tolerance`; giving "
+      "either with loads that do not depend on the heights, which take one solve, is an "
+      "error at that param); when none exists (the force diagram is too weak for the load) the "
+      "error says by how much to "
       "scale the force densities.\n\n"
       "`target_rise` (m) or `target_z` ({\"z\": m, \"vertex\": i} or {\"z\": m, \"at\": [x, "
       "y]}) scale all force densities by the one factor λ that reaches that rise (max z − "
@@ -327,14 +355,16 @@ NodeType heightSolveNode() {
                               "removed: link a Loads node to the `loads` input (giving it is an "
                               "error that names the Loads node to write)");
   loads.check = removedLoadsParam("the self-weight of 0.1 m at 20 kN/m^3");
-  ParamSpec iterations =
-      makeParam("max_iterations", ParamKind::Integer, 100,
-                "height-dependent loads or a target: fixed-point iterations at most");
+  ParamSpec iterations = makeParam(
+      "max_iterations", ParamKind::Integer, nullptr,
+      "loads that depend on the heights: fixed-point iterations at most (default 100; an error "
+      "with loads that do not)");
   iterations.min = 1;
   iterations.max = kMaxIterations;
-  ParamSpec tolerance =
-      makeParam("tolerance", ParamKind::Number, 1e-10,
-                "height-dependent loads or a target: stop when max |ΔF| <= tolerance · max |F|");
+  ParamSpec tolerance = makeParam(
+      "tolerance", ParamKind::Number, nullptr,
+      "loads that depend on the heights: stop when max |ΔF| <= tolerance · max |F| (default "
+      "1e-10; an error with loads that do not)");
   tolerance.min = 0;
   ParamSpec solver = makeParam("solver", ParamKind::Enum, "auto",
                                "auto (direct up to 40,000 free vertices, multigrid above), "

@@ -25,6 +25,17 @@ g::ButterflyEvaluation evaluation(const std::string& name) {
   return g::ButterflyEvaluation::mls;
 }
 
+/// The log's quantities: E of Eq. 12 integrates Phi_0 - Phi (kN m) over the plan (m^2); a
+/// proposed move adds |p' - p| (m) and |w' - w| (m^2), compared with tolerance * L.
+json odtUnits() {
+  return {{"L", "m"},
+          {"loads", "kN"},
+          {"log.energy", "kN m^3"},
+          {"log.max_move", "m (|p' - p|) + m^2 (|w' - w|)"},
+          {"log.alpha", "1"},
+          {"log.momentum", "1"}};
+}
+
 void compute(ComputeContext& ctx) {
   const auto& in = ctx.input<TriangulationValue>("triangulation");
   const g::PowerDiagram d = g::power_dual(in.triangulation);
@@ -66,7 +77,8 @@ void compute(ComputeContext& ctx) {
                                                           {"iterations", int(r.log.size()) - 1},
                                                           {"L", r.L},
                                                           {"loads", r.loads},
-                                                          {"log", its}}));
+                                                          {"log", its},
+                                                          {"units", odtUnits()}}));
 }
 
 std::string checkPhiExpression(const json& v) {

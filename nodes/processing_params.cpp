@@ -38,15 +38,19 @@ void requireDownwardLoads(const g::VertexData<double>& F, const g::VertexData<g:
                                ": loads must be finite and >= 0 (they point down)");
 }
 
-json qpStatsJson(const g::QpSolution& s) {
-  return {{"method", s.method},
-          {"active_set_iterations", s.active_set_iterations},
-          {"interior_point_iterations", s.interior_point_iterations},
-          {"admm_iterations", s.admm_iterations},
-          {"dual_steps", s.dual_steps},
-          {"factorizations", s.factorizations},
-          {"kkt_residual", s.kkt_residual},
-          {"max_violation", s.max_violation}};
+json qpStatsJson(const g::QpSolution& s, const std::string& gradientUnit) {
+  return {
+      {"method", s.method},
+      {"active_set_iterations", s.active_set_iterations},
+      {"interior_point_iterations", s.interior_point_iterations},
+      {"admm_iterations", s.admm_iterations},
+      {"dual_steps", s.dual_steps},
+      {"factorizations", s.factorizations},
+      {"kkt_residual", s.kkt_residual},
+      {"max_violation", s.max_violation},
+      // rows: star1_e(w) >= epsilon (kN/m) and the plane rows (|p|^2 - w)/2 = a x + b y + h
+      {"units",
+       {{"kkt_residual", gradientUnit}, {"max_violation", "kN/m (star1 rows), m^2 (plane rows)"}}}};
 }
 
 }  // namespace vaultgraph::nodes

@@ -16,7 +16,8 @@ namespace vaultgraph::nodes {
 void requireDownwardLoads(const geometry::VertexData<double>& F,
                           const geometry::VertexData<geometry::Point2>& points,
                           const std::string& what);
-/// Solver statistics of a QP solve.
-nlohmann::json qpStatsJson(const geometry::QpSolution& s);
+/// Solver statistics of a QP solve, with their units: `gradientUnit` is the unit of the
+/// objective's gradient (the KKT residual |P x + q + A^T y|_inf).
+nlohmann::json qpStatsJson(const geometry::QpSolution& s, const std::string& gradientUnit);
 
 }  // namespace vaultgraph::nodes

@@ -63,15 +63,19 @@ void compute(ComputeContext& ctx) {
   auto out = std::make_shared<TriangulationValue>();
   out->triangulation = std::move(r.triangulation);
   ctx.setOutput("triangulation", out);
-  ctx.setOutput("report",
-                std::make_shared<RecordValue>(json{{"feasible_as_asked", r.as_asked},
-                                                   {"max_change", r.max_change},
-                                                   {"min_star", r.min_star},
-                                                   {"active_edges", active},
-                                                   {"active_count", r.active_edges.size()},
-                                                   {"active_hidden", r.active_hidden},
-                                                   {"segment_offsets", r.h},
-                                                   {"solver", qpStatsJson(r.qp)}}));
+  ctx.setOutput(
+      "report",
+      std::make_shared<RecordValue>(json{
+          {"feasible_as_asked", r.as_asked},
+          {"max_change", r.max_change},
+          {"min_star", r.min_star},
+          {"active_edges", active},
+          {"active_count", r.active_edges.size()},
+          {"active_hidden", r.active_hidden},
+          {"segment_offsets", r.h},
+          // objective sum (w - w_hat)^2 (m^4)
+          {"solver", qpStatsJson(r.qp, "m^2")},
+          {"units", {{"max_change", "m^2"}, {"min_star", "kN/m"}, {"segment_offsets", "kN m"}}}}));
 }
 
 }  // namespace

@@ -47,18 +47,21 @@ void compute(ComputeContext& ctx) {
   w->points = points;
   w->weights = res.weights;
   ctx.setOutput("weights", w);
-  ctx.setOutput("report",
-                std::make_shared<RecordValue>(
-                    json{{"interior_edges", res.interior_edges},
-                         {"interior_vertices", res.interior_vertices},
-                         {"boundary_vertices", res.boundary_vertices},
-                         {"equations", res.equations},
-                         {"unknowns", res.unknowns},
-                         {"untagged_vertices", res.untagged_vertices},
-                         {"rank", res.rank},
-                         {"kernel_dimension", res.kernel_dimension},
-                         {"smallest_nonzero_singular_value", res.smallest_nonzero_singular_value},
-                         {"residual_max", res.residual_max}}));
+  ctx.setOutput(
+      "report",
+      std::make_shared<RecordValue>(json{
+          {"interior_edges", res.interior_edges},
+          {"interior_vertices", res.interior_vertices},
+          {"boundary_vertices", res.boundary_vertices},
+          {"equations", res.equations},
+          {"unknowns", res.unknowns},
+          {"untagged_vertices", res.untagged_vertices},
+          {"rank", res.rank},
+          {"kernel_dimension", res.kernel_dimension},
+          {"smallest_nonzero_singular_value", res.smallest_nonzero_singular_value},
+          {"residual_max", res.residual_max},
+          // rows star1_e(w) - r_e (kN/m) over weights (m^2)
+          {"units", {{"smallest_nonzero_singular_value", "kN/m^3"}, {"residual_max", "kN/m"}}}}));
 }
 
 }  // namespace

@@ -15,6 +15,25 @@ using nlohmann::json;
 
 namespace {
 
+/// The units of the report's numbers; objective_value's follows the objective.
+json reportUnits(g::AssessmentObjective objective) {
+  using O = g::AssessmentObjective;
+  // feasible and best_fit: sum (z_i - target_i)^2; min/max_thrust: +-T; min_thickness: s
+  const char* value = objective == O::min_thickness                              ? "1"
+                      : objective == O::min_thrust || objective == O::max_thrust ? "kN"
+                                                                                 : "m^2";
+  return {{"length", "m"},
+          {"force", "kN"},
+          {"objective_value", value},
+          {"thrust", "kN"},
+          {"thickness_scale", "1"},
+          {"t_min", "m"},
+          {"gsf", "1"},
+          {"eps", "kN/m"},
+          // rows: heights within the envelope (m), r_e >= eps (kN/m)
+          {"violation", "m (envelope rows), kN/m (r_e >= eps rows)"}};
+}
+
 /// The report of an assessment (docs/assessment.md, "Reading the report").
 json reportJson(const g::ThrustAssessment& a, double nominal_thickness) {
   json r = {
@@ -31,7 +50,7 @@ json reportJson(const g::ThrustAssessment& a, double nominal_thickness) {
       {"eps", a.eps},
       {"intrados_contacts", a.intrados_contacts},
       {"extrados_contacts", a.extrados_contacts},
-      {"units", {{"length", "m"}, {"force", "kN"}}}};
+      {"units", reportUnits(a.objective)}};
   if (a.objective == g::AssessmentObjective::min_thickness) {
     r["t_min"] = a.thickness_scale * nominal_thickness;
     r["gsf"] = a.gsf;

@@ -197,6 +197,64 @@ TEST_CASE("HeightSolve: the removed loads param is a located error naming the Lo
   }
 }
 
+TEST_CASE(
+    "HeightSolve max_iterations / tolerance: applied to height-dependent loads, an error "
+    "naming the param with loads that take one solve",
+    "[nodes][loads][iterations]") {
+  const std::string pressure = R"({"thickness": 0, "plan_pressure": 3.5})";
+  // fixed loads, with and without a target (its lambda is in closed form): nothing iterates
+  for (const std::string hs : {R"({"max_iterations": 5})", R"({"tolerance": 1e-6})",
+                               R"({"target_rise": 1, "max_iterations": 5})"}) {
+    INFO(hs);
+    const std::string param =
+        hs.find("tolerance") != std::string::npos ? "tolerance" : "max_iterations";
+    Graph g = loadString(graph(pressure, hs), "fixed.json");
+    try {
+      g.evaluate("vault");
+      FAIL("accepted " << hs << " with a plan pressure");
+    } catch (const EvaluationError& e) {
+      const Diagnostic& d = e.diagnostics().at(0);
+      CHECK(d.node == "hs");
+      CHECK(d.pointer == "/nodes/hs/params/" + param);
+      CHECK(d.at.line == 9);
+      CHECK_THAT(d.message, Catch::Contains(param + " is used only with loads that depend on the "
+                                                    "heights") &&
+                                Catch::Contains("so it would be ignored"));
+    }
+  }
+  // per-vertex loads from a NumberList (ODTRemesh's step (e)) take one solve too
+  {
+    std::string text = graph(pressure, R"({"max_iterations": 5})");
+    const std::string link = R"("loads": "ld.loads"}})";
+    text.replace(text.find(link), link.size(), R"("loads": "fl.values"}})");
+    text.replace(text.find(R"("hs": {)"), 0,
+                 R"("fl": {"type": "NumberList", "params": {"values": [1, 2]}}, )");
+    Graph g = loadString(text, "list.json");
+    CHECK_THROWS_WITH(g.evaluate("vault"),
+                      Catch::Contains("per-vertex input loads (a NumberList) do not"));
+  }
+  // without either param the fixed loads solve as before
+  CHECK(failureOf(graph(pressure)) == "no error");
+  // self-weight iterates: the params are applied (one iteration cannot converge; 20 do)
+  CHECK_THAT(failureOf(graph("{}", R"({"max_iterations": 1})")),
+             Catch::Contains("did not converge in 1 iterations"));
+  Graph g = loadString(graph("{}", R"({"max_iterations": 20, "tolerance": 1e-12})"));
+  const json net = g.evaluate("vault")->toJson();
+  CHECK(net["iterations"].get<int>() > 1);
+  CHECK(net["iterations"].get<int>() <= 20);
+  // the tolerance is met: the loads of the answer are the loads at its heights to 1e-12 (the
+  // default's own answer is that fixed point to 1e-10)
+  Graph g10 = loadString(graph("{}"));
+  const json net10 = g10.evaluate("vault")->toJson();
+  double largest = 0, change = 0;
+  for (std::size_t i = 0; i < net["loads"].size(); ++i) {
+    largest = std::max(largest, std::fabs(net["loads"][i].get<double>()));
+    change = std::max(change,
+                      std::fabs(net["loads"][i].get<double>() - net10["loads"][i].get<double>()));
+  }
+  CHECK(change <= 1e-9 * largest);
+}
+
 TEST_CASE("HeightSolve without a loads input takes the Loads node's default self-weight",
           "[nodes][loads]") {
   std::string text = graph("{}");

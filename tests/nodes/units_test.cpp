@@ -1,9 +1,11 @@
 // Units in every output's JSON (issue 13 §1, docs/conventions.md "Units in the JSON"): every
 // node of every example graph in graphs/ is evaluated, and in the JSON of each output of the
 // geometry types (PointSet, Weights, Triangulation, PowerDiagram, ForceDensities, ThrustNetwork,
-// Loads, the ForceDensity summary) every non-integer number must be covered by a `units` entry:
-// the member's name, or its path of member names ("segments.a"), in the nearest enclosing
-// object that has `units`.
+// Loads) and of every Record a node computes (the ForceDensity summary, the reports of FitWeights,
+// QPEdit, WeightsFromReciprocal and ThrustInEnvelope, the logs of CIMCSmooth and ODTRemesh; not
+// the Record node's, which is the user's own JSON, nor Envelope's domain) every non-integer number
+// must be covered by a `units` entry: the member's name, or its path of member names
+// ("segments.a"), in the nearest enclosing object that has `units`.
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <set>
@@ -69,8 +71,11 @@ TEST_CASE("units: every number of every geometry output of the example graphs ha
     for (const NodeSpec& node : g.spec().nodes) {
       nodeTypesSeen.insert(node.type->name);
       for (const PortSpec& port : node.type->outputs) {
-        const bool summary = node.type->name == "ForceDensity" && port.name == "summary";
-        if (!kTyped.count(port.type) && !summary) continue;
+        // not the Record node's (the user's JSON) nor Envelope's domain (PointSet's domain
+        // param, whose numbers are metres by that param's definition)
+        const bool record = port.type == "Record" && node.type->name != "Record" &&
+                            !(node.type->name == "Envelope" && port.name == "domain");
+        if (!kTyped.count(port.type) && !record) continue;
         const std::string address = node.id + "." + port.name;
         INFO(entry.path().filename().string() << ": " << address << " (" << port.type << ")");
         const json j = g.evaluate(address)->toJson();
@@ -79,17 +84,20 @@ TEST_CASE("units: every number of every geometry output of the example graphs ha
         uncovered(j, nullptr, {}, "", missing);
         for (const std::string& m : missing)
           FAIL_CHECK("no unit for " << m);
-        typesSeen.insert(summary ? "summary" : port.type);
+        typesSeen.insert(record ? node.type->name + "." + port.name : port.type);
       }
     }
   }
   // every geometry type was seen, and the graphs use every node that makes one
   for (const std::string& t : kTyped)
     CHECK(typesSeen.count(t));
-  CHECK(typesSeen.count("summary"));
+  for (const char* r : {"ForceDensity.summary", "FitWeights.report", "QPEdit.report",
+                        "WeightsFromReciprocal.report", "CIMCSmooth.log", "ODTRemesh.log",
+                        "ThrustInEnvelope.report"})
+    CHECK(typesSeen.count(r));
   for (const char* n : {"PointSet", "Weights", "RegularTriangulate", "PowerDual", "ForceDensity",
                         "HeightSolve", "ImportNetwork", "Loads", "CIMCSmooth", "ODTRemesh",
-                        "QPEdit", "FitWeights", "WeightsFromReciprocal"})
+                        "QPEdit", "FitWeights", "WeightsFromReciprocal", "ThrustInEnvelope"})
     CHECK(nodeTypesSeen.count(n));
 }
 
