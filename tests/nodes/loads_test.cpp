@@ -299,6 +299,12 @@ TEST_CASE("HeightSolve target_rise: the rise exactly, lambda and the scaled forc
     REQUIRE(metric(g, "lambda") == lambda);
     REQUIRE(lambda > 0);
     REQUIRE(net["scaled_weights"].size() == net["vertices"].size());
+    // Phi = 4 (x^2 + y^2)/2 scaled by lambda: w' = |p|^2 - 2 lambda Phi = (1 - 4 lambda)|p|^2
+    for (std::size_t i = 0; i < net["vertices"].size(); ++i) {
+      const double x = net["vertices"][i][0], y = net["vertices"][i][1];
+      REQUIRE(net["scaled_weights"][i].get<double>() ==
+              Approx((1 - 4 * lambda) * (x * x + y * y)).epsilon(1e-12).margin(1e-12));
+    }
     // the plain solve with Phi scaled by lambda (weights of 4 lambda (x^2 + y^2)/2) is the
     // same vault
     Graph plain = loadString(graph(loads, "{}", 4 * lambda));
@@ -461,4 +467,35 @@ TEST_CASE("RhinoVAULT sessions take every mesh-only load form, reactions carry t
     CHECK(sum(p["loads"]) == Approx(totals(p).plan).epsilon(1e-12));
     CHECK(sum(p["reactions"]) == Approx(totals(p).plan).epsilon(1e-9));
   }
+}
+
+TEST_CASE("graphs/dome.json: a stiffer force diagram (Phi x 2, x 4) flattens the vault",
+          "[nodes][loads][graphs]") {
+  // Phi -> k Phi scales every force density by k (Eq. 5), so z = L^-1 F / k with the supports
+  // at 0: under a plan pressure the rise is exactly rise_1 / k. Under self-weight the load
+  // t rho A3(z) is at least t rho times the plan thirds, and L^-1 >= 0 elementwise (an
+  // M-matrix), so each self-weight vault stands above the plan-pressure vault of the same
+  // t rho = 2 kN/m^2; and it flattens as k grows (the issue saw 0.29 -> 0.59 -> 1.17 m).
+  auto riseOf = [](Graph& g) {
+    const json net = g.evaluate("vault")->toJson();
+    return totals(net).rise;
+  };
+  Graph g = load(kSource + "/graphs/dome.json");
+  std::vector<double> selfWeight, plan;
+  for (double k : {1.0, 2.0, 4.0}) {
+    g.setParam("w.phi", exact(k) + "*(x^2 + y^2)/2");
+    g.setParam("ld.plan_pressure", 0.0);
+    selfWeight.push_back(riseOf(g));
+    g.setParam("ld.plan_pressure", 2.0);
+    g.setParam("ld.thickness", 0.0);
+    plan.push_back(riseOf(g));
+    g.setParam("ld.thickness", 0.1);
+  }
+  INFO("self-weight rises " << selfWeight[0] << " " << selfWeight[1] << " " << selfWeight[2]);
+  for (int k : {1, 2}) {
+    CHECK(plan[k] == Approx(plan[0] / (k == 1 ? 2 : 4)).epsilon(1e-12));
+    CHECK(selfWeight[k] < selfWeight[k - 1]);
+  }
+  for (int k : {0, 1, 2})
+    CHECK(selfWeight[k] >= plan[k]);
 }
