@@ -365,3 +365,41 @@ TEST_CASE("graphs: FitWeights reads this project's network JSON from a file", "[
   CHECK(r["residual_after"]["max"].get<double>() < 1e-10);
   fs::remove_all(dir);
 }
+
+TEST_CASE(
+    "graphs: CIMCSmooth or ODTRemesh before PowerDual keeps the unsupported segments "
+    "valid, and HeightSolve stands (issue 13 §5)",
+    "[graphs][segments]") {
+  // the graphs with an unsupported concave edge and an unsupported oculus, a processing node
+  // inserted between RegularTriangulate and PowerDual (ODTRemesh with its estimated Phi0)
+  for (const char* name : {"unsupported_segment.json", "vault_with_hole.json"})
+    for (const char* type : {"CIMCSmooth", "ODTRemesh"}) {
+      INFO(name << " with " << type);
+      std::ifstream file(kGraphs + name);
+      json spec = json::parse(file);
+      spec["nodes"]["proc"] = {{"type", type}, {"inputs", {{"triangulation", "rt.triangulation"}}}};
+      spec["nodes"]["dual"]["inputs"]["triangulation"] = "proc.triangulation";
+      Graph g = loadString(spec.dump(), name);
+      const json d = eval(g, "diagram");
+      REQUIRE(d["segments"].size() == 1);
+      // the segment's dual vertex c = (a, b) is on the power bisector of every pair of its
+      // vertices: |c - p_i|^2 - w_i is one value along the segment (Sec. 3.4), from the JSON
+      const json& s = d["segments"][0];
+      const double a = s["a"], b = s["b"];
+      double lo = 1e300, hi = -1e300, scale = 0;
+      for (const json& v : s["vertices"]) {
+        const json& p = d["vertices"][v.get<int>()];
+        const double dx = a - p[0].get<double>(), dy = b - p[1].get<double>();
+        const double power = dx * dx + dy * dy - d["weights"][v.get<int>()].get<double>();
+        lo = std::min(lo, power), hi = std::max(hi, power);
+        scale = std::max(scale, dx * dx + dy * dy);
+      }
+      CHECK(hi - lo <= 1e-9 * scale);
+      const json vault = eval(g, "vault");
+      CHECK(vertical_residual(vault) < 1e-9);
+      double zmax = 0;
+      for (const json& p : vault["vertices"])
+        zmax = std::max(zmax, p[2].get<double>());
+      CHECK(zmax > 0);
+    }
+}
