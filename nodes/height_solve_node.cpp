@@ -8,6 +8,7 @@
 #include "geometry/equilibrium/height_solve.hpp"
 #include "geometry/equilibrium/network_metrics.hpp"
 #include "geometry/equilibrium/polygon_network.hpp"
+#include "geometry/equilibrium/unreachable_target.hpp"
 #include "height_solver_pool.hpp"
 #include "loads/loads_params.hpp"
 #include "loads/loads_value.hpp"
@@ -47,7 +48,7 @@ g::HeightTarget heightTarget(const ComputeContext& ctx, const g::VertexData<g::P
   g::HeightTarget t;
   const double rise = ctx.number("target_rise");
   const bool hasZ = ctx.hasParam("target_z");
-  if (rise > 0 && hasZ) throw std::runtime_error("give target_rise or target_z, not both");
+  if (rise > 0 && hasZ) throw ParamError("target_z", "give target_rise or target_z, not both");
   if (rise > 0) {
     t.kind = g::HeightTarget::Kind::rise;
     t.value = rise;
@@ -292,8 +293,13 @@ void compute(ComputeContext& ctx) {
   const g::LoadModel* model = input                   ? &input->model
                               : ctx.hasInput("loads") ? nullptr
                                                       : &defaultLoads();
-  value->network = model && model->uses_compas_tributary() ? solveCompas(ctx, *densities, *model)
-                                                           : solveModel(ctx, *densities, model);
+  try {
+    value->network = model && model->uses_compas_tributary() ? solveCompas(ctx, *densities, *model)
+                                                             : solveModel(ctx, *densities, model);
+  } catch (const g::UnreachableTarget& e) {
+    // located at the target the graph gives
+    throw ParamError(ctx.hasParam("target_z") ? "target_z" : "target_rise", e.what());
+  }
   ctx.setOutput("network", value);
 }
 

@@ -317,6 +317,33 @@ TEST_CASE("HeightSolve target_rise: the rise exactly, lambda and the scaled forc
   }
   CHECK_THAT(failureOf(graph("{}", R"({"target_z": {"z": 1.0, "vertex": 0}})")),
              Catch::Matchers::Contains("hs:") && Catch::Matchers::Contains("is a support"));
+  // unreachable targets are errors located at the param that gives them
+  struct Unreachable {
+    const char* params;
+    const char* param;
+    const char* message;
+  };
+  for (const Unreachable& u :
+       {Unreachable{R"({"target_z": {"z": 1.0, "vertex": 0}})", "target_z", "is a support"},
+        Unreachable{R"({"target_z": {"z": -1.0, "at": [3, 2]}})", "target_z", "is unreachable"},
+        Unreachable{R"({"target_rise": 1, "target_z": {"z": 1.0, "at": [3, 2]}})", "target_z",
+                    "not both"}}) {
+    INFO(u.params);
+    Graph bad = loadString(graph("{}", u.params), "target.json");
+    try {
+      bad.evaluate("vault");
+      FAIL("no error");
+    } catch (const EvaluationError& e) {
+      const Diagnostic& d = e.diagnostics().at(0);
+      CHECK(d.node == "hs");
+      CHECK(d.pointer == std::string("/nodes/hs/params/") + u.param);
+      CHECK_THAT(d.message, Catch::Matchers::Contains(u.message));
+    }
+  }
+  // no free load: the rise cannot be reached by any scale
+  CHECK_THAT(
+      failureOf(graph(R"({"thickness": 0})", R"({"target_rise": 1})")),
+      Catch::Matchers::Contains("target_rise 1 is unreachable: no free vertex carries load"));
   Graph g = loadString(graph("{}", R"({"target_z": {"z": 0.9, "at": [3, 2]}})"));
   const json net = g.evaluate("vault")->toJson();
   double best = 1e300, z = 0;

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "geometry/core/number_text.hpp"
+#include "geometry/equilibrium/unreachable_target.hpp"
 
 namespace vaultgraph::geometry {
 
@@ -36,20 +37,21 @@ double target_mu(const Vec& zh, const Vec& u, const VertexData<bool>& fixed,
   if (t.kind == HeightTarget::Kind::vertex_height) {
     const int v = t.vertex;
     if (v < 0 || std::size_t(v) >= n)
-      throw GeometryError("target vertex " + std::to_string(v) + " is not a vertex (0.." +
-                          std::to_string(n - 1) + ")");
+      throw UnreachableTarget("target vertex " + std::to_string(v) + " is not a vertex (0.." +
+                              std::to_string(n - 1) + ")");
     if (fixed[v])
-      throw GeometryError("target vertex " + std::to_string(v) +
-                          " is a support (or hidden): its height is fixed, no scale of the "
-                          "force densities moves it");
+      throw UnreachableTarget("target vertex " + std::to_string(v) +
+                              " is a support (or hidden): its height is fixed, no scale of the "
+                              "force densities moves it");
     if (!(u[v] > 0))
-      throw GeometryError("target vertex " + std::to_string(v) +
-                          " carries no load: its height does not depend on the force densities");
+      throw UnreachableTarget(
+          "target vertex " + std::to_string(v) +
+          " carries no load: its height does not depend on the force densities");
     const double mu = (t.value - zh[v]) / u[v];
     if (!(mu > 0))
-      throw GeometryError("target_z " + text(t.value) + " at vertex " + std::to_string(v) +
-                          " is unreachable: any compression-only scale keeps it above " +
-                          text(zh[v]) + " (its height without load)");
+      throw UnreachableTarget("target_z " + text(t.value) + " at vertex " + std::to_string(v) +
+                              " is unreachable: any compression-only scale keeps it above " +
+                              text(zh[v]) + " (its height without load)");
     return mu;
   }
   double lowest = std::numeric_limits<double>::infinity(), highest = -lowest;
@@ -58,19 +60,19 @@ double target_mu(const Vec& zh, const Vec& u, const VertexData<bool>& fixed,
       if (fixed[i]) lowest = std::min(lowest, zh[i]);
       highest = std::max(highest, zh[i]);
     }
-  if (!std::isfinite(lowest)) throw GeometryError("target_rise needs a support");
+  if (!std::isfinite(lowest)) throw UnreachableTarget("target_rise needs a support");
   const double c = t.value + lowest;
   if (!(c > highest))
-    throw GeometryError("target_rise " + text(t.value) +
-                        " is unreachable: the supports alone span a rise of " +
-                        text(highest - lowest) + " (the target must be larger)");
+    throw UnreachableTarget("target_rise " + text(t.value) +
+                            " is unreachable: the supports alone span a rise of " +
+                            text(highest - lowest) + " (the target must be larger)");
   double mu = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < n; ++i)
     if (counted(t, i) && !fixed[i] && u[i] > 0) mu = std::min(mu, (c - zh[i]) / u[i]);
   if (!std::isfinite(mu))
-    throw GeometryError("target_rise " + text(t.value) +
-                        " is unreachable: no free vertex carries load, so no scale of the "
-                        "force densities lifts the vault");
+    throw UnreachableTarget("target_rise " + text(t.value) +
+                            " is unreachable: no free vertex carries load, so no scale of the "
+                            "force densities lifts the vault");
   return mu;
 }
 
