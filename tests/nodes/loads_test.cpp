@@ -33,6 +33,21 @@ std::string graph(const std::string& loads, const std::string& hs = "{}", double
       R"({"vault": "hs.network", "loads": "ld.loads"})");
 }
 
+/// The diagnostic of evaluating the graph's "vault", required to be at HeightSolve's `param`.
+Diagnostic hsParamFailure(const std::string& text, const std::string& param) {
+  Graph g = loadString(text, "bad.json");
+  try {
+    g.evaluate("vault");
+  } catch (const EvaluationError& e) {
+    const Diagnostic& d = e.diagnostics().at(0);
+    CHECK(d.node == "hs");
+    CHECK(d.pointer == "/nodes/hs/params/" + param);
+    return d;
+  }
+  FAIL("no error at " << param);
+  return {};
+}
+
 /// HeightSolve metric `name` of the graph's "vault" output.
 double metric(Graph& g, const std::string& name) {
   return builtinRegistry()
@@ -208,19 +223,11 @@ TEST_CASE(
     INFO(hs);
     const std::string param =
         hs.find("tolerance") != std::string::npos ? "tolerance" : "max_iterations";
-    Graph g = loadString(graph(pressure, hs), "fixed.json");
-    try {
-      g.evaluate("vault");
-      FAIL("accepted " << hs << " with a plan pressure");
-    } catch (const EvaluationError& e) {
-      const Diagnostic& d = e.diagnostics().at(0);
-      CHECK(d.node == "hs");
-      CHECK(d.pointer == "/nodes/hs/params/" + param);
-      CHECK(d.at.line == 9);
-      CHECK_THAT(d.message, Catch::Contains(param + " is used only with loads that depend on the "
-                                                    "heights") &&
-                                Catch::Contains("so it would be ignored"));
-    }
+    const Diagnostic d = hsParamFailure(graph(pressure, hs), param);
+    CHECK(d.at.line == 9);
+    CHECK_THAT(d.message, Catch::Contains(param + " is used only with loads that depend on the "
+                                                  "heights") &&
+                              Catch::Contains("so it would be ignored"));
   }
   // per-vertex loads from a NumberList (ODTRemesh's step (e)) take one solve too
   {
@@ -329,16 +336,8 @@ TEST_CASE("HeightSolve target_rise: the rise exactly, lambda and the scaled forc
         Unreachable{R"({"target_rise": 1, "target_z": {"z": 1.0, "at": [3, 2]}})", "target_z",
                     "not both"}}) {
     INFO(u.params);
-    Graph bad = loadString(graph("{}", u.params), "target.json");
-    try {
-      bad.evaluate("vault");
-      FAIL("no error");
-    } catch (const EvaluationError& e) {
-      const Diagnostic& d = e.diagnostics().at(0);
-      CHECK(d.node == "hs");
-      CHECK(d.pointer == std::string("/nodes/hs/params/") + u.param);
-      CHECK_THAT(d.message, Catch::Matchers::Contains(u.message));
-    }
+    CHECK_THAT(hsParamFailure(graph("{}", u.params), u.param).message,
+               Catch::Matchers::Contains(u.message));
   }
   // no free load: the rise cannot be reached by any scale
   CHECK_THAT(
