@@ -78,7 +78,7 @@ TEST_CASE("RhinoVAULT sessions take Loads: one-ring plan pressure and self-weigh
       "rv": {"type": "ImportNetwork", "params": {"file": ")" +
                              kRoot + "/tests/data/rhinovault/" + file + R"("}},
       "ld": {"type": "Loads", "params": {"thickness": 0, "plan_pressure": 1.5}},
-      "sw": {"type": "Loads", "params": {"thickness": 0.05, "density": 1}},
+      "sw": {"type": "Loads", "params": {"thickness": 0.1, "density": 20}},
       "hs": {"type": "HeightSolve", "inputs": {"densities": "rv.densities", "loads": "ld.loads"}},
       "hw": {"type": "HeightSolve", "inputs": {"densities": "rv.densities", "loads": "sw.loads"}}},
       "outputs": {"pressure": "hs.network", "weight": "hw.network"}})";
@@ -97,9 +97,26 @@ TEST_CASE("RhinoVAULT sessions take Loads: one-ring plan pressure and self-weigh
       load += F.get<double>();
     CHECK(load == Approx(1.5 * plan).epsilon(1e-12));
     CHECK(net["residual"]["max"].get<double>() < 1e-8);
+    // masonry self-weight (0.1 m at 20 kN/m^3) on the sessions' own force densities: the
+    // fixed point in at most 20 iterations (17 and 12 measured), its loads 2 kN/m^2 of the
+    // 3D surface of the solved network (areas from its JSON)
     const json w = g.evaluate("weight")->toJson();
     CHECK(w["iterations"].get<int>() <= 20);
     CHECK(w["residual"]["max"].get<double>() < 1e-8);
+    double surface = 0, weight = 0;
+    for (const json& f : w["faces"]) {
+      double e[2][3];
+      for (int k = 0; k < 2; ++k)
+        for (int c = 0; c < 3; ++c)
+          e[k][c] = w["vertices"][f[k + 1].get<int>()][c].get<double>() -
+                    w["vertices"][f[0].get<int>()][c].get<double>();
+      surface += 0.5 * std::hypot(e[0][1] * e[1][2] - e[0][2] * e[1][1],
+                                  e[0][2] * e[1][0] - e[0][0] * e[1][2],
+                                  e[0][0] * e[1][1] - e[0][1] * e[1][0]);
+    }
+    for (const json& F : w["loads"])
+      weight += F.get<double>();
+    CHECK(weight == Approx(0.1 * 20 * surface).epsilon(1e-9));
   }
 }
 
