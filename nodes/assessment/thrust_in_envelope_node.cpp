@@ -1,10 +1,13 @@
 // ThrustInEnvelope: is the vault safe? A thrust network of the pipeline's connectivity inside
 // an Envelope (Heyman's safe theorem), by Ipopt over weights, heights and the thickness scale
 // (nodes/geometry/assessment/thrust_in_envelope.hpp; docs/assessment.md).
+#include <cstdio>
+
 #include "../builtin_nodes.hpp"
 #include "../node_params.hpp"
 #include "../values.hpp"
 #include "envelope_value.hpp"
+#include "geometry/assessment/network_thrust_in_envelope.hpp"
 #include "geometry/assessment/thrust_in_envelope.hpp"
 #include "geometry/equilibrium/hodge_star.hpp"
 
@@ -15,12 +18,44 @@ using nlohmann::json;
 
 namespace {
 
+std::string number(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", x);
+  return text;
+}
+
+/// Is the vault shown safe (Heyman: one network within the given thickness)? Separately from
+/// whether the optimisation succeeded: a min_thickness solve succeeds with s_min > 1 (GSF < 1)
+/// for a vault too thin to stand.
+bool shownSafe(const g::ThrustAssessment& a) {
+  return a.feasible &&
+         (a.objective != g::AssessmentObjective::min_thickness || a.thickness_scale <= 1);
+}
+
+/// One sentence for the report: safe or not, and why.
+std::string verdict(const g::ThrustAssessment& a, double nominal_thickness) {
+  const bool thickness = a.objective == g::AssessmentObjective::min_thickness;
+  if (!a.feasible)
+    return "not shown safe: the optimisation did not succeed (status '" + a.status +
+           "', least constraint violation " + number(a.violation) +
+           "): no thrust network of this connectivity was found within the thickness";
+  if (!thickness) return "safe: a compression-only thrust network lies within the thickness";
+  const std::string figures = "t_min = " + number(a.thickness_scale * nominal_thickness) +
+                              " m, t = " + number(nominal_thickness) + " m, GSF " + number(a.gsf);
+  return shownSafe(a) ? "safe: a thrust network fits within the thickness (" + figures + " >= 1)"
+                      : "not safe: the thinnest envelope that contains a thrust network is "
+                        "thicker than the vault (" +
+                            figures + " < 1)";
+}
+
 /// The report of an assessment (docs/assessment.md, "Reading the report").
 json reportJson(const g::ThrustAssessment& a, double nominal_thickness) {
   json r = {
       {"objective", g::to_string(a.objective)},
       {"support_model", g::to_string(a.supports)},
-      {"feasible", a.feasible},
+      {"safe", shownSafe(a)},
+      {"solved", a.feasible},
+      {"verdict", verdict(a, nominal_thickness)},
       {"status", a.status},
       {"objective_value", a.objective_value},
       {"thrust", a.thrust},
@@ -39,13 +74,55 @@ json reportJson(const g::ThrustAssessment& a, double nominal_thickness) {
   return r;
 }
 
+using Answer = std::pair<g::ThrustAssessment, std::shared_ptr<NetworkValue>>;
+
+/// A triangulation's force densities: the weights are the variables (Eqs. T1-T4).
+Answer assessTriangulation(const ForceDensitiesValue& densities, const EnvelopeValue& envelope,
+                           const g::ThrustInEnvelopeOptions& o) {
+  const g::Triangulation& t = densities.dual->diagram.triangulation;
+  g::ThrustAssessment a = g::assess_thrust_in_envelope(t, *envelope.envelope, o);
+  // the answer's force diagram: the same connectivity with the solution's weights
+  g::Triangulation solved = t;
+  auto dual = std::make_shared<PowerDiagramValue>();
+  solved.weights = a.weights;
+  dual->diagram = g::power_dual(std::move(solved));
+  auto fd = std::make_shared<ForceDensitiesValue>();
+  fd->dual = dual;
+  fd->densities = a.network.force_densities;
+  fd->summary = g::summarize_interior(fd->densities, dual->diagram.topology);
+  auto network = std::make_shared<NetworkValue>();
+  network->densities = fd;
+  network->network = a.network;
+  network->network.power_cell_areas = dual->diagram.cell_areas;
+  return {std::move(a), network};
+}
+
+/// An imported network's force densities: q is the variable (Eqs. Q1-Q3, T3, T4).
+Answer assessNetwork(const ForceDensitiesValue& densities, const EnvelopeValue& envelope,
+                     const g::ThrustInEnvelopeOptions& o) {
+  if (!densities.network)
+    throw g::GeometryError("ThrustInEnvelope needs force densities with their network");
+  g::PolygonNetwork net = *densities.network;
+  net.q = densities.densities;
+  g::ThrustAssessment a = g::assess_network_in_envelope(net, *envelope.envelope, o);
+  // the answer as a network of the same connectivity: its heights and q
+  auto solved = std::make_shared<g::PolygonNetwork>(net);
+  solved->q = a.network.force_densities;
+  for (std::size_t i = 0; i < solved->vertices.size(); ++i)
+    solved->vertices[i].z() = a.network.vertices[i].z();
+  auto fd = std::make_shared<ForceDensitiesValue>();
+  fd->network = solved;
+  fd->densities = solved->q;
+  fd->summary = g::summarize(solved->q);
+  auto network = std::make_shared<NetworkValue>();
+  network->densities = fd;
+  network->network = a.network;
+  return {std::move(a), network};
+}
+
 void compute(ComputeContext& ctx) {
   auto densities = ctx.inputShared<ForceDensitiesValue>("densities");
   const auto& envelope = ctx.input<EnvelopeValue>("envelope");
-  if (!densities->dual)
-    throw g::GeometryError(
-        "ThrustInEnvelope needs force densities of a power diagram (a triangulation's); "
-        "imported networks are not supported yet");
   g::ThrustInEnvelopeOptions o;
   try {
     o.objective = g::assessment_objective_from(ctx.string("objective"));
@@ -62,27 +139,13 @@ void compute(ComputeContext& ctx) {
   o.s_max = ctx.number("max_scale");
   o.ipopt.tolerance = ctx.number("tolerance");
   o.ipopt.max_iterations = static_cast<int>(ctx.integer("max_iterations"));
-  const g::Triangulation& t = densities->dual->diagram.triangulation;
-  const g::ThrustAssessment a = g::assess_thrust_in_envelope(t, *envelope.envelope, o);
-
-  // the answer's force diagram: the same connectivity with the solution's weights
-  g::Triangulation solved = t;
-  auto dual = std::make_shared<PowerDiagramValue>();
-  solved.weights = a.weights;
-  dual->diagram = g::power_dual(std::move(solved));
-  auto fd = std::make_shared<ForceDensitiesValue>();
-  fd->dual = dual;
-  fd->densities = a.network.force_densities;
-  fd->summary = g::summarize_interior(fd->densities, dual->diagram.topology);
-  auto network = std::make_shared<NetworkValue>();
-  network->densities = fd;
-  network->network = a.network;
-  network->network.power_cell_areas = dual->diagram.cell_areas;
+  const auto [a, network] = densities->dual ? assessTriangulation(*densities, envelope, o)
+                                            : assessNetwork(*densities, envelope, o);
   // the nominal thickness reported with t_min: at the first free vertex
   g::Point2 at = g::Point2::Zero();
-  for (std::size_t i = 0; i < t.points.size(); ++i)
-    if (!t.supported[i] && !a.network.hidden[i]) {
-      at = t.points[i];
+  for (std::size_t i = 0; i < a.network.vertices.size(); ++i)
+    if (!a.network.supported[i] && !a.network.hidden[i]) {
+      at = g::Point2(a.network.vertices[i].x(), a.network.vertices[i].y());
       break;
     }
   ctx.setOutput("network", network);
@@ -97,32 +160,39 @@ NodeType thrustInEnvelopeNode() {
   t.version = 1;
   t.summary = "Is the vault safe? A compression-only thrust network within the envelope.";
   t.doc =
-      "Looks for a thrust network of the input's connectivity (force densities of a power "
-      "diagram) that lies between the `envelope`'s intrados and extrados and carries the "
-      "masonry's self-weight (`density` kN/m³ × s t × sqrt(1 + |∇z_m|²) per m² of plan, "
-      "lumped at the vertices on their plan one-ring areas / 3), by Ipopt over the weights "
-      "(r(w) ≥ eps: compression and a valid regular triangulation), the heights, and for "
-      "`min_thickness` the thickness scale s (docs/assessment.md, Eqs. T1–T4). `objective`: "
-      "`feasible` (any network inside; the closest to the middle surface, least squares), "
-      "`best_fit` (heights closest to the middle surface), `min_thrust` / `max_thrust` (the "
-      "outward horizontal thrust Σ_s H_s·n_s at the supports, kN), `min_thickness` (the "
-      "smallest s; GSF = 1 / s). `support_model`: `fixed` (supports at the springing "
-      "height), `free` (support heights free within the shell above them), `joint` (free, "
-      "and the reaction line through each support meets the springing plane within the "
-      "joint, half-width t/2 in plan). `eps` is relative to the mean starting force density; "
-      "`tolerance` and `max_iterations` are Ipopt's. The start: the input's weights, heights "
-      "from a height solve scaled to fit the middle surface.\n\n"
+      "Looks for a thrust network of the input's connectivity that lies between the "
+      "`envelope`'s intrados and extrados and carries the masonry's self-weight (`density` "
+      "kN/m³ × s t × sqrt(1 + |∇z_m|²) per m² of plan, lumped at the vertices), by Ipopt. "
+      "Force densities of a power diagram (a triangulation's): over the weights (r(w) ≥ eps: "
+      "compression and a valid regular triangulation; loads on plan one-ring areas / 3), the "
+      "heights, and for `min_thickness` the thickness scale s (docs/assessment.md, Eqs. "
+      "T1–T4). Force densities of an imported network (ImportNetwork: RhinoVAULT session, "
+      "COMPAS mesh, quad diagram): over its q (q ≥ eps, horizontal equilibrium of the fixed "
+      "plan as linear constraints, compas_tno's formulation; loads on compas tributary areas "
+      "in plan), the heights and s (Eqs. Q1–Q3); edges between two supports carry q = 0. "
+      "`objective`: `feasible` (any network inside; the closest to the middle surface, least "
+      "squares), `best_fit` (heights closest to the middle surface), `min_thrust` / "
+      "`max_thrust` (the outward horizontal thrust Σ_s H_s·n_s at the supports, kN), "
+      "`min_thickness` (the smallest s; GSF = 1 / s). `support_model`: `fixed` (supports at "
+      "the springing height), `free` (support heights free within the shell above them), "
+      "`joint` (free, and the reaction line through each support meets the springing plane "
+      "within the joint, half-width t/2 in plan). `eps` is relative to the mean starting "
+      "force density; `tolerance` and `max_iterations` are Ipopt's. The start: the input's "
+      "weights (or q), heights from a height solve scaled to fit the middle surface.\n\n"
       "Outputs: `network` (the answer, viewable like any ThrustNetwork; its force diagram is "
-      "the solution's weights on the same connectivity) and `report` ({objective, "
-      "support_model, feasible, status, objective_value, thrust, thickness_scale, t_min and "
-      "gsf for min_thickness, iterations, violation, intrados_contacts, extrados_contacts — "
-      "the hinge vertices}). Infeasible is not an error: `feasible` is false, `status` says "
-      "why (`infeasible`: Ipopt found the constraints locally infeasible) and `violation` "
-      "is the least violation it reached (its restoration phase minimises it); the network is "
-      "that point. Every boundary vertex must be supported.";
-  t.inputs = {
-      {"densities", "ForceDensities", true, "the pipeline's force densities (and triangulation)"},
-      {"envelope", "Envelope", true, "intrados and extrados (an Envelope node)"}};
+      "the solution's weights, or q, on the same connectivity) and `report` ({objective, "
+      "support_model, safe, solved, verdict, status, objective_value, thrust, "
+      "thickness_scale, t_min and gsf for min_thickness, iterations, violation, "
+      "intrados_contacts, extrados_contacts — the hinge vertices}). `safe`: the vault is "
+      "shown safe, a network lies within the given thickness (for min_thickness: GSF ≥ 1); "
+      "`solved`: the optimisation succeeded; `verdict` says it in words. Neither is an "
+      "error: when not solved `status` says why (`infeasible`: Ipopt found the constraints "
+      "locally infeasible) and `violation` is the least violation it reached (its "
+      "restoration phase minimises it); the network is that point. For a triangulation every "
+      "boundary vertex must be supported.";
+  t.inputs = {{"densities", "ForceDensities", true,
+               "force densities of a triangulation or of an imported network"},
+              {"envelope", "Envelope", true, "intrados and extrados (an Envelope node)"}};
   t.outputs = {{"network", "ThrustNetwork", true, "the thrust network found"},
                {"report", "Record", false, "objective, thrust, s, GSF, hinges, status"}};
   ParamSpec objective = makeParam("objective", ParamKind::Enum, "feasible",
@@ -154,7 +224,10 @@ NodeType thrustInEnvelopeNode() {
           return x.is_boolean() ? (x.get<bool>() ? 1.0 : 0.0) : x.get<double>();
         });
   };
-  t.metrics = {m("feasible", "1 when a network within the envelope was found"),
+  t.metrics = {m("safe",
+                 "1 when the vault is shown safe: a network within the given thickness "
+                 "(min_thickness: GSF >= 1)"),
+               m("solved", "1 when the optimisation succeeded (Ipopt converged)"),
                m("objective_value", "the objective at the answer"),
                m("thrust", "outward horizontal thrust at the supports (kN)"),
                m("thickness_scale", "s (min_thickness: s_min)"),

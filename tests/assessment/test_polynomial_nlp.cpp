@@ -1,11 +1,14 @@
 // Exact derivatives of the thrust-in-envelope NLP: the sparse polynomials against hand
 // derivatives, and the assembled problem's gradient, Jacobian and Hessian of the Lagrangian
 // against central finite differences of its own values (every constraint family: (T1)
-// equilibrium, (T2) r >= eps, (T3) envelope bounds in s, (T4) the joint constraint).
+// equilibrium, (T2) r >= eps, (T3) envelope bounds in s, (T4) the joint constraint), and the
+// same for the force-density formulation of imported networks ((Q1), (Q2)).
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "geometry/assessment/network_thrust_in_envelope.hpp"
 #include "geometry/assessment/thrust_in_envelope.hpp"
+#include "radial_quad_dome.hpp"
 #include "sphere_dome.hpp"
 
 using namespace vaultgraph::geometry;
@@ -125,6 +128,25 @@ TEST_CASE("Thrust-in-envelope NLP: gradient, Jacobian and Hessian match finite d
       INFO(to_string(objective) << ", " << to_string(supports) << " supports");
       std::vector<double> x = perturbed_start(P.nlp, 0.01, 3);
       x[P.s()] = 0.9;  // s away from the kinks of lo(s) at the vertices
+      check_derivatives(P.nlp, x);
+    }
+  }
+}
+
+TEST_CASE("Network (q) thrust-in-envelope NLP: derivatives match finite differences") {
+  const PolygonNetwork net = fixtures::radial_quad_dome(1.0, 3, 8, 0.7);
+  const fixtures::SphereDome dome(1.0, 0.1);
+  for (const auto objective :
+       {AssessmentObjective::best_fit, AssessmentObjective::min_thrust,
+        AssessmentObjective::max_thrust, AssessmentObjective::min_thickness}) {
+    for (const auto supports : {SupportModel::fixed, SupportModel::free, SupportModel::joint}) {
+      ThrustInEnvelopeOptions o;
+      o.objective = objective;
+      o.supports = supports;
+      const NetworkThrustProblem P = build_network_thrust_problem(net, dome, o);
+      INFO(to_string(objective) << ", " << to_string(supports) << " supports");
+      std::vector<double> x = perturbed_start(P.nlp, 0.01, 3);
+      x[P.s()] = 0.9;
       check_derivatives(P.nlp, x);
     }
   }
