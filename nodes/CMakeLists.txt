@@ -2,6 +2,7 @@
 add_library(vaultgraph_nodes OBJECT
   assessment/envelope_node.cpp
   assessment/envelope_value.cpp
+  assessment/section_value.cpp
   assessment/thrust_in_envelope_node.cpp
   builtin_nodes.cpp
   compas_json.cpp

@@ -1,6 +1,7 @@
 // ThrustInEnvelope: is the vault safe? A thrust network of the pipeline's connectivity inside
 // an Envelope (Heyman's safe theorem), by Ipopt over weights, heights and the thickness scale
 // (nodes/geometry/assessment/thrust_in_envelope.hpp; docs/assessment.md).
+#include <cmath>
 #include <cstdio>
 
 #include "../builtin_nodes.hpp"
@@ -10,6 +11,8 @@
 #include "geometry/assessment/network_thrust_in_envelope.hpp"
 #include "geometry/assessment/thrust_in_envelope.hpp"
 #include "geometry/equilibrium/hodge_star.hpp"
+#include "geometry/io/section_svg.hpp"
+#include "section_value.hpp"
 
 namespace vaultgraph::nodes {
 
@@ -120,6 +123,55 @@ Answer assessNetwork(const ForceDensitiesValue& densities, const EnvelopeValue& 
   return {std::move(a), network};
 }
 
+/// The section cut through the envelope and the answer (docs/assessment.md, "Section cuts"):
+/// `section` [[ax, ay], [bx, by]], else along x through the middle of the network's plan
+/// (5 % beyond its extent); the hinges within half the mean edge length of the cut marked.
+std::shared_ptr<SectionValue> sectionOf(const ComputeContext& ctx, const g::ThrustAssessment& a,
+                                        const g::Envelope& envelope) {
+  const g::ThrustNetwork& net = a.network;
+  g::Point2 from, to;
+  if (ctx.hasParam("section")) {
+    const std::vector<g::Point2> ends = pointsFromJson(ctx.param("section"), "section");
+    if (ends.size() != 2 || (ends[1] - ends[0]).norm() == 0)
+      throw ParamError("section", "section must be two distinct plan points [[ax, ay], [bx, by]]");
+    from = ends[0], to = ends[1];
+  } else {
+    g::Point2 lo = g::Point2::Constant(INFINITY), hi = -lo;
+    for (std::size_t i = 0; i < net.vertices.size(); ++i)
+      if (!net.hidden[i]) {
+        lo = lo.cwiseMin(net.vertices[i].head<2>());
+        hi = hi.cwiseMax(net.vertices[i].head<2>());
+      }
+    const double margin = 0.05 * (hi.x() - lo.x()), y = 0.5 * (lo.y() + hi.y());
+    from = g::Point2(lo.x() - margin, y), to = g::Point2(hi.x() + margin, y);
+  }
+  double edge_length = 0;
+  for (const g::Edge& e : net.edges)
+    edge_length += (net.vertices[e[1]] - net.vertices[e[0]]).head<2>().norm();
+  g::SectionSvgOptions o;
+  o.s = a.thickness_scale;
+  // half the mean edge length, to the mm (it is printed in the caption)
+  o.hinge_band =
+      net.edges.empty() ? 0.0 : std::round(500 * edge_length / double(net.edges.size())) / 1000;
+  for (int i : a.intrados_contacts)
+    o.intrados_hinges.push_back(net.vertices[i]);
+  for (int i : a.extrados_contacts)
+    o.extrados_hinges.push_back(net.vertices[i]);
+  o.caption = "Thrust within the envelope (" + g::to_string(a.objective) + ", " +
+              g::to_string(a.supports) + " supports, s = " + number(a.thickness_scale) + ")";
+  const std::vector<g::Edge> edges(net.edges.begin(), net.edges.end());
+  std::string svg = g::write_section_svg(envelope, net.vertices, edges, net.supported, from, to, o);
+  const g::SectionCrossing cut = g::section_crossing(net.vertices, edges, net.supported, from, to);
+  json description = {{"from", {from.x(), from.y()}},
+                      {"to", {to.x(), to.y()}},
+                      {"thickness_scale", a.thickness_scale},
+                      {"crossings", cut.thrust.size()},
+                      {"supports", cut.supports.size()},
+                      {"hinge_band", o.hinge_band},
+                      {"units", {{"length", "m"}}}};
+  return std::make_shared<SectionValue>(std::move(svg), std::move(description));
+}
+
 void compute(ComputeContext& ctx) {
   auto densities = ctx.inputShared<ForceDensitiesValue>("densities");
   const auto& envelope = ctx.input<EnvelopeValue>("envelope");
@@ -149,6 +201,7 @@ void compute(ComputeContext& ctx) {
       break;
     }
   ctx.setOutput("network", network);
+  ctx.setOutput("section", sectionOf(ctx, a, *envelope.envelope));
   ctx.setOutput("report", makeValue<RecordValue>(reportJson(a, envelope.envelope->thickness(at))));
 }
 
@@ -167,7 +220,7 @@ NodeType thrustInEnvelopeNode() {
       "compression and a valid regular triangulation; loads on plan one-ring areas / 3), the "
       "heights, and for `min_thickness` the thickness scale s (docs/assessment.md, Eqs. "
       "T1–T4). Force densities of an imported network (ImportNetwork: RhinoVAULT session, "
-      "COMPAS mesh, quad diagram): over its q (q ≥ eps, horizontal equilibrium of the fixed "
+      "COMPAS mesh, quad diagram): over its q (q ≥ 0, horizontal equilibrium of the fixed "
       "plan as linear constraints, compas_tno's formulation; loads on compas tributary areas "
       "in plan), the heights and s (Eqs. Q1–Q3); edges between two supports carry q = 0. "
       "`objective`: `feasible` (any network inside; the closest to the middle surface, least "
@@ -183,7 +236,11 @@ NodeType thrustInEnvelopeNode() {
       "the solution's weights, or q, on the same connectivity) and `report` ({objective, "
       "support_model, safe, solved, verdict, status, objective_value, thrust, "
       "thickness_scale, t_min and gsf for min_thickness, iterations, violation, "
-      "intrados_contacts, extrados_contacts — the hinge vertices}). `safe`: the vault is "
+      "intrados_contacts, extrados_contacts — the hinge vertices}) and `section` (the "
+      "vertical cut through the plan points `section` — by default along x through the "
+      "middle of the plan —: masonry at the answer's thickness scale, the thrust's crossing "
+      "of the plane, supports, and the hinges within half the mean edge length of the cut; "
+      "SVG, `NAME.svg` with `--out`). `safe`: the vault is "
       "shown safe, a network lies within the given thickness (for min_thickness: GSF ≥ 1); "
       "`solved`: the optimisation succeeded; `verdict` says it in words. Neither is an "
       "error: when not solved `status` says why (`infeasible`: Ipopt found the constraints "
@@ -194,7 +251,9 @@ NodeType thrustInEnvelopeNode() {
                "force densities of a triangulation or of an imported network"},
               {"envelope", "Envelope", true, "intrados and extrados (an Envelope node)"}};
   t.outputs = {{"network", "ThrustNetwork", true, "the thrust network found"},
-               {"report", "Record", false, "objective, thrust, s, GSF, hinges, status"}};
+               {"report", "Record", false, "objective, thrust, s, GSF, hinges, status"},
+               {"section", "Section", false,
+                "section cut through envelope and thrust as SVG (NAME.svg with --out)"}};
   ParamSpec objective = makeParam("objective", ParamKind::Enum, "feasible",
                                   "feasible, best_fit, min_thrust, max_thrust or min_thickness");
   objective.choices = {"feasible", "best_fit", "min_thrust", "max_thrust", "min_thickness"};
@@ -215,7 +274,15 @@ NodeType thrustInEnvelopeNode() {
   ParamSpec scale = makeParam("max_scale", ParamKind::Number, 10.0,
                               "min_thickness: largest thickness scale s searched");
   scale.min = 0;
-  t.params = {objective, supports, density, eps, tolerance, iterations, scale};
+  ParamSpec section = makeParam("section", ParamKind::Json, nullptr,
+                                "plan points [[ax, ay], [bx, by]] of the section cut (default: "
+                                "along x through the middle of the plan)");
+  section.check = [](const json& v) {
+    const std::string problem = checkPointList(v);
+    if (!problem.empty()) return problem;
+    return v.size() == 2 ? std::string() : std::string("needs exactly two points");
+  };
+  t.params = {objective, supports, density, eps, tolerance, iterations, scale, section};
   auto m = [](std::string name, std::string doc) {
     const std::string key = name;
     return makeMetric<RecordValue>(

@@ -3,6 +3,7 @@
 // its loads (residual), and its hinges touch them; the report separates "safe" (GSF >= 1)
 // from "solved"; a RhinoVAULT session is assessed inside the envelope of its own heights
 // +- t/2 (its force densities as the variables); bad params are located errors.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -10,6 +11,8 @@
 #include <sstream>
 #include <vaultgraph/engine/graph_description.hpp>
 #include <vaultgraph/vaultgraph.hpp>
+
+#include "../geometry/svg_elements.hpp"
 
 using namespace vaultgraph;
 using nlohmann::json;
@@ -152,4 +155,103 @@ TEST_CASE(
   CHECK(thin["solved"] == false);
   CHECK(thin["violation"].get<double>() > 1e-3);
   std::filesystem::remove(obj);
+}
+
+TEST_CASE(
+    "ThrustInEnvelope: the section output lies in its viewBox and draws the network's heights",
+    "[assessment][svg]") {
+  Graph g =
+      loadString(readFile(std::string(VAULTGRAPH_SOURCE_DIR) + "/graphs/dome_assessment.json"),
+                 "dome_assessment.json");
+  const ValuePtr section = g.evaluate("section");
+  const json cut = section->toJson();
+  const json net = g.evaluate("network")->toJson();
+  std::string svg;
+  for (const ValueExport& e : section->exports())
+    if (e.extension == "svg") svg = e.bytes();
+  REQUIRE(!svg.empty());
+  const svg_test::Picture p = svg_test::parse(svg);
+  // inside the viewBox: lines, circles, rects and texts by svg_test::outside (the white
+  // background rect aside), every vertex of the polygons and polylines here
+  svg_test::Picture simple = p;
+  simple.elements.clear();
+  int vertices_outside = 0;
+  for (const svg_test::Element& e : p.elements) {
+    if (e.tag == "polygon" || e.tag == "polyline") {
+      std::istringstream in(e.attr.at("points"));
+      std::string xy;
+      while (in >> xy) {
+        const double x = std::stod(xy.substr(0, xy.find(','))),
+                     y = std::stod(xy.substr(xy.find(',') + 1));
+        vertices_outside += x < -0.01 || x > p.width + 0.01 || y < -0.01 || y > p.height + 0.01;
+      }
+    } else if (!(e.tag == "rect" && e.attr.at("width") == "100%")) {
+      simple.elements.push_back(e);
+    }
+  }
+  INFO(svg_test::outside(simple).size() << " elements outside the viewBox");
+  CHECK(svg_test::outside(simple).empty());
+  CHECK(vertices_outside == 0);
+  CHECK_THAT(svg, Catch::Contains("in m (1:1)"));
+  // pixels back to metres: the frame (x = u = 0 at its left edge, 1:1 scale) and the dashed
+  // springing line z = 0
+  const double ax = cut["from"][0], ay = cut["from"][1], bx = cut["to"][0];
+  REQUIRE(cut["to"][1].get<double>() == ay);  // the default cut runs along x
+  const svg_test::Element *frame = nullptr, *springing = nullptr, *thrust = nullptr;
+  for (const svg_test::Element& e : p.elements) {
+    if (e.tag == "rect" && e.attr.count("stroke") && e.attr.at("fill") == "none") frame = &e;
+    if (e.tag == "line" && e.attr.count("stroke-dasharray")) springing = &e;
+    if (e.tag == "polyline" && e.attr.count("class") && e.attr.at("class") == "thrust") thrust = &e;
+  }
+  REQUIRE(frame);
+  REQUIRE(springing);
+  REQUIRE(thrust);
+  const double scale = frame->num("width") / (bx - ax), left = frame->num("x");
+  const double y_springing = springing->num("y1");
+  // the network's crossings of the plane y = ay, computed here from its vertices and edges
+  std::vector<std::pair<double, double>> crossings;  // (x, z)
+  for (const json& e : net["edges"]) {
+    const json &u = net["vertices"][e[0].get<int>()], &v = net["vertices"][e[1].get<int>()];
+    const double du = u[1].get<double>() - ay, dv = v[1].get<double>() - ay;
+    if (du * dv >= 0) continue;
+    const double t = du / (du - dv);
+    crossings.push_back({u[0].get<double>() + t * (v[0].get<double>() - u[0].get<double>()),
+                         u[2].get<double>() + t * (v[2].get<double>() - u[2].get<double>())});
+  }
+  for (const json& v : net["vertices"])  // vertices on the plane (the rim supports at y = 0)
+    if (v[1].get<double>() == ay) crossings.push_back({v[0].get<double>(), v[2].get<double>()});
+  std::sort(crossings.begin(), crossings.end());  // one per point (edges meeting at a support)
+  crossings.erase(std::unique(crossings.begin(), crossings.end(),
+                              [](const auto& p, const auto& q) {
+                                return std::hypot(p.first - q.first, p.second - q.second) < 1e-9;
+                              }),
+                  crossings.end());
+  std::istringstream points(thrust->attr.at("points"));
+  std::string pair;
+  int drawn = 0;
+  double worst = 0;
+  while (points >> pair) {
+    const double px = std::stod(pair.substr(0, pair.find(','))),
+                 py = std::stod(pair.substr(pair.find(',') + 1));
+    const double x = ax + (px - left) / scale, z = (y_springing - py) / scale;
+    double nearest = INFINITY;
+    for (const auto& [cx, cz] : crossings)
+      nearest = std::min(nearest, std::hypot(cx - x, cz - z));
+    worst = std::max(worst, nearest);
+    ++drawn;
+  }
+  INFO(drawn << " thrust points drawn, " << crossings.size() << " crossings; worst " << worst
+             << " m");
+  CHECK(drawn == int(crossings.size()));
+  CHECK(drawn == cut["crossings"].get<int>());
+  CHECK(worst <= 1e-3);
+  // hinges marked, both kinds
+  int intrados = 0, extrados = 0;
+  for (const svg_test::Element& e : p.elements)
+    if (e.tag == "circle" && e.attr.count("class")) {
+      intrados += e.attr.at("class") == "hinge-intrados";
+      extrados += e.attr.at("class") == "hinge-extrados";
+    }
+  CHECK(intrados > 0);
+  CHECK(extrados > 0);
 }

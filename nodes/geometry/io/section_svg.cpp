@@ -110,7 +110,7 @@ std::string write_section_svg(const Envelope& envelope, const VertexData<Point3>
   const double zspan = std::max(zmax - zmin, 1e-3 * length);
   const double z0 = zmin - 0.05 * zspan, z1 = zmax + 0.08 * zspan;
   // Frame: margins for the axes' labels and the caption; one scale for both axes.
-  const double left = 60, right = 20, top = 20, bottom = 80;
+  const double left = 60, right = 20, top = 20, bottom = 88;
   const double plot_w = options.width_px - left - right;
   const double scale = plot_w / length, plot_h = (z1 - z0) * scale;
   const double height = top + plot_h + bottom;
@@ -154,6 +154,17 @@ std::string write_section_svg(const Envelope& envelope, const VertexData<Point3>
     s << "<polygon class=\"support\" points=\"" << x << "," << y << " " << x - 7 << "," << y + 12
       << " " << x + 7 << "," << y + 12 << "\" fill=\"black\"/>\n";
   }
+  const auto hinges = [&](const std::vector<Point3>& points, const char* kind, const char* colour) {
+    for (const Point3& p : points) {
+      const Point2 d = p.head<2>() - a;
+      const double u = d.dot(along), off = std::abs(d.x() * along.y() - d.y() * along.x());
+      if (off > options.hinge_band || u < 0 || u > length) continue;
+      s << "<circle class=\"hinge-" << kind << "\" cx=\"" << X(u) << "\" cy=\"" << Y(p.z())
+        << "\" r=\"4\" fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"2\"/>\n";
+    }
+  };
+  hinges(options.intrados_hinges, "intrados", "#1f77b4");
+  hinges(options.extrados_hinges, "extrados", "#ff7f0e");
   s << "</g>\n<rect x=\"" << left << "\" y=\"" << top << "\" width=\"" << plot_w << "\" height=\""
     << plot_h << "\" fill=\"none\" stroke=\"black\"/>\n"
     << "<g font-family=\"sans-serif\" font-size=\"12\">\n";
@@ -175,8 +186,13 @@ std::string write_section_svg(const Envelope& envelope, const VertexData<Point3>
                                   : escaped(options.caption) + ", " + from.str();
   s << "<text x=\"" << left << "\" y=\"" << top + plot_h + 45 << "\">" << caption << "</text>\n"
     << "<text x=\"" << left << "\" y=\"" << top + plot_h + 62
-    << "\">distance along the cut and height z in m (1:1); grey: masonry (thickness scale "
-    << options.s << "), red: thrust, triangles: supports</text>\n</g>\n</svg>\n";
+    << "\">distance along the cut and z in m (1:1); grey: masonry (thickness scale "
+    << std::round(options.s * 1000) / 1000 << "), red: thrust, triangles: supports</text>\n";
+  if (!options.intrados_hinges.empty() || !options.extrados_hinges.empty())
+    s << "<text x=\"" << left << "\" y=\"" << top + plot_h + 79 << "\">circles: hinges within "
+      << options.hinge_band
+      << " m of the cut (blue: on the intrados, orange: on the extrados)</text>\n";
+  s << "</g>\n</svg>\n";
   return s.str();
 }
 

@@ -28,10 +28,15 @@ struct SectionSvgOptions {
   int samples = 400;      ///< points along the cut where the envelope is sampled
   double s = 1.0;         ///< thickness scale of the envelope drawn
   std::string caption;    ///< first line of the caption (the units line follows)
+  /// hinge points (e.g. the vertices touching the intrados / extrados), drawn as circles at
+  /// their distance along the cut and height when within `hinge_band` of the cut in plan
+  std::vector<Point3> intrados_hinges, extrados_hinges;
+  double hinge_band = 0;
 };
 
 /// The section as SVG: masonry between intrados and extrados in grey (outlines dark grey),
-/// the thrust polyline in red, supports as black triangles, axes in m along the cut (from a)
+/// the thrust polyline in red, supports as black triangles, hinges near the cut as circles
+/// (blue: intrados, orange: extrados), axes in m along the cut (from a)
 /// and up, everything clipped to the frame, a caption with the units.
 std::string write_section_svg(const Envelope& envelope, const VertexData<Point3>& points,
                               const std::vector<Edge>& edges, const VertexData<bool>& supported,
