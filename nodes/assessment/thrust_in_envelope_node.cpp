@@ -1,12 +1,18 @@
 // ThrustInEnvelope: is the vault safe? A thrust network of the pipeline's connectivity inside
 // an Envelope (Heyman's safe theorem), by Ipopt over weights, heights and the thickness scale
 // (nodes/geometry/assessment/thrust_in_envelope.hpp; docs/assessment.md).
+#include <cmath>
+#include <cstdio>
+
 #include "../builtin_nodes.hpp"
 #include "../node_params.hpp"
 #include "../values.hpp"
 #include "envelope_value.hpp"
+#include "geometry/assessment/network_thrust_in_envelope.hpp"
 #include "geometry/assessment/thrust_in_envelope.hpp"
 #include "geometry/equilibrium/hodge_star.hpp"
+#include "geometry/io/section_svg.hpp"
+#include "section_value.hpp"
 
 namespace vaultgraph::nodes {
 
@@ -34,12 +40,44 @@ json reportUnits(g::AssessmentObjective objective) {
           {"violation", "m (envelope rows), kN/m (r_e >= eps rows)"}};
 }
 
+std::string number(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", x);
+  return text;
+}
+
+/// Is the vault shown safe (Heyman: one network within the given thickness)? Separately from
+/// whether the optimisation succeeded: a min_thickness solve succeeds with s_min > 1 (GSF < 1)
+/// for a vault too thin to stand.
+bool shownSafe(const g::ThrustAssessment& a) {
+  return a.feasible &&
+         (a.objective != g::AssessmentObjective::min_thickness || a.thickness_scale <= 1);
+}
+
+/// One sentence for the report: safe or not, and why.
+std::string verdict(const g::ThrustAssessment& a, double nominal_thickness) {
+  const bool thickness = a.objective == g::AssessmentObjective::min_thickness;
+  if (!a.feasible)
+    return "not shown safe: the optimisation did not succeed (status '" + a.status +
+           "', least constraint violation " + number(a.violation) +
+           "): no thrust network of this connectivity was found within the thickness";
+  if (!thickness) return "safe: a compression-only thrust network lies within the thickness";
+  const std::string figures = "t_min = " + number(a.thickness_scale * nominal_thickness) +
+                              " m, t = " + number(nominal_thickness) + " m, GSF " + number(a.gsf);
+  return shownSafe(a) ? "safe: a thrust network fits within the thickness (" + figures + " >= 1)"
+                      : "not safe: the thinnest envelope that contains a thrust network is "
+                        "thicker than the vault (" +
+                            figures + " < 1)";
+}
+
 /// The report of an assessment (docs/assessment.md, "Reading the report").
 json reportJson(const g::ThrustAssessment& a, double nominal_thickness) {
   json r = {
       {"objective", g::to_string(a.objective)},
       {"support_model", g::to_string(a.supports)},
-      {"feasible", a.feasible},
+      {"safe", shownSafe(a)},
+      {"solved", a.feasible},
+      {"verdict", verdict(a, nominal_thickness)},
       {"status", a.status},
       {"objective_value", a.objective_value},
       {"thrust", a.thrust},
@@ -58,13 +96,104 @@ json reportJson(const g::ThrustAssessment& a, double nominal_thickness) {
   return r;
 }
 
+using Answer = std::pair<g::ThrustAssessment, std::shared_ptr<NetworkValue>>;
+
+/// A triangulation's force densities: the weights are the variables (Eqs. T1-T4).
+Answer assessTriangulation(const ForceDensitiesValue& densities, const EnvelopeValue& envelope,
+                           const g::ThrustInEnvelopeOptions& o) {
+  const g::Triangulation& t = densities.dual->diagram.triangulation;
+  g::ThrustAssessment a = g::assess_thrust_in_envelope(t, *envelope.envelope, o);
+  // the answer's force diagram: the same connectivity with the solution's weights
+  g::Triangulation solved = t;
+  auto dual = std::make_shared<PowerDiagramValue>();
+  solved.weights = a.weights;
+  dual->diagram = g::power_dual(std::move(solved));
+  auto fd = std::make_shared<ForceDensitiesValue>();
+  fd->dual = dual;
+  fd->densities = a.network.force_densities;
+  fd->summary = g::summarize_interior(fd->densities, dual->diagram.topology);
+  auto network = std::make_shared<NetworkValue>();
+  network->densities = fd;
+  network->network = a.network;
+  network->network.power_cell_areas = dual->diagram.cell_areas;
+  return {std::move(a), network};
+}
+
+/// An imported network's force densities: q is the variable (Eqs. Q1-Q3, T3, T4).
+Answer assessNetwork(const ForceDensitiesValue& densities, const EnvelopeValue& envelope,
+                     const g::ThrustInEnvelopeOptions& o) {
+  if (!densities.network)
+    throw g::GeometryError("ThrustInEnvelope needs force densities with their network");
+  g::PolygonNetwork net = *densities.network;
+  net.q = densities.densities;
+  g::ThrustAssessment a = g::assess_network_in_envelope(net, *envelope.envelope, o);
+  // the answer as a network of the same connectivity: its heights and q
+  auto solved = std::make_shared<g::PolygonNetwork>(net);
+  solved->q = a.network.force_densities;
+  for (std::size_t i = 0; i < solved->vertices.size(); ++i)
+    solved->vertices[i].z() = a.network.vertices[i].z();
+  auto fd = std::make_shared<ForceDensitiesValue>();
+  fd->network = solved;
+  fd->densities = solved->q;
+  fd->summary = g::summarize(solved->q);
+  auto network = std::make_shared<NetworkValue>();
+  network->densities = fd;
+  network->network = a.network;
+  return {std::move(a), network};
+}
+
+/// The section cut through the envelope and the answer (docs/assessment.md, "Section cuts"):
+/// `section` [[ax, ay], [bx, by]], else along x through the middle of the network's plan
+/// (5 % beyond its extent); the hinges within half the mean edge length of the cut marked.
+std::shared_ptr<SectionValue> sectionOf(const ComputeContext& ctx, const g::ThrustAssessment& a,
+                                        const g::Envelope& envelope) {
+  const g::ThrustNetwork& net = a.network;
+  g::Point2 from, to;
+  if (ctx.hasParam("section")) {
+    const std::vector<g::Point2> ends = pointsFromJson(ctx.param("section"), "section");
+    if (ends.size() != 2 || (ends[1] - ends[0]).norm() == 0)
+      throw ParamError("section", "section must be two distinct plan points [[ax, ay], [bx, by]]");
+    from = ends[0], to = ends[1];
+  } else {
+    g::Point2 lo = g::Point2::Constant(INFINITY), hi = -lo;
+    for (std::size_t i = 0; i < net.vertices.size(); ++i)
+      if (!net.hidden[i]) {
+        lo = lo.cwiseMin(net.vertices[i].head<2>());
+        hi = hi.cwiseMax(net.vertices[i].head<2>());
+      }
+    const double margin = 0.05 * (hi.x() - lo.x()), y = 0.5 * (lo.y() + hi.y());
+    from = g::Point2(lo.x() - margin, y), to = g::Point2(hi.x() + margin, y);
+  }
+  double edge_length = 0;
+  for (const g::Edge& e : net.edges)
+    edge_length += (net.vertices[e[1]] - net.vertices[e[0]]).head<2>().norm();
+  g::SectionSvgOptions o;
+  o.s = a.thickness_scale;
+  // half the mean edge length, to the mm (it is printed in the caption)
+  o.hinge_band =
+      net.edges.empty() ? 0.0 : std::round(500 * edge_length / double(net.edges.size())) / 1000;
+  for (int i : a.intrados_contacts)
+    o.intrados_hinges.push_back(net.vertices[i]);
+  for (int i : a.extrados_contacts)
+    o.extrados_hinges.push_back(net.vertices[i]);
+  o.caption = "Thrust within the envelope (" + g::to_string(a.objective) + ", " +
+              g::to_string(a.supports) + " supports, s = " + number(a.thickness_scale) + ")";
+  const std::vector<g::Edge> edges(net.edges.begin(), net.edges.end());
+  std::string svg = g::write_section_svg(envelope, net.vertices, edges, net.supported, from, to, o);
+  const g::SectionCrossing cut = g::section_crossing(net.vertices, edges, net.supported, from, to);
+  json description = {{"from", {from.x(), from.y()}},
+                      {"to", {to.x(), to.y()}},
+                      {"thickness_scale", a.thickness_scale},
+                      {"crossings", cut.thrust.size()},
+                      {"supports", cut.supports.size()},
+                      {"hinge_band", o.hinge_band},
+                      {"units", {{"length", "m"}}}};
+  return std::make_shared<SectionValue>(std::move(svg), std::move(description));
+}
+
 void compute(ComputeContext& ctx) {
   auto densities = ctx.inputShared<ForceDensitiesValue>("densities");
   const auto& envelope = ctx.input<EnvelopeValue>("envelope");
-  if (!densities->dual)
-    throw g::GeometryError(
-        "ThrustInEnvelope needs force densities of a power diagram (a triangulation's); "
-        "imported networks are not supported yet");
   g::ThrustInEnvelopeOptions o;
   try {
     o.objective = g::assessment_objective_from(ctx.string("objective"));
@@ -81,30 +210,17 @@ void compute(ComputeContext& ctx) {
   o.s_max = ctx.number("max_scale");
   o.ipopt.tolerance = ctx.number("tolerance");
   o.ipopt.max_iterations = static_cast<int>(ctx.integer("max_iterations"));
-  const g::Triangulation& t = densities->dual->diagram.triangulation;
-  const g::ThrustAssessment a = g::assess_thrust_in_envelope(t, *envelope.envelope, o);
-
-  // the answer's force diagram: the same connectivity with the solution's weights
-  g::Triangulation solved = t;
-  auto dual = std::make_shared<PowerDiagramValue>();
-  solved.weights = a.weights;
-  dual->diagram = g::power_dual(std::move(solved));
-  auto fd = std::make_shared<ForceDensitiesValue>();
-  fd->dual = dual;
-  fd->densities = a.network.force_densities;
-  fd->summary = g::summarize_interior(fd->densities, dual->diagram.topology);
-  auto network = std::make_shared<NetworkValue>();
-  network->densities = fd;
-  network->network = a.network;
-  network->network.power_cell_areas = dual->diagram.cell_areas;
+  const auto [a, network] = densities->dual ? assessTriangulation(*densities, envelope, o)
+                                            : assessNetwork(*densities, envelope, o);
   // the nominal thickness reported with t_min: at the first free vertex
   g::Point2 at = g::Point2::Zero();
-  for (std::size_t i = 0; i < t.points.size(); ++i)
-    if (!t.supported[i] && !a.network.hidden[i]) {
-      at = t.points[i];
+  for (std::size_t i = 0; i < a.network.vertices.size(); ++i)
+    if (!a.network.supported[i] && !a.network.hidden[i]) {
+      at = g::Point2(a.network.vertices[i].x(), a.network.vertices[i].y());
       break;
     }
   ctx.setOutput("network", network);
+  ctx.setOutput("section", sectionOf(ctx, a, *envelope.envelope));
   ctx.setOutput("report", makeValue<RecordValue>(reportJson(a, envelope.envelope->thickness(at))));
 }
 
@@ -116,34 +232,47 @@ NodeType thrustInEnvelopeNode() {
   t.version = 1;
   t.summary = "Is the vault safe? A compression-only thrust network within the envelope.";
   t.doc =
-      "Looks for a thrust network of the input's connectivity (force densities of a power "
-      "diagram) that lies between the `envelope`'s intrados and extrados and carries the "
-      "masonry's self-weight (`density` kN/m³ × s t × sqrt(1 + |∇z_m|²) per m² of plan, "
-      "lumped at the vertices on their plan one-ring areas / 3), by Ipopt over the weights "
-      "(r(w) ≥ eps: compression and a valid regular triangulation), the heights, and for "
-      "`min_thickness` the thickness scale s (docs/assessment.md, Eqs. T1–T4). `objective`: "
-      "`feasible` (any network inside; the closest to the middle surface, least squares), "
-      "`best_fit` (heights closest to the middle surface), `min_thrust` / `max_thrust` (the "
-      "outward horizontal thrust Σ_s H_s·n_s at the supports, kN), `min_thickness` (the "
-      "smallest s; GSF = 1 / s). `support_model`: `fixed` (supports at the springing "
-      "height), `free` (support heights free within the shell above them), `joint` (free, "
-      "and the reaction line through each support meets the springing plane within the "
-      "joint, half-width t/2 in plan). `eps` is relative to the mean starting force density; "
-      "`tolerance` and `max_iterations` are Ipopt's. The start: the input's weights, heights "
-      "from a height solve scaled to fit the middle surface.\n\n"
+      "Looks for a thrust network of the input's connectivity that lies between the "
+      "`envelope`'s intrados and extrados and carries the masonry's self-weight (`density` "
+      "kN/m³ × s t × sqrt(1 + |∇z_m|²) per m² of plan, lumped at the vertices), by Ipopt. "
+      "Force densities of a power diagram (a triangulation's): over the weights (r(w) ≥ eps: "
+      "compression and a valid regular triangulation; loads on plan one-ring areas / 3), the "
+      "heights, and for `min_thickness` the thickness scale s (docs/assessment.md, Eqs. "
+      "T1–T4). Force densities of an imported network (ImportNetwork: RhinoVAULT session, "
+      "COMPAS mesh, quad diagram): over its q (q ≥ 0, horizontal equilibrium of the fixed "
+      "plan as linear constraints, compas_tno's formulation; loads on compas tributary areas "
+      "in plan), the heights and s (Eqs. Q1–Q3); edges between two supports carry q = 0. "
+      "`objective`: `feasible` (any network inside; the closest to the middle surface, least "
+      "squares), `best_fit` (heights closest to the middle surface), `min_thrust` / "
+      "`max_thrust` (the outward horizontal thrust Σ_s H_s·n_s at the supports, kN), "
+      "`min_thickness` (the smallest s; GSF = 1 / s). `support_model`: `fixed` (supports at "
+      "the springing height), `free` (support heights free within the shell above them), "
+      "`joint` (free, and the reaction line through each support meets the springing plane "
+      "within the joint, half-width t/2 in plan). `eps` is relative to the mean starting "
+      "force density; `tolerance` and `max_iterations` are Ipopt's. The start: the input's "
+      "weights (or q), heights from a height solve scaled to fit the middle surface.\n\n"
       "Outputs: `network` (the answer, viewable like any ThrustNetwork; its force diagram is "
-      "the solution's weights on the same connectivity) and `report` ({objective, "
-      "support_model, feasible, status, objective_value, thrust, thickness_scale, t_min and "
-      "gsf for min_thickness, iterations, violation, intrados_contacts, extrados_contacts — "
-      "the hinge vertices}). Infeasible is not an error: `feasible` is false, `status` says "
-      "why (`infeasible`: Ipopt found the constraints locally infeasible) and `violation` "
-      "is the least violation it reached (its restoration phase minimises it); the network is "
-      "that point. Every boundary vertex must be supported.";
-  t.inputs = {
-      {"densities", "ForceDensities", true, "the pipeline's force densities (and triangulation)"},
-      {"envelope", "Envelope", true, "intrados and extrados (an Envelope node)"}};
+      "the solution's weights, or q, on the same connectivity) and `report` ({objective, "
+      "support_model, safe, solved, verdict, status, objective_value, thrust, "
+      "thickness_scale, t_min and gsf for min_thickness, iterations, violation, "
+      "intrados_contacts, extrados_contacts — the hinge vertices}) and `section` (the "
+      "vertical cut through the plan points `section` — by default along x through the "
+      "middle of the plan —: masonry at the answer's thickness scale, the thrust's crossing "
+      "of the plane, supports, and the hinges within half the mean edge length of the cut; "
+      "SVG, `NAME.svg` with `--out`). `safe`: the vault is "
+      "shown safe, a network lies within the given thickness (for min_thickness: GSF ≥ 1); "
+      "`solved`: the optimisation succeeded; `verdict` says it in words. Neither is an "
+      "error: when not solved `status` says why (`infeasible`: Ipopt found the constraints "
+      "locally infeasible) and `violation` is the least violation it reached (its "
+      "restoration phase minimises it); the network is that point. For a triangulation every "
+      "boundary vertex must be supported.";
+  t.inputs = {{"densities", "ForceDensities", true,
+               "force densities of a triangulation or of an imported network"},
+              {"envelope", "Envelope", true, "intrados and extrados (an Envelope node)"}};
   t.outputs = {{"network", "ThrustNetwork", true, "the thrust network found"},
-               {"report", "Record", false, "objective, thrust, s, GSF, hinges, status"}};
+               {"report", "Record", false, "objective, thrust, s, GSF, hinges, status"},
+               {"section", "Section", false,
+                "section cut through envelope and thrust as SVG (NAME.svg with --out)"}};
   ParamSpec objective = makeParam("objective", ParamKind::Enum, "feasible",
                                   "feasible, best_fit, min_thrust, max_thrust or min_thickness");
   objective.choices = {"feasible", "best_fit", "min_thrust", "max_thrust", "min_thickness"};
@@ -164,7 +293,15 @@ NodeType thrustInEnvelopeNode() {
   ParamSpec scale = makeParam("max_scale", ParamKind::Number, 10.0,
                               "min_thickness: largest thickness scale s searched");
   scale.min = 0;
-  t.params = {objective, supports, density, eps, tolerance, iterations, scale};
+  ParamSpec section = makeParam("section", ParamKind::Json, nullptr,
+                                "plan points [[ax, ay], [bx, by]] of the section cut (default: "
+                                "along x through the middle of the plan)");
+  section.check = [](const json& v) {
+    const std::string problem = checkPointList(v);
+    if (!problem.empty()) return problem;
+    return v.size() == 2 ? std::string() : std::string("needs exactly two points");
+  };
+  t.params = {objective, supports, density, eps, tolerance, iterations, scale, section};
   auto m = [](std::string name, std::string doc) {
     const std::string key = name;
     return makeMetric<RecordValue>(
@@ -173,7 +310,10 @@ NodeType thrustInEnvelopeNode() {
           return x.is_boolean() ? (x.get<bool>() ? 1.0 : 0.0) : x.get<double>();
         });
   };
-  t.metrics = {m("feasible", "1 when a network within the envelope was found"),
+  t.metrics = {m("safe",
+                 "1 when the vault is shown safe: a network within the given thickness "
+                 "(min_thickness: GSF >= 1)"),
+               m("solved", "1 when the optimisation succeeded (Ipopt converged)"),
                m("objective_value", "the objective at the answer"),
                m("thrust", "outward horizontal thrust at the supports (kN)"),
                m("thickness_scale", "s (min_thickness: s_min)"),
