@@ -25,6 +25,7 @@ add_library(vaultgraph_nodes OBJECT
   cimc_smooth_node.cpp
   odt_remesh_node.cpp
   qp_edit_node.cpp
+  qp_editor_pool.cpp
   fit_weights_node.cpp
   weights_from_reciprocal_node.cpp
   values/choice_node.cpp

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "qp_editor_pool.hpp"
 #include "vaultgraph/vaultgraph.hpp"
 
 namespace vaultgraph::nodes {
@@ -115,5 +116,6 @@ void HeightSolverPool::clear() {
 namespace vaultgraph {
 void releaseKeptSolvers() {
   nodes::HeightSolverPool::instance().clear();
+  nodes::QpEditorPool::instance().clear();
 }
 }  // namespace vaultgraph

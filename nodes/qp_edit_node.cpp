@@ -6,6 +6,7 @@
 #include "builtin_nodes.hpp"
 #include "geometry/processing/qp_edit.hpp"
 #include "processing_params.hpp"
+#include "qp_editor_pool.hpp"
 #include "values.hpp"
 
 namespace vaultgraph::nodes {
@@ -39,7 +40,6 @@ void compute(ComputeContext& ctx) {
   if (w.weights.size() != n)
     throw std::runtime_error("weights has " + std::to_string(w.weights.size()) + " values for " +
                              std::to_string(n) + " vertices");
-  const g::PowerDiagram d = g::power_dual(t);
   g::QpEditOptions o;
   o.epsilon = ctx.number("epsilon");
   o.free_offsets = ctx.flag("free_offsets");
@@ -56,7 +56,11 @@ void compute(ComputeContext& ctx) {
   if (ctx.hasParam("segments"))
     for (const json& s : ctx.param("segments"))
       o.segments.push_back({s["segment"].get<int>(), s["a"].get<double>(), s["b"].get<double>()});
-  g::QpEditResult r = g::qp_edit(d, w.weights, o);
+  // the diagram and the editor's set-up are kept for the next evaluation of this
+  // triangulation (qp_editor_pool.hpp); the result does not depend on what was kept
+  const QpEditorPool::Lease lease = QpEditorPool::instance().acquire(t, o);
+  ctx.note("reused", lease.reused() ? "diagram and QP set-up" : "nothing");
+  g::QpEditResult r = lease.editor().solve(w.weights);
   json active = json::array();
   for (const g::Edge& e : r.active_edges)
     active.push_back({e[0], e[1]});

@@ -239,24 +239,30 @@ static void qp() {
 // (power_dual + QpEditor + one cold solve); "warm" re-solves the same editor after a slider
 // step (w^ of the next seed blended 10 % in), the way a session re-evaluates.
 static void qprand() {
-  std::printf("== QPEdit, random edits +-0.004 of a 756-vertex jittered grid (eps = 1e-3)\n");
-  LayoutParams lp;
-  lp.layout = Layout::jittered_grid;
-  lp.nx = 27;
-  lp.ny = 28;
-  lp.seed = 5;
-  const PointSet ps = make_point_set(Domain::rectangle(0, 0, 1, 1), lp);
+  std::printf("== QPEdit, random edits +-0.004 of a 758-vertex jittered grid (eps = 1e-3)\n");
+  const PointSet ps = setups::sec5_grid();
   const Triangulation t = regular_triangulation(ps, VertexData<double>(ps.size(), 0.0));
-  double worst_node = 0, worst_warm = 0, sum_node = 0, sum_warm = 0;
+  // node: a fresh evaluation (power_dual + QpEditor + one cold solve); kept: the node on a
+  // slider move (the diagram and editor kept by QpEditorPool, a cold solve: what QPEdit does
+  // now); warm: an editor re-solving from its previous active set (warm_start on)
+  double worst_node = 0, worst_warm = 0, worst_kept = 0, sum_node = 0, sum_warm = 0, sum_kept = 0;
   double sum_dual = 0, sum_setup = 0, sum_cold = 0;  // the node's parts, in its best run
-  const int seeds = 20;
+  const int seeds = 50;
+  const PowerDiagram kept_d = power_dual(t);
+  QpEditOptions ko;
+  ko.epsilon = 1e-3;
+  ko.warm_start = false;
+  QpEditor kept(kept_d, ko);
   for (int seed = 1; seed <= seeds; ++seed) {
     const VertexData<double> w_hat = random_weights(ps.size(), -0.004, 0.004, seed);
     const VertexData<double> w_next = random_weights(ps.size(), -0.004, 0.004, seed + 1000);
+    VertexData<double> w2 = w_hat;  // a slider step: 10 % of the next seed's edit blended in
+    for (int i = 0; i < ps.size(); ++i)
+      w2[i] = 0.9 * w_hat[i] + 0.1 * w_next[i];
     QpEditOptions o;
     o.epsilon = 1e-3;
     QpEditResult r;
-    double node = 1e300, warm = 1e300, parts[3] = {0, 0, 0};
+    double node = 1e300, warm = 1e300, kept_ms = 1e300, parts[3] = {0, 0, 0};
     for (int rep = 0; rep < std::max(1, g_reps); ++rep) {
       auto t0 = Clock::now();
       const PowerDiagram d = power_dual(t);
@@ -267,32 +273,35 @@ static void qprand() {
       const double total = ms_since(t0);
       if (total < node) parts[0] = dual, parts[1] = setup, parts[2] = total - dual - setup;
       node = std::min(node, total);
-      VertexData<double> w2 = w_hat;
-      for (int i = 0; i < ps.size(); ++i)
-        w2[i] = 0.9 * w_hat[i] + 0.1 * w_next[i];
       t0 = Clock::now();
       ed.solve(w2);
       warm = std::min(warm, ms_since(t0));
+      t0 = Clock::now();
+      kept.solve(w2);
+      kept_ms = std::min(kept_ms, ms_since(t0));
     }
     worst_node = std::max(worst_node, node);
     worst_warm = std::max(worst_warm, warm);
+    worst_kept = std::max(worst_kept, kept_ms);
     sum_node += node;
     sum_warm += warm;
+    sum_kept += kept_ms;
     sum_dual += parts[0];
     sum_setup += parts[1];
     sum_cold += parts[2];
     if (seed <= 3)
       std::printf(
           "  seed %d: %zu active, %s (%d active-set it, %d interior-point it, %d "
-          "factorizations), node %.2f ms, warm %.2f ms\n",
+          "factorizations), node %.2f ms, kept %.2f ms, warm %.2f ms\n",
           seed, r.active_edges.size(), r.qp.method.c_str(), r.qp.active_set_iterations,
-          r.qp.interior_point_iterations, r.qp.factorizations, node, warm);
+          r.qp.interior_point_iterations, r.qp.factorizations, node, kept_ms, warm);
   }
   std::printf(
-      "  %d seeds (%d vertices): node mean %.2f ms, worst %.2f ms; "
-      "warm re-solve mean %.2f ms, worst %.2f ms (best of %d each)  [target: <= 5, <= 2]\n",
-      seeds, ps.size(), sum_node / seeds, worst_node, sum_warm / seeds, worst_warm,
-      std::max(1, g_reps));
+      "  %d seeds (%d vertices): node mean %.2f ms, worst %.2f ms; kept editor (a slider move) "
+      "mean %.2f ms, worst %.2f ms; warm re-solve mean %.2f ms, worst %.2f ms (best of %d "
+      "each)  [target: <= 5, <= 2]\n",
+      seeds, ps.size(), sum_node / seeds, worst_node, sum_kept / seeds, worst_kept,
+      sum_warm / seeds, worst_warm, std::max(1, g_reps));
   std::printf(
       "  node time, mean of the parts: power_dual %.2f ms, QpEditor set-up %.2f ms, cold "
       "solve %.2f ms\n",

@@ -80,6 +80,32 @@ TEST_CASE("graphs: Sec. 5 QPEdit keeps the connectivity with *1 >= epsilon", "[g
   CHECK(eval(g, "report")["feasible_as_asked"] == true);
 }
 
+TEST_CASE(
+    "graphs: QPEdit re-evaluated with new desired weights reuses its set-up and gives a fresh "
+    "run's bytes",
+    "[graphs]") {
+  releaseKeptSolvers();
+  Graph g = load(kGraphs + "sec5_qp_edit.json");
+  const auto reused = [&] { return g.stats().nodes.at("qp").notes.value("reused", "?"); };
+  eval(g, "report");
+  CHECK(reused() == "nothing");
+  // a slider step: only the desired weights change, the triangulation does not
+  const json bump = json::array({{{"point", {0.4, 0.55}}, {"dw", 0.008}, {"sigma", 0.03}}});
+  g.setParam("edit.bumps", bump);
+  const json report = eval(g, "report"), tri = eval(g, "qp.triangulation");
+  CHECK(reused() == "diagram and QP set-up");
+  Graph fresh = load(kGraphs + "sec5_qp_edit.json");
+  fresh.setParam("edit.bumps", bump);
+  releaseKeptSolvers();  // nothing kept: the fresh graph builds its own editor
+  CHECK(eval(fresh, "report").dump() == report.dump());
+  CHECK(eval(fresh, "qp.triangulation").dump() == tri.dump());
+  CHECK(fresh.stats().nodes.at("qp").notes.value("reused", "?") == "nothing");
+  // another epsilon is another QP: not reused
+  g.setParam("qp.epsilon", 0.002);
+  eval(g, "report");
+  CHECK(reused() == "nothing");
+}
+
 TEST_CASE("graphs: FitWeights on a forward-made mesh has zero residual, reciprocal kernel is 2",
           "[graphs]") {
   Graph g = load(kGraphs + "fit_weights.json");

@@ -40,6 +40,17 @@ inline PointSet grid(int n, double size, std::uint64_t seed, double jitter = 0.3
 }
 
 /// Interior weights uniform in [-s, s] h^2, boundary weights 0.
+// The paper's Sec. 5 inset size: a jittered 27 x 28 grid of the unit square (758 points,
+// graphs/sec5_qp_edit.json; bench_processing qprand's weight-slider set-up).
+inline PointSet sec5_grid() {
+  LayoutParams lp;
+  lp.layout = Layout::jittered_grid;
+  lp.nx = 27;
+  lp.ny = 28;
+  lp.seed = 5;
+  return make_point_set(Domain::rectangle(0, 0, 1, 1), lp);
+}
+
 inline VertexData<double> rough_weights(const PointSet& ps, double h, double s,
                                         std::uint64_t seed) {
   Uniform01 rng(seed);

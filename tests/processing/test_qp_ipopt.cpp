@@ -67,10 +67,10 @@ Bool eval_h(Index n, Number*, Bool, Number obj_factor, Index, Number*, Bool, Ind
   return TRUE;
 }
 
-// min |x - target|^2 s.t. gL <= A x <= gU (x free) by Ipopt, from x0.
-std::vector<double> ipopt_solve(const Eigen::SparseMatrix<double, Eigen::RowMajor>& A,
-                                std::vector<double> gL, std::vector<double> gU,
-                                const VertexData<double>& target, std::vector<double> x) {
+// min |x - target|^2 s.t. gL <= A x <= gU (x free) by Ipopt, from x0; Ipopt's status.
+ApplicationReturnStatus ipopt_run(const Eigen::SparseMatrix<double, Eigen::RowMajor>& A,
+                                  std::vector<double> gL, std::vector<double> gU,
+                                  const VertexData<double>& target, std::vector<double>& x) {
   const int n = int(target.size()), m = int(A.rows());
   std::vector<double> xL(n, -2e19), xU(n, 2e19);
   IpoptProblem p =
@@ -85,21 +85,43 @@ std::vector<double> ipopt_solve(const Eigen::SparseMatrix<double, Eigen::RowMajo
   double obj = 0;
   const auto status = IpoptSolve(p, x.data(), nullptr, &obj, nullptr, nullptr, nullptr, &data);
   FreeIpoptProblem(p);
-  REQUIRE(status == Solve_Succeeded);
+  return status;
+}
+
+// The same, required to succeed: its minimizer.
+std::vector<double> ipopt_solve(const Eigen::SparseMatrix<double, Eigen::RowMajor>& A,
+                                std::vector<double> gL, std::vector<double> gU,
+                                const VertexData<double>& target, std::vector<double> x) {
+  REQUIRE(ipopt_run(A, std::move(gL), std::move(gU), target, x) == Solve_Succeeded);
   return x;
 }
 
+// Eq. 15 without segments, fixed or hidden vertices, for Ipopt: *1_e >= eps (Eq. 5's rows)
+struct StarRows {
+  Eigen::SparseMatrix<double, Eigen::RowMajor> A;
+  std::vector<double> gL, gU;
+};
+StarRows star_rows(const Triangulation& t, const PowerDiagram& d, double eps) {
+  const HodgeStarLinear hs = hodge_star_linear(t.points, d.topology);
+  StarRows s{hs.A, std::vector<double>(hs.A.rows()), std::vector<double>(hs.A.rows(), 2e19)};
+  for (int r = 0; r < int(hs.A.rows()); ++r)
+    s.gL[r] = eps - hs.c0[r];
+  return s;
+}
+
+// max_i |w_ipopt - w_ours| for the desired weights w_hat
+double gap_to_ipopt(const StarRows& rows, const Triangulation& t, const VertexData<double>& w_hat,
+                    const QpEditResult& ours) {
+  const std::vector<double> x = ipopt_solve(rows.A, rows.gL, rows.gU, w_hat, t.weights);
+  double worst = 0;
+  for (std::size_t i = 0; i < w_hat.size(); ++i)
+    worst = std::max(worst, std::abs(x[i] - ours.triangulation.weights[i]));
+  return worst;
+}
 }  // namespace
 
 TEST_CASE("qp: QPEdit agrees with Ipopt to 1e-6 at 756 vertices", "[qp][ipopt]") {
-  const PointSet ps = [] {
-    LayoutParams lp;
-    lp.layout = Layout::jittered_grid;
-    lp.nx = 27;
-    lp.ny = 28;
-    lp.seed = 5;
-    return make_point_set(Domain::rectangle(0, 0, 1, 1), lp);
-  }();
+  const PointSet ps = setups::sec5_grid();
   const double h = 1.0 / 26;
   const Triangulation t = regular_triangulation(ps, setups::rough_weights(ps, h, 0.05, 6));
   const PowerDiagram d = power_dual(t);
@@ -111,16 +133,7 @@ TEST_CASE("qp: QPEdit agrees with Ipopt to 1e-6 at 756 vertices", "[qp][ipopt]")
   const QpEditResult ours = qp_edit(d, w_hat, o);
   REQUIRE(ours.active_edges.size() > 10);
 
-  const HodgeStarLinear hs = hodge_star_linear(t.points, d.topology);
-  const Eigen::SparseMatrix<double, Eigen::RowMajor> A = hs.A;
-  const int n = int(w_hat.size()), m = int(A.rows());
-  std::vector<double> gL(m), gU(m, 2e19);
-  for (int r = 0; r < m; ++r)
-    gL[r] = eps - hs.c0[r];
-  const std::vector<double> x = ipopt_solve(A, gL, gU, w_hat, t.weights);
-  double worst = 0;
-  for (int i = 0; i < n; ++i)
-    worst = std::max(worst, std::abs(x[i] - ours.triangulation.weights[i]));
+  const double worst = gap_to_ipopt(star_rows(t, d, eps), t, w_hat, ours);
   INFO("max |w_ours - w_ipopt| = " << worst << " (weights ~ " << 8 * h * h << ")");
   CHECK(worst < 1e-6);
 }
@@ -226,4 +239,79 @@ TEST_CASE(
   // measured 2.2e-6 (weights ~0.1): without the polish the interior point's dual residual
   // floors at ~2e-7 (its multiplier updates divide by slacks ~1e-14 on the active rows)
   CHECK(worst < 1e-5);
+}
+
+TEST_CASE(
+    "qp: the weight slider's random edits (758 vertices, +-0.004, ~470 active rows) agree with "
+    "Ipopt, cold, warm and through a reused editor; all weights fixed is infeasible for both",
+    "[qp][ipopt]") {
+  // bench_processing qprand's set-up: the zero-weight triangulation of a jittered 27 x 28 grid
+  const PointSet ps = setups::sec5_grid();
+  const Triangulation t = regular_triangulation(ps, VertexData<double>(ps.size(), 0.0));
+  const PowerDiagram d = power_dual(t);
+  const double eps = 1e-3;
+  const StarRows rows = star_rows(t, d, eps);
+  const int n = int(ps.size()), m = int(rows.A.rows());
+  const auto gap = [&](const VertexData<double>& w_hat, const QpEditResult& ours) {
+    return gap_to_ipopt(rows, t, w_hat, ours);
+  };
+  QpEditOptions o;
+  o.epsilon = eps;
+  QpEditor warm(d, o);
+  o.warm_start = false;
+  QpEditor reused(d, o);
+  for (std::uint64_t seed : {1, 2}) {
+    const VertexData<double> w_hat = random_weights(ps.size(), -0.004, 0.004, seed);
+    const VertexData<double> w_next = random_weights(ps.size(), -0.004, 0.004, seed + 1000);
+    VertexData<double> w2 = w_hat;  // a slider step: 10 % of another edit blended in
+    for (int i = 0; i < n; ++i)
+      w2[i] = 0.9 * w_hat[i] + 0.1 * w_next[i];
+    const QpEditResult cold = qp_edit(d, w_hat, o);
+    const QpEditResult a = warm.solve(w_hat), b = warm.solve(w2);
+    const QpEditResult c = reused.solve(w2);
+    INFO("seed " << seed << ": " << cold.active_edges.size() << " active rows, " << cold.qp.method
+                 << " (" << cold.qp.factorizations << " factorizations)");
+    REQUIRE(cold.active_edges.size() > 300);  // many active rows
+    for (const QpEditResult* r : {&cold, &a, &b, &c}) {
+      CHECK(r->min_star >= eps - 1e-9);
+      CHECK(r->qp.kkt_residual < 1e-9);
+    }
+    const double g_cold = gap(w_hat, cold), g_warm = gap(w2, b), g_reused = gap(w2, c);
+    INFO("max |w_ours - w_ipopt|: cold " << g_cold << ", warm " << g_warm << ", reused editor "
+                                         << g_reused << " (weights ~0.004)");
+    // measured 9e-9 to 3.3e-7: Ipopt's own accuracy (tol 1e-12), as in the test above
+    CHECK(g_cold < 1e-6);
+    CHECK(g_warm < 1e-6);
+    CHECK(g_reused < 1e-6);
+    // the reused editor solves cold: a fresh editor's bits and statistics; the warm start ends
+    // in the same exact active-set answer
+    const QpEditResult fresh = qp_edit(d, w2, o);
+    double warm_gap = 0;
+    for (int i = 0; i < n; ++i)
+      warm_gap =
+          std::max(warm_gap, std::abs(b.triangulation.weights[i] - fresh.triangulation.weights[i]));
+    CHECK(warm_gap < 1e-12);
+    CHECK(c.triangulation.weights == fresh.triangulation.weights);
+    CHECK(c.qp.factorizations == fresh.qp.factorizations);
+    CHECK(c.qp.method == fresh.qp.method);
+  }
+  // every weight held at a random edit: no weights meet *1 >= eps (Ipopt agrees)
+  const VertexData<double> w_hat = random_weights(ps.size(), -0.004, 0.004, 3);
+  QpEditOptions all = o;
+  all.fixed.assign(ps.size(), true);
+  CHECK_THROWS_WITH(qp_edit(d, w_hat, all), Catch::Contains("infeasible"));
+  std::vector<double> x = w_hat;
+  Eigen::SparseMatrix<double, Eigen::RowMajor> AF(m + n, n);
+  std::vector<Eigen::Triplet<double>> tr;
+  for (int r = 0; r < m; ++r)
+    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(rows.A, r); it; ++it)
+      tr.emplace_back(r, int(it.col()), it.value());
+  std::vector<double> fL = rows.gL, fU = rows.gU;
+  for (int i = 0; i < n; ++i) {
+    tr.emplace_back(m + i, i, 1.0);
+    fL.push_back(w_hat[i]);
+    fU.push_back(w_hat[i]);
+  }
+  AF.setFromTriplets(tr.begin(), tr.end());
+  CHECK(ipopt_run(AF, fL, fU, w_hat, x) == Infeasible_Problem_Detected);
 }

@@ -29,6 +29,9 @@ using Vec = Eigen::VectorXd;
 struct InteriorPointQp::Impl {
   int n = 0, m = 0;
   SpMat P, A, At;
+  // A and A^T row by row: the products in the iteration gather (one dot product per row)
+  // where the column-major ones scatter (QPEdit at 758 vertices: ~0.05 ms less per iteration)
+  Eigen::SparseMatrix<double, Eigen::RowMajor> Ar, Atr;
   std::vector<bool> eq;
   std::shared_ptr<QpNormalMatrix> normal;
   // equalities: a_i a_i^T / delta in the normal matrix. Each Newton step then meets them up
@@ -72,6 +75,8 @@ InteriorPointQp::InteriorPointQp(const SpMat& P, const SpMat& A, const std::vect
   I.P = P;
   I.A = A;
   I.At = A.transpose();
+  I.Ar = A;
+  I.Atr = I.At;
   I.eq = equality;
   I.normal = normal ? std::move(normal) : std::make_shared<QpNormalMatrix>(P, A);
   double scale = 1;
@@ -129,8 +134,8 @@ InteriorPointResult InteriorPointQp::solve(const Vec& q, const Vec& l, const Vec
       c[i] = has_l[i] && has_u[i] ? 0.5 * (l[i] + u[i]) : has_l[i] ? l[i] : u[i];
     }
   if (!W.factorize(D)) return res;
-  I.solve(-q + I.At * c, l, x, y);
-  Vec Ax = I.A * x;
+  I.solve(-q + I.Atr * c, l, x, y);
+  Vec Ax = I.Ar * x;
   Vec tl = Vec::Zero(m), tu = Vec::Zero(m), zl = Vec::Zero(m), zu = Vec::Zero(m);
   // slacks shifted positive (Mehrotra 1992), multipliers at the dual residual's scale, then
   // balanced so that t z starts uniform-ish
@@ -171,9 +176,9 @@ InteriorPointResult InteriorPointQp::solve(const Vec& q, const Vec& l, const Vec
     for (int i = 0; i < m; ++i)
       g[i] = (cu[i] + zu[i] * ru[i]) * itu[i] - (cl[i] - zl[i] * rl[i]) * itl[i];
     rhs.noalias() = -rd;
-    rhs.noalias() -= I.At * g;
+    rhs.noalias() -= I.Atr * g;
     I.solve(rhs, -re, dx, dyE);
-    Adx.noalias() = I.A * dx;
+    Adx.noalias() = I.Ar * dx;
     for (int i = 0; i < m; ++i) {
       dtl[i] = hl[i] * (Adx[i] + rl[i]);
       dzl[i] = (cl[i] - zl[i] * dtl[i]) * itl[i];
@@ -202,8 +207,8 @@ InteriorPointResult InteriorPointQp::solve(const Vec& q, const Vec& l, const Vec
   int since_best = 0;
   Vec best_x = x, best_y = y, best_tl = tl, best_tu = tu, best_zl = zl, best_zu = zu;
   for (int it = 0;; ++it) {
-    Ax = I.A * x;
-    const Vec rd = I.P * x + q + I.At * y;
+    Ax = I.Ar * x;
+    const Vec rd = I.P * x + q + I.Atr * y;
     double rp = 0, mu = 0;
     for (int i = 0; i < m; ++i) {
       rl[i] = has_l[i] ? Ax[i] - tl[i] - l[i] : 0.0;

@@ -30,6 +30,7 @@ struct QpSolver::Impl {
   std::vector<int> diag_index;  // K value index of (n+i, n+i)
   std::vector<int> pdiag_index;
   Vec pdiag;
+  bool p_diagonal = false;  // P has no off-diagonal entries
   double delta = 1e-7;
   Vec row_scale_;  // A_i scaled to unit inf-norm: A' = S A, l' = S l, u' = S u, y = S y'
   std::shared_ptr<QpNormalMatrix> normal;     // P + delta I + sum d_i a_i a_i^T, pattern fixed
@@ -41,6 +42,12 @@ struct QpSolver::Impl {
   // P's diagonal and the regularization delta
   void init_scales() {
     pdiag = P.diagonal();
+    p_diagonal = true;
+    for (int j = 0; j < n; ++j)
+      for (SpMat::InnerIterator it(P, j); it; ++it)
+        p_diagonal = p_diagonal && (it.row() == j || it.value() == 0);
+    for (int j = 0; j < n; ++j)
+      p_diagonal = p_diagonal && pdiag[j] > 0;
     double scale = 0;
     for (int j = 0; j < n; ++j)
       scale = std::max(scale, std::abs(pdiag[j]));
@@ -171,8 +178,11 @@ struct QpSolver::Impl {
   }
 
   // Primal-dual active set iteration from `act`. Returns true when it converged.
+  // `first_changes`: give up when the first iteration changes more rows than this (a start
+  // that far from the answer costs a factorization per iteration and rarely converges).
   bool active_set(std::vector<signed char>& act, const Vec& q, const Vec& l, const Vec& u,
-                  QpSolution& s, int max_iterations, int patience) {
+                  QpSolution& s, int max_iterations, int patience,
+                  int first_changes = std::numeric_limits<int>::max()) {
     const double tol = opt.tolerance * row_scale(l, u);
     std::set<std::vector<signed char>> seen;
     int best = std::numeric_limits<int>::max(), since_best = 0;
@@ -205,6 +215,7 @@ struct QpSolver::Impl {
       int changes = 0;
       for (int i = 0; i < m; ++i)
         changes += next[i] != act[i];
+      if (it == 0 && changes > first_changes) return false;
       if (changes < best)
         best = changes, since_best = 0;
       else if (++since_best >= patience)
@@ -217,10 +228,11 @@ struct QpSolver::Impl {
   // The active-set iteration from `act` to an exact answer: converged (a singular active
   // set counts as not), and feasible in the caller's rows to 1e-10 relative.
   bool exact_from(std::vector<signed char>& act, const Vec& q, const Vec& l, const Vec& u,
-                  QpSolution& s, int max_iterations, int patience) {
+                  QpSolution& s, int max_iterations, int patience,
+                  int first_changes = std::numeric_limits<int>::max()) {
     bool ok = false;
     try {
-      ok = active_set(act, q, l, u, s, max_iterations, patience);
+      ok = active_set(act, q, l, u, s, max_iterations, patience, first_changes);
     } catch (const GeometryError&) {
       return false;  // dependent active rows
     }
@@ -367,24 +379,44 @@ QpSolution QpSolver::Impl::solve_scaled(const Vec& q, const Vec& l, const Vec& u
     if (l[i] > u[i]) throw GeometryError("QpSolver: row " + std::to_string(i) + " has l > u");
   QpSolution s;
   std::vector<signed char> act(I.m, 0);
+  // the active-set start is worth trying when few rows change state from it: at most
+  // active_set_start_changes x n
+  const int start_changes = std::max(8, int(I.opt.active_set_start_changes * I.n));
+  bool try_active_set = true;
   if (warm && int(warm->size()) == I.m) {
     act = *warm;
   } else {
-    // unconstrained minimum (equalities active), then its violated rows
+    // unconstrained minimum (equalities active), then its violated rows; with no equality
+    // rows and a diagonal P it is x = -q / diag(P), without a factorization
+    bool equalities = false;
     for (int i = 0; i < I.m; ++i)
-      act[i] = l[i] == u[i] ? 2 : 0;
+      equalities = equalities || l[i] == u[i];
     Vec x, y;
-    I.eq_solve(act, q, l, u, x, y);
-    ++s.factorizations;
+    if (!equalities && I.p_diagonal) {
+      x = -q.cwiseQuotient(I.pdiag);
+    } else {
+      for (int i = 0; i < I.m; ++i)
+        act[i] = l[i] == u[i] ? 2 : 0;
+      I.eq_solve(act, q, l, u, x, y);
+      ++s.factorizations;
+    }
     const Vec Ax = I.A * x;
+    int violated = 0;
     for (int i = 0; i < I.m; ++i)
-      if (act[i] != 2) act[i] = Ax[i] < l[i] ? -1 : Ax[i] > u[i] ? 1 : 0;
+      if (act[i] != 2) {
+        act[i] = Ax[i] < l[i] ? -1 : Ax[i] > u[i] ? 1 : 0;
+        violated += act[i] != 0;
+      }
+    // that many rows to bring in: the interior point straight away
+    try_active_set = violated <= start_changes || !I.opt.interior_point;
   }
   for (int i = 0; i < I.m; ++i)
     if (l[i] == u[i]) act[i] = 2;
   s.method = "active-set";
   // when it stalls, hits a singular active set or ends infeasible, the fallbacks below
-  bool ok = I.exact_from(act, q, l, u, s, I.opt.max_active_set_iterations, 1);
+  bool ok = try_active_set &&
+            I.exact_from(act, q, l, u, s, I.opt.max_active_set_iterations, 1,
+                         I.opt.interior_point ? start_changes : std::numeric_limits<int>::max());
   if (!ok && I.opt.interior_point) {
     std::vector<bool> equality(I.m);
     for (int i = 0; i < I.m; ++i)

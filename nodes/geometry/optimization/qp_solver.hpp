@@ -13,8 +13,14 @@
 // once in the constructor), with iterative refinement against the unregularized KKT system
 // until its residual stops halving. W is updated from the multipliers' signs and the violated
 // rows until it repeats (then x is optimal: feasible, signs right). Warm starts pass the
-// previous active set. This is fast (1-3 factorizations on easy edits) but may cycle (it is
-// only guaranteed to converge for M-matrix-like problems). When it cycles, exceeds its budget
+// previous active set; cold ones start from the rows violated at the unconstrained minimum
+// (x = -q / diag(P) when P is diagonal and no row is an equality: no factorization). This is
+// fast (1-3 factorizations on easy edits) but may cycle (it is only guaranteed to converge
+// for M-matrix-like problems), so it runs only from a start close to the answer: when more
+// than QpOptions::active_set_start_changes x n rows are violated at the cold start, or change
+// in the first iteration of a warm one, the interior point runs at once (a weight slider's
+// random edit at 758 unknowns: ~1,000 violated rows, 470 active at the optimum; the
+// active-set iterations stalled there after 3 factorizations). When it cycles, exceeds its budget
 // (max_active_set_iterations), makes no progress (the number of rows changing state has no
 // new low for one iteration), hits a singular active set or ends infeasible by more than
 // 1e-10 relative in the caller's rows, a primal-dual interior-point method
@@ -48,6 +54,12 @@ struct QpOptions {
   /// then the interior point (or the dual active set): easy edits converge in 1-3, hard ones
   /// cycle, and a primal-dual iteration costs ~4 interior-point ones
   int max_active_set_iterations = 3;
+  /// ... and only when it starts close to the answer: a cold start whose unconstrained
+  /// minimum violates more than this fraction of n rows, or a warm one whose first iteration
+  /// changes that many rows, goes to the interior point at once (QPEdit's slider edits:
+  /// ~1,000 violated rows cold, 30-60 changes warm, for 758 unknowns; the active-set method
+  /// then stalled after 3 factorizations, 0.8-1.1 ms for nothing). At least 8 rows.
+  double active_set_start_changes = 1.0 / 32;
   /// primal-dual active-set iterations from the interior point's (or ADMM's) active set
   int max_polish_iterations = 15;
   int max_admm_iterations = 20000;

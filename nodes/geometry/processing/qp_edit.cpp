@@ -153,7 +153,7 @@ QpEditResult QpEditor::solve(const VertexData<double>& w_hat) {
         l[row] = u[row] = w_hat[i];
       }
   }
-  QpSolution s = I.solver->solve(q, l, u, I.has_warm ? &I.warm : nullptr);
+  QpSolution s = I.solver->solve(q, l, u, I.has_warm && I.opt.warm_start ? &I.warm : nullptr);
   if (s.status == QpStatus::infeasible) {
     std::string what = "*1_e >= " + std::to_string(I.opt.epsilon) + " on every interior edge";
     if (I.K) what += ", the segment planes";

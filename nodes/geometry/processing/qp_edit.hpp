@@ -31,6 +31,9 @@ struct QpEditOptions {
   VertexData<bool> fixed;               ///< empty, or #V flags: w_i held at w^_i
   std::vector<SegmentTarget> segments;  ///< new (a_k, b_k); others keep the current ones
   bool free_offsets = true;             ///< h_k variables (penalized) or fixed at h^_k
+  /// QpEditor's re-solves start from the previous active set; else each one takes the cold
+  /// path of a fresh editor (same bits and solver statistics), reusing only the set-up
+  bool warm_start = true;
   QpOptions qp;
 };
 

@@ -24,7 +24,8 @@ void registerBuiltinNodes(Registry& registry);
 const Registry& builtinRegistry();
 
 /// Frees the height solvers that HeightSolve keeps for re-evaluations on an unchanged
-/// connectivity (see docs/embedding.md, "Kept solvers"); those in use stay. Thread-safe.
+/// connectivity and the QP editors QPEdit keeps for re-evaluations on an unchanged
+/// triangulation (see docs/embedding.md, "Kept solvers"); those in use stay. Thread-safe.
 void releaseKeptSolvers();
 
 /// Loads a graph file with the built-in node types. Throws GraphError.
