@@ -243,7 +243,7 @@ TEST_CASE(
 
 TEST_CASE(
     "qp: the weight slider's random edits (758 vertices, +-0.004, ~470 active rows) agree with "
-    "Ipopt, cold, warm and through a reused editor; all weights fixed is infeasible for both",
+    "Ipopt, cold, warm and through a reused editor, and all weights fixed is infeasible for both",
     "[qp][ipopt]") {
   // bench_processing qprand's set-up: the zero-weight triangulation of a jittered 27 x 28 grid
   const PointSet ps = setups::sec5_grid();
