@@ -2,9 +2,11 @@
 // Newton updates of the interior weights so that 2 F_i = A_i H, the regular triangulation
 // recomputed after every iteration.
 #include <cmath>
+#include <string>
 
 #include "builtin_nodes.hpp"
 #include "geometry/processing/cimc_smooth.hpp"
+#include "iteration_progress.hpp"
 #include "loads/loads_params.hpp"
 #include "loads/loads_value.hpp"
 #include "processing_params.hpp"
@@ -36,6 +38,10 @@ void compute(ComputeContext& ctx) {
   o.lambda = ctx.number("lambda");
   o.keep_topology = ctx.flag("keep_topology");
   o.repair_hidden = ctx.flag("repair_hidden");
+  IterationProgress progress(ctx, o.iterations);
+  o.on_iteration = [&progress](const g::CimcIteration& L) {
+    progress(L.iteration, "spread " + std::to_string(L.spread));
+  };
   g::CimcResult r = g::cimc_smooth(in.triangulation, F, o);
   json its = json::array();
   for (const g::CimcIteration& L : r.log)

@@ -3,12 +3,14 @@
 // supports stay at their z. One sparse SPD solve (a fixed point of such solves for self-weight).
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 #include "builtin_nodes.hpp"
 #include "geometry/equilibrium/height_solve.hpp"
 #include "geometry/equilibrium/network_metrics.hpp"
 #include "geometry/equilibrium/polygon_network.hpp"
 #include "height_solver_pool.hpp"
+#include "iteration_progress.hpp"
 #include "loads/loads_params.hpp"
 #include "loads/loads_value.hpp"
 #include "node_params.hpp"
@@ -236,6 +238,15 @@ g::ThrustNetwork solveModel(ComputeContext& ctx, const ForceDensitiesValue& fd,
     F = [fixed](const g::VertexData<double>&) { return fixed; };
   }
   const g::LoadFixedPointOptions fp = fixedPointOptions(ctx);
+  // loads that depend on the heights (self-weight, fill): F(z) is called once per
+  // fixed-point solve, which is where progress is reported and a cancel stops the solve
+  IterationProgress progress(ctx, fp.max_iterations);
+  int solves = 0;
+  if (!constant)
+    F = [F = std::move(F), &progress, &solves](const g::VertexData<double>& z) {
+      progress(solves++, "load fixed point");
+      return F(z);
+    };
   if (!d) {
     g::VertexData<g::Point3> p = fd.network->vertices;
     return g::solve_polygon_loaded(*fd.network, fd.densities, F, constant,

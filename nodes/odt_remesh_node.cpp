@@ -2,11 +2,13 @@
 // (paper Sec. 4.3, Eqs. 9-14, Remark 2): interior vertices move towards the Eq. 14 point,
 // weights follow the target stress potential Phi_0.
 #include <stdexcept>
+#include <string>
 
 #include "builtin_nodes.hpp"
 #include "geometry/input/expression.hpp"
 #include "geometry/processing/odt_remesh.hpp"
 #include "geometry/processing/stress_potential.hpp"
+#include "iteration_progress.hpp"
 #include "loads/loads_params.hpp"
 #include "loads/loads_value.hpp"
 #include "processing_params.hpp"
@@ -48,6 +50,10 @@ void compute(ComputeContext& ctx) {
   o.damping = ctx.number("damping");
   o.precondition = ctx.flag("precondition");
   o.momentum = ctx.number("momentum");
+  IterationProgress progress(ctx, o.max_iterations);
+  o.on_iteration = [&progress](const g::OdtIteration& L) {
+    progress(L.iteration, "energy " + std::to_string(L.energy));
+  };
   g::OdtResult r = g::odt_remesh(in.triangulation, phi, F0, o);
   json its = json::array();
   for (const g::OdtIteration& L : r.log)

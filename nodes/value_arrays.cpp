@@ -72,8 +72,9 @@ nlohmann::json NetworkValue::nonArrayJson() const {
   return j;
 }
 
-std::vector<ValueArray> TriangulationValue::arrays() const {
-  const g::Triangulation& t = triangulation;
+namespace {
+
+std::vector<ValueArray> triangulationArrays(const g::Triangulation& t) {
   return {rows("vertices", Element::float64, t.points, 2),
           doubles("weights", t.weights),
           rows("faces", Element::int32, t.faces, 3),
@@ -82,8 +83,9 @@ std::vector<ValueArray> TriangulationValue::arrays() const {
           doubles("support_z", t.support_z)};
 }
 
-nlohmann::json TriangulationValue::nonArrayJson() const {
-  const g::Triangulation& t = triangulation;
+}  // namespace
+
+nlohmann::json triangulationNonArrayJson(const g::Triangulation& t) {
   nlohmann::json j;
   j["loops"] = t.loops;
   j["flips"] = t.flips;
@@ -94,6 +96,28 @@ nlohmann::json TriangulationValue::nonArrayJson() const {
   j["nonregular_edges"] = nonregular;
   j["units"] = triangulationUnitsJson();
   return j;
+}
+
+std::vector<ValueArray> TriangulationValue::arrays() const {
+  return triangulationArrays(triangulation);
+}
+
+nlohmann::json TriangulationValue::nonArrayJson() const {
+  return triangulationNonArrayJson(triangulation);
+}
+
+static_assert(sizeof(std::array<g::Point2, 2>) == 4 * sizeof(double),
+              "dual edges must be packed doubles to be read in place");
+
+std::vector<ValueArray> PowerDiagramValue::arrays() const {
+  const g::PowerDiagram& d = diagram;
+  std::vector<ValueArray> out = triangulationArrays(d.triangulation);
+  out.push_back(rows("circumcenters", Element::float64, d.circumcenters, 2));
+  out.push_back(rows("edges", Element::int32, d.topology.edges, 2));
+  out.push_back(
+      {"dual_edges", Element::float64, {d.dual_edges.size(), 2, 2}, d.dual_edges.data(), nullptr});
+  out.push_back(doubles("power_cell_areas", d.cell_areas));
+  return out;
 }
 
 }  // namespace vaultgraph::nodes

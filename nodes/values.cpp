@@ -98,6 +98,15 @@ json segmentsJson(const std::vector<g::SegmentTuple>& segments) {
   return a;
 }
 
+json powerCellsJson(const g::PowerDiagram& d) {
+  json cells = json::array();
+  for (int i = 0; i < d.cells.size(); ++i) {
+    const auto cell = d.cells[i];
+    cells.push_back(pointsJson(g::VertexData<g::Point2>(cell.begin(), cell.end())));
+  }
+  return cells;
+}
+
 json diagramJson(const g::PowerDiagram& d) {
   json j = triangulationJson(d.triangulation);
   j["circumcenters"] = pointsJson(d.circumcenters);
@@ -109,12 +118,7 @@ json diagramJson(const g::PowerDiagram& d) {
   }
   j["edges"] = edges;
   j["dual_edges"] = dual;
-  json cells = json::array();
-  for (int i = 0; i < d.cells.size(); ++i) {
-    const auto cell = d.cells[i];
-    cells.push_back(pointsJson(g::VertexData<g::Point2>(cell.begin(), cell.end())));
-  }
-  j["power_cells"] = cells;
+  j["power_cells"] = powerCellsJson(d);
   j["power_cell_areas"] = d.cell_areas;
   j["segments"] = segmentsJson(d.segments);
   j["units"] = diagramUnitsJson();
@@ -329,6 +333,13 @@ std::optional<Hash64> PowerDiagramValue::contentHash() const {
 }
 json PowerDiagramValue::toJson() const {
   return diagramJson(diagram);
+}
+json PowerDiagramValue::nonArrayJson() const {
+  json j = triangulationNonArrayJson(diagram.triangulation);
+  j["power_cells"] = powerCellsJson(diagram);
+  j["segments"] = segmentsJson(diagram.segments);
+  j["units"] = diagramUnitsJson();
+  return j;
 }
 std::vector<ValueExport> PowerDiagramValue::exports() const {
   return {{"svg", [this](std::ostream& os) {

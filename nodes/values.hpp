@@ -61,8 +61,10 @@ struct TriangulationValue final : Value, ArrayValue {
   nlohmann::json nonArrayJson() const override;
 };
 
-/// The power dual of a triangulation (holds the triangulation). Exports SVG.
-struct PowerDiagramValue final : Value {
+/// The power dual of a triangulation (holds the triangulation). Exports SVG. Its arrays are
+/// the triangulation's plus circumcenters, edges, dual_edges ({m, 2, 2}) and
+/// power_cell_areas (the studio's force diagram comes as these, not as JSON text).
+struct PowerDiagramValue final : Value, ArrayValue {
   geometry::PowerDiagram diagram;
   static constexpr std::string_view kTypeName = "PowerDiagram";
   std::string_view typeName() const override { return kTypeName; }
@@ -71,6 +73,8 @@ struct PowerDiagramValue final : Value {
   nlohmann::json toJson() const override;
   std::optional<std::string> firstNonFinite() const override;
   std::vector<ValueExport> exports() const override;
+  std::vector<ValueArray> arrays() const override;
+  nlohmann::json nonArrayJson() const override;
 };
 
 /// Force densities per edge, and their summary: r_e = *1_e of a power diagram's edges, or
@@ -113,6 +117,9 @@ void writeCompasMeshJson(std::ostream& out, const NetworkValue& network);
 /// as writeJson(value.toJson()) plus a newline (streamed_json.cpp).
 void writeNetworkJson(std::ostream& out, const NetworkValue& network);
 void writeTriangulationJson(std::ostream& out, const geometry::Triangulation& triangulation);
+
+/// A triangulation's JSON members that are not its arrays (loops, flips, method, ...).
+nlohmann::json triangulationNonArrayJson(const geometry::Triangulation& triangulation);
 
 /// "cgal_regular", "constrained_delaunay_flips", "given_mesh_flips".
 const char* triangulationMethodName(geometry::TriangulationMethod method);

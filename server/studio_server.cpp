@@ -2,6 +2,7 @@
 // choice of library).
 #include "studio_server.hpp"
 
+#include <atomic>
 #include <boost/asio.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
@@ -184,6 +185,7 @@ class Studio {
                                ? parsed["op"].get<std::string>()
                                : "";
     if (op == "cancel") {  // must not wait behind the evaluation it cancels
+      ++cancelEpoch_;      // nor let the evaluations queued behind it start the work again
       worker_.cancel();
       client->send(dumpJson({{"id", id}, {"ok", true}}));
       return;
@@ -192,11 +194,14 @@ class Studio {
                         parsed.value("output", json()).is_string();
     std::weak_ptr<Client> weak = client;
     const int from = client->id();
+    const std::uint64_t epoch = cancelEpoch_;
     worker_.post([this, weak, from, text = std::move(text), parsed = std::move(parsed), id, op,
-                  binary](Graph& g) {
+                  binary, epoch](Graph& g) {
       std::string reply;
       bool isBinary = false;
-      if (binary) {
+      if ((op == "get" || op == "metric") && epoch != cancelEpoch_) {
+        reply = dumpJson(errorReply(id, "cancelled before it was evaluated"));
+      } else if (binary) {
         std::tie(reply, isBinary) = binaryGet(g, parsed, id);
       } else {
         reply = options_.handleLine(g, text);
@@ -339,7 +344,8 @@ class Studio {
   std::set<std::shared_ptr<Client>> clients_;
   Stamp fileStamp_;
   int nextClient_ = 1;
-  GraphWorker worker_;  // last: joins its thread before the rest goes
+  std::atomic<std::uint64_t> cancelEpoch_{0};  // cancels so far (network thread writes)
+  GraphWorker worker_;                         // last: joins its thread before the rest goes
 
   friend class HttpConnection;
 };

@@ -79,12 +79,18 @@ add_test(NAME "server: serve over HTTP and WebSocket (traversal, bad messages, d
           $<TARGET_FILE:vaultgraph_cli> ${CMAKE_BINARY_DIR}/web ${CMAKE_SOURCE_DIR}/graphs/dome.json)
 # In a real browser (Debian chromium via puppeteer-core from web/node_modules); exits 77
 # (skipped) where the browser cannot start, except in CI (CI=true) where that fails.
-add_test(NAME "browser: the studio page of serve in chromium (draws, slider = run --set, reload, located error, .glb)"
+set(studio_page_test "browser: the studio page in chromium (3D canvas drawn, rise and reaction arrows = run, slider = run --set, saved edit reloads, broken save shows the located error, .glb and .3dm parse back, Number slider, linked param, graph panel fits)")
+add_test(NAME "${studio_page_test}"
   COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/browser/studio_browser_test.mjs
           $<TARGET_FILE:vaultgraph_cli> ${CMAKE_BINARY_DIR}/web ${CMAKE_SOURCE_DIR}/graphs/dome.json
           ${CMAKE_BINARY_DIR}/browser-shots)
-set_tests_properties("browser: the studio page of serve in chromium (draws, slider = run --set, reload, located error, .glb)"
-  PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+set_tests_properties("${studio_page_test}" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+set(studio_interaction_test "browser: studio interactions in chromium (PNG export decoded, hover highlights the edge in 3D, plan and force diagram with run's r_e, force diagram > 5000 edges = run's, controls of the current mode only, CIMC progress bar and cancel)")
+add_test(NAME "${studio_interaction_test}"
+  COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/browser/studio_interaction_test.mjs
+          $<TARGET_FILE:vaultgraph_cli> ${CMAKE_BINARY_DIR}/web ${CMAKE_SOURCE_DIR}/graphs
+          ${CMAKE_BINARY_DIR}/browser-shots)
+set_tests_properties("${studio_interaction_test}" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 # A sub-graph with span, rise and thickness inputs, given and linked (graphs/vault_family.json)
 add_test(NAME "graphs: vault_family.json, lib/masonry_vault.json with span, rise, thickness given and linked"
   COMMAND ${VAULTGRAPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/graphs/vault_family_test.py

@@ -29,6 +29,10 @@ nlohmann::json paramEntry(const NodeSpec& node, const ParamSpec& ps, const std::
   auto value = node.params.find(ps.name);
   p["value"] = value == node.params.end() ? nlohmann::json() : *value;
   p["value_node"] = isValueNode(*node.type);
+  // read by the node's current mode (PointSet's `points` only with layout 'explicit'): a UI
+  // shows only the params in use, and describes again after a mode changed
+  p["in_use"] = unusedParamMessage(ps, node.params).empty();
+  p["used_only_with"] = ps.usedOnlyWith ? nlohmann::json(ps.usedOnlyWith->modes) : nlohmann::json();
   auto link = node.paramLinks.find(ps.name);  // driven by a link: a UI shows it read-only
   p["linked_from"] =
       link == node.paramLinks.end() ? nlohmann::json() : nlohmann::json(link->second.str());

@@ -193,6 +193,41 @@ TEST_CASE("session: describe lists every settable param, outputs and metric", "[
   CHECK(s.finish() == 0);
 }
 
+TEST_CASE("session: describe marks the params the current mode does not read, after a set too",
+          "[cli][session]") {
+  SessionProcess s(std::string(VAULTGRAPH_SOURCE_DIR) + "/graphs/dome.json");
+  auto inUse = [&](int id) {
+    json r = ask(s, {{"id", id}, {"op", "describe"}});
+    REQUIRE(r["ok"] == true);
+    std::map<std::string, json> byAddress;
+    for (const json& p : r["value"]["params"])
+      byAddress[p["address"].get<std::string>()] = p;
+    return byAddress;
+  };
+  std::map<std::string, json> p = inUse(1);
+  // Loads in mode physical: its terms are read, the other modes' params are not
+  CHECK(p["ld.density"]["in_use"] == true);
+  CHECK(p["ld.density"]["used_only_with"] == "mode 'physical'");
+  CHECK(p["ld.per_vertex"]["in_use"] == false);
+  CHECK(p["ld.per_vertex"]["used_only_with"] == "mode 'per_vertex'");
+  CHECK(p["ld.per_power_cell_area"]["in_use"] == false);
+  CHECK(p["ld.mode"]["in_use"] == true);
+  CHECK(p["ld.mode"]["used_only_with"].is_null());
+  // PointSet jittered_grid: nx and jitter are read, explicit points and random n are not
+  CHECK(p["pts.nx"]["in_use"] == true);
+  CHECK(p["pts.jitter"]["in_use"] == true);
+  CHECK(p["pts.n"]["in_use"] == false);
+  // a set of the mode turns them around
+  REQUIRE(ask(s, {{"id", 2}, {"op", "set"}, {"param", "ld.mode"}, {"value", "per_vertex"}})["ok"] ==
+          true);
+  p = inUse(3);
+  CHECK(p["ld.density"]["in_use"] == false);
+  CHECK(p["ld.per_vertex"]["in_use"] == true);
+  CHECK(p["ld.factor"]["in_use"] == true);  // read in every mode
+  CHECK(ask(s, {{"op", "quit"}})["ok"] == true);
+  CHECK(s.finish() == 0);
+}
+
 TEST_CASE("session: metric reads a published metric, heights scale with the load",
           "[cli][session]") {
   SessionProcess s(std::string(VAULTGRAPH_SOURCE_DIR) + "/graphs/dome.json");

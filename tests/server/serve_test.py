@@ -1,7 +1,8 @@
 """`vaultgraph serve` without a browser: static files and path traversal, the Origin check,
 the session protocol over the WebSocket (binary geometry checked against `vaultgraph run`),
 bad and oversized messages, a client that disconnects mid-evaluation, two clients seeing each
-other's changes, live reload of the graph file (and a broken save), the --host warning.
+other's changes, cancel (of the running evaluation and of those queued behind it), live
+reload of the graph file (and a broken save), the --host warning.
 
 usage: serve_test.py VAULTGRAPH WEB_ROOT GRAPH"""
 import json
@@ -224,6 +225,39 @@ class ServeTest(unittest.TestCase):
         finally:
             reply, _ = b.request({"op": "set", "param": "pts.nx", "value": 17})
             self.assertTrue(reply["ok"])
+
+    def test_cancel_stops_the_running_and_the_queued_evaluations(self):
+        c = Client(self.port)
+        try:
+            reply, _ = c.request({"op": "set", "param": "pts.nx", "value": 200})
+            self.assertTrue(reply["ok"])
+            reply, _ = c.request({"op": "set", "param": "pts.ny", "value": 200})
+            self.assertTrue(reply["ok"])
+            c.ws.send(json.dumps({"op": "get", "output": "vault", "binary": True, "id": 101}))
+            c.ws.send(json.dumps({"op": "get", "output": "forces", "id": 102}))  # queued behind it
+            progress = c.wait_push("progress", timeout=60)  # the self-weight fixed point runs
+            self.assertEqual(progress["node"], "hs")
+            self.assertTrue(progress["message"].startswith("iteration 0 of at most 100"), progress)
+            replies = {}
+            c.ws.send(json.dumps({"op": "cancel", "id": 103}))
+            while len(replies) < 3:
+                reply, _ = c._next()
+                if "push" not in reply:
+                    replies[reply["id"]] = reply
+            self.assertTrue(replies[103]["ok"])
+            self.assertFalse(replies[101]["ok"])
+            self.assertEqual(replies[101]["error"][0]["node"], "hs")
+            self.assertIn("evaluation cancelled", replies[101]["error"][0]["message"])
+            # the request queued before the cancel is not evaluated (it would run again)
+            self.assertFalse(replies[102]["ok"])
+            self.assertIn("cancelled before it was evaluated", replies[102]["error"][0]["message"])
+            # after it the server evaluates again
+            reply, _ = c.request({"op": "get", "output": "forces"})
+            self.assertTrue(reply["ok"], reply)
+        finally:
+            for p in ("pts.nx", "pts.ny"):
+                reply, _ = c.request({"op": "set", "param": p, "value": 17})
+                self.assertTrue(reply["ok"])
 
     def test_zz_live_reload_and_broken_save(self):
         c = Client(self.port)

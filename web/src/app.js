@@ -11,11 +11,10 @@ import { drawGraph, layout as layoutGraph } from './graph_panel.js';
 import { export3dm } from './export_3dm.js';
 
 const $ = (id) => document.getElementById(id);
-const kForceDiagramEdgeLimit = 5000;  // larger diagrams come as JSON text: too slow for the page (see docs/performance.md)
 
 const studio = window.studio = {
   ready: false, frames: 0, rise: null, lastLatency: null, latencies: [], errors: [], reloads: 0,
-  sets: {}, graph: null, lastGlb: null, stages: {},
+  sets: {}, graph: null, lastGlb: null, stages: {}, progress: [], hover: null,
 };
 
 /// Runs `body` and adds its wall time (ms) to studio.stages[name] for this refresh (bench/serve).
@@ -29,6 +28,7 @@ const view = new View3D($('view3d'));
 studio.view = view;
 studio.THREE = THREE;  // for the browser tests
 const plan = new Panel2D($('plan')), force = new Panel2D($('force'));
+studio.panels = { plan, force };  // for the browser tests
 view.onFrame = () => { studio.frames += 1; };
 
 const connection = new Connection(`ws://${location.host}/ws`);
@@ -81,14 +81,19 @@ function arraysDrawn(graph, name) {
 async function onGraph(graph) {
   studio.graph = graph;
   $('file').textContent = graph.file;
-  const description = await connection.request({ op: 'describe' });
-  if (description.ok) { studio.description = description.value; buildControls($('controls'), description.value, requestSet); }
-  else showErrors(description.error);
+  await describeControls();
   const select = $('output-select'), outputs = spatialOutputs(graph);
   select.innerHTML = '';
   for (const name of outputs) select.add(new Option(name, name));
   shown = outputs.includes(shown) ? shown : outputs[0] ?? null;
   if (shown) select.value = shown;
+}
+
+/// The controls from `describe`: only the params the nodes' current modes read.
+async function describeControls() {
+  const description = await connection.request({ op: 'describe' });
+  if (description.ok) { studio.description = description.value; buildControls($('controls'), description.value, requestSet); }
+  else showErrors(description.error);
 }
 
 /// Re-evaluates what the page shows and redraws it. The requests go out at once (the server
@@ -134,6 +139,7 @@ async function refresh() {
   showErrors(errors);
   studio.lastEvaluation = performance.now() - started;
   setStatus(errors.length ? 'failed' : 'ready');
+  $('progress').hidden = true;  // the long node finished, failed or was cancelled
   // the frame with the new picture is on screen at the next animation frame
   await timed('frame', () => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
   if (inputTime !== null) {
@@ -166,11 +172,13 @@ async function showMeasure(graph, reply) {
   $('measure').dataset.rise = studio.rise ?? '';
 }
 
+/// The power diagram's dual edges as one binary array (any size), drawn rotated by 90°.
 async function drawForceDiagram(graph, edgeCount, forces) {
   const dual = graph.nodes.find((n) => n.type === 'PowerDual');
-  if (!dual || edgeCount > kForceDiagramEdgeLimit) { force.set(new Float64Array(0)); return; }
-  const reply = await connection.request({ op: 'get', output: `${dual.id}.diagram` });
-  if (reply.ok && reply.value.dual_edges.length === edgeCount) force.set(forceSegments(reply.value), forces, view.forceMax);
+  if (!dual) { force.set(new Float64Array(0)); return; }
+  const reply = await connection.request({ op: 'get', output: `${dual.id}.diagram`, binary: true, arrays: ['dual_edges'] });
+  const dualEdges = reply.ok ? reply.arrays_by_name?.dual_edges : null;
+  if (dualEdges && dualEdges.shape[0] === edgeCount) force.set(forceSegments(dualEdges.data), forces, view.forceMax);
   else force.set(new Float64Array(0));
 }
 
@@ -192,6 +200,7 @@ async function drain() {
     const [id, name] = address.split('.');
     const node = studio.graph.nodes.find((n) => n.id === id);
     if (node) node.params[name] = value;
+    if (typeof value !== 'number') await describeControls();  // a mode may have changed
     if (!queuedSet) await refresh();
   }
   busy = false;
@@ -205,6 +214,7 @@ connection.onPush = async (push) => {
       studio.sets[push.param] = push.value;
       const control = document.querySelector(`[data-param="${push.param}"]`);
       if (control && control.type === 'range') control.value = push.value;
+      if (typeof push.value !== 'number') await describeControls();
     }
     await refresh();
   } else if (push.push === 'reload') {
@@ -212,6 +222,7 @@ connection.onPush = async (push) => {
     if (push.ok) { await onGraph(push.graph); await refresh(); }
     else { showErrors(push.error); setStatus('the saved file has errors; showing the last good graph'); }
   } else if (push.push === 'progress') {
+    studio.progress.push({ node: push.node, fraction: push.fraction, bar: push.fraction });
     $('progress').hidden = push.fraction >= 1;
     $('progress-bar').value = push.fraction;
     $('progress-text').textContent = `${push.node}: ${push.message}`;
@@ -229,18 +240,22 @@ $('cancel').addEventListener('click', () => connection.request({ op: 'cancel' })
 $('output-select').addEventListener('change', (e) => { shown = e.target.value; refresh(); });
 for (const b of document.querySelectorAll('[data-preset]')) b.addEventListener('click', () => view.preset(b.dataset.preset));
 
+/// Hovering edge e in any view highlights it in all three, with its r_e and r_e·|e|.
 function hover(panel) {
   return (event) => {
     const r = panel.canvas.getBoundingClientRect();
     const e = panel.edgeAt(event.clientX - r.left, event.clientY - r.top);
+    if (e === (studio.hover?.edge ?? -1)) return;
     for (const p of [plan, force, view]) p.setHighlight(e);
     const q = studio.network?.arrays_by_name.force_densities?.data;
+    studio.hover = e >= 0 ? { edge: e, r_e: q ? q[e] : null, force: view.forces ? view.forces[e] : null } : null;
     $('hover-info').textContent = e >= 0 && view.forces
       ? `edge ${e}: r_e = ${q ? fmt(q[e]) : '?'} kN/m, r_e·|e| = ${fmt(view.forces[e])} kN` : '';
   };
 }
 $('plan').addEventListener('mousemove', hover(plan));
 $('force').addEventListener('mousemove', hover(force));
+$('view3d').addEventListener('mousemove', hover(view));
 
 function download(blob, name) {
   const a = document.createElement('a');
@@ -255,7 +270,12 @@ studio.exportGlb = () => new Promise((resolve, reject) => {
 $('export-glb').addEventListener('click', async () => download(new Blob([await studio.exportGlb()]), `${shown}.glb`));
 studio.export3dm = () => export3dm(studio.network, shown);
 $('export-3dm').addEventListener('click', async () => download(new Blob([await studio.export3dm()]), `${shown}.3dm`));
-$('export-png').addEventListener('click', () => { view.render(); view.renderer.domElement.toBlob((b) => download(b, `${shown}.png`)); });
+/// The 3D view as PNG bytes (the canvas at its drawing-buffer size).
+studio.exportPng = () => new Promise((resolve) => {
+  view.render();
+  view.renderer.domElement.toBlob(async (b) => resolve(new Uint8Array(await b.arrayBuffer())), 'image/png');
+});
+$('export-png').addEventListener('click', async () => download(new Blob([await studio.exportPng()], { type: 'image/png' }), `${shown}.png`));
 /// The graph with the page's current params, as a graph file (param links become inputs
 /// again). A graph with sub-graphs comes flattened (its instances' nodes), as the server has it.
 studio.graphFile = () => {

@@ -4,7 +4,9 @@
 // param's range) plus a number field, enums as a dropdown, bools as a toggle, strings
 // (expressions) as a text field, anything else as JSON text. A param linked from another
 // node's output is no control: it shows where its value comes from. Params without a value
-// (a mode not chosen, e.g. explicit points) are left out. A change calls
+// (a mode not chosen, e.g. explicit points) and params the node's current mode does not read
+// (describe's in_use: a Loads node in mode physical shows no per_vertex) are left out; the
+// page describes again after a set that may change a mode. A change calls
 // onChange("node.param", value).
 
 function sliderRange(spec, value) {
@@ -75,6 +77,7 @@ export function buildControls(container, description, onChange) {
   let lastNode = null;
   for (const p of order) {
     if (p.value === null && p.linked_from === null) continue;
+    if (p.in_use === false) continue;  // the node's current mode does not read it
     if (p.node !== lastNode) {
       const title = document.createElement('div');
       title.className = 'node-title' + (p.value_node ? ' value-node' : '');

@@ -89,9 +89,10 @@ export function planSegments(net) {
   return seg;
 }
 
-/// The force diagram's segments: dual edge e = {left, right}, rotated by 90° ((x, y) -> (-y, x)).
-export function forceSegments(diagram) {
-  const dual = diagram.dual_edges, seg = new Float64Array(dual.length * 4);
-  dual.forEach(([l, r], e) => seg.set([-l[1], l[0], -r[1], r[0]], 4 * e));
+/// The force diagram's segments from the dual edges [x_l, y_l, x_r, y_r] per edge (the
+/// PowerDiagram's `dual_edges` array, {m, 2, 2}), rotated by 90° ((x, y) -> (-y, x)).
+export function forceSegments(dual) {
+  const seg = new Float64Array(dual.length);
+  for (let k = 0; k < dual.length; k += 2) { seg[k] = -dual[k + 1]; seg[k + 1] = dual[k]; }
   return seg;
 }

@@ -247,14 +247,43 @@ export class View3D {
     this.markers.add(pts);
   }
 
+  get canvas() { return this.renderer.domElement; }
+
+  /// The edge under the canvas point (sx, sy) (CSS pixels), or -1: a pipe's instance, or the
+  /// edge line within about 6 pixels.
+  edgeAt(sx, sy) {
+    const edges = this.group.getObjectByName('edges');
+    if (!edges || !this.width) return -1;
+    const ray = new THREE.Raycaster();
+    ray.setFromCamera(new THREE.Vector2(2 * sx / this.width - 1, 1 - 2 * sy / this.height), this.camera);
+    const at = this.camera.position.length();  // ~ the distance to the vault: 6 px in metres there
+    ray.params.Line.threshold = 6 * 2 * at * Math.tan(THREE.MathUtils.degToRad(this.camera.fov / 2)) / this.height;
+    const hit = ray.intersectObject(edges, false)[0];
+    return !hit ? -1 : hit.instanceId ?? Math.floor(hit.index / 2);
+  }
+
   /// Marks edge e (or none for -1) in this view.
   setHighlight(e) {
-    if (this.highlight) { this.group.remove(this.highlight); this.highlight.geometry.dispose(); this.highlight = null; }
+    if (this.highlight) {
+      this.group.remove(this.highlight);
+      this.highlight.traverse((o) => { o.geometry?.dispose(); o.material?.dispose?.(); });
+      this.highlight = null;
+    }
     if (e >= 0 && this.edges) {
       const p = this.positions, i = this.edges[2 * e], j = this.edges[2 * e + 1];
       const g = new THREE.BufferGeometry();
       g.setAttribute('position', new THREE.BufferAttribute(new Float32Array([...p.subarray(3 * i, 3 * i + 3), ...p.subarray(3 * j, 3 * j + 3)]), 3));
       this.highlight = new THREE.LineSegments(g, new THREE.LineBasicMaterial({ color: 0xff00ff, depthTest: false }));
+      // and a magenta pipe thicker than any edge's, drawn over everything, to be seen
+      const a = new THREE.Vector3().fromArray(p, 3 * i), b = new THREE.Vector3().fromArray(p, 3 * j);
+      const pipe = new THREE.Mesh(new THREE.CylinderGeometry(1, 1, 1, 8).rotateX(Math.PI / 2),
+        new THREE.MeshBasicMaterial({ color: 0xff00ff, depthTest: false }));
+      const r = this.size * 0.01;
+      pipe.position.addVectors(a, b).multiplyScalar(0.5);
+      pipe.quaternion.setFromUnitVectors(new THREE.Vector3(0, 0, 1), b.clone().sub(a).normalize());
+      pipe.scale.set(r, r, a.distanceTo(b));
+      pipe.renderOrder = this.highlight.renderOrder = 1;
+      this.highlight.add(pipe);
       this.group.add(this.highlight);
     }
     this.render();

@@ -177,6 +177,7 @@ CimcResult cimc_smooth(const Triangulation& t0, const VertexData<double>& F, con
     L.hidden = input_hidden;
     L.repaired = input_repaired;
     res.log.push_back(L);
+    if (o.on_iteration) o.on_iteration(L);
   }
   double lambda = o.lambda;
   for (int it = 1; it <= o.iterations; ++it) {
@@ -234,6 +235,7 @@ CimcResult cimc_smooth(const Triangulation& t0, const VertexData<double>& F, con
     if (!accepted) break;  // no damped step improves Eq. 6: a (local) optimum for this method
     L.trials = trials;
     res.log.push_back(L);
+    if (o.on_iteration) o.on_iteration(L);
   }
   if (res.log.back().max_deviation <= o.tolerance * H) res.converged = true;
   res.triangulation = std::move(cur.d.triangulation);

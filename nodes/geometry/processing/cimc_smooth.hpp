@@ -25,12 +25,15 @@
 // keep_topology: lambda is halved until the triangulation has exactly the old edges.
 #pragma once
 
+#include <functional>
 #include <optional>
 
 #include "geometry/equilibrium/power_diagram.hpp"
 #include "geometry/triangulation/triangulation.hpp"
 
 namespace vaultgraph::geometry {
+
+struct CimcIteration;
 
 struct CimcOptions {
   std::optional<double> H;  ///< curvature constant; default: median of 2F_i/A_i (initial mesh)
@@ -40,6 +43,9 @@ struct CimcOptions {
   double min_lambda = 1.0 / 1024;
   bool keep_topology = false;
   bool repair_hidden = true;
+  /// Called with every log line (iteration 0, then each accepted step) as soon as it is
+  /// known: a host's progress report. It may throw to stop the smoothing (cancel).
+  std::function<void(const CimcIteration&)> on_iteration;
 };
 
 /// One line of the log; iteration 0 is the input (after repairing its hidden vertices).

@@ -327,6 +327,7 @@ OdtResult odt_remesh(const Triangulation& t0, const StressPotential& phi0,
     double E = energy(cur, phi.value);
     double cur_min = min_face_area(cur);
     res.log.push_back({0, E, 0, 0, 0});
+    if (o.on_iteration) o.on_iteration(res.log.back());
     double alpha = 1.0;
     VertexData<Point2> previous;  // the points before the last accepted step (momentum)
     bool full_step = false;       // the last accepted step had alpha = 1
@@ -404,6 +405,7 @@ OdtResult odt_remesh(const Triangulation& t0, const StressPotential& phi0,
         if (line_search && min1 < o.min_area * mean_area && min1 < cur_min) continue;
         const int new_edges = t1.faces == cur.faces ? 0 : count_new_edges(cur.faces, t1.faces);
         res.log.push_back({it, E1, move, a, new_edges, beta});
+        if (o.on_iteration) o.on_iteration(res.log.back());
         previous = std::move(ps.points);
         cur = std::move(t1);
         ps = std::move(next);

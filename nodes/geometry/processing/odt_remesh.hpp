@@ -36,12 +36,16 @@
 // prototype's fix.
 #pragma once
 
+#include <functional>
+
 #include "geometry/processing/stress_potential.hpp"
 #include "geometry/triangulation/triangulation.hpp"
 
 namespace vaultgraph::geometry {
 
 enum class OdtStep { line_search, plain, damped };
+
+struct OdtIteration;
 
 struct OdtOptions {
   int max_iterations = 300;
@@ -68,6 +72,9 @@ struct OdtOptions {
   /// the boundary) would otherwise shrink every step through the common alpha and stall the
   /// search. <= 0: no cap. The stopping rule (d) uses the uncapped proposal.
   double max_step = 0.5;
+  /// Called with every log line (iteration 0, then each accepted step) as soon as it is
+  /// known: a host's progress report. It may throw to stop the remeshing (cancel).
+  std::function<void(const OdtIteration&)> on_iteration;
 };
 
 struct OdtIteration {

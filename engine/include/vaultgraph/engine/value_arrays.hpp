@@ -18,7 +18,7 @@ struct ValueArray {
   enum class Element { float64, int32, boolean };
   std::string name;  ///< the key it has in the value's JSON form
   Element element = Element::float64;
-  std::vector<std::size_t> shape;     ///< {n} or {n, k}, row-major, contiguous
+  std::vector<std::size_t> shape;     ///< {n}, {n, k} or {n, k, l}, row-major, contiguous
   const void* data = nullptr;         ///< valid while the value (and `owned`) lives
   std::shared_ptr<const void> owned;  ///< set when the array is a copy made for the host
 };
