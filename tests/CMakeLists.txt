@@ -85,12 +85,20 @@ add_test(NAME "${studio_page_test}"
           $<TARGET_FILE:vaultgraph_cli> ${CMAKE_BINARY_DIR}/web ${CMAKE_SOURCE_DIR}/graphs/dome.json
           ${CMAKE_BINARY_DIR}/browser-shots)
 set_tests_properties("${studio_page_test}" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
-set(studio_interaction_test "browser: studio interactions in chromium (PNG export decoded, hover highlights the edge in 3D, plan and force diagram with run's r_e, force diagram > 5000 edges = run's, controls of the current mode only, CIMC progress bar and cancel)")
+set(studio_interaction_test "browser: studio interactions in chromium (PNG export decoded, colour bar unit, plan/elevation/axo presets, hover highlights the edge in 3D, plan and force diagram with run's r_e, controls of the current mode only, failing node red with its located error, two pages see each other's changes, only the cone re-runs, --set list, force diagram > 5000 edges = run's, hidden vertices, CIMC progress bar and cancel, no CDN)")
 add_test(NAME "${studio_interaction_test}"
   COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/browser/studio_interaction_test.mjs
           $<TARGET_FILE:vaultgraph_cli> ${CMAKE_BINARY_DIR}/web ${CMAKE_SOURCE_DIR}/graphs
           ${CMAKE_BINARY_DIR}/browser-shots)
-set_tests_properties("${studio_interaction_test}" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+set_tests_properties("${studio_interaction_test}" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400)
+# The skip rule itself: without a browser the browser tests say so and exit 77 (skipped).
+add_test(NAME "browser: without a browser the browser tests say so and skip (exit 77)"
+  COMMAND sh -c "env -u CI CHROMIUM=/nonexistent/chromium node \"$0\" \"$1\" \"$2\" \"$3\" \"$4\"; echo exit=$?"
+          ${CMAKE_CURRENT_SOURCE_DIR}/browser/studio_interaction_test.mjs
+          $<TARGET_FILE:vaultgraph_cli> ${CMAKE_BINARY_DIR}/web ${CMAKE_SOURCE_DIR}/graphs
+          ${CMAKE_BINARY_DIR}/browser-shots)
+set_tests_properties("browser: without a browser the browser tests say so and skip (exit 77)"
+  PROPERTIES PASS_REGULAR_EXPRESSION "^SKIP: no browser at /nonexistent/chromium [^\n]*\nexit=77")
 # A sub-graph with span, rise and thickness inputs, given and linked (graphs/vault_family.json)
 add_test(NAME "graphs: vault_family.json, lib/masonry_vault.json with span, rise, thickness given and linked"
   COMMAND ${VAULTGRAPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/graphs/vault_family_test.py

@@ -1,14 +1,18 @@
 // The studio's interactions in a real browser (Debian chromium via puppeteer-core), each
 // checked against `vaultgraph run` or an independent decoder: the PNG export decoded here
-// (size, not blank, the vault's vertices on drawn pixels); hovering an edge in the plan, the
-// 3D view and the force diagram highlights it in all three with run's r_e; the force diagram
-// at more than 5,000 edges equals run's power diagram; the controls show only the params of
-// the current mode and follow a mode change; a long CIMC run pushes progress, the bar moves,
-// cancel stops it, the last picture stays and the server goes on. Screenshots go to SHOT_DIR.
+// (size, not blank, the vault's vertices on drawn pixels); the colour bar's range and unit;
+// the plan / elevation / axonometric presets (projected supports and crown); hovering an edge
+// in the plan, the 3D view and the force diagram highlights it in all three with run's r_e;
+// the controls show only the params of the current mode and follow a mode change; a failing
+// node turns red with run's located error; two pages see each other's changes and only the
+// cone below a param runs again; the --set list runs to the page's picture; the force
+// diagram at more than 5,000 edges equals run's power diagram; hidden vertices are marked; a
+// long CIMC run pushes progress, the bar moves, cancel stops it, the last picture stays and
+// the server goes on; no request leaves the server (no CDN). Screenshots go to SHOT_DIR.
 //
 // usage: node studio_interaction_test.mjs VAULTGRAPH WEB_ROOT GRAPHS_DIR SHOT_DIR
 import assert from 'node:assert/strict';
-import { execFileSync } from 'node:child_process';
+import { execFileSync, spawnSync } from 'node:child_process';
 import { copyFileSync, mkdirSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
@@ -72,18 +76,39 @@ function riseOf(vault) {
 const browser = await launchBrowser();
 const consoleErrors = [];
 const servers = [];
+const foreignRequests = [];
+/// A page on `url` (the studio drawn); every request it makes is to be to that server.
+async function openPage(url) {
+  const page = await browser.newPage();
+  page.on('pageerror', (e) => consoleErrors.push(e.message));
+  page.on('request', (r) => { if (!r.url().startsWith(url) && !/^(data|blob):/.test(r.url())) foreignRequests.push(r.url()); });
+  await page.goto(url);
+  await page.waitForFunction(() => window.studio?.ready, { timeout: 120000 });
+  return page;
+}
 /// `vaultgraph serve GRAPH` and a page on it, once it drew.
 async function openStudio(graph) {
   const server = await startServer(vaultgraph, graph, webRoot);
   servers.push(server.proc);
-  const page = await browser.newPage();
-  page.on('pageerror', (e) => consoleErrors.push(e.message));
-  await page.goto(server.url);
-  await page.waitForFunction(() => window.studio?.ready, { timeout: 120000 });
-  return { page, url: server.url };
+  return { page: await openPage(server.url), url: server.url };
+}
+/// The session's node stats, from a client of its own on the page's server.
+function statsOf(page) {
+  return page.evaluate(() => new Promise((resolve) => {
+    const ws = new WebSocket(`ws://${location.host}/ws`);
+    ws.onopen = () => ws.send(JSON.stringify({ op: 'stats', id: 1 }));
+    ws.onmessage = (m) => { const r = JSON.parse(m.data); if (r.id === 1) { ws.close(); resolve(r.value.nodes); } };
+  }));
+}
+/// Screen points (CSS pixels of the 3D canvas) of the vault's vertices `ids`.
+function projected(page, ids) {
+  return page.evaluate((ids) => {
+    const v = window.studio.view, T = window.studio.THREE, p = v.positions;
+    return ids.map((i) => { const q = new T.Vector3(p[3 * i], p[3 * i + 1], p[3 * i + 2]).project(v.camera); return [(q.x + 1) / 2 * v.width, (1 - q.y) / 2 * v.height]; });
+  }, ids);
 }
 try {
-  const { page } = await openStudio(dome);
+  const { page, url: domeUrl } = await openStudio(dome);
   const out = run(dome, [], { diagram: 'dual.diagram' }), vault = out.vault;
 
   await check('the PNG export decodes (independently) to the canvas size, not blank, the vault drawn', async () => {
@@ -111,6 +136,37 @@ try {
     assert.equal(onVault, inside.length, `${inside.length - onVault} vertices fall on background pixels`);
   });
 
+  await check('the colour bar runs from 0 to run\'s largest r_e·|e| in its unit (kN)', async () => {
+    const [low, high] = await page.evaluate(() => ['cb-min', 'cb-max'].map((id) => document.getElementById(id).textContent));
+    assert.equal(vault.units.axial_force, 'kN');
+    assert.equal(low, '0');
+    assert.equal(high, `${Math.max(...vault.axial_forces).toFixed(4)} kN`);
+  });
+
+  await check('the plan, elevation and axonometric presets: the square plan seen square, the supports on one line, the crown above', async () => {
+    const corners = [0, 1, 2, 3].map((k) => vault.vertices.map((v, i) => [v, i]).sort((a, b) =>
+      (k & 1 ? -1 : 1) * (a[0][0] - b[0][0]) + (k & 2 ? -1 : 1) * (a[0][1] - b[0][1]))[0][1]);  // the four corners of [-1, 1]^2
+    const crown = vault.vertices.map((v, i) => [v[2], i]).sort((a, b) => b[0] - a[0])[0][1];
+    const supports = vault.vertices.map((_, i) => i).filter((i) => vault.supported[i]);
+    await page.click('[data-preset="plan"]');
+    const c = await projected(page, corners), side = (a, b) => Math.hypot(c[a][0] - c[b][0], c[a][1] - c[b][1]);
+    const sides = [side(0, 2), side(2, 3), side(3, 1), side(1, 0)];  // corners 0 (-,-), 1 (+,-)... around the square
+    assert.ok(Math.max(...sides) / Math.min(...sides) < 1.01, `plan: the square's sides on screen ${sides}`);
+    await page.screenshot({ path: path.join(shotDir, 'studio-preset-plan.png') });
+    await page.click('[data-preset="elevation"]');
+    const s = await projected(page, [...supports, crown]), ys = s.slice(0, -1).map((q) => q[1]);
+    const front = supports.filter((i) => vault.vertices[i][1] === Math.min(...supports.map((j) => vault.vertices[j][1])));
+    const frontYs = (await projected(page, front)).map((q) => q[1]);
+    assert.ok(Math.max(...frontYs) - Math.min(...frontYs) < 1, `elevation: the front supports on one screen line ${frontYs}`);
+    assert.ok(s.at(-1)[1] < Math.min(...ys) - 50, 'elevation: the crown above every support');
+    await page.screenshot({ path: path.join(shotDir, 'studio-preset-elevation.png') });
+    await page.click('[data-preset="axo"]');
+    const a = await projected(page, [...corners, crown]);
+    assert.ok(a.at(-1)[1] < Math.min(...a.slice(0, 4).map((q) => q[1])), 'axo: the crown above the corners');
+    const spread = (k) => Math.max(...a.slice(0, 4).map((q) => q[k])) - Math.min(...a.slice(0, 4).map((q) => q[k]));
+    assert.ok(spread(0) > 100 && spread(1) > 50, `axo: the plan seen from the side and above (${spread(0)}, ${spread(1)} px)`);
+  });
+
   await check('hovering an edge in the plan, the 3D view or the force diagram highlights it in all three with run\'s r_e', async () => {
     // an interior edge near the middle of the plan: its dual edge has a length
     const dual = out.diagram.dual_edges, len = (e) => Math.hypot(dual[e][0][0] - dual[e][1][0], dual[e][0][1] - dual[e][1][1]);
@@ -128,6 +184,7 @@ try {
       assert.equal(s.plan, e, `${where}: plan`);
       assert.equal(s.force, e, `${where}: force diagram`);
       const ends = vault.edges[e].flatMap((i) => vault.vertices[i].map((c, k) => c - s.origin[k]));
+      assert.ok(s.view3d, `${where}: no highlight in the 3D view`);
       s.view3d.forEach((c, k) => assert.ok(Math.abs(c - ends[k]) < 1e-5, `${where}: 3D highlight ${s.view3d} vs ${ends}`));
       assert.equal(s.hover.r_e, vault.force_densities[e], `${where}: r_e`);
       assert.equal(s.hover.force, vault.axial_forces[e], `${where}: r_e·|e|`);
@@ -154,7 +211,10 @@ try {
     await page.mouse.move(...await pagePoint(page, 'view3d', sx, sy));
     await expectHighlighted(e3, '3D view');
     await page.screenshot({ path: path.join(shotDir, 'studio-hover-3d.png') });
-    await page.mouse.move(1, 1);
+    await page.mouse.move(1, 1);  // off the views: nothing highlighted
+    const off = await page.evaluate(() => ({ hover: window.studio.hover, view3d: window.studio.view.highlight, plan: window.studio.panels.plan.highlighted,
+      text: document.getElementById('hover-info').textContent }));
+    assert.deepEqual(off, { hover: null, view3d: null, plan: -1, text: '' });
   });
 
   await check('the controls show only the params of the current mode and follow a mode change', async () => {
@@ -170,6 +230,60 @@ try {
     await page.screenshot({ path: path.join(shotDir, 'studio-mode-per-vertex.png') });
     await setControl(page, 'ld.mode', 'physical');
     assert.deepEqual((await rows()).sort(), physical.sort());
+  });
+
+  await check('a failing node turns red in the graph panel with run\'s located error; the picture stays', async () => {
+    const count = await page.evaluate(() => window.studio.vertexCount);
+    await setControl(page, 'w.phi', '0');  // a flat potential: no compression, HeightSolve fails
+    const failed = spawnSync(vaultgraph, ['run', dome, '--set', 'w.phi="0"'], { encoding: 'utf8' });
+    assert.notEqual(failed.status, 0);
+    const located = failed.stderr.split('\n').find((l) => l.includes("[node 'hs' at /nodes/hs]"));
+    assert.ok(located, failed.stderr);
+    const shown = await page.evaluate(() => ({
+      red: [...document.querySelectorAll('#graph-panel .node.failed')].map((n) => [n.dataset.node, n.querySelector('title')?.textContent]),
+      banner: document.getElementById('errors').textContent, count: window.studio.vertexCount }));
+    assert.deepEqual(shown.red.map(([id]) => id), ['hs']);
+    // the page asks with other outputs too, so its "(while evaluating ...)" list may differ
+    const withoutWhile = (t) => t.replace(/ \(while evaluating [^)]*\)/, '');
+    assert.equal(withoutWhile(shown.red[0][1]), withoutWhile(located));
+    assert.ok(shown.banner.includes(withoutWhile(located).split(' [node')[0].split(' (while')[0]), shown.banner);
+    assert.equal(shown.count, count, 'the last good picture stays');
+    await page.screenshot({ path: path.join(shotDir, 'studio-failing-node.png') });
+    await setControl(page, 'w.phi', '(x^2 + y^2)/2');
+    assert.equal(await page.evaluate(() => document.querySelectorAll('#graph-panel .node.failed').length), 0);
+  });
+
+  await check('two pages on one graph see each other\'s changes; only the cone below a param runs again', async () => {
+    // headless chromium draws no frame in a background tab: the page acted on is brought to
+    // the front, the other one is polled (its rise is set before its frame is drawn)
+    const other = await openPage(domeUrl);
+    await page.bringToFront();
+    const before = await statsOf(page);
+    await setControl(page, 'ld.density', 25);
+    const after = await statsOf(page);
+    for (const id of ['pts', 'w', 'rt', 'dual', 'fd']) assert.equal(after[id].evaluations, before[id].evaluations, `${id} ran again`);
+    for (const id of ['ld', 'hs']) assert.ok(after[id].evaluations > before[id].evaluations, `${id} did not run`);
+    const expected = riseOf(run(dome, ['ld.density=25']).vault);
+    await other.waitForFunction((r) => Math.abs(window.studio.rise - r) < 1e-12, { timeout: 120000, polling: 100 }, expected);
+    const slider = await other.evaluate(() => document.querySelector('input[type=range][data-param="ld.density"]').value);
+    assert.equal(Number(slider), 25, 'the other page\'s slider moved');
+    // and back: the other page's change reaches the first
+    await other.bringToFront();
+    await setControl(other, 'ld.density', 20);
+    await page.waitForFunction((r) => Math.abs(window.studio.rise - r) < 1e-12, { timeout: 120000, polling: 100 }, riseOf(vault));
+    await other.close();
+    await page.bringToFront();
+    await page.waitForFunction(() => window.studio.ready, { timeout: 120000 });
+  });
+
+  await check('the params as a --set list run to the page\'s picture', async () => {
+    await setControl(page, 'pts.jitter', 0.1);
+    const list = await page.evaluate(() => window.studio.setList());
+    const sets = [...list.matchAll(/--set '([^']*)'/g)].map((m) => m[1]);
+    assert.ok(sets.includes('pts.jitter=0.1'), list);
+    const rise = await page.evaluate(() => window.studio.rise);
+    assert.ok(Math.abs(rise - riseOf(run(dome, sets).vault)) < 1e-12, `${list}: page ${rise}`);
+    await setControl(page, 'pts.jitter', 0.25);
   });
 
   await check('the force diagram draws more than 5,000 edges: run\'s power diagram, rotated by 90°', async () => {
@@ -195,6 +309,25 @@ try {
   });
   assert.deepEqual(consoleErrors, []);
   await page.close();
+
+  const hiddenGraph = path.join(dir, 'hidden_vertex.json');
+  copyFileSync(path.join(graphsDir, 'hidden_vertex.json'), hiddenGraph);
+  const { page: hiddenPage } = await openStudio(hiddenGraph);
+  await check('hidden vertices are marked at run\'s hidden vertices (graphs/hidden_vertex.json)', async () => {
+    const expected = run(hiddenGraph).vault;
+    assert.ok(expected.hidden.length > 0);
+    const marked = await hiddenPage.evaluate(() => {
+      const v = window.studio.view, pts = v.markers.getObjectByName('hidden vertices');
+      return { at: pts ? Array.from(pts.geometry.attributes.position.array) : [], origin: v.origin, colour: pts?.material.color.getHex() };
+    });
+    assert.equal(marked.at.length, 3 * expected.hidden.length);
+    expected.hidden.forEach((i, k) => {
+      for (let c = 0; c < 3; ++c) assert.ok(Math.abs(marked.at[3 * k + c] + marked.origin[c] - expected.vertices[i][c]) < 1e-6, `hidden vertex ${i}`);
+    });
+    assert.equal(marked.colour, 0xd32f2f);
+    await hiddenPage.screenshot({ path: path.join(shotDir, 'studio-hidden-vertex.png') });
+  });
+  await hiddenPage.close();
 
   // a CIMC run long enough to watch (~2 ms an iteration here): graphs/fig5_cimc.json on a
   // 70 x 70 grid (weights and loads scaled with h^2 as in the figure), 1 iteration to start
@@ -249,6 +382,9 @@ try {
     assert.ok(Math.abs(state.rise - rise) < 1e-12, `page ${state.rise}, run ${rise}`);
   });
   assert.deepEqual(consoleErrors, []);
+  await check('every request of the pages goes to their own server (no CDN)', async () => {
+    assert.deepEqual(foreignRequests, []);
+  });
 } finally {
   for (const proc of servers) proc.kill('SIGTERM');
   await browser.close();

@@ -240,22 +240,22 @@ $('cancel').addEventListener('click', () => connection.request({ op: 'cancel' })
 $('output-select').addEventListener('change', (e) => { shown = e.target.value; refresh(); });
 for (const b of document.querySelectorAll('[data-preset]')) b.addEventListener('click', () => view.preset(b.dataset.preset));
 
-/// Hovering edge e in any view highlights it in all three, with its r_e and r_e·|e|.
-function hover(panel) {
-  return (event) => {
-    const r = panel.canvas.getBoundingClientRect();
-    const e = panel.edgeAt(event.clientX - r.left, event.clientY - r.top);
-    if (e === (studio.hover?.edge ?? -1)) return;
-    for (const p of [plan, force, view]) p.setHighlight(e);
-    const q = studio.network?.arrays_by_name.force_densities?.data;
-    studio.hover = e >= 0 ? { edge: e, r_e: q ? q[e] : null, force: view.forces ? view.forces[e] : null } : null;
-    $('hover-info').textContent = e >= 0 && view.forces
-      ? `edge ${e}: r_e = ${q ? fmt(q[e]) : '?'} kN/m, r_e·|e| = ${fmt(view.forces[e])} kN` : '';
-  };
+/// Edge e (-1: none) highlighted in all three views, with its r_e and r_e·|e|.
+function highlightEdge(e) {
+  if (e === (studio.hover?.edge ?? -1)) return;
+  for (const p of [plan, force, view]) p.setHighlight(e);
+  const q = studio.network?.arrays_by_name.force_densities?.data;
+  studio.hover = e >= 0 ? { edge: e, r_e: q ? q[e] : null, force: view.forces ? view.forces[e] : null } : null;
+  $('hover-info').textContent = e >= 0 && view.forces
+    ? `edge ${e}: r_e = ${q ? fmt(q[e]) : '?'} kN/m, r_e·|e| = ${fmt(view.forces[e])} kN` : '';
 }
-$('plan').addEventListener('mousemove', hover(plan));
-$('force').addEventListener('mousemove', hover(force));
-$('view3d').addEventListener('mousemove', hover(view));
+for (const [id, panel] of [['plan', plan], ['force', force], ['view3d', view]]) {
+  $(id).addEventListener('mousemove', (event) => {
+    const r = panel.canvas.getBoundingClientRect();
+    highlightEdge(panel.edgeAt(event.clientX - r.left, event.clientY - r.top));
+  });
+  $(id).addEventListener('mouseleave', () => highlightEdge(-1));
+}
 
 function download(blob, name) {
   const a = document.createElement('a');
