@@ -2,6 +2,7 @@
 # used by cli/ only.
 find_package(Threads REQUIRED)
 add_library(vaultgraph_server STATIC
+  array_digest.cpp
   array_message.cpp
   graph_description.cpp
   static_files.cpp

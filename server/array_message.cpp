@@ -1,6 +1,8 @@
 // Packing a value's arrays into one binary message (see array_message.hpp).
 #include "array_message.hpp"
 
+#include "array_digest.hpp"
+
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
@@ -58,19 +60,26 @@ std::vector<ValueArray> selected(std::vector<ValueArray> all,
 
 }  // namespace
 
-std::string arrayMessage(nlohmann::json reply, const Value& /*value*/, const ArrayValue& arrays,
-                         const std::vector<std::string>& only) {
+std::string arrayMessage(nlohmann::json reply, const ArrayValue& arrays,
+                         const std::vector<std::string>& only,
+                         const std::map<std::string, std::string>& known) {
   const std::vector<ValueArray> list = selected(arrays.arrays(), only);
   reply["value"] = arrays.nonArrayJson();
   // offsets depend on the header's length, which depends on the offsets' digits: lay the
   // arrays out relative to the data start, then fix the data start once the header is known
   std::vector<std::size_t> sizes, relative;
+  std::vector<std::string> digests;
+  std::vector<bool> unchanged;
   std::size_t total = 0;
   for (const ValueArray& a : list) {
     std::size_t count = 1;
     for (std::size_t s : a.shape)
       count *= s;
-    sizes.push_back(count * elementBytes(a.element));
+    const std::size_t bytes = count * elementBytes(a.element);
+    digests.push_back(arrayDigest(a, bytes));
+    const auto k = known.find(a.name);
+    unchanged.push_back(k != known.end() && k->second == digests.back());
+    sizes.push_back(unchanged.back() ? 0 : bytes);
     relative.push_back(total);
     total += roundUp8(sizes.back());
   }
@@ -78,12 +87,19 @@ std::string arrayMessage(nlohmann::json reply, const Value& /*value*/, const Arr
   std::string header;
   for (;;) {
     nlohmann::json described = nlohmann::json::array();
-    for (std::size_t i = 0; i < list.size(); ++i)
-      described.push_back({{"name", list[i].name},
-                           {"element", elementName(list[i].element)},
-                           {"shape", list[i].shape},
-                           {"offset", dataStart + relative[i]},
-                           {"bytes", sizes[i]}});
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      nlohmann::json entry = {{"name", list[i].name},
+                              {"element", elementName(list[i].element)},
+                              {"shape", list[i].shape},
+                              {"digest", digests[i]}};
+      if (unchanged[i]) {
+        entry["unchanged"] = true;
+      } else {
+        entry["offset"] = dataStart + relative[i];
+        entry["bytes"] = sizes[i];
+      }
+      described.push_back(std::move(entry));
+    }
     reply["arrays"] = described;
     header = reply.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
     if (4 + header.size() <= dataStart) break;    // fits (the gap is padded)

@@ -4,13 +4,16 @@
 //   bytes 0..3   header length H (uint32, little-endian)
 //   bytes 4..    the header, H bytes of UTF-8 JSON: the session reply ({"id", "ok", "type",
 //                "value": the value's non-array members}) plus "arrays": [{"name",
-//                "element": "float64"|"int32"|"uint8", "shape", "offset", "bytes"}]
+//                "element": "float64"|"int32"|"uint8", "shape", "digest", "offset", "bytes"}];
+//                an array whose digest the request gave in "known" is listed with
+//                "unchanged": true and no offset or bytes (it is not sent again)
 //   then         each array's bytes at its offset (from the message start, a multiple of 8,
 //                so the page views them in place as Float64Array / Int32Array / Uint8Array)
 //
 // Numbers are in the host's byte order (little-endian on every platform we build for).
 #pragma once
 
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -22,8 +25,10 @@ namespace vaultgraph::server {
 
 /// The message for `value` (which must be an ArrayValue); `reply` holds id/ok/type. With
 /// `only` non-empty, just the arrays it names (in the value's order); a name the value does
-/// not have throws std::invalid_argument naming the ones it has.
-std::string arrayMessage(nlohmann::json reply, const Value& value, const ArrayValue& arrays,
-                         const std::vector<std::string>& only = {});
+/// not have throws std::invalid_argument naming the ones it has. `known`: digests
+/// (array_digest.hpp) of arrays the receiver has; those equal to the array's are not sent.
+std::string arrayMessage(nlohmann::json reply, const ArrayValue& arrays,
+                         const std::vector<std::string>& only = {},
+                         const std::map<std::string, std::string>& known = {});
 
 }  // namespace vaultgraph::server

@@ -6,10 +6,12 @@
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
+#include <chrono>
 #include <condition_variable>
 #include <deque>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <set>
@@ -30,6 +32,7 @@ namespace http = beast::http;
 namespace websocket = beast::websocket;
 using tcp = asio::ip::tcp;
 using nlohmann::json;
+using Clock = std::chrono::steady_clock;
 
 std::string dumpJson(const json& j) {
   return j.dump(-1, ' ', false, json::error_handler_t::replace);
@@ -192,12 +195,13 @@ class Studio {
                         parsed.value("output", json()).is_string();
     std::weak_ptr<Client> weak = client;
     const int from = client->id();
+    const Clock::time_point received = Clock::now();
     worker_.post([this, weak, from, text = std::move(text), parsed = std::move(parsed), id, op,
-                  binary](Graph& g) {
+                  binary, received](Graph& g) {
       std::string reply;
       bool isBinary = false;
       if (binary) {
-        std::tie(reply, isBinary) = binaryGet(g, parsed, id);
+        std::tie(reply, isBinary) = binaryGet(g, parsed, id, received);
       } else {
         reply = options_.handleLine(g, text);
       }
@@ -254,10 +258,23 @@ class Studio {
   /// {"op":"get","output":X,"binary":true}: the value's arrays as one binary message
   /// (array_message.hpp); a value without arrays gets the ordinary JSON reply. "arrays":
   /// [NAMES] sends only those arrays; "arrays":false only the type and metrics (the page
-  /// checks the outputs it does not draw without fetching them).
-  static std::pair<std::string, bool> binaryGet(Graph& g, const json& request, const json& id) {
+  /// checks the outputs it does not draw without fetching them). "known": {NAME: DIGEST}
+  /// leaves out the arrays the page already has; "timing": true adds the server's time
+  /// ({"queued_ms", "evaluate_ms"}: waiting for the graph worker, evaluating; the rest of the
+  /// round trip is packing, sending and receiving).
+  static std::pair<std::string, bool> binaryGet(Graph& g, const json& request, const json& id,
+                                                Clock::time_point received) {
     try {
       const json select = request.value("arrays", json(true));
+      const json knownJson = request.value("known", json::object());
+      std::map<std::string, std::string> known;
+      if (knownJson.is_object())
+        for (const auto& [name, digest] : knownJson.items())
+          if (digest.is_string()) known[name] = digest.get<std::string>();
+      if (!knownJson.is_object() || known.size() != knownJson.size())
+        return {dumpJson(errorReply(id, "\"known\" must be an object of array names to digests")),
+                false};
+      const bool timing = request.value("timing", false) == true;
       std::vector<std::string> only;
       if (select.is_array()) {
         for (const json& name : select)
@@ -271,12 +288,17 @@ class Studio {
         return {dumpJson(errorReply(id, "\"arrays\" must be false, true or a list of array names")),
                 false};
       }
+      const Clock::time_point started = Clock::now();
       ValuePtr v = g.evaluate(request["output"].get<std::string>());
+      const Clock::time_point evaluated = Clock::now();
       json reply = {{"id", id}, {"ok", true}, {"type", std::string(v->typeName())}};
       reply["metrics"] = metricsOf(g.spec(), request["output"].get<std::string>(), *v);
+      if (timing)
+        reply["timing"] = {{"queued_ms", milliseconds(started - received)},
+                           {"evaluate_ms", milliseconds(evaluated - started)}};
       if (select == json(false)) return {dumpJson(reply), false};
       if (auto* arrays = dynamic_cast<const ArrayValue*>(v.get()))
-        return {arrayMessage(reply, *v, *arrays, only), true};
+        return {arrayMessage(reply, *arrays, only, known), true};
       reply["value"] = v->toJson();
       return {dumpJson(reply), false};
     } catch (const DiagnosticError& e) {
@@ -285,6 +307,10 @@ class Studio {
     } catch (const std::exception& e) {
       return {dumpJson(errorReply(id, e.what())), false};
     }
+  }
+
+  static double milliseconds(Clock::duration d) {
+    return std::chrono::duration<double, std::milli>(d).count();
   }
 
   void accept();

@@ -7,18 +7,19 @@
 //   - the page's JS heap at ~100k vertices.
 // Graphs: GRAPH (graphs/dome.json) with pts.nx = pts.ny = N for each N of SIZES.
 //
-// usage: node bench/serve/bench_serve.mjs VAULTGRAPH WEB_ROOT GRAPH [REPS] [SIZES] [HS_PARAM]
-//   REPS: moves per control (5); SIZES: "100,317"; HS_PARAM: the HeightSolve-side param moved
-//   (ld.density; the figures of docs/performance.md before the loads migration moved the removed hs.loads). Its value is scaled
-//   by 1 + 0.1 k (every number in it, so an object like {"per_power_cell_area": 1} works too).
+// usage: node bench/serve/bench_serve.mjs VAULTGRAPH WEB_ROOT GRAPH [REPS] [SIZES] [HS_PARAMS]
+//   REPS: moves per control (5); SIZES: "100,317"; HS_PARAMS: the HeightSolve-side params moved,
+//   comma-separated ("hs.target_rise,ld.density"). Each value is scaled by 1 + 0.1 k (every
+//   number in it); a param at 0 (hs.target_rise's "no target") starts from the shown rise.
+// Each move also reports the engine's time per node (the `stats` seconds it added).
 import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { launchBrowser, startServer } from '../../tests/browser/browser_support.mjs';
 
-const [vaultgraph, webRoot, source, repsText, sizesText, hsParamText] = process.argv.slice(2);
+const [vaultgraph, webRoot, source, repsText, sizesText, hsParamsText] = process.argv.slice(2);
 const reps = Number(repsText ?? 5);
-const hsParam = hsParamText ?? 'ld.density';
+const hsParams = (hsParamsText ?? 'hs.target_rise,ld.density').split(',');
 const dir = mkdtempSync(path.join(os.tmpdir(), 'vaultgraph-bench-serve-'));
 
 function graphWith(n) {
@@ -37,10 +38,15 @@ function scaled(value, f) {
   return value;
 }
 
-/// Moves control `param` to each of `values`; returns the latencies (ms) and the mean stages.
+/// The engine's seconds per node so far (the `stats` of the page's last refresh).
+const nodeSeconds = (page) => page.evaluate(() => Object.fromEntries(Object.entries(window.studio.nodeStats ?? {}).map(([id, s]) => [id, s.seconds])));
+
+/// Moves control `param` to each of `values`; returns the latencies (ms), the mean stages and
+/// the mean engine time per node (ms).
 async function latencies(page, param, values) {
-  const out = [], stages = {};
+  const out = [], stages = {}, engine = {};
   for (const v of values) {
+    const before = await nodeSeconds(page);
     await page.evaluate((param, v) => {
       window.studio.ready = false;
       window.studio.latencies = [];
@@ -53,14 +59,19 @@ async function latencies(page, param, values) {
     const { latency, st } = await page.evaluate(() => ({ latency: window.studio.lastLatency, st: window.studio.stages }));
     out.push(latency);
     for (const [k, t] of Object.entries(st)) stages[k] = (stages[k] ?? 0) + t / values.length;
+    for (const [id, s] of Object.entries(await nodeSeconds(page))) {
+      const ms = (s - (before[id] ?? 0)) * 1000;
+      if (ms > 0.05) engine[id] = (engine[id] ?? 0) + ms / values.length;
+    }
   }
-  return { out, stages };
+  return { out, stages, engine };
 }
 
-function summary({ out, stages }) {
+function summary({ out, stages, engine }) {
   const s = [...out].sort((a, b) => a - b);
-  const parts = Object.entries(stages).map(([k, t]) => `${k} ${t.toFixed(1)}`).join(', ');
-  return `median ${s[Math.floor(s.length / 2)].toFixed(0)} ms (min ${s[0].toFixed(0)}, max ${s[s.length - 1].toFixed(0)}, n=${s.length}); mean stages (ms): ${parts}`;
+  const list = (o) => Object.entries(o).map(([k, t]) => `${k} ${t.toFixed(1)}`).join(', ');
+  return `median ${s[Math.floor(s.length / 2)].toFixed(0)} ms (min ${s[0].toFixed(0)}, max ${s[s.length - 1].toFixed(0)}, n=${s.length})` +
+    `\n    mean stages in the page (ms): ${list(stages)}\n    mean engine time per node (ms): ${list(engine) || 'none (all cached)'}`;
 }
 
 /// Request to decoded arrays of the (cached) shown output, `times` times: the median in ms.
@@ -86,10 +97,15 @@ for (const n of (sizesText ?? '100,317').split(',').map(Number)) {
     console.log(`first full picture after page load: ${Date.now() - loaded} ms (includes the first evaluation of the graph)`);
     const t = await transfer(page, 7);
     console.log(`network to the page (binary get of the cached output, request to typed arrays): median ${t.median.toFixed(1)} ms for ${(t.bytes / 2 ** 20).toFixed(1)} MiB`);
-    const start = await page.evaluate((p) => window.studio.graph.nodes.find((x) => x.id === p.split('.')[0])?.params[p.split('.')[1]], hsParam);
-    if (start === undefined) throw new Error(`${hsParam}: no such param with a value in the graph`);
-    const hs = await latencies(page, hsParam, Array.from({ length: reps }, (_, k) => scaled(start, 1 + 0.1 * (k + 1))));
-    console.log(`${hsParam} (only HeightSolve re-runs): ${summary(hs)}`);
+    for (const hsParam of hsParams) {
+      let start = await page.evaluate((p) => window.studio.graph.nodes.find((x) => x.id === p.split('.')[0])?.params[p.split('.')[1]], hsParam);
+      if (start === undefined) throw new Error(`${hsParam}: no such param with a value in the graph`);
+      const original = start;
+      if (start === 0) start = await page.evaluate(() => window.studio.rise);  // hs.target_rise: 0 is no target
+      const hs = await latencies(page, hsParam, Array.from({ length: reps }, (_, k) => scaled(start, 1 + 0.1 * (k + 1))));
+      console.log(`${hsParam} (the cone below it re-runs): ${summary(hs)}`);
+      await latencies(page, hsParam, [original]);  // back, so the next control moves the graph as loaded
+    }
     if (n <= 100) {
       const ps = await latencies(page, 'pts.jitter', Array.from({ length: reps }, (_, k) => 0.05 + 0.03 * k));
       console.log(`pts.jitter (the whole pipeline re-runs): ${summary(ps)}`);

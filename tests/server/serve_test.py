@@ -54,6 +54,9 @@ def decode_arrays(message):
     kinds = {"float64": "d", "int32": "i", "uint8": "B"}
     arrays = {}
     for a in header["arrays"]:
+        if a.get("unchanged"):  # the client said it has this one ("known"): not sent
+            assert "offset" not in a and "bytes" not in a
+            continue
         assert a["offset"] % 8 == 0 and a["offset"] >= 4 + length
         count = a["bytes"] // struct.calcsize(kinds[a["element"]])
         arrays[a["name"]] = struct.unpack_from(f"<{count}{kinds[a['element']]}", message, a["offset"])
@@ -181,6 +184,53 @@ class ServeTest(unittest.TestCase):
         self.assertTrue(reply["ok"])
         self.assertIsNone(arrays)
         self.assertEqual(reply["value"]["count"], self.run_json()["forces"]["count"])
+        c.ws.close()
+
+    def test_known_arrays_are_not_sent_again(self):
+        c = Client(self.port)
+        get = {"op": "get", "output": "vault", "binary": True}
+        reply, first = c.request(get)
+        digests = {a["name"]: a["digest"] for a in reply["arrays"]}
+        self.assertEqual(len(set(digests.values())), len(digests))  # different arrays, different digests
+        # the same value again, every digest known: nothing but the header
+        reply, arrays = c.request({**get, "known": digests})
+        self.assertTrue(reply["ok"], reply)
+        self.assertEqual(arrays, {})
+        self.assertTrue(all(a["unchanged"] for a in reply["arrays"]))
+        self.assertEqual({a["name"]: a["digest"] for a in reply["arrays"]}, digests)
+        # a digest that differs from the array's: the array is sent
+        reply, arrays = c.request({**get, "arrays": ["faces"], "known": {"faces": "0" * 16}})
+        self.assertEqual(arrays["faces"], first["faces"])
+        # a HeightSolve-side change: only the arrays that differ from run's before the change
+        # come again, equal to run --set's; the ones left out are run --set's too
+        try:
+            reply, _ = c.request({"op": "set", "param": "ld.density", "value": 30})
+            self.assertTrue(reply["ok"], reply)
+            reply, arrays = c.request({**get, "known": digests})
+            self.assertTrue(reply["ok"], reply)
+            before, after = self.run_json()["vault"], self.run_json("ld.density=30")["vault"]
+            flat = lambda rows: [x for r in rows for x in r] if rows and isinstance(rows[0], list) else list(rows)
+            for a in reply["arrays"]:
+                name = a["name"]
+                if a.get("unchanged"):
+                    self.assertEqual(flat(after[name]), flat(before[name]), f"{name} was left out but changed")
+                else:
+                    self.assertNotEqual(flat(after[name]), flat(before[name]), f"{name} was sent but did not change")
+                    self.assertEqual([float(x) for x in arrays[name]], [float(x) for x in flat(after[name])], name)
+            self.assertIn("vertices", arrays)
+            self.assertNotIn("faces", arrays)
+            self.assertNotIn("edges", arrays)
+        finally:
+            c.request({"op": "set", "param": "ld.density", "value": 20.0})
+        reply, _ = c.request({**get, "known": {"faces": 7}})
+        self.assertFalse(reply["ok"])
+        self.assertIn('"known" must be an object of array names to digests', reply["error"][0]["message"])
+        # "timing": the server's times, only when asked (replies are otherwise the same bytes)
+        reply, _ = c.request({**get, "arrays": False, "timing": True})
+        self.assertGreaterEqual(reply["timing"]["evaluate_ms"], 0)
+        self.assertGreaterEqual(reply["timing"]["queued_ms"], 0)
+        reply, _ = c.request({**get, "arrays": False})
+        self.assertNotIn("timing", reply)
         c.ws.close()
 
     def test_bad_and_oversized_messages_get_error_replies(self):

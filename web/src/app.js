@@ -129,6 +129,7 @@ async function refresh() {
     }
   });
   const nodeStats = (await timed('stats', () => stats)).value?.nodes;
+  studio.nodeStats = nodeStats;  // bench/serve: the engine time per node
   await timed('graph panel', () => drawGraph($('graph-panel'), graph, nodeStats, failures));
   showMetrics(metrics);
   showErrors(errors);
