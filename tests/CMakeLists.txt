@@ -85,6 +85,11 @@ add_test(NAME "browser: the studio page of serve in chromium (draws, slider = ru
           ${CMAKE_BINARY_DIR}/browser-shots)
 set_tests_properties("browser: the studio page of serve in chromium (draws, slider = run --set, reload, located error, .glb)"
   PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+add_test(NAME "browser: the studio's update path (only changed arrays sent, geometry updated in place = run --set, stale moves skipped)"
+  COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/browser/studio_update_test.mjs
+          $<TARGET_FILE:vaultgraph_cli> ${CMAKE_BINARY_DIR}/web ${CMAKE_SOURCE_DIR}/graphs/dome.json)
+set_tests_properties("browser: the studio's update path (only changed arrays sent, geometry updated in place = run --set, stale moves skipped)"
+  PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 # A sub-graph with span, rise and thickness inputs, given and linked (graphs/vault_family.json)
 add_test(NAME "graphs: vault_family.json, lib/masonry_vault.json with span, rise, thickness given and linked"
   COMMAND ${VAULTGRAPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/graphs/vault_family_test.py

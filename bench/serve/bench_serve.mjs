@@ -1,6 +1,6 @@
 // bench/serve: the studio page in chromium, measured in the page (performance.now()):
 //   - slider-to-redraw latency, from the control's event to the animation frame after the
-//     redraw, for a HeightSolve-side param (default ld.density, the Loads node of graphs/dome.json) at ~10k and ~100k vertices and a
+//     redraw, for HeightSolve-side params (hs.target_rise, ld.density) at ~10k and ~100k vertices and a
 //     PointSet param (pts.jitter) at ~10k, with the time of each stage of the redraw;
 //   - the time for the shown network to reach the page (binary `get` of a cached value,
 //     request to decoded typed arrays) and the first full picture after loading;
@@ -11,7 +11,8 @@
 //   REPS: moves per control (5); SIZES: "100,317"; HS_PARAMS: the HeightSolve-side params moved,
 //   comma-separated ("hs.target_rise,ld.density"). Each value is scaled by 1 + 0.1 k (every
 //   number in it); a param at 0 (hs.target_rise's "no target") starts from the shown rise.
-// Each move also reports the engine's time per node (the `stats` seconds it added).
+// Each move also reports the engine time per node (the `stats` seconds it added) and the
+// server's and page's parts of the round trip; then the 3D render alone (whole, empty, per part).
 import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
@@ -41,8 +42,8 @@ function scaled(value, f) {
 /// The engine's seconds per node so far (the `stats` of the page's last refresh).
 const nodeSeconds = (page) => page.evaluate(() => Object.fromEntries(Object.entries(window.studio.nodeStats ?? {}).map(([id, s]) => [id, s.seconds])));
 
-/// Moves control `param` to each of `values`; returns the latencies (ms), the mean stages and
-/// the mean engine time per node (ms).
+/// Moves control `param` to each of `values`; returns the latencies (ms), the times of each
+/// stage and the engine time per node (ms), one per move.
 async function latencies(page, param, values) {
   const out = [], stages = {}, engine = {};
   for (const v of values) {
@@ -58,20 +59,22 @@ async function latencies(page, param, values) {
     await page.waitForFunction(() => window.studio.ready && window.studio.latencies.length >= 1, { timeout: 600000 });
     const { latency, st } = await page.evaluate(() => ({ latency: window.studio.lastLatency, st: window.studio.stages }));
     out.push(latency);
-    for (const [k, t] of Object.entries(st)) stages[k] = (stages[k] ?? 0) + t / values.length;
+    for (const [k, t] of Object.entries(st)) (stages[k] ??= []).push(t);
     for (const [id, s] of Object.entries(await nodeSeconds(page))) {
       const ms = (s - (before[id] ?? 0)) * 1000;
-      if (ms > 0.05) engine[id] = (engine[id] ?? 0) + ms / values.length;
+      if (ms > 0.05) (engine[id] ??= []).push(ms);
     }
   }
   return { out, stages, engine };
 }
 
+const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+
 function summary({ out, stages, engine }) {
   const s = [...out].sort((a, b) => a - b);
-  const list = (o) => Object.entries(o).map(([k, t]) => `${k} ${t.toFixed(1)}`).join(', ');
-  return `median ${s[Math.floor(s.length / 2)].toFixed(0)} ms (min ${s[0].toFixed(0)}, max ${s[s.length - 1].toFixed(0)}, n=${s.length})` +
-    `\n    mean stages in the page (ms): ${list(stages)}\n    mean engine time per node (ms): ${list(engine) || 'none (all cached)'}`;
+  const list = (o) => Object.entries(o).map(([k, t]) => `${k} ${median(t).toFixed(1)}`).join(', ');
+  return `median ${median(s).toFixed(0)} ms (min ${s[0].toFixed(0)}, max ${s[s.length - 1].toFixed(0)}, n=${s.length})` +
+    `\n    median stages in the page (ms): ${list(stages)}\n    median engine time per node (ms): ${list(engine) || 'none (all cached)'}`;
 }
 
 /// Request to decoded arrays of the (cached) shown output, `times` times: the median in ms.
@@ -92,6 +95,7 @@ for (const n of (sizesText ?? '100,317').split(',').map(Number)) {
     const loaded = Date.now();
     await page.goto(url);
     await page.waitForFunction(() => window.studio?.ready, { timeout: 600000 });
+    await page.evaluate(() => { window.studio.connection.timing = true; });  // the server's times in each get
     const vertices = await page.evaluate(() => window.studio.vertexCount);
     console.log(`--- ${vertices} vertices (nx = ny = ${n})`);
     console.log(`first full picture after page load: ${Date.now() - loaded} ms (includes the first evaluation of the graph)`);
@@ -110,6 +114,8 @@ for (const n of (sizesText ?? '100,317').split(',').map(Number)) {
       const ps = await latencies(page, 'pts.jitter', Array.from({ length: reps }, (_, k) => 0.05 + 0.03 * k));
       console.log(`pts.jitter (the whole pipeline re-runs): ${summary(ps)}`);
     }
+    const r = await page.evaluate(() => window.studio.timeRender?.(5));
+    if (r) console.log(`3D render alone (render + 1-pixel readPixels, median of 5, ms): ${Object.entries(r).map(([k, v]) => `${k} ${typeof v === 'number' ? v.toFixed(1) : v}`).join(', ')}`);
     const m = await page.metrics();
     console.log(`page JS heap: ${(m.JSHeapUsedSize / 2 ** 20).toFixed(0)} MiB used of ${(m.JSHeapTotalSize / 2 ** 20).toFixed(0)} MiB`);
     await page.close();

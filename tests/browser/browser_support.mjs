@@ -2,7 +2,7 @@
 // Debian's chromium through puppeteer-core (software WebGL), and the skip rule: where the
 // browser cannot start, exit 77 (ctest SKIP_RETURN_CODE) saying so — except in CI
 // (CI=true), where that is a failure.
-import { spawn } from 'node:child_process';
+import { execFileSync, spawn } from 'node:child_process';
 import { createRequire } from 'node:module';
 import { existsSync } from 'node:fs';
 import path from 'node:path';
@@ -68,4 +68,24 @@ export async function drawnPixels(page) {
     for (let i = 0; i < d.length; i += 4) if (Math.abs(d[i] - 247) + Math.abs(d[i + 1] - 247) + Math.abs(d[i + 2] - 245) > 30) n++;
     return n;
   });
+}
+
+/// `vaultgraph run FILE --set ...`: the vault's JSON, and its rise computed here (max z minus
+/// the lowest support), independently of the server.
+export function runVaultOf(vaultgraph, file, ...sets) {
+  const args = ['run', file];
+  for (const s of sets) args.push('--set', s);
+  const vault = JSON.parse(execFileSync(vaultgraph, args, { encoding: 'utf8', maxBuffer: 1 << 28 })).vault;
+  const zs = vault.vertices.map((v) => v[2]);
+  const supportZ = vault.vertices.filter((_, i) => vault.supported[i]).map((v) => v[2]);
+  return { vault, rise: Math.max(...zs) - Math.min(...supportZ) };
+}
+
+/// check(name, body): runs one named check and prints "ok - name"; passed(): how many did.
+export function checker() {
+  let count = 0;
+  return {
+    check: async (name, body) => { await body(); count += 1; console.log(`ok - ${name}`); },
+    passed: () => count,
+  };
 }

@@ -6,13 +6,12 @@
 //
 // usage: node studio_browser_test.mjs VAULTGRAPH WEB_ROOT GRAPH SHOT_DIR
 import assert from 'node:assert/strict';
-import { execFileSync } from 'node:child_process';
 import { copyFileSync, mkdirSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import os from 'node:os';
 import path from 'node:path';
 import { pathToFileURL } from 'node:url';
-import { drawnPixels, launchBrowser, startServer } from './browser_support.mjs';
+import { drawnPixels, launchBrowser, runVaultOf as runVaultWith, startServer } from './browser_support.mjs';
 import { accessorValues, readGlb } from './glb_reader.mjs';
 
 const [vaultgraph, webRoot, sourceGraph, shotDir] = process.argv.slice(2);
@@ -26,14 +25,7 @@ const original = readFileSync(graph, 'utf8');
 /// `vaultgraph run GRAPH --set ...`: the vault's JSON, and its rise computed here (max z
 /// minus the lowest support), independently of the server.
 function runVault(...sets) { return runVaultOf(graph, ...sets); }
-function runVaultOf(file, ...sets) {
-  const args = ['run', file];
-  for (const s of sets) args.push('--set', s);
-  const vault = JSON.parse(execFileSync(vaultgraph, args, { encoding: 'utf8', maxBuffer: 1 << 28 })).vault;
-  const zs = vault.vertices.map((v) => v[2]);
-  const supportZ = vault.vertices.filter((_, i) => vault.supported[i]).map((v) => v[2]);
-  return { vault, rise: Math.max(...zs) - Math.min(...supportZ) };
-}
+function runVaultOf(file, ...sets) { return runVaultWith(vaultgraph, file, ...sets); }
 
 let passed = 0;
 async function check(name, body) {

@@ -25,6 +25,16 @@ async function timed(name, body) {
   studio.stages[name] = (studio.stages[name] ?? 0) + performance.now() - t;
   return result;
 }
+/// Adds `ms` to studio.stages[name] (bench/serve).
+function note(name, ms) { studio.stages[name] = (studio.stages[name] ?? 0) + ms; }
+/// The parts of a binary get's round trip: the server's (when asked for, bench/serve), the
+/// page's decoding, and the rest (packing, sending, receiving).
+function noteRoundTrip(prefix, reply, roundTrip) {
+  const server = reply.timing ? reply.timing.queued_ms + reply.timing.evaluate_ms : 0;
+  if (reply.timing) { note(`${prefix}: server queue`, reply.timing.queued_ms); note(`${prefix}: engine`, reply.timing.evaluate_ms); }
+  note(`${prefix}: decode`, reply.decodeMs ?? 0);
+  note(`${prefix}: pack+send+receive`, roundTrip - server - (reply.decodeMs ?? 0));
+}
 const view = new View3D($('view3d'));
 studio.view = view;
 studio.THREE = THREE;  // for the browser tests
@@ -32,6 +42,7 @@ const plan = new Panel2D($('plan')), force = new Panel2D($('force'));
 view.onFrame = () => { studio.frames += 1; };
 
 const connection = new Connection(`ws://${location.host}/ws`);
+studio.connection = connection;  // bench/serve turns on connection.timing
 let shown = null;       // the output drawn in 3D
 let busy = false, queuedSet = null, inputTime = null;
 
@@ -100,12 +111,16 @@ async function refresh() {
   setStatus('evaluating…');
   studio.stages = {};
   const started = performance.now();
-  const shownReply = shown ? timed('get shown output', () => connection.request({ op: 'get', output: shown, binary: true, arrays: arraysDrawn(graph, shown) })) : null;
+  // only the arrays that changed since the last reply cross the wire (Connection.getArrays)
+  const shownReply = shown ? timed('get shown output', () => connection.getArrays(shown, arraysDrawn(graph, shown))) : null;
   const others = Object.keys(graph.outputs).filter((name) => name !== shown)
-    .map((name) => [name, connection.request({ op: 'get', output: name, binary: true, arrays: false })]);
+    .map((name) => [name, connection.getMetrics(name)]);
   const stats = connection.request({ op: 'stats' });
   if (shownReply) {
     const reply = await shownReply;
+    noteRoundTrip('shown output', reply, studio.stages['get shown output']);
+    // a newer slider value is waiting (drain): draw that one instead of this stale picture
+    if (queuedSet) { studio.staleSkipped = (studio.staleSkipped ?? 0) + 1; return; }
     if (reply.ok && reply.arrays_by_name) {
       metrics[shown] = reply.metrics ?? {};
       studio.network = reply;  // the last drawn network, in doubles (for the .3dm export)
@@ -276,6 +291,7 @@ $('export-graph').addEventListener('click', () => download(new Blob([studio.grap
 studio.setList = () => Object.entries(studio.sets).map(([k, v]) => `--set '${k}=${JSON.stringify(v)}'`).join(' ');
 $('export-set').addEventListener('click', () => { const t = $('set-list'); t.hidden = false; t.value = studio.setList(); });
 studio.originOf = () => view.origin;
+studio.timeRender = (times) => view.timeRender(times);  // bench/serve
 /// bench/serve: ms from a binary `get` of the shown output to its decoded typed arrays.
 studio.timeTransfer = async () => {
   const t = performance.now();

@@ -15,7 +15,9 @@ function fit(segments, canvas) {
   }
   const pad = 10, s = Math.min((canvas.width - 2 * pad) / Math.max(x1 - x0, 1e-12), (canvas.height - 2 * pad) / Math.max(y1 - y0, 1e-12));
   const ox = pad + ((canvas.width - 2 * pad) - s * (x1 - x0)) / 2, oy = pad + ((canvas.height - 2 * pad) - s * (y1 - y0)) / 2;
-  return { toScreen: (x, y) => [ox + s * (x - x0), canvas.height - (oy + s * (y - y0))], scale: s,
+  // screen = (ax + s x, by - s y): the toScreen map as numbers, for loops over many edges
+  const ax = ox - s * x0, by = canvas.height - oy + s * y0;
+  return { toScreen: (x, y) => [ox + s * (x - x0), canvas.height - (oy + s * (y - y0))], scale: s, ax, by,
     fromScreen: (sx, sy) => [(sx - ox) / s + x0, (canvas.height - sy - oy) / s + y0] };
 }
 
@@ -43,11 +45,11 @@ export class Panel2D {
     const coloured = this.force && this.forceMax > 0;
     const bandOf = (e) => coloured ? Math.min(kBands - 1, Math.max(0, Math.floor(this.force[e] / this.forceMax * kBands))) : 0;
     const paths = Array.from({ length: coloured ? kBands : 1 }, () => new Path2D());
+    const { scale: k, ax, by } = this.view;  // toScreen inlined: no arrays per edge
     for (let e = 0; e < m; ++e) {
-      const [ax, ay] = this.view.toScreen(seg[4 * e], seg[4 * e + 1]);
-      const [bx, by] = this.view.toScreen(seg[4 * e + 2], seg[4 * e + 3]);
       const path = paths[bandOf(e)];
-      path.moveTo(ax, ay); path.lineTo(bx, by);
+      path.moveTo(ax + k * seg[4 * e], by - k * seg[4 * e + 1]);
+      path.lineTo(ax + k * seg[4 * e + 2], by - k * seg[4 * e + 3]);
     }
     paths.forEach((path, band) => {
       ctx.strokeStyle = coloured ? cssColor((band + 0.5) / kBands) : '#666';
@@ -83,8 +85,8 @@ export function planSegments(net) {
   const a = net.arrays_by_name, v = a.vertices.data, cols = a.vertices.shape[1], edges = a.edges.data;
   const seg = new Float64Array(edges.length * 2);
   for (let e = 0; e < edges.length / 2; ++e) {
-    const i = edges[2 * e], j = edges[2 * e + 1];
-    seg.set([v[i * cols], v[i * cols + 1], v[j * cols], v[j * cols + 1]], 4 * e);
+    const i = edges[2 * e] * cols, j = edges[2 * e + 1] * cols;
+    seg[4 * e] = v[i]; seg[4 * e + 1] = v[i + 1]; seg[4 * e + 2] = v[j]; seg[4 * e + 3] = v[j + 1];
   }
   return seg;
 }

@@ -2,16 +2,30 @@
 // text message, replies matched by "id", pushes ("hello", "changed", "reload", "progress")
 // handed to onPush, and binary replies (geometry) decoded into typed arrays in place:
 //   uint32 header length H | H bytes of JSON (the reply + "arrays") | arrays at their offsets.
+// Connection.getArrays keeps the arrays of each output's last reply and sends their digests
+// as "known", so the server sends only the arrays that changed (after a HeightSolve param:
+// the heights and forces, not the faces and edges).
 
-export function decodeArrayMessage(buffer) {
+/// The reply of one binary message, its arrays by name; an array the server marked
+/// "unchanged" (not sent) is taken from previousOf(header) (name -> {data, shape, digest}).
+/// reply.changed: the names of the arrays that were sent.
+export function decodeArrayMessage(buffer, previousOf = () => ({})) {
   const headerLength = new DataView(buffer).getUint32(0, true);
   const header = JSON.parse(new TextDecoder().decode(new Uint8Array(buffer, 4, headerLength)));
   const kinds = { float64: Float64Array, int32: Int32Array, uint8: Uint8Array };
+  const previous = previousOf(header);
   header.arrays_by_name = {};
+  header.changed = new Set();
   header.byteLength = buffer.byteLength;
   for (const a of header.arrays) {
+    if (a.unchanged) {
+      if (previous[a.name]?.digest !== a.digest) throw new Error(`array '${a.name}' was not sent and the page does not have it`);
+      header.arrays_by_name[a.name] = previous[a.name];
+      continue;
+    }
     const Kind = kinds[a.element];
-    header.arrays_by_name[a.name] = { data: new Kind(buffer, a.offset, a.bytes / Kind.BYTES_PER_ELEMENT), shape: a.shape };
+    header.arrays_by_name[a.name] = { data: new Kind(buffer, a.offset, a.bytes / Kind.BYTES_PER_ELEMENT), shape: a.shape, digest: a.digest };
+    header.changed.add(a.name);
   }
   return header;
 }
@@ -20,6 +34,9 @@ export class Connection {
   constructor(url) {
     this.nextId = 1;
     this.pending = new Map();
+    this.outputOf = new Map();  // id of a pending getArrays -> its output
+    this.known = new Map();     // output -> the arrays of its last binary reply, by name
+    this.timing = false;        // bench/serve: binary gets ask for the server's times
     this.onPush = () => {};
     this.onClose = () => {};
     this.ws = new WebSocket(url);
@@ -30,13 +47,25 @@ export class Connection {
     });
     this.ws.onclose = () => this.onClose();
     this.ws.onmessage = (event) => {
-      const reply = typeof event.data === 'string' ? JSON.parse(event.data) : decodeArrayMessage(event.data);
+      const t = performance.now();
+      const reply = typeof event.data === 'string' ? JSON.parse(event.data) : this.decodeBinary(event.data);
+      reply.decodeMs = performance.now() - t;  // bench/serve: the page's decoding time
       if (reply.push) return this.onPush(reply);
       const waiter = this.pending.get(reply.id);
       if (!waiter) return;
       this.pending.delete(reply.id);
+      this.outputOf.delete(reply.id);
       waiter(reply);
     };
+  }
+  decodeBinary(buffer) {
+    let output;
+    const reply = decodeArrayMessage(buffer, (header) => {
+      output = this.outputOf.get(header.id);
+      return this.known.get(output) ?? {};
+    });
+    if (output !== undefined) this.known.set(output, reply.arrays_by_name);
+    return reply;
   }
   /// Sends one request; resolves with its reply (ok or not).
   request(message) {
@@ -46,4 +75,18 @@ export class Connection {
       this.ws.send(JSON.stringify({ ...message, id }));
     });
   }
+  /// A binary get of `output` (`arrays`: true or a list of names) that sends the digests of
+  /// the arrays the page has from its last reply: only changed arrays cross the wire.
+  getArrays(output, arrays) {
+    const have = this.known.get(output) ?? {}, known = {};
+    for (const [name, a] of Object.entries(have)) if (arrays === true || arrays.includes(name)) known[name] = a.digest;
+    const id = this.nextId;
+    this.outputOf.set(id, output);
+    return this.request({ op: 'get', output, binary: true, arrays, known, ...this.timingFlag() });
+  }
+  /// Only the type and metrics of `output` (no value).
+  getMetrics(output) {
+    return this.request({ op: 'get', output, binary: true, arrays: false, ...this.timingFlag() });
+  }
+  timingFlag() { return this.timing ? { timing: true } : {}; }
 }

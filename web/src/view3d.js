@@ -10,6 +10,9 @@ import { ramp } from './colormap.js';
 const kReactionLength = 0.15;  // the longest reaction arrow, as a fraction of the network's size
 const kPipeLimit = 5000;  // more edges than this are drawn as coloured lines (software WebGL draws 30k pipes in seconds: docs/performance.md)
 
+/// The force ramp in 256 steps as bytes (the lines' colour attribute is normalized uint8).
+const kLineColours = Uint8Array.from({ length: 256 * 3 }, (_, k) => Math.round(255 * ramp(Math.floor(k / 3) / 255)[k % 3]));
+
 /// Whether two integer arrays (or both undefined) hold the same values.
 function sameInts(a, b) {
   if (!a || !b) return a === b;
@@ -70,6 +73,34 @@ export class View3D {
     this.onFrame(performance.now());
   }
 
+  /// bench/serve: the median ms of `times` renders (finished: a 1-pixel readPixels waits for
+  /// the GPU) of the whole scene, of an empty frame (background only), and of each part alone.
+  timeRender(times = 5) {
+    const gl = this.renderer.getContext(), pixel = new Uint8Array(4);
+    const median = () => {
+      const ms = [];
+      for (let k = 0; k < times; ++k) {
+        const t = performance.now();
+        this.renderer.render(this.scene, this.camera);
+        gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+        ms.push(performance.now() - t);
+      }
+      return ms.sort((a, b) => a - b)[Math.floor(times / 2)];
+    };
+    const out = { canvas: `${this.renderer.domElement.width}x${this.renderer.domElement.height}`, whole: median() };
+    const parts = this.group.children.filter((c) => c.visible);
+    for (const part of parts) part.visible = false;
+    out.empty = median();
+    for (const part of parts) {
+      part.visible = true;
+      out[part.name] = median();
+      part.visible = false;
+    }
+    for (const part of parts) part.visible = true;
+    this.render();
+    return out;
+  }
+
   clear() {
     for (const child of [...this.group.children]) {
       this.group.remove(child);
@@ -100,8 +131,10 @@ export class View3D {
     const faces = a.faces.data, edges = a.edges?.data, force = a.axial_forces?.data;
     // a param below the topology (e.g. HeightSolve's) moves the vertices only: update the
     // surface and the edge lines in place instead of building new geometry
+    // (an array the server did not send again is the very same object: no comparison)
+    const same = (a, b) => a === b || sameInts(a, b);
     const sameTopology = this.surface && this.surface.geometry.attributes.position.count === n &&
-      sameInts(this.faceIndex, faces) && sameInts(this.edges, edges) && this.lines;
+      same(this.faceIndex, faces) && same(this.edges, edges) && this.lines;
     if (sameTopology) {
       const surface = this.surface.geometry;
       surface.attributes.position.array.set(p);
@@ -119,11 +152,11 @@ export class View3D {
         color: 0xd9c7a6, roughness: 0.85, side: THREE.DoubleSide, polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1 }));
       this.surface.name = 'thrust surface';
       this.group.add(this.surface);
-      this.faceIndex = faces.slice();
+      this.faceIndex = faces;  // the decoded arrays are never written to: kept, not copied
       this.lines = null;
       if (edges) this.addEdges(edges, force, p);
     }
-    this.edges = edges ? edges.slice() : undefined;
+    this.edges = edges;
     this.forces = force;
     if (this.markers) { this.group.remove(this.markers); this.markers.traverse((o) => { o.geometry?.dispose(); o.material?.dispose?.(); }); }
     this.markers = new THREE.Group();
@@ -169,7 +202,7 @@ export class View3D {
     } else {
       const g = new THREE.BufferGeometry();
       g.setAttribute('position', new THREE.BufferAttribute(new Float32Array(m * 6), 3));
-      g.setAttribute('color', new THREE.BufferAttribute(new Float32Array(m * 6), 3));
+      g.setAttribute('color', new THREE.BufferAttribute(new Uint8Array(m * 6), 3, true));  // a quarter of float colours' upload
       this.lines = new THREE.LineSegments(g, new THREE.LineBasicMaterial({ vertexColors: true }));
       this.lines.name = 'edges';
       this.fillLines(edges, force, p);
@@ -181,12 +214,13 @@ export class View3D {
   fillLines(edges, force, p) {
     const m = edges.length / 2, fmax = this.forceRange(force, m), g = this.lines.geometry;
     const pos = g.attributes.position.array, col = g.attributes.color.array;
+    const coloured = force && fmax > 0, last = kLineColours.length / 3 - 1;
     for (let e = 0; e < m; ++e) {
-      const rgb = ramp(force && fmax > 0 ? force[e] / fmax : 0.5);
+      const c = 3 * (coloured ? Math.min(last, Math.max(0, Math.round(force[e] / fmax * last))) : last >> 1);
       for (let end = 0; end < 2; ++end) {
         const vtx = edges[2 * e + end], at = e * 6 + end * 3;
         pos[at] = p[3 * vtx]; pos[at + 1] = p[3 * vtx + 1]; pos[at + 2] = p[3 * vtx + 2];
-        col[at] = rgb[0]; col[at + 1] = rgb[1]; col[at + 2] = rgb[2];
+        col[at] = kLineColours[c]; col[at + 1] = kLineColours[c + 1]; col[at + 2] = kLineColours[c + 2];
       }
     }
     g.attributes.position.needsUpdate = true;
