@@ -117,6 +117,16 @@ std::vector<ValueArray> PowerDiagramValue::arrays() const {
   out.push_back(
       {"dual_edges", Element::float64, {d.dual_edges.size(), 2, 2}, d.dual_edges.data(), nullptr});
   out.push_back(doubles("power_cell_areas", d.cell_areas));
+  // power_cells as two arrays (not JSON): cell i is power_cell_points[offsets[i] ..
+  // offsets[i + 1]); the points in place (the lists are stored back to back), offsets a copy
+  const g::Point2* base = d.cells.size() > 0 ? d.cells[0].begin() : nullptr;
+  std::vector<std::int32_t> offsets(1, 0);
+  for (int i = 0; i < d.cells.size(); ++i)
+    offsets.push_back(std::int32_t(d.cells[i].end() - base));
+  const std::size_t points = std::size_t(offsets.back());
+  auto owned = std::make_shared<std::vector<std::int32_t>>(std::move(offsets));
+  out.push_back({"power_cell_offsets", Element::int32, {owned->size()}, owned->data(), owned});
+  out.push_back({"power_cell_points", Element::float64, {points, 2}, base, nullptr});
   return out;
 }
 

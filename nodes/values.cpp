@@ -335,8 +335,7 @@ json PowerDiagramValue::toJson() const {
   return diagramJson(diagram);
 }
 json PowerDiagramValue::nonArrayJson() const {
-  json j = triangulationNonArrayJson(diagram.triangulation);
-  j["power_cells"] = powerCellsJson(diagram);
+  json j = triangulationNonArrayJson(diagram.triangulation);  // power_cells: two arrays
   j["segments"] = segmentsJson(diagram.segments);
   j["units"] = diagramUnitsJson();
   return j;

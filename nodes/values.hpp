@@ -62,8 +62,9 @@ struct TriangulationValue final : Value, ArrayValue {
 };
 
 /// The power dual of a triangulation (holds the triangulation). Exports SVG. Its arrays are
-/// the triangulation's plus circumcenters, edges, dual_edges ({m, 2, 2}) and
-/// power_cell_areas (the studio's force diagram comes as these, not as JSON text).
+/// the triangulation's plus circumcenters, edges, dual_edges ({m, 2, 2}), power_cell_areas
+/// and the JSON's power_cells as power_cell_offsets (#V + 1) and power_cell_points ({P, 2}):
+/// the studio's force diagram comes as these, not as JSON text.
 struct PowerDiagramValue final : Value, ArrayValue {
   geometry::PowerDiagram diagram;
   static constexpr std::string_view kTypeName = "PowerDiagram";

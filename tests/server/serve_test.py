@@ -180,6 +180,20 @@ class ServeTest(unittest.TestCase):
         reply, _ = c.request({"op": "get", "output": "vault", "binary": True, "arrays": "all"})
         self.assertFalse(reply["ok"])
         self.assertIn('"arrays" must be', reply["error"][0]["message"])
+        # a power diagram: its arrays (the force diagram) equal its JSON form's members
+        reply, arrays = c.request({"op": "get", "output": "dual.diagram", "binary": True})
+        self.assertTrue(reply["ok"], reply)
+        self.assertEqual(reply["type"], "PowerDiagram")
+        self.assertNotIn("power_cells", reply["value"])  # as two arrays, not JSON text
+        diagram, _ = c.request({"op": "get", "output": "dual.diagram"})
+        diagram = diagram["value"]
+        self.assertEqual(list(arrays["dual_edges"]), [c for e in diagram["dual_edges"] for p in e for c in p])
+        self.assertEqual(list(arrays["edges"]), [i for e in diagram["edges"] for i in e])
+        offsets, points = arrays["power_cell_offsets"], arrays["power_cell_points"]
+        self.assertEqual(len(offsets), len(diagram["power_cells"]) + 1)
+        for i, cell in enumerate(diagram["power_cells"]):
+            self.assertEqual(list(points[2 * offsets[i]:2 * offsets[i + 1]]), [c for p in cell for c in p])
+        self.assertEqual(reply["value"]["segments"], diagram["segments"])
         # a value without arrays gets the ordinary JSON reply
         reply, arrays = c.request({"op": "get", "output": "forces", "binary": True})
         self.assertTrue(reply["ok"])
