@@ -7,18 +7,20 @@
 //   - the page's JS heap at ~100k vertices.
 // Graphs: GRAPH (graphs/dome.json) with pts.nx = pts.ny = N for each N of SIZES.
 //
-// usage: node bench/serve/bench_serve.mjs VAULTGRAPH WEB_ROOT GRAPH [REPS] [SIZES] [HS_PARAMS]
+// usage: node bench/serve/bench_serve.mjs VAULTGRAPH WEB_ROOT GRAPH [REPS] [SIZES] [HS_PARAMS] [gpu]
 //   REPS: moves per control (5); SIZES: "100,317"; HS_PARAMS: the HeightSolve-side params moved,
 //   comma-separated ("hs.target_rise,ld.density"). Each value is scaled by 1 + 0.1 k (every
 //   number in it); a param at 0 (hs.target_rise's "no target") starts from the shown rise.
 // Each move also reports the engine time per node (the `stats` seconds it added) and the
 // server's and page's parts of the round trip; then the 3D render alone (whole, empty, per part).
+// "gpu": also wait for the GPU after the 3D view's update, to time its upload + render apart
+// (this serialises the GPU's work with the page's: take the latencies from a run without).
 import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { launchBrowser, startServer } from '../../tests/browser/browser_support.mjs';
 
-const [vaultgraph, webRoot, source, repsText, sizesText, hsParamsText] = process.argv.slice(2);
+const [vaultgraph, webRoot, source, repsText, sizesText, hsParamsText, gpuText] = process.argv.slice(2);
 const reps = Number(repsText ?? 5);
 const hsParams = (hsParamsText ?? 'hs.target_rise,ld.density').split(',');
 const dir = mkdtempSync(path.join(os.tmpdir(), 'vaultgraph-bench-serve-'));
@@ -45,7 +47,7 @@ const nodeSeconds = (page) => page.evaluate(() => Object.fromEntries(Object.entr
 /// Moves control `param` to each of `values`; returns the latencies (ms), the times of each
 /// stage and the engine time per node (ms), one per move.
 async function latencies(page, param, values) {
-  const out = [], stages = {}, engine = {};
+  const out = [], stages = {}, engine = {}, frames = [], bytes = [];
   for (const v of values) {
     const before = await nodeSeconds(page);
     await page.evaluate((param, v) => {
@@ -59,21 +61,25 @@ async function latencies(page, param, values) {
     await page.waitForFunction(() => window.studio.ready && window.studio.latencies.length >= 1, { timeout: 600000 });
     const { latency, st } = await page.evaluate(() => ({ latency: window.studio.lastLatency, st: window.studio.stages }));
     out.push(latency);
+    frames.push(st.frame);
+    bytes.push(await page.evaluate(() => window.studio.lastShownBytes));
     for (const [k, t] of Object.entries(st)) (stages[k] ??= []).push(t);
     for (const [id, s] of Object.entries(await nodeSeconds(page))) {
       const ms = (s - (before[id] ?? 0)) * 1000;
       if (ms > 0.05) (engine[id] ??= []).push(ms);
     }
   }
-  return { out, stages, engine };
+  return { out, stages, engine, frames, bytes };
 }
 
 const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 
-function summary({ out, stages, engine }) {
+function summary({ out, stages, engine, frames, bytes }) {
   const s = [...out].sort((a, b) => a - b);
   const list = (o) => Object.entries(o).map(([k, t]) => `${k} ${median(t).toFixed(1)}`).join(', ');
-  return `median ${median(s).toFixed(0)} ms (min ${s[0].toFixed(0)}, max ${s[s.length - 1].toFixed(0)}, n=${s.length})` +
+  return `median ${median(s).toFixed(0)} ms (min ${s[0].toFixed(0)}, max ${s[s.length - 1].toFixed(0)}, n=${s.length}; ` +
+    `each move: ${out.map((x) => x.toFixed(0)).join(' ')}, of which frames: ${frames.map((x) => x.toFixed(0)).join(' ')}; ` +
+    `shown output sent: ${(median(bytes) / 2 ** 20).toFixed(2)} MiB)` +
     `\n    median stages in the page (ms): ${list(stages)}\n    median engine time per node (ms): ${list(engine) || 'none (all cached)'}`;
 }
 
@@ -95,7 +101,8 @@ for (const n of (sizesText ?? '100,317').split(',').map(Number)) {
     const loaded = Date.now();
     await page.goto(url);
     await page.waitForFunction(() => window.studio?.ready, { timeout: 600000 });
-    await page.evaluate(() => { window.studio.connection.timing = true; });  // the server's times in each get
+    // the server's times in each get; with GPU = "gpu" also the GPU's part of the 3D view
+    await page.evaluate((gpu) => { window.studio.connection.timing = true; window.studio.timeGpu = gpu; }, gpuText === 'gpu');
     const vertices = await page.evaluate(() => window.studio.vertexCount);
     console.log(`--- ${vertices} vertices (nx = ny = ${n})`);
     console.log(`first full picture after page load: ${Date.now() - loaded} ms (includes the first evaluation of the graph)`);
@@ -114,6 +121,8 @@ for (const n of (sizesText ?? '100,317').split(',').map(Number)) {
       const ps = await latencies(page, 'pts.jitter', Array.from({ length: reps }, (_, k) => 0.05 + 0.03 * k));
       console.log(`pts.jitter (the whole pipeline re-runs): ${summary(ps)}`);
     }
+    await page.screenshot({ path: path.join(dir, `studio${n}.png`) });
+    console.log(`screenshot: ${path.join(dir, `studio${n}.png`)}`);
     const r = await page.evaluate(() => window.studio.timeRender?.(5));
     if (r) console.log(`3D render alone (render + 1-pixel readPixels, median of 5, ms): ${Object.entries(r).map(([k, v]) => `${k} ${typeof v === 'number' ? v.toFixed(1) : v}`).join(', ')}`);
     const m = await page.metrics();

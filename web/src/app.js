@@ -103,28 +103,33 @@ async function onGraph(graph) {
 }
 
 /// Re-evaluates what the page shows and redraws it. The requests go out at once (the server
-/// answers them in order: the shown output first, then the others' metrics, then the node
-/// stats after all of them), so their round trips overlap the drawing.
+/// answers them in order: the others' metrics, the shown output, then the node stats after
+/// all of them), so their round trips overlap the drawing.
 async function refresh() {
   const graph = studio.graph, failures = {}, metrics = {}, errors = [];
   const noteErrors = (reply) => { for (const d of reply.error) { errors.push(d); if (d.node) failures[d.node] = d.text; } };
   setStatus('evaluating…');
   studio.stages = {};
   const started = performance.now();
+  // the others' metrics first (small replies, not queued behind the shown output's arrays);
   // only the arrays that changed since the last reply cross the wire (Connection.getArrays)
-  const shownReply = shown ? timed('get shown output', () => connection.getArrays(shown, arraysDrawn(graph, shown))) : null;
   const others = Object.keys(graph.outputs).filter((name) => name !== shown)
     .map((name) => [name, connection.getMetrics(name)]);
+  const shownReply = shown ? timed('get shown output', () => connection.getArrays(shown, arraysDrawn(graph, shown))) : null;
   const stats = connection.request({ op: 'stats' });
   if (shownReply) {
     const reply = await shownReply;
     noteRoundTrip('shown output', reply, studio.stages['get shown output']);
+    studio.lastShownBytes = reply.byteLength ?? 0;  // bench/serve: what crossed the wire
     // a newer slider value is waiting (drain): draw that one instead of this stale picture
     if (queuedSet) { studio.staleSkipped = (studio.staleSkipped ?? 0) + 1; return; }
     if (reply.ok && reply.arrays_by_name) {
       metrics[shown] = reply.metrics ?? {};
       studio.network = reply;  // the last drawn network, in doubles (for the .3dm export)
       await timed('3D view', () => view.setNetwork(reply));
+      // bench/serve (studio.timeGpu): wait for the GPU to upload and draw it (a 1-pixel read),
+      // to time that apart; off otherwise (it serialises the GPU's work with the page's)
+      if (studio.timeGpu) await timed('3D view: GPU upload + render', () => view.finish());
       await showMeasure(graph, reply);
       const a = reply.arrays_by_name, forces = a.axial_forces?.data;
       const units = reply.value?.units ?? {};
@@ -139,6 +144,7 @@ async function refresh() {
   await timed('other outputs', async () => {
     for (const [name, request] of others) {
       const reply = await request;
+      if (reply.timing) { note('other outputs: server queue', reply.timing.queued_ms); note('other outputs: engine', reply.timing.evaluate_ms); }
       if (!reply.ok) noteErrors(reply);
       else if (Object.keys(reply.metrics ?? {}).length) metrics[name] = reply.metrics;
     }

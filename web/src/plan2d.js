@@ -36,7 +36,9 @@ export class Panel2D {
     this.draw();
   }
   draw() {
-    const ctx = this.canvas.getContext('2d');
+    // a CPU-backed canvas: chromium's GPU canvas, in software WebGL, rasterises 10^5-segment
+    // paths in the GPU process for seconds at the next frame (docs/performance.md)
+    const ctx = this.canvas.getContext('2d', { willReadFrequently: true });
     ctx.clearRect(0, 0, this.canvas.width, this.canvas.height);
     if (!this.view) return;
     const seg = this.segments, m = seg.length / 4;

@@ -28,6 +28,17 @@ function softwareRenderer(renderer) {
   return /swiftshader|llvmpipe|software/i.test(String(name));
 }
 
+/// Points of a fixed pixel size at the vertices `ids` of the positions p.
+function markerPoints(ids, p, color, size, name) {
+  const pos = new Float32Array(ids.length * 3);
+  ids.forEach((i, k) => pos.set(p.subarray(3 * i, 3 * i + 3), 3 * k));
+  const g = new THREE.BufferGeometry();
+  g.setAttribute('position', new THREE.BufferAttribute(pos, 3));
+  const points = new THREE.Points(g, new THREE.PointsMaterial({ color, size, sizeAttenuation: false }));
+  points.name = name;
+  return points;
+}
+
 export class View3D {
   constructor(container) {
     this.container = container;
@@ -73,16 +84,21 @@ export class View3D {
     this.onFrame(performance.now());
   }
 
+  /// Waits for the GPU to finish what was drawn (a 1-pixel readPixels).
+  finish() {
+    const gl = this.renderer.getContext();
+    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
+  }
+
   /// bench/serve: the median ms of `times` renders (finished: a 1-pixel readPixels waits for
   /// the GPU) of the whole scene, of an empty frame (background only), and of each part alone.
   timeRender(times = 5) {
-    const gl = this.renderer.getContext(), pixel = new Uint8Array(4);
     const median = () => {
       const ms = [];
       for (let k = 0; k < times; ++k) {
         const t = performance.now();
         this.renderer.render(this.scene, this.camera);
-        gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+        this.finish();
         ms.push(performance.now() - t);
       }
       return ms.sort((a, b) => a - b)[Math.floor(times / 2)];
@@ -162,7 +178,7 @@ export class View3D {
     this.markers = new THREE.Group();
     this.markers.name = 'markers';
     this.group.add(this.markers);
-    this.addSupports(a.supported?.data, a.reaction_vectors?.data, p);
+    this.addSupports(a.supported?.data, a.reaction_vectors?.data, p, edges && edges.length / 2 > kPipeLimit);
     this.addHidden(a.hidden?.data, p);
     // a new picture much larger or smaller than the last (e.g. the span changed) is fitted again
     const refit = first || !(this.fittedSize > 0) || this.size > 1.3 * this.fittedSize || this.size < this.fittedSize / 1.3;
@@ -230,10 +246,19 @@ export class View3D {
 
   /// Supports as cubes; the 3D reaction vectors R_s (the force the support exerts on the
   /// network, kN) as arrows ending at the support, the longest kReactionLength x the size.
-  addSupports(supported, reactionVectors, p) {
+  /// With `cheap` (a large network, drawn with lines): supports as points and the arrows as
+  /// lines, one draw call each (software WebGL pays ~30 µs per instance: 1,264 supports' cubes,
+  /// shafts and heads cost 136 ms a frame at 10^5 vertices, docs/performance.md).
+  addSupports(supported, reactionVectors, p, cheap) {
     if (!supported) return;
     const ids = [];
     for (let i = 0; i < supported.length; ++i) if (supported[i]) ids.push(i);
+    this.reactionMax = 0;
+    this.reactionScale = 0;
+    const length = (i) => Math.hypot(reactionVectors[3 * i], reactionVectors[3 * i + 1], reactionVectors[3 * i + 2]);
+    if (reactionVectors) for (const i of ids) this.reactionMax = Math.max(this.reactionMax, length(i));
+    if (this.reactionMax > 0) this.reactionScale = this.size * kReactionLength / this.reactionMax;  // m per kN
+    if (cheap) return this.addCheapSupports(ids, reactionVectors, p);
     const box = this.size * 0.012;
     const cubes = new THREE.InstancedMesh(new THREE.BoxGeometry(box, box, box),
       new THREE.MeshStandardMaterial({ color: 0x333333 }), ids.length);
@@ -241,13 +266,7 @@ export class View3D {
     ids.forEach((i, k) => cubes.setMatrixAt(k, mat.makeTranslation(p[3 * i], p[3 * i + 1], p[3 * i + 2])));
     cubes.name = 'supports';
     this.markers.add(cubes);
-    this.reactionMax = 0;
-    this.reactionScale = 0;
-    if (!reactionVectors) return;
-    const length = (i) => Math.hypot(reactionVectors[3 * i], reactionVectors[3 * i + 1], reactionVectors[3 * i + 2]);
-    for (const i of ids) this.reactionMax = Math.max(this.reactionMax, length(i));
-    if (this.reactionMax <= 0) return;
-    this.reactionScale = this.size * kReactionLength / this.reactionMax;  // m per kN
+    if (!(this.reactionMax > 0)) return;
     // one instanced shaft and one instanced head for all arrows (unit arrow along +z, tip at 0)
     const shaft = new THREE.CylinderGeometry(0.02, 0.02, 0.75, 6).rotateX(Math.PI / 2).translate(0, 0, -0.625);
     const head = new THREE.ConeGeometry(0.07, 0.25, 8).rotateX(Math.PI / 2).translate(0, 0, -0.125);
@@ -270,15 +289,26 @@ export class View3D {
     this.markers.add(arrows);
   }
 
+  addCheapSupports(ids, reactionVectors, p) {
+    this.markers.add(markerPoints(ids, p, 0x333333, 4, 'supports'));
+    if (!(this.reactionMax > 0)) return;
+    const ends = new Float32Array(ids.length * 6);  // from tail to tip (the support)
+    ids.forEach((i, k) => {
+      for (let c = 0; c < 3; ++c) {
+        ends[6 * k + c] = p[3 * i + c] - reactionVectors[3 * i + c] * this.reactionScale;
+        ends[6 * k + 3 + c] = p[3 * i + c];
+      }
+    });
+    const lines = new THREE.BufferGeometry();
+    lines.setAttribute('position', new THREE.BufferAttribute(ends, 3));
+    const arrows = new THREE.LineSegments(lines, new THREE.LineBasicMaterial({ color: 0x1565c0 }));
+    arrows.name = 'reactions';
+    this.markers.add(arrows);
+  }
+
   addHidden(hidden, p) {
     if (!hidden || hidden.length === 0) return;
-    const pos = new Float32Array(hidden.length * 3);
-    hidden.forEach((i, k) => pos.set(p.subarray(3 * i, 3 * i + 3), 3 * k));
-    const g = new THREE.BufferGeometry();
-    g.setAttribute('position', new THREE.BufferAttribute(pos, 3));
-    const pts = new THREE.Points(g, new THREE.PointsMaterial({ color: 0xd32f2f, size: 8, sizeAttenuation: false }));
-    pts.name = 'hidden vertices';
-    this.markers.add(pts);
+    this.markers.add(markerPoints(hidden, p, 0xd32f2f, 8, 'hidden vertices'));
   }
 
   /// Marks edge e (or none for -1) in this view.
