@@ -148,12 +148,20 @@ try {
       (k & 1 ? -1 : 1) * (a[0][0] - b[0][0]) + (k & 2 ? -1 : 1) * (a[0][1] - b[0][1]))[0][1]);  // the four corners of [-1, 1]^2
     const crown = vault.vertices.map((v, i) => [v[2], i]).sort((a, b) => b[0] - a[0])[0][1];
     const supports = vault.vertices.map((_, i) => i).filter((i) => vault.supported[i]);
+    const all = vault.vertices.map((_, i) => i);
+    const inView = async (preset) => {
+      const size = await page.evaluate(() => [window.studio.view.width, window.studio.view.height]);
+      const out = (await projected(page, all)).filter(([x, y]) => !(x >= 0 && y >= 0 && x <= size[0] && y <= size[1]));
+      assert.equal(out.length, 0, `${preset}: ${out.length} vertices outside the view`);
+    };
     await page.click('[data-preset="plan"]');
+    await inView('plan');
     const c = await projected(page, corners), side = (a, b) => Math.hypot(c[a][0] - c[b][0], c[a][1] - c[b][1]);
     const sides = [side(0, 2), side(2, 3), side(3, 1), side(1, 0)];  // corners 0 (-,-), 1 (+,-)... around the square
     assert.ok(Math.max(...sides) / Math.min(...sides) < 1.01, `plan: the square's sides on screen ${sides}`);
     await page.screenshot({ path: path.join(shotDir, 'studio-preset-plan.png') });
     await page.click('[data-preset="elevation"]');
+    await inView('elevation');
     const s = await projected(page, [...supports, crown]), ys = s.slice(0, -1).map((q) => q[1]);
     const front = supports.filter((i) => vault.vertices[i][1] === Math.min(...supports.map((j) => vault.vertices[j][1])));
     const frontYs = (await projected(page, front)).map((q) => q[1]);
@@ -161,6 +169,7 @@ try {
     assert.ok(s.at(-1)[1] < Math.min(...ys) - 50, 'elevation: the crown above every support');
     await page.screenshot({ path: path.join(shotDir, 'studio-preset-elevation.png') });
     await page.click('[data-preset="axo"]');
+    await inView('axo');
     const a = await projected(page, [...corners, crown]);
     assert.ok(a.at(-1)[1] < Math.min(...a.slice(0, 4).map((q) => q[1])), 'axo: the crown above the corners');
     const spread = (k) => Math.max(...a.slice(0, 4).map((q) => q[k])) - Math.min(...a.slice(0, 4).map((q) => q[k]));

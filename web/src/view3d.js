@@ -356,10 +356,16 @@ export class View3D {
   preset(name) {
     this.lastPreset = name;
     this.fittedSize = this.size;
-    const d = this.size * 1.8;
-    const at = new THREE.Vector3(0, 0, 0);
-    const from = { plan: [0, -1e-4, 1], elevation: [0, -1, 0.05], axo: [0.9, -1.2, 0.8] }[name];
-    this.camera.position.set(from[0] * d, from[1] * d, from[2] * d + this.size * 0.1);
+    // the whole network (its bounding sphere, reaction arrows included) in view: distance
+    // R / sin(half the narrower field of view) from the box's centre
+    const half = [0, 1, 2].map((k) => (this.max[k] - this.min[k]) / 2);
+    const at = new THREE.Vector3(0, 0, half[2]);
+    const R = Math.hypot(...half) + kReactionLength * this.size;
+    const vfov = THREE.MathUtils.degToRad(this.camera.fov);
+    const hfov = 2 * Math.atan(Math.tan(vfov / 2) * this.camera.aspect);
+    const d = R / Math.sin(Math.min(vfov, hfov) / 2);
+    const from = new THREE.Vector3(...{ plan: [0, -1e-4, 1], elevation: [0, -1, 0.05], axo: [0.9, -1.2, 0.8] }[name]).normalize();
+    this.camera.position.copy(at).addScaledVector(from, d);
     this.controls.target.copy(at);
     this.controls.update();
     this.render();
