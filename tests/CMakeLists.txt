@@ -74,16 +74,35 @@ add_test(NAME "docs: every example in the docs runs"
           $<TARGET_FILE:vaultgraph_cli> ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/python
           ${CMAKE_CXX_COMPILER})
 set_tests_properties("docs: every example in the docs runs" PROPERTIES TIMEOUT 600)
-add_test(NAME "server: serve over HTTP and WebSocket (traversal, bad messages, disconnects, two clients, reload)"
+add_test(NAME "server: serve over HTTP and WebSocket (traversal, bad messages, disconnects, two clients, cancel of the running and queued evaluations, power diagram arrays, reload)"
   COMMAND ${VAULTGRAPH_PYTHON} -W ignore ${CMAKE_CURRENT_SOURCE_DIR}/server/serve_test.py
           $<TARGET_FILE:vaultgraph_cli> ${CMAKE_BINARY_DIR}/web ${CMAKE_SOURCE_DIR}/graphs/dome.json)
 # In a real browser (Debian chromium via puppeteer-core from web/node_modules); exits 77
 # (skipped) where the browser cannot start, except in CI (CI=true) where that fails.
-add_test(NAME "browser: the studio page of serve in chromium (draws, slider = run --set, reload, located error, .glb)"
+set(studio_page_test "browser: the studio page in chromium (3D canvas drawn, rise and reaction arrows = run, slider = run --set, saved edit reloads, broken save shows the located error, .glb and .3dm parse back, Number slider, linked param, graph panel fits)")
+add_test(NAME "${studio_page_test}"
   COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/browser/studio_browser_test.mjs
           $<TARGET_FILE:vaultgraph_cli> ${CMAKE_BINARY_DIR}/web ${CMAKE_SOURCE_DIR}/graphs/dome.json
           ${CMAKE_BINARY_DIR}/browser-shots)
-set_tests_properties("browser: the studio page of serve in chromium (draws, slider = run --set, reload, located error, .glb)"
+set_tests_properties("${studio_page_test}" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+set(studio_interaction_test "browser: studio interactions in chromium (PNG export decoded, colour bar unit, plan/elevation/axo presets, hover highlights the edge in 3D, plan and force diagram with run's r_e, controls of the current mode only, failing node red with its located error, two pages see each other's changes, only the cone re-runs, --set list, force diagram > 5000 edges = run's, hidden vertices, CIMC progress bar and cancel, no CDN)")
+add_test(NAME "${studio_interaction_test}"
+  COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/browser/studio_interaction_test.mjs
+          $<TARGET_FILE:vaultgraph_cli> ${CMAKE_BINARY_DIR}/web ${CMAKE_SOURCE_DIR}/graphs
+          ${CMAKE_BINARY_DIR}/browser-shots)
+set_tests_properties("${studio_interaction_test}" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400)
+# The skip rule itself: without a browser the browser tests say so and exit 77 (skipped).
+add_test(NAME "browser: without a browser the browser tests say so and skip (exit 77)"
+  COMMAND sh -c "env -u CI CHROMIUM=/nonexistent/chromium node \"$0\" \"$1\" \"$2\" \"$3\" \"$4\"; echo exit=$?"
+          ${CMAKE_CURRENT_SOURCE_DIR}/browser/studio_interaction_test.mjs
+          $<TARGET_FILE:vaultgraph_cli> ${CMAKE_BINARY_DIR}/web ${CMAKE_SOURCE_DIR}/graphs
+          ${CMAKE_BINARY_DIR}/browser-shots)
+set_tests_properties("browser: without a browser the browser tests say so and skip (exit 77)"
+  PROPERTIES PASS_REGULAR_EXPRESSION "^SKIP: no browser at /nonexistent/chromium [^\n]*\nexit=77")
+add_test(NAME "browser: the studio's update path (only changed arrays sent, geometry updated in place = run --set, stale moves skipped)"
+  COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/browser/studio_update_test.mjs
+          $<TARGET_FILE:vaultgraph_cli> ${CMAKE_BINARY_DIR}/web ${CMAKE_SOURCE_DIR}/graphs/dome.json)
+set_tests_properties("browser: the studio's update path (only changed arrays sent, geometry updated in place = run --set, stale moves skipped)"
   PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 # A sub-graph with span, rise and thickness inputs, given and linked (graphs/vault_family.json)
 add_test(NAME "graphs: vault_family.json, lib/masonry_vault.json with span, rise, thickness given and linked"

@@ -1,7 +1,8 @@
 """`vaultgraph serve` without a browser: static files and path traversal, the Origin check,
 the session protocol over the WebSocket (binary geometry checked against `vaultgraph run`),
 bad and oversized messages, a client that disconnects mid-evaluation, two clients seeing each
-other's changes, live reload of the graph file (and a broken save), the --host warning.
+other's changes, cancel (of the running evaluation and of those queued behind it), live
+reload of the graph file (and a broken save), the --host warning.
 
 usage: serve_test.py VAULTGRAPH WEB_ROOT GRAPH"""
 import json
@@ -54,6 +55,9 @@ def decode_arrays(message):
     kinds = {"float64": "d", "int32": "i", "uint8": "B"}
     arrays = {}
     for a in header["arrays"]:
+        if a.get("unchanged"):  # the client said it has this one ("known"): not sent
+            assert "offset" not in a and "bytes" not in a
+            continue
         assert a["offset"] % 8 == 0 and a["offset"] >= 4 + length
         count = a["bytes"] // struct.calcsize(kinds[a["element"]])
         arrays[a["name"]] = struct.unpack_from(f"<{count}{kinds[a['element']]}", message, a["offset"])
@@ -176,11 +180,72 @@ class ServeTest(unittest.TestCase):
         reply, _ = c.request({"op": "get", "output": "vault", "binary": True, "arrays": "all"})
         self.assertFalse(reply["ok"])
         self.assertIn('"arrays" must be', reply["error"][0]["message"])
+        # a power diagram: its arrays (the force diagram) equal its JSON form's members
+        reply, arrays = c.request({"op": "get", "output": "dual.diagram", "binary": True})
+        self.assertTrue(reply["ok"], reply)
+        self.assertEqual(reply["type"], "PowerDiagram")
+        self.assertNotIn("power_cells", reply["value"])  # as two arrays, not JSON text
+        diagram, _ = c.request({"op": "get", "output": "dual.diagram"})
+        diagram = diagram["value"]
+        self.assertEqual(list(arrays["dual_edges"]), [c for e in diagram["dual_edges"] for p in e for c in p])
+        self.assertEqual(list(arrays["edges"]), [i for e in diagram["edges"] for i in e])
+        offsets, points = arrays["power_cell_offsets"], arrays["power_cell_points"]
+        self.assertEqual(len(offsets), len(diagram["power_cells"]) + 1)
+        for i, cell in enumerate(diagram["power_cells"]):
+            self.assertEqual(list(points[2 * offsets[i]:2 * offsets[i + 1]]), [c for p in cell for c in p])
+        self.assertEqual(reply["value"]["segments"], diagram["segments"])
         # a value without arrays gets the ordinary JSON reply
         reply, arrays = c.request({"op": "get", "output": "forces", "binary": True})
         self.assertTrue(reply["ok"])
         self.assertIsNone(arrays)
         self.assertEqual(reply["value"]["count"], self.run_json()["forces"]["count"])
+        c.ws.close()
+
+    def test_known_arrays_are_not_sent_again(self):
+        c = Client(self.port)
+        get = {"op": "get", "output": "vault", "binary": True}
+        reply, first = c.request(get)
+        digests = {a["name"]: a["digest"] for a in reply["arrays"]}
+        self.assertEqual(len(set(digests.values())), len(digests))  # different arrays, different digests
+        # the same value again, every digest known: nothing but the header
+        reply, arrays = c.request({**get, "known": digests})
+        self.assertTrue(reply["ok"], reply)
+        self.assertEqual(arrays, {})
+        self.assertTrue(all(a["unchanged"] for a in reply["arrays"]))
+        self.assertEqual({a["name"]: a["digest"] for a in reply["arrays"]}, digests)
+        # a digest that differs from the array's: the array is sent
+        reply, arrays = c.request({**get, "arrays": ["faces"], "known": {"faces": "0" * 16}})
+        self.assertEqual(arrays["faces"], first["faces"])
+        # a HeightSolve-side change: only the arrays that differ from run's before the change
+        # come again, equal to run --set's; the ones left out are run --set's too
+        try:
+            reply, _ = c.request({"op": "set", "param": "ld.density", "value": 30})
+            self.assertTrue(reply["ok"], reply)
+            reply, arrays = c.request({**get, "known": digests})
+            self.assertTrue(reply["ok"], reply)
+            before, after = self.run_json()["vault"], self.run_json("ld.density=30")["vault"]
+            flat = lambda rows: [x for r in rows for x in r] if rows and isinstance(rows[0], list) else list(rows)
+            for a in reply["arrays"]:
+                name = a["name"]
+                if a.get("unchanged"):
+                    self.assertEqual(flat(after[name]), flat(before[name]), f"{name} was left out but changed")
+                else:
+                    self.assertNotEqual(flat(after[name]), flat(before[name]), f"{name} was sent but did not change")
+                    self.assertEqual([float(x) for x in arrays[name]], [float(x) for x in flat(after[name])], name)
+            self.assertIn("vertices", arrays)
+            self.assertNotIn("faces", arrays)
+            self.assertNotIn("edges", arrays)
+        finally:
+            c.request({"op": "set", "param": "ld.density", "value": 20.0})
+        reply, _ = c.request({**get, "known": {"faces": 7}})
+        self.assertFalse(reply["ok"])
+        self.assertIn('"known" must be an object of array names to digests', reply["error"][0]["message"])
+        # "timing": the server's times, only when asked (replies are otherwise the same bytes)
+        reply, _ = c.request({**get, "arrays": False, "timing": True})
+        self.assertGreaterEqual(reply["timing"]["evaluate_ms"], 0)
+        self.assertGreaterEqual(reply["timing"]["queued_ms"], 0)
+        reply, _ = c.request({**get, "arrays": False})
+        self.assertNotIn("timing", reply)
         c.ws.close()
 
     def test_bad_and_oversized_messages_get_error_replies(self):
@@ -224,6 +289,39 @@ class ServeTest(unittest.TestCase):
         finally:
             reply, _ = b.request({"op": "set", "param": "pts.nx", "value": 17})
             self.assertTrue(reply["ok"])
+
+    def test_cancel_stops_the_running_and_the_queued_evaluations(self):
+        c = Client(self.port)
+        try:
+            reply, _ = c.request({"op": "set", "param": "pts.nx", "value": 200})
+            self.assertTrue(reply["ok"])
+            reply, _ = c.request({"op": "set", "param": "pts.ny", "value": 200})
+            self.assertTrue(reply["ok"])
+            c.ws.send(json.dumps({"op": "get", "output": "vault", "binary": True, "id": 101}))
+            c.ws.send(json.dumps({"op": "get", "output": "forces", "id": 102}))  # queued behind it
+            progress = c.wait_push("progress", timeout=60)  # the self-weight fixed point runs
+            self.assertEqual(progress["node"], "hs")
+            self.assertTrue(progress["message"].startswith("iteration 0 of at most 100"), progress)
+            replies = {}
+            c.ws.send(json.dumps({"op": "cancel", "id": 103}))
+            while len(replies) < 3:
+                reply, _ = c._next()
+                if "push" not in reply:
+                    replies[reply["id"]] = reply
+            self.assertTrue(replies[103]["ok"])
+            self.assertFalse(replies[101]["ok"])
+            self.assertEqual(replies[101]["error"][0]["node"], "hs")
+            self.assertIn("evaluation cancelled", replies[101]["error"][0]["message"])
+            # the request queued before the cancel is not evaluated (it would run again)
+            self.assertFalse(replies[102]["ok"])
+            self.assertIn("cancelled before it was evaluated", replies[102]["error"][0]["message"])
+            # after it the server evaluates again
+            reply, _ = c.request({"op": "get", "output": "forces"})
+            self.assertTrue(reply["ok"], reply)
+        finally:
+            for p in ("pts.nx", "pts.ny"):
+                reply, _ = c.request({"op": "set", "param": p, "value": 17})
+                self.assertTrue(reply["ok"])
 
     def test_zz_live_reload_and_broken_save(self):
         c = Client(self.port)

@@ -11,11 +11,10 @@ import { drawGraph, layout as layoutGraph } from './graph_panel.js';
 import { export3dm } from './export_3dm.js';
 
 const $ = (id) => document.getElementById(id);
-const kForceDiagramEdgeLimit = 5000;  // larger diagrams come as JSON text: too slow for the page (see docs/performance.md)
 
 const studio = window.studio = {
   ready: false, frames: 0, rise: null, lastLatency: null, latencies: [], errors: [], reloads: 0,
-  sets: {}, graph: null, lastGlb: null, stages: {},
+  sets: {}, graph: null, lastGlb: null, stages: {}, progress: [], hover: null,
 };
 
 /// Runs `body` and adds its wall time (ms) to studio.stages[name] for this refresh (bench/serve).
@@ -25,13 +24,25 @@ async function timed(name, body) {
   studio.stages[name] = (studio.stages[name] ?? 0) + performance.now() - t;
   return result;
 }
+/// Adds `ms` to studio.stages[name] (bench/serve).
+function note(name, ms) { studio.stages[name] = (studio.stages[name] ?? 0) + ms; }
+/// The parts of a binary get's round trip: the server's (when asked for, bench/serve), the
+/// page's decoding, and the rest (packing, sending, receiving).
+function noteRoundTrip(prefix, reply, roundTrip) {
+  const server = reply.timing ? reply.timing.queued_ms + reply.timing.evaluate_ms : 0;
+  if (reply.timing) { note(`${prefix}: server queue`, reply.timing.queued_ms); note(`${prefix}: engine`, reply.timing.evaluate_ms); }
+  note(`${prefix}: decode`, reply.decodeMs ?? 0);
+  note(`${prefix}: pack+send+receive`, roundTrip - server - (reply.decodeMs ?? 0));
+}
 const view = new View3D($('view3d'));
 studio.view = view;
 studio.THREE = THREE;  // for the browser tests
 const plan = new Panel2D($('plan')), force = new Panel2D($('force'));
+studio.panels = { plan, force };  // for the browser tests
 view.onFrame = () => { studio.frames += 1; };
 
 const connection = new Connection(`ws://${location.host}/ws`);
+studio.connection = connection;  // bench/serve turns on connection.timing
 let shown = null;       // the output drawn in 3D
 let busy = false, queuedSet = null, inputTime = null;
 
@@ -81,9 +92,7 @@ function arraysDrawn(graph, name) {
 async function onGraph(graph) {
   studio.graph = graph;
   $('file').textContent = graph.file;
-  const description = await connection.request({ op: 'describe' });
-  if (description.ok) { studio.description = description.value; buildControls($('controls'), description.value, requestSet); }
-  else showErrors(description.error);
+  await describeControls();
   const select = $('output-select'), outputs = spatialOutputs(graph);
   select.innerHTML = '';
   for (const name of outputs) select.add(new Option(name, name));
@@ -91,25 +100,41 @@ async function onGraph(graph) {
   if (shown) select.value = shown;
 }
 
+/// The controls from `describe`: only the params the nodes' current modes read.
+async function describeControls() {
+  const description = await connection.request({ op: 'describe' });
+  if (description.ok) { studio.description = description.value; buildControls($('controls'), description.value, requestSet); }
+  else showErrors(description.error);
+}
+
 /// Re-evaluates what the page shows and redraws it. The requests go out at once (the server
-/// answers them in order: the shown output first, then the others' metrics, then the node
-/// stats after all of them), so their round trips overlap the drawing.
+/// answers them in order: the others' metrics, the shown output, then the node stats after
+/// all of them), so their round trips overlap the drawing.
 async function refresh() {
   const graph = studio.graph, failures = {}, metrics = {}, errors = [];
   const noteErrors = (reply) => { for (const d of reply.error) { errors.push(d); if (d.node) failures[d.node] = d.text; } };
   setStatus('evaluating…');
   studio.stages = {};
   const started = performance.now();
-  const shownReply = shown ? timed('get shown output', () => connection.request({ op: 'get', output: shown, binary: true, arrays: arraysDrawn(graph, shown) })) : null;
+  // the others' metrics first (small replies, not queued behind the shown output's arrays);
+  // only the arrays that changed since the last reply cross the wire (Connection.getArrays)
   const others = Object.keys(graph.outputs).filter((name) => name !== shown)
-    .map((name) => [name, connection.request({ op: 'get', output: name, binary: true, arrays: false })]);
+    .map((name) => [name, connection.getMetrics(name)]);
+  const shownReply = shown ? timed('get shown output', () => connection.getArrays(shown, arraysDrawn(graph, shown))) : null;
   const stats = connection.request({ op: 'stats' });
   if (shownReply) {
     const reply = await shownReply;
+    noteRoundTrip('shown output', reply, studio.stages['get shown output']);
+    studio.lastShownBytes = reply.byteLength ?? 0;  // bench/serve: what crossed the wire
+    // a newer slider value is waiting (drain): draw that one instead of this stale picture
+    if (queuedSet) { studio.staleSkipped = (studio.staleSkipped ?? 0) + 1; return; }
     if (reply.ok && reply.arrays_by_name) {
       metrics[shown] = reply.metrics ?? {};
       studio.network = reply;  // the last drawn network, in doubles (for the .3dm export)
       await timed('3D view', () => view.setNetwork(reply));
+      // bench/serve (studio.timeGpu): wait for the GPU to upload and draw it (a 1-pixel read),
+      // to time that apart; off otherwise (it serialises the GPU's work with the page's)
+      if (studio.timeGpu) await timed('3D view: GPU upload + render', () => view.finish());
       await showMeasure(graph, reply);
       const a = reply.arrays_by_name, forces = a.axial_forces?.data;
       const units = reply.value?.units ?? {};
@@ -124,16 +149,19 @@ async function refresh() {
   await timed('other outputs', async () => {
     for (const [name, request] of others) {
       const reply = await request;
+      if (reply.timing) { note('other outputs: server queue', reply.timing.queued_ms); note('other outputs: engine', reply.timing.evaluate_ms); }
       if (!reply.ok) noteErrors(reply);
       else if (Object.keys(reply.metrics ?? {}).length) metrics[name] = reply.metrics;
     }
   });
   const nodeStats = (await timed('stats', () => stats)).value?.nodes;
+  studio.nodeStats = nodeStats;  // bench/serve: the engine time per node
   await timed('graph panel', () => drawGraph($('graph-panel'), graph, nodeStats, failures));
   showMetrics(metrics);
   showErrors(errors);
   studio.lastEvaluation = performance.now() - started;
   setStatus(errors.length ? 'failed' : 'ready');
+  $('progress').hidden = true;  // the long node finished, failed or was cancelled
   // the frame with the new picture is on screen at the next animation frame
   await timed('frame', () => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
   if (inputTime !== null) {
@@ -166,11 +194,13 @@ async function showMeasure(graph, reply) {
   $('measure').dataset.rise = studio.rise ?? '';
 }
 
+/// The power diagram's dual edges as one binary array (any size), drawn rotated by 90°.
 async function drawForceDiagram(graph, edgeCount, forces) {
   const dual = graph.nodes.find((n) => n.type === 'PowerDual');
-  if (!dual || edgeCount > kForceDiagramEdgeLimit) { force.set(new Float64Array(0)); return; }
-  const reply = await connection.request({ op: 'get', output: `${dual.id}.diagram` });
-  if (reply.ok && reply.value.dual_edges.length === edgeCount) force.set(forceSegments(reply.value), forces, view.forceMax);
+  if (!dual) { force.set(new Float64Array(0)); return; }
+  const reply = await connection.request({ op: 'get', output: `${dual.id}.diagram`, binary: true, arrays: ['dual_edges'] });
+  const dualEdges = reply.ok ? reply.arrays_by_name?.dual_edges : null;
+  if (dualEdges && dualEdges.shape[0] === edgeCount) force.set(forceSegments(dualEdges.data), forces, view.forceMax);
   else force.set(new Float64Array(0));
 }
 
@@ -192,6 +222,7 @@ async function drain() {
     const [id, name] = address.split('.');
     const node = studio.graph.nodes.find((n) => n.id === id);
     if (node) node.params[name] = value;
+    if (typeof value !== 'number') await describeControls();  // a mode may have changed
     if (!queuedSet) await refresh();
   }
   busy = false;
@@ -205,6 +236,7 @@ connection.onPush = async (push) => {
       studio.sets[push.param] = push.value;
       const control = document.querySelector(`[data-param="${push.param}"]`);
       if (control && control.type === 'range') control.value = push.value;
+      if (typeof push.value !== 'number') await describeControls();
     }
     await refresh();
   } else if (push.push === 'reload') {
@@ -212,6 +244,7 @@ connection.onPush = async (push) => {
     if (push.ok) { await onGraph(push.graph); await refresh(); }
     else { showErrors(push.error); setStatus('the saved file has errors; showing the last good graph'); }
   } else if (push.push === 'progress') {
+    studio.progress.push({ node: push.node, fraction: push.fraction, bar: push.fraction });
     $('progress').hidden = push.fraction >= 1;
     $('progress-bar').value = push.fraction;
     $('progress-text').textContent = `${push.node}: ${push.message}`;
@@ -229,18 +262,22 @@ $('cancel').addEventListener('click', () => connection.request({ op: 'cancel' })
 $('output-select').addEventListener('change', (e) => { shown = e.target.value; refresh(); });
 for (const b of document.querySelectorAll('[data-preset]')) b.addEventListener('click', () => view.preset(b.dataset.preset));
 
-function hover(panel) {
-  return (event) => {
-    const r = panel.canvas.getBoundingClientRect();
-    const e = panel.edgeAt(event.clientX - r.left, event.clientY - r.top);
-    for (const p of [plan, force, view]) p.setHighlight(e);
-    const q = studio.network?.arrays_by_name.force_densities?.data;
-    $('hover-info').textContent = e >= 0 && view.forces
-      ? `edge ${e}: r_e = ${q ? fmt(q[e]) : '?'} kN/m, r_e·|e| = ${fmt(view.forces[e])} kN` : '';
-  };
+/// Edge e (-1: none) highlighted in all three views, with its r_e and r_e·|e|.
+function highlightEdge(e) {
+  if (e === (studio.hover?.edge ?? -1)) return;
+  for (const p of [plan, force, view]) p.setHighlight(e);
+  const q = studio.network?.arrays_by_name.force_densities?.data;
+  studio.hover = e >= 0 ? { edge: e, r_e: q ? q[e] : null, force: view.forces ? view.forces[e] : null } : null;
+  $('hover-info').textContent = e >= 0 && view.forces
+    ? `edge ${e}: r_e = ${q ? fmt(q[e]) : '?'} kN/m, r_e·|e| = ${fmt(view.forces[e])} kN` : '';
 }
-$('plan').addEventListener('mousemove', hover(plan));
-$('force').addEventListener('mousemove', hover(force));
+for (const [id, panel] of [['plan', plan], ['force', force], ['view3d', view]]) {
+  $(id).addEventListener('mousemove', (event) => {
+    const r = panel.canvas.getBoundingClientRect();
+    highlightEdge(panel.edgeAt(event.clientX - r.left, event.clientY - r.top));
+  });
+  $(id).addEventListener('mouseleave', () => highlightEdge(-1));
+}
 
 function download(blob, name) {
   const a = document.createElement('a');
@@ -255,7 +292,12 @@ studio.exportGlb = () => new Promise((resolve, reject) => {
 $('export-glb').addEventListener('click', async () => download(new Blob([await studio.exportGlb()]), `${shown}.glb`));
 studio.export3dm = () => export3dm(studio.network, shown);
 $('export-3dm').addEventListener('click', async () => download(new Blob([await studio.export3dm()]), `${shown}.3dm`));
-$('export-png').addEventListener('click', () => { view.render(); view.renderer.domElement.toBlob((b) => download(b, `${shown}.png`)); });
+/// The 3D view as PNG bytes (the canvas at its drawing-buffer size).
+studio.exportPng = () => new Promise((resolve) => {
+  view.render();
+  view.renderer.domElement.toBlob(async (b) => resolve(new Uint8Array(await b.arrayBuffer())), 'image/png');
+});
+$('export-png').addEventListener('click', async () => download(new Blob([await studio.exportPng()], { type: 'image/png' }), `${shown}.png`));
 /// The graph with the page's current params, as a graph file (param links become inputs
 /// again). A graph with sub-graphs comes flattened (its instances' nodes), as the server has it.
 studio.graphFile = () => {
@@ -275,6 +317,7 @@ $('export-graph').addEventListener('click', () => download(new Blob([studio.grap
 studio.setList = () => Object.entries(studio.sets).map(([k, v]) => `--set '${k}=${JSON.stringify(v)}'`).join(' ');
 $('export-set').addEventListener('click', () => { const t = $('set-list'); t.hidden = false; t.value = studio.setList(); });
 studio.originOf = () => view.origin;
+studio.timeRender = (times) => view.timeRender(times);  // bench/serve
 /// bench/serve: ms from a binary `get` of the shown output to its decoded typed arrays.
 studio.timeTransfer = async () => {
   const t = performance.now();
