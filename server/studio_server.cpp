@@ -329,7 +329,9 @@ class Studio {
   }
 
   /// Live file: a save of the graph file reloads it (caches kept); a broken save reports
-  /// located errors and keeps the last good graph (Graph::reload).
+  /// located errors and keeps the last good graph (Graph::reload). A change is reloaded once
+  /// the file has stayed the same for one more period: a save that is still being written
+  /// (truncated, then written) is not read half-way.
   void watch() {
     watchTimer_.expires_after(std::chrono::milliseconds(options_.watchMilliseconds));
     watchTimer_.async_wait([this](const beast::error_code& ec) {
@@ -337,6 +339,9 @@ class Studio {
       const Stamp now = stampOf(options_.graphPath);
       if (now != fileStamp_) {
         fileStamp_ = now;
+        changePending_ = true;
+      } else if (changePending_) {
+        changePending_ = false;
         worker_.post([this](Graph& g) {
           json push = {{"push", "reload"}};
           try {
@@ -364,6 +369,7 @@ class Studio {
   asio::signal_set signals_;
   std::set<std::shared_ptr<Client>> clients_;
   Stamp fileStamp_;
+  bool changePending_ = false;  ///< the file changed at the last check; reload if it stays so
   int nextClient_ = 1;
   GraphWorker worker_;  // last: joins its thread before the rest goes
 
