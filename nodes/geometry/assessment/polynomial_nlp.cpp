@@ -237,6 +237,11 @@ NlpSolution solve_with_ipopt(const PolynomialNlp& nlp, const IpoptSettings& sett
   app->Options()->SetNumericValue("tol", settings.tolerance);
   app->Options()->SetNumericValue("constr_viol_tol", settings.constraint_tolerance);
   app->Options()->SetIntegerValue("max_iter", settings.max_iterations);
+  // MUMPS (the only linear solver of Debian's Ipopt 3.11) with the approximate minimum degree
+  // ordering: 2.8x less time in the KKT solves than its automatic choice on the 1,027-vertex
+  // dome (bench/safety; docs/performance.md)
+  app->Options()->SetIntegerValue("mumps_pivot_order", 0);
+  app->Options()->SetNumericValue("obj_scaling_factor", nlp.objective_scale);
   if (app->Initialize() != Ipopt::Solve_Succeeded)
     throw GeometryError("Ipopt could not be initialised");
   app->OptimizeTNLP(tnlp);

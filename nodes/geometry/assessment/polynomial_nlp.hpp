@@ -27,6 +27,9 @@ struct PolynomialNlp {
   /// may be empty when no term is univariate.
   std::function<void(const double* x, UnivariateValues&)> univariate;
   int num_univariate = 0;
+  /// Ipopt's obj_scaling_factor: f is minimised as objective_scale * f (the same optimum);
+  /// large when the objective is small next to the barrier terms of many inequalities
+  double objective_scale = 1;
 
   static constexpr double infinity = std::numeric_limits<double>::infinity();
 };

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <utility>
 
+#include "geometry/assessment/thrust_start.hpp"
 #include "geometry/loads/load_model.hpp"
 
 namespace vaultgraph::geometry {
@@ -204,8 +205,24 @@ ThrustProblem build_thrust_problem(const Triangulation& t, const Envelope& envel
     num += (z_start[i] - z0) * (P.target[i] - z0);
     den += (z_start[i] - z0) * (z_start[i] - z0);
   }
-  const double k = den > 0 && num > 0 ? num / den : 1.0;
-  const double mu = 1.0 / k;
+  double k = den > 0 && num > 0 ? num / den : 1.0;
+  // min_thickness: start feasible, in the thinnest envelope that contains the stretched
+  // network (thrust_start.hpp), 5 % inside it; the loads are s f, so mu = s / k
+  double s_start = 1.0;
+  if (scale_free) {
+    VertexData<double> dz(n, 0.0);
+    std::vector<int> height_vertices;
+    for (int i = 0; i < n; ++i)
+      if (P.free_height[i]) {
+        height_vertices.push_back(i);
+        dz[i] = t.supported[i] ? 0.0 : z_start[i] - z0;
+      }
+    const StartScale fit =
+        thinnest_containing_stretch(envelope, p, dz, z0, height_vertices, k, o.s_min, o.s_max);
+    k = fit.k;
+    s_start = std::min(o.s_max, 1.05 * fit.s);
+  }
+  const double mu = s_start / k;
   double mean_r = 0;
   for (std::size_t row = 0; row < P.star.edges.size(); ++row)
     mean_r += mu * r_given[P.star.edges[row]];
@@ -241,7 +258,7 @@ ThrustProblem build_thrust_problem(const Triangulation& t, const Envelope& envel
   if (scale_free) {
     nlp.x_lo[P.s()] = o.s_min;
     nlp.x_hi[P.s()] = o.s_max;
-    nlp.x0[P.s()] = std::clamp(1.0, o.s_min, o.s_max);
+    nlp.x0[P.s()] = s_start;
   } else {
     fix(P.s(), 1.0);
   }
@@ -284,6 +301,10 @@ ThrustProblem build_thrust_problem(const Triangulation& t, const Envelope& envel
         add_constraint(std::move(hi), 0.0, PolynomialNlp::infinity);
       }
   nlp.num_univariate = 2 * static_cast<int>(bounded.size());
+  // min_thickness: the objective s is O(1) while the barrier of the 2 n (T3) rows pushes s
+  // up by ~ mu 2 n (their slacks are O(t) and so are their s-derivatives); scaled by 2 n,
+  // s no longer runs to s_max while mu is large (1,027 vertices: 400+ -> 30 iterations)
+  if (scale_free) nlp.objective_scale = std::max(1.0, static_cast<double>(nlp.num_univariate));
   if (!bounded.empty()) {
     const Envelope* env = &envelope;
     const int s_var = P.s();
