@@ -56,22 +56,29 @@ TEST_CASE("Hemispherical dome, supports free within the shell at r = R: t_min / 
 
 TEST_CASE(
     "min_thickness agrees with a bisection on feasible (a second method) to 1 %, and "
-    "feasible succeeds at +5 %, fails at -5 %") {
+    "feasible succeeds at +5 %, fails at -5 %, for every support model") {
   const Triangulation tri = fixtures::ring_dome_triangulation(1.0, 4, 0.3);  // 61 vertices
-  const double t_min = t_min_over_R(tri, SupportModel::fixed);
-  CHECK(at_thickness(tri, 1.05 * t_min, AssessmentObjective::feasible).feasible);
-  const ThrustAssessment below = at_thickness(tri, 0.95 * t_min, AssessmentObjective::feasible);
-  INFO("at 0.95 t_min: " << below.status << ", violation " << below.violation);
-  CHECK_FALSE(below.feasible);
-  double lo = 0.5 * t_min, hi = 2 * t_min;  // bisection: feasible(hi), not feasible(lo)
-  REQUIRE(at_thickness(tri, hi, AssessmentObjective::feasible).feasible);
-  REQUIRE_FALSE(at_thickness(tri, lo, AssessmentObjective::feasible).feasible);
-  while (hi - lo > 0.002 * t_min) {
-    const double mid = 0.5 * (lo + hi);
-    (at_thickness(tri, mid, AssessmentObjective::feasible).feasible ? hi : lo) = mid;
+  for (const SupportModel model : {SupportModel::fixed, SupportModel::free, SupportModel::joint}) {
+    INFO(to_string(model) << " supports");
+    const double t_min = t_min_over_R(tri, model);
+    const auto feasible_at = [&](double t) {
+      return at_thickness(tri, t, AssessmentObjective::feasible, model).feasible;
+    };
+    CHECK(feasible_at(1.05 * t_min));
+    const ThrustAssessment below =
+        at_thickness(tri, 0.95 * t_min, AssessmentObjective::feasible, model);
+    INFO("at 0.95 t_min: " << below.status << ", violation " << below.violation);
+    CHECK_FALSE(below.feasible);
+    double lo = 0.5 * t_min, hi = 2 * t_min;  // bisection: feasible(hi), not feasible(lo)
+    REQUIRE(feasible_at(hi));
+    REQUIRE_FALSE(feasible_at(lo));
+    while (hi - lo > 0.002 * t_min) {
+      const double mid = 0.5 * (lo + hi);
+      (feasible_at(mid) ? hi : lo) = mid;
+    }
+    INFO("min_thickness " << t_min << ", bisection " << hi);
+    CHECK(hi == Approx(t_min).epsilon(0.01));
   }
-  INFO("min_thickness " << t_min << ", bisection " << hi);
-  CHECK(hi == Approx(t_min).epsilon(0.01));
 }
 
 TEST_CASE("min and max thrust approach each other as t -> t_min") {
