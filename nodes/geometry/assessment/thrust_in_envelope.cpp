@@ -7,6 +7,7 @@
 #include <cmath>
 #include <utility>
 
+#include "geometry/assessment/tributary_loads.hpp"
 #include "geometry/loads/load_model.hpp"
 
 namespace vaultgraph::geometry {
@@ -21,6 +22,8 @@ const std::vector<std::pair<AssessmentObjective, std::string>> kObjectives{
     {AssessmentObjective::min_thickness, "min_thickness"}};
 const std::vector<std::pair<SupportModel, std::string>> kSupportModels{
     {SupportModel::fixed, "fixed"}, {SupportModel::free, "free"}, {SupportModel::joint, "joint"}};
+const std::vector<std::pair<SelfWeight, std::string>> kSelfWeights{
+    {SelfWeight::vertex, "vertex"}, {SelfWeight::tributary, "tributary"}};
 
 template <class E>
 E enum_from(const std::vector<std::pair<E, std::string>>& names, const std::string& name,
@@ -91,6 +94,12 @@ AssessmentObjective assessment_objective_from(const std::string& name) {
 }
 SupportModel support_model_from(const std::string& name) {
   return enum_from(kSupportModels, name, "support model");
+}
+std::string to_string(SelfWeight w) {
+  return name_of(kSelfWeights, w);
+}
+SelfWeight self_weight_from(const std::string& name) {
+  return enum_from(kSelfWeights, name, "self-weight model");
 }
 
 EdgeData<double> ThrustProblem::force_densities(const double* x) const {
@@ -173,13 +182,20 @@ ThrustProblem build_thrust_problem(const Triangulation& t, const Envelope& envel
   }
   if (P.free_vertices.empty()) throw GeometryError("no free vertex: nothing to assess");
 
-  // loads f_i (T1): self-weight lumped at the vertex over its plan one-ring area / 3
+  // loads f_i (T1): the self-weight lumped at the vertex over its plan one-ring area / 3
+  // (Eq. A5), or integrated against its hat function (Eq. A7; supports get their share)
   P.unit_loads.assign(n, 0.0);
-  const VertexData<double> plan_area = plan_tributary_areas(p, t.faces);
+  const bool tributary = o.unit_loads.empty() && o.self_weight == SelfWeight::tributary;
+  const VertexData<double> weight =
+      tributary ? tributary_self_weight(p, t.faces, envelope, o.density, o.tributary_subdivisions)
+                : plan_tributary_areas(p, t.faces);
+  if (tributary)
+    for (int v : P.supports)
+      P.unit_loads[v] = weight[v];
   for (int i : P.free_vertices) {
-    P.unit_loads[i] = o.unit_loads.empty()
-                          ? envelope.weight_per_plan_area(p[i], 1.0, o.density) * plan_area[i]
-                          : o.unit_loads[i];
+    P.unit_loads[i] = !o.unit_loads.empty() ? o.unit_loads[i]
+                      : tributary           ? weight[i]
+                                  : envelope.weight_per_plan_area(p[i], 1.0, o.density) * weight[i];
     if (!std::isfinite(P.unit_loads[i]) || P.unit_loads[i] < 0)
       throw GeometryError("the load at vertex " + std::to_string(i) + " at " + format_point(p[i]) +
                           " is not finite and >= 0 (" + std::to_string(P.unit_loads[i]) + ")");
@@ -309,6 +325,7 @@ ThrustProblem build_thrust_problem(const Triangulation& t, const Envelope& envel
         rows.add_times(moment, e, {{d, P.z(v)}, {-z0 * d, -1}});
         rows.add_times(vertical, e, {{half_joint, P.z(j)}, {-half_joint, P.z(v)}}, P.s());
       }
+      vertical.add(half_joint * P.unit_loads[v], P.s(), P.s());  // the support's own weight
       SparsePolynomial upper = moment, lower = moment;
       for (Monomial m : vertical.monomials) {
         upper.monomials.push_back({-m.c, m.v});

@@ -6,15 +6,18 @@
 //   z   the heights of the vertices (supports: fixed, or free, per SupportModel)
 //   s   the thickness scale (a variable for min_thickness, else 1)
 //
-//   (T1) sum_j r_ij(w) (z_i - z_j) = s f_i     every free vertex i (f_i = weight_per_plan_area
-//                                             (p_i, 1, rho) * A_i, A_i the plan one-ring area/3)
+//   (T1) sum_j r_ij(w) (z_i - z_j) = s f_i     every free vertex i; f_i per SelfWeight:
+//                                             vertex: weight_per_plan_area(p_i, 1, rho) * A_i,
+//                                             A_i the plan one-ring area / 3 (Eq. A5 lumped);
+//                                             tributary: Eq. A7 (tributary_loads.hpp)
 //   (T2) r_e(w) >= eps                         every interior edge: compression AND a valid
 //                                             regular triangulation (the QPEdit constraints)
 //   (T3) lo_i(s) <= z_i <= hi_i(s)             every vertex whose height is free
 //   (T4) joint model, each support s: the reaction line through (p_s, z_s) meets the
 //        springing plane within the joint: |(z_s - z_0) H_s.n_s| <= s a_s V_s, with
 //        H_s = sum_j r_sj (p_s - p_j) (horizontal thrust on the support), V_s = sum_j r_sj
-//        (z_j - z_s) (its vertical part), n_s the outward boundary normal and a_s = t_s/2 *
+//        (z_j - z_s) + s f_s (its vertical part: the edges' and the support's own share of
+//        the self-weight, tributary loads only), n_s the outward boundary normal, a_s = t_s/2 *
 //        |grad z_m| / sqrt(1 + |grad z_m|^2) the half joint width in plan
 //   objectives: feasible and best_fit  sum_i (z_i - target_i)^2 (target: the middle surface)
 //               min_thrust / max_thrust  +- T, T = sum_s H_s.n_s (outward horizontal thrust)
@@ -40,17 +43,27 @@ enum class AssessmentObjective { feasible, best_fit, min_thrust, max_thrust, min
 ///  free   z_s free within the shell's vertical extent above p_s (lo_s(s) <= z_s <= hi_s(s));
 ///  joint  free, and (T4): the reaction line meets the springing plane within the joint.
 enum class SupportModel { fixed, free, joint };
+/// How the self-weight reaches the vertices (docs/assessment.md, Eqs. A5, A7):
+///  vertex     weight per plan area at the vertex times a third of its one-ring's plan area;
+///             supports carry nothing (the prototype);
+///  tributary  the middle surface's weight integrated against each vertex's hat function
+///             (tributary_loads.hpp): exact total, and each support's share enters (T4).
+enum class SelfWeight { vertex, tributary };
 
 std::string to_string(AssessmentObjective o);
 std::string to_string(SupportModel m);
+std::string to_string(SelfWeight w);
 /// Throws GeometryError listing the valid names.
 AssessmentObjective assessment_objective_from(const std::string& name);
 SupportModel support_model_from(const std::string& name);
+SelfWeight self_weight_from(const std::string& name);
 
 struct ThrustInEnvelopeOptions {
   AssessmentObjective objective = AssessmentObjective::feasible;
   SupportModel supports = SupportModel::joint;
-  double density = 1;               ///< kN/m^3 (f_i above)
+  double density = 1;  ///< kN/m^3 (f_i above)
+  SelfWeight self_weight = SelfWeight::vertex;
+  int tributary_subdivisions = 8;   ///< Eq. A7: each face cut into this squared triangles
   double eps_relative = 1e-6;       ///< eps in (T2) = eps_relative * mean r of the starting point
   double s_min = 1e-3, s_max = 10;  ///< range of s for min_thickness
   /// best_fit target heights per vertex (empty: the envelope's middle surface)
@@ -70,7 +83,8 @@ struct ThrustProblem {
   MeshTopology topology;
   HodgeStarLinear star;
   EdgeData<int> star_row;              ///< edge -> row of star, -1: boundary edge (r = 0)
-  VertexData<double> unit_loads;       ///< f_i (0 on supports and hidden vertices)
+  VertexData<double> unit_loads;       ///< f_i (0 on hidden vertices; on supports 0 unless
+                                       ///< tributary: their share, which enters (T4) only)
   VertexData<Point2> support_normals;  ///< outward boundary normal at boundary supports
   VertexData<bool> free_height;        ///< z_i is a variable
   VertexData<double> target;           ///< best_fit target
