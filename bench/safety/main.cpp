@@ -4,13 +4,16 @@
 // wall time, Ipopt iterations, status and t_min / R; min_thickness twice: from the pipeline's start
 // and from the best_fit answer (tests/assessment/warm_start.hpp). Usage: bench_safety RINGS
 // [objective] [model] [vertex|tributary] [eps_relative (1e-6)] [twist of the odd rings (0.3)].
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "geometry/assessment/parametric_envelopes.hpp"
 #include "geometry/assessment/thrust_in_envelope.hpp"
+#include "heyman_dome.hpp"
 #include "sphere_dome.hpp"
 #include "warm_start.hpp"
 
@@ -25,7 +28,12 @@ int main(int argc, char** argv) {
   const double twist = argc > 6 ? std::stod(argv[6]) : 0.3;
   const double R = 5, t = 0.5;
   // the ring triangulation of the thrust-in-envelope tests (tests/assessment/sphere_dome.hpp)
-  const Triangulation tri = fixtures::ring_dome_triangulation(R, rings, twist);
+  // meridians > 0: the radial diagram (tests/assessment/sphere_dome.hpp) instead
+  const int meridians = argc > 7 ? std::stoi(argv[7]) : 0;
+  const bool graded = argc > 8 && std::string(argv[8]) == "graded";
+  const Triangulation tri = meridians > 0
+                                ? fixtures::radial_dome_triangulation(R, rings, meridians, graded)
+                                : fixtures::ring_dome_triangulation(R, rings, twist);
   const int n = static_cast<int>(tri.points.size());
   DomeParams d;
   d.radius = R;
@@ -48,10 +56,34 @@ int main(int argc, char** argv) {
         "%s, s = %.5f (t/R = %.5f), objective %.6g\n",
         n, objective.c_str(), model.c_str(), self_weight.c_str(), start_name, seconds, a.iterations,
         a.status.c_str(), a.thickness_scale, a.thickness_scale * t / R, a.objective_value);
+    // where the answer touches: support heights and the hinge radii (r / R)
+    double zs_lo = INFINITY, zs_hi = -INFINITY;
+    for (int i = 0; i < n; ++i)
+      if (tri.supported[i]) {
+        zs_lo = std::min(zs_lo, a.network.vertices[i].z() / R);
+        zs_hi = std::max(zs_hi, a.network.vertices[i].z() / R);
+      }
+    std::printf("  support z / R %.4f .. %.4f; intrados contacts at r / R", zs_lo, zs_hi);
+    for (int i : a.intrados_contacts)
+      std::printf(" %.3f", tri.points[i].norm() / R);
+    std::printf("; extrados contacts at r / R");
+    for (int i : a.extrados_contacts)
+      std::printf(" %.3f", tri.points[i].norm() / R);
+    std::printf("\n");
   };
   report("pipeline", [&] { return assess_thrust_in_envelope(tri, *dome, o); });
   // the second, independent solve: the same NLP started inside the envelope
   if (o.objective == AssessmentObjective::min_thickness)
     report("best_fit", [&] { return fixtures::min_thickness_from_best_fit(tri, *dome, o); });
+  // a third start for the dome: best_fit to Heyman's thrust surface at 1.1 x its t_min (the
+  // axisymmetric oracle, tests/assessment/heyman_dome.hpp), then min_thickness from there
+  if (o.objective == AssessmentObjective::min_thickness && std::getenv("BENCH_HEYMAN_START")) {
+    const auto section =
+        fixtures::heyman_dome_section(1.0, 1.1 * fixtures::heyman_dome_min_thickness());
+    VertexData<double> target(n, 0.0);
+    for (int i = 0; i < n; ++i)
+      target[i] = R * fixtures::heyman_thrust_height(section, tri.points[i].norm() / R);
+    report("Heyman", [&] { return fixtures::min_thickness_from_best_fit(tri, *dome, o, target); });
+  }
   return 0;
 }

@@ -26,10 +26,14 @@ namespace fixtures {
 
 enum class DomeWeight { middle_surface, column };
 
-/// Is there a compression-hoop thrust surface within the hemisphere of radius R (middle
-/// surface) and thickness t? samples: plan samples over 0 <= r <= R + t/2.
-inline bool heyman_dome_feasible(double R, double t, DomeWeight weight = DomeWeight::middle_surface,
-                                 int samples = 20000) {
+/// The samples of the hemisphere of radius R and thickness t over 0 <= r <= R + t/2, and the
+/// greatest convex minorant of the extrados in tau (the highest admissible thrust surface).
+struct HeymanDomeSection {
+  std::vector<double> r, tau, lo, hi, thrust;
+};
+inline HeymanDomeSection heyman_dome_section(double R, double t,
+                                             DomeWeight weight = DomeWeight::middle_surface,
+                                             int samples = 20000) {
   const double Re = R + t / 2, Ri = R - t / 2;
   const auto cap = [](double a, double r) { return std::sqrt(std::max(0.0, a * a - r * r)); };
   // V(r) per unit gamma (its scale does not matter: convexity in tau is scale-free)
@@ -41,20 +45,27 @@ inline bool heyman_dome_feasible(double R, double t, DomeWeight weight = DomeWei
             std::pow(cap(Ri, ri), 3)) /
            3;
   };
-  std::vector<double> r(samples), tau(samples), hi(samples), lo(samples);
+  HeymanDomeSection d;
+  d.r.resize(samples);
+  d.tau.resize(samples);
+  d.hi.resize(samples);
+  d.lo.resize(samples);
+  d.thrust.resize(samples);
   for (int k = 0; k < samples; ++k) {
-    r[k] = Re * k / (samples - 1);
-    hi[k] = cap(Re, r[k]);
-    lo[k] = cap(Ri, r[k]);
-    tau[k] =
-        k == 0 ? 0 : tau[k - 1] + 0.5 * (vertical(r[k]) + vertical(r[k - 1])) * (r[k] - r[k - 1]);
+    d.r[k] = Re * k / (samples - 1);
+    d.hi[k] = cap(Re, d.r[k]);
+    d.lo[k] = cap(Ri, d.r[k]);
+    d.tau[k] = k == 0 ? 0
+                      : d.tau[k - 1] +
+                            0.5 * (vertical(d.r[k]) + vertical(d.r[k - 1])) * (d.r[k] - d.r[k - 1]);
   }
   // lower convex hull of (tau, hi) (monotone chain; tau is non-decreasing)
   std::vector<int> hull;
   for (int k = 0; k < samples; ++k) {
     while (hull.size() >= 2) {
       const int a = hull[hull.size() - 2], b = hull.back();
-      const double turn = (tau[b] - tau[a]) * (hi[k] - hi[a]) - (hi[b] - hi[a]) * (tau[k] - tau[a]);
+      const double turn =
+          (d.tau[b] - d.tau[a]) * (d.hi[k] - d.hi[a]) - (d.hi[b] - d.hi[a]) * (d.tau[k] - d.tau[a]);
       if (turn > 0) break;
       hull.pop_back();
     }
@@ -63,11 +74,30 @@ inline bool heyman_dome_feasible(double R, double t, DomeWeight weight = DomeWei
   for (std::size_t h = 0; h + 1 < hull.size(); ++h) {
     const int a = hull[h], b = hull[h + 1];
     for (int k = a; k <= b; ++k) {
-      const double f = tau[b] > tau[a] ? (tau[k] - tau[a]) / (tau[b] - tau[a]) : 0.0;
-      if (hi[a] + f * (hi[b] - hi[a]) < lo[k] - 1e-12 * R) return false;
+      const double f = d.tau[b] > d.tau[a] ? (d.tau[k] - d.tau[a]) / (d.tau[b] - d.tau[a]) : 0.0;
+      d.thrust[k] = d.hi[a] + f * (d.hi[b] - d.hi[a]);
     }
   }
+  return d;
+}
+
+/// Is there a compression-hoop thrust surface within the hemisphere of radius R (middle
+/// surface) and thickness t? samples: plan samples over 0 <= r <= R + t/2.
+inline bool heyman_dome_feasible(double R, double t, DomeWeight weight = DomeWeight::middle_surface,
+                                 int samples = 20000) {
+  const HeymanDomeSection d = heyman_dome_section(R, t, weight, samples);
+  for (int k = 0; k < samples; ++k)
+    if (d.thrust[k] < d.lo[k] - 1e-12 * R) return false;
   return true;
+}
+
+/// The highest thrust surface's height at radius r (linear between samples).
+inline double heyman_thrust_height(const HeymanDomeSection& d, double r) {
+  if (r >= d.r.back()) return 0;
+  const double step = d.r[1] - d.r[0];
+  const int k = static_cast<int>(r / step);
+  const double f = r / step - k;
+  return (1 - f) * d.thrust[k] + f * d.thrust[k + 1];
 }
 
 /// t_min / R of the hemisphere by bisection on heyman_dome_feasible.

@@ -61,6 +61,22 @@ class SphereDome : public Envelope {
   double R_, t_, c_;
 };
 
+/// The last `count` points of ps as its outer loop, supported at z = 0; triangulated (regular,
+/// weights 0 = Delaunay).
+inline Triangulation supported_on_outer_ring(PointSet& ps, int count) {
+  const int n = static_cast<int>(ps.points.size());
+  std::vector<int> outer;
+  for (int i = n - count; i < n; ++i)
+    outer.push_back(i);
+  ps.loops = {outer};
+  ps.supported.assign(n, false);
+  for (int i : outer)
+    ps.supported[i] = true;
+  ps.support_z.assign(n, 0.0);
+  ps.convex = true;
+  return regular_triangulation(ps, VertexData<double>(n, 0.0));
+}
+
 /// Centre + rings of 6k points at radii R k / rings (k = 1..rings); the outer ring supported
 /// at z = 0. Triangulated (regular, weights 0 = Delaunay).
 inline Triangulation ring_dome_triangulation(double R, int rings, double twist = 0.0) {
@@ -71,17 +87,25 @@ inline Triangulation ring_dome_triangulation(double R, int rings, double twist =
       const double phi = 2 * M_PI * (a + (k % 2) * twist) / (6 * k);
       ps.points.push_back(R * k / rings * Point2(std::cos(phi), std::sin(phi)));
     }
-  const int n = static_cast<int>(ps.points.size());
-  std::vector<int> outer;
-  for (int i = n - 6 * rings; i < n; ++i)
-    outer.push_back(i);
-  ps.loops = {outer};
-  ps.supported.assign(n, false);
-  for (int i : outer)
-    ps.supported[i] = true;
-  ps.support_z.assign(n, 0.0);
-  ps.convex = true;
-  return regular_triangulation(ps, VertexData<double>(n, 0.0));
+  return supported_on_outer_ring(ps, 6 * rings);
+}
+
+/// Centre + rings of `meridians` points each at radii R k / rings, all on the same meridians
+/// (compas_tno's radial diagram, triangulated): straight radial edges, so lunes — meridians
+/// with no hoop force — exist in the network; the outer ring supported at z = 0. graded: the
+/// rings equally spaced in colatitude on the hemisphere (r_k = R sin(pi k / (2 rings))), dense
+/// where the weight per plan area is (the rim), instead of equally spaced in plan.
+inline Triangulation radial_dome_triangulation(double R, int rings, int meridians,
+                                               bool graded = false) {
+  PointSet ps;
+  ps.points.push_back(Point2::Zero());
+  for (int k = 1; k <= rings; ++k)
+    for (int a = 0; a < meridians; ++a) {
+      const double phi = 2 * M_PI * a / meridians;
+      const double radius = graded ? R * std::sin(M_PI / 2 * k / rings) : R * k / rings;
+      ps.points.push_back(radius * Point2(std::cos(phi), std::sin(phi)));
+    }
+  return supported_on_outer_ring(ps, meridians);
 }
 
 }  // namespace fixtures

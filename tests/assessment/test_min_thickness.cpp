@@ -4,7 +4,9 @@
 
 #include "geometry/assessment/parametric_envelopes.hpp"
 #include "geometry/assessment/thrust_in_envelope.hpp"
+#include "heyman_dome.hpp"
 #include "sphere_dome.hpp"
+#include "warm_start.hpp"
 
 using namespace vaultgraph::geometry;
 
@@ -90,4 +92,57 @@ TEST_CASE("min and max thrust approach each other as t -> t_min") {
     previous_gap = gap;
   }
   CHECK(previous_gap < 0.05);
+}
+
+TEST_CASE(
+    "Joint model with tributary self-weight: t_min / R within 5 % of Heyman's (the oracle), "
+    "below the vertex-lumped figure, the same from a second start (best_fit) to 1 %") {
+  const Triangulation tri = fixtures::ring_dome_triangulation(1.0, 6, 0.3);  // 127 vertices
+  ThrustInEnvelopeOptions o;
+  o.objective = AssessmentObjective::min_thickness;
+  o.supports = SupportModel::joint;
+  o.self_weight = SelfWeight::tributary;
+  const auto dome = hemisphere(0.1);
+  const ThrustAssessment a = assess_thrust_in_envelope(tri, *dome, o);
+  const ThrustAssessment b = fixtures::min_thickness_from_best_fit(tri, *dome, o);
+  REQUIRE(a.feasible);
+  REQUIRE(b.feasible);
+  const double t_min = 0.1 * a.thickness_scale, heyman = fixtures::heyman_dome_min_thickness();
+  const double lumped = t_min_over_R(tri, SupportModel::joint);
+  INFO("tributary " << t_min << ", second start " << 0.1 * b.thickness_scale << ", vertex-lumped "
+                    << lumped << ", Heyman (oracle) " << heyman);
+  CHECK(b.thickness_scale == Approx(a.thickness_scale).epsilon(0.01));
+  CHECK(t_min == Approx(heyman).epsilon(0.05));  // measured 0.0448 vs 0.0435
+  CHECK(t_min < 0.9 * lumped);                   // measured 0.0448 vs 0.0576
+}
+
+TEST_CASE("(T4) with tributary loads counts the support's own weight: s a (V_edges + s f_s)") {
+  const Triangulation tri = fixtures::ring_dome_triangulation(1.0, 3, 0.3);
+  const auto dome = hemisphere(0.1);
+  ThrustInEnvelopeOptions o;
+  o.supports = SupportModel::joint;
+  o.self_weight = SelfWeight::tributary;
+  const ThrustProblem P = build_thrust_problem(tri, *dome, o);
+  const std::vector<double>& x = P.nlp.x0;
+  const EdgeData<double> r = P.force_densities(x.data());
+  // (T4) rows follow (T1) and (T2), two per support: moment - s a V <= 0, moment + s a V >= 0
+  const std::size_t first = P.free_vertices.size() + P.star.edges.size();
+  REQUIRE(P.nlp.constraints.size() == first + 2 * P.supports.size());
+  const double s = x[P.s()];
+  for (std::size_t k = 0; k < P.supports.size(); ++k) {
+    const int v = P.supports[k];
+    double H = 0, V = 0;
+    for (std::size_t a = 0; a < P.topology.vertex_edges[v].size(); ++a) {
+      const int e = P.topology.vertex_edges[v][a], j = P.topology.vertex_neighbors[v][a];
+      H += r[e] * (tri.points[v] - tri.points[j]).dot(P.support_normals[v]);
+      V += r[e] * (x[P.z(j)] - x[P.z(v)]);
+    }
+    REQUIRE(P.unit_loads[v] > 0);  // the rim strip's share
+    V += s * P.unit_loads[v];
+    const double moment = x[P.z(v)] * H, half_joint = 0.05;  // t / 2, vertical middle surface
+    CHECK(P.nlp.constraints[first + 2 * k].value(x.data(), {}) ==
+          Approx(moment - s * half_joint * V).margin(1e-9));
+    CHECK(P.nlp.constraints[first + 2 * k + 1].value(x.data(), {}) ==
+          Approx(moment + s * half_joint * V).margin(1e-9));
+  }
 }

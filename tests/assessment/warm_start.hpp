@@ -9,11 +9,15 @@
 namespace fixtures {
 using namespace vaultgraph::geometry;
 
+/// target: best_fit's target heights (empty: the middle surface).
 inline ThrustAssessment min_thickness_from_best_fit(const Triangulation& t, const Envelope& env,
-                                                    ThrustInEnvelopeOptions o) {
+                                                    ThrustInEnvelopeOptions o,
+                                                    const VertexData<double>& target = {}) {
+  o.target = target;
   o.objective = AssessmentObjective::best_fit;
   const ThrustAssessment fit = assess_thrust_in_envelope(t, env, o);
   o.objective = AssessmentObjective::min_thickness;
+  o.target.clear();
   ThrustProblem P = build_thrust_problem(t, env, o);
   for (int i = 0; i < P.n; ++i) {
     if (P.nlp.x_lo[P.w(i)] < P.nlp.x_hi[P.w(i)]) P.nlp.x0[P.w(i)] = fit.weights[i];
