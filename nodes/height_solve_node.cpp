@@ -262,7 +262,11 @@ g::ThrustNetwork solveModel(ComputeContext& ctx, const ForceDensitiesValue& fd,
     if (!hasTarget(ctx)) return solveFixed(ctx, fd, fixed);
     F = [fixed](const g::VertexData<double>&) { return fixed; };
   }
-  const g::LoadFixedPointOptions fp = fixedPointOptions(ctx);
+  g::LoadFixedPointOptions fp = fixedPointOptions(ctx);
+  if (model && !constant)
+    fp.loads_derivative = [res](const g::VertexData<double>& z, const g::VertexData<double>& dz) {
+      return g::loads_derivative(res->loads, res->mesh(), z, dz);
+    };
   if (!d) {
     g::VertexData<g::Point3> p = fd.network->vertices;
     return g::solve_polygon_loaded(*fd.network, fd.densities, F, constant,
@@ -321,7 +325,9 @@ NodeType heightSolveNode() {
       "NumberList (one load per vertex in kN, e.g. ODTRemesh's remapped loads). Without a "
       "`loads` input the load is the Loads node's default: the self-weight of 0.1 m of "
       "masonry at 20 kN/m³ (2 kN/m² of surface). Height-dependent loads are solved as a fixed "
-      "point z = solve(F(z)) with Anderson acceleration (`max_iterations`, `tolerance`; giving "
+      "point z = solve(F(z)) with Anderson acceleration, switching to Newton's method (GMRES "
+      "on the loads' exact derivative) where Anderson contracts slowly, near the weakest force "
+      "diagram that carries the load (`max_iterations`, `tolerance`; giving "
       "either with loads that do not depend on the heights, which take one solve, is an "
       "error at that param); when none exists (the force diagram is too weak for the load) the "
       "error says by how much to "

@@ -20,6 +20,7 @@
 #include "geometry/input/expression.hpp"
 #include "geometry/input/point_set.hpp"
 #include "geometry/input/weights.hpp"
+#include "geometry/loads/load_model.hpp"
 #include "geometry/triangulation/triangulation.hpp"
 #include "vaultgraph/engine/process_memory.hpp"
 
@@ -60,6 +61,15 @@ int main(int argc, char** argv) {
         a *= 0.1 * 20;
       return A;
     };
+    // with the loads' derivative, as HeightSolve passes it (Newton where Anderson is slow)
+    LoadFixedPointOptions newton;
+    newton.loads_derivative = [&d](const VertexData<double>& z, const VertexData<double>& dz) {
+      VertexData<double> dA =
+          surface_tributary_areas_derivative(d.triangulation.points, d.topology.faces, z, dz);
+      for (double& a : dA)
+        a *= 0.1 * 20;
+      return dA;
+    };
     HeightTarget target;
     target.kind = HeightTarget::Kind::rise;
     target.value = 2.0;
@@ -79,7 +89,7 @@ int main(int argc, char** argv) {
       {
         HeightSolver solver(d.topology, fixed_vertices(d));
         solver.factorize(r);
-        const ThrustNetwork net = solve_loaded(d, r, selfWeight, false, target, {}, solver);
+        const ThrustNetwork net = solve_loaded(d, r, selfWeight, false, target, newton, solver);
         targeted = std::min(targeted, since(t));
         iterations = net.iterations;
         lambda = net.lambda;
@@ -89,7 +99,7 @@ int main(int argc, char** argv) {
       {
         HeightSolver solver(d.topology, fixed_vertices(d));
         solver.factorize(r);
-        LoadFixedPointOptions every_solve_exact;
+        LoadFixedPointOptions every_solve_exact = newton;
         every_solve_exact.forcing = 0;
         const ThrustNetwork net =
             solve_loaded(d, r, selfWeight, false, target, every_solve_exact, solver);
@@ -110,7 +120,7 @@ int main(int argc, char** argv) {
         return z;
       };
       const VertexData<double> z0(ps.size(), 0.0);
-      LoadFixedPointOptions o;
+      LoadFixedPointOptions o = newton;
       o.span = 10;
       solve_load_fixed_point(solve, selfWeight, z0, fixed_vertices(d), false, target, o);
       std::printf("solves (cg iterations/time):%s\n", log.c_str());

@@ -14,6 +14,7 @@ add_executable(geometry_tests
   test_convex_hull.cpp
   test_reactions.cpp
   test_target_rise.cpp
+  test_load_derivative.cpp
   test_svg_pictures.cpp
 )
 target_link_libraries(geometry_tests PRIVATE vaultgraph_geometry Catch2::Catch2)

@@ -9,6 +9,7 @@
 #include "geometry/equilibrium/height_solve.hpp"
 #include "geometry/equilibrium/network_metrics.hpp"
 #include "geometry/input/expression.hpp"
+#include "geometry/loads/load_model.hpp"
 
 using namespace vaultgraph::geometry;
 using namespace fixtures;
@@ -59,6 +60,45 @@ VertexData<double> require_self_weight_loads(const PowerDiagram& d, const Thrust
   for (int i : interior_vertices(d))
     REQUIRE(net.loads[i] == Approx(tr * A3[i]).epsilon(1e-8));
   return z;
+}
+// the fixed-point options with self-weight's exact derivative (Newton where Anderson is slow)
+LoadFixedPointOptions with_derivative(const PowerDiagram& d, double tr) {
+  LoadFixedPointOptions fp;
+  fp.loads_derivative = [&d, tr](const VertexData<double>& z, const VertexData<double>& dz) {
+    VertexData<double> dF =
+        surface_tributary_areas_derivative(d.triangulation.points, d.topology.faces, z, dz);
+    for (double& f : dF)
+      f *= tr;
+    return dF;
+  };
+  return fp;
+}
+// L-shaped plan 10 m, Phi = (x^2 + y^2)/2 (1 kN/m per unit force-diagram length); with
+// t = 0.12 m, rho = 20 kN/m^3 no heights carry it below Phi x 1.518
+Setup l_plan() {
+  LayoutParams lp;
+  lp.layout = Layout::jittered_grid;
+  lp.nx = lp.ny = 15;
+  lp.seed = 3;
+  Domain dom;
+  dom.outer = {{0, 0}, {10, 0}, {10, 5}, {5, 5}, {5, 10}, {0, 10}};
+  const PointSet ps = make_point_set(dom, lp);
+  return setup(ps, constant_weights(ps.size(), 0.0));
+}
+// max over the interior vertices of |(L z)_i - F_i|, (L z)_i = sum_j r_ij (z_i - z_j) (paper
+// Eq. 2), from the edges (independent of the solver)
+double equilibrium_residual(const PowerDiagram& d, const EdgeData<double>& r,
+                            const VertexData<double>& z, const VertexData<double>& F) {
+  VertexData<double> Lz(z.size(), 0.0);
+  for (int e = 0; e < d.topology.num_edges(); ++e) {
+    const auto [i, j] = d.topology.edges[e];
+    Lz[i] += r[e] * (z[i] - z[j]);
+    Lz[j] += r[e] * (z[j] - z[i]);
+  }
+  double worst = 0;
+  for (int i : interior_vertices(d))
+    worst = std::max(worst, std::abs(Lz[i] - F[i]));
+  return worst;
 }
 }  // namespace
 
@@ -194,16 +234,7 @@ TEST_CASE("self-weight: Anderson acceleration converges within 20 iterations on 
 
 TEST_CASE("self-weight: a force diagram too weak for the load says by how much to scale it",
           "[geometry][selfweight]") {
-  // L-shaped plan 10 m, Phi = (x^2 + y^2)/2 (1 kN/m per unit force-diagram length),
-  // t = 0.12 m, rho = 20 kN/m^3: no heights carry it
-  LayoutParams lp;
-  lp.layout = Layout::jittered_grid;
-  lp.nx = lp.ny = 15;
-  lp.seed = 3;
-  Domain dom;
-  dom.outer = {{0, 0}, {10, 0}, {10, 5}, {5, 5}, {5, 10}, {0, 10}};
-  const PointSet ps = make_point_set(dom, lp);
-  const Setup s = setup(ps, constant_weights(ps.size(), 0.0));
+  const Setup s = l_plan();  // t = 0.12 m, rho = 20 kN/m^3: no heights carry it
   SelfWeightOptions o;
   o.thickness = 0.12;
   o.density = 20;
@@ -226,4 +257,68 @@ TEST_CASE("self-weight: a force diagram too weak for the load says by how much t
   REQUIRE(net.iterations <= 20);
   REQUIRE(network_metrics(net).rise < 10);
   REQUIRE_THROWS_WITH(solve_self_weight(s.d, scaled(s.r, 0.8 * factor), o), Contains("too weak"));
+}
+
+TEST_CASE(
+    "self-weight near the threshold: Newton converges within 20 iterations to the fixed point "
+    "of the plain iteration",
+    "[geometry][selfweight][newton]") {
+  // the L-shape (threshold 1.518 x Phi): the contraction of the fixed-point map tends to 1 at
+  // the fold, where Anderson alone took 22 (k = 2) .. 40 (k = 1.52) iterations. The truths: the
+  // equilibrium residual L z - F(z) from the edges, and the Anderson iteration alone (no
+  // loads derivative) with a budget of 1000 iterations
+  const Setup s = l_plan();
+  SelfWeightOptions o;
+  o.thickness = 0.12;
+  o.density = 20;
+  const double tr = o.thickness * o.density;
+  for (double k : {1.52, 1.6, 1.8, 2.0, 3.0, 4.0}) {
+    const EdgeData<double> r = scaled(s.r, k);
+    const ThrustNetwork net = solve_self_weight(s.d, r, o);
+    const VertexData<double> z = require_self_weight_loads(s.d, net, tr);
+    const VertexData<double> F = selfWeight(s.d, tr)(z);
+    double largest = 0;
+    for (double f : F)
+      largest = std::max(largest, std::abs(f));
+    HeightSolver solver(s.d.topology, fixed_vertices(s.d));
+    solver.factorize(r);
+    LoadFixedPointOptions plain;
+    plain.max_iterations = 1000;
+    const ThrustNetwork slow = solve_loaded(s.d, r, selfWeight(s.d, tr), false, {}, plain, solver);
+    double apart = 0;
+    for (std::size_t i = 0; i < z.size(); ++i)
+      apart = std::max(apart, std::abs(slow.vertices[i].z() - z[i]));
+    // the same solve through solve_load_fixed_point, for its counts of steps and solves
+    const auto solve = [&](const VertexData<double>& b, const VertexData<double>& zf,
+                           double accuracy) { return solver.solve(b, zf, accuracy); };
+    const LoadFixedPointResult counts =
+        solve_load_fixed_point(solve, selfWeight(s.d, tr), s.d.triangulation.support_z,
+                               fixed_vertices(s.d), false, {}, with_derivative(s.d, tr));
+    REQUIRE(counts.iterations == net.iterations);
+    INFO("k " << k << ": " << net.iterations << " iterations (" << counts.newton_steps
+              << " Newton, " << counts.solves << " solves; Anderson alone " << slow.iterations
+              << "), rise " << network_metrics(net).rise << " m, max |z - z_plain| " << apart);
+    REQUIRE(net.iterations <= 20);
+    REQUIRE(equilibrium_residual(s.d, r, z, F) <= 1e-10 * largest);
+    REQUIRE(apart <= 1e-8 * network_metrics(net).rise);
+  }
+}
+
+TEST_CASE("self-weight near the threshold with a target rise: Newton on z and mu",
+          "[geometry][selfweight][newton][target]") {
+  // a target rise of 1.2 x span on the L-shape needs lambda close to the threshold; the truth:
+  // the plain solve with Phi scaled by the reported lambda gives the same vault
+  const Setup s = l_plan();
+  const double tr = 0.12 * 20, T = 12.0;
+  HeightSolver solver(s.d.topology, fixed_vertices(s.d));
+  solver.factorize(s.r);
+  const LoadFixedPointOptions fp = with_derivative(s.d, tr);
+  const ThrustNetwork net = solve_loaded(s.d, s.r, selfWeight(s.d, tr), false, rise(T), fp, solver);
+  INFO("lambda " << net.lambda << ", " << net.iterations << " iterations");
+  REQUIRE(net.iterations <= 20);
+  REQUIRE(std::abs(network_metrics(net).rise - T) <= 1e-9 * T);
+  const VertexData<double> z = require_self_weight_loads(s.d, net, tr);
+  const VertexData<double> F = selfWeight(s.d, tr)(z);
+  REQUIRE(equilibrium_residual(s.d, scaled(s.r, net.lambda), z, F) <=
+          1e-10 * *std::max_element(F.begin(), F.end()));
 }

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "geometry/core/number_text.hpp"
+#include "geometry/equilibrium/gmres.hpp"
 #include "geometry/equilibrium/unreachable_target.hpp"
 
 namespace vaultgraph::geometry {
@@ -31,8 +32,9 @@ bool counted(const HeightTarget& t, std::size_t i) {
 /// lowest support: max_i (z_h,i + mu u_i) = c holds at mu = min over u_i > 0 of
 /// (c - z_h,i) / u_i (g(mu) = max_i (...) is continuous and increasing, and g(mu) >= c exactly
 /// when some term reaches c), provided c > max_i z_h,i.
-double target_mu(const Vec& zh, const Vec& u, const VertexData<bool>& fixed,
-                 const HeightTarget& t) {
+/// `active`: the vertex a whose height sets mu (mu = (c - z_h,a) / u_a; Newton's dmu).
+double target_mu(const Vec& zh, const Vec& u, const VertexData<bool>& fixed, const HeightTarget& t,
+                 int& active) {
   const std::size_t n = zh.size();
   if (t.kind == HeightTarget::Kind::vertex_height) {
     const int v = t.vertex;
@@ -48,6 +50,7 @@ double target_mu(const Vec& zh, const Vec& u, const VertexData<bool>& fixed,
           "target vertex " + std::to_string(v) +
           " carries no load: its height does not depend on the force densities");
     const double mu = (t.value - zh[v]) / u[v];
+    active = v;
     if (!(mu > 0))
       throw UnreachableTarget("target_z " + text(t.value) + " at vertex " + std::to_string(v) +
                               " is unreachable: any compression-only scale keeps it above " +
@@ -68,7 +71,8 @@ double target_mu(const Vec& zh, const Vec& u, const VertexData<bool>& fixed,
                             text(highest - lowest) + " (the target must be larger)");
   double mu = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < n; ++i)
-    if (counted(t, i) && !fixed[i] && u[i] > 0) mu = std::min(mu, (c - zh[i]) / u[i]);
+    if (counted(t, i) && !fixed[i] && u[i] > 0 && (c - zh[i]) / u[i] < mu)
+      mu = (c - zh[i]) / u[i], active = int(i);
   if (!std::isfinite(mu))
     throw UnreachableTarget("target_rise " + text(t.value) +
                             " is unreachable: no free vertex carries load, so no scale of the "
@@ -132,15 +136,23 @@ LoadFixedPointResult solve_load_fixed_point(
     if (fixed[i]) zfix[i] = z_fixed[i];
   const bool targeted = target.kind != HeightTarget::Kind::none;
   const Vec zero(n, 0.0);
+  int solves = 0;
+  const auto counted_solve = [&](const Vec& F, const Vec& zf, double accuracy) {
+    ++solves;
+    return solve(F, zf, accuracy);
+  };
   // z_h: the heights the supports alone give (0 without a solve when they are all at 0)
   const bool flat = max_abs(zfix) == 0;
-  const Vec zh = !targeted ? Vec{} : flat ? zero : solve(zero, zfix, 0.0);
-  // G(z) for loads F: the heights, with mu chosen for the target (accuracy: see solve)
+  const Vec zh = !targeted ? Vec{} : flat ? zero : counted_solve(zero, zfix, 0.0);
+  // G(z) for loads F: the heights, with mu chosen for the target (accuracy: see solve); u and
+  // the active vertex are kept for Newton's G'
   double mu = 1;
+  Vec u;
+  int active = -1;
   auto heights = [&](const Vec& F, double accuracy) {
-    if (!targeted) return solve(F, zfix, accuracy);
-    const Vec u = solve(F, zero, accuracy);
-    mu = target_mu(zh, u, fixed, target);
+    if (!targeted) return counted_solve(F, zfix, accuracy);
+    u = counted_solve(F, zero, accuracy);
+    mu = target_mu(zh, u, fixed, target, active);
     Vec z(n);
     for (std::size_t i = 0; i < n; ++i)
       z[i] = zh[i] + mu * u[i];
@@ -152,17 +164,45 @@ LoadFixedPointResult solve_load_fixed_point(
     out.z = heights(F, 0.0);
     out.F = std::move(F);
     out.lambda = 1 / mu;
+    out.solves = solves;
     return out;
   }
+  // Newton's step from x, with g = G(x) the last heights (header):
+  // (I - G'(x)) dx = g - x on the free vertices, G'(x) v = mu w + dmu u, w = L^-1 J v
+  const auto newton_step = [&](const Vec& xk, const Vec& g) {
+    const Vec ux = u;
+    const double mux = mu;
+    const int a = active;
+    Eigen::VectorXd r(n);
+    for (std::size_t i = 0; i < n; ++i)
+      r[Eigen::Index(i)] = fixed[i] ? 0.0 : g[i] - xk[i];
+    const auto apply = [&](const Eigen::VectorXd& v) {
+      const Vec w = counted_solve(o.loads_derivative(xk, Vec(v.data(), v.data() + n)), zero, 0.0);
+      const double dmu = targeted ? -mux * w[a] / ux[a] : 0.0;
+      Eigen::VectorXd Av(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        const double dG = targeted ? mux * w[i] + dmu * ux[i] : w[i];
+        Av[Eigen::Index(i)] = fixed[i] ? 0.0 : v[Eigen::Index(i)] - dG;
+      }
+      return Av;
+    };
+    const GmresResult dx = gmres(apply, r, o.newton_gmres_tolerance, o.newton_gmres_max);
+    Vec next = xk;
+    for (std::size_t i = 0; i < n; ++i)
+      if (!fixed[i]) next[i] += dx.x[Eigen::Index(i)];
+    return next;
+  };
   Anderson mixer(o.anderson_depth);
   const double bound = 1e6 * std::max(o.span, 1.0) + 1e6 * max_abs(zfix);
-  bool diverged = false;
+  bool diverged = false, newton = false;
+  int newton_steps = 0, newton_growth = 0;
+  double previous_change = 0;
   // relative height accuracy of this step's solve: forcing x the last relative load change;
-  // below 1e-9 (the height solver's own default) the solve is simply exact
+  // below 1e-9 (the height solver's own default) the solve is simply exact; Newton's exact
   double last_change = 0.1;
   const auto accuracy = [&] {
     const double a = o.forcing * last_change;
-    return a > 1e-9 ? a : 0.0;
+    return a > 1e-9 && !newton ? a : 0.0;
   };
   for (int it = 1; it <= o.max_iterations; ++it) {
     const double step_accuracy = accuracy();
@@ -186,9 +226,22 @@ LoadFixedPointResult solve_load_fixed_point(
       out.F = std::move(F);
       out.lambda = 1 / mu;
       out.iterations = it;
+      out.newton_steps = newton_steps;
+      out.solves = solves;
       return out;
     }
-    x = mixer.next(x, g);
+    // Newton where Anderson contracts slowly; a Newton iteration whose load change grows
+    // twice in a row has no fixed point near (the too-weak diagnosis below)
+    if (newton) newton_growth = change > previous_change ? newton_growth + 1 : 0;
+    if (newton_growth >= 2) break;
+    if (!newton && o.loads_derivative && it >= 2 &&
+        change > o.newton_switch_ratio * previous_change)
+      newton = true;
+    previous_change = change;
+    if (newton)
+      x = newton_step(x, g), ++newton_steps;
+    else
+      x = mixer.next(x, g);
     const double size = max_abs(x);
     if (!std::isfinite(size) || size > bound) {
       diverged = true;
@@ -222,10 +275,14 @@ LoadFixedPointResult solve_load_fixed_point(
           text(least) + (quarter > 0 ? " (a rise of span/4 needs " + text(quarter) + ")" : "") +
           ", or prescribe the rise with target_rise");
   }
-  throw GeometryError(diverged
-                          ? "self-weight iteration diverged (heights beyond " + text(bound) + ")"
-                          : "self-weight iteration did not converge in " +
-                                std::to_string(o.max_iterations) + " iterations");
+  throw GeometryError(
+      diverged ? "self-weight iteration diverged (heights beyond " + text(bound) + ")"
+      : newton_growth >= 2
+          ? "self-weight iteration did not converge: Newton's steps moved away from a fixed "
+            "point (the load change grew twice in a row after " +
+                std::to_string(newton_steps) + " Newton steps)"
+          : "self-weight iteration did not converge in " + std::to_string(o.max_iterations) +
+                " iterations");
 }
 
 }  // namespace vaultgraph::geometry

@@ -18,6 +18,19 @@
 // k's solve may stop at a relative height error of `forcing` times the previous step's
 // relative load change (an iterative solver then runs fewer iterations while the fixed point
 // is still far); the step that meets the tolerance is always an exact solve.
+//
+// Near the fold (a force diagram barely strong enough) the map's Jacobian has an eigenvalue
+// close to 1 and Anderson slows to a linear contraction (0.4 per step on the L-shaped plan at
+// 1.5x its threshold). With the loads' derivative J = dF/dz given, the iteration then switches
+// to Newton's method on the fixed-point residual r(x) = G(x) - x:
+//
+//   (I - G'(x)) dx = r(x),   G'(x) v = mu w + dmu u,   w = L^-1 (J v),   dmu = -mu w_a / u_a
+//
+// (u = L^-1 F(x), a the vertex that sets mu: the highest one for a rise, v for a target height;
+// without a target mu = 1, dmu = 0, and this is (L - J) dx = F(x) - L x preconditioned by L).
+// The system is solved by GMRES (Saad & Schultz 1986), one exact height solve per inner
+// iteration, to a relative residual of `newton_gmres_tolerance`. The switch happens when the
+// observed contraction max|dF_k| / max|dF_{k-1}| exceeds `newton_switch_ratio`.
 #pragma once
 
 #include <functional>
@@ -46,13 +59,24 @@ struct LoadFixedPointOptions {
   double forcing = 1e-2;
   /// plan span (m), for the "force diagram too weak" diagnosis (0: no diagnosis)
   double span = 0;
+  /// J v = dF/dz (z) v, the loads' derivative along v (#V, v zero on the fixed vertices);
+  /// optional: without it the iteration is Anderson's only
+  std::function<VertexData<double>(const VertexData<double>& z, const VertexData<double>& v)>
+      loads_derivative;
+  /// Newton from the step whose contraction exceeds this (and from step 3 on)
+  double newton_switch_ratio = 0.3;
+  /// GMRES: relative residual of each Newton system, and its most inner iterations (solves)
+  double newton_gmres_tolerance = 1e-6;
+  int newton_gmres_max = 40;
 };
 
 struct LoadFixedPointResult {
   VertexData<double> z;  ///< heights (#V)
   VertexData<double> F;  ///< the loads in equilibrium with z (#V)
   double lambda = 1;     ///< the factor on all force densities (1 without a target)
-  int iterations = 1;    ///< solves of the fixed point (1 for fixed loads)
+  int iterations = 1;    ///< steps of the fixed point, Anderson + Newton (1 for fixed loads)
+  int newton_steps = 0;  ///< of which Newton steps
+  int solves = 1;        ///< height solves in all (GMRES inner iterations included)
 };
 
 /// Heights (and lambda) for loads F(z).

@@ -82,6 +82,28 @@ VertexData<double> surface_tributary_areas(const VertexData<Point2>& p,
   return A;
 }
 
+VertexData<double> surface_tributary_areas_derivative(const VertexData<Point2>& p,
+                                                      const std::vector<Face>& faces,
+                                                      const VertexData<double>& z,
+                                                      const VertexData<double>& dz) {
+  VertexData<double> dA(p.size(), 0.0);
+  const Point3 ez = Point3::UnitZ();
+  for (const Face& f : faces) {
+    Point3 q[3];
+    for (int k = 0; k < 3; ++k)
+      q[k] = Point3(p[f[k]].x(), p[f[k]].y(), z[f[k]]);
+    const Point3 normal = (q[1] - q[0]).cross(q[2] - q[0]);
+    const double twice_area = normal.norm();
+    if (twice_area == 0) continue;
+    double da = 0;  // sum_k da/dz_k dz_k
+    for (int k = 0; k < 3; ++k)
+      da += normal.dot(ez.cross(q[(k + 1) % 3] - q[(k + 2) % 3])) / (2 * twice_area) * dz[f[k]];
+    for (int v : f)
+      dA[v] += da / 3.0;
+  }
+  return dA;
+}
+
 namespace {
 
 std::string caseName(std::size_t k) {
@@ -223,6 +245,20 @@ VertexData<double> evaluate_loads(const ResolvedLoads& L, const LoadMesh& m,
   for (std::size_t i = 0; i < F.size(); ++i)
     F[i] += L.surface[i] * A3[i] + L.fill[i] * std::max(0.0, L.fill_level[i] - z[i]);
   return F;
+}
+
+}  // namespace vaultgraph::geometry
+
+namespace vaultgraph::geometry {
+
+VertexData<double> loads_derivative(const ResolvedLoads& L, const LoadMesh& m,
+                                    const VertexData<double>& z, const VertexData<double>& dz) {
+  VertexData<double> dF(L.constant.size(), 0.0);
+  if (!L.depends_on_heights) return dF;
+  const VertexData<double> dA3 = surface_tributary_areas_derivative(*m.points, *m.faces, z, dz);
+  for (std::size_t i = 0; i < dF.size(); ++i)
+    dF[i] = L.surface[i] * dA3[i] - (L.fill_level[i] - z[i] > 0 ? L.fill[i] * dz[i] : 0.0);
+  return dF;
 }
 
 }  // namespace vaultgraph::geometry

@@ -115,11 +115,24 @@ ResolvedLoads resolve_loads(const LoadModel& model, const LoadMesh& mesh);
 VertexData<double> evaluate_loads(const ResolvedLoads& loads, const LoadMesh& mesh,
                                   const VertexData<double>& z);
 
+/// dF/dz (z) dz (#V): the derivative of evaluate_loads along dz (Newton's step of the
+/// self-weight fixed point, load_fixed_point.hpp): S dA3(z)[dz] - R dz where h - z > 0 (the
+/// fill's kink at z = h taken from below: 0 there).
+VertexData<double> loads_derivative(const ResolvedLoads& loads, const LoadMesh& mesh,
+                                    const VertexData<double>& z, const VertexData<double>& dz);
+
 /// Planar one-ring areas / 3 (#V) and the 3D ones for heights z.
 VertexData<double> plan_tributary_areas(const VertexData<Point2>& points,
                                         const std::vector<Face>& faces);
 VertexData<double> surface_tributary_areas(const VertexData<Point2>& points,
                                            const std::vector<Face>& faces,
                                            const VertexData<double>& z);
+/// dA3(z)[dz] (#V), the derivative of surface_tributary_areas along dz: per face of normal
+/// n = (p1 - p0) x (p2 - p0) and area a = |n| / 2, da/dz_k = n . (e_z x (p_{k+1} - p_{k-1}))
+/// / (2 |n|) (n = sum_k p_k x p_{k+1}, so dn/dz_k = e_z x (p_{k+1} - p_{k-1})).
+VertexData<double> surface_tributary_areas_derivative(const VertexData<Point2>& points,
+                                                      const std::vector<Face>& faces,
+                                                      const VertexData<double>& z,
+                                                      const VertexData<double>& dz);
 
 }  // namespace vaultgraph::geometry
