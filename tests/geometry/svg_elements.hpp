@@ -3,8 +3,8 @@
 // viewBox (text by an estimate of its extent: 0.6 em per character).
 #pragma once
 
+#include <cctype>
 #include <map>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -30,26 +30,73 @@ struct Picture {
   }
 };
 
+/// name="value" pairs of a tag's attribute text. Scanned by hand: std::regex's recursive
+/// matcher overflows the stack (under ASan) on the long `points` of a polyline.
 inline std::map<std::string, std::string> attributes(const std::string& s) {
   std::map<std::string, std::string> a;
-  static const std::regex kAttr(R"re(([\w:-]+)="([^"]*)")re");
-  for (std::sregex_iterator it(s.begin(), s.end(), kAttr), end; it != end; ++it)
-    a[(*it)[1]] = (*it)[2];
+  auto is_name = [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == ':' || c == '-';
+  };
+  std::size_t i = 0;
+  while (i < s.size()) {
+    if (!is_name(s[i])) {
+      ++i;
+      continue;
+    }
+    const std::size_t name_from = i;
+    while (i < s.size() && is_name(s[i]))
+      ++i;
+    if (i + 1 >= s.size() || s[i] != '=' || s[i + 1] != '"') continue;
+    const std::size_t value_from = i + 2, value_to = s.find('"', value_from);
+    if (value_to == std::string::npos) break;
+    a[s.substr(name_from, i - name_from)] = s.substr(value_from, value_to - value_from);
+    i = value_to + 1;
+  }
   return a;
+}
+
+/// One tag <(/?)(name)(attributes)(/?)>.
+struct Tag {
+  bool closing = false, self = false;
+  std::string name, attributes;
+  std::size_t position = 0, length = 0;  ///< of the whole tag in the text
+};
+
+/// The tags of the text in order (comments, declarations and processing instructions
+/// skipped: their name is not a word).
+inline std::vector<Tag> tags(const std::string& svg) {
+  std::vector<Tag> out;
+  for (std::size_t i = svg.find('<'); i != std::string::npos; i = svg.find('<', i + 1)) {
+    const std::size_t end = svg.find('>', i);
+    if (end == std::string::npos) break;
+    Tag t;
+    std::size_t j = i + 1;
+    if (j < end && svg[j] == '/') t.closing = true, ++j;
+    const std::size_t name_from = j;
+    while (j < end && (std::isalnum(static_cast<unsigned char>(svg[j])) || svg[j] == '_'))
+      ++j;
+    if (j == name_from) continue;
+    t.name = svg.substr(name_from, j - name_from);
+    std::size_t attr_to = end;
+    if (attr_to > j && svg[attr_to - 1] == '/') t.self = true, --attr_to;
+    t.attributes = svg.substr(j, attr_to - j);
+    t.position = i;
+    t.length = end + 1 - i;
+    out.push_back(std::move(t));
+  }
+  return out;
 }
 
 inline Picture parse(const std::string& svg) {
   Picture p;
-  static const std::regex kTag(R"re(<(/?)(\w+)([^>]*?)(/?)>)re");
   std::vector<std::string> groups;
   int defs = 0;
   std::size_t text_from = std::string::npos;
-  for (std::sregex_iterator it(svg.begin(), svg.end(), kTag), end; it != end; ++it) {
-    const std::smatch& m = *it;
-    const bool closing = m[1] == "/", self = m[4] == "/";
-    const std::string tag = m[2];
+  for (const Tag& m : tags(svg)) {
+    const bool closing = m.closing, self = m.self;
+    const std::string& tag = m.name;
     if (tag == "svg" && !closing) {
-      std::istringstream vb(attributes(m[3])["viewBox"]);
+      std::istringstream vb(attributes(m.attributes)["viewBox"]);
       double x0, y0;
       vb >> x0 >> y0 >> p.width >> p.height;
     } else if (tag == "defs") {
@@ -58,16 +105,17 @@ inline Picture parse(const std::string& svg) {
       if (closing)
         groups.pop_back();
       else if (!self)
-        groups.push_back(attributes(m[3]).count("id") ? attributes(m[3])["id"]
-                                                      : (groups.empty() ? "" : groups.back()));
+        groups.push_back(attributes(m.attributes).count("id")
+                             ? attributes(m.attributes)["id"]
+                             : (groups.empty() ? "" : groups.back()));
     } else if (defs == 0 && !closing &&
                (tag == "line" || tag == "circle" || tag == "rect" || tag == "text" ||
                 tag == "path" || tag == "polygon" || tag == "polyline")) {
-      Element e{tag, attributes(m[3]), "", groups.empty() ? "" : groups.back()};
+      Element e{tag, attributes(m.attributes), "", groups.empty() ? "" : groups.back()};
       p.elements.push_back(e);
-      if (tag == "text") text_from = m.position(0) + m.length(0);
+      if (tag == "text") text_from = m.position + m.length;
     } else if (tag == "text" && closing && text_from != std::string::npos) {
-      p.elements.back().text = svg.substr(text_from, m.position(0) - text_from);
+      p.elements.back().text = svg.substr(text_from, m.position - text_from);
       text_from = std::string::npos;
     }
   }
