@@ -8,6 +8,8 @@
 #include <cmath>
 #include <utility>
 
+#include "geometry/assessment/envelope_rows.hpp"
+
 namespace vaultgraph::geometry {
 
 namespace {
@@ -213,32 +215,7 @@ NetworkThrustProblem build_network_thrust_problem(const PolygonNetwork& net,
     add_constraint(std::move(horizontal_y), -net.point_loads[i].y(), -net.point_loads[i].y());
   }
   // (T3) as constraints when s is a variable (else variable bounds, above)
-  std::vector<int> bounded;
-  if (scale_free)
-    for (int i = 0; i < n; ++i)
-      if (P.free_height[i]) {
-        const int u = 2 * static_cast<int>(bounded.size());
-        bounded.push_back(i);
-        SparsePolynomial lo, hi;
-        lo.add(1.0, P.z(i));
-        lo.univariate.push_back({-1.0, u, P.s()});
-        hi.add(-1.0, P.z(i));
-        hi.univariate.push_back({1.0, u + 1, P.s()});
-        add_constraint(std::move(lo), 0.0, PolynomialNlp::infinity);
-        add_constraint(std::move(hi), 0.0, PolynomialNlp::infinity);
-      }
-  nlp.num_univariate = 2 * static_cast<int>(bounded.size());
-  if (!bounded.empty()) {
-    const Envelope* env = &envelope;
-    const int s_var = P.s();
-    nlp.univariate = [env, bounded, p, s_var](const double* x, UnivariateValues& u) {
-      for (std::size_t b = 0; b < bounded.size(); ++b) {
-        const EnvelopeBounds eb = env->bounds(p[bounded[b]], x[s_var]);
-        u[2 * b] = {eb.lo, eb.dlo_ds, eb.d2lo_ds2};
-        u[2 * b + 1] = {eb.hi, eb.dhi_ds, eb.d2hi_ds2};
-      }
-    };
-  }
+  if (scale_free) add_envelope_rows(nlp, envelope, p, P.free_height, P.z(0), P.s());
   // (T4): (z_s - z0) H.n - s a V <= 0 <= (z_s - z0) H.n + s a V
   if (joint)
     for (int v : P.supports) {
@@ -268,12 +245,7 @@ NetworkThrustProblem build_network_thrust_problem(const PolygonNetwork& net,
   switch (o.objective) {
     case AssessmentObjective::feasible:
     case AssessmentObjective::best_fit:
-      for (int i = 0; i < n; ++i)
-        if (P.free_height[i]) {
-          f.add(1.0, P.z(i), P.z(i));
-          f.add(-2.0 * P.target[i], P.z(i));
-          f.add(P.target[i] * P.target[i]);
-        }
+      add_best_fit_objective(f, P.free_height, P.target, P.z(0));
       break;
     case AssessmentObjective::min_thrust:
     case AssessmentObjective::max_thrust: {
@@ -325,13 +297,8 @@ ThrustAssessment solve_network_thrust_problem(const NetworkThrustProblem& P,
   complete_equilibrium(result);
 
   // hinges: vertices within 1e-4 of the local thickness of the intrados or extrados
-  for (int i = 0; i < n; ++i) {
-    if (!P.free_height[i]) continue;
-    const EnvelopeBounds b = envelope.bounds(P.positions[i], out.thickness_scale);
-    const double tol = 1e-4 * std::max(b.hi - b.lo, 1e-12);
-    if (x[P.z(i)] - b.lo <= tol) out.intrados_contacts.push_back(i);
-    if (b.hi - x[P.z(i)] <= tol) out.extrados_contacts.push_back(i);
-  }
+  find_hinges(envelope, P.positions, P.free_height, x, P.z(0), out.thickness_scale,
+              out.intrados_contacts, out.extrados_contacts);
   return out;
 }
 

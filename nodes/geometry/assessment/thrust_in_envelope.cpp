@@ -7,6 +7,7 @@
 #include <cmath>
 #include <utility>
 
+#include "geometry/assessment/envelope_rows.hpp"
 #include "geometry/assessment/thrust_start.hpp"
 #include "geometry/assessment/tributary_loads.hpp"
 #include "geometry/loads/load_model.hpp"
@@ -302,36 +303,11 @@ ThrustProblem build_thrust_problem(const Triangulation& t, const Envelope& envel
     add_constraint(std::move(g), P.eps, PolynomialNlp::infinity);
   }
   // (T3) as constraints when s is a variable (else variable bounds, above)
-  std::vector<int> bounded;
-  if (scale_free)
-    for (int i = 0; i < n; ++i)
-      if (P.free_height[i]) {
-        const int k2 = 2 * static_cast<int>(bounded.size());
-        bounded.push_back(i);
-        SparsePolynomial lo, hi;
-        lo.add(1.0, P.z(i));
-        lo.univariate.push_back({-1.0, k2, P.s()});
-        hi.add(-1.0, P.z(i));
-        hi.univariate.push_back({1.0, k2 + 1, P.s()});
-        add_constraint(std::move(lo), 0.0, PolynomialNlp::infinity);
-        add_constraint(std::move(hi), 0.0, PolynomialNlp::infinity);
-      }
-  nlp.num_univariate = 2 * static_cast<int>(bounded.size());
+  if (scale_free) add_envelope_rows(nlp, envelope, p, P.free_height, P.z(0), P.s());
   // min_thickness: the objective s is O(1) while the barrier of the 2 n (T3) rows pushes s
   // up by ~ mu 2 n (their slacks are O(t) and so are their s-derivatives); scaled by 2 n,
   // s no longer runs to s_max while mu is large (1,027 vertices: 400+ -> 30 iterations)
   if (scale_free) nlp.objective_scale = std::max(1.0, static_cast<double>(nlp.num_univariate));
-  if (!bounded.empty()) {
-    const Envelope* env = &envelope;
-    const int s_var = P.s();
-    nlp.univariate = [env, bounded, p, s_var](const double* x, UnivariateValues& u) {
-      for (std::size_t k = 0; k < bounded.size(); ++k) {
-        const EnvelopeBounds b = env->bounds(p[bounded[k]], x[s_var]);
-        u[2 * k] = {b.lo, b.dlo_ds, b.d2lo_ds2};
-        u[2 * k + 1] = {b.hi, b.dhi_ds, b.d2hi_ds2};
-      }
-    };
-  }
   // (T4)
   if (joint)
     for (int v : P.supports) {
@@ -368,12 +344,7 @@ ThrustProblem build_thrust_problem(const Triangulation& t, const Envelope& envel
   switch (o.objective) {
     case AssessmentObjective::feasible:
     case AssessmentObjective::best_fit:
-      for (int i = 0; i < n; ++i)
-        if (P.free_height[i]) {
-          f.add(1.0, P.z(i), P.z(i));
-          f.add(-2.0 * P.target[i], P.z(i));
-          f.add(P.target[i] * P.target[i]);
-        }
+      add_best_fit_objective(f, P.free_height, P.target, P.z(0));
       break;
     case AssessmentObjective::min_thrust:
     case AssessmentObjective::max_thrust: {
@@ -431,13 +402,8 @@ ThrustAssessment solve_thrust_problem(const ThrustProblem& P, const Triangulatio
   complete_equilibrium(net);
 
   // hinges: vertices within 1e-4 of the local thickness of the intrados or extrados
-  for (int i = 0; i < n; ++i) {
-    if (!P.free_height[i]) continue;
-    const EnvelopeBounds b = envelope.bounds(t.points[i], out.thickness_scale);
-    const double tol = 1e-4 * std::max(b.hi - b.lo, 1e-12);
-    if (x[P.z(i)] - b.lo <= tol) out.intrados_contacts.push_back(i);
-    if (b.hi - x[P.z(i)] <= tol) out.extrados_contacts.push_back(i);
-  }
+  find_hinges(envelope, t.points, P.free_height, x, P.z(0), out.thickness_scale,
+              out.intrados_contacts, out.extrados_contacts);
   return out;
 }
 

@@ -1,0 +1,32 @@
+// The pieces of the thrust-in-envelope NLP that both formulations share — over a
+// triangulation's weights (thrust_in_envelope.hpp) and over a network's force densities
+// (network_thrust_in_envelope.hpp): the envelope rows (T3) with the thickness scale s a
+// variable, the best-fit objective and the hinge vertices of an answer. Heights are the
+// variables z_first + i.
+#pragma once
+
+#include <vector>
+
+#include "geometry/assessment/envelope.hpp"
+#include "geometry/assessment/polynomial_nlp.hpp"
+
+namespace vaultgraph::geometry {
+
+/// (T3) lo_i(s) <= z_i <= hi_i(s) for every vertex with a free height: two rows each, in
+/// vertex order, whose bounds are univariate functions of s (nlp.univariate evaluates them
+/// with their s-derivatives; nlp.num_univariate = 2 x the number of rows pairs).
+void add_envelope_rows(PolynomialNlp& nlp, const Envelope& envelope,
+                       const VertexData<Point2>& positions, const VertexData<bool>& free_height,
+                       int z_first, int s_var);
+
+/// best_fit (and feasible): f += sum over free heights of (z_i - target_i)^2.
+void add_best_fit_objective(SparsePolynomial& f, const VertexData<bool>& free_height,
+                            const VertexData<double>& target, int z_first);
+
+/// The hinges of an answer x at thickness scale s: free vertices within 1e-4 of the local
+/// thickness of the intrados (appended to intrados) or of the extrados (to extrados).
+void find_hinges(const Envelope& envelope, const VertexData<Point2>& positions,
+                 const VertexData<bool>& free_height, const double* x, int z_first, double s,
+                 std::vector<int>& intrados, std::vector<int>& extrados);
+
+}  // namespace vaultgraph::geometry
