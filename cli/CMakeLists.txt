@@ -2,6 +2,7 @@
 add_executable(vaultgraph_cli
   main.cpp
   nodes_command.cpp
+  open_url.cpp
   output_files.cpp
   output_formats.cpp
   resident_memory.cpp

@@ -1,14 +1,12 @@
 // `vaultgraph serve GRAPH [--port P] [--host H] [--open]`: the browser studio (server/).
 // Loads the graph like `session` does, finds the page's files beside the binary, prints the
 // URL and serves until interrupted.
-#include <unistd.h>
-
-#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 
 #include "commands.hpp"
 #include "diagnostics_output.hpp"
+#include "open_url.hpp"
 #include "session_line.hpp"
 #include "studio_server.hpp"
 
@@ -64,11 +62,7 @@ int serveCommand(const ServeOptions& options) {
   try {
     server::serveStudio(std::move(*graph), studio, [&](const std::string& url) {
       std::cout << "vaultgraph serve: " << url << std::endl;
-      if (options.open) {
-        const std::string command = "xdg-open '" + url + "' >/dev/null 2>&1 &";
-        if (std::system(command.c_str()) != 0)
-          std::cerr << "warning: could not open " << url << '\n';
-      }
+      if (options.open) openUrl(url);
     });
   } catch (const std::exception& e) {
     std::cerr << "error: cannot serve on " << studio.host << ":" << studio.port << ": " << e.what()

@@ -74,7 +74,7 @@ add_test(NAME "docs: every example in the docs runs"
           $<TARGET_FILE:vaultgraph_cli> ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/python
           ${CMAKE_CXX_COMPILER})
 set_tests_properties("docs: every example in the docs runs" PROPERTIES TIMEOUT 600)
-add_test(NAME "server: serve over HTTP and WebSocket (traversal, bad messages, disconnects, two clients, cancel of the running and queued evaluations, power diagram arrays, reload)"
+add_test(NAME "server: serve over HTTP and WebSocket (traversal, bad messages, disconnects, two clients, cancel of the running and queued evaluations, power diagram arrays, reload, --open runs $BROWSER or xdg-open and survives without one)"
   COMMAND ${VAULTGRAPH_PYTHON} -W ignore ${CMAKE_CURRENT_SOURCE_DIR}/server/serve_test.py
           $<TARGET_FILE:vaultgraph_cli> ${CMAKE_BINARY_DIR}/web ${CMAKE_SOURCE_DIR}/graphs/dome.json)
 # In a real browser (Debian chromium via puppeteer-core from web/node_modules); exits 77

@@ -2,7 +2,8 @@
 the session protocol over the WebSocket (binary geometry checked against `vaultgraph run`),
 bad and oversized messages, a client that disconnects mid-evaluation, two clients seeing each
 other's changes, cancel (of the running evaluation and of those queued behind it), live
-reload of the graph file (and a broken save), the --host warning.
+reload of the graph file (and a broken save), the --host warning, --open (the opener's
+argument recorded by a fake $BROWSER / xdg-open; none or a failing one is a warning).
 
 usage: serve_test.py VAULTGRAPH WEB_ROOT GRAPH"""
 import json
@@ -371,6 +372,85 @@ class HostTest(unittest.TestCase):
         self.assertEqual(r.returncode, 1)
         self.assertIn("/nonexistent/g.json", r.stderr)
         self.assertEqual(r.stdout, "")
+
+
+class OpenTest(unittest.TestCase):
+    """--open starts $BROWSER, else xdg-open, with the URL as its one argument; a missing or
+    failing opener is a warning and the server goes on."""
+
+    def setUp(self):
+        self.dir = tempfile.mkdtemp()
+        self.bin = os.path.join(self.dir, "bin")
+        os.mkdir(self.bin)
+
+    def tearDown(self):
+        shutil.rmtree(self.dir)
+
+    def fake_opener(self, name, exit_code=0):
+        """A program `name` in self.bin that writes its arguments (one a line) to name.args."""
+        path = os.path.join(self.bin, name)
+        with open(path, "w") as f:
+            f.write(f"#!/bin/sh\nprintf '%s\\n' \"$@\" > '{path}.tmp'\nmv '{path}.tmp' '{path}.args'\nexit {exit_code}\n")
+        os.chmod(path, 0o755)
+        return path
+
+    def recorded(self):
+        """{opener: its arguments} of the fake openers that ran."""
+        return {name[:-5]: open(os.path.join(self.bin, name)).read().splitlines()
+                for name in os.listdir(self.bin) if name.endswith(".args")}
+
+    def serve_with_open(self, env, opener_runs=True):
+        """Serves GRAPH with --open; returns the printed URL, the arguments each fake opener got
+        and the server's stderr, once the server answered a request after the opener."""
+        proc = subprocess.Popen([VAULTGRAPH, "serve", GRAPH, "--port", "0", "--web-root", WEB_ROOT, "--open"],
+                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+        try:
+            line = proc.stdout.readline()
+            m = re.match(r"vaultgraph serve: (http://127\.0\.0\.1:(\d+)/)\n", line)
+            self.assertTrue(m, line)
+            deadline = time.time() + 10
+            while opener_runs and not self.recorded() and time.time() < deadline:
+                time.sleep(0.05)
+            time.sleep(0.3)  # a failing opener's warning comes once it exited
+            status, body = http_get(int(m.group(2)), "/")  # the server goes on
+            self.assertEqual(status, 200)
+            self.assertIn(b"vaultgraph studio", body)
+        finally:
+            proc.terminate()
+            proc.wait(10)
+        return m.group(1), self.recorded(), proc.stderr.read()
+
+    def env(self, **extra):
+        env = {k: v for k, v in os.environ.items() if k != "BROWSER"}
+        env["PATH"] = self.bin + ":/usr/bin:/bin"
+        env.update(extra)
+        return env
+
+    def test_open_runs_xdg_open_with_the_url(self):
+        self.fake_opener("xdg-open")
+        url, recorded, stderr = self.serve_with_open(self.env())
+        self.assertEqual(recorded, {"xdg-open": [url]})
+        self.assertNotIn("warning", stderr)
+
+    def test_open_prefers_browser_over_xdg_open(self):
+        self.fake_opener("xdg-open")
+        browser = self.fake_opener("my-browser")
+        url, recorded, stderr = self.serve_with_open(self.env(BROWSER=f"{browser}:firefox"))
+        self.assertEqual(recorded, {"my-browser": [url]})
+        self.assertNotIn("warning", stderr)
+
+    def test_open_without_an_opener_warns_and_serves(self):
+        env = self.env()
+        env["PATH"] = self.bin  # empty: no xdg-open anywhere
+        url, recorded, stderr = self.serve_with_open(env, opener_runs=False)
+        self.assertEqual(recorded, {})
+        self.assertIn(f"warning: could not open {url}: cannot start 'xdg-open'", stderr)
+
+    def test_a_failing_opener_is_a_warning(self):
+        self.fake_opener("xdg-open", exit_code=3)
+        url, recorded, stderr = self.serve_with_open(self.env())
+        self.assertEqual(recorded, {"xdg-open": [url]})
+        self.assertIn(f"warning: 'xdg-open' could not open {url} (exit 3)", stderr)
 
 
 if __name__ == "__main__":
