@@ -79,7 +79,7 @@ add_test(NAME "server: serve over HTTP and WebSocket (traversal, bad messages, d
           $<TARGET_FILE:vaultgraph_cli> ${CMAKE_BINARY_DIR}/web ${CMAKE_SOURCE_DIR}/graphs/dome.json)
 # In a real browser (Debian chromium via puppeteer-core from web/node_modules); exits 77
 # (skipped) where the browser cannot start, except in CI (CI=true) where that fails.
-set(studio_page_test "browser: the studio page in chromium (3D canvas drawn, rise and reaction arrows = run, slider = run --set, saved edit reloads, broken save shows the located error, .glb and .3dm parse back, Number slider, linked param, graph panel fits)")
+set(studio_page_test "browser: the studio page in chromium (3D canvas drawn, rise and reaction arrows = run, slider = run --set, saved edit reloads, broken save shows the located error, .glb and .3dm parse back, Number slider, linked param, graph panel fitted and 1:1)")
 add_test(NAME "${studio_page_test}"
   COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/browser/studio_browser_test.mjs
           $<TARGET_FILE:vaultgraph_cli> ${CMAKE_BINARY_DIR}/web ${CMAKE_SOURCE_DIR}/graphs/dome.json
@@ -91,6 +91,16 @@ add_test(NAME "${studio_interaction_test}"
           $<TARGET_FILE:vaultgraph_cli> ${CMAKE_BINARY_DIR}/web ${CMAKE_SOURCE_DIR}/graphs
           ${CMAKE_BINARY_DIR}/browser-shots)
 set_tests_properties("${studio_interaction_test}" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400)
+# A browser test: node tests/browser/SCRIPT VAULTGRAPH WEB_ROOT ARGS... (exit 77: skipped).
+function(vaultgraph_browser_test name script)
+  add_test(NAME "${name}" COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/browser/${script}
+           $<TARGET_FILE:vaultgraph_cli> ${CMAKE_BINARY_DIR}/web ${ARGN})
+  set_tests_properties("${name}" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endfunction()
+vaultgraph_browser_test("browser: studio controls as a user drives them (dropdown, slider dragged, expression typed, toggle clicked = run --set; bad expression located), graph panel fitted on load and reload with the session's times and cache hits, metrics = run"
+  studio_controls_test.mjs ${CMAKE_SOURCE_DIR}/graphs ${CMAKE_BINARY_DIR}/browser-shots)
+vaultgraph_browser_test("browser: the 3D camera with the mouse (orbit by 2π·dx/height at the same distance, pan keeps the target under the cursor, wheel zoom by 0.95^-steps; the picture changes), plan and axo presets"
+  studio_camera_test.mjs ${CMAKE_SOURCE_DIR}/graphs/dome.json ${CMAKE_BINARY_DIR}/browser-shots)
 # The skip rule itself: without a browser the browser tests say so and exit 77 (skipped).
 add_test(NAME "browser: without a browser the browser tests say so and skip (exit 77)"
   COMMAND sh -c "env -u CI CHROMIUM=/nonexistent/chromium node \"$0\" \"$1\" \"$2\" \"$3\" \"$4\"; echo exit=$?"

@@ -55,6 +55,15 @@ export function startServer(vaultgraph, graph, webRoot) {
   });
 }
 
+/// A new page of `browser` on the studio at `url`, once it drew; its page errors go to `errors`.
+export async function openStudioPage(browser, url, errors) {
+  const page = await browser.newPage();
+  page.on('pageerror', (e) => errors.push(e.message));
+  await page.goto(url);
+  await page.waitForFunction(() => window.studio?.ready, { timeout: 60000 });
+  return page;
+}
+
 /// Non-background pixels of the 3D canvas (it keeps its drawing buffer).
 export async function drawnPixels(page) {
   return page.evaluate(() => {
@@ -76,9 +85,7 @@ export function runVaultOf(vaultgraph, file, ...sets) {
   const args = ['run', file];
   for (const s of sets) args.push('--set', s);
   const vault = JSON.parse(execFileSync(vaultgraph, args, { encoding: 'utf8', maxBuffer: 1 << 28 })).vault;
-  const zs = vault.vertices.map((v) => v[2]);
-  const supportZ = vault.vertices.filter((_, i) => vault.supported[i]).map((v) => v[2]);
-  return { vault, rise: Math.max(...zs) - Math.min(...supportZ) };
+  return { vault, rise: riseOf(vault) };
 }
 
 /// check(name, body): runs one named check and prints "ok - name"; passed(): how many did.
@@ -88,4 +95,20 @@ export function checker() {
     check: async (name, body) => { await body(); count += 1; console.log(`ok - ${name}`); },
     passed: () => count,
   };
+}
+
+/// The session's node stats ({id: {evaluations, cache_hits, seconds, ...}}), asked by a
+/// client of its own on the page's server (not through the page).
+export function sessionStats(page) {
+  return page.evaluate(() => new Promise((resolve) => {
+    const ws = new WebSocket(`ws://${location.host}/ws`);
+    ws.onopen = () => ws.send(JSON.stringify({ op: 'stats', id: 1 }));
+    ws.onmessage = (m) => { const r = JSON.parse(m.data); if (r.id === 1) { ws.close(); resolve(r.value.nodes); } };
+  }));
+}
+
+/// The rise as the tests compute it from a vault's JSON: max z minus the lowest support.
+export function riseOf(vault) {
+  const supports = vault.vertices.filter((_, i) => vault.supported[i]).map((v) => v[2]);
+  return Math.max(...vault.vertices.map((v) => v[2])) - Math.min(...supports);
 }

@@ -2,7 +2,7 @@
 // the 3D canvas draws, the reaction arrows are the 3D reactions, a slider changes the displayed rise to what `vaultgraph run --set`
 // gives, a saved edit reloads, a broken save shows the located error and keeps the picture,
 // the exported .glb and .3dm parse back to the network's vertices; on graphs/span_vault.json
-// the Number's slider = run --set, a linked param is no control, the graph panel fits. Screenshots go to SHOT_DIR.
+// the Number's slider = run --set, a linked param is no control, the graph panel fits (1:1 on demand). Screenshots go to SHOT_DIR.
 //
 // usage: node studio_browser_test.mjs VAULTGRAPH WEB_ROOT GRAPH SHOT_DIR
 import assert from 'node:assert/strict';
@@ -207,20 +207,20 @@ try {
       assert.ok(Math.abs(runVaultOf(exported).rise - expected) < 1e-12, 'the exported graph file gives the same rise');
       await page2.screenshot({ path: path.join(shotDir, 'studio-span-vault.png') });
     });
-    await check('the graph panel shows every node: scrolling at 1:1, inside the panel when fitted', async () => {
+    await check('the graph panel shows every node: inside the panel when fitted (on load), scrolling at 1:1', async () => {
       const inside = () => page2.evaluate(() => {
         const wrap = document.getElementById('graph-wrap').getBoundingClientRect();
         const nodes = [...document.querySelectorAll('#graph-panel .node')].map((g) => g.getBoundingClientRect());
         return { count: nodes.length, out: nodes.filter((r) => r.left < wrap.left - 0.5 || r.right > wrap.right + 0.5 || r.bottom > wrap.bottom + 0.5).length,
           scrollWidth: document.getElementById('graph-wrap').scrollWidth, contentWidth: Number(document.getElementById('graph-panel').dataset.width) };
       });
-      const natural = await inside();
-      assert.equal(natural.count, 12);
-      assert.ok(natural.out > 0 && natural.scrollWidth >= natural.contentWidth, JSON.stringify(natural));  // 1:1: the rest is reached by scrolling
-      await page2.click('#graph-fit');
       const fitted = await inside();
+      assert.equal(fitted.count, 12);
       assert.equal(fitted.out, 0, JSON.stringify(fitted));
       await page2.screenshot({ path: path.join(shotDir, 'studio-graph-fitted.png') });
+      await page2.click('#graph-fit');
+      const natural = await inside();
+      assert.ok(natural.out > 0 && natural.scrollWidth >= natural.contentWidth, JSON.stringify(natural));  // 1:1: the rest is reached by scrolling
     });
     assert.deepEqual(consoleErrors, []);
   } finally {

@@ -16,7 +16,7 @@ import { execFileSync, spawnSync } from 'node:child_process';
 import { copyFileSync, mkdirSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
-import { drawnPixels, launchBrowser, startServer } from './browser_support.mjs';
+import { drawnPixels, launchBrowser, riseOf, sessionStats as statsOf, startServer } from './browser_support.mjs';
 import { readPng } from './png_reader.mjs';
 
 const [vaultgraph, webRoot, graphsDir, shotDir] = process.argv.slice(2);
@@ -67,12 +67,6 @@ async function pagePoint(page, id, x, y) {
   return [r[0] + x, r[1] + y];
 }
 
-/// The rise as the page computes it independently: max z minus the lowest support.
-function riseOf(vault) {
-  const supports = vault.vertices.filter((_, i) => vault.supported[i]).map((v) => v[2]);
-  return Math.max(...vault.vertices.map((v) => v[2])) - Math.min(...supports);
-}
-
 const browser = await launchBrowser();
 const consoleErrors = [];
 const servers = [];
@@ -91,14 +85,6 @@ async function openStudio(graph) {
   const server = await startServer(vaultgraph, graph, webRoot);
   servers.push(server.proc);
   return { page: await openPage(server.url), url: server.url };
-}
-/// The session's node stats, from a client of its own on the page's server.
-function statsOf(page) {
-  return page.evaluate(() => new Promise((resolve) => {
-    const ws = new WebSocket(`ws://${location.host}/ws`);
-    ws.onopen = () => ws.send(JSON.stringify({ op: 'stats', id: 1 }));
-    ws.onmessage = (m) => { const r = JSON.parse(m.data); if (r.id === 1) { ws.close(); resolve(r.value.nodes); } };
-  }));
 }
 /// Screen points (CSS pixels of the 3D canvas) of the vault's vertices `ids`.
 function projected(page, ids) {

@@ -108,8 +108,8 @@ async function describeControls() {
 }
 
 /// Re-evaluates what the page shows and redraws it. The requests go out at once (the server
-/// answers them in order: the others' metrics, the shown output, then the node stats after
-/// all of them), so their round trips overlap the drawing.
+/// answers them in order: the others' metrics, then the shown output), so their round trips
+/// overlap the drawing; the node stats are asked for after the force diagram's arrays.
 async function refresh() {
   const graph = studio.graph, failures = {}, metrics = {}, errors = [];
   const noteErrors = (reply) => { for (const d of reply.error) { errors.push(d); if (d.node) failures[d.node] = d.text; } };
@@ -121,7 +121,6 @@ async function refresh() {
   const others = Object.keys(graph.outputs).filter((name) => name !== shown)
     .map((name) => [name, connection.getMetrics(name)]);
   const shownReply = shown ? timed('get shown output', () => connection.getArrays(shown, arraysDrawn(graph, shown))) : null;
-  const stats = connection.request({ op: 'stats' });
   if (shownReply) {
     const reply = await shownReply;
     noteRoundTrip('shown output', reply, studio.stages['get shown output']);
@@ -146,6 +145,9 @@ async function refresh() {
       await timed('force diagram', () => drawForceDiagram(graph, a.edges ? a.edges.shape[0] : 0, forces));
     } else if (!reply.ok) noteErrors(reply);
   }
+  // the node stats after every request of this refresh (the force diagram's too), so that
+  // the graph panel's times and cache hits count all of them
+  const stats = connection.request({ op: 'stats' });
   await timed('other outputs', async () => {
     for (const [name, request] of others) {
       const reply = await request;

@@ -2,7 +2,8 @@
 // first ("Design values": a Number's value is a slider over its own min/max/step), then one
 // control per settable param of every other node: numbers and integers as a slider (over the
 // param's range) plus a number field, enums as a dropdown, bools as a toggle, strings
-// (expressions) as a text field, anything else as JSON text. A param linked from another
+// (expressions) as a text field, anything else as JSON text (a `json` param's text that is no
+// JSON is an expression string). A param linked from another
 // node's output is no control: it shows where its value comes from. Params without a value
 // (a mode not chosen, e.g. explicit points) and params the node's current mode does not read
 // (describe's in_use: a Loads node in mode physical shows no per_vertex) are left out; the
@@ -53,13 +54,21 @@ function otherControl(row, spec, value, address, onChange) {
     control.type = 'checkbox'; control.checked = value;
     control.addEventListener('change', () => onChange(address, control.checked));
   } else {
+    // a string (an expression, a path) is shown and typed without quotes; any other value
+    // as JSON. A `json` param (a number or an expression, e.g. Loads' thickness) takes what
+    // parses as JSON as that value and anything else as an expression string: `0.1 + 0.05*x`
+    // needs no quotes. The engine checks it (a bad one is the set's located error).
     control = document.createElement('input');
     control.type = 'text';
-    const asText = typeof value === 'string' && (spec.kind === 'string' || spec.kind === 'path');
-    control.value = asText ? value : JSON.stringify(value);
+    const textOnly = spec.kind === 'string' || spec.kind === 'path';
+    control.value = typeof value === 'string' ? value : JSON.stringify(value);
     control.addEventListener('change', () => {
       let v = control.value;
-      if (!asText) { try { v = JSON.parse(v); } catch { control.setCustomValidity('not JSON'); control.reportValidity(); return; } }
+      if (!textOnly) {
+        try { v = JSON.parse(v); } catch {
+          if (spec.kind !== 'json') { control.setCustomValidity('not JSON'); control.reportValidity(); return; }
+        }
+      }
       control.setCustomValidity('');
       onChange(address, v);
     });
