@@ -10,6 +10,7 @@ add_executable(vaultgraph_cli
   serve_command.cpp
   session_command.cpp
   set_assignment.cpp
+  studio_file_guard.cpp
   sweep_command.cpp
   validate_command.cpp
 )

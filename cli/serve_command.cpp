@@ -8,6 +8,7 @@
 #include "diagnostics_output.hpp"
 #include "open_url.hpp"
 #include "session_line.hpp"
+#include "studio_file_guard.hpp"
 #include "studio_server.hpp"
 
 namespace vaultgraph::cli {
@@ -40,6 +41,7 @@ int serveCommand(const ServeOptions& options) {
   studio.port = options.port;
   studio.webRoot = options.webRoot.empty() ? defaultWebRoot() : options.webRoot;
   studio.handleLine = [](Graph& graph, const std::string& line) {
+    if (std::optional<std::string> refused = refusedByStudio(graph, line)) return *refused;
     bool more = true;
     return handleSessionLine(graph, line, more);
   };

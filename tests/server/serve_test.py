@@ -1,7 +1,7 @@
 """`vaultgraph serve` without a browser: static files and path traversal, the Origin check,
 the session protocol over the WebSocket (binary geometry checked against `vaultgraph run`),
 bad and oversized messages, a client that disconnects mid-evaluation, two clients seeing each
-other's changes, cancel (of the running evaluation and of those queued behind it), live
+other's changes, a Path param refused (the server reads only the files the graph names), cancel (of the running evaluation and of those queued behind it), live
 reload of the graph file (and a broken save), the --host warning, --open (the opener's
 argument recorded by a fake $BROWSER / xdg-open; none or a failing one is a warning).
 
@@ -274,6 +274,22 @@ class ServeTest(unittest.TestCase):
         reply, _ = Client(self.port).request({"op": "outputs"})
         self.assertTrue(reply["ok"])
 
+    def test_a_path_param_cannot_be_pointed_at_another_file(self):
+        c, other = Client(self.port), Client(self.port)
+        for value in ["/etc/passwd", "../../CMakeCache.txt"]:
+            reply, _ = c.request({"op": "set", "param": "pts.file", "value": value})
+            self.assertFalse(reply["ok"], reply)
+            error = reply["error"][0]
+            self.assertEqual((error["node"], error["pointer"]), ("pts", "/nodes/pts/params/file"))
+            self.assertIn("the studio reads only the graph file and the files it names", error["text"])
+        self.assertIsNone(c.request({"op": "param", "param": "pts.file"})[0]["value"])
+        # nothing changed: the other client hears of no change, the vault is run's
+        reply, arrays = other.request({"op": "get", "output": "vault", "binary": True})
+        self.assertEqual([p for p in other.pushes if p["push"] == "changed"], [])
+        self.assertEqual(len(arrays["vertices"]) // 3, len(self.run_json()["vault"]["vertices"]))
+        # other params, strings included, are set as before
+        self.assertTrue(c.request({"op": "set", "param": "w.phi", "value": "(x^2 + y^2)/2"})[0]["ok"])
+
     def test_disconnect_mid_evaluation_and_two_clients(self):
         a, b = Client(self.port), Client(self.port)
         try:
@@ -354,6 +370,31 @@ class ServeTest(unittest.TestCase):
             f.write(text)
         self.assertTrue(c.wait_push("reload")["ok"])
 
+
+    def test_zzz_a_reload_keeps_the_caches(self):
+        """A save that changes only the Loads node's density runs only the cone below it."""
+        c = Client(self.port)
+        self.assertTrue(c.request({"op": "get", "output": "vault"})[0]["ok"])
+        before = c.request({"op": "stats"})[0]["value"]["nodes"]
+        with open(self.graph) as f:
+            text = f.read()
+        time.sleep(0.05)
+        with open(self.graph, "w") as f:
+            f.write(text.replace('"density": 20.0', '"density": 25.0'))
+        try:
+            self.assertTrue(c.wait_push("reload")["ok"])
+            reply, _ = c.request({"op": "get", "output": "vault"})
+            after = c.request({"op": "stats"})[0]["value"]["nodes"]
+            heavier = self.run_json()["vault"]
+        finally:
+            with open(self.graph, "w") as f:
+                f.write(text)
+        self.assertEqual(reply["value"]["vertices"], heavier["vertices"])
+        for node in ["pts", "w", "rt", "dual", "fd"]:
+            self.assertEqual(after[node]["evaluations"], before[node]["evaluations"], f"{node} ran again")
+        for node in ["ld", "hs"]:
+            self.assertGreater(after[node]["evaluations"], before[node]["evaluations"], f"{node} did not run")
+        self.assertTrue(c.wait_push("reload")["ok"])
 
 class HostTest(unittest.TestCase):
     def test_binding_all_interfaces_warns(self):

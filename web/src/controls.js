@@ -62,6 +62,10 @@ function otherControl(row, spec, value, address, onChange) {
     control.type = 'text';
     const textOnly = spec.kind === 'string' || spec.kind === 'path';
     control.value = typeof value === 'string' ? value : JSON.stringify(value);
+    if (spec.kind === 'path') {  // the studio reads only the files the graph file names
+      control.readOnly = true;
+      control.title = 'a file the graph file names: edit the graph file to read another';
+    }
     control.addEventListener('change', () => {
       let v = control.value;
       if (!textOnly) {
