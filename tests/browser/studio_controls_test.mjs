@@ -6,11 +6,13 @@
 //   - a dropdown (enum) chosen, a slider dragged with the mouse, an expression typed into a
 //     text field without quotes, a toggle (bool) clicked: each re-evaluates to run --set's
 //     rise; a bad expression shows its located error and keeps the picture;
-//   - the metrics table: the vault's rise, span and heights as run's vault gives them.
+//   - the metrics table: the vault's rise, span and heights as run's vault gives them, the
+//     force-density summary (a record output) as run's, in kN/m.
 // Screenshots go to SHOT_DIR.
 //
 // usage: node studio_controls_test.mjs VAULTGRAPH WEB_ROOT GRAPHS_DIR SHOT_DIR
 import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
 import { copyFileSync, mkdirSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
@@ -30,10 +32,11 @@ async function redrawn(page, address, value) {
 }
 const notReady = (page) => page.evaluate(() => { window.studio.ready = false; });
 const riseShown = (page) => page.evaluate(() => window.studio.rise);
+/// `node.param=JSON` of every param the page changed.
+const assignments = (page) => page.evaluate(() => Object.entries(window.studio.sets).map(([k, v]) => `${k}=${JSON.stringify(v)}`));
 /// run --set of every param the page changed: its rise and vault.
 async function runWithSets(page, file) {
-  const sets = await page.evaluate(() => Object.entries(window.studio.sets).map(([k, v]) => `${k}=${JSON.stringify(v)}`));
-  return runVaultOf(vaultgraph, file, ...sets);
+  return runVaultOf(vaultgraph, file, ...await assignments(page));
 }
 
 /// Where the graph panel's nodes are: how many lie outside the panel, whether it scrolls.
@@ -142,7 +145,7 @@ try {
     await redrawn(page, 'ld.thickness', 0.1);
   });
 
-  await check('the metrics table shows the vault\'s rise, span and heights as run\'s vault gives them', async () => {
+  await check('the metrics table shows the vault\'s rise, span and heights as run\'s vault gives them, and the force-density summary in kN/m', async () => {
     const { vault, rise } = await runWithSets(page, dome);
     const zs = vault.vertices.map((v) => v[2]), xs = vault.vertices.map((v) => v[0]), ys = vault.vertices.map((v) => v[1]);
     const row = (name) => page.evaluate((n) => document.querySelector(`#metrics tr[data-metric="${n}"] td:last-child`)?.textContent, name);
@@ -151,6 +154,10 @@ try {
     assert.equal(await row('vault.max_height'), four(Math.max(...zs)));
     assert.equal(await row('vault.mean_height'), four(zs.reduce((a, b) => a + b) / zs.length));
     assert.equal(await row('vault.span'), four(Math.max(Math.max(...xs) - Math.min(...xs), Math.max(...ys) - Math.min(...ys))));
+    // the force-density summary (a record output): its numbers with their units
+    const forces = JSON.parse(execFileSync(vaultgraph, ['run', dome, ...(await assignments(page)).flatMap((a) => ['--set', a])], { encoding: 'utf8', maxBuffer: 1 << 28 })).forces;
+    for (const name of ['min', 'max', 'mean', 'median']) assert.equal(await row(`forces.${name}`), `${four(forces[name])} kN/m`, name);
+    for (const name of ['count', 'negative']) assert.equal(await row(`forces.${name}`), String(forces[name]), name);
   });
 
   await check('a reload that changes the graph (12 nodes) is fitted into the panel again', async () => {

@@ -68,6 +68,15 @@ function showMetrics(all) {
     }
 }
 
+/// The numbers of a record output (e.g. ForceDensity's summary: min, max, mean, median in
+/// kN/m, the counts as integers) as metric texts, each with its unit from the record's units.
+function recordMetrics(record) {
+  const out = {}, units = record.units ?? {};
+  for (const [name, value] of Object.entries(record))
+    if (typeof value === 'number') out[name] = (Number.isInteger(value) ? String(value) : fmt(value)) + (units[name] ? ` ${units[name]}` : '');
+  return out;
+}
+
 /// The value type of graph output `name` (from the node type's descriptor).
 function outputType(graph, name) {
   const [id, port] = graph.outputs[name].split('.');
@@ -118,8 +127,9 @@ async function refresh() {
   const started = performance.now();
   // the others' metrics first (small replies, not queued behind the shown output's arrays);
   // only the arrays that changed since the last reply cross the wire (Connection.getArrays)
+  // (a record, e.g. the force-density summary, is small: its numbers are shown as metrics)
   const others = Object.keys(graph.outputs).filter((name) => name !== shown)
-    .map((name) => [name, connection.getMetrics(name)]);
+    .map((name) => [name, outputType(graph, name) === 'Record' ? connection.request({ op: 'get', output: name }) : connection.getMetrics(name)]);
   const shownReply = shown ? timed('get shown output', () => connection.getArrays(shown, arraysDrawn(graph, shown))) : null;
   if (shownReply) {
     const reply = await shownReply;
@@ -153,6 +163,7 @@ async function refresh() {
       const reply = await request;
       if (reply.timing) { note('other outputs: server queue', reply.timing.queued_ms); note('other outputs: engine', reply.timing.evaluate_ms); }
       if (!reply.ok) noteErrors(reply);
+      else if (reply.type === 'Record' && reply.value) metrics[name] = recordMetrics(reply.value);
       else if (Object.keys(reply.metrics ?? {}).length) metrics[name] = reply.metrics;
     }
   });
