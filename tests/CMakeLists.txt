@@ -99,7 +99,7 @@ function(vaultgraph_browser_test name script)
 endfunction()
 vaultgraph_browser_test("browser: studio controls as a user drives them (dropdown, slider dragged, expression typed, toggle clicked = run --set; bad expression located), graph panel fitted on load and reload with the session's times and cache hits, metrics = run"
   studio_controls_test.mjs ${CMAKE_SOURCE_DIR}/graphs ${CMAKE_BINARY_DIR}/browser-shots)
-vaultgraph_browser_test("browser: the 3D camera with the mouse (orbit by 2π·dx/height at the same distance, pan keeps the target under the cursor, wheel zoom by 0.95^-steps; the picture changes), plan and axo presets"
+vaultgraph_browser_test("browser: the 3D view: pipes sized and coloured by run's r_e·|e| along the colour bar; the camera with the mouse (orbit by 2π·dx/height at the same distance, pan keeps the target under the cursor, wheel zoom by 0.95^-steps; the picture changes), plan and axo presets"
   studio_camera_test.mjs ${CMAKE_SOURCE_DIR}/graphs/dome.json ${CMAKE_BINARY_DIR}/browser-shots)
 # The skip rule itself: without a browser the browser tests say so and exit 77 (skipped).
 add_test(NAME "browser: without a browser the browser tests say so and skip (exit 77)"

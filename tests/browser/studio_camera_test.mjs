@@ -6,13 +6,14 @@
 // compared before and after: orbit (left drag), pan (right drag), zoom (wheel), then the plan
 // and axonometric presets (the plan looks straight down; axo gives back the first view's
 // direction and target).
+// Before them: the edges' pipes, section ∝ run's r_e·|e| and coloured along the colour bar.
 // Screenshots go to SHOT_DIR.
 //
 // usage: node studio_camera_test.mjs VAULTGRAPH WEB_ROOT GRAPH SHOT_DIR
 import assert from 'node:assert/strict';
-import { mkdirSync } from 'node:fs';
+import { mkdirSync, readFileSync } from 'node:fs';
 import path from 'node:path';
-import { checker, launchBrowser, openStudioPage, startServer } from './browser_support.mjs';
+import { checker, launchBrowser, openStudioPage, runVaultOf, startServer } from './browser_support.mjs';
 
 const [vaultgraph, webRoot, graph, shotDir] = process.argv.slice(2);
 mkdirSync(shotDir, { recursive: true });
@@ -67,6 +68,26 @@ try {
   const first = await camera(page), firstPicture = await pictureChange(page);
   assert.ok(firstPicture.drawn > 5000, `only ${firstPicture.drawn} pixels drawn`);
   await page.evaluate(() => { window.firstPicture = window.lastPicture; });
+
+  await check('the edges are pipes of section ∝ run\'s r_e·|e| (radius r0 + k·sqrt(f)), coloured from the colour bar\'s first stop (f = 0) to its last (the largest f)', async () => {
+    const { vault } = runVaultOf(vaultgraph, graph), f = vault.axial_forces, fmax = Math.max(...f);
+    const pipes = await page.evaluate(() => {
+      const edges = window.studio.view.group.getObjectByName('edges'), m = new window.studio.THREE.Matrix4(), c = new window.studio.THREE.Color();
+      const out = [];
+      for (let e = 0; e < edges.count; ++e) { edges.getMatrixAt(e, m); edges.getColorAt(e, c); out.push({ r: Math.hypot(m.elements[0], m.elements[1], m.elements[2]), hex: c.getHexString() }); }
+      return { out, isInstanced: edges.isInstancedMesh };
+    });
+    assert.ok(pipes.isInstanced, 'pipes (an instanced mesh) at 289 vertices');
+    assert.equal(pipes.out.length, f.length);
+    // (r - r0)^2 / f is one constant: the section grows with the force
+    const r0 = Math.min(...pipes.out.map((p) => p.r)), k = (Math.max(...pipes.out.map((p) => p.r)) - r0) / Math.sqrt(fmax);
+    f.forEach((fe, e) => assert.ok(Math.abs(pipes.out[e].r - (r0 + k * Math.sqrt(fe))) < 1e-6 * r0, `edge ${e}: radius ${pipes.out[e].r} for ${fe} kN`));
+    const stops = [...readFileSync(new URL('../../web/src/studio.css', import.meta.url), 'utf8').match(/#colorbar \.ramp \{[^}]*\}/)[0].matchAll(/#([0-9a-f]{6})/g)].map((m) => m[1]);
+    const strongest = f.indexOf(fmax), zero = f.indexOf(0);
+    assert.ok(zero >= 0, 'an edge without force');
+    assert.equal(pipes.out[strongest].hex, stops.at(-1), `the largest force: the bar's last colour (${pipes.out[strongest].hex}, ${pipes.out[zero].hex}, ${stops})`);
+    assert.equal(pipes.out[zero].hex, stops[0], 'no force: the bar\'s first colour');
+  });
 
   await check('orbit (left drag of 120 px): the camera turns by 2π·120/height about the target, at the same distance; the picture changes', async () => {
     await drag(page, 120, 0, 'left');

@@ -10,8 +10,13 @@ import { ramp } from './colormap.js';
 const kReactionLength = 0.15;  // the longest reaction arrow, as a fraction of the network's size
 const kPipeLimit = 5000;  // more edges than this are drawn as coloured lines (software WebGL draws 30k pipes in seconds: docs/performance.md)
 
-/// The force ramp in 256 steps as bytes (the lines' colour attribute is normalized uint8).
-const kLineColours = Uint8Array.from({ length: 256 * 3 }, (_, k) => Math.round(255 * ramp(Math.floor(k / 3) / 255)[k % 3]));
+/// The force ramp in 256 steps as bytes (the lines' colour attribute is normalized uint8),
+/// in three.js's linear working colour space: the ramp's sRGB colours (those of the colour
+/// bar) converted, so that the lines show the bar's colours, not lighter ones.
+const kLineColours = Uint8Array.from({ length: 256 * 3 }, (_, k) => {
+  const [r, g, b] = ramp(Math.floor(k / 3) / 255), c = new THREE.Color().setRGB(r, g, b, THREE.SRGBColorSpace);
+  return Math.round(255 * [c.r, c.g, c.b][k % 3]);
+});
 
 /// Whether two integer arrays (or both undefined) hold the same values.
 function sameInts(a, b) {
@@ -211,7 +216,7 @@ export class View3D {
         const r = rmax * Math.sqrt(force && fmax > 0 ? Math.max(force[e], 0) / fmax : 0.3) + rmax * 0.1;
         s.set(r, r, len);
         pipes.setMatrixAt(e, mat.compose(mid, q, s));
-        pipes.setColorAt(e, c.setRGB(...colorOf(e)));
+        pipes.setColorAt(e, c.setRGB(...colorOf(e), THREE.SRGBColorSpace));  // the colour bar's sRGB colours
       }
       pipes.name = 'edges';
       this.group.add(pipes);
