@@ -117,8 +117,8 @@ async function describeControls() {
 }
 
 /// Re-evaluates what the page shows and redraws it. The requests go out at once (the server
-/// answers them in order: the others' metrics, then the shown output), so their round trips
-/// overlap the drawing; the node stats are asked for after the force diagram's arrays.
+/// answers them in order: the others' metrics, the shown output, the force diagram, then the
+/// node stats after all of them), so their round trips overlap the drawing.
 async function refresh() {
   const graph = studio.graph, failures = {}, metrics = {}, errors = [];
   const noteErrors = (reply) => { for (const d of reply.error) { errors.push(d); if (d.node) failures[d.node] = d.text; } };
@@ -131,6 +131,11 @@ async function refresh() {
   const others = Object.keys(graph.outputs).filter((name) => name !== shown)
     .map((name) => [name, outputType(graph, name) === 'Record' ? connection.request({ op: 'get', output: name }) : connection.getMetrics(name)]);
   const shownReply = shown ? timed('get shown output', () => connection.getArrays(shown, arraysDrawn(graph, shown))) : null;
+  // the force diagram's dual edges next (only when they changed: getArrays), then the node
+  // stats after every request of this refresh, so that the graph panel's cache hits count all
+  const dualEdges = shown ? forceDiagramArrays(graph) : null;
+  const thickness = shown ? thicknessOf(graph) : null;  // the measure's (a linked value is asked for)
+  const stats = connection.request({ op: 'stats' });
   if (shownReply) {
     const reply = await shownReply;
     noteRoundTrip('shown output', reply, studio.stages['get shown output']);
@@ -144,7 +149,7 @@ async function refresh() {
       // bench/serve (studio.timeGpu): wait for the GPU to upload and draw it (a 1-pixel read),
       // to time that apart; off otherwise (it serialises the GPU's work with the page's)
       if (studio.timeGpu) await timed('3D view: GPU upload + render', () => view.finish());
-      await showMeasure(graph, reply);
+      await showMeasure(reply, thickness);
       const a = reply.arrays_by_name, forces = a.axial_forces?.data;
       const units = reply.value?.units ?? {};
       $('cb-min').textContent = forces ? '0' : '';
@@ -152,12 +157,9 @@ async function refresh() {
       $('reaction-legend').textContent = view.reactionMax > 0
         ? `blue arrows: 3D support reactions, the longest ${fmt(view.reactionMax)} ${units.reaction ?? ''} (1 m of arrow = ${fmt(1 / view.reactionScale)} ${units.reaction ?? ''})` : '';
       if (a.edges) await timed('plan panel', () => plan.set(planSegments(reply), forces, view.forceMax));
-      await timed('force diagram', () => drawForceDiagram(graph, a.edges ? a.edges.shape[0] : 0, forces));
+      await timed('force diagram', () => drawForceDiagram(dualEdges, a.edges ? a.edges.shape[0] : 0, forces));
     } else if (!reply.ok) noteErrors(reply);
   }
-  // the node stats after every request of this refresh (the force diagram's too), so that
-  // the graph panel's times and cache hits count all of them
-  const stats = connection.request({ op: 'stats' });
   await timed('other outputs', async () => {
     for (const [name, request] of others) {
       const reply = await request;
@@ -195,11 +197,12 @@ async function thicknessOf(graph) {
   return reply.ok && typeof reply.value === 'number' ? reply.value : null;
 }
 
-/// The toolbar's measure of the shown network: span (the larger plan extent), rise, thickness.
-async function showMeasure(graph, reply) {
+/// The toolbar's measure of the shown network: span (the larger plan extent), rise, thickness
+/// (the promise of thicknessOf).
+async function showMeasure(reply, thickness) {
   const n = reply.arrays_by_name.vertices.shape[0], [x0, y0] = view.min, [x1, y1] = view.max;
   studio.rise = reply.metrics?.rise ?? null;
-  studio.thickness = await thicknessOf(graph);
+  studio.thickness = await thickness;
   studio.vertexCount = n;
   $('measure').textContent = `span ${fmt(Math.max(x1 - x0, y1 - y0))} m` +
     (studio.rise !== null ? ` · rise ${fmt(studio.rise)} m` : '') +
@@ -207,12 +210,17 @@ async function showMeasure(graph, reply) {
   $('measure').dataset.rise = studio.rise ?? '';
 }
 
-/// The power diagram's dual edges as one binary array (any size), drawn rotated by 90°.
-async function drawForceDiagram(graph, edgeCount, forces) {
+/// The request of the power diagram's dual edges as one binary array (any size), or null
+/// without a PowerDual node.
+function forceDiagramArrays(graph) {
   const dual = graph.nodes.find((n) => n.type === 'PowerDual');
-  if (!dual) { force.set(new Float64Array(0)); return; }
-  const reply = await connection.request({ op: 'get', output: `${dual.id}.diagram`, binary: true, arrays: ['dual_edges'] });
-  const dualEdges = reply.ok ? reply.arrays_by_name?.dual_edges : null;
+  return dual ? connection.getArrays(`${dual.id}.diagram`, ['dual_edges']) : null;
+}
+
+/// The force diagram: the dual edges (a reply of forceDiagramArrays), rotated by 90°.
+async function drawForceDiagram(request, edgeCount, forces) {
+  const reply = request ? await request : null;
+  const dualEdges = reply?.ok ? reply.arrays_by_name?.dual_edges : null;
   if (dualEdges && dualEdges.shape[0] === edgeCount) force.set(forceSegments(dualEdges.data), forces, view.forceMax);
   else force.set(new Float64Array(0));
 }
