@@ -2,7 +2,8 @@
 the session protocol over the WebSocket (binary geometry checked against `vaultgraph run`),
 bad and oversized messages, a client that disconnects mid-evaluation, two clients seeing each
 other's changes, a Path param refused (the server reads only the files the graph names), cancel (of the running evaluation and of those queued behind it), live
-reload of the graph file (and a broken save), the --host warning, --open (the opener's
+reload of the graph file (and a broken save), the loopback bind by default (the kernel's
+listen table) and the --host warning, --open (the opener's
 argument recorded by a fake $BROWSER / xdg-open; none or a failing one is a warning).
 
 usage: serve_test.py VAULTGRAPH WEB_ROOT GRAPH"""
@@ -396,10 +397,35 @@ class ServeTest(unittest.TestCase):
             self.assertGreater(after[node]["evaluations"], before[node]["evaluations"], f"{node} did not run")
         self.assertTrue(c.wait_push("reload")["ok"])
 
+def listening_addresses(port):
+    """The local addresses the kernel lists as listening on TCP `port` (/proc/net/tcp{,6})."""
+    found = []
+    for table in ["/proc/net/tcp", "/proc/net/tcp6"]:
+        if not os.path.exists(table):
+            continue
+        with open(table) as f:
+            for line in f.readlines()[1:]:
+                local, state = line.split()[1], line.split()[3]
+                address, hex_port = local.split(":")
+                if int(hex_port, 16) == port and state == "0A":  # TCP_LISTEN
+                    found.append(address)
+    return found
+
+
 class HostTest(unittest.TestCase):
+    def test_default_binds_the_loopback_address_only(self):
+        proc, _, port = start_server(GRAPH)
+        try:
+            self.assertEqual(listening_addresses(port), ["0100007F"])  # 127.0.0.1, little-endian hex
+        finally:
+            proc.terminate()
+            proc.wait(10)
+        self.assertNotIn("warning", proc.stderr.read())
+
     def test_binding_all_interfaces_warns(self):
         proc, _, port = start_server(GRAPH, "--host", "0.0.0.0")
         try:
+            self.assertEqual(listening_addresses(port), ["00000000"])  # every interface
             status, _ = http_get(port, "/")
             self.assertEqual(status, 200)
         finally:
