@@ -396,6 +396,22 @@ class ServeTest(unittest.TestCase):
         for node in ["ld", "hs"]:
             self.assertGreater(after[node]["evaluations"], before[node]["evaluations"], f"{node} did not run")
         self.assertTrue(c.wait_push("reload")["ok"])
+    def test_zzzz_an_editor_saving_by_rename_reloads(self):
+        """Editors that write a new file and rename it over the old one (vim, most IDEs)."""
+        c = Client(self.port)
+        with open(self.graph) as f:
+            text = f.read()
+        time.sleep(0.05)
+        for content in [text.replace('"nx": 17, "ny": 17', '"nx": 9, "ny": 9'), text]:
+            temporary = self.graph + ".swp"
+            with open(temporary, "w") as f:
+                f.write(content)
+            os.replace(temporary, self.graph)
+            push = c.wait_push("reload")
+            self.assertTrue(push["ok"], push)
+            pts = next(n for n in push["graph"]["nodes"] if n["id"] == "pts")
+            self.assertEqual(pts["params"]["nx"], json.loads(content)["nodes"]["pts"]["params"]["nx"])
+
 
 def listening_addresses(port):
     """The local addresses the kernel lists as listening on TCP `port` (/proc/net/tcp{,6})."""
