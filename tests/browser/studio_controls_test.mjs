@@ -137,12 +137,14 @@ try {
     await typeInto('ld.thickness', '0.1 +');
     await page.waitForFunction(() => !document.getElementById('errors').hidden, { timeout: 60000 });
     const banner = await page.evaluate(() => document.getElementById('errors').textContent);
+    assert.equal(await page.evaluate(() => document.getElementById('status').textContent), 'the change was refused; showing the last good picture');
     assert.match(banner, /error: param 'thickness' expression '0\.1 \+'.*\[node 'ld' at \/nodes\/ld\/params\/thickness\]/);
     assert.deepEqual([await riseShown(page), await page.evaluate(() => window.studio.vertexCount)], [rise, count]);
     assert.ok(await drawnPixels(page) > 5000);
     await page.screenshot({ path: path.join(shotDir, 'studio-bad-expression.png') });
     await typeInto('ld.thickness', '0.1');
     await redrawn(page, 'ld.thickness', 0.1);
+    assert.deepEqual(await page.evaluate(() => [document.getElementById('status').textContent, document.getElementById('errors').hidden]), ['ready', true]);
   });
 
   await check('the metrics table shows the vault\'s rise, span and heights as run\'s vault gives them, and the force-density summary in kN/m', async () => {

@@ -238,7 +238,7 @@ async function drain() {
     const { address, value } = queuedSet;
     queuedSet = null;
     const reply = await connection.request({ op: 'set', param: address, value });
-    if (!reply.ok) { showErrors(reply.error); continue; }
+    if (!reply.ok) { showErrors(reply.error); setStatus('the change was refused; showing the last good picture'); continue; }
     studio.sets[address] = value;
     const [id, name] = address.split('.');
     const node = studio.graph.nodes.find((n) => n.id === id);
