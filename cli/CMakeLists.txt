@@ -2,6 +2,7 @@
 add_executable(vaultgraph_cli
   main.cpp
   nodes_command.cpp
+  open_url.cpp
   output_files.cpp
   output_formats.cpp
   resident_memory.cpp
@@ -9,6 +10,7 @@ add_executable(vaultgraph_cli
   serve_command.cpp
   session_command.cpp
   set_assignment.cpp
+  studio_file_guard.cpp
   sweep_command.cpp
   validate_command.cpp
 )

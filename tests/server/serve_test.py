@@ -1,8 +1,10 @@
 """`vaultgraph serve` without a browser: static files and path traversal, the Origin check,
 the session protocol over the WebSocket (binary geometry checked against `vaultgraph run`),
 bad and oversized messages, a client that disconnects mid-evaluation, two clients seeing each
-other's changes, cancel (of the running evaluation and of those queued behind it), live
-reload of the graph file (and a broken save), the --host warning.
+other's changes, a Path param refused (the server reads only the files the graph names), cancel (of the running evaluation and of those queued behind it), live
+reload of the graph file (and a broken save), the loopback bind by default (the kernel's
+listen table) and the --host warning, --open (the opener's
+argument recorded by a fake $BROWSER / xdg-open; none or a failing one is a warning).
 
 usage: serve_test.py VAULTGRAPH WEB_ROOT GRAPH"""
 import json
@@ -273,6 +275,22 @@ class ServeTest(unittest.TestCase):
         reply, _ = Client(self.port).request({"op": "outputs"})
         self.assertTrue(reply["ok"])
 
+    def test_a_path_param_cannot_be_pointed_at_another_file(self):
+        c, other = Client(self.port), Client(self.port)
+        for value in ["/etc/passwd", "../../CMakeCache.txt"]:
+            reply, _ = c.request({"op": "set", "param": "pts.file", "value": value})
+            self.assertFalse(reply["ok"], reply)
+            error = reply["error"][0]
+            self.assertEqual((error["node"], error["pointer"]), ("pts", "/nodes/pts/params/file"))
+            self.assertIn("the studio reads only the graph file and the files it names", error["text"])
+        self.assertIsNone(c.request({"op": "param", "param": "pts.file"})[0]["value"])
+        # nothing changed: the other client hears of no change, the vault is run's
+        reply, arrays = other.request({"op": "get", "output": "vault", "binary": True})
+        self.assertEqual([p for p in other.pushes if p["push"] == "changed"], [])
+        self.assertEqual(len(arrays["vertices"]) // 3, len(self.run_json()["vault"]["vertices"]))
+        # other params, strings included, are set as before
+        self.assertTrue(c.request({"op": "set", "param": "w.phi", "value": "(x^2 + y^2)/2"})[0]["ok"])
+
     def test_disconnect_mid_evaluation_and_two_clients(self):
         a, b = Client(self.port), Client(self.port)
         try:
@@ -354,10 +372,76 @@ class ServeTest(unittest.TestCase):
         self.assertTrue(c.wait_push("reload")["ok"])
 
 
+    def test_zzz_a_reload_keeps_the_caches(self):
+        """A save that changes only the Loads node's density runs only the cone below it."""
+        c = Client(self.port)
+        self.assertTrue(c.request({"op": "get", "output": "vault"})[0]["ok"])
+        before = c.request({"op": "stats"})[0]["value"]["nodes"]
+        with open(self.graph) as f:
+            text = f.read()
+        time.sleep(0.05)
+        with open(self.graph, "w") as f:
+            f.write(text.replace('"density": 20.0', '"density": 25.0'))
+        try:
+            self.assertTrue(c.wait_push("reload")["ok"])
+            reply, _ = c.request({"op": "get", "output": "vault"})
+            after = c.request({"op": "stats"})[0]["value"]["nodes"]
+            heavier = self.run_json()["vault"]
+        finally:
+            with open(self.graph, "w") as f:
+                f.write(text)
+        self.assertEqual(reply["value"]["vertices"], heavier["vertices"])
+        for node in ["pts", "w", "rt", "dual", "fd"]:
+            self.assertEqual(after[node]["evaluations"], before[node]["evaluations"], f"{node} ran again")
+        for node in ["ld", "hs"]:
+            self.assertGreater(after[node]["evaluations"], before[node]["evaluations"], f"{node} did not run")
+        self.assertTrue(c.wait_push("reload")["ok"])
+    def test_zzzz_an_editor_saving_by_rename_reloads(self):
+        """Editors that write a new file and rename it over the old one (vim, most IDEs)."""
+        c = Client(self.port)
+        with open(self.graph) as f:
+            text = f.read()
+        time.sleep(0.05)
+        for content in [text.replace('"nx": 17, "ny": 17', '"nx": 9, "ny": 9'), text]:
+            temporary = self.graph + ".swp"
+            with open(temporary, "w") as f:
+                f.write(content)
+            os.replace(temporary, self.graph)
+            push = c.wait_push("reload")
+            self.assertTrue(push["ok"], push)
+            pts = next(n for n in push["graph"]["nodes"] if n["id"] == "pts")
+            self.assertEqual(pts["params"]["nx"], json.loads(content)["nodes"]["pts"]["params"]["nx"])
+
+
+def listening_addresses(port):
+    """The local addresses the kernel lists as listening on TCP `port` (/proc/net/tcp{,6})."""
+    found = []
+    for table in ["/proc/net/tcp", "/proc/net/tcp6"]:
+        if not os.path.exists(table):
+            continue
+        with open(table) as f:
+            for line in f.readlines()[1:]:
+                local, state = line.split()[1], line.split()[3]
+                address, hex_port = local.split(":")
+                if int(hex_port, 16) == port and state == "0A":  # TCP_LISTEN
+                    found.append(address)
+    return found
+
+
 class HostTest(unittest.TestCase):
+    def test_default_binds_the_loopback_address_only(self):
+        proc, _, port = start_server(GRAPH)
+        try:
+            self.assertEqual(listening_addresses(port), ["0100007F"])  # 127.0.0.1, little-endian hex
+        finally:
+            proc.terminate()
+            proc.wait(10)
+        self.assertNotIn("warning", proc.stderr.read())
+
     def test_binding_all_interfaces_warns(self):
         proc, _, port = start_server(GRAPH, "--host", "0.0.0.0")
         try:
+            self.assertEqual(listening_addresses(port), ["00000000"])  # every interface
             status, _ = http_get(port, "/")
             self.assertEqual(status, 200)
         finally:
@@ -371,6 +455,85 @@ class HostTest(unittest.TestCase):
         self.assertEqual(r.returncode, 1)
         self.assertIn("/nonexistent/g.json", r.stderr)
         self.assertEqual(r.stdout, "")
+
+
+class OpenTest(unittest.TestCase):
+    """--open starts $BROWSER, else xdg-open, with the URL as its one argument; a missing or
+    failing opener is a warning and the server goes on."""
+
+    def setUp(self):
+        self.dir = tempfile.mkdtemp()
+        self.bin = os.path.join(self.dir, "bin")
+        os.mkdir(self.bin)
+
+    def tearDown(self):
+        shutil.rmtree(self.dir)
+
+    def fake_opener(self, name, exit_code=0):
+        """A program `name` in self.bin that writes its arguments (one a line) to name.args."""
+        path = os.path.join(self.bin, name)
+        with open(path, "w") as f:
+            f.write(f"#!/bin/sh\nprintf '%s\\n' \"$@\" > '{path}.tmp'\nmv '{path}.tmp' '{path}.args'\nexit {exit_code}\n")
+        os.chmod(path, 0o755)
+        return path
+
+    def recorded(self):
+        """{opener: its arguments} of the fake openers that ran."""
+        return {name[:-5]: open(os.path.join(self.bin, name)).read().splitlines()
+                for name in os.listdir(self.bin) if name.endswith(".args")}
+
+    def serve_with_open(self, env, opener_runs=True):
+        """Serves GRAPH with --open; returns the printed URL, the arguments each fake opener got
+        and the server's stderr, once the server answered a request after the opener."""
+        proc = subprocess.Popen([VAULTGRAPH, "serve", GRAPH, "--port", "0", "--web-root", WEB_ROOT, "--open"],
+                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+        try:
+            line = proc.stdout.readline()
+            m = re.match(r"vaultgraph serve: (http://127\.0\.0\.1:(\d+)/)\n", line)
+            self.assertTrue(m, line)
+            deadline = time.time() + 10
+            while opener_runs and not self.recorded() and time.time() < deadline:
+                time.sleep(0.05)
+            time.sleep(0.3)  # a failing opener's warning comes once it exited
+            status, body = http_get(int(m.group(2)), "/")  # the server goes on
+            self.assertEqual(status, 200)
+            self.assertIn(b"vaultgraph studio", body)
+        finally:
+            proc.terminate()
+            proc.wait(10)
+        return m.group(1), self.recorded(), proc.stderr.read()
+
+    def env(self, **extra):
+        env = {k: v for k, v in os.environ.items() if k != "BROWSER"}
+        env["PATH"] = self.bin + ":/usr/bin:/bin"
+        env.update(extra)
+        return env
+
+    def test_open_runs_xdg_open_with_the_url(self):
+        self.fake_opener("xdg-open")
+        url, recorded, stderr = self.serve_with_open(self.env())
+        self.assertEqual(recorded, {"xdg-open": [url]})
+        self.assertNotIn("warning", stderr)
+
+    def test_open_prefers_browser_over_xdg_open(self):
+        self.fake_opener("xdg-open")
+        browser = self.fake_opener("my-browser")
+        url, recorded, stderr = self.serve_with_open(self.env(BROWSER=f"{browser}:firefox"))
+        self.assertEqual(recorded, {"my-browser": [url]})
+        self.assertNotIn("warning", stderr)
+
+    def test_open_without_an_opener_warns_and_serves(self):
+        env = self.env()
+        env["PATH"] = self.bin  # empty: no xdg-open anywhere
+        url, recorded, stderr = self.serve_with_open(env, opener_runs=False)
+        self.assertEqual(recorded, {})
+        self.assertIn(f"warning: could not open {url}: cannot start 'xdg-open'", stderr)
+
+    def test_a_failing_opener_is_a_warning(self):
+        self.fake_opener("xdg-open", exit_code=3)
+        url, recorded, stderr = self.serve_with_open(self.env())
+        self.assertEqual(recorded, {"xdg-open": [url]})
+        self.assertIn(f"warning: 'xdg-open' could not open {url} (exit 3)", stderr)
 
 
 if __name__ == "__main__":
