@@ -54,16 +54,27 @@ bool shownSafe(const g::ThrustAssessment& a) {
          (a.objective != g::AssessmentObjective::min_thickness || a.thickness_scale <= 1);
 }
 
+/// Did min_thickness stop at the lower end s_min of its search? Then t_min is only an upper
+/// bound (s_min t) and the GSF a lower bound: a thinner envelope might still contain a network.
+bool atLowerScaleLimit(const g::ThrustAssessment& a, double s_min) {
+  return a.objective == g::AssessmentObjective::min_thickness && a.feasible &&
+         a.thickness_scale <= s_min * (1 + 1e-6);
+}
+
 /// One sentence for the report: safe or not, and why.
-std::string verdict(const g::ThrustAssessment& a, double nominal_thickness) {
+std::string verdict(const g::ThrustAssessment& a, double nominal_thickness, double s_min) {
   const bool thickness = a.objective == g::AssessmentObjective::min_thickness;
   if (!a.feasible)
     return "not shown safe: the optimisation did not succeed (status '" + a.status +
            "', least constraint violation " + number(a.violation) +
            "): no thrust network of this connectivity was found within the thickness";
   if (!thickness) return "safe: a compression-only thrust network lies within the thickness";
-  const std::string figures = "t_min = " + number(a.thickness_scale * nominal_thickness) +
-                              " m, t = " + number(nominal_thickness) + " m, GSF " + number(a.gsf);
+  const std::string t_min = number(a.thickness_scale * nominal_thickness) + " m";
+  const std::string t = ", t = " + number(nominal_thickness) + " m, GSF ";
+  if (atLowerScaleLimit(a, s_min))
+    return "safe: a thrust network fits within the thickness (t_min <= " + t_min +
+           ", the lower limit of the search s = " + number(s_min) + t + ">= " + number(a.gsf) + ")";
+  const std::string figures = "t_min = " + t_min + t + number(a.gsf);
   return shownSafe(a) ? "safe: a thrust network fits within the thickness (" + figures + " >= 1)"
                       : "not safe: the thinnest envelope that contains a thrust network is "
                         "thicker than the vault (" +
@@ -71,13 +82,13 @@ std::string verdict(const g::ThrustAssessment& a, double nominal_thickness) {
 }
 
 /// The report of an assessment (docs/assessment.md, "Reading the report").
-json reportJson(const g::ThrustAssessment& a, double nominal_thickness) {
+json reportJson(const g::ThrustAssessment& a, double nominal_thickness, double s_min) {
   json r = {
       {"objective", g::to_string(a.objective)},
       {"support_model", g::to_string(a.supports)},
       {"safe", shownSafe(a)},
       {"solved", a.feasible},
-      {"verdict", verdict(a, nominal_thickness)},
+      {"verdict", verdict(a, nominal_thickness, s_min)},
       {"status", a.status},
       {"objective_value", a.objective_value},
       {"thrust", a.thrust},
@@ -92,6 +103,7 @@ json reportJson(const g::ThrustAssessment& a, double nominal_thickness) {
   if (a.objective == g::AssessmentObjective::min_thickness) {
     r["t_min"] = a.thickness_scale * nominal_thickness;
     r["gsf"] = a.gsf;
+    r["at_lower_scale_limit"] = atLowerScaleLimit(a, s_min);
   }
   return r;
 }
@@ -221,7 +233,8 @@ void compute(ComputeContext& ctx) {
     }
   ctx.setOutput("network", network);
   ctx.setOutput("section", sectionOf(ctx, a, *envelope.envelope));
-  ctx.setOutput("report", makeValue<RecordValue>(reportJson(a, envelope.envelope->thickness(at))));
+  ctx.setOutput("report",
+                makeValue<RecordValue>(reportJson(a, envelope.envelope->thickness(at), o.s_min)));
 }
 
 }  // namespace
@@ -254,7 +267,9 @@ NodeType thrustInEnvelopeNode() {
       "Outputs: `network` (the answer, viewable like any ThrustNetwork; its force diagram is "
       "the solution's weights, or q, on the same connectivity) and `report` ({objective, "
       "support_model, safe, solved, verdict, status, objective_value, thrust, "
-      "thickness_scale, t_min and gsf for min_thickness, iterations, violation, "
+      "thickness_scale, t_min, gsf and at_lower_scale_limit for min_thickness (true: the "
+      "search stopped at its lower limit s = 0.001, so t_min is at most that and GSF at least), "
+      "iterations, violation, "
       "intrados_contacts, extrados_contacts — the hinge vertices}) and `section` (the "
       "vertical cut through the plan points `section` — by default along x through the "
       "middle of the plan —: masonry at the answer's thickness scale, the thrust's crossing "

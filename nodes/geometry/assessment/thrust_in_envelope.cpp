@@ -154,6 +154,10 @@ ThrustProblem build_thrust_problem(const Triangulation& t, const Envelope& envel
     hidden[i] = P.topology.isolated[i];
   for (int h : t.hidden)
     hidden[h] = true;
+  for (int i = 0; i < n; ++i)  // no masonry there: no bounds, no load
+    if (!hidden[i] && !envelope.contains(p[i]))
+      throw GeometryError("vertex " + std::to_string(i) + " at " + format_point(p[i]) +
+                          " lies outside the envelope's plan");
   for (int e = 0; e < P.topology.num_edges(); ++e)
     if (P.topology.is_boundary_edge(e))
       for (int v : P.topology.edges[e])

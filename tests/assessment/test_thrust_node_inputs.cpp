@@ -1,0 +1,62 @@
+// ThrustInEnvelope through graphs: inputs it must refuse or flag. A plan beside the envelope
+// is an evaluation error located at the node (no report: there is no masonry there); a
+// min_thickness search that stops at its lower limit s = 0.001 says t_min is only an upper
+// bound (a shallow cap, whose middle surface the triangulation's weights reach exactly).
+#include <catch2/catch.hpp>
+#include <fstream>
+#include <sstream>
+#include <vaultgraph/vaultgraph.hpp>
+
+using namespace vaultgraph;
+using Catch::Matchers::Contains;
+using Catch::Matchers::StartsWith;
+using nlohmann::json;
+
+namespace {
+json domeAssessment() {
+  std::ifstream in(std::string(VAULTGRAPH_SOURCE_DIR) + "/graphs/dome_assessment.json");
+  std::stringstream s;
+  s << in.rdbuf();
+  return json::parse(s.str());
+}
+}  // namespace
+
+TEST_CASE("ThrustInEnvelope: a plan beside the envelope is a located error, no report",
+          "[assessment]") {
+  json graph = domeAssessment();
+  // the points' own square, 10 m beside the dome of radius 5 m about the origin
+  graph["nodes"]["pts"]["inputs"] = json::object();
+  graph["nodes"]["pts"]["params"]["domain"] = {{"outer", {{10, 10}, {20, 10}, {20, 20}, {10, 20}}}};
+  Graph g = loadString(graph.dump(1), "beside.json");
+  try {
+    g.evaluate("report");
+    FAIL("no error");
+  } catch (const EvaluationError& e) {
+    const Diagnostic& d = e.diagnostics().at(0);
+    CHECK(d.node == "safe");
+    CHECK(d.pointer == "/nodes/safe");
+    CHECK_THAT(d.message, Contains("lies outside the envelope's plan"));
+    CHECK_THAT(d.format(), StartsWith("beside.json:"));
+  }
+}
+
+TEST_CASE("ThrustInEnvelope: min_thickness at the search's lower limit is flagged",
+          "[assessment]") {
+  json graph = domeAssessment();
+  graph["nodes"]["env"]["params"]["rise"] = 2.5;  // a shallow cap, opening angle 60 degrees
+  graph["nodes"]["safe"]["params"]["support_model"] = "fixed";
+  Graph g = loadString(graph.dump(1), "cap.json");
+  const json report = g.evaluate("report")->toJson();
+  INFO(report.dump());
+  REQUIRE(report["solved"] == true);
+  CHECK(report["thickness_scale"].get<double>() == Approx(0.001));
+  CHECK(report["at_lower_scale_limit"] == true);
+  CHECK_THAT(report["verdict"].get<std::string>(),
+             StartsWith("safe:") && Contains("t_min <= 0.0005 m") &&
+                 Contains("the lower limit of the search") && Contains("GSF >= 1e+03"));
+  // the hemisphere's t_min lies well inside the search: not flagged
+  Graph hemisphere = loadString(domeAssessment().dump(1), "dome.json");
+  const json full = hemisphere.evaluate("report")->toJson();
+  CHECK(full["at_lower_scale_limit"] == false);
+  CHECK_THAT(full["verdict"].get<std::string>(), Contains("t_min = 0.279 m"));
+}
