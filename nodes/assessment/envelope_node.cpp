@@ -24,6 +24,10 @@ constexpr double kDegree = M_PI / 180;
 
 /// The param a geometry error is about (its message names it), for the error's location.
 std::string paramOf(const std::string& message, const std::string& kind) {
+  if (kind == "meshes" || kind == "middle_mesh")  // "the intrados mesh ...", "the middle ..."
+    for (const char* surface : {"intrados", "extrados", "middle"})
+      if (message.find(std::string("the ") + surface) != std::string::npos)
+        return std::string(surface) + "_file";
   for (const char* p : {"thickness", "rise", "radius", "length"})
     if (message.find(p) != std::string::npos) return p;
   if (message.find("span") != std::string::npos) return kind == "barrel" ? "span" : "span_x";
@@ -45,9 +49,10 @@ std::shared_ptr<const g::Envelope> build(const ComputeContext& ctx, const std::s
   const double zs = ctx.number("springing");
   d = {{"kind", kind}, {"springing", zs}};
   if (kind == "meshes" || kind == "middle_mesh") {
-    if (kind == "meshes")
-      return g::make_mesh_envelope(meshParam(ctx, "intrados_file", d),
-                                   meshParam(ctx, "extrados_file", d), zs);
+    if (kind == "meshes") {  // read in this order: an error names the intrados first
+      const g::MeshData intrados = meshParam(ctx, "intrados_file", d);
+      return g::make_mesh_envelope(intrados, meshParam(ctx, "extrados_file", d), zs);
+    }
     d["thickness"] = ctx.number("thickness");
     return g::make_middle_mesh_envelope(meshParam(ctx, "middle_file", d), ctx.number("thickness"),
                                         zs);

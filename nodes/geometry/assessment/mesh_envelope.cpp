@@ -21,6 +21,7 @@ class HeightField {
     for (const Point3& v : mesh_.vertices)
       plan_.push_back(v.head<2>());
     locator_ = std::make_unique<PlanLocator>(plan_, mesh_.faces);
+    require_height_field(name);
   }
   /// false when no triangle lies below/above p
   bool at(const Point2& p, double& z, Point2* gradient = nullptr) const {
@@ -39,6 +40,27 @@ class HeightField {
     }
     return true;
   }
+  /// Throws unless one triangle lies above each plan point: a triangle whose plan centroid
+  /// lies in another one (two layers, a fold) would be hidden by the lowest-index one.
+  void require_height_field(const char* name) const {
+    for (int f = 0; f < static_cast<int>(mesh_.faces.size()); ++f) {
+      const Face& face = mesh_.faces[f];
+      const Point2 &a = plan_[face[0]], &b = plan_[face[1]], &c = plan_[face[2]];
+      const Point2 u = b - a, v = c - a;
+      const double edge2 = std::max({u.squaredNorm(), v.squaredNorm(), (c - b).squaredNorm()});
+      if (std::abs(u.x() * v.y() - u.y() * v.x()) <= 1e-10 * edge2) continue;  // vertical
+      const Point2 centroid = (a + b + c) / 3;
+      const int other = locator_->locate(centroid).face;
+      if (other != f)
+        throw GeometryError(std::string("envelope: the ") + name +
+                            " mesh is not a height field over the plan: its triangles " +
+                            std::to_string(other) + " and " + std::to_string(f) + " overlap at " +
+                            format_point(centroid));
+    }
+  }
+  /// The plan positions of the vertices and their heights.
+  const VertexData<Point2>& plan() const { return plan_; }
+  const MeshData& mesh() const { return mesh_; }
   double lowest() const {
     double z = std::numeric_limits<double>::infinity();
     for (const Point3& v : mesh_.vertices)
@@ -97,6 +119,7 @@ class TwoMeshEnvelope final : public Envelope {
   TwoMeshEnvelope(const MeshData& intrados, const MeshData& extrados, double springing)
       : intrados_(intrados, "intrados"), extrados_(extrados, "extrados") {
     zs_ = std::isnan(springing) ? extrados_.lowest() : springing;
+    require_intrados_below_extrados();
   }
   std::string kind() const override { return "meshes"; }
   double middle(const Point2& p) const override {
@@ -137,6 +160,29 @@ class TwoMeshEnvelope final : public Envelope {
   }
 
  private:
+  /// At every vertex of either mesh above which the other one exists: z_intrados <= z_extrados
+  /// (to 1e-9 of the larger height; swapped files fail here).
+  void require_intrados_below_extrados() const {
+    const auto check = [](const HeightField& mesh, const HeightField& other, bool is_intrados) {
+      std::vector<bool> used(mesh.plan().size(), false);
+      for (const Face& f : mesh.mesh().faces)
+        for (int v : f)
+          used[v] = true;
+      for (std::size_t i = 0; i < mesh.plan().size(); ++i) {
+        if (!used[i]) continue;
+        const double z = mesh.mesh().vertices[i].z();
+        double z_other;
+        if (!other.at(mesh.plan()[i], z_other)) continue;
+        const double lo = is_intrados ? z : z_other, hi = is_intrados ? z_other : z;
+        if (lo > hi + 1e-9 * std::max({1.0, std::abs(lo), std::abs(hi)}))
+          throw GeometryError("envelope: the intrados lies above the extrados at " +
+                              format_point(mesh.plan()[i]) + " (z " + std::to_string(lo) + " > " +
+                              std::to_string(hi) + ")");
+      }
+    };
+    check(intrados_, extrados_, true);
+    check(extrados_, intrados_, false);
+  }
   HeightField intrados_, extrados_;
   double zs_ = 0;
 };
@@ -149,7 +195,7 @@ class MiddleMeshEnvelope final : public Envelope {
       throw GeometryError("envelope: thickness must be a positive number");
     zs_ = std::isnan(springing) ? middle_.lowest() : springing;
   }
-  std::string kind() const override { return "meshes"; }
+  std::string kind() const override { return "middle_mesh"; }
   double middle(const Point2& p) const override {
     double z;
     return middle_.at(p, z) ? z : zs_;

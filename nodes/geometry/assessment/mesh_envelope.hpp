@@ -14,7 +14,9 @@ namespace vaultgraph::geometry {
 /// lo = m - s (hi0 - lo0) / 2, hi = m + s (hi0 - lo0) / 2. Where only the extrados lies above p
 /// (the springing ring) lo = z_s and hi = z_s + s (hi0 - z_s). The springing height is
 /// `springing`, or the lowest extrados vertex when it is NaN. The springing outline is the
-/// intrados' boundary.
+/// intrados' boundary. Throws GeometryError when a mesh is not a height field over the plan
+/// (a triangle's plan centroid inside another triangle) or the intrados lies above the
+/// extrados at a vertex of either mesh.
 std::shared_ptr<const Envelope> make_mesh_envelope(const MeshData& intrados,
                                                    const MeshData& extrados, double springing);
 
