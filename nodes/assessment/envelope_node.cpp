@@ -126,6 +126,9 @@ void compute(ComputeContext& ctx) {
     for (std::size_t k = 1; k < loops.size(); ++k)
       domain["holes"].push_back(loopJson(loops[k]));
   }
+  // the masonry's unit weight travels with the envelope: ThrustInEnvelope's default
+  description["density"] = density;
+  if (fill_density > 0) description["fill"] = {{"density", fill_density}, {"level", fill_level}};
   ctx.setOutput("envelope", std::make_shared<EnvelopeValue>(envelope, description));
   ctx.setOutput("loads", loads);
   ctx.setOutput("domain", makeValue<RecordValue>(std::move(domain)));

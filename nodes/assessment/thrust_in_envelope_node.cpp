@@ -36,6 +36,7 @@ json reportUnits(g::AssessmentObjective objective) {
           {"t_min", "m"},
           {"gsf", "1"},
           {"eps", "kN/m"},
+          {"density", "kN/m^3"},
           // rows: heights within the envelope (m), r_e >= eps (kN/m)
           {"violation", "m (envelope rows), kN/m (r_e >= eps rows)"}};
 }
@@ -217,7 +218,9 @@ void compute(ComputeContext& ctx) {
   } catch (const g::GeometryError& e) {
     throw ParamError("support_model", e.what());
   }
-  o.density = ctx.number("density");
+  // the unit weight: the Envelope node's `density` unless given here
+  const bool ownDensity = ctx.hasParam("density");
+  o.density = ownDensity ? ctx.number("density") : envelope.description.value("density", 20.0);
   o.eps_relative = ctx.number("eps");
   o.s_max = ctx.number("max_scale");
   o.ipopt.tolerance = ctx.number("tolerance");
@@ -233,8 +236,13 @@ void compute(ComputeContext& ctx) {
     }
   ctx.setOutput("network", network);
   ctx.setOutput("section", sectionOf(ctx, a, *envelope.envelope));
-  ctx.setOutput("report",
-                makeValue<RecordValue>(reportJson(a, envelope.envelope->thickness(at), o.s_min)));
+  json report = reportJson(a, envelope.envelope->thickness(at), o.s_min);
+  report["density"] = o.density;
+  report["density_from"] = ownDensity ? "param" : "envelope";
+  // the fill of the Envelope's loads is not part of (T1): say so rather than drop it silently
+  if (envelope.description.contains("fill"))
+    report["fill"] = "not carried: the assessment loads the masonry's self-weight only";
+  ctx.setOutput("report", makeValue<RecordValue>(std::move(report)));
 }
 
 }  // namespace
@@ -294,7 +302,10 @@ NodeType thrustInEnvelopeNode() {
   ParamSpec supports =
       makeParam("support_model", ParamKind::Enum, "joint", "fixed, free or joint (see above)");
   supports.choices = {"fixed", "free", "joint"};
-  ParamSpec density = makeParam("density", ParamKind::Number, 20.0, "unit weight (kN/m³)");
+  ParamSpec density =
+      makeParam("density", ParamKind::Number, nullptr,
+                "unit weight (kN/m³); default: the Envelope node's `density` (the report says "
+                "which: `density`, `density_from`)");
   density.min = 0;
   ParamSpec eps = makeParam("eps", ParamKind::Number, 1e-6,
                             "r_e >= eps x mean starting force density on interior edges");

@@ -55,6 +55,33 @@ TEST_CASE("ThrustInEnvelope: the dome example's network lies within the thicknes
   CHECK(!report["extrados_contacts"].empty());
 }
 
+TEST_CASE("ThrustInEnvelope: the unit weight is the Envelope's unless given", "[assessment]") {
+  // best_fit is homogeneous in (loads, force densities): the heights stay, the thrust scales
+  // with the density, so the envelope's density must reach (T1)
+  Graph g =
+      loadString(readFile(std::string(VAULTGRAPH_SOURCE_DIR) + "/graphs/dome_assessment.json"),
+                 "dome_assessment.json");
+  g.setParam("safe.objective", "best_fit");
+  g.setParam("env.density", 18.0);
+  const json fromEnvelope = g.evaluate("report")->toJson();
+  REQUIRE(fromEnvelope["solved"] == true);
+  CHECK(fromEnvelope["density"] == 18.0);
+  CHECK(fromEnvelope["density_from"] == "envelope");
+  CHECK(!fromEnvelope.contains("fill"));
+  g.setParam("safe.density", 18.0);
+  const json given = g.evaluate("report")->toJson();
+  CHECK(given["density_from"] == "param");
+  CHECK(given["thrust"].get<double>() == fromEnvelope["thrust"].get<double>());
+  g.setParam("safe.density", 24.0);
+  const json heavier = g.evaluate("report")->toJson();
+  CHECK(heavier["thrust"].get<double>() ==
+        Approx(fromEnvelope["thrust"].get<double>() * 24 / 18).epsilon(1e-6));
+  // a fill on the envelope is not carried by (T1): the report says so
+  g.setParam("env.fill_density", 16.0);
+  g.setParam("env.fill_level", 2.0);
+  CHECK(g.evaluate("report")->toJson().contains("fill"));
+}
+
 TEST_CASE("ThrustInEnvelope: an unknown objective is a located param error", "[assessment]") {
   std::string text = readFile(std::string(VAULTGRAPH_SOURCE_DIR) + "/graphs/dome_assessment.json");
   const std::string from = "\"objective\": \"min_thickness\"";
