@@ -10,9 +10,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 #include "geometry/assessment/parametric_envelopes.hpp"
 #include "geometry/assessment/thrust_in_envelope.hpp"
+#include "geometry/assessment/tributary_loads.hpp"
 #include "heyman_dome.hpp"
 #include "sphere_dome.hpp"
 #include "warm_start.hpp"
@@ -56,20 +58,50 @@ int main(int argc, char** argv) {
         "%s, s = %.5f (t/R = %.5f), objective %.6g\n",
         n, objective.c_str(), model.c_str(), self_weight.c_str(), start_name, seconds, a.iterations,
         a.status.c_str(), a.thickness_scale, a.thickness_scale * t / R, a.objective_value);
-    // where the answer touches: support heights and the hinge radii (r / R)
-    double zs_lo = INFINITY, zs_hi = -INFINITY;
+    // where the answer touches: support heights, the hinge rings (r / R, distinct to 1e-3)
+    // and where each support's reaction line meets the springing plane z = 0, as the
+    // offset from the support in units of the half joint t_s / 2 (T4 active at +-1)
+    double zs_lo = INFINITY, zs_hi = -INFINITY, meet_lo = INFINITY, meet_hi = -INFINITY;
+    const VertexData<double> own =
+        o.self_weight == SelfWeight::tributary
+            ? tributary_self_weight(tri.points, tri.faces, *dome, o.density, 8)
+            : VertexData<double>(n, 0.0);
+    std::vector<Point2> H(n, Point2::Zero());
+    std::vector<double> V(n, 0.0);
+    for (std::size_t e = 0; e < a.network.edges.size(); ++e)
+      for (int end = 0; end < 2; ++end) {
+        const int v = a.network.edges[e][end], j = a.network.edges[e][1 - end];
+        const double r = a.network.force_densities[e];
+        H[v] += r * (tri.points[v] - tri.points[j]);
+        V[v] += r * (a.network.vertices[j].z() - a.network.vertices[v].z());
+      }
     for (int i = 0; i < n; ++i)
       if (tri.supported[i]) {
-        zs_lo = std::min(zs_lo, a.network.vertices[i].z() / R);
-        zs_hi = std::max(zs_hi, a.network.vertices[i].z() / R);
+        const double z = a.network.vertices[i].z();
+        zs_lo = std::min(zs_lo, z / R);
+        zs_hi = std::max(zs_hi, z / R);
+        const double vertical = V[i] + a.thickness_scale * own[i];
+        const double meet = z * H[i].dot(tri.points[i].normalized()) / vertical;
+        const double half_joint = 0.5 * a.thickness_scale * t;
+        meet_lo = std::min(meet_lo, meet / half_joint);
+        meet_hi = std::max(meet_hi, meet / half_joint);
       }
-    std::printf("  support z / R %.4f .. %.4f; intrados contacts at r / R", zs_lo, zs_hi);
-    for (int i : a.intrados_contacts)
-      std::printf(" %.3f", tri.points[i].norm() / R);
-    std::printf("; extrados contacts at r / R");
-    for (int i : a.extrados_contacts)
-      std::printf(" %.3f", tri.points[i].norm() / R);
-    std::printf("\n");
+    const auto rings_of = [&](const std::vector<int>& contacts) {
+      std::vector<double> radii;
+      for (int i : contacts)
+        radii.push_back(std::round(1000 * tri.points[i].norm() / R) / 1000);
+      std::sort(radii.begin(), radii.end());
+      radii.erase(std::unique(radii.begin(), radii.end()), radii.end());
+      std::string text;
+      for (double r : radii)
+        text += " " + std::to_string(r).substr(0, 5);
+      return text;
+    };
+    std::printf(
+        "  support z / R %.4f .. %.4f; reaction meets z = 0 at %.3f .. %.3f half joints outward;"
+        " intrados rings r / R%s; extrados rings r / R%s\n",
+        zs_lo, zs_hi, meet_lo, meet_hi, rings_of(a.intrados_contacts).c_str(),
+        rings_of(a.extrados_contacts).c_str());
   };
   report("pipeline", [&] { return assess_thrust_in_envelope(tri, *dome, o); });
   // the second, independent solve: the same NLP started inside the envelope
