@@ -2,7 +2,8 @@
 // kN/m^3) on hexagonal ring triangulations of its plan (1 + 3 k (k + 1) vertices), objectives
 // min_thickness and best_fit, each support model and self-weight model asked for; prints vertices,
 // wall time, Ipopt iterations, status and t_min / R; min_thickness twice: from the pipeline's start
-// and from the best_fit answer (tests/assessment/warm_start.hpp). Usage: bench_safety RINGS
+// and from the best_fit answer (tests/assessment/warm_start.hpp), and by the force-density
+// formulation on the same triangulated network (a second method). Usage: bench_safety RINGS
 // [objective] [model] [vertex|tributary] [eps_relative (1e-6)] [twist of the odd rings (0.3)].
 #include <algorithm>
 #include <chrono>
@@ -12,11 +13,13 @@
 #include <string>
 #include <vector>
 
+#include "geometry/assessment/network_thrust_in_envelope.hpp"
 #include "geometry/assessment/parametric_envelopes.hpp"
 #include "geometry/assessment/thrust_in_envelope.hpp"
 #include "geometry/assessment/tributary_loads.hpp"
 #include "heyman_dome.hpp"
 #include "sphere_dome.hpp"
+#include "triangulated_network.hpp"
 #include "warm_start.hpp"
 
 using namespace vaultgraph::geometry;
@@ -107,6 +110,12 @@ int main(int argc, char** argv) {
   // the second, independent solve: the same NLP started inside the envelope
   if (o.objective == AssessmentObjective::min_thickness)
     report("best_fit", [&] { return fixtures::min_thickness_from_best_fit(tri, *dome, o); });
+  // a second method: the force-density formulation on the same triangulated network
+  // (tests/assessment/triangulated_network.hpp), its own start
+  if (o.objective == AssessmentObjective::min_thickness) {
+    const PolygonNetwork net = fixtures::triangulated_network(tri);
+    report("network (q)", [&] { return assess_network_in_envelope(net, *dome, o); });
+  }
   // a third start for the dome: best_fit to Heyman's thrust surface at 1.1 x its t_min (the
   // axisymmetric oracle, tests/assessment/heyman_dome.hpp), then min_thickness from there
   if (o.objective == AssessmentObjective::min_thickness && std::getenv("BENCH_HEYMAN_START")) {

@@ -2,29 +2,20 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "geometry/assessment/parametric_envelopes.hpp"
 #include "geometry/assessment/thrust_in_envelope.hpp"
+#include "hemisphere_envelope.hpp"
 #include "heyman_dome.hpp"
 #include "sphere_dome.hpp"
 #include "warm_start.hpp"
 
 using namespace vaultgraph::geometry;
-
-namespace {
-std::shared_ptr<const Envelope> hemisphere(double t) {
-  DomeParams d;
-  d.radius = 1;
-  d.rise = 1;
-  d.thickness = t;
-  return make_dome_envelope(d);
-}
-}  // namespace
+using fixtures::unit_hemisphere;
 
 double t_min_over_R(const Triangulation& tri, SupportModel model) {
   ThrustInEnvelopeOptions o;
   o.objective = AssessmentObjective::min_thickness;
   o.supports = model;
-  const ThrustAssessment a = assess_thrust_in_envelope(tri, *hemisphere(0.1), o);
+  const ThrustAssessment a = assess_thrust_in_envelope(tri, *unit_hemisphere(0.1), o);
   REQUIRE(a.feasible);
   CHECK(a.gsf == Approx(1 / a.thickness_scale));
   return 0.1 * a.thickness_scale;
@@ -36,7 +27,7 @@ ThrustAssessment at_thickness(const Triangulation& tri, double t, AssessmentObje
   o.objective = objective;
   o.supports = model;
   o.ipopt.max_iterations = 1000;
-  return assess_thrust_in_envelope(tri, *hemisphere(t), o);
+  return assess_thrust_in_envelope(tri, *unit_hemisphere(t), o);
 }
 
 TEST_CASE(
@@ -109,7 +100,7 @@ TEST_CASE(
   o.objective = AssessmentObjective::min_thickness;
   o.supports = SupportModel::joint;
   o.self_weight = SelfWeight::tributary;
-  const auto dome = hemisphere(0.1);
+  const auto dome = unit_hemisphere(0.1);
   const ThrustAssessment a = assess_thrust_in_envelope(tri, *dome, o);
   const ThrustAssessment b = fixtures::min_thickness_from_best_fit(tri, *dome, o);
   REQUIRE(a.feasible);
@@ -125,7 +116,7 @@ TEST_CASE(
 
 TEST_CASE("(T4) with tributary loads counts the support's own weight: s a (V_edges + s f_s)") {
   const Triangulation tri = fixtures::ring_dome_triangulation(1.0, 3, 0.3);
-  const auto dome = hemisphere(0.1);
+  const auto dome = unit_hemisphere(0.1);
   ThrustInEnvelopeOptions o;
   o.supports = SupportModel::joint;
   o.self_weight = SelfWeight::tributary;

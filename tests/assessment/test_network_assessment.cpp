@@ -8,30 +8,24 @@
 #include <cmath>
 
 #include "geometry/assessment/network_thrust_in_envelope.hpp"
-#include "geometry/assessment/parametric_envelopes.hpp"
+#include "hemisphere_envelope.hpp"
 #include "radial_quad_dome.hpp"
 #include "sphere_dome.hpp"
 
 using namespace vaultgraph::geometry;
+using fixtures::unit_hemisphere;
 
 namespace {
 
-std::shared_ptr<const Envelope> unit_hemisphere(double t) {
-  DomeParams d;
-  d.radius = 1;
-  d.rise = 1;
-  d.thickness = t;
-  return make_dome_envelope(d);
-}
-
-/// t_min / R of the unit hemisphere (nominal t = 0.1) on `net`; s0: Ipopt's starting s.
-double t_min_over_R(const PolygonNetwork& net, SupportModel model, double s0 = 1.0) {
+/// t_min / R of the unit hemisphere (nominal t = 0.1) on `net`; s0 > 0: Ipopt's starting s
+/// instead of the problem's (feasible) start.
+double t_min_over_R(const PolygonNetwork& net, SupportModel model, double s0 = 0) {
   ThrustInEnvelopeOptions o;
   o.objective = AssessmentObjective::min_thickness;
   o.supports = model;
   const auto dome = unit_hemisphere(0.1);
   NetworkThrustProblem P = build_network_thrust_problem(net, *dome, o);
-  P.nlp.x0[P.s()] = s0;
+  if (s0 > 0) P.nlp.x0[P.s()] = s0;
   const ThrustAssessment a = solve_network_thrust_problem(P, net, *dome, o);
   INFO(to_string(model) << ": " << a.status << " after " << a.iterations << " iterations");
   REQUIRE(a.feasible);

@@ -2,6 +2,7 @@
 #include "geometry/assessment/envelope_rows.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace vaultgraph::geometry {
 
@@ -36,6 +37,14 @@ void add_envelope_rows(PolynomialNlp& nlp, const Envelope& envelope,
       u[2 * k + 1] = {b.hi, b.dhi_ds, b.d2hi_ds2};
     }
   };
+}
+
+double half_joint_width(const Envelope& envelope, const Point2& p, const Point2& outward,
+                        double nearest) {
+  const Point2 inside = p - 1e-6 * nearest * outward;
+  const double slope = envelope.middle_gradient(inside).norm();
+  const double horizontal = std::isfinite(slope) ? slope / std::sqrt(1 + slope * slope) : 1.0;
+  return 0.5 * envelope.thickness(inside) * horizontal;
 }
 
 void add_best_fit_objective(SparsePolynomial& f, const VertexData<bool>& free_height,

@@ -1,7 +1,8 @@
 // The pieces of the thrust-in-envelope NLP that both formulations share — over a
 // triangulation's weights (thrust_in_envelope.hpp) and over a network's force densities
 // (network_thrust_in_envelope.hpp): the envelope rows (T3) with the thickness scale s a
-// variable, the best-fit objective and the hinge vertices of an answer. Heights are the
+// variable, the joint's half width of (T4), the best-fit objective and the hinge vertices of
+// an answer. Heights are the
 // variables z_first + i.
 #pragma once
 
@@ -18,6 +19,14 @@ namespace vaultgraph::geometry {
 void add_envelope_rows(PolynomialNlp& nlp, const Envelope& envelope,
                        const VertexData<Point2>& positions, const VertexData<bool>& free_height,
                        int z_first, int s_var);
+
+/// (T4) the half width in plan of the base joint at support p: a = t/2 |grad z_m| /
+/// sqrt(1 + |grad z_m|^2) (t/2 where the middle surface is vertical, as a dome's at its
+/// springing), thickness and slope taken as the limit from inside, 1e-6 `nearest` (the
+/// support's shortest edge) along -outward: on the springing outline itself a family may
+/// report thickness 0 and slope 0, and a = 0 would pin the support to the springing height.
+double half_joint_width(const Envelope& envelope, const Point2& p, const Point2& outward,
+                        double nearest);
 
 /// best_fit (and feasible): f += sum over free heights of (z_i - target_i)^2.
 void add_best_fit_objective(SparsePolynomial& f, const VertexData<bool>& free_height,

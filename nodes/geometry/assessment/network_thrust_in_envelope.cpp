@@ -9,6 +9,8 @@
 #include <utility>
 
 #include "geometry/assessment/envelope_rows.hpp"
+#include "geometry/assessment/thrust_start.hpp"
+#include "geometry/assessment/tributary_loads.hpp"
 
 namespace vaultgraph::geometry {
 
@@ -55,6 +57,21 @@ VertexData<Point2> outward_normals(const PolygonNetwork& net, const VertexData<P
 
 std::string vertex_name(int i, const Point2& p) {
   return "vertex " + std::to_string(i) + " at " + format_point(p);
+}
+
+/// (Q2) holds for q at every free vertex to 1e-9 of the largest |q_e| |p_i - p_j| there
+/// (no horizontal point loads).
+bool balanced_horizontally(const NetworkThrustProblem& P, const EdgeData<double>& q) {
+  for (int i : P.free_vertices) {
+    Point2 sum = Point2::Zero();
+    double scale = 0;
+    for (const auto& [e, j] : P.incident[i]) {
+      sum += q[e] * (P.positions[i] - P.positions[j]);
+      scale = std::max(scale, std::abs(q[e]) * (P.positions[i] - P.positions[j]).norm());
+    }
+    if (sum.norm() > 1e-9 * scale) return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -115,14 +132,23 @@ NetworkThrustProblem build_network_thrust_problem(const PolygonNetwork& net,
   }
   if (P.free_vertices.empty()) throw GeometryError("no free vertex: nothing to assess");
 
-  // loads (Q1): self-weight per plan area times the compas_tna tributary area in plan
+  // loads (Q1): self-weight per plan area times the compas_tna tributary area in plan (Eq.
+  // A5), or integrated against the hat functions of the loaded faces' fan triangles (Eq. A7;
+  // supports get their share, which enters (T4) only)
   P.unit_loads.assign(n, 0.0);
   P.point_loads_z.assign(n, 0.0);
-  const VertexData<double> plan_area = compas_tributary_areas(net, VertexData<double>(n, 0.0));
+  const bool tributary = o.unit_loads.empty() && o.self_weight == SelfWeight::tributary;
+  const VertexData<double> weight = tributary
+                                        ? tributary_self_weight(p, loaded_triangles(net), envelope,
+                                                                o.density, o.tributary_subdivisions)
+                                        : compas_tributary_areas(net, VertexData<double>(n, 0.0));
+  if (tributary)
+    for (int v : P.supports)
+      P.unit_loads[v] = weight[v];
   for (int i : P.free_vertices) {
-    P.unit_loads[i] = o.unit_loads.empty()
-                          ? envelope.weight_per_plan_area(p[i], 1.0, o.density) * plan_area[i]
-                          : o.unit_loads[i];
+    P.unit_loads[i] = !o.unit_loads.empty() ? o.unit_loads[i]
+                      : tributary           ? weight[i]
+                                  : envelope.weight_per_plan_area(p[i], 1.0, o.density) * weight[i];
     P.point_loads_z[i] = net.point_loads[i].z();
     if (!std::isfinite(P.unit_loads[i]) || P.unit_loads[i] < 0)
       throw GeometryError("the load at " + vertex_name(i, p[i]) + " is not finite and >= 0 (" +
@@ -156,7 +182,28 @@ NetworkThrustProblem build_network_thrust_problem(const PolygonNetwork& net,
     num += dz * (P.target[i] - z0);
     den += dz * dz;
   }
-  const double k = den > 0 && num > 0 ? num / den : 1.0;
+  double k = den > 0 && num > 0 ? num / den : 1.0;
+  // min_thickness: when the stored q balance horizontally (Q2), start feasible, as the
+  // weights' formulation does (thrust_start.hpp): the stretch k whose heights fit the
+  // thinnest envelope s0, s = 1.05 s0, q scaled by s / k (the loads are s f; point loads,
+  // not scaled by s, make it only nearly balanced). A q out of balance (a designer's diagram
+  // with q = 1) makes no feasible start: s starts at 1 (radial quads: the feasible-height
+  // start ended locally infeasible there)
+  double s_start = 1.0;
+  const bool feasible_start = scale_free && balanced_horizontally(P, q_start);
+  if (feasible_start) {
+    VertexData<double> dz(n, 0.0);
+    std::vector<int> height_vertices;
+    for (int i = 0; i < n; ++i)
+      if (P.free_height[i]) {
+        height_vertices.push_back(i);
+        dz[i] = net.supported[i] ? 0.0 : start.vertices[i].z() - z0;
+      }
+    const StartScale fit =
+        thinnest_containing_stretch(envelope, p, dz, z0, height_vertices, k, o.s_min, o.s_max);
+    k = fit.k;
+    s_start = std::clamp(1.05 * fit.s, o.s_min, o.s_max);
+  }
   // (Q3) q >= 0, not eps (options.eps_relative is the triangulation's): at an unsupported
   // vertex on a free boundary edge horizontal equilibrium itself forces the inward q to 0
   P.eps = 0;
@@ -176,7 +223,7 @@ NetworkThrustProblem build_network_thrust_problem(const PolygonNetwork& net,
       continue;
     }
     nlp.x_lo[P.q(e)] = P.eps;
-    nlp.x0[P.q(e)] = q_start[e] / k;
+    nlp.x0[P.q(e)] = s_start * q_start[e] / k;
   }
   for (int i = 0; i < n; ++i) {
     nlp.x0[P.z(i)] = net.supported[i] ? z0 : z0 + k * (start.vertices[i].z() - z0);
@@ -191,7 +238,7 @@ NetworkThrustProblem build_network_thrust_problem(const PolygonNetwork& net,
   if (scale_free) {
     nlp.x_lo[P.s()] = o.s_min;
     nlp.x_hi[P.s()] = o.s_max;
-    nlp.x0[P.s()] = std::clamp(1.0, o.s_min, o.s_max);
+    nlp.x0[P.s()] = s_start;
   } else {
     fix(P.s(), 1.0);
   }
@@ -216,13 +263,19 @@ NetworkThrustProblem build_network_thrust_problem(const PolygonNetwork& net,
   }
   // (T3) as constraints when s is a variable (else variable bounds, above)
   if (scale_free) add_envelope_rows(nlp, envelope, p, P.free_height, P.z(0), P.s());
-  // (T4): (z_s - z0) H.n - s a V <= 0 <= (z_s - z0) H.n + s a V
+  // min_thickness from the feasible start: the objective s scaled by the number of (T3)
+  // rows, as the weights' formulation does (thrust_in_envelope.cpp), else their barrier
+  // drives s to s_max first (61-vertex triangulation: s = 10 after 3,000 iterations). Not
+  // from s = 1 with unbalanced q (radial quads: locally infeasible with the scaling)
+  if (feasible_start) nlp.objective_scale = std::max(1.0, static_cast<double>(nlp.num_univariate));
+  // (T4): (z_s - z0) H.n - s a V <= 0 <= (z_s - z0) H.n + s a V, V = sum_j q_sj (z_j - z_s)
+  // + s f_s (f_s: the support's own share, tributary loads only)
   if (joint)
     for (int v : P.supports) {
-      const Point2 g = envelope.middle_gradient(p[v]);
-      const double slope = g.norm();
-      const double horizontal = std::isfinite(slope) ? slope / std::sqrt(1 + slope * slope) : 1.0;
-      const double a = 0.5 * envelope.thickness(p[v]) * horizontal;
+      double nearest = INFINITY;
+      for (const auto& [e, j] : P.incident[v])
+        nearest = std::min(nearest, (p[j] - p[v]).norm());
+      const double a = half_joint_width(envelope, p[v], P.support_normals[v], nearest);
       SparsePolynomial upper, lower;
       for (const auto& [e, j] : P.incident[v]) {
         const double d = (p[v] - p[j]).dot(P.support_normals[v]);
@@ -237,6 +290,8 @@ NetworkThrustProblem build_network_thrust_problem(const PolygonNetwork& net,
           both[b]->add(-sign[b] * a, P.q(e), P.z(v), P.s());
         }
       }
+      upper.add(-a * P.unit_loads[v], P.s(), P.s());
+      lower.add(a * P.unit_loads[v], P.s(), P.s());
       add_constraint(std::move(upper), -PolynomialNlp::infinity, 0.0);
       add_constraint(std::move(lower), 0.0, PolynomialNlp::infinity);
     }

@@ -8,16 +8,19 @@
 //   z   the heights of the vertices (supports: fixed, free or joint, as SupportModel)
 //   s   the thickness scale (a variable for min_thickness, else 1)
 //
-//   (Q1) sum_j q_ij (z_i - z_j) = s f_i - pz_i     every free vertex i (f_i = the envelope's
-//                                                  self-weight per plan area at p_i times A_i,
-//                                                  A_i the plan tributary area of compas_tna)
+//   (Q1) sum_j q_ij (z_i - z_j) = s f_i - pz_i     every free vertex i (f_i per SelfWeight:
+//                                                  vertex: the envelope's self-weight per plan
+//                                                  area at p_i times A_i, A_i the plan
+//                                                  tributary area of compas_tna; tributary:
+//                                                  Eq. A7 on the loaded faces' fan triangles)
 //   (Q2) sum_j q_ij (x_i - x_j) = -px_i,
 //        sum_j q_ij (y_i - y_j) = -py_i            every free vertex: horizontal equilibrium,
 //                                                  linear in q (the plan is fixed)
 //   (Q3) q_e >= 0                                  every other edge: compression
 //   (T3) lo_i(s) <= z_i <= hi_i(s)                 as thrust_in_envelope.hpp
 //   (T4) joint model: |(z_s - z_0) H_s.n_s| <= s a_s V_s with H_s = sum_j q_sj (p_s - p_j),
-//        V_s = sum_j q_sj (z_j - z_s) (the meaning of thrust_in_envelope.hpp's (T4))
+//        V_s = sum_j q_sj (z_j - z_s) + s f_s (f_s the support's own share with tributary
+//        loads), a_s the half joint (envelope_rows.hpp): thrust_in_envelope.hpp's (T4)
 //   objectives as thrust_in_envelope.hpp (T = sum_s H_s.n_s).
 // Unlike the triangulation's r(w), q satisfying (Q2) need not come from a regular
 // triangulation: the network's plan is the designer's, not a power dual.
@@ -42,7 +45,8 @@ struct NetworkThrustProblem {
   /// per vertex: (edge, neighbour) of every incident edge, in edge order
   std::vector<std::vector<std::pair<int, int>>> incident;
   VertexData<Point2> positions;
-  VertexData<double> unit_loads;       ///< f_i (0 on supports)
+  VertexData<double> unit_loads;       ///< f_i (on supports 0 unless tributary: their
+                                       ///< share, which enters (T4) only)
   VertexData<double> point_loads_z;    ///< pz_i (+ up, COMPAS), constant in (Q1)
   VertexData<Point2> support_normals;  ///< outward boundary normal at boundary supports
   VertexData<bool> free_height;        ///< z_i is a variable

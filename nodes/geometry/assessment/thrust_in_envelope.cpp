@@ -311,17 +311,10 @@ ThrustProblem build_thrust_problem(const Triangulation& t, const Envelope& envel
   // (T4)
   if (joint)
     for (int v : P.supports) {
-      // the joint's width where the middle surface meets the springing: its thickness and
-      // slope as the limit from inside (at the support itself, on the springing outline, a
-      // family may report thickness 0 and slope 0: then a_s = 0 and (T4) would pin z_s to z0)
       double nearest = INFINITY;
       for (int j : P.topology.vertex_neighbors[v])
         nearest = std::min(nearest, (p[j] - p[v]).norm());
-      const Point2 inside = p[v] - 1e-6 * nearest * P.support_normals[v];
-      const Point2 g = envelope.middle_gradient(inside);
-      const double slope = g.norm();
-      const double horizontal = std::isfinite(slope) ? slope / std::sqrt(1 + slope * slope) : 1.0;
-      const double half_joint = 0.5 * envelope.thickness(inside) * horizontal;
+      const double half_joint = half_joint_width(envelope, p[v], P.support_normals[v], nearest);
       SparsePolynomial moment, vertical;  // (z_s - z0) H.n  and  s a V
       for (std::size_t a = 0; a < P.topology.vertex_edges[v].size(); ++a) {
         const int e = P.topology.vertex_edges[v][a], j = P.topology.vertex_neighbors[v][a];
