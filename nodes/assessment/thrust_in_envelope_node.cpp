@@ -205,6 +205,11 @@ void compute(ComputeContext& ctx) {
   } catch (const g::GeometryError& e) {
     throw ParamError("support_model", e.what());
   }
+  try {
+    o.self_weight = g::self_weight_from(ctx.string("self_weight"));
+  } catch (const g::GeometryError& e) {
+    throw ParamError("self_weight", e.what());
+  }
   o.density = ctx.number("density");
   o.eps_relative = ctx.number("eps");
   o.s_max = ctx.number("max_scale");
@@ -221,7 +226,9 @@ void compute(ComputeContext& ctx) {
     }
   ctx.setOutput("network", network);
   ctx.setOutput("section", sectionOf(ctx, a, *envelope.envelope));
-  ctx.setOutput("report", makeValue<RecordValue>(reportJson(a, envelope.envelope->thickness(at))));
+  json report = reportJson(a, envelope.envelope->thickness(at));
+  report["self_weight"] = g::to_string(o.self_weight);
+  ctx.setOutput("report", makeValue<RecordValue>(std::move(report)));
 }
 
 }  // namespace
@@ -229,19 +236,26 @@ void compute(ComputeContext& ctx) {
 NodeType thrustInEnvelopeNode() {
   NodeType t;
   t.name = "ThrustInEnvelope";
-  t.version = 1;
+  t.version = 2;  // 2: self_weight (default tributary; 1 lumped at the vertex)
   t.summary = "Is the vault safe? A compression-only thrust network within the envelope.";
   t.doc =
       "Looks for a thrust network of the input's connectivity that lies between the "
       "`envelope`'s intrados and extrados and carries the masonry's self-weight (`density` "
-      "kN/m³ × s t × sqrt(1 + |∇z_m|²) per m² of plan, lumped at the vertices), by Ipopt. "
+      "kN/m³ × s t × sqrt(1 + |∇z_m|²) per m² of plan), by Ipopt. `self_weight`: how it "
+      "reaches the vertices — `tributary` (default: the middle surface's weight integrated "
+      "against each vertex's hat function, Eq. A7; exact in total, the supports get their "
+      "share, which bears on the joint; the hemisphere's t_min closest to Heyman's) or "
+      "`vertex` (the weight per plan area at the vertex times its plan area share, Eq. A5; "
+      "supports carry nothing; under-counts where the surface steepens, as at a dome's rim). "
       "Force densities of a power diagram (a triangulation's): over the weights (r(w) ≥ eps: "
-      "compression and a valid regular triangulation; loads on plan one-ring areas / 3), the "
+      "compression and a valid regular triangulation; `vertex` loads on plan one-ring areas "
+      "/ 3), the "
       "heights, and for `min_thickness` the thickness scale s (docs/assessment.md, Eqs. "
       "T1–T4). Force densities of an imported network (ImportNetwork: RhinoVAULT session, "
       "COMPAS mesh, quad diagram): over its q (q ≥ 0, horizontal equilibrium of the fixed "
-      "plan as linear constraints, compas_tno's formulation; loads on compas tributary areas "
-      "in plan), the heights and s (Eqs. Q1–Q3); edges between two supports carry q = 0. "
+      "plan as linear constraints, compas_tno's formulation; `vertex` loads on compas "
+      "tributary areas in plan, `tributary` on the faces' fan triangles), the heights and s "
+      "(Eqs. Q1–Q3); edges between two supports carry q = 0. "
       "`objective`: `feasible` (any network inside; the closest to the middle surface, least "
       "squares), `best_fit` (heights closest to the middle surface), `min_thrust` / "
       "`max_thrust` (the outward horizontal thrust Σ_s H_s·n_s at the supports, kN), "
@@ -253,7 +267,7 @@ NodeType thrustInEnvelopeNode() {
       "weights (or q), heights from a height solve scaled to fit the middle surface.\n\n"
       "Outputs: `network` (the answer, viewable like any ThrustNetwork; its force diagram is "
       "the solution's weights, or q, on the same connectivity) and `report` ({objective, "
-      "support_model, safe, solved, verdict, status, objective_value, thrust, "
+      "support_model, self_weight, safe, solved, verdict, status, objective_value, thrust, "
       "thickness_scale, t_min and gsf for min_thickness, iterations, violation, "
       "intrados_contacts, extrados_contacts — the hinge vertices}) and `section` (the "
       "vertical cut through the plan points `section` — by default along x through the "
@@ -279,6 +293,10 @@ NodeType thrustInEnvelopeNode() {
   ParamSpec supports =
       makeParam("support_model", ParamKind::Enum, "joint", "fixed, free or joint (see above)");
   supports.choices = {"fixed", "free", "joint"};
+  ParamSpec self_weight = makeParam("self_weight", ParamKind::Enum, "tributary",
+                                    "tributary or vertex: how the self-weight reaches the "
+                                    "vertices (see above)");
+  self_weight.choices = {"tributary", "vertex"};
   ParamSpec density = makeParam("density", ParamKind::Number, 20.0, "unit weight (kN/m³)");
   density.min = 0;
   ParamSpec eps = makeParam("eps", ParamKind::Number, 1e-6,
@@ -301,7 +319,8 @@ NodeType thrustInEnvelopeNode() {
     if (!problem.empty()) return problem;
     return v.size() == 2 ? std::string() : std::string("needs exactly two points");
   };
-  t.params = {objective, supports, density, eps, tolerance, iterations, scale, section};
+  t.params = {objective, supports,   self_weight, density, eps,
+              tolerance, iterations, scale,       section};
   auto m = [](std::string name, std::string doc) {
     const std::string key = name;
     return makeMetric<RecordValue>(

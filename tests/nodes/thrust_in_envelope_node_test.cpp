@@ -37,6 +37,7 @@ TEST_CASE("ThrustInEnvelope: the dome example's network lies within the thicknes
   CHECK(report["safe"] == true);  // GSF > 1
   CHECK_THAT(report["verdict"].get<std::string>(), Catch::Matchers::StartsWith("safe:"));
   CHECK(report["support_model"] == "joint");
+  CHECK(report["self_weight"] == "tributary");  // the default
   const double s = report["thickness_scale"], R = 5, t = 0.5;
   CHECK(report["gsf"].get<double>() == Approx(1 / s));
   CHECK(report["t_min"].get<double>() == Approx(s * t));
@@ -53,6 +54,39 @@ TEST_CASE("ThrustInEnvelope: the dome example's network lies within the thicknes
   CHECK(net["residual"]["max"].get<double>() <= 1e-6);
   CHECK(!report["intrados_contacts"].empty());
   CHECK(!report["extrados_contacts"].empty());
+}
+
+TEST_CASE(
+    "ThrustInEnvelope: self_weight vertex lumps the weight at the vertices (less at the rim, "
+    "a thicker t_min than tributary's), stated in the report; an unknown one is a located error",
+    "[assessment]") {
+  const std::string text =
+      readFile(std::string(VAULTGRAPH_SOURCE_DIR) + "/graphs/dome_assessment.json");
+  const std::string from = "\"support_model\": \"joint\"";
+  const auto with = [&](const std::string& self_weight) {
+    std::string changed = text;
+    changed.replace(changed.find(from), from.size(),
+                    from + ", \"self_weight\": \"" + self_weight + "\"");
+    return changed;
+  };
+  Graph tributary = loadString(text, "dome_assessment.json");
+  Graph vertex = loadString(with("vertex"), "vertex.json");
+  const json a = tributary.evaluate("report")->toJson(), b = vertex.evaluate("report")->toJson();
+  REQUIRE(a["solved"] == true);
+  REQUIRE(b["solved"] == true);
+  CHECK(b["self_weight"] == "vertex");
+  INFO("t_min tributary " << a["t_min"] << ", vertex " << b["t_min"]);
+  CHECK(b["t_min"].get<double>() > 1.1 * a["t_min"].get<double>());
+  try {
+    Graph g = loadString(with("lumped"), "bad.json");
+    g.evaluate("report");
+    FAIL("no error");
+  } catch (const DiagnosticError& e) {
+    const Diagnostic& d = e.diagnostics().at(0);
+    CHECK(d.node == "safe");
+    CHECK(d.pointer == "/nodes/safe/params/self_weight");
+    CHECK_THAT(d.format(), Catch::Matchers::StartsWith("bad.json:"));
+  }
 }
 
 TEST_CASE("ThrustInEnvelope: an unknown objective is a located param error", "[assessment]") {
@@ -82,8 +116,8 @@ std::string domeAt(double thickness) {
 
 TEST_CASE("ThrustInEnvelope: a min_thickness solve with GSF < 1 is solved but not safe",
           "[assessment]") {
-  // t = 0.05 m, a tenth of the example's: t_min is the same 0.42 m (the loads scale with s t,
-  // so s_min t does not depend on t), GSF ~ 0.12
+  // t = 0.05 m, a tenth of the example's: t_min is the same 0.22 m (the loads scale with s t,
+  // so s_min t does not depend on t), GSF ~ 0.23
   Graph g = loadString(domeAt(0.05), "thin_dome.json");
   const json report = g.evaluate("report")->toJson();
   INFO(report.dump());
