@@ -57,8 +57,9 @@ TEST_CASE("ThrustInEnvelope: the dome example's network lies within the thicknes
 }
 
 TEST_CASE(
-    "ThrustInEnvelope: self_weight vertex lumps the weight at the vertices (less at the rim, "
-    "a thicker t_min than tributary's), stated in the report; an unknown one is a located error",
+    "ThrustInEnvelope: self_weight vertex lumps the weight at the vertices (less at the rim and "
+    "a thicker t_min than tributary's) and is stated in the report. An unknown one is a "
+    "located error",
     "[assessment]") {
   const std::string text =
       readFile(std::string(VAULTGRAPH_SOURCE_DIR) + "/graphs/dome_assessment.json");
