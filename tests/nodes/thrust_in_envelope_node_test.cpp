@@ -57,14 +57,21 @@ TEST_CASE("ThrustInEnvelope: the dome example's network lies within the thicknes
 }
 
 TEST_CASE("ThrustInEnvelope: the unit weight is the Envelope's unless given", "[assessment]") {
-  // best_fit is homogeneous in (loads, force densities): the heights stay, the thrust scales
-  // with the density, so the envelope's density must reach (T1)
+  // the loads of (T1) are linear in the unit weight (best_fit: s = 1), so the envelope's
+  // density must reach them: total load 18 / 24 of the param's 24
   Graph g =
       loadString(readFile(std::string(VAULTGRAPH_SOURCE_DIR) + "/graphs/dome_assessment.json"),
                  "dome_assessment.json");
   g.setParam("safe.objective", "best_fit");
   g.setParam("env.density", 18.0);
+  const auto totalLoad = [&g] {
+    double total = 0;
+    for (const json& f : g.evaluate("network")->toJson()["loads"])
+      total += f.get<double>();
+    return total;
+  };
   const json fromEnvelope = g.evaluate("report")->toJson();
+  const double load18 = totalLoad();
   REQUIRE(fromEnvelope["solved"] == true);
   CHECK(fromEnvelope["density"] == 18.0);
   CHECK(fromEnvelope["density_from"] == "envelope");
@@ -73,10 +80,9 @@ TEST_CASE("ThrustInEnvelope: the unit weight is the Envelope's unless given", "[
   const json given = g.evaluate("report")->toJson();
   CHECK(given["density_from"] == "param");
   CHECK(given["thrust"].get<double>() == fromEnvelope["thrust"].get<double>());
+  CHECK(totalLoad() == load18);
   g.setParam("safe.density", 24.0);
-  const json heavier = g.evaluate("report")->toJson();
-  CHECK(heavier["thrust"].get<double>() ==
-        Approx(fromEnvelope["thrust"].get<double>() * 24 / 18).epsilon(1e-6));
+  CHECK(totalLoad() == Approx(load18 * 24 / 18).epsilon(1e-12));
   // a fill on the envelope is not carried by (T1): the report says so
   g.setParam("env.fill_density", 16.0);
   g.setParam("env.fill_level", 2.0);
