@@ -61,6 +61,11 @@ void compute(ComputeContext& ctx) {
   const QpEditorPool::Lease lease = QpEditorPool::instance().acquire(t, o);
   ctx.note("reused", lease.reused() ? "diagram and QP set-up" : "nothing");
   g::QpEditResult r = lease.editor().solve(w.weights);
+  // the path the solver took (a warm start from the kept editor's previous answer, or cold);
+  // the answer's bits do not depend on it, the path statistics below do
+  json solver = qpStatsJson(r.qp, "m^2");
+  solver["warm_start"] = r.qp.method == "schur-active-set" || r.qp.schur_steps > 0;
+  solver["schur_steps"] = r.qp.schur_steps;
   json active = json::array();
   for (const g::Edge& e : r.active_edges)
     active.push_back({e[0], e[1]});
@@ -78,7 +83,7 @@ void compute(ComputeContext& ctx) {
           {"active_hidden", r.active_hidden},
           {"segment_offsets", r.h},
           // objective sum (w - w_hat)^2 (m^4)
-          {"solver", qpStatsJson(r.qp, "m^2")},
+          {"solver", solver},
           {"units", {{"max_change", "m^2"}, {"min_star", "kN/m"}, {"segment_offsets", "kN m"}}}}));
 }
 
@@ -99,12 +104,18 @@ NodeType qpEditNode() {
       "hidden vertices kept hidden. The output has the input's faces and the new weights.\n\n"
       "The report says whether the edit was feasible as asked (nothing corrected), the "
       "largest correction, the active edges (⋆1 = ε) and solver statistics. An infeasible "
-      "problem is an error naming the kinds of rows of its Farkas certificate. Solver: a "
+      "problem is an error naming the kinds of rows of its Farkas certificate. Solver: on a "
+      "re-evaluation with the same triangulation (a weight slider) the kept editor starts "
+      "from the previous answer's active set (a Schur-complement active-set method on a kept "
+      "factorization: triangular solves per step); otherwise, or when that fails, a "
       "primal-dual active-set method on the n × n normal matrix (one symbolic "
       "factorization); when it cycles or stalls, a sparse interior point and the active-set "
       "method from its answer (exact); when that fails, the Goldfarb–Idnani dual active-set "
       "method, which cannot cycle and finishes exactly (up to 3000 variables; above, the "
-      "interior point's own answer, ADMM if that failed too).";
+      "interior point's own answer, ADMM if that failed too). Every path ends with the same "
+      "solve from the active set it found: the weights and the report's values are a fresh "
+      "run's bits, except the solver's path statistics (method, iteration and factorization "
+      "counts, `warm_start`, `schur_steps`).";
   t.inputs = {{"triangulation", "Triangulation", true, "the current triangulation (kept)"},
               {"weights", "Weights", true, "the desired weights ŵ"}};
   t.outputs = {{"triangulation", "Triangulation", true, "same faces, edited weights"},

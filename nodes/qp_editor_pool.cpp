@@ -24,7 +24,8 @@ bool sameQp(const g::QpOptions& a, const g::QpOptions& b) {
          a.max_polish_iterations == b.max_polish_iterations &&
          a.max_admm_iterations == b.max_admm_iterations && a.tolerance == b.tolerance &&
          a.admm_eps == b.admm_eps && a.dense_limit == b.dense_limit &&
-         a.interior_point == b.interior_point;
+         a.interior_point == b.interior_point && a.schur_active_set == b.schur_active_set &&
+         a.schur_max_border == b.schur_max_border;
 }
 
 bool sameOptions(const g::QpEditOptions& a, const g::QpEditOptions& b) {
@@ -61,7 +62,6 @@ void QpEditorPool::release(const Kept* kept) {
 }
 
 QpEditorPool::Lease QpEditorPool::acquire(const g::Triangulation& t, g::QpEditOptions options) {
-  options.warm_start = false;
   Lease lease;
   {
     std::lock_guard<std::mutex> pool(mutex_);

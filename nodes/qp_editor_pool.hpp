@@ -4,9 +4,11 @@
 // A re-evaluation whose triangulation and options are unchanged (compared in full, not by a
 // hash) reuses the kept power diagram and QpEditor: the constraint matrix (Eq. 5's affine
 // rows), the row scaling and the normal matrix's AMD ordering and symbolic factorization
-// (1.4-1.8 ms at 758 vertices) are not rebuilt. The editor solves with warm_start off, so
-// the result and its solver statistics are the bits of a fresh editor's: what was kept
-// changes only the time.
+// (1.4-1.8 ms at 758 vertices) are not rebuilt, and the solve starts from the previous
+// answer's active set (QpSolver's Schur-complement method on a factorization it keeps). Every
+// solve ends with the same final step from the active set it identified, so the weights, the
+// active edges and the residuals are the bits of a fresh editor's; only the solver's path
+// statistics (method, iteration and factorization counts) tell a warm start from a cold one.
 //
 // Process-wide, thread-safe: an editor serves one evaluation at a time (a concurrent one on
 // the same triangulation builds its own and keeps it too). At most kMaxEditors are kept, the
@@ -55,7 +57,7 @@ class QpEditorPool {
   static QpEditorPool& instance();
 
   /// Finds a kept editor for this triangulation and these options or builds one (throws what
-  /// power_dual or the QpEditor constructor throw). options.warm_start is set to false.
+  /// power_dual or the QpEditor constructor throw).
   Lease acquire(const geometry::Triangulation& t, geometry::QpEditOptions options);
 
   /// Drops every kept editor that is not in use.

@@ -235,34 +235,36 @@ static void qp() {
 
 // What a weight slider calls on every move (issue 13): a random edit, w^ uniform in
 // [-0.004, 0.004], of the zero weights on a jittered 27 x 28 grid of the unit square (756 sites,
-// graphs/sec5_qp_edit.json's), eps = 1e-3. "node" is what the QPEdit node does per evaluation
-// (power_dual + QpEditor + one cold solve); "warm" re-solves the same editor after a slider
-// step (w^ of the next seed blended 10 % in), the way a session re-evaluates.
+// graphs/sec5_qp_edit.json's), eps = 1e-3. "node" is what the QPEdit node does on a fresh
+// evaluation (power_dual + QpEditor + one cold solve, as in one CLI run); "slider" is the
+// editor QPEdit keeps (QpEditorPool) re-solving after a slider step (w^ of the next seed
+// blended 10 % in) from the previous answer's active set; "jump" is that kept editor given an
+// unrelated random edit (the previous seed's slider step solved before). Each timed solve
+// starts from the same state in every repetition (the solve before it is repeated, untimed).
 static void qprand() {
   std::printf("== QPEdit, random edits +-0.004 of a 758-vertex jittered grid (eps = 1e-3)\n");
   const PointSet ps = setups::sec5_grid();
   const Triangulation t = regular_triangulation(ps, VertexData<double>(ps.size(), 0.0));
-  // node: a fresh evaluation (power_dual + QpEditor + one cold solve); kept: the node on a
-  // slider move (the diagram and editor kept by QpEditorPool, a cold solve: what QPEdit does
-  // now); warm: an editor re-solving from its previous active set (warm_start on)
-  double worst_node = 0, worst_warm = 0, worst_kept = 0, sum_node = 0, sum_warm = 0, sum_kept = 0;
+  struct Stat {
+    double sum = 0, worst = 0;
+    void add(double v) { sum += v, worst = std::max(worst, v); }
+  } node_t, slider_t, jump_t;
   double sum_dual = 0, sum_setup = 0, sum_cold = 0;  // the node's parts, in its best run
+  int slider_schur = 0, slider_factorizations = 0, slider_steps = 0;
   const int seeds = 50;
   const PowerDiagram kept_d = power_dual(t);
-  QpEditOptions ko;
-  ko.epsilon = 1e-3;
-  ko.warm_start = false;
-  QpEditor kept(kept_d, ko);
+  QpEditOptions o;
+  o.epsilon = 1e-3;
+  QpEditor kept(kept_d, o);  // what QpEditorPool keeps for QPEdit
+  VertexData<double> previous = random_weights(ps.size(), -0.004, 0.004, 999);
   for (int seed = 1; seed <= seeds; ++seed) {
     const VertexData<double> w_hat = random_weights(ps.size(), -0.004, 0.004, seed);
     const VertexData<double> w_next = random_weights(ps.size(), -0.004, 0.004, seed + 1000);
     VertexData<double> w2 = w_hat;  // a slider step: 10 % of the next seed's edit blended in
     for (int i = 0; i < ps.size(); ++i)
       w2[i] = 0.9 * w_hat[i] + 0.1 * w_next[i];
-    QpEditOptions o;
-    o.epsilon = 1e-3;
-    QpEditResult r;
-    double node = 1e300, warm = 1e300, kept_ms = 1e300, parts[3] = {0, 0, 0};
+    QpEditResult r, rs, rj;
+    double node = 1e300, slider = 1e300, jump = 1e300, parts[3] = {0, 0, 0};
     for (int rep = 0; rep < std::max(1, g_reps); ++rep) {
       auto t0 = Clock::now();
       const PowerDiagram d = power_dual(t);
@@ -273,39 +275,73 @@ static void qprand() {
       const double total = ms_since(t0);
       if (total < node) parts[0] = dual, parts[1] = setup, parts[2] = total - dual - setup;
       node = std::min(node, total);
+      kept.solve(previous);  // untimed: the state before the jump
       t0 = Clock::now();
-      ed.solve(w2);
-      warm = std::min(warm, ms_since(t0));
+      rj = kept.solve(w_hat);
+      jump = std::min(jump, ms_since(t0));
       t0 = Clock::now();
-      kept.solve(w2);
-      kept_ms = std::min(kept_ms, ms_since(t0));
+      rs = kept.solve(w2);
+      slider = std::min(slider, ms_since(t0));
     }
-    worst_node = std::max(worst_node, node);
-    worst_warm = std::max(worst_warm, warm);
-    worst_kept = std::max(worst_kept, kept_ms);
-    sum_node += node;
-    sum_warm += warm;
-    sum_kept += kept_ms;
+    previous = w2;
+    node_t.add(node);
+    slider_t.add(slider);
+    jump_t.add(jump);
     sum_dual += parts[0];
     sum_setup += parts[1];
     sum_cold += parts[2];
+    slider_schur += rs.qp.method == "schur-active-set";
+    slider_factorizations += rs.qp.factorizations;
+    slider_steps += rs.qp.schur_steps;
     if (seed <= 3)
       std::printf(
           "  seed %d: %zu active, %s (%d active-set it, %d interior-point it, %d "
-          "factorizations), node %.2f ms, kept %.2f ms, warm %.2f ms\n",
+          "factorizations), node %.2f ms; jump %.2f ms (%s); slider %.2f ms (%s, %d Schur "
+          "steps, %d factorizations)\n",
           seed, r.active_edges.size(), r.qp.method.c_str(), r.qp.active_set_iterations,
-          r.qp.interior_point_iterations, r.qp.factorizations, node, kept_ms, warm);
+          r.qp.interior_point_iterations, r.qp.factorizations, node, jump, rj.qp.method.c_str(),
+          slider, rs.qp.method.c_str(), rs.qp.schur_steps, rs.qp.factorizations);
   }
   std::printf(
-      "  %d seeds (%d vertices): node mean %.2f ms, worst %.2f ms; kept editor (a slider move) "
-      "mean %.2f ms, worst %.2f ms; warm re-solve mean %.2f ms, worst %.2f ms (best of %d "
-      "each)  [target: <= 5, <= 2]\n",
-      seeds, ps.size(), sum_node / seeds, worst_node, sum_kept / seeds, worst_kept,
-      sum_warm / seeds, worst_warm, std::max(1, g_reps));
+      "  %d seeds (%d vertices), best of %d each: node (fresh) mean %.2f ms, worst %.2f ms; "
+      "kept editor, slider step: mean %.2f ms, worst %.2f ms; kept editor, unrelated edit: "
+      "mean %.2f ms, worst %.2f ms  [target: every edit <= 5, warm <= 2]\n",
+      seeds, ps.size(), std::max(1, g_reps), node_t.sum / seeds, node_t.worst, slider_t.sum / seeds,
+      slider_t.worst, jump_t.sum / seeds, jump_t.worst);
   std::printf(
       "  node time, mean of the parts: power_dual %.2f ms, QpEditor set-up %.2f ms, cold "
-      "solve %.2f ms\n",
-      sum_dual / seeds, sum_setup / seeds, sum_cold / seeds);
+      "solve %.2f ms; slider steps: %d of %d by the Schur-complement method, %.1f steps and "
+      "%.1f factorizations on average\n",
+      sum_dual / seeds, sum_setup / seeds, sum_cold / seeds, slider_schur, seeds,
+      double(slider_steps) / seeds, double(slider_factorizations) / seeds);
+}
+
+// Profiling aid: only the slider steps of qprand, repeated (perf record bench_processing qpslider).
+static void qpslider() {
+  const PointSet ps = setups::sec5_grid();
+  const Triangulation t = regular_triangulation(ps, VertexData<double>(ps.size(), 0.0));
+  const PowerDiagram d = power_dual(t);
+  QpEditOptions o;
+  o.epsilon = 1e-3;
+  QpEditor kept(d, o);
+  double total = 0;
+  int count = 0;
+  for (int seed = 1; seed <= 50; ++seed) {
+    const VertexData<double> w_hat = random_weights(ps.size(), -0.004, 0.004, seed);
+    const VertexData<double> w_next = random_weights(ps.size(), -0.004, 0.004, seed + 1000);
+    VertexData<double> w2 = w_hat;
+    for (int i = 0; i < ps.size(); ++i)
+      w2[i] = 0.9 * w_hat[i] + 0.1 * w_next[i];
+    kept.solve(w_hat);
+    for (int rep = 0; rep < 10; ++rep) {
+      kept.solve(w_hat);
+      const auto t0 = Clock::now();
+      kept.solve(w2);
+      total += ms_since(t0);
+      ++count;
+    }
+  }
+  std::printf("  qpslider: %d slider steps, mean %.3f ms\n", count, total / count);
 }
 
 // Fig. 10: the unsupported segment's dual vertex moved to (0, b), h penalized, eps = 1e-3:
@@ -580,8 +616,8 @@ int main(int argc, char** argv) {
   auto want = [&](const char* k) {
     // default: everything but scale and the subsets of fig6
     if (what.empty())
-      return std::strcmp(k, "scale") != 0 && std::strcmp(k, "fig6b") != 0 &&
-             std::strcmp(k, "fig6c") != 0;
+      return std::strcmp(k, "scale") != 0 && std::strcmp(k, "qpslider") != 0 &&
+             std::strcmp(k, "fig6b") != 0 && std::strcmp(k, "fig6c") != 0;
     for (const auto& w : what)
       if (w == k) return true;
     return false;
@@ -592,6 +628,7 @@ int main(int argc, char** argv) {
   if (want("fig6c")) fig6("butterfly");
   if (want("qp")) qp();
   if (want("qprand")) qprand();
+  if (want("qpslider")) qpslider();
   if (want("fig10")) fig10();
   if (want("fig11")) fig11();
   if (want("fig7")) fig7();

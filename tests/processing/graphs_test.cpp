@@ -81,8 +81,8 @@ TEST_CASE("graphs: Sec. 5 QPEdit keeps the connectivity with *1 >= epsilon", "[g
 }
 
 TEST_CASE(
-    "graphs: QPEdit re-evaluated with new desired weights reuses its set-up and gives a fresh "
-    "run's bytes",
+    "graphs: QPEdit re-evaluated with new desired weights reuses its set-up, starts warm and "
+    "gives a fresh run's bytes",
     "[graphs]") {
   releaseKeptSolvers();
   Graph g = load(kGraphs + "sec5_qp_edit.json");
@@ -97,7 +97,20 @@ TEST_CASE(
   Graph fresh = load(kGraphs + "sec5_qp_edit.json");
   fresh.setParam("edit.bumps", bump);
   releaseKeptSolvers();  // nothing kept: the fresh graph builds its own editor
-  CHECK(eval(fresh, "report").dump() == report.dump());
+  // the kept editor started from the previous answer's active set; the answer is the fresh
+  // run's, bit for bit, and only the solver's path statistics differ
+  const json fresh_report = eval(fresh, "report");
+  CHECK(report["solver"]["method"] == "schur-active-set");
+  CHECK(report["solver"]["warm_start"] == true);
+  CHECK(fresh_report["solver"]["warm_start"] == false);
+  const auto answer = [](json r) {
+    for (const char* path :
+         {"method", "active_set_iterations", "interior_point_iterations", "admm_iterations",
+          "dual_steps", "factorizations", "warm_start", "schur_steps"})
+      r["solver"].erase(path);
+    return r.dump();
+  };
+  CHECK(answer(fresh_report) == answer(report));
   CHECK(eval(fresh, "qp.triangulation").dump() == tri.dump());
   CHECK(fresh.stats().nodes.at("qp").notes.value("reused", "?") == "nothing");
   // another epsilon is another QP: not reused

@@ -15,6 +15,7 @@
 #include "geometry/optimization/qp_dual_active_set.hpp"
 #include "geometry/optimization/qp_interior_point.hpp"
 #include "geometry/optimization/qp_normal_matrix.hpp"
+#include "geometry/optimization/qp_solver.hpp"
 #include "geometry/processing/qp_edit.hpp"
 #include "setups.hpp"
 
@@ -405,6 +406,77 @@ TEST_CASE("qp: the dual active-set and interior-point methods agree with CGAL on
                         << (bad.A * rb.x)[3] << " l3 " << bad.l[3] << " u(m-2) " << bad.u[m - 2]);
     CHECK(rb.status == QpStatus::not_converged);
   }
+}
+
+TEST_CASE(
+    "qp: warm starts by the Schur-complement active-set method agree with CGAL on random sparse "
+    "QPs with a diagonal P, from active sets far from and close to the answer",
+    "[qp][schur]") {
+  // diagonal P, sparse rows (one-sided, two-sided, equalities); warm starts: the optimum's
+  // active set with k rows flipped, and the empty set (all rows to bring in)
+  std::mt19937 rng(23);
+  std::normal_distribution<double> N(0, 1);
+  std::uniform_real_distribution<double> U(0.1, 1);
+  int schur = 0, starts = 0;
+  for (int trial = 0; trial < 8; ++trial) {
+    const int n = 12 + 4 * trial, m = 3 * n;
+    Qp p;
+    Vec pd(n);
+    for (int j = 0; j < n; ++j)
+      pd[j] = 0.5 + U(rng);
+    p.P = SpMat(pd.asDiagonal());
+    std::vector<Eigen::Triplet<double>> tr;
+    for (int i = 0; i < m; ++i)
+      for (int k = 0; k < 3; ++k)
+        tr.emplace_back(i, int(rng() % n), N(rng));
+    p.A.resize(m, n);
+    p.A.setFromTriplets(tr.begin(), tr.end());
+    Vec x0(n), q(n);
+    for (int j = 0; j < n; ++j) {
+      x0[j] = N(rng);
+      q[j] = 4 * N(rng);
+    }
+    const Vec ax = p.A * x0;  // x0 is feasible
+    p.l.resize(m);
+    p.u.resize(m);
+    for (int i = 0; i < m; ++i) {
+      p.l[i] = i == 0 ? ax[i] : ax[i] - U(rng);
+      p.u[i] = i == 0 ? ax[i] : i % 3 == 0 ? ax[i] + U(rng) : kInf;
+    }
+    p.q = q;
+    INFO("trial " << trial << ": n " << n << ", m " << m);
+    const auto ref = cgal_solve(p);
+    REQUIRE(ref);
+    QpSolver solver(p.P, p.A);
+    const QpSolution cold = solver.solve(p.q, p.l, p.u);
+    REQUIRE(cold.status == QpStatus::solved);
+    for (int flips : {0, 2, 6, m}) {
+      std::vector<signed char> warm = cold.active;
+      if (flips == m) {
+        std::fill(warm.begin(), warm.end(), 0);
+      } else {
+        for (int k = 0; k < flips; ++k) {
+          const int i = 1 + int(rng() % (m - 1));
+          warm[i] = warm[i] ? 0 : p.u[i] < kInf && rng() % 2 ? 1 : -1;
+        }
+      }
+      const QpSolution s = solver.solve(p.q, p.l, p.u, &warm);
+      INFO(flips << " rows flipped: " << s.method << ", " << s.schur_steps << " Schur steps");
+      REQUIRE(s.status == QpStatus::solved);
+      ++starts;
+      schur += s.method == "schur-active-set";
+      for (int j = 0; j < n; ++j)
+        CHECK(s.x[j] == Approx((*ref)[j]).margin(1e-8));
+      CHECK(s.kkt_residual < 1e-9);
+      CHECK(s.max_violation < 1e-9);
+      // the answer's bits do not depend on the start
+      CHECK(s.active == cold.active);
+      CHECK(s.x == cold.x);
+    }
+  }
+  // the warm starts ran the Schur-complement method, not the fallbacks (every one of them
+  // when it works; a broken method would fall back and still be right)
+  CHECK(schur == starts);
 }
 
 TEST_CASE("qp: the interior point on degenerate shapes: no rows, free rows, only equalities",

@@ -315,3 +315,146 @@ TEST_CASE(
   AF.setFromTriplets(tr.begin(), tr.end());
   CHECK(ipopt_run(AF, fL, fU, w_hat, x) == Infeasible_Problem_Detected);
 }
+
+namespace {
+
+// A random slider edit of a zero-weight triangulation: w^ uniform in [-s, s]
+VertexData<double> slider_edit(int n, double s, std::uint64_t seed) {
+  return random_weights(n, -s, s, seed);
+}
+
+}  // namespace
+
+TEST_CASE(
+    "qp: a weight slider's warm chain of 30 steps (Schur-complement active set) agrees with "
+    "Ipopt and, bit for bit, with cold solves",
+    "[qp][ipopt][schur]") {
+  const PointSet ps = setups::sec5_grid();
+  const Triangulation t = regular_triangulation(ps, VertexData<double>(ps.size(), 0.0));
+  const PowerDiagram d = power_dual(t);
+  const double eps = 1e-3;
+  const StarRows rows = star_rows(t, d, eps);
+  const int n = int(ps.size());
+  QpEditOptions o;
+  o.epsilon = eps;
+  QpEditor slider(d, o);  // warm starts, as QPEdit's kept editor
+  VertexData<double> w = slider_edit(n, 0.004, 100);
+  int schur = 0;
+  for (int step = 0; step < 30; ++step) {
+    const VertexData<double> next = slider_edit(n, 0.004, 101 + step);
+    for (int i = 0; i < n; ++i)
+      w[i] = 0.9 * w[i] + 0.1 * next[i];
+    const QpEditResult warm = slider.solve(w);
+    const QpEditResult cold = qp_edit(d, w, o);
+    INFO("step " << step << ": " << warm.qp.method << " (" << warm.qp.schur_steps
+                 << " Schur steps), cold " << cold.qp.method << ", " << cold.active_edges.size()
+                 << " active rows");
+    schur += step > 0 && warm.qp.method == "schur-active-set";
+    CHECK(warm.triangulation.weights == cold.triangulation.weights);
+    CHECK(warm.active_edges == cold.active_edges);
+    CHECK(warm.qp.kkt_residual == cold.qp.kkt_residual);
+    CHECK(warm.min_star >= eps - 1e-9);
+    if (step % 10 == 9) CHECK(gap_to_ipopt(rows, t, w, warm) < 1e-6);
+  }
+  // the steps after the first ran the Schur-complement method (a fallback would be right
+  // too, and slow)
+  CHECK(schur == 29);
+}
+
+TEST_CASE(
+    "qp: slider steps of three sizes and with many active rows, warm-started by the "
+    "Schur-complement method, agree with Ipopt and with cold solves bit for bit",
+    "[qp][ipopt][schur]") {
+  struct Case {
+    int nx;
+    double amplitude;  // of the edit, in h^2
+  };
+  for (const Case c : {Case{15, 2.7}, Case{21, 2.7}, Case{35, 2.7}, Case{27, 10.0}}) {
+    const PointSet ps = setups::grid(c.nx, 1.0, 40 + c.nx);
+    const int n = int(ps.size());
+    const double h = 1.0 / (c.nx - 1), s = c.amplitude * h * h, eps = 1e-3;
+    const Triangulation t = regular_triangulation(ps, VertexData<double>(n, 0.0));
+    const PowerDiagram d = power_dual(t);
+    const StarRows rows = star_rows(t, d, eps);
+    QpEditOptions o;
+    o.epsilon = eps;
+    QpEditor slider(d, o);
+    for (std::uint64_t seed : {1, 2, 3}) {
+      const VertexData<double> w_hat = slider_edit(n, s, seed), next = slider_edit(n, s, seed + 50);
+      VertexData<double> w2 = w_hat;
+      for (int i = 0; i < n; ++i)
+        w2[i] = 0.9 * w_hat[i] + 0.1 * next[i];
+      slider.solve(w_hat);
+      const QpEditResult warm = slider.solve(w2);
+      const QpEditResult cold = qp_edit(d, w2, o);
+      INFO(c.nx << " x " << c.nx << ", amplitude " << c.amplitude << " h^2, seed " << seed << ": "
+                << warm.qp.method << " (" << warm.qp.schur_steps << " Schur steps), "
+                << warm.active_edges.size() << " of " << rows.A.rows() << " rows active");
+      CHECK(warm.qp.method == "schur-active-set");
+      CHECK(warm.triangulation.weights == cold.triangulation.weights);
+      CHECK(warm.min_star >= eps - 1e-9);
+      if (seed == 1) {
+        if (c.amplitude > 5) CHECK(warm.active_edges.size() > 550);  // 470 at 2.7 h^2
+        const double g = gap_to_ipopt(rows, t, w2, warm);
+        INFO("max |w_ours - w_ipopt| = " << g);
+        CHECK(g < 1e-6);
+      }
+    }
+  }
+}
+
+TEST_CASE(
+    "qp: an infeasible slider step (four fixed weights that make one edge's *1 < eps) is the "
+    "same clear error warm as cold",
+    "[qp][schur]") {
+  const PointSet ps = setups::sec5_grid();
+  const int n = int(ps.size());
+  const Triangulation t = regular_triangulation(ps, VertexData<double>(n, 0.0));
+  const PowerDiagram d = power_dual(t);
+  const double eps = 1e-3;
+  const HodgeStarLinear hs = hodge_star_linear(t.points, d.topology);
+  // row r's stencil (its edge's ends and opposite vertices) fixed: *1_r depends on them only
+  const int r = int(hs.A.rows()) / 2;
+  std::vector<int> stencil;
+  std::vector<double> a;
+  for (int j = 0; j < hs.A.outerSize(); ++j)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(hs.A, j); it; ++it)
+      if (it.row() == r) stencil.push_back(j), a.push_back(it.value());
+  REQUIRE(stencil.size() == 4);
+  double a2 = 0;
+  for (double v : a)
+    a2 += v * v;
+  // w^ with *1_r(w^) = target on the stencil: moved along a_r from w
+  const auto with_star = [&](VertexData<double> w, double target) {
+    double star = hs.c0[r];
+    for (std::size_t k = 0; k < stencil.size(); ++k)
+      star += a[k] * w[stencil[k]];
+    for (std::size_t k = 0; k < stencil.size(); ++k)
+      w[stencil[k]] += (target - star) * a[k] / a2;
+    return w;
+  };
+  QpEditOptions o;
+  o.epsilon = eps;
+  o.fixed.assign(n, false);
+  for (int v : stencil)
+    o.fixed[v] = true;
+  QpEditor slider(d, o);
+  const VertexData<double> w1 = with_star(random_weights(n, -0.004, 0.004, 7), eps + 0.05);
+  const VertexData<double> w2 = with_star(random_weights(n, -0.004, 0.004, 8), eps - 0.05);
+  const QpEditResult ok = slider.solve(w1);  // feasible: the editor now has a warm start
+  CHECK(ok.min_star >= eps - 1e-9);
+  std::string warm_error, cold_error;
+  try {
+    slider.solve(w2);
+  } catch (const GeometryError& e) {
+    warm_error = e.what();
+  }
+  try {
+    qp_edit(d, w2, o);
+  } catch (const GeometryError& e) {
+    cold_error = e.what();
+  }
+  INFO("warm: " << warm_error << "\ncold: " << cold_error);
+  CHECK_THAT(warm_error, Catch::Contains("infeasible") && Catch::Contains("fixed weights"));
+  CHECK(warm_error == cold_error);
+}

@@ -12,6 +12,7 @@
 #include "geometry/optimization/qp_dual_active_set.hpp"
 #include "geometry/optimization/qp_interior_point.hpp"
 #include "geometry/optimization/qp_normal_matrix.hpp"
+#include "geometry/optimization/qp_schur_active_set.hpp"
 
 namespace vaultgraph::geometry {
 
@@ -36,6 +37,7 @@ struct QpSolver::Impl {
   std::shared_ptr<QpNormalMatrix> normal;     // P + delta I + sum d_i a_i a_i^T, pattern fixed
   std::unique_ptr<DualActiveSetFactor> dual;  // the dual fallback's start, kept for re-solves
   std::unique_ptr<InteriorPointQp> ipm;       // its reduced KKT pattern, kept for re-solves
+  std::unique_ptr<SchurActiveSet> schur;      // warm starts: its factorization kept between them
 
   static int find(const SpMat& M, int r, int c) { return sparse_slot(M, r, c, "QpSolver"); }
 
@@ -412,6 +414,28 @@ QpSolution QpSolver::Impl::solve_scaled(const Vec& q, const Vec& l, const Vec& u
   }
   for (int i = 0; i < I.m; ++i)
     if (l[i] == u[i]) act[i] = 2;
+  // a warm start with a diagonal P: Schur-complement iterations on the kept factorization
+  // find the active set, the same final solve as every other path makes the answer from it
+  if (warm && int(warm->size()) == I.m && I.p_diagonal && I.opt.schur_active_set) {
+    if (!I.schur) {
+      SchurActiveSetOptions so;
+      so.max_border = I.opt.schur_max_border;
+      I.schur = std::make_unique<SchurActiveSet>(I.A, I.pdiag, so);
+    }
+    std::vector<signed char> sact = act;
+    SchurActiveSetStats st;
+    const bool found = I.schur->solve(q, l, u, I.opt.tolerance * I.row_scale(l, u), sact, st);
+    s.schur_steps = st.batch_iterations + st.dual_steps;
+    QpSolution p = s;
+    if (found && I.exact_from(sact, q, l, u, p, I.opt.max_polish_iterations, 5)) {
+      p.method = "schur-active-set";
+      p.active = std::move(sact);
+      p.status = QpStatus::solved;
+      return p;
+    }
+    s.active_set_iterations = p.active_set_iterations;
+    s.factorizations = p.factorizations;
+  }
   s.method = "active-set";
   // when it stalls, hits a singular active set or ends infeasible, the fallbacks below
   bool ok = try_active_set &&

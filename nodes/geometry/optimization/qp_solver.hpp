@@ -38,6 +38,12 @@
 // its active set seeding a final primal-dual polish, ADMM's infeasibility certificate being
 // dy with A^T dy ~ 0, u^T dy+ + l^T dy- < 0.
 //
+// Warm starts with a diagonal P (QPEdit under a weight slider) first run the Schur-complement
+// active-set method (qp_schur_active_set.hpp) on a factorization kept between solves: its
+// iterations cost triangular solves; the active set it finds goes through the same final
+// active-set solve as every other path, so the answer's bits do not depend on the start (when
+// the optimal active set is unique). When it fails (reported), the path above runs.
+//
 // Multiplier sign: P x + q + A^T y = 0; y_i <= 0 on an active lower bound, >= 0 on an upper.
 #pragma once
 
@@ -69,6 +75,11 @@ struct QpOptions {
   /// When the active-set method stalls: the interior-point method (qp_interior_point.hpp)
   /// and the active-set method from its active set, before the dual active set.
   bool interior_point = true;
+  /// Warm starts with a diagonal P: the Schur-complement active-set method
+  /// (qp_schur_active_set.hpp) on a factorization kept between solves, before all else
+  bool schur_active_set = true;
+  /// ... which refactorizes beyond this many rows in its border
+  int schur_max_border = 150;
 };
 
 struct QpSolution {
@@ -83,8 +94,11 @@ struct QpSolution {
   double kkt_residual = 0;   ///< |P x + q + A^T y|_inf
   int dual_steps = 0;        ///< added + dropped rows of the dual active-set fallback
   int interior_point_iterations = 0;
-  /// "active-set", "interior-point+active-set", "interior-point" (above dense_limit, when the
-  /// polish fails: accurate to ~1e-8), "dual-active-set", "admm+active-set", "admm"
+  /// the Schur-complement method's primal-dual iterations + dual steps (warm starts)
+  int schur_steps = 0;
+  /// "schur-active-set" (a warm start), "active-set", "interior-point+active-set", "interior-point"
+  /// (above dense_limit, when the polish fails: accurate to ~1e-8), "dual-active-set",
+  /// "admm+active-set", "admm"
   std::string method;
   /// status infeasible: a Farkas certificate f (size m), A^T f ~ 0 and the margin
   /// -(u^T f+ + l^T f-) > 0; empty when the ADMM fallback found the infeasibility
