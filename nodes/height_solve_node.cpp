@@ -413,7 +413,7 @@ NodeType heightSolveNode() {
   using N = NetworkValue;
   auto m = [](std::string name, std::string doc, auto f) {
     return makeMetric<N>(std::move(name), "network", std::move(doc),
-                         [f](const N& v) { return f(g::network_metrics(v.network)); });
+                         [f](const N& v) { return f(v.metrics()); });
   };
   t.metrics = {
       m("max_height", "largest z", [](const g::NetworkMetrics& x) { return x.max_height; }),

@@ -56,6 +56,10 @@ std::vector<ValueArray> NetworkValue::arrays() const {
                                  rows("reaction_vectors", Element::float64, n.reaction_vectors, 3)};
   if (densities->dual)
     out.push_back(doubles("weights", densities->dual->diagram.triangulation.weights));
+  if (network.lambda != 1 && densities->dual) {  // one double per vertex: an array, not JSON
+    auto scaled = std::make_shared<std::vector<double>>(scaledWeights(*this));
+    out.push_back({"scaled_weights", Element::float64, {scaled->size()}, scaled->data(), scaled});
+  }
   return out;
 }
 
@@ -65,7 +69,6 @@ nlohmann::json NetworkValue::nonArrayJson() const {
   j["residual"] = {{"max", network.residual_max}, {"rms", network.residual_rms}};
   j["iterations"] = network.iterations;
   j["lambda"] = network.lambda;
-  if (network.lambda != 1 && densities->dual) j["scaled_weights"] = scaledWeights(*this);
   j["support_loops"] = supportLoopsJson(network);
   j["units"] = networkUnitsJson();
   j["force_density_summary"] = summaryJson(densities->summary);

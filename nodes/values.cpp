@@ -395,6 +395,11 @@ std::vector<ValueExport> ForceDensitiesValue::exports() const {
 
 // ---- ThrustNetwork -----------------------------------------------------------------------
 
+const geometry::NetworkMetrics& NetworkValue::metrics() const {
+  std::call_once(metricsOnce_, [this] { metrics_ = geometry::network_metrics(network); });
+  return metrics_;
+}
+
 std::size_t NetworkValue::approxBytes() const {
   const g::ThrustNetwork& n = network;
   return sizeof(*this) + bytesOf(n.vertices) + bytesOf(n.faces) + bytesOf(n.edges) +

@@ -10,9 +10,11 @@
 #pragma once
 
 #include <memory>
+#include <mutex>
 
 #include "geometry/equilibrium/height_solve.hpp"
 #include "geometry/equilibrium/hodge_star.hpp"
+#include "geometry/equilibrium/network_metrics.hpp"
 #include "geometry/equilibrium/polygon_network.hpp"
 #include "geometry/equilibrium/power_diagram.hpp"
 #include "geometry/input/point_set.hpp"
@@ -109,6 +111,13 @@ struct NetworkValue final : Value, ArrayValue {
   std::vector<ValueExport> exports() const override;
   std::vector<ValueArray> arrays() const override;
   nlohmann::json nonArrayJson() const override;
+  /// network_metrics(network), computed at the first call: HeightSolve's 14 metrics of the
+  /// network all read it, and a host asks for all of them after every evaluation.
+  const geometry::NetworkMetrics& metrics() const;
+
+ private:
+  mutable std::once_flag metricsOnce_;
+  mutable geometry::NetworkMetrics metrics_;
 };
 
 /// A network as COMPAS mesh JSON (opens in COMPAS / RhinoVAULT; see compas_json.cpp).

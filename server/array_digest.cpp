@@ -18,7 +18,31 @@ std::uint64_t step(std::uint64_t h, std::uint64_t word) {
   return (h ^ word) * kPrime;
 }
 
+std::string hex(std::uint64_t h) {
+  h ^= h >> 29;  // spread the high bits' differences into the printed low ones too
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+  return text;
+}
+
 }  // namespace
+
+bool isPoints3(const ValueArray& array) {
+  return array.element == ValueArray::Element::float64 && array.shape.size() == 2 &&
+         array.shape[1] == 3;
+}
+
+std::string xyDigest(const ValueArray& array) {
+  std::uint64_t h = step(step(kOffsetBasis, ~std::uint64_t(0)), array.shape[0]);  // "xy", n
+  const auto* p = static_cast<const unsigned char*>(array.data);
+  for (std::size_t row = 0; row < array.shape[0]; ++row)
+    for (std::size_t column = 0; column < 2; ++column) {
+      std::uint64_t word;
+      std::memcpy(&word, p + (3 * row + column) * 8, 8);
+      h = step(h, word);
+    }
+  return hex(h);
+}
 
 std::string arrayDigest(const ValueArray& array, std::size_t bytes) {
   std::uint64_t h = step(kOffsetBasis, std::uint64_t(array.element));
@@ -37,10 +61,7 @@ std::string arrayDigest(const ValueArray& array, std::size_t bytes) {
     std::memcpy(&word, p + i, bytes - i);
     h = step(h, word);
   }
-  h ^= h >> 29;  // spread the high bits' differences into the printed low ones too
-  char text[17];
-  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
-  return text;
+  return hex(h);
 }
 
 }  // namespace vaultgraph::server

@@ -16,4 +16,12 @@ namespace vaultgraph::server {
 /// not to forge digests of its own arrays.
 std::string arrayDigest(const ValueArray& array, std::size_t bytes);
 
+/// Whether `array` is points in 3D as doubles ([n, 3] float64): the arrays whose z column
+/// may be sent alone ("z_only" in array_message.hpp).
+bool isPoints3(const ValueArray& array);
+
+/// The digest of the x and y columns of a points array (isPoints3): equal when only z changed.
+/// (Another start state than arrayDigest's, so the two are unrelated hashes.)
+std::string xyDigest(const ValueArray& array);
+
 }  // namespace vaultgraph::server

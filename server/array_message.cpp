@@ -62,14 +62,15 @@ std::vector<ValueArray> selected(std::vector<ValueArray> all,
 
 std::string arrayMessage(nlohmann::json reply, const ArrayValue& arrays,
                          const std::vector<std::string>& only,
-                         const std::map<std::string, std::string>& known) {
+                         const std::map<std::string, std::string>& known,
+                         const std::map<std::string, std::string>& knownXy) {
   const std::vector<ValueArray> list = selected(arrays.arrays(), only);
   reply["value"] = arrays.nonArrayJson();
   // offsets depend on the header's length, which depends on the offsets' digits: lay the
   // arrays out relative to the data start, then fix the data start once the header is known
   std::vector<std::size_t> sizes, relative;
-  std::vector<std::string> digests;
-  std::vector<bool> unchanged;
+  std::vector<std::string> digests, xyDigests;
+  std::vector<bool> unchanged, zOnly;
   std::size_t total = 0;
   for (const ValueArray& a : list) {
     std::size_t count = 1;
@@ -77,9 +78,13 @@ std::string arrayMessage(nlohmann::json reply, const ArrayValue& arrays,
       count *= s;
     const std::size_t bytes = count * elementBytes(a.element);
     digests.push_back(arrayDigest(a, bytes));
+    xyDigests.push_back(isPoints3(a) ? xyDigest(a) : "");
     const auto k = known.find(a.name);
     unchanged.push_back(k != known.end() && k->second == digests.back());
-    sizes.push_back(unchanged.back() ? 0 : bytes);
+    const auto kxy = knownXy.find(a.name);
+    zOnly.push_back(!unchanged.back() && isPoints3(a) && kxy != knownXy.end() &&
+                    kxy->second == xyDigests.back());
+    sizes.push_back(unchanged.back() ? 0 : zOnly.back() ? a.shape[0] * 8 : bytes);
     relative.push_back(total);
     total += roundUp8(sizes.back());
   }
@@ -92,15 +97,18 @@ std::string arrayMessage(nlohmann::json reply, const ArrayValue& arrays,
                               {"element", elementName(list[i].element)},
                               {"shape", list[i].shape},
                               {"digest", digests[i]}};
+      if (!xyDigests[i].empty()) entry["xy_digest"] = xyDigests[i];
       if (unchanged[i]) {
         entry["unchanged"] = true;
       } else {
+        if (zOnly[i]) entry["z_only"] = true;
         entry["offset"] = dataStart + relative[i];
         entry["bytes"] = sizes[i];
       }
       described.push_back(std::move(entry));
     }
     reply["arrays"] = described;
+    reply["message_bytes"] = dataStart + total;
     header = reply.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
     if (4 + header.size() <= dataStart) break;    // fits (the gap is padded)
     dataStart = roundUp8(4 + header.size()) + 8;  // room for a few more digits
@@ -112,8 +120,16 @@ std::string arrayMessage(nlohmann::json reply, const ArrayValue& arrays,
   // pad the header with spaces (still valid JSON after it is cut at H) up to the data start
   for (std::size_t i = 4 + header.size(); i < dataStart; ++i)
     message[i] = ' ';
-  for (std::size_t i = 0; i < list.size(); ++i)
-    if (sizes[i] > 0) std::memcpy(message.data() + dataStart + relative[i], list[i].data, sizes[i]);
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    char* to = message.data() + dataStart + relative[i];
+    if (zOnly[i]) {  // the z column of [n, 3] doubles
+      const auto* from = static_cast<const double*>(list[i].data);
+      for (std::size_t row = 0; row < list[i].shape[0]; ++row)
+        std::memcpy(to + 8 * row, from + 3 * row + 2, 8);
+    } else if (sizes[i] > 0) {
+      std::memcpy(to, list[i].data, sizes[i]);
+    }
+  }
   return message;
 }
 

@@ -3,10 +3,14 @@
 //
 //   bytes 0..3   header length H (uint32, little-endian)
 //   bytes 4..    the header, H bytes of UTF-8 JSON: the session reply ({"id", "ok", "type",
-//                "value": the value's non-array members}) plus "arrays": [{"name",
-//                "element": "float64"|"int32"|"uint8", "shape", "digest", "offset", "bytes"}];
-//                an array whose digest the request gave in "known" is listed with
-//                "unchanged": true and no offset or bytes (it is not sent again)
+//                "value": the value's non-array members}) plus "message_bytes" (the whole
+//                message's length) and "arrays": [{"name", "element": "float64"|"int32"|
+//                "uint8", "shape", "digest", "offset", "bytes"}], points in 3D ([n, 3]
+//                float64) also with "xy_digest" (of their x and y columns); an array whose
+//                digest the request gave in "known" is listed with "unchanged": true and no
+//                offset or bytes (it is not sent again); a points array whose xy digest the
+//                request gave ("known_xy") but not its digest is listed with "z_only": true
+//                and its bytes are the n z values (a HeightSolve param moves only the heights)
 //   then         each array's bytes at its offset (from the message start, a multiple of 8,
 //                so the page views them in place as Float64Array / Int32Array / Uint8Array)
 //
@@ -27,8 +31,11 @@ namespace vaultgraph::server {
 /// `only` non-empty, just the arrays it names (in the value's order); a name the value does
 /// not have throws std::invalid_argument naming the ones it has. `known`: digests
 /// (array_digest.hpp) of arrays the receiver has; those equal to the array's are not sent.
+/// `knownXy`: xy digests of points arrays the receiver has; where one is equal to the
+/// array's (and its digest is not), only the z column is sent.
 std::string arrayMessage(nlohmann::json reply, const ArrayValue& arrays,
                          const std::vector<std::string>& only = {},
-                         const std::map<std::string, std::string>& known = {});
+                         const std::map<std::string, std::string>& known = {},
+                         const std::map<std::string, std::string>& knownXy = {});
 
 }  // namespace vaultgraph::server

@@ -9,6 +9,7 @@
 #include <boost/beast/websocket.hpp>
 #include <chrono>
 #include <condition_variable>
+#include <cstring>
 #include <deque>
 #include <filesystem>
 #include <fstream>
@@ -34,6 +35,9 @@ namespace websocket = beast::websocket;
 using tcp = asio::ip::tcp;
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
+
+/// The smallest "part_bytes" of a binary get (the first part holds the header's length).
+constexpr long long kMinPartBytes = 1024;
 
 std::string dumpJson(const json& j) {
   return j.dump(-1, ' ', false, json::error_handler_t::replace);
@@ -103,16 +107,34 @@ class Client : public std::enable_shared_from_this<Client> {
   Client(tcp::socket socket, Studio& studio, int id)
       : ws_(std::move(socket)), studio_(studio), id_(id) {}
   void start(http::request<http::string_body> upgrade);
-  void send(std::string message, bool binary = false) {
+  /// Queues `message`; a binary one with partBytes > 0 goes as consecutive binary messages
+  /// of at most partBytes each (the first one at least the header) (chromium receives a 14 MiB
+  /// message at ~15 MiB/s, the same bytes in 64 KiB messages at ~40 MiB/s: docs/performance.md).
+  /// Nothing else is written between the parts of one message.
+  void send(std::string message, bool binary = false, std::size_t partBytes = 0) {
     if (closed_) return;
-    outgoing_.push_back({std::make_shared<std::string>(std::move(message)), binary});
-    if (outgoing_.size() == 1) writeNext();
+    const bool wasIdle = outgoing_.empty();
+    auto bytes = std::make_shared<std::string>(std::move(message));
+    const std::size_t part = binary && partBytes > 0 ? partBytes : bytes->size();
+    // the first part holds at least the header (array_message.hpp: its length, then it), so
+    // that the receiver reads "message_bytes" from it
+    std::uint32_t headerLength = 0;
+    if (binary && bytes->size() >= 4) std::memcpy(&headerLength, bytes->data(), 4);
+    std::size_t begin = 0;
+    do {
+      const std::size_t size = std::min(
+          begin == 0 ? std::max<std::size_t>(part, 4 + headerLength) : part, bytes->size() - begin);
+      outgoing_.push_back({bytes, begin, size, binary});
+      begin += size;
+    } while (begin < bytes->size());
+    if (wasIdle) writeNext();
   }
   int id() const { return id_; }
 
  private:
-  struct Outgoing {
+  struct Outgoing {  // bytes [begin, begin + size) of a message, or a part of it
     std::shared_ptr<std::string> bytes;
+    std::size_t begin, size;
     bool binary;
   };
   void readNext();
@@ -195,12 +217,17 @@ class Studio {
     }
     const bool binary = op == "get" && parsed.value("binary", false) == true &&
                         parsed.value("output", json()).is_string();
+    // "part_bytes": N, the binary reply in messages of at most N bytes (checked in binaryGet)
+    const json part = binary ? parsed.value("part_bytes", json()) : json();
+    const std::size_t partBytes = part.is_number_integer() && part.get<long long>() >= kMinPartBytes
+                                      ? part.get<std::size_t>()
+                                      : 0;
     std::weak_ptr<Client> weak = client;
     const int from = client->id();
     const std::uint64_t epoch = cancelEpoch_;
     const Clock::time_point received = Clock::now();
     worker_.post([this, weak, from, text = std::move(text), parsed = std::move(parsed), id, op,
-                  binary, epoch, received](Graph& g) {
+                  binary, partBytes, epoch, received](Graph& g) {
       std::string reply;
       bool isBinary = false;
       if ((op == "get" || op == "metric") && epoch != cancelEpoch_) {
@@ -221,8 +248,8 @@ class Studio {
           changed["graph"] = describeGraph(g.spec());
         }
       }
-      onNetwork([this, weak, reply = std::move(reply), isBinary, changed]() mutable {
-        if (auto c = weak.lock()) c->send(std::move(reply), isBinary);
+      onNetwork([this, weak, reply = std::move(reply), isBinary, partBytes, changed]() mutable {
+        if (auto c = weak.lock()) c->send(std::move(reply), isBinary, partBytes);
         if (!changed.is_null()) broadcast(changed);
       });
     });
@@ -264,20 +291,30 @@ class Studio {
   /// (array_message.hpp); a value without arrays gets the ordinary JSON reply. "arrays":
   /// [NAMES] sends only those arrays; "arrays":false only the type and metrics (the page
   /// checks the outputs it does not draw without fetching them). "known": {NAME: DIGEST}
-  /// leaves out the arrays the page already has; "timing": true adds the server's time
-  /// ({"queued_ms", "evaluate_ms"}: waiting for the graph worker, evaluating; the rest of the
-  /// round trip is packing, sending and receiving).
+  /// leaves out the arrays the page already has, "known_xy": {NAME: XY_DIGEST} sends only the
+  /// z column of a points array whose x and y the page has; "part_bytes": N sends the message
+  /// in parts of at most N bytes (Client::send); "timing": true adds the server's time
+  /// ({"queued_ms", "evaluate_ms", "metrics_ms"}: waiting for the graph worker, evaluating,
+  /// the metrics; the rest of the round trip is packing, sending and receiving).
   static std::pair<std::string, bool> binaryGet(Graph& g, const json& request, const json& id,
                                                 Clock::time_point received) {
     try {
       const json select = request.value("arrays", json(true));
-      const json knownJson = request.value("known", json::object());
-      std::map<std::string, std::string> known;
-      if (knownJson.is_object())
-        for (const auto& [name, digest] : knownJson.items())
-          if (digest.is_string()) known[name] = digest.get<std::string>();
-      if (!knownJson.is_object() || known.size() != knownJson.size())
-        return {dumpJson(errorReply(id, "\"known\" must be an object of array names to digests")),
+      std::map<std::string, std::string> known, knownXy;
+      for (const auto& [key, digests] : {std::pair{"known", &known}, {"known_xy", &knownXy}}) {
+        const json given = request.value(key, json::object());
+        if (given.is_object())
+          for (const auto& [name, digest] : given.items())
+            if (digest.is_string()) (*digests)[name] = digest.get<std::string>();
+        if (!given.is_object() || digests->size() != given.size())
+          return {dumpJson(errorReply(id, "\"" + std::string(key) +
+                                              "\" must be an object of array names to digests")),
+                  false};
+      }
+      const json part = request.value("part_bytes", json());
+      if (!part.is_null() && !(part.is_number_integer() && part.get<long long>() >= kMinPartBytes))
+        return {dumpJson(errorReply(
+                    id, "\"part_bytes\" must be an integer >= " + std::to_string(kMinPartBytes))),
                 false};
       const bool timing = request.value("timing", false) == true;
       std::vector<std::string> only;
@@ -298,12 +335,14 @@ class Studio {
       const Clock::time_point evaluated = Clock::now();
       json reply = {{"id", id}, {"ok", true}, {"type", std::string(v->typeName())}};
       reply["metrics"] = metricsOf(g.spec(), request["output"].get<std::string>(), *v);
+      const Clock::time_point measured = Clock::now();
       if (timing)
         reply["timing"] = {{"queued_ms", milliseconds(started - received)},
-                           {"evaluate_ms", milliseconds(evaluated - started)}};
+                           {"evaluate_ms", milliseconds(evaluated - started)},
+                           {"metrics_ms", milliseconds(measured - evaluated)}};
       if (select == json(false)) return {dumpJson(reply), false};
       if (auto* arrays = dynamic_cast<const ArrayValue*>(v.get()))
-        return {arrayMessage(reply, *arrays, only, known), true};
+        return {arrayMessage(reply, *arrays, only, known, knownXy), true};
       reply["value"] = v->toJson();
       return {dumpJson(reply), false};
     } catch (const DiagnosticError& e) {
@@ -518,9 +557,10 @@ void Client::onMessage() {
 }
 
 void Client::writeNext() {
-  ws_.binary(outgoing_.front().binary);
-  std::shared_ptr<std::string> bytes = outgoing_.front().bytes;  // alive until written
-  ws_.async_write(asio::buffer(*bytes),
+  const Outgoing& next = outgoing_.front();
+  ws_.binary(next.binary);
+  std::shared_ptr<std::string> bytes = next.bytes;  // alive until written
+  ws_.async_write(asio::buffer(bytes->data() + next.begin, next.size),
                   [self = shared_from_this(), bytes](beast::error_code ec, std::size_t) {
                     if (ec) return self->drop();
                     self->outgoing_.pop_front();

@@ -83,14 +83,15 @@ function summary({ out, stages, engine, frames, bytes }) {
     `\n    median stages in the page (ms): ${list(stages)}\n    median engine time per node (ms): ${list(engine) || 'none (all cached)'}`;
 }
 
-/// Request to decoded arrays of the (cached) shown output, `times` times: the median in ms.
-async function transfer(page, times) {
-  return page.evaluate(async (times) => {
+/// Request to decoded arrays of the (cached) shown output, `times` times: the median in ms,
+/// in parts as the page's gets (or as one message: `whole`).
+async function transfer(page, times, whole = false) {
+  return page.evaluate(async (times, whole) => {
     const ms = [];
-    for (let k = 0; k < times; ++k) ms.push(await window.studio.timeTransfer());
+    for (let k = 0; k < times; ++k) ms.push(await window.studio.timeTransfer(whole));
     ms.sort((a, b) => a - b);
     return { median: ms[Math.floor(ms.length / 2)], bytes: window.studio.lastTransferBytes };
-  }, times);
+  }, times, whole);
 }
 
 const browser = await launchBrowser();
@@ -106,8 +107,10 @@ for (const n of (sizesText ?? '100,317').split(',').map(Number)) {
     const vertices = await page.evaluate(() => window.studio.vertexCount);
     console.log(`--- ${vertices} vertices (nx = ny = ${n})`);
     console.log(`first full picture after page load: ${Date.now() - loaded} ms (includes the first evaluation of the graph)`);
-    const t = await transfer(page, 7);
-    console.log(`network to the page (binary get of the cached output, request to typed arrays): median ${t.median.toFixed(1)} ms for ${(t.bytes / 2 ** 20).toFixed(1)} MiB`);
+    for (const whole of [false, true]) {
+      const t = await transfer(page, 7, whole);
+      console.log(`network to the page (binary get of the cached output, request to typed arrays, ${whole ? 'one message' : 'in 64 KiB parts, as the page gets it'}): median ${t.median.toFixed(1)} ms for ${(t.bytes / 2 ** 20).toFixed(1)} MiB`);
+    }
     for (const hsParam of hsParams) {
       let start = await page.evaluate((p) => window.studio.graph.nodes.find((x) => x.id === p.split('.')[0])?.params[p.split('.')[1]], hsParam);
       if (start === undefined) throw new Error(`${hsParam}: no such param with a value in the graph`);

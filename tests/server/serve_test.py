@@ -1,5 +1,6 @@
 """`vaultgraph serve` without a browser: static files and path traversal, the Origin check,
 the session protocol over the WebSocket (binary geometry checked against `vaultgraph run`),
+z-only updates of the vertices and replies in parts (both the same bytes as a whole reply),
 bad and oversized messages, a client that disconnects mid-evaluation, two clients seeing each
 other's changes, cancel (of the running evaluation and of those queued behind it), live
 reload of the graph file (and a broken save), the --host warning.
@@ -246,6 +247,69 @@ class ServeTest(unittest.TestCase):
         self.assertGreaterEqual(reply["timing"]["queued_ms"], 0)
         reply, _ = c.request({**get, "arrays": False})
         self.assertNotIn("timing", reply)
+        c.ws.close()
+
+    def test_z_only_update_and_parts_reproduce_the_full_message(self):
+        c = Client(self.port)
+        get = {"op": "get", "output": "vault", "binary": True}
+        reply, first = c.request(get)
+        by_name = {a["name"]: a for a in reply["arrays"]}
+        self.assertEqual(set(a["name"] for a in reply["arrays"] if "xy_digest" in a),
+                         {"vertices", "reaction_vectors"})  # the [n, 3] doubles
+        digests = {n: a["digest"] for n, a in by_name.items()}
+        xy = {n: a["xy_digest"] for n, a in by_name.items() if "xy_digest" in a}
+        try:
+            # a HeightSolve param: the vertices' x, y stay, so only their z is sent
+            reply, _ = c.request({"op": "set", "param": "hs.target_rise", "value": 0.7})
+            self.assertTrue(reply["ok"], reply)
+            reply, z_only = c.request({**get, "known": digests, "known_xy": xy})
+            self.assertTrue(reply["ok"], reply)
+            vertices = next(a for a in reply["arrays"] if a["name"] == "vertices")
+            n = vertices["shape"][0]
+            self.assertTrue(vertices.get("z_only"), vertices)
+            self.assertEqual(vertices["bytes"], 8 * n)
+            self.assertEqual(vertices["xy_digest"], xy["vertices"])
+            # x, y from the first reply and z as sent: bit for bit the full array of a fresh get
+            _, full = c.request(get)
+            rebuilt = [first["vertices"][3 * i + k] if k < 2 else z_only["vertices"][i]
+                       for i in range(n) for k in range(3)]
+            self.assertEqual(struct.pack(f"<{3 * n}d", *rebuilt), struct.pack(f"<{3 * n}d", *full["vertices"]))
+            # and run --set's
+            after = self.run_json("hs.target_rise=0.7")["vault"]
+            self.assertEqual(rebuilt, [x for v in after["vertices"] for x in v])
+            self.assertNotEqual(rebuilt, list(first["vertices"]))
+            # a wrong xy digest: the whole array
+            reply, arrays = c.request({**get, "arrays": ["vertices"], "known_xy": {"vertices": "0" * 16}})
+            self.assertNotIn("z_only", reply["arrays"][0])
+            self.assertEqual(arrays["vertices"], full["vertices"])
+        finally:
+            c.request({"op": "set", "param": "hs.target_rise", "value": 0.0})
+        # "part_bytes": the same message, cut into binary messages of at most that many bytes
+        def binary_message():
+            while True:
+                opcode, data = c.ws.recv()
+                if opcode == 2:
+                    return data
+                self.assertIn("push", json.loads(data))  # the set's "changed" push
+        c.ws.send(json.dumps({**get, "id": "whole"}))
+        whole = binary_message()
+        (length,) = struct.unpack_from("<I", whole, 0)
+        self.assertEqual(json.loads(whole[4:4 + length])["message_bytes"], len(whole))
+        c.ws.send(json.dumps({**get, "id": "whole", "part_bytes": 4096}))
+        parts = []
+        while sum(map(len, parts)) < len(whole):
+            parts.append(binary_message())
+        self.assertEqual(b"".join(parts), whole)
+        self.assertEqual(len(parts[0]), max(4096, 4 + length))  # the first holds the header
+        self.assertTrue(all(len(p) == 4096 for p in parts[1:-1]))
+        self.assertGreater(len(parts), 2)
+        # bad "part_bytes" and "known_xy": error replies
+        reply, _ = c.request({**get, "part_bytes": 100})
+        self.assertFalse(reply["ok"])
+        self.assertIn('"part_bytes" must be an integer >= 1024', reply["error"][0]["message"])
+        reply, _ = c.request({**get, "known_xy": ["vertices"]})
+        self.assertFalse(reply["ok"])
+        self.assertIn('"known_xy" must be an object of array names to digests', reply["error"][0]["message"])
         c.ws.close()
 
     def test_bad_and_oversized_messages_get_error_replies(self):

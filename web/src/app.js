@@ -3,7 +3,7 @@
 // file reload), and exports. window.studio exposes the state the browser tests read.
 import * as THREE from 'three';
 import { GLTFExporter } from 'three/addons/GLTFExporter.js';
-import { Connection } from './protocol.js';
+import { Connection, kPartBytes } from './protocol.js';
 import { View3D } from './view3d.js';
 import { Panel2D, planSegments, forceSegments } from './plan2d.js';
 import { buildControls } from './controls.js';
@@ -107,9 +107,10 @@ async function describeControls() {
   else showErrors(description.error);
 }
 
-/// Re-evaluates what the page shows and redraws it. The requests go out at once (the server
-/// answers them in order: the others' metrics, the shown output, then the node stats after
-/// all of them), so their round trips overlap the drawing.
+/// Re-evaluates what the page shows and redraws it. The requests the picture needs go out at
+/// once (the server answers them in order: the others' metrics, the shown output, the force
+/// diagram), so their round trips overlap the drawing; the node stats and the graph panel
+/// come after the frame with the new picture (they are not on the slider's critical path).
 async function refresh() {
   const graph = studio.graph, failures = {}, metrics = {}, errors = [];
   const noteErrors = (reply) => { for (const d of reply.error) { errors.push(d); if (d.node) failures[d.node] = d.text; } };
@@ -121,7 +122,8 @@ async function refresh() {
   const others = Object.keys(graph.outputs).filter((name) => name !== shown)
     .map((name) => [name, connection.getMetrics(name)]);
   const shownReply = shown ? timed('get shown output', () => connection.getArrays(shown, arraysDrawn(graph, shown))) : null;
-  const stats = connection.request({ op: 'stats' });
+  const dual = graph.nodes.find((n) => n.type === 'PowerDual');
+  const dualReply = dual ? connection.getArrays(`${dual.id}.diagram`, ['dual_edges']) : null;
   if (shownReply) {
     const reply = await shownReply;
     noteRoundTrip('shown output', reply, studio.stages['get shown output']);
@@ -142,8 +144,12 @@ async function refresh() {
       $('cb-max').textContent = forces ? `${fmt(view.forceMax)} ${units.axial_force ?? ''}` : '';
       $('reaction-legend').textContent = view.reactionMax > 0
         ? `blue arrows: 3D support reactions, the longest ${fmt(view.reactionMax)} ${units.reaction ?? ''} (1 m of arrow = ${fmt(1 / view.reactionScale)} ${units.reaction ?? ''})` : '';
-      if (a.edges) await timed('plan panel', () => plan.set(planSegments(reply), forces, view.forceMax));
-      await timed('force diagram', () => drawForceDiagram(graph, a.edges ? a.edges.shape[0] : 0, forces));
+      if (a.edges) {
+        // the plan's segments change only with the vertices' x, y or the edges
+        const segments = segmentsOf('plan', [a.vertices.xy_digest ?? a.vertices.digest, a.edges.digest], () => planSegments(reply));
+        await timed('plan panel', () => plan.set(segments, forces, view.forceMax));
+      }
+      await timed('force diagram', () => drawForceDiagram(dualReply, a.edges ? a.edges.shape[0] : 0, forces));
     } else if (!reply.ok) noteErrors(reply);
   }
   await timed('other outputs', async () => {
@@ -154,9 +160,6 @@ async function refresh() {
       else if (Object.keys(reply.metrics ?? {}).length) metrics[name] = reply.metrics;
     }
   });
-  const nodeStats = (await timed('stats', () => stats)).value?.nodes;
-  studio.nodeStats = nodeStats;  // bench/serve: the engine time per node
-  await timed('graph panel', () => drawGraph($('graph-panel'), graph, nodeStats, failures));
   showMetrics(metrics);
   showErrors(errors);
   studio.lastEvaluation = performance.now() - started;
@@ -169,7 +172,21 @@ async function refresh() {
     studio.latencies.push(studio.lastLatency);
     inputTime = null;
   }
+  // after the picture: the engine's times per node, in the graph panel
+  const nodeStats = (await timed('stats (after the frame)', () => connection.request({ op: 'stats' }))).value?.nodes;
+  studio.nodeStats = nodeStats;  // bench/serve: the engine time per node
+  await timed('graph panel (after the frame)', () => drawGraph($('graph-panel'), graph, nodeStats, failures));
   studio.ready = true;
+}
+
+/// The 2D segments of panel `name`, made again only when the digests of what they are made
+/// of changed (a HeightSolve param leaves both panels' segments as they were).
+const segmentsKept = {};
+function segmentsOf(name, digests, make) {
+  const key = digests.join(' '), kept = segmentsKept[name];
+  if (kept?.key === key) return kept.segments;
+  segmentsKept[name] = { key, segments: make() };
+  return segmentsKept[name].segments;
 }
 
 /// The thickness the loads use: the Loads node's thickness param, or the value linked into it.
@@ -194,13 +211,13 @@ async function showMeasure(graph, reply) {
   $('measure').dataset.rise = studio.rise ?? '';
 }
 
-/// The power diagram's dual edges as one binary array (any size), drawn rotated by 90°.
-async function drawForceDiagram(graph, edgeCount, forces) {
-  const dual = graph.nodes.find((n) => n.type === 'PowerDual');
-  if (!dual) { force.set(new Float64Array(0)); return; }
-  const reply = await connection.request({ op: 'get', output: `${dual.id}.diagram`, binary: true, arrays: ['dual_edges'] });
+/// The power diagram's dual edges (the reply to a binary get of its `dual_edges`, sent only
+/// when they changed; null without a PowerDual node), drawn rotated by 90°.
+async function drawForceDiagram(dualReply, edgeCount, forces) {
+  if (!dualReply) { force.set(new Float64Array(0)); return; }
+  const reply = await dualReply;
   const dualEdges = reply.ok ? reply.arrays_by_name?.dual_edges : null;
-  if (dualEdges && dualEdges.shape[0] === edgeCount) force.set(forceSegments(dualEdges.data), forces, view.forceMax);
+  if (dualEdges && dualEdges.shape[0] === edgeCount) force.set(segmentsOf('force', [dualEdges.digest], () => forceSegments(dualEdges.data)), forces, view.forceMax);
   else force.set(new Float64Array(0));
 }
 
@@ -319,9 +336,10 @@ $('export-set').addEventListener('click', () => { const t = $('set-list'); t.hid
 studio.originOf = () => view.origin;
 studio.timeRender = (times) => view.timeRender(times);  // bench/serve
 /// bench/serve: ms from a binary `get` of the shown output to its decoded typed arrays.
-studio.timeTransfer = async () => {
+/// In parts of kPartBytes as the page's own gets, or as one message (`whole`).
+studio.timeTransfer = async (whole = false) => {
   const t = performance.now();
-  const reply = await connection.request({ op: 'get', output: shown, binary: true, arrays: arraysDrawn(studio.graph, shown) });
+  const reply = await connection.request({ op: 'get', output: shown, binary: true, arrays: arraysDrawn(studio.graph, shown), ...(whole ? {} : { part_bytes: kPartBytes }) });
   const ms = performance.now() - t;
   studio.lastTransferBytes = reply.byteLength;
   return ms;

@@ -1,14 +1,21 @@
 // The page's side of the session protocol over the WebSocket at /ws: one JSON request per
 // text message, replies matched by "id", pushes ("hello", "changed", "reload", "progress")
 // handed to onPush, and binary replies (geometry) decoded into typed arrays in place:
-//   uint32 header length H | H bytes of JSON (the reply + "arrays") | arrays at their offsets.
+//   uint32 header length H | H bytes of JSON (the reply + "arrays") | arrays at their offsets,
+// sent in parts of kPartBytes (chromium receives many small messages ~3x faster than one
+// large one: docs/performance.md) and joined here.
 // Connection.getArrays keeps the arrays of each output's last reply and sends their digests
-// as "known", so the server sends only the arrays that changed (after a HeightSolve param:
-// the heights and forces, not the faces and edges).
+// as "known" (and the xy digests of 3D points as "known_xy"), so the server sends only the
+// arrays that changed (after a HeightSolve param: the heights alone of the vertices, the
+// forces, not the faces and edges).
+
+/// The parts a binary reply comes in (its "part_bytes").
+export const kPartBytes = 1 << 16;
 
 /// The reply of one binary message, its arrays by name; an array the server marked
-/// "unchanged" (not sent) is taken from previousOf(header) (name -> {data, shape, digest}).
-/// reply.changed: the names of the arrays that were sent.
+/// "unchanged" (not sent) is taken from previousOf(header) (name -> {data, shape, digest});
+/// one marked "z_only" (its z column sent) takes x and y from there. reply.changed: the
+/// names of the arrays that were sent.
 export function decodeArrayMessage(buffer, previousOf = () => ({})) {
   const headerLength = new DataView(buffer).getUint32(0, true);
   const header = JSON.parse(new TextDecoder().decode(new Uint8Array(buffer, 4, headerLength)));
@@ -18,16 +25,44 @@ export function decodeArrayMessage(buffer, previousOf = () => ({})) {
   header.changed = new Set();
   header.byteLength = buffer.byteLength;
   for (const a of header.arrays) {
+    const had = previous[a.name];
     if (a.unchanged) {
-      if (previous[a.name]?.digest !== a.digest) throw new Error(`array '${a.name}' was not sent and the page does not have it`);
-      header.arrays_by_name[a.name] = previous[a.name];
+      if (had?.digest !== a.digest) throw new Error(`array '${a.name}' was not sent and the page does not have it`);
+      header.arrays_by_name[a.name] = had;
       continue;
     }
-    const Kind = kinds[a.element];
-    header.arrays_by_name[a.name] = { data: new Kind(buffer, a.offset, a.bytes / Kind.BYTES_PER_ELEMENT), shape: a.shape, digest: a.digest };
+    const Kind = kinds[a.element], sent = new Kind(buffer, a.offset, a.bytes / Kind.BYTES_PER_ELEMENT);
+    let data = sent;
+    if (a.z_only) {  // [n, 3] doubles: x and y from the array the page has, z as sent
+      if (had?.xy_digest !== a.xy_digest) throw new Error(`array '${a.name}': z was sent without x, y and the page does not have them`);
+      data = new Float64Array(had.data);
+      for (let i = 0; i < sent.length; ++i) data[3 * i + 2] = sent[i];
+    }
+    header.arrays_by_name[a.name] = { data, shape: a.shape, digest: a.digest, xy_digest: a.xy_digest };
     header.changed.add(a.name);
   }
   return header;
+}
+
+/// Joins the parts of binary messages: add(part) returns the whole message once its last part
+/// came (the first part's header gives "message_bytes"), null before.
+export class PartJoiner {
+  constructor() { this.whole = null; this.filled = 0; }
+  add(part) {
+    if (this.whole === null) {
+      const headerLength = new DataView(part).getUint32(0, true);
+      const total = JSON.parse(new TextDecoder().decode(new Uint8Array(part, 4, headerLength))).message_bytes ?? part.byteLength;
+      if (total <= part.byteLength) return part;
+      this.whole = new Uint8Array(total);
+      this.filled = 0;
+    }
+    this.whole.set(new Uint8Array(part), this.filled);
+    this.filled += part.byteLength;
+    if (this.filled < this.whole.length) return null;
+    const whole = this.whole.buffer;
+    this.whole = null;
+    return whole;
+  }
 }
 
 export class Connection {
@@ -46,9 +81,16 @@ export class Connection {
       this.ws.onerror = reject;
     });
     this.ws.onclose = () => this.onClose();
+    this.parts = new PartJoiner();
     this.ws.onmessage = (event) => {
       const t = performance.now();
-      const reply = typeof event.data === 'string' ? JSON.parse(event.data) : this.decodeBinary(event.data);
+      let reply;
+      if (typeof event.data === 'string') reply = JSON.parse(event.data);
+      else {
+        const whole = this.parts.add(event.data);
+        if (whole === null) return;  // more parts to come
+        reply = this.decodeBinary(whole);
+      }
       reply.decodeMs = performance.now() - t;  // bench/serve: the page's decoding time
       if (reply.push) return this.onPush(reply);
       const waiter = this.pending.get(reply.id);
@@ -78,11 +120,15 @@ export class Connection {
   /// A binary get of `output` (`arrays`: true or a list of names) that sends the digests of
   /// the arrays the page has from its last reply: only changed arrays cross the wire.
   getArrays(output, arrays) {
-    const have = this.known.get(output) ?? {}, known = {};
-    for (const [name, a] of Object.entries(have)) if (arrays === true || arrays.includes(name)) known[name] = a.digest;
+    const have = this.known.get(output) ?? {}, known = {}, known_xy = {};
+    for (const [name, a] of Object.entries(have))
+      if (arrays === true || arrays.includes(name)) {
+        known[name] = a.digest;
+        if (a.xy_digest) known_xy[name] = a.xy_digest;
+      }
     const id = this.nextId;
     this.outputOf.set(id, output);
-    return this.request({ op: 'get', output, binary: true, arrays, known, ...this.timingFlag() });
+    return this.request({ op: 'get', output, binary: true, arrays, known, known_xy, part_bytes: kPartBytes, ...this.timingFlag() });
   }
   /// Only the type and metrics of `output` (no value).
   getMetrics(output) {
