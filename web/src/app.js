@@ -82,11 +82,12 @@ function spatialOutputs(graph) {
     .sort((a, b) => rank[outputType(graph, a)] - rank[outputType(graph, b)] || (a < b ? -1 : 1));
 }
 
-/// The arrays the views draw (a thrust network has more, e.g. loads and weights, that stay on
-/// the server); a triangulation's are all drawn.
+/// The arrays the views draw (a thrust network has more, e.g. loads, weights and the vertical
+/// `reactions` (the z of `reaction_vectors`), that stay on the server); a triangulation's are
+/// all drawn.
 function arraysDrawn(graph, name) {
   return outputType(graph, name) === 'ThrustNetwork'
-    ? ['vertices', 'faces', 'edges', 'hidden', 'supported', 'force_densities', 'axial_forces', 'reactions', 'reaction_vectors'] : true;
+    ? ['vertices', 'faces', 'edges', 'hidden', 'supported', 'force_densities', 'axial_forces', 'reaction_vectors'] : true;
 }
 
 async function onGraph(graph) {
