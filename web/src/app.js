@@ -3,7 +3,7 @@
 // file reload), and exports. window.studio exposes the state the browser tests read.
 import * as THREE from 'three';
 import { GLTFExporter } from 'three/addons/GLTFExporter.js';
-import { Connection } from './protocol.js';
+import { Connection, kPartBytes } from './protocol.js';
 import { View3D } from './view3d.js';
 import { Panel2D, planSegments, forceSegments } from './plan2d.js';
 import { buildControls } from './controls.js';
@@ -91,11 +91,12 @@ function spatialOutputs(graph) {
     .sort((a, b) => rank[outputType(graph, a)] - rank[outputType(graph, b)] || (a < b ? -1 : 1));
 }
 
-/// The arrays the views draw (a thrust network has more, e.g. loads and weights, that stay on
-/// the server); a triangulation's are all drawn.
+/// The arrays the views draw (a thrust network has more, e.g. loads, weights and the vertical
+/// `reactions` (the z of `reaction_vectors`), that stay on the server); a triangulation's are
+/// all drawn.
 function arraysDrawn(graph, name) {
   return outputType(graph, name) === 'ThrustNetwork'
-    ? ['vertices', 'faces', 'edges', 'hidden', 'supported', 'force_densities', 'axial_forces', 'reactions', 'reaction_vectors'] : true;
+    ? ['vertices', 'faces', 'edges', 'hidden', 'supported', 'force_densities', 'axial_forces', 'reaction_vectors'] : true;
 }
 
 async function onGraph(graph) {
@@ -116,9 +117,10 @@ async function describeControls() {
   else showErrors(description.error);
 }
 
-/// Re-evaluates what the page shows and redraws it. The requests go out at once (the server
-/// answers them in order: the others' metrics, the shown output, the force diagram, then the
-/// node stats after all of them), so their round trips overlap the drawing.
+/// Re-evaluates what the page shows and redraws it. The requests the picture needs go out at
+/// once (the server answers them in order: the others' metrics, the shown output, the force
+/// diagram), so their round trips overlap the drawing; the node stats and the graph panel
+/// come after the frame with the new picture (they are not on the slider's critical path).
 async function refresh() {
   const graph = studio.graph, failures = {}, metrics = {}, errors = [];
   const noteErrors = (reply) => { for (const d of reply.error) { errors.push(d); if (d.node) failures[d.node] = d.text; } };
@@ -131,11 +133,10 @@ async function refresh() {
   const others = Object.keys(graph.outputs).filter((name) => name !== shown)
     .map((name) => [name, outputType(graph, name) === 'Record' ? connection.request({ op: 'get', output: name }) : connection.getMetrics(name)]);
   const shownReply = shown ? timed('get shown output', () => connection.getArrays(shown, arraysDrawn(graph, shown))) : null;
-  // the force diagram's dual edges next (only when they changed: getArrays), then the node
-  // stats after every request of this refresh, so that the graph panel's cache hits count all
-  const dualEdges = shown ? forceDiagramArrays(graph) : null;
+  // the force diagram's dual edges next (only when they changed: getArrays) and the linked
+  // thickness of the measure; the node stats come after the frame
+  const dualReply = shown ? forceDiagramArrays(graph) : null;
   const thickness = shown ? thicknessOf(graph) : null;  // the measure's (a linked value is asked for)
-  const stats = connection.request({ op: 'stats' });
   if (shownReply) {
     const reply = await shownReply;
     noteRoundTrip('shown output', reply, studio.stages['get shown output']);
@@ -156,8 +157,12 @@ async function refresh() {
       $('cb-max').textContent = forces ? `${fmt(view.forceMax)} ${units.axial_force ?? ''}` : '';
       $('reaction-legend').textContent = view.reactionMax > 0
         ? `blue arrows: 3D support reactions, the longest ${fmt(view.reactionMax)} ${units.reaction ?? ''} (1 m of arrow = ${fmt(1 / view.reactionScale)} ${units.reaction ?? ''})` : '';
-      if (a.edges) await timed('plan panel', () => plan.set(planSegments(reply), forces, view.forceMax));
-      await timed('force diagram', () => drawForceDiagram(dualEdges, a.edges ? a.edges.shape[0] : 0, forces));
+      if (a.edges) {
+        // the plan's segments change only with the vertices' x, y or the edges
+        const segments = segmentsOf('plan', [a.vertices.xy_digest ?? a.vertices.digest, a.edges.digest], () => planSegments(reply));
+        await timed('plan panel', () => plan.set(segments, forces, view.forceMax));
+      }
+      await timed('force diagram', () => drawForceDiagram(dualReply, a.edges ? a.edges.shape[0] : 0, forces));
     } else if (!reply.ok) noteErrors(reply);
   }
   await timed('other outputs', async () => {
@@ -169,9 +174,6 @@ async function refresh() {
       else if (Object.keys(reply.metrics ?? {}).length) metrics[name] = reply.metrics;
     }
   });
-  const nodeStats = (await timed('stats', () => stats)).value?.nodes;
-  studio.nodeStats = nodeStats;  // bench/serve: the engine time per node
-  await timed('graph panel', () => drawGraph($('graph-panel'), graph, nodeStats, failures));
   showMetrics(metrics);
   showErrors(errors);
   studio.lastEvaluation = performance.now() - started;
@@ -184,7 +186,21 @@ async function refresh() {
     studio.latencies.push(studio.lastLatency);
     inputTime = null;
   }
+  // after the picture: the engine's times per node, in the graph panel
+  const nodeStats = (await timed('stats (after the frame)', () => connection.request({ op: 'stats' }))).value?.nodes;
+  studio.nodeStats = nodeStats;  // bench/serve: the engine time per node
+  await timed('graph panel (after the frame)', () => drawGraph($('graph-panel'), graph, nodeStats, failures));
   studio.ready = true;
+}
+
+/// The 2D segments of panel `name`, made again only when the digests of what they are made
+/// of changed (a HeightSolve param leaves both panels' segments as they were).
+const segmentsKept = {};
+function segmentsOf(name, digests, make) {
+  const key = digests.join(' '), kept = segmentsKept[name];
+  if (kept?.key === key) return kept.segments;
+  segmentsKept[name] = { key, segments: make() };
+  return segmentsKept[name].segments;
 }
 
 /// The thickness the loads use: the Loads node's thickness param, or the value linked into it.
@@ -210,18 +226,20 @@ async function showMeasure(reply, thickness) {
   $('measure').dataset.rise = studio.rise ?? '';
 }
 
-/// The request of the power diagram's dual edges as one binary array (any size), or null
-/// without a PowerDual node.
+/// The request of the power diagram's dual edges as one binary array (any size; sent only
+/// when they changed), or null without a PowerDual node.
 function forceDiagramArrays(graph) {
   const dual = graph.nodes.find((n) => n.type === 'PowerDual');
   return dual ? connection.getArrays(`${dual.id}.diagram`, ['dual_edges']) : null;
 }
 
-/// The force diagram: the dual edges (a reply of forceDiagramArrays), rotated by 90°.
-async function drawForceDiagram(request, edgeCount, forces) {
-  const reply = request ? await request : null;
-  const dualEdges = reply?.ok ? reply.arrays_by_name?.dual_edges : null;
-  if (dualEdges && dualEdges.shape[0] === edgeCount) force.set(forceSegments(dualEdges.data), forces, view.forceMax);
+/// The power diagram's dual edges (the reply to a binary get of its `dual_edges`, sent only
+/// when they changed; null without a PowerDual node), drawn rotated by 90°.
+async function drawForceDiagram(dualReply, edgeCount, forces) {
+  if (!dualReply) { force.set(new Float64Array(0)); return; }
+  const reply = await dualReply;
+  const dualEdges = reply.ok ? reply.arrays_by_name?.dual_edges : null;
+  if (dualEdges && dualEdges.shape[0] === edgeCount) force.set(segmentsOf('force', [dualEdges.digest], () => forceSegments(dualEdges.data)), forces, view.forceMax);
   else force.set(new Float64Array(0));
 }
 
@@ -340,9 +358,10 @@ $('export-set').addEventListener('click', () => { const t = $('set-list'); t.hid
 studio.originOf = () => view.origin;
 studio.timeRender = (times) => view.timeRender(times);  // bench/serve
 /// bench/serve: ms from a binary `get` of the shown output to its decoded typed arrays.
-studio.timeTransfer = async () => {
+/// In parts of kPartBytes as the page's own gets, or as one message (`whole`).
+studio.timeTransfer = async (whole = false) => {
   const t = performance.now();
-  const reply = await connection.request({ op: 'get', output: shown, binary: true, arrays: arraysDrawn(studio.graph, shown) });
+  const reply = await connection.request({ op: 'get', output: shown, binary: true, arrays: arraysDrawn(studio.graph, shown), ...(whole ? {} : { part_bytes: kPartBytes }) });
   const ms = performance.now() - t;
   studio.lastTransferBytes = reply.byteLength;
   return ms;
