@@ -3,7 +3,8 @@
 // min_thickness and best_fit, each support model and self-weight model asked for; prints vertices,
 // wall time, Ipopt iterations, status and t_min / R; min_thickness twice: from the pipeline's start
 // and from the best_fit answer (tests/assessment/warm_start.hpp). Usage: bench_safety RINGS
-// [objective] [model] [vertex|tributary] [eps_relative (1e-6)] [twist of the odd rings (0.3)].
+// [objective] [model] [vertex|tributary] [eps_relative (1e-6)] [twist of the odd rings (0.3)];
+// BENCH_ONE_START=1: the first solve only (for timing).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -72,8 +73,9 @@ int main(int argc, char** argv) {
     std::printf("\n");
   };
   report("pipeline", [&] { return assess_thrust_in_envelope(tri, *dome, o); });
-  // the second, independent solve: the same NLP started inside the envelope
-  if (o.objective == AssessmentObjective::min_thickness)
+  // the second, independent solve: the same NLP started inside the envelope (BENCH_ONE_START:
+  // skip it, for timing the first solve alone)
+  if (o.objective == AssessmentObjective::min_thickness && !std::getenv("BENCH_ONE_START"))
     report("best_fit", [&] { return fixtures::min_thickness_from_best_fit(tri, *dome, o); });
   // a third start for the dome: best_fit to Heyman's thrust surface at 1.1 x its t_min (the
   // axisymmetric oracle, tests/assessment/heyman_dome.hpp), then min_thickness from there

@@ -234,7 +234,12 @@ NlpSolution solve_with_ipopt(const PolynomialNlp& nlp, const IpoptSettings& sett
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetIntegerValue("print_level", settings.print_level);
   app->Options()->SetStringValue("sb", "yes");
-  app->Options()->SetNumericValue("tol", settings.tolerance);
+  // tol bounds Ipopt's *scaled* NLP error, whose dual infeasibility and complementarity grow
+  // with obj_scaling_factor: scaled with it, the tolerance holds for the unscaled objective
+  // (constr_viol_tol stays absolute). min_thickness at 9,919 vertices (scale 2 n = 19,838)
+  // had s to 6 digits by iteration ~110 and then crawled for 260 more without meeting tol
+  // unscaled; with it: 70 iterations (docs/performance.md)
+  app->Options()->SetNumericValue("tol", settings.tolerance * std::max(1.0, nlp.objective_scale));
   app->Options()->SetNumericValue("constr_viol_tol", settings.constraint_tolerance);
   app->Options()->SetIntegerValue("max_iter", settings.max_iterations);
   // MUMPS (the only linear solver of Debian's Ipopt 3.11) with the approximate minimum degree
