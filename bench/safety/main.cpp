@@ -4,7 +4,8 @@
 // wall time, Ipopt iterations, status and t_min / R; min_thickness twice: from the pipeline's start
 // and from the best_fit answer (tests/assessment/warm_start.hpp), and by the force-density
 // formulation on the same triangulated network (a second method). Usage: bench_safety RINGS
-// [objective] [model] [vertex|tributary] [eps_relative (1e-6)] [twist of the odd rings (0.3)].
+// [objective] [model] [vertex|tributary] [eps_relative (1e-6)] [twist of the odd rings (0.3)];
+// BENCH_ONE_START=1: the first solve only (for timing).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -107,8 +108,9 @@ int main(int argc, char** argv) {
         rings_of(a.extrados_contacts).c_str());
   };
   report("pipeline", [&] { return assess_thrust_in_envelope(tri, *dome, o); });
-  // the second, independent solve: the same NLP started inside the envelope
-  if (o.objective == AssessmentObjective::min_thickness)
+  // the second, independent solve: the same NLP started inside the envelope (BENCH_ONE_START:
+  // skip it, for timing the first solve alone)
+  if (o.objective == AssessmentObjective::min_thickness && !std::getenv("BENCH_ONE_START"))
     report("best_fit", [&] { return fixtures::min_thickness_from_best_fit(tri, *dome, o); });
   // a second method: the force-density formulation on the same triangulated network
   // (tests/assessment/triangulated_network.hpp), its own start
