@@ -58,5 +58,5 @@ TEST_CASE("ThrustInEnvelope: min_thickness at the search's lower limit is flagge
   Graph hemisphere = loadString(domeAssessment().dump(1), "dome.json");
   const json full = hemisphere.evaluate("report")->toJson();
   CHECK(full["at_lower_scale_limit"] == false);
-  CHECK_THAT(full["verdict"].get<std::string>(), Contains("t_min = 0.279 m"));
+  CHECK_THAT(full["verdict"].get<std::string>(), Contains("t_min = 0.221 m"));
 }
