@@ -60,3 +60,22 @@ TEST_CASE("ThrustInEnvelope: min_thickness at the search's lower limit is flagge
   CHECK(full["at_lower_scale_limit"] == false);
   CHECK_THAT(full["verdict"].get<std::string>(), Contains("t_min = 0.221 m"));
 }
+
+TEST_CASE("ThrustInEnvelope: on a barrel the joint model treats the gable ends as walls",
+          "[assessment]") {
+  // the gable ends' supports lie above the springing, where (T4)'s half joint is 0 at the
+  // crown: (T4) applies only at supports on the springing (envelope_rows.hpp,
+  // support_on_springing); before, the default joint model was infeasible even at s = 10
+  json graph = domeAssessment();
+  graph["nodes"]["env"]["params"]["kind"] = "barrel";
+  graph["nodes"]["env"]["params"].erase("radius");  // the barrel's defaults: span and rise 5 m
+  Graph g = loadString(graph.dump(1), "barrel.json");
+  const json report = g.evaluate("report")->toJson();
+  INFO(report.dump());
+  REQUIRE(report["solved"] == true);
+  CHECK(report["support_model"] == "joint");
+  // measured 0.334 (133 vertices); the free model gives 0.204, which the joint model, with
+  // more constraints, cannot undercut
+  CHECK(report["thickness_scale"].get<double>() > 0.204 - 1e-3);
+  CHECK(report["thickness_scale"].get<double>() < 1.0);
+}

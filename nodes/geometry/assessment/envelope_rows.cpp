@@ -39,6 +39,12 @@ void add_envelope_rows(PolynomialNlp& nlp, const Envelope& envelope,
   };
 }
 
+bool support_on_springing(const Envelope& envelope, const Point2& p, const Point2& outward,
+                          double nearest) {
+  const EnvelopeBounds b = envelope.bounds(p - 1e-6 * nearest * outward, 1.0);
+  return b.lo - envelope.springing_height() <= 0.5 * (b.hi - b.lo);
+}
+
 double half_joint_width(const Envelope& envelope, const Point2& p, const Point2& outward,
                         double nearest) {
   const Point2 inside = p - 1e-6 * nearest * outward;

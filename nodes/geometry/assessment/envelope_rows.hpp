@@ -20,6 +20,15 @@ void add_envelope_rows(PolynomialNlp& nlp, const Envelope& envelope,
                        const VertexData<Point2>& positions, const VertexData<bool>& free_height,
                        int z_first, int s_var);
 
+/// Whether (T4) applies at support p: the intrados just inside it (1e-6 `nearest` along
+/// -outward) lies within half the shell's thickness of the springing plane, i.e. the support
+/// sits on the springing (a dome's rim, a barrel's long sides). A support above it — a barrel's
+/// gable end, a cross vault's face arch — stands on a wall: there the joint model is the free
+/// model (the support height anywhere within the shell), since a_s is 0 at a gable's crown and
+/// (T4) would forbid any outward thrust.
+bool support_on_springing(const Envelope& envelope, const Point2& p, const Point2& outward,
+                          double nearest);
+
 /// (T4) the half width in plan of the base joint at support p: a = t/2 |grad z_m| /
 /// sqrt(1 + |grad z_m|^2) (t/2 where the middle surface is vertical, as a dome's at its
 /// springing), thickness and slope taken as the limit from inside, 1e-6 `nearest` (the

@@ -275,6 +275,7 @@ NetworkThrustProblem build_network_thrust_problem(const PolygonNetwork& net,
       double nearest = INFINITY;
       for (const auto& [e, j] : P.incident[v])
         nearest = std::min(nearest, (p[j] - p[v]).norm());
+      if (!support_on_springing(envelope, p[v], P.support_normals[v], nearest)) continue;
       const double a = half_joint_width(envelope, p[v], P.support_normals[v], nearest);
       SparsePolynomial upper, lower;
       for (const auto& [e, j] : P.incident[v]) {

@@ -318,6 +318,7 @@ ThrustProblem build_thrust_problem(const Triangulation& t, const Envelope& envel
       double nearest = INFINITY;
       for (int j : P.topology.vertex_neighbors[v])
         nearest = std::min(nearest, (p[j] - p[v]).norm());
+      if (!support_on_springing(envelope, p[v], P.support_normals[v], nearest)) continue;
       const double half_joint = half_joint_width(envelope, p[v], P.support_normals[v], nearest);
       SparsePolynomial moment, vertical;  // (z_s - z0) H.n  and  s a V
       for (std::size_t a = 0; a < P.topology.vertex_edges[v].size(); ++a) {
