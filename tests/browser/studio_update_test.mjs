@@ -1,8 +1,12 @@
 // The studio page's update path in a real browser (Debian chromium via puppeteer-core), on
-// graphs/dome.json with 60 x 60 points (10,443 edges: drawn as lines, the in-place path):
+// graphs/dome.json with 60 x 60 points (10,443 edges: an EdgedSurface, the in-place path):
 //   - after a HeightSolve-side param (ld.density) only the arrays that changed cross the wire
-//     (not the faces and edges), the 3D surface and lines are updated in place (the same
-//     three.js objects), and their positions are `vaultgraph run --set`'s vertices;
+//     (not the faces and edges), the 3D surface is updated in place (the same three.js
+//     objects and textures), its positions and edge forces are `vaultgraph run --set`'s, and
+//     each face's three edge ids are the edges of run's list between its corners;
+//   - the frame after the move is a draft (reduced resolution), replaced by a sharp one;
+//   - the pixels: on an edge the colour map at run's r_e·|e| / max, inside a face the
+//     surface's colour;
 //   - slider moves that come while a redraw is running collapse into the latest: the stale
 //     values are never evaluated, and the picture is `run --set` of the last value.
 //
@@ -48,8 +52,13 @@ try {
     const c = window.studio.connection, send = c.request.bind(c);
     window.sent = [];
     c.request = (m) => { window.sent.push(m); return send(m); };
-    window.studio.view.surface.userData.first = true;
-    window.studio.view.lines.userData.first = true;
+    const v = window.studio.view;
+    v.surface.userData.first = true;
+    v.edged.positionTexture.userData.first = true;
+    v.edged.forceTexture.userData.first = true;
+    window.frameLog = [];
+    const onFrame = v.onFrame;
+    v.onFrame = (t, draft) => { window.frameLog.push(draft); onFrame(t, draft); };
   });
 
   await check('a HeightSolve-side param: only changed arrays are sent, the geometry is updated in place to run --set', async () => {
@@ -59,8 +68,9 @@ try {
       const v = window.studio.view, get = window.sent.find((m) => m.op === 'get' && m.output === 'vault');
       return {
         density: window.studio.sets['ld.density'], rise: window.studio.rise, changed: [...window.studio.network.changed],
-        known: Object.keys(get.known), sameSurface: v.surface.userData.first === true, sameLines: v.lines.userData.first === true,
-        positions: Array.from(v.surface.geometry.attributes.position.array), lines: Array.from(v.lines.geometry.attributes.position.array),
+        known: Object.keys(get.known), sameSurface: v.surface.userData.first === true,
+        sameTextures: v.edged.positionTexture.userData.first === true && v.edged.forceTexture.userData.first === true,
+        positions: Array.from(v.positions), forces: Array.from(v.edged.forces), faceEdges: Array.from(v.edged.faceEdgeTexture.image.data),
         origin: v.origin,
       };
     });
@@ -69,17 +79,104 @@ try {
     assert.ok(got.known.includes('faces') && got.known.includes('edges'), `known: ${got.known}`);
     assert.ok(!got.changed.includes('faces') && !got.changed.includes('edges'), `sent again: ${got.changed}`);
     assert.ok(got.changed.includes('vertices') && got.changed.includes('axial_forces'), `sent: ${got.changed}`);
-    assert.ok(got.sameSurface && got.sameLines, 'the surface and the lines are the objects drawn first');
+    assert.ok(got.sameSurface && got.sameTextures, 'the surface and its textures are the objects drawn first');
     // float32 positions relative to the origin (kept in double): within float32 round-off
     let worst = 0;
+    assert.equal(got.positions.length, 3 * vault.vertices.length);
     vault.vertices.forEach((p, i) => { for (let k = 0; k < 3; ++k) worst = Math.max(worst, Math.abs(got.positions[3 * i + k] + got.origin[k] - p[k])); });
-    vault.edges.forEach(([i, j], e) => {
+    assert.ok(worst < 1e-6, `largest position error ${worst} m`);
+    const fmax = Math.max(...vault.axial_forces);
+    vault.axial_forces.forEach((f, e) => assert.ok(Math.abs(got.forces[e] - f) <= 1e-6 * fmax, `edge ${e}: force ${got.forces[e]} vs ${f}`));
+    // side k of face (a, b, c) is the edge opposite corner k: (b, c), (c, a), (a, b)
+    const key = (i, j) => `${Math.min(i, j)} ${Math.max(i, j)}`, onFaces = new Set();
+    vault.faces.forEach((f, t) => {
       for (let k = 0; k < 3; ++k) {
-        worst = Math.max(worst, Math.abs(got.lines[6 * e + k] + got.origin[k] - vault.vertices[i][k]));
-        worst = Math.max(worst, Math.abs(got.lines[6 * e + 3 + k] + got.origin[k] - vault.vertices[j][k]));
+        const e = got.faceEdges[4 * t + k];
+        assert.ok(e < vault.edges.length, `face ${t} side ${k}: no edge (${e})`);
+        assert.equal(key(...vault.edges[e]), key(f[(k + 1) % 3], f[(k + 2) % 3]), `face ${t} side ${k}`);
+        onFaces.add(e);
       }
     });
-    assert.ok(worst < 1e-6, `largest position error ${worst} m`);
+    assert.equal(onFaces.size, vault.edges.length, 'every edge is a side of a face');
+  });
+
+  await check('the frame after a move is a draft, replaced by a sharp frame once nothing moves', async () => {
+    await page.evaluate(() => { window.frameLog = []; });
+    await move(page, 'ld.density', [24]);
+    await page.waitForFunction(() => window.studio.ready, { timeout: 120000 });
+    await page.waitForFunction(() => window.frameLog.length > 0 && window.frameLog.at(-1) === false, { timeout: 10000 });
+    const { log, canvas, css } = await page.evaluate(() => ({ log: window.frameLog, canvas: [window.studio.view.canvas.width, window.studio.view.canvas.height],
+      css: [window.studio.view.width * window.devicePixelRatio, window.studio.view.height * window.devicePixelRatio] }));
+    assert.equal(log[0], true, `frames: ${log}`);
+    assert.deepEqual(canvas, css, 'the canvas keeps its full size');
+  });
+
+  await check('pixels: on an edge the colour map at run\'s r_e·|e| over the largest, inside a face the surface colour', async () => {
+    const { vault } = runVault(`ld.density=${JSON.stringify(await page.evaluate(() => window.studio.sets['ld.density']))}`);
+    await page.waitForFunction(() => window.frameLog.at(-1) === false, { timeout: 10000 });
+    const fmax = Math.max(...vault.axial_forces);
+    // edges near the crown (seen from the axonometric camera, nothing in front): the most and the least loaded
+    const zMax = Math.max(...vault.vertices.map((v) => v[2]));
+    const mid = (e) => vault.edges[e].map((i) => vault.vertices[i]).reduce((a, b) => a.map((c, k) => (c + b[k]) / 2));
+    const crown = vault.edges.map((_, e) => e).filter((e) => mid(e)[2] > zMax - 0.05 && Math.hypot(...mid(e).slice(0, 2)) < 0.3);
+    // (a band is 0.6-1.5 px wide, growing with the force: the lightest has t >= 0.25)
+    const byForce = crown.filter((e) => vault.axial_forces[e] >= 0.25 * Math.max(...vault.axial_forces)).sort((a, b) => vault.axial_forces[a] - vault.axial_forces[b]);
+    const picked = [byForce[0], byForce[byForce.length - 1]];
+    const centroid = (f) => f.map((i) => vault.vertices[i]).reduce((a, b) => a.map((c, k) => c + b[k] / 3), [0, 0, 0]);
+    // faces near the crown: the page takes the one whose screen incircle is largest (its
+    // centre is the pixel farthest from the bands)
+    const faces = vault.faces.filter((f) => Math.hypot(...centroid(f).slice(0, 2)) < 0.3).map((f) => f.map((i) => vault.vertices[i]));
+    const ends = (e) => vault.edges[e].map((i) => vault.vertices[i]);
+    const points = picked.map(ends);
+    const { rgb, inside } = await page.evaluate((points, faces) => {
+      const v = window.studio.view, T = window.studio.THREE, src = v.canvas;
+      const c = document.createElement('canvas');
+      c.width = src.width; c.height = src.height;
+      const ctx = c.getContext('2d');
+      ctx.drawImage(src, 0, 0);
+      const screen = (m) => {
+        const q = new T.Vector3(m[0] - v.origin[0], m[1] - v.origin[1], m[2] - v.origin[2]).project(v.camera);
+        return [(q.x + 1) / 2 * src.width, (1 - q.y) / 2 * src.height];
+      };
+      const pixel = (x, y) => Array.from(ctx.getImageData(x, y, 1, 1).data.slice(0, 3)).map((c) => c / 255);
+      // the incentre (weights: the opposite sides' lengths) and inradius (area / half the perimeter)
+      let inside = null;
+      for (const f of faces) {
+        const [a, b, c] = f.map(screen), side = (p, q) => Math.hypot(p[0] - q[0], p[1] - q[1]);
+        const la = side(b, c), lb = side(c, a), lc = side(a, b), perimeter = la + lb + lc;
+        const r = Math.abs((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])) / perimeter;
+        if (!inside || r > inside.r) inside = { r, at: [0, 1].map((k) => (la * a[k] + lb * b[k] + lc * c[k]) / perimeter) };
+      }
+      inside.rgb = pixel(Math.floor(inside.at[0]), Math.floor(inside.at[1]));
+      // the pixel of the middle third of the segment (a, b) whose centre is nearest its line
+      const rgb = points.map(([m0, m1]) => {
+        const a = screen(m0), b = screen(m1), d = [b[0] - a[0], b[1] - a[1]], len = Math.hypot(...d);
+        let best = null;
+        for (let u = 0.35; u <= 0.65; u += 0.05)
+          for (let dx = -1; dx <= 1; ++dx) for (let dy = -1; dy <= 1; ++dy) {
+            const x = Math.floor(a[0] + u * d[0]) + dx, y = Math.floor(a[1] + u * d[1]) + dy;
+            const off = Math.abs((x + 0.5 - a[0]) * d[1] - (y + 0.5 - a[1]) * d[0]) / len;
+            if (!best || off < best.off) best = { x, y, off };
+          }
+        return pixel(best.x, best.y);
+      });
+      return { rgb, inside };
+    }, points, faces);
+    // the ramp parameter whose colour, times a brightness s (the shading), is nearest
+    const stops = [[0x30, 0x12, 0x3b], [0x46, 0x62, 0xd7], [0x36, 0xaa, 0xf9], [0x1a, 0xe4, 0xb6], [0x72, 0xfe, 0x5e],
+      [0xc8, 0xef, 0x34], [0xfa, 0xba, 0x39], [0xf6, 0x6b, 0x19], [0xca, 0x2a, 0x04], [0x7a, 0x04, 0x03]].map((s) => s.map((c) => c / 255));
+    const rampAt = (t) => { const x = t * 9, i = Math.min(8, Math.floor(x)), f = x - i; return stops[i].map((c, k) => c + f * (stops[i + 1][k] - c)); };
+    const fit = (c, r) => { const s = c.reduce((a, x, k) => a + x * r[k], 0) / r.reduce((a, x) => a + x * x, 0); return Math.hypot(...c.map((x, k) => x - s * r[k])); };
+    const nearestT = (c) => { let best = 0; for (let t = 0; t <= 1; t += 1 / 256) if (fit(c, rampAt(t)) < fit(c, rampAt(best))) best = t; return best; };
+    picked.forEach((e, k) => {
+      const want = vault.axial_forces[e] / fmax, got = nearestT(rgb[k]);
+      assert.ok(Math.abs(got - want) < 0.08, `edge ${e}: pixel ${rgb[k].map((x) => x.toFixed(3))} reads as t = ${got.toFixed(3)}, run's force / max = ${want.toFixed(3)}`);
+    });
+    assert.ok(Math.abs(vault.axial_forces[picked[1]] - vault.axial_forces[picked[0]]) > 0.2 * fmax, 'the two edges differ in colour');
+    const beige = [0xd9, 0xc7, 0xa6].map((c) => c / 255);
+    // off every band: the widest band's half-width 0.75 px + 0.5 of smoothing + 0.71 from the pixel's centre
+    assert.ok(inside.r > 2, `the largest incircle near the crown is only ${inside.r} px`);
+    assert.ok(fit(inside.rgb, beige) < 0.03, `inside a face (${inside.at}): ${inside.rgb.map((x) => x.toFixed(3))} is not the surface colour`);
   });
 
   await check('moves during a redraw collapse into the latest: no stale evaluation, the picture is run --set of the last', async () => {

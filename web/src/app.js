@@ -287,7 +287,7 @@ function download(blob, name) {
 }
 
 studio.exportGlb = () => new Promise((resolve, reject) => {
-  new GLTFExporter().parse(view.group, (glb) => { studio.lastGlb = glb; resolve(glb); }, reject, { binary: true });
+  new GLTFExporter().parse(view.exportGroup(), (glb) => { studio.lastGlb = glb; resolve(glb); }, reject, { binary: true });
 });
 $('export-glb').addEventListener('click', async () => download(new Blob([await studio.exportGlb()]), `${shown}.glb`));
 studio.export3dm = () => export3dm(studio.network, shown);

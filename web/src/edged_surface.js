@@ -1,0 +1,201 @@
+// The thrust surface and its edges in one draw call, for networks too large for pipes: each
+// triangle is shaded with a flat normal from screen-space derivatives and carries its three
+// edges as bands coloured and widened by the edge force r_e·|e| in the fragment shader
+// ("single-pass wireframe": the distance to edge k is the barycentric coordinate b_k over its
+// screen-space rate, b_k / fwidth(b_k), in pixels). Software WebGL (SwiftShader) pays about
+// 1 µs per line primitive, so 3·10^5 edge lines cost ~200 ms a frame; here the edges cost
+// only fragment work the surface does anyway (docs/performance.md "The studio page").
+//
+// Everything that changes with a HeightSolve-side param lives in two float textures the
+// page writes in place: the vertex positions (RGB32F, one texel per vertex) and the edge
+// forces (R32F, one texel per edge); the vertex shader fetches them (vertex pulling), so a
+// move uploads 12 bytes a vertex and 4 an edge and builds no per-element array in JS. What
+// depends on the topology only is built once: the faces as the integer vertex-id attribute
+// (the decoded array itself, drawn non-indexed: corner c of face f is vertex 3f + c, whose
+// barycentric coordinate is e_c) and each face's three edge ids (RGB32UI texture).
+import * as THREE from 'three';
+import { glslRamp } from './colormap.js';
+
+const kTextureWidth = 2048;  // texels per row of the data textures (SwiftShader allows 8192)
+const kNoEdge = 0xffffffff;  // a face side that is no edge of the network
+/// GLSL: the texel of item i in a data texture
+const texel = `const uint kNoEdge = ${kNoEdge}u;
+ivec2 texel(uint i) { return ivec2(int(i % ${kTextureWidth}u), int(i / ${kTextureWidth}u)); }`;
+
+/// A float or unsigned-int data texture of at least `count` texels with `channels` each.
+function dataTexture(count, channels, integer) {
+  const rows = Math.max(1, Math.ceil(count / kTextureWidth));
+  const data = integer ? new Uint32Array(kTextureWidth * rows * channels) : new Float32Array(kTextureWidth * rows * channels);
+  // (three.js has no RGB integer format: integer textures take 1, 2 or 4 channels)
+  const format = integer ? [THREE.RedIntegerFormat, THREE.RGIntegerFormat, null, THREE.RGBAIntegerFormat][channels - 1]
+    : [THREE.RedFormat, THREE.RGFormat, THREE.RGBFormat][channels - 1];
+  const texture = new THREE.DataTexture(data, kTextureWidth, rows, format, integer ? THREE.UnsignedIntType : THREE.FloatType);
+  texture.internalFormat = (integer ? ['R32UI', 'RG32UI', null, 'RGBA32UI'] : ['R32F', 'RG32F', 'RGB32F'])[channels - 1];
+  texture.magFilter = texture.minFilter = THREE.NearestFilter;
+  texture.generateMipmaps = false;
+  texture.needsUpdate = true;
+  return texture;
+}
+
+/// For each face (a, b, c) the ids of its edges opposite a, b and c: (b, c), (c, a), (a, b),
+/// from the edge list through a per-vertex adjacency (CSR: each edge listed at its smaller
+/// end), as 4 per face in `out` (the 4th unused). An edge of no face gets no band; returns
+/// how many of the edges were found.
+export function faceEdgeIds(faces, edges, n, out) {
+  const m = edges.length / 2, start = new Int32Array(n + 1), other = new Int32Array(m), id = new Int32Array(m);
+  for (let e = 0; e < m; ++e) start[Math.min(edges[2 * e], edges[2 * e + 1]) + 1] += 1;
+  for (let i = 0; i < n; ++i) start[i + 1] += start[i];
+  const fill = start.slice(0, n);
+  for (let e = 0; e < m; ++e) {
+    const a = edges[2 * e], b = edges[2 * e + 1], low = Math.min(a, b), k = fill[low]++;
+    other[k] = a + b - low;
+    id[k] = e;
+  }
+  const lookup = (a, b) => {
+    const low = Math.min(a, b), high = a + b - low;
+    for (let k = start[low]; k < start[low + 1]; ++k) if (other[k] === high) return id[k];
+    return kNoEdge;
+  };
+  const seen = new Uint8Array(m);
+  for (let f = 0; f < faces.length / 3; ++f) {
+    const a = faces[3 * f], b = faces[3 * f + 1], c = faces[3 * f + 2];
+    const ids = [lookup(b, c), lookup(c, a), lookup(a, b)];
+    for (let k = 0; k < 3; ++k) { out[4 * f + k] = ids[k]; if (ids[k] !== kNoEdge) seen[ids[k]] = 1; }
+  }
+  return seen.reduce((s, x) => s + x, 0);
+}
+
+const vertexShader = `
+uniform highp sampler2D positions;
+uniform highp usampler2D faceEdges;
+attribute int vertexId;
+varying vec3 viewPosition;
+varying vec3 barycentric;
+flat varying uvec3 edgeIds;  // the edges opposite corners 0, 1, 2 (from the provoking vertex)
+${texel}
+void main() {
+  int face = gl_VertexID / 3, corner = gl_VertexID - 3 * face;
+  vec3 p = texelFetch(positions, texel(uint(vertexId)), 0).xyz;
+  edgeIds = texelFetch(faceEdges, texel(uint(face)), 0).xyz;
+  barycentric = vec3(equal(ivec3(corner), ivec3(0, 1, 2)));
+  vec4 view = modelViewMatrix * vec4(p, 1.0);
+  viewPosition = view.xyz;
+  gl_Position = projectionMatrix * view;
+}`;
+
+const fragmentShader = `
+uniform highp sampler2D forces;
+uniform vec3 surfaceColour;
+uniform float forceMax;      // the colour map's range [0, forceMax]; 0: no forces (mid-ramp)
+uniform float bandWidth;     // the half-width in pixels of the band of the largest force
+uniform vec3 sunDirection;   // towards the light, world frame
+uniform bool linearOutput;   // into a render target (the view's draft frames): linear colour
+varying vec3 viewPosition;
+varying vec3 barycentric;
+flat varying uvec3 edgeIds;
+${texel}
+${glslRamp}
+void main() {
+  // flat normal from the screen-space derivatives of the view-space position: it always
+  // faces the camera, so both sides of the surface are lit alike
+  vec3 normal = normalize(cross(dFdx(viewPosition), dFdy(viewPosition)));
+  vec3 sun = normalize((viewMatrix * vec4(sunDirection, 0.0)).xyz), up = (viewMatrix * vec4(0.0, 0.0, 1.0, 0.0)).xyz;
+  float diffuse = max(dot(normal, sun), 0.0), sky = 0.5 + 0.5 * dot(normal, up);
+  float light = 0.42 + 0.18 * sky + 0.5 * diffuse;  // hemisphere + sun, display space
+  // the nearest side k of the triangle that is an edge of the network, its distance in pixels
+  vec3 pixels = barycentric / max(fwidth(barycentric), vec3(1e-6)) + vec3(equal(edgeIds, uvec3(kNoEdge))) * 1e6;
+  int k = pixels.x < pixels.y ? (pixels.x < pixels.z ? 0 : 2) : (pixels.y < pixels.z ? 1 : 2);
+  float force = texelFetch(forces, texel(edgeIds[k] == kNoEdge ? 0u : edgeIds[k]), 0).r;
+  float t = forceMax > 0.0 ? clamp(force / forceMax, 0.0, 1.0) : 0.5;
+  float halfWidth = bandWidth * (0.4 + 0.6 * sqrt(t));  // the band's section grows with the force, as the pipes'
+  float band = pixels[k] < 1e5 ? 1.0 - smoothstep(halfWidth - 0.5, halfWidth + 0.5, pixels[k]) : 0.0;
+  vec3 colour = mix(surfaceColour * light, forceRamp(t) * (0.7 + 0.3 * light), band);
+  gl_FragColor = vec4(linearOutput ? pow(colour, vec3(2.2)) : colour, 1.0);
+}`;
+
+/// The mesh (a THREE.Mesh named `name`) and its data textures, for one topology.
+export class EdgedSurface {
+  /// faces, edges: the decoded Int32Arrays (kept, not copied); n vertices.
+  constructor(faces, edges, n, name) {
+    this.vertexCount = n;
+    this.faces = faces;
+    this.edgeCount = edges ? edges.length / 2 : 0;
+    this.positionTexture = dataTexture(n, 3, false);
+    this.forceTexture = dataTexture(Math.max(this.edgeCount, 1), 1, false);
+    this.faceEdgeTexture = dataTexture(faces.length / 3, 4, true);
+    this.faceEdgeTexture.image.data.fill(kNoEdge);
+    this.edgesOnFaces = edges ? faceEdgeIds(faces, edges, n, this.faceEdgeTexture.image.data) : 0;
+    /// the positions (float32, 3 per vertex) the shader reads: write them, then call changed()
+    this.positions = this.positionTexture.image.data.subarray(0, 3 * n);
+    /// the edge forces the shader reads
+    this.forces = this.forceTexture.image.data.subarray(0, this.edgeCount);
+    const geometry = new THREE.BufferGeometry();
+    const ids = new THREE.BufferAttribute(faces, 1);
+    geometry.setAttribute('vertexId', ids);
+    geometry.setDrawRange(0, faces.length);
+    this.material = new THREE.ShaderMaterial({
+      vertexShader, fragmentShader,
+      uniforms: {
+        positions: { value: this.positionTexture }, forces: { value: this.forceTexture }, faceEdges: { value: this.faceEdgeTexture },
+        // the colours as they are: the shader works in display space, as the colour bar
+        surfaceColour: { value: new THREE.Color().setHex(0xd9c7a6, THREE.LinearSRGBColorSpace) },
+        forceMax: { value: 0 }, bandWidth: { value: 1 },
+        sunDirection: { value: new THREE.Vector3(1, -2, 3).normalize() }, linearOutput: { value: false },
+      },
+    });
+    this.mesh = new THREE.Mesh(geometry, this.material);
+    this.mesh.name = name;
+    this.mesh.frustumCulled = false;  // no position attribute to bound (the view fits the camera)
+  }
+
+  /// After writing `positions` and/or `forces`: upload them at the next frame; the colour
+  /// map's range and the band width (pixels, for the largest force).
+  changed(forceMax, bandWidth) {
+    this.positionTexture.needsUpdate = true;
+    this.forceTexture.needsUpdate = true;
+    this.material.uniforms.forceMax.value = forceMax;
+    this.material.uniforms.bandWidth.value = bandWidth;
+  }
+
+  /// The edge nearest to where `ray` (a THREE.Ray in the mesh's frame) first meets the
+  /// surface, when within `tolerance` (m) of it; else -1. The first hit over all faces by
+  /// Möller–Trumbore (the hit o + t d = (1 - u - v) a + u b + v c, t > 0 smallest).
+  edgeAt(ray, tolerance) {
+    const p = this.positions, f = this.faces, o = ray.origin, d = ray.direction;
+    let best = Infinity, hitFace = -1;
+    for (let t = 0; t < f.length; t += 3) {
+      const a = 3 * f[t], b = 3 * f[t + 1], c = 3 * f[t + 2];
+      const e1x = p[b] - p[a], e1y = p[b + 1] - p[a + 1], e1z = p[b + 2] - p[a + 2];
+      const e2x = p[c] - p[a], e2y = p[c + 1] - p[a + 1], e2z = p[c + 2] - p[a + 2];
+      const px = d.y * e2z - d.z * e2y, py = d.z * e2x - d.x * e2z, pz = d.x * e2y - d.y * e2x;  // d x e2
+      const det = e1x * px + e1y * py + e1z * pz;
+      if (Math.abs(det) < 1e-30) continue;
+      const tx = o.x - p[a], ty = o.y - p[a + 1], tz = o.z - p[a + 2], inv = 1 / det;
+      const u = (tx * px + ty * py + tz * pz) * inv;
+      if (u < 0 || u > 1) continue;
+      const qx = ty * e1z - tz * e1y, qy = tz * e1x - tx * e1z, qz = tx * e1y - ty * e1x;  // (o - a) x e1
+      const v = (d.x * qx + d.y * qy + d.z * qz) * inv;
+      if (v < 0 || u + v > 1) continue;
+      const dist = (e2x * qx + e2y * qy + e2z * qz) * inv;
+      if (dist > 0 && dist < best) { best = dist; hitFace = t / 3; }
+    }
+    if (hitFace < 0) return -1;
+    const hit = ray.at(best, new THREE.Vector3()), ids = this.faceEdgeTexture.image.data;
+    const corner = (k) => new THREE.Vector3().fromArray(p, 3 * f[3 * hitFace + (k % 3)]);
+    let nearest = -1, nearestDistance = tolerance;
+    for (let k = 0; k < 3; ++k) {
+      const id = ids[4 * hitFace + k];
+      if (id === kNoEdge) continue;
+      const side = new THREE.Line3(corner(k + 1), corner(k + 2));  // opposite corner k
+      const distance = side.closestPointToPoint(hit, true, new THREE.Vector3()).distanceTo(hit);
+      if (distance <= nearestDistance) { nearestDistance = distance; nearest = id; }
+    }
+    return nearest;
+  }
+
+  dispose() {
+    this.mesh.geometry.dispose();
+    this.material.dispose();
+    for (const t of [this.positionTexture, this.forceTexture, this.faceEdgeTexture]) t.dispose();
+  }
+}
