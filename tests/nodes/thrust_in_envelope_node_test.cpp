@@ -66,7 +66,8 @@ TEST_CASE("ThrustInEnvelope: the unit weight is the Envelope's unless given", "[
   g.setParam("env.density", 18.0);
   const auto totalLoad = [&g] {
     double total = 0;
-    for (const json& f : g.evaluate("network")->toJson()["loads"])
+    const json network = g.evaluate("network")->toJson();  // kept: the loop reads into it
+    for (const json& f : network["loads"])
       total += f.get<double>();
     return total;
   };
