@@ -5,7 +5,7 @@
 // and from the best_fit answer (tests/assessment/warm_start.hpp), and by the force-density
 // formulation on the same triangulated network (a second method). Usage: bench_safety RINGS
 // [objective] [model] [vertex|tributary] [eps_relative (1e-6)] [twist of the odd rings (0.3)];
-// BENCH_ONE_START=1: the first solve only (for timing).
+// BENCH_ONE_START=1: the first solve only (for timing: no second start, no network (q)).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -114,7 +114,7 @@ int main(int argc, char** argv) {
     report("best_fit", [&] { return fixtures::min_thickness_from_best_fit(tri, *dome, o); });
   // a second method: the force-density formulation on the same triangulated network
   // (tests/assessment/triangulated_network.hpp), its own start
-  if (o.objective == AssessmentObjective::min_thickness) {
+  if (o.objective == AssessmentObjective::min_thickness && !std::getenv("BENCH_ONE_START")) {
     const PolygonNetwork net = fixtures::triangulated_network(tri);
     report("network (q)", [&] { return assess_network_in_envelope(net, *dome, o); });
   }
