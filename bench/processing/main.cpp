@@ -1,13 +1,15 @@
 // Processing benchmark and figure reproduction (paper Sec. 4.2, 4.3, 5, Table 1).
 // Prints one block per figure: our numbers beside the paper's, and wall times.
-// Usage: bench_processing [reps=N] [--plain-malloc]
-// [fig5|fig6|fig6b|fig6c|fig7|fig8|fig1|qp|qprand|fig10|fig11|fit|scale ...] (default: all but
-// scale). Times of fig5, fig6, fig7, fig1 and scale are the best of N runs (default 5; 1 for
-// scale): the machine is shared, the minimum is the least disturbed run.
+// Usage: bench_processing [reps=N] [--plain-malloc] [fig5|fig6|fig6b|fig6c|fig7|fig8|fig1|qp|
+// qprand|qpslider|qpnode|qpjump|fig10|fig11|fit|scale ...] (default: all but scale and the
+// profiling aids qpslider, qpnode, qpjump). Times of fig5, fig6, fig7, fig1 and scale are the best
+// of N runs (default 5; 1 for scale): the machine is shared, the minimum is the least disturbed
+// run.
 #include <Eigen/Dense>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -251,6 +253,7 @@ static void qprand() {
   } node_t, slider_t, jump_t;
   double sum_dual = 0, sum_setup = 0, sum_cold = 0;  // the node's parts, in its best run
   int slider_schur = 0, slider_factorizations = 0, slider_steps = 0;
+  std::uint64_t digest = 14695981039346656037ULL;  // FNV-1a over the answers' weights' words
   const int seeds = 50;
   const PowerDiagram kept_d = power_dual(t);
   QpEditOptions o;
@@ -284,6 +287,12 @@ static void qprand() {
       slider = std::min(slider, ms_since(t0));
     }
     previous = w2;
+    for (const QpEditResult* a : {&r, &rj, &rs})  // the answers' bytes, path-independent
+      for (double v : a->triangulation.weights) {
+        std::uint64_t b;
+        std::memcpy(&b, &v, sizeof b);
+        digest = (digest ^ b) * 1099511628211ULL;
+      }
     node_t.add(node);
     slider_t.add(slider);
     jump_t.add(jump);
@@ -311,37 +320,50 @@ static void qprand() {
   std::printf(
       "  node time, mean of the parts: power_dual %.2f ms, QpEditor set-up %.2f ms, cold "
       "solve %.2f ms; slider steps: %d of %d by the Schur-complement method, %.1f steps and "
-      "%.1f factorizations on average\n",
+      "%.1f factorizations on average; digest of the answers' weights %016llx\n",
       sum_dual / seeds, sum_setup / seeds, sum_cold / seeds, slider_schur, seeds,
-      double(slider_steps) / seeds, double(slider_factorizations) / seeds);
+      double(slider_steps) / seeds, double(slider_factorizations) / seeds,
+      static_cast<unsigned long long>(digest));
 }
 
-// Profiling aid: only the slider steps of qprand, repeated (perf record bench_processing qpslider).
-static void qpslider() {
+// Profiling aids (perf record bench_processing qpslider / qpnode / qpjump): one case of
+// qprand alone, 50 edits x 10 timed solves. slider: the kept editor's slider step (w^ with 10 %
+// of another edit blended in) after solving w^ untimed; node: power_dual + QpEditor + one cold
+// solve; jump: the kept editor given w^ after an unrelated edit solved untimed.
+enum class QpCase { slider, node, jump };
+static void qpcase(QpCase c) {
   const PointSet ps = setups::sec5_grid();
   const Triangulation t = regular_triangulation(ps, VertexData<double>(ps.size(), 0.0));
-  const PowerDiagram d = power_dual(t);
+  const PowerDiagram kept_d = power_dual(t);
   QpEditOptions o;
   o.epsilon = 1e-3;
-  QpEditor kept(d, o);
+  QpEditor kept(kept_d, o);
   double total = 0;
   int count = 0;
   for (int seed = 1; seed <= 50; ++seed) {
     const VertexData<double> w_hat = random_weights(ps.size(), -0.004, 0.004, seed);
-    const VertexData<double> w_next = random_weights(ps.size(), -0.004, 0.004, seed + 1000);
-    VertexData<double> w2 = w_hat;
+    const VertexData<double> w_other =
+        random_weights(ps.size(), -0.004, 0.004, seed + (c == QpCase::slider ? 1000 : 2000));
+    VertexData<double> w2 = w_hat;  // the slider step
     for (int i = 0; i < ps.size(); ++i)
-      w2[i] = 0.9 * w_hat[i] + 0.1 * w_next[i];
-    kept.solve(w_hat);
+      w2[i] = 0.9 * w_hat[i] + 0.1 * w_other[i];
+    if (c == QpCase::slider) kept.solve(w_hat);
     for (int rep = 0; rep < 10; ++rep) {
-      kept.solve(w_hat);
+      if (c != QpCase::node) kept.solve(c == QpCase::slider ? w_hat : w_other);
       const auto t0 = Clock::now();
-      kept.solve(w2);
+      if (c == QpCase::node) {
+        const PowerDiagram d = power_dual(t);
+        QpEditor ed(d, o);
+        ed.solve(w_hat);
+      } else {
+        kept.solve(c == QpCase::slider ? w2 : w_hat);
+      }
       total += ms_since(t0);
       ++count;
     }
   }
-  std::printf("  qpslider: %d slider steps, mean %.3f ms\n", count, total / count);
+  const char* name = c == QpCase::slider ? "qpslider" : c == QpCase::node ? "qpnode" : "qpjump";
+  std::printf("  %s: %d solves, mean %.3f ms\n", name, count, total / count);
 }
 
 // Fig. 10: the unsupported segment's dual vertex moved to (0, b), h penalized, eps = 1e-3:
@@ -617,6 +639,7 @@ int main(int argc, char** argv) {
     // default: everything but scale and the subsets of fig6
     if (what.empty())
       return std::strcmp(k, "scale") != 0 && std::strcmp(k, "qpslider") != 0 &&
+             std::strcmp(k, "qpnode") != 0 && std::strcmp(k, "qpjump") != 0 &&
              std::strcmp(k, "fig6b") != 0 && std::strcmp(k, "fig6c") != 0;
     for (const auto& w : what)
       if (w == k) return true;
@@ -628,7 +651,9 @@ int main(int argc, char** argv) {
   if (want("fig6c")) fig6("butterfly");
   if (want("qp")) qp();
   if (want("qprand")) qprand();
-  if (want("qpslider")) qpslider();
+  if (want("qpslider")) qpcase(QpCase::slider);
+  if (want("qpnode")) qpcase(QpCase::node);
+  if (want("qpjump")) qpcase(QpCase::jump);
   if (want("fig10")) fig10();
   if (want("fig11")) fig11();
   if (want("fig7")) fig7();
