@@ -364,7 +364,7 @@ NodeType heightSolveNode() {
       "support, tension that makes the system indefinite, or non-finite data (in the loads or in "
       "any result, e.g. axial forces that overflow) is an error. So is a negative load in any "
       "form: loads point down.\n\n"
-      "Solver: sparse LDLT up to 40,000 free vertices, multigrid-preconditioned CG (all cores) "
+      "Solver: sparse LDLT up to 250,000 free vertices, multigrid-preconditioned CG (all cores) "
       "above. The solver is kept for the next evaluation: on the same connectivity and "
       "supports only the numeric factorization runs again, and with the same force densities "
       "(new loads only) nothing but the solve; results are the same bytes as a fresh solve. "
@@ -391,7 +391,7 @@ NodeType heightSolveNode() {
       "1e-10; an error with loads that do not)");
   tolerance.min = 0;
   ParamSpec solver = makeParam("solver", ParamKind::Enum, "auto",
-                               "auto (direct up to 40,000 free vertices, multigrid above), "
+                               "auto (direct up to 250,000 free vertices, multigrid above), "
                                "direct (sparse LDLT) or multigrid (AMG-preconditioned CG)");
   solver.choices = {"auto", "direct", "multigrid"};
   ParamSpec heightTolerance =

@@ -11,3 +11,11 @@ vaultgraph_warnings(subgraph_bench)
 if(VAULTGRAPH_BUILD_TESTS)
   add_test(NAME "bench: subgraph_bench runs (smoke, 20 instances)" COMMAND subgraph_bench 20 1)
 endif()
+
+add_executable(move_bench move_bench.cpp)
+target_link_libraries(move_bench PRIVATE vaultgraph)
+vaultgraph_warnings(move_bench)
+if(VAULTGRAPH_BUILD_TESTS)
+  add_test(NAME "bench: move_bench runs (smoke, 12x12 dome)"
+           COMMAND move_bench ${CMAKE_SOURCE_DIR}/graphs/dome.json 12 2)
+endif()

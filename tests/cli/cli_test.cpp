@@ -54,14 +54,15 @@ TEST_CASE("cli run --out: an occupied target writes nothing and keeps the old fi
 }
 
 TEST_CASE("cli run --threads 1: the same bytes as all cores on the multigrid path", "[cli]") {
-  // 205 x 205 points: > 40,000 free vertices, so HeightSolve runs the parallel multigrid
+  // 205 x 205 points with the multigrid selected (`auto` picks it above 250,000 free
+  // vertices): HeightSolve runs the parallel multigrid
   const std::string a = makeTempDir(), b = makeTempDir();
   const std::string dome = kRoot + "/graphs/dome.json";
   REQUIRE(runCli({"--threads", "1", "run", dome, "--set", "pts.nx=205", "--set", "pts.ny=205",
-                  "--out", a, "--stats"})
+                  "--set", "hs.solver=multigrid", "--out", a, "--stats"})
               .exitCode == 0);
-  ProcessResult all =
-      runCli({"run", dome, "--set", "pts.nx=205", "--set", "pts.ny=205", "--out", b, "--stats"});
+  ProcessResult all = runCli({"run", dome, "--set", "pts.nx=205", "--set", "pts.ny=205", "--set",
+                              "hs.solver=multigrid", "--out", b, "--stats"});
   REQUIRE(all.exitCode == 0);
   CHECK(nlohmann::json::parse(all.err)["nodes"]["hs"]["notes"]["solver"] == "multigrid");
   CHECK(readFile(a + "/vault.json") == readFile(b + "/vault.json"));

@@ -411,13 +411,17 @@ TEST_CASE(
     "HeightSolve keeps its solver: new loads reuse the factorization, new force densities on the "
     "same connectivity the symbolic analysis, results equal a fresh solve byte for byte",
     "[nodes][solver-reuse]") {
-  for (int side : {17, 205}) {  // direct path; multigrid path (> 40,000 free vertices)
+  // direct path; multigrid path (205^2 points, above the direct path's usual sizes; `auto`
+  // picks multigrid only above 250,000 free vertices, so it is selected)
+  for (int side : {17, 205}) {
     INFO("side " << side);
     const std::string points = R"({"layout": "jittered_grid", "nx": )" + std::to_string(side) +
                                R"(, "ny": )" + std::to_string(side) +
                                R"(, "seed": 913, "domain": {"rectangle": [-1, -1, 1, 1]}})";
     releaseKeptSolvers();
+    const char* solver = side > 200 ? "multigrid" : "auto";
     Graph g = loadString(pipeline(points, R"({"mode": "stress_potential", "phi": "(x^2+y^2)/2"})"));
+    g.setParam("hs.solver", solver);
     const json first = evalJson(g, "vault");
     CHECK(solverNote(g) == "nothing");
     CHECK(g.stats().nodes.at("hs").notes.at("solver") == (side > 200 ? "multigrid" : "direct"));
@@ -445,6 +449,7 @@ TEST_CASE(
     Graph fresh =
         loadString(pipeline(points, R"({"mode": "stress_potential", "phi": "0.7*(x^2+y^2)/2"})",
                             R"({"mode": "per_power_cell_area", "per_power_cell_area": 2.0})"));
+    fresh.setParam("hs.solver", solver);
     const json again = evalJson(fresh, "vault");
     CHECK(solverNote(fresh) == "nothing");
     CHECK(again.dump() == scaled.dump());

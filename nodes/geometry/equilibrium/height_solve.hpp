@@ -57,9 +57,14 @@ struct ThrustNetwork {
 enum class SolveMethod { automatic, direct, multigrid };
 struct HeightSolverOptions {
   SolveMethod method = SolveMethod::automatic;
-  /// measured crossover (solve_heights, jittered grid, this VM): direct 0.092 s vs multigrid
-  /// 0.087 s at 40k free vertices; 0.36 vs 0.22 s at 1e5; 0.014 vs 0.021 s at 1e4
-  int multigrid_threshold = 40000;
+  /// Where multigrid starts. One cold solve_heights (jittered grid, this VM) crosses over at
+  /// ~40k free vertices (direct 0.092 s vs multigrid 0.087 s; 0.36 vs 0.22 s at 1e5), but a
+  /// HeightSolve with the solver kept (pool) and a self-weight fixed point (~10-20 solves)
+  /// favours the direct path well beyond: graphs/dome.json (bench/engine/move_bench),
+  /// an ld.density move at 1e5 vertices 0.34 s direct vs 1.3 s multigrid, at 2.5e5 0.96 vs
+  /// 3.5 s, the first evaluation 1.1 vs 1.4 s and 2.9 vs 3.7 s; peak RSS 330 vs 306 MiB at
+  /// 1e5, 542 vs 457 MiB at 2.5e5 (the LDLT fill grows as n log n here, the AMG as n).
+  int multigrid_threshold = 250000;
   /// multigrid stop: |b - A x| <= tolerance |b| ...
   double tolerance = 1e-10;
   /// ... or, whichever comes first, estimated max |z - z_exact| <= height_tolerance max |z|
