@@ -275,8 +275,10 @@ g::ThrustNetwork solveModel(ComputeContext& ctx, const ForceDensitiesValue& fd,
       return F(z);
     };
   if (model && !constant)
-    fp.loads_derivative = [res](const g::VertexData<double>& z, const g::VertexData<double>& dz) {
-      return g::loads_derivative(res->loads, res->mesh(), z, dz);
+    fp.loads_jacobian = [res](const g::VertexData<double>& z) {
+      // the map refers to res's arrays: it keeps res alive
+      return [res, J = g::loads_jacobian(res->loads, res->mesh(), z)](
+                 const g::VertexData<double>& dz) { return J(dz); };
     };
   if (!d) {
     g::VertexData<g::Point3> p = fd.network->vertices;

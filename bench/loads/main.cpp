@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -63,12 +64,15 @@ int main(int argc, char** argv) {
     };
     // with the loads' derivative, as HeightSolve passes it (Newton where Anderson is slow)
     LoadFixedPointOptions newton;
-    newton.loads_derivative = [&d](const VertexData<double>& z, const VertexData<double>& dz) {
-      VertexData<double> dA =
-          surface_tributary_areas_derivative(d.triangulation.points, d.topology.faces, z, dz);
-      for (double& a : dA)
-        a *= 0.1 * 20;
-      return dA;
+    newton.loads_jacobian = [&d](const VertexData<double>& z) {
+      auto area =
+          std::make_shared<const SurfaceAreaJacobian>(d.triangulation.points, d.topology.faces, z);
+      return [area](const VertexData<double>& dz) {
+        VertexData<double> dA = area->apply(dz);
+        for (double& a : dA)
+          a *= 0.1 * 20;
+        return dA;
+      };
     };
     HeightTarget target;
     target.kind = HeightTarget::Kind::rise;

@@ -50,6 +50,17 @@ TEST_CASE("loads derivative: self-weight, surface pressure and fill match finite
     INFO("vertex " << i);
     REQUIRE(std::abs(J[i] - (Fp[i] - Fm[i]) / (2 * h)) <= 1e-6 * largest);
   }
+  // the same derivative as a map built once at z (what a Newton step applies per GMRES
+  // iteration): the same bytes along dz, and linear, keeping nothing from the previous dz
+  const auto Jz = loads_jacobian(L, m, z);
+  VertexData<double> dz2(ps.size()), mixed(ps.size());
+  for (int i = 0; i < ps.size(); ++i)
+    dz2[i] = u(rng), mixed[i] = 2 * dz[i] - 3 * dz2[i];
+  const VertexData<double> J2 = Jz(dz2), Jmixed = Jz(mixed);
+  CHECK(Jz(dz) == J);
+  CHECK(J2 == loads_derivative(L, m, z, dz2));
+  for (int i = 0; i < ps.size(); ++i)
+    REQUIRE(std::abs(Jmixed[i] - (2 * J[i] - 3 * J2[i])) <= 1e-12 * largest);
 }
 
 TEST_CASE("GMRES solves a nonsymmetric system like a dense LU", "[geometry][newton]") {

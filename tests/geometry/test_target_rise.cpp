@@ -64,12 +64,14 @@ VertexData<double> require_self_weight_loads(const PowerDiagram& d, const Thrust
 // the fixed-point options with self-weight's exact derivative (Newton where Anderson is slow)
 LoadFixedPointOptions with_derivative(const PowerDiagram& d, double tr) {
   LoadFixedPointOptions fp;
-  fp.loads_derivative = [&d, tr](const VertexData<double>& z, const VertexData<double>& dz) {
-    VertexData<double> dF =
-        surface_tributary_areas_derivative(d.triangulation.points, d.topology.faces, z, dz);
-    for (double& f : dF)
-      f *= tr;
-    return dF;
+  fp.loads_jacobian = [&d, tr](const VertexData<double>& z) {
+    return [&d, tr, z](const VertexData<double>& dz) {
+      VertexData<double> dF =
+          surface_tributary_areas_derivative(d.triangulation.points, d.topology.faces, z, dz);
+      for (double& f : dF)
+        f *= tr;
+      return dF;
+    };
   };
   return fp;
 }

@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <memory>
 
 namespace vaultgraph::geometry {
 
@@ -426,12 +427,15 @@ ThrustNetwork solve_self_weight(const PowerDiagram& d, const EdgeData<double>& r
   LoadFixedPointOptions fp;
   fp.max_iterations = o.max_iterations;
   fp.tolerance = o.tolerance;
-  fp.loads_derivative = [&](const VertexData<double>& z, const VertexData<double>& dz) {
-    VertexData<double> dF =
-        surface_tributary_areas_derivative(d.triangulation.points, d.topology.faces, z, dz);
-    for (double& f : dF)
-      f *= tr;
-    return dF;
+  fp.loads_jacobian = [&](const VertexData<double>& z) {
+    auto area =
+        std::make_shared<const SurfaceAreaJacobian>(d.triangulation.points, d.topology.faces, z);
+    return [area, tr](const VertexData<double>& dz) {
+      VertexData<double> dF = area->apply(dz);
+      for (double& f : dF)
+        f *= tr;
+      return dF;
+    };
   };
   return solve_loaded(d, r, loads, false, {}, fp, solver);
 }

@@ -176,8 +176,9 @@ LoadFixedPointResult solve_load_fixed_point(
     Eigen::VectorXd r(n);
     for (std::size_t i = 0; i < n; ++i)
       r[Eigen::Index(i)] = fixed[i] ? 0.0 : g[i] - xk[i];
+    const auto J = o.loads_jacobian(xk);
     const auto apply = [&](const Eigen::VectorXd& v) {
-      const Vec w = counted_solve(o.loads_derivative(xk, Vec(v.data(), v.data() + n)), zero, 0.0);
+      const Vec w = counted_solve(J(Vec(v.data(), v.data() + n)), zero, 0.0);
       const double dmu = targeted ? -mux * w[a] / ux[a] : 0.0;
       Eigen::VectorXd Av(n);
       for (std::size_t i = 0; i < n; ++i) {
@@ -234,8 +235,7 @@ LoadFixedPointResult solve_load_fixed_point(
     // twice in a row has no fixed point near (the too-weak diagnosis below)
     if (newton) newton_growth = change > previous_change ? newton_growth + 1 : 0;
     if (newton_growth >= 2) break;
-    if (!newton && o.loads_derivative && it >= 2 &&
-        change > o.newton_switch_ratio * previous_change)
+    if (!newton && o.loads_jacobian && it >= 2 && change > o.newton_switch_ratio * previous_change)
       newton = true;
     previous_change = change;
     if (newton)

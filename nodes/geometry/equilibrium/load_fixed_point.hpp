@@ -59,10 +59,12 @@ struct LoadFixedPointOptions {
   double forcing = 1e-2;
   /// plan span (m), for the "force diagram too weak" diagnosis (0: no diagnosis)
   double span = 0;
-  /// J v = dF/dz (z) v, the loads' derivative along v (#V, v zero on the fixed vertices);
+  /// J(z): the loads' derivative dF/dz at z as a linear map v -> J v (#V, v zero on the
+  /// fixed vertices), built once per Newton step and applied once per GMRES iteration;
   /// optional: without it the iteration is Anderson's only
-  std::function<VertexData<double>(const VertexData<double>& z, const VertexData<double>& v)>
-      loads_derivative;
+  std::function<std::function<VertexData<double>(const VertexData<double>& v)>(
+      const VertexData<double>& z)>
+      loads_jacobian;
   /// Newton from the step whose contraction exceeds this (and from step 3 on)
   double newton_switch_ratio = 0.3;
   /// GMRES: relative residual of each Newton system, and its most inner iterations (solves)

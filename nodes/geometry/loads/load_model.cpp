@@ -1,6 +1,8 @@
 // Load models resolved on a mesh and evaluated for heights (see load_model.hpp).
 #include "geometry/loads/load_model.hpp"
 
+#include <memory>
+
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -86,18 +88,40 @@ VertexData<double> surface_tributary_areas_derivative(const VertexData<Point2>& 
                                                       const std::vector<Face>& faces,
                                                       const VertexData<double>& z,
                                                       const VertexData<double>& dz) {
-  VertexData<double> dA(p.size(), 0.0);
+  return SurfaceAreaJacobian(p, faces, z).apply(dz);
+}
+
+SurfaceAreaJacobian::SurfaceAreaJacobian(const VertexData<Point2>& p,
+                                         const std::vector<Face>& faces,
+                                         const VertexData<double>& z)
+    : faces_(&faces),
+      num_vertices_(p.size()),
+      coefficients_(faces.size()),
+      degenerate_(faces.size(), 0) {
   const Point3 ez = Point3::UnitZ();
-  for (const Face& f : faces) {
+  for (std::size_t i = 0; i < faces.size(); ++i) {
+    const Face& f = faces[i];
     Point3 q[3];
     for (int k = 0; k < 3; ++k)
       q[k] = Point3(p[f[k]].x(), p[f[k]].y(), z[f[k]]);
     const Point3 normal = (q[1] - q[0]).cross(q[2] - q[0]);
     const double twice_area = normal.norm();
-    if (twice_area == 0) continue;
+    degenerate_[i] = twice_area == 0;
+    if (degenerate_[i]) continue;
+    for (int k = 0; k < 3; ++k)  // da/dz_k = n . (e_z x (p_{k+1} - p_{k-1})) / (2 |n|)
+      coefficients_[i][k] =
+          normal.dot(ez.cross(q[(k + 1) % 3] - q[(k + 2) % 3])) / (2 * twice_area);
+  }
+}
+
+VertexData<double> SurfaceAreaJacobian::apply(const VertexData<double>& dz) const {
+  VertexData<double> dA(num_vertices_, 0.0);
+  for (std::size_t i = 0; i < faces_->size(); ++i) {
+    if (degenerate_[i]) continue;
+    const Face& f = (*faces_)[i];
     double da = 0;  // sum_k da/dz_k dz_k
     for (int k = 0; k < 3; ++k)
-      da += normal.dot(ez.cross(q[(k + 1) % 3] - q[(k + 2) % 3])) / (2 * twice_area) * dz[f[k]];
+      da += coefficients_[i][k] * dz[f[k]];
     for (int v : f)
       dA[v] += da / 3.0;
   }
@@ -253,12 +277,22 @@ namespace vaultgraph::geometry {
 
 VertexData<double> loads_derivative(const ResolvedLoads& L, const LoadMesh& m,
                                     const VertexData<double>& z, const VertexData<double>& dz) {
-  VertexData<double> dF(L.constant.size(), 0.0);
-  if (!L.depends_on_heights) return dF;
-  const VertexData<double> dA3 = surface_tributary_areas_derivative(*m.points, *m.faces, z, dz);
-  for (std::size_t i = 0; i < dF.size(); ++i)
-    dF[i] = L.surface[i] * dA3[i] - (L.fill_level[i] - z[i] > 0 ? L.fill[i] * dz[i] : 0.0);
-  return dF;
+  return loads_jacobian(L, m, z)(dz);
+}
+
+std::function<VertexData<double>(const VertexData<double>&)> loads_jacobian(
+    const ResolvedLoads& L, const LoadMesh& m, const VertexData<double>& z) {
+  if (!L.depends_on_heights)
+    return
+        [n = L.constant.size()](const VertexData<double>&) { return VertexData<double>(n, 0.0); };
+  auto area = std::make_shared<const SurfaceAreaJacobian>(*m.points, *m.faces, z);
+  return [&L, area, z](const VertexData<double>& dz) {
+    const VertexData<double> dA3 = area->apply(dz);
+    VertexData<double> dF(L.constant.size(), 0.0);
+    for (std::size_t i = 0; i < dF.size(); ++i)
+      dF[i] = L.surface[i] * dA3[i] - (L.fill_level[i] - z[i] > 0 ? L.fill[i] * dz[i] : 0.0);
+    return dF;
+  };
 }
 
 }  // namespace vaultgraph::geometry

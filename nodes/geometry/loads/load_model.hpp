@@ -26,6 +26,7 @@
 // the surface coefficients S (rho t + q) and the fill coefficients R (rho_f A^plan) and h.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <string>
 #include <vector>
@@ -120,6 +121,11 @@ VertexData<double> evaluate_loads(const ResolvedLoads& loads, const LoadMesh& me
 /// fill's kink at z = h taken from below: 0 there).
 VertexData<double> loads_derivative(const ResolvedLoads& loads, const LoadMesh& mesh,
                                     const VertexData<double>& z, const VertexData<double>& dz);
+/// The same derivative at z as a linear map dz -> dF/dz (z) dz, its per-face coefficients
+/// computed once (a Newton step applies it once per GMRES iteration). `loads` and `mesh`'s
+/// arrays must outlive it.
+std::function<VertexData<double>(const VertexData<double>&)> loads_jacobian(
+    const ResolvedLoads& loads, const LoadMesh& mesh, const VertexData<double>& z);
 
 /// Planar one-ring areas / 3 (#V) and the 3D ones for heights z.
 VertexData<double> plan_tributary_areas(const VertexData<Point2>& points,
@@ -134,5 +140,21 @@ VertexData<double> surface_tributary_areas_derivative(const VertexData<Point2>& 
                                                       const std::vector<Face>& faces,
                                                       const VertexData<double>& z,
                                                       const VertexData<double>& dz);
+
+/// dA3(z) as a linear map in dz: the coefficients da_f/dz_k of every face at z (above),
+/// computed once; apply(dz) = surface_tributary_areas_derivative(points, faces, z, dz), the
+/// same arithmetic. `faces` must outlive it.
+class SurfaceAreaJacobian {
+ public:
+  SurfaceAreaJacobian(const VertexData<Point2>& points, const std::vector<Face>& faces,
+                      const VertexData<double>& z);
+  VertexData<double> apply(const VertexData<double>& dz) const;
+
+ private:
+  const std::vector<Face>* faces_;
+  std::size_t num_vertices_;
+  std::vector<std::array<double, 3>> coefficients_;  ///< per face: da/dz_k, k = 0, 1, 2
+  std::vector<char> degenerate_;                     ///< per face: zero area, no derivative
+};
 
 }  // namespace vaultgraph::geometry
