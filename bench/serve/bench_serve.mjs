@@ -7,20 +7,24 @@
 //   - the page's JS heap at ~100k vertices.
 // Graphs: GRAPH (graphs/dome.json) with pts.nx = pts.ny = N for each N of SIZES.
 //
-// usage: node bench/serve/bench_serve.mjs VAULTGRAPH WEB_ROOT GRAPH [REPS] [SIZES] [HS_PARAMS] [gpu]
+// usage: node bench/serve/bench_serve.mjs VAULTGRAPH WEB_ROOT GRAPH [REPS] [SIZES] [HS_PARAMS] [OPTIONS]
 //   REPS: moves per control (5); SIZES: "100,317"; HS_PARAMS: the HeightSolve-side params moved,
 //   comma-separated ("hs.target_rise,ld.density"). Each value is scaled by 1 + 0.1 k (every
 //   number in it); a param at 0 (hs.target_rise's "no target") starts from the shown rise.
 // Each move also reports the engine time per node (the `stats` seconds it added) and the
 // server's and page's parts of the round trip; then the 3D render alone (whole, empty, per part).
-// "gpu": also wait for the GPU after the 3D view's update, to time its upload + render apart
-// (this serialises the GPU's work with the page's: take the latencies from a run without).
+// OPTIONS, comma-separated: "gpu": also wait for the GPU after the 3D view's update, to time its
+// upload + render apart (this serialises the GPU's work with the page's: take the latencies
+// from a run without); "network": keep the DevTools Network domain on (puppeteer's default; it
+// slows every receive several times: tests/browser/browser_support.mjs newPage). Extra chromium
+// flags: $CHROMIUM_ARGS.
 import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
-import { launchBrowser, startServer } from '../../tests/browser/browser_support.mjs';
+import { launchBrowser, newPage, startServer } from '../../tests/browser/browser_support.mjs';
 
-const [vaultgraph, webRoot, source, repsText, sizesText, hsParamsText, gpuText] = process.argv.slice(2);
+const [vaultgraph, webRoot, source, repsText, sizesText, hsParamsText, optionsText] = process.argv.slice(2);
+const options = new Set((optionsText ?? '').split(',').filter(Boolean));
 const reps = Number(repsText ?? 5);
 const hsParams = (hsParamsText ?? 'hs.target_rise,ld.density').split(',');
 const dir = mkdtempSync(path.join(os.tmpdir(), 'vaultgraph-bench-serve-'));
@@ -98,12 +102,12 @@ const browser = await launchBrowser();
 for (const n of (sizesText ?? '100,317').split(',').map(Number)) {
   const { proc, url } = await startServer(vaultgraph, graphWith(n), webRoot);
   try {
-    const page = await browser.newPage();
+    const page = await newPage(browser, { network: options.has('network') });
     const loaded = Date.now();
     await page.goto(url);
     await page.waitForFunction(() => window.studio?.ready, { timeout: 600000 });
     // the server's times in each get; with GPU = "gpu" also the GPU's part of the 3D view
-    await page.evaluate((gpu) => { window.studio.connection.timing = true; window.studio.timeGpu = gpu; }, gpuText === 'gpu');
+    await page.evaluate((gpu) => { window.studio.connection.timing = true; window.studio.timeGpu = gpu; }, options.has('gpu'));
     const vertices = await page.evaluate(() => window.studio.vertexCount);
     console.log(`--- ${vertices} vertices (nx = ny = ${n})`);
     console.log(`first full picture after page load: ${Date.now() - loaded} ms (includes the first evaluation of the graph)`);

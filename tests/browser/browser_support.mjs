@@ -1,7 +1,7 @@
 // Shared by the browser tests and bench/serve: start `vaultgraph serve` on a free port, start
-// Debian's chromium through puppeteer-core (software WebGL), and the skip rule: where the
-// browser cannot start, exit 77 (ctest SKIP_RETURN_CODE) saying so — except in CI
-// (CI=true), where that is a failure.
+// Debian's chromium through puppeteer-core (software WebGL), open pages without the DevTools
+// Network domain (newPage), and the skip rule: where the browser cannot start, exit 77 (ctest
+// SKIP_RETURN_CODE) saying so — except in CI (CI=true), where that is a failure.
 import { execFileSync, spawn } from 'node:child_process';
 import { createRequire } from 'node:module';
 import { existsSync } from 'node:fs';
@@ -32,7 +32,8 @@ export async function launchBrowser() {
   try {
     return await puppeteer.launch({
       executablePath, headless: true, protocolTimeout: 600000,
-      args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--window-size=1400,900'],
+      args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--window-size=1400,900',
+        ...(process.env.CHROMIUM_ARGS ?? '').split(' ').filter(Boolean)],  // more flags (bench/serve)
       defaultViewport: { width: 1400, height: 900 },
     });
   } catch (e) {
@@ -55,9 +56,26 @@ export function startServer(vaultgraph, graph, webRoot) {
   });
 }
 
-/// A new page of `browser` on the studio at `url`, once it drew; its page errors go to `errors`.
-export async function openStudioPage(browser, url, errors) {
+/// A new page of `browser`, by default with the DevTools Network domain off. puppeteer enables
+/// it on every page it opens, and chromium then copies every WebSocket frame's payload (base64
+/// for binary) and every fetched body to the DevTools client: a 13.9 MiB binary reply took
+/// 340-970 ms to reach the studio page with it, 73-84 ms without (docs/performance.md). A user
+/// has no DevTools attached, so the tests and bench/serve measure without it. `network: true`
+/// keeps it, for a page whose requests are watched (page.on('request')).
+export async function newPage(browser, { network = false } = {}) {
   const page = await browser.newPage();
+  if (!network) {
+    const session = page._client?.();  // puppeteer's own session: the one that enabled it
+    if (!session) throw new Error('puppeteer-core has no page._client(): cannot turn the Network domain off');
+    await session.send('Network.disable');
+  }
+  return page;
+}
+
+/// A new page of `browser` (newPage) on the studio at `url`, once it drew; its page errors go
+/// to `errors`.
+export async function openStudioPage(browser, url, errors) {
+  const page = await newPage(browser);
   page.on('pageerror', (e) => errors.push(e.message));
   await page.goto(url);
   await page.waitForFunction(() => window.studio?.ready, { timeout: 60000 });

@@ -11,7 +11,7 @@ import { createRequire } from 'node:module';
 import os from 'node:os';
 import path from 'node:path';
 import { pathToFileURL } from 'node:url';
-import { drawnPixels, launchBrowser, runVaultOf as runVaultWith, startServer } from './browser_support.mjs';
+import { drawnPixels, launchBrowser, newPage, runVaultOf as runVaultWith, startServer } from './browser_support.mjs';
 import { accessorValues, readGlb } from './glb_reader.mjs';
 
 const [vaultgraph, webRoot, sourceGraph, shotDir] = process.argv.slice(2);
@@ -37,7 +37,7 @@ async function check(name, body) {
 const browser = await launchBrowser();
 const { proc, url } = await startServer(vaultgraph, graph, webRoot);
 try {
-  const page = await browser.newPage();
+  const page = await newPage(browser);
   const consoleErrors = [];
   page.on('pageerror', (e) => consoleErrors.push(e.message));
   await page.goto(url);
@@ -170,7 +170,7 @@ try {
   copyFileSync(path.join(path.dirname(sourceGraph), 'span_vault.json'), spanGraph);
   const span = await startServer(vaultgraph, spanGraph, webRoot);
   try {
-    const page2 = await browser.newPage();
+    const page2 = await newPage(browser);
     page2.on('pageerror', (e) => consoleErrors.push(e.message));
     await page2.goto(span.url);
     await page2.waitForFunction(() => window.studio?.ready, { timeout: 60000 });

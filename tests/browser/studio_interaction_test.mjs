@@ -16,7 +16,7 @@ import { execFileSync, spawnSync } from 'node:child_process';
 import { copyFileSync, mkdirSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
-import { drawnPixels, launchBrowser, riseOf, sessionStats as statsOf, startServer } from './browser_support.mjs';
+import { drawnPixels, launchBrowser, newPage, riseOf, sessionStats as statsOf, startServer } from './browser_support.mjs';
 import { readPng } from './png_reader.mjs';
 
 const [vaultgraph, webRoot, graphsDir, shotDir] = process.argv.slice(2);
@@ -73,7 +73,7 @@ const servers = [];
 const foreignRequests = [];
 /// A page on `url` (the studio drawn); every request it makes is to be to that server.
 async function openPage(url) {
-  const page = await browser.newPage();
+  const page = await newPage(browser, { network: true });  // the no-CDN check watches its requests
   page.on('pageerror', (e) => consoleErrors.push(e.message));
   page.on('request', (r) => { if (!r.url().startsWith(url) && !/^(data|blob):/.test(r.url())) foreignRequests.push(r.url()); });
   await page.goto(url);

@@ -8,14 +8,15 @@
 //   - the pixels: on an edge the colour map at run's r_e·|e| / max, inside a face the
 //     surface's colour;
 //   - slider moves that come while a redraw is running collapse into the latest: the stale
-//     values are never evaluated, and the picture is `run --set` of the last value.
+//     values are never evaluated, and the picture is `run --set` of the last value;
+//   - the pages of the tests and bench/serve run without the DevTools Network domain.
 //
 // usage: node studio_update_test.mjs VAULTGRAPH WEB_ROOT GRAPH
 import assert from 'node:assert/strict';
 import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
-import { checker, launchBrowser, runVaultOf, startServer } from './browser_support.mjs';
+import { checker, launchBrowser, newPage, runVaultOf, startServer } from './browser_support.mjs';
 
 const [vaultgraph, webRoot, sourceGraph] = process.argv.slice(2);
 const dir = mkdtempSync(path.join(os.tmpdir(), 'vaultgraph-update-'));
@@ -42,7 +43,7 @@ function move(page, param, values) {
 const browser = await launchBrowser();
 const { proc, url } = await startServer(vaultgraph, graph, webRoot);
 try {
-  const page = await browser.newPage();
+  const page = await newPage(browser);
   const pageErrors = [];
   page.on('pageerror', (e) => pageErrors.push(e.message));
   await page.goto(url);
@@ -190,6 +191,20 @@ try {
     assert.ok(Math.abs(density - 27) < 1, `the last value was ${density}`);
     const expected = runVault(`ld.density=${JSON.stringify(density)}`).rise;
     assert.ok(Math.abs(rise - expected) < 1e-12, `page rise ${rise}, run --set: ${expected}`);
+  });
+  await check('pages measure without the DevTools Network domain (newPage), unless asked for', async () => {
+    // chromium reports a page's requests to DevTools only while the domain is on
+    const requestsSeen = async (p) => {
+      const seen = [];
+      p.on('request', (r) => seen.push(r.url()));
+      await p.evaluate(async () => { await (await fetch('/index.html')).text(); });
+      return seen.length;
+    };
+    assert.equal(await requestsSeen(page), 0, 'the studio page reported its fetch to DevTools');
+    const watched = await newPage(browser, { network: true });
+    await watched.goto(url);
+    assert.ok(await requestsSeen(watched) >= 1, 'a page with network: true reported no request');
+    await watched.close();
   });
   assert.deepEqual(pageErrors, []);
 } finally {
