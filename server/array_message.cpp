@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -58,12 +59,29 @@ std::vector<ValueArray> selected(std::vector<ValueArray> all,
   return kept;
 }
 
+/// The rows of `a` (its first dimension) whose bytes are not all zero, when sending only
+/// those (their indices, then the rows) takes less than half the array's bytes; nothing
+/// otherwise (and for arrays without rows).
+std::optional<std::vector<std::int32_t>> sparseRows(const ValueArray& a, std::size_t bytes) {
+  if (a.shape.empty() || a.shape[0] == 0 || bytes == 0) return std::nullopt;
+  const std::size_t rowBytes = bytes / a.shape[0];
+  const auto* p = static_cast<const unsigned char*>(a.data);
+  std::vector<std::int32_t> rows;
+  for (std::size_t row = 0; row < a.shape[0]; ++row) {
+    const unsigned char* r = p + row * rowBytes;
+    if (std::any_of(r, r + rowBytes, [](unsigned char c) { return c != 0; }))
+      rows.push_back(std::int32_t(row));
+    if (roundUp8(4 * rows.size()) + rows.size() * rowBytes >= bytes / 2) return std::nullopt;
+  }
+  return rows;
+}
+
 }  // namespace
 
 std::string arrayMessage(nlohmann::json reply, const ArrayValue& arrays,
                          const std::vector<std::string>& only,
                          const std::map<std::string, std::string>& known,
-                         const std::map<std::string, std::string>& knownXy) {
+                         const std::map<std::string, std::string>& knownXy, bool sparse) {
   const std::vector<ValueArray> list = selected(arrays.arrays(), only);
   reply["value"] = arrays.nonArrayJson();
   // offsets depend on the header's length, which depends on the offsets' digits: lay the
@@ -71,6 +89,8 @@ std::string arrayMessage(nlohmann::json reply, const ArrayValue& arrays,
   std::vector<std::size_t> sizes, relative;
   std::vector<std::string> digests, xyDigests;
   std::vector<bool> unchanged, zOnly;
+  std::vector<std::optional<std::vector<std::int32_t>>> rowsSent;  // of a sparse array
+  std::vector<std::size_t> rowBytes;
   std::size_t total = 0;
   for (const ValueArray& a : list) {
     std::size_t count = 1;
@@ -84,7 +104,14 @@ std::string arrayMessage(nlohmann::json reply, const ArrayValue& arrays,
     const auto kxy = knownXy.find(a.name);
     zOnly.push_back(!unchanged.back() && isPoints3(a) && kxy != knownXy.end() &&
                     kxy->second == xyDigests.back());
-    sizes.push_back(unchanged.back() ? 0 : zOnly.back() ? a.shape[0] * 8 : bytes);
+    rowsSent.push_back(sparse && !unchanged.back() && !zOnly.back() ? sparseRows(a, bytes)
+                                                                    : std::nullopt);
+    rowBytes.push_back(a.shape.empty() || a.shape[0] == 0 ? 0 : bytes / a.shape[0]);
+    const std::size_t rowCount = rowsSent.back() ? rowsSent.back()->size() : 0;
+    sizes.push_back(unchanged.back()  ? 0
+                    : zOnly.back()    ? a.shape[0] * 8
+                    : rowsSent.back() ? roundUp8(4 * rowCount) + rowCount * rowBytes.back()
+                                      : bytes);
     relative.push_back(total);
     total += roundUp8(sizes.back());
   }
@@ -102,6 +129,7 @@ std::string arrayMessage(nlohmann::json reply, const ArrayValue& arrays,
         entry["unchanged"] = true;
       } else {
         if (zOnly[i]) entry["z_only"] = true;
+        if (rowsSent[i]) entry["sparse_rows"] = rowsSent[i]->size();
         entry["offset"] = dataStart + relative[i];
         entry["bytes"] = sizes[i];
       }
@@ -126,6 +154,14 @@ std::string arrayMessage(nlohmann::json reply, const ArrayValue& arrays,
       const auto* from = static_cast<const double*>(list[i].data);
       for (std::size_t row = 0; row < list[i].shape[0]; ++row)
         std::memcpy(to + 8 * row, from + 3 * row + 2, 8);
+    } else if (rowsSent[i]) {  // the row indices (int32, zero-padded to 8), then the rows
+      const std::vector<std::int32_t>& rows = *rowsSent[i];
+      std::memcpy(to, rows.data(), 4 * rows.size());
+      char* rowsTo = to + roundUp8(4 * rows.size());
+      const auto* from = static_cast<const char*>(list[i].data);
+      for (std::size_t k = 0; k < rows.size(); ++k)
+        std::memcpy(rowsTo + k * rowBytes[i], from + std::size_t(rows[k]) * rowBytes[i],
+                    rowBytes[i]);
     } else if (sizes[i] > 0) {
       std::memcpy(to, list[i].data, sizes[i]);
     }

@@ -10,7 +10,11 @@
 //                digest the request gave in "known" is listed with "unchanged": true and no
 //                offset or bytes (it is not sent again); a points array whose xy digest the
 //                request gave ("known_xy") but not its digest is listed with "z_only": true
-//                and its bytes are the n z values (a HeightSolve param moves only the heights)
+//                and its bytes are the n z values (a HeightSolve param moves only the heights);
+//                with `sparse`, an array most of whose rows (first dimension) are all zero
+//                bytes is listed with "sparse_rows": K and its bytes are the K indices of the
+//                other rows (int32, zero-padded to a multiple of 8) then those K rows (the
+//                reaction vectors: non-zero at the supports only)
 //   then         each array's bytes at its offset (from the message start, a multiple of 8,
 //                so the page views them in place as Float64Array / Int32Array / Uint8Array)
 //
@@ -32,10 +36,12 @@ namespace vaultgraph::server {
 /// not have throws std::invalid_argument naming the ones it has. `known`: digests
 /// (array_digest.hpp) of arrays the receiver has; those equal to the array's are not sent.
 /// `knownXy`: xy digests of points arrays the receiver has; where one is equal to the
-/// array's (and its digest is not), only the z column is sent.
+/// array's (and its digest is not), only the z column is sent. `sparse`: an array whose
+/// non-zero rows with their indices take less than half its bytes is sent as those.
 std::string arrayMessage(nlohmann::json reply, const ArrayValue& arrays,
                          const std::vector<std::string>& only = {},
                          const std::map<std::string, std::string>& known = {},
-                         const std::map<std::string, std::string>& knownXy = {});
+                         const std::map<std::string, std::string>& knownXy = {},
+                         bool sparse = false);
 
 }  // namespace vaultgraph::server

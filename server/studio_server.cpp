@@ -108,8 +108,8 @@ class Client : public std::enable_shared_from_this<Client> {
       : ws_(std::move(socket)), studio_(studio), id_(id) {}
   void start(http::request<http::string_body> upgrade);
   /// Queues `message`; a binary one with partBytes > 0 goes as consecutive binary messages
-  /// of at most partBytes each (the first one at least the header) (chromium receives a 14 MiB
-  /// message at ~15 MiB/s, the same bytes in 64 KiB messages at ~40 MiB/s: docs/performance.md).
+  /// of at most partBytes each (the first one at least the header; the page asks for none:
+  /// without DevTools attached chromium receives one message faster, docs/performance.md).
   /// Nothing else is written between the parts of one message.
   void send(std::string message, bool binary = false, std::size_t partBytes = 0) {
     if (closed_) return;
@@ -292,7 +292,8 @@ class Studio {
   /// [NAMES] sends only those arrays; "arrays":false only the type and metrics (the page
   /// checks the outputs it does not draw without fetching them). "known": {NAME: DIGEST}
   /// leaves out the arrays the page already has, "known_xy": {NAME: XY_DIGEST} sends only the
-  /// z column of a points array whose x and y the page has; "part_bytes": N sends the message
+  /// z column of a points array whose x and y the page has; "sparse": true sends an array
+  /// that is mostly zero rows as its other rows; "part_bytes": N sends the message
   /// in parts of at most N bytes (Client::send); "timing": true adds the server's time
   /// ({"queued_ms", "evaluate_ms", "metrics_ms"}: waiting for the graph worker, evaluating,
   /// the metrics; the rest of the round trip is packing, sending and receiving).
@@ -317,6 +318,9 @@ class Studio {
                     id, "\"part_bytes\" must be an integer >= " + std::to_string(kMinPartBytes))),
                 false};
       const bool timing = request.value("timing", false) == true;
+      const json sparse = request.value("sparse", json(false));
+      if (!sparse.is_boolean())
+        return {dumpJson(errorReply(id, "\"sparse\" must be true or false")), false};
       std::vector<std::string> only;
       if (select.is_array()) {
         for (const json& name : select)
@@ -342,7 +346,7 @@ class Studio {
                            {"metrics_ms", milliseconds(measured - evaluated)}};
       if (select == json(false)) return {dumpJson(reply), false};
       if (auto* arrays = dynamic_cast<const ArrayValue*>(v.get()))
-        return {arrayMessage(reply, *arrays, only, known, knownXy), true};
+        return {arrayMessage(reply, *arrays, only, known, knownXy, sparse.get<bool>()), true};
       reply["value"] = v->toJson();
       return {dumpJson(reply), false};
     } catch (const DiagnosticError& e) {

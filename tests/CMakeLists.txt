@@ -77,6 +77,12 @@ set_tests_properties("docs: every example in the docs runs" PROPERTIES TIMEOUT 6
 add_test(NAME "server: serve over HTTP and WebSocket (traversal, bad messages, disconnects, two clients, cancel of the running and queued evaluations, power diagram arrays, reload, --open runs $BROWSER or xdg-open and survives without one)"
   COMMAND ${VAULTGRAPH_PYTHON} -W ignore ${CMAKE_CURRENT_SOURCE_DIR}/server/serve_test.py
           $<TARGET_FILE:vaultgraph_cli> ${CMAKE_BINARY_DIR}/web ${CMAKE_SOURCE_DIR}/graphs/dome.json)
+# The page's decoder on the server's replies, in Node.js (no browser; exits 77 without ws)
+add_test(NAME "server: the page's decoder reproduces full arrays from reduced updates (unchanged, z_only, sparse rows, parts)"
+  COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/server/page_decoder_test.mjs
+          $<TARGET_FILE:vaultgraph_cli> ${CMAKE_BINARY_DIR}/web ${CMAKE_SOURCE_DIR}/graphs/dome.json)
+set_tests_properties("server: the page's decoder reproduces full arrays from reduced updates (unchanged, z_only, sparse rows, parts)"
+  PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 # In a real browser (Debian chromium via puppeteer-core from web/node_modules); exits 77
 # (skipped) where the browser cannot start, except in CI (CI=true) where that fails.
 set(studio_page_test "browser: the studio page in chromium (3D canvas drawn, rise and reaction arrows = run, slider = run --set, saved edit reloads, broken save shows the located error, .glb and .3dm parse back, Number slider, linked param, graph panel fitted and 1:1)")

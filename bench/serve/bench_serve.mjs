@@ -88,14 +88,14 @@ function summary({ out, stages, engine, frames, bytes }) {
 }
 
 /// Request to decoded arrays of the (cached) shown output, `times` times: the median in ms,
-/// in parts as the page's gets (or as one message: `whole`).
-async function transfer(page, times, whole = false) {
-  return page.evaluate(async (times, whole) => {
+/// as one message as the page's gets (or in 64 KiB parts: `parts`).
+async function transfer(page, times, parts = false) {
+  return page.evaluate(async (times, parts) => {
     const ms = [];
-    for (let k = 0; k < times; ++k) ms.push(await window.studio.timeTransfer(whole));
+    for (let k = 0; k < times; ++k) ms.push(await window.studio.timeTransfer(parts));
     ms.sort((a, b) => a - b);
     return { median: ms[Math.floor(ms.length / 2)], bytes: window.studio.lastTransferBytes };
-  }, times, whole);
+  }, times, parts);
 }
 
 const browser = await launchBrowser();
@@ -111,9 +111,9 @@ for (const n of (sizesText ?? '100,317').split(',').map(Number)) {
     const vertices = await page.evaluate(() => window.studio.vertexCount);
     console.log(`--- ${vertices} vertices (nx = ny = ${n})`);
     console.log(`first full picture after page load: ${Date.now() - loaded} ms (includes the first evaluation of the graph)`);
-    for (const whole of [false, true]) {
-      const t = await transfer(page, 7, whole);
-      console.log(`network to the page (binary get of the cached output, request to typed arrays, ${whole ? 'one message' : 'in 64 KiB parts, as the page gets it'}): median ${t.median.toFixed(1)} ms for ${(t.bytes / 2 ** 20).toFixed(1)} MiB`);
+    for (const parts of [false, true]) {
+      const t = await transfer(page, 7, parts);
+      console.log(`network to the page (binary get of the cached output, request to typed arrays, ${parts ? 'in 64 KiB parts' : 'one message, as the page gets it'}): median ${t.median.toFixed(1)} ms for ${(t.bytes / 2 ** 20).toFixed(1)} MiB`);
     }
     for (const hsParam of hsParams) {
       let start = await page.evaluate((p) => window.studio.graph.nodes.find((x) => x.id === p.split('.')[0])?.params[p.split('.')[1]], hsParam);

@@ -9,6 +9,7 @@ argument recorded by a fake $BROWSER / xdg-open; none or a failing one is a warn
 
 usage: serve_test.py VAULTGRAPH WEB_ROOT GRAPH"""
 import json
+import math
 import os
 import re
 import shutil
@@ -62,8 +63,21 @@ def decode_arrays(message):
             assert "offset" not in a and "bytes" not in a
             continue
         assert a["offset"] % 8 == 0 and a["offset"] >= 4 + length
-        count = a["bytes"] // struct.calcsize(kinds[a["element"]])
-        arrays[a["name"]] = struct.unpack_from(f"<{count}{kinds[a['element']]}", message, a["offset"])
+        kind = kinds[a["element"]]
+        if "sparse_rows" in a:  # K row indices (int32, padded to 8), then those rows; the rest 0
+            k, rows = a["sparse_rows"], a["shape"][0]
+            width = math.prod(a["shape"][1:])
+            index = struct.unpack_from(f"<{k}i", message, a["offset"])
+            start = a["offset"] + (4 * k + 7) // 8 * 8
+            assert a["bytes"] == start - a["offset"] + k * width * struct.calcsize(kind)
+            sent = struct.unpack_from(f"<{k * width}{kind}", message, start)
+            full = [0] * (rows * width)
+            for j, row in enumerate(index):
+                full[row * width:(row + 1) * width] = sent[j * width:(j + 1) * width]
+            arrays[a["name"]] = tuple(full)
+            continue
+        count = a["bytes"] // struct.calcsize(kind)
+        arrays[a["name"]] = struct.unpack_from(f"<{count}{kind}", message, a["offset"])
     return header, arrays
 
 
@@ -249,6 +263,34 @@ class ServeTest(unittest.TestCase):
         self.assertGreaterEqual(reply["timing"]["queued_ms"], 0)
         reply, _ = c.request({**get, "arrays": False})
         self.assertNotIn("timing", reply)
+        c.ws.close()
+
+    def test_sparse_rows_reproduce_the_full_arrays(self):
+        c = Client(self.port)
+        get = {"op": "get", "output": "vault", "binary": True}
+        full_reply, full = c.request(get)
+        reply, sparse = c.request({**get, "sparse": True})
+        self.assertTrue(reply["ok"], reply)
+        by_name = {a["name"]: a for a in reply["arrays"]}
+        # run's reactions: non-zero at the supports only, so those rows alone are sent
+        vault = self.run_json()["vault"]
+        nonzero = [i for i, r in enumerate(vault["reaction_vectors"]) if any(x != 0 for x in r)]
+        self.assertGreater(len(nonzero), 0)
+        self.assertLess(2 * len(nonzero), len(vault["vertices"]))
+        self.assertEqual(by_name["reaction_vectors"].get("sparse_rows"), len(nonzero))
+        self.assertNotIn("sparse_rows", by_name["vertices"])  # no zero rows: sent whole
+        self.assertLess(reply["message_bytes"], full_reply["message_bytes"] - 20 * len(vault["vertices"]))
+        # bit for bit the full arrays (digests too), and run's reactions
+        self.assertEqual(set(sparse), set(full))
+        for name, a in by_name.items():
+            kind = {"float64": "d", "int32": "i", "uint8": "B"}[a["element"]]
+            self.assertEqual(struct.pack(f"<{len(full[name])}{kind}", *full[name]),
+                             struct.pack(f"<{len(sparse[name])}{kind}", *sparse[name]), name)
+        self.assertEqual([a["digest"] for a in reply["arrays"]], [a["digest"] for a in full_reply["arrays"]])
+        self.assertEqual(list(sparse["reaction_vectors"]), [x for r in vault["reaction_vectors"] for x in r])
+        reply, _ = c.request({**get, "sparse": 1})
+        self.assertFalse(reply["ok"])
+        self.assertIn('"sparse" must be true or false', reply["error"][0]["message"])
         c.ws.close()
 
     def test_z_only_update_and_parts_reproduce_the_full_message(self):

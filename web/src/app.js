@@ -3,7 +3,7 @@
 // file reload), and exports. window.studio exposes the state the browser tests read.
 import * as THREE from 'three';
 import { GLTFExporter } from 'three/addons/GLTFExporter.js';
-import { Connection, kPartBytes } from './protocol.js';
+import { Connection } from './protocol.js';
 import { View3D } from './view3d.js';
 import { Panel2D, planSegments, forceSegments } from './plan2d.js';
 import { buildControls } from './controls.js';
@@ -357,11 +357,11 @@ studio.setList = () => Object.entries(studio.sets).map(([k, v]) => `--set '${k}=
 $('export-set').addEventListener('click', () => { const t = $('set-list'); t.hidden = false; t.value = studio.setList(); });
 studio.originOf = () => view.origin;
 studio.timeRender = (times) => view.timeRender(times);  // bench/serve
-/// bench/serve: ms from a binary `get` of the shown output to its decoded typed arrays.
-/// In parts of kPartBytes as the page's own gets, or as one message (`whole`).
-studio.timeTransfer = async (whole = false) => {
+/// bench/serve: ms from a binary `get` of the shown output to its decoded typed arrays, all
+/// of the drawn arrays (none known), as the page's own gets, or in 64 KiB parts (`parts`).
+studio.timeTransfer = async (parts = false) => {
   const t = performance.now();
-  const reply = await connection.request({ op: 'get', output: shown, binary: true, arrays: arraysDrawn(studio.graph, shown), ...(whole ? {} : { part_bytes: kPartBytes }) });
+  const reply = await connection.request({ op: 'get', output: shown, binary: true, arrays: arraysDrawn(studio.graph, shown), sparse: true, ...(parts ? { part_bytes: 1 << 16 } : {}) });
   const ms = performance.now() - t;
   studio.lastTransferBytes = reply.byteLength;
   return ms;

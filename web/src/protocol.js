@@ -2,20 +2,20 @@
 // text message, replies matched by "id", pushes ("hello", "changed", "reload", "progress")
 // handed to onPush, and binary replies (geometry) decoded into typed arrays in place:
 //   uint32 header length H | H bytes of JSON (the reply + "arrays") | arrays at their offsets,
-// sent in parts of kPartBytes (chromium receives many small messages ~3x faster than one
-// large one: docs/performance.md) and joined here.
+// as one message (without DevTools attached chromium receives one 14 MiB message in ~80 ms,
+// half the time of the same bytes in 64 KiB parts: docs/performance.md; a reply sent in parts,
+// "part_bytes", is joined by PartJoiner).
 // Connection.getArrays keeps the arrays of each output's last reply and sends their digests
 // as "known" (and the xy digests of 3D points as "known_xy"), so the server sends only the
 // arrays that changed (after a HeightSolve param: the heights alone of the vertices, the
-// forces, not the faces and edges).
-
-/// The parts a binary reply comes in (its "part_bytes").
-export const kPartBytes = 1 << 16;
+// forces, not the faces and edges), and asks for "sparse" arrays (the reaction vectors come
+// as the rows of the supports).
 
 /// The reply of one binary message, its arrays by name; an array the server marked
 /// "unchanged" (not sent) is taken from previousOf(header) (name -> {data, shape, digest});
 /// one marked "z_only" (its z column sent) takes x and y from there. reply.changed: the
-/// names of the arrays that were sent.
+/// names of the arrays that were sent. One with "sparse_rows": K is K row indices (int32,
+/// padded to 8 bytes), then those rows; the other rows are zero.
 export function decodeArrayMessage(buffer, previousOf = () => ({})) {
   const headerLength = new DataView(buffer).getUint32(0, true);
   const header = JSON.parse(new TextDecoder().decode(new Uint8Array(buffer, 4, headerLength)));
@@ -33,7 +33,13 @@ export function decodeArrayMessage(buffer, previousOf = () => ({})) {
     }
     const Kind = kinds[a.element], sent = new Kind(buffer, a.offset, a.bytes / Kind.BYTES_PER_ELEMENT);
     let data = sent;
-    if (a.z_only) {  // [n, 3] doubles: x and y from the array the page has, z as sent
+    if (a.sparse_rows !== undefined) {
+      const rows = new Int32Array(buffer, a.offset, a.sparse_rows), count = a.shape.reduce((p, s) => p * s, 1);
+      const width = a.shape[0] ? count / a.shape[0] : 0, start = a.offset + Math.ceil(a.sparse_rows / 2) * 8;
+      const values = new Kind(buffer, start, a.sparse_rows * width);
+      data = new Kind(count);
+      for (let k = 0; k < rows.length; ++k) data.set(values.subarray(k * width, (k + 1) * width), rows[k] * width);
+    } else if (a.z_only) {  // [n, 3] doubles: x and y from the array the page has, z as sent
       if (had?.xy_digest !== a.xy_digest) throw new Error(`array '${a.name}': z was sent without x, y and the page does not have them`);
       data = new Float64Array(had.data);
       for (let i = 0; i < sent.length; ++i) data[3 * i + 2] = sent[i];
@@ -128,7 +134,7 @@ export class Connection {
       }
     const id = this.nextId;
     this.outputOf.set(id, output);
-    return this.request({ op: 'get', output, binary: true, arrays, known, known_xy, part_bytes: kPartBytes, ...this.timingFlag() });
+    return this.request({ op: 'get', output, binary: true, arrays, known, known_xy, sparse: true, ...this.timingFlag() });
   }
   /// Only the type and metrics of `output` (no value).
   getMetrics(output) {
