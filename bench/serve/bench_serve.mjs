@@ -51,7 +51,7 @@ const nodeSeconds = (page) => page.evaluate(() => Object.fromEntries(Object.entr
 /// Moves control `param` to each of `values`; returns the latencies (ms), the times of each
 /// stage and the engine time per node (ms), one per move.
 async function latencies(page, param, values) {
-  const out = [], stages = {}, engine = {}, frames = [], bytes = [];
+  const out = [], stages = {}, engine = {}, frames = [], bytes = [], timeline = {};
   for (const v of values) {
     const before = await nodeSeconds(page);
     await page.evaluate((param, v) => {
@@ -63,7 +63,8 @@ async function latencies(page, param, values) {
       control.dispatchEvent(new Event(control.type === 'range' ? 'input' : 'change', { bubbles: true }));
     }, param, v);
     await page.waitForFunction(() => window.studio.ready && window.studio.latencies.length >= 1, { timeout: 600000 });
-    const { latency, st } = await page.evaluate(() => ({ latency: window.studio.lastLatency, st: window.studio.stages }));
+    const { latency, st, marks } = await page.evaluate(() => ({ latency: window.studio.lastLatency, st: window.studio.stages, marks: window.studio.timeline }));
+    for (const [k, t] of Object.entries(marks)) (timeline[k] ??= []).push(t);
     out.push(latency);
     frames.push(st.frame);
     bytes.push(await page.evaluate(() => window.studio.lastShownBytes));
@@ -73,17 +74,18 @@ async function latencies(page, param, values) {
       if (ms > 0.05) (engine[id] ??= []).push(ms);
     }
   }
-  return { out, stages, engine, frames, bytes };
+  return { out, stages, engine, frames, bytes, timeline };
 }
 
 const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 
-function summary({ out, stages, engine, frames, bytes }) {
+function summary({ out, stages, engine, frames, bytes, timeline }) {
   const s = [...out].sort((a, b) => a - b);
   const list = (o) => Object.entries(o).map(([k, t]) => `${k} ${median(t).toFixed(1)}`).join(', ');
   return `median ${median(s).toFixed(0)} ms (min ${s[0].toFixed(0)}, max ${s[s.length - 1].toFixed(0)}, n=${s.length}; ` +
     `each move: ${out.map((x) => x.toFixed(0)).join(' ')}, of which frames: ${frames.map((x) => x.toFixed(0)).join(' ')}; ` +
     `shown output sent: ${(median(bytes) / 2 ** 20).toFixed(2)} MiB)` +
+    `\n    median timeline from the control's event (ms): ${list(timeline)}` +
     `\n    median stages in the page (ms): ${list(stages)}\n    median engine time per node (ms): ${list(engine) || 'none (all cached)'}`;
 }
 
@@ -134,6 +136,13 @@ for (const n of (sizesText ?? '100,317').split(',').map(Number)) {
     if (r) console.log(`3D render alone (render + 1-pixel readPixels, median of 5, ms): ${Object.entries(r).map(([k, v]) => `${k} ${typeof v === 'number' ? v.toFixed(1) : v}`).join(', ')}`);
     const m = await page.metrics();
     console.log(`page JS heap: ${(m.JSHeapUsedSize / 2 ** 20).toFixed(0)} MiB used of ${(m.JSHeapTotalSize / 2 ** 20).toFixed(0)} MiB`);
+    // typed arrays live outside the JS heap: the arrays the page keeps (its last replies)
+    const kept = await page.evaluate(() => {
+      let bytes = 0;
+      for (const arrays of window.studio.connection.known.values()) for (const a of Object.values(arrays)) bytes += a.data.byteLength;
+      return bytes;
+    });
+    console.log(`typed arrays the page keeps (last replies, doubles): ${(kept / 2 ** 20).toFixed(1)} MiB`);
     await page.close();
   } finally {
     proc.kill('SIGTERM');

@@ -14,7 +14,7 @@ const $ = (id) => document.getElementById(id);
 
 const studio = window.studio = {
   ready: false, frames: 0, rise: null, lastLatency: null, latencies: [], errors: [], reloads: 0,
-  sets: {}, graph: null, lastGlb: null, stages: {}, progress: [], hover: null,
+  sets: {}, graph: null, lastGlb: null, stages: {}, timeline: {}, progress: [], hover: null,
 };
 
 /// Runs `body` and adds its wall time (ms) to studio.stages[name] for this refresh (bench/serve).
@@ -26,6 +26,9 @@ async function timed(name, body) {
 }
 /// Adds `ms` to studio.stages[name] (bench/serve).
 function note(name, ms) { studio.stages[name] = (studio.stages[name] ?? 0) + ms; }
+/// studio.timeline[phase]: ms from the control's event to this phase of the move's redraw
+/// (set sent, set replied, shown output received, view updated, frame drawn; bench/serve).
+function mark(phase) { if (inputTime !== null) studio.timeline[phase] = performance.now() - inputTime; }
 /// The parts of a binary get's round trip: the server's (when asked for, bench/serve), the
 /// page's decoding, and the rest (packing, sending, receiving).
 function noteRoundTrip(prefix, reply, roundTrip) {
@@ -139,6 +142,7 @@ async function refresh() {
   const thickness = shown ? thicknessOf(graph) : null;  // the measure's (a linked value is asked for)
   if (shownReply) {
     const reply = await shownReply;
+    mark('shown output received + decoded');
     noteRoundTrip('shown output', reply, studio.stages['get shown output']);
     studio.lastShownBytes = reply.byteLength ?? 0;  // bench/serve: what crossed the wire
     // a newer slider value is waiting (drain): draw that one instead of this stale picture
@@ -147,6 +151,7 @@ async function refresh() {
       metrics[shown] = reply.metrics ?? {};
       studio.network = reply;  // the last drawn network, in doubles (for the .3dm export)
       await timed('3D view', () => view.setNetwork(reply));
+      mark('3D view updated');
       // bench/serve (studio.timeGpu): wait for the GPU to upload and draw it (a 1-pixel read),
       // to time that apart; off otherwise (it serialises the GPU's work with the page's)
       if (studio.timeGpu) await timed('3D view: GPU upload + render', () => view.finish());
@@ -181,12 +186,15 @@ async function refresh() {
   $('progress').hidden = true;  // the long node finished, failed or was cancelled
   // the frame with the new picture is on screen at the next animation frame
   await timed('frame', () => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
+  mark('frame drawn');
   if (inputTime !== null) {
     studio.lastLatency = performance.now() - inputTime;
     studio.latencies.push(studio.lastLatency);
     inputTime = null;
   }
-  // after the picture: the engine's times per node, in the graph panel
+  // after the picture: the engine's times per node, in the graph panel (not while a newer
+  // slider value waits: its redraw comes first, and asks for them again)
+  if (queuedSet) return;
   const nodeStats = (await timed('stats (after the frame)', () => connection.request({ op: 'stats' }))).value?.nodes;
   studio.nodeStats = nodeStats;  // bench/serve: the engine time per node
   await timed('graph panel (after the frame)', () => drawGraph($('graph-panel'), graph, nodeStats, failures));
@@ -245,7 +253,7 @@ async function drawForceDiagram(dualReply, edgeCount, forces) {
 
 /// A control moved: at most one set in flight; moves meanwhile collapse into the latest.
 function requestSet(address, value) {
-  if (inputTime === null) inputTime = performance.now();
+  if (inputTime === null) { inputTime = performance.now(); studio.timeline = {}; }
   queuedSet = { address, value };
   if (!busy) drain();
 }
@@ -255,7 +263,9 @@ async function drain() {
   while (queuedSet) {
     const { address, value } = queuedSet;
     queuedSet = null;
+    mark('set sent');
     const reply = await connection.request({ op: 'set', param: address, value });
+    mark('set replied');
     if (!reply.ok) { showErrors(reply.error); setStatus('the change was refused; showing the last good picture'); continue; }
     studio.sets[address] = value;
     const [id, name] = address.split('.');
