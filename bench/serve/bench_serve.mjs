@@ -7,20 +7,24 @@
 //   - the page's JS heap at ~100k vertices.
 // Graphs: GRAPH (graphs/dome.json) with pts.nx = pts.ny = N for each N of SIZES.
 //
-// usage: node bench/serve/bench_serve.mjs VAULTGRAPH WEB_ROOT GRAPH [REPS] [SIZES] [HS_PARAMS] [gpu]
+// usage: node bench/serve/bench_serve.mjs VAULTGRAPH WEB_ROOT GRAPH [REPS] [SIZES] [HS_PARAMS] [OPTIONS]
 //   REPS: moves per control (5); SIZES: "100,317"; HS_PARAMS: the HeightSolve-side params moved,
 //   comma-separated ("hs.target_rise,ld.density"). Each value is scaled by 1 + 0.1 k (every
 //   number in it); a param at 0 (hs.target_rise's "no target") starts from the shown rise.
 // Each move also reports the engine time per node (the `stats` seconds it added) and the
 // server's and page's parts of the round trip; then the 3D render alone (whole, empty, per part).
-// "gpu": also wait for the GPU after the 3D view's update, to time its upload + render apart
-// (this serialises the GPU's work with the page's: take the latencies from a run without).
+// OPTIONS, comma-separated: "gpu": also wait for the GPU after the 3D view's update, to time its
+// upload + render apart (this serialises the GPU's work with the page's: take the latencies
+// from a run without); "network": keep the DevTools Network domain on (puppeteer's default; it
+// slows every receive several times: tests/browser/browser_support.mjs newPage). Extra chromium
+// flags: $CHROMIUM_ARGS.
 import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
-import { launchBrowser, startServer } from '../../tests/browser/browser_support.mjs';
+import { launchBrowser, newPage, startServer } from '../../tests/browser/browser_support.mjs';
 
-const [vaultgraph, webRoot, source, repsText, sizesText, hsParamsText, gpuText] = process.argv.slice(2);
+const [vaultgraph, webRoot, source, repsText, sizesText, hsParamsText, optionsText] = process.argv.slice(2);
+const options = new Set((optionsText ?? '').split(',').filter(Boolean));
 const reps = Number(repsText ?? 5);
 const hsParams = (hsParamsText ?? 'hs.target_rise,ld.density').split(',');
 const dir = mkdtempSync(path.join(os.tmpdir(), 'vaultgraph-bench-serve-'));
@@ -47,7 +51,7 @@ const nodeSeconds = (page) => page.evaluate(() => Object.fromEntries(Object.entr
 /// Moves control `param` to each of `values`; returns the latencies (ms), the times of each
 /// stage and the engine time per node (ms), one per move.
 async function latencies(page, param, values) {
-  const out = [], stages = {}, engine = {}, frames = [], bytes = [];
+  const out = [], stages = {}, engine = {}, frames = [], bytes = [], timeline = {};
   for (const v of values) {
     const before = await nodeSeconds(page);
     await page.evaluate((param, v) => {
@@ -59,7 +63,8 @@ async function latencies(page, param, values) {
       control.dispatchEvent(new Event(control.type === 'range' ? 'input' : 'change', { bubbles: true }));
     }, param, v);
     await page.waitForFunction(() => window.studio.ready && window.studio.latencies.length >= 1, { timeout: 600000 });
-    const { latency, st } = await page.evaluate(() => ({ latency: window.studio.lastLatency, st: window.studio.stages }));
+    const { latency, st, marks } = await page.evaluate(() => ({ latency: window.studio.lastLatency, st: window.studio.stages, marks: window.studio.timeline }));
+    for (const [k, t] of Object.entries(marks)) (timeline[k] ??= []).push(t);
     out.push(latency);
     frames.push(st.frame);
     bytes.push(await page.evaluate(() => window.studio.lastShownBytes));
@@ -69,47 +74,48 @@ async function latencies(page, param, values) {
       if (ms > 0.05) (engine[id] ??= []).push(ms);
     }
   }
-  return { out, stages, engine, frames, bytes };
+  return { out, stages, engine, frames, bytes, timeline };
 }
 
 const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 
-function summary({ out, stages, engine, frames, bytes }) {
+function summary({ out, stages, engine, frames, bytes, timeline }) {
   const s = [...out].sort((a, b) => a - b);
   const list = (o) => Object.entries(o).map(([k, t]) => `${k} ${median(t).toFixed(1)}`).join(', ');
   return `median ${median(s).toFixed(0)} ms (min ${s[0].toFixed(0)}, max ${s[s.length - 1].toFixed(0)}, n=${s.length}; ` +
     `each move: ${out.map((x) => x.toFixed(0)).join(' ')}, of which frames: ${frames.map((x) => x.toFixed(0)).join(' ')}; ` +
     `shown output sent: ${(median(bytes) / 2 ** 20).toFixed(2)} MiB)` +
+    `\n    median timeline from the control's event (ms): ${list(timeline)}` +
     `\n    median stages in the page (ms): ${list(stages)}\n    median engine time per node (ms): ${list(engine) || 'none (all cached)'}`;
 }
 
 /// Request to decoded arrays of the (cached) shown output, `times` times: the median in ms,
-/// in parts as the page's gets (or as one message: `whole`).
-async function transfer(page, times, whole = false) {
-  return page.evaluate(async (times, whole) => {
+/// as one message as the page's gets (or in 64 KiB parts: `parts`).
+async function transfer(page, times, parts = false) {
+  return page.evaluate(async (times, parts) => {
     const ms = [];
-    for (let k = 0; k < times; ++k) ms.push(await window.studio.timeTransfer(whole));
+    for (let k = 0; k < times; ++k) ms.push(await window.studio.timeTransfer(parts));
     ms.sort((a, b) => a - b);
     return { median: ms[Math.floor(ms.length / 2)], bytes: window.studio.lastTransferBytes };
-  }, times, whole);
+  }, times, parts);
 }
 
 const browser = await launchBrowser();
 for (const n of (sizesText ?? '100,317').split(',').map(Number)) {
   const { proc, url } = await startServer(vaultgraph, graphWith(n), webRoot);
   try {
-    const page = await browser.newPage();
+    const page = await newPage(browser, { network: options.has('network') });
     const loaded = Date.now();
     await page.goto(url);
     await page.waitForFunction(() => window.studio?.ready, { timeout: 600000 });
     // the server's times in each get; with GPU = "gpu" also the GPU's part of the 3D view
-    await page.evaluate((gpu) => { window.studio.connection.timing = true; window.studio.timeGpu = gpu; }, gpuText === 'gpu');
+    await page.evaluate((gpu) => { window.studio.connection.timing = true; window.studio.timeGpu = gpu; }, options.has('gpu'));
     const vertices = await page.evaluate(() => window.studio.vertexCount);
     console.log(`--- ${vertices} vertices (nx = ny = ${n})`);
     console.log(`first full picture after page load: ${Date.now() - loaded} ms (includes the first evaluation of the graph)`);
-    for (const whole of [false, true]) {
-      const t = await transfer(page, 7, whole);
-      console.log(`network to the page (binary get of the cached output, request to typed arrays, ${whole ? 'one message' : 'in 64 KiB parts, as the page gets it'}): median ${t.median.toFixed(1)} ms for ${(t.bytes / 2 ** 20).toFixed(1)} MiB`);
+    for (const parts of [false, true]) {
+      const t = await transfer(page, 7, parts);
+      console.log(`network to the page (binary get of the cached output, request to typed arrays, ${parts ? 'in 64 KiB parts' : 'one message, as the page gets it'}): median ${t.median.toFixed(1)} ms for ${(t.bytes / 2 ** 20).toFixed(1)} MiB`);
     }
     for (const hsParam of hsParams) {
       let start = await page.evaluate((p) => window.studio.graph.nodes.find((x) => x.id === p.split('.')[0])?.params[p.split('.')[1]], hsParam);
@@ -130,6 +136,13 @@ for (const n of (sizesText ?? '100,317').split(',').map(Number)) {
     if (r) console.log(`3D render alone (render + 1-pixel readPixels, median of 5, ms): ${Object.entries(r).map(([k, v]) => `${k} ${typeof v === 'number' ? v.toFixed(1) : v}`).join(', ')}`);
     const m = await page.metrics();
     console.log(`page JS heap: ${(m.JSHeapUsedSize / 2 ** 20).toFixed(0)} MiB used of ${(m.JSHeapTotalSize / 2 ** 20).toFixed(0)} MiB`);
+    // typed arrays live outside the JS heap: the arrays the page keeps (its last replies)
+    const kept = await page.evaluate(() => {
+      let bytes = 0;
+      for (const arrays of window.studio.connection.known.values()) for (const a of Object.values(arrays)) bytes += a.data.byteLength;
+      return bytes;
+    });
+    console.log(`typed arrays the page keeps (last replies, doubles): ${(kept / 2 ** 20).toFixed(1)} MiB`);
     await page.close();
   } finally {
     proc.kill('SIGTERM');
