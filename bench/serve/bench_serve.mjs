@@ -15,23 +15,18 @@
 // server's and page's parts of the round trip; then the 3D render alone (whole, empty, per part).
 // "gpu": also wait for the GPU after the 3D view's update, to time its upload + render apart
 // (this serialises the GPU's work with the page's: take the latencies from a run without).
-import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { mkdtempSync } from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { launchBrowser, startServer } from '../../tests/browser/browser_support.mjs';
+import { graphWith as graphOfSize } from './sized_graph.mjs';
 
 const [vaultgraph, webRoot, source, repsText, sizesText, hsParamsText, gpuText] = process.argv.slice(2);
 const reps = Number(repsText ?? 5);
 const hsParams = (hsParamsText ?? 'hs.target_rise,ld.density').split(',');
 const dir = mkdtempSync(path.join(os.tmpdir(), 'vaultgraph-bench-serve-'));
 
-function graphWith(n) {
-  const g = JSON.parse(readFileSync(source, 'utf8'));
-  Object.assign(g.nodes.pts.params, { nx: n, ny: n });
-  const file = path.join(dir, `graph${n}.json`);
-  writeFileSync(file, JSON.stringify(g, null, 1));
-  return file;
-}
+const graphWith = (n) => graphOfSize(source, n, dir);
 
 /// Every number in `value` times f.
 function scaled(value, f) {

@@ -16,6 +16,7 @@ import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { checker, launchBrowser, runVaultOf, startServer } from './browser_support.mjs';
+import { accessorValues, readGlb } from './glb_reader.mjs';
 
 const [vaultgraph, webRoot, sourceGraph] = process.argv.slice(2);
 const dir = mkdtempSync(path.join(os.tmpdir(), 'vaultgraph-update-'));
@@ -111,6 +112,97 @@ try {
     assert.deepEqual(canvas, css, 'the canvas keeps its full size');
   });
 
+  await check('the draft frame: the draft surface (fewer triangles, the same outline, the surface colour); with the full surface, the sharp frame byte for byte', async () => {
+    const got = await page.evaluate(() => {
+      const v = window.studio.view, info = v.renderer.info.render, src = v.canvas;
+      const pixels = () => {
+        const c = document.createElement('canvas');
+        c.width = src.width; c.height = src.height;
+        const ctx = c.getContext('2d');
+        ctx.drawImage(src, 0, 0);
+        return ctx.getImageData(0, 0, c.width, c.height).data;
+      };
+      const drawn = (d) => { let n = 0; for (let i = 0; i < d.length; i += 4) if (Math.abs(d[i] - 247) + Math.abs(d[i + 1] - 247) + Math.abs(d[i + 2] - 245) > 30) n++; return n; };
+      v.draw(false);
+      const sharp = pixels(), sharpTriangles = info.triangles;
+      v.draw(true);
+      const draft = pixels(), draftTriangles = info.triangles;
+      // the beige surface: pixels whose colour is the surface colour times a brightness
+      const beige = [0xd9, 0xc7, 0xa6];
+      let surface = 0, covered = 0;
+      for (let i = 0; i < draft.length; i += 4) {
+        const c = [draft[i], draft[i + 1], draft[i + 2]];
+        if (Math.abs(c[0] - 247) + Math.abs(c[1] - 247) + Math.abs(c[2] - 245) <= 30) continue;
+        covered += 1;
+        const s = c.reduce((a, x, k) => a + x * beige[k], 0) / beige.reduce((a, x) => a + x * x, 0);
+        if (Math.hypot(...c.map((x, k) => x - s * beige[k])) < 8) surface += 1;
+      }
+      // the draft path with the full surface: no draft surface
+      const kept = v.edged.draftMesh;
+      v.edged.draftMesh = null;
+      v.draw(true);
+      const full = pixels();
+      v.edged.draftMesh = kept;
+      let differing = 0;
+      for (let i = 0; i < full.length; ++i) if (full[i] !== sharp[i]) differing += 1;
+      v.render();
+      return { sharpTriangles, draftTriangles, sharpDrawn: drawn(sharp), draftDrawn: drawn(draft), surface, covered, differing };
+    });
+    assert.ok(got.draftTriangles < got.sharpTriangles / 2, `triangles: draft ${got.draftTriangles}, sharp ${got.sharpTriangles}`);
+    assert.ok(Math.abs(got.draftDrawn - got.sharpDrawn) < 0.03 * got.sharpDrawn, `drawn pixels: draft ${got.draftDrawn}, sharp ${got.sharpDrawn}`);
+    assert.ok(got.surface > 0.8 * got.covered, `draft pixels of the surface colour: ${got.surface} of ${got.covered}`);
+    assert.equal(got.differing, 0, 'the draft path with the full surface differs from the sharp frame');
+  });
+
+  await check('hover picking: the grid over the plan picks the edge that testing every face picks', async () => {
+    const got = await page.evaluate(() => {
+      const v = window.studio.view, T = window.studio.THREE, out = { picks: 0, edges: 0, differ: [] };
+      for (const preset of ['axo', 'plan', 'elevation']) {
+        v.preset(preset);
+        const at = v.camera.position.length(), tolerance = 6 * 2 * at * Math.tan(T.MathUtils.degToRad(v.camera.fov / 2)) / v.height;
+        for (let i = 0; i <= 30; ++i)
+          for (let j = 0; j <= 30; ++j) {
+            const sx = v.width * (0.05 + 0.9 * i / 30), sy = v.height * (0.05 + 0.9 * j / 30);
+            const ray = new T.Raycaster();
+            ray.setFromCamera(new T.Vector2(2 * sx / v.width - 1, 1 - 2 * sy / v.height), v.camera);
+            const grid = v.edgeAt(sx, sy), brute = v.edged.edgeAtBruteForce(ray.ray, tolerance);
+            out.picks += 1;
+            if (grid >= 0) out.edges += 1;
+            if (grid !== brute) out.differ.push([preset, sx, sy, grid, brute]);
+          }
+      }
+      v.preset('axo');
+      return out;
+    });
+    assert.deepEqual(got.differ, [], 'grid and brute-force picks differ');
+    assert.ok(got.edges > 0.1 * got.picks && got.edges < got.picks, `${got.edges} of ${got.picks} points picked an edge`);
+  });
+
+  await check('the .glb export of the EdgedSurface parses back to run\'s vertices, faces and edges', async () => {
+    const { bytes, origin, sets } = await page.evaluate(async () => {
+      const glb = await window.studio.exportGlb();
+      return { bytes: Array.from(new Uint8Array(glb)), origin: window.studio.originOf(), sets: window.studio.sets };
+    });
+    const { vault } = runVault(...Object.entries(sets).map(([k, v]) => `${k}=${JSON.stringify(v)}`));
+    const glb = readGlb(Uint8Array.from(bytes));
+    const surface = glb.json.nodes.find((n) => n.name === 'thrust surface'), edges = glb.json.nodes.find((n) => n.name === 'edges');
+    assert.ok(surface && edges, `nodes: ${glb.json.nodes.map((n) => n.name)}`);
+    const primitive = glb.json.meshes[surface.mesh].primitives[0];
+    const positions = accessorValues(glb, primitive.attributes.POSITION), indices = accessorValues(glb, primitive.indices);
+    assert.equal(positions.length / 3, vault.vertices.length);
+    let worst = 0;
+    vault.vertices.forEach((p, i) => { for (let k = 0; k < 3; ++k) worst = Math.max(worst, Math.abs(positions[3 * i + k] + origin[k] - p[k])); });
+    assert.ok(worst < 1e-6, `largest position error ${worst} m`);
+    assert.deepEqual(indices, vault.faces.flat());
+    const line = glb.json.meshes[edges.mesh].primitives[0];
+    assert.equal(line.mode, 1, 'edges as LINES');
+    const ends = accessorValues(glb, line.attributes.POSITION);
+    assert.equal(ends.length / 6, vault.edges.length);
+    worst = 0;
+    vault.edges.forEach((e, k) => e.forEach((i, end) => { for (let c = 0; c < 3; ++c) worst = Math.max(worst, Math.abs(ends[6 * k + 3 * end + c] + origin[c] - vault.vertices[i][c])); }));
+    assert.ok(worst < 1e-6, `largest edge end error ${worst} m`);
+  });
+
   await check('pixels: on an edge the colour map at run\'s r_e·|e| over the largest, inside a face the surface colour', async () => {
     const { vault } = runVault(`ld.density=${JSON.stringify(await page.evaluate(() => window.studio.sets['ld.density']))}`);
     await page.waitForFunction(() => window.frameLog.at(-1) === false, { timeout: 10000 });
@@ -191,6 +283,38 @@ try {
     const expected = runVault(`ld.density=${JSON.stringify(density)}`).rise;
     assert.ok(Math.abs(rise - expected) < 1e-12, `page rise ${rise}, run --set: ${expected}`);
   });
+  await check('the 2D panels are drawn again only when what they show changed: not after hs.target_rise, after pts.jitter; bands = run\'s r_e·|e_H| / max', async () => {
+    const counts = () => page.evaluate(() => ({ plan: window.studio.panels.plan.redraws, force: window.studio.panels.force.redraws }));
+    const setControl = (param, value) => page.evaluate((param, value) => {
+      window.studio.ready = false;
+      const control = document.querySelector(`[data-param="${param}"]`);
+      control.value = String(value);
+      control.dispatchEvent(new Event(control.type === 'range' ? 'input' : 'change', { bubbles: true }));
+    }, param, value);
+    const before = await counts();
+    const rise = await page.evaluate(() => window.studio.rise);
+    await setControl('hs.target_rise', (1.1 * rise).toFixed(3));
+    await page.waitForFunction(() => window.studio.ready && window.studio.sets['hs.target_rise'] !== undefined, { timeout: 120000 });
+    const afterRise = await counts();
+    assert.deepEqual(afterRise, before, 'a target_rise move drew the 2D panels again');
+    const sets = await page.evaluate(() => window.studio.sets);
+    const bands = (vault) => {
+      const h = vault.edges.map(([i, j], e) => vault.force_densities[e] * Math.hypot(vault.vertices[j][0] - vault.vertices[i][0], vault.vertices[j][1] - vault.vertices[i][1]));
+      const max = Math.max(...h);
+      return h.map((x) => Math.min(31, Math.max(0, Math.floor(x * 32 / max))));
+    };
+    const shown = async () => page.evaluate(() => Array.from(window.studio.panels.plan.bands));
+    const expected = bands(runVault(...Object.entries(sets).map(([k, v]) => `${k}=${JSON.stringify(v)}`)).vault);
+    const got = await shown();
+    const off = got.filter((b, e) => b !== expected[e]).length;
+    assert.ok(off <= 2, `${off} plan edges not in run's band`);  // (a value on a band's border may round either way)
+    await setControl('pts.jitter', 0.05);
+    await page.waitForFunction(() => window.studio.ready && window.studio.sets['pts.jitter'] !== undefined, { timeout: 120000 });
+    const afterJitter = await counts();
+    assert.equal(afterJitter.plan, before.plan + 1, 'a jitter move must draw the plan again');
+    assert.equal(afterJitter.force, before.force + 1, 'a jitter move must draw the force diagram again');
+  });
+
   assert.deepEqual(pageErrors, []);
 } finally {
   proc.kill('SIGTERM');

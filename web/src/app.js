@@ -5,7 +5,7 @@ import * as THREE from 'three';
 import { GLTFExporter } from 'three/addons/GLTFExporter.js';
 import { Connection, kPartBytes } from './protocol.js';
 import { View3D } from './view3d.js';
-import { Panel2D, planSegments, forceSegments } from './plan2d.js';
+import { Panel2D, planSegments, forceSegments, horizontalForces } from './plan2d.js';
 import { buildControls } from './controls.js';
 import { drawGraph, layout as layoutGraph } from './graph_panel.js';
 import { export3dm } from './export_3dm.js';
@@ -56,6 +56,13 @@ function setStatus(text) { $('status').textContent = text; }
 
 function fmt(x) { return Math.abs(x) >= 1e4 || (Math.abs(x) < 1e-3 && x !== 0) ? x.toExponential(4) : x.toFixed(4); }
 
+/// Whether metric `name` of graph output `output` is a count (its descriptor's `integer`).
+function integerMetric(output, name) {
+  const graph = studio.graph, [id, port] = (graph.outputs[output] ?? '').split('.');
+  const type = graph.types[graph.nodes.find((n) => n.id === id)?.type];
+  return Boolean(type?.metrics?.find((m) => m.name === name && m.port === port)?.integer);
+}
+
 function showMetrics(all) {
   const table = $('metrics');
   table.innerHTML = '';
@@ -63,7 +70,7 @@ function showMetrics(all) {
     for (const [name, value] of Object.entries(metrics)) {
       const row = table.insertRow();
       row.insertCell().textContent = `${output}.${name}`;
-      row.insertCell().textContent = typeof value === 'number' ? fmt(value) : String(value);
+      row.insertCell().textContent = typeof value !== 'number' ? String(value) : integerMetric(output, name) ? String(Math.round(value)) : fmt(value);
       row.dataset.metric = `${output}.${name}`;
     }
 }
@@ -157,12 +164,14 @@ async function refresh() {
       $('cb-max').textContent = forces ? `${fmt(view.forceMax)} ${units.axial_force ?? ''}` : '';
       $('reaction-legend').textContent = view.reactionMax > 0
         ? `blue arrows: 3D support reactions, the longest ${fmt(view.reactionMax)} ${units.reaction ?? ''} (1 m of arrow = ${fmt(1 / view.reactionScale)} ${units.reaction ?? ''})` : '';
+      let horizontal = null;  // both 2D panels' colours: r_e·|e_H|
       if (a.edges) {
         // the plan's segments change only with the vertices' x, y or the edges
         const segments = segmentsOf('plan', [a.vertices.xy_digest ?? a.vertices.digest, a.edges.digest], () => planSegments(reply));
-        await timed('plan panel', () => plan.set(segments, forces, view.forceMax));
+        horizontal = a.force_densities ? horizontalForces(segments, a.force_densities.data) : null;
+        await timed('plan panel', () => plan.set(segments, horizontal));
       }
-      await timed('force diagram', () => drawForceDiagram(dualReply, a.edges ? a.edges.shape[0] : 0, forces));
+      await timed('force diagram', () => drawForceDiagram(dualReply, a.edges ? a.edges.shape[0] : 0, horizontal));
     } else if (!reply.ok) noteErrors(reply);
   }
   await timed('other outputs', async () => {
@@ -234,13 +243,15 @@ function forceDiagramArrays(graph) {
 }
 
 /// The power diagram's dual edges (the reply to a binary get of its `dual_edges`, sent only
-/// when they changed; null without a PowerDual node), drawn rotated by 90°.
-async function drawForceDiagram(dualReply, edgeCount, forces) {
-  if (!dualReply) { force.set(new Float64Array(0)); return; }
+/// when they changed; null without a PowerDual node), drawn rotated by 90°, coloured by
+/// `values` (the plan's horizontal forces).
+const kNoSegments = new Float64Array(0);
+async function drawForceDiagram(dualReply, edgeCount, values) {
+  if (!dualReply) { force.set(kNoSegments); return; }
   const reply = await dualReply;
   const dualEdges = reply.ok ? reply.arrays_by_name?.dual_edges : null;
-  if (dualEdges && dualEdges.shape[0] === edgeCount) force.set(segmentsOf('force', [dualEdges.digest], () => forceSegments(dualEdges.data)), forces, view.forceMax);
-  else force.set(new Float64Array(0));
+  if (dualEdges && dualEdges.shape[0] === edgeCount) force.set(segmentsOf('force', [dualEdges.digest], () => forceSegments(dualEdges.data)), values);
+  else force.set(kNoSegments);
 }
 
 /// A control moved: at most one set in flight; moves meanwhile collapse into the latest.

@@ -15,6 +15,8 @@
 // barycentric coordinate is e_c) and each face's three edge ids (RGB32UI texture).
 import * as THREE from 'three';
 import { glslRamp } from './colormap.js';
+import { boundaryVertices, clusterFaces } from './draft_mesh.js';
+import { FaceGrid, rayTriangle } from './face_grid.js';
 
 const kTextureWidth = 2048;  // texels per row of the data textures (SwiftShader allows 8192)
 const kNoEdge = 0xffffffff;  // a face side that is no edge of the network
@@ -65,6 +67,17 @@ export function faceEdgeIds(faces, edges, n, out) {
   return seen.reduce((s, x) => s + x, 0);
 }
 
+/// GLSL: the light of a face (hemisphere + sun, display space) from its flat normal, made of
+/// the screen-space derivatives of the view-space position: it always faces the camera, so
+/// both sides of the surface are lit alike.
+const lighting = `
+float faceLight() {
+  vec3 normal = normalize(cross(dFdx(viewPosition), dFdy(viewPosition)));
+  vec3 sun = normalize((viewMatrix * vec4(sunDirection, 0.0)).xyz), up = (viewMatrix * vec4(0.0, 0.0, 1.0, 0.0)).xyz;
+  float diffuse = max(dot(normal, sun), 0.0), sky = 0.5 + 0.5 * dot(normal, up);
+  return 0.42 + 0.18 * sky + 0.5 * diffuse;
+}`;
+
 const vertexShader = `
 uniform highp sampler2D positions;
 uniform highp usampler2D faceEdges;
@@ -89,19 +102,14 @@ uniform vec3 surfaceColour;
 uniform float forceMax;      // the colour map's range [0, forceMax]; 0: no forces (mid-ramp)
 uniform float bandWidth;     // the half-width in pixels of the band of the largest force
 uniform vec3 sunDirection;   // towards the light, world frame
-uniform bool linearOutput;   // into a render target (the view's draft frames): linear colour
 varying vec3 viewPosition;
 varying vec3 barycentric;
 flat varying uvec3 edgeIds;
 ${texel}
 ${glslRamp}
+${lighting}
 void main() {
-  // flat normal from the screen-space derivatives of the view-space position: it always
-  // faces the camera, so both sides of the surface are lit alike
-  vec3 normal = normalize(cross(dFdx(viewPosition), dFdy(viewPosition)));
-  vec3 sun = normalize((viewMatrix * vec4(sunDirection, 0.0)).xyz), up = (viewMatrix * vec4(0.0, 0.0, 1.0, 0.0)).xyz;
-  float diffuse = max(dot(normal, sun), 0.0), sky = 0.5 + 0.5 * dot(normal, up);
-  float light = 0.42 + 0.18 * sky + 0.5 * diffuse;  // hemisphere + sun, display space
+  float light = faceLight();
   // the nearest side k of the triangle that is an edge of the network, its distance in pixels
   vec3 pixels = barycentric / max(fwidth(barycentric), vec3(1e-6)) + vec3(equal(edgeIds, uvec3(kNoEdge))) * 1e6;
   int k = pixels.x < pixels.y ? (pixels.x < pixels.z ? 0 : 2) : (pixels.y < pixels.z ? 1 : 2);
@@ -109,9 +117,28 @@ void main() {
   float t = forceMax > 0.0 ? clamp(force / forceMax, 0.0, 1.0) : 0.5;
   float halfWidth = bandWidth * (0.4 + 0.6 * sqrt(t));  // the band's section grows with the force, as the pipes'
   float band = pixels[k] < 1e5 ? 1.0 - smoothstep(halfWidth - 0.5, halfWidth + 0.5, pixels[k]) : 0.0;
-  vec3 colour = mix(surfaceColour * light, forceRamp(t) * (0.7 + 0.3 * light), band);
-  gl_FragColor = vec4(linearOutput ? pow(colour, vec3(2.2)) : colour, 1.0);
+  gl_FragColor = vec4(mix(surfaceColour * light, forceRamp(t) * (0.7 + 0.3 * light), band), 1.0);
 }`;
+
+/// The draft surface (draft_mesh.js): its corners' vertex ids as the attribute, the
+/// positions from the same texture, shaded as the full surface but without the edge bands.
+const draftVertexShader = `
+uniform highp sampler2D positions;
+attribute int vertexId;
+varying vec3 viewPosition;
+${texel}
+void main() {
+  vec4 view = modelViewMatrix * vec4(texelFetch(positions, texel(uint(vertexId)), 0).xyz, 1.0);
+  viewPosition = view.xyz;
+  gl_Position = projectionMatrix * view;
+}`;
+
+const draftFragmentShader = `
+uniform vec3 surfaceColour;
+uniform vec3 sunDirection;
+varying vec3 viewPosition;
+${lighting}
+void main() { gl_FragColor = vec4(surfaceColour * faceLight(), 1.0); }`;
 
 /// The mesh (a THREE.Mesh named `name`) and its data textures, for one topology.
 export class EdgedSurface {
@@ -140,12 +167,35 @@ export class EdgedSurface {
         // the colours as they are: the shader works in display space, as the colour bar
         surfaceColour: { value: new THREE.Color().setHex(0xd9c7a6, THREE.LinearSRGBColorSpace) },
         forceMax: { value: 0 }, bandWidth: { value: 1 },
-        sunDirection: { value: new THREE.Vector3(1, -2, 3).normalize() }, linearOutput: { value: false },
+        sunDirection: { value: new THREE.Vector3(1, -2, 3).normalize() },
       },
     });
     this.mesh = new THREE.Mesh(geometry, this.material);
     this.mesh.name = name;
     this.mesh.frustumCulled = false;  // no position attribute to bound (the view fits the camera)
+  }
+
+  /// The draft surface (a THREE.Mesh, invisible until a draft frame shows it) of about
+  /// `cells` vertices, made at the first call from the current plan (draft_mesh.js), or null
+  /// when the surface has no more faces than the draft would.
+  draft(cells) {
+    if (this.draftMesh !== undefined) return this.draftMesh;
+    const n = this.vertexCount, boundary = () => boundaryVertices(this.faces, this.faceEdgeTexture.image.data, this.edgeCount, n, kNoEdge);
+    const faces = this.faces.length / 3 > 2 * cells ? clusterFaces(this.faces, this.positions, n, cells, boundary()) : null;
+    this.draftMesh = null;
+    if (!faces) return null;
+    const geometry = new THREE.BufferGeometry();
+    geometry.setAttribute('vertexId', new THREE.BufferAttribute(new Int32Array(faces.buffer), 1));
+    geometry.setDrawRange(0, faces.length);
+    const u = this.material.uniforms;
+    this.draftMesh = new THREE.Mesh(geometry, new THREE.ShaderMaterial({
+      vertexShader: draftVertexShader, fragmentShader: draftFragmentShader,
+      uniforms: { positions: u.positions, surfaceColour: u.surfaceColour, sunDirection: u.sunDirection },
+    }));
+    this.draftMesh.name = `${this.mesh.name} (draft)`;
+    this.draftMesh.frustumCulled = false;
+    this.draftMesh.visible = false;
+    return this.draftMesh;
   }
 
   /// After writing `positions` and/or `forces`: upload them at the next frame; the colour
@@ -158,27 +208,30 @@ export class EdgedSurface {
   }
 
   /// The edge nearest to where `ray` (a THREE.Ray in the mesh's frame) first meets the
-  /// surface, when within `tolerance` (m) of it; else -1. The first hit over all faces by
-  /// Möller–Trumbore (the hit o + t d = (1 - u - v) a + u b + v c, t > 0 smallest).
+  /// surface, when within `tolerance` (m) of it; else -1. The first hit from a uniform grid
+  /// over the plan (face_grid.js; made again when the plan moved), so a hover tests the faces
+  /// along the ray only.
   edgeAt(ray, tolerance) {
-    const p = this.positions, f = this.faces, o = ray.origin, d = ray.direction;
+    if (!this.grid || !this.grid.holds(this.positions)) this.grid = new FaceGrid(this.faces, this.positions);
+    const { face, t } = this.grid.firstHit(ray.origin, ray.direction, this.positions);
+    return this.nearestSide(ray, face, t, tolerance);
+  }
+
+  /// The same by testing every face (Möller–Trumbore): the browser tests' reference.
+  edgeAtBruteForce(ray, tolerance) {
+    const p = this.positions, f = this.faces;
     let best = Infinity, hitFace = -1;
-    for (let t = 0; t < f.length; t += 3) {
-      const a = 3 * f[t], b = 3 * f[t + 1], c = 3 * f[t + 2];
-      const e1x = p[b] - p[a], e1y = p[b + 1] - p[a + 1], e1z = p[b + 2] - p[a + 2];
-      const e2x = p[c] - p[a], e2y = p[c + 1] - p[a + 1], e2z = p[c + 2] - p[a + 2];
-      const px = d.y * e2z - d.z * e2y, py = d.z * e2x - d.x * e2z, pz = d.x * e2y - d.y * e2x;  // d x e2
-      const det = e1x * px + e1y * py + e1z * pz;
-      if (Math.abs(det) < 1e-30) continue;
-      const tx = o.x - p[a], ty = o.y - p[a + 1], tz = o.z - p[a + 2], inv = 1 / det;
-      const u = (tx * px + ty * py + tz * pz) * inv;
-      if (u < 0 || u > 1) continue;
-      const qx = ty * e1z - tz * e1y, qy = tz * e1x - tx * e1z, qz = tx * e1y - ty * e1x;  // (o - a) x e1
-      const v = (d.x * qx + d.y * qy + d.z * qz) * inv;
-      if (v < 0 || u + v > 1) continue;
-      const dist = (e2x * qx + e2y * qy + e2z * qz) * inv;
-      if (dist > 0 && dist < best) { best = dist; hitFace = t / 3; }
+    for (let k = 0; k < f.length; k += 3) {
+      const t = rayTriangle(ray.origin, ray.direction, p, 3 * f[k], 3 * f[k + 1], 3 * f[k + 2]);
+      if (t < best) { best = t; hitFace = k / 3; }
     }
+    return this.nearestSide(ray, hitFace, best, tolerance);
+  }
+
+  /// The edge of face `hitFace` (-1: none) nearest to the ray's point at `best`, within
+  /// `tolerance`; else -1.
+  nearestSide(ray, hitFace, best, tolerance) {
+    const p = this.positions, f = this.faces;
     if (hitFace < 0) return -1;
     const hit = ray.at(best, new THREE.Vector3()), ids = this.faceEdgeTexture.image.data;
     const corner = (k) => new THREE.Vector3().fromArray(p, 3 * f[3 * hitFace + (k % 3)]);
@@ -196,6 +249,8 @@ export class EdgedSurface {
   dispose() {
     this.mesh.geometry.dispose();
     this.material.dispose();
+    this.draftMesh?.geometry.dispose();
+    this.draftMesh?.material.dispose();
     for (const t of [this.positionTexture, this.forceTexture, this.faceEdgeTexture]) t.dispose();
   }
 }

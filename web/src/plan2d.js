@@ -1,7 +1,9 @@
 // The 2D panels: the primal plan (the network's edges in xy) and the force diagram (the power
 // diagram's dual edges rotated by 90°, as RhinoVAULT shows it), each fitted to its own
 // canvas at its own scale. Edge e of the plan and dual edge e of the force diagram are the
-// same index (both in MeshTopology order), so a hovered edge is highlighted in both.
+// same index (both in MeshTopology order), so a hovered edge is highlighted in both. Both are
+// coloured by the edges' horizontal force r_e·|e_H| (the force diagram's edge lengths) over
+// the largest, and drawn again only when that picture changed (Panel2D.set).
 import { cssColor } from './colormap.js';
 
 const kBands = 32;  // colour bands of the force ramp in the 2D panels
@@ -21,43 +23,84 @@ function fit(segments, canvas) {
     fromScreen: (sx, sy) => [(sx - ox) / s + x0, (canvas.height - sy - oy) / s + y0] };
 }
 
+/// The colour band (0 .. kBands - 1) of each of the m edges by value / the largest value (a
+/// negative value: band 0), or null without values.
+function bandsOf(values, m) {
+  if (!values || values.length < m) return null;
+  let max = 0;
+  for (let e = 0; e < m; ++e) if (values[e] > max) max = values[e];
+  if (!(max > 0)) return null;
+  const bands = new Uint8Array(m), scale = kBands / max;
+  for (let e = 0; e < m; ++e) bands[e] = Math.min(kBands - 1, Math.max(0, Math.floor(values[e] * scale)));
+  return bands;
+}
+
+/// Whether two byte arrays (or both null) hold the same values.
+function sameBytes(a, b) {
+  if (!a || !b) return a === b;
+  if (a.length !== b.length) return false;
+  for (let i = 0; i < a.length; ++i) if (a[i] !== b[i]) return false;
+  return true;
+}
+
 export class Panel2D {
   constructor(canvas) {
     this.canvas = canvas;
     this.segments = null;
+    this.bands = null;
     this.highlighted = -1;
+    /// how many times the edges were drawn (the browser tests read it)
+    this.redraws = 0;
+    // the edges' picture without the highlight, composed with it on the canvas
+    this.base = document.createElement('canvas');
   }
-  /// segments: Float64Array [x0, y0, x1, y1] per edge; force: per-edge value for colour.
-  set(segments, force, forceMax) {
+  /// segments: Float64Array [x0, y0, x1, y1] per edge; values: per-edge value for colour
+  /// (relative to the largest; none: grey). What is shown is the segments and each edge's
+  /// colour band: when neither changed (the same segments array, the same bands, the same
+  /// canvas size), nothing is drawn again. Returns whether it was.
+  set(segments, values) {
+    const bands = bandsOf(values, segments.length / 4), size = `${this.canvas.width}x${this.canvas.height}`;
+    this.values = values;
+    if (segments === this.segments && size === this.size && sameBytes(bands, this.bands)) return false;
     this.segments = segments;
-    this.force = force;
-    this.forceMax = forceMax;
+    this.bands = bands;
+    this.size = size;
     this.view = segments.length ? fit(segments, this.canvas) : null;
-    this.draw();
+    this.drawBase();
+    this.compose();
+    return true;
   }
-  draw() {
+  /// The edges, one path per colour band (a few strokes instead of one per edge), into `base`.
+  drawBase() {
+    this.redraws += 1;
+    this.base.width = this.canvas.width;
+    this.base.height = this.canvas.height;
     // a CPU-backed canvas: chromium's GPU canvas, in software WebGL, rasterises 10^5-segment
     // paths in the GPU process for seconds at the next frame (docs/performance.md)
-    const ctx = this.canvas.getContext('2d', { willReadFrequently: true });
-    ctx.clearRect(0, 0, this.canvas.width, this.canvas.height);
+    const ctx = this.base.getContext('2d', { willReadFrequently: true });
+    ctx.clearRect(0, 0, this.base.width, this.base.height);
     if (!this.view) return;
-    const seg = this.segments, m = seg.length / 4;
+    const seg = this.segments, m = seg.length / 4, bands = this.bands;
     ctx.lineWidth = m > 20000 ? 0.3 : 1;
-    // one path per colour band (kBands of the ramp): a few strokes instead of one per edge
-    const coloured = this.force && this.forceMax > 0;
-    const bandOf = (e) => coloured ? Math.min(kBands - 1, Math.max(0, Math.floor(this.force[e] / this.forceMax * kBands))) : 0;
-    const paths = Array.from({ length: coloured ? kBands : 1 }, () => new Path2D());
+    const paths = Array.from({ length: bands ? kBands : 1 }, () => new Path2D());
     const { scale: k, ax, by } = this.view;  // toScreen inlined: no arrays per edge
     for (let e = 0; e < m; ++e) {
-      const path = paths[bandOf(e)];
+      const path = paths[bands ? bands[e] : 0];
       path.moveTo(ax + k * seg[4 * e], by - k * seg[4 * e + 1]);
       path.lineTo(ax + k * seg[4 * e + 2], by - k * seg[4 * e + 3]);
     }
     paths.forEach((path, band) => {
-      ctx.strokeStyle = coloured ? cssColor((band + 0.5) / kBands) : '#666';
+      ctx.strokeStyle = bands ? cssColor((band + 0.5) / kBands) : '#666';
       ctx.stroke(path);
     });
-    if (this.highlighted >= 0 && this.highlighted < m) {
+  }
+  /// The canvas: the edges' picture and the highlighted edge over it.
+  compose() {
+    const ctx = this.canvas.getContext('2d', { willReadFrequently: true });
+    ctx.clearRect(0, 0, this.canvas.width, this.canvas.height);
+    ctx.drawImage(this.base, 0, 0);
+    const seg = this.segments, m = seg ? seg.length / 4 : 0;
+    if (this.view && this.highlighted >= 0 && this.highlighted < m) {
       const e = this.highlighted;
       const [ax, ay] = this.view.toScreen(seg[4 * e], seg[4 * e + 1]);
       const [bx, by] = this.view.toScreen(seg[4 * e + 2], seg[4 * e + 3]);
@@ -65,7 +108,11 @@ export class Panel2D {
       ctx.beginPath(); ctx.moveTo(ax, ay); ctx.lineTo(bx, by); ctx.stroke();
     }
   }
-  setHighlight(e) { this.highlighted = e; this.draw(); }
+  setHighlight(e) {
+    if (e === this.highlighted) return;
+    this.highlighted = e;
+    this.compose();
+  }
   /// The edge nearest to the canvas point (sx, sy), or -1 when none is within 6 pixels.
   edgeAt(sx, sy) {
     if (!this.view) return -1;
@@ -91,6 +138,20 @@ export function planSegments(net) {
     seg[4 * e] = v[i]; seg[4 * e + 1] = v[i + 1]; seg[4 * e + 2] = v[j]; seg[4 * e + 3] = v[j + 1];
   }
   return seg;
+}
+
+/// The horizontal force of each edge, r_e·|e_H| (kN; |e_H| its plan length), from the plan's
+/// segments and the force densities r: the length of its dual edge in the force diagram at
+/// the diagram's scale, so both 2D panels colour an edge alike. A HeightSolve param scales
+/// all r by one λ (target_rise) or leaves them (loads): the colours relative to the largest
+/// stay, and neither panel is drawn again.
+export function horizontalForces(segments, r) {
+  const m = segments.length / 4, out = new Float64Array(m);
+  for (let e = 0; e < m; ++e) {
+    const dx = segments[4 * e + 2] - segments[4 * e], dy = segments[4 * e + 3] - segments[4 * e + 1];
+    out[e] = r[e] * Math.sqrt(dx * dx + dy * dy);
+  }
+  return out;
 }
 
 /// The force diagram's segments from the dual edges [x_l, y_l, x_r, y_r] per edge (the

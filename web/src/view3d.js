@@ -14,10 +14,11 @@
 //                        written in place into the textures and the markers' arrays, nothing
 //                        created; then a draft frame (below). Returns false when the view has
 //                        no such network (call setNetwork);
-//   render()             a full-resolution frame now; renderDraft() a frame at kDraftRatio of
-//                        the pixel ratio (large networks only) followed by a full-resolution
-//                        one once nothing changed for kSettleMs (progressive refinement: the
-//                        frame right after a slider move or an orbit step is the draft);
+//   render()             the full picture now; renderDraft() a draft (large networks only:
+//                        the surface with a few thousand triangles and no edge bands)
+//                        followed by the full picture once nothing changed for kSettleMs
+//                        (progressive refinement: the frame right after a slider move or an
+//                        orbit step is the draft);
 //   exportGroup()        plain three.js objects of the picture, for the glTF exporter.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/OrbitControls.js';
@@ -26,7 +27,7 @@ import { EdgedSurface } from './edged_surface.js';
 
 const kReactionLength = 0.15;  // the longest reaction arrow, as a fraction of the network's size
 const kPipeLimit = 5000;  // more edges than this are drawn as an EdgedSurface (software WebGL draws 30k pipes in seconds: docs/performance.md)
-const kDraftRatio = 0.5;  // of the pixel ratio, for the frames while a control or the camera moves (large networks)
+const kDraftVertices = 1500;  // about as many vertices in the draft surface of the frames while a control or the camera moves (draft_mesh.js)
 const kSettleMs = 250;    // the full-resolution frame follows the last draft by this
 const kBandPixels = 0.75; // half-width in CSS pixels, each side of the edge, of the band of the largest force (EdgedSurface)
 
@@ -128,31 +129,18 @@ export class View3D {
     this.render();
   }
 
-  /// Draws the scene: at full resolution into the canvas, or (draft) at kDraftRatio of it
-  /// into a render target that a screen-filling quad then stretches over the canvas (the
-  /// canvas itself is never resized: reallocating its drawing buffer waits for the GPU
-  /// process, ~50 ms a move at 10^4 vertices while it still draws the last frame).
+  /// Draws the scene into the canvas: the full picture, or (draft, large networks) with the
+  /// draft surface (EdgedSurface.draft: about kDraftVertices vertices, no edge bands) in
+  /// place of the full one, the markers as they are. Software WebGL pays per triangle, not
+  /// per pixel: the draft surface at full resolution costs less than the full one at any
+  /// lower one, and a copy of a smaller frame onto the canvas alone costs 11-18 ms (a
+  /// stretched quad or blitFramebuffer, docs/performance.md), so the draft is never resampled.
   draw(draft) {
-    const ratio = this.pixelRatio * (draft ? kDraftRatio : 1);
-    if (this.edged) {
-      this.edged.material.uniforms.bandWidth.value = kBandPixels * ratio;
-      this.edged.material.uniforms.linearOutput.value = draft;  // the target holds linear colour
-    }
-    if (!draft) this.renderer.render(this.scene, this.camera);
-    else {
-      const w = Math.max(1, Math.round(this.width * ratio)), h = Math.max(1, Math.round(this.height * ratio));
-      if (!this.draftTarget) {
-        this.draftTarget = new THREE.WebGLRenderTarget(w, h);
-        const quad = new THREE.Mesh(new THREE.PlaneGeometry(2, 2), new THREE.MeshBasicMaterial({ map: this.draftTarget.texture, depthTest: false }));
-        quad.frustumCulled = false;
-        this.draftScene = new THREE.Scene().add(quad);
-        this.draftCamera = new THREE.OrthographicCamera(-1, 1, 1, -1, 0, 1);
-      } else if (this.draftTarget.width !== w || this.draftTarget.height !== h) this.draftTarget.setSize(w, h);
-      this.renderer.setRenderTarget(this.draftTarget);
-      this.renderer.render(this.scene, this.camera);
-      this.renderer.setRenderTarget(null);
-      this.renderer.render(this.draftScene, this.draftCamera);
-    }
+    const draftMesh = draft && this.edged ? this.edged.draft(kDraftVertices) : null;
+    if (draftMesh && !draftMesh.parent) this.group.add(draftMesh);
+    if (draftMesh) { draftMesh.visible = true; this.edged.mesh.visible = false; }
+    this.renderer.render(this.scene, this.camera);
+    if (draftMesh) { draftMesh.visible = false; this.edged.mesh.visible = true; }
     this.draft = draft;
     this.onFrame(performance.now(), draft);
   }
@@ -164,9 +152,9 @@ export class View3D {
     this.draw(false);
   }
 
-  /// A frame while something moves: for a large network (an EdgedSurface) at kDraftRatio of
-  /// the pixel ratio, replaced by a full-resolution frame kSettleMs after the last draft; a
-  /// small network is drawn at full resolution at once.
+  /// A frame while something moves: for a large network (an EdgedSurface) a draft (draw),
+  /// replaced by the full picture kSettleMs after the last draft; a small network is drawn
+  /// in full at once.
   renderDraft() {
     if (!this.edged) return this.render();
     this.draw(true);
@@ -197,7 +185,7 @@ export class View3D {
       return ms.sort((a, b) => a - b)[Math.floor(times / 2)];
     };
     const out = { canvas: `${this.renderer.domElement.width}x${this.renderer.domElement.height}`, whole: median() };
-    if (this.edged) out[`whole, draft at ${kDraftRatio} + stretch`] = median(true);
+    if (this.edged) out['whole, draft'] = median(true);
     const parts = this.group.children.filter((c) => c.visible);
     for (const part of parts) part.visible = false;
     out.empty = median();

@@ -1,0 +1,60 @@
+// The draft surface of a large network: the same surface with far fewer triangles, drawn in
+// the frames while a control or the camera moves (software WebGL pays per triangle: at 10^5
+// vertices the vertex work and triangle setup of the 2·10^5 faces alone take ~50 ms a frame,
+// docs/performance.md "The studio page").
+//
+// Vertex clustering over the plan (Rossignac & Borrel 1993): the plan's bounding box is cut
+// into square cells, each cell's vertices are represented by one of them (the one nearest the
+// cell's centre, a boundary vertex when the cell holds any, so that the outline stays on the
+// network's boundary), and face (a, b, c) becomes (rep a, rep b, rep c), kept when the three
+// differ and not yet kept. The draft's corners are network vertices, so its heights are the
+// network's own at every move (the view fetches them from the same position texture): the
+// clustering depends on the topology and the plan only, and is made once per topology.
+
+/// faces: vertex ids, 3 per face; positions: 3 per vertex (x, y used); n vertices; about
+/// `cells` vertices wanted in the draft; boundary: 1 per boundary vertex. Returns the draft's faces (Uint32Array, 3 per face,
+/// the orientation of the first face mapped to each).
+export function clusterFaces(faces, positions, n, cells, boundary) {
+  let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+  for (let i = 0; i < n; ++i) {
+    const x = positions[3 * i], y = positions[3 * i + 1];
+    if (x < x0) x0 = x; if (x > x1) x1 = x;
+    if (y < y0) y0 = y; if (y > y1) y1 = y;
+  }
+  const size = Math.max(Math.sqrt(Math.max(x1 - x0, 1e-12) * Math.max(y1 - y0, 1e-12) / cells), 1e-12);
+  const nx = Math.max(1, Math.ceil((x1 - x0) / size)), ny = Math.max(1, Math.ceil((y1 - y0) / size));
+  const cellOf = (i) => Math.min(nx - 1, Math.floor((positions[3 * i] - x0) / size)) +
+    nx * Math.min(ny - 1, Math.floor((positions[3 * i + 1] - y0) / size));
+  const rep = new Int32Array(nx * ny).fill(-1), repDistance = new Float64Array(nx * ny);
+  for (let i = 0; i < n; ++i) {
+    const c = cellOf(i), cx = x0 + (c % nx + 0.5) * size, cy = y0 + (Math.floor(c / nx) + 0.5) * size;
+    const d = Math.hypot(positions[3 * i] - cx, positions[3 * i + 1] - cy) - (boundary[i] ? 1e30 : 0);
+    if (rep[c] < 0 || d < repDistance[c]) { rep[c] = i; repDistance[c] = d; }
+  }
+  const out = [], kept = new Set();
+  for (let f = 0; f < faces.length; f += 3) {
+    const a = rep[cellOf(faces[f])], b = rep[cellOf(faces[f + 1])], c = rep[cellOf(faces[f + 2])];
+    if (a === b || b === c || c === a) continue;
+    const lo = Math.min(a, b, c), hi = Math.max(a, b, c), mid = a + b + c - lo - hi;
+    const key = (lo * n + mid) * n + hi;  // < 2^53 for n < 2·10^5
+    if (kept.has(key)) continue;
+    kept.add(key);
+    out.push(a, b, c);
+  }
+  return Uint32Array.from(out);
+}
+
+/// 1 for the vertices on a side of exactly one face (the network's outline and holes), from
+/// each face's side ids (4 per face, the edge opposite corner k; kNoEdge for a side that is no
+/// edge, counted as a boundary).
+export function boundaryVertices(faces, sideIds, edgeCount, n, kNoEdge) {
+  const uses = new Uint8Array(edgeCount), out = new Uint8Array(n);
+  for (let f = 0; f < faces.length / 3; ++f)
+    for (let k = 0; k < 3; ++k) { const e = sideIds[4 * f + k]; if (e !== kNoEdge && uses[e] < 2) uses[e] += 1; }
+  for (let f = 0; f < faces.length / 3; ++f)
+    for (let k = 0; k < 3; ++k) {
+      const e = sideIds[4 * f + k];
+      if (e === kNoEdge || uses[e] === 1) { out[faces[3 * f + (k + 1) % 3]] = 1; out[faces[3 * f + (k + 2) % 3]] = 1; }
+    }
+  return out;
+}
