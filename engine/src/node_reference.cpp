@@ -83,7 +83,8 @@ nlohmann::json nodeTypeJson(const NodeType& t) {
     j["params"].push_back(paramJson(t, p));
   j["metrics"] = nlohmann::json::array();
   for (const MetricSpec& m : t.metrics)
-    j["metrics"].push_back({{"name", m.name}, {"port", m.port}, {"doc", m.doc}});
+    j["metrics"].push_back(
+        {{"name", m.name}, {"port", m.port}, {"doc", m.doc}, {"integer", m.integer}});
   return j;
 }
 

@@ -7,7 +7,7 @@
 //     text field without quotes, a toggle (bool) clicked: each re-evaluates to run --set's
 //     rise; a bad expression shows its located error and keeps the picture;
 //   - the metrics table: the vault's rise, span and heights as run's vault gives them, the
-//     force-density summary (a record output) as run's, in kN/m.
+//     force-density summary (a record output) as run's, in kN/m; counts as integers.
 // Screenshots go to SHOT_DIR.
 //
 // usage: node studio_controls_test.mjs VAULTGRAPH WEB_ROOT GRAPHS_DIR SHOT_DIR
@@ -160,6 +160,10 @@ try {
     const forces = JSON.parse(execFileSync(vaultgraph, ['run', dome, ...(await assignments(page)).flatMap((a) => ['--set', a])], { encoding: 'utf8', maxBuffer: 1 << 28 })).forces;
     for (const name of ['min', 'max', 'mean', 'median']) assert.equal(await row(`forces.${name}`), `${four(forces[name])} kN/m`, name);
     for (const name of ['count', 'negative']) assert.equal(await row(`forces.${name}`), String(forces[name]), name);
+    // counts (metrics whose descriptor says `integer`) as integers: not "5.0000"
+    assert.equal(await row('vault.iterations'), String(vault.iterations));
+    assert.equal(await row('vault.hidden'), String(vault.hidden.length));
+    assert.equal(await row('vault.lambda'), four(vault.lambda));
   });
 
   await check('a reload that changes the graph (12 nodes) is fitted into the panel again', async () => {

@@ -91,6 +91,17 @@ TEST_CASE("validation: Integer params beyond int64 are out of range, not wrapped
                     Catch::Contains("= 9.22337e+18 is out of range [0, 100]"));
 }
 
+TEST_CASE("node reference: metric descriptors mark counts as integers", "[engine][hardening]") {
+  NodeType t;
+  t.name = "Counted";
+  t.metrics = {MetricSpec{"faces", "mesh", "number of triangles", nullptr, true},
+               MetricSpec{"area", "mesh", "total area", nullptr, false}};
+  const nlohmann::json j = nodeTypeJson(t);
+  REQUIRE(j["metrics"].size() == 2);
+  CHECK(j["metrics"][0]["integer"] == true);
+  CHECK(j["metrics"][1]["integer"] == false);
+}
+
 TEST_CASE("node reference: Integer ranges are integers", "[engine][hardening]") {
   const NodeType* source = testRegistry().find("Source");
   REQUIRE(source);
