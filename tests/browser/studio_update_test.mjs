@@ -112,7 +112,7 @@ try {
     assert.deepEqual(canvas, css, 'the canvas keeps its full size');
   });
 
-  await check('the draft frame: the draft surface (fewer triangles, the same outline, the surface colour); with the full surface, the sharp frame byte for byte', async () => {
+  await check('the draft frame: the draft surface (fewer triangles, the same outline, the sharp frame\'s mean colour); with the full surface, the sharp frame byte for byte', async () => {
     const got = await page.evaluate(() => {
       const v = window.studio.view, info = v.renderer.info.render, src = v.canvas;
       const pixels = () => {
@@ -127,16 +127,17 @@ try {
       const sharp = pixels(), sharpTriangles = info.triangles;
       v.draw(true);
       const draft = pixels(), draftTriangles = info.triangles;
-      // the beige surface: pixels whose colour is the surface colour times a brightness
-      const beige = [0xd9, 0xc7, 0xa6];
-      let surface = 0, covered = 0;
-      for (let i = 0; i < draft.length; i += 4) {
-        const c = [draft[i], draft[i + 1], draft[i + 2]];
-        if (Math.abs(c[0] - 247) + Math.abs(c[1] - 247) + Math.abs(c[2] - 245) <= 30) continue;
-        covered += 1;
-        const s = c.reduce((a, x, k) => a + x * beige[k], 0) / beige.reduce((a, x) => a + x * x, 0);
-        if (Math.hypot(...c.map((x, k) => x - s * beige[k])) < 8) surface += 1;
-      }
+      // the mean colour of the vault's pixels (not the background's)
+      const meanColour = (d) => {
+        const sum = [0, 0, 0];
+        let count = 0;
+        for (let i = 0; i < d.length; i += 4) {
+          if (Math.abs(d[i] - 247) + Math.abs(d[i + 1] - 247) + Math.abs(d[i + 2] - 245) <= 30) continue;
+          count += 1;
+          for (let k = 0; k < 3; ++k) sum[k] += d[i + k] / 255;
+        }
+        return sum.map((x) => x / count);
+      };
       // the draft path with the full surface: no draft surface
       const kept = v.edged.draftMesh;
       v.edged.draftMesh = null;
@@ -146,11 +147,14 @@ try {
       let differing = 0;
       for (let i = 0; i < full.length; ++i) if (full[i] !== sharp[i]) differing += 1;
       v.render();
-      return { sharpTriangles, draftTriangles, sharpDrawn: drawn(sharp), draftDrawn: drawn(draft), surface, covered, differing };
+      return { sharpTriangles, draftTriangles, sharpDrawn: drawn(sharp), draftDrawn: drawn(draft), sharpColour: meanColour(sharp), draftColour: meanColour(draft), differing };
     });
     assert.ok(got.draftTriangles < got.sharpTriangles / 2, `triangles: draft ${got.draftTriangles}, sharp ${got.sharpTriangles}`);
     assert.ok(Math.abs(got.draftDrawn - got.sharpDrawn) < 0.03 * got.sharpDrawn, `drawn pixels: draft ${got.draftDrawn}, sharp ${got.sharpDrawn}`);
-    assert.ok(got.surface > 0.8 * got.covered, `draft pixels of the surface colour: ${got.surface} of ${got.covered}`);
+    // the draft mixes the bands' colours in by the share of the pixels they cover: on the
+    // whole it looks as the sharp frame does (no flash of another colour while a slider moves)
+    const colourGap = Math.max(...got.draftColour.map((c, k) => Math.abs(c - got.sharpColour[k])));
+    assert.ok(colourGap < 0.08, `mean colour: draft ${got.draftColour.map((c) => c.toFixed(3))}, sharp ${got.sharpColour.map((c) => c.toFixed(3))}`);
     assert.equal(got.differing, 0, 'the draft path with the full surface differs from the sharp frame');
   });
 

@@ -14,7 +14,7 @@
 // (the decoded array itself, drawn non-indexed: corner c of face f is vertex 3f + c, whose
 // barycentric coordinate is e_c) and each face's three edge ids (RGB32UI texture).
 import * as THREE from 'three';
-import { glslRamp } from './colormap.js';
+import { glslRamp, ramp } from './colormap.js';
 import { boundaryVertices, clusterFaces } from './draft_mesh.js';
 import { FaceGrid, rayTriangle } from './face_grid.js';
 
@@ -121,24 +121,34 @@ void main() {
 }`;
 
 /// The draft surface (draft_mesh.js): its corners' vertex ids as the attribute, the
-/// positions from the same texture, shaded as the full surface but without the edge bands.
+/// positions from the same texture, shaded as the full surface; instead of the edge bands
+/// each corner carries the mean colour of its vertex's edges' bands (weighted by their
+/// widths), mixed into the surface's colour by the share of the pixels the bands cover.
 const draftVertexShader = `
 uniform highp sampler2D positions;
 attribute int vertexId;
+attribute vec3 bandColour;
 varying vec3 viewPosition;
+varying vec3 colour;
 ${texel}
 void main() {
   vec4 view = modelViewMatrix * vec4(texelFetch(positions, texel(uint(vertexId)), 0).xyz, 1.0);
   viewPosition = view.xyz;
+  colour = bandColour;
   gl_Position = projectionMatrix * view;
 }`;
 
 const draftFragmentShader = `
 uniform vec3 surfaceColour;
 uniform vec3 sunDirection;
+uniform float bandCover;  // the share of the surface's pixels the bands cover in the full picture
 varying vec3 viewPosition;
+varying vec3 colour;
 ${lighting}
-void main() { gl_FragColor = vec4(surfaceColour * faceLight(), 1.0); }`;
+void main() {
+  float light = faceLight();
+  gl_FragColor = vec4(mix(surfaceColour * light, colour * (0.7 + 0.3 * light), bandCover), 1.0);
+}`;
 
 /// The mesh (a THREE.Mesh named `name`) and its data textures, for one topology.
 export class EdgedSurface {
@@ -147,6 +157,7 @@ export class EdgedSurface {
     this.vertexCount = n;
     this.faces = faces;
     this.edgeCount = edges ? edges.length / 2 : 0;
+    this.edges = edges;
     this.positionTexture = dataTexture(n, 3, false);
     this.forceTexture = dataTexture(Math.max(this.edgeCount, 1), 1, false);
     this.faceEdgeTexture = dataTexture(faces.length / 3, 4, true);
@@ -184,18 +195,75 @@ export class EdgedSurface {
     const faces = this.faces.length / 3 > 2 * cells ? clusterFaces(this.faces, this.positions, n, cells, boundary()) : null;
     this.draftMesh = null;
     if (!faces) return null;
+    // the network's edges at each draft corner's vertex (CSR over the draft's vertices)
+    const local = new Int32Array(n).fill(-1);
+    let count = 0;
+    for (const i of faces) if (local[i] < 0) local[i] = count++;
+    const start = new Int32Array(count + 1), e2 = this.edges ?? [];
+    for (let k = 0; k < e2.length; ++k) if (local[e2[k]] >= 0) start[local[e2[k]] + 1] += 1;
+    for (let v = 0; v < count; ++v) start[v + 1] += start[v];
+    const fill = start.slice(0, count), ids = new Int32Array(start[count]);
+    for (let k = 0; k < e2.length; ++k) if (local[e2[k]] >= 0) ids[fill[local[e2[k]]]++] = k >> 1;
+    this.draftEdges = { local, start, ids, corners: faces, colour: new Float32Array(3 * count) };
+    // the bands' cover needs the edge length per surface area (m/m², 3D, at this shape)
+    const p = this.positions, length = (a, b) => Math.hypot(p[3 * b] - p[3 * a], p[3 * b + 1] - p[3 * a + 1], p[3 * b + 2] - p[3 * a + 2]);
+    let edgeLength = 0, area = 0;
+    for (let k = 0; k < e2.length; k += 2) edgeLength += length(e2[k], e2[k + 1]);
+    for (let f = 0; f < this.faces.length; f += 3) {
+      const [a, b, c] = [0, 1, 2].map((k) => 3 * this.faces[f + k]);
+      const u = [0, 1, 2].map((k) => p[b + k] - p[a + k]), w = [0, 1, 2].map((k) => p[c + k] - p[a + k]);
+      area += Math.hypot(u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]) / 2;
+    }
+    this.edgeDensity = area > 0 ? edgeLength / area : 0;
     const geometry = new THREE.BufferGeometry();
     geometry.setAttribute('vertexId', new THREE.BufferAttribute(new Int32Array(faces.buffer), 1));
+    geometry.setAttribute('bandColour', new THREE.BufferAttribute(new Float32Array(3 * faces.length), 3));
     geometry.setDrawRange(0, faces.length);
     const u = this.material.uniforms;
     this.draftMesh = new THREE.Mesh(geometry, new THREE.ShaderMaterial({
       vertexShader: draftVertexShader, fragmentShader: draftFragmentShader,
-      uniforms: { positions: u.positions, surfaceColour: u.surfaceColour, sunDirection: u.sunDirection },
+      uniforms: { positions: u.positions, surfaceColour: u.surfaceColour, sunDirection: u.sunDirection, bandCover: { value: 0 } },
     }));
     this.draftMesh.name = `${this.mesh.name} (draft)`;
     this.draftMesh.frustumCulled = false;
     this.draftMesh.visible = false;
+    this.draftForcesStale = true;
     return this.draftMesh;
+  }
+
+  /// Before a draft frame: each draft corner's band colour (when the forces changed: the mean
+  /// of the ramp's colours at t = force / largest over its vertex's edges, weighted by the
+  /// bands' widths 0.4 + 0.6·√t), and the share of the surface's pixels the bands cover at
+  /// `pixelsPerMetre` (device pixels per metre on the surface): each edge's band is
+  /// 2·bandWidth·(0.4 + 0.6·√t) pixels wide as the shader measures distance (b / fwidth(b));
+  /// fwidth is the L1 norm of the gradient, on average 4/π of its length over the edges'
+  /// directions, so the band is 4/π as wide on screen; x = that width times the edge length
+  /// per area over the pixels per metre is the bands' area per surface area, and bands that
+  /// overlap as if placed at random cover 1 - exp(-x) of it (Poisson coverage).
+  prepareDraft(pixelsPerMetre) {
+    const d = this.draftEdges, u = this.material.uniforms, fmax = u.forceMax.value;
+    if (this.draftForcesStale) {
+      this.draftForcesStale = false;
+      let widthSum = 0, widthCount = 0;
+      for (let v = 0; v < d.start.length - 1; ++v) {
+        const c = [0, 0, 0];
+        let weights = 0;
+        for (let k = d.start[v]; k < d.start[v + 1]; ++k) {
+          const t = fmax > 0 ? Math.min(1, Math.max(0, this.forces[d.ids[k]] / fmax)) : 0.5, w = 0.4 + 0.6 * Math.sqrt(t), rgb = ramp(t);
+          for (let j = 0; j < 3; ++j) c[j] += w * rgb[j];
+          weights += w;
+        }
+        for (let j = 0; j < 3; ++j) d.colour[3 * v + j] = weights > 0 ? c[j] / weights : ramp(0.5)[j];
+        widthSum += weights;
+        widthCount += d.start[v + 1] - d.start[v];
+      }
+      this.meanBandWidth = widthCount ? widthSum / widthCount : 1;
+      const attribute = this.draftMesh.geometry.attributes.bandColour;
+      for (let c = 0; c < d.corners.length; ++c) attribute.array.set(d.colour.subarray(3 * d.local[d.corners[c]], 3 * d.local[d.corners[c]] + 3), 3 * c);
+      attribute.needsUpdate = true;
+    }
+    const width = 2 * u.bandWidth.value * this.meanBandWidth * 4 / Math.PI;
+    this.draftMesh.material.uniforms.bandCover.value = 1 - Math.exp(-width * this.edgeDensity / Math.max(pixelsPerMetre, 1e-12));
   }
 
   /// After writing `positions` and/or `forces`: upload them at the next frame; the colour
@@ -205,6 +273,7 @@ export class EdgedSurface {
     this.forceTexture.needsUpdate = true;
     this.material.uniforms.forceMax.value = forceMax;
     this.material.uniforms.bandWidth.value = bandWidth;
+    this.draftForcesStale = true;
   }
 
   /// The edge nearest to where `ray` (a THREE.Ray in the mesh's frame) first meets the

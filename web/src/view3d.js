@@ -130,7 +130,8 @@ export class View3D {
   }
 
   /// Draws the scene into the canvas: the full picture, or (draft, large networks) with the
-  /// draft surface (EdgedSurface.draft: about kDraftVertices vertices, no edge bands) in
+  /// draft surface (EdgedSurface.draft: about kDraftVertices vertices, no edge bands but
+  /// their colour mixed in by the share of the pixels they cover) in
   /// place of the full one, the markers as they are. Software WebGL pays per triangle, not
   /// per pixel: the draft surface at full resolution costs less than the full one at any
   /// lower one, and a copy of a smaller frame onto the canvas alone costs 11-18 ms (a
@@ -138,7 +139,13 @@ export class View3D {
   draw(draft) {
     const draftMesh = draft && this.edged ? this.edged.draft(kDraftVertices) : null;
     if (draftMesh && !draftMesh.parent) this.group.add(draftMesh);
-    if (draftMesh) { draftMesh.visible = true; this.edged.mesh.visible = false; }
+    if (draftMesh) {
+      // device pixels per metre at the camera's target (~ the surface)
+      const distance = this.camera.position.distanceTo(this.controls.target);
+      this.edged.prepareDraft(this.height * this.pixelRatio / (2 * distance * Math.tan(THREE.MathUtils.degToRad(this.camera.fov / 2))));
+      draftMesh.visible = true;
+      this.edged.mesh.visible = false;
+    }
     this.renderer.render(this.scene, this.camera);
     if (draftMesh) { draftMesh.visible = false; this.edged.mesh.visible = true; }
     this.draft = draft;
