@@ -10,6 +10,15 @@ export function ramp(t) {
   return stops[i].map((c, k) => (c + f * (stops[i + 1][k] - c)) / 255);
 }
 
+const flatStops = Float64Array.from(stops.flat(), (c) => c / 255);
+/// The same as ramp(t), written into out[at], out[at + 1], out[at + 2] (no array made: for
+/// loops over many edges).
+export function rampInto(t, out, at) {
+  const x = Math.min(Math.max(t, 0), 1) * (stops.length - 1);
+  const i = Math.min(Math.floor(x), stops.length - 2), f = x - i;
+  for (let k = 0; k < 3; ++k) out[at + k] = flatStops[3 * i + k] + f * (flatStops[3 * i + 3 + k] - flatStops[3 * i + k]);
+}
+
 export function cssColor(t) {
   const [r, g, b] = ramp(t);
   return `rgb(${Math.round(r * 255)},${Math.round(g * 255)},${Math.round(b * 255)})`;

@@ -14,7 +14,7 @@
 // (the decoded array itself, drawn non-indexed: corner c of face f is vertex 3f + c, whose
 // barycentric coordinate is e_c) and each face's three edge ids (RGB32UI texture).
 import * as THREE from 'three';
-import { glslRamp, ramp } from './colormap.js';
+import { glslRamp, rampInto } from './colormap.js';
 import { boundaryVertices, clusterFaces } from './draft_mesh.js';
 import { FaceGrid, rayTriangle } from './face_grid.js';
 
@@ -245,21 +245,25 @@ export class EdgedSurface {
     if (this.draftForcesStale) {
       this.draftForcesStale = false;
       let widthSum = 0, widthCount = 0;
+      const rgb = new Float64Array(3), c = new Float64Array(3);
       for (let v = 0; v < d.start.length - 1; ++v) {
-        const c = [0, 0, 0];
+        c.fill(0);
         let weights = 0;
         for (let k = d.start[v]; k < d.start[v + 1]; ++k) {
-          const t = fmax > 0 ? Math.min(1, Math.max(0, this.forces[d.ids[k]] / fmax)) : 0.5, w = 0.4 + 0.6 * Math.sqrt(t), rgb = ramp(t);
+          const t = fmax > 0 ? Math.min(1, Math.max(0, this.forces[d.ids[k]] / fmax)) : 0.5, w = 0.4 + 0.6 * Math.sqrt(t);
+          rampInto(t, rgb, 0);
           for (let j = 0; j < 3; ++j) c[j] += w * rgb[j];
           weights += w;
         }
-        for (let j = 0; j < 3; ++j) d.colour[3 * v + j] = weights > 0 ? c[j] / weights : ramp(0.5)[j];
+        if (weights > 0) for (let j = 0; j < 3; ++j) d.colour[3 * v + j] = c[j] / weights;
+        else rampInto(0.5, d.colour, 3 * v);
         widthSum += weights;
         widthCount += d.start[v + 1] - d.start[v];
       }
       this.meanBandWidth = widthCount ? widthSum / widthCount : 1;
       const attribute = this.draftMesh.geometry.attributes.bandColour;
-      for (let c = 0; c < d.corners.length; ++c) attribute.array.set(d.colour.subarray(3 * d.local[d.corners[c]], 3 * d.local[d.corners[c]] + 3), 3 * c);
+      for (let k = 0; k < d.corners.length; ++k)
+        for (let j = 0, at = 3 * d.local[d.corners[k]]; j < 3; ++j) attribute.array[3 * k + j] = d.colour[at + j];
       attribute.needsUpdate = true;
     }
     const width = 2 * u.bandWidth.value * this.meanBandWidth * 4 / Math.PI;
