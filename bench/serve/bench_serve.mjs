@@ -18,10 +18,11 @@
 // from a run without); "network": keep the DevTools Network domain on (puppeteer's default; it
 // slows every receive several times: tests/browser/browser_support.mjs newPage). Extra chromium
 // flags: $CHROMIUM_ARGS.
-import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { mkdtempSync } from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { launchBrowser, newPage, startServer } from '../../tests/browser/browser_support.mjs';
+import { graphWith as graphOfSize } from './sized_graph.mjs';
 
 const [vaultgraph, webRoot, source, repsText, sizesText, hsParamsText, optionsText] = process.argv.slice(2);
 const options = new Set((optionsText ?? '').split(',').filter(Boolean));
@@ -29,13 +30,7 @@ const reps = Number(repsText ?? 5);
 const hsParams = (hsParamsText ?? 'hs.target_rise,ld.density').split(',');
 const dir = mkdtempSync(path.join(os.tmpdir(), 'vaultgraph-bench-serve-'));
 
-function graphWith(n) {
-  const g = JSON.parse(readFileSync(source, 'utf8'));
-  Object.assign(g.nodes.pts.params, { nx: n, ny: n });
-  const file = path.join(dir, `graph${n}.json`);
-  writeFileSync(file, JSON.stringify(g, null, 1));
-  return file;
-}
+const graphWith = (n) => graphOfSize(source, n, dir);
 
 /// Every number in `value` times f.
 function scaled(value, f) {

@@ -14,7 +14,9 @@
 // (the decoded array itself, drawn non-indexed: corner c of face f is vertex 3f + c, whose
 // barycentric coordinate is e_c) and each face's three edge ids (RGB32UI texture).
 import * as THREE from 'three';
-import { glslRamp } from './colormap.js';
+import { glslRamp, rampInto } from './colormap.js';
+import { boundaryVertices, clusterFaces } from './draft_mesh.js';
+import { FaceGrid, rayTriangle } from './face_grid.js';
 
 const kTextureWidth = 2048;  // texels per row of the data textures (SwiftShader allows 8192)
 const kNoEdge = 0xffffffff;  // a face side that is no edge of the network
@@ -65,6 +67,17 @@ export function faceEdgeIds(faces, edges, n, out) {
   return seen.reduce((s, x) => s + x, 0);
 }
 
+/// GLSL: the light of a face (hemisphere + sun, display space) from its flat normal, made of
+/// the screen-space derivatives of the view-space position: it always faces the camera, so
+/// both sides of the surface are lit alike.
+const lighting = `
+float faceLight() {
+  vec3 normal = normalize(cross(dFdx(viewPosition), dFdy(viewPosition)));
+  vec3 sun = normalize((viewMatrix * vec4(sunDirection, 0.0)).xyz), up = (viewMatrix * vec4(0.0, 0.0, 1.0, 0.0)).xyz;
+  float diffuse = max(dot(normal, sun), 0.0), sky = 0.5 + 0.5 * dot(normal, up);
+  return 0.42 + 0.18 * sky + 0.5 * diffuse;
+}`;
+
 const vertexShader = `
 uniform highp sampler2D positions;
 uniform highp usampler2D faceEdges;
@@ -89,19 +102,14 @@ uniform vec3 surfaceColour;
 uniform float forceMax;      // the colour map's range [0, forceMax]; 0: no forces (mid-ramp)
 uniform float bandWidth;     // the half-width in pixels of the band of the largest force
 uniform vec3 sunDirection;   // towards the light, world frame
-uniform bool linearOutput;   // into a render target (the view's draft frames): linear colour
 varying vec3 viewPosition;
 varying vec3 barycentric;
 flat varying uvec3 edgeIds;
 ${texel}
 ${glslRamp}
+${lighting}
 void main() {
-  // flat normal from the screen-space derivatives of the view-space position: it always
-  // faces the camera, so both sides of the surface are lit alike
-  vec3 normal = normalize(cross(dFdx(viewPosition), dFdy(viewPosition)));
-  vec3 sun = normalize((viewMatrix * vec4(sunDirection, 0.0)).xyz), up = (viewMatrix * vec4(0.0, 0.0, 1.0, 0.0)).xyz;
-  float diffuse = max(dot(normal, sun), 0.0), sky = 0.5 + 0.5 * dot(normal, up);
-  float light = 0.42 + 0.18 * sky + 0.5 * diffuse;  // hemisphere + sun, display space
+  float light = faceLight();
   // the nearest side k of the triangle that is an edge of the network, its distance in pixels
   vec3 pixels = barycentric / max(fwidth(barycentric), vec3(1e-6)) + vec3(equal(edgeIds, uvec3(kNoEdge))) * 1e6;
   int k = pixels.x < pixels.y ? (pixels.x < pixels.z ? 0 : 2) : (pixels.y < pixels.z ? 1 : 2);
@@ -109,8 +117,37 @@ void main() {
   float t = forceMax > 0.0 ? clamp(force / forceMax, 0.0, 1.0) : 0.5;
   float halfWidth = bandWidth * (0.4 + 0.6 * sqrt(t));  // the band's section grows with the force, as the pipes'
   float band = pixels[k] < 1e5 ? 1.0 - smoothstep(halfWidth - 0.5, halfWidth + 0.5, pixels[k]) : 0.0;
-  vec3 colour = mix(surfaceColour * light, forceRamp(t) * (0.7 + 0.3 * light), band);
-  gl_FragColor = vec4(linearOutput ? pow(colour, vec3(2.2)) : colour, 1.0);
+  gl_FragColor = vec4(mix(surfaceColour * light, forceRamp(t) * (0.7 + 0.3 * light), band), 1.0);
+}`;
+
+/// The draft surface (draft_mesh.js): its corners' vertex ids as the attribute, the
+/// positions from the same texture, shaded as the full surface; instead of the edge bands
+/// each corner carries the mean colour of its vertex's edges' bands (weighted by their
+/// widths), mixed into the surface's colour by the share of the pixels the bands cover.
+const draftVertexShader = `
+uniform highp sampler2D positions;
+attribute int vertexId;
+attribute vec3 bandColour;
+varying vec3 viewPosition;
+varying vec3 colour;
+${texel}
+void main() {
+  vec4 view = modelViewMatrix * vec4(texelFetch(positions, texel(uint(vertexId)), 0).xyz, 1.0);
+  viewPosition = view.xyz;
+  colour = bandColour;
+  gl_Position = projectionMatrix * view;
+}`;
+
+const draftFragmentShader = `
+uniform vec3 surfaceColour;
+uniform vec3 sunDirection;
+uniform float bandCover;  // the share of the surface's pixels the bands cover in the full picture
+varying vec3 viewPosition;
+varying vec3 colour;
+${lighting}
+void main() {
+  float light = faceLight();
+  gl_FragColor = vec4(mix(surfaceColour * light, colour * (0.7 + 0.3 * light), bandCover), 1.0);
 }`;
 
 /// The mesh (a THREE.Mesh named `name`) and its data textures, for one topology.
@@ -120,6 +157,7 @@ export class EdgedSurface {
     this.vertexCount = n;
     this.faces = faces;
     this.edgeCount = edges ? edges.length / 2 : 0;
+    this.edges = edges;
     this.positionTexture = dataTexture(n, 3, false);
     this.forceTexture = dataTexture(Math.max(this.edgeCount, 1), 1, false);
     this.faceEdgeTexture = dataTexture(faces.length / 3, 4, true);
@@ -140,12 +178,96 @@ export class EdgedSurface {
         // the colours as they are: the shader works in display space, as the colour bar
         surfaceColour: { value: new THREE.Color().setHex(0xd9c7a6, THREE.LinearSRGBColorSpace) },
         forceMax: { value: 0 }, bandWidth: { value: 1 },
-        sunDirection: { value: new THREE.Vector3(1, -2, 3).normalize() }, linearOutput: { value: false },
+        sunDirection: { value: new THREE.Vector3(1, -2, 3).normalize() },
       },
     });
     this.mesh = new THREE.Mesh(geometry, this.material);
     this.mesh.name = name;
     this.mesh.frustumCulled = false;  // no position attribute to bound (the view fits the camera)
+  }
+
+  /// The draft surface (a THREE.Mesh, invisible until a draft frame shows it) of about
+  /// `cells` vertices, made at the first call from the current plan (draft_mesh.js), or null
+  /// when the surface has no more faces than the draft would.
+  draft(cells) {
+    if (this.draftMesh !== undefined) return this.draftMesh;
+    const n = this.vertexCount, boundary = () => boundaryVertices(this.faces, this.faceEdgeTexture.image.data, this.edgeCount, n, kNoEdge);
+    const faces = this.faces.length / 3 > 2 * cells ? clusterFaces(this.faces, this.positions, n, cells, boundary()) : null;
+    this.draftMesh = null;
+    if (!faces) return null;
+    // the network's edges at each draft corner's vertex (CSR over the draft's vertices)
+    const local = new Int32Array(n).fill(-1);
+    let count = 0;
+    for (const i of faces) if (local[i] < 0) local[i] = count++;
+    const start = new Int32Array(count + 1), e2 = this.edges ?? [];
+    for (let k = 0; k < e2.length; ++k) if (local[e2[k]] >= 0) start[local[e2[k]] + 1] += 1;
+    for (let v = 0; v < count; ++v) start[v + 1] += start[v];
+    const fill = start.slice(0, count), ids = new Int32Array(start[count]);
+    for (let k = 0; k < e2.length; ++k) if (local[e2[k]] >= 0) ids[fill[local[e2[k]]]++] = k >> 1;
+    this.draftEdges = { local, start, ids, corners: faces, colour: new Float32Array(3 * count) };
+    // the bands' cover needs the edge length per surface area (m/m², 3D, at this shape)
+    const p = this.positions, length = (a, b) => Math.hypot(p[3 * b] - p[3 * a], p[3 * b + 1] - p[3 * a + 1], p[3 * b + 2] - p[3 * a + 2]);
+    let edgeLength = 0, area = 0;
+    for (let k = 0; k < e2.length; k += 2) edgeLength += length(e2[k], e2[k + 1]);
+    for (let f = 0; f < this.faces.length; f += 3) {
+      const [a, b, c] = [0, 1, 2].map((k) => 3 * this.faces[f + k]);
+      const u = [0, 1, 2].map((k) => p[b + k] - p[a + k]), w = [0, 1, 2].map((k) => p[c + k] - p[a + k]);
+      area += Math.hypot(u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]) / 2;
+    }
+    this.edgeDensity = area > 0 ? edgeLength / area : 0;
+    const geometry = new THREE.BufferGeometry();
+    geometry.setAttribute('vertexId', new THREE.BufferAttribute(new Int32Array(faces.buffer), 1));
+    geometry.setAttribute('bandColour', new THREE.BufferAttribute(new Float32Array(3 * faces.length), 3));
+    geometry.setDrawRange(0, faces.length);
+    const u = this.material.uniforms;
+    this.draftMesh = new THREE.Mesh(geometry, new THREE.ShaderMaterial({
+      vertexShader: draftVertexShader, fragmentShader: draftFragmentShader,
+      uniforms: { positions: u.positions, surfaceColour: u.surfaceColour, sunDirection: u.sunDirection, bandCover: { value: 0 } },
+    }));
+    this.draftMesh.name = `${this.mesh.name} (draft)`;
+    this.draftMesh.frustumCulled = false;
+    this.draftMesh.visible = false;
+    this.draftForcesStale = true;
+    return this.draftMesh;
+  }
+
+  /// Before a draft frame: each draft corner's band colour (when the forces changed: the mean
+  /// of the ramp's colours at t = force / largest over its vertex's edges, weighted by the
+  /// bands' widths 0.4 + 0.6·√t), and the share of the surface's pixels the bands cover at
+  /// `pixelsPerMetre` (device pixels per metre on the surface): each edge's band is
+  /// 2·bandWidth·(0.4 + 0.6·√t) pixels wide as the shader measures distance (b / fwidth(b));
+  /// fwidth is the L1 norm of the gradient, on average 4/π of its length over the edges'
+  /// directions, so the band is 4/π as wide on screen; x = that width times the edge length
+  /// per area over the pixels per metre is the bands' area per surface area, and bands that
+  /// overlap as if placed at random cover 1 - exp(-x) of it (Poisson coverage).
+  prepareDraft(pixelsPerMetre) {
+    const d = this.draftEdges, u = this.material.uniforms, fmax = u.forceMax.value;
+    if (this.draftForcesStale) {
+      this.draftForcesStale = false;
+      let widthSum = 0, widthCount = 0;
+      const rgb = new Float64Array(3), c = new Float64Array(3);
+      for (let v = 0; v < d.start.length - 1; ++v) {
+        c.fill(0);
+        let weights = 0;
+        for (let k = d.start[v]; k < d.start[v + 1]; ++k) {
+          const t = fmax > 0 ? Math.min(1, Math.max(0, this.forces[d.ids[k]] / fmax)) : 0.5, w = 0.4 + 0.6 * Math.sqrt(t);
+          rampInto(t, rgb, 0);
+          for (let j = 0; j < 3; ++j) c[j] += w * rgb[j];
+          weights += w;
+        }
+        if (weights > 0) for (let j = 0; j < 3; ++j) d.colour[3 * v + j] = c[j] / weights;
+        else rampInto(0.5, d.colour, 3 * v);
+        widthSum += weights;
+        widthCount += d.start[v + 1] - d.start[v];
+      }
+      this.meanBandWidth = widthCount ? widthSum / widthCount : 1;
+      const attribute = this.draftMesh.geometry.attributes.bandColour;
+      for (let k = 0; k < d.corners.length; ++k)
+        for (let j = 0, at = 3 * d.local[d.corners[k]]; j < 3; ++j) attribute.array[3 * k + j] = d.colour[at + j];
+      attribute.needsUpdate = true;
+    }
+    const width = 2 * u.bandWidth.value * this.meanBandWidth * 4 / Math.PI;
+    this.draftMesh.material.uniforms.bandCover.value = 1 - Math.exp(-width * this.edgeDensity / Math.max(pixelsPerMetre, 1e-12));
   }
 
   /// After writing `positions` and/or `forces`: upload them at the next frame; the colour
@@ -155,30 +277,34 @@ export class EdgedSurface {
     this.forceTexture.needsUpdate = true;
     this.material.uniforms.forceMax.value = forceMax;
     this.material.uniforms.bandWidth.value = bandWidth;
+    this.draftForcesStale = true;
   }
 
   /// The edge nearest to where `ray` (a THREE.Ray in the mesh's frame) first meets the
-  /// surface, when within `tolerance` (m) of it; else -1. The first hit over all faces by
-  /// Möller–Trumbore (the hit o + t d = (1 - u - v) a + u b + v c, t > 0 smallest).
+  /// surface, when within `tolerance` (m) of it; else -1. The first hit from a uniform grid
+  /// over the plan (face_grid.js; made again when the plan moved), so a hover tests the faces
+  /// along the ray only.
   edgeAt(ray, tolerance) {
-    const p = this.positions, f = this.faces, o = ray.origin, d = ray.direction;
+    if (!this.grid || !this.grid.holds(this.positions)) this.grid = new FaceGrid(this.faces, this.positions);
+    const { face, t } = this.grid.firstHit(ray.origin, ray.direction, this.positions);
+    return this.nearestSide(ray, face, t, tolerance);
+  }
+
+  /// The same by testing every face (Möller–Trumbore): the browser tests' reference.
+  edgeAtBruteForce(ray, tolerance) {
+    const p = this.positions, f = this.faces;
     let best = Infinity, hitFace = -1;
-    for (let t = 0; t < f.length; t += 3) {
-      const a = 3 * f[t], b = 3 * f[t + 1], c = 3 * f[t + 2];
-      const e1x = p[b] - p[a], e1y = p[b + 1] - p[a + 1], e1z = p[b + 2] - p[a + 2];
-      const e2x = p[c] - p[a], e2y = p[c + 1] - p[a + 1], e2z = p[c + 2] - p[a + 2];
-      const px = d.y * e2z - d.z * e2y, py = d.z * e2x - d.x * e2z, pz = d.x * e2y - d.y * e2x;  // d x e2
-      const det = e1x * px + e1y * py + e1z * pz;
-      if (Math.abs(det) < 1e-30) continue;
-      const tx = o.x - p[a], ty = o.y - p[a + 1], tz = o.z - p[a + 2], inv = 1 / det;
-      const u = (tx * px + ty * py + tz * pz) * inv;
-      if (u < 0 || u > 1) continue;
-      const qx = ty * e1z - tz * e1y, qy = tz * e1x - tx * e1z, qz = tx * e1y - ty * e1x;  // (o - a) x e1
-      const v = (d.x * qx + d.y * qy + d.z * qz) * inv;
-      if (v < 0 || u + v > 1) continue;
-      const dist = (e2x * qx + e2y * qy + e2z * qz) * inv;
-      if (dist > 0 && dist < best) { best = dist; hitFace = t / 3; }
+    for (let k = 0; k < f.length; k += 3) {
+      const t = rayTriangle(ray.origin, ray.direction, p, 3 * f[k], 3 * f[k + 1], 3 * f[k + 2]);
+      if (t < best) { best = t; hitFace = k / 3; }
     }
+    return this.nearestSide(ray, hitFace, best, tolerance);
+  }
+
+  /// The edge of face `hitFace` (-1: none) nearest to the ray's point at `best`, within
+  /// `tolerance`; else -1.
+  nearestSide(ray, hitFace, best, tolerance) {
+    const p = this.positions, f = this.faces;
     if (hitFace < 0) return -1;
     const hit = ray.at(best, new THREE.Vector3()), ids = this.faceEdgeTexture.image.data;
     const corner = (k) => new THREE.Vector3().fromArray(p, 3 * f[3 * hitFace + (k % 3)]);
@@ -196,6 +322,8 @@ export class EdgedSurface {
   dispose() {
     this.mesh.geometry.dispose();
     this.material.dispose();
+    this.draftMesh?.geometry.dispose();
+    this.draftMesh?.material.dispose();
     for (const t of [this.positionTexture, this.forceTexture, this.faceEdgeTexture]) t.dispose();
   }
 }
