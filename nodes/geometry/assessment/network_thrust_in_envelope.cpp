@@ -192,17 +192,13 @@ NetworkThrustProblem build_network_thrust_problem(const PolygonNetwork& net,
   double s_start = 1.0;
   const bool feasible_start = scale_free && balanced_horizontally(P, q_start);
   if (feasible_start) {
-    VertexData<double> dz(n, 0.0);
-    std::vector<int> height_vertices;
+    VertexData<double> z_start(n, z0);
     for (int i = 0; i < n; ++i)
-      if (P.free_height[i]) {
-        height_vertices.push_back(i);
-        dz[i] = net.supported[i] ? 0.0 : start.vertices[i].z() - z0;
-      }
-    const StartScale fit =
-        thinnest_containing_stretch(envelope, p, dz, z0, height_vertices, k, o.s_min, o.s_max);
+      z_start[i] = start.vertices[i].z();
+    const StartScale fit = feasible_thickness_start(envelope, p, P.free_height, net.supported,
+                                                    z_start, z0, k, o.s_min, o.s_max);
     k = fit.k;
-    s_start = std::clamp(1.05 * fit.s, o.s_min, o.s_max);
+    s_start = fit.s;
   }
   // (Q3) q >= 0, not eps (options.eps_relative is the triangulation's): at an unsupported
   // vertex on a free boundary edge horizontal equilibrium itself forces the inward q to 0

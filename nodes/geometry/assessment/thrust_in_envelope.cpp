@@ -231,17 +231,10 @@ ThrustProblem build_thrust_problem(const Triangulation& t, const Envelope& envel
   // network (thrust_start.hpp), 5 % inside it; the loads are s f, so mu = s / k
   double s_start = 1.0;
   if (scale_free) {
-    VertexData<double> dz(n, 0.0);
-    std::vector<int> height_vertices;
-    for (int i = 0; i < n; ++i)
-      if (P.free_height[i]) {
-        height_vertices.push_back(i);
-        dz[i] = t.supported[i] ? 0.0 : z_start[i] - z0;
-      }
-    const StartScale fit =
-        thinnest_containing_stretch(envelope, p, dz, z0, height_vertices, k, o.s_min, o.s_max);
+    const StartScale fit = feasible_thickness_start(envelope, p, P.free_height, t.supported,
+                                                    z_start, z0, k, o.s_min, o.s_max);
     k = fit.k;
-    s_start = std::min(o.s_max, 1.05 * fit.s);
+    s_start = fit.s;
   }
   const double mu = s_start / k;
   double mean_r = 0;

@@ -2,6 +2,7 @@
 // stretched height solve (thrust_start.hpp).
 #include "geometry/assessment/thrust_start.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace vaultgraph::geometry {
@@ -68,6 +69,23 @@ StartScale thinnest_containing_stretch(const Envelope& envelope, const VertexDat
   for (const auto& [log_k, s] : {std::pair{c, sc}, std::pair{d, sd}})
     if (s < best_s) best_s = s, best_log_k = log_k;
   return {std::exp(best_log_k), best_s};
+}
+
+StartScale feasible_thickness_start(const Envelope& envelope, const VertexData<Point2>& p,
+                                    const VertexData<bool>& free_height,
+                                    const VertexData<bool>& supported,
+                                    const VertexData<double>& z_start, double z0, double k_guess,
+                                    double s_lo, double s_hi) {
+  VertexData<double> dz(p.size(), 0.0);
+  std::vector<int> height_vertices;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (free_height[i]) {
+      height_vertices.push_back(static_cast<int>(i));
+      dz[i] = supported[i] ? 0.0 : z_start[i] - z0;
+    }
+  const StartScale fit =
+      thinnest_containing_stretch(envelope, p, dz, z0, height_vertices, k_guess, s_lo, s_hi);
+  return {fit.k, std::min(s_hi, 1.05 * fit.s)};
 }
 
 }  // namespace vaultgraph::geometry

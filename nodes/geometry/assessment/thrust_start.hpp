@@ -33,4 +33,15 @@ StartScale thinnest_containing_stretch(const Envelope& envelope, const VertexDat
                                        const std::vector<int>& vertices, double k_guess,
                                        double s_lo, double s_hi);
 
+/// min_thickness's feasible start (docs/assessment.md "Starting point"), shared by both
+/// formulations: the heights z0 + k (z_start_i - z0) of the free vertices (supports whose
+/// height is free stay at z0) stretched by the k of thinnest_containing_stretch over every
+/// vertex with a free height, and s 5 % above that thinnest envelope's s0 (at most s_hi).
+/// Returns that k and s (the force densities then scale by s / k: the loads are s f).
+StartScale feasible_thickness_start(const Envelope& envelope, const VertexData<Point2>& p,
+                                    const VertexData<bool>& free_height,
+                                    const VertexData<bool>& supported,
+                                    const VertexData<double>& z_start, double z0, double k_guess,
+                                    double s_lo, double s_hi);
+
 }  // namespace vaultgraph::geometry
