@@ -5,7 +5,8 @@
 // and from the best_fit answer (tests/assessment/warm_start.hpp), and by the force-density
 // formulation on the same triangulated network (a second method). Usage: bench_safety RINGS
 // [objective] [model] [vertex|tributary] [eps_relative (1e-6)] [twist of the odd rings (0.3)];
-// BENCH_ONE_START=1: the first solve only (for timing).
+// BENCH_ONE_START=1: the first solve only (for timing); BENCH_NO_CONTINUATION=1: the joint
+// model's min_thickness in one solve per start, without the continuation (thrust_in_envelope.hpp).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -52,6 +53,7 @@ int main(int argc, char** argv) {
   o.density = 20;
   o.self_weight = self_weight_from(self_weight);
   o.eps_relative = eps_relative;
+  o.joint_continuation = !std::getenv("BENCH_NO_CONTINUATION");  // one solve per start
   const auto report = [&](const char* start_name, const auto& solve) {
     const auto start = std::chrono::steady_clock::now();
     const ThrustAssessment a = solve();
@@ -59,9 +61,10 @@ int main(int argc, char** argv) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::printf(
         "%d vertices  %s  %s supports, %s self-weight, %s start: %.3f s, %d Ipopt iterations, "
-        "%s, s = %.5f (t/R = %.5f), objective %.6g\n",
+        "%s, s = %.5f (t/R = %.5f), objective %.6g, %s\n",
         n, objective.c_str(), model.c_str(), self_weight.c_str(), start_name, seconds, a.iterations,
-        a.status.c_str(), a.thickness_scale, a.thickness_scale * t / R, a.objective_value);
+        a.status.c_str(), a.thickness_scale, a.thickness_scale * t / R, a.objective_value,
+        a.start.c_str());
     // where the answer touches: support heights, the hinge rings (r / R, distinct to 1e-3)
     // and where each support's reaction line meets the springing plane z = 0, as the
     // offset from the support in units of the half joint t_s / 2 (T4 active at +-1)

@@ -76,10 +76,40 @@ std::string verdict(const g::ThrustAssessment& a, double nominal_thickness, doub
     return "safe: a thrust network fits within the thickness (t_min <= " + t_min +
            ", the lower limit of the search s = " + number(s_min) + t + ">= " + number(a.gsf) + ")";
   const std::string figures = "t_min = " + t_min + t + number(a.gsf);
-  return shownSafe(a) ? "safe: a thrust network fits within the thickness (" + figures + " >= 1)"
-                      : "not safe: the thinnest envelope that contains a thrust network is "
-                        "thicker than the vault (" +
-                            figures + " < 1)";
+  if (shownSafe(a))
+    return "safe: a thrust network fits within the thickness (" + figures + " >= 1)";
+  // an acceptable point is a network within the envelope, not the thinnest: a thinner may exist
+  if (a.status != "solved")
+    return "not shown safe: the thinnest envelope found that contains a thrust network is "
+           "thicker than the vault (" +
+           figures + " < 1), but Ipopt stopped at an acceptable point, not at a minimum";
+  return "not safe: the thinnest envelope that contains a thrust network is thicker than the "
+         "vault (" +
+         figures + " < 1)";
+}
+
+/// Ipopt's acceptable point (status solved_to_acceptable_level): what it means, with the
+/// tolerances reached (docs/assessment.md "Reading the report").
+std::string acceptableNotice(const g::ThrustAssessment& a) {
+  const bool thickness = a.objective == g::AssessmentObjective::min_thickness;
+  return "Ipopt stopped at an acceptable point, not within its tolerance: constraints met to " +
+         number(a.violation) + ", optimality only to dual infeasibility " +
+         number(a.dual_infeasibility) + " and complementarity " + number(a.complementarity) +
+         (thickness ? "; the network lies within the envelope, so t_min is an upper bound of "
+                      "the minimum and the GSF a lower bound"
+                    : "; the network lies within the envelope, its objective may not be the "
+                      "optimum");
+}
+
+/// Every start of a multi-start solve (the joint model's min_thickness): [] otherwise.
+json startsJson(const g::ThrustAssessment& a) {
+  json starts = json::array();
+  for (const g::StartOutcome& o : a.starts)
+    starts.push_back({{"start", o.start},
+                      {"status", o.status},
+                      {"thickness_scale", o.thickness_scale},
+                      {"iterations", o.iterations}});
+  return starts;
 }
 
 /// The report of an assessment (docs/assessment.md, "Reading the report").
@@ -88,9 +118,15 @@ json reportJson(const g::ThrustAssessment& a, double nominal_thickness, double s
       {"objective", g::to_string(a.objective)},
       {"support_model", g::to_string(a.supports)},
       {"safe", shownSafe(a)},
-      {"solved", a.feasible},
-      {"verdict", verdict(a, nominal_thickness, s_min)},
+      {"solved", a.status == "solved"},
+      {"verdict",
+       verdict(a, nominal_thickness, s_min) +
+           (a.feasible && a.status != "solved" ? " (Ipopt's acceptable point: notice)" : "")},
       {"status", a.status},
+      {"start", a.start},
+      {"starts", startsJson(a)},
+      {"dual_infeasibility", a.dual_infeasibility},
+      {"complementarity", a.complementarity},
       {"objective_value", a.objective_value},
       {"thrust", a.thrust},
       {"thrust_definition", "sum over supports of the outward horizontal reaction H_s . n_s (kN)"},
@@ -101,6 +137,7 @@ json reportJson(const g::ThrustAssessment& a, double nominal_thickness, double s
       {"intrados_contacts", a.intrados_contacts},
       {"extrados_contacts", a.extrados_contacts},
       {"units", reportUnits(a.objective)}};
+  if (a.status == "solved_to_acceptable_level") r["notice"] = acceptableNotice(a);
   if (a.objective == g::AssessmentObjective::min_thickness) {
     r["t_min"] = a.thickness_scale * nominal_thickness;
     r["gsf"] = a.gsf;
@@ -284,10 +321,16 @@ NodeType thrustInEnvelopeNode() {
       "`joint` (free, and the reaction line through each support meets the springing plane "
       "within the joint, half-width t/2 in plan). `eps` is relative to the mean starting "
       "force density; `tolerance` and `max_iterations` are Ipopt's. The start: the input's "
-      "weights (or q), heights from a height solve scaled to fit the middle surface.\n\n"
+      "weights (or q), heights from a height solve scaled to fit the middle surface; "
+      "min_thickness with the joint model solves twice, by continuation: first with the "
+      "supports on the springing pinned at its height, then the joint model from that answer "
+      "(`start`: `joint_continuation`).\n\n"
       "Outputs: `network` (the answer, viewable like any ThrustNetwork; its force diagram is "
       "the solution's weights, or q, on the same connectivity) and `report` ({objective, "
-      "support_model, self_weight, safe, solved, verdict, status, objective_value, thrust, "
+      "support_model, self_weight, safe, solved, verdict, status, start, dual_infeasibility, "
+      "complementarity, notice (when Ipopt stopped at an acceptable point, status "
+      "`solved_to_acceptable_level`: a result, not an error — safe when its network meets the "
+      "constraints, but not optimal: t_min is then an upper bound), objective_value, thrust, "
       "thickness_scale, t_min, gsf and at_lower_scale_limit for min_thickness (true: the "
       "search stopped at its lower limit s = 0.001, so t_min is at most that and GSF at least), "
       "iterations, violation, "
@@ -297,7 +340,8 @@ NodeType thrustInEnvelopeNode() {
       "of the plane, supports, and the hinges within half the mean edge length of the cut; "
       "SVG, `NAME.svg` with `--out`). `safe`: the vault is "
       "shown safe, a network lies within the given thickness (for min_thickness: GSF ≥ 1); "
-      "`solved`: the optimisation succeeded; `verdict` says it in words. Neither is an "
+      "`solved`: the optimisation succeeded (Ipopt's status `solved`); `verdict` says it in "
+      "words. Neither is an "
       "error: when not solved `status` says why (`infeasible`: Ipopt found the constraints "
       "locally infeasible) and `violation` is the least violation it reached (its "
       "restoration phase minimises it); the network is that point. For a triangulation every "

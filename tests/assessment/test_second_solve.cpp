@@ -6,6 +6,7 @@
 // feasible sets are the same (Maxwell-Cremona: tests/assessment/triangulated_network.hpp), so
 // their optima must agree; the radial quad diagram's joint model against its fixed model
 // (the (T4) half joint, which was 0 at the springing outline in the q formulation).
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -97,4 +98,47 @@ TEST_CASE("Radial quad dome: the joint model relaxes the fixed one (t_min well b
   REQUIRE(fixed.feasible);
   REQUIRE(joint.feasible);
   CHECK(joint.thickness_scale < 0.8 * fixed.thickness_scale);
+}
+
+TEST_CASE(
+    "Joint min_thickness by continuation: the first stage pins the supports on the springing "
+    "(the fixed model on a dome), the answer is the thinner of both starts, between free and "
+    "fixed") {
+  const auto dome = unit_hemisphere(0.1);
+  const Triangulation tri = fixtures::ring_dome_triangulation(1.0, 4, 0.3);
+  ThrustInEnvelopeOptions pinned = min_thickness(SupportModel::joint, SelfWeight::tributary);
+  pinned.pin_springing_supports = true;
+  const ThrustProblem P = build_thrust_problem(tri, *dome, pinned);
+  for (int v : P.supports) {  // every support of the hemisphere stands on the springing
+    CHECK(P.nlp.x_lo[P.z(v)] == 0.0);
+    CHECK(P.nlp.x_hi[P.z(v)] == 0.0);
+  }
+  const ThrustAssessment first = assess_thrust_in_envelope(tri, *dome, pinned);
+  const ThrustAssessment fixed = assess_thrust_in_envelope(
+      tri, *dome, min_thickness(SupportModel::fixed, SelfWeight::tributary));
+  const ThrustAssessment free = assess_thrust_in_envelope(
+      tri, *dome, min_thickness(SupportModel::free, SelfWeight::tributary));
+  REQUIRE(first.feasible);
+  REQUIRE(fixed.feasible);
+  REQUIRE(free.feasible);
+  CHECK(first.thickness_scale == Approx(fixed.thickness_scale).epsilon(1e-4));
+  CHECK(first.starts.empty());  // the first stage alone is one solve
+
+  const ThrustAssessment joint = assess_thrust_in_envelope(
+      tri, *dome, min_thickness(SupportModel::joint, SelfWeight::tributary));
+  REQUIRE(joint.feasible);
+  REQUIRE(joint.starts.size() == 2);
+  CHECK(joint.starts[0].start == "joint_continuation");
+  CHECK(joint.starts[1].start == "pipeline");
+  double thinnest = INFINITY;
+  int iterations = 0;
+  for (const StartOutcome& s : joint.starts) {
+    if (s.status == "solved") thinnest = std::min(thinnest, s.thickness_scale);
+    iterations += s.iterations;
+  }
+  CHECK(joint.thickness_scale == thinnest);
+  CHECK(joint.iterations == iterations);
+  // free ⊇ joint ⊇ fixed feasible sets: the optimum s orders the other way
+  CHECK(joint.thickness_scale >= free.thickness_scale * (1 - 1e-6));
+  CHECK(joint.thickness_scale <= fixed.thickness_scale * (1 + 1e-6));
 }

@@ -79,3 +79,28 @@ TEST_CASE("ThrustInEnvelope: on a barrel the joint model treats the gable ends a
   CHECK(report["thickness_scale"].get<double>() > 0.204 - 1e-3);
   CHECK(report["thickness_scale"].get<double>() < 1.0);
 }
+
+TEST_CASE("ThrustInEnvelope: Ipopt's acceptable point is a result with a notice, not 'solved'",
+          "[assessment]") {
+  json graph = domeAssessment();
+  graph["nodes"]["safe"]["params"]["support_model"] = "fixed";
+  graph["nodes"]["safe"]["params"]["tolerance"] = 1e-30;  // unreachable: stops acceptable
+  Graph g = loadString(graph.dump(1), "acceptable.json");
+  const json report = g.evaluate("report")->toJson();
+  INFO(report.dump());
+  CHECK(report["status"] == "solved_to_acceptable_level");
+  CHECK(report["solved"] == false);
+  // its network meets the constraints as a solved one (to Ipopt's bound relaxation, 1e-8)
+  CHECK(report["violation"].get<double>() <= 2e-8);
+  CHECK(report["safe"] == true);
+  CHECK(report["dual_infeasibility"].is_number());
+  CHECK(report["complementarity"].is_number());
+  CHECK_THAT(report["notice"].get<std::string>(),
+             Contains("acceptable point") && Contains("upper bound"));
+  CHECK_THAT(report["verdict"].get<std::string>(), StartsWith("safe:") && Contains("notice"));
+  // a solve to tolerance has no notice and is solved
+  Graph solved = loadString(domeAssessment().dump(1), "dome.json");
+  const json full = solved.evaluate("report")->toJson();
+  CHECK(full["solved"] == true);
+  CHECK_FALSE(full.contains("notice"));
+}

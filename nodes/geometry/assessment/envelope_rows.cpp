@@ -53,6 +53,12 @@ double half_joint_width(const Envelope& envelope, const Point2& p, const Point2&
   return 0.5 * envelope.thickness(inside) * horizontal;
 }
 
+void warm_start(PolynomialNlp& nlp, const std::vector<double>& x, int s_var, double s) {
+  for (int v = 0; v < nlp.num_variables; ++v)
+    if (nlp.x_lo[v] < nlp.x_hi[v]) nlp.x0[v] = std::clamp(x[v], nlp.x_lo[v], nlp.x_hi[v]);
+  nlp.x0[s_var] = std::clamp(s, nlp.x_lo[s_var], nlp.x_hi[s_var]);
+}
+
 void add_best_fit_objective(SparsePolynomial& f, const VertexData<bool>& free_height,
                             const VertexData<double>& target, int z_first) {
   for (std::size_t i = 0; i < free_height.size(); ++i)

@@ -37,6 +37,10 @@ bool support_on_springing(const Envelope& envelope, const Point2& p, const Point
 double half_joint_width(const Envelope& envelope, const Point2& p, const Point2& outward,
                         double nearest);
 
+/// Starts nlp from x (a previous answer in the same variable layout): x0 = x clamped to the
+/// variable bounds for every variable that is not fixed, and the thickness scale at s.
+void warm_start(PolynomialNlp& nlp, const std::vector<double>& x, int s_var, double s);
+
 /// best_fit (and feasible): f += sum over free heights of (z_i - target_i)^2.
 void add_best_fit_objective(SparsePolynomial& f, const VertexData<bool>& free_height,
                             const VertexData<double>& target, int z_first);

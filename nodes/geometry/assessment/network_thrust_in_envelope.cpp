@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "geometry/assessment/envelope_rows.hpp"
+#include "geometry/assessment/joint_continuation.hpp"
 #include "geometry/assessment/thrust_start.hpp"
 #include "geometry/assessment/tributary_loads.hpp"
 
@@ -53,6 +54,14 @@ VertexData<Point2> outward_normals(const PolygonNetwork& net, const VertexData<P
     }
   }
   return normals;
+}
+
+/// The length of the shortest edge at vertex v.
+double shortest_edge(const NetworkThrustProblem& P, int v) {
+  double nearest = INFINITY;
+  for (const auto& [e, j] : P.incident[v])
+    nearest = std::min(nearest, (P.positions[j] - P.positions[v]).norm());
+  return nearest;
 }
 
 std::string vertex_name(int i, const Point2& p) {
@@ -121,6 +130,10 @@ NetworkThrustProblem build_network_thrust_problem(const PolygonNetwork& net,
     } else {
       P.supports.push_back(i);
       P.free_height[i] = o.supports != SupportModel::fixed;
+      // the continuation's first stage: (T4) with a_s = 0, the support at the springing
+      if (joint && o.pin_springing_supports && P.support_normals[i] != Point2::Zero() &&
+          support_on_springing(envelope, P.positions[i], P.support_normals[i], shortest_edge(P, i)))
+        P.free_height[i] = false;
       if ((joint || thrust_objective) && P.support_normals[i] == Point2::Zero())
         throw GeometryError("support " + std::to_string(i) + " at " + format_point(p[i]) +
                             " is not on the boundary of the loaded faces: the joint model and "
@@ -268,9 +281,9 @@ NetworkThrustProblem build_network_thrust_problem(const PolygonNetwork& net,
   // + s f_s (f_s: the support's own share, tributary loads only)
   if (joint)
     for (int v : P.supports) {
-      double nearest = INFINITY;
-      for (const auto& [e, j] : P.incident[v])
-        nearest = std::min(nearest, (p[j] - p[v]).norm());
+      const double nearest = shortest_edge(P, v);
+      // pinned (the continuation's first stage): z_s = z0 meets (T4) for any V >= 0
+      if (!P.free_height[v]) continue;
       if (!support_on_springing(envelope, p[v], P.support_normals[v], nearest)) continue;
       const double a = half_joint_width(envelope, p[v], P.support_normals[v], nearest);
       SparsePolynomial upper, lower;
@@ -322,7 +335,9 @@ ThrustAssessment solve_network_thrust_problem(const NetworkThrustProblem& P,
   out.objective = o.objective;
   out.supports = o.supports;
   out.status = sol.status;
-  out.feasible = sol.solved();
+  out.feasible = answer_is_feasible(sol);
+  out.dual_infeasibility = sol.dual_infeasibility;
+  out.complementarity = sol.complementarity;
   out.objective_value = sol.objective;
   out.iterations = sol.iterations;
   out.violation = sol.constraint_violation;
@@ -331,6 +346,7 @@ ThrustAssessment solve_network_thrust_problem(const NetworkThrustProblem& P,
   out.thickness_scale = x[P.s()];
   out.gsf = o.objective == AssessmentObjective::min_thickness ? 1.0 / out.thickness_scale : 0.0;
   out.thrust = P.thrust(x);
+  out.solution = sol.x;
 
   ThrustNetwork& result = out.network;
   const int n = P.n;
@@ -354,10 +370,31 @@ ThrustAssessment solve_network_thrust_problem(const NetworkThrustProblem& P,
   return out;
 }
 
+namespace {
+auto network_builder(const PolygonNetwork& net, const Envelope& envelope) {
+  return [x = &net, env = &envelope](const ThrustInEnvelopeOptions& o) {
+    return build_network_thrust_problem(*x, *env, o);
+  };
+}
+auto network_solver(const PolygonNetwork& net, const Envelope& envelope) {
+  return
+      [x = &net, env = &envelope](const NetworkThrustProblem& P, const ThrustInEnvelopeOptions& o) {
+        return solve_network_thrust_problem(P, *x, *env, o);
+      };
+}
+}  // namespace
+
+ThrustAssessment continue_network_to_joint(const ThrustAssessment& pinned,
+                                           const PolygonNetwork& net, const Envelope& envelope,
+                                           const ThrustInEnvelopeOptions& options) {
+  return continue_from_pinned(pinned, options, network_builder(net, envelope),
+                              network_solver(net, envelope));
+}
+
 ThrustAssessment assess_network_in_envelope(const PolygonNetwork& net, const Envelope& envelope,
                                             const ThrustInEnvelopeOptions& options) {
-  return solve_network_thrust_problem(build_network_thrust_problem(net, envelope, options), net,
-                                      envelope, options);
+  return solve_with_joint_continuation(options, network_builder(net, envelope),
+                                       network_solver(net, envelope));
 }
 
 }  // namespace vaultgraph::geometry

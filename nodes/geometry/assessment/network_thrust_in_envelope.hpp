@@ -71,7 +71,13 @@ NetworkThrustProblem build_network_thrust_problem(const PolygonNetwork& net,
 ThrustAssessment solve_network_thrust_problem(const NetworkThrustProblem& problem,
                                               const PolygonNetwork& net, const Envelope& envelope,
                                               const ThrustInEnvelopeOptions& options);
-/// build + solve.
+/// The continuation's second stage (continue_to_joint of thrust_in_envelope.hpp) for a
+/// network.
+ThrustAssessment continue_network_to_joint(const ThrustAssessment& pinned,
+                                           const PolygonNetwork& net, const Envelope& envelope,
+                                           const ThrustInEnvelopeOptions& options);
+/// build + solve (min_thickness with the joint model: two starts, as
+/// assess_thrust_in_envelope).
 ThrustAssessment assess_network_in_envelope(const PolygonNetwork& net, const Envelope& envelope,
                                             const ThrustInEnvelopeOptions& options);
 

@@ -3,6 +3,7 @@
 #include "geometry/assessment/polynomial_nlp.hpp"
 
 #include <IpIpoptApplication.hpp>
+#include <IpIpoptCalculatedQuantities.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 #include <algorithm>
@@ -170,15 +171,19 @@ class PolynomialTnlp : public Ipopt::TNLP {
   }
   void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number*,
                          const Number*, Index, const Number*, const Number*, Number obj,
-                         const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+                         const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities* cq) override {
     out_.x.assign(x, x + n);
     out_.objective = obj;
+    if (cq) {  // the optimality Ipopt reached, unscaled (max norms)
+      out_.dual_infeasibility = cq->unscaled_curr_dual_infeasibility(Ipopt::NORM_MAX);
+      out_.complementarity = cq->unscaled_curr_complementarity(0.0, Ipopt::NORM_MAX);
+    }
     switch (status) {
       case Ipopt::SUCCESS:
         out_.status = "solved";
         break;
-      case Ipopt::STOP_AT_ACCEPTABLE_POINT:
-        out_.status = "solved";
+      case Ipopt::STOP_AT_ACCEPTABLE_POINT:  // met acceptable_tol, not tol (IpoptSettings)
+        out_.status = "solved_to_acceptable_level";
         break;
       case Ipopt::LOCAL_INFEASIBILITY:
         out_.status = "infeasible";
@@ -242,6 +247,11 @@ NlpSolution solve_with_ipopt(const PolynomialNlp& nlp, const IpoptSettings& sett
   app->Options()->SetNumericValue("tol", settings.tolerance * std::max(1.0, nlp.objective_scale));
   app->Options()->SetNumericValue("constr_viol_tol", settings.constraint_tolerance);
   app->Options()->SetIntegerValue("max_iter", settings.max_iterations);
+  app->Options()->SetNumericValue("acceptable_tol", settings.acceptable_tolerance);
+  app->Options()->SetIntegerValue("acceptable_iter", settings.acceptable_iterations);
+  // an acceptable point meets the constraints as a solved one does (Ipopt's default 0.01
+  // would accept a network 1 cm outside the envelope): only its optimality is looser
+  app->Options()->SetNumericValue("acceptable_constr_viol_tol", settings.constraint_tolerance);
   // MUMPS (the only linear solver of Debian's Ipopt 3.11) with the approximate minimum degree
   // ordering: 2.8x less time in the KKT solves than its automatic choice on the 1,027-vertex
   // dome (bench/safety; docs/performance.md)

@@ -58,6 +58,11 @@ struct IpoptSettings {
   double tolerance = 1e-8;             ///< Ipopt's tol (scaled NLP error)
   double constraint_tolerance = 1e-9;  ///< constr_viol_tol (absolute)
   int max_iterations = 3000;
+  /// acceptable_tol and acceptable_iter (Ipopt's defaults): Ipopt stops at an "acceptable"
+  /// point, status solved_to_acceptable_level, after this many iterations within it (and
+  /// within constraint_tolerance: acceptable_constr_viol_tol is set to it)
+  double acceptable_tolerance = 1e-6;
+  int acceptable_iterations = 15;
   int print_level = 0;
 };
 
@@ -65,11 +70,15 @@ struct NlpSolution {
   std::vector<double> x;
   double objective = 0;
   int iterations = 0;
-  /// Ipopt's status: "solved", "infeasible" (local infeasibility detected), "max_iterations",
-  /// or another Ipopt return status name
+  /// Ipopt's status: "solved", "solved_to_acceptable_level" (acceptable_tol met, not tol),
+  /// "infeasible" (local infeasibility detected), "max_iterations", or another Ipopt return
+  /// status name
   std::string status;
   double constraint_violation = 0;  ///< max violation of g and x bounds at x (unscaled)
+  double dual_infeasibility = 0;    ///< at x, unscaled, max norm (Ipopt's optimality error
+  double complementarity = 0;       ///< parts; 0 when Ipopt gave none)
   bool solved() const { return status == "solved"; }
+  bool acceptable() const { return status == "solved_to_acceptable_level"; }
 };
 
 /// Solves the NLP with Ipopt from nlp.x0. Throws GeometryError when Ipopt cannot be set up.

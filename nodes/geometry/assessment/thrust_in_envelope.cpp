@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "geometry/assessment/envelope_rows.hpp"
+#include "geometry/assessment/joint_continuation.hpp"
 #include "geometry/assessment/thrust_start.hpp"
 #include "geometry/assessment/tributary_loads.hpp"
 #include "geometry/loads/load_model.hpp"
@@ -69,6 +70,14 @@ struct ForceDensityRows {
     }
   }
 };
+
+/// The length of the shortest edge at vertex v.
+double shortest_edge(const MeshTopology& topo, const VertexData<Point2>& p, int v) {
+  double nearest = INFINITY;
+  for (int j : topo.vertex_neighbors[v])
+    nearest = std::min(nearest, (p[j] - p[v]).norm());
+  return nearest;
+}
 
 /// Outward normals of the boundary loops (mesh on the left: outward = tangent turned right).
 VertexData<Point2> outward_normals(const MeshTopology& topo, const VertexData<Point2>& p) {
@@ -184,6 +193,11 @@ ThrustProblem build_thrust_problem(const Triangulation& t, const Envelope& envel
         throw GeometryError("support " + std::to_string(i) + " at " + format_point(p[i]) +
                             " is not on the boundary: the joint model and the thrust "
                             "objectives need the outward normal of a boundary support");
+      // the continuation's first stage: (T4) with a_s = 0, the support at the springing
+      if (joint && o.pin_springing_supports &&
+          support_on_springing(envelope, p[i], P.support_normals[i],
+                               shortest_edge(P.topology, p, i)))
+        P.free_height[i] = false;
     }
   }
   if (P.free_vertices.empty()) throw GeometryError("no free vertex: nothing to assess");
@@ -308,9 +322,9 @@ ThrustProblem build_thrust_problem(const Triangulation& t, const Envelope& envel
   // (T4)
   if (joint)
     for (int v : P.supports) {
-      double nearest = INFINITY;
-      for (int j : P.topology.vertex_neighbors[v])
-        nearest = std::min(nearest, (p[j] - p[v]).norm());
+      const double nearest = shortest_edge(P.topology, p, v);
+      // pinned (the continuation's first stage): z_s = z0 meets (T4) for any V >= 0
+      if (!P.free_height[v]) continue;
       if (!support_on_springing(envelope, p[v], P.support_normals[v], nearest)) continue;
       const double half_joint = half_joint_width(envelope, p[v], P.support_normals[v], nearest);
       SparsePolynomial moment, vertical;  // (z_s - z0) H.n  and  s a V
@@ -361,7 +375,9 @@ ThrustAssessment solve_thrust_problem(const ThrustProblem& P, const Triangulatio
   out.objective = o.objective;
   out.supports = o.supports;
   out.status = sol.status;
-  out.feasible = sol.solved();
+  out.feasible = answer_is_feasible(sol);
+  out.dual_infeasibility = sol.dual_infeasibility;
+  out.complementarity = sol.complementarity;
   out.objective_value = sol.objective;
   out.iterations = sol.iterations;
   out.violation = sol.constraint_violation;
@@ -371,6 +387,7 @@ ThrustAssessment solve_thrust_problem(const ThrustProblem& P, const Triangulatio
   out.gsf = o.objective == AssessmentObjective::min_thickness ? 1.0 / out.thickness_scale : 0.0;
   out.thrust = P.thrust(x);
   out.weights.assign(x, x + P.n);
+  out.solution = sol.x;
 
   ThrustNetwork& net = out.network;
   const int n = P.n;
@@ -398,9 +415,54 @@ ThrustAssessment solve_thrust_problem(const ThrustProblem& P, const Triangulatio
   return out;
 }
 
+bool answer_is_feasible(const NlpSolution& sol) {
+  return sol.solved() || sol.acceptable();
+}
+
+bool uses_joint_continuation(const ThrustInEnvelopeOptions& o) {
+  return o.objective == AssessmentObjective::min_thickness && o.supports == SupportModel::joint &&
+         o.joint_continuation && !o.pin_springing_supports;
+}
+
+ThrustAssessment keep_thinner(ThrustAssessment a, ThrustAssessment b) {
+  std::vector<StartOutcome> starts = a.starts;
+  for (const ThrustAssessment* x : {&a, &b})
+    if (x->starts.empty())
+      starts.push_back({x->start, x->status, x->thickness_scale, x->iterations});
+  for (const StartOutcome& o : b.starts)
+    starts.push_back(o);
+  const int iterations = a.iterations + b.iterations;
+  const bool take_b = b.feasible && (!a.feasible || b.thickness_scale < a.thickness_scale);
+  ThrustAssessment out = take_b ? std::move(b) : std::move(a);
+  out.starts = std::move(starts);
+  out.iterations = iterations;
+  return out;
+}
+
+namespace {
+auto triangulation_builder(const Triangulation& t, const Envelope& envelope) {
+  return [x = &t, env = &envelope](const ThrustInEnvelopeOptions& o) {
+    return build_thrust_problem(*x, *env, o);
+  };
+}
+auto triangulation_solver(const Triangulation& t, const Envelope& envelope) {
+  return [x = &t, env = &envelope](const ThrustProblem& P, const ThrustInEnvelopeOptions& o) {
+    return solve_thrust_problem(P, *x, *env, o);
+  };
+}
+}  // namespace
+
+ThrustAssessment continue_to_joint(const ThrustAssessment& pinned, const Triangulation& t,
+                                   const Envelope& envelope,
+                                   const ThrustInEnvelopeOptions& options) {
+  return continue_from_pinned(pinned, options, triangulation_builder(t, envelope),
+                              triangulation_solver(t, envelope));
+}
+
 ThrustAssessment assess_thrust_in_envelope(const Triangulation& t, const Envelope& envelope,
                                            const ThrustInEnvelopeOptions& options) {
-  return solve_thrust_problem(build_thrust_problem(t, envelope, options), t, envelope, options);
+  return solve_with_joint_continuation(options, triangulation_builder(t, envelope),
+                                       triangulation_solver(t, envelope));
 }
 
 }  // namespace vaultgraph::geometry

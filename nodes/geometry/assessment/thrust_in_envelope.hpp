@@ -71,7 +71,21 @@ struct ThrustInEnvelopeOptions {
   /// loads f_i per vertex instead of the envelope's self-weight (empty: self-weight); F = s f
   VertexData<double> unit_loads;
   IpoptSettings ipopt;
+  /// min_thickness with the joint model: also solve by continuation in the joint
+  /// (docs/assessment.md "Starting point"): first with the supports on the springing pinned
+  /// at its height (a_s = 0 in (T4), the reaction through the joint's middle), then the joint
+  /// model from that answer; the thinner of it and the pipeline's start is the answer. false:
+  /// one solve from the pipeline's start (the fine radial diagrams' local minima with
+  /// supports far up the shell, 16 x 64: t_min/R 0.0473 against the continuation's 0.0435).
+  bool joint_continuation = true;
+  /// The continuation's first stage: the joint model with every support to which (T4)
+  /// applies (support_on_springing, envelope_rows.hpp) pinned at the springing height, the
+  /// others (on walls) free as in the joint model. Ignored by the other support models.
+  bool pin_springing_supports = false;
 };
+
+/// Whether assess_thrust_in_envelope / assess_network_in_envelope solve by continuation.
+bool uses_joint_continuation(const ThrustInEnvelopeOptions& options);
 
 /// The assembled NLP and its variable layout: w_i = x[i], z_i = x[n + i], s = x[2n].
 struct ThrustProblem {
@@ -105,11 +119,24 @@ struct ThrustProblem {
 ThrustProblem build_thrust_problem(const Triangulation& t, const Envelope& envelope,
                                    const ThrustInEnvelopeOptions& options);
 
+/// One solve of a multi-start min_thickness (the joint model's continuation and direct start).
+struct StartOutcome {
+  std::string start;  ///< as ThrustAssessment::start
+  std::string status;
+  double thickness_scale = 0;
+  int iterations = 0;
+};
+
 struct ThrustAssessment {
   AssessmentObjective objective = AssessmentObjective::feasible;
   SupportModel supports = SupportModel::joint;
-  bool feasible = false;  ///< Ipopt converged to a point satisfying (T1)-(T4)
-  std::string status;     ///< Ipopt's (polynomial_nlp.hpp)
+  /// Ipopt converged to a point satisfying (T1)-(T4): status solved, or
+  /// solved_to_acceptable_level (the constraints met to the same constraint_tolerance,
+  /// optimal only to Ipopt's acceptable level: for min_thickness s is that of a network
+  /// within the envelope, an upper bound of the minimum)
+  bool feasible = false;
+  std::string status;                                  ///< Ipopt's (polynomial_nlp.hpp)
+  double dual_infeasibility = 0, complementarity = 0;  ///< Ipopt's optimality at the answer
   double objective_value = 0;
   double thrust = 0;           ///< T at the solution (kN for a density in kN/m^3)
   double thickness_scale = 1;  ///< s (min_thickness: s_min)
@@ -121,13 +148,37 @@ struct ThrustAssessment {
   ThrustNetwork network;
   VertexData<double> weights;  ///< w at the solution (its force diagram: r = *1(w))
   double eps = 0;
+  std::vector<double> solution;  ///< Ipopt's last point, in the problem's variable layout
+  /// how the solve started: "pipeline" (the problem's own start), "joint_continuation"
+  /// (from the pinned first stage's answer), or "pipeline (first stage STATUS)" when the
+  /// continuation's first stage did not solve
+  std::string start = "pipeline";
+  /// the joint model's min_thickness: every start tried (the answer is the thinnest feasible)
+  std::vector<StartOutcome> starts;
 };
+
+/// The thinner of two answers of the same min_thickness problem: the feasible one, or the
+/// smaller s when both are (either is a network within the envelope, so the smaller s is the
+/// better upper bound of t_min); both recorded in `starts`, the iterations summed.
+ThrustAssessment keep_thinner(ThrustAssessment a, ThrustAssessment b);
+
+/// Whether Ipopt's answer counts as feasible (ThrustAssessment::feasible): solved, or
+/// acceptable (whose constraints polynomial_nlp.cpp holds to the same tolerance).
+bool answer_is_feasible(const NlpSolution& solution);
 
 /// Solves the problem (Ipopt from the problem's start) and evaluates the answer.
 ThrustAssessment solve_thrust_problem(const ThrustProblem& problem, const Triangulation& t,
                                       const Envelope& envelope,
                                       const ThrustInEnvelopeOptions& options);
-/// build + solve.
+/// The continuation's second stage: the joint model of `options` (pin_springing_supports
+/// false) started from `pinned`, the answer of its first stage (same variable layout), at s =
+/// 1.05 s_pinned; from the problem's own start when `pinned` did not solve. The iterations
+/// are both stages'.
+ThrustAssessment continue_to_joint(const ThrustAssessment& pinned, const Triangulation& t,
+                                   const Envelope& envelope,
+                                   const ThrustInEnvelopeOptions& options);
+/// build + solve. min_thickness with the joint model (uses_joint_continuation): two starts,
+/// the continuation (both stages) and the problem's own start, and keep_thinner of them.
 ThrustAssessment assess_thrust_in_envelope(const Triangulation& t, const Envelope& envelope,
                                            const ThrustInEnvelopeOptions& options);
 
