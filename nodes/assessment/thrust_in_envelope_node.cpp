@@ -33,12 +33,17 @@ json reportUnits(g::AssessmentObjective objective) {
           {"objective_value", value},
           {"thrust", "kN"},
           {"thickness_scale", "1"},
+          {"starts.thickness_scale", "1"},
           {"t_min", "m"},
           {"gsf", "1"},
           {"eps", "kN/m"},
           {"density", "kN/m^3"},
           // rows: heights within the envelope (m), r_e >= eps (kN/m)
-          {"violation", "m (envelope rows), kN/m (r_e >= eps rows)"}};
+          {"violation", "m (envelope rows), kN/m (r_e >= eps rows)"},
+          // Ipopt's optimality at the answer: the Lagrangian's gradient and the products of
+          // the rows' slacks and multipliers, in the objective's unit per variable unit
+          {"dual_infeasibility", "objective unit / variable unit (Ipopt, unscaled)"},
+          {"complementarity", "objective unit (Ipopt, unscaled)"}};
 }
 
 std::string number(double x) {
