@@ -6,6 +6,8 @@
 // NetworkThrustProblem; build(options) -> Problem, solve(problem, options) -> assessment.
 #pragma once
 
+#include <utility>
+
 #include "geometry/assessment/envelope_rows.hpp"
 #include "geometry/assessment/thrust_in_envelope.hpp"
 
@@ -35,8 +37,13 @@ ThrustAssessment solve_with_joint_continuation(const ThrustInEnvelopeOptions& op
   ThrustInEnvelopeOptions first = options;
   first.pin_springing_supports = true;
   const ThrustAssessment pinned = solve(build(first), first);
-  return keep_thinner(continue_from_pinned(pinned, options, build, solve),
-                      solve(build(options), options));
+  ThrustAssessment direct = solve(build(options), options);
+  if (!pinned.feasible) {  // the continuation would repeat the direct start: skip it
+    direct.iterations += pinned.iterations;
+    direct.start = "pipeline (first stage " + pinned.status + ")";
+    return direct;
+  }
+  return keep_thinner(continue_from_pinned(pinned, options, build, solve), std::move(direct));
 }
 
 }  // namespace vaultgraph::geometry
