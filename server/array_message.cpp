@@ -156,7 +156,8 @@ std::string arrayMessage(nlohmann::json reply, const ArrayValue& arrays,
         std::memcpy(to + 8 * row, from + 3 * row + 2, 8);
     } else if (rowsSent[i]) {  // the row indices (int32, zero-padded to 8), then the rows
       const std::vector<std::int32_t>& rows = *rowsSent[i];
-      std::memcpy(to, rows.data(), 4 * rows.size());
+      if (!rows.empty())
+        std::memcpy(to, rows.data(), 4 * rows.size());  // (an all-zero array: none)
       char* rowsTo = to + roundUp8(4 * rows.size());
       const auto* from = static_cast<const char*>(list[i].data);
       for (std::size_t k = 0; k < rows.size(); ++k)
