@@ -345,8 +345,10 @@ try {
       field.value = '3000';
       field.dispatchEvent(new Event('change', { bubbles: true }));
     });
-    // three progress pushes from the smoothing, the bar showing them
-    await page2.waitForFunction(() => window.studio.progress.filter((p) => p.node === 'smooth').length >= 3, { timeout: 120000 });
+    // three progress pushes from the smoothing, the bar showing them (from 300 ms into the
+    // redraw: a quicker one shows no bar, app.js studio.slowMs)
+    await page2.waitForFunction(() => window.studio.progress.filter((p) => p.node === 'smooth').length >= 3 &&
+      !document.getElementById('progress').hidden, { timeout: 120000 });
     const seen = await page2.evaluate(() => ({ progress: window.studio.progress, hidden: document.getElementById('progress').hidden,
       bar: document.getElementById('progress-bar').value, text: document.getElementById('progress-text').textContent }));
     const fractions = seen.progress.filter((p) => p.node === 'smooth').map((p) => p.fraction);

@@ -4,7 +4,9 @@
 //     (not the faces and edges), the 3D surface is updated in place (the same three.js
 //     objects and textures), its positions and edge forces are `vaultgraph run --set`'s, and
 //     each face's three edge ids are the edges of run's list between its corners;
-//   - the frame after the move is a draft (reduced resolution), replaced by a sharp one;
+//   - the frame after the move is a draft (reduced resolution), replaced by a sharp one; a
+//     quick move changes nothing on the page before its draft frame (a status text would
+//     make a frame of its own), and the graph panel comes with the sharp frame;
 //   - the pixels: on an edge the colour map at run's r_e·|e| / max, inside a face the
 //     surface's colour;
 //   - slider moves that come while a redraw is running collapse into the latest: the stale
@@ -111,6 +113,41 @@ try {
       css: [window.studio.view.width * window.devicePixelRatio, window.studio.view.height * window.devicePixelRatio] }));
     assert.equal(log[0], true, `frames: ${log}`);
     assert.deepEqual(canvas, css, 'the canvas keeps its full size');
+  });
+
+  await check('a quick move changes nothing on the page before its draft frame; the graph panel comes with the sharp frame', async () => {
+    // every DOM change (MutationObserver, delivered after the task that made it) and every 3D
+    // frame, with their times; "evaluating…" waits studio.slowMs (raised here: a loaded
+    // machine must not make this move a slow one)
+    await page.evaluate(() => {
+      window.studio.slowMs = 60000;
+      window.changes = [];
+      window.domObserver = new MutationObserver((records) => {
+        const t = performance.now();
+        for (const r of records) {
+          const at = r.target.nodeType === Node.ELEMENT_NODE ? r.target : r.target.parentElement;
+          window.changes.push({ t, where: at.closest('[id]')?.id ?? at.nodeName, inGraph: Boolean(at.closest('#graph-panel')) });
+        }
+      });
+      window.domObserver.observe(document.body, { subtree: true, childList: true, attributes: true, characterData: true });
+      window.frameTimes = [];
+      const v = window.studio.view, onFrame = v.onFrame;
+      v.onFrame = (t, draft) => { window.frameTimes.push({ t, draft }); onFrame(t, draft); };
+    });
+    await move(page, 'ld.density', [22]);
+    await page.waitForFunction(() => window.studio.ready, { timeout: 120000 });
+    const { changes, frames } = await page.evaluate(() => {
+      window.domObserver.disconnect();
+      window.studio.slowMs = 300;
+      return { changes: window.changes, frames: window.frameTimes };
+    });
+    const draft = frames.find((f) => f.draft), sharp = frames.find((f) => !f.draft);
+    assert.ok(draft && sharp && sharp.t > draft.t, `frames: ${JSON.stringify(frames)}`);
+    const early = changes.filter((c) => c.t < draft.t);
+    assert.deepEqual(early, [], 'DOM changes before the draft frame');
+    const graph = changes.filter((c) => c.inGraph);
+    assert.ok(graph.length > 0, 'the graph panel was not drawn again');
+    assert.ok(graph.every((c) => c.t >= sharp.t), `graph panel at ${graph.map((c) => c.t.toFixed(1))}, sharp frame at ${sharp.t.toFixed(1)}`);
   });
 
   await check('the draft frame: the draft surface (fewer triangles, the same outline, the sharp frame\'s mean colour); with the full surface, the sharp frame byte for byte', async () => {

@@ -28,7 +28,13 @@ async function timed(name, body) {
 function note(name, ms) { studio.stages[name] = (studio.stages[name] ?? 0) + ms; }
 /// studio.timeline[phase]: ms from the control's event to this phase of the move's redraw
 /// (set sent, set replied, shown output received, view updated, frame drawn; bench/serve).
-function mark(phase) { if (inputTime !== null) studio.timeline[phase] = performance.now() - inputTime; }
+/// Each phase is also a console.timeStamp (a TimeStamp event in a chromium trace:
+/// bench/serve/trace_moves.mjs; nothing is kept).
+function mark(phase) {
+  if (inputTime === null) return;
+  studio.timeline[phase] = performance.now() - inputTime;
+  console.timeStamp(`studio: ${phase}`);
+}
 /// The parts of a binary get's round trip: the server's (when asked for, bench/serve), the
 /// page's decoding, and the rest (packing, sending, receiving).
 function noteRoundTrip(prefix, reply, roundTrip) {
@@ -48,14 +54,52 @@ const connection = new Connection(`ws://${location.host}/ws`);
 studio.connection = connection;  // bench/serve turns on connection.timing
 let shown = null;       // the output drawn in 3D
 let busy = false, queuedSet = null, inputTime = null;
+let refreshes = 0;      // the number of the latest refresh (a deferred part of an older one is dropped)
+
+/// A redraw slower than studio.slowMs shows "evaluating…" and the long node's progress bar; a quicker
+/// one changes nothing on the page before its picture: in software WebGL every frame costs
+/// the GPU process a composite of the whole window (20-60 ms on the test machine), and a
+/// frame for a status text just before the reply delayed the picture by as much
+/// (docs/performance.md "The frame after a move").
+studio.slowMs = 300;  // (a browser test raises it: a loaded machine may be slower than this)
+let slowTimer = null, slowShown = true, lastProgress = null;
+
+/// Sets an element's text or hidden state only when it changes (an equal write still
+/// invalidates the layout and makes a frame).
+function setText(element, text) { if (element.textContent !== text) element.textContent = text; }
+function setHidden(element, hidden) { if (element.hidden !== hidden) element.hidden = hidden; }
 
 function showErrors(diagnostics) {
   studio.errors = diagnostics;
-  $('errors').hidden = diagnostics.length === 0;
-  $('errors').textContent = diagnostics.map((d) => d.text).join('\n');
+  setHidden($('errors'), diagnostics.length === 0);
+  setText($('errors'), diagnostics.map((d) => d.text).join('\n'));
 }
 
-function setStatus(text) { $('status').textContent = text; }
+function setStatus(text) { setText($('status'), text); }
+
+/// The progress bar of a long node (a "progress" push), shown once the redraw is slow.
+function showProgress(push) {
+  setHidden($('progress'), push.fraction >= 1);
+  $('progress-bar').value = push.fraction;
+  setText($('progress-text'), `${push.node}: ${push.message}`);
+}
+/// A redraw begins: "evaluating…" and the progress bar wait studio.slowMs.
+function beginEvaluation() {
+  clearTimeout(slowTimer);
+  slowShown = false;
+  lastProgress = null;
+  slowTimer = setTimeout(() => {
+    slowShown = true;
+    setStatus('evaluating…');
+    if (lastProgress) showProgress(lastProgress);
+  }, studio.slowMs);
+}
+/// The redraw ended (finished, failed or cancelled): no progress bar.
+function endEvaluation() {
+  clearTimeout(slowTimer);
+  slowShown = true;
+  setHidden($('progress'), true);
+}
 
 function fmt(x) { return Math.abs(x) >= 1e4 || (Math.abs(x) < 1e-3 && x !== 0) ? x.toExponential(4) : x.toFixed(4); }
 
@@ -66,16 +110,24 @@ function integerMetric(output, name) {
   return Boolean(type?.metrics?.find((m) => m.name === name && m.port === port)?.integer);
 }
 
+/// The metrics table: rows made again only when the metrics' names changed, else the values
+/// written in place (only the texts that changed: fewer style and layout updates a move).
 function showMetrics(all) {
-  const table = $('metrics');
-  table.innerHTML = '';
+  const table = $('metrics'), rows = [];
   for (const [output, metrics] of Object.entries(all))
-    for (const [name, value] of Object.entries(metrics)) {
+    for (const [name, value] of Object.entries(metrics))
+      rows.push([`${output}.${name}`, typeof value !== 'number' ? String(value) : integerMetric(output, name) ? String(Math.round(value)) : fmt(value)]);
+  const same = table.rows.length === rows.length && rows.every(([key], k) => table.rows[k].dataset.metric === key);
+  if (!same) {
+    table.innerHTML = '';
+    for (const [key] of rows) {
       const row = table.insertRow();
-      row.insertCell().textContent = `${output}.${name}`;
-      row.insertCell().textContent = typeof value !== 'number' ? String(value) : integerMetric(output, name) ? String(Math.round(value)) : fmt(value);
-      row.dataset.metric = `${output}.${name}`;
+      row.insertCell().textContent = key;
+      row.insertCell();
+      row.dataset.metric = key;
     }
+  }
+  rows.forEach(([, text], k) => setText(table.rows[k].cells[1], text));
 }
 
 /// The numbers of a record output (e.g. ForceDensity's summary: min, max, mean, median in
@@ -134,7 +186,8 @@ async function describeControls() {
 async function refresh() {
   const graph = studio.graph, failures = {}, metrics = {}, errors = [];
   const noteErrors = (reply) => { for (const d of reply.error) { errors.push(d); if (d.node) failures[d.node] = d.text; } };
-  setStatus('evaluating…');
+  const generation = ++refreshes;
+  beginEvaluation();
   studio.stages = {};
   const started = performance.now();
   // the others' metrics first (small replies, not queued behind the shown output's arrays);
@@ -165,10 +218,10 @@ async function refresh() {
       await showMeasure(reply, thickness);
       const a = reply.arrays_by_name, forces = a.axial_forces?.data;
       const units = reply.value?.units ?? {};
-      $('cb-min').textContent = forces ? '0' : '';
-      $('cb-max').textContent = forces ? `${fmt(view.forceMax)} ${units.axial_force ?? ''}` : '';
-      $('reaction-legend').textContent = view.reactionMax > 0
-        ? `blue arrows: 3D support reactions, the longest ${fmt(view.reactionMax)} ${units.reaction ?? ''} (1 m of arrow = ${fmt(1 / view.reactionScale)} ${units.reaction ?? ''})` : '';
+      setText($('cb-min'), forces ? '0' : '');
+      setText($('cb-max'), forces ? `${fmt(view.forceMax)} ${units.axial_force ?? ''}` : '');
+      setText($('reaction-legend'), view.reactionMax > 0
+        ? `blue arrows: 3D support reactions, the longest ${fmt(view.reactionMax)} ${units.reaction ?? ''} (1 m of arrow = ${fmt(1 / view.reactionScale)} ${units.reaction ?? ''})` : '');
       let horizontal = null;  // both 2D panels' colours: r_e·|e_H|
       if (a.edges) {
         // the plan's segments change only with the vertices' x, y or the edges
@@ -192,7 +245,7 @@ async function refresh() {
   showErrors(errors);
   studio.lastEvaluation = performance.now() - started;
   setStatus(errors.length ? 'failed' : 'ready');
-  $('progress').hidden = true;  // the long node finished, failed or was cancelled
+  endEvaluation();  // the long node finished, failed or was cancelled
   // the frame with the new picture is on screen at the next animation frame
   await timed('frame', () => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
   mark('frame drawn');
@@ -202,12 +255,19 @@ async function refresh() {
     inputTime = null;
   }
   // after the picture: the engine's times per node, in the graph panel (not while a newer
-  // slider value waits: its redraw comes first, and asks for them again)
+  // slider value waits: its redraw comes first, and asks for them again), drawn with the 3D
+  // view's sharp frame (one frame for both, after the draft: View3D.whenSettled)
   if (queuedSet) return;
   const nodeStats = (await timed('stats (after the frame)', () => connection.request({ op: 'stats' }))).value?.nodes;
-  studio.nodeStats = nodeStats;  // bench/serve: the engine time per node
-  await timed('graph panel (after the frame)', () => drawGraph($('graph-panel'), graph, nodeStats, failures));
-  studio.ready = true;
+  if (queuedSet || generation !== refreshes) return;
+  view.whenSettled(() => {
+    if (generation !== refreshes) return;  // a newer refresh draws its own
+    studio.nodeStats = nodeStats;  // bench/serve: the engine time per node
+    const t = performance.now();
+    drawGraph($('graph-panel'), graph, nodeStats, failures);
+    note('graph panel (at the sharp frame)', performance.now() - t);
+    studio.ready = true;
+  });
 }
 
 /// The 2D segments of panel `name`, made again only when the digests of what they are made
@@ -237,9 +297,9 @@ async function showMeasure(reply, thickness) {
   studio.rise = reply.metrics?.rise ?? null;
   studio.thickness = await thickness;
   studio.vertexCount = n;
-  $('measure').textContent = `span ${fmt(Math.max(x1 - x0, y1 - y0))} m` +
+  setText($('measure'), `span ${fmt(Math.max(x1 - x0, y1 - y0))} m` +
     (studio.rise !== null ? ` · rise ${fmt(studio.rise)} m` : '') +
-    (studio.thickness !== null ? ` · thickness ${fmt(studio.thickness)} m` : '') + ` · ${n} vertices`;
+    (studio.thickness !== null ? ` · thickness ${fmt(studio.thickness)} m` : '') + ` · ${n} vertices`);
   $('measure').dataset.rise = studio.rise ?? '';
 }
 
@@ -264,7 +324,7 @@ async function drawForceDiagram(dualReply, edgeCount, values) {
 
 /// A control moved: at most one set in flight; moves meanwhile collapse into the latest.
 function requestSet(address, value) {
-  if (inputTime === null) { inputTime = performance.now(); studio.timeline = {}; }
+  if (inputTime === null) { inputTime = performance.now(); studio.timeline = {}; console.timeStamp('studio: input'); }
   queuedSet = { address, value };
   if (!busy) drain();
 }
@@ -305,9 +365,8 @@ connection.onPush = async (push) => {
     else { showErrors(push.error); setStatus('the saved file has errors; showing the last good graph'); }
   } else if (push.push === 'progress') {
     studio.progress.push({ node: push.node, fraction: push.fraction, bar: push.fraction });
-    $('progress').hidden = push.fraction >= 1;
-    $('progress-bar').value = push.fraction;
-    $('progress-text').textContent = `${push.node}: ${push.message}`;
+    lastProgress = push;
+    if (slowShown) showProgress(push);  // else at studio.slowMs into the redraw (beginEvaluation)
   }
 };
 connection.onClose = () => setStatus('disconnected');

@@ -19,6 +19,9 @@
 //                        followed by the full picture once nothing changed for kSettleMs
 //                        (progressive refinement: the frame right after a slider move or an
 //                        orbit step is the draft);
+//   whenSettled(f)       runs f just before the next full-resolution frame (in the same task:
+//                        the page's other changes and the sharp picture share one frame), or
+//                        now when no draft waits for it;
 //   exportGroup()        plain three.js objects of the picture, for the glTF exporter.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/OrbitControls.js';
@@ -111,6 +114,7 @@ export class View3D {
     this.scene.add(this.group);
     this.highlight = null;
     this.settleTimer = null;
+    this.settleCallbacks = [];
     /// called after each frame drawn: onFrame(time, draft)
     this.onFrame = () => {};
     new ResizeObserver(() => this.resize()).observe(container);
@@ -152,11 +156,20 @@ export class View3D {
     this.onFrame(performance.now(), draft);
   }
 
-  /// A full-resolution frame now (and no pending one).
+  /// A full-resolution frame now (and no pending one); first what waited for it (whenSettled).
   render() {
     clearTimeout(this.settleTimer);
     this.settleTimer = null;
+    const waiting = this.settleCallbacks;
+    this.settleCallbacks = [];
+    for (const f of waiting) f();
     this.draw(false);
+  }
+
+  /// Runs f right before the next full-resolution frame, or now when none is pending.
+  whenSettled(f) {
+    if (this.settleTimer === null) f();
+    else this.settleCallbacks.push(f);
   }
 
   /// A frame while something moves: for a large network (an EdgedSurface) a draft (draw),
