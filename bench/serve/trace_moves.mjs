@@ -3,7 +3,9 @@
 // phases (console.timeStamp "studio: PHASE" of app.js's mark(); by default from "3D view
 // updated" to "frame drawn", the latency's "frame" stage and what precedes it), the busy time
 // of each thread of each process (renderer main, compositor, GPU main, viz compositor, ...)
-// and its largest trace events, summed over the moves; also each move's BeginFrame ticks.
+// and its largest trace events, summed over the moves; each move's BeginFrame ticks; and when
+// each move's 3D picture reached the screen (the end of the GPU process's SwapBuffers of the
+// frame that carries it) against the page's own end of the latency.
 //
 // usage: node bench/serve/trace_moves.mjs VAULTGRAPH WEB_ROOT GRAPH [N] [MOVES] [PARAM] [FROM] [TO] [TRACE.json]
 //   N: pts.nx = pts.ny (100); MOVES: 5; PARAM: hs.target_rise (from the shown rise + 10 % a
@@ -107,16 +109,31 @@ for (const [label, ms] of [...busy].sort((x, y) => y[1] - x[1])) {
     .map(([name, t]) => `${name} ${(t / 1000).toFixed(1)}`).join(', ');
   console.log(`  ${label}: ${(ms / 1000).toFixed(1)} — ${top}`);
 }
-// when the picture reached the screen (approximately): the end of the GPU process's first
-// SwapBuffers after the first display compositor DrawAndSwap that follows FROM (the frame
-// with the new picture), against TO (the page's own end, its second animation frame)
-const draws = events.filter((e) => e.name === 'Display::DrawAndSwap' && e.ph === 'X').map((e) => e.ts).sort((a, b) => a - b);
-const swaps = events.filter((e) => e.name === 'SkiaOutputSurfaceImplOnGpu::SwapBuffers' && e.ph === 'X').map((e) => [e.ts, e.ts + e.dur]).sort((a, b) => a[0] - b[0]);
-const late = intervals.map(([a, b]) => {
-  const draw = draws.find((t) => t > a), swap = draw === undefined ? undefined : swaps.find(([s]) => s >= draw);
-  return swap ? (swap[1] - b) / 1000 : NaN;
-});
-console.log(`  the picture's swap ended after "${to}" by (ms): ${late.map((x) => x.toFixed(1)).join(' ')}`);
+// when the new 3D picture reached the screen: after the "3D view updated" mark, the renderer's
+// first BeginMainFrame (which commits the canvas), its compositor's next draw, the display
+// compositor's next DrawAndSwap and the GPU process's next SwapBuffers, whose end is taken as
+// the presentation; per move, against the page's own end of the latency ("frame drawn": the
+// animation frame after the frame with the picture begins)
+const starts = (name) => events.filter((e) => e.name === name && e.ph === 'X').map((e) => [e.ts, e.ts + e.dur]).sort((a, b) => a[0] - b[0]);
+const chain = [starts('ProxyMain::BeginMainFrame'), starts('ProxyImpl::ScheduledActionDraw'), starts('Display::DrawAndSwap'), starts('SkiaOutputSurfaceImplOnGpu::SwapBuffers')];
+const inputs = stamps.filter((s) => s.phase === 'input');
+const presented = [];
+for (const [k, input] of inputs.entries()) {
+  const next = inputs[k + 1]?.ts ?? Infinity, mine = stamps.filter((s) => s.ts >= input.ts && s.ts < next);
+  const updated = mine.find((s) => s.phase === '3D view updated'), drawn = mine.find((s) => s.phase === 'frame drawn');
+  if (!updated || !drawn) continue;
+  let t = updated.ts, span;
+  for (const list of chain) {
+    span = list.find(([a]) => a >= t);
+    if (!span) break;
+    t = span[1];
+  }
+  if (span) presented.push({ page: (drawn.ts - input.ts) / 1000, screen: (t - input.ts) / 1000 });
+}
+const med = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+console.log(`  3D picture on the screen (end of its SwapBuffers) vs the page's "frame drawn", ms from the input: ` +
+  presented.map((p) => `${p.screen.toFixed(0)} vs ${p.page.toFixed(0)}`).join(', ') +
+  (presented.length ? `; medians ${med(presented.map((p) => p.screen)).toFixed(0)} vs ${med(presented.map((p) => p.page)).toFixed(0)}` : ''));
 // the BeginFrame ticks the renderer's compositor saw in each interval (vsync at 60 Hz: 16.7 ms)
 const ticks = events.filter((e) => e.name === 'BeginFrame' || e.name === 'Scheduler::BeginFrame').map((e) => e.ts);
 for (const [k, [a, b]] of intervals.entries()) {

@@ -11,7 +11,8 @@
 //     surface's colour;
 //   - slider moves that come while a redraw is running collapse into the latest: the stale
 //     values are never evaluated, and the picture is `run --set` of the last value;
-//   - the pages of the tests and bench/serve run without the DevTools Network domain.
+//   - the pages of the tests and bench/serve run without the DevTools Network domain;
+//   - a new topology (pts.jitter) draws with the GL programs of the last one (none compiled).
 //
 // usage: node studio_update_test.mjs VAULTGRAPH WEB_ROOT GRAPH
 import assert from 'node:assert/strict';
@@ -364,8 +365,12 @@ try {
     const got = await shown();
     const off = got.filter((b, e) => b !== expected[e]).length;
     assert.ok(off <= 2, `${off} plan edges not in run's band`);  // (a value on a band's border may round either way)
+    // the GL programs (three.js's, by id) before the new topology: it draws with the same ones
+    const programs = () => page.evaluate(() => window.studio.view.renderer.info.programs.map((p) => p.id).sort((a, b) => a - b));
+    const programsBefore = await programs();
     await setControl('pts.jitter', 0.05);
     await page.waitForFunction(() => window.studio.ready && window.studio.sets['pts.jitter'] !== undefined, { timeout: 120000 });
+    assert.deepEqual(await programs(), programsBefore, 'a new topology compiled GL programs of its own');
     const afterJitter = await counts();
     assert.equal(afterJitter.plan, before.plan + 1, 'a jitter move must draw the plan again');
     assert.equal(afterJitter.force, before.force + 1, 'a jitter move must draw the force diagram again');

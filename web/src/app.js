@@ -200,6 +200,7 @@ async function refresh() {
   // thickness of the measure; the node stats come after the frame
   const dualReply = shown ? forceDiagramArrays(graph) : null;
   const thickness = shown ? thicknessOf(graph) : null;  // the measure's (a linked value is asked for)
+  let panels = null;  // the 2D panels' drawing, after the frame of the 3D picture
   if (shownReply) {
     const reply = await shownReply;
     mark('shown output received + decoded');
@@ -222,14 +223,16 @@ async function refresh() {
       setText($('cb-max'), forces ? `${fmt(view.forceMax)} ${units.axial_force ?? ''}` : '');
       setText($('reaction-legend'), view.reactionMax > 0
         ? `blue arrows: 3D support reactions, the longest ${fmt(view.reactionMax)} ${units.reaction ?? ''} (1 m of arrow = ${fmt(1 / view.reactionScale)} ${units.reaction ?? ''})` : '');
-      let horizontal = null;  // both 2D panels' colours: r_e·|e_H|
-      if (a.edges) {
-        // the plan's segments change only with the vertices' x, y or the edges
-        const segments = segmentsOf('plan', [a.vertices.xy_digest ?? a.vertices.digest, a.edges.digest], () => planSegments(reply));
-        horizontal = a.force_densities ? horizontalForces(segments, a.force_densities.data) : null;
-        await timed('plan panel', () => plan.set(segments, horizontal));
-      }
-      await timed('force diagram', () => drawForceDiagram(dualReply, a.edges ? a.edges.shape[0] : 0, horizontal));
+      panels = async () => {
+        let horizontal = null;  // both 2D panels' colours: r_e·|e_H|
+        if (a.edges) {
+          // the plan's segments change only with the vertices' x, y or the edges
+          const segments = segmentsOf('plan', [a.vertices.xy_digest ?? a.vertices.digest, a.edges.digest], () => planSegments(reply));
+          horizontal = a.force_densities ? horizontalForces(segments, a.force_densities.data) : null;
+          await timed('plan panel (after the frame)', () => plan.set(segments, horizontal));
+        }
+        await timed('force diagram (after the frame)', () => drawForceDiagram(dualReply, a.edges ? a.edges.shape[0] : 0, horizontal));
+      };
     } else if (!reply.ok) noteErrors(reply);
   }
   await timed('other outputs', async () => {
@@ -246,13 +249,23 @@ async function refresh() {
   studio.lastEvaluation = performance.now() - started;
   setStatus(errors.length ? 'failed' : 'ready');
   endEvaluation();  // the long node finished, failed or was cancelled
-  // the frame with the new picture is on screen at the next animation frame
-  await timed('frame', () => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
+  // the frame with the new 3D picture has gone to the compositor when the animation frame
+  // after it begins (the latency's end: docs/performance.md says what it includes)
+  await timed('frame', nextFrame);
   mark('frame drawn');
+  const input = inputTime;
   if (inputTime !== null) {
     studio.lastLatency = performance.now() - inputTime;
     studio.latencies.push(studio.lastLatency);
     inputTime = null;
+  }
+  // then the 2D panels and their frame (a new topology draws both again: at 10^4 vertices
+  // 10-60 ms the 3D picture does not wait for), not while a newer slider value waits (its
+  // redraw draws them)
+  if (panels && !queuedSet) {
+    await panels();
+    await timed('2D panels: frame', nextFrame);
+    if (input !== null) studio.timeline['2D panels drawn'] = studio.lastPanelsLatency = performance.now() - input;
   }
   // after the picture: the engine's times per node, in the graph panel (not while a newer
   // slider value waits: its redraw comes first, and asks for them again), drawn with the 3D
@@ -269,6 +282,10 @@ async function refresh() {
     studio.ready = true;
   });
 }
+
+/// Resolves when the animation frame after the next one begins: the next frame (with what
+/// was drawn before it) has been committed to the compositor.
+function nextFrame() { return new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))); }
 
 /// The 2D segments of panel `name`, made again only when the digests of what they are made
 /// of changed (a HeightSolve param leaves both panels' segments as they were).

@@ -150,10 +150,35 @@ void main() {
   gl_FragColor = vec4(mix(surfaceColour * light, colour * (0.7 + 0.3 * light), bandCover), 1.0);
 }`;
 
+/// The two shader materials of an EdgedSurface (the full surface, the draft), to be handed
+/// from one topology's surface to the next: a new material is a new GL program, and in
+/// software WebGL its compile and link (and SwiftShader's pipeline compile at its first draw)
+/// cost more than the whole frame (docs/performance.md). Their textures are set by the
+/// surface that uses them.
+export function edgedMaterials() {
+  const surface = new THREE.ShaderMaterial({
+    vertexShader, fragmentShader,
+    uniforms: {
+      positions: { value: null }, forces: { value: null }, faceEdges: { value: null },
+      // the colours as they are: the shader works in display space, as the colour bar
+      surfaceColour: { value: new THREE.Color().setHex(0xd9c7a6, THREE.LinearSRGBColorSpace) },
+      forceMax: { value: 0 }, bandWidth: { value: 1 },
+      sunDirection: { value: new THREE.Vector3(1, -2, 3).normalize() },
+    },
+  });
+  const u = surface.uniforms;
+  const draft = new THREE.ShaderMaterial({
+    vertexShader: draftVertexShader, fragmentShader: draftFragmentShader,
+    uniforms: { positions: u.positions, surfaceColour: u.surfaceColour, sunDirection: u.sunDirection, bandCover: { value: 0 } },
+  });
+  return { surface, draft };
+}
+
 /// The mesh (a THREE.Mesh named `name`) and its data textures, for one topology.
 export class EdgedSurface {
-  /// faces, edges: the decoded Int32Arrays (kept, not copied); n vertices.
-  constructor(faces, edges, n, name) {
+  /// faces, edges: the decoded Int32Arrays (kept, not copied); n vertices; materials: those
+  /// of edgedMaterials() (kept by the caller across topologies; dispose() leaves them).
+  constructor(faces, edges, n, name, materials = edgedMaterials()) {
     this.vertexCount = n;
     this.faces = faces;
     this.edgeCount = edges ? edges.length / 2 : 0;
@@ -171,16 +196,12 @@ export class EdgedSurface {
     const ids = new THREE.BufferAttribute(faces, 1);
     geometry.setAttribute('vertexId', ids);
     geometry.setDrawRange(0, faces.length);
-    this.material = new THREE.ShaderMaterial({
-      vertexShader, fragmentShader,
-      uniforms: {
-        positions: { value: this.positionTexture }, forces: { value: this.forceTexture }, faceEdges: { value: this.faceEdgeTexture },
-        // the colours as they are: the shader works in display space, as the colour bar
-        surfaceColour: { value: new THREE.Color().setHex(0xd9c7a6, THREE.LinearSRGBColorSpace) },
-        forceMax: { value: 0 }, bandWidth: { value: 1 },
-        sunDirection: { value: new THREE.Vector3(1, -2, 3).normalize() },
-      },
-    });
+    this.materials = materials;
+    this.material = materials.surface;
+    const u = this.material.uniforms;
+    u.positions.value = this.positionTexture;
+    u.forces.value = this.forceTexture;
+    u.faceEdges.value = this.faceEdgeTexture;
     this.mesh = new THREE.Mesh(geometry, this.material);
     this.mesh.name = name;
     this.mesh.frustumCulled = false;  // no position attribute to bound (the view fits the camera)
@@ -206,24 +227,26 @@ export class EdgedSurface {
     for (let k = 0; k < e2.length; ++k) if (local[e2[k]] >= 0) ids[fill[local[e2[k]]]++] = k >> 1;
     this.draftEdges = { local, start, ids, corners: faces, colour: new Float32Array(3 * count) };
     // the bands' cover needs the edge length per surface area (m/m², 3D, at this shape)
-    const p = this.positions, length = (a, b) => Math.hypot(p[3 * b] - p[3 * a], p[3 * b + 1] - p[3 * a + 1], p[3 * b + 2] - p[3 * a + 2]);
+    const p = this.positions;
     let edgeLength = 0, area = 0;
-    for (let k = 0; k < e2.length; k += 2) edgeLength += length(e2[k], e2[k + 1]);
-    for (let f = 0; f < this.faces.length; f += 3) {
-      const [a, b, c] = [0, 1, 2].map((k) => 3 * this.faces[f + k]);
-      const u = [0, 1, 2].map((k) => p[b + k] - p[a + k]), w = [0, 1, 2].map((k) => p[c + k] - p[a + k]);
-      area += Math.hypot(u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]) / 2;
+    for (let k = 0; k < e2.length; k += 2) {
+      const a = 3 * e2[k], b = 3 * e2[k + 1], dx = p[b] - p[a], dy = p[b + 1] - p[a + 1], dz = p[b + 2] - p[a + 2];
+      edgeLength += Math.sqrt(dx * dx + dy * dy + dz * dz);
+    }
+    const f3 = this.faces;
+    for (let f = 0; f < f3.length; f += 3) {  // |u x w| / 2 per face, u = b - a, w = c - a (no arrays per face)
+      const a = 3 * f3[f], b = 3 * f3[f + 1], c = 3 * f3[f + 2];
+      const ux = p[b] - p[a], uy = p[b + 1] - p[a + 1], uz = p[b + 2] - p[a + 2];
+      const wx = p[c] - p[a], wy = p[c + 1] - p[a + 1], wz = p[c + 2] - p[a + 2];
+      const cx = uy * wz - uz * wy, cy = uz * wx - ux * wz, cz = ux * wy - uy * wx;
+      area += Math.sqrt(cx * cx + cy * cy + cz * cz) / 2;
     }
     this.edgeDensity = area > 0 ? edgeLength / area : 0;
     const geometry = new THREE.BufferGeometry();
     geometry.setAttribute('vertexId', new THREE.BufferAttribute(new Int32Array(faces.buffer), 1));
     geometry.setAttribute('bandColour', new THREE.BufferAttribute(new Float32Array(3 * faces.length), 3));
     geometry.setDrawRange(0, faces.length);
-    const u = this.material.uniforms;
-    this.draftMesh = new THREE.Mesh(geometry, new THREE.ShaderMaterial({
-      vertexShader: draftVertexShader, fragmentShader: draftFragmentShader,
-      uniforms: { positions: u.positions, surfaceColour: u.surfaceColour, sunDirection: u.sunDirection, bandCover: { value: 0 } },
-    }));
+    this.draftMesh = new THREE.Mesh(geometry, this.materials.draft);
     this.draftMesh.name = `${this.mesh.name} (draft)`;
     this.draftMesh.frustumCulled = false;
     this.draftMesh.visible = false;
@@ -319,11 +342,10 @@ export class EdgedSurface {
     return nearest;
   }
 
+  /// Frees the geometries and textures (not the materials: the caller's).
   dispose() {
     this.mesh.geometry.dispose();
-    this.material.dispose();
     this.draftMesh?.geometry.dispose();
-    this.draftMesh?.material.dispose();
     for (const t of [this.positionTexture, this.forceTexture, this.faceEdgeTexture]) t.dispose();
   }
 }

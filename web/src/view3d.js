@@ -26,7 +26,7 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/OrbitControls.js';
 import { ramp } from './colormap.js';
-import { EdgedSurface } from './edged_surface.js';
+import { EdgedSurface, edgedMaterials } from './edged_surface.js';
 
 const kReactionLength = 0.15;  // the longest reaction arrow, as a fraction of the network's size
 const kPipeLimit = 5000;  // more edges than this are drawn as an EdgedSurface (software WebGL draws 30k pipes in seconds: docs/performance.md)
@@ -115,6 +115,10 @@ export class View3D {
     this.highlight = null;
     this.settleTimer = null;
     this.settleCallbacks = [];
+    // the objects of the last topology, disposed after the next frame: a material freed
+    // before its successor is drawn frees its GL program, and a new one is compiled
+    this.retired = [];
+    this.edgedMaterials = null;  // the EdgedSurfaces' materials, kept across topologies
     /// called after each frame drawn: onFrame(time, draft)
     this.onFrame = () => {};
     new ResizeObserver(() => this.resize()).observe(container);
@@ -152,6 +156,8 @@ export class View3D {
     }
     this.renderer.render(this.scene, this.camera);
     if (draftMesh) { draftMesh.visible = false; this.edged.mesh.visible = true; }
+    for (const object of this.retired) dispose(object);
+    this.retired = [];
     this.draft = draft;
     this.onFrame(performance.now(), draft);
   }
@@ -220,12 +226,18 @@ export class View3D {
     return out;
   }
 
+  /// Removes the picture; its objects are disposed after the next frame (retired), an
+  /// EdgedSurface's textures and geometries now (its materials are kept for the next one).
   clear() {
+    if (this.edged) {
+      this.group.remove(this.edged.mesh);
+      if (this.edged.draftMesh) this.group.remove(this.edged.draftMesh);
+      this.edged.dispose();
+    }
     for (const child of [...this.group.children]) {
       this.group.remove(child);
-      dispose(child);
+      this.retired.push(child);
     }
-    this.edged?.dispose();
     this.edged = null;
     this.highlight = null;
     this.surface = null;
@@ -272,7 +284,7 @@ export class View3D {
     this.hidden = a.hidden?.data;
     this.forces = force;
     if (edges && edges.length / 2 > kPipeLimit) {
-      this.edged = new EdgedSurface(faces, edges, n, 'thrust surface');
+      this.edged = new EdgedSurface(faces, edges, n, 'thrust surface', this.edgedMaterials ??= edgedMaterials());
       this.surface = this.edged.mesh;
       this.group.add(this.surface);
       this.place(a.vertices.data, a.vertices.shape[1], n, this.edged.positions);
@@ -290,7 +302,9 @@ export class View3D {
     this.addHidden(this.hidden, this.positions);
     // a new picture much larger or smaller than the last (e.g. the span changed) is fitted again
     const refit = first || !(this.fittedSize > 0) || this.size > 1.3 * this.fittedSize || this.size < this.fittedSize / 1.3;
-    if (refit) this.preset(this.lastPreset ?? 'axo'); else this.render();
+    // a new topology's first frame is a draft too (software WebGL: the full surface's first
+    // frame with its new textures took 50-90 ms of the GPU process at 10^4 vertices)
+    if (refit) this.preset(this.lastPreset ?? 'axo'); else this.renderDraft();
   }
 
   /// The same topology as drawn (an EdgedSurface), new vertices (n x cols doubles), edge
