@@ -110,12 +110,13 @@ for (const [label, ms] of [...busy].sort((x, y) => y[1] - x[1])) {
   console.log(`  ${label}: ${(ms / 1000).toFixed(1)} — ${top}`);
 }
 // when the new 3D picture reached the screen: after the "3D view updated" mark, the renderer's
-// first BeginMainFrame (which commits the canvas), its compositor's next draw, the display
-// compositor's next DrawAndSwap and the GPU process's next SwapBuffers, whose end is taken as
-// the presentation; per move, against the page's own end of the latency ("frame drawn": the
-// animation frame after the frame with the picture begins)
+// first commit (which carries the canvas), the first draw of its compositor that begins after
+// it, the display compositor's next DrawAndSwap and the GPU process's next SwapBuffers, whose
+// end is taken as the presentation (each step: the first event that begins after the last
+// began); per move, against the page's own end of the latency ("frame drawn": the animation
+// frame after the frame with the picture begins)
 const starts = (name) => events.filter((e) => e.name === name && e.ph === 'X').map((e) => [e.ts, e.ts + e.dur]).sort((a, b) => a[0] - b[0]);
-const chain = [starts('ProxyMain::BeginMainFrame'), starts('ProxyImpl::ScheduledActionDraw'), starts('Display::DrawAndSwap'), starts('SkiaOutputSurfaceImplOnGpu::SwapBuffers')];
+const chain = [starts('Commit'), starts('ProxyImpl::ScheduledActionDraw'), starts('Display::DrawAndSwap'), starts('SkiaOutputSurfaceImplOnGpu::SwapBuffers')];
 const inputs = stamps.filter((s) => s.phase === 'input');
 const presented = [];
 for (const [k, input] of inputs.entries()) {
@@ -126,9 +127,9 @@ for (const [k, input] of inputs.entries()) {
   for (const list of chain) {
     span = list.find(([a]) => a >= t);
     if (!span) break;
-    t = span[1];
+    t = span[0];
   }
-  if (span) presented.push({ page: (drawn.ts - input.ts) / 1000, screen: (t - input.ts) / 1000 });
+  if (span) presented.push({ page: (drawn.ts - input.ts) / 1000, screen: (span[1] - input.ts) / 1000 });
 }
 const med = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 console.log(`  3D picture on the screen (end of its SwapBuffers) vs the page's "frame drawn", ms from the input: ` +

@@ -9,6 +9,8 @@
 // positions and forces from two float textures. Entry points:
 //   setNetwork(net)      draws a decoded network; with the same topology as the last one (the
 //                        faces and edges arrays identical or equal) it calls updateHeights;
+//                        else new objects (the EdgedSurface's materials, i.e. GL programs,
+//                        kept) and a draft frame (the old objects disposed after it);
 //   updateHeights(vertices, cols, forces)
 //                        same topology, new positions (z, or all coordinates) and edge forces:
 //                        written in place into the textures and the markers' arrays, nothing
