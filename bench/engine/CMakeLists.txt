@@ -19,3 +19,10 @@ if(VAULTGRAPH_BUILD_TESTS)
   add_test(NAME "bench: move_bench runs (smoke, 12x12 dome)"
            COMMAND move_bench ${CMAKE_SOURCE_DIR}/graphs/dome.json 12 2)
 endif()
+
+add_executable(height_solver_bench height_solver_bench.cpp)
+target_link_libraries(height_solver_bench PRIVATE vaultgraph_geometry vaultgraph_engine)
+vaultgraph_warnings(height_solver_bench)
+if(VAULTGRAPH_BUILD_TESTS)
+  add_test(NAME "bench: height_solver_bench runs (smoke, 30x30)" COMMAND height_solver_bench 1 30)
+endif()

@@ -324,3 +324,39 @@ TEST_CASE("self-weight near the threshold with a target rise: Newton on z and mu
   REQUIRE(equilibrium_residual(s.d, scaled(s.r, net.lambda), z, F) <=
           1e-10 * *std::max_element(F.begin(), F.end()));
 }
+
+TEST_CASE(
+    "self-weight near the threshold: Newton's inexact GMRES (Eisenstat-Walker) takes fewer "
+    "height solves than a fixed 1e-6 and reaches the same fixed point",
+    "[geometry][selfweight][newton]") {
+  // the truth for the fixed point: the same iteration with every Newton system solved to a
+  // relative residual of 1e-6 (newton_forcing_max = 1e-6, the forcing of earlier versions)
+  const Setup s = l_plan();
+  const double tr = 0.12 * 20;
+  int fewer = 0;
+  for (double k : {1.6, 2.0, 3.0}) {
+    const EdgeData<double> r = scaled(s.r, k);
+    HeightSolver solver(s.d.topology, fixed_vertices(s.d));
+    solver.factorize(r);
+    const auto solve = [&](const VertexData<double>& b, const VertexData<double>& zf,
+                           double accuracy) { return solver.solve(b, zf, accuracy); };
+    LoadFixedPointOptions exact = with_derivative(s.d, tr);
+    exact.newton_forcing_max = exact.newton_gmres_tolerance;
+    const LoadFixedPointOptions inexact = with_derivative(s.d, tr);
+    const auto run = [&](const LoadFixedPointOptions& o) {
+      return solve_load_fixed_point(solve, selfWeight(s.d, tr), s.d.triangulation.support_z,
+                                    fixed_vertices(s.d), false, {}, o);
+    };
+    const LoadFixedPointResult a = run(exact), b = run(inexact);
+    double apart = 0, top = 0;
+    for (std::size_t i = 0; i < a.z.size(); ++i)
+      apart = std::max(apart, std::abs(a.z[i] - b.z[i])), top = std::max(top, std::abs(a.z[i]));
+    INFO("k " << k << ": solves " << b.solves << " (fixed 1e-6: " << a.solves << "), Newton "
+              << b.newton_steps << " (" << a.newton_steps << "), max |dz| " << apart);
+    REQUIRE(b.newton_steps > 0);
+    REQUIRE(b.solves <= a.solves);
+    fewer += b.solves < a.solves;
+    REQUIRE(apart <= 1e-8 * top);
+  }
+  REQUIRE(fewer >= 2);
+}

@@ -2,6 +2,7 @@
 #include "geometry/equilibrium/height_solve.hpp"
 
 #include "geometry/core/parallel.hpp"
+#include "geometry/equilibrium/ldlt_solve.hpp"
 #include "geometry/equilibrium/multigrid.hpp"
 #include "geometry/loads/load_model.hpp"
 
@@ -22,6 +23,7 @@ struct HeightSolver::Impl {
   std::vector<int> pos_ij, pos_ji;  // per edge, -1 when absent
   std::vector<int> diag_pos;        // per vertex, -1 when fixed
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
+  Eigen::VectorXd ldlt_diagonal;  // D of the factor (Eigen's vectorD() is a copy each call)
   SolveMethod method = SolveMethod::direct;
   AmgSolver amg;
   mutable Eigen::VectorXd last_x;  // warm start of the multigrid path
@@ -135,9 +137,10 @@ std::size_t HeightSolver::approx_bytes() const {
   std::size_t bytes = m.edges.size() * (sizeof(Edge) + 2 * sizeof(int) + sizeof(double)) +
                       m.slot.size() * (2 * sizeof(int) + 1) +
                       static_cast<std::size_t>(m.A.nonZeros()) * (sizeof(double) + sizeof(int));
-  if (m.method == SolveMethod::direct)  // the factor L of LDLT
+  if (m.method == SolveMethod::direct)  // the factor L of LDLT and its D
     bytes += static_cast<std::size_t>(m.ldlt.matrixL().nestedExpression().nonZeros()) *
-             (sizeof(double) + sizeof(int));
+                 (sizeof(double) + sizeof(int)) +
+             static_cast<std::size_t>(m.ldlt_diagonal.size()) * sizeof(double);
   else  // the hierarchy holds the fine matrix (m.A is empty then)
     bytes += m.amg.approx_bytes();
   return bytes;
@@ -208,7 +211,8 @@ void HeightSolver::factorize(const EdgeData<double>& r) {
   m.ldlt.factorize(m.A);
   if (m.ldlt.info() != Eigen::Success)
     throw GeometryError("height system could not be factorized (singular matrix)");
-  const auto D = m.ldlt.vectorD();
+  m.ldlt_diagonal = m.ldlt.vectorD();
+  const Eigen::VectorXd& D = m.ldlt_diagonal;
   for (int k = 0; k < m.n; ++k)
     if (!(D(k) > 0))
       throw GeometryError(
@@ -241,7 +245,9 @@ VertexData<double> HeightSolver::solve(const VertexData<double>& F,
       m.last_x = x;
       m.last_iterations = m.amg.iterations();
     } else {
-      x = m.ldlt.solve(b);
+      Eigen::VectorXd work;
+      ldlt_solve_in_place(m.ldlt, m.ldlt_diagonal, b, work);
+      x.swap(b);
     }
     for (int i = 0; i < m.nv; ++i)
       if (m.slot[i] >= 0) {

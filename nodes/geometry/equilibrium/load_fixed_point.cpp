@@ -169,7 +169,7 @@ LoadFixedPointResult solve_load_fixed_point(
   }
   // Newton's step from x, with g = G(x) the last heights (header):
   // (I - G'(x)) dx = g - x on the free vertices, G'(x) v = mu w + dmu u, w = L^-1 J v
-  const auto newton_step = [&](const Vec& xk, const Vec& g) {
+  const auto newton_step = [&](const Vec& xk, const Vec& g, double forcing) {
     const Vec ux = u;
     const double mux = mu;
     const int a = active;
@@ -187,7 +187,7 @@ LoadFixedPointResult solve_load_fixed_point(
       }
       return Av;
     };
-    const GmresResult dx = gmres(apply, r, o.newton_gmres_tolerance, o.newton_gmres_max);
+    const GmresResult dx = gmres(apply, r, forcing, o.newton_gmres_max);
     Vec next = xk;
     for (std::size_t i = 0; i < n; ++i)
       if (!fixed[i]) next[i] += dx.x[Eigen::Index(i)];
@@ -198,6 +198,7 @@ LoadFixedPointResult solve_load_fixed_point(
   bool diverged = false, newton = false;
   int newton_steps = 0, newton_growth = 0;
   double previous_change = 0;
+  double forcing = o.newton_forcing_max;  // GMRES's relative tolerance of the Newton step
   // relative height accuracy of this step's solve: forcing x the last relative load change;
   // below 1e-9 (the height solver's own default) the solve is simply exact; Newton's exact
   double last_change = 0.1;
@@ -237,9 +238,19 @@ LoadFixedPointResult solve_load_fixed_point(
     if (newton_growth >= 2) break;
     if (!newton && o.loads_jacobian && it >= 2 && change > o.newton_switch_ratio * previous_change)
       newton = true;
+    if (newton) {
+      // Eisenstat & Walker's forcing (choice 2): eta = 0.9 (|dF_k| / |dF_k-1|)^2, kept from
+      // falling faster than 0.9 eta_k-1^2 where that is above 0.1, at most newton_forcing_max;
+      // no tighter than newton_gmres_tolerance, nor than what the stop needs (0.5 tol / change)
+      double eta = 0.9 * (change / previous_change) * (change / previous_change);
+      if (0.9 * forcing * forcing > 0.1) eta = std::max(eta, 0.9 * forcing * forcing);
+      eta = std::min(o.newton_forcing_max, eta);
+      eta = std::max({eta, o.newton_gmres_tolerance, 0.5 * o.tolerance / last_change});
+      forcing = eta;
+    }
     previous_change = change;
     if (newton)
-      x = newton_step(x, g), ++newton_steps;
+      x = newton_step(x, g, forcing), ++newton_steps;
     else
       x = mixer.next(x, g);
     const double size = max_abs(x);

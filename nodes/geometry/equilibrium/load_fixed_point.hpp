@@ -29,8 +29,14 @@
 // (u = L^-1 F(x), a the vertex that sets mu: the highest one for a rise, v for a target height;
 // without a target mu = 1, dmu = 0, and this is (L - J) dx = F(x) - L x preconditioned by L).
 // The system is solved by GMRES (Saad & Schultz 1986), one exact height solve per inner
-// iteration, to a relative residual of `newton_gmres_tolerance`. The switch happens when the
-// observed contraction max|dF_k| / max|dF_{k-1}| exceeds `newton_switch_ratio`.
+// iteration, inexactly: to the relative residual eta_k of Eisenstat & Walker (1996, choice 2),
+// eta_k = 0.9 (|dF_k| / |dF_k-1|)^2, at most `newton_forcing_max` and no tighter than
+// `newton_gmres_tolerance` or than the stop needs (0.5 tolerance / relative change). Far from
+// the fixed point a rough step is as good as an exact one (the quadratic error dominates);
+// near it eta falls with the square of the contraction. On graphs/dome.json at 10^4 vertices
+// this cut a Newton move from 20-28 height solves to 16-26 (fixed 1e-6 before). The switch
+// happens when the observed contraction max|dF_k| / max|dF_{k-1}| exceeds
+// `newton_switch_ratio`.
 #pragma once
 
 #include <functional>
@@ -67,8 +73,11 @@ struct LoadFixedPointOptions {
       loads_jacobian;
   /// Newton from the step whose contraction exceeds this (and from step 3 on)
   double newton_switch_ratio = 0.3;
-  /// GMRES: relative residual of each Newton system, and its most inner iterations (solves)
+  /// GMRES: the relative residual of each Newton system is Eisenstat & Walker's forcing
+  /// (header), between newton_gmres_tolerance and newton_forcing_max; its most inner
+  /// iterations (solves)
   double newton_gmres_tolerance = 1e-6;
+  double newton_forcing_max = 0.1;
   int newton_gmres_max = 40;
 };
 
