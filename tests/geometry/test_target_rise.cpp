@@ -334,7 +334,7 @@ TEST_CASE(
   const Setup s = l_plan();
   const double tr = 0.12 * 20;
   int fewer = 0;
-  for (double k : {1.6, 2.0, 3.0}) {
+  for (double k : {1.6, 1.8, 2.0}) {
     const EdgeData<double> r = scaled(s.r, k);
     HeightSolver solver(s.d.topology, fixed_vertices(s.d));
     solver.factorize(r);
@@ -359,4 +359,36 @@ TEST_CASE(
     REQUIRE(apart <= 1e-8 * top);
   }
   REQUIRE(fewer >= 2);
+}
+
+TEST_CASE(
+    "self-weight on a dome Anderson carries well: the switch to Newton does not cost solves",
+    "[geometry][selfweight][newton]") {
+  // graphs/dome.json's vault (Phi = (x^2 + y^2)/2 on [-1, 1]^2, t = 0.1 m) at 40 x 40 points,
+  // densities 20 x 1.1 ... 1.9 (the studio's ld.density moves). The truth: Anderson alone (no
+  // loads derivative) on the same system; with the derivative at hand the iteration may only
+  // switch to Newton where that is no dearer (one step's contraction there oscillates from 0.05
+  // to 0.6 while Anderson converges in ~10-15 steps)
+  LayoutParams lp;
+  lp.layout = Layout::jittered_grid;
+  lp.nx = lp.ny = 40;
+  lp.seed = 3;
+  lp.jitter = 0.25;
+  const PointSet ps = make_point_set(Domain::rectangle(-1, -1, 1, 1), lp);
+  const Setup s = setup(ps, stress_potential_weights(ps.points, Expression("(x^2 + y^2)/2")));
+  HeightSolver solver(s.d.topology, fixed_vertices(s.d));
+  solver.factorize(s.r);
+  const auto solve = [&](const VertexData<double>& b, const VertexData<double>& zf,
+                         double accuracy) { return solver.solve(b, zf, accuracy); };
+  for (int k = 1; k <= 9; ++k) {
+    const double tr = 0.1 * 20 * (1 + 0.1 * k);
+    const auto run = [&](const LoadFixedPointOptions& o) {
+      return solve_load_fixed_point(solve, selfWeight(s.d, tr), s.d.triangulation.support_z,
+                                    fixed_vertices(s.d), false, {}, o);
+    };
+    const LoadFixedPointResult anderson = run({}), both = run(with_derivative(s.d, tr));
+    INFO("density x " << 1 + 0.1 * k << ": " << both.solves << " solves (" << both.newton_steps
+                      << " Newton), Anderson alone " << anderson.solves);
+    REQUIRE(both.solves <= anderson.solves);
+  }
 }

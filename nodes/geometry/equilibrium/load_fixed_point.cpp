@@ -7,6 +7,7 @@
 #include <deque>
 #include <limits>
 #include <sstream>
+#include <vector>
 
 #include "geometry/core/number_text.hpp"
 #include "geometry/equilibrium/gmres.hpp"
@@ -198,6 +199,7 @@ LoadFixedPointResult solve_load_fixed_point(
   bool diverged = false, newton = false;
   int newton_steps = 0, newton_growth = 0;
   double previous_change = 0;
+  std::vector<double> changes;            // max |dF| of every step
   double forcing = o.newton_forcing_max;  // GMRES's relative tolerance of the Newton step
   // relative height accuracy of this step's solve: forcing x the last relative load change;
   // below 1e-9 (the height solver's own default) the solve is simply exact; Newton's exact
@@ -236,7 +238,13 @@ LoadFixedPointResult solve_load_fixed_point(
     // twice in a row has no fixed point near (the too-weak diagnosis below)
     if (newton) newton_growth = change > previous_change ? newton_growth + 1 : 0;
     if (newton_growth >= 2) break;
-    if (!newton && o.loads_jacobian && it >= 2 && change > o.newton_switch_ratio * previous_change)
+    // the switch looks at Anderson's contraction over its last three steps (one step
+    // oscillates: 0.05-0.55 on graphs/dome.json), from step 5 on (the step from 1 to 2 is a
+    // plain one): change_k > ratio^3 change_k-3
+    changes.push_back(change);
+    const std::size_t k = changes.size();
+    if (!newton && o.loads_jacobian && k >= 5 &&
+        change > std::pow(o.newton_switch_ratio, 3) * changes[k - 4])
       newton = true;
     if (newton) {
       // Eisenstat & Walker's forcing (choice 2): eta = 0.9 (|dF_k| / |dF_k-1|)^2, kept from

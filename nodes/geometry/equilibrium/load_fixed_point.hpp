@@ -35,8 +35,12 @@
 // the fixed point a rough step is as good as an exact one (the quadratic error dominates);
 // near it eta falls with the square of the contraction. On graphs/dome.json at 10^4 vertices
 // this cut a Newton move from 20-28 height solves to 16-26 (fixed 1e-6 before). The switch
-// happens when the observed contraction max|dF_k| / max|dF_{k-1}| exceeds
-// `newton_switch_ratio`.
+// happens when Anderson's contraction over its last three steps, (max|dF_k| /
+// max|dF_k-3|)^(1/3), exceeds `newton_switch_ratio`, from step 5 on: one step's ratio
+// oscillates (0.05-0.55 on graphs/dome.json, where Anderson alone then converges in 10-15
+// steps but a switch on one ratio above 0.3 made it 16-26 solves of Newton), while near the
+// fold it stays at ~0.4 step after step (0.4: on the dome at 1.9 x its density 0.3 switched
+// and took 22 solves, Anderson alone 16).
 #pragma once
 
 #include <functional>
@@ -71,8 +75,8 @@ struct LoadFixedPointOptions {
   std::function<std::function<VertexData<double>(const VertexData<double>& v)>(
       const VertexData<double>& z)>
       loads_jacobian;
-  /// Newton from the step whose contraction exceeds this (and from step 3 on)
-  double newton_switch_ratio = 0.3;
+  /// Newton when the contraction per step over the last three steps exceeds this (from step 5)
+  double newton_switch_ratio = 0.4;
   /// GMRES: the relative residual of each Newton system is Eisenstat & Walker's forcing
   /// (header), between newton_gmres_tolerance and newton_forcing_max; its most inner
   /// iterations (solves)
