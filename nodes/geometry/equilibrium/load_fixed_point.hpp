@@ -33,9 +33,9 @@
 // eta_k = 0.9 (|dF_k| / |dF_k-1|)^2, at most `newton_forcing_max` and no tighter than
 // `newton_gmres_tolerance` or than the stop needs (0.5 tolerance / relative change). Far from
 // the fixed point a rough step is as good as an exact one (the quadratic error dominates);
-// near it eta falls with the square of the contraction. On graphs/dome.json at 10^4 vertices
-// this cut a Newton move from 20-28 height solves to 16-26 (fixed 1e-6 before). The switch
-// happens when Anderson's contraction over its last three steps, (max|dF_k| /
+// near it eta falls with the square of the contraction. Near the fold of the L-shaped plan
+// (1.6-2x its threshold) this took 53, 38, 32 solves where a fixed 1e-6 took 68, 47, 39.
+// The switch happens when Anderson's contraction over its last three steps, (max|dF_k| /
 // max|dF_k-3|)^(1/3), exceeds `newton_switch_ratio`, from step 5 on: one step's ratio
 // oscillates (0.05-0.55 on graphs/dome.json, where Anderson alone then converges in 10-15
 // steps but a switch on one ratio above 0.3 made it 16-26 solves of Newton), while near the
