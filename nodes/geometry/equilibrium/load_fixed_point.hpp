@@ -29,8 +29,18 @@
 // (u = L^-1 F(x), a the vertex that sets mu: the highest one for a rise, v for a target height;
 // without a target mu = 1, dmu = 0, and this is (L - J) dx = F(x) - L x preconditioned by L).
 // The system is solved by GMRES (Saad & Schultz 1986), one exact height solve per inner
-// iteration, to a relative residual of `newton_gmres_tolerance`. The switch happens when the
-// observed contraction max|dF_k| / max|dF_{k-1}| exceeds `newton_switch_ratio`.
+// iteration, inexactly: to the relative residual eta_k of Eisenstat & Walker (1996, choice 2),
+// eta_k = 0.9 (|dF_k| / |dF_k-1|)^2, at most `newton_forcing_max` and no tighter than
+// `newton_gmres_tolerance` or than the stop needs (0.5 tolerance / relative change). Far from
+// the fixed point a rough step is as good as an exact one (the quadratic error dominates);
+// near it eta falls with the square of the contraction. Near the fold of the L-shaped plan
+// (1.6-2x its threshold) this took 53, 38, 32 solves where a fixed 1e-6 took 68, 47, 39.
+// The switch happens when Anderson's contraction over its last three steps, (max|dF_k| /
+// max|dF_k-3|)^(1/3), exceeds `newton_switch_ratio`, from step 5 on: one step's ratio
+// oscillates (0.05-0.55 on graphs/dome.json, where Anderson alone then converges in 10-15
+// steps but a switch on one ratio above 0.3 made it 16-26 solves of Newton), while near the
+// fold it stays at ~0.4 step after step (0.4: on the dome at 1.9 x its density 0.3 switched
+// and took 22 solves, Anderson alone 16).
 #pragma once
 
 #include <functional>
@@ -65,10 +75,13 @@ struct LoadFixedPointOptions {
   std::function<std::function<VertexData<double>(const VertexData<double>& v)>(
       const VertexData<double>& z)>
       loads_jacobian;
-  /// Newton from the step whose contraction exceeds this (and from step 3 on)
-  double newton_switch_ratio = 0.3;
-  /// GMRES: relative residual of each Newton system, and its most inner iterations (solves)
+  /// Newton when the contraction per step over the last three steps exceeds this (from step 5)
+  double newton_switch_ratio = 0.4;
+  /// GMRES: the relative residual of each Newton system is Eisenstat & Walker's forcing
+  /// (header), between newton_gmres_tolerance and newton_forcing_max; its most inner
+  /// iterations (solves)
   double newton_gmres_tolerance = 1e-6;
+  double newton_forcing_max = 0.1;
   int newton_gmres_max = 40;
 };
 
