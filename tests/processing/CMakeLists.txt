@@ -5,6 +5,7 @@ add_executable(processing_tests
   test_odt.cpp
   test_qp.cpp
   test_fit_weights.cpp
+  test_up_looking_ldlt.cpp
 )
 target_link_libraries(processing_tests PRIVATE vaultgraph_geometry Catch2::Catch2)
 vaultgraph_warnings(processing_tests)

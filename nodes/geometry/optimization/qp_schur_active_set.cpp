@@ -3,11 +3,12 @@
 #include "geometry/optimization/qp_schur_active_set.hpp"
 
 #include <Eigen/OrderingMethods>
-#include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <set>
+
+#include "geometry/optimization/up_looking_ldlt.hpp"
 
 namespace vaultgraph::geometry {
 
@@ -143,11 +144,18 @@ struct SchurActiveSet::Impl {
 
   // the factorization of G_S0 + delta I = L D L^T, S0 in `rank` order (L unit lower)
   bool factored = false;
-  std::vector<signed char> state;   // the active set S the border stands for
-  std::vector<int> S0;              // rows of S0, by rank
-  std::vector<int> pos0;            // per row: its position in S0, or -1
-  std::vector<int> Lp, Li, parent;  // L's columns (below the diagonal); elimination tree
-  std::vector<double> Lx, D;
+  std::vector<signed char> state;  // the active set S the border stands for
+  std::vector<int> S0;             // rows of S0, by rank
+  std::vector<int> pos0;           // per row: its position in S0, or -1
+  UpLookingLdlt ldlt;
+  // its L's columns (below the diagonal), elimination tree, D
+  const std::vector<int>& Lp = ldlt.Lp;
+  const std::vector<int>& Li = ldlt.Li;
+  const std::vector<int>& parent = ldlt.parent;
+  const std::vector<double>& Lx = ldlt.Lx;
+  const std::vector<double>& D = ldlt.D;
+  std::vector<int> Cp, Ci;  // G_S0 + delta I's upper triangle by columns (refactor's input)
+  std::vector<double> Cx;
 
   // the border of (2), in order, and the LDL^T of its Schur complement
   std::vector<BorderRow> border;
@@ -166,6 +174,12 @@ struct SchurActiveSet::Impl {
   int stamp = 0;
   std::vector<double> acc_n;  // size n, zero between uses
   std::vector<double> column;
+  // the last gi_direction's W and C columns (of row direction_row, while border_changes is
+  // direction_border): what push_border of that row would compute again
+  long border_changes = 0, direction_border = -1;
+  int direction_row = -1;
+  SparseColumn direction_w;
+  std::vector<double> direction_column;
 
   double tiny() const { return 1e-4 * delta; }
 
@@ -173,6 +187,7 @@ struct SchurActiveSet::Impl {
 
   bool refactor(const std::vector<signed char>& act, SchurActiveSetStats& st) {
     ++st.refactorizations;
+    ++border_changes;
     factored = false;
     state = act;
     border.clear();
@@ -189,41 +204,21 @@ struct SchurActiveSet::Impl {
     const int s0 = int(S0.size());
     for (int k = 0; k < s0; ++k)
       pos0[S0[k]] = k;
-    // G_S0 + delta I, lower triangle, in S0's order (1), (4)
-    std::vector<Eigen::Triplet<double>> t;
-    for (int k = 0; k < s0; ++k)
+    // G_S0 + delta I in S0's order (1), (4), by columns: column k's rows r <= k (the upper
+    // triangle), the diagonal with delta
+    Cp.assign(s0 + 1, 0);
+    Ci.clear();
+    Cx.clear();
+    for (int k = 0; k < s0; ++k) {
       for (SpMat::InnerIterator it(G, S0[k]); it; ++it) {
         const int r = pos0[it.row()];
-        if (r >= k) t.emplace_back(r, k, it.value() + (r == k ? delta : 0.0));
+        if (r >= 0 && r <= k) Ci.push_back(r), Cx.push_back(it.value() + (r == k ? delta : 0.0));
       }
-    SpMat G0(s0, s0);
-    G0.setFromTriplets(t.begin(), t.end());
-    Eigen::SimplicialLDLT<SpMat, Eigen::Lower, Eigen::NaturalOrdering<int>> ldlt;
-    ldlt.compute(G0);
-    if (ldlt.info() != Eigen::Success) {
-      st.failure = "G_S0 factorization failed";
-      return false;
+      Cp[k + 1] = int(Ci.size());
     }
-    const Vec d = ldlt.vectorD();
-    D.assign(d.data(), d.data() + s0);
-    for (double v : D)
-      if (!(v > tiny())) {
-        st.failure = "G_S0 + delta I not positive definite";
-        return false;
-      }
-    const SpMat& L = ldlt.matrixL().nestedExpression();
-    Lp.assign(s0 + 1, 0);
-    Li.clear();
-    Lx.clear();
-    parent.assign(s0, -1);
-    for (int j = 0; j < s0; ++j) {
-      for (SpMat::InnerIterator it(L, j); it; ++it)
-        if (it.row() > j) {
-          if (parent[j] < 0) parent[j] = int(it.row());  // rows increase: the first one
-          Li.push_back(int(it.row()));
-          Lx.push_back(it.value());
-        }
-      Lp[j + 1] = int(Li.size());
+    if (!ldlt.factorize(s0, Cp, Ci, Cx, tiny())) {
+      st.failure = "G_S0 + delta I not positive definite";
+      return false;
     }
     work.assign(s0, 0.0);
     mark.assign(s0, 0);
@@ -259,28 +254,11 @@ struct SchurActiveSet::Impl {
   }
 
   // L^-T D^-1 y in place (y dense, S0's order)
-  void back(Vec& y) const {
-    const int s0 = int(S0.size());
-    for (int j = 0; j < s0; ++j)
-      y[j] /= D[j];
-    for (int j = s0 - 1; j >= 0; --j) {
-      double s = y[j];
-      for (int p = Lp[j]; p < Lp[j + 1]; ++p)
-        s -= Lx[p] * y[Li[p]];
-      y[j] = s;
-    }
-  }
+  void back(Vec& y) const { ldlt.backward(y.data()); }
 
   // (G_S0 + delta I)^-1 r for a dense r
   Vec full_solve(Vec y) const {
-    const int s0 = int(S0.size());
-    for (int j = 0; j < s0; ++j) {
-      const double yj = y[j];
-      if (yj != 0)
-        for (int p = Lp[j]; p < Lp[j + 1]; ++p)
-          y[Li[p]] -= Lx[p] * yj;
-    }
-    back(y);
+    ldlt.solve(y.data());
     return y;
   }
 
@@ -335,14 +313,23 @@ struct SchurActiveSet::Impl {
     BorderRow b;
     b.row = row;
     b.added = added;
-    b.w = w_column(row, added);
-    c_column(row, added, b.w);
+    if (added && direction_row == row && direction_border == border_changes) {
+      // the Goldfarb-Idnani direction of this row, on this border, computed them already
+      b.w = std::move(direction_w);
+      column.swap(direction_column);
+    } else {
+      b.w = w_column(row, added);
+      c_column(row, added, b.w);
+    }
+    direction_row = -1;
+    ++border_changes;
     C_ok = C.append(column, tiny()) && C_ok;
     border_of[row] = int(border.size());
     border.push_back(std::move(b));
   }
 
   void erase_border(int row) {
+    ++border_changes;
     const int b = border_of[row];
     C_ok = C.erase(b, tiny()) && C_ok;
     border.erase(border.begin() + b);
@@ -454,12 +441,17 @@ struct SchurActiveSet::Impl {
   // S's rows, zero elsewhere), by (3) with the right-hand side G_{S,p}: its border part less
   // V^T G_S0^-1 G_{S0,p} is the C column p would have in the border
   Vec gi_direction(const std::vector<signed char>& cur, int p) {
-    const SparseColumn wp = w_column(p, true);
+    SparseColumn wp = w_column(p, true);
     c_column(p, true, wp);
     const int k = int(border.size()), s0 = int(S0.size());
     Vec z = Eigen::Map<const Vec>(column.data(), k);
     C.solve(z.data());
     const Vec d0 = correct(nullptr, &wp, z);
+    // kept for push_border(p) should p join the border next
+    direction_row = p;
+    direction_border = border_changes;
+    direction_w = std::move(wp);
+    direction_column.swap(column);
     Vec d = Vec::Zero(m);
     for (int q = 0; q < s0; ++q)
       if (cur[S0[q]]) d[S0[q]] = d0[q];
