@@ -1,10 +1,10 @@
 // Processing benchmark and figure reproduction (paper Sec. 4.2, 4.3, 5, Table 1).
 // Prints one block per figure: our numbers beside the paper's, and wall times.
 // Usage: bench_processing [reps=N] [--plain-malloc] [fig5|fig6|fig6b|fig6c|fig7|fig8|fig1|qp|
-// qprand|qpslider|qpnode|qpjump|fig10|fig11|fit|scale ...] (default: all but scale and the
-// profiling aids qpslider, qpnode, qpjump). Times of fig5, fig6, fig7, fig1 and scale are the best
-// of N runs (default 5; 1 for scale): the machine is shared, the minimum is the least disturbed
-// run.
+// qprand|qpslider|qpnode|qpjump|qpdrag|fig10|fig11|fit|scale ...] (default: all but scale,
+// qpdrag and the profiling aids qpslider, qpnode, qpjump). Times of fig5, fig6, fig7, fig1 and
+// scale are the best of N runs (default 5; 1 for scale): the machine is shared, the minimum is the
+// least disturbed run.
 #include <Eigen/Dense>
 #include <algorithm>
 #include <chrono>
@@ -366,6 +366,53 @@ static void qpcase(QpCase c) {
   std::printf("  %s: %d solves, mean %.3f ms\n", name, count, total / count);
 }
 
+// A weight slider dragged (issue 13's "warm re-solves"): the kept editor solves edit a
+// (untimed, cold and once warm), then 10 steps of 10 % each towards edit b, every step warm from
+// the one before (the Schur-complement method's state carried along, as under a real slider;
+// qprand's slider step instead follows an unrelated edit solved by the interior point). 10 drags
+// (a, b = seeds s, s + 1000); the drag is repeated reps times on a fresh editor (the same
+// states every time) and each step's best time kept.
+static void qpdrag() {
+  std::printf("== QPEdit, a weight slider dragged: 10 drags x 10 warm steps, 758 vertices\n");
+  const PointSet ps = setups::sec5_grid();
+  const Triangulation t = regular_triangulation(ps, VertexData<double>(ps.size(), 0.0));
+  const PowerDiagram d = power_dual(t);
+  QpEditOptions o;
+  o.epsilon = 1e-3;
+  const int drags = 10, steps = 10;
+  std::vector<double> best(std::size_t(drags * steps), 1e300);
+  int schur = 0, schur_steps = 0;
+  for (int rep = 0; rep < std::max(1, g_reps); ++rep)
+    for (int drag = 0; drag < drags; ++drag) {
+      const VertexData<double> a = random_weights(ps.size(), -0.004, 0.004, drag + 1);
+      const VertexData<double> b = random_weights(ps.size(), -0.004, 0.004, drag + 1001);
+      QpEditor ed(d, o);
+      ed.solve(a);
+      ed.solve(a);  // warm: builds the Schur-complement method's G and order (once per editor)
+      for (int k = 1; k <= steps; ++k) {
+        VertexData<double> w = a;
+        for (int i = 0; i < ps.size(); ++i)
+          w[i] = a[i] + 0.1 * k * (b[i] - a[i]);
+        const auto t0 = Clock::now();
+        const QpEditResult r = ed.solve(w);
+        double& slot = best[std::size_t(drag * steps + k - 1)];
+        slot = std::min(slot, ms_since(t0));
+        if (rep == 0) {
+          schur += r.qp.method == "schur-active-set";
+          schur_steps += r.qp.schur_steps;
+        }
+      }
+    }
+  double sum = 0, worst = 0;
+  for (double v : best)
+    sum += v, worst = std::max(worst, v);
+  std::printf(
+      "  %d warm steps, best of %d each: mean %.2f ms, worst %.2f ms; %d by the Schur-complement "
+      "method, %.1f Schur steps on average  [target: warm <= 2]\n",
+      drags * steps, std::max(1, g_reps), sum / best.size(), worst, schur,
+      double(schur_steps) / best.size());
+}
+
 // Fig. 10: the unsupported segment's dual vertex moved to (0, b), h penalized, eps = 1e-3:
 // the primal-dual iteration cycles and the dual active-set method finishes.
 static void fig10() {
@@ -640,7 +687,8 @@ int main(int argc, char** argv) {
     if (what.empty())
       return std::strcmp(k, "scale") != 0 && std::strcmp(k, "qpslider") != 0 &&
              std::strcmp(k, "qpnode") != 0 && std::strcmp(k, "qpjump") != 0 &&
-             std::strcmp(k, "fig6b") != 0 && std::strcmp(k, "fig6c") != 0;
+             std::strcmp(k, "qpdrag") != 0 && std::strcmp(k, "fig6b") != 0 &&
+             std::strcmp(k, "fig6c") != 0;
     for (const auto& w : what)
       if (w == k) return true;
     return false;
@@ -654,6 +702,7 @@ int main(int argc, char** argv) {
   if (want("qpslider")) qpcase(QpCase::slider);
   if (want("qpnode")) qpcase(QpCase::node);
   if (want("qpjump")) qpcase(QpCase::jump);
+  if (want("qpdrag")) qpdrag();
   if (want("fig10")) fig10();
   if (want("fig11")) fig11();
   if (want("fig7")) fig7();
