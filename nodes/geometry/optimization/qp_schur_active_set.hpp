@@ -7,8 +7,8 @@
 //
 //   G_S y_S = A_S x^ - b_S,   x = x^ - P^-1 A_S^T y_S,   G = A P^-1 A^T,  x^ = -P^-1 q    (1)
 //
-// (SPD when the active rows are independent). One G_S0 is factorized (sparse LDL^T, kept
-// between solves); for S = (S0 \ R) u N, (1) is the bordered system
+// (SPD when the active rows are independent). One G_S0 is factorized (sparse LDL^T,
+// up_looking_ldlt.hpp, kept between solves); for S = (S0 \ R) u N, (1) is the bordered system
 //
 //   [ G_S0   V    ] [y_0]   [r_0]     V's columns: G_{S0,j} for j in N (added rows), and
 //   [ V^T    G_NN ] [ z ] = [r_B]     e_j for j in R (removed rows: forces y_j = 0, frees
