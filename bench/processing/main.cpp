@@ -253,6 +253,9 @@ static void qprand() {
   } node_t, slider_t, jump_t;
   double sum_dual = 0, sum_setup = 0, sum_cold = 0;  // the node's parts, in its best run
   int slider_schur = 0, slider_factorizations = 0, slider_steps = 0;
+  // the fresh node's cold solves: interior-point iterations, polishes that took more than one
+  // active-set iteration (a factorization each)
+  int node_ip_iterations = 0, node_ip_worst = 0, node_repolished = 0;
   std::uint64_t digest = 14695981039346656037ULL;  // FNV-1a over the answers' weights' words
   const int seeds = 50;
   const PowerDiagram kept_d = power_dual(t);
@@ -302,6 +305,9 @@ static void qprand() {
     slider_schur += rs.qp.method == "schur-active-set";
     slider_factorizations += rs.qp.factorizations;
     slider_steps += rs.qp.schur_steps;
+    node_ip_iterations += r.qp.interior_point_iterations;
+    node_ip_worst = std::max(node_ip_worst, r.qp.interior_point_iterations);
+    node_repolished += r.qp.active_set_iterations > 1;
     if (seed <= 3)
       std::printf(
           "  seed %d: %zu active, %s (%d active-set it, %d interior-point it, %d "
@@ -324,6 +330,10 @@ static void qprand() {
       sum_dual / seeds, sum_setup / seeds, sum_cold / seeds, slider_schur, seeds,
       double(slider_steps) / seeds, double(slider_factorizations) / seeds,
       static_cast<unsigned long long>(digest));
+  std::printf(
+      "  node's cold solves: %.1f interior-point iterations on average (at most %d); %d of %d "
+      "polished in more than one active-set iteration\n",
+      double(node_ip_iterations) / seeds, node_ip_worst, node_repolished, seeds);
 }
 
 // Profiling aids (perf record bench_processing qpslider / qpnode / qpjump): one case of

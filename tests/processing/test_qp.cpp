@@ -408,6 +408,44 @@ TEST_CASE("qp: the dual active-set and interior-point methods agree with CGAL on
   }
 }
 
+namespace {
+
+// A random sparse QP with a diagonal P: `per_row` random entries in each of 3n rows, the
+// first `equalities` rows equalities, every third row two-sided, the others one-sided, all
+// met by a random x0
+Qp random_diagonal_qp(std::mt19937& rng, int n, int per_row, int equalities) {
+  std::normal_distribution<double> N(0, 1);
+  std::uniform_real_distribution<double> U(0.1, 1);
+  const int m = 3 * n;
+  Qp p;
+  Vec pd(n);
+  for (int j = 0; j < n; ++j)
+    pd[j] = 0.5 + U(rng);
+  p.P = SpMat(pd.asDiagonal());
+  std::vector<Eigen::Triplet<double>> tr;
+  for (int i = 0; i < m; ++i)
+    for (int k = 0; k < per_row; ++k)
+      tr.emplace_back(i, int(rng() % n), N(rng));
+  p.A.resize(m, n);
+  p.A.setFromTriplets(tr.begin(), tr.end());
+  Vec x0(n);
+  p.q.resize(n);
+  for (int j = 0; j < n; ++j) {
+    x0[j] = N(rng);
+    p.q[j] = 4 * N(rng);
+  }
+  const Vec ax = p.A * x0;  // x0 is feasible
+  p.l.resize(m);
+  p.u.resize(m);
+  for (int i = 0; i < m; ++i) {
+    p.l[i] = i < equalities ? ax[i] : ax[i] - U(rng);
+    p.u[i] = i < equalities ? ax[i] : i % 3 == 0 ? ax[i] + U(rng) : kInf;
+  }
+  return p;
+}
+
+}  // namespace
+
 TEST_CASE(
     "qp: warm starts by the Schur-complement active-set method agree with CGAL on random sparse "
     "QPs with a diagonal P, from active sets far from and close to the answer",
@@ -415,35 +453,10 @@ TEST_CASE(
   // diagonal P, sparse rows (one-sided, two-sided, equalities); warm starts: the optimum's
   // active set with k rows flipped, and the empty set (all rows to bring in)
   std::mt19937 rng(23);
-  std::normal_distribution<double> N(0, 1);
-  std::uniform_real_distribution<double> U(0.1, 1);
   int schur = 0, starts = 0;
   for (int trial = 0; trial < 8; ++trial) {
     const int n = 12 + 4 * trial, m = 3 * n;
-    Qp p;
-    Vec pd(n);
-    for (int j = 0; j < n; ++j)
-      pd[j] = 0.5 + U(rng);
-    p.P = SpMat(pd.asDiagonal());
-    std::vector<Eigen::Triplet<double>> tr;
-    for (int i = 0; i < m; ++i)
-      for (int k = 0; k < 3; ++k)
-        tr.emplace_back(i, int(rng() % n), N(rng));
-    p.A.resize(m, n);
-    p.A.setFromTriplets(tr.begin(), tr.end());
-    Vec x0(n), q(n);
-    for (int j = 0; j < n; ++j) {
-      x0[j] = N(rng);
-      q[j] = 4 * N(rng);
-    }
-    const Vec ax = p.A * x0;  // x0 is feasible
-    p.l.resize(m);
-    p.u.resize(m);
-    for (int i = 0; i < m; ++i) {
-      p.l[i] = i == 0 ? ax[i] : ax[i] - U(rng);
-      p.u[i] = i == 0 ? ax[i] : i % 3 == 0 ? ax[i] + U(rng) : kInf;
-    }
-    p.q = q;
+    const Qp p = random_diagonal_qp(rng, n, 3, 1);
     INFO("trial " << trial << ": n " << n << ", m " << m);
     const auto ref = cgal_solve(p);
     REQUIRE(ref);
@@ -477,6 +490,89 @@ TEST_CASE(
   // the warm starts ran the Schur-complement method, not the fallbacks (every one of them
   // when it works; a broken method would fall back and still be right)
   CHECK(schur == starts);
+}
+
+TEST_CASE(
+    "qp: the interior point stopped at its identified active set (Tapia indicators) names the "
+    "optimum's rows as CGAL's exact solution has them, in fewer iterations",
+    "[qp]") {
+  // random sparse QPs with a diagonal P: one-sided, two-sided and equality rows
+  std::mt19937 rng(31);
+  int identified = 0, saved = 0;
+  const int trials = 10;
+  for (int trial = 0; trial < trials; ++trial) {
+    const int n = 12 + 3 * trial, m = 3 * n;
+    const Qp p = random_diagonal_qp(rng, n, 4, 2);
+    std::vector<bool> eq(m, false);
+    eq[0] = eq[1] = true;
+    const auto ref = cgal_solve(p);
+    REQUIRE(ref);
+    // the optimum's active set from the exact solution (random data: strictly complementary)
+    const Vec ar = p.A * *ref;
+    std::vector<signed char> exact(m, 0);
+    for (int i = 0; i < m; ++i)
+      exact[i] = eq[i]                             ? 2
+                 : std::abs(ar[i] - p.l[i]) < 1e-9 ? -1
+                 : std::abs(ar[i] - p.u[i]) < 1e-9 ? 1
+                                                   : 0;
+    InteriorPointQp ipm(p.P, p.A, eq);
+    const InteriorPointResult full = ipm.solve(p.q, p.l, p.u);
+    const InteriorPointResult early = ipm.solve(p.q, p.l, p.u, 80, 1e-8, 1e-6, 1e-5);
+    INFO("trial " << trial << " (n " << n << "): " << full.iterations << " iterations to 1e-8, "
+                  << early.iterations << " to the identified set (error " << early.error << ")");
+    REQUIRE(full.status == QpStatus::solved);
+    REQUIRE(early.status == QpStatus::solved);
+    CHECK(full.active == exact);
+    CHECK(early.active == exact);
+    CHECK(early.iterations <= full.iterations);
+    if (early.identified) {
+      ++identified;
+      CHECK(early.error <= 1e-5);
+      saved += full.iterations - early.iterations;
+    }
+    // offered to a caller that declines it (its polish failed): offered once, then the run
+    // to the tolerance, as without it
+    int offers = 0;
+    const InteriorPointResult declined =
+        ipm.solve(p.q, p.l, p.u, 80, 1e-8, 1e-6, 1e-5, [&](const std::vector<signed char>& a) {
+          ++offers;
+          CHECK(a == exact);
+          return false;
+        });
+    CHECK(offers == int(early.identified));
+    CHECK_FALSE(declined.identified);
+    CHECK(declined.iterations == full.iterations);
+    CHECK(declined.x == full.x);
+  }
+  // stopped early on most problems (the others met 1e-8 first), saving iterations
+  CHECK(identified >= trials / 2);
+  CHECK(saved >= identified);
+}
+
+TEST_CASE(
+    "qp: QPEdit's cold solve from the interior point's identified active set gives the bits of "
+    "the interior point run to its tolerance, in fewer iterations",
+    "[qp]") {
+  // bench_processing qprand's set-up: random edits +-0.004 of a 758-vertex zero-weight grid
+  const PointSet ps = setups::sec5_grid();
+  const Triangulation t = regular_triangulation(ps, VertexData<double>(ps.size(), 0.0));
+  const PowerDiagram d = power_dual(t);
+  QpEditOptions o;
+  o.epsilon = 1e-3;
+  QpEditOptions full = o;
+  full.qp.interior_point_identify = 0;
+  for (std::uint64_t seed : {1, 2, 3}) {
+    const VertexData<double> w_hat = random_weights(ps.size(), -0.004, 0.004, seed);
+    const QpEditResult a = qp_edit(d, w_hat, o), b = qp_edit(d, w_hat, full);
+    INFO("seed " << seed << ": interior-point iterations " << a.qp.interior_point_iterations
+                 << " (identified) vs " << b.qp.interior_point_iterations << "; active-set "
+                 << a.qp.active_set_iterations << " vs " << b.qp.active_set_iterations);
+    CHECK(a.qp.method == "interior-point+active-set");
+    CHECK(a.triangulation.weights == b.triangulation.weights);
+    CHECK(a.active_edges == b.active_edges);
+    CHECK(a.qp.interior_point_iterations < b.qp.interior_point_iterations);
+    CHECK(a.qp.factorizations < b.qp.factorizations);
+  }
 }
 
 TEST_CASE("qp: the interior point on degenerate shapes: no rows, free rows, only equalities",

@@ -22,6 +22,7 @@
 #pragma once
 
 #include <Eigen/Sparse>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -38,6 +39,9 @@ struct InteriorPointResult {
   int iterations = 0;
   double mu = 0;     ///< final mean complementarity t z
   double error = 0;  ///< max of the relative primal, dual and complementarity residuals
+  /// solve(..., identify_error) stopped early: `active` is the Tapia indicators' guess and
+  /// x, y are only as accurate as `error`
+  bool identified = false;
 };
 
 class InteriorPointQp {
@@ -54,9 +58,18 @@ class InteriorPointQp {
   /// data's scale), when they stop improving (the round-off floor of the reduced system as
   /// t -> 0 on active rows) or after max_iterations; returns the best iterate, `solved`
   /// when its error is within `accept`.
-  InteriorPointResult solve(const Eigen::VectorXd& q, const Eigen::VectorXd& l,
-                            const Eigen::VectorXd& u, int max_iterations = 80,
-                            double tolerance = 1e-8, double accept = 1e-6);
+  /// `identify_error` > 0: for a caller that makes the answer exact from the active set
+  /// alone (QpSolver's final active-set solve), the active set as soon as it looks
+  /// identified: the error is within identify_error and the Tapia indicators (El-Bakry,
+  /// Tapia & Zhang 1996; see the .cpp) name the same rows in two consecutive iterations.
+  /// Without `on_identified` the solve stops there (`identified`); with it, that guess is
+  /// offered once to on_identified, and the solve stops when it returns true (the caller
+  /// took it; the result then holds the guess) or goes on to its tolerance.
+  InteriorPointResult solve(
+      const Eigen::VectorXd& q, const Eigen::VectorXd& l, const Eigen::VectorXd& u,
+      int max_iterations = 80, double tolerance = 1e-8, double accept = 1e-6,
+      double identify_error = 0,
+      const std::function<bool(const std::vector<signed char>&)>& on_identified = nullptr);
 
  private:
   struct Impl;

@@ -447,11 +447,36 @@ QpSolution QpSolver::Impl::solve_scaled(const Vec& q, const Vec& l, const Vec& u
       equality[i] = l[i] == u[i];
     if (!I.ipm || I.ipm->equality() != equality)
       I.ipm = std::make_unique<InteriorPointQp>(I.P, I.A, equality, I.normal);
-    const InteriorPointResult r = I.ipm->solve(q, l, u);
+    // the exact answer: the active-set method from the interior point's active set, first
+    // from the set it identifies early (the Tapia indicators, 1-3 iterations before its
+    // tolerance; QpOptions::interior_point_identify), else from its final iterate's
+    QpSolution early;  // the answer from the early set, when that polish succeeded
+    std::vector<signed char> early_act;
+    bool early_ok = false;
+    int early_iterations = 0, early_factorizations = 0;  // a failed attempt's cost
+    const auto polish_identified = [&](const std::vector<signed char>& guess) {
+      QpSolution p = s;
+      early_act = guess;
+      early_ok = I.exact_from(early_act, q, l, u, p, I.opt.max_polish_iterations, 5);
+      early_iterations = p.active_set_iterations - s.active_set_iterations;
+      early_factorizations = p.factorizations - s.factorizations;
+      if (early_ok) early = std::move(p);
+      return early_ok;
+    };
+    const InteriorPointResult r =
+        I.ipm->solve(q, l, u, 80, 1e-8, 1e-6, I.opt.interior_point_identify, polish_identified);
+    if (early_ok) {
+      s = std::move(early);
+      act = std::move(early_act);
+      s.method = "interior-point+active-set";
+      ok = true;
+    } else {
+      s.active_set_iterations += early_iterations;
+      s.factorizations += early_factorizations;
+    }
     s.interior_point_iterations = r.iterations;
     s.factorizations += r.iterations + 1;
-    if (r.status == QpStatus::solved) {
-      // the exact answer: the active-set method from the interior point's active set
+    if (!ok && r.status == QpStatus::solved) {
       QpSolution p = s;
       std::vector<signed char> pact = r.active;
       if (I.exact_from(pact, q, l, u, p, I.opt.max_polish_iterations, 5)) {

@@ -27,10 +27,12 @@
 // (qp_interior_point.hpp; sparse, on the same matrix, ~20 iterations whatever the number of
 // active rows) solves it to ~1e-8 and the active-set method, started from the interior
 // point's active set (patience 5, max_polish_iterations), makes the answer exact (1-2
-// factorizations when that set is right). When that fails (a degenerate active set; an
-// infeasible problem, where the interior point does not converge), the Goldfarb-Idnani dual
-// active-set method (qp_dual_active_set.hpp) solves the problem from scratch: it cannot
-// cycle, finishes exactly (active set, multipliers) and proves infeasibility by a checked
+// factorizations when that set is right); the set is offered to it as soon as the interior
+// point's Tapia indicators identify it (QpOptions::interior_point_identify; QPEdit's random
+// edits at 758 vertices: 12.5 iterations instead of 14.3, the same set). When that fails (a
+// degenerate active set; an infeasible problem, where the interior point does not converge), the
+// Goldfarb-Idnani dual active-set method (qp_dual_active_set.hpp) solves the problem from scratch:
+// it cannot cycle, finishes exactly (active set, multipliers) and proves infeasibility by a checked
 // Farkas certificate. Its dense O(n^2) memory limits it to n <= QpOptions::dense_limit; above,
 // the interior point's own answer stands (feasible to 1e-9; its optimality only to the
 // interior point's accepted error, up to 1e-6 relative: 2.2e-6 from Ipopt's on a 4,608-vertex
@@ -75,6 +77,10 @@ struct QpOptions {
   /// When the active-set method stalls: the interior-point method (qp_interior_point.hpp)
   /// and the active-set method from its active set, before the dual active set.
   bool interior_point = true;
+  /// ... whose active set, once it looks identified at this error (the Tapia indicators,
+  /// qp_interior_point.hpp), the active-set method makes exact at once; the interior point
+  /// goes on to its tolerance only when that fails. 0: always to its tolerance
+  double interior_point_identify = 1e-5;
   /// Warm starts with a diagonal P: the Schur-complement active-set method
   /// (qp_schur_active_set.hpp) on a factorization kept between solves, before all else
   bool schur_active_set = true;
