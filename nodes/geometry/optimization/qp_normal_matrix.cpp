@@ -67,17 +67,6 @@ QpNormalMatrix::QpNormalMatrix(const SpMat& P, const SpMat& A) : impl_(std::make
     throw GeometryError("QpNormalMatrix: P is " + std::to_string(P.rows()) + "x" +
                         std::to_string(P.cols()) + ", A has " + std::to_string(A.cols()) +
                         " columns");
-  // every value of M as (row, column) with row >= column, original indices: the diagonal,
-  // P's lower entries, the pairs of each row of A
-  std::vector<int> cr, cc;
-  for (int j = 0; j < n; ++j)
-    cr.push_back(j), cc.push_back(j);
-  for (int j = 0; j < n; ++j)
-    for (SpMat::InnerIterator it(P, j); it; ++it)
-      if (it.row() >= j) {
-        cr.push_back(int(it.row())), cc.push_back(j);
-        I.p_val.push_back(it.value());
-      }
   const RowMat Ar = A;
   // sizes are int: refuse what would not fit (a dense row of A makes M dense)
   const auto too_large = [](const char* what, long long size) {
@@ -86,14 +75,26 @@ QpNormalMatrix::QpNormalMatrix(const SpMat& P, const SpMat& A) : impl_(std::make
                           std::to_string(size) +
                           " entries (more than an int indexes; is a row of A dense?)");
   };
-  {
-    long long pairs = 2LL * n;
-    for (int i = 0; i < I.m; ++i) {
-      const long long k = Ar.outerIndexPtr()[i + 1] - Ar.outerIndexPtr()[i];
-      pairs += k * (k + 1) / 2;
-    }
-    too_large("the normal matrix's values", pairs + P.nonZeros());
+  long long pairs = 0;  // a_ia a_ib, a >= b, over the rows of A
+  for (int i = 0; i < I.m; ++i) {
+    const long long k = Ar.outerIndexPtr()[i + 1] - Ar.outerIndexPtr()[i];
+    pairs += k * (k + 1) / 2;
   }
+  too_large("the normal matrix's values", 2LL * n + pairs + P.nonZeros());
+  // every value of M as (row, column) with row >= column, original indices: the diagonal,
+  // P's lower entries, the pairs of each row of A
+  std::vector<int> cr, cc;  // sizes known: no reallocation while listing them
+  cr.reserve(std::size_t(n + P.nonZeros() + pairs));
+  cc.reserve(cr.capacity());
+  I.pair_val.reserve(std::size_t(pairs));
+  for (int j = 0; j < n; ++j)
+    cr.push_back(j), cc.push_back(j);
+  for (int j = 0; j < n; ++j)
+    for (SpMat::InnerIterator it(P, j); it; ++it)
+      if (it.row() >= j) {
+        cr.push_back(int(it.row())), cc.push_back(j);
+        I.p_val.push_back(it.value());
+      }
   I.pair_start.assign(I.m + 1, 0);
   for (int i = 0; i < I.m; ++i) {
     for (RowMat::InnerIterator a(Ar, i); a; ++a)
@@ -260,13 +261,13 @@ QpNormalMatrix::QpNormalMatrix(const SpMat& P, const SpMat& A) : impl_(std::make
   std::vector<int> slot_pos(slots);
   for (int s = 0; s < slots; ++s)
     slot_pos[s] = position(ci[s], cj[s]);
-  int e = 0;
-  for (int j = 0; j < n; ++j)
-    I.diag_pos.push_back(slot_pos[slot[e++]]);
-  for (std::size_t k = 0; k < I.p_val.size(); ++k)
-    I.p_pos.push_back(slot_pos[slot[e++]]);
-  for (std::size_t k = 0; k < I.pair_val.size(); ++k)
-    I.pair_pos.push_back(slot_pos[slot[e++]]);
+  // the values in the order they were listed: the diagonal, P's entries, the pairs
+  const int* value_slot = slot.data();
+  for (std::vector<int>* pos : {&I.diag_pos, &I.p_pos, &I.pair_pos}) {
+    pos->resize(pos == &I.diag_pos ? n : pos == &I.p_pos ? I.p_val.size() : I.pair_val.size());
+    for (int& q : *pos)
+      q = slot_pos[*value_slot++];
+  }
   // updates: descendant K's rows below its own columns, grouped by the supernode J whose
   // columns they hit; K's rows from that group on are all rows of J
   std::vector<int> u_to, u_from, u_first, u_end;
