@@ -457,7 +457,9 @@ QpSolution QpSolver::Impl::solve_scaled(const Vec& q, const Vec& l, const Vec& u
     const auto polish_identified = [&](const std::vector<signed char>& guess) {
       QpSolution p = s;
       early_act = guess;
-      early_ok = I.exact_from(early_act, q, l, u, p, I.opt.max_polish_iterations, 5);
+      // a short budget: from the right set one iteration, two when a row or two are off (the
+      // 4,608-vertex Fig. 10 edit's dependent rows failed after 6 with the full one)
+      early_ok = I.exact_from(early_act, q, l, u, p, 3, 1);
       early_iterations = p.active_set_iterations - s.active_set_iterations;
       early_factorizations = p.factorizations - s.factorizations;
       if (early_ok) early = std::move(p);
