@@ -361,9 +361,8 @@ TEST_CASE(
   REQUIRE(fewer >= 2);
 }
 
-TEST_CASE(
-    "self-weight on a dome Anderson carries well: the switch to Newton does not cost solves",
-    "[geometry][selfweight][newton]") {
+TEST_CASE("self-weight on a dome Anderson carries well: the switch to Newton does not cost solves",
+          "[geometry][selfweight][newton]") {
   // graphs/dome.json's vault (Phi = (x^2 + y^2)/2 on [-1, 1]^2, t = 0.1 m) at 40 x 40 points,
   // densities 20 x 1.1 ... 1.9 (the studio's ld.density moves). The truth: Anderson alone (no
   // loads derivative) on the same system; with the derivative at hand the iteration may only
