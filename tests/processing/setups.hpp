@@ -1,7 +1,10 @@
 // Shared set-ups of the processing tests: the paper's figure configurations, seeded.
 #pragma once
 
+#include <Eigen/Sparse>
 #include <cmath>
+#include <random>
+#include <vector>
 
 #include "geometry/equilibrium/hodge_star.hpp"
 #include "geometry/equilibrium/power_diagram.hpp"
@@ -12,6 +15,19 @@
 
 namespace setups {
 using namespace vaultgraph::geometry;
+
+/// QPEdit-shaped sparse rows: one row per cell of a k x k vertex grid (vertex i * k + j) on the
+/// cell's four corners, as a *1 row couples the vertices of an edge's two triangles; N(0, 1)
+/// values. Appended to `t` from row `row` on; returns the next free row.
+inline int grid_cell_rows(int k, std::mt19937& rng, std::vector<Eigen::Triplet<double>>& t,
+                          int row = 0) {
+  std::normal_distribution<double> N(0, 1);
+  for (int i = 0; i + 1 < k; ++i)
+    for (int j = 0; j + 1 < k; ++j, ++row)
+      for (int c : {i * k + j, (i + 1) * k + j, i * k + j + 1, (i + 1) * k + j + 1})
+        t.emplace_back(row, c, N(rng));
+  return row;
+}
 
 /// Issue 13's oculus plan: [-4, 4]^2 with a 32-gon hole of radius 1.2, an nx x nx grid, the
 /// hole's rim unsupported (its points along the 32-gon's edges as the layout placed them).

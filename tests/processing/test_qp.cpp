@@ -715,11 +715,7 @@ TEST_CASE("qp: the normal matrix's supernodal LDL^T on mesh-shaped, dense and tr
     // the offset variable (the last one), so L has many small and a few wide supernodes
     const int k = GENERATE(20, 40), n = k * k + 1;
     std::vector<Eigen::Triplet<double>> t;
-    int row = 0;
-    for (int i = 0; i + 1 < k; ++i)
-      for (int j = 0; j + 1 < k; ++j, ++row)
-        for (int c : {i * k + j, (i + 1) * k + j, i * k + j + 1, (i + 1) * k + j + 1})
-          t.emplace_back(row, c, N(rng));
+    int row = setups::grid_cell_rows(k, rng, t);
     for (int j = 0; j < k; ++j, ++row) {
       t.emplace_back(row, j, -0.5);
       t.emplace_back(row, n - 1, -1.0);

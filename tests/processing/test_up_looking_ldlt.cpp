@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "geometry/optimization/up_looking_ldlt.hpp"
+#include "setups.hpp"
 
 using vaultgraph::geometry::UpLookingLdlt;
 using SpMat = Eigen::SparseMatrix<double>;
@@ -36,13 +37,8 @@ Upper upper(const Eigen::MatrixXd& C, std::mt19937& rng) {
 
 // G = A A^T + shift I for a mesh-like A (4 nonzeros per row on a k x k grid's cells)
 Eigen::MatrixXd mesh_gram(int k, double shift, std::mt19937& rng) {
-  std::normal_distribution<double> N(0, 1);
   std::vector<Eigen::Triplet<double>> t;
-  int row = 0;
-  for (int i = 0; i + 1 < k; ++i)
-    for (int j = 0; j + 1 < k; ++j, ++row)
-      for (int c : {i * k + j, (i + 1) * k + j, i * k + j + 1, (i + 1) * k + j + 1})
-        t.emplace_back(row, c, N(rng));
+  const int row = setups::grid_cell_rows(k, rng, t);
   SpMat A(row, k * k);
   A.setFromTriplets(t.begin(), t.end());
   const Eigen::MatrixXd Ad(A);

@@ -147,14 +147,8 @@ struct SchurActiveSet::Impl {
   std::vector<signed char> state;  // the active set S the border stands for
   std::vector<int> S0;             // rows of S0, by rank
   std::vector<int> pos0;           // per row: its position in S0, or -1
-  UpLookingLdlt ldlt;
-  // its L's columns (below the diagonal), elimination tree, D
-  const std::vector<int>& Lp = ldlt.Lp;
-  const std::vector<int>& Li = ldlt.Li;
-  const std::vector<int>& parent = ldlt.parent;
-  const std::vector<double>& Lx = ldlt.Lx;
-  const std::vector<double>& D = ldlt.D;
-  std::vector<int> Cp, Ci;  // G_S0 + delta I's upper triangle by columns (refactor's input)
+  UpLookingLdlt ldlt;              // L's columns (below the diagonal), elimination tree, D
+  std::vector<int> Cp, Ci;         // G_S0 + delta I's upper triangle by columns (refactor's input)
   std::vector<double> Cx;
 
   // the border of (2), in order, and the LDL^T of its Schur complement
@@ -233,7 +227,7 @@ struct SchurActiveSet::Impl {
     ++stamp;
     SparseColumn w;
     for (int j : vi)
-      for (int k = j; k >= 0 && mark[k] != stamp; k = parent[k]) {
+      for (int k = j; k >= 0 && mark[k] != stamp; k = ldlt.parent[k]) {
         mark[k] = stamp;
         w.idx.push_back(k);
       }
@@ -247,8 +241,8 @@ struct SchurActiveSet::Impl {
       w.val[k] = xj;
       work[j] = 0;
       if (xj != 0)
-        for (int p = Lp[j]; p < Lp[j + 1]; ++p)
-          work[Li[p]] -= Lx[p] * xj;
+        for (int p = ldlt.Lp[j]; p < ldlt.Lp[j + 1]; ++p)
+          work[ldlt.Li[p]] -= ldlt.Lx[p] * xj;
     }
     return w;
   }
@@ -281,7 +275,7 @@ struct SchurActiveSet::Impl {
     const int k = int(border.size());
     column.assign(k + 1, 0.0);
     for (std::size_t q = 0; q < wj.idx.size(); ++q)
-      work[wj.idx[q]] = wj.val[q] / D[wj.idx[q]];
+      work[wj.idx[q]] = wj.val[q] / ldlt.D[wj.idx[q]];
     for (int b = 0; b <= k; ++b) {
       const SparseColumn& wb = b < k ? border[b].w : wj;
       double s = 0;

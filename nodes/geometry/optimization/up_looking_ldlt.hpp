@@ -1,8 +1,8 @@
 // A sparse LDL^T factorization by rows of L ("up-looking"; Davis 2005, "Algorithm 849: a
 // concise sparse Cholesky factorization package") for the QP solver's small SPD systems in
-// the space of the active rows (G_S = A_S P^-1 A_S^T: qp_schur_active_set.hpp, and the final
-// active-set solve of qp_solver.hpp). The matrix comes already permuted (a fill-reducing order
-// chosen by the caller), as its upper triangle by columns. Two passes:
+// the space of the active rows (G_S = A_S P^-1 A_S^T of qp_schur_active_set.hpp). The matrix comes
+// already permuted (a fill-reducing order chosen by the caller), as its upper triangle by columns.
+// Two passes:
 //   - the elimination tree and L's column counts: row k of L holds the columns on the tree
 //     paths from each i < k with C(i, k) != 0 up to k (Liu 1986);
 //   - row k of L from the sparse triangular solve L_{0:k,0:k} D (l_k) = C_{0:k,k} along those
