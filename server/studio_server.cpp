@@ -520,7 +520,12 @@ class HttpConnection : public std::enable_shared_from_this<HttpConnection> {
 
 void Studio::accept() {
   acceptor_.async_accept([this](beast::error_code ec, tcp::socket s) {
-    if (!ec) std::make_shared<HttpConnection>(std::move(s), *this)->readNext();
+    if (!ec) {
+      // Replies are several messages (JSON, then typed arrays): without TCP_NODELAY, Nagle's
+      // algorithm holds the next one until the client's delayed ACK, up to 40 ms on Linux.
+      s.set_option(tcp::no_delay(true), ec);
+      std::make_shared<HttpConnection>(std::move(s), *this)->readNext();
+    }
     accept();
   });
 }
