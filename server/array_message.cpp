@@ -59,15 +59,16 @@ std::vector<ValueArray> selected(std::vector<ValueArray> all,
   return kept;
 }
 
-/// The rows of `a` (its first dimension) whose bytes are not all zero, when sending only
-/// those (their indices, then the rows) takes less than half the array's bytes; nothing
+/// The rows (first dimension) of an array of `shape` whose bytes are not all zero, when sending
+/// only those (their indices, then the rows) takes less than half the array's bytes; nothing
 /// otherwise (and for arrays without rows).
-std::optional<std::vector<std::int32_t>> sparseRows(const ValueArray& a, std::size_t bytes) {
-  if (a.shape.empty() || a.shape[0] == 0 || bytes == 0) return std::nullopt;
-  const std::size_t rowBytes = bytes / a.shape[0];
-  const auto* p = static_cast<const unsigned char*>(a.data);
+std::optional<std::vector<std::int32_t>> sparseRows(const std::vector<std::size_t>& shape,
+                                                    const void* data, std::size_t bytes) {
+  if (shape.empty() || shape[0] == 0 || bytes == 0) return std::nullopt;
+  const std::size_t rowBytes = bytes / shape[0];
+  const auto* p = static_cast<const unsigned char*>(data);
   std::vector<std::int32_t> rows;
-  for (std::size_t row = 0; row < a.shape[0]; ++row) {
+  for (std::size_t row = 0; row < shape[0]; ++row) {
     const unsigned char* r = p + row * rowBytes;
     if (std::any_of(r, r + rowBytes, [](unsigned char c) { return c != 0; }))
       rows.push_back(std::int32_t(row));
@@ -76,62 +77,125 @@ std::optional<std::vector<std::int32_t>> sparseRows(const ValueArray& a, std::si
   return rows;
 }
 
+/// How one array goes: its bytes as sent (the value's, or float32 copies of its doubles),
+/// and which of the reduced forms (array_message.hpp).
+struct ArrayPlan {
+  const ValueArray* array = nullptr;
+  const void* data = nullptr;     ///< the elements as sent: array->data or `narrowed`
+  std::vector<float> narrowed;    ///< float32 copies of a float64 array's elements
+  std::size_t elementBytes = 0;   ///< as sent
+  const char* element = nullptr;  ///< as sent: "float64", "float32", "int32", "uint8"
+  std::size_t bytes = 0;          ///< of all elements as sent
+  std::size_t rowBytes = 0;       ///< of one row (first dimension) as sent
+  std::string digest, xyDigest;   ///< of the value's own elements (doubles stay doubles)
+  bool unchanged = false, zOnly = false;
+  std::optional<std::vector<std::int32_t>> rowsSent;  ///< of a sparse array
+  std::size_t size = 0;                               ///< bytes in the message
+  std::size_t relative = 0;                           ///< offset from the data start
+};
+
+ArrayPlan planOf(const ValueArray& a, bool narrow, const std::map<std::string, std::string>& known,
+                 const std::map<std::string, std::string>& knownXy, bool sparse) {
+  ArrayPlan plan;
+  plan.array = &a;
+  std::size_t count = 1;
+  for (std::size_t s : a.shape)
+    count *= s;
+  plan.digest = arrayDigest(a, count * elementBytes(a.element));
+  plan.xyDigest = isPoints3(a) ? xyDigest(a) : "";
+  if (narrow) {
+    const auto* from = static_cast<const double*>(a.data);
+    plan.narrowed.assign(from, from + count);  // round to nearest (IEEE 754)
+    plan.data = plan.narrowed.data();
+    plan.elementBytes = 4;
+    plan.element = "float32";
+  } else {
+    plan.data = a.data;
+    plan.elementBytes = elementBytes(a.element);
+    plan.element = elementName(a.element);
+  }
+  plan.bytes = count * plan.elementBytes;
+  plan.rowBytes = a.shape.empty() || a.shape[0] == 0 ? 0 : plan.bytes / a.shape[0];
+  const auto k = known.find(a.name);
+  plan.unchanged = k != known.end() && k->second == plan.digest;
+  const auto kxy = knownXy.find(a.name);
+  plan.zOnly =
+      !plan.unchanged && isPoints3(a) && kxy != knownXy.end() && kxy->second == plan.xyDigest;
+  if (sparse && !plan.unchanged && !plan.zOnly)
+    plan.rowsSent = sparseRows(a.shape, plan.data, plan.bytes);
+  const std::size_t rowCount = plan.rowsSent ? plan.rowsSent->size() : 0;
+  plan.size = plan.unchanged  ? 0
+              : plan.zOnly    ? a.shape[0] * plan.elementBytes
+              : plan.rowsSent ? roundUp8(4 * rowCount) + rowCount * plan.rowBytes
+                              : plan.bytes;
+  return plan;
+}
+
+/// Writes the bytes of `plan` to `to` (plan.size of them).
+void writeArray(const ArrayPlan& plan, char* to) {
+  const auto* from = static_cast<const char*>(plan.data);
+  const std::size_t e = plan.elementBytes;
+  if (plan.zOnly) {  // the z column of [n, 3] points
+    for (std::size_t row = 0; row < plan.array->shape[0]; ++row)
+      std::memcpy(to + e * row, from + e * (3 * row + 2), e);
+  } else if (plan.rowsSent) {  // the row indices (int32, zero-padded to 8), then the rows
+    const std::vector<std::int32_t>& rows = *plan.rowsSent;
+    if (!rows.empty()) std::memcpy(to, rows.data(), 4 * rows.size());  // (an all-zero array: none)
+    char* rowsTo = to + roundUp8(4 * rows.size());
+    for (std::size_t k = 0; k < rows.size(); ++k)
+      std::memcpy(rowsTo + k * plan.rowBytes, from + std::size_t(rows[k]) * plan.rowBytes,
+                  plan.rowBytes);
+  } else if (plan.size > 0) {
+    std::memcpy(to, from, plan.size);
+  }
+}
+
 }  // namespace
 
 std::string arrayMessage(nlohmann::json reply, const ArrayValue& arrays,
                          const std::vector<std::string>& only,
                          const std::map<std::string, std::string>& known,
-                         const std::map<std::string, std::string>& knownXy, bool sparse) {
+                         const std::map<std::string, std::string>& knownXy, bool sparse,
+                         const std::vector<std::string>& asFloat32) {
   const std::vector<ValueArray> list = selected(arrays.arrays(), only);
+  for (const std::string& name : asFloat32) {
+    const auto a =
+        std::find_if(list.begin(), list.end(), [&](const ValueArray& x) { return x.name == name; });
+    if (a == list.end())
+      throw std::invalid_argument("\"float32\" names '" + name + "', which is not sent");
+    if (a->element != ValueArray::Element::float64)
+      throw std::invalid_argument("\"float32\" names '" + name + "', an array of " +
+                                  elementName(a->element) + ", not float64");
+  }
   reply["value"] = arrays.nonArrayJson();
   // offsets depend on the header's length, which depends on the offsets' digits: lay the
   // arrays out relative to the data start, then fix the data start once the header is known
-  std::vector<std::size_t> sizes, relative;
-  std::vector<std::string> digests, xyDigests;
-  std::vector<bool> unchanged, zOnly;
-  std::vector<std::optional<std::vector<std::int32_t>>> rowsSent;  // of a sparse array
-  std::vector<std::size_t> rowBytes;
+  std::vector<ArrayPlan> plans;
+  plans.reserve(list.size());
   std::size_t total = 0;
   for (const ValueArray& a : list) {
-    std::size_t count = 1;
-    for (std::size_t s : a.shape)
-      count *= s;
-    const std::size_t bytes = count * elementBytes(a.element);
-    digests.push_back(arrayDigest(a, bytes));
-    xyDigests.push_back(isPoints3(a) ? xyDigest(a) : "");
-    const auto k = known.find(a.name);
-    unchanged.push_back(k != known.end() && k->second == digests.back());
-    const auto kxy = knownXy.find(a.name);
-    zOnly.push_back(!unchanged.back() && isPoints3(a) && kxy != knownXy.end() &&
-                    kxy->second == xyDigests.back());
-    rowsSent.push_back(sparse && !unchanged.back() && !zOnly.back() ? sparseRows(a, bytes)
-                                                                    : std::nullopt);
-    rowBytes.push_back(a.shape.empty() || a.shape[0] == 0 ? 0 : bytes / a.shape[0]);
-    const std::size_t rowCount = rowsSent.back() ? rowsSent.back()->size() : 0;
-    sizes.push_back(unchanged.back()  ? 0
-                    : zOnly.back()    ? a.shape[0] * 8
-                    : rowsSent.back() ? roundUp8(4 * rowCount) + rowCount * rowBytes.back()
-                                      : bytes);
-    relative.push_back(total);
-    total += roundUp8(sizes.back());
+    const bool narrow = std::find(asFloat32.begin(), asFloat32.end(), a.name) != asFloat32.end();
+    plans.push_back(planOf(a, narrow, known, knownXy, sparse));
+    plans.back().relative = total;
+    total += roundUp8(plans.back().size);
   }
   std::size_t dataStart = 0;
   std::string header;
   for (;;) {
     nlohmann::json described = nlohmann::json::array();
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      nlohmann::json entry = {{"name", list[i].name},
-                              {"element", elementName(list[i].element)},
-                              {"shape", list[i].shape},
-                              {"digest", digests[i]}};
-      if (!xyDigests[i].empty()) entry["xy_digest"] = xyDigests[i];
-      if (unchanged[i]) {
+    for (const ArrayPlan& p : plans) {
+      nlohmann::json entry = {{"name", p.array->name},
+                              {"element", p.element},
+                              {"shape", p.array->shape},
+                              {"digest", p.digest}};
+      if (!p.xyDigest.empty()) entry["xy_digest"] = p.xyDigest;
+      if (p.unchanged) {
         entry["unchanged"] = true;
       } else {
-        if (zOnly[i]) entry["z_only"] = true;
-        if (rowsSent[i]) entry["sparse_rows"] = rowsSent[i]->size();
-        entry["offset"] = dataStart + relative[i];
-        entry["bytes"] = sizes[i];
+        if (p.zOnly) entry["z_only"] = true;
+        if (p.rowsSent) entry["sparse_rows"] = p.rowsSent->size();
+        entry["offset"] = dataStart + p.relative;
+        entry["bytes"] = p.size;
       }
       described.push_back(std::move(entry));
     }
@@ -148,25 +212,8 @@ std::string arrayMessage(nlohmann::json reply, const ArrayValue& arrays,
   // pad the header with spaces (still valid JSON after it is cut at H) up to the data start
   for (std::size_t i = 4 + header.size(); i < dataStart; ++i)
     message[i] = ' ';
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    char* to = message.data() + dataStart + relative[i];
-    if (zOnly[i]) {  // the z column of [n, 3] doubles
-      const auto* from = static_cast<const double*>(list[i].data);
-      for (std::size_t row = 0; row < list[i].shape[0]; ++row)
-        std::memcpy(to + 8 * row, from + 3 * row + 2, 8);
-    } else if (rowsSent[i]) {  // the row indices (int32, zero-padded to 8), then the rows
-      const std::vector<std::int32_t>& rows = *rowsSent[i];
-      if (!rows.empty())
-        std::memcpy(to, rows.data(), 4 * rows.size());  // (an all-zero array: none)
-      char* rowsTo = to + roundUp8(4 * rows.size());
-      const auto* from = static_cast<const char*>(list[i].data);
-      for (std::size_t k = 0; k < rows.size(); ++k)
-        std::memcpy(rowsTo + k * rowBytes[i], from + std::size_t(rows[k]) * rowBytes[i],
-                    rowBytes[i]);
-    } else if (sizes[i] > 0) {
-      std::memcpy(to, list[i].data, sizes[i]);
-    }
-  }
+  for (const ArrayPlan& p : plans)
+    writeArray(p, message.data() + dataStart + p.relative);
   return message;
 }
 

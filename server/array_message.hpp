@@ -14,7 +14,10 @@
 //                with `sparse`, an array most of whose rows (first dimension) are all zero
 //                bytes is listed with "sparse_rows": K and its bytes are the K indices of the
 //                other rows (int32, zero-padded to a multiple of 8) then those K rows (the
-//                reaction vectors: non-zero at the supports only)
+//                reaction vectors: non-zero at the supports only); an array the request
+//                named in "float32" (float64 arrays only) is listed with "element": "float32"
+//                and its elements go as the nearest floats (half the bytes: what the page
+//                draws with), in every form above; its digests stay those of the doubles
 //   then         each array's bytes at its offset (from the message start, a multiple of 8,
 //                so the page views them in place as Float64Array / Int32Array / Uint8Array)
 //
@@ -38,10 +41,12 @@ namespace vaultgraph::server {
 /// `knownXy`: xy digests of points arrays the receiver has; where one is equal to the
 /// array's (and its digest is not), only the z column is sent. `sparse`: an array whose
 /// non-zero rows with their indices take less than half its bytes is sent as those.
+/// `asFloat32`: float64 arrays sent as float32; a name that is not among the arrays sent, or
+/// an array of another element type, throws std::invalid_argument.
 std::string arrayMessage(nlohmann::json reply, const ArrayValue& arrays,
                          const std::vector<std::string>& only = {},
                          const std::map<std::string, std::string>& known = {},
                          const std::map<std::string, std::string>& knownXy = {},
-                         bool sparse = false);
+                         bool sparse = false, const std::vector<std::string>& asFloat32 = {});
 
 }  // namespace vaultgraph::server

@@ -293,7 +293,8 @@ class Studio {
   /// checks the outputs it does not draw without fetching them). "known": {NAME: DIGEST}
   /// leaves out the arrays the page already has, "known_xy": {NAME: XY_DIGEST} sends only the
   /// z column of a points array whose x and y the page has; "sparse": true sends an array
-  /// that is mostly zero rows as its other rows; "part_bytes": N sends the message
+  /// that is mostly zero rows as its other rows; "float32": [NAMES] sends those float64
+  /// arrays as float32 (what the page draws with); "part_bytes": N sends the message
   /// in parts of at most N bytes (Client::send); "timing": true adds the server's time
   /// ({"queued_ms", "evaluate_ms", "metrics_ms"}: waiting for the graph worker, evaluating,
   /// the metrics; the rest of the round trip is packing, sending and receiving).
@@ -317,6 +318,13 @@ class Studio {
         return {dumpJson(errorReply(
                     id, "\"part_bytes\" must be an integer >= " + std::to_string(kMinPartBytes))),
                 false};
+      std::vector<std::string> asFloat32;
+      const json narrowed = request.value("float32", json::array());
+      if (narrowed.is_array())
+        for (const json& name : narrowed)
+          if (name.is_string()) asFloat32.push_back(name.get<std::string>());
+      if (!narrowed.is_array() || asFloat32.size() != narrowed.size())
+        return {dumpJson(errorReply(id, "\"float32\" must be a list of array names")), false};
       const bool timing = request.value("timing", false) == true;
       const json sparse = request.value("sparse", json(false));
       if (!sparse.is_boolean())
@@ -346,7 +354,8 @@ class Studio {
                            {"metrics_ms", milliseconds(measured - evaluated)}};
       if (select == json(false)) return {dumpJson(reply), false};
       if (auto* arrays = dynamic_cast<const ArrayValue*>(v.get()))
-        return {arrayMessage(reply, *arrays, only, known, knownXy, sparse.get<bool>()), true};
+        return {arrayMessage(reply, *arrays, only, known, knownXy, sparse.get<bool>(), asFloat32),
+                true};
       reply["value"] = v->toJson();
       return {dumpJson(reply), false};
     } catch (const DiagnosticError& e) {

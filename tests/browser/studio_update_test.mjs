@@ -1,7 +1,8 @@
 // The studio page's update path in a real browser (Debian chromium via puppeteer-core), on
 // graphs/dome.json with 60 x 60 points (10,443 edges: an EdgedSurface, the in-place path):
-//   - after a HeightSolve-side param (ld.density) only the arrays that changed cross the wire
-//     (not the faces and edges), the 3D surface is updated in place (the same three.js
+//   - after a HeightSolve-side param (ld.density) the gets go right behind the set (one round
+//     trip), only the arrays that changed cross the wire (not the faces and edges; the forces
+//     as float32), the 3D surface is updated in place (the same three.js
 //     objects and textures), its positions and edge forces are `vaultgraph run --set`'s, and
 //     each face's three edge ids are the edges of run's list between its corners;
 //   - the frame after the move is a draft (reduced resolution), replaced by a sharp one; a
@@ -56,7 +57,13 @@ try {
   await page.evaluate(() => {
     const c = window.studio.connection, send = c.request.bind(c);
     window.sent = [];
-    c.request = (m) => { window.sent.push(m); return send(m); };
+    window.order = [];  // 'sent set', 'sent get vault', 'replied set', ...
+    c.request = (m) => {
+      window.sent.push(m);
+      const what = [m.op, m.output].filter(Boolean).join(' ');
+      window.order.push(`sent ${what}`);
+      return send(m).then((reply) => { window.order.push(`replied ${what}`); return reply; });
+    };
     const v = window.studio.view;
     v.surface.userData.first = true;
     v.edged.positionTexture.userData.first = true;
@@ -66,14 +73,17 @@ try {
     v.onFrame = (t, draft) => { window.frameLog.push(draft); onFrame(t, draft); };
   });
 
-  await check('a HeightSolve-side param: only changed arrays are sent, the geometry is updated in place to run --set', async () => {
+  await check('a HeightSolve-side param: one round trip (the gets right behind the set), only changed arrays are sent, the forces as float32, the geometry is updated in place to run --set', async () => {
+    await page.evaluate(() => { window.order = []; });
     await move(page, 'ld.density', [30]);
     await page.waitForFunction(() => window.studio.ready && window.studio.sets['ld.density'] !== undefined, { timeout: 120000 });
     const got = await page.evaluate(() => {
       const v = window.studio.view, get = window.sent.find((m) => m.op === 'get' && m.output === 'vault');
       return {
         density: window.studio.sets['ld.density'], rise: window.studio.rise, changed: [...window.studio.network.changed],
-        known: Object.keys(get.known), sameSurface: v.surface.userData.first === true,
+        known: Object.keys(get.known), float32: get.float32, order: window.order,
+        elements: Object.fromEntries(window.studio.network.arrays.map((a) => [a.name, a.element])),
+        sameSurface: v.surface.userData.first === true,
         sameTextures: v.edged.positionTexture.userData.first === true && v.edged.forceTexture.userData.first === true,
         positions: Array.from(v.positions), forces: Array.from(v.edged.forces), faceEdges: Array.from(v.edged.faceEdgeTexture.image.data),
         origin: v.origin,
@@ -84,14 +94,18 @@ try {
     assert.ok(got.known.includes('faces') && got.known.includes('edges'), `known: ${got.known}`);
     assert.ok(!got.changed.includes('faces') && !got.changed.includes('edges'), `sent again: ${got.changed}`);
     assert.ok(got.changed.includes('vertices') && got.changed.includes('axial_forces'), `sent: ${got.changed}`);
+    // the get of the shown output went before the set's reply came (the server answers in order)
+    assert.ok(got.order.indexOf('sent get vault') >= 0 && got.order.indexOf('sent get vault') < got.order.indexOf('replied set'), `order: ${got.order}`);
+    // a large network's forces come as float32 (the vertices as doubles)
+    assert.deepEqual(got.float32, ['force_densities', 'axial_forces']);
+    assert.deepEqual([got.elements.force_densities, got.elements.axial_forces, got.elements.vertices], ['float32', 'float32', 'float64']);
     assert.ok(got.sameSurface && got.sameTextures, 'the surface and its textures are the objects drawn first');
     // float32 positions relative to the origin (kept in double): within float32 round-off
     let worst = 0;
     assert.equal(got.positions.length, 3 * vault.vertices.length);
     vault.vertices.forEach((p, i) => { for (let k = 0; k < 3; ++k) worst = Math.max(worst, Math.abs(got.positions[3 * i + k] + got.origin[k] - p[k])); });
     assert.ok(worst < 1e-6, `largest position error ${worst} m`);
-    const fmax = Math.max(...vault.axial_forces);
-    vault.axial_forces.forEach((f, e) => assert.ok(Math.abs(got.forces[e] - f) <= 1e-6 * fmax, `edge ${e}: force ${got.forces[e]} vs ${f}`));
+    vault.axial_forces.forEach((f, e) => assert.equal(got.forces[e], Math.fround(f), `edge ${e}: not run's force rounded to float32`));
     // side k of face (a, b, c) is the edge opposite corner k: (b, c), (c, a), (a, b)
     const key = (i, j) => `${Math.min(i, j)} ${Math.max(i, j)}`, onFaces = new Set();
     vault.faces.forEach((f, t) => {

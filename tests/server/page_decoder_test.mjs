@@ -1,7 +1,8 @@
 // The page's decoder (web/src/protocol.js decodeArrayMessage, PartJoiner) on the server's real
 // replies, without a browser (Node.js and the `ws` package of web/node_modules): a reduced
 // update — arrays "unchanged", vertices "z_only", reactions "sparse_rows", or the reply in
-// parts — decodes bit for bit to the arrays of a full reply of the same value.
+// parts — decodes bit for bit to the arrays of a full reply of the same value; "float32"
+// arrays to the nearest floats of its doubles.
 //
 // usage: node page_decoder_test.mjs VAULTGRAPH WEB_ROOT GRAPH
 import assert from 'node:assert/strict';
@@ -77,6 +78,26 @@ try {
     assert.ok(!bytesOf(full.arrays_by_name.vertices).equals(bytesOf(first.arrays_by_name.vertices)), 'the move changed nothing');
     sameArrays(update.arrays_by_name, full.arrays_by_name, 'update');
     assert.ok(message.byteLength < 0.6 * firstMessage.byteLength, `update ${message.byteLength} bytes, full ${firstMessage.byteLength}`);
+  });
+  await check('float32 arrays: unchanged + z_only + sparse as floats decode to a float32 reply of the new value, the nearest floats of its doubles', async () => {
+    const float32 = ['vertices', 'force_densities', 'axial_forces', 'reaction_vectors'];
+    const first32 = decodeArrayMessage(await request({ ...get, float32, sparse: true }));
+    const known = {}, known_xy = {};
+    for (const [name, a] of Object.entries(first32.arrays_by_name)) { known[name] = a.digest; if (a.xy_digest) known_xy[name] = a.xy_digest; }
+    assert.equal((await request({ op: 'set', param: 'hs.target_rise', value: 0.75 })).ok, true);
+    const update = decodeArrayMessage(await request({ ...get, known, known_xy, float32, sparse: true }), () => first32.arrays_by_name);
+    const listed = Object.fromEntries(update.arrays.map((a) => [a.name, a]));
+    assert.deepEqual([listed.vertices.z_only, listed.vertices.element, listed.faces.unchanged, listed.reaction_vectors.sparse_rows > 0], [true, 'float32', true, true]);
+    const full = decodeArrayMessage(await request(get));
+    for (const name of float32) {
+      const got = update.arrays_by_name[name];
+      assert.equal(got.data.constructor, Float32Array, name);
+      assert.ok(Buffer.from(got.data.buffer, got.data.byteOffset, got.data.byteLength).equals(Buffer.from(Float32Array.from(full.arrays_by_name[name].data).buffer)), `${name}: not the nearest floats of the doubles`);
+    }
+    sameArrays(update.arrays_by_name, decodeArrayMessage(await request({ ...get, float32 })).arrays_by_name, 'float32 update');
+    // an array held as float32 and not sent again must not pass for the doubles
+    const asDoubles = await request({ ...get, arrays: ['axial_forces'], known: { axial_forces: listed.axial_forces.digest } });
+    assert.throws(() => decodeArrayMessage(asDoubles, () => update.arrays_by_name), /was not sent and the page does not have it \(as float64\)/);
   });
   await check('a reply in parts ("part_bytes") is joined to the whole message', async () => {
     const whole = decodeArrayMessage(await request(get)), joined = decodeArrayMessage(await request({ ...get, part_bytes: 1024 }));

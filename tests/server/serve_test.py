@@ -1,6 +1,7 @@
 """`vaultgraph serve` without a browser: static files and path traversal, the Origin check,
 the session protocol over the WebSocket (binary geometry checked against `vaultgraph run`),
 z-only updates of the vertices and replies in parts (both the same bytes as a whole reply),
+float32 arrays (run's doubles rounded to the nearest float),
 bad and oversized messages, a client that disconnects mid-evaluation, two clients seeing each
 other's changes, a Path param refused (the server reads only the files the graph names), cancel (of the running evaluation and of those queued behind it), live
 reload of the graph file (and a broken save), the loopback bind by default (the kernel's
@@ -56,7 +57,7 @@ def decode_arrays(message):
     """The binary reply format of docs/session-protocol.md, decoded independently."""
     (length,) = struct.unpack_from("<I", message, 0)
     header = json.loads(message[4:4 + length])
-    kinds = {"float64": "d", "int32": "i", "uint8": "B"}
+    kinds = {"float64": "d", "float32": "f", "int32": "i", "uint8": "B"}
     arrays = {}
     for a in header["arrays"]:
         if a.get("unchanged"):  # the client said it has this one ("known"): not sent
@@ -354,6 +355,53 @@ class ServeTest(unittest.TestCase):
         reply, _ = c.request({**get, "known_xy": ["vertices"]})
         self.assertFalse(reply["ok"])
         self.assertIn('"known_xy" must be an object of array names to digests', reply["error"][0]["message"])
+        c.ws.close()
+
+    def test_float32_arrays_are_the_nearest_floats_of_the_doubles(self):
+        c = Client(self.port)
+        get = {"op": "get", "output": "vault", "binary": True, "sparse": True}
+        narrowed = ["force_densities", "axial_forces", "reaction_vectors", "vertices"]
+        to_float = lambda xs: list(struct.unpack(f"<{len(xs)}f", struct.pack(f"<{len(xs)}f", *xs)))
+        full_reply, full = c.request(get)
+        reply, arrays = c.request({**get, "float32": narrowed})
+        self.assertTrue(reply["ok"], reply)
+        by_name, full_by_name = ({a["name"]: a for a in r["arrays"]} for r in (reply, full_reply))
+        vault = self.run_json()["vault"]
+        flat = lambda rows: [x for r in rows for x in r] if rows and isinstance(rows[0], list) else list(rows)
+        for name, a in by_name.items():
+            if name in narrowed:  # run's doubles rounded to the nearest float, half the bytes
+                self.assertEqual(a["element"], "float32", name)
+                self.assertEqual(list(arrays[name]), to_float(flat(vault[name])), name)
+                k, width = a.get("sparse_rows"), math.prod(a["shape"][1:])
+                self.assertEqual(a["bytes"], 4 * len(arrays[name]) if k is None else (4 * k + 7) // 8 * 8 + 4 * k * width, name)
+            else:  # the others as they were
+                self.assertEqual(a["element"], full_by_name[name]["element"], name)
+                self.assertEqual(arrays[name], full[name], name)
+            # the digests are those of the value's own arrays (the doubles)
+            self.assertEqual(a["digest"], full_by_name[name]["digest"], name)
+        self.assertEqual(by_name["reaction_vectors"].get("sparse_rows"), full_by_name["reaction_vectors"].get("sparse_rows"))
+        saved = sum(full_by_name[name]["bytes"] for name in narrowed) / 2
+        self.assertLess(reply["message_bytes"], full_reply["message_bytes"] - 0.95 * saved)
+        # a HeightSolve move with x, y known: the z column alone, as floats
+        xy = {"vertices": full_by_name["vertices"]["xy_digest"]}
+        try:
+            reply, _ = c.request({"op": "set", "param": "hs.target_rise", "value": 0.7})
+            self.assertTrue(reply["ok"], reply)
+            reply, arrays = c.request({**get, "known_xy": xy, "float32": ["vertices"], "arrays": ["vertices"]})
+            vertices = reply["arrays"][0]
+            self.assertEqual((vertices["element"], vertices.get("z_only"), vertices["bytes"]),
+                             ("float32", True, 4 * len(vault["vertices"])))
+            after = self.run_json("hs.target_rise=0.7")["vault"]
+            self.assertEqual(list(arrays["vertices"]), to_float([v[2] for v in after["vertices"]]))
+        finally:
+            c.request({"op": "set", "param": "hs.target_rise", "value": 0.0})
+        for bad, message in [(["faces"], "\"float32\" names 'faces', an array of int32, not float64"),
+                             (["loads"], "\"float32\" names 'loads', which is not sent"),
+                             ("all", '"float32" must be a list of array names'),
+                             ([1], '"float32" must be a list of array names')]:
+            reply, _ = c.request({**get, "arrays": ["vertices", "faces"], "float32": bad})
+            self.assertFalse(reply["ok"], bad)
+            self.assertIn(message, reply["error"][0]["message"], bad)
         c.ws.close()
 
     def test_bad_and_oversized_messages_get_error_replies(self):

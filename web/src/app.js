@@ -161,6 +161,15 @@ function arraysDrawn(graph, name) {
     ? ['vertices', 'faces', 'edges', 'hidden', 'supported', 'force_densities', 'axial_forces', 'reaction_vectors'] : true;
 }
 
+/// The arrays of output `name` that may come as float32: a large network's force densities
+/// and edge forces (drawn by an EdgedSurface, whose force texture is float32 anyway; the 2D
+/// panels' colours and the hover's values have 7 digits). Half the bytes of a HeightSolve
+/// move (2.4 of its 5.4 MiB at 10^5 vertices). The vertices stay doubles (the .3dm export and
+/// the positions relative to the origin keep 1e-6 m); a small network comes all in doubles.
+function arraysInFloat32(graph, name) {
+  return view.edged && outputType(graph, name) === 'ThrustNetwork' ? ['force_densities', 'axial_forces'] : [];
+}
+
 async function onGraph(graph) {
   studio.graph = graph;
   $('file').textContent = graph.file;
@@ -195,7 +204,7 @@ async function refresh() {
   // (a record, e.g. the force-density summary, is small: its numbers are shown as metrics)
   const others = Object.keys(graph.outputs).filter((name) => name !== shown)
     .map((name) => [name, outputType(graph, name) === 'Record' ? connection.request({ op: 'get', output: name }) : connection.getMetrics(name)]);
-  const shownReply = shown ? timed('get shown output', () => connection.getArrays(shown, arraysDrawn(graph, shown))) : null;
+  const shownReply = shown ? timed('get shown output', () => connection.getArrays(shown, arraysDrawn(graph, shown), arraysInFloat32(graph, shown))) : null;
   // the force diagram's dual edges next (only when they changed: getArrays) and the linked
   // thickness of the measure; the node stats come after the frame
   const dualReply = shown ? forceDiagramArrays(graph) : null;
@@ -210,7 +219,7 @@ async function refresh() {
     if (queuedSet) { studio.staleSkipped = (studio.staleSkipped ?? 0) + 1; return; }
     if (reply.ok && reply.arrays_by_name) {
       metrics[shown] = reply.metrics ?? {};
-      studio.network = reply;  // the last drawn network, in doubles (for the .3dm export)
+      studio.network = reply;  // the last drawn network, its vertices in doubles (for the .3dm export)
       await timed('3D view', () => view.setNetwork(reply));
       mark('3D view updated');
       // bench/serve (studio.timeGpu): wait for the GPU to upload and draw it (a 1-pixel read),
@@ -346,20 +355,36 @@ function requestSet(address, value) {
   if (!busy) drain();
 }
 
+/// One round trip per numeric move: the gets of the redraw go right behind the set, without
+/// waiting for its reply (the server answers a client's requests in order, so they see the
+/// new value; a refused set leaves the graph as it was, and the redraw shows the last good
+/// picture, from the cache). A value of another kind may change a node's mode, hence its
+/// controls: its set is answered before the redraw.
 async function drain() {
   busy = true;
   while (queuedSet) {
     const { address, value } = queuedSet;
     queuedSet = null;
-    mark('set sent');
-    const reply = await connection.request({ op: 'set', param: address, value });
-    mark('set replied');
-    if (!reply.ok) { showErrors(reply.error); setStatus('the change was refused; showing the last good picture'); continue; }
-    studio.sets[address] = value;
     const [id, name] = address.split('.');
     const node = studio.graph.nodes.find((n) => n.id === id);
-    if (node) node.params[name] = value;
-    if (typeof value !== 'number') await describeControls();  // a mode may have changed
+    const had = node ? node.params[name] : undefined;
+    if (node) node.params[name] = value;  // (thicknessOf reads it)
+    const setReply = connection.request({ op: 'set', param: address, value });
+    mark('set sent');
+    const pipelined = typeof value === 'number';
+    const redraw = pipelined ? refresh() : null;
+    const reply = await setReply;
+    mark('set replied');
+    if (!reply.ok) {
+      if (node) node.params[name] = had;
+      await redraw;
+      showErrors(reply.error);
+      setStatus('the change was refused; showing the last good picture');
+      continue;
+    }
+    studio.sets[address] = value;
+    if (pipelined) { await redraw; continue; }
+    await describeControls();  // a mode may have changed
     if (!queuedSet) await refresh();
   }
   busy = false;

@@ -9,7 +9,7 @@
 // as "known" (and the xy digests of 3D points as "known_xy"), so the server sends only the
 // arrays that changed (after a HeightSolve param: the heights alone of the vertices, the
 // forces, not the faces and edges), and asks for "sparse" arrays (the reaction vectors come
-// as the rows of the supports).
+// as the rows of the supports) and, for arrays that are only drawn, "float32".
 
 /// The reply of one binary message, its arrays by name; an array the server marked
 /// "unchanged" (not sent) is taken from previousOf(header) (name -> {data, shape, digest});
@@ -19,7 +19,7 @@
 export function decodeArrayMessage(buffer, previousOf = () => ({})) {
   const headerLength = new DataView(buffer).getUint32(0, true);
   const header = JSON.parse(new TextDecoder().decode(new Uint8Array(buffer, 4, headerLength)));
-  const kinds = { float64: Float64Array, int32: Int32Array, uint8: Uint8Array };
+  const kinds = { float64: Float64Array, float32: Float32Array, int32: Int32Array, uint8: Uint8Array };
   const previous = previousOf(header);
   header.arrays_by_name = {};
   header.changed = new Set();
@@ -27,7 +27,7 @@ export function decodeArrayMessage(buffer, previousOf = () => ({})) {
   for (const a of header.arrays) {
     const had = previous[a.name];
     if (a.unchanged) {
-      if (had?.digest !== a.digest) throw new Error(`array '${a.name}' was not sent and the page does not have it`);
+      if (had?.digest !== a.digest || had.element !== a.element) throw new Error(`array '${a.name}' was not sent and the page does not have it (as ${a.element})`);
       header.arrays_by_name[a.name] = had;
       continue;
     }
@@ -39,12 +39,12 @@ export function decodeArrayMessage(buffer, previousOf = () => ({})) {
       const values = new Kind(buffer, start, a.sparse_rows * width);
       data = new Kind(count);
       for (let k = 0; k < rows.length; ++k) data.set(values.subarray(k * width, (k + 1) * width), rows[k] * width);
-    } else if (a.z_only) {  // [n, 3] doubles: x and y from the array the page has, z as sent
-      if (had?.xy_digest !== a.xy_digest) throw new Error(`array '${a.name}': z was sent without x, y and the page does not have them`);
-      data = new Float64Array(had.data);
+    } else if (a.z_only) {  // [n, 3] points: x and y from the array the page has, z as sent
+      if (had?.xy_digest !== a.xy_digest || had.element !== a.element) throw new Error(`array '${a.name}': z was sent without x, y and the page does not have them (as ${a.element})`);
+      data = new Kind(had.data);
       for (let i = 0; i < sent.length; ++i) data[3 * i + 2] = sent[i];
     }
-    header.arrays_by_name[a.name] = { data, shape: a.shape, digest: a.digest, xy_digest: a.xy_digest };
+    header.arrays_by_name[a.name] = { data, shape: a.shape, element: a.element, digest: a.digest, xy_digest: a.xy_digest };
     header.changed.add(a.name);
   }
   return header;
@@ -124,17 +124,20 @@ export class Connection {
     });
   }
   /// A binary get of `output` (`arrays`: true or a list of names) that sends the digests of
-  /// the arrays the page has from its last reply: only changed arrays cross the wire.
-  getArrays(output, arrays) {
+  /// the arrays the page has from its last reply: only changed arrays cross the wire. The
+  /// float64 arrays named in `float32` come as float32 (half the bytes; the page draws in
+  /// float32); an array the page holds in the other element type is sent again.
+  getArrays(output, arrays, float32 = []) {
     const have = this.known.get(output) ?? {}, known = {}, known_xy = {};
+    const elementOf = (name, a) => (float32.includes(name) ? 'float32' : a.element === 'float32' ? 'float64' : a.element);
     for (const [name, a] of Object.entries(have))
-      if (arrays === true || arrays.includes(name)) {
+      if ((arrays === true || arrays.includes(name)) && a.element === elementOf(name, a)) {
         known[name] = a.digest;
         if (a.xy_digest) known_xy[name] = a.xy_digest;
       }
     const id = this.nextId;
     this.outputOf.set(id, output);
-    return this.request({ op: 'get', output, binary: true, arrays, known, known_xy, sparse: true, ...this.timingFlag() });
+    return this.request({ op: 'get', output, binary: true, arrays, known, known_xy, sparse: true, ...(float32.length ? { float32 } : {}), ...this.timingFlag() });
   }
   /// Only the type and metrics of `output` (no value).
   getMetrics(output) {
