@@ -86,13 +86,15 @@ function summary({ out, stages, engine, frames, bytes, timeline }) {
 
 /// Request to decoded arrays of the (cached) shown output, `times` times: the median in ms,
 /// as one message as the page's gets (or in 64 KiB parts: `parts`).
-async function transfer(page, times, parts = false) {
-  return page.evaluate(async (times, parts) => {
+/// With `float32`, the arrays the page's moves take as float32 come so (a page without that
+/// option has no such arrays: the same request as without).
+async function transfer(page, times, parts = false, float32 = false) {
+  return page.evaluate(async (times, parts, float32) => {
     const ms = [];
-    for (let k = 0; k < times; ++k) ms.push(await window.studio.timeTransfer(parts));
+    for (let k = 0; k < times; ++k) ms.push(await window.studio.timeTransfer(parts, float32));
     ms.sort((a, b) => a - b);
     return { median: ms[Math.floor(ms.length / 2)], bytes: window.studio.lastTransferBytes };
-  }, times, parts);
+  }, times, parts, float32);
 }
 
 const browser = await launchBrowser();
@@ -108,9 +110,10 @@ for (const n of (sizesText ?? '100,317').split(',').map(Number)) {
     const vertices = await page.evaluate(() => window.studio.vertexCount);
     console.log(`--- ${vertices} vertices (nx = ny = ${n})`);
     console.log(`first full picture after page load: ${Date.now() - loaded} ms (includes the first evaluation of the graph)`);
-    for (const parts of [false, true]) {
-      const t = await transfer(page, 7, parts);
-      console.log(`network to the page (binary get of the cached output, request to typed arrays, ${parts ? 'in 64 KiB parts' : 'one message, as the page gets it'}): median ${t.median.toFixed(1)} ms for ${(t.bytes / 2 ** 20).toFixed(1)} MiB`);
+    for (const [parts, float32] of [[false, false], [true, false], [false, true]]) {
+      const t = await transfer(page, 7, parts, float32);
+      const how = parts ? 'in 64 KiB parts' : float32 ? 'one message, the forces as float32 as the page\'s moves get them' : 'one message, all doubles';
+      console.log(`network to the page (binary get of the cached output, request to typed arrays, ${how}): median ${t.median.toFixed(1)} ms for ${(t.bytes / 2 ** 20).toFixed(1)} MiB`);
     }
     for (const hsParam of hsParams) {
       let start = await page.evaluate((p) => window.studio.graph.nodes.find((x) => x.id === p.split('.')[0])?.params[p.split('.')[1]], hsParam);

@@ -78,11 +78,11 @@ try {
     await move(page, 'ld.density', [30]);
     await page.waitForFunction(() => window.studio.ready && window.studio.sets['ld.density'] !== undefined, { timeout: 120000 });
     const got = await page.evaluate(() => {
-      const v = window.studio.view, get = window.sent.find((m) => m.op === 'get' && m.output === 'vault');
+      const v = window.studio.view, gets = window.sent.filter((m) => m.op === 'get' && m.output === 'vault'), get = gets[0];
       return {
         density: window.studio.sets['ld.density'], rise: window.studio.rise, changed: [...window.studio.network.changed],
-        known: Object.keys(get.known), float32: get.float32, order: window.order,
-        elements: Object.fromEntries(window.studio.network.arrays.map((a) => [a.name, a.element])),
+        known: Object.keys(get.known), gets: gets.map((m) => ({ arrays: m.arrays, float32: m.float32 })), order: window.order,
+        elements: Object.fromEntries(Object.entries(window.studio.network.arrays_by_name).map(([name, a]) => [name, a.element])),
         sameSurface: v.surface.userData.first === true,
         sameTextures: v.edged.positionTexture.userData.first === true && v.edged.forceTexture.userData.first === true,
         positions: Array.from(v.positions), forces: Array.from(v.edged.forces), faceEdges: Array.from(v.edged.faceEdgeTexture.image.data),
@@ -96,8 +96,10 @@ try {
     assert.ok(got.changed.includes('vertices') && got.changed.includes('axial_forces'), `sent: ${got.changed}`);
     // the get of the shown output went before the set's reply came (the server answers in order)
     assert.ok(got.order.indexOf('sent get vault') >= 0 && got.order.indexOf('sent get vault') < got.order.indexOf('replied set'), `order: ${got.order}`);
-    // a large network's forces come as float32 (the vertices as doubles)
-    assert.deepEqual(got.float32, ['force_densities', 'axial_forces']);
+    // a large network's forces come as float32 (the vertices as doubles), the force densities
+    // (the 2D panels' and the hover's) in a get of their own behind the picture's arrays
+    assert.deepEqual(got.gets, [{ arrays: ['vertices', 'faces', 'edges', 'hidden', 'supported', 'axial_forces', 'reaction_vectors'], float32: ['axial_forces'] },
+      { arrays: ['force_densities'], float32: ['force_densities'] }]);
     assert.deepEqual([got.elements.force_densities, got.elements.axial_forces, got.elements.vertices], ['float32', 'float32', 'float64']);
     assert.ok(got.sameSurface && got.sameTextures, 'the surface and its textures are the objects drawn first');
     // float32 positions relative to the origin (kept in double): within float32 round-off

@@ -166,6 +166,15 @@ function arraysDrawn(graph, name) {
 /// panels' colours and the hover's values have 7 digits). Half the bytes of a HeightSolve
 /// move (2.4 of its 5.4 MiB at 10^5 vertices). The vertices stay doubles (the .3dm export and
 /// the positions relative to the origin keep 1e-6 m); a small network comes all in doubles.
+/// The arrays of the 3D picture: arraysDrawn but a thrust network's force densities, which
+/// only the 2D panels (drawn after the frame) and the hover read: they come in a get of their
+/// own right behind it, answered after it, so that the picture's bytes do not wait for them
+/// (1.2 MB of float32 at 10^5 vertices).
+function pictureArrays(graph, name) {
+  const drawn = arraysDrawn(graph, name);
+  return drawn === true ? true : drawn.filter((array) => array !== 'force_densities');
+}
+
 function arraysInFloat32(graph, name) {
   return view.edged && outputType(graph, name) === 'ThrustNetwork' ? ['force_densities', 'axial_forces'] : [];
 }
@@ -204,7 +213,8 @@ async function refresh() {
   // (a record, e.g. the force-density summary, is small: its numbers are shown as metrics)
   const others = Object.keys(graph.outputs).filter((name) => name !== shown)
     .map((name) => [name, outputType(graph, name) === 'Record' ? connection.request({ op: 'get', output: name }) : connection.getMetrics(name)]);
-  const shownReply = shown ? timed('get shown output', () => connection.getArrays(shown, arraysDrawn(graph, shown), arraysInFloat32(graph, shown))) : null;
+  const shownReply = shown ? timed('get shown output', () => connection.getArrays(shown, pictureArrays(graph, shown), arraysInFloat32(graph, shown))) : null;
+  const densitiesReply = shown && pictureArrays(graph, shown) !== true ? connection.getArrays(shown, ['force_densities'], arraysInFloat32(graph, shown)) : null;
   // the force diagram's dual edges next (only when they changed: getArrays) and the linked
   // thickness of the measure; the node stats come after the frame
   const dualReply = shown ? forceDiagramArrays(graph) : null;
@@ -218,6 +228,8 @@ async function refresh() {
     // a newer slider value is waiting (drain): draw that one instead of this stale picture
     if (queuedSet) { studio.staleSkipped = (studio.staleSkipped ?? 0) + 1; return; }
     if (reply.ok && reply.arrays_by_name) {
+      // the force densities join the network's arrays when they come (the hover reads them)
+      densitiesReply?.then((d) => { if (d.ok && d.arrays_by_name?.force_densities) reply.arrays_by_name.force_densities = d.arrays_by_name.force_densities; });
       metrics[shown] = reply.metrics ?? {};
       studio.network = reply;  // the last drawn network, its vertices in doubles (for the .3dm export)
       await timed('3D view', () => view.setNetwork(reply));
@@ -233,6 +245,7 @@ async function refresh() {
       setText($('reaction-legend'), view.reactionMax > 0
         ? `blue arrows: 3D support reactions, the longest ${fmt(view.reactionMax)} ${units.reaction ?? ''} (1 m of arrow = ${fmt(1 / view.reactionScale)} ${units.reaction ?? ''})` : '');
       panels = async () => {
+        await densitiesReply;
         let horizontal = null;  // both 2D panels' colours: r_e·|e_H|
         if (a.edges) {
           // the plan's segments change only with the vertices' x, y or the edges
@@ -480,10 +493,13 @@ $('export-set').addEventListener('click', () => { const t = $('set-list'); t.hid
 studio.originOf = () => view.origin;
 studio.timeRender = (times) => view.timeRender(times);  // bench/serve
 /// bench/serve: ms from a binary `get` of the shown output to its decoded typed arrays, all
-/// of the drawn arrays (none known), as the page's own gets, or in 64 KiB parts (`parts`).
-studio.timeTransfer = async (parts = false) => {
+/// of the drawn arrays (none known), as the page's own gets, or in 64 KiB parts (`parts`),
+/// all in doubles or (`float32`) the arrays the page takes as float32 (arraysInFloat32).
+studio.timeTransfer = async (parts = false, float32 = false) => {
+  const narrowed = float32 ? arraysInFloat32(studio.graph, shown) : [];
   const t = performance.now();
-  const reply = await connection.request({ op: 'get', output: shown, binary: true, arrays: arraysDrawn(studio.graph, shown), sparse: true, ...(parts ? { part_bytes: 1 << 16 } : {}) });
+  const reply = await connection.request({ op: 'get', output: shown, binary: true, arrays: arraysDrawn(studio.graph, shown), sparse: true,
+    ...(parts ? { part_bytes: 1 << 16 } : {}), ...(narrowed.length ? { float32: narrowed } : {}) });
   const ms = performance.now() - t;
   studio.lastTransferBytes = reply.byteLength;
   return ms;

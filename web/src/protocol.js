@@ -5,7 +5,7 @@
 // as one message (without DevTools attached chromium receives one 14 MiB message in ~80 ms,
 // half the time of the same bytes in 64 KiB parts: docs/performance.md; a reply sent in parts,
 // "part_bytes", is joined by PartJoiner).
-// Connection.getArrays keeps the arrays of each output's last reply and sends their digests
+// Connection.getArrays keeps the arrays of each output's last replies and sends their digests
 // as "known" (and the xy digests of 3D points as "known_xy"), so the server sends only the
 // arrays that changed (after a HeightSolve param: the heights alone of the vertices, the
 // forces, not the faces and edges), and asks for "sparse" arrays (the reaction vectors come
@@ -112,7 +112,8 @@ export class Connection {
       output = this.outputOf.get(header.id);
       return this.known.get(output) ?? {};
     });
-    if (output !== undefined) this.known.set(output, reply.arrays_by_name);
+    // (merged: a get of some of the output's arrays keeps the others the page has)
+    if (output !== undefined) this.known.set(output, { ...this.known.get(output), ...reply.arrays_by_name });
     return reply;
   }
   /// Sends one request; resolves with its reply (ok or not).
@@ -128,6 +129,7 @@ export class Connection {
   /// float64 arrays named in `float32` come as float32 (half the bytes; the page draws in
   /// float32); an array the page holds in the other element type is sent again.
   getArrays(output, arrays, float32 = []) {
+    float32 = float32.filter((name) => arrays === true || arrays.includes(name));
     const have = this.known.get(output) ?? {}, known = {}, known_xy = {};
     const elementOf = (name, a) => (float32.includes(name) ? 'float32' : a.element === 'float32' ? 'float64' : a.element);
     for (const [name, a] of Object.entries(have))
