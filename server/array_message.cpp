@@ -121,9 +121,15 @@ ArrayPlan planOf(const ValueArray& a, bool narrow, const std::map<std::string, s
   const auto kxy = knownXy.find(a.name);
   plan.zOnly =
       !plan.unchanged && isPoints3(a) && kxy != knownXy.end() && kxy->second == plan.xyDigest;
-  if (sparse && !plan.unchanged && !plan.zOnly)
-    plan.rowsSent = sparseRows(a.shape, plan.data, plan.bytes);
+  if (sparse && !plan.unchanged) plan.rowsSent = sparseRows(a.shape, plan.data, plan.bytes);
   const std::size_t rowCount = plan.rowsSent ? plan.rowsSent->size() : 0;
+  // both possible (reaction vectors after a load change: their x, y stay): the smaller one
+  if (plan.zOnly && plan.rowsSent) {
+    if (roundUp8(4 * rowCount) + rowCount * plan.rowBytes < a.shape[0] * plan.elementBytes)
+      plan.zOnly = false;
+    else
+      plan.rowsSent.reset();
+  }
   plan.size = plan.unchanged  ? 0
               : plan.zOnly    ? a.shape[0] * plan.elementBytes
               : plan.rowsSent ? roundUp8(4 * rowCount) + rowCount * plan.rowBytes

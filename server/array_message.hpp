@@ -14,7 +14,8 @@
 //                with `sparse`, an array most of whose rows (first dimension) are all zero
 //                bytes is listed with "sparse_rows": K and its bytes are the K indices of the
 //                other rows (int32, zero-padded to a multiple of 8) then those K rows (the
-//                reaction vectors: non-zero at the supports only); an array the request
+//                reaction vectors: non-zero at the supports only; of z_only and sparse rows,
+//                both possible, the smaller); an array the request
 //                named in "float32" (float64 arrays only) is listed with "element": "float32"
 //                and its elements go as the nearest floats (half the bytes: what the page
 //                draws with), in every form above; its digests stay those of the doubles

@@ -357,6 +357,30 @@ class ServeTest(unittest.TestCase):
         self.assertIn('"known_xy" must be an object of array names to digests', reply["error"][0]["message"])
         c.ws.close()
 
+    def test_of_z_only_and_sparse_rows_the_smaller_goes(self):
+        # a load change keeps the reactions' horizontal parts (r_e and the plan fix them):
+        # both forms are possible for the reaction vectors, and their supports' rows are smaller
+        c = Client(self.port)
+        get = {"op": "get", "output": "vault", "binary": True, "sparse": True}
+        reply, _ = c.request(get)
+        known = {a["name"]: a["digest"] for a in reply["arrays"]}
+        xy = {a["name"]: a["xy_digest"] for a in reply["arrays"] if "xy_digest" in a}
+        try:
+            self.assertTrue(c.request({"op": "set", "param": "ld.density", "value": 30})[0]["ok"])
+            reply, arrays = c.request({**get, "known": known, "known_xy": xy})
+            by_name = {a["name"]: a for a in reply["arrays"]}
+            self.assertEqual(by_name["reaction_vectors"]["xy_digest"], xy["reaction_vectors"])  # z_only was possible
+            self.assertNotIn("z_only", by_name["reaction_vectors"])
+            k = by_name["reaction_vectors"]["sparse_rows"]
+            self.assertLess(by_name["reaction_vectors"]["bytes"], 8 * by_name["reaction_vectors"]["shape"][0])
+            self.assertEqual(list(arrays["reaction_vectors"]),
+                             [x for r in self.run_json("ld.density=30")["vault"]["reaction_vectors"] for x in r])
+            self.assertGreater(k, 0)
+            self.assertTrue(by_name["vertices"]["z_only"])  # no zero rows: z alone is smaller
+        finally:
+            c.request({"op": "set", "param": "ld.density", "value": 20.0})
+        c.ws.close()
+
     def test_float32_arrays_are_the_nearest_floats_of_the_doubles(self):
         c = Client(self.port)
         get = {"op": "get", "output": "vault", "binary": True, "sparse": True}
