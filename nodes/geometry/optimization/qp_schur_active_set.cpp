@@ -564,6 +564,12 @@ bool SchurActiveSet::solve(const Vec& q, const Vec& l, const Vec& u, double tol,
     }
     best = changes;
     best_state = cur;
+    // a large batch factorizes G at its set: bordering each changed row costs more then (a
+    // forward solve, a C column against every border row, an O(k^2) update of C per row)
+    if (changes > I.opt.max_batch_border) {
+      if (!I.refactor(next, st)) return false;  // cur (= I.state) is `next` now
+      continue;
+    }
     for (int i = 0; i < m; ++i)
       if (next[i] != cur[i]) I.set_state(cur, i, next[i]);
   }

@@ -32,7 +32,8 @@
 // the best iterate, then a quarter, ...) when it does not; then dual steps of Goldfarb &
 // Idnani (1983), one row at a time with a ratio test (the dual objective rises strictly: no
 // cycling), on the same factorization. G_S0 is refactorized at the current set when the
-// border grows past max_border rows or a pivot of C falls below 1e-4 delta. The result is an active
+// border grows past max_border rows or a pivot of C falls below 1e-4 delta, and at a batch's
+// set when that batch changes more than max_batch_border rows. The result is an active
 // set: QpSolver's final solve from it (the same one every path ends with) gives the answer, so its
 // bits do not depend on where the iteration started. Failure (dependent active rows, an
 // ill-conditioned C, an infeasible problem, the budget) is reported, never hidden: the caller falls
@@ -48,7 +49,10 @@ namespace vaultgraph::geometry {
 struct SchurActiveSetOptions {
   int max_border = 150;           ///< refactorize G at the current set beyond this many rows
   int max_batch_iterations = 12;  ///< primal-dual (batch) iterations before the dual steps
-  int max_dual_steps = 600;       ///< Goldfarb-Idnani steps (added + dropped rows)
+  /// a batch changing more rows than this factorizes G at its set instead of bordering them
+  /// (qpdrag at 758 vertices: 60-90 rows per first batch, ~0.4 ms bordered, ~0.2 ms refactored)
+  int max_batch_border = 40;
+  int max_dual_steps = 600;  ///< Goldfarb-Idnani steps (added + dropped rows)
 };
 
 struct SchurActiveSetStats {
