@@ -15,6 +15,7 @@
 #include "geometry/optimization/qp_dual_active_set.hpp"
 #include "geometry/optimization/qp_interior_point.hpp"
 #include "geometry/optimization/qp_normal_matrix.hpp"
+#include "geometry/optimization/qp_schur_active_set.hpp"
 #include "geometry/optimization/qp_solver.hpp"
 #include "geometry/processing/qp_edit.hpp"
 #include "setups.hpp"
@@ -490,6 +491,48 @@ TEST_CASE(
   // the warm starts ran the Schur-complement method, not the fallbacks (every one of them
   // when it works; a broken method would fall back and still be right)
   CHECK(schur == starts);
+}
+
+TEST_CASE(
+    "qp: the Schur-complement method refactorizing at every batch's set finds CGAL's active "
+    "set along the same iterates as bordering every row",
+    "[qp][schur]") {
+  // max_batch_border only chooses how a batch's set is factorized (G_S0 anew, or the border of
+  // the kept one): from the empty set both must take the same steps to the optimum's rows
+  std::mt19937 rng(41);
+  int refactored_batches = 0;
+  for (int trial = 0; trial < 6; ++trial) {
+    const int n = 16 + 6 * trial, m = 3 * n;
+    const Qp p = random_diagonal_qp(rng, n, 3, 1);
+    INFO("trial " << trial << ": n " << n << ", m " << m);
+    const auto ref = cgal_solve(p);
+    REQUIRE(ref);
+    // the optimum's active rows from CGAL's x (equality rows 2)
+    const Vec ax = p.A * *ref;
+    std::vector<signed char> truth(std::size_t(m), 0);
+    for (int i = 0; i < m; ++i)
+      truth[i] = p.l[i] == p.u[i]                  ? 2
+                 : std::abs(ax[i] - p.l[i]) < 1e-9 ? -1
+                 : std::abs(ax[i] - p.u[i]) < 1e-9 ? 1
+                                                   : 0;
+    const Vec pd = p.P.diagonal();
+    std::vector<signed char> act[2];
+    SchurActiveSetStats st[2];
+    for (int k = 0; k < 2; ++k) {
+      SchurActiveSetOptions o;
+      o.max_batch_border = k == 0 ? 0 : m;
+      SchurActiveSet schur(p.A, pd, o);
+      act[k].assign(std::size_t(m), 0);
+      act[k][0] = 2;  // the equality row
+      REQUIRE(schur.solve(p.q, p.l, p.u, 1e-9, act[k], st[k]));
+      CHECK(act[k] == truth);
+    }
+    CHECK(st[0].batch_iterations == st[1].batch_iterations);
+    CHECK(st[0].dual_steps == st[1].dual_steps);
+    CHECK(st[0].refactorizations >= st[1].refactorizations);
+    refactored_batches += st[0].refactorizations - st[1].refactorizations;
+  }
+  CHECK(refactored_batches > 0);  // the refactorizing path ran
 }
 
 TEST_CASE(
