@@ -141,6 +141,7 @@ struct SchurActiveSet::Impl {
   double delta = 0;
   SpMat G;                // G = A P^-1 A^T, all rows (columns sorted)
   std::vector<int> rank;  // per row: its place in a fill-reducing (AMD) order of G
+  SpMat G_upper;          // G's entries (i, j) with rank[i] <= rank[j]: G_S0's upper triangle
 
   // the factorization of G_S0 + delta I = L D L^T, S0 in `rank` order (L unit lower)
   bool factored = false;
@@ -204,9 +205,9 @@ struct SchurActiveSet::Impl {
     Ci.clear();
     Cx.clear();
     for (int k = 0; k < s0; ++k) {
-      for (SpMat::InnerIterator it(G, S0[k]); it; ++it) {
-        const int r = pos0[it.row()];
-        if (r >= 0 && r <= k) Ci.push_back(r), Cx.push_back(it.value() + (r == k ? delta : 0.0));
+      for (SpMat::InnerIterator it(G_upper, S0[k]); it; ++it) {
+        const int r = pos0[it.row()];  // <= k: S0 is in rank order
+        if (r >= 0) Ci.push_back(r), Cx.push_back(it.value() + (r == k ? delta : 0.0));
       }
       Cp[k + 1] = int(Ci.size());
     }
@@ -483,6 +484,8 @@ SchurActiveSet::SchurActiveSet(const SpMat& A, const Vec& p, const SchurActiveSe
   else
     for (int k = 0; k < I.m; ++k)
       I.rank[k] = k;
+  I.G_upper = I.G;
+  I.G_upper.prune([&](Eigen::Index i, Eigen::Index j, double) { return I.rank[i] <= I.rank[j]; });
 }
 
 SchurActiveSet::~SchurActiveSet() = default;
@@ -579,13 +582,19 @@ bool SchurActiveSet::solve(const Vec& q, const Vec& l, const Vec& u, double tol,
   for (;;) {
     if (!evaluate()) return false;
     const double yt = ytol();
-    bool dropped = false;
+    std::vector<int> wrong;
     for (int i = 0; i < m; ++i)
-      if ((cur[i] == -1 && y[i] > yt) || (cur[i] == 1 && y[i] < -yt)) {
+      if ((cur[i] == -1 && y[i] > yt) || (cur[i] == 1 && y[i] < -yt)) wrong.push_back(i);
+    if (wrong.empty()) break;
+    if (int(wrong.size()) > I.opt.max_batch_border) {  // as a large batch: G at the new set
+      std::vector<signed char> next = cur;
+      for (int i : wrong)
+        next[i] = 0;
+      if (!I.refactor(next, st)) return false;
+    } else {
+      for (int i : wrong)
         I.set_state(cur, i, 0);
-        dropped = true;
-      }
-    if (!dropped) break;
+    }
   }
   for (;;) {
     // the most violated row

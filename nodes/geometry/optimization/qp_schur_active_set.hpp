@@ -32,12 +32,12 @@
 // the best iterate, then a quarter, ...) when it does not; then dual steps of Goldfarb &
 // Idnani (1983), one row at a time with a ratio test (the dual objective rises strictly: no
 // cycling), on the same factorization. G_S0 is refactorized at the current set when the
-// border grows past max_border rows or a pivot of C falls below 1e-4 delta, and at a batch's
-// set when that batch changes more than max_batch_border rows. The result is an active
-// set: QpSolver's final solve from it (the same one every path ends with) gives the answer, so its
-// bits do not depend on where the iteration started. Failure (dependent active rows, an
-// ill-conditioned C, an infeasible problem, the budget) is reported, never hidden: the caller falls
-// back to the interior point.
+// border grows past max_border rows or a pivot of C falls below 1e-4 delta, and at the new
+// set when a batch (or the pass to dual feasibility) changes more than max_batch_border rows. The
+// result is an active set: QpSolver's final solve from it (the same one every path ends with) gives
+// the answer, so its bits do not depend on where the iteration started. Failure (dependent active
+// rows, an ill-conditioned C, an infeasible problem, the budget) is reported, never hidden: the
+// caller falls back to the interior point.
 #pragma once
 
 #include <Eigen/Sparse>
