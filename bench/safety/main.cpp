@@ -6,8 +6,10 @@
 // formulation on the same triangulated network (a second method). Usage: bench_safety RINGS
 // [objective] [model] [vertex|tributary] [eps_relative (1e-6)] [twist of the odd rings (0.3)];
 // BENCH_ONE_START=1: the first solve only (for timing: no second start, no network (q));
-// BENCH_NO_CONTINUATION=1: the joint model's min_thickness in one solve per start, without the
-// continuation (thrust_in_envelope.hpp).
+// BENCH_REDUCED=1: best_fit / feasible by the reduced method (=only: without Ipopt after it);
+// BENCH_ACTIVE=1: the counts of active (T2) rows and hinges of the answer; BENCH_NO_CONTINUATION=1:
+// the joint model's min_thickness in one solve per start, without the continuation
+// (thrust_in_envelope.hpp).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -18,6 +20,7 @@
 
 #include "geometry/assessment/network_thrust_in_envelope.hpp"
 #include "geometry/assessment/parametric_envelopes.hpp"
+#include "geometry/assessment/reduced_best_fit.hpp"
 #include "geometry/assessment/thrust_in_envelope.hpp"
 #include "geometry/assessment/tributary_loads.hpp"
 #include "heyman_dome.hpp"
@@ -55,6 +58,9 @@ int main(int argc, char** argv) {
   o.self_weight = self_weight_from(self_weight);
   o.eps_relative = eps_relative;
   o.joint_continuation = !std::getenv("BENCH_NO_CONTINUATION");  // one solve per start
+  // best_fit / feasible: BENCH_REDUCED=1 solves by the reduced method (reduced_best_fit.hpp,
+  // Ipopt when it does not solve), else Ipopt on the full NLP
+  if (std::getenv("BENCH_REDUCED")) o.best_fit_solver = BestFitSolver::reduced;
   const auto report = [&](const char* start_name, const auto& solve) {
     const auto start = std::chrono::steady_clock::now();
     const ThrustAssessment a = solve();
@@ -62,10 +68,10 @@ int main(int argc, char** argv) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::printf(
         "%d vertices  %s  %s supports, %s self-weight, %s start: %.3f s, %d Ipopt iterations, "
-        "%s, s = %.5f (t/R = %.5f), objective %.6g, %s\n",
+        "%s, s = %.5f (t/R = %.5f), objective %.10g, %s, solver %s\n",
         n, objective.c_str(), model.c_str(), self_weight.c_str(), start_name, seconds, a.iterations,
         a.status.c_str(), a.thickness_scale, a.thickness_scale * t / R, a.objective_value,
-        a.start.c_str());
+        a.start.c_str(), a.solver.c_str());
     // where the answer touches: support heights, the hinge rings (r / R, distinct to 1e-3)
     // and where each support's reaction line meets the springing plane z = 0, as the
     // offset from the support in units of the half joint t_s / 2 (T4 active at +-1)
@@ -110,7 +116,36 @@ int main(int argc, char** argv) {
         " intrados rings r / R%s; extrados rings r / R%s\n",
         zs_lo, zs_hi, meet_lo, meet_hi, rings_of(a.intrados_contacts).c_str(),
         rings_of(a.extrados_contacts).c_str());
+    if (std::getenv("BENCH_ACTIVE")) {
+      int active = 0, interior = 0;
+      for (double r : a.network.force_densities)
+        if (r > 0) {
+          ++interior;
+          if (r <= 10 * a.eps) ++active;
+        }
+      std::printf("  active: %d of %d (T2) rows with r <= 10 eps (eps %g); %zu + %zu hinges\n",
+                  active, interior, a.eps, a.intrados_contacts.size(), a.extrados_contacts.size());
+    }
   };
+  // BENCH_REDUCED=only: the reduced method alone (no Ipopt after it), at most
+  // BENCH_REDUCED_MAX_IT Newton steps (500)
+  if (const char* mode = std::getenv("BENCH_REDUCED"); mode && std::string(mode) == "only") {
+    const auto start = std::chrono::steady_clock::now();
+    const ThrustProblem P = build_thrust_problem(tri, *dome, o);
+    const double built =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    ReducedBestFitSettings settings;
+    if (const char* m = std::getenv("BENCH_REDUCED_MAX_IT")) settings.max_iterations = std::stoi(m);
+    const NlpSolution sol = solve_reduced_best_fit(P, settings);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() - built;
+    std::printf(
+        "%d vertices  %s  %s supports, reduced method alone: %.3f s (+ %.3f s building "
+        "the problem), %d Newton steps, %s, objective %.10g, violation %.2e\n",
+        n, objective.c_str(), model.c_str(), seconds, built, sol.iterations, sol.status.c_str(),
+        sol.objective, sol.constraint_violation);
+    return 0;
+  }
   report("pipeline", [&] { return assess_thrust_in_envelope(tri, *dome, o); });
   // the second, independent solve: the same NLP started inside the envelope (BENCH_ONE_START:
   // skip it, for timing the first solve alone)

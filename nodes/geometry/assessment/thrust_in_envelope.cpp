@@ -9,6 +9,7 @@
 
 #include "geometry/assessment/envelope_rows.hpp"
 #include "geometry/assessment/joint_continuation.hpp"
+#include "geometry/assessment/reduced_best_fit.hpp"
 #include "geometry/assessment/thrust_start.hpp"
 #include "geometry/assessment/tributary_loads.hpp"
 #include "geometry/loads/load_model.hpp"
@@ -370,8 +371,25 @@ ThrustProblem build_thrust_problem(const Triangulation& t, const Envelope& envel
 
 ThrustAssessment solve_thrust_problem(const ThrustProblem& P, const Triangulation& t,
                                       const Envelope& envelope, const ThrustInEnvelopeOptions& o) {
-  const NlpSolution sol = solve_with_ipopt(P.nlp, o.ipopt);
   ThrustAssessment out;
+  NlpSolution sol;
+  if (o.best_fit_solver == BestFitSolver::reduced && reduced_best_fit_applies(P, o)) {
+    ReducedBestFitSettings settings;
+    settings.tolerance = o.ipopt.tolerance;
+    settings.constraint_tolerance = o.ipopt.constraint_tolerance;
+    settings.acceptable_tolerance = o.ipopt.acceptable_tolerance;
+    settings.acceptable_iterations = o.ipopt.acceptable_iterations;
+    sol = solve_reduced_best_fit(P, settings);
+    out.solver = "reduced";
+    if (!answer_is_feasible(sol)) {
+      const int reduced_iterations = sol.iterations;
+      sol = solve_with_ipopt(P.nlp, o.ipopt);
+      sol.iterations += reduced_iterations;
+      out.solver = "reduced, then ipopt";
+    }
+  } else {
+    sol = solve_with_ipopt(P.nlp, o.ipopt);
+  }
   out.objective = o.objective;
   out.supports = o.supports;
   out.status = sol.status;

@@ -49,6 +49,13 @@ enum class SupportModel { fixed, free, joint };
 ///  tributary  the middle surface's weight integrated against each vertex's hat function
 ///             (tributary_loads.hpp): exact total, and each support's share enters (T4).
 enum class SelfWeight { vertex, tributary };
+/// How best_fit and feasible are solved (docs/assessment.md "best_fit in the reduced space"):
+///  ipopt    Ipopt on the full NLP (T1)-(T4) over weights and heights (the default);
+///  reduced  with fixed or free supports, Newton in the reduced space of the weights
+///           (reduced_best_fit.hpp), Ipopt from the same start when it does not solve;
+///           with the joint model Ipopt. Experimental: it solves the 61-vertex dome, not
+///           yet 217 vertices and above (docs/performance.md).
+enum class BestFitSolver { ipopt, reduced };
 
 std::string to_string(AssessmentObjective o);
 std::string to_string(SupportModel m);
@@ -82,6 +89,7 @@ struct ThrustInEnvelopeOptions {
   /// applies (support_on_springing, envelope_rows.hpp) pinned at the springing height, the
   /// others (on walls) free as in the joint model. Ignored by the other support models.
   bool pin_springing_supports = false;
+  BestFitSolver best_fit_solver = BestFitSolver::ipopt;
 };
 
 /// Whether assess_thrust_in_envelope / assess_network_in_envelope solve by continuation.
@@ -135,7 +143,10 @@ struct ThrustAssessment {
   /// optimal only to Ipopt's acceptable level: for min_thickness s is that of a network
   /// within the envelope, an upper bound of the minimum)
   bool feasible = false;
-  std::string status;                                  ///< Ipopt's (polynomial_nlp.hpp)
+  std::string status;  ///< Ipopt's (polynomial_nlp.hpp) or the reduced method's
+  /// "ipopt", "reduced" (reduced_best_fit.hpp), or "reduced, then ipopt" (the reduced method
+  /// did not solve: its status in `status` is replaced by Ipopt's, the iterations summed)
+  std::string solver = "ipopt";
   double dual_infeasibility = 0, complementarity = 0;  ///< Ipopt's optimality at the answer
   double objective_value = 0;
   double thrust = 0;           ///< T at the solution (kN for a density in kN/m^3)
