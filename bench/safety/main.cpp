@@ -6,8 +6,12 @@
 // formulation on the same triangulated network (a second method). Usage: bench_safety RINGS
 // [objective] [model] [vertex|tributary] [eps_relative (1e-6)] [twist of the odd rings (0.3)];
 // BENCH_ONE_START=1: the first solve only (for timing: no second start, no network (q));
-// BENCH_NO_CONTINUATION=1: the joint model's min_thickness in one solve per start, without the
-// continuation (thrust_in_envelope.hpp).
+// BENCH_SOLVES=pipeline,best_fit,q,q_from_pinned,q_from_answer,heyman: the solves to run, any of
+// them (overrides both BENCH_ONE_START and BENCH_HEYMAN_START; e.g. BENCH_SOLVES=q times the second
+// method alone); BENCH_R_VARIABLES=1: the weights' formulation with the force densities as
+// variables (ThrustInEnvelopeOptions::force_densities_as_variables); BENCH_NO_CONTINUATION=1: the
+// joint model's min_thickness in one solve per start, without the continuation
+// (thrust_in_envelope.hpp).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -55,6 +59,7 @@ int main(int argc, char** argv) {
   o.self_weight = self_weight_from(self_weight);
   o.eps_relative = eps_relative;
   o.joint_continuation = !std::getenv("BENCH_NO_CONTINUATION");  // one solve per start
+  o.force_densities_as_variables = std::getenv("BENCH_R_VARIABLES") != nullptr;
   const auto report = [&](const char* start_name, const auto& solve) {
     const auto start = std::chrono::steady_clock::now();
     const ThrustAssessment a = solve();
@@ -111,20 +116,41 @@ int main(int argc, char** argv) {
         zs_lo, zs_hi, meet_lo, meet_hi, rings_of(a.intrados_contacts).c_str(),
         rings_of(a.extrados_contacts).c_str());
   };
-  report("pipeline", [&] { return assess_thrust_in_envelope(tri, *dome, o); });
-  // the second, independent solve: the same NLP started inside the envelope (BENCH_ONE_START:
-  // skip it, for timing the first solve alone)
-  if (o.objective == AssessmentObjective::min_thickness && !std::getenv("BENCH_ONE_START"))
+  // which solves: BENCH_SOLVES (a comma list), else the first three (BENCH_ONE_START: the
+  // first alone) and Heyman's with BENCH_HEYMAN_START
+  const char* listed = std::getenv("BENCH_SOLVES");
+  const bool min_thk = o.objective == AssessmentObjective::min_thickness;
+  const auto runs = [&](const std::string& name) {
+    if (listed)
+      return ("," + std::string(listed) + ",").find("," + name + ",") != std::string::npos;
+    if (name == "pipeline") return true;
+    if (name == "heyman") return min_thk && std::getenv("BENCH_HEYMAN_START") != nullptr;
+    return min_thk && !std::getenv("BENCH_ONE_START");
+  };
+  if (runs("pipeline"))
+    report("pipeline", [&] { return assess_thrust_in_envelope(tri, *dome, o); });
+  // the second, independent solve: the same NLP started inside the envelope
+  if (runs("best_fit"))
     report("best_fit", [&] { return fixtures::min_thickness_from_best_fit(tri, *dome, o); });
   // a second method: the force-density formulation on the same triangulated network
   // (tests/assessment/triangulated_network.hpp), its own start
-  if (o.objective == AssessmentObjective::min_thickness && !std::getenv("BENCH_ONE_START")) {
+  if (runs("q")) {
     const PolygonNetwork net = fixtures::triangulated_network(tri);
     report("network (q)", [&] { return assess_network_in_envelope(net, *dome, o); });
   }
+  // the second method's joint stage from the weights' pinned stage (the continuation's first
+  // stage shared; triangulated_network.hpp)
+  if (runs("q_from_pinned") && uses_joint_continuation(o))
+    report("network (q) from the weights' pinned stage",
+           [&] { return fixtures::network_joint_from_weights_pinned(tri, *dome, o); });
+  // the second method from the weights' answer at 1.05 s: is it a minimum of both?
+  if (runs("q_from_answer") && min_thk && o.supports == SupportModel::joint)
+    report("network (q) from the weights' answer", [&] {
+      return fixtures::network_joint_from(assess_thrust_in_envelope(tri, *dome, o), tri, *dome, o);
+    });
   // a third start for the dome: best_fit to Heyman's thrust surface at 1.1 x its t_min (the
   // axisymmetric oracle, tests/assessment/heyman_dome.hpp), then min_thickness from there
-  if (o.objective == AssessmentObjective::min_thickness && std::getenv("BENCH_HEYMAN_START")) {
+  if (runs("heyman")) {
     const auto section =
         fixtures::heyman_dome_section(1.0, 1.1 * fixtures::heyman_dome_min_thickness());
     VertexData<double> target(n, 0.0);

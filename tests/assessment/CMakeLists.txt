@@ -4,7 +4,7 @@ add_executable(assessment_tests main.cpp test_polynomial_nlp.cpp test_best_fit.c
   test_network_assessment.cpp test_thrust_start.cpp test_heyman_dome.cpp test_tributary_loads.cpp
   test_plan_outside_envelope.cpp test_thrust_range.cpp
   test_mesh_envelope_checks.cpp test_envelope_families.cpp
-  test_second_solve.cpp test_acceptable_point.cpp)
+  test_second_solve.cpp test_acceptable_point.cpp test_force_density_variables.cpp)
 target_link_libraries(assessment_tests PRIVATE vaultgraph_geometry Catch2::Catch2)
 vaultgraph_warnings(assessment_tests)
 catch_discover_tests(assessment_tests TEST_PREFIX "assessment: " EXTRA_ARGS --warn NoTests)

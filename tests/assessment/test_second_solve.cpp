@@ -142,3 +142,22 @@ TEST_CASE(
   CHECK(joint.thickness_scale >= free.thickness_scale * (1 - 1e-6));
   CHECK(joint.thickness_scale <= fixed.thickness_scale * (1 + 1e-6));
 }
+
+TEST_CASE(
+    "Joint min_thickness, the force densities' joint stage from the weights' pinned stage "
+    "(bench/safety's q_from_pinned): agrees with the weights' continuation to 1 % at 127 "
+    "vertices") {
+  const auto dome = unit_hemisphere(0.1);
+  const Triangulation tri = fixtures::ring_dome_triangulation(1.0, 6, 0.3);
+  const ThrustInEnvelopeOptions o = min_thickness(SupportModel::joint, SelfWeight::tributary);
+  const ThrustAssessment weights = assess_thrust_in_envelope(tri, *dome, o);
+  const ThrustAssessment mixed = fixtures::network_joint_from_weights_pinned(tri, *dome, o);
+  INFO("weights s = " << weights.thickness_scale << " (" << weights.start << "), mixed "
+                      << mixed.status << " s = " << mixed.thickness_scale << " (" << mixed.start
+                      << ")");
+  REQUIRE(weights.feasible);
+  REQUIRE(mixed.feasible);
+  CHECK(mixed.start == "joint_continuation");  // the pinned stage solved and was continued
+  CHECK(mixed.thickness_scale == Approx(weights.thickness_scale).epsilon(0.01));
+  CHECK(mixed.weights.empty());  // the network formulation's answer: q, not weights
+}

@@ -34,6 +34,7 @@ inline ThrustAssessment min_thickness_from_best_fit(const Triangulation& t, cons
     if (P.nlp.x_lo[P.z(i)] < P.nlp.x_hi[P.z(i)]) P.nlp.x0[P.z(i)] = fit.network.vertices[i].z();
   }
   P.nlp.x0[P.s()] = 1.0;
+  P.start_force_densities_from_weights();
   ThrustAssessment out = solve_thrust_problem(P, t, env, o);
   out.iterations += fit.iterations;
   out.feasible = out.feasible && fit.feasible;

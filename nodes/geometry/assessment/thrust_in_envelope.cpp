@@ -51,19 +51,24 @@ struct LinearTerm {
   int var;
 };
 
-/// r_e(w) = sum_v A_ev w_v + c0_e as rows, for building monomials.
+/// r_e for building monomials: the variable x[r(row)] (tied to the weights by the rows
+/// (T2a)) with force_densities_as_variables, else r_e(w) = sum_v A_ev w_v + c0_e expanded.
 struct ForceDensityRows {
   Eigen::SparseMatrix<double, Eigen::RowMajor> A;
   const Eigen::VectorXd* c0;
   const EdgeData<int>* row_of_edge;
   const ThrustProblem* layout;
 
-  /// poly += r_e(w) * (sum_k c_k x_k) * x[extra]   (extra = -1: no factor)
+  /// poly += r_e * (sum_k c_k x_k) * x[extra]   (extra = -1: no factor)
   void add_times(SparsePolynomial& poly, int e, std::initializer_list<LinearTerm> terms,
                  int extra = -1) const {
     const int row = (*row_of_edge)[e];
     if (row < 0) return;  // boundary edge between supports: r = 0
     for (const LinearTerm& t : terms) {
+      if (layout->force_densities_as_variables) {
+        poly.add(t.c, layout->r(row), t.var, extra);
+        continue;
+      }
       for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(A, row); it; ++it)
         poly.add(it.value() * t.c, layout->w(static_cast<int>(it.col())), t.var, extra);
       poly.add((*c0)[row] * t.c, t.var, extra);
@@ -119,6 +124,13 @@ EdgeData<double> ThrustProblem::force_densities(const double* x) const {
   for (int e = 0; e < topology.num_edges(); ++e)
     if (star_row[e] >= 0) out[e] = r[star_row[e]];
   return out;
+}
+
+void ThrustProblem::start_force_densities_from_weights() {
+  if (!force_densities_as_variables) return;
+  const Eigen::VectorXd r = star.A * Eigen::Map<const Eigen::VectorXd>(nlp.x0.data(), n) + star.c0;
+  for (int row = 0; row < static_cast<int>(r.size()); ++row)
+    nlp.x0[this->r(row)] = std::max(r[row], nlp.x_lo[this->r(row)]);
 }
 
 double ThrustProblem::thrust(const double* x) const {
@@ -258,7 +270,9 @@ ThrustProblem build_thrust_problem(const Triangulation& t, const Envelope& envel
   P.eps = o.eps_relative * mean_r;
 
   PolynomialNlp& nlp = P.nlp;
-  nlp.num_variables = 2 * n + 1;
+  P.force_densities_as_variables = o.force_densities_as_variables;
+  nlp.num_variables =
+      2 * n + 1 + (P.force_densities_as_variables ? static_cast<int>(P.star.edges.size()) : 0);
   nlp.x_lo.assign(nlp.num_variables, -PolynomialNlp::infinity);
   nlp.x_hi.assign(nlp.num_variables, PolynomialNlp::infinity);
   nlp.x0.assign(nlp.num_variables, 0.0);
@@ -290,6 +304,11 @@ ThrustProblem build_thrust_problem(const Triangulation& t, const Envelope& envel
   } else {
     fix(P.s(), 1.0);
   }
+  // (T2) as variable bounds on the force densities, r_e >= eps
+  if (P.force_densities_as_variables)
+    for (std::size_t row = 0; row < P.star.edges.size(); ++row)
+      nlp.x_lo[P.r(static_cast<int>(row))] = P.eps;
+  P.start_force_densities_from_weights();
 
   const ForceDensityRows rows{P.star.A, &P.star.c0, &P.star_row, &P};
   const auto add_constraint = [&](SparsePolynomial&& g, double lo, double hi) {
@@ -307,11 +326,19 @@ ThrustProblem build_thrust_problem(const Triangulation& t, const Envelope& envel
     g.add(-P.unit_loads[i], P.s());
     add_constraint(std::move(g), 0.0, 0.0);
   }
-  // (T2)
+  // (T2a) r_e - sum_v A_ev w_v = c0_e: the force densities are the weights' (Eq. 5); or
+  // (T2) r_e(w) >= eps as rows
   for (std::size_t row = 0; row < P.star.edges.size(); ++row) {
     SparsePolynomial g;
-    rows.add_times(g, P.star.edges[row], {{1.0, -1}});
-    add_constraint(std::move(g), P.eps, PolynomialNlp::infinity);
+    if (!P.force_densities_as_variables) {
+      rows.add_times(g, P.star.edges[row], {{1.0, -1}});
+      add_constraint(std::move(g), P.eps, PolynomialNlp::infinity);
+      continue;
+    }
+    g.add(1.0, P.r(static_cast<int>(row)));
+    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(rows.A, row); it; ++it)
+      g.add(-it.value(), P.w(static_cast<int>(it.col())));
+    add_constraint(std::move(g), P.star.c0[row], P.star.c0[row]);
   }
   // (T3) as constraints when s is a variable (else variable bounds, above)
   if (scale_free) add_envelope_rows(nlp, envelope, p, P.free_height, P.z(0), P.s());

@@ -11,7 +11,10 @@
 //                                             A_i the plan one-ring area / 3 (Eq. A5 lumped);
 //                                             tributary: Eq. A7 (tributary_loads.hpp)
 //   (T2) r_e(w) >= eps                         every interior edge: compression AND a valid
-//                                             regular triangulation (the QPEdit constraints)
+//                                             regular triangulation (the QPEdit constraints);
+//                                             force_densities_as_variables: r_e a variable
+//                                             with the bound r_e >= eps and the linear row
+//                                             (T2a) r_e = (A w + c0)_e
 //   (T3) lo_i(s) <= z_i <= hi_i(s)             every vertex whose height is free
 //   (T4) joint model, each support s: the reaction line through (p_s, z_s) meets the
 //        springing plane within the joint: |(z_s - z_0) H_s.n_s| <= s a_s V_s, with
@@ -78,6 +81,12 @@ struct ThrustInEnvelopeOptions {
   /// one solve from the pipeline's start (the fine radial diagrams' local minima with
   /// supports far up the shell, 16 x 64: t_min/R 0.0473 against the continuation's 0.0435).
   bool joint_continuation = true;
+  /// The weights' formulation with the force densities r as variables: (T2) r >= eps a
+  /// variable bound, the rows (T2a) r = A w + c0 (Eq. 5) instead of the 3n inequality rows
+  /// (docs/performance.md, "Force densities as variables": measured faster for the free and
+  /// joint models at 9,919 vertices, slower for fixed; Ipopt's acceptable point at tol 1e-30
+  /// is not reached with it). Off by default.
+  bool force_densities_as_variables = false;
   /// The continuation's first stage: the joint model with every support to which (T4)
   /// applies (support_on_springing, envelope_rows.hpp) pinned at the springing height, the
   /// others (on walls) free as in the joint model. Ignored by the other support models.
@@ -87,12 +96,17 @@ struct ThrustInEnvelopeOptions {
 /// Whether assess_thrust_in_envelope / assess_network_in_envelope solve by continuation.
 bool uses_joint_continuation(const ThrustInEnvelopeOptions& options);
 
-/// The assembled NLP and its variable layout: w_i = x[i], z_i = x[n + i], s = x[2n].
+/// The assembled NLP and its variable layout: w_i = x[i], z_i = x[n + i], s = x[2n], and
+/// with force_densities_as_variables the force density of star row k (edge star.edges[k])
+/// r_k = x[2n + 1 + k], tied to the weights by the linear rows (T2a) r_k = (A w + c0)_k, so
+/// that (T2) is a variable bound.
 struct ThrustProblem {
   int n = 0;  ///< vertices
+  bool force_densities_as_variables = false;
   int w(int i) const { return i; }
   int z(int i) const { return n + i; }
   int s() const { return 2 * n; }
+  int r(int k) const { return 2 * n + 1 + k; }
   PolynomialNlp nlp;
   MeshTopology topology;
   HodgeStarLinear star;
@@ -110,6 +124,9 @@ struct ThrustProblem {
   EdgeData<double> force_densities(const double* x) const;
   /// T(x) = sum_s H_s . n_s
   double thrust(const double* x) const;
+  /// nlp.x0's force densities from its weights, r = A w + c0 (at least eps): after a caller
+  /// sets the starting weights
+  void start_force_densities_from_weights();
 };
 
 /// Builds the NLP for triangulation t (its weights and a height solve give the start) inside
