@@ -19,11 +19,14 @@
 //   LDL^T of J's diagonal block and L_J's rows below it divided by it.
 // The dense loops run over contiguous columns where a column-by-column LDL^T scatters one
 // entry at a time: on QPEdit's normal matrix at 683 unknowns (15,700 entries in L, 120
-// supernodes from 378 by the structure rule) one factorization takes 0.10 ms instead of 0.17 ms.
+// supernodes from 378 by the structure rule) one factorization takes 0.10 ms instead of 0.17 ms;
+// with register blocks of 4 x 8 in both dense steps, at 758 unknowns (19,116 entries, 130
+// supernodes) 0.131 -> 0.115 ms on a slower host, with the same bits.
 #include "geometry/optimization/qp_normal_matrix.hpp"
 
 #include <Eigen/OrderingMethods>
 #include <algorithm>
+#include <cstring>
 #include <limits>
 #include <string>
 #include <vector>
@@ -43,8 +46,8 @@ struct Panels {
   std::vector<int> col, row, rows, at;
   std::vector<int> upd_start, upd_from, upd_first, upd_end;  // per J: descendants K, rows of K
   std::vector<double> val, D;
-  std::vector<double> work;  // one dense update
-  std::vector<int> where;    // row -> position in the current supernode
+  std::vector<int> iwork;  // one update's rows in the supernode it updates
+  std::vector<int> where;  // row -> position in the current supernode
   int supernodes() const { return int(col.size()) - 1; }
 };
 
@@ -247,7 +250,7 @@ QpNormalMatrix::QpNormalMatrix(const SpMat& P, const SpMat& A) : impl_(std::make
     I.sn.at.push_back(I.sn.at.back() + rows * w);
   }
   const int S = int(I.sn.col.size()) - 1;
-  I.sn.val.assign(I.sn.at.back(), 0.0);
+  I.sn.val.assign(std::size_t(I.sn.at.back()) + 8, 0.0);  // + the update blocks' overread
   I.sn.D.assign(n, 0.0);
   I.sn.where.assign(n, 0);
   // position of C(i, j), i >= j, in its supernode's panel
@@ -280,7 +283,7 @@ QpNormalMatrix::QpNormalMatrix(const SpMat& P, const SpMat& A) : impl_(std::make
       while (r1 < nr && I.sn.rows[b + r1] < I.sn.col[J + 1])
         ++r1;
       u_to.push_back(J), u_from.push_back(K), u_first.push_back(r), u_end.push_back(r1);
-      largest = std::max(largest, std::size_t(nr - r) * std::size_t(r1 - r));
+      largest = std::max(largest, std::size_t(nr - r));
       r = r1;
     }
   }
@@ -293,7 +296,7 @@ QpNormalMatrix::QpNormalMatrix(const SpMat& P, const SpMat& A) : impl_(std::make
     I.sn.upd_first.push_back(u_first[k]);
     I.sn.upd_end.push_back(u_end[k]);
   }
-  I.sn.work.assign(largest, 0.0);
+  I.sn.iwork.assign(largest, 0);
 }
 
 QpNormalMatrix::~QpNormalMatrix() = default;
@@ -305,7 +308,7 @@ QpNormalMatrix::Shape QpNormalMatrix::shape() const {
   for (int J = 0; J < s.supernodes; ++J)
     s.widest = std::max(s.widest, sn.col[J + 1] - sn.col[J]);
   s.updates = int(sn.upd_from.size());
-  s.entries = (long long)sn.val.size();
+  s.entries = sn.at.back();
   return s;
 }
 
@@ -321,7 +324,45 @@ namespace {
 #define VAULTGRAPH_SIMD_CLONES
 #endif
 
+// Four doubles: one AVX2 register (two SSE2 ones in the default clone), loaded unaligned
+// through memcpy
+typedef double Double4 __attribute__((vector_size(32)));
+
+// acc[cc] (rows r0 .. r0 + 7 of 4 columns, two registers each) -= sum_t col_t[r] (col_t[c +
+// cc] d_t) over t = 0 .. count - 1 in order, col_t = L + t stride: the register block of the
+// numeric factorization's two dense steps (see factor_panels). Reads 8 rows from r0 and 4
+// from c in every column t.
+inline void subtract_products(Double4 (&acc)[4][2], const double* L, std::size_t stride,
+                              const double* d, int count, int c, int r0) {
+  for (int t = 0; t < count; ++t) {
+    const double* col = L + std::size_t(t) * stride;
+    Double4 lo, hi;
+    std::memcpy(&lo, col + r0, sizeof lo);
+    std::memcpy(&hi, col + r0 + 4, sizeof hi);
+    for (int cc = 0; cc < 4; ++cc) {
+      const double coef = col[c + cc] * d[t];
+      acc[cc][0] -= lo * coef;
+      acc[cc][1] -= hi * coef;
+    }
+  }
+}
+
+// The lower part of a block: put(cc, r, acc[cc][r - r0]) for its first cw columns and the rows
+// r0 <= r < r1 on or below the diagonal (r >= c0 + cc)
+template <class Put>
+inline void take_block(const Double4 (&acc)[4][2], int cw, int c0, int r0, int r1, Put&& put) {
+  double block[4][8];
+  std::memcpy(block, acc, sizeof block);
+  for (int cc = 0; cc < cw; ++cc)
+    for (int r = std::max(r0, c0 + cc); r < r1; ++r)
+      put(cc, r, block[cc][r - r0]);
+}
+
 // Numeric LDL^T of the assembled panels (see the top of the file). False on a pivot <= 0.
+// Both dense steps run in register blocks of 4 columns x 8 rows and give the bits of the
+// column-by-column loops: every entry receives the same products, each rounded the same way
+// (L_K(r, t) (L_K(c, t) D_t)), subtracted in the same order (descendants in turn, columns in
+// increasing order). Blocks read up to 7 rows past a panel (the panels' padding).
 VAULTGRAPH_SIMD_CLONES bool factor_panels(Panels& sn) {
   double* v = sn.val.data();
   const int S = sn.supernodes();
@@ -332,46 +373,58 @@ VAULTGRAPH_SIMD_CLONES bool factor_panels(Panels& sn) {
     double* LJ = v + sn.at[J];
     for (int r = 0; r < nr; ++r)
       sn.where[rows[r]] = r;
-    // L_J -= L_K(R, :) D_K L_K(R_J, :)^T for each descendant K
+    // L_J -= L_K(R, :) D_K L_K(R_J, :)^T for each descendant K: each block of the update
+    // summed over K's columns, then subtracted from its rows of L_J
     for (int u = sn.upd_start[J]; u < sn.upd_start[J + 1]; ++u) {
       const int K = sn.upd_from[u], fK = sn.col[K], wK = sn.col[K + 1] - fK;
       const int* rowsK = sn.rows.data() + sn.row[K];
       const int nrK = sn.row[K + 1] - sn.row[K];
       const int a0 = sn.upd_first[u], nc = sn.upd_end[u] - a0, nrow = nrK - a0;
-      const double* LK = v + sn.at[K];
-      double* U = sn.work.data();  // U(r, c), r >= c, column-major nrow x nc
-      std::fill(U, U + std::size_t(nrow) * nc, 0.0);
-      for (int t = 0; t < wK; ++t) {
-        const double* col = LK + std::size_t(t) * nrK + a0;
-        const double dt = sn.D[fK + t];
-        for (int c = 0; c < nc; ++c) {
-          const double coef = col[c] * dt;
-          double* Uc = U + std::size_t(c) * nrow;
-          for (int r = c; r < nrow; ++r)
-            Uc[r] += col[r] * coef;
+      const double* LK = v + sn.at[K] + a0;
+      int* at = sn.iwork.data();  // row r of the update -> its row in L_J
+      for (int r = 0; r < nrow; ++r)
+        at[r] = sn.where[rowsK[a0 + r]];
+      for (int c0 = 0; c0 < nc; c0 += 4) {
+        const int cw = std::min(4, nc - c0);
+        double* Lc[4];
+        for (int cc = 0; cc < cw; ++cc)
+          Lc[cc] = LJ + std::size_t(rowsK[a0 + c0 + cc] - f) * nr;
+        for (int r0 = c0; r0 < nrow; r0 += 8) {
+          Double4 acc[4][2] = {};
+          subtract_products(acc, LK, std::size_t(nrK), sn.D.data() + fK, wK, c0, r0);
+          // acc holds minus the update
+          take_block(acc, cw, c0, r0, std::min(nrow, r0 + 8),
+                     [&](int cc, int r, double a) { Lc[cc][at[r]] += a; });
         }
       }
-      for (int c = 0; c < nc; ++c) {
-        double* Lc = LJ + std::size_t(rowsK[a0 + c] - f) * nr;
-        const double* Uc = U + std::size_t(c) * nrow;
-        for (int r = c; r < nrow; ++r)
-          Lc[sn.where[rowsK[a0 + r]]] -= Uc[r];
-      }
     }
-    // dense LDL^T of the diagonal block, the rows below divided by it (right-looking)
-    for (int c = 0; c < w; ++c) {
-      double* Lc = LJ + std::size_t(c) * nr;
-      const double dc = Lc[c];
-      if (!(dc > 0)) return false;  // not positive definite (or NaN)
-      sn.D[f + c] = dc;
-      const double inv = 1 / dc;
-      for (int r = c + 1; r < nr; ++r)
-        Lc[r] *= inv;
-      for (int c2 = c + 1; c2 < w; ++c2) {
-        const double coef = Lc[c2] * dc;
-        double* L2 = LJ + std::size_t(c2) * nr;
-        for (int r = c2; r < nr; ++r)
-          L2[r] -= Lc[r] * coef;
+    // dense LDL^T of the diagonal block, the rows below divided by it, 4 columns at a time:
+    // first the columns before them (left-looking, in blocks), then within the 4
+    for (int c0 = 0; c0 < w; c0 += 4) {
+      const int cw = std::min(4, w - c0);
+      double* L0 = LJ + std::size_t(c0) * nr;
+      for (int r0 = c0; r0 < nr && c0 > 0; r0 += 8) {
+        Double4 acc[4][2] = {};
+        for (int cc = 0; cc < cw; ++cc)
+          std::memcpy(acc[cc], L0 + std::size_t(cc) * nr + r0, sizeof acc[cc]);
+        subtract_products(acc, LJ, std::size_t(nr), sn.D.data() + f, c0, c0, r0);
+        take_block(acc, cw, c0, r0, std::min(nr, r0 + 8),
+                   [&](int cc, int r, double a) { L0[std::size_t(cc) * nr + r] = a; });
+      }
+      for (int c = c0; c < c0 + cw; ++c) {
+        double* Lc = LJ + std::size_t(c) * nr;
+        const double dc = Lc[c];
+        if (!(dc > 0)) return false;  // not positive definite (or NaN)
+        sn.D[f + c] = dc;
+        const double inv = 1 / dc;
+        for (int r = c + 1; r < nr; ++r)
+          Lc[r] *= inv;
+        for (int c2 = c + 1; c2 < c0 + cw; ++c2) {
+          const double coef = Lc[c2] * dc;
+          double* L2 = LJ + std::size_t(c2) * nr;
+          for (int r = c2; r < nr; ++r)
+            L2[r] -= Lc[r] * coef;
+        }
       }
     }
   }
