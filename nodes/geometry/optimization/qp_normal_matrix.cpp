@@ -70,7 +70,8 @@ QpNormalMatrix::QpNormalMatrix(const SpMat& P, const SpMat& A) : impl_(std::make
     throw GeometryError("QpNormalMatrix: P is " + std::to_string(P.rows()) + "x" +
                         std::to_string(P.cols()) + ", A has " + std::to_string(A.cols()) +
                         " columns");
-  const RowMat Ar = A;
+  RowMat Ar = A;
+  Ar.makeCompressed();
   // sizes are int: refuse what would not fit (a dense row of A makes M dense)
   const auto too_large = [](const char* what, long long size) {
     if (size > std::numeric_limits<int>::max())
@@ -84,42 +85,32 @@ QpNormalMatrix::QpNormalMatrix(const SpMat& P, const SpMat& A) : impl_(std::make
     pairs += k * (k + 1) / 2;
   }
   too_large("the normal matrix's values", 2LL * n + pairs + P.nonZeros());
-  // every value of M as (row, column) with row >= column, original indices: the diagonal,
-  // P's lower entries, the pairs of each row of A
-  std::vector<int> cr, cc;  // sizes known: no reallocation while listing them
-  cr.reserve(std::size_t(n + P.nonZeros() + pairs));
-  cc.reserve(cr.capacity());
-  I.pair_val.reserve(std::size_t(pairs));
-  for (int j = 0; j < n; ++j)
-    cr.push_back(j), cc.push_back(j);
-  for (int j = 0; j < n; ++j)
-    for (SpMat::InnerIterator it(P, j); it; ++it)
-      if (it.row() >= j) {
-        cr.push_back(int(it.row())), cc.push_back(j);
-        I.p_val.push_back(it.value());
-      }
+  // M's lower pattern, column by column, without listing its values first: column c holds c,
+  // P's rows below c and, per row i of A holding c (A's nonzero e), that row's columns from c
+  // on (Ar's columns are sorted). Each value of M gets the slot of its distinct entry: the
+  // diagonal (diag_slot), P's lower entries (p_slot, in P's order) and the pairs a_ia a_ib of
+  // each row, b <= a in the row's order, at pair_start[i] + a (a + 1) / 2 + b (pair_slot).
+  const int* a_outer = Ar.outerIndexPtr();
+  const int* a_col = Ar.innerIndexPtr();
+  const double* a_val = Ar.valuePtr();
+  std::vector<int> nz_col(std::size_t(Ar.nonZeros())), nz_ids(nz_col.size()), nz_row(nz_col.size());
+  for (int i = 0; i < I.m; ++i)
+    for (int e = a_outer[i]; e < a_outer[i + 1]; ++e)
+      nz_col[e] = a_col[e], nz_ids[e] = e, nz_row[e] = i;
+  std::vector<int> col_start, by_col;  // A's nonzeros by column, rows increasing
+  bucket_sort(n, nz_col, nz_ids, col_start, by_col);
   I.pair_start.assign(I.m + 1, 0);
   for (int i = 0; i < I.m; ++i) {
-    for (RowMat::InnerIterator a(Ar, i); a; ++a)
-      for (RowMat::InnerIterator b(Ar, i); b; ++b)
-        if (a.col() >= b.col()) {
-          cr.push_back(int(a.col())), cc.push_back(int(b.col()));
-          I.pair_val.push_back(a.value() * b.value());
-        }
-    I.pair_start[i + 1] = int(I.pair_val.size());
+    const int k = a_outer[i + 1] - a_outer[i];
+    I.pair_start[i + 1] = I.pair_start[i] + k * (k + 1) / 2;
   }
-  const int values = int(cr.size());
-  // distinct entries of M's lower triangle (`slot` of each value), columns sorted
-  std::vector<int> ids(values), by_col, col_start;
-  for (int e = 0; e < values; ++e)
-    ids[e] = e;
-  bucket_sort(n, cc, ids, col_start, by_col);
-  std::vector<int> slot(values), mark(n, -1), slot_of_row(n), slot_row, slot_col;
+  I.pair_val.resize(std::size_t(pairs));
+  std::vector<int> diag_slot(n), p_slot, pair_slot(static_cast<std::size_t>(pairs));
+  std::vector<int> mark(n, -1), slot_of_row(n), slot_row, slot_col;
   std::vector<int> outer(n + 1, 0), inner;
   for (int c = 0; c < n; ++c) {
     const std::size_t first = inner.size();
-    for (int q = col_start[c]; q < col_start[c + 1]; ++q) {
-      const int e = by_col[q], r = cr[e];
+    const auto slot_of = [&](int r) {  // the slot of M(r, c), a new one on first sight
       if (mark[r] != c) {
         mark[r] = c;
         slot_of_row[r] = int(slot_row.size());
@@ -127,7 +118,21 @@ QpNormalMatrix::QpNormalMatrix(const SpMat& P, const SpMat& A) : impl_(std::make
         slot_col.push_back(c);
         inner.push_back(r);
       }
-      slot[e] = slot_of_row[r];
+      return slot_of_row[r];
+    };
+    diag_slot[c] = slot_of(c);
+    for (SpMat::InnerIterator it(P, c); it; ++it)
+      if (it.row() >= c) {
+        p_slot.push_back(slot_of(int(it.row())));
+        I.p_val.push_back(it.value());
+      }
+    for (int q = col_start[c]; q < col_start[c + 1]; ++q) {
+      const int e = by_col[q], i = nz_row[e], b = e - a_outer[i];
+      for (int a = b, ea = e; ea < a_outer[i + 1]; ++a, ++ea) {
+        const int k = I.pair_start[i] + a * (a + 1) / 2 + b;
+        pair_slot[k] = slot_of(a_col[ea]);
+        I.pair_val[k] = a_val[ea] * a_val[e];
+      }
     }
     std::sort(inner.begin() + first, inner.end());
     outer[c + 1] = int(inner.size());
@@ -253,23 +258,28 @@ QpNormalMatrix::QpNormalMatrix(const SpMat& P, const SpMat& A) : impl_(std::make
   I.sn.val.assign(std::size_t(I.sn.at.back()) + 8, 0.0);  // + the update blocks' overread
   I.sn.D.assign(n, 0.0);
   I.sn.where.assign(n, 0);
-  // position of C(i, j), i >= j, in its supernode's panel
-  auto position = [&](int i, int j) {
-    const int J = sn_of[j], f = I.sn.col[J];
-    const int* rows = I.sn.rows.data() + I.sn.row[J];
-    const int nr = I.sn.row[J + 1] - I.sn.row[J];
-    const int r = int(std::lower_bound(rows, rows + nr, i) - rows);
-    return I.sn.at[J] + (j - f) * nr + r;
-  };
-  std::vector<int> slot_pos(slots);
+  // position of each slot C(i, j), i >= j, in its supernode's panel: the slots grouped by
+  // supernode, whose rows `where` maps to their place
+  std::vector<int> slot_sn(slots), slot_ids(slots), sn_start, sn_slots, slot_pos(slots);
   for (int s = 0; s < slots; ++s)
-    slot_pos[s] = position(ci[s], cj[s]);
-  // the values in the order they were listed: the diagonal, P's entries, the pairs
-  const int* value_slot = slot.data();
-  for (std::vector<int>* pos : {&I.diag_pos, &I.p_pos, &I.pair_pos}) {
-    pos->resize(pos == &I.diag_pos ? n : pos == &I.p_pos ? I.p_val.size() : I.pair_val.size());
-    for (int& q : *pos)
-      q = slot_pos[*value_slot++];
+    slot_sn[s] = sn_of[cj[s]], slot_ids[s] = s;
+  bucket_sort(S, slot_sn, slot_ids, sn_start, sn_slots);
+  for (int J = 0; J < S; ++J) {
+    const int f = I.sn.col[J], b = I.sn.row[J], nr = I.sn.row[J + 1] - b;
+    for (int r = 0; r < nr; ++r)
+      I.sn.where[I.sn.rows[b + r]] = r;
+    for (int q = sn_start[J]; q < sn_start[J + 1]; ++q) {
+      const int s = sn_slots[q];
+      slot_pos[s] = I.sn.at[J] + (cj[s] - f) * nr + I.sn.where[ci[s]];
+    }
+  }
+  // each value's place: the diagonal, P's entries, the pairs
+  for (const auto& [slots_of, pos] :
+       {std::pair(&diag_slot, &I.diag_pos), std::pair(&p_slot, &I.p_pos),
+        std::pair(&pair_slot, &I.pair_pos)}) {
+    pos->resize(slots_of->size());
+    for (std::size_t k = 0; k < pos->size(); ++k)
+      (*pos)[k] = slot_pos[(*slots_of)[k]];
   }
   // updates: descendant K's rows below its own columns, grouped by the supernode J whose
   // columns they hit; K's rows from that group on are all rows of J
