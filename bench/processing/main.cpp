@@ -1,7 +1,7 @@
 // Processing benchmark and figure reproduction (paper Sec. 4.2, 4.3, 5, Table 1).
 // Prints one block per figure: our numbers beside the paper's, and wall times.
 // Usage: bench_processing [reps=N] [--plain-malloc] [fig5|fig6|fig6b|fig6c|fig7|fig8|fig1|qp|
-// qprand|qpslider|qpnode|qpjump|qpdrag|fig10|fig11|fit|scale ...] (default: all but scale,
+// qprand|qpslider|qpnode|qpjump|qpdrag|qpmatrix|fig10|fig11|fit|scale ...] (default: all but scale,
 // qpdrag and the profiling aids qpslider, qpnode, qpjump). Times of fig5, fig6, fig7, fig1 and
 // scale are the best of N runs (default 5; 1 for scale): the machine is shared, the minimum is the
 // least disturbed run.
@@ -18,12 +18,14 @@
 
 #include "geometry/equilibrium/height_solve.hpp"
 #include "geometry/equilibrium/hodge_star.hpp"
+#include "geometry/equilibrium/hodge_star_linear.hpp"
 #include "geometry/equilibrium/power_diagram.hpp"
 #include "geometry/fitting/fit_weights.hpp"
 #include "geometry/fitting/weights_from_reciprocal.hpp"
 #include "geometry/input/expression.hpp"
 #include "geometry/input/point_set.hpp"
 #include "geometry/input/weights.hpp"
+#include "geometry/optimization/qp_normal_matrix.hpp"
 #include "geometry/processing/cimc_smooth.hpp"
 #include "geometry/processing/odt_remesh.hpp"
 #include "geometry/processing/qp_edit.hpp"
@@ -376,6 +378,55 @@ static void qpcase(QpCase c) {
   std::printf("  %s: %d solves, mean %.3f ms\n", name, count, total / count);
 }
 
+// QPEdit's normal matrix alone (issue 13's cold path): M = 2I + A^T D A for the *1 rows of
+// qprand's 758-vertex triangulation, each row scaled to unit inf-norm as QpSolver does;
+// QpNormalMatrix's construction (ordering, symbolic analysis), one factorization (D
+// log-uniform over 1e-4 .. 1e4, as interior-point iterates spread) and one solve, best of N.
+static void qpmatrix() {
+  const PointSet ps = setups::sec5_grid();
+  const Triangulation t = regular_triangulation(ps, VertexData<double>(ps.size(), 0.0));
+  const PowerDiagram d = power_dual(t);
+  const HodgeStarLinear hs = hodge_star_linear(t.points, d.topology);
+  const int n = int(t.points.size()), m = int(hs.A.rows());
+  Eigen::VectorXd scale = Eigen::VectorXd::Zero(m);
+  for (int j = 0; j < hs.A.outerSize(); ++j)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(hs.A, j); it; ++it)
+      scale[it.row()] = std::max(scale[it.row()], std::abs(it.value()));
+  const Eigen::SparseMatrix<double> A = scale.cwiseInverse().asDiagonal() * hs.A;
+  Eigen::SparseMatrix<double> P(n, n);
+  P.setIdentity();
+  P *= 2.0;
+  Uniform01 rng(3);
+  Eigen::VectorXd D(m), b(n), x;
+  for (int i = 0; i < m; ++i)
+    D[i] = std::pow(10.0, rng(-4, 4));
+  for (int j = 0; j < n; ++j)
+    b[j] = rng(-1, 1);
+  const int reps = 300;
+  double construct = 1e300, factorize = 1e300, solve = 1e300;
+  QpNormalMatrix::Shape shape;
+  for (int rep = 0; rep < reps; ++rep) {
+    auto t0 = Clock::now();
+    QpNormalMatrix M(P, A);
+    construct = std::min(construct, ms_since(t0));
+    shape = M.shape();
+    for (int k = 0; k < 10; ++k) {  // the interior point factorizes one matrix many times
+      t0 = Clock::now();
+      M.factorize(D, 1e-9);
+      factorize = std::min(factorize, ms_since(t0));
+      t0 = Clock::now();
+      x = M.solve(b);
+      solve = std::min(solve, ms_since(t0));
+    }
+  }
+  std::printf(
+      "== QPEdit's normal matrix, %d x %d, %d rows: %d supernodes (widest %d), %lld panel "
+      "entries; construction %.3f ms, factorization %.4f ms, solve %.4f ms (best of %d; |x| "
+      "%.17g)\n",
+      n, n, m, shape.supernodes, shape.widest, shape.entries, construct, factorize, solve, reps,
+      x.norm());
+}
+
 // A weight slider dragged (issue 13's "warm re-solves"): the kept editor solves edit a
 // (untimed, cold and once warm), then 10 steps of 10 % each towards edit b, every step warm from
 // the one before (the Schur-complement method's state carried along, as under a real slider;
@@ -713,6 +764,7 @@ int main(int argc, char** argv) {
   if (want("qpnode")) qpcase(QpCase::node);
   if (want("qpjump")) qpcase(QpCase::jump);
   if (want("qpdrag")) qpdrag();
+  if (want("qpmatrix")) qpmatrix();
   if (want("fig10")) fig10();
   if (want("fig11")) fig11();
   if (want("fig7")) fig7();
