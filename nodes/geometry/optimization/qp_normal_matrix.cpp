@@ -19,11 +19,15 @@
 //   LDL^T of J's diagonal block and L_J's rows below it divided by it.
 // The dense loops run over contiguous columns where a column-by-column LDL^T scatters one
 // entry at a time: on QPEdit's normal matrix at 683 unknowns (15,700 entries in L, 120
-// supernodes from 378 by the structure rule) one factorization takes 0.10 ms instead of 0.17 ms.
+// supernodes from 378 by the structure rule) one factorization takes 0.10 ms instead of 0.17 ms;
+// with register blocks of 4 x 8 in both dense steps, at 758 unknowns (19,116 entries, 130
+// supernodes) 0.131 -> 0.115 ms on a slower host, with the same bits; a solve, 4 columns at a
+// time in both passes, 0.034 -> 0.027 ms.
 #include "geometry/optimization/qp_normal_matrix.hpp"
 
 #include <Eigen/OrderingMethods>
 #include <algorithm>
+#include <cstring>
 #include <limits>
 #include <string>
 #include <vector>
@@ -43,8 +47,8 @@ struct Panels {
   std::vector<int> col, row, rows, at;
   std::vector<int> upd_start, upd_from, upd_first, upd_end;  // per J: descendants K, rows of K
   std::vector<double> val, D;
-  std::vector<double> work;  // one dense update
-  std::vector<int> where;    // row -> position in the current supernode
+  std::vector<int> iwork;  // one update's rows in the supernode it updates
+  std::vector<int> where;  // row -> position in the current supernode
   int supernodes() const { return int(col.size()) - 1; }
 };
 
@@ -67,7 +71,8 @@ QpNormalMatrix::QpNormalMatrix(const SpMat& P, const SpMat& A) : impl_(std::make
     throw GeometryError("QpNormalMatrix: P is " + std::to_string(P.rows()) + "x" +
                         std::to_string(P.cols()) + ", A has " + std::to_string(A.cols()) +
                         " columns");
-  const RowMat Ar = A;
+  RowMat Ar = A;
+  Ar.makeCompressed();
   // sizes are int: refuse what would not fit (a dense row of A makes M dense)
   const auto too_large = [](const char* what, long long size) {
     if (size > std::numeric_limits<int>::max())
@@ -81,42 +86,32 @@ QpNormalMatrix::QpNormalMatrix(const SpMat& P, const SpMat& A) : impl_(std::make
     pairs += k * (k + 1) / 2;
   }
   too_large("the normal matrix's values", 2LL * n + pairs + P.nonZeros());
-  // every value of M as (row, column) with row >= column, original indices: the diagonal,
-  // P's lower entries, the pairs of each row of A
-  std::vector<int> cr, cc;  // sizes known: no reallocation while listing them
-  cr.reserve(std::size_t(n + P.nonZeros() + pairs));
-  cc.reserve(cr.capacity());
-  I.pair_val.reserve(std::size_t(pairs));
-  for (int j = 0; j < n; ++j)
-    cr.push_back(j), cc.push_back(j);
-  for (int j = 0; j < n; ++j)
-    for (SpMat::InnerIterator it(P, j); it; ++it)
-      if (it.row() >= j) {
-        cr.push_back(int(it.row())), cc.push_back(j);
-        I.p_val.push_back(it.value());
-      }
+  // M's lower pattern, column by column, without listing its values first: column c holds c,
+  // P's rows below c and, per row i of A holding c (A's nonzero e), that row's columns from c
+  // on (Ar's columns are sorted). Each value of M gets the slot of its distinct entry: the
+  // diagonal (diag_slot), P's lower entries (p_slot, in P's order) and the pairs a_ia a_ib of
+  // each row, b <= a in the row's order, at pair_start[i] + a (a + 1) / 2 + b (pair_slot).
+  const int* a_outer = Ar.outerIndexPtr();
+  const int* a_col = Ar.innerIndexPtr();
+  const double* a_val = Ar.valuePtr();
+  std::vector<int> nz_col(std::size_t(Ar.nonZeros())), nz_ids(nz_col.size()), nz_row(nz_col.size());
+  for (int i = 0; i < I.m; ++i)
+    for (int e = a_outer[i]; e < a_outer[i + 1]; ++e)
+      nz_col[e] = a_col[e], nz_ids[e] = e, nz_row[e] = i;
+  std::vector<int> col_start, by_col;  // A's nonzeros by column, rows increasing
+  bucket_sort(n, nz_col, nz_ids, col_start, by_col);
   I.pair_start.assign(I.m + 1, 0);
   for (int i = 0; i < I.m; ++i) {
-    for (RowMat::InnerIterator a(Ar, i); a; ++a)
-      for (RowMat::InnerIterator b(Ar, i); b; ++b)
-        if (a.col() >= b.col()) {
-          cr.push_back(int(a.col())), cc.push_back(int(b.col()));
-          I.pair_val.push_back(a.value() * b.value());
-        }
-    I.pair_start[i + 1] = int(I.pair_val.size());
+    const int k = a_outer[i + 1] - a_outer[i];
+    I.pair_start[i + 1] = I.pair_start[i] + k * (k + 1) / 2;
   }
-  const int values = int(cr.size());
-  // distinct entries of M's lower triangle (`slot` of each value), columns sorted
-  std::vector<int> ids(values), by_col, col_start;
-  for (int e = 0; e < values; ++e)
-    ids[e] = e;
-  bucket_sort(n, cc, ids, col_start, by_col);
-  std::vector<int> slot(values), mark(n, -1), slot_of_row(n), slot_row, slot_col;
+  I.pair_val.resize(std::size_t(pairs));
+  std::vector<int> diag_slot(n), p_slot, pair_slot(static_cast<std::size_t>(pairs));
+  std::vector<int> mark(n, -1), slot_of_row(n), slot_row, slot_col;
   std::vector<int> outer(n + 1, 0), inner;
   for (int c = 0; c < n; ++c) {
     const std::size_t first = inner.size();
-    for (int q = col_start[c]; q < col_start[c + 1]; ++q) {
-      const int e = by_col[q], r = cr[e];
+    const auto slot_of = [&](int r) {  // the slot of M(r, c), a new one on first sight
       if (mark[r] != c) {
         mark[r] = c;
         slot_of_row[r] = int(slot_row.size());
@@ -124,7 +119,21 @@ QpNormalMatrix::QpNormalMatrix(const SpMat& P, const SpMat& A) : impl_(std::make
         slot_col.push_back(c);
         inner.push_back(r);
       }
-      slot[e] = slot_of_row[r];
+      return slot_of_row[r];
+    };
+    diag_slot[c] = slot_of(c);
+    for (SpMat::InnerIterator it(P, c); it; ++it)
+      if (it.row() >= c) {
+        p_slot.push_back(slot_of(int(it.row())));
+        I.p_val.push_back(it.value());
+      }
+    for (int q = col_start[c]; q < col_start[c + 1]; ++q) {
+      const int e = by_col[q], i = nz_row[e], b = e - a_outer[i];
+      for (int a = b, ea = e; ea < a_outer[i + 1]; ++a, ++ea) {
+        const int k = I.pair_start[i] + a * (a + 1) / 2 + b;
+        pair_slot[k] = slot_of(a_col[ea]);
+        I.pair_val[k] = a_val[ea] * a_val[e];
+      }
     }
     std::sort(inner.begin() + first, inner.end());
     outer[c + 1] = int(inner.size());
@@ -247,26 +256,31 @@ QpNormalMatrix::QpNormalMatrix(const SpMat& P, const SpMat& A) : impl_(std::make
     I.sn.at.push_back(I.sn.at.back() + rows * w);
   }
   const int S = int(I.sn.col.size()) - 1;
-  I.sn.val.assign(I.sn.at.back(), 0.0);
+  I.sn.val.assign(std::size_t(I.sn.at.back()) + 8, 0.0);  // + the update blocks' overread
   I.sn.D.assign(n, 0.0);
   I.sn.where.assign(n, 0);
-  // position of C(i, j), i >= j, in its supernode's panel
-  auto position = [&](int i, int j) {
-    const int J = sn_of[j], f = I.sn.col[J];
-    const int* rows = I.sn.rows.data() + I.sn.row[J];
-    const int nr = I.sn.row[J + 1] - I.sn.row[J];
-    const int r = int(std::lower_bound(rows, rows + nr, i) - rows);
-    return I.sn.at[J] + (j - f) * nr + r;
-  };
-  std::vector<int> slot_pos(slots);
+  // position of each slot C(i, j), i >= j, in its supernode's panel: the slots grouped by
+  // supernode, whose rows `where` maps to their place
+  std::vector<int> slot_sn(slots), slot_ids(slots), sn_start, sn_slots, slot_pos(slots);
   for (int s = 0; s < slots; ++s)
-    slot_pos[s] = position(ci[s], cj[s]);
-  // the values in the order they were listed: the diagonal, P's entries, the pairs
-  const int* value_slot = slot.data();
-  for (std::vector<int>* pos : {&I.diag_pos, &I.p_pos, &I.pair_pos}) {
-    pos->resize(pos == &I.diag_pos ? n : pos == &I.p_pos ? I.p_val.size() : I.pair_val.size());
-    for (int& q : *pos)
-      q = slot_pos[*value_slot++];
+    slot_sn[s] = sn_of[cj[s]], slot_ids[s] = s;
+  bucket_sort(S, slot_sn, slot_ids, sn_start, sn_slots);
+  for (int J = 0; J < S; ++J) {
+    const int f = I.sn.col[J], b = I.sn.row[J], nr = I.sn.row[J + 1] - b;
+    for (int r = 0; r < nr; ++r)
+      I.sn.where[I.sn.rows[b + r]] = r;
+    for (int q = sn_start[J]; q < sn_start[J + 1]; ++q) {
+      const int s = sn_slots[q];
+      slot_pos[s] = I.sn.at[J] + (cj[s] - f) * nr + I.sn.where[ci[s]];
+    }
+  }
+  // each value's place: the diagonal, P's entries, the pairs
+  for (const auto& [slots_of, pos] :
+       {std::pair(&diag_slot, &I.diag_pos), std::pair(&p_slot, &I.p_pos),
+        std::pair(&pair_slot, &I.pair_pos)}) {
+    pos->resize(slots_of->size());
+    for (std::size_t k = 0; k < pos->size(); ++k)
+      (*pos)[k] = slot_pos[(*slots_of)[k]];
   }
   // updates: descendant K's rows below its own columns, grouped by the supernode J whose
   // columns they hit; K's rows from that group on are all rows of J
@@ -280,7 +294,7 @@ QpNormalMatrix::QpNormalMatrix(const SpMat& P, const SpMat& A) : impl_(std::make
       while (r1 < nr && I.sn.rows[b + r1] < I.sn.col[J + 1])
         ++r1;
       u_to.push_back(J), u_from.push_back(K), u_first.push_back(r), u_end.push_back(r1);
-      largest = std::max(largest, std::size_t(nr - r) * std::size_t(r1 - r));
+      largest = std::max(largest, std::size_t(nr - r));
       r = r1;
     }
   }
@@ -293,7 +307,7 @@ QpNormalMatrix::QpNormalMatrix(const SpMat& P, const SpMat& A) : impl_(std::make
     I.sn.upd_first.push_back(u_first[k]);
     I.sn.upd_end.push_back(u_end[k]);
   }
-  I.sn.work.assign(largest, 0.0);
+  I.sn.iwork.assign(largest, 0);
 }
 
 QpNormalMatrix::~QpNormalMatrix() = default;
@@ -305,7 +319,7 @@ QpNormalMatrix::Shape QpNormalMatrix::shape() const {
   for (int J = 0; J < s.supernodes; ++J)
     s.widest = std::max(s.widest, sn.col[J + 1] - sn.col[J]);
   s.updates = int(sn.upd_from.size());
-  s.entries = (long long)sn.val.size();
+  s.entries = sn.at.back();
   return s;
 }
 
@@ -321,7 +335,45 @@ namespace {
 #define VAULTGRAPH_SIMD_CLONES
 #endif
 
+// Four doubles: one AVX2 register (two SSE2 ones in the default clone), loaded unaligned
+// through memcpy
+typedef double Double4 __attribute__((vector_size(32)));
+
+// acc[cc] (rows r0 .. r0 + 7 of 4 columns, two registers each) -= sum_t col_t[r] (col_t[c +
+// cc] d_t) over t = 0 .. count - 1 in order, col_t = L + t stride: the register block of the
+// numeric factorization's two dense steps (see factor_panels). Reads 8 rows from r0 and 4
+// from c in every column t.
+inline void subtract_products(Double4 (&acc)[4][2], const double* L, std::size_t stride,
+                              const double* d, int count, int c, int r0) {
+  for (int t = 0; t < count; ++t) {
+    const double* col = L + std::size_t(t) * stride;
+    Double4 lo, hi;
+    std::memcpy(&lo, col + r0, sizeof lo);
+    std::memcpy(&hi, col + r0 + 4, sizeof hi);
+    for (int cc = 0; cc < 4; ++cc) {
+      const double coef = col[c + cc] * d[t];
+      acc[cc][0] -= lo * coef;
+      acc[cc][1] -= hi * coef;
+    }
+  }
+}
+
+// The lower part of a block: put(cc, r, acc[cc][r - r0]) for its first cw columns and the rows
+// r0 <= r < r1 on or below the diagonal (r >= c0 + cc)
+template <class Put>
+inline void take_block(const Double4 (&acc)[4][2], int cw, int c0, int r0, int r1, Put&& put) {
+  double block[4][8];
+  std::memcpy(block, acc, sizeof block);
+  for (int cc = 0; cc < cw; ++cc)
+    for (int r = std::max(r0, c0 + cc); r < r1; ++r)
+      put(cc, r, block[cc][r - r0]);
+}
+
 // Numeric LDL^T of the assembled panels (see the top of the file). False on a pivot <= 0.
+// Both dense steps run in register blocks of 4 columns x 8 rows and give the bits of the
+// column-by-column loops: every entry receives the same products, each rounded the same way
+// (L_K(r, t) (L_K(c, t) D_t)), subtracted in the same order (descendants in turn, columns in
+// increasing order). Blocks read up to 7 rows past a panel (the panels' padding).
 VAULTGRAPH_SIMD_CLONES bool factor_panels(Panels& sn) {
   double* v = sn.val.data();
   const int S = sn.supernodes();
@@ -332,46 +384,58 @@ VAULTGRAPH_SIMD_CLONES bool factor_panels(Panels& sn) {
     double* LJ = v + sn.at[J];
     for (int r = 0; r < nr; ++r)
       sn.where[rows[r]] = r;
-    // L_J -= L_K(R, :) D_K L_K(R_J, :)^T for each descendant K
+    // L_J -= L_K(R, :) D_K L_K(R_J, :)^T for each descendant K: each block of the update
+    // summed over K's columns, then subtracted from its rows of L_J
     for (int u = sn.upd_start[J]; u < sn.upd_start[J + 1]; ++u) {
       const int K = sn.upd_from[u], fK = sn.col[K], wK = sn.col[K + 1] - fK;
       const int* rowsK = sn.rows.data() + sn.row[K];
       const int nrK = sn.row[K + 1] - sn.row[K];
       const int a0 = sn.upd_first[u], nc = sn.upd_end[u] - a0, nrow = nrK - a0;
-      const double* LK = v + sn.at[K];
-      double* U = sn.work.data();  // U(r, c), r >= c, column-major nrow x nc
-      std::fill(U, U + std::size_t(nrow) * nc, 0.0);
-      for (int t = 0; t < wK; ++t) {
-        const double* col = LK + std::size_t(t) * nrK + a0;
-        const double dt = sn.D[fK + t];
-        for (int c = 0; c < nc; ++c) {
-          const double coef = col[c] * dt;
-          double* Uc = U + std::size_t(c) * nrow;
-          for (int r = c; r < nrow; ++r)
-            Uc[r] += col[r] * coef;
+      const double* LK = v + sn.at[K] + a0;
+      int* at = sn.iwork.data();  // row r of the update -> its row in L_J
+      for (int r = 0; r < nrow; ++r)
+        at[r] = sn.where[rowsK[a0 + r]];
+      for (int c0 = 0; c0 < nc; c0 += 4) {
+        const int cw = std::min(4, nc - c0);
+        double* Lc[4];
+        for (int cc = 0; cc < cw; ++cc)
+          Lc[cc] = LJ + std::size_t(rowsK[a0 + c0 + cc] - f) * nr;
+        for (int r0 = c0; r0 < nrow; r0 += 8) {
+          Double4 acc[4][2] = {};
+          subtract_products(acc, LK, std::size_t(nrK), sn.D.data() + fK, wK, c0, r0);
+          // acc holds minus the update
+          take_block(acc, cw, c0, r0, std::min(nrow, r0 + 8),
+                     [&](int cc, int r, double a) { Lc[cc][at[r]] += a; });
         }
       }
-      for (int c = 0; c < nc; ++c) {
-        double* Lc = LJ + std::size_t(rowsK[a0 + c] - f) * nr;
-        const double* Uc = U + std::size_t(c) * nrow;
-        for (int r = c; r < nrow; ++r)
-          Lc[sn.where[rowsK[a0 + r]]] -= Uc[r];
-      }
     }
-    // dense LDL^T of the diagonal block, the rows below divided by it (right-looking)
-    for (int c = 0; c < w; ++c) {
-      double* Lc = LJ + std::size_t(c) * nr;
-      const double dc = Lc[c];
-      if (!(dc > 0)) return false;  // not positive definite (or NaN)
-      sn.D[f + c] = dc;
-      const double inv = 1 / dc;
-      for (int r = c + 1; r < nr; ++r)
-        Lc[r] *= inv;
-      for (int c2 = c + 1; c2 < w; ++c2) {
-        const double coef = Lc[c2] * dc;
-        double* L2 = LJ + std::size_t(c2) * nr;
-        for (int r = c2; r < nr; ++r)
-          L2[r] -= Lc[r] * coef;
+    // dense LDL^T of the diagonal block, the rows below divided by it, 4 columns at a time:
+    // first the columns before them (left-looking, in blocks), then within the 4
+    for (int c0 = 0; c0 < w; c0 += 4) {
+      const int cw = std::min(4, w - c0);
+      double* L0 = LJ + std::size_t(c0) * nr;
+      for (int r0 = c0; r0 < nr && c0 > 0; r0 += 8) {
+        Double4 acc[4][2] = {};
+        for (int cc = 0; cc < cw; ++cc)
+          std::memcpy(acc[cc], L0 + std::size_t(cc) * nr + r0, sizeof acc[cc]);
+        subtract_products(acc, LJ, std::size_t(nr), sn.D.data() + f, c0, c0, r0);
+        take_block(acc, cw, c0, r0, std::min(nr, r0 + 8),
+                   [&](int cc, int r, double a) { L0[std::size_t(cc) * nr + r] = a; });
+      }
+      for (int c = c0; c < c0 + cw; ++c) {
+        double* Lc = LJ + std::size_t(c) * nr;
+        const double dc = Lc[c];
+        if (!(dc > 0)) return false;  // not positive definite (or NaN)
+        sn.D[f + c] = dc;
+        const double inv = 1 / dc;
+        for (int r = c + 1; r < nr; ++r)
+          Lc[r] *= inv;
+        for (int c2 = c + 1; c2 < c0 + cw; ++c2) {
+          const double coef = Lc[c2] * dc;
+          double* L2 = LJ + std::size_t(c2) * nr;
+          for (int r = c2; r < nr; ++r)
+            L2[r] -= Lc[r] * coef;
+        }
       }
     }
   }
@@ -395,7 +459,11 @@ inline double dot(const double* a, const double* b, int n) {
   return (s0 + s1) + (s2 + s3);
 }
 
-// y <- L^-T D^-1 L^-1 y (permuted indices); `g` holds a supernode's rows below its columns
+// y <- L^-T D^-1 L^-1 y (permuted indices); `g` holds a supernode's rows below its columns.
+// Columns go 4 at a time where a supernode has them, giving the bits of one at a time: in the
+// forward pass every row receives the same products in the same order (columns increasing),
+// in the backward pass the rows below a supernode (g) are read once for 4 dot products, each
+// in dot()'s four partial sums.
 VAULTGRAPH_SIMD_CLONES void solve_panels(const Panels& sn, double* y, double* g) {
   const int S = sn.supernodes();
   for (int J = 0; J < S; ++J) {  // L y = y: the diagonal block, then the rows below at once
@@ -403,14 +471,29 @@ VAULTGRAPH_SIMD_CLONES void solve_panels(const Panels& sn, double* y, double* g)
     const int* rows = sn.rows.data() + sn.row[J];
     const int nr = sn.row[J + 1] - sn.row[J], below = nr - w;
     const double* LJ = sn.val.data() + sn.at[J];
-    std::fill(g, g + below, 0.0);
-    for (int c = 0; c < w; ++c) {
-      const double* Lc = LJ + std::size_t(c) * nr;
-      const double yc = y[f + c];
-      for (int r = c + 1; r < w; ++r)
-        y[f + r] -= Lc[r] * yc;
+    double* __restrict yJ = y + f;
+    double* __restrict gJ = g;
+    std::fill(gJ, gJ + below, 0.0);
+    int c = 0;
+    for (; c + 4 <= w; c += 4) {
+      const double* __restrict L0 = LJ + std::size_t(c) * nr;
+      const double* __restrict L1 = L0 + nr, * __restrict L2 = L1 + nr, * __restrict L3 = L2 + nr;
+      yJ[c + 1] -= L0[c + 1] * yJ[c];  // the block's own triangle
+      yJ[c + 2] = (yJ[c + 2] - L0[c + 2] * yJ[c]) - L1[c + 2] * yJ[c + 1];
+      yJ[c + 3] = ((yJ[c + 3] - L0[c + 3] * yJ[c]) - L1[c + 3] * yJ[c + 1]) - L2[c + 3] * yJ[c + 2];
+      const double y0 = yJ[c], y1 = yJ[c + 1], y2 = yJ[c + 2], y3 = yJ[c + 3];
+      for (int r = c + 4; r < w; ++r)
+        yJ[r] = (((yJ[r] - L0[r] * y0) - L1[r] * y1) - L2[r] * y2) - L3[r] * y3;
       for (int r = 0; r < below; ++r)
-        g[r] += Lc[w + r] * yc;
+        gJ[r] = (((gJ[r] + L0[w + r] * y0) + L1[w + r] * y1) + L2[w + r] * y2) + L3[w + r] * y3;
+    }
+    for (; c < w; ++c) {
+      const double* Lc = LJ + std::size_t(c) * nr;
+      const double yc = yJ[c];
+      for (int r = c + 1; r < w; ++r)
+        yJ[r] -= Lc[r] * yc;
+      for (int r = 0; r < below; ++r)
+        gJ[r] += Lc[w + r] * yc;
     }
     for (int r = 0; r < below; ++r)
       y[rows[w + r]] -= g[r];
@@ -424,7 +507,35 @@ VAULTGRAPH_SIMD_CLONES void solve_panels(const Panels& sn, double* y, double* g)
     const double* LJ = sn.val.data() + sn.at[J];
     for (int r = 0; r < below; ++r)
       g[r] = y[rows[w + r]];
-    for (int c = w - 1; c >= 0; --c) {
+    int c = w - 1;
+    for (; c >= 3; c -= 4) {  // columns c - 3 .. c: their dot products with g at once
+      Double4 s[4] = {};
+      const int b4 = below & ~3;
+      for (int r = 0; r < b4; r += 4) {
+        Double4 gv;
+        std::memcpy(&gv, g + r, sizeof gv);
+        for (int k = 0; k < 4; ++k) {
+          Double4 l;
+          std::memcpy(&l, LJ + std::size_t(c - k) * nr + w + r, sizeof l);
+          s[k] += l * gv;
+        }
+      }
+      double below_dot[4];
+      for (int k = 0; k < 4; ++k) {
+        double p[4];
+        std::memcpy(p, &s[k], sizeof p);
+        const double* Lc = LJ + std::size_t(c - k) * nr + w;
+        for (int r = b4; r < below; ++r)
+          p[0] += Lc[r] * g[r];
+        below_dot[k] = (p[0] + p[1]) + (p[2] + p[3]);
+      }
+      for (int k = 0; k < 4; ++k) {
+        const int ck = c - k;
+        const double* Lc = LJ + std::size_t(ck) * nr;
+        y[f + ck] -= dot(Lc + ck + 1, y + f + ck + 1, w - ck - 1) + below_dot[k];
+      }
+    }
+    for (; c >= 0; --c) {
       const double* Lc = LJ + std::size_t(c) * nr;
       y[f + c] -= dot(Lc + c + 1, y + f + c + 1, w - c - 1) + dot(Lc + w, g, below);
     }
