@@ -12,7 +12,10 @@
 // each param is put back afterwards. NODE.PARAM=JSON is set before the first evaluation
 // (e.g. hs.solver="direct"). Printed per param: the median (min-max) of the moves'
 // engine time, of each node's compute seconds (the stats), HeightSolve's notes of the last
-// move, and the time of the metrics; then the first evaluation and the peak RSS.
+// move, the time of the metrics and the minor page faults (first touches of fresh memory);
+// then the first evaluation and the peak RSS. Environment: MOVE_BENCH_THREAD=1 evaluates on a
+// thread of its own (as `vaultgraph serve`'s graph worker does), VAULTGRAPH_PLAIN_MALLOC=1
+// leaves malloc untuned (as the CLI does with it).
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -20,6 +23,7 @@
 #include <cstdlib>
 #include <map>
 #include <string>
+#include <thread>
 #include <vaultgraph/vaultgraph.hpp>
 #include <vector>
 
@@ -76,6 +80,13 @@ Move evaluateOutputs(Graph& g) {
   return m;
 }
 
+/// Minor page faults of the process so far (first touches of fresh memory).
+double pageFaults() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return double(usage.ru_minflt);
+}
+
 std::string spread(std::vector<double> ms) {
   char text[96];
   std::sort(ms.begin(), ms.end());
@@ -85,12 +96,7 @@ std::string spread(std::vector<double> ms) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::fprintf(stderr, "usage: move_bench GRAPH [N=100] [REPS=5] [PARAM ...]\n");
-    return 2;
-  }
-  configureProcessMemory();  // as the CLI does at start-up
+static int run(int argc, char** argv) {
   const int n = argc > 2 ? std::atoi(argv[2]) : 100;
   const int reps = argc > 3 ? std::atoi(argv[3]) : 5;
   std::vector<std::string> params, settings;
@@ -118,21 +124,23 @@ int main(int argc, char** argv) {
         for (const MetricSpec& m : g.spec().findNode("hs")->type->metrics)
           if (m.name == "rise") start = m.extract(*v);
       }
-      std::vector<double> total, metrics;
+      std::vector<double> total, metrics, faults;
       std::map<std::string, std::vector<double>> nodes;
       for (int k = 1; k <= reps; ++k) {
         const json value =
             param == "pts.jitter" ? json(0.05 + 0.03 * (k - 1)) : scaled(start, 1 + 0.1 * k);
+        const double faults0 = pageFaults();
         const auto t0 = Clock::now();
         g.setParam(param, value);
         const Move m = evaluateOutputs(g);
         total.push_back(seconds(t0) * 1e3);
+        faults.push_back(pageFaults() - faults0);
         metrics.push_back(m.metrics * 1e3);
         for (const auto& [id, s] : m.nodes)
           nodes[id].push_back(s * 1e3);
       }
-      std::printf("%-15s engine %s ms; metrics %s ms\n  nodes:", param.c_str(),
-                  spread(total).c_str(), spread(metrics).c_str());
+      std::printf("%-15s engine %s ms; metrics %s ms; page faults %s\n  nodes:", param.c_str(),
+                  spread(total).c_str(), spread(metrics).c_str(), spread(faults).c_str());
       for (const auto& [id, ms] : nodes)
         std::printf(" %s %s", id.c_str(), spread(ms).c_str());
       std::printf("\n  hs notes (last move): %s\n", g.stats().nodes.at("hs").notes.dump().c_str());
@@ -147,4 +155,17 @@ int main(int argc, char** argv) {
     return 1;
   }
   return 0;
+}
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: move_bench GRAPH [N=100] [REPS=5] [PARAM ...]\n");
+    return 2;
+  }
+  if (!std::getenv("VAULTGRAPH_PLAIN_MALLOC")) configureProcessMemory();  // as the CLI does
+  if (!std::getenv("MOVE_BENCH_THREAD")) return run(argc, argv);
+  int status = 0;  // on a thread of its own, as `vaultgraph serve`'s graph worker evaluates
+  std::thread worker([&] { status = run(argc, argv); });
+  worker.join();
+  return status;
 }

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 
 #include "vaultgraph/engine/process_memory.hpp"
 
@@ -77,6 +78,19 @@ TEST_CASE("process memory: a large block lands in the huge-page heap and is reus
   char* again = static_cast<char*>(std::malloc(size));
   CHECK(reinterpret_cast<std::uintptr_t>(again) == blockAddress);
   std::free(again);
+  // a thread allocates from the same heap (one arena): 16 MB (its middle past the unaligned
+  // first 2 MiB of the heap's free top), which glibc would otherwise give from the thread's
+  // own mmap'd arena without the hg flag (vaultgraph serve evaluates on its graph worker)
+  std::string threadFlags;
+  std::thread([&] {
+    const std::size_t small = std::size_t(16) << 20;
+    char* b = static_cast<char*>(std::malloc(small));
+    std::memset(b, 1, small);
+    threadFlags = vmFlagsOf(b + small / 2);
+    std::free(b);
+  }).join();
+  INFO("VmFlags of a thread's block: " << threadFlags);
+  CHECK(threadFlags.find(" hg") != std::string::npos);
   // idempotent: a second call reports the first call's result
   const vaultgraph::ProcessMemoryReport second = vaultgraph::configureProcessMemory();
   CHECK(second.hugePageBytes == report.hugePageBytes);
