@@ -125,6 +125,8 @@ void noteSolver(ComputeContext& ctx, const HeightSolverPool::Lease& lease,
                      : lease.reuse() == R::pattern     ? (mg ? "pattern" : "symbolic analysis")
                                                        : "nothing");
   if (mg) ctx.note("cg_iterations", net.cg_iterations);
+  ctx.note("iterations", net.iterations);
+  ctx.note("solves", net.solves);
 }
 
 /// Per-vertex loads from a NumberList `loads` input (ODTRemesh's step (e)).

@@ -23,6 +23,7 @@
 #include "array_message.hpp"
 #include "graph_description.hpp"
 #include "static_files.hpp"
+#include "vaultgraph/engine/heap_warmth.hpp"
 
 namespace vaultgraph::server {
 
@@ -78,6 +79,14 @@ class GraphWorker {
 
  private:
   void loop() {
+    // between bursts of requests the heap is mapped ahead for the next one (the values the
+    // cache keeps take fresh memory every move: process_memory.hpp), until a request arrives
+    HeapWarmer heap;
+    bool idle = true;
+    const auto waiting = [this] {
+      std::lock_guard<std::mutex> lock(mutex_);
+      return stopping_ || !jobs_.empty();
+    };
     for (;;) {
       std::function<void(Graph&)> job;
       {
@@ -87,7 +96,9 @@ class GraphWorker {
         job = std::move(jobs_.front());
         jobs_.pop_front();
       }
+      if (idle) heap.begin(), idle = false;
       job(graph_);
+      if (!waiting()) heap.end(waiting), idle = true;
     }
   }
   Graph graph_;

@@ -11,6 +11,7 @@
 // so later allocations are carved out of that advised range and their first touch maps 2 MiB
 // pages. Nothing of the reservation is touched, so it costs address space, not memory.
 #include "vaultgraph/engine/process_memory.hpp"
+#include "vaultgraph/engine/heap_warmth.hpp"
 
 #include <cstdint>
 #include <cstdlib>
@@ -61,6 +62,14 @@ std::string transparentHugePageMode() {
 
 }  // namespace
 
+namespace {
+bool mallocTuned = false;  ///< configureProcessMemory tuned malloc (heap_warmth.hpp asks)
+}  // namespace
+
+bool processMallocTuned() {
+  return mallocTuned;
+}
+
 ProcessMemoryReport configureProcessMemory(std::size_t reserveBytes) {
   static bool done = false;
   static ProcessMemoryReport report;
@@ -72,6 +81,7 @@ ProcessMemoryReport configureProcessMemory(std::size_t reserveBytes) {
 #elif defined(__GLIBC__)
   report.mallocTuned = mallopt(M_MMAP_MAX, 0) == 1 && mallopt(M_TRIM_THRESHOLD, -1) == 1 &&
                        mallopt(M_TOP_PAD, 64 << 20) == 1 && mallopt(M_ARENA_MAX, 1) == 1;
+  mallocTuned = report.mallocTuned;
   const std::string mode = transparentHugePageMode();
   if (mode != "madvise" && mode != "always") {
     report.note = "transparent huge pages unavailable (mode '" + mode + "')";

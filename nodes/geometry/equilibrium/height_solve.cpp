@@ -409,6 +409,7 @@ ThrustNetwork solve_loaded(const PowerDiagram& d, const EdgeData<double>& r,
       v *= x.lambda;
   ThrustNetwork net = assemble(d, scaled, x.F, x.z);
   net.iterations = x.iterations;
+  net.solves = x.solves;
   net.lambda = x.lambda;
   net.cg_iterations = solver.last_iterations();
   return net;

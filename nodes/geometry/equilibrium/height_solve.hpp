@@ -39,6 +39,7 @@ struct ThrustNetwork {
   double residual_max = 0;              ///< max |sum_j r_ij (z_i - z_j) - F_i| over free i
   double residual_rms = 0;
   int iterations = 1;  ///< self-weight fixed-point iterations (1 otherwise)
+  int solves = 1;      ///< height solves in all (fixed point, Newton's GMRES; 1 for one solve)
   /// the factor applied to all force densities (target rise / height; 1 otherwise):
   /// force_densities are lambda times the given ones, the force diagram scaled by lambda
   double lambda = 1;
