@@ -593,6 +593,7 @@ void Client::drop() {
 
 void serveStudio(Graph graph, const StudioOptions& options,
                  const std::function<void(const std::string& url)>& ready) {
+  shareHeapWithThreads();  // the graph worker's values on the huge-page heap (heap_warmth.hpp)
   Studio studio(std::move(graph), options);
   studio.run(ready);
 }

@@ -170,7 +170,8 @@ int main(int argc, char** argv) {
   }
   if (!std::getenv("VAULTGRAPH_PLAIN_MALLOC")) configureProcessMemory();  // as the CLI does
   if (!std::getenv("MOVE_BENCH_THREAD")) return run(argc, argv);
-  int status = 0;  // on a thread of its own, as `vaultgraph serve`'s graph worker evaluates
+  shareHeapWithThreads();  // as `vaultgraph serve` does
+  int status = 0;          // on a thread of its own, as `vaultgraph serve`'s graph worker evaluates
   std::thread worker([&] { status = run(argc, argv); });
   worker.join();
   return status;

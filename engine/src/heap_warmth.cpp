@@ -11,6 +11,14 @@
 
 namespace vaultgraph {
 
+bool shareHeapWithThreads() {
+#if defined(__GLIBC__)
+  return processMallocTuned() && mallopt(M_ARENA_MAX, 1) == 1;
+#else
+  return false;
+#endif
+}
+
 std::size_t heapBytesInUse() {
 #if defined(__GLIBC__)
   return processMallocTuned() ? mallinfo2().uordblks : 0;

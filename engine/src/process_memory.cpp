@@ -2,13 +2,10 @@
 //
 // How it works (glibc): with M_MMAP_MAX = 0 every block, however large, comes from the main
 // heap (brk), and with M_TRIM_THRESHOLD = -1 the heap never shrinks, so freed blocks are
-// reused instead of unmapped and faulted in again. With M_ARENA_MAX = 1 every thread
-// allocates from that one heap too: otherwise a thread's blocks below 64 MiB come from an arena
-// of its own (mmap'd, 4 KiB pages, not advised), e.g. all of `vaultgraph serve`'s evaluations on
-// its graph worker thread (at 10^5 vertices ~4,300 first-touch faults per slider move, 17 MB,
-// +9-12 % engine time; docs/performance.md). Then one block of `reserve` bytes is
-// allocated, its pages advised MADV_HUGEPAGE, and freed: it merges into the heap's top chunk,
-// so later allocations are carved out of that advised range and their first touch maps 2 MiB
+// reused instead of unmapped and faulted in again (the main heap: other threads allocate from
+// arenas of their own unless shareHeapWithThreads(), heap_warmth.hpp). Then one block of `reserve`
+// bytes is allocated, its pages advised MADV_HUGEPAGE, and freed: it merges into the heap's top
+// chunk, so later allocations are carved out of that advised range and their first touch maps 2 MiB
 // pages. Nothing of the reservation is touched, so it costs address space, not memory.
 #include "vaultgraph/engine/process_memory.hpp"
 #include "vaultgraph/engine/heap_warmth.hpp"
@@ -80,7 +77,7 @@ ProcessMemoryReport configureProcessMemory(std::size_t reserveBytes) {
   report.note = "address sanitizer: its allocator replaces malloc, left as it is";
 #elif defined(__GLIBC__)
   report.mallocTuned = mallopt(M_MMAP_MAX, 0) == 1 && mallopt(M_TRIM_THRESHOLD, -1) == 1 &&
-                       mallopt(M_TOP_PAD, 64 << 20) == 1 && mallopt(M_ARENA_MAX, 1) == 1;
+                       mallopt(M_TOP_PAD, 64 << 20) == 1;
   mallocTuned = report.mallocTuned;
   const std::string mode = transparentHugePageMode();
   if (mode != "madvise" && mode != "always") {

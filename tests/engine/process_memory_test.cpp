@@ -93,9 +93,10 @@ TEST_CASE("process memory: a large block lands in the huge-page heap and is reus
   char* again = static_cast<char*>(std::malloc(size));
   CHECK(reinterpret_cast<std::uintptr_t>(again) == blockAddress);
   std::free(again);
-  // a thread allocates from the same heap (one arena): 16 MB (its middle past the unaligned
-  // first 2 MiB of the heap's free top), which glibc would otherwise give from the thread's
-  // own mmap'd arena without the hg flag (vaultgraph serve evaluates on its graph worker)
+  // with shareHeapWithThreads() a thread allocates from the same heap: 16 MB (its middle past
+  // the unaligned first 2 MiB of the heap's free top), which glibc would otherwise give from
+  // the thread's own mmap'd arena without the hg flag (vaultgraph serve's graph worker)
+  CHECK(vaultgraph::shareHeapWithThreads());
   std::string threadFlags;
   std::thread([&] {
     const std::size_t small = std::size_t(16) << 20;

@@ -16,6 +16,14 @@ namespace vaultgraph {
 /// True when configureProcessMemory() tuned glibc's malloc in this process.
 bool processMallocTuned();
 
+/// For a host whose evaluations run on a thread of their own (`vaultgraph serve`'s graph
+/// worker): every thread allocates from the tuned heap (glibc's M_ARENA_MAX = 1). Otherwise a
+/// thread's blocks below 64 MiB come from an arena of its own (mmap'd, 4 KiB pages, not
+/// advised): at 10^5 vertices ~4,300 first-touch faults (17 MB) per slider move, +9-12 % of
+/// the engine's time. Not for hosts with many allocating threads (a sweep's jobs would share
+/// one heap's lock). Call before the threads start; true when done (tuned glibc malloc only).
+bool shareHeapWithThreads();
+
 /// Bytes malloc has handed out and not had back (glibc's mallinfo2 uordblks; 0 elsewhere).
 std::size_t heapBytesInUse();
 

@@ -3,9 +3,7 @@
 // machines a 4 KiB first-touch page fault can cost 10-20 us (~4 s per GB), more than the
 // computation itself. configureProcessMemory() makes glibc's malloc keep freed memory and
 // backs the heap with transparent huge pages (2 MiB pages: 512x fewer faults), so memory
-// freed by one node is reused by the next without new faults; every thread allocates from
-// that heap (one malloc arena), so an evaluation on a worker thread gets the same. See
-// docs/performance.md.
+// freed by one node is reused by the next without new faults. See docs/performance.md.
 //
 // It changes malloc for the whole process: a library must not call it on its host's behalf.
 // Call it once, early (before threads start), from main(). Not thread-safe.
@@ -18,7 +16,7 @@ namespace vaultgraph {
 
 /// What configureProcessMemory() did.
 struct ProcessMemoryReport {
-  bool mallocTuned = false;  ///< glibc malloc: no trimming, large blocks from the heap, one arena
+  bool mallocTuned = false;       ///< glibc malloc: no trimming, large blocks from the heap
   std::size_t hugePageBytes = 0;  ///< heap bytes advised to use transparent huge pages
   std::string note;               ///< why something was not done (empty if all was)
 };
