@@ -8,7 +8,7 @@ add_library(vaultgraph_engine OBJECT
   src/graph_spec.cpp
   src/subgraph.cpp
   src/hash.cpp
-  src/heap_warmth.cpp
+  src/thread_heap.cpp
   src/input_file.cpp
   src/json_data.cpp
   src/json_source.cpp

@@ -23,7 +23,7 @@
 #include "array_message.hpp"
 #include "graph_description.hpp"
 #include "static_files.hpp"
-#include "vaultgraph/engine/heap_warmth.hpp"
+#include "vaultgraph/engine/thread_heap.hpp"
 
 namespace vaultgraph::server {
 
@@ -79,14 +79,6 @@ class GraphWorker {
 
  private:
   void loop() {
-    // between bursts of requests the heap is mapped ahead for the next one (the values the
-    // cache keeps take fresh memory every move: process_memory.hpp), until a request arrives
-    HeapWarmer heap;
-    bool idle = true;
-    const auto waiting = [this] {
-      std::lock_guard<std::mutex> lock(mutex_);
-      return stopping_ || !jobs_.empty();
-    };
     for (;;) {
       std::function<void(Graph&)> job;
       {
@@ -96,9 +88,7 @@ class GraphWorker {
         job = std::move(jobs_.front());
         jobs_.pop_front();
       }
-      if (idle) heap.begin(), idle = false;
       job(graph_);
-      if (!waiting()) heap.end(waiting), idle = true;
     }
   }
   Graph graph_;
@@ -593,7 +583,7 @@ void Client::drop() {
 
 void serveStudio(Graph graph, const StudioOptions& options,
                  const std::function<void(const std::string& url)>& ready) {
-  shareHeapWithThreads();  // the graph worker's values on the huge-page heap (heap_warmth.hpp)
+  shareHeapWithThreads();  // the graph worker's values on the huge-page heap (thread_heap.hpp)
   Studio studio(std::move(graph), options);
   studio.run(ready);
 }

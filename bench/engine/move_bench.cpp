@@ -15,8 +15,7 @@
 // move, the time of the metrics and the minor page faults (first touches of fresh memory);
 // then the first evaluation and the peak RSS. Environment: MOVE_BENCH_THREAD=1 evaluates on a
 // thread of its own (as `vaultgraph serve`'s graph worker does), VAULTGRAPH_PLAIN_MALLOC=1
-// leaves malloc untuned (as the CLI does with it); the heap is warmed after each move as the
-// server warms it between requests (HeapWarmer), not timed; MOVE_BENCH_COLD_HEAP=1: not.
+// leaves malloc untuned (as the CLI does with it).
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -25,7 +24,7 @@
 #include <map>
 #include <string>
 #include <thread>
-#include <vaultgraph/engine/heap_warmth.hpp>
+#include <vaultgraph/engine/thread_heap.hpp>
 #include <vaultgraph/vaultgraph.hpp>
 #include <vector>
 
@@ -109,8 +108,6 @@ static int run(int argc, char** argv) {
     std::fprintf(stderr, "move_bench: N >= 2 and REPS >= 1\n");
     return 2;
   }
-  const bool warm = !std::getenv("MOVE_BENCH_COLD_HEAP");
-  HeapWarmer heap;
   try {
     Graph g = Graph::fromFile(argv[1], builtinRegistry());
     g.setParam("pts.nx", n);
@@ -134,13 +131,11 @@ static int run(int argc, char** argv) {
         const json value =
             param == "pts.jitter" ? json(0.05 + 0.03 * (k - 1)) : scaled(start, 1 + 0.1 * k);
         const double faults0 = pageFaults();
-        heap.begin();
         const auto t0 = Clock::now();
         g.setParam(param, value);
         const Move m = evaluateOutputs(g);
         total.push_back(seconds(t0) * 1e3);
         faults.push_back(pageFaults() - faults0);
-        if (warm) heap.end();  // as the server's graph worker does when idle
         metrics.push_back(m.metrics * 1e3);
         for (const auto& [id, s] : m.nodes)
           nodes[id].push_back(s * 1e3);

@@ -3,12 +3,11 @@
 // How it works (glibc): with M_MMAP_MAX = 0 every block, however large, comes from the main
 // heap (brk), and with M_TRIM_THRESHOLD = -1 the heap never shrinks, so freed blocks are
 // reused instead of unmapped and faulted in again (the main heap: other threads allocate from
-// arenas of their own unless shareHeapWithThreads(), heap_warmth.hpp). Then one block of `reserve`
+// arenas of their own unless shareHeapWithThreads(), thread_heap.hpp). Then one block of `reserve`
 // bytes is allocated, its pages advised MADV_HUGEPAGE, and freed: it merges into the heap's top
 // chunk, so later allocations are carved out of that advised range and their first touch maps 2 MiB
 // pages. Nothing of the reservation is touched, so it costs address space, not memory.
 #include "vaultgraph/engine/process_memory.hpp"
-#include "vaultgraph/engine/heap_warmth.hpp"
 
 #include <cstdint>
 #include <cstdlib>
@@ -59,14 +58,6 @@ std::string transparentHugePageMode() {
 
 }  // namespace
 
-namespace {
-bool mallocTuned = false;  ///< configureProcessMemory tuned malloc (heap_warmth.hpp asks)
-}  // namespace
-
-bool processMallocTuned() {
-  return mallocTuned;
-}
-
 ProcessMemoryReport configureProcessMemory(std::size_t reserveBytes) {
   static bool done = false;
   static ProcessMemoryReport report;
@@ -78,7 +69,6 @@ ProcessMemoryReport configureProcessMemory(std::size_t reserveBytes) {
 #elif defined(__GLIBC__)
   report.mallocTuned = mallopt(M_MMAP_MAX, 0) == 1 && mallopt(M_TRIM_THRESHOLD, -1) == 1 &&
                        mallopt(M_TOP_PAD, 64 << 20) == 1;
-  mallocTuned = report.mallocTuned;
   const std::string mode = transparentHugePageMode();
   if (mode != "madvise" && mode != "always") {
     report.note = "transparent huge pages unavailable (mode '" + mode + "')";

@@ -4,7 +4,6 @@
 // it changes malloc for the whole process.
 #include <catch2/catch.hpp>
 
-#include <sys/resource.h>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -13,8 +12,8 @@
 #include <string>
 #include <thread>
 
-#include "vaultgraph/engine/heap_warmth.hpp"
 #include "vaultgraph/engine/process_memory.hpp"
+#include "vaultgraph/engine/thread_heap.hpp"
 
 namespace {
 
@@ -35,19 +34,6 @@ std::string vmFlagsOf(const void* address) {
     if (inside && line.rfind("VmFlags:", 0) == 0) return line.substr(8);
   }
   return "";
-}
-
-long minorFaults() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_minflt;
-}
-
-/// The minor page faults of writing every byte of `block` (its first touch when fresh).
-long faultsWriting(char* block, std::size_t size) {
-  const long before = minorFaults();
-  std::memset(block, 1, size);
-  return minorFaults() - before;
 }
 
 std::string transparentHugePageMode() {
@@ -110,37 +96,4 @@ TEST_CASE("process memory: a large block lands in the huge-page heap and is reus
   // idempotent: a second call reports the first call's result
   const vaultgraph::ProcessMemoryReport second = vaultgraph::configureProcessMemory();
   CHECK(second.hugePageBytes == report.hugePageBytes);
-}
-
-TEST_CASE("heap warmth: memory warmed while idle is taken without first-touch faults") {
-  vaultgraph::configureProcessMemory(std::size_t(256) << 20);
-#if !defined(__GLIBC__)
-  CHECK(vaultgraph::warmHeap(1 << 20) == 0);  // nothing to do without glibc's tuned heap
-#else
-  REQUIRE(vaultgraph::processMallocTuned());
-  // past what the test above touched (the heap keeps it mapped): fresh heap from here on
-  char* hold = static_cast<char*>(std::malloc(std::size_t(128) << 20));
-  const std::size_t size = std::size_t(24) << 20;
-  char* cold = static_cast<char*>(std::malloc(size));
-  REQUIRE((hold && cold));
-  const long coldFaults = faultsWriting(cold, size);
-  // the next 24 MB of the heap's top, warmed (as the server does while idle), then taken
-  CHECK(vaultgraph::warmHeap(size) == size);
-  char* warm = static_cast<char*>(std::malloc(size));
-  REQUIRE(warm);
-  const long warmFaults = faultsWriting(warm, size);
-  CHECK(coldFaults >= 6);  // 12 pages of 2 MiB, or 6,144 of 4 KiB
-  CHECK(warmFaults == 0);
-  // the policy: twice what the burst kept (10 MB here), within its bounds
-  vaultgraph::HeapWarmer warmer;
-  warmer.begin();
-  char* kept = static_cast<char*>(std::malloc(std::size_t(10) << 20));
-  const std::size_t warmed = warmer.end();
-  CHECK(warmed >= std::size_t(20) << 20);
-  CHECK(warmed <= vaultgraph::HeapWarmer::kMaxBytes);
-  // `stop` ends it at the first 2 MiB
-  CHECK(vaultgraph::warmHeap(std::size_t(16) << 20, [] { return true; }) == std::size_t(2) << 20);
-  for (char* b : {hold, cold, warm, kept})
-    std::free(b);
-#endif
 }
