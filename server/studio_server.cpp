@@ -23,6 +23,7 @@
 #include "array_message.hpp"
 #include "graph_description.hpp"
 #include "static_files.hpp"
+#include "vaultgraph/engine/thread_heap.hpp"
 
 namespace vaultgraph::server {
 
@@ -596,6 +597,7 @@ void Client::drop() {
 
 void serveStudio(Graph graph, const StudioOptions& options,
                  const std::function<void(const std::string& url)>& ready) {
+  shareHeapWithThreads();  // the graph worker's values on the huge-page heap (thread_heap.hpp)
   Studio studio(std::move(graph), options);
   studio.run(ready);
 }

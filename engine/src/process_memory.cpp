@@ -2,9 +2,10 @@
 //
 // How it works (glibc): with M_MMAP_MAX = 0 every block, however large, comes from the main
 // heap (brk), and with M_TRIM_THRESHOLD = -1 the heap never shrinks, so freed blocks are
-// reused instead of unmapped and faulted in again. Then one block of `reserve` bytes is
-// allocated, its pages advised MADV_HUGEPAGE, and freed: it merges into the heap's top chunk,
-// so later allocations are carved out of that advised range and their first touch maps 2 MiB
+// reused instead of unmapped and faulted in again (the main heap: other threads allocate from
+// arenas of their own unless shareHeapWithThreads(), thread_heap.hpp). Then one block of `reserve`
+// bytes is allocated, its pages advised MADV_HUGEPAGE, and freed: it merges into the heap's top
+// chunk, so later allocations are carved out of that advised range and their first touch maps 2 MiB
 // pages. Nothing of the reservation is touched, so it costs address space, not memory.
 #include "vaultgraph/engine/process_memory.hpp"
 
