@@ -31,6 +31,7 @@ try {
   const page = await newPage(browser);
   await page.goto(url);
   await page.waitForFunction(() => window.studio?.ready, { timeout: 600000 });
+  await page.evaluate(() => { window.studio.traceMarks = true; });  // the phases as console.timeStamp
   await new Promise((resolve) => setTimeout(resolve, 1000));  // the sharp frame after loading
   const start = param === 'hs.target_rise' ? await page.evaluate(() => window.studio.rise)
     : await page.evaluate((p) => window.studio.graph.nodes.find((x) => x.id === p.split('.')[0]).params[p.split('.')[1]], param);

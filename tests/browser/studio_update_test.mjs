@@ -384,9 +384,34 @@ try {
     // the GL programs (three.js's, by id) before the new topology: it draws with the same ones
     const programs = () => page.evaluate(() => window.studio.view.renderer.info.programs.map((p) => p.id).sort((a, b) => a - b));
     const programsBefore = await programs();
+    const textures = () => page.evaluate(() => { const e = window.studio.view.edged; return [e.positionTexture, e.forceTexture, e.faceEdgeTexture].map((t) => t.uuid); });
+    const texturesBefore = await textures();
     await setControl('pts.jitter', 0.05);
     await page.waitForFunction(() => window.studio.ready && window.studio.sets['pts.jitter'] !== undefined, { timeout: 120000 });
     assert.deepEqual(await programs(), programsBefore, 'a new topology compiled GL programs of its own');
+    // the same vertex count: the position texture taken over from the last topology (written
+    // in place), and its picture (sharp and draft) byte for byte the one of a surface built
+    // from nothing (the view cleared first)
+    const texturesAfter = await textures();
+    assert.equal(texturesAfter[0], texturesBefore[0], 'the position texture was made again');
+    const fresh = await page.evaluate(() => {
+      const v = window.studio.view, src = v.canvas;
+      const pixels = (draft) => {
+        v.draw(draft);
+        const c = document.createElement('canvas');
+        c.width = src.width; c.height = src.height;
+        const ctx = c.getContext('2d');
+        ctx.drawImage(src, 0, 0);
+        return Array.from(ctx.getImageData(0, 0, c.width, c.height).data);
+      };
+      const taken = [pixels(false), pixels(true)];
+      v.clear();
+      v.setNetwork(window.studio.network);
+      const built = [pixels(false), pixels(true)];
+      v.render();
+      return taken.map((t, k) => t.filter((x, i) => x !== built[k][i]).length);
+    });
+    assert.deepEqual(fresh, [0, 0], 'the picture with the textures taken over differs from a new surface\'s (sharp, draft)');
     const afterJitter = await counts();
     assert.equal(afterJitter.plan, before.plan + 1, 'a jitter move must draw the plan again');
     assert.equal(afterJitter.force, before.force + 1, 'a jitter move must draw the force diagram again');

@@ -28,12 +28,14 @@ async function timed(name, body) {
 function note(name, ms) { studio.stages[name] = (studio.stages[name] ?? 0) + ms; }
 /// studio.timeline[phase]: ms from the control's event to this phase of the move's redraw
 /// (set sent, set replied, shown output received, view updated, frame drawn; bench/serve).
-/// Each phase is also a console.timeStamp (a TimeStamp event in a chromium trace:
-/// bench/serve/trace_moves.mjs; nothing is kept).
+/// With studio.traceMarks each phase is also a console.timeStamp (a TimeStamp event in a
+/// chromium trace: bench/serve/trace_moves.mjs; nothing is kept). Off otherwise: with
+/// DevTools attached (puppeteer) the marks of a move cost the page ~2 ms (a CPU profile of
+/// pts.jitter moves at 10^4, docs/performance.md).
 function mark(phase) {
   if (inputTime === null) return;
   studio.timeline[phase] = performance.now() - inputTime;
-  console.timeStamp(`studio: ${phase}`);
+  if (studio.traceMarks) console.timeStamp(`studio: ${phase}`);
 }
 /// The parts of a binary get's round trip: the server's (when asked for, bench/serve), the
 /// page's decoding, and the rest (packing, sending, receiving).
@@ -363,7 +365,7 @@ async function drawForceDiagram(dualReply, edgeCount, values) {
 
 /// A control moved: at most one set in flight; moves meanwhile collapse into the latest.
 function requestSet(address, value) {
-  if (inputTime === null) { inputTime = performance.now(); studio.timeline = {}; console.timeStamp('studio: input'); }
+  if (inputTime === null) { inputTime = performance.now(); studio.timeline = {}; if (studio.traceMarks) console.timeStamp('studio: input'); }
   queuedSet = { address, value };
   if (!busy) drain();
 }

@@ -23,25 +23,36 @@ export function clusterFaces(faces, positions, n, cells, boundary) {
   }
   const size = Math.max(Math.sqrt(Math.max(x1 - x0, 1e-12) * Math.max(y1 - y0, 1e-12) / cells), 1e-12);
   const nx = Math.max(1, Math.ceil((x1 - x0) / size)), ny = Math.max(1, Math.ceil((y1 - y0) / size));
-  const cellOf = (i) => Math.min(nx - 1, Math.floor((positions[3 * i] - x0) / size)) +
-    nx * Math.min(ny - 1, Math.floor((positions[3 * i + 1] - y0) / size));
-  const rep = new Int32Array(nx * ny).fill(-1), repDistance = new Float64Array(nx * ny);
+  // each vertex's cell once (a face's corners look theirs up), and each cell's representative:
+  // the nearest to the cell's centre (squared distance: the same order as the distance), a
+  // boundary vertex before any other
+  const cellOf = new Int32Array(n), rep = new Int32Array(nx * ny).fill(-1), repDistance = new Float64Array(nx * ny);
   for (let i = 0; i < n; ++i) {
-    const c = cellOf(i), cx = x0 + (c % nx + 0.5) * size, cy = y0 + (Math.floor(c / nx) + 0.5) * size;
-    const d = Math.hypot(positions[3 * i] - cx, positions[3 * i + 1] - cy) - (boundary[i] ? 1e30 : 0);
+    const x = positions[3 * i], y = positions[3 * i + 1];
+    const cx = Math.min(nx - 1, Math.floor((x - x0) / size)), cy = Math.min(ny - 1, Math.floor((y - y0) / size)), c = cx + nx * cy;
+    cellOf[i] = c;
+    const dx = x - (x0 + (cx + 0.5) * size), dy = y - (y0 + (cy + 0.5) * size);
+    const d = dx * dx + dy * dy - (boundary[i] ? 1e30 : 0);
     if (rep[c] < 0 || d < repDistance[c]) { rep[c] = i; repDistance[c] = d; }
   }
-  const out = [], kept = new Set();
+  // the faces kept, each once: an open-addressing hash set of their sorted corner triples
+  // (key (lo·n + mid)·n + hi < 2^53 for n < 2·10^5), in typed arrays (a Set of such keys,
+  // heap numbers, took most of this function's time)
+  const out = new Uint32Array(faces.length), capacity = 1 << Math.ceil(Math.log2(2 * faces.length / 3 + 2)), mask = capacity - 1;
+  const keys = new Float64Array(capacity).fill(-1);
+  let kept = 0;
   for (let f = 0; f < faces.length; f += 3) {
-    const a = rep[cellOf(faces[f])], b = rep[cellOf(faces[f + 1])], c = rep[cellOf(faces[f + 2])];
+    const a = rep[cellOf[faces[f]]], b = rep[cellOf[faces[f + 1]]], c = rep[cellOf[faces[f + 2]]];
     if (a === b || b === c || c === a) continue;
     const lo = Math.min(a, b, c), hi = Math.max(a, b, c), mid = a + b + c - lo - hi;
-    const key = (lo * n + mid) * n + hi;  // < 2^53 for n < 2·10^5
-    if (kept.has(key)) continue;
-    kept.add(key);
-    out.push(a, b, c);
+    const key = (lo * n + mid) * n + hi;
+    let slot = (Math.imul(lo, 0x9e3779b1) ^ Math.imul(mid, 0x85ebca77) ^ Math.imul(hi, 0xc2b2ae3d)) & mask;
+    while (keys[slot] !== -1 && keys[slot] !== key) slot = (slot + 1) & mask;
+    if (keys[slot] === key) continue;
+    keys[slot] = key;
+    out[kept++] = a; out[kept++] = b; out[kept++] = c;
   }
-  return Uint32Array.from(out);
+  return out.slice(0, kept);
 }
 
 /// 1 for the vertices on a side of exactly one face (the network's outline and holes), from

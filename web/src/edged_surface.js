@@ -25,8 +25,16 @@ const texel = `const uint kNoEdge = ${kNoEdge}u;
 ivec2 texel(uint i) { return ivec2(int(i % ${kTextureWidth}u), int(i / ${kTextureWidth}u)); }`;
 
 /// A float or unsigned-int data texture of at least `count` texels with `channels` each.
-function dataTexture(count, channels, integer) {
+function dataTexture(count, channels, integer, reuse = null) {
   const rows = Math.max(1, Math.ceil(count / kTextureWidth));
+  // the last topology's texture of the same size and kind (pts.jitter keeps the counts'
+  // rows): written in place and uploaded with texSubImage2D, no GL texture made or freed
+  if (reuse && reuse.image.height === rows && reuse.image.data.length === kTextureWidth * rows * channels &&
+      reuse.image.data instanceof (integer ? Uint32Array : Float32Array)) {
+    if (!integer) reuse.image.data.fill(0);  // as a new one (the caller fills an integer one)
+    reuse.needsUpdate = true;
+    return reuse;
+  }
   const data = integer ? new Uint32Array(kTextureWidth * rows * channels) : new Float32Array(kTextureWidth * rows * channels);
   // (three.js has no RGB integer format: integer textures take 1, 2 or 4 channels)
   const format = integer ? [THREE.RedIntegerFormat, THREE.RGIntegerFormat, null, THREE.RGBAIntegerFormat][channels - 1]
@@ -53,18 +61,18 @@ export function faceEdgeIds(faces, edges, n, out) {
     other[k] = a + b - low;
     id[k] = e;
   }
-  const lookup = (a, b) => {
-    const low = Math.min(a, b), high = a + b - low;
-    for (let k = start[low]; k < start[low + 1]; ++k) if (other[k] === high) return id[k];
-    return kNoEdge;
-  };
   const seen = new Uint8Array(m);
-  for (let f = 0; f < faces.length / 3; ++f) {
-    const a = faces[3 * f], b = faces[3 * f + 1], c = faces[3 * f + 2];
-    const ids = [lookup(b, c), lookup(c, a), lookup(a, b)];
-    for (let k = 0; k < 3; ++k) { out[4 * f + k] = ids[k]; if (ids[k] !== kNoEdge) seen[ids[k]] = 1; }
-  }
-  return seen.reduce((s, x) => s + x, 0);
+  for (let f = 0; f < faces.length / 3; ++f)
+    for (let k = 0; k < 3; ++k) {  // the side opposite corner k: its other two corners (no array per face)
+      const a = faces[3 * f + (k + 1) % 3], b = faces[3 * f + (k + 2) % 3], low = a < b ? a : b, high = a + b - low;
+      let found = kNoEdge;
+      for (let j = start[low]; j < start[low + 1]; ++j) if (other[j] === high) { found = id[j]; break; }
+      out[4 * f + k] = found;
+      if (found !== kNoEdge) seen[found] = 1;
+    }
+  let count = 0;
+  for (let e = 0; e < m; ++e) count += seen[e];
+  return count;
 }
 
 /// GLSL: the light of a face (hemisphere + sun, display space) from its flat normal, made of
@@ -178,14 +186,21 @@ export function edgedMaterials() {
 export class EdgedSurface {
   /// faces, edges: the decoded Int32Arrays (kept, not copied); n vertices; materials: those
   /// of edgedMaterials() (kept by the caller across topologies; dispose() leaves them).
-  constructor(faces, edges, n, name, materials = edgedMaterials()) {
+  /// previous: the last topology's surface, to be disposed: its textures of the same sizes
+  /// are taken over (and left out of its dispose()).
+  constructor(faces, edges, n, name, materials = edgedMaterials(), previous = null) {
     this.vertexCount = n;
     this.faces = faces;
     this.edgeCount = edges ? edges.length / 2 : 0;
     this.edges = edges;
-    this.positionTexture = dataTexture(n, 3, false);
-    this.forceTexture = dataTexture(Math.max(this.edgeCount, 1), 1, false);
-    this.faceEdgeTexture = dataTexture(faces.length / 3, 4, true);
+    const texture = (key, count, channels, integer) => {
+      const old = previous?.[key] ?? null, t = dataTexture(count, channels, integer, old);
+      if (t === old) previous[key] = null;  // taken over: not the previous surface's to free
+      return t;
+    };
+    this.positionTexture = texture('positionTexture', n, 3, false);
+    this.forceTexture = texture('forceTexture', Math.max(this.edgeCount, 1), 1, false);
+    this.faceEdgeTexture = texture('faceEdgeTexture', faces.length / 3, 4, true);
     this.faceEdgeTexture.image.data.fill(kNoEdge);
     this.edgesOnFaces = edges ? faceEdgeIds(faces, edges, n, this.faceEdgeTexture.image.data) : 0;
     /// the positions (float32, 3 per vertex) the shader reads: write them, then call changed()
@@ -219,7 +234,7 @@ export class EdgedSurface {
     // the network's edges at each draft corner's vertex (CSR over the draft's vertices)
     const local = new Int32Array(n).fill(-1);
     let count = 0;
-    for (const i of faces) if (local[i] < 0) local[i] = count++;
+    for (let k = 0; k < faces.length; ++k) if (local[faces[k]] < 0) local[faces[k]] = count++;
     const start = new Int32Array(count + 1), e2 = this.edges ?? [];
     for (let k = 0; k < e2.length; ++k) if (local[e2[k]] >= 0) start[local[e2[k]] + 1] += 1;
     for (let v = 0; v < count; ++v) start[v + 1] += start[v];
@@ -268,17 +283,15 @@ export class EdgedSurface {
     if (this.draftForcesStale) {
       this.draftForcesStale = false;
       let widthSum = 0, widthCount = 0;
-      const rgb = new Float64Array(3), c = new Float64Array(3);
+      const rgb = d.rgb ??= new Float64Array(3);
       for (let v = 0; v < d.start.length - 1; ++v) {
-        c.fill(0);
-        let weights = 0;
+        let r = 0, g = 0, b = 0, weights = 0;
         for (let k = d.start[v]; k < d.start[v + 1]; ++k) {
           const t = fmax > 0 ? Math.min(1, Math.max(0, this.forces[d.ids[k]] / fmax)) : 0.5, w = 0.4 + 0.6 * Math.sqrt(t);
           rampInto(t, rgb, 0);
-          for (let j = 0; j < 3; ++j) c[j] += w * rgb[j];
-          weights += w;
+          r += w * rgb[0]; g += w * rgb[1]; b += w * rgb[2]; weights += w;
         }
-        if (weights > 0) for (let j = 0; j < 3; ++j) d.colour[3 * v + j] = c[j] / weights;
+        if (weights > 0) { d.colour[3 * v] = r / weights; d.colour[3 * v + 1] = g / weights; d.colour[3 * v + 2] = b / weights; }
         else rampInto(0.5, d.colour, 3 * v);
         widthSum += weights;
         widthCount += d.start[v + 1] - d.start[v];
@@ -346,6 +359,6 @@ export class EdgedSurface {
   dispose() {
     this.mesh.geometry.dispose();
     this.draftMesh?.geometry.dispose();
-    for (const t of [this.positionTexture, this.forceTexture, this.faceEdgeTexture]) t.dispose();
+    for (const t of [this.positionTexture, this.forceTexture, this.faceEdgeTexture]) t?.dispose();
   }
 }

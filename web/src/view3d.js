@@ -230,11 +230,14 @@ export class View3D {
 
   /// Removes the picture; its objects are disposed after the next frame (retired), an
   /// EdgedSurface's textures and geometries now (its materials are kept for the next one).
-  clear() {
-    if (this.edged) {
-      this.group.remove(this.edged.mesh);
-      if (this.edged.draftMesh) this.group.remove(this.edged.draftMesh);
-      this.edged.dispose();
+  /// With `keepEdged` the EdgedSurface is returned, not disposed: the caller hands it to the
+  /// next one (its textures of the same sizes are taken over) and disposes it.
+  clear(keepEdged = false) {
+    const edged = this.edged;
+    if (edged) {
+      this.group.remove(edged.mesh);
+      if (edged.draftMesh) this.group.remove(edged.draftMesh);
+      if (!keepEdged) edged.dispose();
     }
     for (const child of [...this.group.children]) {
       this.group.remove(child);
@@ -244,6 +247,7 @@ export class View3D {
     this.highlight = null;
     this.surface = null;
     this.markers = null;
+    return keepEdged ? edged : null;
   }
 
   /// The bounding box, origin (centre of the plan, lowest z; kept in double) and size of the
@@ -279,14 +283,14 @@ export class View3D {
       return;
     }
     const first = this.positions === undefined;
-    this.clear();
+    const previous = this.clear(true);
     this.faceIndex = faces;  // the decoded arrays are never written to: kept, not copied
     this.edges = edges;
     this.supported = a.supported?.data;
     this.hidden = a.hidden?.data;
     this.forces = force;
     if (edges && edges.length / 2 > kPipeLimit) {
-      this.edged = new EdgedSurface(faces, edges, n, 'thrust surface', this.edgedMaterials ??= edgedMaterials());
+      this.edged = new EdgedSurface(faces, edges, n, 'thrust surface', this.edgedMaterials ??= edgedMaterials(), previous);
       this.surface = this.edged.mesh;
       this.group.add(this.surface);
       this.place(a.vertices.data, a.vertices.shape[1], n, this.edged.positions);
@@ -297,6 +301,7 @@ export class View3D {
       this.group.add(this.surface);
       if (edges) this.addPipes(edges, force, this.positions);
     }
+    previous?.dispose();  // what the new surface did not take over
     this.markers = new THREE.Group();
     this.markers.name = 'markers';
     this.group.add(this.markers);
