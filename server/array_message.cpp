@@ -4,6 +4,7 @@
 #include "array_digest.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdint>
 #include <cstring>
 #include <optional>
@@ -163,6 +164,7 @@ std::string arrayMessage(nlohmann::json reply, const ArrayValue& arrays,
                          const std::map<std::string, std::string>& known,
                          const std::map<std::string, std::string>& knownXy, bool sparse,
                          const std::vector<std::string>& asFloat32) {
+  const auto began = std::chrono::steady_clock::now();
   const std::vector<ValueArray> list = selected(arrays.arrays(), only);
   for (const std::string& name : asFloat32) {
     const auto a =
@@ -185,6 +187,11 @@ std::string arrayMessage(nlohmann::json reply, const ArrayValue& arrays,
     plans.back().relative = total;
     total += roundUp8(plans.back().size);
   }
+  // the time taken so far (the arrays' digests, float32 copies and sparse rows, the value's
+  // other members), for a reply that carries the server's times
+  if (reply.contains("timing") && reply["timing"].is_object())
+    reply["timing"]["pack_ms"] =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - began).count();
   std::size_t dataStart = 0;
   std::string header;
   for (;;) {

@@ -43,7 +43,8 @@ namespace vaultgraph::server {
 /// array's (and its digest is not), only the z column is sent. `sparse`: an array whose
 /// non-zero rows with their indices take less than half its bytes is sent as those.
 /// `asFloat32`: float64 arrays sent as float32; a name that is not among the arrays sent, or
-/// an array of another element type, throws std::invalid_argument.
+/// an array of another element type, throws std::invalid_argument. A `reply` with a
+/// "timing" object gets "pack_ms" in it: the ms spent here before the header is written.
 std::string arrayMessage(nlohmann::json reply, const ArrayValue& arrays,
                          const std::vector<std::string>& only = {},
                          const std::map<std::string, std::string>& known = {},

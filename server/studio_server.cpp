@@ -297,8 +297,9 @@ class Studio {
   /// that is mostly zero rows as its other rows; "float32": [NAMES] sends those float64
   /// arrays as float32 (what the page draws with); "part_bytes": N sends the message
   /// in parts of at most N bytes (Client::send); "timing": true adds the server's time
-  /// ({"queued_ms", "evaluate_ms", "metrics_ms"}: waiting for the graph worker, evaluating,
-  /// the metrics; the rest of the round trip is packing, sending and receiving).
+  /// ({"queued_ms", "evaluate_ms", "metrics_ms", "pack_ms"}: waiting for the graph worker,
+  /// evaluating, the metrics, packing the arrays up to the header; the rest of the round trip
+  /// is writing the message, sending and receiving).
   static std::pair<std::string, bool> binaryGet(Graph& g, const json& request, const json& id,
                                                 Clock::time_point received) {
     try {

@@ -57,9 +57,11 @@ try {
   await page.evaluate(() => {
     const c = window.studio.connection, send = c.request.bind(c);
     window.sent = [];
+    window.framesBefore = new Map();
     window.order = [];  // 'sent set', 'sent get vault', 'replied set', ...
     c.request = (m) => {
       window.sent.push(m);
+      window.framesBefore.set(m, window.studio.latencies.length);  // (the page's latencies so far: one per move, at its frame)
       const what = [m.op, m.output].filter(Boolean).join(' ');
       window.order.push(`sent ${what}`);
       return send(m).then((reply) => { window.order.push(`replied ${what}`); return reply; });
@@ -87,6 +89,10 @@ try {
         sameTextures: v.edged.positionTexture.userData.first === true && v.edged.forceTexture.userData.first === true,
         positions: Array.from(v.positions), forces: Array.from(v.edged.forces), faceEdges: Array.from(v.edged.faceEdgeTexture.image.data),
         origin: v.origin,
+        framesBefore: {
+          set: window.framesBefore.get(window.sent.find((m) => m.op === 'set')), picture: window.framesBefore.get(gets[0]),
+          densities: window.framesBefore.get(gets[1]), dual: window.framesBefore.get(window.sent.find((m) => m.op === 'get' && m.output.endsWith('.diagram'))),
+        },
       };
     });
     const { vault, rise } = runVault(`ld.density=${JSON.stringify(got.density)}`);
@@ -101,6 +107,9 @@ try {
     assert.deepEqual(got.gets, [{ arrays: ['vertices', 'faces', 'edges', 'hidden', 'supported', 'axial_forces', 'reaction_vectors'], float32: ['axial_forces'] },
       { arrays: ['force_densities'], float32: ['force_densities'] }]);
     assert.deepEqual([got.elements.force_densities, got.elements.axial_forces, got.elements.vertices], ['float32', 'float32', 'float64']);
+    // the picture's get before the move's frame, what only the 2D panels and the hover read
+    // (the force densities, the force diagram's dual edges) after it
+    assert.deepEqual(got.framesBefore, { set: got.framesBefore.set, picture: got.framesBefore.set, densities: got.framesBefore.set + 1, dual: got.framesBefore.set + 1 }, 'frames drawn before each get');
     assert.ok(got.sameSurface && got.sameTextures, 'the surface and its textures are the objects drawn first');
     // float32 positions relative to the origin (kept in double): within float32 round-off
     let worst = 0;

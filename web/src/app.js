@@ -40,10 +40,13 @@ function mark(phase) {
 /// The parts of a binary get's round trip: the server's (when asked for, bench/serve), the
 /// page's decoding, and the rest (packing, sending, receiving).
 function noteRoundTrip(prefix, reply, roundTrip) {
-  const server = reply.timing ? reply.timing.queued_ms + reply.timing.evaluate_ms : 0;
-  if (reply.timing) { note(`${prefix}: server queue`, reply.timing.queued_ms); note(`${prefix}: engine`, reply.timing.evaluate_ms); }
+  const t = reply.timing, server = t ? t.queued_ms + t.evaluate_ms + (t.metrics_ms ?? 0) + (t.pack_ms ?? 0) : 0;
+  if (t) {
+    note(`${prefix}: server queue`, t.queued_ms); note(`${prefix}: engine`, t.evaluate_ms);
+    note(`${prefix}: server metrics + pack`, (t.metrics_ms ?? 0) + (t.pack_ms ?? 0));
+  }
   note(`${prefix}: decode`, reply.decodeMs ?? 0);
-  note(`${prefix}: pack+send+receive`, roundTrip - server - (reply.decodeMs ?? 0));
+  note(`${prefix}: send+receive`, roundTrip - server - (reply.decodeMs ?? 0));
 }
 const view = new View3D($('view3d'));
 studio.view = view;
@@ -216,12 +219,14 @@ async function refresh() {
   const others = Object.keys(graph.outputs).filter((name) => name !== shown)
     .map((name) => [name, outputType(graph, name) === 'Record' ? connection.request({ op: 'get', output: name }) : connection.getMetrics(name)]);
   const shownReply = shown ? timed('get shown output', () => connection.getArrays(shown, pictureArrays(graph, shown), arraysInFloat32(graph, shown))) : null;
-  const densitiesReply = shown && pictureArrays(graph, shown) !== true ? connection.getArrays(shown, ['force_densities'], arraysInFloat32(graph, shown)) : null;
-  // the force diagram's dual edges next (only when they changed: getArrays) and the linked
-  // thickness of the measure; the node stats come after the frame
-  const dualReply = shown ? forceDiagramArrays(graph) : null;
+  // the linked thickness of the measure next; what only the 2D panels and the hover read (the
+  // force densities, the force diagram's dual edges) is asked for after the frame of the 3D
+  // picture, as the node stats: its bytes (1.1 MiB at a new topology of 10^4 vertices) would
+  // otherwise arrive, and be decoded, while the page waits for that frame
   const thickness = shown ? thicknessOf(graph) : null;  // the measure's (a linked value is asked for)
+  let densitiesReply = null, dualReply = null;
   let panels = null;  // the 2D panels' drawing, after the frame of the 3D picture
+  let askPanels = null;  // sends the panels' gets (after the frame)
   if (shownReply) {
     const reply = await shownReply;
     mark('shown output received + decoded');
@@ -230,8 +235,13 @@ async function refresh() {
     // a newer slider value is waiting (drain): draw that one instead of this stale picture
     if (queuedSet) { studio.staleSkipped = (studio.staleSkipped ?? 0) + 1; return; }
     if (reply.ok && reply.arrays_by_name) {
-      // the force densities join the network's arrays when they come (the hover reads them)
-      densitiesReply?.then((d) => { if (d.ok && d.arrays_by_name?.force_densities) reply.arrays_by_name.force_densities = d.arrays_by_name.force_densities; });
+      const drawn = shown;
+      askPanels = () => {
+        densitiesReply = pictureArrays(graph, drawn) !== true ? connection.getArrays(drawn, ['force_densities'], arraysInFloat32(graph, drawn)) : null;
+        dualReply = forceDiagramArrays(graph);  // (only when they changed: getArrays)
+        // the force densities join the network's arrays when they come (the hover reads them)
+        densitiesReply?.then((d) => { if (d.ok && d.arrays_by_name?.force_densities) reply.arrays_by_name.force_densities = d.arrays_by_name.force_densities; });
+      };
       metrics[shown] = reply.metrics ?? {};
       studio.network = reply;  // the last drawn network, its vertices in doubles (for the .3dm export)
       await timed('3D view', () => view.setNetwork(reply));
@@ -283,6 +293,7 @@ async function refresh() {
     studio.latencies.push(studio.lastLatency);
     inputTime = null;
   }
+  askPanels?.();
   // then the 2D panels and their frame (a new topology draws both again: at 10^4 vertices
   // 10-60 ms the 3D picture does not wait for), not while a newer slider value waits (its
   // redraw draws them)
