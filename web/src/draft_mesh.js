@@ -57,11 +57,10 @@ export function clusterFaces(faces, positions, n, cells, boundary) {
 
 /// 1 for the vertices on a side of exactly one face (the network's outline and holes), from
 /// each face's side ids (4 per face, the edge opposite corner k; kNoEdge for a side that is no
-/// edge, counted as a boundary).
-export function boundaryVertices(faces, sideIds, edgeCount, n, kNoEdge) {
-  const uses = new Uint8Array(edgeCount), out = new Uint8Array(n);
-  for (let f = 0; f < faces.length / 3; ++f)
-    for (let k = 0; k < 3; ++k) { const e = sideIds[4 * f + k]; if (e !== kNoEdge && uses[e] < 2) uses[e] += 1; }
+/// edge, counted as a boundary) and the number of faces each edge is a side of (`uses`, up to
+/// 2: faceEdgeIds counts them as it finds the ids).
+export function boundaryVertices(faces, sideIds, uses, n, kNoEdge) {
+  const out = new Uint8Array(n);
   for (let f = 0; f < faces.length / 3; ++f)
     for (let k = 0; k < 3; ++k) {
       const e = sideIds[4 * f + k];

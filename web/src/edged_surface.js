@@ -50,8 +50,9 @@ function dataTexture(count, channels, integer, reuse = null) {
 /// For each face (a, b, c) the ids of its edges opposite a, b and c: (b, c), (c, a), (a, b),
 /// from the edge list through a per-vertex adjacency (CSR: each edge listed at its smaller
 /// end), as 4 per face in `out` (the 4th unused). An edge of no face gets no band; returns
-/// how many of the edges were found.
-export function faceEdgeIds(faces, edges, n, out) {
+/// how many of the edges were found. `uses` (m bytes, zero), when given, gets the number of
+/// faces each edge is a side of, up to 2 (for draft_mesh.js boundaryVertices).
+export function faceEdgeIds(faces, edges, n, out, uses = new Uint8Array(edges.length / 2)) {
   const m = edges.length / 2, start = new Int32Array(n + 1), other = new Int32Array(m), id = new Int32Array(m);
   for (let e = 0; e < m; ++e) start[Math.min(edges[2 * e], edges[2 * e + 1]) + 1] += 1;
   for (let i = 0; i < n; ++i) start[i + 1] += start[i];
@@ -61,17 +62,16 @@ export function faceEdgeIds(faces, edges, n, out) {
     other[k] = a + b - low;
     id[k] = e;
   }
-  const seen = new Uint8Array(m);
   for (let f = 0; f < faces.length / 3; ++f)
     for (let k = 0; k < 3; ++k) {  // the side opposite corner k: its other two corners (no array per face)
       const a = faces[3 * f + (k + 1) % 3], b = faces[3 * f + (k + 2) % 3], low = a < b ? a : b, high = a + b - low;
       let found = kNoEdge;
       for (let j = start[low]; j < start[low + 1]; ++j) if (other[j] === high) { found = id[j]; break; }
       out[4 * f + k] = found;
-      if (found !== kNoEdge) seen[found] = 1;
+      if (found !== kNoEdge && uses[found] < 2) uses[found] += 1;
     }
   let count = 0;
-  for (let e = 0; e < m; ++e) count += seen[e];
+  for (let e = 0; e < m; ++e) if (uses[e] > 0) count += 1;
   return count;
 }
 
@@ -202,7 +202,8 @@ export class EdgedSurface {
     this.forceTexture = texture('forceTexture', Math.max(this.edgeCount, 1), 1, false);
     this.faceEdgeTexture = texture('faceEdgeTexture', faces.length / 3, 4, true);
     this.faceEdgeTexture.image.data.fill(kNoEdge);
-    this.edgesOnFaces = edges ? faceEdgeIds(faces, edges, n, this.faceEdgeTexture.image.data) : 0;
+    this.edgeUses = new Uint8Array(this.edgeCount);  // faces per edge, up to 2
+    this.edgesOnFaces = edges ? faceEdgeIds(faces, edges, n, this.faceEdgeTexture.image.data, this.edgeUses) : 0;
     /// the positions (float32, 3 per vertex) the shader reads: write them, then call changed()
     this.positions = this.positionTexture.image.data.subarray(0, 3 * n);
     /// the edge forces the shader reads
@@ -227,7 +228,7 @@ export class EdgedSurface {
   /// when the surface has no more faces than the draft would.
   draft(cells) {
     if (this.draftMesh !== undefined) return this.draftMesh;
-    const n = this.vertexCount, boundary = () => boundaryVertices(this.faces, this.faceEdgeTexture.image.data, this.edgeCount, n, kNoEdge);
+    const n = this.vertexCount, boundary = () => boundaryVertices(this.faces, this.faceEdgeTexture.image.data, this.edgeUses, n, kNoEdge);
     const faces = this.faces.length / 3 > 2 * cells ? clusterFaces(this.faces, this.positions, n, cells, boundary()) : null;
     this.draftMesh = null;
     if (!faces) return null;
