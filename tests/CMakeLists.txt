@@ -83,6 +83,11 @@ add_test(NAME "server: the page's decoder reproduces full arrays from reduced up
           $<TARGET_FILE:vaultgraph_cli> ${CMAKE_BINARY_DIR}/web ${CMAKE_SOURCE_DIR}/graphs/dome.json)
 set_tests_properties("server: the page's decoder reproduces full arrays from reduced updates (unchanged, z_only, sparse rows, parts)"
   PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+# The 3D view's topology helpers against plain references, in Node.js (exits 77 without three.js)
+add_test(NAME "web: the 3D view's face side ids, boundary and draft faces = plain references (jittered grids with holes)"
+  COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/web/draft_topology_test.mjs)
+set_tests_properties("web: the 3D view's face side ids, boundary and draft faces = plain references (jittered grids with holes)"
+  PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 # In a real browser (Debian chromium via puppeteer-core from web/node_modules); exits 77
 # (skipped) where the browser cannot start, except in CI (CI=true) where that fails.
 set(studio_page_test "browser: the studio page in chromium (3D canvas drawn, rise and reaction arrows = run, slider = run --set, saved edit reloads, broken save shows the located error, .glb and .3dm parse back, Number slider, linked param, graph panel fitted and 1:1)")
