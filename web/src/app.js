@@ -173,8 +173,8 @@ function arraysDrawn(graph, name) {
 /// the positions relative to the origin keep 1e-6 m); a small network comes all in doubles.
 /// The arrays of the 3D picture: arraysDrawn but a thrust network's force densities, which
 /// only the 2D panels (drawn after the frame) and the hover read: they come in a get of their
-/// own right behind it, answered after it, so that the picture's bytes do not wait for them
-/// (1.2 MB of float32 at 10^5 vertices).
+/// own sent after the frame of the picture (refresh), so that the picture's bytes do not wait
+/// for them (1.2 MB of float32 at 10^5 vertices) nor the frame for their decoding.
 function pictureArrays(graph, name) {
   const drawn = arraysDrawn(graph, name);
   return drawn === true ? true : drawn.filter((array) => array !== 'force_densities');
@@ -203,9 +203,10 @@ async function describeControls() {
 }
 
 /// Re-evaluates what the page shows and redraws it. The requests the picture needs go out at
-/// once (the server answers them in order: the others' metrics, the shown output, the force
-/// diagram), so their round trips overlap the drawing; the node stats and the graph panel
-/// come after the frame with the new picture (they are not on the slider's critical path).
+/// once (the server answers them in order: the others' metrics, the shown output, the linked
+/// thickness); the 2D panels' arrays (force densities, the force diagram's dual edges), the
+/// node stats and the graph panel come after the frame with the new picture (they are not on
+/// the slider's critical path).
 async function refresh() {
   const graph = studio.graph, failures = {}, metrics = {}, errors = [];
   const noteErrors = (reply) => { for (const d of reply.error) { errors.push(d); if (d.node) failures[d.node] = d.text; } };
