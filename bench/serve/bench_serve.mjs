@@ -24,6 +24,13 @@ import path from 'node:path';
 import { launchBrowser, newPage, startServer } from '../../tests/browser/browser_support.mjs';
 import { graphWith as graphOfSize } from './sized_graph.mjs';
 
+/// puppeteer's waitForFunction polls on every animation frame by default: a requestAnimationFrame
+/// loop in the page while it waits, i.e. during each whole move, a main frame at every vsync
+/// (a user's page has none; in software GL every frame made costs the page's main thread and
+/// the GPU process, docs/performance.md). A timer instead: the latency is the page's own
+/// measure, so when the bench notices the end does not change it.
+const kWaitOptions = { polling: 20, timeout: 600000 };
+
 const [vaultgraph, webRoot, source, repsText, sizesText, hsParamsText, optionsText] = process.argv.slice(2);
 const options = new Set((optionsText ?? '').split(',').filter(Boolean));
 const reps = Number(repsText ?? 5);
@@ -57,7 +64,7 @@ async function latencies(page, param, values) {
       control.value = control.type === 'range' || control.type === 'number' ? String(v) : JSON.stringify(v);
       control.dispatchEvent(new Event(control.type === 'range' ? 'input' : 'change', { bubbles: true }));
     }, param, v);
-    await page.waitForFunction(() => window.studio.ready && window.studio.latencies.length >= 1, { timeout: 600000 });
+    await page.waitForFunction(() => window.studio.ready && window.studio.latencies.length >= 1, kWaitOptions);
     const { latency, st, marks } = await page.evaluate(() => ({ latency: window.studio.lastLatency, st: window.studio.stages, marks: window.studio.timeline }));
     for (const [k, t] of Object.entries(marks)) (timeline[k] ??= []).push(t);
     out.push(latency);

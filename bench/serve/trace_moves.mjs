@@ -19,6 +19,13 @@ import path from 'node:path';
 import { launchBrowser, newPage, startServer } from '../../tests/browser/browser_support.mjs';
 import { graphWith } from './sized_graph.mjs';
 
+/// puppeteer's waitForFunction polls on every animation frame by default: a requestAnimationFrame
+/// loop in the page while it waits, i.e. during each whole move, a main frame at every vsync
+/// (a user's page has none; in software GL every frame made costs the page's main thread and
+/// the GPU process, docs/performance.md). A timer instead: the latency is the page's own
+/// measure, so when the bench notices the end does not change it.
+const kWaitOptions = { polling: 20, timeout: 600000 };
+
 const [vaultgraph, webRoot, source, nText, movesText, paramText, fromText, toText, traceText] = process.argv.slice(2);
 const n = Number(nText ?? 100), moves = Number(movesText ?? 5), param = paramText ?? 'hs.target_rise';
 const from = fromText ?? '3D view updated', to = toText ?? 'frame drawn';
@@ -46,7 +53,7 @@ try {
       control.value = String(v);
       control.dispatchEvent(new Event(control.type === 'range' ? 'input' : 'change', { bubbles: true }));
     }, param, value(k));
-    await page.waitForFunction(() => window.studio.ready, { timeout: 600000 });
+    await page.waitForFunction(() => window.studio.ready, kWaitOptions);
     latencies.push(await page.evaluate(() => ({ latency: window.studio.lastLatency, timeline: window.studio.timeline })));
     await new Promise((resolve) => setTimeout(resolve, 400));  // past the sharp frame, as a pause between drags
   }
