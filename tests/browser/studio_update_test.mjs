@@ -57,9 +57,11 @@ try {
   await page.evaluate(() => {
     const c = window.studio.connection, send = c.request.bind(c);
     window.sent = [];
+    window.framesBefore = new Map();
     window.order = [];  // 'sent set', 'sent get vault', 'replied set', ...
     c.request = (m) => {
       window.sent.push(m);
+      window.framesBefore.set(m, window.studio.latencies.length);  // (the page's latencies so far: one per move, at its frame)
       const what = [m.op, m.output].filter(Boolean).join(' ');
       window.order.push(`sent ${what}`);
       return send(m).then((reply) => { window.order.push(`replied ${what}`); return reply; });
@@ -87,6 +89,10 @@ try {
         sameTextures: v.edged.positionTexture.userData.first === true && v.edged.forceTexture.userData.first === true,
         positions: Array.from(v.positions), forces: Array.from(v.edged.forces), faceEdges: Array.from(v.edged.faceEdgeTexture.image.data),
         origin: v.origin,
+        framesBefore: {
+          set: window.framesBefore.get(window.sent.find((m) => m.op === 'set')), picture: window.framesBefore.get(gets[0]),
+          densities: window.framesBefore.get(gets[1]), dual: window.framesBefore.get(window.sent.find((m) => m.op === 'get' && m.output.endsWith('.diagram'))),
+        },
       };
     });
     const { vault, rise } = runVault(`ld.density=${JSON.stringify(got.density)}`);
@@ -101,6 +107,9 @@ try {
     assert.deepEqual(got.gets, [{ arrays: ['vertices', 'faces', 'edges', 'hidden', 'supported', 'axial_forces', 'reaction_vectors'], float32: ['axial_forces'] },
       { arrays: ['force_densities'], float32: ['force_densities'] }]);
     assert.deepEqual([got.elements.force_densities, got.elements.axial_forces, got.elements.vertices], ['float32', 'float32', 'float64']);
+    // the picture's get before the move's frame, what only the 2D panels and the hover read
+    // (the force densities, the force diagram's dual edges) after it
+    assert.deepEqual(got.framesBefore, { set: got.framesBefore.set, picture: got.framesBefore.set, densities: got.framesBefore.set + 1, dual: got.framesBefore.set + 1 }, 'frames drawn before each get');
     assert.ok(got.sameSurface && got.sameTextures, 'the surface and its textures are the objects drawn first');
     // float32 positions relative to the origin (kept in double): within float32 round-off
     let worst = 0;
@@ -384,9 +393,34 @@ try {
     // the GL programs (three.js's, by id) before the new topology: it draws with the same ones
     const programs = () => page.evaluate(() => window.studio.view.renderer.info.programs.map((p) => p.id).sort((a, b) => a - b));
     const programsBefore = await programs();
+    const textures = () => page.evaluate(() => { const e = window.studio.view.edged; return [e.positionTexture, e.forceTexture, e.faceEdgeTexture].map((t) => t.uuid); });
+    const texturesBefore = await textures();
     await setControl('pts.jitter', 0.05);
     await page.waitForFunction(() => window.studio.ready && window.studio.sets['pts.jitter'] !== undefined, { timeout: 120000 });
     assert.deepEqual(await programs(), programsBefore, 'a new topology compiled GL programs of its own');
+    // the same vertex count: the position texture taken over from the last topology (written
+    // in place), and its picture (sharp and draft) byte for byte the one of a surface built
+    // from nothing (the view cleared first)
+    const texturesAfter = await textures();
+    assert.equal(texturesAfter[0], texturesBefore[0], 'the position texture was made again');
+    const fresh = await page.evaluate(() => {
+      const v = window.studio.view, src = v.canvas;
+      const pixels = (draft) => {
+        v.draw(draft);
+        const c = document.createElement('canvas');
+        c.width = src.width; c.height = src.height;
+        const ctx = c.getContext('2d');
+        ctx.drawImage(src, 0, 0);
+        return Array.from(ctx.getImageData(0, 0, c.width, c.height).data);
+      };
+      const taken = [pixels(false), pixels(true)];
+      v.clear();
+      v.setNetwork(window.studio.network);
+      const built = [pixels(false), pixels(true)];
+      v.render();
+      return taken.map((t, k) => t.filter((x, i) => x !== built[k][i]).length);
+    });
+    assert.deepEqual(fresh, [0, 0], 'the picture with the textures taken over differs from a new surface\'s (sharp, draft)');
     const afterJitter = await counts();
     assert.equal(afterJitter.plan, before.plan + 1, 'a jitter move must draw the plan again');
     assert.equal(afterJitter.force, before.force + 1, 'a jitter move must draw the force diagram again');

@@ -28,20 +28,25 @@ async function timed(name, body) {
 function note(name, ms) { studio.stages[name] = (studio.stages[name] ?? 0) + ms; }
 /// studio.timeline[phase]: ms from the control's event to this phase of the move's redraw
 /// (set sent, set replied, shown output received, view updated, frame drawn; bench/serve).
-/// Each phase is also a console.timeStamp (a TimeStamp event in a chromium trace:
-/// bench/serve/trace_moves.mjs; nothing is kept).
+/// With studio.traceMarks each phase is also a console.timeStamp (a TimeStamp event in a
+/// chromium trace: bench/serve/trace_moves.mjs; nothing is kept). Off otherwise: with
+/// DevTools attached (puppeteer) the marks of a move cost the page ~2 ms (a CPU profile of
+/// pts.jitter moves at 10^4, docs/performance.md).
 function mark(phase) {
   if (inputTime === null) return;
   studio.timeline[phase] = performance.now() - inputTime;
-  console.timeStamp(`studio: ${phase}`);
+  if (studio.traceMarks) console.timeStamp(`studio: ${phase}`);
 }
 /// The parts of a binary get's round trip: the server's (when asked for, bench/serve), the
 /// page's decoding, and the rest (packing, sending, receiving).
 function noteRoundTrip(prefix, reply, roundTrip) {
-  const server = reply.timing ? reply.timing.queued_ms + reply.timing.evaluate_ms : 0;
-  if (reply.timing) { note(`${prefix}: server queue`, reply.timing.queued_ms); note(`${prefix}: engine`, reply.timing.evaluate_ms); }
+  const t = reply.timing, server = t ? t.queued_ms + t.evaluate_ms + (t.metrics_ms ?? 0) + (t.pack_ms ?? 0) : 0;
+  if (t) {
+    note(`${prefix}: server queue`, t.queued_ms); note(`${prefix}: engine`, t.evaluate_ms);
+    note(`${prefix}: server metrics + pack`, (t.metrics_ms ?? 0) + (t.pack_ms ?? 0));
+  }
   note(`${prefix}: decode`, reply.decodeMs ?? 0);
-  note(`${prefix}: pack+send+receive`, roundTrip - server - (reply.decodeMs ?? 0));
+  note(`${prefix}: send+receive`, roundTrip - server - (reply.decodeMs ?? 0));
 }
 const view = new View3D($('view3d'));
 studio.view = view;
@@ -168,8 +173,8 @@ function arraysDrawn(graph, name) {
 /// the positions relative to the origin keep 1e-6 m); a small network comes all in doubles.
 /// The arrays of the 3D picture: arraysDrawn but a thrust network's force densities, which
 /// only the 2D panels (drawn after the frame) and the hover read: they come in a get of their
-/// own right behind it, answered after it, so that the picture's bytes do not wait for them
-/// (1.2 MB of float32 at 10^5 vertices).
+/// own sent after the frame of the picture (refresh), so that the picture's bytes do not wait
+/// for them (1.2 MB of float32 at 10^5 vertices) nor the frame for their decoding.
 function pictureArrays(graph, name) {
   const drawn = arraysDrawn(graph, name);
   return drawn === true ? true : drawn.filter((array) => array !== 'force_densities');
@@ -198,9 +203,10 @@ async function describeControls() {
 }
 
 /// Re-evaluates what the page shows and redraws it. The requests the picture needs go out at
-/// once (the server answers them in order: the others' metrics, the shown output, the force
-/// diagram), so their round trips overlap the drawing; the node stats and the graph panel
-/// come after the frame with the new picture (they are not on the slider's critical path).
+/// once (the server answers them in order: the others' metrics, the shown output, the linked
+/// thickness); the 2D panels' arrays (force densities, the force diagram's dual edges), the
+/// node stats and the graph panel come after the frame with the new picture (they are not on
+/// the slider's critical path).
 async function refresh() {
   const graph = studio.graph, failures = {}, metrics = {}, errors = [];
   const noteErrors = (reply) => { for (const d of reply.error) { errors.push(d); if (d.node) failures[d.node] = d.text; } };
@@ -214,12 +220,14 @@ async function refresh() {
   const others = Object.keys(graph.outputs).filter((name) => name !== shown)
     .map((name) => [name, outputType(graph, name) === 'Record' ? connection.request({ op: 'get', output: name }) : connection.getMetrics(name)]);
   const shownReply = shown ? timed('get shown output', () => connection.getArrays(shown, pictureArrays(graph, shown), arraysInFloat32(graph, shown))) : null;
-  const densitiesReply = shown && pictureArrays(graph, shown) !== true ? connection.getArrays(shown, ['force_densities'], arraysInFloat32(graph, shown)) : null;
-  // the force diagram's dual edges next (only when they changed: getArrays) and the linked
-  // thickness of the measure; the node stats come after the frame
-  const dualReply = shown ? forceDiagramArrays(graph) : null;
+  // the linked thickness of the measure next; what only the 2D panels and the hover read (the
+  // force densities, the force diagram's dual edges) is asked for after the frame of the 3D
+  // picture, as the node stats: its bytes (1.1 MiB at a new topology of 10^4 vertices) would
+  // otherwise arrive, and be decoded, while the page waits for that frame
   const thickness = shown ? thicknessOf(graph) : null;  // the measure's (a linked value is asked for)
+  let densitiesReply = null, dualReply = null;
   let panels = null;  // the 2D panels' drawing, after the frame of the 3D picture
+  let askPanels = null;  // sends the panels' gets (after the frame)
   if (shownReply) {
     const reply = await shownReply;
     mark('shown output received + decoded');
@@ -228,8 +236,13 @@ async function refresh() {
     // a newer slider value is waiting (drain): draw that one instead of this stale picture
     if (queuedSet) { studio.staleSkipped = (studio.staleSkipped ?? 0) + 1; return; }
     if (reply.ok && reply.arrays_by_name) {
-      // the force densities join the network's arrays when they come (the hover reads them)
-      densitiesReply?.then((d) => { if (d.ok && d.arrays_by_name?.force_densities) reply.arrays_by_name.force_densities = d.arrays_by_name.force_densities; });
+      const drawn = shown;
+      askPanels = () => {
+        densitiesReply = pictureArrays(graph, drawn) !== true ? connection.getArrays(drawn, ['force_densities'], arraysInFloat32(graph, drawn)) : null;
+        dualReply = forceDiagramArrays(graph);  // (only when they changed: getArrays)
+        // the force densities join the network's arrays when they come (the hover reads them)
+        densitiesReply?.then((d) => { if (d.ok && d.arrays_by_name?.force_densities) reply.arrays_by_name.force_densities = d.arrays_by_name.force_densities; });
+      };
       metrics[shown] = reply.metrics ?? {};
       studio.network = reply;  // the last drawn network, its vertices in doubles (for the .3dm export)
       await timed('3D view', () => view.setNetwork(reply));
@@ -281,6 +294,7 @@ async function refresh() {
     studio.latencies.push(studio.lastLatency);
     inputTime = null;
   }
+  askPanels?.();
   // then the 2D panels and their frame (a new topology draws both again: at 10^4 vertices
   // 10-60 ms the 3D picture does not wait for), not while a newer slider value waits (its
   // redraw draws them)
@@ -363,7 +377,7 @@ async function drawForceDiagram(dualReply, edgeCount, values) {
 
 /// A control moved: at most one set in flight; moves meanwhile collapse into the latest.
 function requestSet(address, value) {
-  if (inputTime === null) { inputTime = performance.now(); studio.timeline = {}; console.timeStamp('studio: input'); }
+  if (inputTime === null) { inputTime = performance.now(); studio.timeline = {}; if (studio.traceMarks) console.timeStamp('studio: input'); }
   queuedSet = { address, value };
   if (!busy) drain();
 }
