@@ -1,10 +1,10 @@
 // Processing benchmark and figure reproduction (paper Sec. 4.2, 4.3, 5, Table 1).
 // Prints one block per figure: our numbers beside the paper's, and wall times.
 // Usage: bench_processing [reps=N] [--plain-malloc] [fig5|fig6|fig6b|fig6c|fig7|fig8|fig1|qp|
-// qprand|qpslider|qpnode|qpjump|qpdrag|qpmatrix|fig10|fig11|fit|scale ...] (default: all but scale,
-// qpdrag and the profiling aids qpslider, qpnode, qpjump). Times of fig5, fig6, fig7, fig1 and
-// scale are the best of N runs (default 5; 1 for scale): the machine is shared, the minimum is the
-// least disturbed run.
+// qprand|qpslider|qpnode|qpjump|qpcold|qpdrag|qpmatrix|fig10|fig11|fit|scale ...] (default: all but
+// scale, qpdrag and the profiling aids qpslider, qpnode, qpjump, qpcold). Times of fig5, fig6,
+// fig7, fig1 and scale are the best of N runs (default 5; 1 for scale): the machine is shared, the
+// minimum is the least disturbed run.
 #include <Eigen/Dense>
 #include <algorithm>
 #include <chrono>
@@ -336,6 +336,38 @@ static void qprand() {
       "  node's cold solves: %.1f interior-point iterations on average (at most %d); %d of %d "
       "polished in more than one active-set iteration\n",
       double(node_ip_iterations) / seeds, node_ip_worst, node_repolished, seeds);
+}
+
+// The fresh node's cold solves only, untimed (a quick check of a change to the interior point):
+// interior-point iterations per edit and the FNV digest of the 50 answers' weights.
+static void qpcold() {
+  const PointSet ps = setups::sec5_grid();
+  const Triangulation t = regular_triangulation(ps, VertexData<double>(ps.size(), 0.0));
+  const PowerDiagram d = power_dual(t);
+  QpEditOptions o;
+  o.epsilon = 1e-3;
+  std::uint64_t digest = 14695981039346656037ULL;
+  int sum = 0, worst = 0, fact = 0, asit = 0;
+  std::string its;
+  for (int seed = 1; seed <= 50; ++seed) {
+    QpEditor ed(d, o);
+    const QpEditResult r = ed.solve(random_weights(ps.size(), -0.004, 0.004, seed));
+    for (double v : r.triangulation.weights) {
+      std::uint64_t b;
+      std::memcpy(&b, &v, sizeof b);
+      digest = (digest ^ b) * 1099511628211ULL;
+    }
+    sum += r.qp.interior_point_iterations;
+    worst = std::max(worst, r.qp.interior_point_iterations);
+    its += " " + std::to_string(r.qp.interior_point_iterations);
+    fact += r.qp.factorizations;
+    asit += r.qp.active_set_iterations;
+  }
+  std::printf("  qpcold: %.2f factorizations, %.2f active-set iterations on average\n", fact / 50.0,
+              asit / 50.0);
+  std::printf(
+      "  qpcold: %.2f interior-point iterations on average (at most %d), digest %016llx\n   %s\n",
+      sum / 50.0, worst, static_cast<unsigned long long>(digest), its.c_str());
 }
 
 // Profiling aids (perf record bench_processing qpslider / qpnode / qpjump): one case of
@@ -748,8 +780,8 @@ int main(int argc, char** argv) {
     if (what.empty())
       return std::strcmp(k, "scale") != 0 && std::strcmp(k, "qpslider") != 0 &&
              std::strcmp(k, "qpnode") != 0 && std::strcmp(k, "qpjump") != 0 &&
-             std::strcmp(k, "qpdrag") != 0 && std::strcmp(k, "fig6b") != 0 &&
-             std::strcmp(k, "fig6c") != 0;
+             std::strcmp(k, "qpcold") != 0 && std::strcmp(k, "qpdrag") != 0 &&
+             std::strcmp(k, "fig6b") != 0 && std::strcmp(k, "fig6c") != 0;
     for (const auto& w : what)
       if (w == k) return true;
     return false;
@@ -762,6 +794,7 @@ int main(int argc, char** argv) {
   if (want("qprand")) qprand();
   if (want("qpslider")) qpcase(QpCase::slider);
   if (want("qpnode")) qpcase(QpCase::node);
+  if (want("qpcold")) qpcold();
   if (want("qpjump")) qpcase(QpCase::jump);
   if (want("qpdrag")) qpdrag();
   if (want("qpmatrix")) qpmatrix();

@@ -116,7 +116,7 @@ InteriorPointResult InteriorPointQp::solve(
   const int m = I.m;
   InteriorPointResult res;
   std::vector<char> has_l(m, 0), has_u(m, 0);
-  int pairs = 0;
+  int pairs = 0, pairs_u = 0;
   double bound_scale = 1;
   if (q.size() != I.n || l.size() != m || u.size() != m)
     throw GeometryError("InteriorPointQp::solve: sizes do not match the constructor's");
@@ -132,6 +132,7 @@ InteriorPointResult InteriorPointQp::solve(
     has_l[i] = std::isfinite(l[i]);
     has_u[i] = std::isfinite(u[i]);
     pairs += has_l[i] + has_u[i];
+    pairs_u += has_u[i];
     if (has_l[i]) bound_scale = std::max(bound_scale, std::abs(l[i]));
     if (has_u[i]) bound_scale = std::max(bound_scale, std::abs(u[i]));
   }
@@ -198,19 +199,26 @@ InteriorPointResult InteriorPointQp::solve(
   };
   // the largest step that keeps t, z >= 0 (not capped at 1: the step taken is
   // min(1, 0.995 max_step), so a full Newton step is possible)
+  // Branch-free (the signs of dt, dz are data: branching on them mispredicted about every
+  // other row, 40 % of the iteration's row work at 758 vertices): each bound's ratio -t / d is
+  // +inf when d >= 0 (divided by -0: t > 0), NaN on an absent bound (t = d = 0), and the
+  // comparison r < a drops NaNs; the minimum is exact, so the result does not depend on the
+  // order (two chains, and the upper bounds' loop only when there are any).
+  const auto ratio = [](double t, double d) { return -t / (d < 0 ? d : -0.0); };
   auto max_step = [&] {
-    double a = std::numeric_limits<double>::infinity();
+    double a0 = std::numeric_limits<double>::infinity(), a1 = a0;
     for (int i = 0; i < m; ++i) {
-      if (has_l[i]) {
-        if (dtl[i] < 0) a = std::min(a, -tl[i] / dtl[i]);
-        if (dzl[i] < 0) a = std::min(a, -zl[i] / dzl[i]);
-      }
-      if (has_u[i]) {
-        if (dtu[i] < 0) a = std::min(a, -tu[i] / dtu[i]);
-        if (dzu[i] < 0) a = std::min(a, -zu[i] / dzu[i]);
-      }
+      const double r0 = ratio(tl[i], dtl[i]), r1 = ratio(zl[i], dzl[i]);
+      a0 = r0 < a0 ? r0 : a0;
+      a1 = r1 < a1 ? r1 : a1;
     }
-    return a;
+    if (pairs_u)
+      for (int i = 0; i < m; ++i) {
+        const double r0 = ratio(tu[i], dtu[i]), r1 = ratio(zu[i], dzu[i]);
+        a0 = r0 < a0 ? r0 : a0;
+        a1 = r1 < a1 ? r1 : a1;
+      }
+    return std::min(a0, a1);
   };
   Vec cl(m), cu(m);
   double best_err = std::numeric_limits<double>::infinity();
@@ -262,17 +270,15 @@ InteriorPointResult InteriorPointQp::solve(
       if (it > 0) {
         const double ysi = std::max(y.lpNorm<Eigen::Infinity>(), 1e-300), zmin = 1e-7 * ysi;
         // active when the multiplier's ratio beats the slack's (and it carries force)
+        // branch-free, as max_step (t, z of an absent bound are 0: never active)
         const auto tapia = [&](double t, double t0, double z, double z0) {
-          return z > zmin && z * t0 > t * z0;  // z / z0 > t / t0 (all positive)
+          return (z > zmin) & (z * t0 > t * z0);  // z / z0 > t / t0 (all positive)
         };
-        guess.assign(m, 0);
+        guess.resize(m);
         for (int i = 0; i < m; ++i) {
-          if (I.eq[i])
-            guess[i] = 2;
-          else if (has_l[i] && tapia(tl[i], prev_tl[i], zl[i], prev_zl[i]))
-            guess[i] = -1;
-          else if (has_u[i] && tapia(tu[i], prev_tu[i], zu[i], prev_zu[i]))
-            guess[i] = 1;
+          const int lo = tapia(tl[i], prev_tl[i], zl[i], prev_zl[i]);
+          const int up = tapia(tu[i], prev_tu[i], zu[i], prev_zu[i]);
+          guess[i] = static_cast<signed char>(I.eq[i] ? 2 : lo ? -1 : up);
         }
         if (err <= identify_error && guess == prev_guess && !offered) {
           offered = true;
