@@ -392,6 +392,34 @@ TEST_CASE("qp: the dual active-set and interior-point methods agree with CGAL on
     REQUIRE(r.status == QpStatus::solved);
     for (int j = 0; j < n; ++j)
       CHECK(r.x[j] == Approx((*ref)[j]).margin(1e-7));
+    // every row negated, -u <= -A x <= -l: the one-sided rows become upper-bounded only (the
+    // interior point's loops over upper bounds), the same optimum
+    {
+      const SpMat An = -p.A;
+      const Vec ln = -p.u, un = -p.l;
+      InteriorPointQp neg(p.P, An, eq);
+      const InteriorPointResult rn = neg.solve(p.q, ln, un);
+      INFO("negated rows: " << rn.iterations << " iterations, error " << rn.error);
+      REQUIRE(rn.status == QpStatus::solved);
+      for (int j = 0; j < n; ++j)
+        CHECK(rn.x[j] == Approx((*ref)[j]).margin(1e-7));
+      for (int i = 0; i < m; ++i)
+        if (rn.active[i] != 2) CHECK(rn.active[i] == -r.active[i]);
+    }
+    // lower bounds only (equalities kept): the loops without upper bounds, against CGAL
+    {
+      Qp lo = p;
+      for (int i = 2; i < m; ++i)
+        lo.u[i] = kInf;
+      const auto ref_lo = cgal_solve(lo);
+      REQUIRE(ref_lo);
+      InteriorPointQp one(lo.P, lo.A, eq);
+      const InteriorPointResult ro = one.solve(lo.q, lo.l, lo.u);
+      INFO("lower bounds only: " << ro.iterations << " iterations, error " << ro.error);
+      REQUIRE(ro.status == QpStatus::solved);
+      for (int j = 0; j < n; ++j)
+        CHECK(ro.x[j] == Approx((*ref_lo)[j]).margin(1e-7));
+    }
     // infeasible: row 3 also bounded above below its lower bound (through the duplicate)
     Qp bad = p;
     bad.l[m - 2] = -kInf;

@@ -173,7 +173,12 @@ InteriorPointResult InteriorPointQp::solve(
   for (int i = 0; i < m; ++i)
     if (!I.eq[i]) y[i] = zu[i] - zl[i];
 
-  Vec rl(m), ru(m), re(m), g(m), dx, dyE, dtl(m), dtu(m), dzl(m), dzu(m), Adx(m), rhs(I.n);
+  Vec rl(m), ru(m), re(m), g(m), dx, dyE, dtl(m), dzl(m), Adx(m), rhs(I.n);
+  Vec dtu = Vec::Zero(m), dzu = Vec::Zero(m);
+  // without upper bounds (QPEdit's rows) their terms are skipped, not computed as zeros: the
+  // values are the same (t = z = 0 on an absent bound), the row loops ~1/3 shorter
+  const bool upper = pairs_u > 0;
+  std::vector<char> eq(I.eq.begin(), I.eq.end());  // a byte per row for the row loops
   // 1 / t per bound, 0 where the bound is absent (then t = z = 0 and every term of that bound
   // vanishes: the loops below need no branches and one division per bound and iteration)
   Vec itl = Vec::Zero(m), itu = Vec::Zero(m), hl = Vec::Zero(m), hu = Vec::Zero(m);
@@ -185,7 +190,7 @@ InteriorPointResult InteriorPointQp::solve(
   // on absent bounds)
   auto direction = [&](const Vec& rd, const Vec& cl, const Vec& cu) {
     for (int i = 0; i < m; ++i)
-      g[i] = (cu[i] + zu[i] * ru[i]) * itu[i] - (cl[i] - zl[i] * rl[i]) * itl[i];
+      g[i] = (upper ? (cu[i] + zu[i] * ru[i]) * itu[i] : 0.0) - (cl[i] - zl[i] * rl[i]) * itl[i];
     rhs.noalias() = -rd;
     rhs.noalias() -= I.Atr * g;
     I.solve(rhs, -re, dx, dyE);
@@ -193,9 +198,12 @@ InteriorPointResult InteriorPointQp::solve(
     for (int i = 0; i < m; ++i) {
       dtl[i] = hl[i] * (Adx[i] + rl[i]);
       dzl[i] = (cl[i] - zl[i] * dtl[i]) * itl[i];
-      dtu[i] = hu[i] * (-ru[i] - Adx[i]);
-      dzu[i] = (cu[i] - zu[i] * dtu[i]) * itu[i];
     }
+    if (upper)
+      for (int i = 0; i < m; ++i) {
+        dtu[i] = hu[i] * (-ru[i] - Adx[i]);
+        dzu[i] = (cu[i] - zu[i] * dtu[i]) * itu[i];
+      }
   };
   // the largest step that keeps t, z >= 0 (not capped at 1: the step taken is
   // min(1, 0.995 max_step), so a full Newton step is possible)
@@ -236,9 +244,9 @@ InteriorPointResult InteriorPointQp::solve(
     for (int i = 0; i < m; ++i) {
       rl[i] = has_l[i] ? Ax[i] - tl[i] - l[i] : 0.0;
       ru[i] = has_u[i] ? Ax[i] + tu[i] - u[i] : 0.0;
-      re[i] = I.eq[i] ? Ax[i] - l[i] : 0.0;
+      re[i] = eq[i] ? Ax[i] - l[i] : 0.0;
       rp = std::max({rp, std::abs(rl[i]), std::abs(ru[i]), std::abs(re[i])});
-      mu += (has_l[i] ? tl[i] * zl[i] : 0.0) + (has_u[i] ? tu[i] * zu[i] : 0.0);
+      mu += tl[i] * zl[i] + tu[i] * zu[i];  // 0 on absent bounds
     }
     mu = pairs ? mu / pairs : 0.0;
     res.mu = mu;
@@ -278,7 +286,7 @@ InteriorPointResult InteriorPointQp::solve(
         for (int i = 0; i < m; ++i) {
           const int lo = tapia(tl[i], prev_tl[i], zl[i], prev_zl[i]);
           const int up = tapia(tu[i], prev_tu[i], zu[i], prev_zu[i]);
-          guess[i] = static_cast<signed char>(I.eq[i] ? 2 : lo ? -1 : up);
+          guess[i] = static_cast<signed char>(eq[i] ? 2 : lo ? -1 : up);
         }
         if (err <= identify_error && guess == prev_guess && !offered) {
           offered = true;
@@ -299,15 +307,13 @@ InteriorPointResult InteriorPointQp::solve(
     if (it >= max_iterations || since_best >= 3) break;
     for (int i = 0; i < m; ++i) {
       itl[i] = has_l[i] ? 1 / tl[i] : 0.0;
-      itu[i] = has_u[i] ? 1 / tu[i] : 0.0;
-      D[i] = zl[i] * itl[i] + zu[i] * itu[i];
+      itu[i] = upper && has_u[i] ? 1 / tu[i] : 0.0;
+      D[i] = zl[i] * itl[i] + (upper ? zu[i] * itu[i] : 0.0);
     }
     if (!W.factorize(D)) break;
     // predictor (affine scaling, sigma = 0)
-    for (int i = 0; i < m; ++i) {
-      cl[i] = -tl[i] * zl[i];  // 0 on absent bounds (t = z = 0 there)
-      cu[i] = -tu[i] * zu[i];
-    }
+    cl = -tl.cwiseProduct(zl);  // 0 on absent bounds (t = z = 0 there)
+    cu = -tu.cwiseProduct(zu);
     direction(rd, cl, cu);
     const double a_aff = std::min(1.0, max_step());
     double mu_aff = 0;
@@ -325,17 +331,12 @@ InteriorPointResult InteriorPointQp::solve(
     direction(rd, cl, cu);
     const double a = std::min(1.0, 0.995 * max_step());
     x += a * dx;
-    for (int i = 0; i < m; ++i) {
-      if (I.eq[i]) {
-        y[i] += a * dyE[i];
-        continue;
-      }
-      tl[i] += a * dtl[i];
-      tu[i] += a * dtu[i];
-      zl[i] += a * dzl[i];
-      zu[i] += a * dzu[i];
-      y[i] = zu[i] - zl[i];
-    }
+    // (dt, dz are 0 on absent bounds and equality rows)
+    tl += a * dtl;
+    zl += a * dzl;
+    if (upper) tu += a * dtu, zu += a * dzu;
+    for (int i = 0; i < m; ++i)
+      y[i] = eq[i] ? y[i] + a * dyE[i] : zu[i] - zl[i];
   }
   if (identified) {
     res.status = QpStatus::solved;
