@@ -386,40 +386,29 @@ TEST_CASE("qp: the dual active-set and interior-point methods agree with CGAL on
     // the interior-point method on the same problem (equality rows 0, 1): the same optimum
     std::vector<bool> eq(m, false);
     eq[0] = eq[1] = true;
-    InteriorPointQp ipm(p.P, p.A, eq);
-    const InteriorPointResult r = ipm.solve(p.q, p.l, p.u);
-    INFO("interior point: " << r.iterations << " iterations, error " << r.error);
-    REQUIRE(r.status == QpStatus::solved);
-    for (int j = 0; j < n; ++j)
-      CHECK(r.x[j] == Approx((*ref)[j]).margin(1e-7));
+    const auto interior_point = [&](const SpMat& A, const Vec& l, const Vec& u, const Vec& x_ref,
+                                    const char* what) {
+      InteriorPointQp ipm(p.P, A, eq);
+      const InteriorPointResult r = ipm.solve(p.q, l, u);
+      INFO(what << ": " << r.iterations << " iterations, error " << r.error);
+      REQUIRE(r.status == QpStatus::solved);
+      for (int j = 0; j < n; ++j)
+        CHECK(r.x[j] == Approx(x_ref[j]).margin(1e-7));
+      return r.active;
+    };
+    const auto active = interior_point(p.A, p.l, p.u, *ref, "interior point");
     // every row negated, -u <= -A x <= -l: the one-sided rows become upper-bounded only (the
-    // interior point's loops over upper bounds), the same optimum
-    {
-      const SpMat An = -p.A;
-      const Vec ln = -p.u, un = -p.l;
-      InteriorPointQp neg(p.P, An, eq);
-      const InteriorPointResult rn = neg.solve(p.q, ln, un);
-      INFO("negated rows: " << rn.iterations << " iterations, error " << rn.error);
-      REQUIRE(rn.status == QpStatus::solved);
-      for (int j = 0; j < n; ++j)
-        CHECK(rn.x[j] == Approx((*ref)[j]).margin(1e-7));
-      for (int i = 0; i < m; ++i)
-        if (rn.active[i] != 2) CHECK(rn.active[i] == -r.active[i]);
-    }
+    // interior point's loops over upper bounds), the same optimum and active bounds swapped
+    const auto negated = interior_point(-p.A, -p.u, -p.l, *ref, "negated rows");
+    for (int i = 2; i < m; ++i)
+      CHECK(negated[i] == -active[i]);
     // lower bounds only (equalities kept): the loops without upper bounds, against CGAL
-    {
-      Qp lo = p;
-      for (int i = 2; i < m; ++i)
-        lo.u[i] = kInf;
-      const auto ref_lo = cgal_solve(lo);
-      REQUIRE(ref_lo);
-      InteriorPointQp one(lo.P, lo.A, eq);
-      const InteriorPointResult ro = one.solve(lo.q, lo.l, lo.u);
-      INFO("lower bounds only: " << ro.iterations << " iterations, error " << ro.error);
-      REQUIRE(ro.status == QpStatus::solved);
-      for (int j = 0; j < n; ++j)
-        CHECK(ro.x[j] == Approx((*ref_lo)[j]).margin(1e-7));
-    }
+    Qp lo = p;
+    for (int i = 2; i < m; ++i)
+      lo.u[i] = kInf;
+    const auto ref_lo = cgal_solve(lo);
+    REQUIRE(ref_lo);
+    interior_point(lo.A, lo.l, lo.u, *ref_lo, "lower bounds only");
     // infeasible: row 3 also bounded above below its lower bound (through the duplicate)
     Qp bad = p;
     bad.l[m - 2] = -kInf;
@@ -430,6 +419,7 @@ TEST_CASE("qp: the dual active-set and interior-point methods agree with CGAL on
     check_farkas(bad, h.farkas);
     // the interior point cannot meet its tolerance on it (no certificate: QpSolver then
     // falls back to the dual method)
+    InteriorPointQp ipm(p.P, p.A, eq);
     const InteriorPointResult rb = ipm.solve(bad.q, bad.l, bad.u);
     INFO("infeasible: " << rb.iterations << " iterations, error " << rb.error << ", a x "
                         << (bad.A * rb.x)[3] << " l3 " << bad.l[3] << " u(m-2) " << bad.u[m - 2]);
