@@ -232,6 +232,9 @@ InteriorPointResult InteriorPointQp::solve(
   double best_err = std::numeric_limits<double>::infinity();
   int since_best = 0;
   Vec best_x = x, best_y = y, best_tl = tl, best_tu = tu, best_zl = zl, best_zu = zu;
+  // the current iterate is the best one: the step below moves it into best_* (swapping the
+  // storage) instead of copying it every iteration
+  bool current_best = false;
   // identify_error > 0: the previous iterate's slacks and multipliers, and the Tapia guesses
   // of this iteration and the one before (-1 / +1 lower / upper bound active, 2 equality)
   Vec prev_tl, prev_tu, prev_zl, prev_zu;
@@ -272,7 +275,7 @@ InteriorPointResult InteriorPointQp::solve(
     if (err < best_err) {
       best_err = err;
       since_best = -1;
-      best_x = x, best_y = y, best_tl = tl, best_tu = tu, best_zl = zl, best_zu = zu;
+      current_best = true;
     }
     if (identify_error > 0) {
       if (it > 0) {
@@ -330,13 +333,25 @@ InteriorPointResult InteriorPointQp::solve(
     }
     direction(rd, cl, cu);
     const double a = std::min(1.0, 0.995 * max_step());
-    x += a * dx;
+    // v += a d, the old v kept as the best iterate when it is (the same sums either way)
+    const auto step = [&](Vec& v, Vec& best, const Vec& d) {
+      if (!current_best) {
+        v += a * d;
+        return;
+      }
+      v.swap(best);
+      v = best + a * d;
+    };
+    step(x, best_x, dx);
     // (dt, dz are 0 on absent bounds and equality rows)
-    tl += a * dtl;
-    zl += a * dzl;
-    if (upper) tu += a * dtu, zu += a * dzu;
+    step(tl, best_tl, dtl);
+    step(zl, best_zl, dzl);
+    if (upper) step(tu, best_tu, dtu), step(zu, best_zu, dzu);
+    if (current_best) y.swap(best_y);
+    const Vec& y_old = current_best ? best_y : y;
     for (int i = 0; i < m; ++i)
-      y[i] = eq[i] ? y[i] + a * dyE[i] : zu[i] - zl[i];
+      y[i] = eq[i] ? y_old[i] + a * dyE[i] : zu[i] - zl[i];
+    current_best = false;
   }
   if (identified) {
     res.status = QpStatus::solved;
@@ -345,6 +360,10 @@ InteriorPointResult InteriorPointQp::solve(
     res.y = y;
     res.active = std::move(guess);
     return res;
+  }
+  if (current_best) {  // the last iterate is the best one
+    best_x.swap(x), best_y.swap(y), best_tl.swap(tl), best_zl.swap(zl);
+    if (upper) best_tu.swap(tu), best_zu.swap(zu);
   }
   // the best iterate: solved when it met the tolerance, or came within `accept` of it (the
   // caller polishes the active set anyway)
