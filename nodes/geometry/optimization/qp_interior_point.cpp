@@ -116,7 +116,7 @@ InteriorPointResult InteriorPointQp::solve(
   const int m = I.m;
   InteriorPointResult res;
   std::vector<char> has_l(m, 0), has_u(m, 0);
-  int pairs = 0;
+  int pairs = 0, pairs_u = 0;
   double bound_scale = 1;
   if (q.size() != I.n || l.size() != m || u.size() != m)
     throw GeometryError("InteriorPointQp::solve: sizes do not match the constructor's");
@@ -132,6 +132,7 @@ InteriorPointResult InteriorPointQp::solve(
     has_l[i] = std::isfinite(l[i]);
     has_u[i] = std::isfinite(u[i]);
     pairs += has_l[i] + has_u[i];
+    pairs_u += has_u[i];
     if (has_l[i]) bound_scale = std::max(bound_scale, std::abs(l[i]));
     if (has_u[i]) bound_scale = std::max(bound_scale, std::abs(u[i]));
   }
@@ -172,7 +173,12 @@ InteriorPointResult InteriorPointQp::solve(
   for (int i = 0; i < m; ++i)
     if (!I.eq[i]) y[i] = zu[i] - zl[i];
 
-  Vec rl(m), ru(m), re(m), g(m), dx, dyE, dtl(m), dtu(m), dzl(m), dzu(m), Adx(m), rhs(I.n);
+  Vec rl(m), ru(m), re(m), g(m), dx, dyE, dtl(m), dzl(m), Adx(m), rhs(I.n);
+  Vec dtu = Vec::Zero(m), dzu = Vec::Zero(m);
+  // without upper bounds (QPEdit's rows) their terms are skipped, not computed as zeros: the
+  // values are the same (t = z = 0 on an absent bound), the row loops ~1/3 shorter
+  const bool upper = pairs_u > 0;
+  std::vector<char> eq(I.eq.begin(), I.eq.end());  // a byte per row for the row loops
   // 1 / t per bound, 0 where the bound is absent (then t = z = 0 and every term of that bound
   // vanishes: the loops below need no branches and one division per bound and iteration)
   Vec itl = Vec::Zero(m), itu = Vec::Zero(m), hl = Vec::Zero(m), hu = Vec::Zero(m);
@@ -184,7 +190,7 @@ InteriorPointResult InteriorPointQp::solve(
   // on absent bounds)
   auto direction = [&](const Vec& rd, const Vec& cl, const Vec& cu) {
     for (int i = 0; i < m; ++i)
-      g[i] = (cu[i] + zu[i] * ru[i]) * itu[i] - (cl[i] - zl[i] * rl[i]) * itl[i];
+      g[i] = (upper ? (cu[i] + zu[i] * ru[i]) * itu[i] : 0.0) - (cl[i] - zl[i] * rl[i]) * itl[i];
     rhs.noalias() = -rd;
     rhs.noalias() -= I.Atr * g;
     I.solve(rhs, -re, dx, dyE);
@@ -192,30 +198,43 @@ InteriorPointResult InteriorPointQp::solve(
     for (int i = 0; i < m; ++i) {
       dtl[i] = hl[i] * (Adx[i] + rl[i]);
       dzl[i] = (cl[i] - zl[i] * dtl[i]) * itl[i];
-      dtu[i] = hu[i] * (-ru[i] - Adx[i]);
-      dzu[i] = (cu[i] - zu[i] * dtu[i]) * itu[i];
     }
+    if (upper)
+      for (int i = 0; i < m; ++i) {
+        dtu[i] = hu[i] * (-ru[i] - Adx[i]);
+        dzu[i] = (cu[i] - zu[i] * dtu[i]) * itu[i];
+      }
   };
   // the largest step that keeps t, z >= 0 (not capped at 1: the step taken is
   // min(1, 0.995 max_step), so a full Newton step is possible)
+  // Branch-free (the signs of dt, dz are data: branching on them mispredicted about every
+  // other row, 40 % of the iteration's row work at 758 vertices): each bound's ratio -t / d is
+  // +inf when d >= 0 (divided by -0: t > 0), NaN on an absent bound (t = d = 0), and the
+  // comparison r < a drops NaNs; the minimum is exact, so the result does not depend on the
+  // order (two chains, and the upper bounds' loop only when there are any).
+  const auto ratio = [](double t, double d) { return -t / (d < 0 ? d : -0.0); };
   auto max_step = [&] {
-    double a = std::numeric_limits<double>::infinity();
+    double a0 = std::numeric_limits<double>::infinity(), a1 = a0;
     for (int i = 0; i < m; ++i) {
-      if (has_l[i]) {
-        if (dtl[i] < 0) a = std::min(a, -tl[i] / dtl[i]);
-        if (dzl[i] < 0) a = std::min(a, -zl[i] / dzl[i]);
-      }
-      if (has_u[i]) {
-        if (dtu[i] < 0) a = std::min(a, -tu[i] / dtu[i]);
-        if (dzu[i] < 0) a = std::min(a, -zu[i] / dzu[i]);
-      }
+      const double r0 = ratio(tl[i], dtl[i]), r1 = ratio(zl[i], dzl[i]);
+      a0 = r0 < a0 ? r0 : a0;
+      a1 = r1 < a1 ? r1 : a1;
     }
-    return a;
+    if (pairs_u)
+      for (int i = 0; i < m; ++i) {
+        const double r0 = ratio(tu[i], dtu[i]), r1 = ratio(zu[i], dzu[i]);
+        a0 = r0 < a0 ? r0 : a0;
+        a1 = r1 < a1 ? r1 : a1;
+      }
+    return std::min(a0, a1);
   };
   Vec cl(m), cu(m);
   double best_err = std::numeric_limits<double>::infinity();
   int since_best = 0;
   Vec best_x = x, best_y = y, best_tl = tl, best_tu = tu, best_zl = zl, best_zu = zu;
+  // the current iterate is the best one: the step below moves it into best_* (swapping the
+  // storage) instead of copying it every iteration
+  bool current_best = false;
   // identify_error > 0: the previous iterate's slacks and multipliers, and the Tapia guesses
   // of this iteration and the one before (-1 / +1 lower / upper bound active, 2 equality)
   Vec prev_tl, prev_tu, prev_zl, prev_zu;
@@ -228,9 +247,9 @@ InteriorPointResult InteriorPointQp::solve(
     for (int i = 0; i < m; ++i) {
       rl[i] = has_l[i] ? Ax[i] - tl[i] - l[i] : 0.0;
       ru[i] = has_u[i] ? Ax[i] + tu[i] - u[i] : 0.0;
-      re[i] = I.eq[i] ? Ax[i] - l[i] : 0.0;
+      re[i] = eq[i] ? Ax[i] - l[i] : 0.0;
       rp = std::max({rp, std::abs(rl[i]), std::abs(ru[i]), std::abs(re[i])});
-      mu += (has_l[i] ? tl[i] * zl[i] : 0.0) + (has_u[i] ? tu[i] * zu[i] : 0.0);
+      mu += tl[i] * zl[i] + tu[i] * zu[i];  // 0 on absent bounds
     }
     mu = pairs ? mu / pairs : 0.0;
     res.mu = mu;
@@ -256,23 +275,21 @@ InteriorPointResult InteriorPointQp::solve(
     if (err < best_err) {
       best_err = err;
       since_best = -1;
-      best_x = x, best_y = y, best_tl = tl, best_tu = tu, best_zl = zl, best_zu = zu;
+      current_best = true;
     }
     if (identify_error > 0) {
       if (it > 0) {
         const double ysi = std::max(y.lpNorm<Eigen::Infinity>(), 1e-300), zmin = 1e-7 * ysi;
         // active when the multiplier's ratio beats the slack's (and it carries force)
+        // branch-free, as max_step (t, z of an absent bound are 0: never active)
         const auto tapia = [&](double t, double t0, double z, double z0) {
-          return z > zmin && z * t0 > t * z0;  // z / z0 > t / t0 (all positive)
+          return (z > zmin) & (z * t0 > t * z0);  // z / z0 > t / t0 (all positive)
         };
-        guess.assign(m, 0);
+        guess.resize(m);
         for (int i = 0; i < m; ++i) {
-          if (I.eq[i])
-            guess[i] = 2;
-          else if (has_l[i] && tapia(tl[i], prev_tl[i], zl[i], prev_zl[i]))
-            guess[i] = -1;
-          else if (has_u[i] && tapia(tu[i], prev_tu[i], zu[i], prev_zu[i]))
-            guess[i] = 1;
+          const int lo = tapia(tl[i], prev_tl[i], zl[i], prev_zl[i]);
+          const int up = tapia(tu[i], prev_tu[i], zu[i], prev_zu[i]);
+          guess[i] = static_cast<signed char>(eq[i] ? 2 : lo ? -1 : up);
         }
         if (err <= identify_error && guess == prev_guess && !offered) {
           offered = true;
@@ -293,15 +310,13 @@ InteriorPointResult InteriorPointQp::solve(
     if (it >= max_iterations || since_best >= 3) break;
     for (int i = 0; i < m; ++i) {
       itl[i] = has_l[i] ? 1 / tl[i] : 0.0;
-      itu[i] = has_u[i] ? 1 / tu[i] : 0.0;
-      D[i] = zl[i] * itl[i] + zu[i] * itu[i];
+      itu[i] = upper && has_u[i] ? 1 / tu[i] : 0.0;
+      D[i] = zl[i] * itl[i] + (upper ? zu[i] * itu[i] : 0.0);
     }
     if (!W.factorize(D)) break;
     // predictor (affine scaling, sigma = 0)
-    for (int i = 0; i < m; ++i) {
-      cl[i] = -tl[i] * zl[i];  // 0 on absent bounds (t = z = 0 there)
-      cu[i] = -tu[i] * zu[i];
-    }
+    cl = -tl.cwiseProduct(zl);  // 0 on absent bounds (t = z = 0 there)
+    cu = -tu.cwiseProduct(zu);
     direction(rd, cl, cu);
     const double a_aff = std::min(1.0, max_step());
     double mu_aff = 0;
@@ -318,18 +333,25 @@ InteriorPointResult InteriorPointQp::solve(
     }
     direction(rd, cl, cu);
     const double a = std::min(1.0, 0.995 * max_step());
-    x += a * dx;
-    for (int i = 0; i < m; ++i) {
-      if (I.eq[i]) {
-        y[i] += a * dyE[i];
-        continue;
+    // v += a d, the old v kept as the best iterate when it is (the same sums either way)
+    const auto step = [&](Vec& v, Vec& best, const Vec& d) {
+      if (!current_best) {
+        v += a * d;
+        return;
       }
-      tl[i] += a * dtl[i];
-      tu[i] += a * dtu[i];
-      zl[i] += a * dzl[i];
-      zu[i] += a * dzu[i];
-      y[i] = zu[i] - zl[i];
-    }
+      v.swap(best);
+      v = best + a * d;
+    };
+    step(x, best_x, dx);
+    // (dt, dz are 0 on absent bounds and equality rows)
+    step(tl, best_tl, dtl);
+    step(zl, best_zl, dzl);
+    if (upper) step(tu, best_tu, dtu), step(zu, best_zu, dzu);
+    if (current_best) y.swap(best_y);
+    const Vec& y_old = current_best ? best_y : y;
+    for (int i = 0; i < m; ++i)
+      y[i] = eq[i] ? y_old[i] + a * dyE[i] : zu[i] - zl[i];
+    current_best = false;
   }
   if (identified) {
     res.status = QpStatus::solved;
@@ -338,6 +360,10 @@ InteriorPointResult InteriorPointQp::solve(
     res.y = y;
     res.active = std::move(guess);
     return res;
+  }
+  if (current_best) {  // the last iterate is the best one
+    best_x.swap(x), best_y.swap(y), best_tl.swap(tl), best_zl.swap(zl);
+    if (upper) best_tu.swap(tu), best_zu.swap(zu);
   }
   // the best iterate: solved when it met the tolerance, or came within `accept` of it (the
   // caller polishes the active set anyway)
