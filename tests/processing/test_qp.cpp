@@ -445,6 +445,19 @@ Qp random_diagonal_qp(std::mt19937& rng, int n, int per_row, int equalities) {
   return p;
 }
 
+// The optimum's active rows from CGAL's x (random data: strictly complementary): equality
+// rows 2, rows at a bound to 1e-9 -1 / +1, the rest 0
+std::vector<signed char> optimum_rows(const Qp& p, const Vec& x) {
+  const Vec ax = p.A * x;
+  std::vector<signed char> rows(std::size_t(ax.size()), 0);
+  for (int i = 0; i < int(ax.size()); ++i)
+    rows[i] = p.l[i] == p.u[i]                  ? 2
+              : std::abs(ax[i] - p.l[i]) < 1e-9 ? -1
+              : std::abs(ax[i] - p.u[i]) < 1e-9 ? 1
+                                                : 0;
+  return rows;
+}
+
 }  // namespace
 
 TEST_CASE(
@@ -507,14 +520,7 @@ TEST_CASE(
     INFO("trial " << trial << ": n " << n << ", m " << m);
     const auto ref = cgal_solve(p);
     REQUIRE(ref);
-    // the optimum's active rows from CGAL's x (equality rows 2)
-    const Vec ax = p.A * *ref;
-    std::vector<signed char> truth(std::size_t(m), 0);
-    for (int i = 0; i < m; ++i)
-      truth[i] = p.l[i] == p.u[i]                  ? 2
-                 : std::abs(ax[i] - p.l[i]) < 1e-9 ? -1
-                 : std::abs(ax[i] - p.u[i]) < 1e-9 ? 1
-                                                   : 0;
+    const std::vector<signed char> truth = optimum_rows(p, *ref);
     const Vec pd = p.P.diagonal();
     std::vector<signed char> act[2];
     SchurActiveSetStats st[2];
@@ -533,6 +539,40 @@ TEST_CASE(
     refactored_batches += st[0].refactorizations - st[1].refactorizations;
   }
   CHECK(refactored_batches > 0);  // the refactorizing path ran
+}
+
+TEST_CASE(
+    "qp: the Schur-complement method's block dual steps find CGAL's active set in fewer steps "
+    "than single Goldfarb-Idnani steps",
+    "[qp][schur]") {
+  // no primal-dual batch: from the empty set every row comes in by dual steps, all violated
+  // rows at once (block_dual_steps) or one at a time; both must end at the optimum's rows
+  std::mt19937 rng(43);
+  int steps[2] = {0, 0}, fewer = 0;
+  for (int trial = 0; trial < 8; ++trial) {
+    const int n = 20 + 8 * trial, m = 3 * n;
+    const Qp p = random_diagonal_qp(rng, n, 3, 1);
+    INFO("trial " << trial << ": n " << n << ", m " << m);
+    const auto ref = cgal_solve(p);
+    REQUIRE(ref);
+    const std::vector<signed char> truth = optimum_rows(p, *ref);
+    SchurActiveSetStats st[2];
+    for (int k = 0; k < 2; ++k) {
+      SchurActiveSetOptions o;
+      o.max_batch_iterations = 0;
+      o.block_dual_steps = k == 0;
+      SchurActiveSet schur(p.A, p.P.diagonal(), o);
+      std::vector<signed char> act(std::size_t(m), 0);
+      act[0] = 2;  // the equality row
+      REQUIRE(schur.solve(p.q, p.l, p.u, 1e-9, act, st[k]));
+      CHECK(act == truth);
+      steps[k] += st[k].dual_steps;
+    }
+    fewer += st[0].dual_steps < st[1].dual_steps;
+  }
+  INFO("dual steps: block " << steps[0] << ", single " << steps[1]);
+  CHECK(steps[0] < steps[1]);
+  CHECK(fewer >= 4);
 }
 
 TEST_CASE(

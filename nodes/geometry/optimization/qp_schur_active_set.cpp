@@ -578,7 +578,8 @@ bool SchurActiveSet::solve(const Vec& q, const Vec& l, const Vec& u, double tol,
   }
 
   // Goldfarb-Idnani from here: first dual feasibility (drop the rows of the wrong sign until
-  // none is left), then one violated row at a time
+  // none is left), then block steps (all violated rows at once, below) and, when a block
+  // makes no progress, one violated row at a time
   for (;;) {
     if (!evaluate()) return false;
     const double yt = ytol();
@@ -596,16 +597,98 @@ bool SchurActiveSet::solve(const Vec& q, const Vec& l, const Vec& u, double tol,
         I.set_state(cur, i, 0);
     }
   }
+  bool try_block = I.opt.block_dual_steps;
   for (;;) {
     // the most violated row
     int p = -1;
     double worst = tol;
     signed char sp = 0;
+    int violated = 0;
     for (int i = 0; i < m; ++i) {
       if (cur[i] != 0) continue;
+      const bool v = l[i] - Ax[i] > tol || Ax[i] - u[i] > tol;
+      violated += v;
       if (l[i] - Ax[i] > worst) worst = l[i] - Ax[i], p = i, sp = -1;
       if (Ax[i] - u[i] > worst) worst = Ax[i] - u[i], p = i, sp = 1;
     }
+    if (p >= 0 && try_block && violated > 1) {
+      // a block dual step: all violated rows B join at once (their bounds b_B). y is dual
+      // feasible and 0 on B; the regularized dual function
+      //   D(y) = min_x 1/2 x^T P x + q^T x + y^T (A x - b) - delta/2 |y|^2
+      // is a concave quadratic on S u B's sign pattern, maximized there by (1)'s y+. Along
+      //   y(t) = y + t (y+ - y),  x(t) = x + t (x+ - x)   (x is affine in y)
+      // D rises for t in [0, 1]; the first multiplier of S u B to reach 0, at
+      //   t = min { y_i / (y_i - y+_i) : y+_i of the wrong sign },
+      // leaves (y_i = 0) and the segment starts again from y(t) on the smaller set. A row of
+      // B whose y+_i has the wrong sign blocks at t = 0: all such rows leave together, y
+      // unchanged. D rises strictly on every segment of positive length and the set shrinks
+      // on each of length 0, so no set repeats; a block in which no row of B stays (no
+      // progress) is followed by one single step (which always makes some).
+      std::vector<signed char> next = cur;
+      std::vector<int> B;
+      for (int i = 0; i < m; ++i)
+        if (cur[i] == 0) {
+          if (l[i] - Ax[i] > tol)
+            next[i] = -1, B.push_back(i);
+          else if (Ax[i] - u[i] > tol)
+            next[i] = 1, B.push_back(i);
+        }
+      if (int(B.size()) > I.opt.max_batch_border) {
+        if (!I.refactor(next, st)) return false;
+      } else {
+        for (int i : B)
+          I.set_state(cur, i, next[i]);
+      }
+      for (;;) {
+        if (++st.dual_steps > I.opt.max_dual_steps) {
+          st.failure = "dual step budget";
+          return false;
+        }
+        const Vec y0 = y, x0 = x, Ax0 = Ax;
+        if (!evaluate()) return false;
+        const double yt = ytol();
+        double t = 1;
+        int block = -1;
+        for (int i = 0; i < m; ++i) {
+          if (cur[i] != -1 && cur[i] != 1) continue;
+          const double yn = y[i];
+          if ((cur[i] == -1 && yn > yt) || (cur[i] == 1 && yn < -yt)) {
+            const double ti = y0[i] / (y0[i] - yn);
+            if (ti < t) t = ti, block = i;
+          }
+        }
+        if (block < 0) break;  // the whole segment: S u B's maximizer
+        if (!(t > 0)) {
+          // blocked at t = 0: every row whose multiplier is 0 (B's) and would leave with the
+          // wrong sign goes at once, y stays where it is (the segment's next start)
+          std::vector<int> out;
+          for (int i = 0; i < m; ++i) {
+            const double yn = y[i];
+            if (((cur[i] == -1 && yn > yt) || (cur[i] == 1 && yn < -yt)) &&
+                !(y0[i] / (y0[i] - yn) > 0))
+              out.push_back(i);
+          }
+          y = y0, x = x0, Ax = Ax0;
+          for (int i : out) {
+            y[i] = 0;
+            I.set_state(cur, i, 0);
+          }
+          continue;
+        }
+        y = y0 + t * (y - y0);
+        x = x0 + t * (x - x0);
+        Ax = Ax0 + t * (Ax - Ax0);
+        y[block] = 0;
+        I.set_state(cur, block, 0);
+      }
+      // progress when some row of B stayed; else one single step below
+      bool kept = false;
+      for (int i : B)
+        kept = kept || cur[i] != 0;
+      try_block = kept;
+      if (kept) continue;
+    }
+    try_block = I.opt.block_dual_steps;
     if (p < 0) {
       act = cur;
       return true;

@@ -28,12 +28,13 @@
 // around a vertex sum to zero weighted by the edge vectors); the final solve is unregularized.
 // G_S0's order is the restriction of one AMD order of all of G (computed once).
 // Iterations: the primal-dual active-set rule of QpSolver (Hintermueller, Ito & Kunisch 2003)
-// in batches while the number of rows changing state falls, damped (half the changes of
-// the best iterate, then a quarter, ...) when it does not; then dual steps of Goldfarb &
-// Idnani (1983), one row at a time with a ratio test (the dual objective rises strictly: no
-// cycling), on the same factorization. G_S0 is refactorized at the current set when the
-// border grows past max_border rows or a pivot of C falls below 1e-4 delta, and at the new
-// set when a batch (or the pass to dual feasibility) changes more than max_batch_border rows. The
+// in batches while the number of rows changing state falls (then back to the best iterate);
+// then dual steps of Goldfarb & Idnani (1983) on the same factorization: from a dual feasible
+// set, all violated rows at once with a line search along the segment to their multipliers
+// (block steps), one row at a time with a ratio test when a block makes no progress (the
+// dual objective rises strictly in both: no cycling). G_S0 is refactorized at the current set when
+// the border grows past max_border rows or a pivot of C falls below 1e-4 delta, and at the new set
+// when a batch (or the pass to dual feasibility) changes more than max_batch_border rows. The
 // result is an active set: QpSolver's final solve from it (the same one every path ends with) gives
 // the answer, so its bits do not depend on where the iteration started. Failure (dependent active
 // rows, an ill-conditioned C, an infeasible problem, the budget) is reported, never hidden: the
@@ -52,12 +53,15 @@ struct SchurActiveSetOptions {
   /// a batch changing more rows than this factorizes G at its set instead of bordering them
   /// (qpdrag at 758 vertices: 60-90 rows per first batch, ~0.4 ms bordered, ~0.2 ms refactored)
   int max_batch_border = 40;
-  int max_dual_steps = 600;  ///< Goldfarb-Idnani steps (added + dropped rows)
+  int max_dual_steps = 600;  ///< dual steps (single and block segments)
+  /// dual steps that add all violated rows at once (a line search along the segment to S u B's
+  /// multipliers; qpdrag: 17 steps per move instead of 36); false: one row at a time only
+  bool block_dual_steps = true;
 };
 
 struct SchurActiveSetStats {
   int batch_iterations = 0;  ///< primal-dual iterations
-  int dual_steps = 0;        ///< Goldfarb-Idnani steps
+  int dual_steps = 0;        ///< Goldfarb-Idnani steps (single steps and block segments)
   int refactorizations = 0;  ///< factorizations of G_S0
   int largest_border = 0;    ///< most rows in the border (k)
   const char* failure = "";  ///< why solve() returned false
