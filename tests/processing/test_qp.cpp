@@ -526,6 +526,7 @@ TEST_CASE(
     SchurActiveSetStats st[2];
     for (int k = 0; k < 2; ++k) {
       SchurActiveSetOptions o;
+      o.max_batch_iterations = 12;
       o.max_batch_border = k == 0 ? 0 : m;
       SchurActiveSet schur(p.A, pd, o);
       act[k].assign(std::size_t(m), 0);

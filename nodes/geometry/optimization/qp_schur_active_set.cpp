@@ -530,11 +530,13 @@ bool SchurActiveSet::solve(const Vec& q, const Vec& l, const Vec& u, double tol,
   const auto ytol = [&]() { return 1e-12 * std::max(1.0, y.lpNorm<Eigen::Infinity>()); };
 
   // primal-dual active-set batches (QpSolver's rule) while the number of rows changing
-  // falls; then back to the best iterate for the dual steps
+  // falls; then back to the best iterate for the dual steps. The first evaluation, at the
+  // start, also decides whether the start is close enough (with no batches too)
   std::set<std::vector<signed char>> seen;
   int best = std::numeric_limits<int>::max();
   std::vector<signed char> best_state;
-  for (int it = 0; it < I.opt.max_batch_iterations; ++it) {
+  bool evaluated = false;  // y, x and Ax are those of cur
+  for (int it = 0;; ++it) {
     if (!evaluate()) return false;
     ++st.batch_iterations;
     const double yt = ytol();
@@ -560,6 +562,10 @@ bool SchurActiveSet::solve(const Vec& q, const Vec& l, const Vec& u, double tol,
       st.failure = "the start is too far from the answer";
       return false;
     }
+    if (it >= I.opt.max_batch_iterations) {
+      evaluated = true;
+      break;
+    }
     if (!seen.insert(cur).second || changes >= best) {  // a cycle, or no progress
       for (int i = 0; i < m; ++i)
         if (cur[i] != best_state[i]) I.set_state(cur, i, best_state[i]);
@@ -581,7 +587,8 @@ bool SchurActiveSet::solve(const Vec& q, const Vec& l, const Vec& u, double tol,
   // none is left), then block steps (all violated rows at once, below) and, when a block
   // makes no progress, one violated row at a time
   for (;;) {
-    if (!evaluate()) return false;
+    if (!evaluated && !evaluate()) return false;
+    evaluated = false;
     const double yt = ytol();
     std::vector<int> wrong;
     for (int i = 0; i < m; ++i)

@@ -27,16 +27,19 @@
 // because an iterate's active rows may be dependent (QPEdit: the *1 rows of all edges
 // around a vertex sum to zero weighted by the edge vectors); the final solve is unregularized.
 // G_S0's order is the restriction of one AMD order of all of G (computed once).
-// Iterations: the primal-dual active-set rule of QpSolver (Hintermueller, Ito & Kunisch 2003)
-// in batches while the number of rows changing state falls (then back to the best iterate);
-// then dual steps of Goldfarb & Idnani (1983) on the same factorization: from a dual feasible
-// set, all violated rows at once with a line search along the segment to their multipliers
-// (block steps), one row at a time with a ratio test when a block makes no progress (the
-// dual objective rises strictly in both: no cycling). G_S0 is refactorized at the current set when
-// the border grows past max_border rows or a pivot of C falls below 1e-4 delta, and at the new set
-// when a batch (or the pass to dual feasibility) changes more than max_batch_border rows. The
-// result is an active set: QpSolver's final solve from it (the same one every path ends with) gives
-// the answer, so its bits do not depend on where the iteration started. Failure (dependent active
+// Iterations: the start's multipliers first (more than max_border rows of the wrong sign or
+// violated: the start is too far, reported); optionally (max_batch_iterations, 0 by default) the
+// primal-dual active-set rule of QpSolver (Hintermueller, Ito & Kunisch 2003) in batches while
+// the number of rows changing state falls (then back to the best iterate); then the dual steps
+// of Goldfarb & Idnani (1983) on the same factorization: dual feasibility (the rows of the wrong
+// sign dropped), then all violated rows at once with a line search along the segment to their
+// multipliers (block steps), one row at a time with a ratio test when a block makes no progress
+// (the dual objective rises strictly in both: no cycling). G_S0 is refactorized at the current
+// set when the border grows past max_border rows or a pivot of C falls below 1e-4 delta, and at
+// the new set when a batch, the pass to dual feasibility or a block changes more than
+// max_batch_border rows. The result is an active set: QpSolver's final solve from it (the same
+// one every path ends with) gives the answer, so its bits do not depend on where the iteration
+// started. Failure (dependent active
 // rows, an ill-conditioned C, an infeasible problem, the budget) is reported, never hidden: the
 // caller falls back to the interior point.
 #pragma once
@@ -48,8 +51,11 @@
 namespace vaultgraph::geometry {
 
 struct SchurActiveSetOptions {
-  int max_border = 150;           ///< refactorize G at the current set beyond this many rows
-  int max_batch_iterations = 12;  ///< primal-dual (batch) iterations before the dual steps
+  int max_border = 150;  ///< refactorize G at the current set beyond this many rows
+  /// primal-dual (batch) iterations before the dual steps. 0: the dual steps from the start
+  /// (with block steps the batches no longer pay: qpdrag 1.83 / 1.34 ms worst / mean against
+  /// 3.50 / 1.83 with 12, qprand's slider step 1.89-2.00 / 1.47 against 2.51 / 1.69)
+  int max_batch_iterations = 0;
   /// a batch changing more rows than this factorizes G at its set instead of bordering them
   /// (qpdrag at 758 vertices: 60-90 rows per first batch, ~0.4 ms bordered, ~0.2 ms refactored)
   int max_batch_border = 40;
