@@ -7,6 +7,7 @@
 #include "geometry/loads/load_model.hpp"
 
 #include <Eigen/Geometry>
+#include <array>
 #include <cmath>
 #include <memory>
 
@@ -29,6 +30,9 @@ struct HeightSolver::Impl {
   mutable Eigen::VectorXd last_x;  // warm start of the multigrid path
   mutable int last_iterations = 0;
   EdgeData<double> r;
+  // edges from a free vertex to a fixed one, in edge order: {unknown index, edge, fixed
+  // vertex}; a solve moves r_e z_fixed onto the right-hand side along these only
+  std::vector<std::array<int, 3>> to_fixed;
 };
 
 HeightSolver::HeightSolver(const MeshTopology& topo, const VertexData<bool>& fixed,
@@ -47,6 +51,11 @@ HeightSolver::HeightSolver(const MeshTopology& topo, const VertexData<bool>& fix
   m.slot.assign(m.nv, -1);
   for (int i = 0; i < m.nv; ++i)
     if (!fixed[i]) m.slot[i] = m.n++;
+  for (std::size_t e = 0; e < m.edges.size(); ++e) {
+    const auto [i, j] = m.edges[e];
+    if (m.slot[i] >= 0 && m.slot[j] < 0) m.to_fixed.push_back({m.slot[i], int(e), j});
+    if (m.slot[j] >= 0 && m.slot[i] < 0) m.to_fixed.push_back({m.slot[j], int(e), i});
+  }
   // CSC pattern built column by column from the vertex rings (no triplet sort): column
   // slot[v] holds the diagonal and the free neighbours of v, rows ascending. Per edge we keep
   // the value positions of (i,j), (j,i), (i,i), (j,j) so factorize() is a plain scatter.
@@ -136,6 +145,7 @@ std::size_t HeightSolver::approx_bytes() const {
   const Impl& m = *impl_;
   std::size_t bytes = m.edges.size() * (sizeof(Edge) + 2 * sizeof(int) + sizeof(double)) +
                       m.slot.size() * (2 * sizeof(int) + 1) +
+                      m.to_fixed.size() * sizeof(m.to_fixed[0]) +
                       static_cast<std::size_t>(m.A.nonZeros()) * (sizeof(double) + sizeof(int));
   if (m.method == SolveMethod::direct)  // the factor L of LDLT and its D
     bytes += static_cast<std::size_t>(m.ldlt.matrixL().nestedExpression().nonZeros()) *
@@ -232,11 +242,8 @@ VertexData<double> HeightSolver::solve(const VertexData<double>& F,
     b(m.slot[i]) = F[i];
   }
   // move fixed neighbours to the right-hand side: r_ij z_j
-  for (std::size_t e = 0; e < m.edges.size(); ++e) {
-    const auto [i, j] = m.edges[e];
-    if (m.slot[i] >= 0 && m.slot[j] < 0) b(m.slot[i]) += m.r[e] * z_fixed[j];
-    if (m.slot[j] >= 0 && m.slot[i] < 0) b(m.slot[j]) += m.r[e] * z_fixed[i];
-  }
+  for (const auto& [row, e, j] : m.to_fixed)
+    b(row) += m.r[e] * z_fixed[j];
   VertexData<double> z = z_fixed;
   if (m.n > 0) {
     Eigen::VectorXd x;

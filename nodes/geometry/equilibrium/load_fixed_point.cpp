@@ -4,7 +4,6 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-#include <deque>
 #include <limits>
 #include <sstream>
 #include <vector>
@@ -88,41 +87,47 @@ double max_abs(const Vec& v) {
   return m;
 }
 
-/// Anderson mixing (type II) over the last `depth` steps.
+/// Anderson mixing (type II) over the last `depth` steps. The differences are kept in two
+/// n x depth matrices used as rings (the newest column overwrites the oldest), and the least
+/// squares min |f - dF gamma| is one column-pivoting QR into storage kept between steps, so a
+/// step allocates only its result.
 class Anderson {
  public:
   explicit Anderson(int depth) : depth_(depth) {}
   /// Next iterate from x_k and g_k = G(x_k).
   Vec next(const Vec& x, const Vec& g) {
-    const Eigen::Index n = Eigen::Index(x.size());
-    Eigen::VectorXd f(n);
-    for (Eigen::Index i = 0; i < n; ++i)
-      f[i] = g[i] - x[i];
     if (depth_ <= 0) return g;
-    if (have_) {
-      dF_.push_back(f - f_);
-      dG_.push_back(Eigen::Map<const Eigen::VectorXd>(g.data(), n) - g_);
-      if (int(dF_.size()) > depth_) dF_.pop_front(), dG_.pop_front();
+    const Eigen::Index n = Eigen::Index(x.size());
+    const Eigen::Map<const Eigen::VectorXd> xv(x.data(), n), gv(g.data(), n);
+    if (count_ < 0) {
+      dF_.resize(n, depth_), dG_.resize(n, depth_);
+      f_ = gv - xv, g_ = gv;
+      count_ = 0;
+      return g;
     }
-    f_ = f;
-    g_ = Eigen::Map<const Eigen::VectorXd>(g.data(), n);
-    have_ = true;
-    if (dF_.empty()) return g;
-    const Eigen::Index m = Eigen::Index(dF_.size());
-    Eigen::MatrixXd A(n, m), B(n, m);
-    for (Eigen::Index k = 0; k < m; ++k)
-      A.col(k) = dF_[k], B.col(k) = dG_[k];
-    const Eigen::VectorXd gamma = A.colPivHouseholderQr().solve(f);
+    // column `slot` <- the newest differences (f - f_prev, g - g_prev); f_, g_ <- f, g
+    const Eigen::Index slot = next_;
+    next_ = (next_ + 1) % depth_;
+    count_ = std::min<Eigen::Index>(count_ + 1, depth_);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double f = gv[i] - xv[i];
+      dF_(i, slot) = f - f_[i], dG_(i, slot) = gv[i] - g_[i];
+      f_[i] = f, g_[i] = gv[i];
+    }
+    qr_.compute(dF_.leftCols(count_));
+    const Eigen::VectorXd gamma = qr_.solve(f_);
     if (!gamma.allFinite()) return g;
-    const Eigen::VectorXd y = g_ - B * gamma;
-    return Vec(y.data(), y.data() + n);
+    Vec y(g);
+    Eigen::Map<Eigen::VectorXd>(y.data(), n).noalias() -= dG_.leftCols(count_) * gamma;
+    return y;
   }
 
  private:
   int depth_;
-  bool have_ = false;
+  Eigen::Index count_ = -1, next_ = 0;  // count_ < 0: no step yet
   Eigen::VectorXd f_, g_;
-  std::deque<Eigen::VectorXd> dF_, dG_;
+  Eigen::MatrixXd dF_, dG_;
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr_;
 };
 
 }  // namespace
@@ -196,7 +201,7 @@ LoadFixedPointResult solve_load_fixed_point(
   };
   Anderson mixer(o.anderson_depth);
   const double bound = 1e6 * std::max(o.span, 1.0) + 1e6 * max_abs(zfix);
-  bool diverged = false, newton = false;
+  bool diverged = false, newton = false, newton_started = false;
   int newton_steps = 0, newton_growth = 0;
   double previous_change = 0;
   std::vector<double> changes;            // max |dF| of every step
@@ -211,6 +216,10 @@ LoadFixedPointResult solve_load_fixed_point(
   for (int it = 1; it <= o.max_iterations; ++it) {
     const double step_accuracy = accuracy();
     Vec g = heights(F, step_accuracy);
+    if (const double size = max_abs(g); !std::isfinite(size) || size > bound) {
+      diverged = true;
+      break;
+    }
     Vec Fg = loads(g);
     double change = 0;
     for (std::size_t i = 0; i < n; ++i)
@@ -257,18 +266,32 @@ LoadFixedPointResult solve_load_fixed_point(
       forcing = eta;
     }
     previous_change = change;
-    if (newton)
-      x = newton_step(x, g, forcing), ++newton_steps;
-    else
-      x = mixer.next(x, g);
-    const double size = max_abs(x);
-    if (!std::isfinite(size) || size > bound) {
-      diverged = true;
-      break;
+    if (newton && !newton_started) {
+      // Anderson mixed loads; Newton's step needs heights x whose loads are F: x = g, with
+      // its loads Fg at hand (a plain step, then Newton from the next iteration on)
+      newton_started = true;
+      x = std::move(g);
+      F = std::move(Fg);
+      continue;
     }
-    for (std::size_t i = 0; i < n; ++i)
-      if (fixed[i]) x[i] = zfix[i];
-    F = loads(x);
+    if (newton) {
+      x = newton_step(x, g, forcing), ++newton_steps;
+      const double size = max_abs(x);
+      if (!std::isfinite(size) || size > bound) {
+        diverged = true;
+        break;
+      }
+      for (std::size_t i = 0; i < n; ++i)
+        if (fixed[i]) x[i] = zfix[i];
+      F = loads(x);
+    } else {
+      // Anderson on the loads: F_k+1 mixes the last loads F(g_j) (header)
+      F = mixer.next(F, Fg);
+      if (!std::isfinite(max_abs(F))) {
+        diverged = true;
+        break;
+      }
+    }
   }
   if (!targeted && o.span > 0) {
     // no fixed point at lambda = 1? The factor each rise needs, over rises span/8 .. 8 span

@@ -11,7 +11,12 @@
 // a few steps from above; a target height z_v at vertex v gives mu = (z_v - z_h,v) / u_v.
 // With loads F(z) the map z -> z_h + mu(z) L^-1 F(z) (mu chosen for the target each time, or
 // mu = 1 without one) is iterated to its fixed point with Anderson acceleration (depth m,
-// Walker & Ni 2011): x_{k+1} = G(x_k) - dG gamma, gamma = argmin |f_k - dF gamma|, f = G(x) - x.
+// Walker & Ni 2011): x_{k+1} = H(x_k) - dH gamma, gamma = argmin |f_k - dF gamma|, f = H(x) - x.
+// Anderson mixes the loads, not the heights: x = F, H(F) = F(G(F)) (the heights of F, then
+// their loads), so a step is one solve and ONE load evaluation (mixing heights needed the
+// loads of G(x) for the stop test and those of the mixed heights for the next solve: two
+// evaluations of the 3D tributary areas a step). The stop test is the same: the heights
+// g = G(F_k) are in exact equilibrium with F_k, and |F(g) - F_k| <= tolerance max |F(g)|.
 // Every step is one solve with the factorization kept (lambda does not change L's pattern
 // or its factor: L/lambda^-1 is the same matrix up to the scale carried by mu). The early
 // steps are inexact (Dembo, Eisenstat & Steihaug's forcing, applied to the fixed point): step
@@ -22,7 +27,8 @@
 // Near the fold (a force diagram barely strong enough) the map's Jacobian has an eigenvalue
 // close to 1 and Anderson slows to a linear contraction (0.4 per step on the L-shaped plan at
 // 1.5x its threshold). With the loads' derivative J = dF/dz given, the iteration then switches
-// to Newton's method on the fixed-point residual r(x) = G(x) - x:
+// to Newton's method on the fixed-point residual r(x) = G(x) - x in the heights (from the
+// heights g of the last mixed loads, whose loads F(g) are at hand: one plain step first):
 //
 //   (I - G'(x)) dx = r(x),   G'(x) v = mu w + dmu u,   w = L^-1 (J v),   dmu = -mu w_a / u_a
 //
