@@ -361,6 +361,21 @@ TEST_CASE(
   REQUIRE(fewer >= 2);
 }
 
+namespace {
+
+/// graphs/dome.json's plan and force diagram at n x n points (Phi = (x^2 + y^2)/2 on [-1, 1]^2).
+Setup dome(int n) {
+  LayoutParams lp;
+  lp.layout = Layout::jittered_grid;
+  lp.nx = lp.ny = n;
+  lp.seed = 3;
+  lp.jitter = 0.25;
+  const PointSet ps = make_point_set(Domain::rectangle(-1, -1, 1, 1), lp);
+  return setup(ps, stress_potential_weights(ps.points, Expression("(x^2 + y^2)/2")));
+}
+
+}  // namespace
+
 TEST_CASE("self-weight on a dome Anderson carries well: the switch to Newton does not cost solves",
           "[geometry][selfweight][newton]") {
   // graphs/dome.json's vault (Phi = (x^2 + y^2)/2 on [-1, 1]^2, t = 0.1 m) at 40 x 40 points,
@@ -368,13 +383,7 @@ TEST_CASE("self-weight on a dome Anderson carries well: the switch to Newton doe
   // loads derivative) on the same system; with the derivative at hand the iteration may only
   // switch to Newton where that is no dearer (one step's contraction there oscillates from 0.05
   // to 0.6 while Anderson converges in ~10-15 steps)
-  LayoutParams lp;
-  lp.layout = Layout::jittered_grid;
-  lp.nx = lp.ny = 40;
-  lp.seed = 3;
-  lp.jitter = 0.25;
-  const PointSet ps = make_point_set(Domain::rectangle(-1, -1, 1, 1), lp);
-  const Setup s = setup(ps, stress_potential_weights(ps.points, Expression("(x^2 + y^2)/2")));
+  const Setup s = dome(40);
   HeightSolver solver(s.d.topology, fixed_vertices(s.d));
   solver.factorize(s.r);
   const auto solve = [&](const VertexData<double>& b, const VertexData<double>& zf,
@@ -389,5 +398,45 @@ TEST_CASE("self-weight on a dome Anderson carries well: the switch to Newton doe
     INFO("density x " << 1 + 0.1 * k << ": " << both.solves << " solves (" << both.newton_steps
                       << " Newton), Anderson alone " << anderson.solves);
     REQUIRE(both.solves <= anderson.solves);
+  }
+}
+
+TEST_CASE("self-weight: Anderson mixes the loads, one load evaluation per step",
+          "[geometry][selfweight][target]") {
+  // the dome of the test above at 30 x 30 points, with and without a target rise: the loads
+  // F(z) (the 3D tributary areas) are evaluated once at the start and once per step (the
+  // heights of the mixed loads), where mixing heights needed two per step; the answer is the
+  // fixed point all the same (loads = self-weight of the returned surface to the tolerance)
+  const Setup s = dome(30);
+  HeightSolver solver(s.d.topology, fixed_vertices(s.d));
+  solver.factorize(s.r);
+  const auto solve = [&](const VertexData<double>& b, const VertexData<double>& zf,
+                         double accuracy) { return solver.solve(b, zf, accuracy); };
+  const double tr = 0.1 * 20;
+  for (const HeightTarget& t : {HeightTarget{}, rise(0.8)}) {
+    int calls = 0;
+    const HeightLoads weight = selfWeight(s.d, tr);
+    const HeightLoads counted = [&](const VertexData<double>& z) {
+      ++calls;
+      return weight(z);
+    };
+    const LoadFixedPointResult x = solve_load_fixed_point(
+        solve, counted, s.d.triangulation.support_z, fixed_vertices(s.d), false, t, {});
+    INFO("target " << int(t.kind) << ": " << x.iterations << " iterations, " << calls
+                   << " load evaluations");
+    REQUIRE(x.iterations > 3);
+    REQUIRE(x.newton_steps == 0);
+    REQUIRE(calls == x.iterations + 1);
+    const VertexData<double> F = weight(x.z);
+    double change = 0, largest = 0;
+    for (std::size_t i = 0; i < F.size(); ++i)
+      change = std::max(change, std::abs(F[i] - x.F[i])), largest = std::max(largest, F[i]);
+    REQUIRE(change <= 1e-10 * largest);
+    if (t.kind == HeightTarget::Kind::rise) {
+      double top = 0;
+      for (double z : x.z)
+        top = std::max(top, z);
+      REQUIRE(std::abs(top - 0.8) <= 1e-9 * 0.8);
+    }
   }
 }
