@@ -21,6 +21,11 @@ const { check, passed } = checker();
 
 /// The camera: position, target, distance, azimuth (about z) and polar angle (from z) of
 /// the offset position - target, and the screen point (CSS pixels) of the target.
+/// Two camera targets equal to round-off (1e-12 of the larger coordinate, 1e-15 m at least).
+function sameTarget(actual, expected, message) {
+  const scale = Math.max(1e-3, ...expected.map(Math.abs));
+  assert.ok(actual.every((v, k) => Math.abs(v - expected[k]) <= 1e-12 * scale), `${message}: ${actual} vs ${expected}`);
+}
 function camera(page) {
   return page.evaluate(() => {
     const v = window.studio.view, c = v.camera.position, t = v.controls.target;
@@ -92,7 +97,9 @@ try {
   await check('orbit (left drag of 120 px): the camera turns by 2π·120/height about the target, at the same distance; the picture changes', async () => {
     await drag(page, 120, 0, 'left');
     const c = await camera(page), picture = await pictureChange(page);
-    assert.deepEqual(c.target, first.target, 'the target stays');
+    // the same point to round-off: OrbitControls.update() clamps the target's length about its
+    // cursor (v / |v| · |v|), which may change a coordinate's last bit
+    sameTarget(c.target, first.target, 'the target stays');
     assert.ok(Math.abs(c.distance / first.distance - 1) < 1e-9, `distance ${first.distance} -> ${c.distance}`);
     assert.ok(Math.abs(c.polar - first.polar) < 1e-9, `a horizontal drag keeps the polar angle: ${first.polar} -> ${c.polar}`);
     const turned = angle(first.azimuth - c.azimuth), expected = 2 * Math.PI * 120 / c.height;
@@ -142,7 +149,7 @@ try {
     const axo = await camera(page), axoPicture = await pictureChange(page);
     // the first view's direction and target; not its distance, which was fitted to the
     // canvas's aspect when the vault was first drawn (a later resize keeps the camera)
-    assert.deepEqual(axo.target, first.target);
+    sameTarget(axo.target, first.target, 'the axo preset aims at the first target');
     for (const [name, value] of [['azimuth', axo.azimuth - first.azimuth], ['polar', axo.polar - first.polar]])
       assert.ok(Math.abs(angle(value)) < 1e-9, `axo ${name} differs by ${value}`);
     assert.ok(axoPicture.changed > 2000, `only ${axoPicture.changed} pixels changed`);
