@@ -109,22 +109,23 @@ struct QpSolver::Impl {
     return s;
   }
 
-  // Unregularized KKT product for active set act.
-  Vec kkt_mul(const std::vector<signed char>& act, const Vec& s) const {
+  // Unregularized KKT product for active set act; Ax = A x on the way.
+  Vec kkt_mul(const std::vector<signed char>& act, const Vec& s, Vec& Ax) const {
     const Vec x = s.head(n), y = s.tail(m);
     Vec ya = y, out(n + m);
     for (int i = 0; i < m; ++i)
       if (!act[i]) ya[i] = 0;
     out.head(n) = P * x + At * ya;
-    const Vec Ax = A * x;
+    Ax = A * x;
     for (int i = 0; i < m; ++i)
       out[n + i] = act[i] ? Ax[i] : -y[i];
     return out;
   }
 
-  // Equality-constrained solve for active set act.
+  // Equality-constrained solve for active set act; Ax = A x (the refinement's last residual
+  // forms it: the same bits as a product of its own).
   void eq_solve(const std::vector<signed char>& act, const Vec& q, const Vec& l, const Vec& u,
-                Vec& x, Vec& y) {
+                Vec& x, Vec& y, Vec& Ax) {
     factorize_active(act);
     Vec rhs(n + m);
     rhs.head(n) = -q;
@@ -136,15 +137,20 @@ struct QpSolver::Impl {
     // hard Fig. 10 edits 25 refinements used to run for nothing)
     const double rn = std::max(1.0, rhs.lpNorm<Eigen::Infinity>());
     double previous = std::numeric_limits<double>::infinity();
+    bool ax_current = false;  // Ax is A times the final x
     for (int k = 0; k < 25; ++k) {
-      const Vec res = rhs - kkt_mul(act, s);
+      const Vec res = rhs - kkt_mul(act, s, Ax);
       const double r = res.lpNorm<Eigen::Infinity>();
-      if (!(r > 1e-14 * rn) || !(r < 0.5 * previous)) break;
+      if (!(r > 1e-14 * rn) || !(r < 0.5 * previous)) {
+        ax_current = true;
+        break;
+      }
       previous = r;
       s += regularized_solve(act, res);
     }
     if (!s.allFinite()) throw GeometryError("QpSolver: KKT solve is not finite");
     x = s.head(n);
+    if (!ax_current) Ax = A * x;
     y = s.tail(m);
     for (int i = 0; i < m; ++i)
       if (!act[i]) y[i] = 0;
@@ -160,7 +166,10 @@ struct QpSolver::Impl {
 
   // max bound violation of x in the caller's (unscaled) rows, relative to max(1, |bounds|)
   double caller_violation(const Vec& x, const Vec& l, const Vec& u) const {
-    const Vec Ax = A * x;
+    return caller_violation_ax(A * x, l, u);
+  }
+  // ... from Ax = A x
+  double caller_violation_ax(const Vec& Ax, const Vec& l, const Vec& u) const {
     double v = 0, sc = 1;
     for (int i = 0; i < m; ++i) {
       v = std::max({v, (l[i] - Ax[i]) / row_scale_[i], (Ax[i] - u[i]) / row_scale_[i]});
@@ -182,8 +191,9 @@ struct QpSolver::Impl {
   // Primal-dual active set iteration from `act`. Returns true when it converged.
   // `first_changes`: give up when the first iteration changes more rows than this (a start
   // that far from the answer costs a factorization per iteration and rarely converges).
+  // Ax: A s.x on return.
   bool active_set(std::vector<signed char>& act, const Vec& q, const Vec& l, const Vec& u,
-                  QpSolution& s, int max_iterations, int patience,
+                  QpSolution& s, Vec& Ax, int max_iterations, int patience,
                   int first_changes = std::numeric_limits<int>::max()) {
     const double tol = opt.tolerance * row_scale(l, u);
     std::set<std::vector<signed char>> seen;
@@ -191,8 +201,7 @@ struct QpSolver::Impl {
     for (int it = 0; it < max_iterations; ++it) {
       ++s.active_set_iterations;
       ++s.factorizations;
-      eq_solve(act, q, l, u, s.x, s.y);
-      const Vec Ax = A * s.x;
+      eq_solve(act, q, l, u, s.x, s.y, Ax);
       double ytol = 0;
       for (int i = 0; i < m; ++i)
         ytol = std::max(ytol, std::abs(s.y[i]));
@@ -228,19 +237,20 @@ struct QpSolver::Impl {
   }
 
   // The active-set iteration from `act` to an exact answer: converged (a singular active
-  // set counts as not), and feasible in the caller's rows to 1e-10 relative.
+  // set counts as not), and feasible in the caller's rows to 1e-10 relative. (Its
+  // max_violation and kkt_residual are left to QpSolver::solve, which forms them in the
+  // caller's rows for every answer.)
   bool exact_from(std::vector<signed char>& act, const Vec& q, const Vec& l, const Vec& u,
                   QpSolution& s, int max_iterations, int patience,
                   int first_changes = std::numeric_limits<int>::max()) {
     bool ok = false;
+    Vec Ax;
     try {
-      ok = active_set(act, q, l, u, s, max_iterations, patience, first_changes);
+      ok = active_set(act, q, l, u, s, Ax, max_iterations, patience, first_changes);
     } catch (const GeometryError&) {
       return false;  // dependent active rows
     }
-    if (!ok) return false;
-    finish(s, q, l, u);
-    return caller_violation(s.x, l, u) <= 1e-10;
+    return ok && caller_violation_ax(Ax, l, u) <= 1e-10;
   }
 
   QpSolution solve_scaled(const Vec& q, const Vec& l, const Vec& u,
@@ -393,16 +403,16 @@ QpSolution QpSolver::Impl::solve_scaled(const Vec& q, const Vec& l, const Vec& u
     bool equalities = false;
     for (int i = 0; i < I.m; ++i)
       equalities = equalities || l[i] == u[i];
-    Vec x, y;
+    Vec x, y, Ax;
     if (!equalities && I.p_diagonal) {
       x = -q.cwiseQuotient(I.pdiag);
     } else {
       for (int i = 0; i < I.m; ++i)
         act[i] = l[i] == u[i] ? 2 : 0;
-      I.eq_solve(act, q, l, u, x, y);
+      I.eq_solve(act, q, l, u, x, y, Ax);
       ++s.factorizations;
     }
-    const Vec Ax = I.A * x;
+    if (Ax.size() != I.m) Ax = I.A * x;
     int violated = 0;
     for (int i = 0; i < I.m; ++i)
       if (act[i] != 2) {
@@ -527,7 +537,8 @@ QpSolution QpSolver::Impl::solve_scaled(const Vec& q, const Vec& l, const Vec& u
       QpSolution p = s;
       bool polished = false;
       try {
-        I.eq_solve(act, q, l, u, p.x, p.y);
+        Vec Ax;
+        I.eq_solve(act, q, l, u, p.x, p.y, Ax);
         ++s.factorizations;
         polished = true;
       } catch (const GeometryError&) {
@@ -559,7 +570,8 @@ QpSolution QpSolver::Impl::solve_scaled(const Vec& q, const Vec& l, const Vec& u
     for (int i = 0; i < I.m; ++i)
       if (act[i] != 2) act[i] = s.y[i] < 0 ? -1 : s.y[i] > 0 ? 1 : 0;
     try {
-      ok = I.active_set(act, q, l, u, s, I.opt.max_polish_iterations, 5);
+      Vec Ax;
+      ok = I.active_set(act, q, l, u, s, Ax, I.opt.max_polish_iterations, 5);
     } catch (const GeometryError&) {
       ok = false;  // a singular active set: keep the ADMM iterate's status below
     }
