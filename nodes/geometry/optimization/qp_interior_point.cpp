@@ -36,9 +36,10 @@ using Vec = Eigen::VectorXd;
 
 struct InteriorPointQp::Impl {
   int n = 0, m = 0;
-  SpMat P, A, At;
+  SpMat P;
   // A and A^T row by row: the products in the iteration gather (one dot product per row)
-  // where the column-major ones scatter (QPEdit at 758 vertices: ~0.05 ms less per iteration)
+  // where the column-major ones scatter (QPEdit at 758 vertices: ~0.05 ms less per iteration).
+  // A^T row by row is A's own column-major storage, a copy.
   Eigen::SparseMatrix<double, Eigen::RowMajor> Ar, Atr;
   std::vector<bool> eq;
   std::shared_ptr<QpNormalMatrix> normal;
@@ -81,10 +82,8 @@ InteriorPointQp::InteriorPointQp(const SpMat& P, const SpMat& A, const std::vect
   if (P.cols() != I.n || A.cols() != I.n || int(equality.size()) != I.m)
     throw GeometryError("InteriorPointQp: inconsistent sizes");
   I.P = P;
-  I.A = A;
-  I.At = A.transpose();
   I.Ar = A;
-  I.Atr = I.At;
+  I.Atr = A.transpose();
   I.eq = equality;
   I.normal = normal ? std::move(normal) : std::make_shared<QpNormalMatrix>(P, A);
   double scale = 1;
