@@ -175,8 +175,10 @@ QpNormalMatrix::QpNormalMatrix(const SpMat& P, const SpMat& A) : impl_(std::make
         if (next == -1) parent[k] = i;
         k = next;
       }
-  // L's pattern by row subtrees: counts, then rows (increasing within each column)
-  std::vector<int> count(n, 0), flag(n, -1);
+  // L's pattern by row subtrees in one walk: the entries (k, i) in increasing row i, then
+  // grouped by column k (stable: rows increasing within each column). Only where L could
+  // outgrow an int (n > 65,536) a counting walk comes first.
+  std::vector<int> flag(n, -1), l_col, l_row;
   auto row_subtree = [&](auto&& visit) {
     std::fill(flag.begin(), flag.end(), -1);
     for (int i = 0; i < n; ++i) {
@@ -188,18 +190,17 @@ QpNormalMatrix::QpNormalMatrix(const SpMat& P, const SpMat& A) : impl_(std::make
         }
     }
   };
-  row_subtree([&](int k, int) { ++count[k]; });
-  {
+  if (static_cast<long long>(n) * (n - 1) / 2 > std::numeric_limits<int>::max()) {
     long long entries = 0;
-    for (int j = 0; j < n; ++j)
-      entries += count[j];
+    row_subtree([&](int, int) { ++entries; });
     too_large("the factor L", entries);
   }
-  std::vector<int> Lp(n + 1, 0);
+  row_subtree([&](int k, int i) { l_col.push_back(k), l_row.push_back(i); });
+  std::vector<int> Lp, Li;
+  bucket_sort(n, l_col, l_row, Lp, Li);
+  std::vector<int> count(n);
   for (int j = 0; j < n; ++j)
-    Lp[j + 1] = Lp[j] + count[j];
-  std::vector<int> Li(Lp[n]), fill(Lp.begin(), Lp.end() - 1);
-  row_subtree([&](int k, int i) { Li[fill[k]++] = i; });
+    count[j] = Lp[j + 1] - Lp[j];
   // supernodes by the structure rule (Liu's fundamental ones without the one-child
   // condition: a panel only needs shared rows), then relaxed: a run merges with the next one
   // when that holds its last column's parent and the merged panel stays dense enough
