@@ -410,12 +410,20 @@ std::optional<Hash64> NetworkValue::contentHash() const {
   const g::ThrustNetwork& n = network;
   Hasher h;
   h.add(kTypeName).add(*densities->contentHash());
+  // the same byte stream as adding x, y, z of each vertex and x, y of each reaction vector
+  // one number at a time (XXH3's digest depends on the bytes only, not on how they are
+  // split), in a few large updates: the vertices as one block, the reactions' x, y gathered
+  static_assert(sizeof(g::Point3) == 3 * sizeof(double), "Point3 is x, y, z contiguous");
   h.add(std::uint64_t(n.vertices.size()));
-  for (const g::Point3& v : n.vertices)
-    h.add(v.x()).add(v.y()).add(v.z());
+  h.addBytes(n.vertices.data(), n.vertices.size() * sizeof(g::Point3));
   h.add(n.loads).add(n.reactions).add(n.iterations);
-  for (const g::Point3& R : n.reaction_vectors)
-    h.add(R.x()).add(R.y());
+  double xy[512];
+  for (std::size_t i = 0; i < n.reaction_vectors.size();) {
+    std::size_t k = 0;
+    for (; k < 512 && i < n.reaction_vectors.size(); k += 2, ++i)
+      xy[k] = n.reaction_vectors[i].x(), xy[k + 1] = n.reaction_vectors[i].y();
+    h.addBytes(xy, k * sizeof(double));
+  }
   return h.digest();
 }
 json NetworkValue::toJson() const {

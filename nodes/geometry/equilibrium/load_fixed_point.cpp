@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include "geometry/core/number_text.hpp"
@@ -33,58 +35,105 @@ bool counted(const HeightTarget& t, std::size_t i) {
 /// (c - z_h,i) / u_i (g(mu) = max_i (...) is continuous and increasing, and g(mu) >= c exactly
 /// when some term reaches c), provided c > max_i z_h,i.
 /// `active`: the vertex a whose height sets mu (mu = (c - z_h,a) / u_a; Newton's dmu).
-double target_mu(const Vec& zh, const Vec& u, const VertexData<bool>& fixed, const HeightTarget& t,
-                 int& active) {
-  const std::size_t n = zh.size();
-  if (t.kind == HeightTarget::Kind::vertex_height) {
-    const int v = t.vertex;
-    if (v < 0 || std::size_t(v) >= n)
-      throw UnreachableTarget("target vertex " + std::to_string(v) + " is not a vertex (0.." +
-                              std::to_string(n - 1) + ")");
-    if (fixed[v])
-      throw UnreachableTarget("target vertex " + std::to_string(v) +
-                              " is a support (or hidden): its height is fixed, no scale of the "
-                              "force densities moves it");
-    if (!(u[v] > 0))
-      throw UnreachableTarget(
-          "target vertex " + std::to_string(v) +
-          " carries no load: its height does not depend on the force densities");
-    const double mu = (t.value - zh[v]) / u[v];
-    active = v;
-    if (!(mu > 0))
-      throw UnreachableTarget("target_z " + text(t.value) + " at vertex " + std::to_string(v) +
-                              " is unreachable: any compression-only scale keeps it above " +
-                              text(zh[v]) + " (its height without load)");
+/// z_h, the target and the fixed vertices do not change during a fixed point, so c and the
+/// numerators c - z_h,i are computed at the first call (NaN where i is no candidate: hidden or
+/// fixed, so its quotient never compares below mu); each call is one pass of divisions.
+class TargetMu {
+ public:
+  TargetMu(const Vec& zh, const VertexData<bool>& fixed, const HeightTarget& t)
+      : zh_(zh), fixed_(fixed), t_(t) {}
+  double operator()(const Vec& u, int& active) {
+    const std::size_t n = zh_.size();
+    if (t_.kind == HeightTarget::Kind::vertex_height) {
+      const int v = t_.vertex;
+      if (v < 0 || std::size_t(v) >= n)
+        throw UnreachableTarget("target vertex " + std::to_string(v) + " is not a vertex (0.." +
+                                std::to_string(n - 1) + ")");
+      if (fixed_[v])
+        throw UnreachableTarget("target vertex " + std::to_string(v) +
+                                " is a support (or hidden): its height is fixed, no scale of the "
+                                "force densities moves it");
+      if (!(u[v] > 0))
+        throw UnreachableTarget(
+            "target vertex " + std::to_string(v) +
+            " carries no load: its height does not depend on the force densities");
+      const double mu = (t_.value - zh_[v]) / u[v];
+      active = v;
+      if (!(mu > 0))
+        throw UnreachableTarget("target_z " + text(t_.value) + " at vertex " + std::to_string(v) +
+                                " is unreachable: any compression-only scale keeps it above " +
+                                text(zh_[v]) + " (its height without load)");
+      return mu;
+    }
+    if (numerators_.empty()) prepareRise();
+    double mu = std::numeric_limits<double>::infinity();
+    const double* num = numerators_.data();
+    for (std::size_t i = 0; i < n; ++i)
+      if (u[i] > 0 && num[i] / u[i] < mu) mu = num[i] / u[i], active = int(i);
+    if (!std::isfinite(mu))
+      throw UnreachableTarget("target_rise " + text(t_.value) +
+                              " is unreachable: no free vertex carries load, so no scale of the "
+                              "force densities lifts the vault");
     return mu;
   }
-  double lowest = std::numeric_limits<double>::infinity(), highest = -lowest;
-  for (std::size_t i = 0; i < n; ++i)
-    if (counted(t, i)) {
-      if (fixed[i]) lowest = std::min(lowest, zh[i]);
-      highest = std::max(highest, zh[i]);
-    }
-  if (!std::isfinite(lowest)) throw UnreachableTarget("target_rise needs a support");
-  const double c = t.value + lowest;
-  if (!(c > highest))
-    throw UnreachableTarget("target_rise " + text(t.value) +
-                            " is unreachable: the supports alone span a rise of " +
-                            text(highest - lowest) + " (the target must be larger)");
-  double mu = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < n; ++i)
-    if (counted(t, i) && !fixed[i] && u[i] > 0 && (c - zh[i]) / u[i] < mu)
-      mu = (c - zh[i]) / u[i], active = int(i);
-  if (!std::isfinite(mu))
-    throw UnreachableTarget("target_rise " + text(t.value) +
-                            " is unreachable: no free vertex carries load, so no scale of the "
-                            "force densities lifts the vault");
-  return mu;
+
+ private:
+  void prepareRise() {
+    const std::size_t n = zh_.size();
+    double lowest = std::numeric_limits<double>::infinity(), highest = -lowest;
+    for (std::size_t i = 0; i < n; ++i)
+      if (counted(t_, i)) {
+        if (fixed_[i]) lowest = std::min(lowest, zh_[i]);
+        highest = std::max(highest, zh_[i]);
+      }
+    if (!std::isfinite(lowest)) throw UnreachableTarget("target_rise needs a support");
+    const double c = t_.value + lowest;
+    if (!(c > highest))
+      throw UnreachableTarget("target_rise " + text(t_.value) +
+                              " is unreachable: the supports alone span a rise of " +
+                              text(highest - lowest) + " (the target must be larger)");
+    numerators_.assign(n, std::numeric_limits<double>::quiet_NaN());
+    for (std::size_t i = 0; i < n; ++i)
+      if (counted(t_, i) && !fixed_[i]) numerators_[i] = c - zh_[i];
+  }
+  const Vec& zh_;
+  const VertexData<bool>& fixed_;
+  const HeightTarget& t_;
+  Vec numerators_;  ///< c - z_h,i on the candidates, NaN elsewhere (rise only)
+};
+
+/// max_i |v_i| (NaNs ignored, as std::max(m, NaN) = m). Four running maxima, so the passes
+/// are not one chain of dependent maxsd (max is exact: any grouping gives the same value).
+double max_abs(const double* v, std::size_t n) {
+  double m[4] = {0, 0, 0, 0};
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4)
+    for (int k = 0; k < 4; ++k)
+      m[k] = std::max(m[k], std::fabs(v[i + k]));
+  for (; i < n; ++i)
+    m[0] = std::max(m[0], std::fabs(v[i]));
+  return std::max(std::max(m[0], m[1]), std::max(m[2], m[3]));
+}
+double max_abs(const Vec& v) {
+  return max_abs(v.data(), v.size());
 }
 
-double max_abs(const Vec& v) {
-  double m = 0;
-  for (double x : v)
-    m = std::max(m, std::fabs(x));
-  return m;
+/// max_i |a_i - b_i| and max_i |a_i| in one pass (the load change of a step and its scale).
+std::pair<double, double> change_and_scale(const Vec& a, const Vec& b) {
+  double c[4] = {0, 0, 0, 0}, s[4] = {0, 0, 0, 0};
+  const std::size_t n = a.size();
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4)
+    for (int k = 0; k < 4; ++k) {
+      c[k] = std::max(c[k], std::fabs(a[i + k] - b[i + k]));
+      s[k] = std::max(s[k], std::fabs(a[i + k]));
+    }
+  for (; i < n; ++i) {
+    c[0] = std::max(c[0], std::fabs(a[i] - b[i]));
+    s[0] = std::max(s[0], std::fabs(a[i]));
+  }
+  return {std::max(std::max(c[0], c[1]), std::max(c[2], c[3])),
+          std::max(std::max(s[0], s[1]), std::max(s[2], s[3]))};
 }
 
 /// Anderson mixing (type II) over the last `depth` steps. The differences are kept in two
@@ -155,10 +204,11 @@ LoadFixedPointResult solve_load_fixed_point(
   double mu = 1;
   Vec u;
   int active = -1;
+  TargetMu target_mu(zh, fixed, target);
   auto heights = [&](const Vec& F, double accuracy) {
     if (!targeted) return counted_solve(F, zfix, accuracy);
     u = counted_solve(F, zero, accuracy);
-    mu = target_mu(zh, u, fixed, target, active);
+    mu = target_mu(u, active);
     Vec z(n);
     for (std::size_t i = 0; i < n; ++i)
       z[i] = zh[i] + mu * u[i];
@@ -221,19 +271,15 @@ LoadFixedPointResult solve_load_fixed_point(
       break;
     }
     Vec Fg = loads(g);
-    double change = 0;
-    for (std::size_t i = 0; i < n; ++i)
-      change = std::max(change, std::fabs(Fg[i] - F[i]));
-    if (change <= o.tolerance * max_abs(Fg) && step_accuracy > 0) {
+    auto [change, scale] = change_and_scale(Fg, F);  // max |F(g) - F|, max |F(g)|
+    if (change <= o.tolerance * scale && step_accuracy > 0) {
       // converged on an inexact solve: the answer is the exact one, checked again
       g = heights(F, 0.0);
       Fg = loads(g);
-      change = 0;
-      for (std::size_t i = 0; i < n; ++i)
-        change = std::max(change, std::fabs(Fg[i] - F[i]));
+      std::tie(change, scale) = change_and_scale(Fg, F);
     }
-    last_change = change / std::max(max_abs(Fg), std::numeric_limits<double>::min());
-    if (change <= o.tolerance * max_abs(Fg)) {
+    last_change = change / std::max(scale, std::numeric_limits<double>::min());
+    if (change <= o.tolerance * scale) {
       // g is in exact equilibrium with F, which is F(g) to the tolerance: no further solve
       out.z = g;
       out.F = std::move(F);

@@ -72,15 +72,22 @@ VertexData<double> plan_tributary_areas(const VertexData<Point2>& p,
 VertexData<double> surface_tributary_areas(const VertexData<Point2>& p,
                                            const std::vector<Face>& faces,
                                            const VertexData<double>& z) {
-  VertexData<double> A(p.size(), 0.0);
-  for (const Face& f : faces) {
+  // Two passes: every face's third of its area, then the sums. In one pass each face's sqrt
+  // and division sit between the loads and stores of A at vertices the next faces share, so
+  // the faces ran one after another on that latency; the sums are added in the same order.
+  std::vector<double> third(faces.size());
+  for (std::size_t i = 0; i < faces.size(); ++i) {
+    const Face& f = faces[i];
     const Point3 a(p[f[0]].x(), p[f[0]].y(), z[f[0]]);
     const Point3 b(p[f[1]].x(), p[f[1]].y(), z[f[1]]);
     const Point3 c(p[f[2]].x(), p[f[2]].y(), z[f[2]]);
     const double area = 0.5 * (b - a).cross(c - a).norm();
-    for (int v : f)
-      A[v] += area / 3.0;
+    third[i] = area / 3.0;
   }
+  VertexData<double> A(p.size(), 0.0);
+  for (std::size_t i = 0; i < faces.size(); ++i)
+    for (int v : faces[i])
+      A[v] += third[i];
   return A;
 }
 
