@@ -1,9 +1,12 @@
-// Byte-budgeted LRU cache of node outputs (see cache.hpp).
+// Byte-budgeted LRU cache of node outputs with a history per node (see cache.hpp).
 #include "vaultgraph/engine/cache.hpp"
+
+#include <iterator>
 
 namespace vaultgraph {
 
-Cache::Cache(std::size_t budgetBytes) : budget_(budgetBytes) {}
+Cache::Cache(std::size_t budgetBytes, std::size_t history)
+    : budget_(budgetBytes), history_(history) {}
 
 std::optional<CacheEntry> Cache::find(NodeKey key) {
   std::lock_guard<std::mutex> lock(mutex_);
@@ -43,29 +46,50 @@ void Cache::insert(NodeKey key, CacheEntry entry) {
     ~Release() { c.abandon(k); }
   } release{*this, key};  // after the entry is in place, waiters may look it up
   std::lock_guard<std::mutex> lock(mutex_);
-  auto it = slots_.find(key);
-  if (it != slots_.end()) {
-    bytes_ -= it->second.entry.bytes;
-    lru_.erase(it->second.lru);
-    slots_.erase(it);
-  }
+  if (auto it = slots_.find(key); it != slots_.end()) eraseLocked(it);
   if (entry.bytes > budget_) {
     ++evictions_;  // too large to keep at all
     return;
   }
+  const Hash64 owner = entry.owner;
   lru_.push_front(key);
   bytes_ += entry.bytes;
   slots_.emplace(key, Slot{std::move(entry), lru_.begin()});
+  if (owner != 0) ++owned_[owner];
+  trimOwnerLocked(owner);
   evictLocked();
+}
+
+void Cache::eraseLocked(std::unordered_map<NodeKey, Slot>::iterator it) {
+  bytes_ -= it->second.entry.bytes;
+  if (const Hash64 owner = it->second.entry.owner; owner != 0)
+    if (auto o = owned_.find(owner); o != owned_.end() && --o->second == 0) owned_.erase(o);
+  lru_.erase(it->second.lru);
+  slots_.erase(it);
+}
+
+void Cache::trimOwnerLocked(Hash64 owner) {
+  if (owner == 0 || history_ == 0) return;
+  auto count = owned_.find(owner);
+  // the owner's least recently used entries go first: walk from the back of the list (the
+  // entry just inserted is at the front, so with history_ >= 1 it is never the one dropped)
+  auto r = lru_.end();
+  while (count != owned_.end() && count->second > history_ && r != lru_.begin()) {
+    const auto victim = std::prev(r);
+    const auto it = slots_.find(*victim);
+    if (it->second.entry.owner != owner) {
+      r = victim;
+      continue;
+    }
+    eraseLocked(it);  // r (after the victim) stays valid
+    ++evictions_;
+    count = owned_.find(owner);
+  }
 }
 
 void Cache::evictLocked() {
   while (bytes_ > budget_ && !lru_.empty()) {
-    NodeKey victim = lru_.back();
-    auto it = slots_.find(victim);
-    bytes_ -= it->second.entry.bytes;
-    slots_.erase(it);
-    lru_.pop_back();
+    eraseLocked(slots_.find(lru_.back()));
     ++evictions_;
   }
 }
@@ -74,6 +98,7 @@ void Cache::clear() {
   std::lock_guard<std::mutex> lock(mutex_);
   slots_.clear();
   lru_.clear();
+  owned_.clear();
   bytes_ = 0;
 }
 
@@ -85,7 +110,7 @@ void Cache::setBudget(std::size_t budgetBytes) {
 
 CacheStats Cache::stats() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return {slots_.size(), bytes_, budget_, evictions_};
+  return {slots_.size(), bytes_, budget_, evictions_, history_};
 }
 
 }  // namespace vaultgraph

@@ -66,7 +66,8 @@ nlohmann::json GraphStats::toJson() const {
   j["cache"] = {{"entries", cache.entries},
                 {"bytes", cache.bytes},
                 {"budget_bytes", cache.budgetBytes},
-                {"evictions", cache.evictions}};
+                {"evictions", cache.evictions},
+                {"history", cache.history}};
   return j;
 }
 
@@ -396,6 +397,9 @@ struct Graph::Impl {
     }
     CacheEntry entry;
     entry.outputs = ctx.outputs();
+    // the cache keeps the last few outputs of each node (cache.hpp): the node is its id and
+    // type (a reload keeps its history, another graph's node of the same id shares it)
+    entry.owner = hashBytes(ns.id.data(), ns.id.size(), n.typeHash);
     for (std::size_t k = 0; k < entry.outputs.size(); ++k) {
       std::optional<Hash64> h = entry.outputs[k]->contentHash();
       // Without a content hash, the output's identity is its producer's key and port.

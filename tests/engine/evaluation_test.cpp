@@ -164,6 +164,71 @@ TEST_CASE("evaluator: the LRU budget evicts least recently used values", "[engin
   CHECK(evals(g, "huge") == 2);
 }
 
+TEST_CASE("evaluator: the cache keeps the last values of a slider, evicting its least recent",
+          "[engine]") {
+  // a studio moves x.tag through 12 values: the cache keeps x's last 4 (history 4), by
+  // recency of use, and y's one value throughout (another node, not counted in x's history)
+  auto cache = std::make_shared<Cache>(std::size_t(1) << 30, 4);
+  Graph g = Graph::fromString(R"({"vaultgraph": 1, "nodes": {
+      "x": {"type": "Blob", "params": {"bytes": 100, "tag": 0}},
+      "y": {"type": "Blob", "params": {"bytes": 100, "tag": 100}}},
+    "outputs": {"x": "x.blob", "y": "y.blob"}})",
+                              testRegistry(), "<history>", {cache});
+  g.evaluate("y");
+  for (int tag = 0; tag < 12; ++tag) {
+    g.setParam("x.tag", tag);
+    g.evaluate("x");
+  }
+  CHECK(evals(g, "x") == 12);
+  CacheStats s = cache->stats();
+  CHECK(s.history == 4);
+  CHECK(s.entries == 5);  // x's tags 8..11 and y
+  CHECK(s.evictions == 8);
+  // the last 4 values come back from the cache, y too
+  for (int tag : {8, 9, 10, 11}) {
+    g.setParam("x.tag", tag);
+    g.evaluate("x");
+  }
+  CHECK(evals(g, "x") == 12);
+  g.evaluate("y");
+  CHECK(evals(g, "y") == 1);
+  // 8, 9, 10, 11 were just used in that order: use 8 again, then a new value (20) evicts the
+  // least recently used one, 9 (a FIFO by insertion would evict 8)
+  g.setParam("x.tag", 8);
+  g.evaluate("x");
+  g.setParam("x.tag", 20);
+  g.evaluate("x");
+  CHECK(evals(g, "x") == 13);
+  for (int tag : {8, 10, 11, 20}) {
+    g.setParam("x.tag", tag);
+    g.evaluate("x");
+  }
+  CHECK(evals(g, "x") == 13);  // all four kept
+  g.setParam("x.tag", 9);
+  g.evaluate("x");
+  CHECK(evals(g, "x") == 14);  // 9 was evicted: recomputed
+  // an older value (3) is recomputed too
+  g.setParam("x.tag", 3);
+  g.evaluate("x");
+  CHECK(evals(g, "x") == 15);
+  CHECK(cache->stats().entries == 5);
+}
+
+TEST_CASE("evaluator: history 0 keeps every value within the byte budget", "[engine]") {
+  auto cache = std::make_shared<Cache>(std::size_t(1) << 30, 0);
+  Graph g = Graph::fromString(R"({"vaultgraph": 1, "nodes": {
+      "x": {"type": "Blob", "params": {"bytes": 100, "tag": 0}}},
+    "outputs": {"x": "x.blob"}})",
+                              testRegistry(), "<no history>", {cache});
+  for (int tag = 0; tag < 20; ++tag) {
+    g.setParam("x.tag", tag);
+    g.evaluate("x");
+  }
+  CHECK(cache->stats().entries == 20);
+  CHECK(cache->stats().evictions == 0);
+  CHECK(Cache().stats().history == Cache::kDefaultHistory);
+}
+
 TEST_CASE("evaluator: an evicted upstream value is recomputed when a consumer needs it",
           "[engine]") {
   auto cache = std::make_shared<Cache>(0);  // keeps nothing

@@ -1,4 +1,15 @@
-// The value cache: node key -> that node's output values, with a byte budget (LRU).
+// The value cache: node key -> that node's output values, with a byte budget (LRU) and a
+// history per node (LRU too).
+//
+// What a live studio keeps (issue 14): every slider move of a node's param gives that node,
+// and the cone below it, outputs under new keys. With the byte budget alone all of them stay
+// until 1 GiB is full (a 10^5-vertex thrust network is ~17 MB: ~60 moves), so every move's
+// outputs are fresh memory that the kernel zeroes on first touch (clear_page: 12 % of a move
+// at 10^5 here). The history keeps the last `history` (default 8) outputs of each node, by
+// recency of use: the last 8 values of a slider come back from the cache, an older one is
+// recomputed, and the memory of the evicted one is reused by the next move (the heap never
+// shrinks, process_memory.hpp). An entry's node is CacheEntry::owner (the evaluator sets it
+// from the node id and type); entries without an owner count only against the byte budget.
 //
 // Keys are 64-bit hashes (see node_type.hpp for what goes into them); the cache never holds
 // descriptors or graph references, so one cache can serve several graphs (reload, sweeps).
@@ -25,6 +36,8 @@ struct CacheEntry {
   std::vector<ValuePtr> outputs;     ///< one per output port, in declaration order
   std::vector<Hash64> outputHashes;  ///< content identity of each output
   std::size_t bytes = 0;
+  /// the node that produced it (Graph: its id and type hashed; 0: none, no history limit)
+  Hash64 owner = 0;
 };
 
 struct CacheStats {
@@ -32,17 +45,22 @@ struct CacheStats {
   std::size_t bytes = 0;
   std::size_t budgetBytes = 0;
   std::size_t evictions = 0;
+  std::size_t history = 0;  ///< outputs kept per owner (0: no limit)
 };
 
 class Cache {
  public:
-  /// Default budget: 1 GiB.
-  explicit Cache(std::size_t budgetBytes = std::size_t(1) << 30);
+  /// Outputs kept per node by default (header): the last 8 values of a slider.
+  static constexpr std::size_t kDefaultHistory = 8;
+  /// Default budget: 1 GiB; `history` outputs per owner at most (0: no limit).
+  explicit Cache(std::size_t budgetBytes = std::size_t(1) << 30,
+                 std::size_t history = kDefaultHistory);
 
   /// The entry for `key` (marking it most recently used), or nullopt.
   std::optional<CacheEntry> find(NodeKey key);
   bool contains(NodeKey key) const;
-  /// Inserts (or replaces) an entry, then evicts least recently used entries until the
+  /// Inserts (or replaces) an entry, then evicts the least recently used entry of the same
+  /// owner while it has more than `history`, and least recently used entries until the
   /// total is within budget. An entry larger than the whole budget is not kept.
   void insert(NodeKey key, CacheEntry entry);
   /// Claims the right to compute `key`, so that graphs sharing this cache on several threads
@@ -59,11 +77,13 @@ class Cache {
   CacheStats stats() const;
 
  private:
-  void evictLocked();
   struct Slot {
     CacheEntry entry;
     std::list<NodeKey>::iterator lru;
   };
+  void evictLocked();
+  void eraseLocked(std::unordered_map<NodeKey, Slot>::iterator it);
+  void trimOwnerLocked(Hash64 owner);
   mutable std::mutex mutex_;
   std::condition_variable released_;
   std::unordered_map<NodeKey, int> claimed_;  ///< keys being computed -> waiting threads
@@ -71,6 +91,8 @@ class Cache {
   std::list<NodeKey> lru_;  ///< front = most recently used
   std::size_t bytes_ = 0;
   std::size_t budget_;
+  std::size_t history_;
+  std::unordered_map<Hash64, std::size_t> owned_;  ///< owner -> its entries (owner != 0)
   std::size_t evictions_ = 0;
 };
 
