@@ -12,7 +12,9 @@
 // each param is put back afterwards. NODE.PARAM=JSON is set before the first evaluation
 // (e.g. hs.solver="direct"). Printed per param: the median (min-max) of the moves'
 // engine time, of each node's compute seconds (the stats), HeightSolve's notes of the last
-// move, the time of the metrics and the minor page faults (first touches of fresh memory);
+// move, the time of the metrics and the minor page faults (first touches of fresh memory;
+// also move by move: once the cache's history per node is full, evicted values' memory is
+// reused and a move faults in no fresh pages);
 // then the first evaluation and the peak RSS. Environment: MOVE_BENCH_THREAD=1 evaluates on a
 // thread of its own (as `vaultgraph serve`'s graph worker does), VAULTGRAPH_PLAIN_MALLOC=1
 // leaves malloc untuned (as the CLI does with it).
@@ -125,7 +127,7 @@ static int run(int argc, char** argv) {
         for (const MetricSpec& m : g.spec().findNode("hs")->type->metrics)
           if (m.name == "rise") start = m.extract(*v);
       }
-      std::vector<double> total, metrics, faults;
+      std::vector<double> total, metrics, faults;  // by move
       std::map<std::string, std::vector<double>> nodes;
       for (int k = 1; k <= reps; ++k) {
         const json value =
@@ -144,6 +146,9 @@ static int run(int argc, char** argv) {
                   spread(total).c_str(), spread(metrics).c_str(), spread(faults).c_str());
       for (const auto& [id, ms] : nodes)
         std::printf(" %s %s", id.c_str(), spread(ms).c_str());
+      std::printf("\n  by move (ms / page faults):");
+      for (std::size_t k = 0; k < faults.size(); ++k)
+        std::printf(" %.0f/%.0f", total[k], faults[k]);
       std::printf("\n  hs notes (last move): %s\n", g.stats().nodes.at("hs").notes.dump().c_str());
       g.setParam(param, original);
       evaluateOutputs(g);
