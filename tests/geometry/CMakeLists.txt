@@ -15,6 +15,7 @@ add_executable(geometry_tests
   test_reactions.cpp
   test_target_rise.cpp
   test_load_derivative.cpp
+  test_surface_areas.cpp
   test_ldlt_solve.cpp
   test_svg_pictures.cpp
 )

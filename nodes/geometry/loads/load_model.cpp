@@ -72,18 +72,21 @@ VertexData<double> plan_tributary_areas(const VertexData<Point2>& p,
 VertexData<double> surface_tributary_areas(const VertexData<Point2>& p,
                                            const std::vector<Face>& faces,
                                            const VertexData<double>& z) {
-  // Two passes: every face's third of its area, then the sums. In one pass each face's sqrt
-  // and division sit between the loads and stores of A at vertices the next faces share, so
-  // the faces ran one after another on that latency; the sums are added in the same order.
+  // Three passes: every face's |n|^2 (n = (b - a) x (c - a), the same expression as the
+  // norm's), then 0.5 sqrt(|n|^2) / 3 over the contiguous array (Eigen's packet sqrt and
+  // division: two faces an instruction, each correctly rounded, so the same bits as
+  // 0.5 |n| / 3 face by face), then the sums in face order. In one pass each face's sqrt and
+  // division sat between the loads and stores of A at vertices the next faces share.
   std::vector<double> third(faces.size());
   for (std::size_t i = 0; i < faces.size(); ++i) {
     const Face& f = faces[i];
     const Point3 a(p[f[0]].x(), p[f[0]].y(), z[f[0]]);
     const Point3 b(p[f[1]].x(), p[f[1]].y(), z[f[1]]);
     const Point3 c(p[f[2]].x(), p[f[2]].y(), z[f[2]]);
-    const double area = 0.5 * (b - a).cross(c - a).norm();
-    third[i] = area / 3.0;
+    third[i] = (b - a).cross(c - a).squaredNorm();
   }
+  Eigen::Map<Eigen::ArrayXd> t(third.data(), Eigen::Index(third.size()));
+  t = (0.5 * t.sqrt()) / 3.0;
   VertexData<double> A(p.size(), 0.0);
   for (std::size_t i = 0; i < faces.size(); ++i)
     for (int v : faces[i])
