@@ -78,7 +78,10 @@ namespace {
 // t_i <- (0.5 sqrt(t_i)) / 3 over an array, in the widest vectors the CPU has: IEEE sqrt,
 // product and quotient are correctly rounded in every width, so each lane is the scalar
 // expression's bits. The build targets baseline x86-64 (SSE2, 2 lanes); AVX-512 (8 lanes)
-// took 0.08 ms for 2e5 values here against 0.32 ms with SSE2 (0.16 ms AVX).
+// took 0.08 ms for 2e5 values here against 0.32 ms with SSE2 (0.16 ms AVX). The vectors'
+// upper halves are cleared (vzeroupper) before any SSE code runs again: GCC does not insert it
+// in a target("avx") function of an SSE2 build, and without it every later SSE instruction
+// of the process paid a transition penalty (a HeightSolve move 7.8 -> 14 ms at 10^4).
 void half_sqrt_thirds_portable(double* t, std::size_t n) {
   Eigen::Map<Eigen::ArrayXd> a(t, Eigen::Index(n));
   a = (0.5 * a.sqrt()) / 3.0;
@@ -91,6 +94,7 @@ __attribute__((target("avx512f"))) void half_sqrt_thirds_avx512(double* t, std::
   for (; i + 8 <= n; i += 8)
     _mm512_storeu_pd(
         t + i, _mm512_div_pd(_mm512_mul_pd(half, _mm512_sqrt_pd(_mm512_loadu_pd(t + i))), three));
+  _mm256_zeroupper();
   half_sqrt_thirds_portable(t + i, n - i);
 }
 __attribute__((target("avx"))) void half_sqrt_thirds_avx(double* t, std::size_t n) {
@@ -99,6 +103,7 @@ __attribute__((target("avx"))) void half_sqrt_thirds_avx(double* t, std::size_t 
   for (; i + 4 <= n; i += 4)
     _mm256_storeu_pd(
         t + i, _mm256_div_pd(_mm256_mul_pd(half, _mm256_sqrt_pd(_mm256_loadu_pd(t + i))), three));
+  _mm256_zeroupper();
   half_sqrt_thirds_portable(t + i, n - i);
 }
 #endif
