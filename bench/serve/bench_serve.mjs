@@ -16,8 +16,12 @@
 // OPTIONS, comma-separated: "gpu": also wait for the GPU after the 3D view's update, to time its
 // upload + render apart (this serialises the GPU's work with the page's: take the latencies
 // from a run without); "network": keep the DevTools Network domain on (puppeteer's default; it
-// slows every receive several times: tests/browser/browser_support.mjs newPage). Extra chromium
-// flags: $CHROMIUM_ARGS.
+// slows every receive several times: tests/browser/browser_support.mjs newPage); "novsync":
+// after each size's run, the same moves again in a second chromium started with
+// --disable-gpu-vsync --disable-frame-rate-limit (its frames begin as soon as the last one is
+// done, not at the simulated 60 Hz vsync), printed with a "[novsync: ...]" prefix: the latency
+// without the vsync wait. The default pass is unchanged by it. Extra chromium flags (both
+// passes): $CHROMIUM_ARGS.
 import { mkdtempSync } from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
@@ -104,16 +108,43 @@ async function transfer(page, times, parts = false, float32 = false) {
   }, times, parts, float32);
 }
 
+/// The moves of every control at nx = ny = n: the HeightSolve-side params, then (10^4)
+/// pts.jitter; `label` is printed before each control's line.
+async function moves(page, n, label = '') {
+  for (const hsParam of hsParams) {
+    let start = await page.evaluate((p) => window.studio.graph.nodes.find((x) => x.id === p.split('.')[0])?.params[p.split('.')[1]], hsParam);
+    if (start === undefined) throw new Error(`${hsParam}: no such param with a value in the graph`);
+    const original = start;
+    if (start === 0) start = await page.evaluate(() => window.studio.rise);  // hs.target_rise: 0 is no target
+    const hs = await latencies(page, hsParam, Array.from({ length: reps }, (_, k) => scaled(start, 1 + 0.1 * (k + 1))));
+    console.log(`${label}${hsParam} (the cone below it re-runs): ${summary(hs)}`);
+    await latencies(page, hsParam, [original]);  // back, so the next control moves the graph as loaded
+  }
+  if (n <= 100) {
+    const ps = await latencies(page, 'pts.jitter', Array.from({ length: reps }, (_, k) => 0.05 + 0.03 * k));
+    console.log(`${label}pts.jitter (the whole pipeline re-runs): ${summary(ps)}`);
+  }
+}
+
+/// Opens the studio on the graph at nx = ny = n in `browser` with the bench's timing on.
+async function open(browser, url) {
+  const page = await newPage(browser, { network: options.has('network') });
+  await page.goto(url);
+  await page.waitForFunction(() => window.studio?.ready, { timeout: 600000 });
+  // the server's times in each get; with GPU = "gpu" also the GPU's part of the 3D view
+  await page.evaluate((gpu) => { window.studio.connection.timing = true; window.studio.timeGpu = gpu; }, options.has('gpu'));
+  return page;
+}
+
+/// Chromium's flags of the `novsync` pass: frames not paced by the (simulated 60 Hz) vsync.
+const kNoVsyncFlags = ['--disable-gpu-vsync', '--disable-frame-rate-limit'];
+
 const browser = await launchBrowser();
 for (const n of (sizesText ?? '100,317').split(',').map(Number)) {
   const { proc, url } = await startServer(vaultgraph, graphWith(n), webRoot);
   try {
-    const page = await newPage(browser, { network: options.has('network') });
     const loaded = Date.now();
-    await page.goto(url);
-    await page.waitForFunction(() => window.studio?.ready, { timeout: 600000 });
-    // the server's times in each get; with GPU = "gpu" also the GPU's part of the 3D view
-    await page.evaluate((gpu) => { window.studio.connection.timing = true; window.studio.timeGpu = gpu; }, options.has('gpu'));
+    const page = await open(browser, url);
     const vertices = await page.evaluate(() => window.studio.vertexCount);
     console.log(`--- ${vertices} vertices (nx = ny = ${n})`);
     console.log(`first full picture after page load: ${Date.now() - loaded} ms (includes the first evaluation of the graph)`);
@@ -122,19 +153,7 @@ for (const n of (sizesText ?? '100,317').split(',').map(Number)) {
       const how = parts ? 'in 64 KiB parts' : float32 ? 'one message, the forces as float32 as the page\'s moves get them' : 'one message, all doubles';
       console.log(`network to the page (binary get of the cached output, request to typed arrays, ${how}): median ${t.median.toFixed(1)} ms for ${(t.bytes / 2 ** 20).toFixed(1)} MiB`);
     }
-    for (const hsParam of hsParams) {
-      let start = await page.evaluate((p) => window.studio.graph.nodes.find((x) => x.id === p.split('.')[0])?.params[p.split('.')[1]], hsParam);
-      if (start === undefined) throw new Error(`${hsParam}: no such param with a value in the graph`);
-      const original = start;
-      if (start === 0) start = await page.evaluate(() => window.studio.rise);  // hs.target_rise: 0 is no target
-      const hs = await latencies(page, hsParam, Array.from({ length: reps }, (_, k) => scaled(start, 1 + 0.1 * (k + 1))));
-      console.log(`${hsParam} (the cone below it re-runs): ${summary(hs)}`);
-      await latencies(page, hsParam, [original]);  // back, so the next control moves the graph as loaded
-    }
-    if (n <= 100) {
-      const ps = await latencies(page, 'pts.jitter', Array.from({ length: reps }, (_, k) => 0.05 + 0.03 * k));
-      console.log(`pts.jitter (the whole pipeline re-runs): ${summary(ps)}`);
-    }
+    await moves(page, n);
     await page.screenshot({ path: path.join(dir, `studio${n}.png`) });
     console.log(`screenshot: ${path.join(dir, `studio${n}.png`)}`);
     const r = await page.evaluate(() => window.studio.timeRender?.(5));
@@ -151,6 +170,19 @@ for (const n of (sizesText ?? '100,317').split(',').map(Number)) {
     await page.close();
   } finally {
     proc.kill('SIGTERM');
+  }
+  if (options.has('novsync')) {  // the same moves in a second chromium (started only now, so
+    // that it does not run beside the default pass), a new server, frames not waiting for vsync
+    const noVsyncBrowser = await launchBrowser(kNoVsyncFlags);
+    const { proc, url } = await startServer(vaultgraph, graphWith(n), webRoot);
+    try {
+      const page = await open(noVsyncBrowser, url);
+      await moves(page, n, `[novsync: ${kNoVsyncFlags.join(' ')}] `);
+      await page.close();
+    } finally {
+      proc.kill('SIGTERM');
+      await noVsyncBrowser.close();
+    }
   }
 }
 await browser.close();

@@ -20,7 +20,9 @@ export function skipOrFail(why) {
   process.exit(77);
 }
 
-export async function launchBrowser() {
+/// Chromium through puppeteer-core; `extraArgs`: more command-line flags (bench/serve's
+/// `novsync` pass), after those of $CHROMIUM_ARGS.
+export async function launchBrowser(extraArgs = []) {
   let puppeteer;
   try {
     puppeteer = require('puppeteer-core');
@@ -33,7 +35,7 @@ export async function launchBrowser() {
     return await puppeteer.launch({
       executablePath, headless: true, protocolTimeout: 600000,
       args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--window-size=1400,900',
-        ...(process.env.CHROMIUM_ARGS ?? '').split(' ').filter(Boolean)],  // more flags (bench/serve)
+        ...(process.env.CHROMIUM_ARGS ?? '').split(' ').filter(Boolean), ...extraArgs],  // more flags (bench/serve)
       defaultViewport: { width: 1400, height: 900 },
     });
   } catch (e) {
