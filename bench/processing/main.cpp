@@ -453,10 +453,11 @@ static void qpmatrix() {
   }
   std::printf(
       "== QPEdit's normal matrix, %d x %d, %d rows: %d supernodes (widest %d), %lld panel "
-      "entries; construction %.3f ms, factorization %.4f ms, solve %.4f ms (best of %d; |x| "
+      "entries (L: %lld, %.0f multiply-adds); construction %.3f ms, factorization %.4f ms, solve "
+      "%.4f ms (best of %d; |x| "
       "%.17g)\n",
-      n, n, m, shape.supernodes, shape.widest, shape.entries, construct, factorize, solve, reps,
-      x.norm());
+      n, n, m, shape.supernodes, shape.widest, shape.entries, shape.factor_entries, shape.flops,
+      construct, factorize, solve, reps, x.norm());
 }
 
 // A weight slider dragged (issue 13's "warm re-solves"): the kept editor solves edit a

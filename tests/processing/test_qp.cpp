@@ -4,6 +4,7 @@
 #include <CGAL/QP_functions.h>
 #include <CGAL/QP_models.h>
 
+#include <tbb/task_arena.h>
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -803,6 +804,65 @@ TEST_CASE("qp: the normal matrix's own LDL^T solves P + shift I + A^T diag(d) A 
   CHECK((Eigen::MatrixXd(P) * M.solve(b) - b).norm() < 1e-12 * n);
 }
 
+// QPEdit's shape on a k x k grid of cells: *1 rows couple the vertices of two triangles,
+// segment rows a vertex of the first row and the offset variable (the last one, k^2 + 1
+// unknowns)
+static SpMat grid_with_offset(int k, std::mt19937& rng) {
+  const int n = k * k + 1;
+  std::vector<Eigen::Triplet<double>> t;
+  int row = setups::grid_cell_rows(k, rng, t);
+  for (int j = 0; j < k; ++j, ++row) {
+    t.emplace_back(row, j, -0.5);
+    t.emplace_back(row, n - 1, -1.0);
+  }
+  SpMat A(row, n);
+  A.setFromTriplets(t.begin(), t.end());
+  return A;
+}
+
+TEST_CASE("qp: the normal matrix's two-thread factorization gives the one-thread bits", "[qp]") {
+  // QPEdit's shape (grid_with_offset) at 30 x 30 and 40 x 40 cells: large enough for the split of
+  // the supernodal tree (independent subtrees on two threads, then their ancestors). Every
+  // supernode's arithmetic is the serial loop's: the factor and the solves are the same bits
+  // on one thread (two_threads off), on two, and with the split run in turn in a one-thread
+  // arena (a subtree that read a supernode of the other group would see it unfactorized
+  // there); and they solve M like a dense LDL^T.
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> U(0, 1);
+  std::normal_distribution<double> N(0, 1);
+  const int k = GENERATE(30, 40), n = k * k + 1;
+  const SpMat A = grid_with_offset(k, rng);
+  SpMat P(n, n);
+  P.setIdentity();
+  P *= 2.0;
+  QpNormalMatrix two(P, A), one(P, A, false);
+  const QpNormalMatrix::Shape s2 = two.shape(), s1 = one.shape();
+  REQUIRE(s2.threads == 2);
+  CHECK(s1.threads == 1);
+  CHECK(s2.work == s1.work);
+  CHECK(s1.top_work == s1.work);
+  CHECK(s2.top_work < 0.9 * s2.work);
+  CHECK(s2.entries == s1.entries);
+  tbb::task_arena serial(1);
+  for (int trial = 0; trial < 3; ++trial) {
+    Vec d(A.rows()), b(n);
+    for (int i = 0; i < d.size(); ++i)
+      d[i] = i % 6 == 0 ? 0.0 : std::pow(10.0, 8 * U(rng) - 4);
+    for (int j = 0; j < n; ++j)
+      b[j] = N(rng);
+    REQUIRE(one.factorize(d, 1e-9));
+    const Vec x1 = one.solve(b);
+    REQUIRE(two.factorize(d, 1e-9));
+    const Vec x2 = two.solve(b);
+    CHECK((x2.array() == x1.array()).all());
+    bool ok = false;
+    serial.execute([&] { ok = two.factorize(d, 1e-9); });
+    REQUIRE(ok);
+    CHECK((two.solve(b).array() == x1.array()).all());
+    if (trial == 0) check_normal_solve(two, P, A, d, rng);
+  }
+}
+
 TEST_CASE("qp: the normal matrix's supernodal LDL^T on mesh-shaped, dense and trivial patterns",
           "[qp]") {
   std::mt19937 rng(11);
@@ -816,15 +876,8 @@ TEST_CASE("qp: the normal matrix's supernodal LDL^T on mesh-shaped, dense and tr
     // QPEdit's shape: *1 rows couple the vertices of two triangles, segment rows a vertex and
     // the offset variable (the last one), so L has many small and a few wide supernodes
     const int k = GENERATE(20, 40), n = k * k + 1;
-    std::vector<Eigen::Triplet<double>> t;
-    int row = setups::grid_cell_rows(k, rng, t);
-    for (int j = 0; j < k; ++j, ++row) {
-      t.emplace_back(row, j, -0.5);
-      t.emplace_back(row, n - 1, -1.0);
-    }
-    SpMat A(row, n);
-    A.setFromTriplets(t.begin(), t.end());
-    const QpNormalMatrix::Shape shape = check_normal_matrix(identity(n), A, rng);
+    const QpNormalMatrix::Shape shape =
+        check_normal_matrix(identity(n), grid_with_offset(k, rng), rng);
     // what the test is for: descendants updating merged supernodes (at 40 x 40 one wider
     // than 16 columns, the relaxed rule's third threshold)
     CHECK(shape.updates > 2 * shape.supernodes);

@@ -25,6 +25,7 @@
 // time in both passes, 0.034 -> 0.027 ms.
 #include "geometry/optimization/qp_normal_matrix.hpp"
 
+#include <tbb/parallel_invoke.h>
 #include <Eigen/OrderingMethods>
 #include <algorithm>
 #include <cstring>
@@ -49,6 +50,12 @@ struct Panels {
   std::vector<double> val, D;
   std::vector<int> iwork;  // one update's rows in the supernode it updates
   std::vector<int> where;  // row -> position in the current supernode
+  // two threads: supernode ranges [first, end) of independent subtrees per thread (their
+  // own scratch in iwork2 / where2), then `top` (their ancestors) on the calling thread;
+  // empty: all in order on the calling thread
+  std::vector<std::pair<int, int>> group[2], top;
+  std::vector<int> iwork2, where2;
+  double work = 0, top_work = 0;  // multiply-adds per factorization, those of `top`
   int supernodes() const { return int(col.size()) - 1; }
 };
 
@@ -60,9 +67,126 @@ struct QpNormalMatrix::Impl {
   std::vector<int> p_pos, diag_pos, pair_start, pair_pos;
   std::vector<double> p_val, pair_val;
   Panels sn;
+  long long factor_entries = 0;
+  double flops = 0;
 };
 
-QpNormalMatrix::QpNormalMatrix(const SpMat& P, const SpMat& A) : impl_(std::make_unique<Impl>()) {
+// Splits the supernodal tree for two threads. Left-looking, supernode J reads only its
+// descendants, so disjoint subtrees factorize independently; J's cost is what it computes:
+// the updates it receives (per descendant K: columns x rows x K's width multiply-adds) and
+// its own dense step (w^2 rows / 2). A frontier of disjoint subtrees (at first the roots'; the
+// costliest one then replaced by its children while that lowers the estimate
+// top + max(group), four rounds without a new low at most) goes to two groups, costliest
+// first into the lighter one; the supernodes outside the frontier (`top`: ancestors of it)
+// run after both, in order. Each supernode's arithmetic is the serial loop's, so the bits do
+// not depend on the split or the number of threads. Needs subtrees as contiguous ranges (L's
+// columns in a postorder, as AMD's are); factors below 2e5 multiply-adds, and splits that
+// would save less than 10 %, stay on one thread. QPEdit's 758 unknowns: 733,000
+// multiply-adds, 60 % of them in `top`.
+static void plan_threads(Panels& sn, const std::vector<int>& parent, bool two_threads) {
+  const int S = sn.supernodes();
+  std::vector<int> sparent(S, -1), first(S);
+  std::vector<double> cost(S, 0.0);
+  std::vector<int> of(sn.col.back());
+  for (int J = 0; J < S; ++J)
+    for (int c = sn.col[J]; c < sn.col[J + 1]; ++c)
+      of[c] = J;
+  for (int J = 0; J < S; ++J) {  // left-looking: the updates J receives, its own dense step
+    const double w = sn.col[J + 1] - sn.col[J], nr = sn.row[J + 1] - sn.row[J];
+    cost[J] = w * w * nr / 2 + 1;
+    for (int u = sn.upd_start[J]; u < sn.upd_start[J + 1]; ++u) {
+      const int K = sn.upd_from[u];
+      const double nc = sn.upd_end[u] - sn.upd_first[u];
+      const double nrow = sn.row[K + 1] - sn.row[K] - sn.upd_first[u];
+      cost[J] += nc * nrow * (sn.col[K + 1] - sn.col[K]);
+    }
+    sn.work += cost[J];
+  }
+  sn.top_work = sn.work;
+  if (!two_threads || sn.work < 2e5) return;  // too small to pay for a second thread
+  const double total = sn.work;
+  for (int J = 0; J < S; ++J) {
+    const int p = parent[sn.col[J + 1] - 1];
+    sparent[J] = p < 0 ? -1 : of[p];
+    first[J] = J;
+  }
+  std::vector<std::vector<int>> children(S);
+  std::vector<int> roots;
+  for (int J = 0; J < S; ++J) {  // children before parents
+    if (sparent[J] < 0) {
+      roots.push_back(J);
+    } else {
+      if (sparent[J] <= J) return;
+      children[sparent[J]].push_back(J);
+    }
+  }
+  std::vector<double> sub(cost);
+  for (int J = 0; J < S; ++J)
+    if (sparent[J] >= 0) {
+      sub[sparent[J]] += sub[J];
+      first[sparent[J]] = std::min(first[sparent[J]], first[J]);
+    }
+  for (int J = 0; J < S; ++J) {  // contiguous: the subtree's size is its range's
+    int size = 1;
+    for (int c : children[J])
+      size += c - first[c] + 1;
+    if (J - first[J] + 1 != size) return;
+  }
+  std::vector<int> frontier = roots, best;
+  double best_estimate = total;
+  std::vector<int> assign;  // per frontier element: its group
+  const auto split = [&](const std::vector<int>& f, std::vector<int>& g) {
+    std::vector<int> by(f.size());
+    for (std::size_t k = 0; k < f.size(); ++k)
+      by[k] = int(k);
+    std::stable_sort(by.begin(), by.end(), [&](int a, int b) { return sub[f[a]] > sub[f[b]]; });
+    double load[2] = {0, 0}, inside = 0;
+    g.assign(f.size(), 0);
+    for (int k : by) {
+      const int t = load[1] < load[0] ? 1 : 0;
+      g[k] = t;
+      load[t] += sub[f[k]];
+      inside += sub[f[k]];
+    }
+    return total - inside + std::max(load[0], load[1]);
+  };
+  std::vector<int> g;
+  for (int round = 0, stale = 0; round < 64 && stale < 4 && !frontier.empty(); ++round) {
+    const double estimate = split(frontier, g);
+    ++stale;
+    if (estimate < best_estimate) best_estimate = estimate, best = frontier, assign = g, stale = 0;
+    std::size_t big = 0;
+    for (std::size_t k = 1; k < frontier.size(); ++k)
+      if (sub[frontier[k]] > sub[frontier[big]]) big = k;
+    const int J = frontier[big];
+    frontier.erase(frontier.begin() + std::ptrdiff_t(big));
+    frontier.insert(frontier.end(), children[J].begin(), children[J].end());
+  }
+  if (best.empty() || best_estimate > 0.9 * total) return;
+  std::vector<char> in(S, 0);
+  for (std::size_t k = 0; k < best.size(); ++k) {
+    const int J = best[k];
+    sn.group[assign[k]].emplace_back(first[J], J + 1);
+    for (int K = first[J]; K <= J; ++K)
+      in[K] = 1;
+  }
+  for (auto& ranges : sn.group)
+    std::sort(ranges.begin(), ranges.end());
+  sn.top_work = 0;
+  for (int J = 0; J < S; ++J)
+    if (!in[J]) {
+      sn.top_work += cost[J];
+      if (!sn.top.empty() && sn.top.back().second == J)
+        ++sn.top.back().second;
+      else
+        sn.top.emplace_back(J, J + 1);
+    }
+  sn.iwork2 = sn.iwork;
+  sn.where2 = sn.where;
+}
+
+QpNormalMatrix::QpNormalMatrix(const SpMat& P, const SpMat& A, bool two_threads)
+    : impl_(std::make_unique<Impl>()) {
   Impl& I = *impl_;
   const int n = int(P.rows());
   I.n = n;
@@ -199,8 +323,11 @@ QpNormalMatrix::QpNormalMatrix(const SpMat& P, const SpMat& A) : impl_(std::make
   std::vector<int> Lp, Li;
   bucket_sort(n, l_col, l_row, Lp, Li);
   std::vector<int> count(n);
-  for (int j = 0; j < n; ++j)
+  for (int j = 0; j < n; ++j) {
     count[j] = Lp[j + 1] - Lp[j];
+    I.flops += double(count[j]) * count[j];
+  }
+  I.factor_entries = static_cast<long long>(Li.size());
   // supernodes by the structure rule (Liu's fundamental ones without the one-child
   // condition: a panel only needs shared rows), then relaxed: a run merges with the next one
   // when that holds its last column's parent and the merged panel stays dense enough
@@ -309,6 +436,7 @@ QpNormalMatrix::QpNormalMatrix(const SpMat& P, const SpMat& A) : impl_(std::make
     I.sn.upd_end.push_back(u_end[k]);
   }
   I.sn.iwork.assign(largest, 0);
+  plan_threads(I.sn, parent, two_threads);
 }
 
 QpNormalMatrix::~QpNormalMatrix() = default;
@@ -321,6 +449,11 @@ QpNormalMatrix::Shape QpNormalMatrix::shape() const {
     s.widest = std::max(s.widest, sn.col[J + 1] - sn.col[J]);
   s.updates = int(sn.upd_from.size());
   s.entries = sn.at.back();
+  s.factor_entries = impl_->factor_entries;
+  s.threads = sn.group[0].empty() ? 1 : 2;
+  s.work = sn.work;
+  s.top_work = sn.top_work;
+  s.flops = impl_->flops;
   return s;
 }
 
@@ -375,71 +508,72 @@ inline void take_block(const Double4 (&acc)[4][2], int cw, int c0, int r0, int r
 // column-by-column loops: every entry receives the same products, each rounded the same way
 // (L_K(r, t) (L_K(c, t) D_t)), subtracted in the same order (descendants in turn, columns in
 // increasing order). Blocks read up to 7 rows past a panel (the panels' padding).
-VAULTGRAPH_SIMD_CLONES bool factor_panels(Panels& sn) {
+VAULTGRAPH_SIMD_CLONES bool factor_panels(Panels& sn, const std::pair<int, int>* ranges,
+                                          std::size_t nranges, int* where, int* iwork) {
   double* v = sn.val.data();
-  const int S = sn.supernodes();
-  for (int J = 0; J < S; ++J) {
-    const int f = sn.col[J], w = sn.col[J + 1] - f;
-    const int* rows = sn.rows.data() + sn.row[J];
-    const int nr = sn.row[J + 1] - sn.row[J];
-    double* LJ = v + sn.at[J];
-    for (int r = 0; r < nr; ++r)
-      sn.where[rows[r]] = r;
-    // L_J -= L_K(R, :) D_K L_K(R_J, :)^T for each descendant K: each block of the update
-    // summed over K's columns, then subtracted from its rows of L_J
-    for (int u = sn.upd_start[J]; u < sn.upd_start[J + 1]; ++u) {
-      const int K = sn.upd_from[u], fK = sn.col[K], wK = sn.col[K + 1] - fK;
-      const int* rowsK = sn.rows.data() + sn.row[K];
-      const int nrK = sn.row[K + 1] - sn.row[K];
-      const int a0 = sn.upd_first[u], nc = sn.upd_end[u] - a0, nrow = nrK - a0;
-      const double* LK = v + sn.at[K] + a0;
-      int* at = sn.iwork.data();  // row r of the update -> its row in L_J
-      for (int r = 0; r < nrow; ++r)
-        at[r] = sn.where[rowsK[a0 + r]];
-      for (int c0 = 0; c0 < nc; c0 += 4) {
-        const int cw = std::min(4, nc - c0);
-        double* Lc[4];
-        for (int cc = 0; cc < cw; ++cc)
-          Lc[cc] = LJ + std::size_t(rowsK[a0 + c0 + cc] - f) * nr;
-        for (int r0 = c0; r0 < nrow; r0 += 8) {
+  for (std::size_t g = 0; g < nranges; ++g)
+    for (int J = ranges[g].first; J < ranges[g].second; ++J) {
+      const int f = sn.col[J], w = sn.col[J + 1] - f;
+      const int* rows = sn.rows.data() + sn.row[J];
+      const int nr = sn.row[J + 1] - sn.row[J];
+      double* LJ = v + sn.at[J];
+      for (int r = 0; r < nr; ++r)
+        where[rows[r]] = r;
+      // L_J -= L_K(R, :) D_K L_K(R_J, :)^T for each descendant K: each block of the update
+      // summed over K's columns, then subtracted from its rows of L_J
+      for (int u = sn.upd_start[J]; u < sn.upd_start[J + 1]; ++u) {
+        const int K = sn.upd_from[u], fK = sn.col[K], wK = sn.col[K + 1] - fK;
+        const int* rowsK = sn.rows.data() + sn.row[K];
+        const int nrK = sn.row[K + 1] - sn.row[K];
+        const int a0 = sn.upd_first[u], nc = sn.upd_end[u] - a0, nrow = nrK - a0;
+        const double* LK = v + sn.at[K] + a0;
+        int* at = iwork;  // row r of the update -> its row in L_J
+        for (int r = 0; r < nrow; ++r)
+          at[r] = where[rowsK[a0 + r]];
+        for (int c0 = 0; c0 < nc; c0 += 4) {
+          const int cw = std::min(4, nc - c0);
+          double* Lc[4];
+          for (int cc = 0; cc < cw; ++cc)
+            Lc[cc] = LJ + std::size_t(rowsK[a0 + c0 + cc] - f) * nr;
+          for (int r0 = c0; r0 < nrow; r0 += 8) {
+            Double4 acc[4][2] = {};
+            subtract_products(acc, LK, std::size_t(nrK), sn.D.data() + fK, wK, c0, r0);
+            // acc holds minus the update
+            take_block(acc, cw, c0, r0, std::min(nrow, r0 + 8),
+                       [&](int cc, int r, double a) { Lc[cc][at[r]] += a; });
+          }
+        }
+      }
+      // dense LDL^T of the diagonal block, the rows below divided by it, 4 columns at a time:
+      // first the columns before them (left-looking, in blocks), then within the 4
+      for (int c0 = 0; c0 < w; c0 += 4) {
+        const int cw = std::min(4, w - c0);
+        double* L0 = LJ + std::size_t(c0) * nr;
+        for (int r0 = c0; r0 < nr && c0 > 0; r0 += 8) {
           Double4 acc[4][2] = {};
-          subtract_products(acc, LK, std::size_t(nrK), sn.D.data() + fK, wK, c0, r0);
-          // acc holds minus the update
-          take_block(acc, cw, c0, r0, std::min(nrow, r0 + 8),
-                     [&](int cc, int r, double a) { Lc[cc][at[r]] += a; });
+          for (int cc = 0; cc < cw; ++cc)
+            std::memcpy(acc[cc], L0 + std::size_t(cc) * nr + r0, sizeof acc[cc]);
+          subtract_products(acc, LJ, std::size_t(nr), sn.D.data() + f, c0, c0, r0);
+          take_block(acc, cw, c0, r0, std::min(nr, r0 + 8),
+                     [&](int cc, int r, double a) { L0[std::size_t(cc) * nr + r] = a; });
+        }
+        for (int c = c0; c < c0 + cw; ++c) {
+          double* Lc = LJ + std::size_t(c) * nr;
+          const double dc = Lc[c];
+          if (!(dc > 0)) return false;  // not positive definite (or NaN)
+          sn.D[f + c] = dc;
+          const double inv = 1 / dc;
+          for (int r = c + 1; r < nr; ++r)
+            Lc[r] *= inv;
+          for (int c2 = c + 1; c2 < c0 + cw; ++c2) {
+            const double coef = Lc[c2] * dc;
+            double* L2 = LJ + std::size_t(c2) * nr;
+            for (int r = c2; r < nr; ++r)
+              L2[r] -= Lc[r] * coef;
+          }
         }
       }
     }
-    // dense LDL^T of the diagonal block, the rows below divided by it, 4 columns at a time:
-    // first the columns before them (left-looking, in blocks), then within the 4
-    for (int c0 = 0; c0 < w; c0 += 4) {
-      const int cw = std::min(4, w - c0);
-      double* L0 = LJ + std::size_t(c0) * nr;
-      for (int r0 = c0; r0 < nr && c0 > 0; r0 += 8) {
-        Double4 acc[4][2] = {};
-        for (int cc = 0; cc < cw; ++cc)
-          std::memcpy(acc[cc], L0 + std::size_t(cc) * nr + r0, sizeof acc[cc]);
-        subtract_products(acc, LJ, std::size_t(nr), sn.D.data() + f, c0, c0, r0);
-        take_block(acc, cw, c0, r0, std::min(nr, r0 + 8),
-                   [&](int cc, int r, double a) { L0[std::size_t(cc) * nr + r] = a; });
-      }
-      for (int c = c0; c < c0 + cw; ++c) {
-        double* Lc = LJ + std::size_t(c) * nr;
-        const double dc = Lc[c];
-        if (!(dc > 0)) return false;  // not positive definite (or NaN)
-        sn.D[f + c] = dc;
-        const double inv = 1 / dc;
-        for (int r = c + 1; r < nr; ++r)
-          Lc[r] *= inv;
-        for (int c2 = c + 1; c2 < c0 + cw; ++c2) {
-          const double coef = Lc[c2] * dc;
-          double* L2 = LJ + std::size_t(c2) * nr;
-          for (int r = c2; r < nr; ++r)
-            L2[r] -= Lc[r] * coef;
-        }
-      }
-    }
-  }
   return true;
 }
 
@@ -560,7 +694,23 @@ bool QpNormalMatrix::factorize(const Eigen::VectorXd& d, double shift) {
     if (d[i] != 0)
       for (int k = I.pair_start[i]; k < I.pair_start[i + 1]; ++k)
         v[I.pair_pos[k]] += d[i] * I.pair_val[k];
-  return factor_panels(I.sn);
+  Panels& sn = I.sn;
+  if (sn.top.empty() && sn.group[0].empty()) {
+    const std::pair<int, int> all(0, sn.supernodes());
+    return factor_panels(sn, &all, 1, sn.where.data(), sn.iwork.data());
+  }
+  bool ok[2] = {true, true};
+  tbb::parallel_invoke(
+      [&] {
+        ok[0] = factor_panels(sn, sn.group[0].data(), sn.group[0].size(), sn.where.data(),
+                              sn.iwork.data());
+      },
+      [&] {
+        ok[1] = factor_panels(sn, sn.group[1].data(), sn.group[1].size(), sn.where2.data(),
+                              sn.iwork2.data());
+      });
+  return ok[0] && ok[1] &&
+         factor_panels(sn, sn.top.data(), sn.top.size(), sn.where.data(), sn.iwork.data());
 }
 
 Eigen::VectorXd QpNormalMatrix::solve(const Eigen::VectorXd& b) const {

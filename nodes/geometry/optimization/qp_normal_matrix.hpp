@@ -24,7 +24,10 @@ class QpNormalMatrix {
  public:
   /// P symmetric, stored in full or as its lower triangle (the upper one is not read).
   /// Throws GeometryError when the factor would be too large to index (a dense row of A).
-  QpNormalMatrix(const Eigen::SparseMatrix<double>& P, const Eigen::SparseMatrix<double>& A);
+  /// two_threads: factorize() splits the supernodal tree between the calling thread and one
+  /// TBB task where that pays (independent subtrees; the same bits as on one thread).
+  QpNormalMatrix(const Eigen::SparseMatrix<double>& P, const Eigen::SparseMatrix<double>& A,
+                 bool two_threads = true);
   ~QpNormalMatrix();
 
   /// Factorizes M(d) (d: size m). False when a pivot is not positive (M not SPD).
@@ -37,6 +40,10 @@ class QpNormalMatrix {
   struct Shape {
     int supernodes = 0, widest = 0, updates = 0;
     long long entries = 0;
+    long long factor_entries = 0;   ///< nnz of L below its diagonal (no explicit zeros)
+    double flops = 0;               ///< sum over L's columns of count^2: multiply-adds
+    int threads = 1;                ///< 2: factorize() runs independent subtrees in parallel
+    double work = 0, top_work = 0;  ///< factorize()'s multiply-adds, those after the split
   };
   Shape shape() const;
 
