@@ -1,6 +1,7 @@
 // Processing benchmark and figure reproduction (paper Sec. 4.2, 4.3, 5, Table 1).
 // Prints one block per figure: our numbers beside the paper's, and wall times.
-// Usage: bench_processing [reps=N] [--plain-malloc] [fig5|fig6|fig6b|fig6c|fig7|fig8|fig1|qp|
+// Usage: bench_processing [reps=N] [threads=2] [--plain-malloc]
+// [fig5|fig6|fig6b|fig6c|fig7|fig8|fig1|qp|
 // qprand|qpslider|qpnode|qpjump|qpcold|qpdrag|qpmatrix|fig10|fig11|fit|scale ...] (default: all but
 // scale, qpdrag and the profiling aids qpslider, qpnode, qpjump, qpcold). Times of fig5, fig6,
 // fig7, fig1 and scale are the best of N runs (default 5; 1 for scale): the machine is shared, the
@@ -41,6 +42,8 @@ static double ms_since(Clock::time_point t0) {
 }
 
 static int g_reps = 5;
+// threads=2: QPEdit's normal matrix factorized on two threads (QpOptions::two_thread_factorization)
+static bool g_two_threads = false;
 static int g_scale_reps = 1;
 
 // Runs f() reps times (at least once); returns the best wall time in ms.
@@ -263,6 +266,7 @@ static void qprand() {
   const PowerDiagram kept_d = power_dual(t);
   QpEditOptions o;
   o.epsilon = 1e-3;
+  o.qp.two_thread_factorization = g_two_threads;
   QpEditor kept(kept_d, o);  // what QpEditorPool keeps for QPEdit
   VertexData<double> previous = random_weights(ps.size(), -0.004, 0.004, 999);
   for (int seed = 1; seed <= seeds; ++seed) {
@@ -346,6 +350,7 @@ static void qpcold() {
   const PowerDiagram d = power_dual(t);
   QpEditOptions o;
   o.epsilon = 1e-3;
+  o.qp.two_thread_factorization = g_two_threads;
   std::uint64_t digest = 14695981039346656037ULL;
   int sum = 0, worst = 0, fact = 0, asit = 0;
   std::string its;
@@ -381,6 +386,7 @@ static void qpcase(QpCase c) {
   const PowerDiagram kept_d = power_dual(t);
   QpEditOptions o;
   o.epsilon = 1e-3;
+  o.qp.two_thread_factorization = g_two_threads;
   QpEditor kept(kept_d, o);
   double total = 0;
   int count = 0;
@@ -439,7 +445,7 @@ static void qpmatrix() {
   QpNormalMatrix::Shape shape;
   for (int rep = 0; rep < reps; ++rep) {
     auto t0 = Clock::now();
-    QpNormalMatrix M(P, A);
+    QpNormalMatrix M(P, A, g_two_threads);
     construct = std::min(construct, ms_since(t0));
     shape = M.shape();
     for (int k = 0; k < 10; ++k) {  // the interior point factorizes one matrix many times
@@ -473,6 +479,7 @@ static void qpdrag() {
   const PowerDiagram d = power_dual(t);
   QpEditOptions o;
   o.epsilon = 1e-3;
+  o.qp.two_thread_factorization = g_two_threads;
   const int drags = 10, steps = 10;
   std::vector<double> best(std::size_t(drags * steps), 1e300);
   int schur = 0, schur_steps = 0;
@@ -764,6 +771,10 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--plain-malloc") == 0) {
       tune_memory = false;  // what an untuned host process pays in page faults
+      continue;
+    }
+    if (std::strcmp(argv[i], "threads=2") == 0) {
+      g_two_threads = true;
       continue;
     }
     if (std::strncmp(argv[i], "reps=", 5) == 0) {

@@ -835,7 +835,7 @@ TEST_CASE("qp: the normal matrix's two-thread factorization gives the one-thread
   SpMat P(n, n);
   P.setIdentity();
   P *= 2.0;
-  QpNormalMatrix two(P, A), one(P, A, false);
+  QpNormalMatrix two(P, A, true), one(P, A);
   const QpNormalMatrix::Shape s2 = two.shape(), s1 = one.shape();
   REQUIRE(s2.threads == 2);
   CHECK(s1.threads == 1);
@@ -861,6 +861,20 @@ TEST_CASE("qp: the normal matrix's two-thread factorization gives the one-thread
     CHECK((two.solve(b).array() == x1.array()).all());
     if (trial == 0) check_normal_solve(two, P, A, d, rng);
   }
+  // and QpSolver's answer (interior point, then the active-set finish) with the option on
+  // is the same bytes as with it off
+  Vec q(n), l(A.rows()), u = Vec::Constant(A.rows(), std::numeric_limits<double>::infinity());
+  for (int j = 0; j < n; ++j)
+    q[j] = N(rng);
+  for (int i = 0; i < l.size(); ++i)
+    l[i] = 0.5 * N(rng);
+  QpOptions o1, o2;
+  o2.two_thread_factorization = true;
+  const QpSolution a = QpSolver(P, A, o1).solve(q, l, u), b = QpSolver(P, A, o2).solve(q, l, u);
+  REQUIRE(a.status == QpStatus::solved);
+  CHECK(a.factorizations > 2);
+  CHECK((a.x.array() == b.x.array()).all());
+  CHECK(a.active == b.active);
 }
 
 TEST_CASE("qp: the normal matrix's supernodal LDL^T on mesh-shaped, dense and trivial patterns",

@@ -25,9 +25,10 @@ class QpNormalMatrix {
   /// P symmetric, stored in full or as its lower triangle (the upper one is not read).
   /// Throws GeometryError when the factor would be too large to index (a dense row of A).
   /// two_threads: factorize() splits the supernodal tree between the calling thread and one
-  /// TBB task where that pays (independent subtrees; the same bits as on one thread).
+  /// TBB task where the split saves >= 10 % (independent subtrees; the same bits as on one
+  /// thread). It pays only where a second core is idle.
   QpNormalMatrix(const Eigen::SparseMatrix<double>& P, const Eigen::SparseMatrix<double>& A,
-                 bool two_threads = true);
+                 bool two_threads = false);
   ~QpNormalMatrix();
 
   /// Factorizes M(d) (d: size m). False when a pivot is not positive (M not SPD).

@@ -349,7 +349,8 @@ QpSolver::QpSolver(const SpMat& P, const SpMat& A, const QpOptions& options)
   impl_->At_orig = A.transpose();
   impl_->At = impl_->A.transpose();
   impl_->init_scales();
-  impl_->normal = std::make_shared<QpNormalMatrix>(impl_->P, impl_->A);
+  impl_->normal =
+      std::make_shared<QpNormalMatrix>(impl_->P, impl_->A, options.two_thread_factorization);
 }
 QpSolver::~QpSolver() = default;
 QpSolver::QpSolver(QpSolver&&) noexcept = default;

@@ -86,6 +86,11 @@ struct QpOptions {
   bool schur_active_set = true;
   /// ... which refactorizes beyond this many rows in its border
   int schur_max_border = 150;
+  /// The normal matrix's factorizations on two threads (QpNormalMatrix: independent subtrees
+  /// of its supernodal tree; the same bits). Off: it pays only where a second core is idle
+  /// (QPEdit's 758 unknowns: a factorization 0.108 -> 0.083 ms on a quiet host, slower when the
+  /// other core is busy; see docs/performance.md)
+  bool two_thread_factorization = false;
 };
 
 struct QpSolution {
