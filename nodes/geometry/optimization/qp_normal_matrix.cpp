@@ -23,6 +23,9 @@
 // with register blocks of 4 x 8 in both dense steps, at 758 unknowns (19,116 entries, 130
 // supernodes) 0.131 -> 0.115 ms on a slower host, with the same bits; a solve, 4 columns at a
 // time in both passes, 0.034 -> 0.027 ms.
+// Optionally (two_threads) independent subtrees of the supernodal tree factorize on two
+// threads, their ancestors after (plan_threads); the same bits. Off by default: QPEdit's tree
+// has 60 % of its work in the ancestors, and the split pays only with an idle second core.
 #include "geometry/optimization/qp_normal_matrix.hpp"
 
 #include <tbb/parallel_invoke.h>
