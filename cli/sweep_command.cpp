@@ -194,7 +194,8 @@ int sweepCommand(const SweepOptionsCli& o) {
   SweepOptions options;
   options.jobs = o.jobs;
   if (!o.cacheBudget.empty())  // (main's --cache-budget validator has checked the size)
-    options.cache = std::make_shared<Cache>(parseBytes(o.cacheBudget));
+    options.cache =
+        std::make_shared<Cache>(parseBytes(o.cacheBudget), 0);  // no history (sweep.cpp)
   options.onResult = [&](const SweepResult& r) {
     out << tableLine(format, sweep, r) << '\n' << std::flush;
   };

@@ -174,13 +174,15 @@ for (const n of (sizesText ?? '100,317').split(',').map(Number)) {
   if (options.has('novsync')) {  // the same moves in a second chromium (started only now, so
     // that it does not run beside the default pass), a new server, frames not waiting for vsync
     const noVsyncBrowser = await launchBrowser(kNoVsyncFlags);
-    const { proc, url } = await startServer(vaultgraph, graphWith(n), webRoot);
+    let proc;
     try {
+      let url;
+      ({ proc, url } = await startServer(vaultgraph, graphWith(n), webRoot));
       const page = await open(noVsyncBrowser, url);
       await moves(page, n, `[novsync: ${kNoVsyncFlags.join(' ')}] `);
       await page.close();
     } finally {
-      proc.kill('SIGTERM');
+      proc?.kill('SIGTERM');
       await noVsyncBrowser.close();
     }
   }

@@ -446,7 +446,10 @@ SweepStats runSweep(const GraphSpec& graph, const Registry& registry, const Swee
     axisParams.push_back(
         graph.findNode(param.substr(0, dot))->type->findParam(param.substr(dot + 1)));
   }
-  GraphOptions graphOptions{options.cache ? options.cache : std::make_shared<Cache>(), {}};
+  // No per-node history here (Cache's history is for a studio's slider moves): a node on the
+  // fastest axis is revisited on every pass of the slower ones, and must stay cached.
+  GraphOptions graphOptions{
+      options.cache ? options.cache : std::make_shared<Cache>(std::size_t(1) << 30, 0), {}};
   {
     // A node's key repeats across rows unless it depends on every varied param (cartesian
     // product), or on any of them (zip, samples: all params change together). Nodes whose

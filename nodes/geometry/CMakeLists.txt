@@ -10,7 +10,7 @@ add_library(vaultgraph_geometry OBJECT
   optimization/qp_dual_active_set.cpp optimization/qp_interior_point.cpp optimization/qp_normal_matrix.cpp optimization/qp_schur_active_set.cpp optimization/qp_solver.cpp
   fitting/fit_weights.cpp fitting/weights_from_reciprocal.cpp
   assessment/arch_profile.cpp assessment/barrel_envelope.cpp assessment/crossing_vault_envelope.cpp assessment/dome_envelope.cpp assessment/envelope.cpp assessment/mesh_envelope.cpp assessment/plan_locator.cpp assessment/polynomial_nlp.cpp assessment/sparse_polynomial.cpp assessment/thrust_in_envelope.cpp assessment/network_thrust_in_envelope.cpp assessment/thrust_start.cpp assessment/tributary_loads.cpp assessment/envelope_rows.cpp assessment/reduced_best_fit.cpp
-  loads/load_model.cpp
+  loads/half_sqrt_thirds.cpp loads/load_model.cpp
   io/glb_writer.cpp io/mesh_io.cpp io/mesh_read.cpp io/mesh_read_ply.cpp io/section_svg.cpp io/stream_writers.cpp io/svg_canvas.cpp io/svg_pictures.cpp
 )
 target_include_directories(vaultgraph_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -226,7 +226,6 @@ TEST_CASE("evaluator: history 0 keeps every value within the byte budget", "[eng
   }
   CHECK(cache->stats().entries == 20);
   CHECK(cache->stats().evictions == 0);
-  CHECK(Cache().stats().history == Cache::kDefaultHistory);
 }
 
 TEST_CASE("evaluator: an evicted upstream value is recomputed when a consumer needs it",

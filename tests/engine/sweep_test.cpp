@@ -131,6 +131,29 @@ TEST_CASE(
   }
 }
 
+TEST_CASE(
+    "sweep: a node on the fastest axis runs once per value however many values it has (no "
+    "per-node history in a sweep's cache)",
+    "[engine][sweep]") {
+  // b depends on the fast axis only: 12 values, revisited in the slow axis's second pass. A
+  // cache keeping a node's last 8 outputs (Cache's history, for the studio) would evict them
+  // before that pass and run b 24 times.
+  GraphSpec g = parseGraph(kGraph, "g.json", testRegistry());
+  SweepSpec s;
+  s.axes = {parseAxis("c.offset", "[0, 1]", false), parseAxis("b.offset", "0:11:12", false)};
+  s.metrics = {parseMetric("c=c")};
+  SweepOptions o;
+  o.jobs = 1;
+  SweepStats st = runSweep(g, testRegistry(), s, sweepRows(s), o);
+  CHECK(st.graph.nodes.at("a").evaluations == 1);
+  CHECK(st.graph.nodes.at("b").evaluations == 12);
+  // the same sweep on a cache with a studio's history of 8 outputs per node: b is evicted
+  // before the second pass and runs again (what the sweep's own cache must not do)
+  o.cache = std::make_shared<Cache>(std::size_t(1) << 30, 8);
+  st = runSweep(g, testRegistry(), s, sweepRows(s), o);
+  CHECK(st.graph.nodes.at("b").evaluations == 24);
+}
+
 TEST_CASE("sweep: a failing row is reported in its row, the others run", "[engine][sweep]") {
   GraphSpec g = parseGraph(R"({"vaultgraph": 1, "nodes": {
       "a": {"type": "Source"}, "f": {"type": "Fail", "inputs": {"x": "a.value"}}},

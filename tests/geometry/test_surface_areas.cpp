@@ -6,7 +6,9 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
+#include <vector>
 
+#include "geometry/loads/half_sqrt_thirds.hpp"
 #include "geometry/loads/load_model.hpp"
 
 using namespace vaultgraph::geometry;
@@ -82,4 +84,35 @@ TEST_CASE("surface tributary areas: the face-by-face sums, bit for bit") {
       differing += A3[i] != expected[i];
     CHECK(differing == 0);
   }
+}
+
+TEST_CASE("half_sqrt_thirds: every vector width this CPU has gives the scalar expression's bits") {
+  // random magnitudes over many decades, exact squares, zeros and a length that leaves a tail
+  // in every width; the scalar (0.5 sqrt(x)) / 3 is the definition
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> mantissa(1.0, 2.0);
+  std::uniform_int_distribution<int> exponent(-60, 60);
+  std::vector<double> x(1003);
+  for (double& v : x)
+    v = std::ldexp(mantissa(rng), exponent(rng));
+  x[0] = 0;
+  x[1] = 9;
+  x[2] = 1e-300;
+  int tested = 0;
+  for (SimdWidth w : {SimdWidth::sse2, SimdWidth::avx, SimdWidth::avx512, SimdWidth::widest}) {
+    if (!simd_width_supported(w)) {
+      CHECK_THROWS(half_sqrt_thirds(x.data(), x.size(), w));
+      continue;
+    }
+    ++tested;
+    INFO("width " << int(w));
+    std::vector<double> t = x;
+    half_sqrt_thirds(t.data(), t.size(), w);
+    int differ = 0;
+    for (std::size_t i = 0; i < x.size(); ++i)
+      differ += t[i] != (0.5 * std::sqrt(x[i])) / 3.0;
+    CHECK(differ == 0);
+    CHECK(t[1] == 0.5);
+  }
+  CHECK(tested >= 2);  // sse2 and widest at least
 }

@@ -7,11 +7,8 @@
 #include <algorithm>
 #include <cmath>
 
-#if defined(__x86_64__) && defined(__GNUC__)
-#include <immintrin.h>
-#endif
-
 #include "geometry/input/expression.hpp"
+#include "geometry/loads/half_sqrt_thirds.hpp"
 
 namespace vaultgraph::geometry {
 
@@ -72,54 +69,6 @@ VertexData<double> plan_tributary_areas(const VertexData<Point2>& p,
   }
   return A;
 }
-
-namespace {
-
-// t_i <- (0.5 sqrt(t_i)) / 3 over an array, in the widest vectors the CPU has: IEEE sqrt,
-// product and quotient are correctly rounded in every width, so each lane is the scalar
-// expression's bits. The build targets baseline x86-64 (SSE2, 2 lanes); AVX-512 (8 lanes)
-// took 0.08 ms for 2e5 values here against 0.32 ms with SSE2 (0.16 ms AVX). The vectors'
-// upper halves are cleared (vzeroupper) before any SSE code runs again: GCC does not insert it
-// in a target("avx") function of an SSE2 build, and without it every later SSE instruction
-// of the process paid a transition penalty (a HeightSolve move 7.8 -> 14 ms at 10^4).
-void half_sqrt_thirds_portable(double* t, std::size_t n) {
-  Eigen::Map<Eigen::ArrayXd> a(t, Eigen::Index(n));
-  a = (0.5 * a.sqrt()) / 3.0;
-}
-
-#if defined(__x86_64__) && defined(__GNUC__)
-__attribute__((target("avx512f"))) void half_sqrt_thirds_avx512(double* t, std::size_t n) {
-  const __m512d half = _mm512_set1_pd(0.5), three = _mm512_set1_pd(3.0);
-  std::size_t i = 0;
-  for (; i + 8 <= n; i += 8)
-    _mm512_storeu_pd(
-        t + i, _mm512_div_pd(_mm512_mul_pd(half, _mm512_sqrt_pd(_mm512_loadu_pd(t + i))), three));
-  _mm256_zeroupper();
-  half_sqrt_thirds_portable(t + i, n - i);
-}
-__attribute__((target("avx"))) void half_sqrt_thirds_avx(double* t, std::size_t n) {
-  const __m256d half = _mm256_set1_pd(0.5), three = _mm256_set1_pd(3.0);
-  std::size_t i = 0;
-  for (; i + 4 <= n; i += 4)
-    _mm256_storeu_pd(
-        t + i, _mm256_div_pd(_mm256_mul_pd(half, _mm256_sqrt_pd(_mm256_loadu_pd(t + i))), three));
-  _mm256_zeroupper();
-  half_sqrt_thirds_portable(t + i, n - i);
-}
-#endif
-
-void half_sqrt_thirds(double* t, std::size_t n) {
-#if defined(__x86_64__) && defined(__GNUC__)
-  static const int width = __builtin_cpu_supports("avx512f") ? 8
-                           : __builtin_cpu_supports("avx")   ? 4
-                                                             : 2;
-  if (width == 8) return half_sqrt_thirds_avx512(t, n);
-  if (width == 4) return half_sqrt_thirds_avx(t, n);
-#endif
-  half_sqrt_thirds_portable(t, n);
-}
-
-}  // namespace
 
 VertexData<double> surface_tributary_areas(const VertexData<Point2>& p,
                                            const std::vector<Face>& faces,

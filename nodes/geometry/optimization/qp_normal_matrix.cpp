@@ -29,6 +29,7 @@
 #include "geometry/optimization/qp_normal_matrix.hpp"
 
 #include <tbb/parallel_invoke.h>
+#include <tbb/task_arena.h>
 #include <Eigen/OrderingMethods>
 #include <algorithm>
 #include <cstring>
@@ -384,10 +385,13 @@ QpNormalMatrix::QpNormalMatrix(const SpMat& P, const SpMat& A, bool two_threads)
     const int rows = w + count[l];
     I.sn.col.push_back(l + 1);
     I.sn.row.push_back(int(I.sn.rows.size()));
-    I.sn.at.push_back(I.sn.at.back() + rows * w);
+    // + 8 doubles after each panel: the update blocks read 8 rows at a time (subtract_products)
+    // and may run past a panel's last column; the padding keeps those discarded lanes inside
+    // the panel, so no thread reads a panel that the other thread is writing (factorize)
+    I.sn.at.push_back(I.sn.at.back() + rows * w + 8);
   }
   const int S = int(I.sn.col.size()) - 1;
-  I.sn.val.assign(std::size_t(I.sn.at.back()) + 8, 0.0);  // + the update blocks' overread
+  I.sn.val.assign(std::size_t(I.sn.at.back()), 0.0);
   I.sn.D.assign(n, 0.0);
   I.sn.where.assign(n, 0);
   // position of each slot C(i, j), i >= j, in its supernode's panel: the slots grouped by
@@ -451,7 +455,7 @@ QpNormalMatrix::Shape QpNormalMatrix::shape() const {
   for (int J = 0; J < s.supernodes; ++J)
     s.widest = std::max(s.widest, sn.col[J + 1] - sn.col[J]);
   s.updates = int(sn.upd_from.size());
-  s.entries = sn.at.back();
+  s.entries = sn.at.back() - 8 * s.supernodes;  // without the panels' padding
   s.factor_entries = impl_->factor_entries;
   s.threads = sn.group[0].empty() ? 1 : 2;
   s.work = sn.work;
@@ -703,15 +707,19 @@ bool QpNormalMatrix::factorize(const Eigen::VectorXd& d, double shift) {
     return factor_panels(sn, &all, 1, sn.where.data(), sn.iwork.data());
   }
   bool ok[2] = {true, true};
-  tbb::parallel_invoke(
-      [&] {
-        ok[0] = factor_panels(sn, sn.group[0].data(), sn.group[0].size(), sn.where.data(),
-                              sn.iwork.data());
-      },
-      [&] {
-        ok[1] = factor_panels(sn, sn.group[1].data(), sn.group[1].size(), sn.where2.data(),
-                              sn.iwork2.data());
-      });
+  // isolated: while waiting, this thread takes no other task of the caller's arena (a sweep's
+  // row could block on a cache claim this thread holds)
+  tbb::this_task_arena::isolate([&] {
+    tbb::parallel_invoke(
+        [&] {
+          ok[0] = factor_panels(sn, sn.group[0].data(), sn.group[0].size(), sn.where.data(),
+                                sn.iwork.data());
+        },
+        [&] {
+          ok[1] = factor_panels(sn, sn.group[1].data(), sn.group[1].size(), sn.where2.data(),
+                                sn.iwork2.data());
+        });
+  });
   return ok[0] && ok[1] &&
          factor_panels(sn, sn.top.data(), sn.top.size(), sn.where.data(), sn.iwork.data());
 }

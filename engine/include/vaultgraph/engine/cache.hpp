@@ -10,6 +10,8 @@
 // recomputed, and the memory of the evicted one is reused by the next move (the heap never
 // shrinks, process_memory.hpp). An entry's node is CacheEntry::owner (the evaluator sets it
 // from the node id and type); entries without an owner count only against the byte budget.
+// Sweeps make their cache with history 0 (sweep.cpp): a node on the fastest axis is revisited
+// on every pass of the slower ones and must stay cached.
 //
 // Keys are 64-bit hashes (see node_type.hpp for what goes into them); the cache never holds
 // descriptors or graph references, so one cache can serve several graphs (reload, sweeps).
