@@ -1,7 +1,8 @@
 // The direct height solver's parts timed (issue 14): the height system of Eq. 2 on
 // graphs/dome.json's jittered grid (its weights, boundary supported) analysed, factorized
 // (Eigen's SimplicialLDLT, AMD) and solved, by Eigen's own solve and by ldlt_solve_in_place
-// (the one HeightSolver uses), checking that the two agree.
+// serially and on the split elimination tree (ldlt_split.hpp, two cores: the one HeightSolver
+// uses above kLdltSplitMinEntries), checking that they agree.
 //
 //   height_solver_bench [REPS=5] [N ...]   (N: points per side, default 100 317)
 #include <Eigen/Sparse>
@@ -71,8 +72,9 @@ int main(int argc, char** argv) {
   for (int side : sides) {
     const Matrix A = heightSystem(side);
     const Eigen::VectorXd b = Eigen::VectorXd::Constant(A.rows(), 0.01);
-    std::vector<double> analyze, factorize, eigen, ours;
-    Eigen::VectorXd x_eigen, x_ours, work;
+    std::vector<double> analyze, factorize, split_time, eigen, ours, split_solve;
+    Eigen::VectorXd x_eigen, x_ours, x_split, work;
+    LdltSplit split;
     for (int k = 0; k < reps; ++k) {
       Eigen::SimplicialLDLT<Matrix> f;
       auto t0 = Clock::now();
@@ -86,6 +88,9 @@ int main(int argc, char** argv) {
         return 1;
       }
       const Eigen::VectorXd D = f.vectorD();
+      t0 = Clock::now();
+      split = split_elimination_tree(f.matrixL().nestedExpression(), 0);
+      split_time.push_back(seconds(t0));
       for (int j = 0; j < 3; ++j) {
         t0 = Clock::now();
         x_eigen = f.solve(b);
@@ -94,6 +99,10 @@ int main(int argc, char** argv) {
         x_ours = b;
         ldlt_solve_in_place(f, D, x_ours, work);
         ours.push_back(seconds(t0));
+        t0 = Clock::now();
+        x_split = b;
+        ldlt_solve_in_place(f, D, split, x_split, work);
+        split_solve.push_back(seconds(t0));
       }
     }
     const double apart =
@@ -102,10 +111,15 @@ int main(int argc, char** argv) {
     std::printf(
         "%d x %d points: %ld free vertices, nnz(A) %ld, nnz(L) %ld\n  analyze %.2f ms, "
         "factorize %.2f ms, solve: Eigen %.3f ms, ldlt_solve_in_place %.3f ms (relative "
-        "difference %.1e)\n",
+        "difference %.1e)\n  split %.2f ms: parts %ld + %ld columns, top %ld (work %.0f k + "
+        "%.0f k, top %.0f k); split solve %.3f ms (relative difference %.1e)\n",
         side, side, long(A.rows()), long(A.nonZeros()),
         long(f.matrixL().nestedExpression().nonZeros()), 1e3 * median(analyze),
-        1e3 * median(factorize), 1e3 * median(eigen), 1e3 * median(ours), apart);
+        1e3 * median(factorize), 1e3 * median(eigen), 1e3 * median(ours), apart,
+        1e3 * median(split_time), long(split.part[0].size()), long(split.part[1].size()),
+        long(split.top.size()), 1e-3 * split.cost[0], 1e-3 * split.cost[1], 1e-3 * split.cost[2],
+        1e3 * median(split_solve),
+        (x_split - x_ours).lpNorm<Eigen::Infinity>() / x_ours.lpNorm<Eigen::Infinity>());
   }
   return 0;
 }

@@ -1,5 +1,10 @@
-// ldlt_solve_in_place (the height solver's triangular solves on SimplicialLDLT's factor). The
-// truths: a known solution x* with b = A x*, and Eigen's own SimplicialLDLT::solve.
+// ldlt_solve_in_place (the height solver's triangular solves on SimplicialLDLT's factor),
+// serial and on the split elimination tree (ldlt_split.hpp). The truths: a known solution x*
+// with b = A x*, Eigen's own SimplicialLDLT::solve, the serial solve, and the split's
+// definition checked entry by entry on L.
+#include <tbb/task_arena.h>
+
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <random>
 
@@ -60,5 +65,137 @@ TEST_CASE("ldlt_solve_in_place solves A x = b: a known solution and Eigen's solv
     Eigen::VectorXd again = b;
     ldlt_solve_in_place(f, f.vectorD(), again, work);
     REQUIRE(again == x);
+  }
+}
+
+namespace {
+/// The height system (Eq. 2's matrix) of an m x m triangulated grid with a rectangular hole
+/// (its vertices and edges removed), the boundary and a few interior columns supported (fixed:
+/// their edges to free vertices only add to the diagonal), random positive force densities.
+Matrix holed_system(int m, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> weight(0.1, 2.0);
+  const auto hole = [m](int i, int j) {
+    return i > m / 4 && i < m / 2 && j > m / 3 && j < (2 * m) / 3;
+  };
+  const auto fixed = [m](int i, int j) {
+    return i == 0 || j == 0 || i == m - 1 || j == m - 1 || (i == (3 * m) / 4 && j % 7 == 3);
+  };
+  std::vector<int> slot(m * m, -1);
+  int n = 0;
+  for (int i = 0; i < m; ++i)
+    for (int j = 0; j < m; ++j)
+      if (!hole(i, j) && !fixed(i, j)) slot[i * m + j] = n++;
+  std::vector<Eigen::Triplet<double>> t;
+  const auto edge = [&](int i0, int j0, int i1, int j1) {
+    if (i1 >= m || j1 >= m || hole(i0, j0) || hole(i1, j1)) return;
+    const double w = weight(rng);
+    const int a = slot[i0 * m + j0], b = slot[i1 * m + j1];
+    if (a >= 0) t.emplace_back(a, a, w);
+    if (b >= 0) t.emplace_back(b, b, w);
+    if (a >= 0 && b >= 0) t.emplace_back(a, b, -w), t.emplace_back(b, a, -w);
+  };
+  for (int i = 0; i < m; ++i)
+    for (int j = 0; j < m; ++j) {
+      edge(i, j, i + 1, j);
+      edge(i, j, i, j + 1);
+      edge(i, j, i + 1, j + 1);
+    }
+  Matrix A(n, n);
+  A.setFromTriplets(t.begin(), t.end());
+  return A;
+}
+
+/// 0 / 1: the part of every column, -1: the top; fails the test when a column is in two
+/// places or in none
+std::vector<int> part_of(const LdltSplit& s, int n) {
+  std::vector<int> where(n, -2);
+  for (int b = 0; b < 2; ++b)
+    for (int j : s.part[b]) {
+      REQUIRE(where[j] == -2);
+      where[j] = b;
+    }
+  for (int j : s.top) {
+    REQUIRE(where[j] == -2);
+    where[j] = -1;
+  }
+  for (int j = 0; j < n; ++j)
+    REQUIRE(where[j] != -2);
+  return where;
+}
+}  // namespace
+
+TEST_CASE("split_elimination_tree: no entry of L couples the two parts; the top is closed upwards",
+          "[geometry][solver]") {
+  for (int m : {12, 30, 61}) {
+    const Matrix A = holed_system(m, 3u + unsigned(m));
+    const Eigen::SimplicialLDLT<Matrix> f(A);
+    REQUIRE(f.info() == Eigen::Success);
+    const auto& L = f.matrixL().nestedExpression();
+    const LdltSplit s = split_elimination_tree(L, 0);
+    REQUIRE_FALSE(s.empty());
+    REQUIRE(!s.part[0].empty());
+    REQUIRE(!s.part[1].empty());
+    REQUIRE(std::is_sorted(s.part[0].begin(), s.part[0].end()));
+    REQUIRE(std::is_sorted(s.part[1].begin(), s.part[1].end()));
+    REQUIRE(std::is_sorted(s.top.begin(), s.top.end()));
+    const int n = int(A.rows());
+    const std::vector<int> where = part_of(s, n);
+    long own = 0, up = 0;
+    for (int j = 0; j < n; ++j)
+      for (Matrix::InnerIterator it(L, j); it; ++it) {
+        const int i = int(it.row());
+        const long p = &it.value() - L.valuePtr();
+        if (where[j] < 0) {  // a top column: top rows only
+          REQUIRE(where[i] == -1);
+        } else if (p < s.own_end[j]) {  // a part's own entry: the same part
+          REQUIRE(where[i] == where[j]);
+          ++own;
+        } else {  // above its subtree: a top row, never the other part
+          REQUIRE(where[i] == -1);
+          ++up;
+        }
+      }
+    INFO("m " << m << ": parts " << s.part[0].size() << " + " << s.part[1].size() << ", top "
+              << s.top.size() << ", entries own " << own << ", to the top " << up);
+    CHECK(own > up);  // the parts hold most of the work
+    // below min_entries (or with the serial one asked for) there is no split
+    REQUIRE(split_elimination_tree(L, L.nonZeros() + 1).empty());
+  }
+}
+
+TEST_CASE(
+    "ldlt_solve_in_place on a split: a plain solve to round-off, the same bytes on 1 and 2 "
+    "threads and every run",
+    "[geometry][solver]") {
+  for (int m : {12, 30, 61}) {
+    const Matrix A = holed_system(m, 7u + unsigned(m));
+    const Eigen::SimplicialLDLT<Matrix> f(A);
+    REQUIRE(f.info() == Eigen::Success);
+    const Eigen::VectorXd D = f.vectorD();
+    const LdltSplit s = split_elimination_tree(f.matrixL().nestedExpression(), 0);
+    REQUIRE_FALSE(s.empty());
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<double> u(-1, 1);
+    Eigen::VectorXd truth(A.rows());
+    for (Eigen::Index i = 0; i < truth.size(); ++i)
+      truth[i] = u(rng);
+    const Eigen::VectorXd b = A * truth;
+    Eigen::VectorXd plain = b, work;
+    ldlt_solve_in_place(f, D, plain, work);
+    const auto split_solve = [&](int threads) {
+      Eigen::VectorXd x = b, w;
+      tbb::task_arena(threads).execute([&] { ldlt_solve_in_place(f, D, s, x, w); });
+      return x;
+    };
+    const Eigen::VectorXd x1 = split_solve(1), x2 = split_solve(2);
+    INFO("m " << m << ": |x - x*| " << (x2 - truth).lpNorm<Eigen::Infinity>() << ", |x - plain| "
+              << (x2 - plain).lpNorm<Eigen::Infinity>());
+    REQUIRE((x2 - truth).lpNorm<Eigen::Infinity>() <= 1e-9);
+    REQUIRE((x2 - plain).lpNorm<Eigen::Infinity>() <= 1e-12 * plain.lpNorm<Eigen::Infinity>());
+    REQUIRE((A * x2 - b).lpNorm<Eigen::Infinity>() <= 1e-12 * b.lpNorm<Eigen::Infinity>());
+    REQUIRE(x1 == x2);
+    for (int k = 0; k < 20; ++k)  // a race on the top rows would show as other bytes
+      REQUIRE(split_solve(2) == x2);
   }
 }

@@ -25,6 +25,11 @@ struct HeightSolver::Impl {
   std::vector<int> diag_pos;        // per vertex, -1 when fixed
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
   Eigen::VectorXd ldlt_diagonal;  // D of the factor (Eigen's vectorD() is a copy each call)
+  // the factor's elimination tree split for two cores (ldlt_split.hpp; empty below
+  // kLdltSplitMinEntries): L's pattern is fixed by analyzePattern, so it is cut once, on the
+  // first factorization
+  LdltSplit ldlt_split;
+  bool ldlt_split_done = false;
   SolveMethod method = SolveMethod::direct;
   AmgSolver amg;
   mutable Eigen::VectorXd last_x;  // warm start of the multigrid path
@@ -147,10 +152,13 @@ std::size_t HeightSolver::approx_bytes() const {
                       m.slot.size() * (2 * sizeof(int) + 1) +
                       m.to_fixed.size() * sizeof(m.to_fixed[0]) +
                       static_cast<std::size_t>(m.A.nonZeros()) * (sizeof(double) + sizeof(int));
-  if (m.method == SolveMethod::direct)  // the factor L of LDLT and its D
+  if (m.method == SolveMethod::direct)  // the factor L of LDLT, its D and its split
     bytes += static_cast<std::size_t>(m.ldlt.matrixL().nestedExpression().nonZeros()) *
                  (sizeof(double) + sizeof(int)) +
-             static_cast<std::size_t>(m.ldlt_diagonal.size()) * sizeof(double);
+             static_cast<std::size_t>(m.ldlt_diagonal.size()) * sizeof(double) +
+             (m.ldlt_split.part[0].size() + m.ldlt_split.part[1].size() +
+              m.ldlt_split.own_end.size() + m.ldlt_split.top.size()) *
+                 sizeof(int);
   else  // the hierarchy holds the fine matrix (m.A is empty then)
     bytes += m.amg.approx_bytes();
   return bytes;
@@ -222,6 +230,11 @@ void HeightSolver::factorize(const EdgeData<double>& r) {
   if (m.ldlt.info() != Eigen::Success)
     throw GeometryError("height system could not be factorized (singular matrix)");
   m.ldlt_diagonal = m.ldlt.vectorD();
+  if (!m.ldlt_split_done) {
+    m.ldlt_split =
+        split_elimination_tree(m.ldlt.matrixL().nestedExpression(), kLdltSplitMinEntries);
+    m.ldlt_split_done = true;
+  }
   const Eigen::VectorXd& D = m.ldlt_diagonal;
   for (int k = 0; k < m.n; ++k)
     if (!(D(k) > 0))
@@ -253,7 +266,7 @@ VertexData<double> HeightSolver::solve(const VertexData<double>& F,
       m.last_iterations = m.amg.iterations();
     } else {
       Eigen::VectorXd work;
-      ldlt_solve_in_place(m.ldlt, m.ldlt_diagonal, b, work);
+      ldlt_solve_in_place(m.ldlt, m.ldlt_diagonal, m.ldlt_split, b, work);
       x.swap(b);
     }
     for (int i = 0; i < m.nv; ++i)

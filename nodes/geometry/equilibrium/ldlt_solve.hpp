@@ -10,9 +10,16 @@
 // one chain, so the additions do not wait for each other (Eigen's own solve is one chain: 4
 // cycles of latency per entry). Fixed order, so the result is the same bytes every time; it
 // differs from Eigen's in the last bits (round-off of the other summation order).
+//
+// With a split of L's elimination tree (ldlt_split.hpp) the two solves run on two cores: the
+// two parts' columns in parallel, the top's serially. Fixed order: the same bytes on any
+// number of threads; they differ from the serial solve's in the last bits (the top rows'
+// updates summed per part).
 #pragma once
 
 #include <Eigen/SparseCholesky>
+
+#include "geometry/equilibrium/ldlt_split.hpp"
 
 namespace vaultgraph::geometry {
 
@@ -21,5 +28,10 @@ namespace vaultgraph::geometry {
 /// factorization); `work` is scratch of A's size (resized when needed).
 void ldlt_solve_in_place(const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>& factor,
                          const Eigen::VectorXd& D, Eigen::VectorXd& x, Eigen::VectorXd& work);
+/// The same on the split of the factor's L (`split_elimination_tree`; empty: the serial
+/// solve above); `work` is then 3 n (y and the parts' top-row buffers).
+void ldlt_solve_in_place(const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>& factor,
+                         const Eigen::VectorXd& D, const LdltSplit& split, Eigen::VectorXd& x,
+                         Eigen::VectorXd& work);
 
 }  // namespace vaultgraph::geometry
