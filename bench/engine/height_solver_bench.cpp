@@ -4,7 +4,8 @@
 // serially and on the split elimination tree (ldlt_split.hpp, two cores: the one HeightSolver
 // uses above kLdltSplitMinEntries), checking that they agree.
 //
-//   height_solver_bench [REPS=5] [N ...]   (N: points per side, default 100 317)
+//   height_solver_bench [REPS=5] [N ...]   (N: points per side, default 100 317;
+//                                            LDLT_SPLIT_PARTS=K: the split's parts)
 #include <Eigen/Sparse>
 #include <cmath>
 #include <cstdio>
@@ -61,6 +62,8 @@ Matrix heightSystem(int side) {
 
 int main(int argc, char** argv) {
   const int reps = argc > 1 ? std::atoi(argv[1]) : 5;
+  const char* parts_env = std::getenv("LDLT_SPLIT_PARTS");  // the split's parts (default kLdltSplitParts)
+  const int parts = parts_env ? std::atoi(parts_env) : kLdltSplitParts;
   std::vector<int> sides;
   for (int a = 2; a < argc; ++a)
     sides.push_back(std::atoi(argv[a]));
@@ -89,7 +92,7 @@ int main(int argc, char** argv) {
       }
       const Eigen::VectorXd D = f.vectorD();
       t0 = Clock::now();
-      split = split_elimination_tree(f.matrixL().nestedExpression(), 0);
+      split = split_elimination_tree(f.matrixL().nestedExpression(), 0, parts);
       split_time.push_back(seconds(t0));
       for (int j = 0; j < 3; ++j) {
         t0 = Clock::now();
@@ -111,15 +114,17 @@ int main(int argc, char** argv) {
     std::printf(
         "%d x %d points: %ld free vertices, nnz(A) %ld, nnz(L) %ld\n  analyze %.2f ms, "
         "factorize %.2f ms, solve: Eigen %.3f ms, ldlt_solve_in_place %.3f ms (relative "
-        "difference %.1e)\n  split %.2f ms: parts %ld + %ld columns, top %ld (work %.0f k + "
-        "%.0f k, top %.0f k); split solve %.3f ms (relative difference %.1e)\n",
+        "difference %.1e)\n  split %.2f ms: parts",
         side, side, long(A.rows()), long(A.nonZeros()),
         long(f.matrixL().nestedExpression().nonZeros()), 1e3 * median(analyze),
         1e3 * median(factorize), 1e3 * median(eigen), 1e3 * median(ours), apart,
-        1e3 * median(split_time), long(split.part[0].size()), long(split.part[1].size()),
-        long(split.top.size()), 1e-3 * split.cost[0], 1e-3 * split.cost[1], 1e-3 * split.cost[2],
-        1e3 * median(split_solve),
-        (x_split - x_ours).lpNorm<Eigen::Infinity>() / x_ours.lpNorm<Eigen::Infinity>());
+        1e3 * median(split_time));
+    for (std::size_t b = 0; b < split.part.size(); ++b)
+      std::printf(" %ld (%.0f k)", long(split.part[b].size()), 1e-3 * split.cost[b]);
+    std::printf(", top %ld (%.0f k); split solve %.3f ms (relative difference %.1e)\n",
+                long(split.top.size()), split.cost.empty() ? 0.0 : 1e-3 * split.cost.back(),
+                1e3 * median(split_solve),
+                (x_split - x_ours).lpNorm<Eigen::Infinity>() / x_ours.lpNorm<Eigen::Infinity>());
   }
   return 0;
 }

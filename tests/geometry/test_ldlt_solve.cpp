@@ -106,11 +106,11 @@ Matrix holed_system(int m, unsigned seed) {
   return A;
 }
 
-/// 0 / 1: the part of every column, -1: the top; fails the test when a column is in two
+/// the part of every column, -1: the top; fails the test when a column is in two
 /// places or in none
 std::vector<int> part_of(const LdltSplit& s, int n) {
   std::vector<int> where(n, -2);
-  for (int b = 0; b < 2; ++b)
+  for (int b = 0; b < int(s.part.size()); ++b)
     for (int j : s.part[b]) {
       REQUIRE(where[j] == -2);
       where[j] = b;
@@ -125,7 +125,7 @@ std::vector<int> part_of(const LdltSplit& s, int n) {
 }
 }  // namespace
 
-TEST_CASE("split_elimination_tree: no entry of L couples the two parts; the top is closed upwards",
+TEST_CASE("split_elimination_tree: no entry of L couples two parts; the top is closed upwards",
           "[geometry][solver]") {
   for (int m : {12, 30, 61}) {
     const Matrix A = holed_system(m, 3u + unsigned(m));
@@ -134,10 +134,11 @@ TEST_CASE("split_elimination_tree: no entry of L couples the two parts; the top 
     const auto& L = f.matrixL().nestedExpression();
     const LdltSplit s = split_elimination_tree(L, 0);
     REQUIRE_FALSE(s.empty());
-    REQUIRE(!s.part[0].empty());
-    REQUIRE(!s.part[1].empty());
-    REQUIRE(std::is_sorted(s.part[0].begin(), s.part[0].end()));
-    REQUIRE(std::is_sorted(s.part[1].begin(), s.part[1].end()));
+    REQUIRE(s.part.size() == std::size_t(kLdltSplitParts));
+    for (const auto& p : s.part) {
+      REQUIRE(!p.empty());
+      REQUIRE(std::is_sorted(p.begin(), p.end()));
+    }
     REQUIRE(std::is_sorted(s.top.begin(), s.top.end()));
     const int n = int(A.rows());
     const std::vector<int> where = part_of(s, n);
@@ -156,11 +157,12 @@ TEST_CASE("split_elimination_tree: no entry of L couples the two parts; the top 
           ++up;
         }
       }
-    INFO("m " << m << ": parts " << s.part[0].size() << " + " << s.part[1].size() << ", top "
-              << s.top.size() << ", entries own " << own << ", to the top " << up);
+    INFO("m " << m << ": part 0 " << s.part[0].size() << ", top " << s.top.size()
+              << ", entries own " << own << ", to the top " << up);
     CHECK(own > up);  // the parts hold most of the work
-    // below min_entries (or with the serial one asked for) there is no split
+    // below min_entries there is no split; two parts on request
     REQUIRE(split_elimination_tree(L, L.nonZeros() + 1).empty());
+    REQUIRE(split_elimination_tree(L, 0, 2).part.size() == 2);
   }
 }
 

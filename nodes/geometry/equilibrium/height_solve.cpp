@@ -156,9 +156,7 @@ std::size_t HeightSolver::approx_bytes() const {
     bytes += static_cast<std::size_t>(m.ldlt.matrixL().nestedExpression().nonZeros()) *
                  (sizeof(double) + sizeof(int)) +
              static_cast<std::size_t>(m.ldlt_diagonal.size()) * sizeof(double) +
-             (m.ldlt_split.part[0].size() + m.ldlt_split.part[1].size() +
-              m.ldlt_split.own_end.size() + m.ldlt_split.top.size()) *
-                 sizeof(int);
+             (m.ldlt_split.own_end.size() * 2 + m.ldlt_split.top.size()) * sizeof(int);
   else  // the hierarchy holds the fine matrix (m.A is empty then)
     bytes += m.amg.approx_bytes();
   return bytes;

@@ -2,7 +2,8 @@
 // tree (see ldlt_solve.hpp, ldlt_split.hpp).
 #include "geometry/equilibrium/ldlt_solve.hpp"
 
-#include <tbb/parallel_invoke.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include "geometry/core/parallel.hpp"
 
@@ -27,6 +28,15 @@ inline void backward_column(const int* Lp, const int* Li, const double* Lx, doub
   y[j] -= (s0 + s1) + (s2 + s3);
 }
 
+/// body(b) for the parts b = 0 .. K-1, one task each (taken by whichever thread is free)
+template <class Body>
+void parts_in_parallel(int K, const Body& body) {
+  tbb::parallel_for(tbb::blocked_range<int>(0, K, 1), [&](const tbb::blocked_range<int>& r) {
+    for (int b = r.begin(); b != r.end(); ++b)
+      body(b);
+  });
+}
+
 }  // namespace
 
 void ldlt_solve_in_place(const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>& factor,
@@ -46,7 +56,8 @@ void ldlt_solve_in_place(const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>
   const double* Lx = L.valuePtr();
   const double* D = diagonal.data();
   const int* perm = factor.permutationP().indices().data();
-  work.resize(split.empty() ? n : 3 * n);  // y; with a split, the parts' top-row buffers
+  const int K = int(split.part.size());
+  work.resize(Eigen::Index(n) * (1 + K));  // y; with a split, the parts' top-row buffers
   double* y = work.data();
   double* xs = x.data();
   if (split.empty()) {
@@ -71,11 +82,11 @@ void ldlt_solve_in_place(const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>
   });
   // L w = y: the parts' columns scattered into their own rows and their own top-row buffer,
   // in parallel; then the top's columns, ascending, each first taking its two buffers
-  double* acc[2] = {y + n, y + 2 * n};
-  for (int j : split.top)
-    acc[0][j] = acc[1][j] = 0;
+  for (int b = 0; b < K; ++b)
+    for (int j : split.top)
+      y[std::size_t(b + 1) * n + j] = 0;
   const auto forward_part = [&](int b) {
-    double* a = acc[b];
+    double* a = y + std::size_t(b + 1) * n;
     for (int j : split.part[b]) {
       const double wj = y[j];
       const int own = split.own_end[j], end = Lp[j + 1];
@@ -85,9 +96,10 @@ void ldlt_solve_in_place(const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>
         a[Li[p]] += Lx[p] * wj;
     }
   };
-  tbb::parallel_invoke([&] { forward_part(0); }, [&] { forward_part(1); });
+  parts_in_parallel(K, forward_part);
   for (int j : split.top) {
-    y[j] = (y[j] - acc[0][j]) - acc[1][j];
+    for (int b = 0; b < K; ++b)  // the parts' buffers in part order
+      y[j] -= y[std::size_t(b + 1) * n + j];
     const double wj = y[j];
     for (int p = Lp[j]; p < Lp[j + 1]; ++p)
       y[Li[p]] -= Lx[p] * wj;
@@ -99,12 +111,10 @@ void ldlt_solve_in_place(const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>
   // L^T x' = v: the top's columns, descending, then the parts' in parallel
   for (auto it = split.top.rbegin(); it != split.top.rend(); ++it)
     backward_column(Lp, Li, Lx, y, *it);
-  const auto backward_part = [&](const std::vector<int>& cols) {
-    for (auto it = cols.rbegin(); it != cols.rend(); ++it)
+  parts_in_parallel(K, [&](int b) {
+    for (auto it = split.part[b].rbegin(); it != split.part[b].rend(); ++it)
       backward_column(Lp, Li, Lx, y, *it);
-  };
-  tbb::parallel_invoke([&] { backward_part(split.part[0]); },
-                       [&] { backward_part(split.part[1]); });
+  });
   parallel_chunks(n, kParallelChunk, [&](int i0, int i1) {  // x = P^T x'
     for (int i = i0; i < i1; ++i)
       xs[i] = y[perm[i]];

@@ -8,8 +8,10 @@
 
 namespace vaultgraph::geometry {
 
-LdltSplit split_elimination_tree(const Eigen::SparseMatrix<double>& L, long min_entries) {
+LdltSplit split_elimination_tree(const Eigen::SparseMatrix<double>& L, long min_entries,
+                                 int parts) {
   LdltSplit s;
+  const int K = std::max(2, parts);
   const int n = int(L.cols());
   const int* Lp = L.outerIndexPtr();
   const int* Li = L.innerIndexPtr();
@@ -51,12 +53,12 @@ LdltSplit split_elimination_tree(const Eigen::SparseMatrix<double>& L, long min_
   for (int j = 0; j < n; ++j)
     if (parent[j] < 0) cand.push_back(j);
   std::sort(cand.begin(), cand.end(), lighter);
-  const auto deal = [&](const std::vector<int>& roots, std::vector<int>* bins) {
-    std::array<double, 2> load{0, 0};
+  const auto deal = [&](const std::vector<int>& roots, std::vector<std::vector<int>>* bins) {
+    std::vector<double> load(K, 0.0);
     for (auto it = roots.rbegin(); it != roots.rend(); ++it) {  // costliest first (LPT)
-      const int b = load[1] < load[0] ? 1 : 0;
+      const int b = int(std::min_element(load.begin(), load.end()) - load.begin());
       load[b] += subtree[*it];
-      if (bins) bins[b].push_back(*it);
+      if (bins) (*bins)[b].push_back(*it);
     }
     return load;
   };
@@ -64,8 +66,11 @@ LdltSplit split_elimination_tree(const Eigen::SparseMatrix<double>& L, long min_
   std::vector<int> best_cand;
   while (true) {
     const auto load = deal(cand, nullptr);
-    const double c = std::max(load[0], load[1]) + top_cost;
-    if (load[0] > 0 && load[1] > 0 && (best < 0 || c < best)) {
+    // two cores: the parts take at least half their sum and at least the largest part
+    const double c = std::max(*std::max_element(load.begin(), load.end()),
+                              0.5 * std::accumulate(load.begin(), load.end(), 0.0)) +
+                     top_cost;
+    if (*std::min_element(load.begin(), load.end()) > 0 && (best < 0 || c < best)) {
       best = c;
       best_cand = cand;
       best_top = top_cost;
@@ -80,18 +85,19 @@ LdltSplit split_elimination_tree(const Eigen::SparseMatrix<double>& L, long min_
   if (best < 0) return s;
   // the parts: every vertex of a subtree dealt to it (own_end: its entries up to the
   // subtree's root, the rows above it are top rows)
-  std::vector<int> bins[2];
-  const auto load = deal(best_cand, bins);
-  std::vector<signed char> where(n, -1);  // part 0, part 1, -1 top
+  std::vector<std::vector<int>> bins(K);
+  const auto load = deal(best_cand, &bins);
+  std::vector<int> where(n, -1);  // the part, -1 top
   s.own_end.assign(n, 0);
-  for (int b = 0; b < 2; ++b) {
+  s.part.resize(K);
+  for (int b = 0; b < K; ++b) {
     std::vector<int> stack;
     for (int root : bins[b]) {
       stack.push_back(root);
       while (!stack.empty()) {
         const int j = stack.back();
         stack.pop_back();
-        where[j] = static_cast<signed char>(b);
+        where[j] = b;
         s.part[b].push_back(j);
         s.own_end[j] = int(std::upper_bound(Li + Lp[j], Li + Lp[j + 1], root) - Li);
         for (int q = child_start[j]; q < child_start[j + 1]; ++q)
@@ -102,8 +108,8 @@ LdltSplit split_elimination_tree(const Eigen::SparseMatrix<double>& L, long min_
   }
   for (int j = 0; j < n; ++j)
     if (where[j] < 0) s.top.push_back(j);
-  s.cost = {load[0], load[1], best_top};
-
+  s.cost = load;
+  s.cost.push_back(best_top);
   return s;
 }
 

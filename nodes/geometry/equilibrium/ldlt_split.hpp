@@ -36,21 +36,26 @@ namespace vaultgraph::geometry {
 
 struct LdltSplit {
   /// the columns of each part, ascending
-  std::array<std::vector<int>, 2> part;
+  std::vector<std::vector<int>> part;
   /// per column of a part: the end (position in L) of its entries in its own subtree's rows
   std::vector<int> own_end;
   /// the top's columns, ascending
   std::vector<int> top;
-  /// the estimated work (entries) of part 0, part 1 and the top
-  std::array<double, 3> cost{0, 0, 0};
-  bool empty() const { return part[0].empty() && part[1].empty(); }
+  /// the estimated work (entries) of each part, then of the top
+  std::vector<double> cost;
+  bool empty() const { return part.empty(); }
 };
+
+/// Parts the tree is cut into for two cores: more than two, so that a core taken by another
+/// process for a while (a descheduled TBB worker) costs one part, not half the solve
+constexpr int kLdltSplitParts = 6;
 
 /// Splits the elimination tree of L (strictly lower part, CSC, rows ascending per column:
 /// SimplicialLDLT's matrixL().nestedExpression()). Empty (no split: solve serially) when L
 /// has fewer than `min_entries` entries, when its rows are not sorted, or when no cut gives
 /// each part work.
-LdltSplit split_elimination_tree(const Eigen::SparseMatrix<double>& L, long min_entries);
+LdltSplit split_elimination_tree(const Eigen::SparseMatrix<double>& L, long min_entries,
+                                 int parts = kLdltSplitParts);
 
 /// Entries of L from which HeightSolver splits its solves (measured: docs/performance.md,
 /// "issue 14: the triangular solves on two cores").
