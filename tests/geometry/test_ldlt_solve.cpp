@@ -8,7 +8,9 @@
 #include <catch2/catch.hpp>
 #include <random>
 
+#include "geometry/equilibrium/height_solve.hpp"
 #include "geometry/equilibrium/ldlt_solve.hpp"
+#include "geometry/triangulation/mesh_topology.hpp"
 
 using namespace vaultgraph::geometry;
 using Matrix = Eigen::SparseMatrix<double>;
@@ -200,4 +202,72 @@ TEST_CASE(
     for (int k = 0; k < 20; ++k)  // a race on the top rows would show as other bytes
       REQUIRE(split_solve(2) == x2);
   }
+}
+
+TEST_CASE(
+    "HeightSolver above kLdltSplitMinEntries (split solves): Eigen's solve of the same "
+    "system, the same bytes on 1 and 2 threads",
+    "[geometry][solver]") {
+  // a 150 x 150 triangulated grid with a hole (no faces there: its vertices are isolated,
+  // fixed), the boundary supported, random force densities and loads
+  const int m = 150;
+  std::vector<Face> faces;
+  const auto id = [m](int i, int j) { return i * m + j; };
+  for (int i = 0; i + 1 < m; ++i)
+    for (int j = 0; j + 1 < m; ++j) {
+      if (i > 40 && i < 70 && j > 60 && j < 100) continue;
+      faces.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      faces.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  const MeshTopology topo = build_topology(m * m, faces);
+  VertexData<bool> fixed(m * m);
+  for (int v = 0; v < m * m; ++v)
+    fixed[v] = topo.on_boundary[v] || topo.isolated[v];
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(0.1, 2.0);
+  EdgeData<double> r(topo.edges.size());
+  for (double& x : r)
+    x = u(rng);
+  VertexData<double> F(m * m), z_fixed(m * m, 0.0);
+  for (int v = 0; v < m * m; ++v)
+    F[v] = fixed[v] ? 0.0 : u(rng);
+  for (int v = 0; v < m * m; ++v)
+    if (topo.on_boundary[v]) z_fixed[v] = 0.1 * u(rng);
+  HeightSolverOptions o;
+  o.method = SolveMethod::direct;
+  HeightSolver solver(topo, fixed, o);
+  solver.factorize(r);
+  VertexData<double> z1, z2 = solver.solve(F, z_fixed);
+  tbb::task_arena(1).execute([&] { z1 = solver.solve(F, z_fixed); });
+  REQUIRE(z1 == z2);
+  REQUIRE(solver.solve(F, z_fixed) == z2);
+  // the oracle: the free-vertex system assembled here, solved by Eigen
+  std::vector<int> slot(m * m, -1);
+  int n = 0;
+  for (int v = 0; v < m * m; ++v)
+    if (!fixed[v]) slot[v] = n++;
+  std::vector<Eigen::Triplet<double>> t;
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(n);
+  for (int v = 0; v < m * m; ++v)
+    if (slot[v] >= 0) b[slot[v]] = F[v];
+  for (std::size_t e = 0; e < topo.edges.size(); ++e) {
+    const auto [i, j] = topo.edges[e];
+    const int a = slot[i], c = slot[j];
+    if (a >= 0) t.emplace_back(a, a, r[e]);
+    if (c >= 0) t.emplace_back(c, c, r[e]);
+    if (a >= 0 && c >= 0) t.emplace_back(a, c, -r[e]), t.emplace_back(c, a, -r[e]);
+    if (a >= 0 && c < 0) b[a] += r[e] * z_fixed[j];
+    if (c >= 0 && a < 0) b[c] += r[e] * z_fixed[i];
+  }
+  Matrix A(n, n);
+  A.setFromTriplets(t.begin(), t.end());
+  const Eigen::SimplicialLDLT<Matrix> f(A);
+  REQUIRE(f.info() == Eigen::Success);
+  REQUIRE(f.matrixL().nestedExpression().nonZeros() >= kLdltSplitMinEntries);  // split used
+  const Eigen::VectorXd x = f.solve(b);
+  double err = 0;
+  for (int v = 0; v < m * m; ++v)
+    err = std::max(err, std::abs(z2[v] - (slot[v] >= 0 ? x[slot[v]] : z_fixed[v])));
+  INFO("max |z - Eigen| " << err << ", max |z| " << x.lpNorm<Eigen::Infinity>());
+  REQUIRE(err <= 1e-12 * x.lpNorm<Eigen::Infinity>());
 }

@@ -49,7 +49,9 @@ struct ThrustNetwork {
 /// How the SPD height system is solved.
 ///  direct:    SimplicialLDLT; the symbolic analysis (AMD + elimination tree) is kept while the
 ///             pattern is unchanged, factorize() is one numeric factorization, solve() two
-///             triangular solves (ldlt_solve.hpp). Exact; pivots checked (tension -> error). Fill
+///             triangular solves (ldlt_solve.hpp; above nnz(L) kLdltSplitMinEntries on two
+///             cores on L's elimination tree cut once per pattern, ldlt_split.hpp). Exact;
+///             pivots checked (tension -> error). Fill
 ///             grows as n^1.5: 0.36 s at 1e5 free vertices, 16-23 s at 1e6 here.
 ///  multigrid: smoothed-aggregation AMG preconditioned CG (multigrid.hpp) to a relative
 ///             residual of `tolerance`; factorize() = AMG setup, solve() warm-starts from
