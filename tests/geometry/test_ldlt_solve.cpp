@@ -127,7 +127,7 @@ std::vector<int> part_of(const LdltSplit& s, int n) {
 }
 }  // namespace
 
-TEST_CASE("split_elimination_tree: no entry of L couples two parts; the top is closed upwards",
+TEST_CASE("split_elimination_tree: no entry of L couples two parts and the top is closed upwards",
           "[geometry][solver]") {
   for (int m : {12, 30, 61}) {
     const Matrix A = holed_system(m, 3u + unsigned(m));
