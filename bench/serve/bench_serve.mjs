@@ -20,7 +20,9 @@
 // after each size's run, the same moves again in a second chromium started with
 // --disable-gpu-vsync --disable-frame-rate-limit (its frames begin as soon as the last one is
 // done, not at the simulated 60 Hz vsync), printed with a "[novsync: ...]" prefix: the latency
-// without the vsync wait. The default pass is unchanged by it. Extra chromium flags (both
+// without the vsync wait. The default pass is unchanged by it; "settle": each move starts
+// 1 s after the last one was drawn (a single move from an idle page; by default the moves
+// follow each other at once, each overlapping chromium's work left from the one before). Extra chromium flags (both
 // passes): $CHROMIUM_ARGS.
 import { mkdtempSync } from 'node:fs';
 import os from 'node:os';
@@ -34,6 +36,11 @@ import { graphWith as graphOfSize } from './sized_graph.mjs';
 /// the GPU process, docs/performance.md). A timer instead: the latency is the page's own
 /// measure, so when the bench notices the end does not change it.
 const kWaitOptions = { polling: 20, timeout: 600000 };
+
+/// OPTIONS "settle": the pause before each move, so that it starts from an idle page: after
+/// `studio.ready` chromium still rasterizes and composites the last move's 2D panels, which at
+/// 10^5 took one core for ~50 ms of the next move's engine time (hs 190 -> 134 ms with it).
+const kSettleMs = 1000;
 
 const [vaultgraph, webRoot, source, repsText, sizesText, hsParamsText, optionsText] = process.argv.slice(2);
 const options = new Set((optionsText ?? '').split(',').filter(Boolean));
@@ -59,6 +66,7 @@ const nodeSeconds = (page) => page.evaluate(() => Object.fromEntries(Object.entr
 async function latencies(page, param, values) {
   const out = [], stages = {}, engine = {}, frames = [], bytes = [], timeline = {};
   for (const v of values) {
+    if (options.has('settle')) await new Promise((resolve) => setTimeout(resolve, kSettleMs));
     const before = await nodeSeconds(page);
     await page.evaluate((param, v) => {
       window.studio.ready = false;
