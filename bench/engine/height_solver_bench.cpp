@@ -62,7 +62,8 @@ Matrix heightSystem(int side) {
 
 int main(int argc, char** argv) {
   const int reps = argc > 1 ? std::atoi(argv[1]) : 5;
-  const char* parts_env = std::getenv("LDLT_SPLIT_PARTS");  // the split's parts (default kLdltSplitParts)
+  const char* parts_env =
+      std::getenv("LDLT_SPLIT_PARTS");  // the split's parts (default kLdltSplitParts)
   const int parts = parts_env ? std::atoi(parts_env) : kLdltSplitParts;
   std::vector<int> sides;
   for (int a = 2; a < argc; ++a)
