@@ -44,6 +44,15 @@ static double ms_since(Clock::time_point t0) {
 static int g_reps = 5;
 // threads=2: QPEdit's normal matrix factorized on two threads (QpOptions::two_thread_factorization)
 static bool g_two_threads = false;
+
+// QPEdit's options in the weight-slider benches: eps = 1e-3, the two-thread factorization when
+// asked (threads=2).
+static QpEditOptions slider_edit_options() {
+  QpEditOptions o;
+  o.epsilon = 1e-3;
+  o.qp.two_thread_factorization = g_two_threads;
+  return o;
+}
 static int g_scale_reps = 1;
 
 // Runs f() reps times (at least once); returns the best wall time in ms.
@@ -264,9 +273,7 @@ static void qprand() {
   std::uint64_t digest = 14695981039346656037ULL;  // FNV-1a over the answers' weights' words
   const int seeds = 50;
   const PowerDiagram kept_d = power_dual(t);
-  QpEditOptions o;
-  o.epsilon = 1e-3;
-  o.qp.two_thread_factorization = g_two_threads;
+  const QpEditOptions o = slider_edit_options();
   QpEditor kept(kept_d, o);  // what QpEditorPool keeps for QPEdit
   VertexData<double> previous = random_weights(ps.size(), -0.004, 0.004, 999);
   for (int seed = 1; seed <= seeds; ++seed) {
@@ -348,9 +355,7 @@ static void qpcold() {
   const PointSet ps = setups::sec5_grid();
   const Triangulation t = regular_triangulation(ps, VertexData<double>(ps.size(), 0.0));
   const PowerDiagram d = power_dual(t);
-  QpEditOptions o;
-  o.epsilon = 1e-3;
-  o.qp.two_thread_factorization = g_two_threads;
+  const QpEditOptions o = slider_edit_options();
   std::uint64_t digest = 14695981039346656037ULL;
   int sum = 0, worst = 0, fact = 0, asit = 0;
   std::string its;
@@ -384,9 +389,7 @@ static void qpcase(QpCase c) {
   const PointSet ps = setups::sec5_grid();
   const Triangulation t = regular_triangulation(ps, VertexData<double>(ps.size(), 0.0));
   const PowerDiagram kept_d = power_dual(t);
-  QpEditOptions o;
-  o.epsilon = 1e-3;
-  o.qp.two_thread_factorization = g_two_threads;
+  const QpEditOptions o = slider_edit_options();
   QpEditor kept(kept_d, o);
   double total = 0;
   int count = 0;
@@ -477,9 +480,7 @@ static void qpdrag() {
   const PointSet ps = setups::sec5_grid();
   const Triangulation t = regular_triangulation(ps, VertexData<double>(ps.size(), 0.0));
   const PowerDiagram d = power_dual(t);
-  QpEditOptions o;
-  o.epsilon = 1e-3;
-  o.qp.two_thread_factorization = g_two_threads;
+  const QpEditOptions o = slider_edit_options();
   const int drags = 10, steps = 10;
   std::vector<double> best(std::size_t(drags * steps), 1e300);
   int schur = 0, schur_steps = 0;

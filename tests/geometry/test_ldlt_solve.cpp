@@ -40,6 +40,16 @@ Matrix grid_system(int m, unsigned seed) {
   A.setFromTriplets(t.begin(), t.end());
   return A;
 }
+/// n values uniform in [-1, 1] from std::mt19937(seed): a known solution.
+Eigen::VectorXd random_vector(Eigen::Index n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  Eigen::VectorXd v(n);
+  for (Eigen::Index i = 0; i < n; ++i)
+    v[i] = u(rng);
+  return v;
+}
+
 }  // namespace
 
 TEST_CASE("ldlt_solve_in_place solves A x = b: a known solution and Eigen's solve agree",
@@ -48,11 +58,7 @@ TEST_CASE("ldlt_solve_in_place solves A x = b: a known solution and Eigen's solv
     const Matrix A = grid_system(m, 11u + unsigned(m));
     const Eigen::SimplicialLDLT<Matrix> f(A);
     REQUIRE(f.info() == Eigen::Success);
-    std::mt19937 rng(5);
-    std::uniform_real_distribution<double> u(-1, 1);
-    Eigen::VectorXd truth(A.rows());
-    for (Eigen::Index i = 0; i < truth.size(); ++i)
-      truth[i] = u(rng);
+    const Eigen::VectorXd truth = random_vector(A.rows(), 5);
     const Eigen::VectorXd b = A * truth;
     Eigen::VectorXd x = b, work;
     ldlt_solve_in_place(f, f.vectorD(), x, work);
@@ -179,11 +185,7 @@ TEST_CASE(
     const Eigen::VectorXd D = f.vectorD();
     const LdltSplit s = split_elimination_tree(f.matrixL().nestedExpression(), 0);
     REQUIRE_FALSE(s.empty());
-    std::mt19937 rng(9);
-    std::uniform_real_distribution<double> u(-1, 1);
-    Eigen::VectorXd truth(A.rows());
-    for (Eigen::Index i = 0; i < truth.size(); ++i)
-      truth[i] = u(rng);
+    const Eigen::VectorXd truth = random_vector(A.rows(), 9);
     const Eigen::VectorXd b = A * truth;
     Eigen::VectorXd plain = b, work;
     ldlt_solve_in_place(f, D, plain, work);

@@ -32,7 +32,8 @@ struct HeightSolver::Impl {
   bool ldlt_split_done = false;
   SolveMethod method = SolveMethod::direct;
   AmgSolver amg;
-  mutable Eigen::VectorXd last_x;  // warm start of the multigrid path
+  mutable Eigen::VectorXd last_x;      // warm start of the multigrid path
+  mutable Eigen::VectorXd solve_work;  // the direct path's scratch (3 n with a split), kept
   mutable int last_iterations = 0;
   EdgeData<double> r;
   // edges from a free vertex to a fixed one, in edge order: {unknown index, edge, fixed
@@ -263,8 +264,7 @@ VertexData<double> HeightSolver::solve(const VertexData<double>& F,
       m.last_x = x;
       m.last_iterations = m.amg.iterations();
     } else {
-      Eigen::VectorXd work;
-      ldlt_solve_in_place(m.ldlt, m.ldlt_diagonal, m.ldlt_split, b, work);
+      ldlt_solve_in_place(m.ldlt, m.ldlt_diagonal, m.ldlt_split, b, m.solve_work);
       x.swap(b);
     }
     for (int i = 0; i < m.nv; ++i)

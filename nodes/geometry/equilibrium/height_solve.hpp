@@ -117,6 +117,7 @@ class HeightSolver {
   /// z (#V): free vertices solved for loads F (#V), fixed ones copied from z_fixed (#V).
   /// `accuracy` > height_tolerance: the multigrid path may stop at that estimated relative
   /// height error (an inexact solve for a fixed point's early steps); the direct one is exact.
+  /// One solve at a time per solver: its scratch and the multigrid warm start are members.
   VertexData<double> solve(const VertexData<double>& F, const VertexData<double>& z_fixed,
                            double accuracy = 0) const;
 
